@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(drivesweep VERSION 0.1.0 LANGUAGES CXX)
+
+option(DRIVESWEEP_BUILD_TESTS "Build the test suite" ON)
+option(DRIVESWEEP_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+# Debian ships two NLopt configs; the C++ build (nlopt_cxx) is the one the -cxx-dev package adds.
+find_package(NLopt REQUIRED CONFIG NAMES NLopt PATH_SUFFIXES nlopt_cxx nlopt)
+find_package(Threads REQUIRED)
+if(TARGET NLopt::nlopt_cxx)
+  set(DRIVESWEEP_NLOPT_TARGET NLopt::nlopt_cxx)
+else()
+  set(DRIVESWEEP_NLOPT_TARGET NLopt::nlopt)
+endif()
+
+# Warnings for the project's own code only; not exported to users of the library.
+add_library(drivesweep_warnings INTERFACE)
+target_compile_options(drivesweep_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion)
+
+file(GLOB_RECURSE DRIVESWEEP_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/model/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/study/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sweep/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/search/*.cpp)
+add_library(drivesweep_core STATIC ${DRIVESWEEP_CORE_SOURCES})
+add_library(drivesweep::core ALIAS drivesweep_core)
+target_include_directories(drivesweep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(drivesweep_core PUBLIC cxx_std_20)
+target_compile_definitions(drivesweep_core PUBLIC DRIVESWEEP_VERSION="${PROJECT_VERSION}")
+target_link_libraries(drivesweep_core
+  PUBLIC nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE ${DRIVESWEEP_NLOPT_TARGET} drivesweep_warnings)
+
+file(GLOB DRIVESWEEP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(drivesweep ${DRIVESWEEP_CLI_SOURCES})
+target_link_libraries(drivesweep PRIVATE drivesweep::core CLI11::CLI11 drivesweep_warnings)
+
+if(DRIVESWEEP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DRIVESWEEP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

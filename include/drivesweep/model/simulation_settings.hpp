@@ -1,0 +1,20 @@
+#pragma once
+// How a design's motion is computed: the exact piecewise solution or the spec's Euler loop.
+
+#include <optional>
+#include <string_view>
+
+namespace drivesweep {
+
+enum class Method { exact, euler };
+
+[[nodiscard]] std::string_view to_string(Method m) noexcept;
+[[nodiscard]] std::optional<Method> parse_method(std::string_view s) noexcept;
+
+struct SimulationSettings {
+  Method method = Method::exact;
+  double time_step_s = 0.02;  // dt of the Euler loop (template value, spec Table 5)
+  double total_time_s = 5.0;  // t_end
+};
+
+}  // namespace drivesweep

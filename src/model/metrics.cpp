@@ -1,0 +1,105 @@
+#include "drivesweep/model/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "drivesweep/model/euler_motion.hpp"
+#include "drivesweep/model/exact_motion.hpp"
+#include "drivesweep/model/torque_curve.hpp"
+#include "drivesweep/model/units.hpp"
+
+namespace drivesweep {
+namespace {
+
+using M = Metric;
+constexpr std::array<MetricInfo, kMetricCount> kMetrics{{
+    {M::k_sys_front_m_per_rad, "k_sys_front_m_per_rad", "K front m/rad", false},
+    {M::k_sys_rear_m_per_rad, "k_sys_rear_m_per_rad", "K rear m/rad", false},
+    {M::wheel_speed_mismatch_percent, "wheel_speed_mismatch_percent", "mismatch %", false},
+    {M::top_speed_mph, "top_speed_mph", "top mph", false},
+    {M::stall_torque_nm, "stall_torque_nm", "stall N m", false},
+    {M::traction_limit_torque_nm, "traction_limit_torque_nm", "traction N m", false},
+    {M::traction_ratio, "traction_ratio", "traction ratio", false},
+    {M::traction_limited_at_stall, "traction_limited_at_stall", "limited at stall", true},
+    {M::pushing_force_robot_n, "pushing_force_robot_n", "push N", false},
+    {M::max_accel_g, "max_accel_g", "accel g", false},
+    {M::traction_limited_time_s, "traction_limited_time_s", "limited s", false},
+    {M::traction_current_limit_a, "traction_current_limit_a", "traction A", false},
+    {M::time_to_distance_s, "time_to_distance_s", "time s", false},
+    {M::speed_at_end_mph, "speed_at_end_mph", "end mph", false},
+    {M::front_normal_load_n, "front_normal_load_n", "N front", false},
+    {M::rear_normal_load_n, "rear_normal_load_n", "N rear", false},
+}};
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+std::span<const MetricInfo> metric_table() noexcept { return kMetrics; }
+
+const MetricInfo& info(Metric m) noexcept { return kMetrics[static_cast<std::size_t>(m)]; }
+
+std::optional<Metric> parse_metric(std::string_view name) noexcept {
+  for (const auto& m : kMetrics) {
+    if (m.name == name) return m.metric;
+  }
+  return std::nullopt;
+}
+
+std::string_view to_string(Metric m) noexcept { return info(m).name; }
+
+Metrics compute_metrics(const Design& d, const SimulationSettings& s,
+                        std::optional<double> distance_m, Axle axle) noexcept {
+  const DriveConstants c = derive_constants(d);
+  const MotionConstants mc = motion_constants(d, c, axle);
+  const double k = mc.k_sys_m_per_rad;
+  const double tau0 = mc.stall_torque_nm;
+  const double tau_limit = mc.traction_limit_torque_nm;
+  const double applied_at_stall = std::min(tau0, tau_limit);
+
+  Metrics m;
+  m[M::k_sys_front_m_per_rad] = c.k_sys_front_m_per_rad;
+  m[M::k_sys_rear_m_per_rad] = c.k_sys_rear_m_per_rad;
+  m[M::wheel_speed_mismatch_percent] =
+      100.0 * std::fabs(c.k_sys_front_m_per_rad - c.k_sys_rear_m_per_rad) / c.k_sys_front_m_per_rad;
+  m[M::top_speed_mph] = units::mph_from_m_per_s(k * mc.no_load_speed_rad_s);  // (72)
+  m[M::stall_torque_nm] = tau0;
+  m[M::traction_limit_torque_nm] = tau_limit;
+  m[M::traction_ratio] = tau0 / tau_limit;
+  m[M::traction_limited_at_stall] = tau0 >= tau_limit ? 1.0 : 0.0;
+  m[M::pushing_force_robot_n] = 2.0 * applied_at_stall / k;  // both sides, eq. (70) at stall
+  m[M::max_accel_g] = applied_at_stall * k / mc.inertia_eq_kg_m2 / units::kStandardGravity;  // (49)
+  // The current at which tau_0 = I k_t eta just equals tau_limit (eq. 67 solved for I).
+  m[M::traction_current_limit_a] = tau_limit / (c.torque_constant_nm_per_a * d.drivetrain_efficiency);
+
+  const TorqueSpeedCurve curve = clamped_motor_curve(tau0, mc.no_load_speed_rad_s, tau_limit);
+  const ExactMotion exact(curve, mc.inertia_eq_kg_m2, k);
+  m[M::traction_limited_time_s] = exact.flat_first_segment_time();
+
+  double time_to_distance = kNaN;
+  double speed_at_end = 0.0;
+  if (s.method == Method::exact) {
+    if (distance_m) time_to_distance = exact.time_to_distance(*distance_m);
+    speed_at_end = exact.speed_at(s.total_time_s);
+  } else {
+    const EulerSummary e = run_euler(mc, s, distance_m.value_or(0.0));
+    if (distance_m) time_to_distance = e.time_to_distance_s;
+    speed_at_end = e.speed_at_end_m_per_s;
+  }
+  if (time_to_distance > s.total_time_s) time_to_distance = kInf;
+  m[M::time_to_distance_s] = time_to_distance;
+  m[M::speed_at_end_mph] = units::mph_from_m_per_s(speed_at_end);
+
+  m[M::front_normal_load_n] = kNaN;
+  m[M::rear_normal_load_n] = kNaN;
+  if (d.has_cog()) {
+    const NormalLoads n = normal_loads(d, c);
+    m[M::front_normal_load_n] = n.front_n;
+    m[M::rear_normal_load_n] = n.rear_n;
+  }
+  return m;
+}
+
+}  // namespace drivesweep

@@ -1,0 +1,46 @@
+#include "drivesweep/model/validation.hpp"
+
+#include <cmath>
+
+#include "drivesweep/model/parameters.hpp"
+
+namespace drivesweep {
+namespace {
+// Bounds the Euler loop's work (and a CSV's size) for any accepted input.
+constexpr double kMaxEulerSteps = 1e8;
+}  // namespace
+
+std::vector<Problem> validate(const Design& d) {
+  std::vector<Problem> out;
+  for (const ParameterInfo& p : parameter_table()) {
+    const double value = d.*p.member;
+    const bool is_cog = p.member == &Design::cog_from_rear_contact_in ||
+                        p.member == &Design::cog_to_front_contact_in;
+    if (is_cog && !d.has_cog()) continue;
+    if (std::string rule = parameter_rule_violation(p, value); !rule.empty()) {
+      out.push_back({std::string(p.name), value, std::move(rule)});
+    }
+  }
+  if (d.has_cog() && !(d.cog_from_rear_contact_in + d.cog_to_front_contact_in > 0.0)) {
+    out.push_back({"cog_to_front_contact_in", d.cog_to_front_contact_in,
+                   "cog_from_rear_contact_in + cog_to_front_contact_in must be > 0"});
+  }
+  return out;
+}
+
+std::vector<Problem> validate(const SimulationSettings& s) {
+  std::vector<Problem> out;
+  const bool dt_ok = std::isfinite(s.time_step_s) && s.time_step_s > 0.0;
+  const bool end_ok = std::isfinite(s.total_time_s) && s.total_time_s > 0.0;
+  if (!dt_ok) out.push_back({"time_step_s", s.time_step_s, "must be > 0"});
+  if (!end_ok) out.push_back({"total_time_s", s.total_time_s, "must be > 0"});
+  if (dt_ok && end_ok && s.time_step_s > s.total_time_s) {
+    out.push_back({"time_step_s", s.time_step_s, "must be <= total_time_s"});
+  } else if (dt_ok && end_ok && s.total_time_s / s.time_step_s > kMaxEulerSteps) {
+    out.push_back({"time_step_s", s.time_step_s,
+                   "must give at most 1e8 steps over total_time_s (total_time_s / time_step_s)"});
+  }
+  return out;
+}
+
+}  // namespace drivesweep

@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB DRIVESWEEP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(drivesweep_tests ${DRIVESWEEP_TEST_SOURCES})
+target_link_libraries(drivesweep_tests PRIVATE drivesweep::core GTest::gtest_main drivesweep_warnings)
+target_include_directories(drivesweep_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+get_filename_component(DRIVESWEEP_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+target_compile_definitions(drivesweep_tests PRIVATE
+  DRIVESWEEP_REFERENCE_DIR="${DRIVESWEEP_SHARED_DIR}/reference"
+  DRIVESWEEP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  DRIVESWEEP_STUDIES_DIR="${PROJECT_SOURCE_DIR}/studies")
+gtest_discover_tests(drivesweep_tests DISCOVERY_TIMEOUT 60)
+
+# Command-line tests: run the real executable and check exit code and output.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake OPTIONAL)
