@@ -44,6 +44,7 @@ target_link_libraries(drivesweep_core
 file(GLOB DRIVESWEEP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(drivesweep ${DRIVESWEEP_CLI_SOURCES})
 target_link_libraries(drivesweep PRIVATE drivesweep::core CLI11::CLI11 drivesweep_warnings)
+target_include_directories(drivesweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 if(DRIVESWEEP_BUILD_TESTS)
   enable_testing()

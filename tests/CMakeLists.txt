@@ -1,9 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Debian's GTest config exports no gmock target; its libgmock.a sits beside libgtest.a.
+if(TARGET GTest::gmock)
+  set(DRIVESWEEP_GMOCK GTest::gmock)
+else()
+  find_library(DRIVESWEEP_GMOCK gmock REQUIRED)
+endif()
 
 file(GLOB DRIVESWEEP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(drivesweep_tests ${DRIVESWEEP_TEST_SOURCES})
-target_link_libraries(drivesweep_tests PRIVATE drivesweep::core GTest::gtest_main drivesweep_warnings)
+target_link_libraries(drivesweep_tests PRIVATE drivesweep::core GTest::gtest_main ${DRIVESWEEP_GMOCK} drivesweep_warnings)
 target_include_directories(drivesweep_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 get_filename_component(DRIVESWEEP_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
 target_compile_definitions(drivesweep_tests PRIVATE

@@ -1,1 +1,35 @@
-int main() { return 0; }
+// drivesweep: robot drivetrain design from the shell. main() is the only catch point: it maps
+// error types to exit codes and prints one line per problem.
+
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "drivesweep/io/input_error.hpp"
+#include "drivesweep/report/atomic_file.hpp"
+
+int main(int argc, char** argv) {
+  using namespace drivesweep;
+  CLI::App app{"drivesweep: sweep, rank and simulate robot drivetrain designs"};
+  app.set_version_flag("--version", std::string("drivesweep ") + DRIVESWEEP_VERSION);
+  app.require_subcommand(1);
+  int exit_code = cli::kExitOk;
+  cli::setup_simulate(app, exit_code);
+  cli::setup_import(app, exit_code);
+  cli::setup_validate(app, exit_code);
+  cli::setup_run(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return cli::kExitBadInput;
+  } catch (const InputError& e) {
+    for (const std::string& problem : e.problems()) std::cerr << "error: " << problem << "\n";
+    return cli::kExitBadInput;
+  } catch (const OutputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return cli::kExitBadInput;
+  }
+  return exit_code;
+}

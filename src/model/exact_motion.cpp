@@ -102,7 +102,8 @@ double ExactMotion::time_to_angle(const Phase& p, double angle) noexcept {
       const double lag = (p.omega_target - p.omega_start) * p.time_constant_s;
       double tau = (remaining + lag) / p.omega_target;
       for (int i = 0; i < 100; ++i) {
-        const double f = p.omega_target * tau + lag * std::expm1(-tau / p.time_constant_s) - remaining;
+        const double f =
+            p.omega_target * tau + lag * std::expm1(-tau / p.time_constant_s) - remaining;
         if (!(f > 0.0)) break;
         const double slope = omega_after(p, tau);
         const double next = tau - f / slope;

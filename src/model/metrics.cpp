@@ -62,8 +62,7 @@ Metrics compute_metrics(const Design& d, const SimulationSettings& s,
   Metrics m;
   m[M::k_sys_front_m_per_rad] = c.k_sys_front_m_per_rad;
   m[M::k_sys_rear_m_per_rad] = c.k_sys_rear_m_per_rad;
-  m[M::wheel_speed_mismatch_percent] =
-      100.0 * std::fabs(c.k_sys_front_m_per_rad - c.k_sys_rear_m_per_rad) / c.k_sys_front_m_per_rad;
+  m[M::wheel_speed_mismatch_percent] = wheel_speed_mismatch_percent(c);
   m[M::top_speed_mph] = units::mph_from_m_per_s(k * mc.no_load_speed_rad_s);  // (72)
   m[M::stall_torque_nm] = tau0;
   m[M::traction_limit_torque_nm] = tau_limit;
@@ -72,7 +71,8 @@ Metrics compute_metrics(const Design& d, const SimulationSettings& s,
   m[M::pushing_force_robot_n] = 2.0 * applied_at_stall / k;  // both sides, eq. (70) at stall
   m[M::max_accel_g] = applied_at_stall * k / mc.inertia_eq_kg_m2 / units::kStandardGravity;  // (49)
   // The current at which tau_0 = I k_t eta just equals tau_limit (eq. 67 solved for I).
-  m[M::traction_current_limit_a] = tau_limit / (c.torque_constant_nm_per_a * d.drivetrain_efficiency);
+  m[M::traction_current_limit_a] =
+      tau_limit / (c.torque_constant_nm_per_a * d.drivetrain_efficiency);
 
   const TorqueSpeedCurve curve = clamped_motor_curve(tau0, mc.no_load_speed_rad_s, tau_limit);
   const ExactMotion exact(curve, mc.inertia_eq_kg_m2, k);

@@ -7,7 +7,7 @@
 namespace drivesweep {
 namespace {
 // Bounds the Euler loop's work (and a CSV's size) for any accepted input.
-constexpr double kMaxEulerSteps = 1e8;
+constexpr double kMaxEulerSteps = 1e7;
 }  // namespace
 
 std::vector<Problem> validate(const Design& d) {
@@ -38,7 +38,7 @@ std::vector<Problem> validate(const SimulationSettings& s) {
     out.push_back({"time_step_s", s.time_step_s, "must be <= total_time_s"});
   } else if (dt_ok && end_ok && s.total_time_s / s.time_step_s > kMaxEulerSteps) {
     out.push_back({"time_step_s", s.time_step_s,
-                   "must give at most 1e8 steps over total_time_s (total_time_s / time_step_s)"});
+                   "must give at most 1e7 steps over total_time_s (total_time_s / time_step_s)"});
   }
   return out;
 }

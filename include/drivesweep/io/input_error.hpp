@@ -11,7 +11,8 @@ namespace drivesweep {
 class InputError : public std::runtime_error {
  public:
   explicit InputError(std::vector<std::string> problems);
-  explicit InputError(std::string problem) : InputError(std::vector<std::string>{std::move(problem)}) {}
+  explicit InputError(std::string problem)
+      : InputError(std::vector<std::string>{std::move(problem)}) {}
   [[nodiscard]] const std::vector<std::string>& problems() const noexcept { return problems_; }
 
  private:

@@ -5,8 +5,8 @@
 namespace drivesweep {
 
 struct Design {
-  double total_weight_lb = 30.0;        // whole robot, W
-  double friction_coefficient = 1.0;    // mu
+  double total_weight_lb = 30.0;      // whole robot, W
+  double friction_coefficient = 1.0;  // mu
   double motor_kv_rpm_per_volt = 1400.0;
   double battery_voltage_v = 22.2;
   double current_limit_a = 80.0;        // I_lim, the ESC current limit
@@ -14,10 +14,10 @@ struct Design {
   double drivetrain_efficiency = 0.80;  // eta, scales the stall torque
   double gearbox_reduction = 19.0;      // G
   double front_wheel_diameter_in = 2.5;
-  double front_pulley_teeth = 20.0;     // T_fp, driven
+  double front_pulley_teeth = 20.0;  // T_fp, driven
   double front_motor_pulley_teeth = 30.0;
   double rear_wheel_diameter_in = 3.5;
-  double rear_pulley_teeth = 28.0;      // T_bp, driven
+  double rear_pulley_teeth = 28.0;  // T_bp, driven
   double rear_motor_pulley_teeth = 30.0;
   // Optional inertias (spec eq. 44); 0 reproduces the spec's calculator.
   double front_pulley_inertia_kg_m2 = 0.0;

@@ -42,6 +42,9 @@ struct NormalLoads {
 
 [[nodiscard]] DriveConstants derive_constants(const Design& d) noexcept;
 
+// 100 |K_front - K_rear| / K_front: how far the rear axle is from rolling at the front's speed.
+[[nodiscard]] double wheel_speed_mismatch_percent(const DriveConstants& c) noexcept;
+
 [[nodiscard]] MotionConstants motion_constants(const Design& d, const DriveConstants& c,
                                                Axle axle) noexcept;
 

@@ -16,10 +16,10 @@ class ExactMotion {
   ExactMotion(const TorqueSpeedCurve& curve, double inertia_eq_kg_m2,
               double k_sys_m_per_rad) noexcept;
 
-  [[nodiscard]] double motor_speed_at(double t_s) const noexcept;      // rad/s
-  [[nodiscard]] double speed_at(double t_s) const noexcept;            // m/s
-  [[nodiscard]] double distance_at(double t_s) const noexcept;         // m
-  [[nodiscard]] double acceleration_at(double t_s) const noexcept;     // m/s^2
+  [[nodiscard]] double motor_speed_at(double t_s) const noexcept;   // rad/s
+  [[nodiscard]] double speed_at(double t_s) const noexcept;         // m/s
+  [[nodiscard]] double distance_at(double t_s) const noexcept;      // m
+  [[nodiscard]] double acceleration_at(double t_s) const noexcept;  // m/s^2
   // Time to cover distance_m from rest, to full double precision; +infinity if never reached.
   [[nodiscard]] double time_to_distance(double distance_m) const noexcept;
   // Time spent in the curve's first segment when that segment is flat (the traction-limited

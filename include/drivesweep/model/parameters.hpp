@@ -22,9 +22,9 @@ struct ParameterInfo {
   std::string_view name;
   double Design::*member;
   ParameterRule rule;
-  bool is_integer;        // tooth counts
-  bool is_optional;       // left out of tables unless set (inertias, centre of gravity)
-  std::string_view label; // short human label with unit, for console tables
+  bool is_integer;         // tooth counts
+  bool is_optional;        // left out of tables unless set (inertias, centre of gravity)
+  std::string_view label;  // short human label with unit, for console tables
 };
 
 [[nodiscard]] std::span<const ParameterInfo> parameter_table() noexcept;

@@ -11,8 +11,8 @@ namespace drivesweep {
 struct TorqueSegment {
   double omega_start_rad_s = 0;  // segment covers [omega_start, omega_end)
   double omega_end_rad_s = 0;
-  double torque_at_zero_nm = 0;    // a: the line's value extrapolated to omega = 0
-  double slope_nm_s_per_rad = 0;   // b <= 0: torque falls (or stays flat) with speed
+  double torque_at_zero_nm = 0;   // a: the line's value extrapolated to omega = 0
+  double slope_nm_s_per_rad = 0;  // b <= 0: torque falls (or stays flat) with speed
 
   [[nodiscard]] constexpr double torque_at(double omega) const noexcept {
     return torque_at_zero_nm + slope_nm_s_per_rad * omega;
@@ -40,7 +40,8 @@ class TorqueSpeedCurve {
 // The spec's applied torque, min(max(tau_0 (1 - omega/omega_NL), 0), tau_limit) (eqs. 74-75):
 // flat at tau_limit up to the speed where the motor line meets it, then the falling line to
 // omega_NL. Empty (no torque at all) when tau_0 <= 0 or tau_limit <= 0.
-[[nodiscard]] TorqueSpeedCurve clamped_motor_curve(double stall_torque_nm, double no_load_speed_rad_s,
+[[nodiscard]] TorqueSpeedCurve clamped_motor_curve(double stall_torque_nm,
+                                                   double no_load_speed_rad_s,
                                                    double traction_limit_torque_nm) noexcept;
 
 }  // namespace drivesweep

@@ -12,7 +12,7 @@ namespace drivesweep {
 struct Problem {
   std::string field;  // parameter or setting name, e.g. "front_pulley_teeth", "time_step_s"
   double value = 0;
-  std::string rule;   // "must be > 0"
+  std::string rule;  // "must be > 0"
 };
 
 // Every parameter against its rule (parameters.hpp); p and q only when given, and p + q > 0.

@@ -1,0 +1,17 @@
+#pragma once
+// The spec calculator's CSV: its configuration header block, a blank line, then the columns
+// Time(s),Speed(mph),Accel(g),Force(N),Torque(Nm),Status one row per time step, and
+// drivesweep's extra column Distance(m) after Status. Speeds use the exact 1 mph = 0.44704 m/s
+// (the calculator rounded to 2.237 mph per m/s).
+
+#include <ostream>
+
+#include "drivesweep/model/design.hpp"
+#include "drivesweep/model/simulation_settings.hpp"
+
+namespace drivesweep {
+
+// Streams every row of the design's motion (front axle K_sys) to `out`.
+void write_calculator_csv(std::ostream& out, const Design& d, const SimulationSettings& s);
+
+}  // namespace drivesweep

@@ -1,0 +1,36 @@
+#pragma once
+// Which parameters and metrics a study's result files list, and how a value is written.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/model/parameters.hpp"
+#include "drivesweep/study/study.hpp"
+
+namespace drivesweep {
+
+// Every parameter, except optional ones (inertias, p, q) the study leaves out.
+[[nodiscard]] std::vector<const ParameterInfo*> result_parameters(const Study& study);
+// Every metric, except the normal loads when p and q are not given.
+[[nodiscard]] std::vector<Metric> result_metrics(const Study& study);
+// The parameters whose value differs between candidates: the grid's varying axes and links.
+[[nodiscard]] std::vector<const ParameterInfo*> varying_parameters(const Study& study);
+
+// A metric value as written to files: nullopt where it cannot be computed (NaN) or was not
+// reached (infinite time), so that no NaN or infinity reaches an output file.
+[[nodiscard]] std::optional<double> finite_or_none(double x) noexcept;
+
+}  // namespace drivesweep
+
+namespace drivesweep {
+
+// The metrics worth a column in the ranked tables: the objective first, then the usual
+// trade-offs (time, top speed, pushing force, traction ratio, acceleration), each once.
+[[nodiscard]] std::vector<Metric> key_metrics(const Study& study);
+
+// A value for a table cell: 4-6 significant digits, "-" where unknown, "yes"/"no" for booleans.
+[[nodiscard]] std::string table_cell(Metric m, double value);
+
+}  // namespace drivesweep

@@ -1,0 +1,17 @@
+#pragma once
+// A small table of strings rendered as aligned console text or as a Markdown table.
+
+#include <string>
+#include <vector>
+
+namespace drivesweep {
+
+struct TextTable {
+  std::vector<std::string> headers;
+  std::vector<std::vector<std::string>> rows;
+
+  [[nodiscard]] std::string to_console() const;   // right-aligned columns, a rule under the header
+  [[nodiscard]] std::string to_markdown() const;  // GitHub-flavoured pipe table
+};
+
+}  // namespace drivesweep

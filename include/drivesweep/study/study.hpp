@@ -1,0 +1,80 @@
+#pragma once
+// A study: which design parameters vary and over which buildable values, the simulation
+// settings, the constraints, the objective and the output options (product.md, "Study file").
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "drivesweep/model/design.hpp"
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/model/parameters.hpp"
+#include "drivesweep/model/simulation_settings.hpp"
+
+namespace drivesweep {
+
+// The values one parameter takes in a study.
+struct ParameterAxis {
+  const ParameterInfo* parameter = nullptr;
+  std::vector<double> values;              // discrete values, in the study's order
+  const ParameterInfo* same_as = nullptr;  // set: takes the value of that parameter
+  bool continuous = false;                 // a bare {"from","to"}: only an optimiser can use it
+  double from = 0, to = 0;                 // the interval or range bounds, for reports
+  std::string written;                     // how the study wrote it, e.g. "12..40 step 1"
+
+  [[nodiscard]] bool varies() const noexcept { return same_as == nullptr && values.size() > 1; }
+};
+
+struct WheelSpeedMatch {
+  // Exactly one is set: the mismatch in percent of K_front, or the calculator's own
+  // |K_front - K_rear| criterion (it used 1e-4 m/rad).
+  std::optional<double> max_mismatch_percent;
+  std::optional<double> max_k_sys_difference_m_per_rad;
+};
+
+struct RideHeight {
+  double rear_radius_minus_front_radius_in = 0.5;
+  double tolerance_in = 0.0;  // 0 means equal up to round-off (kRideHeightRoundOffIn)
+};
+inline constexpr double kRideHeightRoundOffIn = 1e-9;
+
+struct MetricLimit {
+  Metric metric = Metric::traction_ratio;
+  std::optional<double> min;
+  std::optional<double> max;
+};
+
+struct Constraints {
+  std::optional<RideHeight> ride_height;
+  std::optional<WheelSpeedMatch> wheel_speed_match;
+  std::vector<MetricLimit> limits;
+};
+
+struct Objective {
+  Metric metric = Metric::time_to_distance_s;
+  bool maximize = false;
+};
+
+enum class SearchMethod { grid };
+
+struct Study {
+  std::string path;  // as given, for messages and reports
+  std::string name;
+  std::string description;
+  std::uint64_t hash = 0;           // of the study's canonical JSON
+  Design base;                      // Table 5 defaults overlaid with the study's scalars
+  std::vector<ParameterAxis> axes;  // every parameter the study names, in parameter_table order
+  SimulationSettings simulation;
+  bool method_given = false;  // the study chose simulation.method itself
+  Constraints constraints;
+  std::optional<Objective> objective;
+  std::optional<double> distance_m;  // for time_to_distance_s
+  SearchMethod search = SearchMethod::grid;
+  std::size_t top = 20;
+
+  [[nodiscard]] const ParameterAxis* axis(const ParameterInfo* p) const noexcept;
+};
+
+}  // namespace drivesweep

@@ -1,0 +1,47 @@
+#pragma once
+// Judges one design against a study: the geometric constraints first (no motion computed for a
+// design that fails them), then the metrics, the metric limits and whether the objective is
+// reached. Pure and const: threads share one Evaluator.
+
+#include <array>
+#include <cstddef>
+#include <string_view>
+
+#include "drivesweep/model/design.hpp"
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/study/study.hpp"
+
+namespace drivesweep {
+
+// The first constraint a design fails, in the order of product.md's counts.
+enum class Verdict : std::size_t { feasible, ride_height, wheel_speed_match, limits, unreachable };
+inline constexpr std::size_t kVerdictCount = 5;
+[[nodiscard]] std::string_view to_string(Verdict v) noexcept;
+
+struct Evaluation {
+  Verdict verdict = Verdict::feasible;
+  Metrics metrics;       // filled unless a geometric constraint failed
+  double objective = 0;  // the objective metric's value (feasible designs)
+};
+
+class Evaluator {
+ public:
+  explicit Evaluator(const Study& study) noexcept;
+
+  [[nodiscard]] Evaluation evaluate(const Design& d) const noexcept;
+  [[nodiscard]] bool meets_ride_height(const Design& d) const noexcept;
+  [[nodiscard]] bool meets_wheel_speed_match(const Design& d) const noexcept;
+  [[nodiscard]] bool meets_limits(const Metrics& m) const noexcept;
+  // Smaller is better: the objective value, negated when maximising.
+  [[nodiscard]] double rank_key(double objective) const noexcept {
+    return maximize_ ? -objective : objective;
+  }
+
+ private:
+  const Study& study_;
+  Metric objective_metric_ = Metric::time_to_distance_s;
+  bool maximize_ = false;
+  double ride_height_tolerance_in_ = 0;
+};
+
+}  // namespace drivesweep

@@ -1,0 +1,44 @@
+#pragma once
+// The raw grid of a study: the Cartesian product of the parameters that vary, addressed by a
+// grid index without ever being materialised. The last varying parameter (in parameter_table
+// order) changes fastest, as the innermost of nested loops would.
+
+#include <cstdint>
+#include <vector>
+
+#include "drivesweep/model/design.hpp"
+#include "drivesweep/study/study.hpp"
+
+namespace drivesweep {
+
+class Grid {
+ public:
+  // Precondition: the study has no continuous axis (a grid needs discrete values).
+  explicit Grid(const Study& study);
+
+  [[nodiscard]] std::uint64_t size() const noexcept { return size_; }
+  [[nodiscard]] const std::vector<const ParameterAxis*>& varying() const noexcept {
+    return varying_;
+  }
+  // The design at grid index `index` < size(): base values, the varying ones set from their
+  // digits, then every same_as link copied from its (resolved) source.
+  void design_at(std::uint64_t index, Design& out) const noexcept;
+  [[nodiscard]] Design design_at(std::uint64_t index) const noexcept;
+  // Copies same_as sources into their targets; design_at does this already.
+  void apply_links(Design& d) const noexcept;
+
+ private:
+  struct Link {
+    double Design::*target;
+    double Design::*source;
+  };
+  Design base_;
+  std::vector<const ParameterAxis*> varying_;
+  std::vector<Link> links_;
+  std::uint64_t size_ = 1;
+};
+
+// The raw grid size as a double, for a size check before any work (it may exceed 2^64).
+[[nodiscard]] double raw_grid_size(const Study& study) noexcept;
+
+}  // namespace drivesweep

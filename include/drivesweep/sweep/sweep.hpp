@@ -1,0 +1,53 @@
+#pragma once
+// The batch engine: evaluates every design of a study's grid on N threads, counts what each
+// constraint rejects and keeps the best designs. The result does not depend on N.
+
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "drivesweep/model/design.hpp"
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/evaluator.hpp"
+
+namespace drivesweep {
+
+struct Counts {
+  std::uint64_t total = 0;  // the raw grid size
+  std::uint64_t feasible = 0;
+  std::array<std::uint64_t, kVerdictCount> by_verdict{};  // index Verdict; [feasible] unused
+  [[nodiscard]] std::uint64_t rejected(Verdict v) const noexcept {
+    return by_verdict[static_cast<std::size_t>(v)];
+  }
+  [[nodiscard]] std::uint64_t evaluated() const noexcept;  // feasible + every rejection
+};
+
+struct Candidate {
+  std::size_t rank = 0;  // 1-based
+  std::uint64_t grid_index = 0;
+  Design design;
+  Metrics metrics;
+};
+
+struct SweepOptions {
+  unsigned jobs = 1;
+  std::size_t top = 20;
+  const std::atomic<bool>* stop = nullptr;  // set to stop early; the result is marked interrupted
+  // Called from the calling thread about ten times a second with the designs done so far.
+  std::function<void(std::uint64_t done)> progress;
+};
+
+struct SweepResult {
+  Counts counts;
+  std::vector<Candidate> candidates;  // best first
+  bool interrupted = false;
+};
+
+// Precondition: the study loaded without errors and has an objective and no continuous axis.
+[[nodiscard]] SweepResult run_sweep(const Study& study, const SweepOptions& options);
+
+}  // namespace drivesweep

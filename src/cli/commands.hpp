@@ -1,0 +1,20 @@
+#pragma once
+// The subcommands of the drivesweep executable, one file each (CLI11 subcom_in_files).
+// Each setup_x registers its options and a callback; the callback stores its exit code.
+
+#include <CLI/CLI.hpp>
+
+namespace drivesweep::cli {
+
+// Exit codes (product.md): 0 success, 1 nothing feasible, 2 bad input or usage, 130 interrupted.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitNothingFeasible = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInterrupted = 130;
+
+void setup_simulate(CLI::App& app, int& exit_code);
+void setup_import(CLI::App& app, int& exit_code);
+void setup_validate(CLI::App& app, int& exit_code);
+void setup_run(CLI::App& app, int& exit_code);
+
+}  // namespace drivesweep::cli

@@ -1,0 +1,104 @@
+#include "cli/design_input.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include "drivesweep/io/input_error.hpp"
+#include "drivesweep/io/json_document.hpp"
+#include "drivesweep/io/suggest.hpp"
+#include "drivesweep/io/template_reader.hpp"
+#include "drivesweep/model/parameters.hpp"
+#include "drivesweep/study/study_loader.hpp"
+#include "drivesweep/sweep/grid.hpp"
+
+namespace drivesweep::cli {
+namespace {
+
+// A file that is not JSON but reads like the old calculator's template is read as one.
+bool is_template_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  const auto first = s.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
+  if (first != std::string::npos && (s[first] == '{' || s[first] == '[')) return false;
+  return looks_like_template(s);
+}
+
+DesignInput from_study(const Study& study) {
+  Diagnostics diag;
+  for (const ParameterAxis& axis : study.axes) {
+    if (axis.same_as == nullptr && (axis.values.size() != 1 || axis.continuous)) {
+      diag.add(study.path + ": /parameters/" + std::string(axis.parameter->name) + " = " +
+               axis.written + "; simulate takes one design: give a single value (sweeps belong " +
+               "to `drivesweep run`)");
+    }
+  }
+  diag.throw_if_any();
+  DesignInput in;
+  in.source = study.path;
+  in.name = study.name;
+  in.design = Grid(study).design_at(0);
+  in.settings = study.simulation;
+  in.method_given = study.method_given;
+  in.distance_m = study.distance_m;
+  return in;
+}
+
+}  // namespace
+
+DesignInput load_design_input(const std::optional<std::string>& file) {
+  if (!file) {
+    DesignInput in;
+    in.source = "built-in default (spec Table 5)";
+    in.name = "shear-force";
+    return in;
+  }
+  if (is_template_file(*file)) {
+    const TemplateContents t = read_template(*file);
+    DesignInput in;
+    in.source = *file;
+    in.name = default_study_name(*file);
+    in.design = t.design;
+    in.settings = t.settings;
+    in.method_given = true;  // the calculator's own file: its integrator
+    return in;
+  }
+  return from_study(load_study_file(*file));
+}
+
+void apply_overrides(DesignInput& input, const std::vector<std::string>& assignments) {
+  Diagnostics diag;
+  std::vector<std::string_view> names;
+  for (const ParameterInfo& p : parameter_table()) names.push_back(p.name);
+  for (const std::string& a : assignments) {
+    const auto eq = a.find('=');
+    if (eq == std::string::npos) {
+      diag.add("--set " + a + ": expected NAME=VALUE");
+      continue;
+    }
+    const std::string name = a.substr(0, eq);
+    const std::string text = a.substr(eq + 1);
+    const ParameterInfo* p = find_parameter(name);
+    if (p == nullptr) {
+      diag.add("--set " + a + ": unknown parameter \"" + name + "\"" + did_you_mean(name, names));
+      continue;
+    }
+    double value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || text.empty()) {
+      diag.add("--set " + a + ": \"" + text + "\" is not a number");
+      continue;
+    }
+    if (std::string rule = parameter_rule_violation(*p, value); !rule.empty()) {
+      diag.add("--set " + a + ": " + name + " " + rule);
+      continue;
+    }
+    input.design.*p->member = value;
+  }
+  diag.throw_if_any();
+}
+
+}  // namespace drivesweep::cli

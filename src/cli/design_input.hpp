@@ -1,0 +1,30 @@
+#pragma once
+// The one design `simulate` works on: the built-in default, a design JSON, or the spec
+// calculator's template, with --set overrides applied.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "drivesweep/model/design.hpp"
+#include "drivesweep/model/simulation_settings.hpp"
+
+namespace drivesweep::cli {
+
+struct DesignInput {
+  std::string source;  // the file, or "built-in default (spec Table 5)"
+  std::string name;
+  Design design;
+  SimulationSettings settings;
+  bool method_given = false;         // the file chose its method
+  std::optional<double> distance_m;  // from the file's objective
+};
+
+// Throws InputError. A JSON file must be a study whose parameters are all scalars.
+[[nodiscard]] DesignInput load_design_input(const std::optional<std::string>& file);
+
+// Applies NAME=VALUE overrides, each checked against the parameter's rule; throws InputError
+// listing every bad one.
+void apply_overrides(DesignInput& input, const std::vector<std::string>& assignments);
+
+}  // namespace drivesweep::cli

@@ -1,0 +1,110 @@
+// `drivesweep run STUDY.json`: the sweep, ranked, written to results.csv/json and report.md.
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "cli/commands.hpp"
+#include "cli/grid_checks.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/progress_bar.hpp"
+#include "drivesweep/report/atomic_file.hpp"
+#include "drivesweep/report/ranked_table.hpp"
+#include "drivesweep/report/results_files.hpp"
+#include "drivesweep/study/study_description.hpp"
+#include "drivesweep/study/study_loader.hpp"
+#include "drivesweep/sweep/grid.hpp"
+#include "drivesweep/sweep/sweep.hpp"
+
+namespace drivesweep::cli {
+namespace {
+
+struct RunOptions {
+  std::string study;
+  unsigned jobs = 0;  // 0: every core
+  std::optional<std::string> out;
+  std::optional<std::size_t> top;
+  bool quiet = false;
+  double max_designs = kDefaultMaxDesigns;
+};
+
+void print_counts(const SweepResult& r) {
+  const Counts& c = r.counts;
+  std::cout << "Designs: " << c.total << " raw, " << c.feasible << " feasible; rejected by "
+            << "ride_height " << c.rejected(Verdict::ride_height) << ", wheel_speed_match "
+            << c.rejected(Verdict::wheel_speed_match) << ", limits " << c.rejected(Verdict::limits)
+            << ", unreachable " << c.rejected(Verdict::unreachable) << "\n";
+}
+
+Verdict most_rejecting(const Counts& c) {
+  Verdict worst = Verdict::ride_height;
+  for (Verdict v : {Verdict::wheel_speed_match, Verdict::limits, Verdict::unreachable}) {
+    if (c.rejected(v) > c.rejected(worst)) worst = v;
+  }
+  return worst;
+}
+
+int run_run(const RunOptions& o) {
+  Study study = load_study_file(o.study);
+  check_grid_study(study, o.max_designs);
+  if (o.top) study.top = *o.top;
+  const std::filesystem::path dir =
+      o.out ? std::filesystem::path(*o.out) : std::filesystem::path(study.name);
+  prepare_output_folder(dir);
+
+  SweepOptions options;
+  options.jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  options.top = study.top;
+  options.stop = &install_interrupt_flag();
+  ProgressBar bar(static_cast<std::uint64_t>(raw_grid_size(study)),
+                  !o.quiet && ::isatty(STDERR_FILENO));
+  options.progress = [&bar](std::uint64_t done) { bar.update(done); };
+  const SweepResult result = run_sweep(study, options);
+  bar.finish();
+
+  write_file_atomically(dir / "results.csv", results_csv(study, result));
+  write_file_atomically(dir / "results.json", results_json(study, result));
+  write_file_atomically(dir / "report.md", report_markdown(study, result));
+
+  std::cout << study.name << ": " << describe_objective(study) << "\n";
+  print_counts(result);
+  if (!result.candidates.empty()) {
+    std::cout << "\n" << ranked_table(study, result, study.top).to_console();
+  }
+  std::cout << "\nWrote " << (dir / "results.csv").string() << ", results.json, report.md\n";
+  if (result.interrupted) {
+    std::cerr << "interrupted: " << result.counts.evaluated() << " of " << result.counts.total
+              << " designs evaluated; the results cover those\n";
+    return kExitInterrupted;
+  }
+  if (result.counts.feasible == 0) {
+    const Verdict v = most_rejecting(result.counts);
+    std::cerr << "no feasible design: " << to_string(v) << " rejected the most ("
+              << result.counts.rejected(v) << " of " << result.counts.total << ")\n";
+    return kExitNothingFeasible;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void setup_run(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<RunOptions>();
+  CLI::App* sub = app.add_subcommand("run", "Sweep a study's grid and rank the feasible designs");
+  sub->add_option("study", opts->study, "Study JSON")->required();
+  sub->add_option("--jobs,-j", opts->jobs, "Threads (default: every core)")
+      ->check(CLI::Range(1u, 1024u));
+  sub->add_option("--out,-o", opts->out, "Output folder (default: the study's name)");
+  sub->add_option("--top", opts->top, "How many ranked designs to keep and show")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
+  sub->add_flag("--quiet,-q", opts->quiet, "No progress bar");
+  sub->add_option("--max-designs", opts->max_designs, "Largest raw grid accepted (1e12)");
+  sub->callback([opts, &exit_code] { exit_code = run_run(*opts); });
+}
+
+}  // namespace drivesweep::cli

@@ -1,0 +1,231 @@
+// `drivesweep simulate [FILE]`: the spec's one-design calculator.
+
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/design_input.hpp"
+#include "drivesweep/io/input_error.hpp"
+#include "drivesweep/io/number_format.hpp"
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/model/parameters.hpp"
+#include "drivesweep/model/trajectory.hpp"
+#include "drivesweep/model/units.hpp"
+#include "drivesweep/model/validation.hpp"
+#include "drivesweep/model/wheel_sync.hpp"
+#include "drivesweep/report/atomic_file.hpp"
+#include "drivesweep/report/calculator_csv.hpp"
+#include "drivesweep/report/json_values.hpp"
+#include "drivesweep/report/text_table.hpp"
+
+namespace drivesweep::cli {
+namespace {
+
+struct SimulateOptions {
+  std::optional<std::string> file;
+  std::vector<std::string> set;
+  std::optional<std::string> method;
+  std::optional<double> dt;
+  std::optional<double> t_end;
+  std::optional<double> distance_ft;
+  std::optional<std::string> csv;
+  bool json = false;
+};
+
+// The default distance of the time_to_distance_s headline: the spec author's 16 ft question.
+constexpr double kDefaultDistanceFt = 16.0;
+// Mismatches below this are round-off of a synced design (e.g. 1.7e-14 % on the spec's own).
+constexpr double kSyncedMismatchPercent = 1e-9;
+
+void apply_settings(const SimulateOptions& o, DesignInput& in) {
+  Diagnostics diag;
+  if (o.method) {
+    if (auto m = parse_method(*o.method)) {
+      in.settings.method = *m;
+    } else {
+      diag.add("--method " + *o.method + ": must be \"euler\" or \"exact\"");
+    }
+  } else if (!in.method_given) {
+    in.settings.method = Method::euler;  // simulate is the spec calculator's command
+  }
+  if (o.dt) in.settings.time_step_s = *o.dt;
+  if (o.t_end) in.settings.total_time_s = *o.t_end;
+  for (const Problem& p : validate(in.settings)) {
+    const std::string flag = p.field == "time_step_s" ? "--dt" : "--t-end";
+    diag.add(in.source + ": " + p.field + " = " + format_value(p.value) + "; " + p.rule +
+             (o.dt || o.t_end ? " (" + flag + ")" : ""));
+  }
+  if (o.distance_ft) {
+    if (!(*o.distance_ft > 0.0) || !std::isfinite(*o.distance_ft)) {
+      diag.add("--distance-ft " + format_value(*o.distance_ft) + ": must be > 0");
+    } else {
+      in.distance_m = *o.distance_ft * units::kMetresPerFoot;
+    }
+  }
+  if (!in.distance_m) in.distance_m = kDefaultDistanceFt * units::kMetresPerFoot;
+  diag.throw_if_any();
+}
+
+void print_design(const DesignInput& in) {
+  std::cout << "Design: " << in.source << "\n";
+  for (const ParameterInfo& p : parameter_table()) {
+    const double value = in.design.*p.member;
+    if (p.is_optional && (value == 0.0 || value < 0.0)) continue;
+    std::cout << "  " << p.name << std::string(30 - p.name.size(), ' ') << format_value(value)
+              << "\n";
+  }
+  const SimulationSettings& s = in.settings;
+  std::cout << "Method: " << to_string(s.method)
+            << (s.method == Method::euler ? " (the spec calculator's explicit Euler loop)"
+                                          : " (closed-form solution, sampled at the time steps)")
+            << ", dt " << format_value(s.time_step_s) << " s, " << format_value(s.total_time_s)
+            << " s\n\n";
+}
+
+void print_time_table(const DesignInput& in) {
+  const DriveConstants c = derive_constants(in.design);
+  const MotionConstants mc = motion_constants(in.design, c, Axle::front);
+  // Like the calculator's console, one row per 0.1 s; --csv has every step.
+  const double every_s = std::max(0.1, in.settings.time_step_s);
+  TextTable t{{"time s", "speed mph", "accel g", "force N", "torque N m", "status"}, {}};
+  double next_print = 0.0;
+  std::size_t rows = 0;
+  for_each_row(mc, in.settings, [&](const EulerRow& r) {
+    ++rows;
+    if (r.time_s + 1e-9 < next_print) return;
+    next_print += every_s;
+    t.rows.push_back({format_significant(r.time_s, 4),
+                      format_significant(units::mph_from_m_per_s(r.speed_m_per_s), 5),
+                      format_significant(r.accel_m_per_s2 / units::kStandardGravity, 4),
+                      format_significant(r.force_n, 5), format_significant(r.torque_nm, 5),
+                      r.traction_limited ? "LIMIT" : "MOTOR"});
+  });
+  std::cout << t.to_console() << "(" << t.rows.size() << " of " << rows
+            << " rows shown; --csv OUT writes every step)\n\n";
+}
+
+std::string headline_value(Metric m, double x) {
+  if (m == Metric::time_to_distance_s && !std::isfinite(x)) return "not reached";
+  if (info(m).is_boolean) return x != 0.0 ? "yes" : "no";
+  return format_significant(x, 6);
+}
+
+void print_headlines(const DesignInput& in, bool mismatched) {
+  const Metrics front = compute_metrics(in.design, in.settings, in.distance_m, Axle::front);
+  const std::string distance =
+      format_significant(*in.distance_m / units::kMetresPerFoot, 6) + " ft";
+  std::vector<Metric> shown{Metric::time_to_distance_s,
+                            Metric::top_speed_mph,
+                            Metric::speed_at_end_mph,
+                            Metric::pushing_force_robot_n,
+                            Metric::max_accel_g,
+                            Metric::traction_ratio,
+                            Metric::traction_limited_at_stall,
+                            Metric::traction_limited_time_s,
+                            Metric::traction_current_limit_a,
+                            Metric::stall_torque_nm,
+                            Metric::traction_limit_torque_nm};
+  if (in.design.has_cog()) {
+    shown.push_back(Metric::front_normal_load_n);
+    shown.push_back(Metric::rear_normal_load_n);
+  }
+  TextTable t{{"metric", mismatched ? "with K front" : "value"}, {}};
+  std::optional<Metrics> rear;
+  if (mismatched) {
+    rear = compute_metrics(in.design, in.settings, in.distance_m, Axle::rear);
+    t.headers.push_back("with K rear");
+  }
+  for (Metric m : shown) {
+    std::string name(to_string(m));
+    if (m == Metric::time_to_distance_s) name += " (" + distance + ")";
+    std::vector<std::string> row{name, headline_value(m, front[m])};
+    if (rear) row.push_back(headline_value(m, (*rear)[m]));
+    t.rows.push_back(std::move(row));
+  }
+  std::cout << "Results (per side unless \"robot\"):\n" << t.to_console();
+  if (!std::isfinite(front[Metric::time_to_distance_s])) {
+    std::cout << "The robot does not cover " << distance << " within "
+              << format_value(in.settings.total_time_s) << " s.\n";
+  }
+}
+
+// Says plainly when the axles would fight, and what would sync them (eq. 23).
+bool report_mismatch(const DesignInput& in) {
+  const DriveConstants c = derive_constants(in.design);
+  const double pct = wheel_speed_mismatch_percent(c);
+  if (!(pct > kSyncedMismatchPercent)) return false;
+  const double teeth = rear_pulley_teeth_for_sync(in.design);
+  const double nearest_teeth = std::max(1.0, std::round(teeth));
+  Design with_teeth = in.design;
+  with_teeth.rear_pulley_teeth = nearest_teeth;
+  const double wheel_in = rear_wheel_diameter_for_sync_in(in.design);
+  std::cout << "WARNING: the front and rear wheels do not roll at the same speed (eq. 23).\n"
+            << "  K_sys front " << format_significant(c.k_sys_front_m_per_rad, 8) << " m/rad, rear "
+            << format_significant(c.k_sys_rear_m_per_rad, 8) << " m/rad: mismatch "
+            << format_significant(pct, 4) << " %.\n"
+            << "  The axles will fight each other; the two result columns below, computed with\n"
+            << "  each axle's K_sys, bound what such a drivetrain does.\n"
+            << "  To sync it: rear_pulley_teeth " << format_value(nearest_teeth) << " (exact "
+            << format_significant(teeth, 6) << ", leaves "
+            << format_significant(wheel_speed_mismatch_percent(derive_constants(with_teeth)), 3)
+            << " %), or rear_wheel_diameter_in " << format_significant(wheel_in, 6)
+            << " (mind the ride height).\n\n";
+  return true;
+}
+
+int run_simulate(const SimulateOptions& o) {
+  DesignInput in = load_design_input(o.file);
+  apply_overrides(in, o.set);
+  apply_settings(o, in);
+  if (o.csv) {
+    AtomicFile file(*o.csv);
+    write_calculator_csv(file.stream(), in.design, in.settings);
+    file.commit();
+  }
+  if (o.json) {
+    const Metrics m = compute_metrics(in.design, in.settings, in.distance_m);
+    std::vector<const ParameterInfo*> params;
+    for (const ParameterInfo& p : parameter_table()) {
+      if (!p.is_optional || (in.design.*p.member > 0.0)) params.push_back(&p);
+    }
+    std::vector<Metric> metrics;
+    for (const MetricInfo& mi : metric_table()) {
+      const bool load =
+          mi.metric == Metric::front_normal_load_n || mi.metric == Metric::rear_normal_load_n;
+      if (!load || in.design.has_cog()) metrics.push_back(mi.metric);
+    }
+    nlohmann::ordered_json j;
+    j["parameters"] = parameters_json(in.design, params);
+    j["metrics"] = metrics_json(m, metrics);
+    std::cout << j.dump(2) << "\n";
+    return kExitOk;
+  }
+  print_design(in);
+  print_time_table(in);
+  const bool mismatched = report_mismatch(in);
+  print_headlines(in, mismatched);
+  if (o.csv) std::cout << "\nWrote " << *o.csv << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void setup_simulate(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<SimulateOptions>();
+  CLI::App* sub = app.add_subcommand("simulate", "Simulate one design, as the spec's calculator");
+  sub->add_option("file", opts->file,
+                  "Design JSON or DrivetrainInputTemplate.txt (default: the spec's Table 5)");
+  sub->add_option("--set", opts->set, "Override a parameter: NAME=VALUE (repeatable)");
+  sub->add_option("--method", opts->method, "euler (default, the calculator's) or exact");
+  sub->add_option("--dt", opts->dt, "Time step in s");
+  sub->add_option("--t-end", opts->t_end, "Simulated time in s");
+  sub->add_option("--distance-ft", opts->distance_ft, "Distance for time_to_distance_s (16)");
+  sub->add_option("--csv", opts->csv, "Write the calculator's CSV, one row per step");
+  sub->add_flag("--json", opts->json, "Print {\"parameters\", \"metrics\"} as JSON");
+  sub->callback([opts, &exit_code] { exit_code = run_simulate(*opts); });
+}
+
+}  // namespace drivesweep::cli

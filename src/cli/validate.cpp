@@ -1,0 +1,59 @@
+// `drivesweep validate STUDY.json`: the study as understood, or every problem in it.
+
+#include <iostream>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/grid_checks.hpp"
+#include "drivesweep/io/number_format.hpp"
+#include "drivesweep/report/text_table.hpp"
+#include "drivesweep/study/study_description.hpp"
+#include "drivesweep/study/study_loader.hpp"
+#include "drivesweep/sweep/grid.hpp"
+
+namespace drivesweep::cli {
+namespace {
+
+struct ValidateOptions {
+  std::string study;
+  double max_designs = kDefaultMaxDesigns;
+};
+
+int run_validate(const ValidateOptions& o) {
+  const Study study = load_study_file(o.study);
+  check_grid_study(study, o.max_designs);
+  std::cout << o.study << ": valid study \"" << study.name << "\"\n\n";
+  TextTable axes{{"parameter", "values", "count"}, {}};
+  for (const ParameterAxis& a : study.axes) {
+    axes.rows.push_back({std::string(a.parameter->name), a.written,
+                         a.same_as ? std::string("linked") : std::to_string(a.values.size())});
+  }
+  if (axes.rows.empty()) {
+    std::cout << "Parameters: none set; every one takes the spec's Table 5 value.\n";
+  } else {
+    std::cout << "Parameters set by the study (the others take the spec's Table 5 values):\n"
+              << axes.to_console();
+  }
+  std::cout << "\nRaw grid: " << format_value(raw_grid_size(study)) << " designs\n"
+            << "Simulation: " << describe_simulation(study) << "\n"
+            << "Objective: " << describe_objective(study) << "\n"
+            << "Constraints:";
+  const auto constraints = describe_constraints(study);
+  if (constraints.empty()) std::cout << " none";
+  std::cout << "\n";
+  for (const std::string& c : constraints) std::cout << "  " << c << "\n";
+  std::cout << "Output: the best " << study.top << " designs\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void setup_validate(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<ValidateOptions>();
+  CLI::App* sub = app.add_subcommand("validate", "Check a study file and show how it is read");
+  sub->add_option("study", opts->study, "Study JSON")->required();
+  sub->add_option("--max-designs", opts->max_designs, "Largest raw grid accepted (1e12)");
+  sub->callback([opts, &exit_code] { exit_code = run_validate(*opts); });
+}
+
+}  // namespace drivesweep::cli

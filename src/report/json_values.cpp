@@ -1,0 +1,29 @@
+#include "drivesweep/report/json_values.hpp"
+
+#include "drivesweep/report/result_columns.hpp"
+
+namespace drivesweep {
+
+nlohmann::ordered_json parameters_json(const Design& d,
+                                       const std::vector<const ParameterInfo*>& which) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const ParameterInfo* p : which) j[std::string(p->name)] = d.*p->member;
+  return j;
+}
+
+nlohmann::ordered_json metrics_json(const Metrics& m, const std::vector<Metric>& which) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (Metric metric : which) {
+    const std::string name(to_string(metric));
+    if (info(metric).is_boolean) {
+      j[name] = m[metric] != 0.0;
+    } else if (auto v = finite_or_none(m[metric])) {
+      j[name] = *v;
+    } else {
+      j[name] = nullptr;
+    }
+  }
+  return j;
+}
+
+}  // namespace drivesweep

@@ -1,0 +1,95 @@
+#include <sstream>
+
+#include "drivesweep/io/number_format.hpp"
+#include "drivesweep/report/ranked_table.hpp"
+#include "drivesweep/report/result_columns.hpp"
+#include "drivesweep/report/results_files.hpp"
+#include "drivesweep/study/study_description.hpp"
+#include "drivesweep/sweep/grid.hpp"
+
+namespace drivesweep {
+namespace {
+
+// The spec (Section 11.2) says these three inputs were never measured.
+bool is_unmeasured_assumption(const ParameterInfo& p) {
+  return p.name == "drivetrain_efficiency" || p.name == "speed_factor" ||
+         p.name == "friction_coefficient";
+}
+
+void write_parameters(std::ostringstream& out, const Study& study) {
+  const auto varying = varying_parameters(study);
+  auto is_varying = [&](const ParameterInfo* p) {
+    for (const ParameterInfo* v : varying) {
+      if (v == p) return true;
+    }
+    return false;
+  };
+  TextTable fixed{{"parameter", "value", "note"}, {}};
+  TextTable swept{{"parameter", "values", "count"}, {}};
+  for (const ParameterInfo* p : result_parameters(study)) {
+    const ParameterAxis* axis = study.axis(p);
+    if (is_varying(p)) {
+      const bool linked = axis->same_as != nullptr;
+      swept.rows.push_back({std::string(p->name), axis->written,
+                            linked ? std::string("linked") : std::to_string(axis->values.size())});
+      continue;
+    }
+    std::string note = axis == nullptr ? "spec default (Table 5)" : "set by the study";
+    if (is_unmeasured_assumption(*p)) note += "; an assumption, never measured (spec 11.2)";
+    fixed.rows.push_back({std::string(p->name), format_value(study.base.*p->member), note});
+  }
+  out << "## Parameters\n\n";
+  if (!swept.rows.empty()) out << "Swept:\n\n" << swept.to_markdown() << "\n";
+  out << "Fixed:\n\n" << fixed.to_markdown() << "\n";
+}
+
+void write_counts(std::ostringstream& out, const SweepResult& result) {
+  const Counts& c = result.counts;
+  TextTable t{{"designs", "count"}, {}};
+  t.rows.push_back({"raw grid", std::to_string(c.total)});
+  t.rows.push_back({"rejected: ride height", std::to_string(c.rejected(Verdict::ride_height))});
+  t.rows.push_back(
+      {"rejected: wheel-speed match", std::to_string(c.rejected(Verdict::wheel_speed_match))});
+  t.rows.push_back({"rejected: metric limits", std::to_string(c.rejected(Verdict::limits))});
+  t.rows.push_back({"rejected: distance not reached in the simulated time",
+                    std::to_string(c.rejected(Verdict::unreachable))});
+  t.rows.push_back({"**feasible**", "**" + std::to_string(c.feasible) + "**"});
+  out << "## Counts\n\n"
+      << "Each design is counted once, under the first constraint it fails.\n\n"
+      << t.to_markdown() << "\n";
+  if (result.interrupted) {
+    out << "**The run was interrupted**: only " << c.evaluated() << " of " << c.total
+        << " designs were evaluated; the ranking covers those.\n\n";
+  }
+}
+
+}  // namespace
+
+std::string report_markdown(const Study& study, const SweepResult& result) {
+  std::ostringstream out;
+  out << "# " << study.name << "\n\n";
+  if (!study.description.empty()) out << study.description << "\n\n";
+  out << "## Question\n\n"
+      << "- Objective: " << describe_objective(study) << "\n"
+      << "- Motion: " << describe_simulation(study) << "; per side, one motor, the spec's "
+      << "linear motor line capped at the traction limit\n"
+      << "- Raw grid: " << result.counts.total << " designs\n\n";
+  out << "## Constraints\n\n";
+  const auto constraints = describe_constraints(study);
+  if (constraints.empty()) out << "None.\n";
+  for (const std::string& c : constraints) out << "- " << c << "\n";
+  out << "\n";
+  write_parameters(out, study);
+  write_counts(out, result);
+  out << "## Ranked designs\n\n";
+  if (result.candidates.empty()) {
+    out << "No design meets every constraint.\n";
+  } else {
+    out << "The best " << result.candidates.size() << " (ties broken by grid order). Every "
+        << "parameter and metric of each is in results.csv and results.json.\n\n"
+        << ranked_table(study, result, result.candidates.size()).to_markdown();
+  }
+  return out.str();
+}
+
+}  // namespace drivesweep

@@ -1,0 +1,74 @@
+#include "drivesweep/report/result_columns.hpp"
+
+#include <cmath>
+
+namespace drivesweep {
+
+std::vector<const ParameterInfo*> result_parameters(const Study& study) {
+  std::vector<const ParameterInfo*> out;
+  for (const ParameterInfo& p : parameter_table()) {
+    if (!p.is_optional || study.axis(&p) != nullptr) out.push_back(&p);
+  }
+  return out;
+}
+
+std::vector<Metric> result_metrics(const Study& study) {
+  std::vector<Metric> out;
+  for (const MetricInfo& m : metric_table()) {
+    const bool load =
+        m.metric == Metric::front_normal_load_n || m.metric == Metric::rear_normal_load_n;
+    if (load && !study.base.has_cog()) continue;
+    out.push_back(m.metric);
+  }
+  return out;
+}
+
+std::vector<const ParameterInfo*> varying_parameters(const Study& study) {
+  std::vector<const ParameterInfo*> out;
+  for (const ParameterAxis& a : study.axes) {
+    bool varies = a.varies();
+    if (a.same_as != nullptr) {
+      const ParameterAxis* src = study.axis(a.same_as);
+      while (src != nullptr && src->same_as != nullptr) src = study.axis(src->same_as);
+      varies = src != nullptr && src->varies();
+    }
+    if (varies) out.push_back(a.parameter);
+  }
+  return out;
+}
+
+std::optional<double> finite_or_none(double x) noexcept {
+  if (!std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
+}  // namespace drivesweep
+
+#include <algorithm>
+
+#include "drivesweep/io/number_format.hpp"
+
+namespace drivesweep {
+
+std::vector<Metric> key_metrics(const Study& study) {
+  std::vector<Metric> out;
+  auto add = [&](Metric m) {
+    if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
+  };
+  if (study.objective) add(study.objective->metric);
+  if (study.distance_m) add(Metric::time_to_distance_s);
+  for (Metric m : {Metric::top_speed_mph, Metric::pushing_force_robot_n, Metric::traction_ratio,
+                   Metric::max_accel_g, Metric::wheel_speed_mismatch_percent}) {
+    add(m);
+  }
+  for (const MetricLimit& l : study.constraints.limits) add(l.metric);
+  return out;
+}
+
+std::string table_cell(Metric m, double value) {
+  if (info(m).is_boolean) return value != 0.0 ? "yes" : "no";
+  if (!std::isfinite(value)) return "-";
+  return format_significant(value, 5);
+}
+
+}  // namespace drivesweep

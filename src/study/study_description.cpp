@@ -1,0 +1,61 @@
+#include "drivesweep/study/study_description.hpp"
+
+#include "drivesweep/io/number_format.hpp"
+#include "drivesweep/model/units.hpp"
+
+namespace drivesweep {
+
+std::string describe_objective(const Study& study) {
+  if (!study.objective) return "none";
+  std::string s = std::string(study.objective->maximize ? "maximize " : "minimize ") +
+                  std::string(to_string(study.objective->metric));
+  if (study.distance_m) {
+    const double ft = *study.distance_m / units::kMetresPerFoot;
+    s += " over " + format_significant(ft, 6) + " ft (" + format_significant(*study.distance_m, 6) +
+         " m)";
+  }
+  return s;
+}
+
+std::vector<std::string> describe_constraints(const Study& study) {
+  std::vector<std::string> out;
+  const Constraints& c = study.constraints;
+  if (c.ride_height) {
+    const RideHeight& r = *c.ride_height;
+    out.push_back("ride_height: rear wheel radius - front wheel radius = " +
+                  format_value(r.rear_radius_minus_front_radius_in) + " in, within " +
+                  (r.tolerance_in > 0 ? format_value(r.tolerance_in) + " in"
+                                      : std::string("round-off (1e-9 in)")));
+  }
+  if (c.wheel_speed_match) {
+    const WheelSpeedMatch& w = *c.wheel_speed_match;
+    out.push_back(w.max_mismatch_percent
+                      ? "wheel_speed_match: |K_front - K_rear| / K_front <= " +
+                            format_value(*w.max_mismatch_percent) + " %"
+                      : "wheel_speed_match: |K_front - K_rear| <= " +
+                            format_value(*w.max_k_sys_difference_m_per_rad) + " m/rad");
+  }
+  for (const MetricLimit& l : c.limits) {
+    std::string s = "limit: ";
+    if (l.min && l.max) {
+      s += format_value(*l.min) + " <= " + std::string(to_string(l.metric)) +
+           " <= " + format_value(*l.max);
+    } else if (l.min) {
+      s += std::string(to_string(l.metric)) + " >= " + format_value(*l.min);
+    } else {
+      s += std::string(to_string(l.metric)) + " <= " + format_value(*l.max);
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::string describe_simulation(const Study& study) {
+  const SimulationSettings& s = study.simulation;
+  std::string out = s.method == Method::exact
+                        ? std::string("exact closed-form solution")
+                        : "Euler integration, dt " + format_value(s.time_step_s) + " s";
+  return out + ", " + format_value(s.total_time_s) + " s simulated";
+}
+
+}  // namespace drivesweep

@@ -1,0 +1,82 @@
+#include "drivesweep/sweep/evaluator.hpp"
+
+#include <cmath>
+
+#include "drivesweep/model/drive_constants.hpp"
+
+namespace drivesweep {
+
+std::string_view to_string(Verdict v) noexcept {
+  switch (v) {
+    case Verdict::feasible:
+      return "feasible";
+    case Verdict::ride_height:
+      return "ride_height";
+    case Verdict::wheel_speed_match:
+      return "wheel_speed_match";
+    case Verdict::limits:
+      return "limits";
+    case Verdict::unreachable:
+      return "unreachable";
+  }
+  return "";
+}
+
+Evaluator::Evaluator(const Study& study) noexcept : study_(study) {
+  if (study.objective) {
+    objective_metric_ = study.objective->metric;
+    maximize_ = study.objective->maximize;
+  }
+  if (study.constraints.ride_height) {
+    const double t = study.constraints.ride_height->tolerance_in;
+    ride_height_tolerance_in_ = t > 0.0 ? t : kRideHeightRoundOffIn;
+  }
+}
+
+bool Evaluator::meets_ride_height(const Design& d) const noexcept {
+  if (!study_.constraints.ride_height) return true;
+  const double rise_in = (d.rear_wheel_diameter_in - d.front_wheel_diameter_in) / 2.0;
+  return std::fabs(rise_in - study_.constraints.ride_height->rear_radius_minus_front_radius_in) <=
+         ride_height_tolerance_in_;
+}
+
+bool Evaluator::meets_wheel_speed_match(const Design& d) const noexcept {
+  if (!study_.constraints.wheel_speed_match) return true;
+  const WheelSpeedMatch& w = *study_.constraints.wheel_speed_match;
+  const DriveConstants c = derive_constants(d);
+  const double diff = std::fabs(c.k_sys_front_m_per_rad - c.k_sys_rear_m_per_rad);
+  if (w.max_k_sys_difference_m_per_rad) return diff <= *w.max_k_sys_difference_m_per_rad;
+  return wheel_speed_mismatch_percent(c) <= *w.max_mismatch_percent;
+}
+
+bool Evaluator::meets_limits(const Metrics& m) const noexcept {
+  for (const MetricLimit& limit : study_.constraints.limits) {
+    const double x = m[limit.metric];
+    if (std::isnan(x)) return false;
+    if (limit.min && !(x >= *limit.min)) return false;
+    if (limit.max && !(x <= *limit.max)) return false;
+  }
+  return true;
+}
+
+Evaluation Evaluator::evaluate(const Design& d) const noexcept {
+  Evaluation e;
+  if (!meets_ride_height(d)) {
+    e.verdict = Verdict::ride_height;
+    return e;
+  }
+  if (!meets_wheel_speed_match(d)) {
+    e.verdict = Verdict::wheel_speed_match;
+    return e;
+  }
+  e.metrics = compute_metrics(d, study_.simulation, study_.distance_m);
+  if (!meets_limits(e.metrics)) {
+    e.verdict = Verdict::limits;
+    return e;
+  }
+  e.objective = e.metrics[objective_metric_];
+  if (!std::isfinite(e.objective)) e.verdict = Verdict::unreachable;
+  return e;
+}
+
+}  // namespace drivesweep
