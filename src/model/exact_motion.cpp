@@ -6,7 +6,28 @@
 namespace drivesweep {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// u + expm1(-u) = u^2/2! - u^3/3! + ...: both forms are exact in exact arithmetic, but the
+// direct one cancels for small u, so below 1 the series is summed (20 terms: the next is below
+// 1e-16 of the sum).
+double excess_over_exponential(double u) noexcept {
+  if (u >= 1.0) return u + std::expm1(-u);
+  double term = u * u / 2.0;
+  double sum = 0.0;
+  for (int k = 3; k <= 22; ++k) {
+    sum += term;
+    term *= -u / k;
+  }
+  return sum;
+}
 }  // namespace
+
+// Angle turned tau into an exponential phase: the integral of w* - (w* - w0) exp(-tau/T),
+// written as w0 tau + (w* - w0) T (u + expm1(-u)) with u = tau/T so that no terms cancel.
+double ExactMotion::exponential_angle(const Phase& p, double tau) noexcept {
+  return p.omega_start * tau + (p.omega_target - p.omega_start) * p.time_constant_s *
+                                   excess_over_exponential(tau / p.time_constant_s);
+}
 
 void ExactMotion::push(const Phase& p) noexcept { phases_[count_++] = p; }
 
@@ -78,10 +99,7 @@ double ExactMotion::angle_after(const Phase& p, double tau) noexcept {
     case Kind::constant_accel:
       return p.angle_start + p.omega_start * tau + 0.5 * p.alpha * tau * tau;
     case Kind::exponential:
-      // Integral of w(tau): w* tau - (w* - w0) T (1 - exp(-tau/T)); expm1 keeps small tau exact.
-      return p.angle_start + p.omega_target * tau +
-             (p.omega_target - p.omega_start) * p.time_constant_s *
-                 std::expm1(-tau / p.time_constant_s);
+      return p.angle_start + exponential_angle(p, tau);
     case Kind::hold:
       break;
   }
@@ -102,8 +120,7 @@ double ExactMotion::time_to_angle(const Phase& p, double angle) noexcept {
       const double lag = (p.omega_target - p.omega_start) * p.time_constant_s;
       double tau = (remaining + lag) / p.omega_target;
       for (int i = 0; i < 100; ++i) {
-        const double f =
-            p.omega_target * tau + lag * std::expm1(-tau / p.time_constant_s) - remaining;
+        const double f = exponential_angle(p, tau) - remaining;
         if (!(f > 0.0)) break;
         const double slope = omega_after(p, tau);
         const double next = tau - f / slope;

@@ -14,12 +14,21 @@ std::vector<Problem> validate(const Design& d) {
   std::vector<Problem> out;
   for (const ParameterInfo& p : parameter_table()) {
     const double value = d.*p.member;
+    // p and q are optional: negative means "not given" (NaN counts as given, and fails).
     const bool is_cog = p.member == &Design::cog_from_rear_contact_in ||
                         p.member == &Design::cog_to_front_contact_in;
-    if (is_cog && !d.has_cog()) continue;
+    if (is_cog && value < 0.0) continue;
     if (std::string rule = parameter_rule_violation(p, value); !rule.empty()) {
       out.push_back({std::string(p.name), value, std::move(rule)});
     }
+  }
+  const bool p_given = !(d.cog_from_rear_contact_in < 0.0);
+  const bool q_given = !(d.cog_to_front_contact_in < 0.0);
+  if (p_given != q_given) {
+    out.push_back({p_given ? "cog_to_front_contact_in" : "cog_from_rear_contact_in",
+                   p_given ? d.cog_to_front_contact_in : d.cog_from_rear_contact_in,
+                   "must be given with the other of cog_from_rear_contact_in and "
+                   "cog_to_front_contact_in"});
   }
   if (d.has_cog() && !(d.cog_from_rear_contact_in + d.cog_to_front_contact_in > 0.0)) {
     out.push_back({"cog_to_front_contact_in", d.cog_to_front_contact_in,

@@ -44,6 +44,7 @@ class ExactMotion {
   [[nodiscard]] const Phase& phase_at(double t_s) const noexcept;
   [[nodiscard]] static double omega_after(const Phase& p, double tau) noexcept;
   [[nodiscard]] static double angle_after(const Phase& p, double tau) noexcept;
+  [[nodiscard]] static double exponential_angle(const Phase& p, double tau) noexcept;
   [[nodiscard]] static double time_to_angle(const Phase& p, double angle) noexcept;
   void push(const Phase& p) noexcept;
 
