@@ -7,7 +7,14 @@ namespace drivesweep {
 nlohmann::ordered_json parameters_json(const Design& d,
                                        const std::vector<const ParameterInfo*>& which) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (const ParameterInfo* p : which) j[std::string(p->name)] = d.*p->member;
+  for (const ParameterInfo* p : which) {
+    const double value = d.*p->member;
+    if (p->is_integer) {
+      j[std::string(p->name)] = static_cast<long long>(value);  // tooth counts are whole
+    } else {
+      j[std::string(p->name)] = value;
+    }
+  }
   return j;
 }
 

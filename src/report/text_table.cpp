@@ -16,7 +16,8 @@ std::string TextTable::to_console() const {
     std::string out;
     for (std::size_t c = 0; c < width.size(); ++c) {
       const std::string& cell = c < cells.size() ? cells[c] : std::string();
-      out += (c ? "  " : "") + std::string(width[c] - cell.size(), ' ') + cell;
+      const std::string pad(width[c] - cell.size(), ' ');
+      out += c == 0 ? cell + pad : "  " + pad + cell;  // names left, numbers right
     }
     return out + "\n";
   };
@@ -35,7 +36,7 @@ std::string TextTable::to_markdown() const {
     return out + "\n";
   };
   std::string out = line(headers) + "|";
-  for (std::size_t c = 0; c < headers.size(); ++c) out += " ---: |";
+  for (std::size_t c = 0; c < headers.size(); ++c) out += c == 0 ? " :--- |" : " ---: |";
   out += "\n";
   for (const auto& row : rows) out += line(row);
   return out;

@@ -33,6 +33,13 @@ Evaluator::Evaluator(const Study& study) noexcept : study_(study) {
   }
 }
 
+double Evaluator::rank_key(double objective) const noexcept {
+  int exponent = 0;
+  const double mantissa = std::frexp(maximize_ ? -objective : objective, &exponent);
+  constexpr int kBits = 40;
+  return std::ldexp(std::nearbyint(std::ldexp(mantissa, kBits)), exponent - kBits);
+}
+
 bool Evaluator::meets_ride_height(const Design& d) const noexcept {
   if (!study_.constraints.ride_height) return true;
   const double rise_in = (d.rear_wheel_diameter_in - d.front_wheel_diameter_in) / 2.0;

@@ -10,7 +10,7 @@ struct TextTable {
   std::vector<std::string> headers;
   std::vector<std::vector<std::string>> rows;
 
-  [[nodiscard]] std::string to_console() const;   // right-aligned columns, a rule under the header
+  [[nodiscard]] std::string to_console() const;   // first column left, the rest right-aligned
   [[nodiscard]] std::string to_markdown() const;  // GitHub-flavoured pipe table
 };
 

@@ -32,10 +32,10 @@ class Evaluator {
   [[nodiscard]] bool meets_ride_height(const Design& d) const noexcept;
   [[nodiscard]] bool meets_wheel_speed_match(const Design& d) const noexcept;
   [[nodiscard]] bool meets_limits(const Metrics& m) const noexcept;
-  // Smaller is better: the objective value, negated when maximising.
-  [[nodiscard]] double rank_key(double objective) const noexcept {
-    return maximize_ ? -objective : objective;
-  }
+  // Smaller is better: the objective value, negated when maximising, rounded to 40 bits of
+  // mantissa (about 12 significant digits). Designs that differ only by round-off (the same
+  // K_sys reached through other parts) then tie, and the tie goes to grid order on any build.
+  [[nodiscard]] double rank_key(double objective) const noexcept;
 
  private:
   const Study& study_;
