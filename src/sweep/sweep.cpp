@@ -18,6 +18,7 @@ struct WorkerState {
   explicit WorkerState(std::size_t top) : best(top) {}
   Counts counts;
   TopK best;
+  std::unique_ptr<FeasibleObserver> observer;
 };
 
 void evaluate_chunks(const Grid& grid, const Evaluator& evaluator, std::atomic<std::uint64_t>& next,
@@ -35,6 +36,7 @@ void evaluate_chunks(const Grid& grid, const Evaluator& evaluator, std::atomic<s
       if (e.verdict == Verdict::feasible) {
         ++state.counts.feasible;
         state.best.offer(evaluator.rank_key(e.objective), i);
+        if (state.observer) state.observer->observe(i, design, e.metrics);
       } else {
         ++state.counts.by_verdict[static_cast<std::size_t>(e.verdict)];
       }
@@ -55,7 +57,11 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
   const Grid grid(study);
   const Evaluator evaluator(study);
   const unsigned jobs = std::max(1u, options.jobs);
-  std::vector<WorkerState> states(jobs, WorkerState(options.top));
+  std::vector<WorkerState> states;
+  for (unsigned j = 0; j < jobs; ++j) {
+    states.emplace_back(options.top);
+    if (options.make_observer) states.back().observer = options.make_observer();
+  }
   std::atomic<std::uint64_t> next{0};
   std::atomic<std::uint64_t> done{0};
   {
@@ -79,6 +85,10 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
     for (std::size_t v = 0; v < kVerdictCount; ++v) {
       result.counts.by_verdict[v] += s.counts.by_verdict[v];
     }
+  }
+  if (options.make_observer) {
+    result.observer = std::move(states.front().observer);
+    for (std::size_t j = 1; j < states.size(); ++j) result.observer->merge(*states[j].observer);
   }
   result.counts.total = grid.size();
   result.interrupted = result.counts.evaluated() < grid.size();

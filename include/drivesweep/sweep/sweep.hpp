@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "drivesweep/model/design.hpp"
@@ -33,18 +34,31 @@ struct Candidate {
   Metrics metrics;
 };
 
+// Sees every feasible design of a run (for example a Pareto archive). Each worker thread gets
+// its own from SweepOptions::make_observer; after the run they are merged into the first, so
+// merge() must give the same state whatever the split of the grid.
+class FeasibleObserver {
+ public:
+  virtual ~FeasibleObserver() = default;
+  virtual void observe(std::uint64_t grid_index, const Design& d, const Metrics& m) = 0;
+  virtual void merge(FeasibleObserver& other) = 0;
+};
+
 struct SweepOptions {
   unsigned jobs = 1;
   std::size_t top = 20;
   const std::atomic<bool>* stop = nullptr;  // set to stop early; the result is marked interrupted
   // Called from the calling thread about ten times a second with the designs done so far.
   std::function<void(std::uint64_t done)> progress;
+  // Optional: makes one observer per worker thread (none when empty).
+  std::function<std::unique_ptr<FeasibleObserver>()> make_observer;
 };
 
 struct SweepResult {
   Counts counts;
   std::vector<Candidate> candidates;  // best first
   bool interrupted = false;
+  std::unique_ptr<FeasibleObserver> observer;  // the merged observer, if one was asked for
 };
 
 // Precondition: the study loaded without errors and has an objective and no continuous axis.
