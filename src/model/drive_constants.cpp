@@ -33,8 +33,7 @@ DriveConstants derive_constants(const Design& d) noexcept {
 }
 
 double wheel_speed_mismatch_percent(const DriveConstants& c) noexcept {
-  return 100.0 * std::fabs(c.k_sys_front_m_per_rad - c.k_sys_rear_m_per_rad) /
-         c.k_sys_front_m_per_rad;
+  return wheel_speed_mismatch_percent(c.k_sys_front_m_per_rad, c.k_sys_rear_m_per_rad);
 }
 
 MotionConstants motion_constants(const Design& d, const DriveConstants& c, Axle axle) noexcept {

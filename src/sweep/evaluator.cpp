@@ -50,10 +50,14 @@ bool Evaluator::meets_ride_height(const Design& d) const noexcept {
 bool Evaluator::meets_wheel_speed_match(const Design& d) const noexcept {
   if (!study_.constraints.wheel_speed_match) return true;
   const WheelSpeedMatch& w = *study_.constraints.wheel_speed_match;
-  const DriveConstants c = derive_constants(d);
-  const double diff = std::fabs(c.k_sys_front_m_per_rad - c.k_sys_rear_m_per_rad);
-  if (w.max_k_sys_difference_m_per_rad) return diff <= *w.max_k_sys_difference_m_per_rad;
-  return wheel_speed_mismatch_percent(c) <= *w.max_mismatch_percent;
+  const double k_front = axle_k_sys_m_per_rad(d.front_wheel_diameter_in, d.gearbox_reduction,
+                                              d.front_pulley_teeth, d.front_motor_pulley_teeth);
+  const double k_rear = axle_k_sys_m_per_rad(d.rear_wheel_diameter_in, d.gearbox_reduction,
+                                             d.rear_pulley_teeth, d.rear_motor_pulley_teeth);
+  if (w.max_k_sys_difference_m_per_rad) {
+    return std::fabs(k_front - k_rear) <= *w.max_k_sys_difference_m_per_rad;
+  }
+  return wheel_speed_mismatch_percent(k_front, k_rear) <= *w.max_mismatch_percent;
 }
 
 bool Evaluator::meets_limits(const Metrics& m) const noexcept {
@@ -77,13 +81,14 @@ Evaluation Evaluator::evaluate(const Design& d) const noexcept {
     return e;
   }
   e.metrics = compute_metrics(d, study_.simulation, study_.distance_m);
-  if (!meets_limits(e.metrics)) {
-    e.verdict = Verdict::limits;
-    return e;
-  }
-  e.objective = e.metrics[objective_metric_];
-  if (!std::isfinite(e.objective)) e.verdict = Verdict::unreachable;
+  e.verdict = judge(e.metrics, e.objective);
   return e;
+}
+
+Verdict Evaluator::judge(const Metrics& m, double& objective) const noexcept {
+  if (!meets_limits(m)) return Verdict::limits;
+  objective = m[objective_metric_];
+  return std::isfinite(objective) ? Verdict::feasible : Verdict::unreachable;
 }
 
 }  // namespace drivesweep

@@ -22,17 +22,21 @@ Grid::Grid(const Study& study) : base_(study.base) {
   for (const ParameterAxis& axis : study.axes) {
     assert(!axis.continuous);
     if (axis.same_as != nullptr) {
-      links_.push_back({axis.parameter->member, link_root(study, axis)->member});
+      links_.push_back({axis.parameter, link_root(study, axis)});
     } else if (axis.varies()) {
       varying_.push_back(&axis);
       size_ *= axis.values.size();
     }
   }
+  strides_.assign(varying_.size(), 1);
+  for (std::size_t k = varying_.size(); k-- > 1;) {
+    strides_[k - 1] = strides_[k] * varying_[k]->values.size();
+  }
   apply_links(base_);
 }
 
 void Grid::apply_links(Design& d) const noexcept {
-  for (const Link& link : links_) d.*link.target = d.*link.source;
+  for (const Link& link : links_) d.*link.target->member = d.*link.root->member;
 }
 
 void Grid::design_at(std::uint64_t index, Design& out) const noexcept {

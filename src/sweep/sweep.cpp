@@ -2,47 +2,126 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <thread>
 
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/top_k.hpp"
+#include "sweep/pruned_plan.hpp"
+#include "sweep/worker_state.hpp"
 
 namespace drivesweep {
 namespace {
 
-// Grid indices are handed out in chunks: small enough to balance two cores, large enough that
-// the shared counter is never contended.
-constexpr std::uint64_t kChunk = 1u << 14;
+// Work is handed out in chunks from a shared counter: small enough to balance two cores, large
+// enough that the counter is never contended. Plain: grid indices; pruned: groups.
+constexpr std::uint64_t kPlainChunk = 1u << 14;
+constexpr std::uint64_t kGroupChunk = 64;
 
-struct WorkerState {
-  explicit WorkerState(std::size_t top) : best(top) {}
-  Counts counts;
-  TopK best;
-  std::unique_ptr<FeasibleObserver> observer;
+struct SharedProgress {
+  std::atomic<std::uint64_t> next{0};   // the next unclaimed work item
+  std::atomic<std::uint64_t> done{0};   // raw designs accounted for
+  std::atomic<std::uint64_t> items{0};  // work items finished
 };
 
-void evaluate_chunks(const Grid& grid, const Evaluator& evaluator, std::atomic<std::uint64_t>& next,
-                     std::atomic<std::uint64_t>& done, const std::atomic<bool>* stop,
-                     WorkerState& state) {
-  Design design;
-  const std::uint64_t size = grid.size();
-  while (!(stop && stop->load(std::memory_order_relaxed))) {
-    const std::uint64_t begin = next.fetch_add(kChunk, std::memory_order_relaxed);
-    if (begin >= size) break;
-    const std::uint64_t end = std::min(size, begin + kChunk);
-    for (std::uint64_t i = begin; i < end; ++i) {
-      grid.design_at(i, design);
-      const Evaluation e = evaluator.evaluate(design);
-      if (e.verdict == Verdict::feasible) {
-        ++state.counts.feasible;
-        state.best.offer(evaluator.rank_key(e.objective), i);
-        if (state.observer) state.observer->observe(i, design, e.metrics);
-      } else {
-        ++state.counts.by_verdict[static_cast<std::size_t>(e.verdict)];
-      }
-    }
-    done.fetch_add(end - begin, std::memory_order_relaxed);
+bool stopped(const std::atomic<bool>* stop) {
+  return stop != nullptr && stop->load(std::memory_order_relaxed);
+}
+
+// Claims chunks of [0, item_count) until none is left or the run is stopped; calls
+// work(begin, end) for each, which returns the raw designs it accounted for.
+template <class Work>
+void claim_chunks(std::uint64_t item_count, std::uint64_t chunk, SharedProgress& progress,
+                  const std::atomic<bool>* stop, Work&& work) {
+  while (!stopped(stop)) {
+    const std::uint64_t begin = progress.next.fetch_add(chunk, std::memory_order_relaxed);
+    if (begin >= item_count) break;
+    const std::uint64_t end = std::min(item_count, begin + chunk);
+    progress.done.fetch_add(work(begin, end), std::memory_order_relaxed);
+    progress.items.fetch_add(end - begin, std::memory_order_relaxed);
   }
+}
+
+// Every raw design in turn: the reference the pruned plan is tested against (--no-prune).
+void plain_worker(const Grid& grid, const Evaluator& evaluator, SharedProgress& progress,
+                  const std::atomic<bool>* stop, WorkerState& state) {
+  Design design;
+  claim_chunks(grid.size(), kPlainChunk, progress, stop,
+               [&](std::uint64_t begin, std::uint64_t end) {
+                 for (std::uint64_t i = begin; i < end; ++i) {
+                   grid.design_at(i, design);
+                   const Evaluation e = evaluator.evaluate(design);
+                   if (e.verdict == Verdict::feasible) {
+                     state.accept(evaluator.rank_key(e.objective), i, design, e.metrics);
+                   } else {
+                     state.reject(e.verdict);
+                   }
+                 }
+                 return end - begin;
+               });
+}
+
+void pruned_worker(const PrunedPlan& plan, SharedProgress& progress, const std::atomic<bool>* stop,
+                   WorkerState& state) {
+  claim_chunks(plan.group_count(), kGroupChunk, progress, stop,
+               [&](std::uint64_t begin, std::uint64_t end) {
+                 for (std::uint64_t g = begin; g < end; ++g) plan.evaluate_group(g, state);
+                 return (end - begin) * plan.designs_per_group();
+               });
+}
+
+// Runs `worker(state)` on `jobs` threads while the calling thread reports progress.
+template <class Worker>
+std::vector<WorkerState> run_workers(const SweepOptions& options, std::uint64_t total,
+                                     SharedProgress& progress, Worker&& worker) {
+  const unsigned jobs = std::max(1u, options.jobs);
+  std::vector<WorkerState> states;
+  for (unsigned j = 0; j < jobs; ++j) {
+    states.emplace_back(options.top);
+    if (options.make_observer) states.back().observer = options.make_observer();
+  }
+  std::vector<std::jthread> threads;
+  for (unsigned j = 0; j < jobs; ++j) threads.emplace_back([&, j] { worker(states[j]); });
+  if (options.progress) {
+    while (progress.done.load() < total && !stopped(options.stop)) {
+      options.progress(progress.done.load());
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+  threads.clear();  // joins
+  if (options.progress) options.progress(progress.done.load());
+  return states;
+}
+
+// Merges the workers' counts, rankings and observers; ties break by grid index, so the merge
+// order does not matter.
+SweepResult merge(std::vector<WorkerState>& states, const Grid& grid, const Evaluator& evaluator,
+                  std::size_t top) {
+  SweepResult result;
+  TopK best(top);
+  for (WorkerState& s : states) {
+    best.merge(s.best);
+    result.counts.feasible += s.counts.feasible;
+    for (std::size_t v = 0; v < kVerdictCount; ++v) {
+      result.counts.by_verdict[v] += s.counts.by_verdict[v];
+    }
+    if (!s.observer) continue;
+    if (result.observer) {
+      result.observer->merge(*s.observer);
+    } else {
+      result.observer = std::move(s.observer);
+    }
+  }
+  result.counts.total = grid.size();
+  for (const RankedIndex& r : best.sorted()) {
+    Candidate c;
+    c.rank = result.candidates.size() + 1;
+    c.grid_index = r.index;
+    grid.design_at(r.index, c.design);
+    c.metrics = evaluator.evaluate(c.design).metrics;
+    result.candidates.push_back(c);
+  }
+  return result;
 }
 
 }  // namespace
@@ -56,51 +135,25 @@ std::uint64_t Counts::evaluated() const noexcept {
 SweepResult run_sweep(const Study& study, const SweepOptions& options) {
   const Grid grid(study);
   const Evaluator evaluator(study);
-  const unsigned jobs = std::max(1u, options.jobs);
-  std::vector<WorkerState> states;
-  for (unsigned j = 0; j < jobs; ++j) {
-    states.emplace_back(options.top);
-    if (options.make_observer) states.back().observer = options.make_observer();
+  SharedProgress progress;
+  const std::optional<PrunedPlan> plan =
+      options.prune ? PrunedPlan::make(study, grid, evaluator) : std::nullopt;
+  if (!plan) {
+    auto states = run_workers(options, grid.size(), progress, [&](WorkerState& s) {
+      plain_worker(grid, evaluator, progress, options.stop, s);
+    });
+    SweepResult result = merge(states, grid, evaluator, options.top);
+    result.interrupted = progress.items.load() < grid.size();
+    return result;
   }
-  std::atomic<std::uint64_t> next{0};
-  std::atomic<std::uint64_t> done{0};
-  {
-    std::vector<std::jthread> workers;
-    for (unsigned j = 0; j < jobs; ++j) {
-      workers.emplace_back(
-          [&, j] { evaluate_chunks(grid, evaluator, next, done, options.stop, states[j]); });
-    }
-    if (options.progress) {
-      while (done.load() < grid.size() && !(options.stop && options.stop->load())) {
-        options.progress(done.load());
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      }
-    }
-  }
-  SweepResult result;
-  TopK best(options.top);
-  for (const WorkerState& s : states) {
-    best.merge(s.best);
-    result.counts.feasible += s.counts.feasible;
-    for (std::size_t v = 0; v < kVerdictCount; ++v) {
-      result.counts.by_verdict[v] += s.counts.by_verdict[v];
-    }
-  }
-  if (options.make_observer) {
-    result.observer = std::move(states.front().observer);
-    for (std::size_t j = 1; j < states.size(); ++j) result.observer->merge(*states[j].observer);
-  }
-  result.counts.total = grid.size();
-  result.interrupted = result.counts.evaluated() < grid.size();
-  if (options.progress) options.progress(done.load());
-  for (const RankedIndex& r : best.sorted()) {
-    Candidate c;
-    c.rank = result.candidates.size() + 1;
-    c.grid_index = r.index;
-    grid.design_at(r.index, c.design);
-    c.metrics = evaluator.evaluate(c.design).metrics;
-    result.candidates.push_back(c);
-  }
+  progress.done = plan->ride_height_rejections();
+  auto states = run_workers(options, grid.size(), progress, [&](WorkerState& s) {
+    pruned_worker(*plan, progress, options.stop, s);
+  });
+  SweepResult result = merge(states, grid, evaluator, options.top);
+  result.counts.by_verdict[static_cast<std::size_t>(Verdict::ride_height)] +=
+      plan->ride_height_rejections();
+  result.interrupted = progress.items.load() < plan->group_count();
   return result;
 }
 

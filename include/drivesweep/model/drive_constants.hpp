@@ -2,6 +2,7 @@
 // The constants of the drivetrain model (spec Sections 4-11), per side, in SI units.
 
 #include "drivesweep/model/design.hpp"
+#include "drivesweep/model/units.hpp"
 
 namespace drivesweep {
 
@@ -42,7 +43,19 @@ struct NormalLoads {
 
 [[nodiscard]] DriveConstants derive_constants(const Design& d) noexcept;
 
+// K_sys of one axle, r_w / (G R) with r_w = d/2 in metres and R = driven / motor pulley teeth
+// (eqs. 62-64). derive_constants uses it for both axles; so does the pruned sweep.
+[[nodiscard]] inline double axle_k_sys_m_per_rad(double wheel_diameter_in, double gearbox_reduction,
+                                                 double pulley_teeth,
+                                                 double motor_pulley_teeth) noexcept {
+  const double radius_m = wheel_diameter_in / 2.0 * units::kMetresPerInch;
+  return radius_m / (gearbox_reduction * (pulley_teeth / motor_pulley_teeth));
+}
+
 // 100 |K_front - K_rear| / K_front: how far the rear axle is from rolling at the front's speed.
+[[nodiscard]] inline double wheel_speed_mismatch_percent(double k_front, double k_rear) noexcept {
+  return 100.0 * (k_front > k_rear ? k_front - k_rear : k_rear - k_front) / k_front;
+}
 [[nodiscard]] double wheel_speed_mismatch_percent(const DriveConstants& c) noexcept;
 
 [[nodiscard]] MotionConstants motion_constants(const Design& d, const DriveConstants& c,

@@ -32,6 +32,9 @@ class Evaluator {
   [[nodiscard]] bool meets_ride_height(const Design& d) const noexcept;
   [[nodiscard]] bool meets_wheel_speed_match(const Design& d) const noexcept;
   [[nodiscard]] bool meets_limits(const Metrics& m) const noexcept;
+  // The verdict of a design that met the geometric constraints, from its metrics: limits, then
+  // whether the objective was reached. Sets `objective` to the objective metric's value.
+  [[nodiscard]] Verdict judge(const Metrics& m, double& objective) const noexcept;
   // Smaller is better: the objective value, negated when maximising, rounded to 40 bits of
   // mantissa (about 12 significant digits). Designs that differ only by round-off (the same
   // K_sys reached through other parts) then tie, and the tie goes to grid order on any build.

@@ -20,6 +20,16 @@ class Grid {
   [[nodiscard]] const std::vector<const ParameterAxis*>& varying() const noexcept {
     return varying_;
   }
+  // Grid-index weight of varying()[k]: the product of the sizes of the axes after it.
+  [[nodiscard]] std::uint64_t stride(std::size_t k) const noexcept { return strides_[k]; }
+
+  // A same_as link: `target` takes the value of `root`, the end of its same_as chain.
+  struct Link {
+    const ParameterInfo* target;
+    const ParameterInfo* root;
+  };
+  [[nodiscard]] const std::vector<Link>& links() const noexcept { return links_; }
+  [[nodiscard]] const Design& base() const noexcept { return base_; }
   // The design at grid index `index` < size(): base values, the varying ones set from their
   // digits, then every same_as link copied from its (resolved) source.
   void design_at(std::uint64_t index, Design& out) const noexcept;
@@ -28,12 +38,9 @@ class Grid {
   void apply_links(Design& d) const noexcept;
 
  private:
-  struct Link {
-    double Design::*target;
-    double Design::*source;
-  };
   Design base_;
   std::vector<const ParameterAxis*> varying_;
+  std::vector<std::uint64_t> strides_;
   std::vector<Link> links_;
   std::uint64_t size_ = 1;
 };

@@ -47,6 +47,9 @@ class FeasibleObserver {
 struct SweepOptions {
   unsigned jobs = 1;
   std::size_t top = 20;
+  // Enumerate only what can pass the ride height and wheel-speed match, counting the rest
+  // arithmetically (same counts and ranking); false runs every raw design (--no-prune).
+  bool prune = true;
   const std::atomic<bool>* stop = nullptr;  // set to stop early; the result is marked interrupted
   // Called from the calling thread about ten times a second with the designs done so far.
   std::function<void(std::uint64_t done)> progress;

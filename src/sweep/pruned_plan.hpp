@@ -1,0 +1,79 @@
+#pragma once
+// Constraint-aware enumeration of a study's grid. The grid factors into three groups of axes:
+//   wheels: front and rear wheel diameter (the ride-height constraint sees only these);
+//   rear belt: rear pulley and rear motor pulley teeth (with the wheels and the front axle they
+//     decide the wheel-speed match, eq. 23);
+//   outer: everything else.
+// Wheel pairs that fail the ride height are counted arithmetically, never enumerated. For each
+// outer combination and level wheel pair (a "group"), the motion depends only on K_front, so the
+// metrics are computed once; the rear-belt combinations are sorted once by their tooth ratio and
+// only those inside the K_rear window of the wheel-speed match are visited (binary search), each
+// re-checked exactly. The counts and the ranking equal the plain enumeration's.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/grid.hpp"
+#include "sweep/worker_state.hpp"
+
+namespace drivesweep {
+
+class PrunedPlan {
+ public:
+  // nullopt when a same_as link crosses the groups in a way the factorisation cannot follow
+  // (an outer parameter linked to a wheel or rear-belt one, a wheel linked to a varying outer
+  // one) or a group is too large to list; the plain enumeration serves those studies.
+  [[nodiscard]] static std::optional<PrunedPlan> make(const Study& study, const Grid& grid,
+                                                      const Evaluator& evaluator);
+
+  [[nodiscard]] std::uint64_t group_count() const noexcept { return outer_count_ * pairs_.size(); }
+  [[nodiscard]] std::uint64_t designs_per_group() const noexcept { return rear_.size(); }
+  // Raw designs whose wheel pair fails the ride height: counted, not enumerated.
+  [[nodiscard]] std::uint64_t ride_height_rejections() const noexcept { return ride_rejected_; }
+
+  // Evaluates every design of group g into `state`.
+  void evaluate_group(std::uint64_t g, WorkerState& state) const;
+
+ private:
+  struct AxisSlot {
+    const ParameterAxis* axis;
+    std::uint64_t stride;
+  };
+  struct WheelPair {
+    double front_in, rear_in;
+    std::uint64_t index_part;
+  };
+  struct RearCombo {
+    double ratio_part;  // the rear-belt axes' share of T_motor / T_pulley
+    double pulley_teeth, motor_pulley_teeth;
+    std::uint64_t index_part;
+    friend bool operator<(const RearCombo& a, const RearCombo& b) noexcept {
+      return a.ratio_part < b.ratio_part ||
+             (a.ratio_part == b.ratio_part && a.index_part < b.index_part);
+    }
+  };
+
+  PrunedPlan(const Study& study, const Grid& grid, const Evaluator& evaluator)
+      : study_(&study), grid_(&grid), evaluator_(&evaluator) {}
+  void build_wheel_pairs(const std::vector<AxisSlot>& wheels);
+  void build_rear_combos(const std::vector<AxisSlot>& rear);
+  std::uint64_t set_outer(std::uint64_t outer_index, Design& d) const noexcept;
+  // The visited range of rear_ (all of it without a wheel-speed constraint).
+  [[nodiscard]] std::pair<std::size_t, std::size_t> rear_window(const Design& d) const noexcept;
+
+  const Study* study_;
+  const Grid* grid_;
+  const Evaluator* evaluator_;
+  std::vector<AxisSlot> outer_;
+  std::uint64_t outer_count_ = 1;
+  std::vector<WheelPair> pairs_;  // those that meet the ride height
+  std::vector<RearCombo> rear_;   // sorted by ratio_part
+  std::uint64_t ride_rejected_ = 0;
+  bool pulley_in_rear_ = false;  // rear_pulley_teeth comes from the rear-belt axes
+  bool motor_in_rear_ = false;   // rear_motor_pulley_teeth likewise
+};
+
+}  // namespace drivesweep

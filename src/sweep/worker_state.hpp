@@ -1,0 +1,30 @@
+#pragma once
+// What one worker thread of the sweep accumulates: counts, its own top-K and observer.
+
+#include <cstdint>
+#include <memory>
+
+#include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/sweep.hpp"
+#include "drivesweep/sweep/top_k.hpp"
+
+namespace drivesweep {
+
+struct WorkerState {
+  explicit WorkerState(std::size_t top) : best(top) {}
+
+  void reject(Verdict v, std::uint64_t how_many = 1) noexcept {
+    counts.by_verdict[static_cast<std::size_t>(v)] += how_many;
+  }
+  void accept(double rank_key, std::uint64_t grid_index, const Design& d, const Metrics& m) {
+    ++counts.feasible;
+    best.offer(rank_key, grid_index);
+    if (observer) observer->observe(grid_index, d, m);
+  }
+
+  Counts counts;
+  TopK best;
+  std::unique_ptr<FeasibleObserver> observer;
+};
+
+}  // namespace drivesweep
