@@ -4,10 +4,14 @@
 #include <benchmark/benchmark.h>
 
 #include <cstddef>
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/units.hpp"
+#include "drivesweep/study/study_loader.hpp"
+#include "drivesweep/sweep/sweep.hpp"
 
 namespace {
 
@@ -33,6 +37,13 @@ std::vector<Design> sample_designs() {
   return out;
 }
 
+// The method's error in time to 16 ft on the spec's design, against the exact solution.
+double time_error_16ft(const SimulationSettings& s) {
+  const double exact =
+      compute_metrics({}, SimulationSettings{}, kDistance16Ft)[Metric::time_to_distance_s];
+  return compute_metrics({}, s, kDistance16Ft)[Metric::time_to_distance_s] - exact;
+}
+
 void run(benchmark::State& state, const SimulationSettings& s) {
   const std::vector<Design> designs = sample_designs();
   std::size_t i = 0;
@@ -42,6 +53,7 @@ void run(benchmark::State& state, const SimulationSettings& s) {
     if (++i == designs.size()) i = 0;
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  if (s.method == Method::euler) state.counters["t16_error_s"] = time_error_16ft(s);
 }
 
 void BM_ExactEvaluator(benchmark::State& state) { run(state, SimulationSettings{}); }
@@ -52,7 +64,26 @@ void BM_EulerEvaluator_dt0_002(benchmark::State& state) {
   run(state, SimulationSettings{Method::euler, 0.002, 5.0});
 }
 
+// The engine on the sweep study (about 1e6 raw designs, one thread), per raw design: what the
+// exact evaluator costs once pruning and shared K_sys evaluation are in.
+void BM_SweepStudyPerRawDesign(benchmark::State& state) {
+  const Study study =
+      load_study_file(std::string(DRIVESWEEP_STUDIES_DIR) + "/shear-force-sweep.json");
+  SweepOptions options;
+  options.jobs = 1;
+  std::uint64_t designs = 0;
+  for (auto _ : state) {
+    const SweepResult r = run_sweep(study, options);
+    designs += r.counts.total;
+    benchmark::DoNotOptimize(r.counts.feasible);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(designs));
+  state.counters["ns_per_raw_design"] = benchmark::Counter(
+      static_cast<double>(designs), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 BENCHMARK(BM_ExactEvaluator);
+BENCHMARK(BM_SweepStudyPerRawDesign)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EulerEvaluator_dt0_02);
 BENCHMARK(BM_EulerEvaluator_dt0_002);
 

@@ -114,11 +114,14 @@ double ExactMotion::time_to_angle(const Phase& p, double angle) noexcept {
       return 2.0 * remaining /
              (p.omega_start + std::sqrt(p.omega_start * p.omega_start + 2.0 * p.alpha * remaining));
     case Kind::exponential: {
-      // The angle is convex and increasing in tau, and the asymptote w* tau - (w* - w0) T lies
-      // below it, so Newton from the asymptote's crossing approaches the root from above,
-      // monotonically: stop when a step no longer decreases tau.
-      const double lag = (p.omega_target - p.omega_start) * p.time_constant_s;
-      double tau = (remaining + lag) / p.omega_target;
+      // The angle is convex and increasing in tau, so Newton from any point above the root
+      // approaches it monotonically: stop when a step no longer decreases tau. In u = tau/T
+      // the root solves u = c - beta exp(-u) (c: where the asymptote reaches the angle, beta =
+      // (w* - w0) / w*); u1 = c - beta exp(-c) is above the root and within (beta e^-u)^2 of it.
+      const double c =
+          (remaining / p.time_constant_s + (p.omega_target - p.omega_start)) / p.omega_target;
+      const double beta = (p.omega_target - p.omega_start) / p.omega_target;
+      double tau = p.time_constant_s * (c - beta * std::exp(-c));
       for (int i = 0; i < 100; ++i) {
         const double f = exponential_angle(p, tau) - remaining;
         if (!(f > 0.0)) break;
