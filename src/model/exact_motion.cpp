@@ -42,7 +42,7 @@ ExactMotion::ExactMotion(const TorqueSpeedCurve& curve, double inertia_eq_kg_m2,
     const TorqueSegment& s = curve[i];
     if (omega >= s.omega_end_rad_s) continue;
     if (!(s.torque_at(omega) > 0.0)) break;  // no torque here: the speed holds
-    Phase p;
+    Phase p{};
     p.t_start_s = t;
     p.omega_start = omega;
     p.angle_start = angle;
@@ -67,7 +67,7 @@ ExactMotion::ExactMotion(const TorqueSpeedCurve& curve, double inertia_eq_kg_m2,
     omega = s.omega_end_rad_s;
     angle = angle_after(p, p.duration_s);
   }
-  Phase hold;
+  Phase hold{};
   hold.kind = Kind::hold;
   hold.t_start_s = t;
   hold.duration_s = kInf;
@@ -123,9 +123,14 @@ double ExactMotion::time_to_angle(const Phase& p, double angle) noexcept {
       const double beta = (p.omega_target - p.omega_start) / p.omega_target;
       double tau = p.time_constant_s * (c - beta * std::exp(-c));
       for (int i = 0; i < 100; ++i) {
-        const double f = exponential_angle(p, tau) - remaining;
+        // One exp serves f and f': for u >= 1, u + expm1(-u) = (u + e) - 1 loses nothing.
+        const double u = tau / p.time_constant_s;
+        const double e = std::exp(-u);
+        const double excess = u >= 1.0 ? (u + e) - 1.0 : excess_over_exponential(u);
+        const double f = p.omega_start * tau +
+                         (p.omega_target - p.omega_start) * p.time_constant_s * excess - remaining;
         if (!(f > 0.0)) break;
-        const double slope = omega_after(p, tau);
+        const double slope = p.omega_target - (p.omega_target - p.omega_start) * e;
         const double next = tau - f / slope;
         if (!(next < tau)) break;
         tau = next;

@@ -30,15 +30,15 @@ class ExactMotion {
   // One phase of motion: constant acceleration (rate = alpha), exponential approach
   // (target speed and time constant), or holding a constant speed.
   enum class Kind { constant_accel, exponential, hold };
-  struct Phase {
-    Kind kind = Kind::hold;
-    double t_start_s = 0;
-    double duration_s = 0;       // +infinity for the last phase
-    double omega_start = 0;      // rad/s
-    double angle_start = 0;      // rad of motor rotation at t_start
-    double alpha = 0;            // rad/s^2, constant_accel
-    double omega_target = 0;     // rad/s, exponential
-    double time_constant_s = 0;  // exponential
+  struct Phase {  // no member initialisers: phases_ beyond count_ are never touched
+    Kind kind;
+    double t_start_s;
+    double duration_s;       // +infinity for the last phase
+    double omega_start;      // rad/s
+    double angle_start;      // rad of motor rotation at t_start
+    double alpha;            // rad/s^2, constant_accel
+    double omega_target;     // rad/s, exponential
+    double time_constant_s;  // exponential
   };
 
   [[nodiscard]] const Phase& phase_at(double t_s) const noexcept;
@@ -48,7 +48,8 @@ class ExactMotion {
   [[nodiscard]] static double time_to_angle(const Phase& p, double angle) noexcept;
   void push(const Phase& p) noexcept;
 
-  std::array<Phase, TorqueSpeedCurve::kMaxSegments + 1> phases_{};
+  // Only the first count_ are set: no time spent clearing the rest (this is the sweep's hot path).
+  std::array<Phase, TorqueSpeedCurve::kMaxSegments + 1> phases_;
   std::size_t count_ = 0;
   double inertia_ = 0;
   double k_sys_ = 0;
