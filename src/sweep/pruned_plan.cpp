@@ -167,7 +167,10 @@ void PrunedPlan::evaluate_group(std::uint64_t g, WorkerState& state) const {
   grid_->apply_links(d);  // rear-belt parameters linked to outer ones
   const auto [first, last] = rear_window(d);
   state.reject(Verdict::wheel_speed_match, rear_.size() - (last - first));
-  std::optional<Metrics> front;  // the motion depends on K_front only: computed once
+  // The motion depends on K_front only, so it is computed once per group; unless the rear
+  // pulley has inertia, whose reflected share I_rp / (G R_b)^2 (eq. 44) depends on R_b.
+  const bool motion_needs_rear = d.rear_pulley_inertia_kg_m2 != 0.0;
+  std::optional<Metrics> front;
   for (std::size_t i = first; i < last; ++i) {
     const RearCombo& combo = rear_[i];
     if (pulley_in_rear_) d.rear_pulley_teeth = combo.pulley_teeth;
@@ -176,7 +179,9 @@ void PrunedPlan::evaluate_group(std::uint64_t g, WorkerState& state) const {
       state.reject(Verdict::wheel_speed_match);
       continue;
     }
-    if (!front) front = compute_metrics(d, study_->simulation, study_->distance_m);
+    if (!front || motion_needs_rear) {
+      front = compute_metrics(d, study_->simulation, study_->distance_m);
+    }
     Metrics m = *front;
     const double k_rear = axle_k_sys_m_per_rad(d.rear_wheel_diameter_in, d.gearbox_reduction,
                                                d.rear_pulley_teeth, d.rear_motor_pulley_teeth);

@@ -5,7 +5,8 @@
 //     decide the wheel-speed match, eq. 23);
 //   outer: everything else.
 // Wheel pairs that fail the ride height are counted arithmetically, never enumerated. For each
-// outer combination and level wheel pair (a "group"), the motion depends only on K_front, so the
+// outer combination and level wheel pair (a "group"), the motion depends only on K_front (and on
+// R_b through a rear pulley inertia, when there is one; then per design), so the
 // metrics are computed once; the rear-belt combinations are sorted once by their tooth ratio and
 // only those inside the K_rear window of the wheel-speed match are visited (binary search), each
 // re-checked exactly. The counts and the ranking equal the plain enumeration's.
