@@ -12,6 +12,18 @@ inline constexpr int kExitNothingFeasible = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitInterrupted = 130;
 
+// Accepts a finite number > 0 (CLI11's PositiveNumber lets NaN through).
+inline const CLI::Validator kFinitePositive(
+    [](std::string& text) {
+      try {
+        const double x = std::stod(text);
+        if (x > 0.0 && x < 1e300) return std::string();
+      } catch (const std::exception&) {
+      }
+      return "must be a finite number > 0, not " + text;
+    },
+    "POSITIVE");
+
 void setup_simulate(CLI::App& app, int& exit_code);
 void setup_import(CLI::App& app, int& exit_code);
 void setup_validate(CLI::App& app, int& exit_code);

@@ -21,6 +21,16 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
     return app.exit(e);
+  } catch (const CLI::RequiredError& e) {
+    // `drivesweep frobnicate`: name the word that is not a command.
+    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
+      std::cerr << "error: \"" << argv[1]
+                << "\" is not a drivesweep command; the commands are simulate, import, "
+                   "validate and run (drivesweep --help)\n";
+      return cli::kExitBadInput;
+    }
+    app.exit(e);
+    return cli::kExitBadInput;
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return cli::kExitBadInput;

@@ -80,10 +80,16 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, std::uint64_t 
     states.emplace_back(options.top);
     if (options.make_observer) states.back().observer = options.make_observer();
   }
+  std::atomic<unsigned> finished{0};
   std::vector<std::jthread> threads;
-  for (unsigned j = 0; j < jobs; ++j) threads.emplace_back([&, j] { worker(states[j]); });
+  for (unsigned j = 0; j < jobs; ++j) {
+    threads.emplace_back([&, j] {
+      worker(states[j]);
+      finished.fetch_add(1);
+    });
+  }
   if (options.progress) {
-    while (progress.done.load() < total && !stopped(options.stop)) {
+    while (finished.load() < jobs && progress.done.load() < total) {
       options.progress(progress.done.load());
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }

@@ -26,7 +26,7 @@ struct Evaluation {
 
 class Evaluator {
  public:
-  explicit Evaluator(const Study& study) noexcept;
+  explicit Evaluator(const Study& study) noexcept;  // refers to the study: keep it alive
 
   [[nodiscard]] Evaluation evaluate(const Design& d) const noexcept;
   [[nodiscard]] bool meets_ride_height(const Design& d) const noexcept;

@@ -15,6 +15,7 @@ class Grid {
  public:
   // Precondition: the study has no continuous axis (a grid needs discrete values).
   explicit Grid(const Study& study);
+  explicit Grid(Study&&) = delete;  // the grid refers to the study's axes: keep it alive
 
   [[nodiscard]] std::uint64_t size() const noexcept { return size_; }
   [[nodiscard]] const std::vector<const ParameterAxis*>& varying() const noexcept {

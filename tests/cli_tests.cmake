@@ -1,0 +1,229 @@
+# Command-line tests: one ctest case per row of tests/data/bad/cases.cmake. Each row runs the real
+# drivesweep executable through tests/run_cli_case.cmake, in a folder of its own under the build
+# tree (so cases never share outputs and `ctest -j` is safe), and checks the exit code, the
+# message, and which files were (not) written.
+#
+#   drivesweep_cli_case(NAME            -> ctest case "cli.NAME"
+#     ARGS arg...                       drivesweep's arguments (relative paths: the case folder)
+#     EXIT code                         expected exit code (default 0)
+#     TEXT fragment...                  literal fragments that must appear in stdout + stderr
+#     EXPECT regex...                   CMake regexes that must match stdout + stderr
+#     REJECT regex...                   regexes that must not match
+#     ABSENT file...  PRESENT file...   files that must not / must exist afterwards
+#     FILE_MATCHES file regex ...       pairs: the file's content must match the regex
+#     TOUCH file text ...               pairs: files made before the run (text not empty),
+#                                       unchanged if the run fails
+#     SAME_OUTPUT_AS arg...             a second run whose stdout must equal the first's
+#     VARIANTS v... IDENTICAL file...   one run per variant (@VARIANT@ in ARGS), identical files
+#     ERROR_LINES n                     how many "error: " lines stderr has
+#     NO_ERROR_FORMAT                   exit 2 from the argument parser (CLI11's own messages)
+#     FIXTURE_SETUP name / FIXTURE_REQUIRED name)  order a case that reads another's output
+#   The keywords are reserved: an item spelt like one (e.g. TEXT "ARGS") starts a new keyword.
+#
+#   drivesweep_bad_study(NAME FILE TEXT ...)  -> "cli.bad.NAME.validate" and "cli.bad.NAME.run" on
+#     tests/data/bad/FILE: exit 2, and run writes nothing into its --out folder.
+#   drivesweep_bad_design(NAME FILE TEXT ...) -> "cli.bad.NAME": `simulate FILE --csv out.csv`
+#     exits 2 and writes no out.csv.
+#   drivesweep_bad_template(NAME FILE TEXT ...) -> "cli.bad.template.NAME.simulate" and
+#     "...import" on tests/data/templates/FILE: exit 2, no out.csv / design.json written.
+#
+# Wrappers that add arguments of their own must not forward a row through a CMake list
+# (cmake_parse_arguments, ${ARGN}): an item holding ']' merges with the next one ("(0, 1]").
+# Build the row instead, argument by argument:
+#   function(my_bad_case NAME FILE)
+#     drivesweep_cli_begin()
+#     drivesweep_cli_put(ARGS validate ${FILE} EXIT 2)  # literal tokens, no ';' in them
+#     drivesweep_cli_take(2 ${ARGC})                     # this function's ARGV2..: TEXT ...
+#     drivesweep_cli_end(my.${NAME})
+#   endfunction()
+#
+# For exit 2 the checker also requires: nothing on stdout, every stderr line "error: ...", and
+# nothing new in the case folder. The table sees BAD, GOOD, TEMPLATES (tests/data/...), STUDIES
+# (studies/), REFERENCE (../shared/reference) and DRIVESWEEP_CLI_WORK (the case folders' parent,
+# cli_work/<case name>).
+
+set(DRIVESWEEP_CLI_CHECKER ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_case.cmake)
+set(DRIVESWEEP_CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+set(DRIVESWEEP_CLI_CASES ${CMAKE_CURRENT_BINARY_DIR}/cli_cases)
+file(MAKE_DIRECTORY ${DRIVESWEEP_CLI_CASES})
+
+# Rows are read argument by argument (ARGV<i>), never as CMake lists: a list splits or joins
+# items at ';' depending on unbalanced '[' ']', and messages hold both ("; must be in (0, 1]").
+# Case files hold each item as a bracket argument opened by a newline, which CMake drops, so an
+# item that starts with a newline keeps it.
+
+# Starts a row (see drivesweep_cli_take).
+macro(drivesweep_cli_begin)
+  set(_cli_n 0)
+endmacro()
+
+# Appends the calling function's ARGV<from>..ARGV<argc - 1> to the row being built (_cli_n,
+# _cli_<i>). A macro, so that ARGV<i> are the calling function's; its ARGC is passed as argc.
+macro(drivesweep_cli_take from argc)
+  if(${argc} GREATER ${from})
+    math(EXPR _cli_last "${argc} - 1")
+    foreach(_cli_i RANGE ${from} ${_cli_last})
+      math(EXPR _cli_n "${_cli_n} + 1")
+      set(_cli_${_cli_n} "${ARGV${_cli_i}}")
+    endforeach()
+  endif()
+endmacro()
+
+# Appends literal tokens (no ';' in them) to the row being built.
+macro(drivesweep_cli_put)
+  foreach(_cli_token ${ARGN})
+    math(EXPR _cli_n "${_cli_n} + 1")
+    set(_cli_${_cli_n} "${_cli_token}")
+  endforeach()
+endmacro()
+
+# Turns the row _cli_1.._cli_<_cli_n> into ctest case cli.NAME and its case file.
+# A fragment with a "]" and later a ";" right before a non-blank is two items that a CMake list
+# merged.
+function(drivesweep_cli_end NAME)
+  if(TEST cli.${NAME})
+    message(FATAL_ERROR "cli case ${NAME}: defined twice")
+  endif()
+  set(keywords ARGS EXIT TEXT EXPECT REJECT ABSENT PRESENT FILE_MATCHES TOUCH SAME_OUTPUT_AS
+               VARIANTS IDENTICAL ERROR_LINES NO_ERROR_FORMAT FIXTURE_SETUP FIXTURE_REQUIRED)
+  set(work ${DRIVESWEEP_CLI_WORK}/${NAME})
+  set(text "# cli.${NAME}: generated by tests/cli_tests.cmake (drivesweep_cli_end)\n")
+  string(APPEND text "set(WORK_DIR [==[\n${work}]==])\nset(COMMAND_ARGS)\nset(ABSENT)\n")
+  string(APPEND text "set(PRESENT)\n")
+  foreach(counted TEXT EXPECT REJECT FILE_MATCH TOUCH)
+    set(count_${counted} 0)
+  endforeach()
+  set(exit_code 0)
+  set(fixture_setup "")
+  set(fixture_required "")
+  set(keyword "")
+  set(pair_half 0)
+  set(i 0)
+  while(i LESS _cli_n)
+    math(EXPR i "${i} + 1")
+    set(item "${_cli_${i}}")
+    if(item IN_LIST keywords)
+      set(keyword ${item})
+      set(pair_half 0)
+      if(keyword STREQUAL "NO_ERROR_FORMAT")
+        string(APPEND text "set(CHECK_ERROR_FORMAT OFF)\n")
+        set(keyword "")
+      endif()
+      continue()
+    endif()
+    if(keyword STREQUAL "")
+      message(FATAL_ERROR "cli case ${NAME}: \"${item}\" comes before any keyword")
+    elseif(keyword MATCHES "^(ARGS|ABSENT|PRESENT|SAME_OUTPUT_AS|VARIANTS|IDENTICAL)$")
+      set(var ${keyword})
+      if(keyword STREQUAL "ARGS")
+        set(var COMMAND_ARGS)
+      endif()
+      string(APPEND text "list(APPEND ${var} [==[\n${item}]==])\n")
+    elseif(keyword MATCHES "^(TEXT|EXPECT|REJECT)$")
+      if(item MATCHES "\\].*;[^ ]")
+        message(AUTHOR_WARNING "cli case ${NAME}: ${keyword} \"${item}\" looks like two items "
+                "merged by a CMake list (an item with ']' was forwarded as \${list}); forward "
+                "rows with drivesweep_cli_begin/put/take/end instead")
+      endif()
+      math(EXPR count_${keyword} "${count_${keyword}} + 1")
+      string(APPEND text "set(${keyword}_${count_${keyword}} [==[\n${item}]==])\n")
+    elseif(keyword MATCHES "^(FILE_MATCHES|TOUCH)$")
+      if(keyword STREQUAL "FILE_MATCHES")
+        set(var FILE_MATCH)
+        set(second REGEX)
+      else()
+        set(var TOUCH)
+        set(second TEXT)
+      endif()
+      if(pair_half EQUAL 0)
+        math(EXPR count_${var} "${count_${var}} + 1")
+        string(APPEND text "set(${var}_FILE_${count_${var}} [==[\n${item}]==])\n")
+        set(pair_half 1)
+      else()
+        string(APPEND text "set(${var}_${second}_${count_${var}} [==[\n${item}]==])\n")
+        set(pair_half 0)
+      endif()
+    elseif(keyword STREQUAL "EXIT")
+      set(exit_code ${item})
+    elseif(keyword STREQUAL "ERROR_LINES")
+      string(APPEND text "set(ERROR_LINES ${item})\n")
+    elseif(keyword STREQUAL "FIXTURE_SETUP")
+      set(fixture_setup ${item})
+    elseif(keyword STREQUAL "FIXTURE_REQUIRED")
+      set(fixture_required ${item})
+    endif()
+  endwhile()
+  if(pair_half EQUAL 1)
+    message(FATAL_ERROR "cli case ${NAME}: ${keyword} takes pairs")
+  endif()
+  string(APPEND text "set(EXPECTED_EXIT ${exit_code})\n")
+  foreach(counted TEXT EXPECT REJECT FILE_MATCH TOUCH)
+    string(APPEND text "set(${counted}_COUNT ${count_${counted}})\n")
+  endforeach()
+
+  set(case_file ${DRIVESWEEP_CLI_CASES}/${NAME}.cmake)
+  set(old "")
+  if(EXISTS ${case_file})
+    file(READ ${case_file} old)
+  endif()
+  if(NOT old STREQUAL text)
+    file(WRITE ${case_file} "${text}")
+  endif()
+  add_test(NAME cli.${NAME}
+           COMMAND ${CMAKE_COMMAND} -DDRIVESWEEP=$<TARGET_FILE:drivesweep>
+                   -DCASE_FILE=${case_file} -P ${DRIVESWEEP_CLI_CHECKER})
+  set_tests_properties(cli.${NAME} PROPERTIES LABELS cli TIMEOUT 180)
+  if(fixture_setup)
+    set_tests_properties(cli.${NAME} PROPERTIES FIXTURES_SETUP ${fixture_setup})
+  endif()
+  if(fixture_required)
+    set_tests_properties(cli.${NAME} PROPERTIES FIXTURES_REQUIRED ${fixture_required})
+  endif()
+endfunction()
+
+function(drivesweep_cli_case NAME)
+  drivesweep_cli_begin()
+  drivesweep_cli_take(1 ${ARGC})
+  drivesweep_cli_end(${NAME})
+endfunction()
+
+# A broken study: `validate` and `run` both reject it with exit 2, and `run` writes no results.
+function(drivesweep_bad_study NAME FILE)
+  drivesweep_cli_begin()
+  drivesweep_cli_put(ARGS validate ${BAD}/${FILE} EXIT 2)
+  drivesweep_cli_take(2 ${ARGC})
+  drivesweep_cli_end(bad.${NAME}.validate)
+  drivesweep_cli_begin()
+  drivesweep_cli_put(ARGS run ${BAD}/${FILE} --out out --quiet EXIT 2
+                      ABSENT out/results.json out/results.csv out/report.md out)
+  drivesweep_cli_take(2 ${ARGC})
+  drivesweep_cli_end(bad.${NAME}.run)
+endfunction()
+
+# A broken design: `simulate --csv out.csv` rejects it with exit 2 and writes no CSV.
+function(drivesweep_bad_design NAME FILE)
+  drivesweep_cli_begin()
+  drivesweep_cli_put(ARGS simulate ${BAD}/${FILE} --csv out.csv EXIT 2 ABSENT out.csv)
+  drivesweep_cli_take(2 ${ARGC})
+  drivesweep_cli_end(bad.${NAME})
+endfunction()
+
+# A broken DrivetrainInputTemplate.txt: `simulate` and `import` reject it, writing nothing.
+function(drivesweep_bad_template NAME FILE)
+  drivesweep_cli_begin()
+  drivesweep_cli_put(ARGS simulate ${TEMPLATES}/${FILE} --csv out.csv EXIT 2 ABSENT out.csv)
+  drivesweep_cli_take(2 ${ARGC})
+  drivesweep_cli_end(bad.template.${NAME}.simulate)
+  drivesweep_cli_begin()
+  drivesweep_cli_put(ARGS import ${TEMPLATES}/${FILE} -o design.json EXIT 2 ABSENT design.json)
+  drivesweep_cli_take(2 ${ARGC})
+  drivesweep_cli_end(bad.template.${NAME}.import)
+endfunction()
+
+set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
+set(GOOD ${CMAKE_CURRENT_SOURCE_DIR}/data/good)
+set(TEMPLATES ${CMAKE_CURRENT_SOURCE_DIR}/data/templates)
+set(STUDIES ${PROJECT_SOURCE_DIR}/studies)
+get_filename_component(REFERENCE ${PROJECT_SOURCE_DIR}/../shared/reference ABSOLUTE)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/data/bad/cases.cmake)

@@ -1,0 +1,346 @@
+# The command-line test table: one row per ctest case ("cli.<name>"). The row functions and the
+# path variables (BAD, GOOD, TEMPLATES, STUDIES, REFERENCE, DRIVESWEEP_CLI_WORK) are defined in
+# tests/cli_tests.cmake. Commands run in a fresh folder of their own, so "out.csv" or "out" below
+# is inside the case's folder.
+#
+# Bad input is exit 2 with one "error: " line per problem, naming the file, the JSON pointer or
+# line, the value and the rule (product.md), and no output file. TEXT fragments are literal;
+# EXPECT are CMake regexes.
+
+# ---------------------------------------------------------------------------------------------
+# The model issue: broken design files, `simulate FILE --csv out.csv` (no out.csv written)
+# ---------------------------------------------------------------------------------------------
+drivesweep_bad_design(missing_file no_such_design.json
+  TEXT "no_such_design.json: cannot open: no such file")
+drivesweep_bad_design(malformed_json malformed.json
+  TEXT "malformed.json:4:27: invalid JSON: unexpected ','")
+drivesweep_bad_design(truncated_json truncated.json
+  TEXT "truncated.json:6:1: invalid JSON: unexpected end of input")
+drivesweep_bad_design(unknown_key unknown_key.json
+  TEXT [[unknown_key.json: /constraints/ride_hieght: unknown key; did you mean "ride_height"?]])
+drivesweep_bad_design(unknown_parameter unknown_parameter.json
+  TEXT [[unknown_parameter.json: /parameters/front_puley_teeth: unknown parameter; did you mean "front_pulley_teeth"?]])
+drivesweep_bad_design(wrong_type_string wrong_type_string.json
+  TEXT [[wrong_type_string.json: /parameters/total_weight_lb = "30"; must be a number]])
+drivesweep_bad_design(wrong_type_object_setting wrong_type_object_setting.json
+  TEXT [[wrong_type_object_setting.json: /simulation/time_step_s = {"value":0.02}; must be a number]])
+drivesweep_bad_design(tooth_count_fraction tooth_fraction.json
+  TEXT "tooth_fraction.json: /parameters/front_pulley_teeth = 20.5; must be a whole number of teeth")
+drivesweep_bad_design(total_weight_zero total_weight_zero.json
+  TEXT "total_weight_zero.json: /parameters/total_weight_lb = 0; must be > 0")
+drivesweep_bad_design(front_wheel_negative front_wheel_negative.json
+  TEXT "front_wheel_negative.json: /parameters/front_wheel_diameter_in = -2.5; must be > 0")
+drivesweep_bad_design(rear_wheel_zero rear_wheel_zero.json
+  TEXT "rear_wheel_zero.json: /parameters/rear_wheel_diameter_in = 0; must be > 0")
+drivesweep_bad_design(tooth_count_zero teeth_zero.json
+  TEXT "teeth_zero.json: /parameters/rear_motor_pulley_teeth = 0; must be > 0")
+drivesweep_bad_design(motor_kv_zero kv_zero.json
+  TEXT "kv_zero.json: /parameters/motor_kv_rpm_per_volt = 0; must be > 0")
+drivesweep_bad_design(battery_voltage_negative voltage_negative.json
+  TEXT "voltage_negative.json: /parameters/battery_voltage_v = -22.2; must be > 0")
+drivesweep_bad_design(friction_zero friction_zero.json
+  TEXT "friction_zero.json: /parameters/friction_coefficient = 0; must be > 0")
+drivesweep_bad_design(time_step_zero time_step_zero.json
+  TEXT "time_step_zero.json: /simulation/time_step_s = 0; must be > 0")
+drivesweep_bad_design(total_time_zero total_time_zero.json
+  TEXT "total_time_zero.json: /simulation/total_time_s = 0; must be > 0")
+drivesweep_bad_design(total_time_negative total_time_negative.json
+  TEXT "total_time_negative.json: /simulation/total_time_s = -5; must be > 0")
+drivesweep_bad_design(efficiency_zero efficiency_zero.json
+  TEXT "efficiency_zero.json: /parameters/drivetrain_efficiency = 0; must be in (0, 1]")
+drivesweep_bad_design(efficiency_above_one efficiency_above_one.json
+  TEXT "efficiency_above_one.json: /parameters/drivetrain_efficiency = 1.2; must be in (0, 1]")
+drivesweep_bad_design(speed_factor_zero speed_factor_zero.json
+  TEXT "speed_factor_zero.json: /parameters/speed_factor = 0; must be in (0, 1]")
+drivesweep_bad_design(speed_factor_above_one speed_factor_above_one.json
+  TEXT "speed_factor_above_one.json: /parameters/speed_factor = 1.2; must be in (0, 1]")
+drivesweep_bad_design(time_step_above_total_time time_step_above_total.json
+  TEXT "time_step_above_total.json: /simulation/time_step_s = 6; must be <= total_time_s")
+drivesweep_bad_design(current_limit_negative current_limit_negative.json
+  TEXT "current_limit_negative.json: /parameters/current_limit_a = -1; must be >= 0")
+drivesweep_bad_design(three_problems three_problems.json ERROR_LINES 3
+  TEXT "three_problems.json: /parameters/total_weight_lb = 0; must be > 0"
+       "three_problems.json: /parameters/speed_factor = 1.2; must be in (0, 1]"
+       "three_problems.json: /parameters/front_pulley_teeth = 20.5; must be a whole number of teeth")
+drivesweep_bad_design(simulate_list design_with_list.json
+  TEXT "design_with_list.json: /parameters/gearbox_reduction = [15, 19]; simulate takes one design")
+drivesweep_bad_design(simulate_range design_with_range.json
+  TEXT "design_with_range.json: /parameters/front_pulley_teeth = 18..22 step 1; simulate takes one design")
+
+# An out.csv that already exists is left as it was when the design is bad.
+drivesweep_cli_case(bad.csv_kept_on_bad_design
+  ARGS simulate ${BAD}/speed_factor_above_one.json --csv out.csv
+  EXIT 2 TEXT "speed_factor_above_one.json: /parameters/speed_factor = 1.2"
+  TOUCH out.csv "the previous run's CSV\n")
+drivesweep_cli_case(bad.csv_into_missing_folder
+  ARGS simulate --csv no_such_folder/out.csv
+  EXIT 2 TEXT "no_such_folder/out.csv: cannot create a file here"
+  ABSENT no_such_folder)
+
+# Broken templates (tests/data/templates): the message names file:line.
+drivesweep_bad_template(missing_value missing_value.txt
+  TEXT "missing_value.txt:11: TimeStep (s): missing value")
+drivesweep_bad_template(unparsable_value unparsable_value.txt
+  TEXT [[unparsable_value.txt:21: Front Pulley Teeth: value "abc" is not a number]])
+drivesweep_bad_template(out_of_range out_of_range.txt
+  TEXT "out_of_range.txt:32: Speed_Factor = 1.2; must be in (0, 1] (speed_factor)")
+drivesweep_bad_template(duplicate_line duplicate_line.txt
+  TEXT "duplicate_line.txt:42: Current Limit (Amps): duplicate entry (first on line 40)")
+drivesweep_bad_template(missing_line missing_line.txt
+  TEXT [[missing_line.txt: missing line "Kv (rpm/Volt): VALUE"]])
+drivesweep_bad_template(empty empty.txt
+  TEXT "empty.txt: file is empty")
+drivesweep_bad_template(several_problems several_problems.txt ERROR_LINES 6
+  TEXT [[several_problems.txt:18: Gearbox Reduction: value "19abc" is not a number]]
+       "several_problems.txt:21: Front Pulley Teeth = 20.5; must be a whole number of teeth"
+       "several_problems.txt:40: Battery Voltage (V) = -22.2; must be > 0"
+       "several_problems.txt:47: Coefficient of Friction: duplicate entry (first on line 46)"
+       [[several_problems.txt: missing line "Rear Wheel Diameter (in): VALUE"]]
+       "several_problems.txt:11: TimeStep (s) = 0; must be > 0")
+
+# simulate --set and the other simulate options.
+drivesweep_cli_case(bad.set_tooth_fraction
+  ARGS simulate --set front_pulley_teeth=20.5 --csv out.csv
+  EXIT 2 ABSENT out.csv
+  TEXT "--set front_pulley_teeth=20.5: front_pulley_teeth must be a whole number of teeth")
+drivesweep_cli_case(bad.set_unknown_name
+  ARGS simulate --set nosuch=1
+  EXIT 2 TEXT [[--set nosuch=1: unknown parameter "nosuch"]])
+drivesweep_cli_case(bad.set_misspelt_name
+  ARGS simulate --set front_puley_teeth=20
+  EXIT 2 TEXT [[--set front_puley_teeth=20: unknown parameter "front_puley_teeth"; did you mean "front_pulley_teeth"?]])
+drivesweep_cli_case(bad.set_without_equals
+  ARGS simulate --set x
+  EXIT 2 TEXT "--set x: expected NAME=VALUE")
+drivesweep_cli_case(bad.set_not_a_number
+  ARGS simulate --set total_weight_lb=30lb
+  EXIT 2 TEXT [[--set total_weight_lb=30lb: "30lb" is not a number]])
+drivesweep_cli_case(bad.set_out_of_range
+  ARGS simulate --set drivetrain_efficiency=1.2
+  EXIT 2 TEXT "--set drivetrain_efficiency=1.2: drivetrain_efficiency must be in (0, 1]")
+drivesweep_cli_case(bad.set_three_problems
+  ARGS simulate --set speed_factor=0 --set nosuch=3 --set x --csv out.csv
+  EXIT 2 ERROR_LINES 3 ABSENT out.csv
+  TEXT "--set speed_factor=0: speed_factor must be in (0, 1]"
+       [[--set nosuch=3: unknown parameter "nosuch"]]
+       "--set x: expected NAME=VALUE")
+drivesweep_cli_case(bad.set_on_template
+  ARGS simulate ${REFERENCE}/DrivetrainInputTemplate.txt --set rear_pulley_teeth=-28
+  EXIT 2 TEXT "--set rear_pulley_teeth=-28: rear_pulley_teeth must be > 0")
+drivesweep_cli_case(bad.dt_zero
+  ARGS simulate --dt 0 --csv out.csv
+  EXIT 2 ABSENT out.csv TEXT "time_step_s = 0; must be > 0 (--dt)")
+drivesweep_cli_case(bad.t_end_negative
+  ARGS simulate --t-end -1
+  EXIT 2 TEXT "total_time_s = -1; must be > 0 (--t-end)")
+drivesweep_cli_case(bad.dt_above_t_end
+  ARGS simulate --dt 10
+  EXIT 2 TEXT "time_step_s = 10; must be <= total_time_s (--dt)")
+drivesweep_cli_case(bad.unknown_method
+  ARGS simulate --method rk4
+  EXIT 2 TEXT [[--method rk4: must be "euler" or "exact"]])
+drivesweep_cli_case(bad.distance_zero
+  ARGS simulate --distance-ft 0
+  EXIT 2 TEXT "--distance-ft 0: must be > 0")
+
+# ---------------------------------------------------------------------------------------------
+# The sweep issue: broken studies, for `validate` and `run --out out` (no results written)
+# ---------------------------------------------------------------------------------------------
+drivesweep_bad_study(missing_file no_such_study.json
+  TEXT "no_such_study.json: cannot open: no such file")
+drivesweep_bad_study(malformed_json malformed.json
+  TEXT "malformed.json:4:27: invalid JSON")
+drivesweep_bad_study(unknown_key unknown_key.json
+  TEXT [[unknown_key.json: /constraints/ride_hieght: unknown key; did you mean "ride_height"?]])
+drivesweep_bad_study(range_step_zero range_step_zero.json
+  TEXT "range_step_zero.json: /parameters/front_pulley_teeth/step = 0; must be > 0")
+drivesweep_bad_study(range_step_negative range_step_negative.json
+  TEXT "range_step_negative.json: /parameters/front_wheel_diameter_in/step = -1; must be > 0")
+drivesweep_bad_study(range_from_above_to range_from_above_to.json
+  TEXT [[range_from_above_to.json: /parameters/front_pulley_teeth/from = 40; must be <= "to" (12)]])
+drivesweep_bad_study(count_zero count_zero.json
+  TEXT "count_zero.json: /parameters/front_wheel_diameter_in/count = 0; must be a whole number >= 1")
+drivesweep_bad_study(count_fractional count_fractional.json
+  TEXT "count_fractional.json: /parameters/front_wheel_diameter_in/count = 2.5; must be a whole number >= 1")
+drivesweep_bad_study(bare_interval_in_grid bare_interval.json
+  TEXT "bare_interval.json: /parameters/gearbox_reduction = 10 to 30 (continuous)"
+       [[a grid search needs discrete values: add "step" or "count"]])
+drivesweep_bad_study(empty_list empty_list.json
+  TEXT "empty_list.json: /parameters/gearbox_reduction: empty list; give at least one value")
+drivesweep_bad_study(duplicate_in_list duplicate_in_list.json
+  TEXT "duplicate_in_list.json: /parameters/gearbox_reduction/2 = 15; appears twice in the list")
+drivesweep_bad_study(same_as_unknown same_as_unknown.json
+  TEXT [[same_as_unknown.json: /parameters/rear_motor_pulley_teeth/same_as = "front_motor_puley_teeth"; not a parameter; did you mean "front_motor_pulley_teeth"?]])
+drivesweep_bad_study(same_as_itself same_as_self.json
+  TEXT [[same_as_self.json: /parameters/rear_motor_pulley_teeth/same_as = "rear_motor_pulley_teeth"; a parameter cannot be the same as itself]])
+drivesweep_bad_study(same_as_cycle same_as_cycle.json
+  TEXT [[same_as_cycle.json: /parameters/front_motor_pulley_teeth/same_as = "rear_motor_pulley_teeth"; same_as links form a cycle]])
+drivesweep_bad_study(limit_unknown_metric limit_unknown_metric.json
+  TEXT [[limit_unknown_metric.json: /constraints/limits/0/metric = "top_sped_mph"; not a metric; did you mean "top_speed_mph"?]])
+drivesweep_bad_study(objective_unknown_metric objective_unknown_metric.json
+  TEXT [[objective_unknown_metric.json: /objective/maximize = "top_speed_mp"; not a metric; did you mean "top_speed_mph"?]])
+drivesweep_bad_study(limit_min_above_max limit_min_above_max.json
+  TEXT "limit_min_above_max.json: /constraints/limits/0/min = 20; must be <= max (10)")
+drivesweep_bad_study(two_objectives two_objectives.json
+  TEXT [[two_objectives.json: /objective: give one of "minimize" or "maximize", not both]])
+drivesweep_bad_study(time_to_distance_without_distance time_to_distance_no_distance.json
+  TEXT [[time_to_distance_no_distance.json: /objective: time_to_distance_s needs "distance_ft" or "distance_m"]])
+drivesweep_bad_study(grid_above_max_designs huge_grid.json
+  TEXT "huge_grid.json: /parameters: the raw grid has 1.968e+13 designs, more than --max-designs (1e+12)")
+drivesweep_bad_study(duplicate_keys duplicate_keys.json
+  TEXT [[duplicate_keys.json: /parameters/gearbox_reduction: duplicate key "gearbox_reduction"]])
+drivesweep_bad_study(top_level_array top_level_array.json
+  TEXT "top_level_array.json: top level is an array; expected a JSON object")
+drivesweep_bad_study(empty_file empty.json
+  TEXT "empty.json: file is empty")
+drivesweep_bad_study(directory a_directory.json
+  TEXT "a_directory.json: is a directory, not a file")
+drivesweep_bad_study(null_value null_value.json
+  TEXT "null_value.json: /parameters/gearbox_reduction = null; must be a number")
+drivesweep_bad_study(number_out_of_range number_overflow.json
+  TEXT "number_overflow.json:3:38: number out of range: 1e400 does not fit in a double")
+drivesweep_bad_study(simulation_method wrong_simulation_method.json
+  TEXT [[wrong_simulation_method.json: /simulation/method = "runge-kutta"; must be "exact" or "euler"]])
+# "search": {"method": "nlopt"} is valid since the NLopt issue; its bad input is in
+# tests/search_cli_tests.cmake.
+drivesweep_bad_study(search_unknown search_unknown.json
+  TEXT [[search_unknown.json: /search/method = "annealing"; must be "grid" or "nlopt"]])
+drivesweep_bad_study(output_top_zero output_top_zero.json
+  TEXT "output_top_zero.json: /output/top = 0; must be a whole number from 1 to 1000000")
+# A grid in which some combinations have p + q = 0 (no normal loads can be computed).
+# KNOWN PRODUCT BUG (fails): the p + q > 0 rule is checked for the base design only; validate
+# accepts this study and run counts the p = q = 0 design as "unreachable", exit 0.
+drivesweep_bad_study(cog_sum_zero_in_grid cog_sum_zero_in_grid.json
+  TEXT "cog_sum_zero_in_grid.json: /parameters/cog_to_front_contact_in"
+       "cog_from_rear_contact_in + cog_to_front_contact_in must be > 0")
+
+drivesweep_cli_case(bad.max_designs_100.validate
+  ARGS validate ${GOOD}/small_sweep.json --max-designs 100
+  EXIT 2 TEXT "small_sweep.json: /parameters: the raw grid has 841 designs, more than --max-designs (100)")
+drivesweep_cli_case(bad.max_designs_100.run
+  ARGS run ${GOOD}/small_sweep.json --max-designs 100 --out out --quiet
+  EXIT 2 ABSENT out/results.json out
+  TEXT "small_sweep.json: /parameters: the raw grid has 841 designs, more than --max-designs (100)")
+drivesweep_cli_case(bad.run_without_objective
+  ARGS run ${BAD}/design_with_list.json --out out --quiet
+  EXIT 2 ABSENT out/results.json out
+  TEXT "design_with_list.json: /objective: missing; a run ranks designs by an objective")
+drivesweep_cli_case(bad.run_out_is_a_file
+  ARGS run ${STUDIES}/shear-force.json --out taken --quiet
+  EXIT 2 TOUCH taken "a file, not a folder\n" TEXT "taken: exists and is not a folder; give --out a folder")
+
+# Nothing feasible: exit 1, the constraint that rejected most is named, the results are written.
+drivesweep_cli_case(infeasible.run
+  ARGS run ${BAD}/infeasible.json --out out --quiet
+  EXIT 1 TEXT "no feasible design: limits rejected the most (4 of 4)"
+  PRESENT out/results.json out/results.csv out/report.md
+  FILE_MATCHES out/results.json [["feasible": 0,]])
+
+# Usage errors: CLI11's own messages, exit 2.
+drivesweep_cli_case(usage.no_subcommand
+  ARGS EXIT 2 NO_ERROR_FORMAT TEXT "A subcommand is required")
+# KNOWN PRODUCT BUG (fails): prints "A subcommand is required", never naming "frobnicate".
+drivesweep_cli_case(usage.unknown_subcommand
+  ARGS frobnicate EXIT 2 NO_ERROR_FORMAT TEXT "frobnicate")
+drivesweep_cli_case(usage.validate_without_file
+  ARGS validate EXIT 2 NO_ERROR_FORMAT TEXT "study is required")
+drivesweep_cli_case(usage.simulate_two_files
+  ARGS simulate ${GOOD}/design.json ${GOOD}/design.json EXIT 2 NO_ERROR_FORMAT
+  TEXT "was not expected")
+drivesweep_cli_case(usage.jobs_zero
+  ARGS run ${STUDIES}/shear-force.json --jobs 0 --out out EXIT 2 NO_ERROR_FORMAT
+  TEXT "--jobs: Value 0 not in range 1 to 1024" ABSENT out)
+# KNOWN PRODUCT BUG (fails): --max-designs nan is accepted and disables the grid-size check.
+drivesweep_cli_case(usage.max_designs_nan
+  ARGS validate ${GOOD}/small_sweep.json --max-designs nan EXIT 2 NO_ERROR_FORMAT
+  TEXT "--max-designs")
+
+# ---------------------------------------------------------------------------------------------
+# Good cases: exit 0
+# ---------------------------------------------------------------------------------------------
+drivesweep_cli_case(good.version ARGS --version EXPECT "^drivesweep [0-9]+\\.[0-9]+\\.[0-9]+\n$")
+drivesweep_cli_case(good.help
+  ARGS --help TEXT "simulate" "import" "validate" "run" "--version")
+drivesweep_cli_case(good.simulate_help
+  ARGS simulate --help TEXT "--set" "--method" "--csv" "--json" "--distance-ft")
+drivesweep_cli_case(good.simulate_default
+  ARGS simulate
+  TEXT "Design: built-in default (spec Table 5)"
+       "Method: euler (the spec calculator's explicit Euler loop), dt 0.02 s, 5 s"
+       "time_to_distance_s (16 ft)"
+  REJECT "do not roll at the same speed" "error")
+drivesweep_cli_case(good.simulate_template_csv
+  ARGS simulate ${REFERENCE}/DrivetrainInputTemplate.txt --csv out.csv
+  TEXT "Wrote out.csv"
+  FILE_MATCHES out.csv "\nTime\\(s\\),Speed\\(mph\\),Accel\\(g\\),Force\\(N\\),Torque\\(Nm\\),Status"
+               out.csv "\n0,0,1,66\\.72332"
+               out.csv "\n4\\.9999[0-9]*,15\\.5118[0-9]*,")
+drivesweep_cli_case(good.simulate_json
+  ARGS simulate --json
+  EXPECT "^{.*}\n$"
+  TEXT [["parameters": {]] [["metrics": {]] [["time_to_distance_s": ]]
+  EXPECT [["front_pulley_teeth": 20(\.0)?,]])
+drivesweep_cli_case(good.simulate_exact_8ft
+  ARGS simulate --method exact --distance-ft 8
+  TEXT "Method: exact" "time_to_distance_s (8 ft)  0.720786")
+drivesweep_cli_case(good.simulate_mismatched
+  ARGS simulate --set rear_pulley_teeth=26
+  TEXT "WARNING: the front and rear wheels do not roll at the same speed"
+       "K_sys front 0.0025065789 m/rad, rear 0.0026993927 m/rad: mismatch 7.692 %"
+       "To sync it: rear_pulley_teeth 28"
+       "with K front" "with K rear")
+drivesweep_cli_case(good.simulate_design_file
+  ARGS simulate ${GOOD}/design.json
+  TEXT "Design: " "design.json" "gearbox_reduction             15"
+       "Method: exact (closed-form solution" "dt 0.01 s, 3 s" "time_to_distance_s (8 ft)")
+drivesweep_cli_case(good.simulate_same_as_scalar
+  ARGS simulate ${GOOD}/same_as_design.json --json
+  EXPECT [["rear_motor_pulley_teeth": 28(\.0)?
+]])
+drivesweep_cli_case(good.simulate_template_odd_spacing
+  ARGS simulate ${TEMPLATES}/odd_spacing_crlf.txt --json
+  SAME_OUTPUT_AS simulate ${REFERENCE}/DrivetrainInputTemplate.txt --json)
+drivesweep_cli_case(good.import_template
+  ARGS import ${REFERENCE}/DrivetrainInputTemplate.txt -o design.json
+  TEXT "Wrote design.json"
+  FILE_MATCHES design.json [["front_pulley_teeth": 20(\.0)?,]]
+               design.json [["method": "euler"]]
+  FIXTURE_SETUP cli_imported_design)
+drivesweep_cli_case(good.simulate_imported_design
+  ARGS simulate ${DRIVESWEEP_CLI_WORK}/good.import_template/design.json --json
+  SAME_OUTPUT_AS simulate ${REFERENCE}/DrivetrainInputTemplate.txt --json
+  FIXTURE_REQUIRED cli_imported_design)
+drivesweep_cli_case(good.import_to_stdout
+  ARGS import ${REFERENCE}/DrivetrainInputTemplate.txt
+  TEXT [["name": "DrivetrainInputTemplate"]] [["time_step_s": 0.02]]
+  EXPECT [["rear_pulley_teeth": 28(\.0)?,]])
+drivesweep_cli_case(good.validate_small_sweep
+  ARGS validate ${GOOD}/small_sweep.json
+  TEXT "valid study \"small_sweep\"" "Raw grid: 841 designs" "linked")
+drivesweep_cli_case(good.max_designs_exact
+  ARGS run ${GOOD}/small_sweep.json --max-designs 841 --out out --quiet --top 2 --jobs 2
+  TEXT "Designs: 841 raw, 3 feasible"
+  FILE_MATCHES out/results.json [["rank": 2,]])
+# KNOWN PRODUCT BUG (fails): "count": 3.0 is rejected with "= 3.0; must be a whole number >= 1",
+# while tooth counts accept 20.0.
+drivesweep_cli_case(good.count_written_as_float
+  ARGS validate ${GOOD}/count_written_as_float.json
+  TEXT "Raw grid: 3 designs")
+
+file(GLOB shipped_studies ${STUDIES}/*.json)
+foreach(study IN LISTS shipped_studies)
+  get_filename_component(stem ${study} NAME_WE)
+  drivesweep_cli_case(good.validate.${stem}
+    ARGS validate ${study}
+    TEXT "valid study" "Raw grid: ")
+  drivesweep_cli_case(good.run.${stem}
+    ARGS run ${study} --out out --quiet
+    TEXT "Designs: " "Wrote out/results.csv, results.json, report.md"
+    PRESENT out/results.csv out/results.json out/report.md)
+endforeach()
+
+# Determinism: the same results whatever the number of threads.
+drivesweep_cli_case(determinism.jobs_1_2_8
+  ARGS run ${STUDIES}/shear-force-sweep.json --jobs @VARIANT@ --out out@VARIANT@ --quiet
+  VARIANTS 1 2 8
+  IDENTICAL out@VARIANT@/results.json out@VARIANT@/results.csv out@VARIANT@/report.md)

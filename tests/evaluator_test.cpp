@@ -1,0 +1,358 @@
+// Tests of the Evaluator: each design gets the verdict of the first constraint it fails, in the
+// order ride_height, wheel_speed_match, limits, unreachable (product.md, counts). Expected
+// verdicts come from the spec's formulas written out here; metric values from compute_metrics.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <string_view>
+
+#include "drivesweep/io/json_document.hpp"
+#include "drivesweep/model/design.hpp"
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/study/study.hpp"
+#include "drivesweep/study/study_loader.hpp"
+#include "drivesweep/sweep/evaluator.hpp"
+
+namespace drivesweep {
+namespace {
+
+constexpr double kMetresPerInch = 0.0254;
+constexpr double kMetresPerFoot = 0.3048;  // the definition of the foot, nearest double
+
+Study study_from(std::string_view text) {
+  return load_study(parse_json_text(text, "evaluator.json"));
+}
+
+std::string exact(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+// Spec eqs. (62)-(64): K = r / (G R), R = driven teeth / motor teeth.
+double k_front(const Design& d) {
+  return (d.front_wheel_diameter_in / 2 * kMetresPerInch) /
+         (d.gearbox_reduction * (d.front_pulley_teeth / d.front_motor_pulley_teeth));
+}
+double k_rear(const Design& d) {
+  return (d.rear_wheel_diameter_in / 2 * kMetresPerInch) /
+         (d.gearbox_reduction * (d.rear_pulley_teeth / d.rear_motor_pulley_teeth));
+}
+double mismatch_percent(const Design& d) {
+  return 100 * std::fabs(k_front(d) - k_rear(d)) / k_front(d);
+}
+
+// The shipped sweep's constraints and objective.
+constexpr std::string_view kShearForceRules = R"({
+  "name": "rules",
+  "parameters": {"current_limit_a": [40, 80]},
+  "simulation": {"method": "exact", "time_step_s": 0.02, "total_time_s": 5.0},
+  "constraints": {
+    "ride_height": {"rear_radius_minus_front_radius_in": 0.5, "tolerance_in": 0.0},
+    "wheel_speed_match": {"max_mismatch_percent": 0.5},
+    "limits": [{"metric": "traction_ratio", "min": 1.0}]
+  },
+  "objective": {"minimize": "time_to_distance_s", "distance_ft": 16}
+})";
+
+TEST(Evaluator, VerdictNamesAreTheCountsNamesOfProductMd) {
+  EXPECT_EQ(to_string(Verdict::feasible), "feasible");
+  EXPECT_EQ(to_string(Verdict::ride_height), "ride_height");
+  EXPECT_EQ(to_string(Verdict::wheel_speed_match), "wheel_speed_match");
+  EXPECT_EQ(to_string(Verdict::limits), "limits");
+  EXPECT_EQ(to_string(Verdict::unreachable), "unreachable");
+}
+
+TEST(Evaluator, Table5DesignIsFeasibleWithItsMetricsAndObjective) {
+  const Study study = study_from(kShearForceRules);
+  const Evaluator evaluator(study);
+  const Design d;  // 2.5/3.5 in wheels (0.5 in rise), 20/28 teeth (K_front = K_rear), 80 A
+  const Evaluation e = evaluator.evaluate(d);
+  EXPECT_EQ(e.verdict, Verdict::feasible);
+  const Metrics want = compute_metrics(d, SimulationSettings{}, 16 * kMetresPerFoot);
+  for (std::size_t i = 0; i < kMetricCount; ++i) {
+    if (std::isnan(want.values[i])) {
+      EXPECT_TRUE(std::isnan(e.metrics.values[i])) << to_string(static_cast<Metric>(i));
+    } else {
+      EXPECT_EQ(e.metrics.values[i], want.values[i]) << to_string(static_cast<Metric>(i));
+    }
+  }
+  EXPECT_EQ(e.objective, want[Metric::time_to_distance_s]);
+  EXPECT_TRUE(std::isfinite(e.objective));
+}
+
+TEST(Evaluator, RideHeightIsCheckedFirstEvenWhenTheWheelsAreAlsoOutOfSync) {
+  const Study study = study_from(kShearForceRules);
+  const Evaluator evaluator(study);
+  Design d;
+  d.rear_wheel_diameter_in = 3.0;  // rise 0.25 in
+  d.rear_pulley_teeth = 36;
+  ASSERT_GT(mismatch_percent(d), 0.5);
+  EXPECT_FALSE(evaluator.meets_ride_height(d));
+  EXPECT_FALSE(evaluator.meets_wheel_speed_match(d));
+  EXPECT_EQ(evaluator.evaluate(d).verdict, Verdict::ride_height);
+}
+
+TEST(Evaluator, WheelSpeedMatchIsCheckedBeforeTheLimits) {
+  const Study study = study_from(kShearForceRules);
+  const Evaluator evaluator(study);
+  Design d;
+  d.rear_pulley_teeth = 30;  // K_rear 6.7 % below K_front
+  d.current_limit_a = 10;    // and far below traction
+  ASSERT_GT(mismatch_percent(d), 0.5);
+  EXPECT_TRUE(evaluator.meets_ride_height(d));
+  EXPECT_FALSE(evaluator.meets_wheel_speed_match(d));
+  EXPECT_EQ(evaluator.evaluate(d).verdict, Verdict::wheel_speed_match);
+}
+
+TEST(Evaluator, DesignBelowTheTractionRatioLimitIsRejectedByLimitsWithItsMetrics) {
+  const Study study = study_from(kShearForceRules);
+  const Evaluator evaluator(study);
+  Design d;
+  d.current_limit_a = 20;
+  const Metrics want = compute_metrics(d, SimulationSettings{}, 16 * kMetresPerFoot);
+  ASSERT_LT(want[Metric::traction_ratio], 1.0);
+  const Evaluation e = evaluator.evaluate(d);
+  EXPECT_EQ(e.verdict, Verdict::limits);
+  EXPECT_FALSE(evaluator.meets_limits(e.metrics));
+  EXPECT_EQ(e.metrics[Metric::traction_ratio], want[Metric::traction_ratio]);
+}
+
+TEST(Evaluator, LimitsAreCheckedBeforeReachingTheDistance) {
+  const Study study = study_from(R"({
+    "name": "short-run",
+    "parameters": {"current_limit_a": [20, 80]},
+    "simulation": {"total_time_s": 0.5},
+    "constraints": {"limits": [{"metric": "traction_ratio", "min": 1.0}]},
+    "objective": {"minimize": "time_to_distance_s", "distance_ft": 16}
+  })");
+  const Evaluator evaluator(study);
+  Design weak;
+  weak.current_limit_a = 20;
+  EXPECT_EQ(evaluator.evaluate(weak).verdict, Verdict::limits);
+  // 16 ft in 0.5 s from rest would need about 4 g; mu = 1 allows about 1 g.
+  const Evaluation e = evaluator.evaluate(Design{});
+  EXPECT_EQ(e.verdict, Verdict::unreachable);
+  EXPECT_TRUE(std::isinf(e.metrics[Metric::time_to_distance_s]));
+}
+
+TEST(Evaluator, RideHeightToleranceZeroMeansEqualUpToOneNanoinch) {
+  const Study study = study_from(kShearForceRules);
+  const Evaluator evaluator(study);
+  Design d;
+  d.rear_wheel_diameter_in = 3.5 + 1e-9;  // rise off by 5e-10 in
+  EXPECT_TRUE(evaluator.meets_ride_height(d));
+  d.rear_wheel_diameter_in = 3.5 - 1e-9;
+  EXPECT_TRUE(evaluator.meets_ride_height(d));
+  d.rear_wheel_diameter_in = 3.5 + 4e-9;  // off by 2e-9 in
+  EXPECT_FALSE(evaluator.meets_ride_height(d));
+  d.rear_wheel_diameter_in = 3.5 - 4e-9;
+  EXPECT_FALSE(evaluator.meets_ride_height(d));
+}
+
+TEST(Evaluator, RideHeightToleranceBoundsTheRiseError) {
+  const Study study = study_from(R"({
+    "name": "tolerant",
+    "parameters": {"current_limit_a": [40, 80]},
+    "constraints": {"ride_height": {"rear_radius_minus_front_radius_in": 0.25,
+                                    "tolerance_in": 0.01}},
+    "objective": {"maximize": "top_speed_mph"}
+  })");
+  const Evaluator evaluator(study);
+  Design d;
+  d.front_wheel_diameter_in = 3.0;
+  for (double rear : {3.5, 3.481, 3.519}) {
+    d.rear_wheel_diameter_in = rear;  // rise 0.25, 0.2405, 0.2595
+    EXPECT_TRUE(evaluator.meets_ride_height(d)) << rear;
+  }
+  for (double rear : {3.479, 3.521, 3.0, 4.0}) {
+    d.rear_wheel_diameter_in = rear;  // rise 0.2395, 0.2605, 0, 0.5
+    EXPECT_FALSE(evaluator.meets_ride_height(d)) << rear;
+    EXPECT_EQ(evaluator.evaluate(d).verdict, Verdict::ride_height) << rear;
+  }
+}
+
+TEST(Evaluator, MismatchPercentLimitIsInclusive) {
+  Design d;
+  d.rear_pulley_teeth = 29;
+  const double mismatch = mismatch_percent(d);
+  ASSERT_GT(mismatch, 1.0);
+  const auto rules = [](double max_percent) {
+    return R"({"name": "m", "parameters": {"current_limit_a": [40, 80]},
+               "constraints": {"wheel_speed_match": {"max_mismatch_percent": )" +
+           exact(max_percent) + R"(}}, "objective": {"maximize": "top_speed_mph"}})";
+  };
+  const Study at = study_from(rules(mismatch));
+  EXPECT_TRUE(Evaluator(at).meets_wheel_speed_match(d));
+  EXPECT_EQ(Evaluator(at).evaluate(d).verdict, Verdict::feasible);
+  const Study below = study_from(rules(std::nextafter(mismatch, 0.0)));
+  EXPECT_FALSE(Evaluator(below).meets_wheel_speed_match(d));
+  EXPECT_EQ(Evaluator(below).evaluate(d).verdict, Verdict::wheel_speed_match);
+}
+
+TEST(Evaluator, KSysDifferenceCriterionComparesMetresPerRadian) {
+  Design d;
+  d.rear_pulley_teeth = 29;
+  const double diff = std::fabs(k_front(d) - k_rear(d));
+  ASSERT_GT(diff, 0.0);
+  const auto rules = [](double max_diff) {
+    return R"({"name": "k", "parameters": {"current_limit_a": [40, 80]},
+               "constraints": {"wheel_speed_match": {"max_k_sys_difference_m_per_rad": )" +
+           exact(max_diff) + R"(}}, "objective": {"maximize": "top_speed_mph"}})";
+  };
+  EXPECT_TRUE(Evaluator(study_from(rules(diff))).meets_wheel_speed_match(d));
+  EXPECT_FALSE(Evaluator(study_from(rules(std::nextafter(diff, 0.0)))).meets_wheel_speed_match(d));
+  // The calculator's 1e-4 m/rad lets this 3.4 % mismatch (8.5e-5 m/rad) through.
+  ASSERT_LT(diff, 1e-4);
+  EXPECT_TRUE(Evaluator(study_from(rules(1e-4))).meets_wheel_speed_match(d));
+  Design far = d;
+  far.rear_pulley_teeth = 24;
+  ASSERT_GT(std::fabs(k_front(far) - k_rear(far)), 1e-4);
+  EXPECT_FALSE(Evaluator(study_from(rules(1e-4))).meets_wheel_speed_match(far));
+}
+
+TEST(Evaluator, MinAndMaxLimitsAreInclusiveBounds) {
+  Design d;
+  const Metrics m = compute_metrics(d, SimulationSettings{}, std::nullopt);
+  const double stall = m[Metric::stall_torque_nm];
+  const auto rules = [](const std::string& limit) {
+    return R"({"name": "l", "parameters": {"current_limit_a": [40, 80]},
+               "constraints": {"limits": [)" +
+           limit + R"(]}, "objective": {"maximize": "top_speed_mph"}})";
+  };
+  const auto verdict = [&](const std::string& limit) {
+    return Evaluator(study_from(rules(limit))).evaluate(d).verdict;
+  };
+  const std::string metric = R"("metric": "stall_torque_nm")";
+  EXPECT_EQ(verdict("{" + metric + R"(, "min": )" + exact(stall) + "}"), Verdict::feasible);
+  EXPECT_EQ(verdict("{" + metric + R"(, "max": )" + exact(stall) + "}"), Verdict::feasible);
+  EXPECT_EQ(verdict("{" + metric + R"(, "min": )" + exact(std::nextafter(stall, 10.0)) + "}"),
+            Verdict::limits);
+  EXPECT_EQ(verdict("{" + metric + R"(, "max": )" + exact(std::nextafter(stall, 0.0)) + "}"),
+            Verdict::limits);
+  EXPECT_EQ(verdict("{" + metric + R"(, "min": 0.1, "max": 1})"), Verdict::feasible);
+  // Every limit must hold: the second one fails.
+  EXPECT_EQ(verdict("{" + metric + R"(, "min": 0.1}, {"metric": "top_speed_mph", "max": 10})"),
+            Verdict::limits);
+}
+
+TEST(Evaluator, LimitOnAMetricThatCannotBeComputedFails) {
+  const Study study = study_from(R"({
+    "name": "loads",
+    "parameters": {"cog_from_rear_contact_in": 3, "cog_to_front_contact_in": 2},
+    "constraints": {"limits": [{"metric": "front_normal_load_n", "min": 0}]},
+    "objective": {"maximize": "top_speed_mph"}
+  })");
+  const Evaluator evaluator(study);
+  Design with_cog;
+  with_cog.cog_from_rear_contact_in = 3;
+  with_cog.cog_to_front_contact_in = 2;
+  EXPECT_EQ(evaluator.evaluate(with_cog).verdict, Verdict::feasible);
+  const Design without_cog;  // the normal loads are NaN
+  EXPECT_EQ(evaluator.evaluate(without_cog).verdict, Verdict::limits);
+}
+
+TEST(Evaluator, WithoutConstraintsEveryReachingDesignIsFeasible) {
+  const Study study = study_from(R"({
+    "name": "free",
+    "parameters": {"current_limit_a": [40, 80]},
+    "objective": {"minimize": "time_to_distance_s", "distance_m": 3}
+  })");
+  const Evaluator evaluator(study);
+  Design odd;
+  odd.front_wheel_diameter_in = 4.0;
+  odd.rear_wheel_diameter_in = 1.5;
+  odd.rear_pulley_teeth = 40;
+  odd.current_limit_a = 5;
+  EXPECT_TRUE(evaluator.meets_ride_height(odd));
+  EXPECT_TRUE(evaluator.meets_wheel_speed_match(odd));
+  const Evaluation e = evaluator.evaluate(odd);
+  EXPECT_EQ(e.verdict, Verdict::feasible);
+  EXPECT_EQ(e.objective,
+            compute_metrics(odd, SimulationSettings{}, 3.0)[Metric::time_to_distance_s]);
+}
+
+// x rounded to 40 significant bits, ties to even, as evaluator.hpp documents the rank key: for
+// |x| < 2^e, |x| + 2^(e+12) has its last bit worth 2^(e-40).
+double rounded_to_40_bits(double x) {
+  int e = 0;
+  static_cast<void>(std::frexp(x, &e));
+  const double c = std::ldexp(1.0, e + 12);
+  const double r = (std::fabs(x) + c) - c;
+  return x < 0 ? -r : r;
+}
+
+TEST(Evaluator, MaximisedObjectiveIsTheMetricAndItsRankKeyIsNegated) {
+  const Study study = study_from(R"({
+    "name": "fast",
+    "parameters": {"current_limit_a": [40, 80]},
+    "objective": {"maximize": "top_speed_mph"}
+  })");
+  const Evaluator evaluator(study);
+  const Design d;
+  const Evaluation e = evaluator.evaluate(d);
+  EXPECT_EQ(e.verdict, Verdict::feasible);
+  const double top = compute_metrics(d, SimulationSettings{}, std::nullopt)[Metric::top_speed_mph];
+  EXPECT_EQ(e.objective, top);
+  EXPECT_EQ(evaluator.rank_key(top), -rounded_to_40_bits(top));
+  EXPECT_EQ(evaluator.rank_key(20.0), -20.0);
+  EXPECT_LT(evaluator.rank_key(20.0), evaluator.rank_key(10.0));  // faster ranks first
+}
+
+TEST(Evaluator, MinimisedObjectiveRankKeyIsTheValueToFortyBits) {
+  const Study study = study_from(kShearForceRules);
+  const Evaluator evaluator(study);
+  EXPECT_EQ(evaluator.rank_key(1.25), 1.25);
+  EXPECT_LT(evaluator.rank_key(1.0), evaluator.rank_key(2.0));
+  const double t = compute_metrics(Design{}, SimulationSettings{},
+                                   16 * kMetresPerFoot)[Metric::time_to_distance_s];
+  EXPECT_EQ(evaluator.rank_key(t), rounded_to_40_bits(t));
+  // 1 + 2^-39 needs 40 bits and is kept; 2^-41 more than 1 is round-off.
+  EXPECT_EQ(evaluator.rank_key(1.0 + std::ldexp(1.0, -39)), 1.0 + std::ldexp(1.0, -39));
+  EXPECT_EQ(evaluator.rank_key(1.0 + std::ldexp(1.0, -41)), 1.0);
+}
+
+TEST(Evaluator, RankKeyTiesObjectivesThatDifferOnlyByRoundOff) {
+  // Top speeds of the same K_sys reached through other parts (sweep_test's max-top-speed study).
+  const double a = 19.648341553630477;
+  const double b = 19.648341553630484;
+  ASSERT_NE(a, b);
+  const Study fast = study_from(R"({"name": "fast", "parameters": {"current_limit_a": [40, 80]},
+                                    "objective": {"maximize": "top_speed_mph"}})");
+  const Study quick = study_from(kShearForceRules);
+  for (const Study* s : {&fast, &quick}) {
+    const Evaluator evaluator(*s);
+    EXPECT_EQ(evaluator.rank_key(a), evaluator.rank_key(b));
+    // A real difference, 1e-9 relative, still orders.
+    EXPECT_NE(evaluator.rank_key(a), evaluator.rank_key(a * (1 + 1e-9)));
+  }
+  EXPECT_LT(Evaluator(quick).rank_key(a), Evaluator(quick).rank_key(a * (1 + 1e-9)));
+  EXPECT_GT(Evaluator(fast).rank_key(a), Evaluator(fast).rank_key(a * (1 + 1e-9)));
+}
+
+TEST(Evaluator, EulerMethodStudyUsesTheEulerMetrics) {
+  const Study study = study_from(R"({
+    "name": "euler",
+    "parameters": {"current_limit_a": [40, 80]},
+    "simulation": {"method": "euler", "time_step_s": 0.01, "total_time_s": 3},
+    "objective": {"minimize": "time_to_distance_s", "distance_ft": 12}
+  })");
+  const Design d;
+  SimulationSettings euler;
+  euler.method = Method::euler;
+  euler.time_step_s = 0.01;
+  euler.total_time_s = 3;
+  const double want = compute_metrics(d, euler, 12 * kMetresPerFoot)[Metric::time_to_distance_s];
+  const double exact_time =
+      compute_metrics(d, SimulationSettings{}, 12 * kMetresPerFoot)[Metric::time_to_distance_s];
+  ASSERT_NE(want, exact_time);  // else this test could not tell the methods apart
+  EXPECT_EQ(Evaluator(study).evaluate(d).objective, want);
+}
+
+}  // namespace
+}  // namespace drivesweep

@@ -1,0 +1,320 @@
+#include "drivesweep/study/study_loader.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <iomanip>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "drivesweep/io/input_error.hpp"
+#include "drivesweep/io/json_document.hpp"
+#include "drivesweep/model/parameters.hpp"
+#include "drivesweep/sweep/grid.hpp"
+
+namespace drivesweep {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::ElementsAreArray;
+using ::testing::HasSubstr;
+using ::testing::SizeIs;
+
+// The study in `text`, read as if from "s.json".
+Study study_of(std::string_view text) { return load_study(parse_json_text(text, "s.json")); }
+
+// The problems load_study reports for `text`; fails the test if it reports none.
+std::vector<std::string> problems_of(std::string_view text) {
+  try {
+    (void)study_of(text);
+  } catch (const InputError& e) {
+    return e.problems();
+  }
+  ADD_FAILURE() << "no InputError for: " << text;
+  return {};
+}
+
+// The values of `name` in a study whose parameters are `parameters` (a JSON object's body).
+std::vector<double> axis_values(std::string_view parameters, std::string_view name) {
+  const Study study = study_of("{\"parameters\": {" + std::string(parameters) + "}}");
+  const ParameterAxis* axis = study.axis(find_parameter(name));
+  if (axis == nullptr) {
+    ADD_FAILURE() << name << " is not an axis of the study";
+    return {};
+  }
+  return axis->values;
+}
+
+// --- ranges {"from", "to", "step"} ------------------------------------------------------------
+
+TEST(StudyLoaderRange, KeepsToDespiteRoundOff) {
+  const std::vector<double> wheels =
+      axis_values(R"("front_wheel_diameter_in": {"from": 1.5, "to": 4.5, "step": 0.25})",
+                  "front_wheel_diameter_in");
+  ASSERT_THAT(wheels, SizeIs(13));
+  EXPECT_EQ(wheels.front(), 1.5);
+  EXPECT_EQ(wheels.back(), 4.5);
+
+  // 0.1 + 2 * 0.1 is 0.30000000000000004: the range still ends on `to`, exactly.
+  const std::vector<double> factors =
+      axis_values(R"("speed_factor": {"from": 0.1, "to": 0.3, "step": 0.1})", "speed_factor");
+  EXPECT_THAT(factors, ElementsAre(0.1, 0.2, 0.3));
+}
+
+TEST(StudyLoaderRange, ValuesAreFromPlusIStepNotAccumulated) {
+  // Accumulating 0.1 eleven times would give 0.7999999999999999, 0.8999999999999999, ...;
+  // from + i * step gives these (the last is `to`).
+  const std::vector<double> limits =
+      axis_values(R"("current_limit_a": {"from": 0, "to": 1, "step": 0.1})", "current_limit_a");
+  const std::vector<double> expected{
+      0.0, 0.1, 0.2, 0.30000000000000004, 0.4, 0.5, 0.6000000000000001, 0.7000000000000001,
+      0.8, 0.9, 1.0};
+  EXPECT_THAT(limits, ElementsAreArray(expected));
+
+  const std::vector<double> factors =
+      axis_values(R"("speed_factor": {"from": 0.1, "to": 1, "step": 0.1})", "speed_factor");
+  const std::vector<double> expected_factors{
+      0.1, 0.2, 0.30000000000000004, 0.4, 0.5, 0.6, 0.7000000000000001, 0.8, 0.9, 1.0};
+  EXPECT_THAT(factors, ElementsAreArray(expected_factors));
+}
+
+TEST(StudyLoaderRange, StopsBeforeToWhenStepDoesNotReachIt) {
+  EXPECT_THAT(
+      axis_values(R"("gearbox_reduction": {"from": 1, "to": 2, "step": 0.3})", "gearbox_reduction"),
+      ElementsAre(1.0, 1.3, 1.6, 1.9));
+}
+
+TEST(StudyLoaderRange, ToothCountsAreWholeNumbers) {
+  const std::vector<double> teeth = axis_values(
+      R"("front_pulley_teeth": {"from": 12, "to": 40, "step": 1})", "front_pulley_teeth");
+  ASSERT_THAT(teeth, SizeIs(29));
+  for (std::size_t i = 0; i < teeth.size(); ++i) EXPECT_EQ(teeth[i], 12.0 + static_cast<double>(i));
+}
+
+TEST(StudyLoaderRange, SingleValueWhenFromEqualsTo) {
+  EXPECT_THAT(
+      axis_values(R"("gearbox_reduction": {"from": 19, "to": 19, "step": 1})", "gearbox_reduction"),
+      ElementsAre(19.0));
+}
+
+// --- linspace {"from", "to", "count"} ---------------------------------------------------------
+
+TEST(StudyLoaderLinspace, EndpointsAreExact) {
+  // from + (to - from) * 3 / 3 would be 0.4099999999999999: the last value is `to` itself.
+  const std::vector<double> factors =
+      axis_values(R"("speed_factor": {"from": 0.1, "to": 0.41, "count": 4})", "speed_factor");
+  ASSERT_THAT(factors, SizeIs(4));
+  EXPECT_EQ(factors.front(), 0.1);
+  EXPECT_EQ(factors.back(), 0.41);
+
+  EXPECT_THAT(axis_values(R"("front_wheel_diameter_in": {"from": 1.5, "to": 4.5, "count": 7})",
+                          "front_wheel_diameter_in"),
+              ElementsAre(1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5));
+}
+
+TEST(StudyLoaderLinspace, CountOneIsFrom) {
+  EXPECT_THAT(axis_values(R"("gearbox_reduction": {"from": 10, "to": 20, "count": 1})",
+                          "gearbox_reduction"),
+              ElementsAre(10.0));
+}
+
+// --- lists, scalars, bare intervals -----------------------------------------------------------
+
+TEST(StudyLoaderAxis, ListKeepsTheStudysOrder) {
+  EXPECT_THAT(axis_values(R"("gearbox_reduction": [19, 12, 15.5])", "gearbox_reduction"),
+              ElementsAre(19.0, 12.0, 15.5));
+}
+
+TEST(StudyLoaderAxis, ScalarSetsTheBaseDesign) {
+  const Study study = study_of(R"({"parameters": {"gearbox_reduction": 15}})");
+  EXPECT_EQ(study.base.gearbox_reduction, 15.0);
+  ASSERT_THAT(study.axes, SizeIs(1));
+  EXPECT_FALSE(study.axes[0].varies());
+}
+
+TEST(StudyLoaderAxis, BareIntervalIsContinuous) {
+  const Study study = study_of(R"({"parameters": {"gearbox_reduction": {"from": 10, "to": 30}}})");
+  const ParameterAxis* axis = study.axis(find_parameter("gearbox_reduction"));
+  ASSERT_NE(axis, nullptr);
+  EXPECT_TRUE(axis->continuous);
+  EXPECT_EQ(axis->from, 10.0);
+  EXPECT_EQ(axis->to, 30.0);
+}
+
+// --- same_as ----------------------------------------------------------------------------------
+
+TEST(StudyLoaderSameAs, ChainsResolveToTheSource) {
+  // front_pulley_teeth -> rear_motor_pulley_teeth -> front_motor_pulley_teeth = [28, 30]
+  const Study study = study_of(R"({"parameters": {
+      "front_pulley_teeth": {"same_as": "rear_motor_pulley_teeth"},
+      "rear_motor_pulley_teeth": {"same_as": "front_motor_pulley_teeth"},
+      "front_motor_pulley_teeth": [28, 30]}})");
+  const Grid grid(study);
+  ASSERT_EQ(grid.size(), std::uint64_t{2});
+  for (std::uint64_t i = 0; i < grid.size(); ++i) {
+    const Design d = grid.design_at(i);
+    const double expected = i == 0 ? 28.0 : 30.0;
+    EXPECT_EQ(d.front_motor_pulley_teeth, expected) << "grid index " << i;
+    EXPECT_EQ(d.rear_motor_pulley_teeth, expected) << "grid index " << i;
+    EXPECT_EQ(d.front_pulley_teeth, expected) << "grid index " << i;
+  }
+}
+
+TEST(StudyLoaderSameAs, LinkToAnOmittedParameterTakesItsDefault) {
+  const Study study =
+      study_of(R"({"parameters": {"rear_pulley_teeth": {"same_as": "front_pulley_teeth"}}})");
+  const Design d = Grid(study).design_at(0);
+  EXPECT_EQ(d.rear_pulley_teeth, 20.0);
+  EXPECT_EQ(d.front_pulley_teeth, 20.0);
+}
+
+TEST(StudyLoaderSameAs, CycleIsAnError) {
+  const auto problems = problems_of(R"({"parameters": {
+      "front_motor_pulley_teeth": {"same_as": "rear_motor_pulley_teeth"},
+      "rear_motor_pulley_teeth": {"same_as": "front_motor_pulley_teeth"}}})");
+  ASSERT_THAT(problems, ::testing::Not(::testing::IsEmpty()));
+  EXPECT_THAT(problems[0], HasSubstr("s.json: /parameters/"));
+  EXPECT_THAT(problems[0], HasSubstr("same_as links form a cycle"));
+}
+
+// --- defaults ---------------------------------------------------------------------------------
+
+TEST(StudyLoaderDefaults, OmittedParametersTakeSpecTable5) {
+  const Study study = study_of(R"({"parameters": {}})");
+  const Design& d = study.base;
+  EXPECT_EQ(d.total_weight_lb, 30.0);
+  EXPECT_EQ(d.friction_coefficient, 1.0);
+  EXPECT_EQ(d.motor_kv_rpm_per_volt, 1400.0);
+  EXPECT_EQ(d.battery_voltage_v, 22.2);
+  EXPECT_EQ(d.current_limit_a, 80.0);
+  EXPECT_EQ(d.speed_factor, 0.85);
+  EXPECT_EQ(d.drivetrain_efficiency, 0.80);
+  EXPECT_EQ(d.gearbox_reduction, 19.0);
+  EXPECT_EQ(d.front_wheel_diameter_in, 2.5);
+  EXPECT_EQ(d.front_pulley_teeth, 20.0);
+  EXPECT_EQ(d.front_motor_pulley_teeth, 30.0);
+  EXPECT_EQ(d.rear_wheel_diameter_in, 3.5);
+  EXPECT_EQ(d.rear_pulley_teeth, 28.0);
+  EXPECT_EQ(d.rear_motor_pulley_teeth, 30.0);
+  EXPECT_EQ(d.front_pulley_inertia_kg_m2, 0.0);
+  EXPECT_EQ(d.rear_pulley_inertia_kg_m2, 0.0);
+  EXPECT_EQ(d.rotor_inertia_kg_m2, 0.0);
+  EXPECT_FALSE(d.has_cog());
+  EXPECT_TRUE(study.axes.empty());
+  EXPECT_EQ(study.simulation.time_step_s, 0.02);
+  EXPECT_EQ(study.simulation.total_time_s, 5.0);
+  EXPECT_EQ(study.name, "s");  // the file name without its extension
+}
+
+TEST(StudyLoaderDefaults, EmptyStudyIsOneDesign) {
+  const Study study = study_of("{}");
+  EXPECT_EQ(Grid(study).size(), std::uint64_t{1});
+  EXPECT_FALSE(study.objective.has_value());
+}
+
+// --- objective and distance -------------------------------------------------------------------
+
+TEST(StudyLoaderObjective, DistanceFtConvertsWith0_3048Exactly) {
+  // 1 ft = 0.3048 m exactly; 12 * 0.0254 in floating point is 0.30479999999999996.
+  for (const double feet : {16.0, 8.0, 2.5}) {
+    const Study study = study_of(R"({"objective": {"minimize": "time_to_distance_s",
+                                                   "distance_ft": )" +
+                                 std::to_string(feet) + "}}");
+    ASSERT_TRUE(study.distance_m.has_value());
+    EXPECT_EQ(*study.distance_m, feet * 0.3048) << std::setprecision(17) << feet << " ft gives "
+                                                << *study.distance_m << " m, not " << feet * 0.3048;
+  }
+}
+
+TEST(StudyLoaderObjective, DistanceMIsTakenAsGiven) {
+  const Study study =
+      study_of(R"({"objective": {"maximize": "top_speed_mph", "distance_m": 4.8768}})");
+  ASSERT_TRUE(study.objective.has_value());
+  EXPECT_TRUE(study.objective->maximize);
+  EXPECT_EQ(study.objective->metric, Metric::top_speed_mph);
+  ASSERT_TRUE(study.distance_m.has_value());
+  EXPECT_EQ(*study.distance_m, 4.8768);
+}
+
+// --- problems ---------------------------------------------------------------------------------
+
+TEST(StudyLoaderProblems, AllReportedAtOnce) {
+  const auto problems = problems_of(R"({
+    "parameters": {
+      "total_weight_lb": 0,
+      "front_pulley_teeth": {"from": 12, "to": 40, "step": 0},
+      "ride_hieght": 1
+    }
+  })");
+  ASSERT_THAT(problems, SizeIs(3));
+  // Problems name the file and the JSON pointer, the value and the rule.
+  EXPECT_THAT(problems, ::testing::Contains(
+                            HasSubstr("s.json: /parameters/total_weight_lb = 0; must be > 0")));
+  EXPECT_THAT(problems, ::testing::Contains(HasSubstr(
+                            "s.json: /parameters/front_pulley_teeth/step = 0; must be > 0")));
+  EXPECT_THAT(problems,
+              ::testing::Contains(HasSubstr("s.json: /parameters/ride_hieght: unknown parameter")));
+}
+
+TEST(StudyLoaderProblems, ProblemsAcrossSectionsAreAllReported) {
+  const auto problems = problems_of(R"({
+    "parameters": {"speed_factor": 1.2},
+    "simulation": {"method": "rk4"},
+    "objective": {"minimize": "top_sped_mph"},
+    "output": {"top": 0}
+  })");
+  ASSERT_THAT(problems, SizeIs(4));
+  EXPECT_THAT(problems, ::testing::Contains(HasSubstr("/parameters/speed_factor = 1.2")));
+  EXPECT_THAT(problems, ::testing::Contains(HasSubstr("/simulation/method = \"rk4\"")));
+  EXPECT_THAT(problems, ::testing::Contains(HasSubstr("did you mean \"top_speed_mph\"?")));
+  EXPECT_THAT(problems, ::testing::Contains(HasSubstr("/output/top = 0")));
+}
+
+TEST(StudyLoaderProblems, UnknownKeyHasAHint) {
+  const auto problems = problems_of(R"({"constraints": {"ride_hieght": {}}})");
+  ASSERT_THAT(problems, SizeIs(1));
+  EXPECT_EQ(problems[0],
+            "s.json: /constraints/ride_hieght: unknown key; did you mean \"ride_height\"?");
+}
+
+TEST(StudyLoaderProblems, ToothCountMustBeWhole) {
+  const auto problems = problems_of(R"({"parameters": {"rear_pulley_teeth": [28, 28.5]}})");
+  ASSERT_THAT(problems, SizeIs(1));
+  EXPECT_THAT(problems[0], HasSubstr("/parameters/rear_pulley_teeth/1 = 28.5"));
+  EXPECT_THAT(problems[0], HasSubstr("whole number of teeth"));
+}
+
+TEST(StudyLoaderProblems, LoadStudyFileNamesTheFile) {
+  const std::filesystem::path file =
+      std::filesystem::path(DRIVESWEEP_TEST_DATA_DIR) / "bad" / "range_step_zero.json";
+  try {
+    (void)load_study_file(file);
+    ADD_FAILURE() << "no InputError for " << file;
+  } catch (const InputError& e) {
+    ASSERT_THAT(e.problems(), SizeIs(1));
+    EXPECT_EQ(e.problems()[0],
+              file.string() + ": /parameters/front_pulley_teeth/step = 0; must be > 0");
+  }
+}
+
+// --- the shipped studies ----------------------------------------------------------------------
+
+TEST(StudyLoaderShipped, ShearForceSweepGrid) {
+  const Study study =
+      load_study_file(std::filesystem::path(DRIVESWEEP_STUDIES_DIR) / "shear-force-sweep.json");
+  EXPECT_EQ(study.name, "shear-force-sweep");
+  // 29 x 29 driven pulleys, 13 x 13 wheels, 7 current limits.
+  EXPECT_EQ(Grid(study).size(), std::uint64_t{29 * 29 * 13 * 13 * 7});
+  EXPECT_EQ(raw_grid_size(study), 994903.0);
+  ASSERT_TRUE(study.distance_m.has_value());
+  ASSERT_TRUE(study.objective.has_value());
+  EXPECT_EQ(study.objective->metric, Metric::time_to_distance_s);
+  EXPECT_FALSE(study.objective->maximize);
+  EXPECT_EQ(study.top, std::size_t{20});
+}
+
+}  // namespace
+}  // namespace drivesweep
