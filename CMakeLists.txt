@@ -22,7 +22,9 @@ endif()
 # Warnings for the project's own code only; not exported to users of the library.
 add_library(drivesweep_warnings INTERFACE)
 target_compile_options(drivesweep_warnings INTERFACE
-  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion)
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+  # GCC 12 at -O2 flags `"literal" + std::string` with a false -Wrestrict (GCC bug 105329).
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 file(GLOB_RECURSE DRIVESWEEP_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/model/*.cpp
@@ -37,6 +39,8 @@ target_include_directories(drivesweep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(drivesweep_core PUBLIC cxx_std_20)
 target_compile_definitions(drivesweep_core PUBLIC DRIVESWEEP_VERSION="${PROJECT_VERSION}")
+# Where `drivesweep run` finds scripts/plot.py when no installed copy is beside it.
+target_compile_definitions(drivesweep_core PRIVATE DRIVESWEEP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(drivesweep_core
   PUBLIC nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE ${DRIVESWEEP_NLOPT_TARGET} drivesweep_warnings)

@@ -2,11 +2,16 @@
 
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/number_format.hpp"
+#include "drivesweep/search/search_checks.hpp"
 #include "drivesweep/sweep/grid.hpp"
 
 namespace drivesweep::cli {
 
 void check_grid_study(const Study& study, double max_designs) {
+  if (study.search == SearchMethod::nlopt) {
+    check_search_study(study, max_designs);  // continuous axes are what an optimiser needs
+    return;
+  }
   Diagnostics diag;
   if (!study.objective) {
     diag.add(study.path + ": /objective: missing; a run ranks designs by an objective, e.g. " +

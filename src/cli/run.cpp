@@ -13,9 +13,12 @@
 #include "cli/grid_checks.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/progress_bar.hpp"
+#include "cli/run_search.hpp"
 #include "drivesweep/report/atomic_file.hpp"
 #include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/report/results_files.hpp"
+#include "drivesweep/report/review_files.hpp"
+#include "drivesweep/report/review_observer.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
@@ -30,6 +33,8 @@ struct RunOptions {
   std::optional<std::string> out;
   std::optional<std::size_t> top;
   bool quiet = false;
+  bool no_prune = false;  // --no-prune: the plain enumeration, for checking the pruned one
+  bool plots = false;     // --plots: as "report": {"plots": true}
   double max_designs = kDefaultMaxDesigns;
 };
 
@@ -53,23 +58,28 @@ int run_run(const RunOptions& o) {
   Study study = load_study_file(o.study);
   check_grid_study(study, o.max_designs);
   if (o.top) study.top = *o.top;
+  if (o.plots) study.report.plots = true;
   const std::filesystem::path dir =
       o.out ? std::filesystem::path(*o.out) : std::filesystem::path(study.name);
   prepare_output_folder(dir);
+  if (study.search == SearchMethod::nlopt) return run_nlopt_search(study, dir);
 
   SweepOptions options;
   options.jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   options.top = study.top;
+  options.prune = !o.no_prune;
   options.stop = &install_interrupt_flag();
   ProgressBar bar(static_cast<std::uint64_t>(raw_grid_size(study)),
                   !o.quiet && ::isatty(STDERR_FILENO));
   options.progress = [&bar](std::uint64_t done) { bar.update(done); };
+  options.make_observer = review_observer_factory(study);  // Pareto archive, heat-map data
   const SweepResult result = run_sweep(study, options);
   bar.finish();
 
   write_file_atomically(dir / "results.csv", results_csv(study, result));
   write_file_atomically(dir / "results.json", results_json(study, result));
-  write_file_atomically(dir / "report.md", report_markdown(study, result));
+  const PlotOutcome plots = write_review_files(study, result, dir);  // pareto.csv, PNGs
+  write_file_atomically(dir / "report.md", report_markdown(study, result, plots));
 
   std::cout << study.name << ": " << describe_objective(study) << "\n";
   print_counts(result);
@@ -77,6 +87,8 @@ int run_run(const RunOptions& o) {
     std::cout << "\n" << ranked_table(study, result, study.top).to_console();
   }
   std::cout << "\nWrote " << (dir / "results.csv").string() << ", results.json, report.md\n";
+  std::cout << describe_review_files(study, plots) << std::flush;
+  std::cerr << plot_warning(plots);
   if (result.interrupted) {
     std::cerr << "interrupted: " << result.counts.evaluated() << " of " << result.counts.total
               << " designs evaluated; the results cover those\n";
@@ -103,7 +115,13 @@ void setup_run(CLI::App& app, int& exit_code) {
   sub->add_option("--top", opts->top, "How many ranked designs to keep and show")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
   sub->add_flag("--quiet,-q", opts->quiet, "No progress bar");
-  sub->add_option("--max-designs", opts->max_designs, "Largest raw grid accepted (1e12)");
+  sub->add_flag("--no-prune", opts->no_prune,
+                "Evaluate every raw design instead of skipping those the geometric constraints "
+                "reject (same results, far slower; for checking)");
+  sub->add_flag("--plots", opts->plots,
+                "Also draw PNG plots next to report.md (needs python3-matplotlib)");
+  sub->add_option("--max-designs", opts->max_designs, "Largest raw grid accepted (1e12)")
+      ->check(kFinitePositive);
   sub->callback([opts, &exit_code] { exit_code = run_run(*opts); });
 }
 

@@ -7,6 +7,7 @@
 #include "cli/grid_checks.hpp"
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/report/text_table.hpp"
+#include "drivesweep/search/search_report.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
@@ -26,7 +27,9 @@ int run_validate(const ValidateOptions& o) {
   TextTable axes{{"parameter", "values", "count"}, {}};
   for (const ParameterAxis& a : study.axes) {
     axes.rows.push_back({std::string(a.parameter->name), a.written,
-                         a.same_as ? std::string("linked") : std::to_string(a.values.size())});
+                         a.same_as      ? std::string("linked")
+                         : a.continuous ? std::string("continuous")
+                                        : std::to_string(a.values.size())});
   }
   if (axes.rows.empty()) {
     std::cout << "Parameters: none set; every one takes the spec's Table 5 value.\n";
@@ -43,6 +46,9 @@ int run_validate(const ValidateOptions& o) {
   std::cout << "\n";
   for (const std::string& c : constraints) std::cout << "  " << c << "\n";
   std::cout << "Output: the best " << study.top << " designs\n";
+  if (study.search == SearchMethod::nlopt) {
+    std::cout << "Search: " << describe_search_settings(study.search_options) << "\n";
+  }
   return kExitOk;
 }
 
@@ -52,7 +58,8 @@ void setup_validate(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<ValidateOptions>();
   CLI::App* sub = app.add_subcommand("validate", "Check a study file and show how it is read");
   sub->add_option("study", opts->study, "Study JSON")->required();
-  sub->add_option("--max-designs", opts->max_designs, "Largest raw grid accepted (1e12)");
+  sub->add_option("--max-designs", opts->max_designs, "Largest raw grid accepted (1e12)")
+      ->check(kFinitePositive);
   sub->callback([opts, &exit_code] { exit_code = run_validate(*opts); });
 }
 

@@ -4,6 +4,7 @@
 #include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/results_files.hpp"
+#include "drivesweep/report/review_markdown.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/sweep/grid.hpp"
 
@@ -31,7 +32,9 @@ void write_parameters(std::ostringstream& out, const Study& study) {
     if (is_varying(p)) {
       const bool linked = axis->same_as != nullptr;
       swept.rows.push_back({std::string(p->name), axis->written,
-                            linked ? std::string("linked") : std::to_string(axis->values.size())});
+                            linked            ? std::string("linked")
+                            : axis->continuous ? std::string("continuous")
+                                               : std::to_string(axis->values.size())});
       continue;
     }
     std::string note = axis == nullptr ? "spec default (Table 5)" : "set by the study";
@@ -65,7 +68,8 @@ void write_counts(std::ostringstream& out, const SweepResult& result) {
 
 }  // namespace
 
-std::string report_markdown(const Study& study, const SweepResult& result) {
+std::string report_markdown(const Study& study, const SweepResult& result,
+                            const PlotOutcome& plots) {
   std::ostringstream out;
   out << "# " << study.name << "\n\n";
   if (!study.description.empty()) out << study.description << "\n\n";
@@ -80,6 +84,7 @@ std::string report_markdown(const Study& study, const SweepResult& result) {
   for (const std::string& c : constraints) out << "- " << c << "\n";
   out << "\n";
   write_parameters(out, study);
+  out << assumptions_markdown(study);
   write_counts(out, result);
   out << "## Ranked designs\n\n";
   if (result.candidates.empty()) {
@@ -89,6 +94,7 @@ std::string report_markdown(const Study& study, const SweepResult& result) {
         << "parameter and metric of each is in results.csv and results.json.\n\n"
         << ranked_table(study, result, result.candidates.size()).to_markdown();
   }
+  out << review_markdown(study, result, plots);  // Pareto, sensitivity, plots: when asked for
   return out.str();
 }
 

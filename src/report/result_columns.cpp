@@ -26,11 +26,11 @@ std::vector<Metric> result_metrics(const Study& study) {
 std::vector<const ParameterInfo*> varying_parameters(const Study& study) {
   std::vector<const ParameterInfo*> out;
   for (const ParameterAxis& a : study.axes) {
-    bool varies = a.varies();
+    bool varies = a.varies() || a.continuous;  // a continuous interval: an NLopt search's
     if (a.same_as != nullptr) {
       const ParameterAxis* src = study.axis(a.same_as);
       while (src != nullptr && src->same_as != nullptr) src = study.axis(src->same_as);
-      varies = src != nullptr && src->varies();
+      varies = src != nullptr && (src->varies() || src->continuous);
     }
     if (varies) out.push_back(a.parameter);
   }

@@ -5,6 +5,7 @@
 #include "drivesweep/report/json_values.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/results_files.hpp"
+#include "drivesweep/report/review_json.hpp"
 
 namespace drivesweep {
 namespace {
@@ -46,6 +47,7 @@ std::string results_json(const Study& study, const SweepResult& result) {
                           {"metrics", metrics_json(c.metrics, metrics)}});
   }
   j["candidates"] = std::move(candidates);
+  add_review_json(study, result, j);  // "pareto" and "sensitivity", when the study asks
   return j.dump(2) + "\n";
 }
 

@@ -1,5 +1,6 @@
 #include "drivesweep/study/study_loader.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -14,6 +15,8 @@
 #include "drivesweep/io/suggest.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/model/validation.hpp"
+#include "search/search_section.hpp"
+#include "study/report_section.hpp"
 
 namespace drivesweep {
 namespace {
@@ -37,7 +40,7 @@ class StudyReader {
     const json& root = doc_.root;
     check_keys(root, "",
                {"name", "description", "parameters", "simulation", "constraints", "objective",
-                "search", "output"});
+                "search", "output", "report"});
     if (const json* v = member(root, "name")) read_string(*v, "/name", study_.name);
     if (const json* v = member(root, "description")) {
       read_string(*v, "/description", study_.description);
@@ -51,6 +54,9 @@ class StudyReader {
     resolve_links();
     check_base_design();
     check_metric_needs();
+    if (const json* v = member(root, "report")) {
+      read_report_section(*v, doc_.path, cog_given_, study_, diag_);
+    }
     diag_.throw_if_any();
     return std::move(study_);
   }
@@ -282,7 +288,8 @@ class StudyReader {
 
   std::optional<ParameterAxis> linspace(const ParameterInfo& info, const json& count_json,
                                         const std::string& pointer, ParameterAxis axis) {
-    if (!count_json.is_number_integer() || count_json.get<double>() < 1) {
+    if (!count_json.is_number() || count_json.get<double>() < 1 ||
+        count_json.get<double>() != std::floor(count_json.get<double>())) {
       value_error(pointer + "/count", count_json, "must be a whole number >= 1");
       return std::nullopt;
     }
@@ -354,11 +361,20 @@ class StudyReader {
   }
 
   void check_base_design() {
-    // Scalars were checked where they were read; the combination p + q is checked here.
-    const Design& d = study_.base;
-    if (d.has_cog() && !(d.cog_from_rear_contact_in + d.cog_to_front_contact_in > 0.0)) {
+    // Scalars were checked where they were read. Every design needs p + q > 0: the smallest p
+    // and the smallest q decide it for the whole grid.
+    auto smallest = [&](const char* name) {
+      const ParameterAxis* a = study_.axis(find_parameter(name));
+      if (a == nullptr || a->values.empty()) return -1.0;
+      return *std::min_element(a->values.begin(), a->values.end());
+    };
+    const double p_min = smallest("cog_from_rear_contact_in");
+    const double q_min = smallest("cog_to_front_contact_in");
+    if (p_min >= 0.0 && q_min >= 0.0 && !(p_min + q_min > 0.0)) {
       error("/parameters/cog_to_front_contact_in",
-            "; cog_from_rear_contact_in + cog_to_front_contact_in must be > 0");
+            " = " + format_value(q_min) + "; cog_from_rear_contact_in + cog_to_front_contact_in " +
+                "must be > 0 for every design (with cog_from_rear_contact_in = " +
+                format_value(p_min) + ")");
     }
     const bool has_p = study_.axis(find_parameter("cog_from_rear_contact_in")) != nullptr;
     const bool has_q = study_.axis(find_parameter("cog_to_front_contact_in")) != nullptr;
@@ -524,24 +540,26 @@ class StudyReader {
   }
 
   void read_search(const json& v) {
+    const json* m = member(v, "method");
+    if (m != nullptr && m->is_string() && m->get<std::string>() == "nlopt") {
+      study_.search = SearchMethod::nlopt;
+      read_nlopt_search_section(v, doc_.path, diag_, study_.search_options);
+      return;
+    }
     check_keys(v, "/search", {"method"});
-    if (const json* m = member(v, "method")) {
-      if (!m->is_string() || m->get<std::string>() != "grid") {
-        value_error("/search/method", *m,
-                    m->is_string() && m->get<std::string>() == "nlopt"
-                        ? "the NLopt search is not available in this version; use \"grid\""
-                        : "must be \"grid\"");
-      }
+    if (m != nullptr && (!m->is_string() || m->get<std::string>() != "grid")) {
+      value_error("/search/method", *m, "must be \"grid\" or \"nlopt\"");
     }
   }
 
   void read_output(const json& v) {
     check_keys(v, "/output", {"top"});
     if (const json* t = member(v, "top")) {
-      if (!t->is_number_integer() || t->get<double>() < 1 || t->get<double>() > 1e6) {
+      if (!t->is_number() || t->get<double>() < 1 || t->get<double>() > 1e6 ||
+          t->get<double>() != std::floor(t->get<double>())) {
         value_error("/output/top", *t, "must be a whole number from 1 to 1000000");
       } else {
-        study_.top = t->get<std::size_t>();
+        study_.top = static_cast<std::size_t>(t->get<double>());
       }
     }
   }

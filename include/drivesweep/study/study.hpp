@@ -12,6 +12,8 @@
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
+#include "drivesweep/search/search_options.hpp"
+#include "drivesweep/study/report_options.hpp"
 
 namespace drivesweep {
 
@@ -57,7 +59,7 @@ struct Objective {
   bool maximize = false;
 };
 
-enum class SearchMethod { grid };
+enum class SearchMethod { grid, nlopt };
 
 struct Study {
   std::string path;  // as given, for messages and reports
@@ -72,7 +74,9 @@ struct Study {
   std::optional<Objective> objective;
   std::optional<double> distance_m;  // for time_to_distance_s
   SearchMethod search = SearchMethod::grid;
+  SearchOptions search_options;  // the NLopt settings when search is nlopt
   std::size_t top = 20;
+  ReportOptions report;  // the "report" block: Pareto front, sensitivity, plots
 
   [[nodiscard]] const ParameterAxis* axis(const ParameterInfo* p) const noexcept;
 };

@@ -1,0 +1,29 @@
+#pragma once
+// What the design-review output adds to a run's ranked table (issue 6), computed from the run:
+// the Pareto front, the sensitivity table and the heat map, each present when the study asks
+// for it ("report" block, or --plots for the heat map).
+
+#include <optional>
+#include <vector>
+
+#include "drivesweep/report/feasible_sample.hpp"
+#include "drivesweep/report/objective_maps.hpp"
+#include "drivesweep/report/pareto_front.hpp"
+#include "drivesweep/report/sensitivity.hpp"
+#include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/sweep.hpp"
+
+namespace drivesweep {
+
+struct DesignReview {
+  std::optional<ParetoFront> pareto;            // Pareto metrics listed and the sweep streamed
+  std::optional<SensitivityTable> sensitivity;  // the study lists sensitivity ranges
+  std::optional<HeatMap> heat_map;              // plots asked for and two swept parameters
+  std::vector<FeasibleSample::Entry> sample;    // plots and a Pareto front asked for
+};
+
+// Deterministic: the same for any number of threads. Precondition: the run's observer (if
+// any) was made by review_observer_factory(study).
+[[nodiscard]] DesignReview make_design_review(const Study& study, const SweepResult& result);
+
+}  // namespace drivesweep

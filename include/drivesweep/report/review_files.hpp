@@ -1,0 +1,31 @@
+#pragma once
+// The files the design-review output adds to a run's folder, each written atomically:
+// pareto.csv (the columns of results.csv) when the study lists Pareto metrics, and when plots
+// are asked for, plot-data.json and the PNGs scripts/plot.py draws from it. A missing plotting
+// tool does not fail the run: the outcome says what happened, for report.md and the console.
+
+#include <filesystem>
+#include <string>
+
+#include "drivesweep/report/plot_outcome.hpp"
+#include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/sweep.hpp"
+
+namespace drivesweep {
+
+inline constexpr const char* kParetoCsvFile = "pareto.csv";
+
+// The Pareto front as results.csv writes candidates: rank (the row's place in the Pareto
+// table), every parameter and every metric of each group's representative.
+[[nodiscard]] std::string pareto_csv(const Study& study, const SweepResult& result);
+
+// Throws OutputError when a file cannot be written; never for the plotting tool.
+[[nodiscard]] PlotOutcome write_review_files(const Study& study, const SweepResult& result,
+                                             const std::filesystem::path& dir);
+
+// The console lines for the files written ("" when the study asks for none).
+[[nodiscard]] std::string describe_review_files(const Study& study, const PlotOutcome& plots);
+// One "warning: ..." line when plots were asked for and the tool failed or is missing, else "".
+[[nodiscard]] std::string plot_warning(const PlotOutcome& plots);
+
+}  // namespace drivesweep

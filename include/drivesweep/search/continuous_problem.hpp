@@ -1,0 +1,162 @@
+#pragma once
+// One continuous problem for NLopt, built from a study: the variables, the constraints NLopt
+// gets as g(x) <= 0 and the ones eliminated analytically, the objective, and the bookkeeping
+// style.md item 7 asks for (the best feasible point, judged by the grid's own Evaluator rules,
+// and the closest infeasible one with the constraint that binds there).
+//
+// Eliminations (spec Section 4):
+// - ride_height with tolerance 0 fixes one wheel from the other: d_b = d_f + 2 * offset (the
+//   rear wheel when it varies, else the front); the other wheel's interval shrinks so that both
+//   stay in range.
+// - in the relaxation, the wheel-speed match fixes the rear driven pulley from eq. (23),
+//   T_bp = T_bm r_bw / (G K_front) (wheel_sync.hpp), clamped to its range; the match stays a
+//   constraint, active only where the clamp bites. Only when no rear pulley inertia is given,
+//   as the metrics then do not depend on T_bp (eq. 44).
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "drivesweep/model/design.hpp"
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/search/nlopt_runner.hpp"
+#include "drivesweep/search/search_space.hpp"
+#include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/evaluator.hpp"
+
+namespace drivesweep {
+
+// A constraint NLopt gets as g(x) <= 0, scaled to be of order one.
+struct ProblemConstraint {
+  Verdict verdict = Verdict::limits;  // ride_height, wheel_speed_match or limits
+  std::size_t limit = 0;              // for limits: the index in study.constraints.limits
+  bool is_max = false;                // for limits: the limit's "max" (else its "min")
+  std::string description;            // "traction_ratio >= 1"
+};
+
+// A parameter removed analytically, and the rule that gives its value.
+struct Elimination {
+  const ParameterInfo* parameter = nullptr;
+  Verdict by = Verdict::ride_height;
+  std::string rule;  // "rear_wheel_diameter_in = front_wheel_diameter_in + 1"
+};
+
+struct ProblemVariable {
+  std::size_t axis = 0;  // index in SearchSpace::axes()
+  double lo = 0, hi = 0;
+};
+
+// A design the search judged: its metrics and objective value.
+struct SearchPoint {
+  Design design;
+  Metrics metrics;
+  double objective = 0;
+};
+
+// What keeps a problem from having any feasible design, seen at the closest point judged.
+struct Binding {
+  Verdict verdict = Verdict::limits;
+  std::string description;  // the constraint: "top_speed_mph >= 1000"
+  std::string detail;       // why, when decided without evaluations
+  double reached = 0;       // the closest point's value of the constrained quantity
+  bool has_point = false;   // false: decided before any evaluation (an empty interval)
+  Design closest;
+  Metrics metrics;  // the closest point's (when has_point)
+};
+
+struct StartPoint {
+  std::string label;  // "best buildable design 1", "seeded 2", "centre"
+  std::vector<double> x;
+};
+
+struct RunRecord {
+  std::string start;
+  NloptSummary summary;
+  std::optional<double> best_objective;  // the best feasible objective after this run
+};
+
+class ContinuousProblem {
+ public:
+  enum class Mode {
+    relaxation,   // every axis varies, discrete ones over [lo, hi]: a bound on any part choice
+    combination,  // discrete axes fixed to the values in `fixed`; continuous axes vary
+  };
+  // `fixed`: the design the non-variables are read from (links applied).
+  ContinuousProblem(const Study& study, const SearchSpace& space, Mode mode, const Design& fixed);
+  ContinuousProblem(const ContinuousProblem&) = delete;
+  ContinuousProblem& operator=(const ContinuousProblem&) = delete;
+
+  [[nodiscard]] std::size_t dimension() const noexcept { return variables_.size(); }
+  [[nodiscard]] const std::vector<ProblemVariable>& variables() const noexcept {
+    return variables_;
+  }
+  [[nodiscard]] const std::vector<ProblemConstraint>& constraints() const noexcept {
+    return constraints_;
+  }
+  [[nodiscard]] const std::vector<Elimination>& eliminations() const noexcept {
+    return eliminations_;
+  }
+  // Set when no point can be feasible whatever NLopt does (decided without evaluations).
+  [[nodiscard]] const std::optional<Binding>& infeasible() const noexcept { return infeasible_; }
+
+  // The design at x: the fixed values, x, the links, then the eliminated parameters.
+  [[nodiscard]] Design design_at(std::span<const double> x) const;
+  // d's values of the variables, clamped to their intervals.
+  [[nodiscard]] std::vector<double> coordinates_of(const Design& d) const;
+  [[nodiscard]] std::vector<double> centre() const;
+
+  // Runs NLopt once per start (seed + i for start i), sharing the bookkeeping; stops early when
+  // settings.stop is set. With no variables it judges the one design instead.
+  std::vector<RunRecord> solve(const NloptSettings& settings,
+                               const std::vector<StartPoint>& starts);
+
+  [[nodiscard]] const std::optional<SearchPoint>& best() const noexcept { return best_; }
+  // The constraint that binds when best() is empty.
+  [[nodiscard]] std::optional<Binding> binding() const;
+  [[nodiscard]] std::uint64_t model_evaluations() const noexcept { return evaluations_; }
+
+ private:
+  struct Judged {
+    std::vector<double> x;
+    double f = 0;
+    std::vector<double> g;
+  };
+  enum class Role { fixed, variable, eliminated };
+
+  void eliminate_ride_height();
+  void eliminate_rear_pulley();
+  void add_constraints();
+  bool depends_on_variables(std::span<const ParameterInfo* const> inputs) const;
+  [[nodiscard]] std::vector<double> constraint_values(const Design& d, const Metrics& m) const;
+  const Judged& judge(std::span<const double> x);
+  void track(const Design& d, const Metrics& m, double objective, const std::vector<double>& g);
+
+  const Study& study_;
+  const SearchSpace& space_;
+  Evaluator evaluator_;
+  Design fixed_;
+  std::vector<Role> roles_;
+  std::vector<double> lo_, hi_;  // per axis
+  std::vector<ProblemVariable> variables_;
+  std::vector<ProblemConstraint> constraints_;
+  std::vector<Elimination> eliminations_;
+  std::optional<Binding> infeasible_;
+  // Ride height: the wheel computed from the other, d_dep = d_other + shift_in.
+  const ParameterInfo* rh_dependent_ = nullptr;
+  const ParameterInfo* rh_other_ = nullptr;
+  double rh_shift_in_ = 0;
+  bool rear_pulley_from_sync_ = false;
+  NloptProblem nlopt_;
+  Judged last_;
+  bool has_last_ = false;
+  std::optional<SearchPoint> best_;
+  double best_key_ = 0;
+  std::optional<Binding> closest_;
+  double closest_violation_ = 0;
+  std::uint64_t evaluations_ = 0;
+};
+
+}  // namespace drivesweep

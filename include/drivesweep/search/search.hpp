@@ -1,0 +1,83 @@
+#pragma once
+// `"search": {"method": "nlopt"}`: the best design under a study's constraints without its
+// grid. Two answers, both re-checked with the grid's Evaluator:
+// - the relaxed continuous optimum: every varying parameter continuous over its range (tooth
+//   counts too), so that no part choice can do better (as far as the multistart finds the
+//   relaxation's global optimum);
+// - the best buildable design (the first candidate), found exactly by search_buildable: for
+//   discrete-only studies the very design a grid run ranks first, at a fraction of the model
+//   evaluations; with continuous axes, the best over the discrete combinations, NLopt
+//   optimising the continuous axes of each.
+// Runs are deterministic: the same study and seed give the same result, byte for byte.
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "drivesweep/search/continuous_problem.hpp"
+#include "drivesweep/search/search_options.hpp"
+#include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/sweep.hpp"
+
+namespace drivesweep {
+
+enum class SearchStrategy {
+  discrete,    // every varying parameter discrete: exact buildable search + relaxation bound
+  mixed,       // both: NLopt on the continuous axes of each discrete combination
+  continuous,  // every varying parameter continuous: the relaxation is the problem
+};
+[[nodiscard]] std::string_view to_string(SearchStrategy s) noexcept;
+
+struct SearchVariable {
+  const ParameterInfo* parameter = nullptr;
+  bool continuous = false;  // false: a discrete axis relaxed to its range
+  double lo = 0, hi = 0;
+  std::size_t count = 0;  // discrete: how many buildable values
+};
+
+struct OptimizerReport {
+  SearchOptions options;
+  SearchStrategy strategy = SearchStrategy::discrete;
+  std::vector<SearchVariable> variables;  // of the relaxation
+  std::vector<Elimination> eliminations;  // in the relaxation
+  std::vector<Elimination> lookups;       // in the buildable search
+  std::vector<std::string> constraints;   // NLopt's, in the relaxation
+  std::vector<RunRecord> relaxation_runs;
+  std::size_t best_run = 0;  // the run that found the relaxed optimum
+  std::uint64_t relaxation_evaluations = 0;
+  std::uint64_t buildable_evaluations = 0;
+  std::uint64_t recheck_evaluations = 0;  // the final Evaluator re-checks
+  std::uint64_t designs_judged = 0;       // buildable designs (or combinations) judged
+  std::uint64_t designs_checked = 0;      // geometric checks, no model
+  std::uint64_t combination_runs = 0;
+  std::array<std::uint64_t, 11> combination_terminations{};
+  std::optional<SearchPoint> relaxed_optimum;  // re-checked feasible
+  std::optional<Binding> binding;              // when no buildable design is feasible
+  double raw_grid_size = 0;                    // of the discrete axes
+  std::uint64_t raw_grid = 0;                  // the same, exactly
+
+  [[nodiscard]] std::uint64_t model_evaluations() const noexcept {
+    return relaxation_evaluations + buildable_evaluations + recheck_evaluations;
+  }
+  // Of the relaxation run that found the optimum (or of the first run); none without a run.
+  [[nodiscard]] std::optional<Termination> termination() const noexcept;
+};
+
+struct SearchResult {
+  SweepResult sweep;  // counts and candidates as a grid run gives them; candidates[0] is the best
+                      // buildable design
+  OptimizerReport optimizer;
+};
+
+struct SearchRunOptions {
+  std::size_t top = 20;
+  const std::atomic<bool>* stop = nullptr;  // Ctrl-C: NLopt is force-stopped, results kept
+};
+
+// Precondition: check_search_study(study) passed.
+[[nodiscard]] SearchResult run_search(const Study& study, const SearchRunOptions& options);
+
+}  // namespace drivesweep

@@ -1,0 +1,15 @@
+#pragma once
+// `drivesweep run` for a study with "search": {"method": "nlopt"}: the NLopt search, its three
+// result files and the console summary.
+
+#include <filesystem>
+
+#include "drivesweep/study/study.hpp"
+
+namespace drivesweep::cli {
+
+// Returns the exit code: 0, 1 (nothing feasible: names the constraint that binds) or 130
+// (interrupted: what was found is written, marked "interrupted"). Throws OutputError.
+int run_nlopt_search(const Study& study, const std::filesystem::path& dir);
+
+}  // namespace drivesweep::cli

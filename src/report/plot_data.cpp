@@ -1,0 +1,342 @@
+#include "drivesweep/report/plot_data.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "drivesweep/io/number_format.hpp"
+#include "drivesweep/model/drive_constants.hpp"
+#include "drivesweep/model/trajectory.hpp"
+#include "drivesweep/model/units.hpp"
+#include "drivesweep/report/pareto_archive.hpp"
+#include "drivesweep/report/plot_labels.hpp"
+#include "drivesweep/report/result_columns.hpp"
+
+namespace drivesweep {
+namespace {
+
+using ordered_json = nlohmann::ordered_json;
+
+// Points per exact trajectory (the Euler method keeps the study's own time step).
+constexpr double kExactSamples = 300;
+
+// Plot data needs no more than 6 significant digits; null where unknown or unreached.
+ordered_json number(double x) {
+  if (!std::isfinite(x)) return ordered_json();
+  return std::stod(format_significant(x, 6));
+}
+
+// --- speed and distance against time -------------------------------------------------------
+
+// Designs with equal motion constants (to the ranking's round-off) move identically.
+std::array<double, 5> motion_key(const Design& d) {
+  const MotionConstants c = motion_constants(d, derive_constants(d), Axle::front);
+  return {tie_rounded(c.k_sys_m_per_rad), tie_rounded(c.stall_torque_nm),
+          tie_rounded(c.no_load_speed_rad_s), tie_rounded(c.traction_limit_torque_nm),
+          tie_rounded(c.inertia_eq_kg_m2)};
+}
+
+struct MotionGroup {
+  std::vector<std::size_t> ranks;
+  const Candidate* first = nullptr;
+};
+
+std::vector<MotionGroup> motion_groups(const std::vector<Candidate>& candidates) {
+  std::vector<MotionGroup> groups;
+  std::vector<std::array<double, 5>> keys;
+  for (const Candidate& c : candidates) {
+    const auto key = motion_key(c.design);
+    const auto it = std::find(keys.begin(), keys.end(), key);
+    if (it != keys.end()) {
+      groups[static_cast<std::size_t>(it - keys.begin())].ranks.push_back(c.rank);
+    } else if (groups.size() < kMaxPlottedMotions) {
+      keys.push_back(key);
+      groups.push_back(MotionGroup{{c.rank}, &c});
+    }
+  }
+  return groups;
+}
+
+// "#1-#3", "#1, #4", "#2".
+std::string rank_list(const std::vector<std::size_t>& ranks) {
+  std::string s;
+  for (std::size_t i = 0; i < ranks.size();) {
+    std::size_t j = i;
+    while (j + 1 < ranks.size() && ranks[j + 1] == ranks[j] + 1) ++j;
+    if (!s.empty()) s += ", ";
+    s += "#" + std::to_string(ranks[i]);
+    if (j > i) s += (j == i + 1 ? ", #" : "-#") + std::to_string(ranks[j]);
+    i = j + 1;
+  }
+  return s;
+}
+
+std::string motion_label(const Study& study, const MotionGroup& g) {
+  const Metrics& m = g.first->metrics;
+  std::string s = rank_list(g.ranks) + ": ";
+  if (study.distance_m && std::isfinite(m[Metric::time_to_distance_s])) {
+    s += format_significant(m[Metric::time_to_distance_s], 5) + " s to " +
+         format_significant(*study.distance_m / units::kMetresPerFoot, 4) + " ft, ";
+  }
+  return s + "top " + format_significant(m[Metric::top_speed_mph], 3) + " mph";
+}
+
+// The slowest plotted time to the study's distance; 0 when there is no distance or a plotted
+// design does not reach it.
+double slowest_time_s(const Study& study, const std::vector<MotionGroup>& groups) {
+  double slowest = 0;
+  for (const MotionGroup& g : groups) {
+    const double t = g.first->metrics[Metric::time_to_distance_s];
+    if (!study.distance_m || !std::isfinite(t)) return 0;
+    slowest = std::max(slowest, t);
+  }
+  return slowest;
+}
+
+// The speed plot runs to twice the slowest time to the distance, rounded up to half a second
+// (the curves are near top speed by then); the distance plot to 1.3 times it, rounded up to a
+// tenth, so that the differences where the lines cross the distance stay visible. The whole
+// simulated time when there is no distance to scale by.
+double speed_window_s(const Study& study, double slowest_s) {
+  if (slowest_s <= 0) return study.simulation.total_time_s;
+  return std::min(study.simulation.total_time_s, std::ceil(4.0 * slowest_s) / 2.0);
+}
+double distance_window_s(const Study& study, double slowest_s) {
+  if (slowest_s <= 0) return study.simulation.total_time_s;
+  return std::min(study.simulation.total_time_s, std::ceil(13.0 * slowest_s) / 10.0);
+}
+
+struct Trajectory {
+  ordered_json t = ordered_json::array();
+  ordered_json speed_mph = ordered_json::array();
+  ordered_json distance_ft = ordered_json::array();
+};
+
+Trajectory trajectory(const Study& study, const Design& d, double t_end_s) {
+  SimulationSettings s = study.simulation;
+  s.total_time_s = t_end_s;
+  if (s.method == Method::exact) s.time_step_s = t_end_s / kExactSamples;
+  Trajectory out;
+  const MotionConstants c = motion_constants(d, derive_constants(d), Axle::front);
+  for_each_row(c, s, [&](const EulerRow& row) {
+    out.t.push_back(number(row.time_s));
+    out.speed_mph.push_back(number(units::mph_from_m_per_s(row.speed_m_per_s)));
+    out.distance_ft.push_back(number(row.distance_m / units::kMetresPerFoot));
+  });
+  return out;
+}
+
+void add_motion_plots(const Study& study, const SweepResult& result, PlotPlan& plan) {
+  if (result.candidates.empty()) {
+    plan.skipped.push_back("Speed and distance against time: no feasible design.");
+    return;
+  }
+  const std::vector<MotionGroup> groups = motion_groups(result.candidates);
+  const double slowest = slowest_time_s(study, groups);
+  ordered_json speed = ordered_json::array(), distance = ordered_json::array();
+  for (const MotionGroup& g : groups) {
+    const std::string label = motion_label(study, g);
+    const bool chosen = g.first->rank == 1;
+    const Trajectory fast = trajectory(study, g.first->design, speed_window_s(study, slowest));
+    speed.push_back(
+        {{"label", label}, {"highlight", chosen}, {"x", fast.t}, {"y", fast.speed_mph}});
+    const Trajectory near = trajectory(study, g.first->design, distance_window_s(study, slowest));
+    ordered_json d{{"label", label}, {"highlight", chosen}, {"x", near.t}, {"y", near.distance_ft}};
+    if (slowest > 0) {  // where the line reaches the objective's distance
+      d["mark"] = {{"x", number(g.first->metrics[Metric::time_to_distance_s])},
+                   {"y", number(*study.distance_m / units::kMetresPerFoot)}};
+    }
+    distance.push_back(std::move(d));
+  }
+  const std::string which = "the best " + std::to_string(groups.size()) + " motions of the " +
+                            std::to_string(result.candidates.size()) + " ranked designs";
+  ordered_json sp{{"kind", "lines"},
+                  {"file", kSpeedPlotFile},
+                  {"title", "Speed against time: " + which},
+                  {"x_label", "time (s)"},
+                  {"y_label", "speed (mph)"},
+                  {"series", std::move(speed)}};
+  ordered_json di{{"kind", "lines"},
+                  {"file", kDistancePlotFile},
+                  {"title", "Distance against time: " + which},
+                  {"x_label", "time (s)"},
+                  {"y_label", "distance (ft)"},
+                  {"series", std::move(distance)}};
+  if (study.distance_m) {
+    const double ft = *study.distance_m / units::kMetresPerFoot;
+    di["hline"] = {{"y", ft}, {"label", format_significant(ft, 4) + " ft (the objective)"}};
+  }
+  plan.data["plots"].push_back(std::move(sp));
+  plan.data["plots"].push_back(std::move(di));
+  const std::string how = " Each line is one motion of " + which +
+                          " (designs that move identically share a line, labelled with their "
+                          "ranks); the rank-1 design is drawn thickest. Computed with the "
+                          "study's method (" +
+                          std::string(to_string(study.simulation.method)) + ").";
+  plan.images.push_back(
+      {kSpeedPlotFile, "Speed against time", "Speed of the top designs from rest." + how});
+  plan.images.push_back({kDistancePlotFile, "Distance against time",
+                         "Distance covered from rest, up to a little past the slowest line's "
+                         "time to the objective's distance (the dashed line); the dots mark "
+                         "where each line reaches it." +
+                             how});
+}
+
+// --- the Pareto scatter ----------------------------------------------------------------------
+
+// Whether Pareto metric `i` takes more than one value over the front and the sample.
+bool varies(const ParetoFront& f, const std::vector<FeasibleSample::Entry>& sample, std::size_t i) {
+  const Metric m = f.metrics[i].metric;
+  const double first = tie_rounded(f.groups.front().metrics[m]);
+  for (const ParetoGroup& g : f.groups) {
+    if (tie_rounded(g.metrics[m]) != first) return true;
+  }
+  for (const FeasibleSample::Entry& e : sample) {
+    if (tie_rounded(e.metrics[m]) != first) return true;
+  }
+  return false;
+}
+
+std::string direction(const ParetoMetric& m) {
+  return m.maximize ? "higher is better" : "lower is better";
+}
+
+ordered_json series(const std::vector<const Metrics*>& points, Metric mx, Metric my) {
+  ordered_json x = ordered_json::array(), y = ordered_json::array();
+  for (const Metrics* m : points) {
+    x.push_back(number((*m)[mx]));
+    y.push_back(number((*m)[my]));
+  }
+  return {{"x", std::move(x)}, {"y", std::move(y)}};
+}
+
+void add_pareto_plot(const Study& study, const SweepResult& result, const DesignReview& review,
+                     PlotPlan& plan) {
+  const ParetoFront& f = *review.pareto;
+  std::vector<std::size_t> axes, constant;
+  for (std::size_t i = 0; i < f.metrics.size(); ++i) {
+    (axes.size() < 2 && varies(f, review.sample, i) ? axes : constant).push_back(i);
+  }
+  if (axes.size() < 2) {
+    plan.skipped.push_back(
+        "Pareto scatter: fewer than two Pareto metrics vary over the feasible designs.");
+    return;
+  }
+  const Metric mx = f.metrics[axes[0]].metric, my = f.metrics[axes[1]].metric;
+  std::vector<const Metrics*> front, sample;
+  for (const ParetoGroup& g : f.groups) front.push_back(&g.metrics);
+  for (const FeasibleSample::Entry& e : review.sample) sample.push_back(&e.metrics);
+  const std::string sampled = sample.size() < result.counts.feasible
+                                  ? "a sample of " + std::to_string(sample.size()) + " of the " +
+                                        std::to_string(result.counts.feasible) + " feasible designs"
+                                  : "all " + std::to_string(sample.size()) + " feasible designs";
+  ordered_json sets = ordered_json::array();
+  ordered_json s = series(sample, mx, my);
+  s["label"] = sampled;
+  s["style"] = "feasible";
+  sets.push_back(std::move(s));
+  ordered_json fr = series(front, mx, my);
+  fr["label"] = "Pareto front, " + std::to_string(f.groups.size()) +
+                (f.groups.size() == 1 ? " group" : " groups");
+  fr["style"] = "front";
+  sets.push_back(std::move(fr));
+  ordered_json points = ordered_json::array();
+  auto point = [&](const Metrics& m, const std::string& label, const char* style) {
+    points.push_back(
+        {{"x", number(m[mx])}, {"y", number(m[my])}, {"label", label}, {"style", style}});
+  };
+  if (!result.candidates.empty())
+    point(result.candidates.front().metrics, "#1, the chosen design", "chosen");
+  point(f.groups[f.knee].metrics, "knee point", "knee");
+  plan.data["plots"].push_back(
+      {{"kind", "scatter"},
+       {"file", kParetoPlotFile},
+       {"title",
+        "Pareto front on " + axis_label(mx, study, false) + " and " + axis_label(my, study, false)},
+       {"x_label", axis_label(mx, study) + ", " + direction(f.metrics[axes[0]])},
+       {"y_label", axis_label(my, study) + ", " + direction(f.metrics[axes[1]])},
+       {"sets", std::move(sets)},
+       {"points", std::move(points)}});
+  std::string caption =
+      "The Pareto front (designs with identical metrics are one point) "
+      "among " +
+      sampled + " (grey), on " + std::string(to_string(mx)) + " and " + std::string(to_string(my)) +
+      ", the first two Pareto metrics that vary; star: the rank-1 design; "
+      "diamond: the knee point.";
+  for (std::size_t i : constant) {
+    const Metric m = f.metrics[i].metric;
+    caption += varies(f, review.sample, i)
+                   ? " The front is over " + std::string(to_string(m)) +
+                         " too, so some front points may look dominated here."
+                   : " " + std::string(to_string(m)) + " is left out: it is " +
+                         with_unit(m, study, table_cell(m, f.groups.front().metrics[m])) +
+                         " for every feasible design plotted.";
+  }
+  plan.images.push_back({kParetoPlotFile, "Pareto front", caption});
+}
+
+// --- the heat map ----------------------------------------------------------------------------
+
+void add_heat_map(const Study& study, const SweepResult& result, const HeatMap& h, PlotPlan& plan) {
+  const std::size_t nx = h.x_values.size();
+  ordered_json z = ordered_json::array();
+  for (std::size_t iy = 0; iy < h.y_values.size(); ++iy) {
+    ordered_json row = ordered_json::array();
+    for (std::size_t ix = 0; ix < nx; ++ix) row.push_back(number(h.best[iy * nx + ix]));
+    z.push_back(std::move(row));
+  }
+  const Objective& o = *study.objective;
+  ordered_json plot{{"kind", "heatmap"},
+                    {"file", kHeatMapPlotFile},
+                    {"title", "Best " + axis_label(o.metric, study, false) + " by " +
+                                  axis_label(*h.x, false) + " and " + axis_label(*h.y, false)},
+                    {"x_label", axis_label(*h.x)},
+                    {"y_label", axis_label(*h.y)},
+                    {"z_label", "best " + axis_label(o.metric, study) + ", " +
+                                    (o.maximize ? "higher is better" : "lower is better")},
+                    {"better", o.maximize ? "higher" : "lower"},
+                    {"x", h.x_values},
+                    {"y", h.y_values},
+                    {"z", std::move(z)}};
+  if (!result.candidates.empty()) {
+    const Design& d = result.candidates.front().design;
+    plot["mark"] = {{"x", d.*h.x->member}, {"y", d.*h.y->member}, {"label", "#1"}};
+  }
+  plan.data["plots"].push_back(std::move(plot));
+  plan.images.push_back(
+      {kHeatMapPlotFile, "Heat map of the objective",
+       "Each cell is the best " + std::string(to_string(o.metric)) +
+           " of the feasible designs with that " + std::string(h.x->name) + " and " +
+           std::string(h.y->name) +
+           " (any values of the other parameters); grey cells "
+           "have no feasible design; the star is the rank-1 design. The axes are " +
+           h.why + ": " + std::string(h.x->name) + " moves the best objective by " +
+           with_unit(o.metric, study, format_significant(h.x_spread, 4)) + ", " +
+           std::string(h.y->name) + " by " +
+           with_unit(o.metric, study, format_significant(h.y_spread, 4)) + "."});
+}
+
+}  // namespace
+
+PlotPlan plan_plots(const Study& study, const SweepResult& result, const DesignReview& review) {
+  PlotPlan plan;
+  plan.data["study"] = study.name;
+  plan.data["plots"] = ordered_json::array();
+  add_motion_plots(study, result, plan);
+  if (!review.pareto) {
+    plan.skipped.push_back("Pareto scatter: the study lists no Pareto metrics (report.pareto).");
+  } else if (review.pareto->groups.empty()) {
+    plan.skipped.push_back("Pareto scatter: no feasible design.");
+  } else {
+    add_pareto_plot(study, result, review, plan);
+  }
+  if (review.heat_map && study.objective) {
+    add_heat_map(study, result, *review.heat_map, plan);
+  } else {
+    plan.skipped.push_back(
+        "Heat map: it needs two swept parameters with a feasible design between them.");
+  }
+  return plan;
+}
+
+}  // namespace drivesweep

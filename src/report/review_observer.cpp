@@ -1,0 +1,37 @@
+#include "drivesweep/report/review_observer.hpp"
+
+namespace drivesweep {
+
+ReviewObserver::ReviewObserver(const Study& study, std::size_t pareto_cap)
+    : evaluator_(study),
+      objective_(study.objective ? study.objective->metric : Metric::time_to_distance_s) {
+  if (!study.report.pareto.empty()) pareto_.emplace(study.report.pareto, pareto_cap);
+  if (study.report.plots) maps_.emplace(study);
+  if (study.report.plots && pareto_) sample_.emplace();
+}
+
+void ReviewObserver::observe(std::uint64_t grid_index, const Design& d, const Metrics& m) {
+  if (pareto_) pareto_->observe(grid_index, d, m);
+  if (maps_) maps_->observe(grid_index, d, m[objective_], evaluator_.rank_key(m[objective_]));
+  if (sample_) sample_->observe(grid_index, m);
+}
+
+void ReviewObserver::merge(FeasibleObserver& other) {
+  auto& o = dynamic_cast<ReviewObserver&>(other);
+  if (pareto_ && o.pareto_) pareto_->merge(*o.pareto_);
+  if (maps_ && o.maps_) maps_->merge(*o.maps_);
+  if (sample_ && o.sample_) sample_->merge(*o.sample_);
+}
+
+std::function<std::unique_ptr<FeasibleObserver>()> review_observer_factory(const Study& study) {
+  if (study.report.pareto.empty() && !study.report.plots) return {};
+  return [&study]() -> std::unique_ptr<FeasibleObserver> {
+    return std::make_unique<ReviewObserver>(study);
+  };
+}
+
+const ReviewObserver* review_observer(const SweepResult& result) noexcept {
+  return dynamic_cast<const ReviewObserver*>(result.observer.get());
+}
+
+}  // namespace drivesweep

@@ -1,0 +1,77 @@
+#include "drivesweep/report/sensitivity.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <tuple>
+
+namespace drivesweep {
+namespace {
+
+// The design evaluated with one parameter changed: metrics always, the verdict as the sweep
+// would judge it.
+SensitivityCase evaluate_changed(const Study& study, const Evaluator& evaluator, Design d,
+                                 const ParameterInfo* p, double value) {
+  d.*p->member = value;
+  SensitivityCase c;
+  c.parameter = p;
+  c.value = value;
+  c.metrics = compute_metrics(d, study.simulation, study.distance_m);
+  c.verdict = evaluator.evaluate(d).verdict;
+  c.objective = c.metrics[study.objective->metric];
+  return c;
+}
+
+// Ranks column `k` of the table among its rows (see sensitivity.hpp).
+void rank_column(std::vector<SensitivityRow>& rows, std::size_t k, const Evaluator& evaluator) {
+  std::vector<std::size_t> order(rows.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  auto sort_key = [&](std::size_t r) {
+    const SensitivityCase& c = rows[r].cases[k];
+    return std::tuple(c.verdict != Verdict::feasible, evaluator.rank_key(c.objective),
+                      rows[r].rank);
+  };
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return sort_key(a) < sort_key(b); });
+  for (std::size_t i = 0; i < order.size(); ++i) rows[order[i]].cases[k].rank = i + 1;
+}
+
+void find_worst(SensitivityRow& row, const Evaluator& evaluator) {
+  row.worst_objective = row.objective;
+  row.worst_objective_case = row.cases.size();
+  row.worst_rank = row.rank;
+  double worst_key = evaluator.rank_key(row.objective);
+  for (std::size_t k = 0; k < row.cases.size(); ++k) {
+    const SensitivityCase& c = row.cases[k];
+    const double key = evaluator.rank_key(c.objective);
+    if (key > worst_key) {
+      worst_key = key;
+      row.worst_objective = c.objective;
+      row.worst_objective_case = k;
+    }
+    row.worst_rank = std::max(row.worst_rank, c.rank);
+  }
+}
+
+}  // namespace
+
+SensitivityTable compute_sensitivity(const Study& study, const std::vector<Candidate>& candidates) {
+  SensitivityTable t;
+  t.ranges = study.report.sensitivity;
+  const Evaluator evaluator(study);
+  for (const Candidate& cand : candidates) {
+    SensitivityRow row;
+    row.rank = cand.rank;
+    row.grid_index = cand.grid_index;
+    row.objective = cand.metrics[study.objective->metric];
+    for (const SensitivityRange& r : t.ranges) {
+      row.cases.push_back(evaluate_changed(study, evaluator, cand.design, r.parameter, r.low));
+      row.cases.push_back(evaluate_changed(study, evaluator, cand.design, r.parameter, r.high));
+    }
+    t.rows.push_back(std::move(row));
+  }
+  for (std::size_t k = 0; k < 2 * t.ranges.size(); ++k) rank_column(t.rows, k, evaluator);
+  for (SensitivityRow& row : t.rows) find_worst(row, evaluator);
+  return t;
+}
+
+}  // namespace drivesweep

@@ -1,0 +1,411 @@
+#include "drivesweep/search/buildable_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "drivesweep/io/number_format.hpp"
+#include "drivesweep/model/drive_constants.hpp"
+#include "drivesweep/model/units.hpp"
+#include "drivesweep/sweep/evaluator.hpp"
+#include "search/top_designs.hpp"
+
+namespace drivesweep {
+namespace {
+
+const ParameterInfo* param(const char* name) { return find_parameter(name); }
+
+// Widens a lookup window so that round-off in its bounds never drops a value the exact check
+// (the Evaluator) would accept.
+constexpr double kWindowSlack = 1e-9;
+
+std::size_t first_failing_limit(const Study& study, const Metrics& m) {
+  const auto& limits = study.constraints.limits;
+  for (std::size_t i = 0; i < limits.size(); ++i) {
+    const double x = m[limits[i].metric];
+    if (std::isnan(x) || (limits[i].min && !(x >= *limits[i].min)) ||
+        (limits[i].max && !(x <= *limits[i].max))) {
+      return i;
+    }
+  }
+  return limits.size();
+}
+
+class Enumerator {
+ public:
+  Enumerator(const Study& study, const SearchSpace& space, const BuildableOptions& options)
+      : study_(study), space_(space), options_(options), evaluator_(study), top_(options.top) {
+    result_.first_failing_limit.assign(study.constraints.limits.size(), 0);
+    result_.counts.total = space.discrete_count();
+    plan_ride_height();
+    plan_wheel_speed();
+    for (std::size_t i = 0; i < space.axes().size(); ++i) {
+      const bool looked_up = i == rh_dep_ || i == belt_pulley_ || i == belt_motor_;
+      if (!space.axes()[i].continuous && !looked_up) free_.push_back(i);
+    }
+  }
+
+  double combinations() const {
+    double n = 1;
+    for (std::size_t i : free_) n *= static_cast<double>(space_.axes()[i].values.size());
+    return n;
+  }
+
+  BuildableResult run() {
+    std::vector<std::size_t> digits(free_.size(), 0);
+    Design d;
+    for (std::uint64_t combo = 0;; ++combo) {
+      if ((combo & 255u) == 0 && stopped()) break;
+      d = space_.base();
+      std::uint64_t index = 0;
+      for (std::size_t k = 0; k < free_.size(); ++k) {
+        const SpaceAxis& a = space_.axes()[free_[k]];
+        d.*a.parameter->member = a.values[digits[k]];
+        index += digits[k] * a.stride;
+      }
+      space_.apply_links(d);
+      ride_height_stage(d, index);
+      if (result_.interrupted || !advance(digits)) break;
+    }
+    for (const TopDesigns::Entry& e : top_.sorted()) {
+      result_.candidates.push_back({result_.candidates.size() + 1, e.index, e.design, e.metrics});
+    }
+    return std::move(result_);
+  }
+
+ private:
+  static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
+  bool stopped() {
+    if (options_.stop != nullptr && options_.stop->load(std::memory_order_relaxed)) {
+      result_.interrupted = true;
+    }
+    return result_.interrupted;
+  }
+
+  // The odometer over the free axes, last axis fastest; false after the last combination.
+  bool advance(std::vector<std::size_t>& digits) const {
+    for (std::size_t k = free_.size(); k-- > 0;) {
+      if (++digits[k] < space_.axes()[free_[k]].values.size()) return true;
+      digits[k] = 0;
+    }
+    return false;
+  }
+
+  bool any_continuous(std::span<const ParameterInfo* const> inputs) const {
+    for (const ParameterInfo* p : inputs) {
+      const auto i = space_.axis_of(p);
+      if (i && space_.axes()[*i].continuous) return true;
+    }
+    return false;
+  }
+
+  std::vector<std::pair<double, std::size_t>> sorted_values(std::size_t axis) const {
+    std::vector<std::pair<double, std::size_t>> out;
+    const auto& values = space_.axes()[axis].values;
+    for (std::size_t i = 0; i < values.size(); ++i) out.emplace_back(values[i], i);
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  void plan_ride_height() {
+    const auto& rh = study_.constraints.ride_height;
+    if (!rh) return;
+    const ParameterInfo* front = param("front_wheel_diameter_in");
+    const ParameterInfo* rear = param("rear_wheel_diameter_in");
+    const ParameterInfo* wheels[] = {front, rear};
+    rh_checkable_ = !any_continuous(wheels);
+    if (!rh_checkable_ || space_.root(front) == space_.root(rear)) return;
+    const double two_offset = 2.0 * rh->rear_radius_minus_front_radius_in;
+    if (const auto i = space_.axis_of(rear)) {
+      rh_dep_ = *i;
+      rh_other_ = front;
+      rh_shift_in_ = two_offset;
+    } else if (const auto j = space_.axis_of(front)) {
+      rh_dep_ = *j;
+      rh_other_ = rear;
+      rh_shift_in_ = -two_offset;
+    } else {
+      return;
+    }
+    const double tol = rh->tolerance_in > 0 ? rh->tolerance_in : kRideHeightRoundOffIn;
+    rh_half_width_in_ = 2.0 * tol;
+    rh_sorted_ = sorted_values(rh_dep_);
+    const ParameterInfo* dep = space_.axes()[rh_dep_].parameter;
+    result_.lookups.push_back(
+        {dep, Verdict::ride_height,
+         std::string(dep->name) + ": only the values within " + format_value(rh_half_width_in_) +
+             " in of " + std::string(rh_other_->name) + (rh_shift_in_ >= 0 ? " + " : " - ") +
+             format_value(std::fabs(rh_shift_in_)) + " are built"});
+  }
+
+  // The rear belt: the rear driven pulley and the rear motor pulley, where each has values of
+  // its own that no other input of eq. (23) takes. Its combinations are listed once, sorted by
+  // their share of K_rear = r_bw T_bm / (G T_bp).
+  void plan_wheel_speed() {
+    if (!study_.constraints.wheel_speed_match) return;
+    const ParameterInfo* inputs[] = {
+        param("gearbox_reduction"),        param("front_wheel_diameter_in"),
+        param("rear_wheel_diameter_in"),   param("front_pulley_teeth"),
+        param("front_motor_pulley_teeth"), param("rear_pulley_teeth"),
+        param("rear_motor_pulley_teeth")};
+    ws_checkable_ = !any_continuous(inputs);
+    if (!ws_checkable_) return;
+    auto in_belt = [&](const ParameterInfo* p) -> std::optional<std::size_t> {
+      if (space_.root(p) != p) return std::nullopt;
+      for (const ParameterInfo* q : inputs) {
+        if (q != p && space_.root(q) == p) return std::nullopt;  // another input takes its value
+      }
+      return space_.axis_of(p);
+    };
+    belt_pulley_ = in_belt(param("rear_pulley_teeth")).value_or(kNone);
+    belt_motor_ = in_belt(param("rear_motor_pulley_teeth")).value_or(kNone);
+    if (belt_pulley_ == kNone && belt_motor_ == kNone) return;
+    const SpaceAxis* pulley = belt_pulley_ == kNone ? nullptr : &space_.axes()[belt_pulley_];
+    const SpaceAxis* motor = belt_motor_ == kNone ? nullptr : &space_.axes()[belt_motor_];
+    const std::size_t np = pulley ? pulley->values.size() : 1;
+    const std::size_t nm = motor ? motor->values.size() : 1;
+    for (std::size_t i = 0; i < np; ++i) {
+      for (std::size_t j = 0; j < nm; ++j) {
+        BeltCombo c;
+        c.pulley_teeth = pulley ? pulley->values[i] : 1.0;
+        c.motor_teeth = motor ? motor->values[j] : 1.0;
+        c.ratio_part = c.motor_teeth / c.pulley_teeth;
+        c.index_part = (pulley ? i * pulley->stride : 0) + (motor ? j * motor->stride : 0);
+        belt_.push_back(c);
+      }
+    }
+    std::sort(belt_.begin(), belt_.end());
+    rear_pulley_is_inert_ = !space_.axis_of(param("rear_pulley_inertia_kg_m2")) &&
+                            space_.base().rear_pulley_inertia_kg_m2 == 0.0;
+    std::string which = pulley ? "rear_pulley_teeth" : "";
+    if (motor) which += std::string(pulley ? " and " : "") + "rear_motor_pulley_teeth";
+    result_.lookups.push_back({pulley ? pulley->parameter : motor->parameter,
+                               Verdict::wheel_speed_match,
+                               which + ": only the values whose K_rear = r_bw T_bm / (G T_bp) is "
+                                       "within the wheel-speed match of K_front, eq. (23), are "
+                                       "built"});
+  }
+
+  std::uint64_t count_of(std::size_t axis) const {
+    return axis == kNone ? 1 : space_.axes()[axis].values.size();
+  }
+
+  void reject(Verdict v, std::uint64_t n) {
+    result_.counts.by_verdict[static_cast<std::size_t>(v)] += n;
+  }
+
+  template <typename Next>
+  void lookup(const std::vector<std::pair<double, std::size_t>>& sorted, std::size_t axis,
+              double lo, double hi, Design& d, std::uint64_t index, Next next) {
+    const ParameterInfo* p = space_.axes()[axis].parameter;
+    const std::uint64_t stride = space_.axes()[axis].stride;
+    auto it = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(lo, std::size_t{0}));
+    for (; it != sorted.end() && it->first <= hi; ++it) {
+      ++result_.designs_checked;
+      d.*p->member = it->first;
+      space_.apply_links(d);
+      next(d, index + it->second * stride);
+    }
+  }
+
+  void ride_height_stage(Design& d, std::uint64_t index) {
+    const std::uint64_t below = belt_.empty() ? 1 : belt_.size();
+    if (rh_dep_ == kNone) {
+      ++result_.designs_checked;
+      if (rh_checkable_ && !evaluator_.meets_ride_height(d)) {
+        reject(Verdict::ride_height, below);
+      } else {
+        wheel_speed_stage(d, index);
+      }
+      return;
+    }
+    const double target = d.*rh_other_->member + rh_shift_in_;
+    const double half = rh_half_width_in_ + kWindowSlack * std::max(1.0, std::fabs(target));
+    std::uint64_t passed = 0;
+    lookup(rh_sorted_, rh_dep_, target - half, target + half, d, index,
+           [&](Design& at, std::uint64_t i) {
+             if (!evaluator_.meets_ride_height(at)) return;
+             ++passed;
+             wheel_speed_stage(at, i);
+           });
+    reject(Verdict::ride_height, (count_of(rh_dep_) - passed) * below);
+  }
+
+  // The window of the belt's ratio share in which K_rear can meet the match (eq. 23).
+  std::pair<double, double> belt_window(const Design& d) const {
+    const WheelSpeedMatch& w = *study_.constraints.wheel_speed_match;
+    const double k_front = derive_constants(d).k_sys_front_m_per_rad;
+    double k_lo = 0, k_hi = 0;
+    if (w.max_mismatch_percent) {
+      k_lo = k_front * (1.0 - *w.max_mismatch_percent / 100.0);
+      k_hi = k_front * (1.0 + *w.max_mismatch_percent / 100.0);
+    } else {
+      k_lo = k_front - *w.max_k_sys_difference_m_per_rad;
+      k_hi = k_front + *w.max_k_sys_difference_m_per_rad;
+    }
+    // K_rear = (r_bw / G) (T_bm / T_bp), eq. (64) for the rear axle; the teeth outside the belt
+    // come from d.
+    double c = d.rear_wheel_diameter_in / 2.0 * units::kMetresPerInch / d.gearbox_reduction;
+    if (belt_motor_ == kNone) c *= d.rear_motor_pulley_teeth;
+    if (belt_pulley_ == kNone) c /= d.rear_pulley_teeth;
+    const double lo = k_lo / c * (1.0 - kWindowSlack);
+    const double hi = k_hi / c * (1.0 + kWindowSlack);
+    return {lo, hi};
+  }
+
+  void wheel_speed_stage(Design& d, std::uint64_t index) {
+    if (belt_.empty()) {
+      if (ws_checkable_ && !evaluator_.meets_wheel_speed_match(d)) {
+        reject(Verdict::wheel_speed_match, 1);
+      } else {
+        leaf(d, index);
+      }
+      return;
+    }
+    const auto [lo, hi] = belt_window(d);
+    std::uint64_t passed = 0;
+    std::optional<Metrics> front;  // the motion of this front axle, shared by its rear belts
+    auto it = std::lower_bound(belt_.begin(), belt_.end(), lo,
+                               [](const BeltCombo& c, double x) { return c.ratio_part < x; });
+    for (; it != belt_.end() && it->ratio_part <= hi; ++it) {
+      ++result_.designs_checked;
+      if (belt_pulley_ != kNone) d.rear_pulley_teeth = it->pulley_teeth;
+      if (belt_motor_ != kNone) d.rear_motor_pulley_teeth = it->motor_teeth;
+      space_.apply_links(d);
+      if (!evaluator_.meets_wheel_speed_match(d)) continue;
+      ++passed;
+      if (rear_pulley_is_inert_ && !space_.has_continuous()) {
+        exact_sharing_front(d, index + it->index_part, front);
+      } else {
+        leaf(d, index + it->index_part);
+      }
+    }
+    reject(Verdict::wheel_speed_match, belt_.size() - passed);
+  }
+
+  // The motion metrics use K_front (spec Section 10) and, without a rear pulley inertia, do not
+  // depend on the rear belt (eq. 44): designs that differ only in it share one model
+  // evaluation, and only the rear-axle metrics are recomputed, with the model's own functions.
+  void exact_sharing_front(const Design& d, std::uint64_t index, std::optional<Metrics>& front) {
+    if (!front) {
+      front = compute_metrics(d, study_.simulation, study_.distance_m);
+      ++result_.model_evaluations;
+    }
+    Metrics m = *front;
+    const DriveConstants c = derive_constants(d);
+    m[Metric::k_sys_rear_m_per_rad] = c.k_sys_rear_m_per_rad;
+    m[Metric::wheel_speed_mismatch_percent] = wheel_speed_mismatch_percent(c);
+    ++result_.designs_judged;
+    Verdict v = Verdict::feasible;
+    const double objective = m[study_.objective->metric];
+    if (!evaluator_.meets_limits(m)) {
+      v = Verdict::limits;
+    } else if (!std::isfinite(objective)) {
+      v = Verdict::unreachable;
+    }
+    record(v, index, d, m, objective);
+  }
+
+  void leaf(const Design& d, std::uint64_t index) {
+    if (result_.interrupted) return;
+    if (!space_.has_continuous()) {
+      exact(d, index);
+    } else {
+      optimise(d, index);
+    }
+  }
+
+  // A design with every value buildable: one exact evaluation, as the grid does it.
+  void exact(const Design& d, std::uint64_t index) {
+    const Evaluation e = evaluator_.evaluate(d);
+    ++result_.model_evaluations;
+    ++result_.designs_judged;
+    record(e.verdict, index, d, e.metrics, e.objective);
+  }
+
+  // A combination of the discrete axes: NLopt optimises the continuous ones.
+  void optimise(const Design& d, std::uint64_t index) {
+    if (stopped()) return;
+    ContinuousProblem p(study_, space_, ContinuousProblem::Mode::combination, d);
+    ++result_.designs_judged;
+    if (p.infeasible()) {
+      record(p.infeasible()->verdict, index, d, Metrics{}, 0);
+      return;
+    }
+    const std::vector<StartPoint> start{
+        {"hint", options_.hint ? p.coordinates_of(*options_.hint) : p.centre()}};
+    const std::vector<RunRecord> runs = p.solve(options_.nlopt, start);
+    result_.model_evaluations += p.model_evaluations();
+    for (const RunRecord& r : runs) {
+      ++result_.continuous_runs;
+      ++result_.terminations[static_cast<std::size_t>(r.summary.termination)];
+      if (r.summary.interrupted) result_.interrupted = true;
+    }
+    if (result_.interrupted) return;
+    if (const auto& best = p.best()) {
+      record(Verdict::feasible, index, best->design, best->metrics, best->objective);
+    } else {
+      const auto binding = p.binding();
+      record(binding ? binding->verdict : Verdict::limits, index, d,
+             binding ? binding->metrics : Metrics{}, 0);
+    }
+  }
+
+  void record(Verdict v, std::uint64_t index, const Design& d, const Metrics& m, double objective) {
+    if (v == Verdict::feasible) {
+      ++result_.counts.feasible;
+      top_.offer(evaluator_.rank_key(objective), index, d, m);
+      return;
+    }
+    reject(v, 1);
+    if (v == Verdict::limits) {
+      const std::size_t i = first_failing_limit(study_, m);
+      if (i < result_.first_failing_limit.size()) ++result_.first_failing_limit[i];
+    }
+  }
+
+  const Study& study_;
+  const SearchSpace& space_;
+  const BuildableOptions& options_;
+  Evaluator evaluator_;
+  TopDesigns top_;
+  BuildableResult result_;
+  std::vector<std::size_t> free_;
+  bool rh_checkable_ = true;
+  bool ws_checkable_ = true;
+  std::size_t rh_dep_ = kNone;
+  const ParameterInfo* rh_other_ = nullptr;
+  double rh_shift_in_ = 0;
+  double rh_half_width_in_ = 0;
+  std::vector<std::pair<double, std::size_t>> rh_sorted_;
+  // The rear belt (plan_wheel_speed).
+  struct BeltCombo {
+    double ratio_part = 0;  // T_bm / T_bp over the belt's own axes
+    std::uint64_t index_part = 0;
+    double pulley_teeth = 0, motor_teeth = 0;
+    friend bool operator<(const BeltCombo& a, const BeltCombo& b) noexcept {
+      return a.ratio_part < b.ratio_part ||
+             (a.ratio_part == b.ratio_part && a.index_part < b.index_part);
+    }
+  };
+  std::size_t belt_pulley_ = kNone;
+  std::size_t belt_motor_ = kNone;
+  std::vector<BeltCombo> belt_;
+  bool rear_pulley_is_inert_ = false;
+};
+
+}  // namespace
+
+double buildable_combinations(const Study& study, const SearchSpace& space) {
+  const BuildableOptions options;
+  return Enumerator(study, space, options).combinations();
+}
+
+BuildableResult search_buildable(const Study& study, const SearchSpace& space,
+                                 const BuildableOptions& options) {
+  return Enumerator(study, space, options).run();
+}
+
+}  // namespace drivesweep

@@ -1,0 +1,370 @@
+#include "drivesweep/search/continuous_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "drivesweep/io/number_format.hpp"
+#include "drivesweep/model/drive_constants.hpp"
+#include "drivesweep/model/wheel_sync.hpp"
+
+namespace drivesweep {
+namespace {
+
+const ParameterInfo* param(const char* name) { return find_parameter(name); }
+
+// Everything eq. (23) and the wheel-speed match read.
+const ParameterInfo* const* wheel_speed_inputs() {
+  static const ParameterInfo* const inputs[] = {
+      param("gearbox_reduction"),        param("front_wheel_diameter_in"),
+      param("rear_wheel_diameter_in"),   param("front_pulley_teeth"),
+      param("front_motor_pulley_teeth"), param("rear_pulley_teeth"),
+      param("rear_motor_pulley_teeth")};
+  return inputs;
+}
+constexpr std::size_t kWheelSpeedInputs = 7;
+
+std::string describe_limit(const MetricLimit& l, bool is_max) {
+  return std::string(to_string(l.metric)) +
+         (is_max ? " <= " + format_value(*l.max) : " >= " + format_value(*l.min));
+}
+
+double ride_height_tolerance_in(const RideHeight& r) {
+  return r.tolerance_in > 0 ? r.tolerance_in : kRideHeightRoundOffIn;
+}
+
+double rise_in(const Design& d) {
+  return (d.rear_wheel_diameter_in - d.front_wheel_diameter_in) / 2.0;
+}
+
+// The constrained quantity a point reached, for messages: rise, mismatch or metric value.
+double reached_value(const Study& study, const ProblemConstraint& c, const Design& d,
+                     const Metrics& m) {
+  switch (c.verdict) {
+    case Verdict::ride_height:
+      return rise_in(d);
+    case Verdict::wheel_speed_match: {
+      const DriveConstants k = derive_constants(d);
+      return study.constraints.wheel_speed_match->max_mismatch_percent
+                 ? wheel_speed_mismatch_percent(k)
+                 : std::fabs(k.k_sys_front_m_per_rad - k.k_sys_rear_m_per_rad);
+    }
+    default:
+      return m[study.constraints.limits[c.limit].metric];
+  }
+}
+
+}  // namespace
+
+ContinuousProblem::ContinuousProblem(const Study& study, const SearchSpace& space, Mode mode,
+                                     const Design& fixed)
+    : study_(study), space_(space), evaluator_(study), fixed_(fixed) {
+  const auto& axes = space.axes();
+  for (const SpaceAxis& a : axes) {
+    const bool varies = mode == Mode::relaxation || a.continuous;
+    roles_.push_back(varies ? Role::variable : Role::fixed);
+    lo_.push_back(a.lo);
+    hi_.push_back(a.hi);
+  }
+  eliminate_ride_height();
+  if (mode == Mode::relaxation) eliminate_rear_pulley();
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    if (roles_[i] != Role::variable) continue;
+    if (hi_[i] - lo_[i] <= 1e-12 * std::max(1.0, std::fabs(hi_[i]))) {
+      roles_[i] = Role::fixed;  // an interval shrunk to a point
+      fixed_.*axes[i].parameter->member = lo_[i];
+      continue;
+    }
+    variables_.push_back({i, lo_[i], hi_[i]});
+  }
+  space_.apply_links(fixed_);
+  add_constraints();
+
+  for (const ProblemVariable& v : variables_) {
+    nlopt_.lower.push_back(v.lo);
+    nlopt_.upper.push_back(v.hi);
+    nlopt_.initial_step.push_back(0.1 * (v.hi - v.lo));
+  }
+  nlopt_.objective = [this](std::span<const double> x) { return judge(x).f; };
+  for (std::size_t i = 0; i < constraints_.size(); ++i) {
+    nlopt_.constraints.push_back([this, i](std::span<const double> x) { return judge(x).g[i]; });
+  }
+}
+
+void ContinuousProblem::eliminate_ride_height() {
+  const auto& rh = study_.constraints.ride_height;
+  if (!rh || rh->tolerance_in > 0) return;
+  const ParameterInfo* front = param("front_wheel_diameter_in");
+  const ParameterInfo* rear = param("rear_wheel_diameter_in");
+  if (space_.root(front) == space_.root(rear)) return;
+  const auto i_front = space_.axis_of(front);
+  const auto i_rear = space_.axis_of(rear);
+  auto is_variable = [&](std::optional<std::size_t> i) {
+    return i && roles_[*i] == Role::variable;
+  };
+  const double two_offset = 2.0 * rh->rear_radius_minus_front_radius_in;
+  std::optional<std::size_t> dep, other;
+  if (is_variable(i_rear)) {  // d_b = d_f + 2 offset
+    dep = i_rear;
+    other = i_front;
+    rh_other_ = front;
+    rh_shift_in_ = two_offset;
+  } else if (is_variable(i_front)) {  // d_f = d_b - 2 offset
+    dep = i_front;
+    other = i_rear;
+    rh_other_ = rear;
+    rh_shift_in_ = -two_offset;
+  } else {
+    return;
+  }
+  const SpaceAxis& dep_axis = space_.axes()[*dep];
+  rh_dependent_ = dep_axis.parameter;
+  roles_[*dep] = Role::eliminated;
+  eliminations_.push_back({rh_dependent_, Verdict::ride_height,
+                           std::string(rh_dependent_->name) + " = " + std::string(rh_other_->name) +
+                               (rh_shift_in_ >= 0 ? " + " : " - ") +
+                               format_value(std::fabs(rh_shift_in_)) +
+                               " (ride_height at tolerance 0)"});
+  const double lo_dep = lo_[*dep], hi_dep = hi_[*dep];
+  std::string why;
+  if (is_variable(other)) {
+    lo_[*other] = std::max(lo_[*other], lo_dep - rh_shift_in_);
+    hi_[*other] = std::min(hi_[*other], hi_dep - rh_shift_in_);
+    if (lo_[*other] <= hi_[*other]) return;
+    why = "no " + std::string(rh_other_->name) + " in its range gives a " +
+          std::string(rh_dependent_->name) + " in " + format_value(lo_dep) + ".." +
+          format_value(hi_dep);
+  } else {
+    const double v = fixed_.*rh_other_->member + rh_shift_in_;
+    const double eps = 1e-12 * std::max(1.0, std::fabs(v));
+    if (v >= lo_dep - eps && v <= hi_dep + eps) return;
+    why = std::string(rh_other_->name) + " " + format_value(fixed_.*rh_other_->member) + " needs " +
+          std::string(rh_dependent_->name) + " " + format_value(v) + ", outside " +
+          format_value(lo_dep) + ".." + format_value(hi_dep);
+  }
+  infeasible_ = Binding{Verdict::ride_height,
+                        "ride_height (rear - front wheel radius = " +
+                            format_value(rh->rear_radius_minus_front_radius_in) + " in)",
+                        why,
+                        0.0,
+                        false,
+                        fixed_,
+                        Metrics{}};
+}
+
+void ContinuousProblem::eliminate_rear_pulley() {
+  if (!study_.constraints.wheel_speed_match) return;
+  const ParameterInfo* rear_pulley = param("rear_pulley_teeth");
+  if (space_.root(rear_pulley) != rear_pulley) return;
+  const auto i = space_.axis_of(rear_pulley);
+  if (!i || roles_[*i] != Role::variable) return;
+  // With a rear pulley inertia the metrics depend on T_bp (eq. 44): keep it a variable.
+  if (space_.axis_of(param("rear_pulley_inertia_kg_m2")) || fixed_.rear_pulley_inertia_kg_m2 != 0) {
+    return;
+  }
+  const ParameterInfo* const* inputs = wheel_speed_inputs();
+  for (std::size_t k = 0; k < kWheelSpeedInputs; ++k) {
+    if (inputs[k] != rear_pulley && space_.root(inputs[k]) == rear_pulley) return;
+  }
+  roles_[*i] = Role::eliminated;
+  rear_pulley_from_sync_ = true;
+  eliminations_.push_back({rear_pulley, Verdict::wheel_speed_match,
+                           "rear_pulley_teeth = rear_motor_pulley_teeth * r_bw / (G K_front), "
+                           "eq. (23), within " +
+                               format_value(lo_[*i]) + ".." + format_value(hi_[*i])});
+}
+
+bool ContinuousProblem::depends_on_variables(std::span<const ParameterInfo* const> inputs) const {
+  for (const ParameterInfo* p : inputs) {
+    const auto i = space_.axis_of(p);
+    if (i && roles_[*i] != Role::fixed) return true;
+  }
+  return false;
+}
+
+void ContinuousProblem::add_constraints() {
+  const Constraints& c = study_.constraints;
+  auto fail_fixed = [&](Verdict v, const std::string& what, double reached) {
+    if (!infeasible_) {
+      infeasible_ = Binding{v,        what,  "the fixed parameters reach " + format_value(reached),
+                            reached,  false, fixed_,
+                            Metrics{}};
+    }
+  };
+  if (c.ride_height && rh_dependent_ == nullptr) {
+    const ParameterInfo* wheels[] = {param("front_wheel_diameter_in"),
+                                     param("rear_wheel_diameter_in")};
+    const std::string what = "ride_height: rear - front wheel radius = " +
+                             format_value(c.ride_height->rear_radius_minus_front_radius_in) +
+                             " in within " +
+                             format_value(ride_height_tolerance_in(*c.ride_height)) + " in";
+    if (depends_on_variables(wheels)) {
+      constraints_.push_back({Verdict::ride_height, 0, false, what});
+    } else if (!evaluator_.meets_ride_height(fixed_)) {
+      fail_fixed(Verdict::ride_height, what, rise_in(fixed_));
+    }
+  }
+  if (c.wheel_speed_match) {
+    const WheelSpeedMatch& w = *c.wheel_speed_match;
+    const std::string what =
+        w.max_mismatch_percent
+            ? "wheel_speed_match: mismatch <= " + format_value(*w.max_mismatch_percent) + " %"
+            : "wheel_speed_match: |K_front - K_rear| <= " +
+                  format_value(*w.max_k_sys_difference_m_per_rad) + " m/rad";
+    if (depends_on_variables({wheel_speed_inputs(), kWheelSpeedInputs})) {
+      constraints_.push_back({Verdict::wheel_speed_match, 0, false, what});
+    } else if (!evaluator_.meets_wheel_speed_match(fixed_)) {
+      fail_fixed(Verdict::wheel_speed_match, what,
+                 wheel_speed_mismatch_percent(derive_constants(fixed_)));
+    }
+  }
+  for (std::size_t i = 0; i < c.limits.size(); ++i) {
+    if (c.limits[i].min)
+      constraints_.push_back({Verdict::limits, i, false, describe_limit(c.limits[i], false)});
+    if (c.limits[i].max)
+      constraints_.push_back({Verdict::limits, i, true, describe_limit(c.limits[i], true)});
+  }
+}
+
+Design ContinuousProblem::design_at(std::span<const double> x) const {
+  Design d = fixed_;
+  const auto& axes = space_.axes();
+  for (std::size_t j = 0; j < variables_.size(); ++j) {
+    d.*axes[variables_[j].axis].parameter->member = x[j];
+  }
+  space_.apply_links(d);
+  if (rh_dependent_ != nullptr) {
+    d.*rh_dependent_->member = d.*rh_other_->member + rh_shift_in_;
+    space_.apply_links(d);
+  }
+  if (rear_pulley_from_sync_) {
+    const std::size_t i = *space_.axis_of(param("rear_pulley_teeth"));
+    d.rear_pulley_teeth = std::clamp(rear_pulley_teeth_for_sync(d), lo_[i], hi_[i]);
+    space_.apply_links(d);
+  }
+  return d;
+}
+
+std::vector<double> ContinuousProblem::coordinates_of(const Design& d) const {
+  std::vector<double> x;
+  for (const ProblemVariable& v : variables_) {
+    x.push_back(std::clamp(d.*space_.axes()[v.axis].parameter->member, v.lo, v.hi));
+  }
+  return x;
+}
+
+std::vector<double> ContinuousProblem::centre() const {
+  std::vector<double> x;
+  for (const ProblemVariable& v : variables_) x.push_back(0.5 * (v.lo + v.hi));
+  return x;
+}
+
+std::vector<double> ContinuousProblem::constraint_values(const Design& d, const Metrics& m) const {
+  const Constraints& c = study_.constraints;
+  std::vector<double> g;
+  g.reserve(constraints_.size());
+  for (const ProblemConstraint& pc : constraints_) {
+    double v = 0;
+    if (pc.verdict == Verdict::ride_height) {
+      const double tol = ride_height_tolerance_in(*c.ride_height);
+      v = (std::fabs(rise_in(d) - c.ride_height->rear_radius_minus_front_radius_in) - tol) /
+          std::max(tol, 1e-3);
+    } else if (pc.verdict == Verdict::wheel_speed_match) {
+      const DriveConstants k = derive_constants(d);
+      const WheelSpeedMatch& w = *c.wheel_speed_match;
+      if (w.max_mismatch_percent) {
+        v = (wheel_speed_mismatch_percent(k) - *w.max_mismatch_percent) /
+            std::max(*w.max_mismatch_percent, 0.01);
+      } else {
+        const double limit = *w.max_k_sys_difference_m_per_rad;
+        v = (std::fabs(k.k_sys_front_m_per_rad - k.k_sys_rear_m_per_rad) - limit) /
+            std::max(limit, 1e-6);
+      }
+    } else {
+      const MetricLimit& l = c.limits[pc.limit];
+      const double x = m[l.metric];
+      const double bound = pc.is_max ? *l.max : *l.min;
+      const double scale = bound != 0 ? std::fabs(bound) : 1.0;
+      v = pc.is_max ? (x - bound) / scale : (bound - x) / scale;
+    }
+    g.push_back(std::isfinite(v) ? v : kNloptPenalty);
+  }
+  return g;
+}
+
+const ContinuousProblem::Judged& ContinuousProblem::judge(std::span<const double> x) {
+  if (has_last_ && std::equal(x.begin(), x.end(), last_.x.begin(), last_.x.end())) return last_;
+  const Design d = design_at(x);
+  const Metrics m = compute_metrics(d, study_.simulation, study_.distance_m);
+  ++evaluations_;
+  const double objective = m[study_.objective->metric];
+  last_.x.assign(x.begin(), x.end());
+  last_.f = std::isfinite(objective) ? (study_.objective->maximize ? -objective : objective)
+                                     : kNloptPenalty;
+  last_.g = constraint_values(d, m);
+  has_last_ = true;
+  track(d, m, objective, last_.g);
+  return last_;
+}
+
+void ContinuousProblem::track(const Design& d, const Metrics& m, double objective,
+                              const std::vector<double>& g) {
+  const bool feasible = evaluator_.meets_ride_height(d) && evaluator_.meets_wheel_speed_match(d) &&
+                        evaluator_.meets_limits(m) && std::isfinite(objective);
+  if (feasible) {
+    const double key = study_.objective->maximize ? -objective : objective;
+    if (!best_ || key < best_key_) {
+      best_ = SearchPoint{d, m, objective};
+      best_key_ = key;
+    }
+    return;
+  }
+  if (best_) return;  // the closest infeasible point only matters while nothing is feasible
+  std::size_t worst = g.size();
+  double violation = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (g[i] > violation) {
+      violation = g[i];
+      worst = i;
+    }
+  }
+  if (closest_ && !(violation < closest_violation_)) return;
+  closest_violation_ = violation;
+  if (worst < g.size()) {
+    const ProblemConstraint& c = constraints_[worst];
+    closest_ = Binding{c.verdict, c.description, "", reached_value(study_, c, d, m), true, d, m};
+  } else {  // every constraint met: the distance is not reached within total_time_s
+    closest_ = Binding{Verdict::unreachable,
+                       "unreachable (the distance is not covered within total_time_s)",
+                       "",
+                       m[Metric::time_to_distance_s],
+                       true,
+                       d,
+                       m};
+  }
+}
+
+std::optional<Binding> ContinuousProblem::binding() const {
+  if (infeasible_) return infeasible_;
+  return closest_;
+}
+
+std::vector<RunRecord> ContinuousProblem::solve(const NloptSettings& settings,
+                                                const std::vector<StartPoint>& starts) {
+  std::vector<RunRecord> runs;
+  if (infeasible_) return runs;
+  if (variables_.empty()) {
+    (void)judge({});
+    return runs;
+  }
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    NloptSettings s = settings;
+    s.seed = settings.seed + i;
+    runs.push_back({starts[i].label, run_nlopt(nlopt_, s, starts[i].x), std::nullopt});
+    if (best_) runs.back().best_objective = best_->objective;
+    if (runs.back().summary.interrupted) break;
+  }
+  return runs;
+}
+
+}  // namespace drivesweep

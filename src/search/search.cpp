@@ -1,0 +1,220 @@
+#include "drivesweep/search/search.hpp"
+
+#include <algorithm>
+#include <random>
+
+#include "drivesweep/io/number_format.hpp"
+#include "drivesweep/search/buildable_search.hpp"
+#include "drivesweep/search/search_space.hpp"
+#include "drivesweep/sweep/evaluator.hpp"
+
+namespace drivesweep {
+namespace {
+
+NloptSettings nlopt_settings(const SearchOptions& o, const std::atomic<bool>* stop) {
+  NloptSettings s;
+  s.algorithm = o.algorithm;
+  s.local_algorithm = o.local_algorithm;
+  s.max_evaluations = o.max_evaluations;
+  s.relative_tolerance = o.relative_tolerance;
+  s.seed = static_cast<unsigned long>(o.seed);
+  s.stop = stop;
+  return s;
+}
+
+SearchStrategy strategy_of(const SearchSpace& space) {
+  if (!space.has_continuous()) return SearchStrategy::discrete;
+  return space.has_discrete() ? SearchStrategy::mixed : SearchStrategy::continuous;
+}
+
+// Uniform points in the box. std::mt19937_64 is specified exactly by the standard and the
+// conversion to [0, 1) is done here, so every platform draws the same points for a seed.
+void add_seeded_starts(const ContinuousProblem& p, std::uint64_t seed, std::size_t n,
+                       std::vector<StartPoint>& starts) {
+  std::mt19937_64 rng(seed);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::vector<double> x;
+    for (const ProblemVariable& v : p.variables()) {
+      const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+      x.push_back(v.lo + u * (v.hi - v.lo));
+    }
+    starts.push_back({"seeded " + std::to_string(k + 1), std::move(x)});
+  }
+}
+
+// The relaxation's starts: the best distinct buildable designs found (the "best grid points"),
+// else the centre of the box; then seeded points up to `starts`.
+std::vector<StartPoint> relaxation_starts(const ContinuousProblem& p, const SearchOptions& o,
+                                          const std::vector<Candidate>& best) {
+  const auto n = static_cast<std::size_t>(o.starts);
+  std::vector<StartPoint> starts;
+  for (const Candidate& c : best) {
+    if (starts.size() == n) break;
+    std::vector<double> x = p.coordinates_of(c.design);
+    const bool seen =
+        std::any_of(starts.begin(), starts.end(), [&](const StartPoint& s) { return s.x == x; });
+    if (!seen) starts.push_back({"best buildable design " + std::to_string(c.rank), x});
+  }
+  if (starts.empty()) starts.push_back({"centre", p.centre()});
+  add_seeded_starts(p, o.seed, n - std::min(n, starts.size()), starts);
+  return starts;
+}
+
+void describe_relaxation(const ContinuousProblem& p, const SearchSpace& space, OptimizerReport& o) {
+  for (const ProblemVariable& v : p.variables()) {
+    const SpaceAxis& a = space.axes()[v.axis];
+    o.variables.push_back({a.parameter, a.continuous, v.lo, v.hi, a.values.size()});
+  }
+  o.eliminations = p.eliminations();
+  for (const ProblemConstraint& c : p.constraints()) o.constraints.push_back(c.description);
+}
+
+// With every axis continuous the relaxation is the problem, and its optimum is buildable.
+BuildableResult continuous_only(const Study& study, const ContinuousProblem& p, bool interrupted) {
+  BuildableResult b;
+  b.counts.total = 1;
+  b.first_failing_limit.assign(study.constraints.limits.size(), 0);
+  b.interrupted = interrupted;
+  b.designs_judged = 1;
+  if (const auto& best = p.best()) {
+    b.counts.feasible = 1;
+    b.candidates.push_back({1, 0, best->design, best->metrics});
+  } else if (!interrupted) {
+    const auto binding = p.binding();
+    ++b.counts.by_verdict[static_cast<std::size_t>(binding ? binding->verdict : Verdict::limits)];
+  }
+  return b;
+}
+
+// Re-checks NLopt's candidates with the Evaluator (style.md item 7) and ranks the survivors.
+std::vector<Candidate> recheck(const Evaluator& evaluator, std::vector<Candidate> candidates,
+                               std::uint64_t& evaluations) {
+  std::vector<Candidate> out;
+  for (Candidate& c : candidates) {
+    const Evaluation e = evaluator.evaluate(c.design);
+    ++evaluations;
+    if (e.verdict != Verdict::feasible) continue;
+    c.metrics = e.metrics;
+    c.rank = out.size() + 1;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+// Nothing buildable is feasible: the verdict that rejected the most, and for limits the limit
+// that failed first most often.
+Binding buildable_binding(const Study& study, const BuildableResult& b) {
+  Verdict worst = Verdict::ride_height;
+  for (Verdict v : {Verdict::wheel_speed_match, Verdict::limits, Verdict::unreachable}) {
+    if (b.counts.rejected(v) > b.counts.rejected(worst)) worst = v;
+  }
+  Binding binding;
+  binding.verdict = worst;
+  binding.description = std::string(to_string(worst));
+  if (worst == Verdict::limits && !b.first_failing_limit.empty()) {
+    const auto it = std::max_element(b.first_failing_limit.begin(), b.first_failing_limit.end());
+    const MetricLimit& l =
+        study.constraints.limits[static_cast<std::size_t>(it - b.first_failing_limit.begin())];
+    binding.description = std::string(to_string(l.metric)) +
+                          (l.min ? " >= " + format_value(*l.min) : " <= " + format_value(*l.max));
+  }
+  return binding;
+}
+
+}  // namespace
+
+std::string_view to_string(SearchStrategy s) noexcept {
+  switch (s) {
+    case SearchStrategy::discrete:
+      return "discrete";
+    case SearchStrategy::mixed:
+      return "mixed";
+    case SearchStrategy::continuous:
+      return "continuous";
+  }
+  return "discrete";
+}
+
+std::optional<Termination> OptimizerReport::termination() const noexcept {
+  if (relaxation_runs.empty()) return std::nullopt;
+  return relaxation_runs[std::min(best_run, relaxation_runs.size() - 1)].summary.termination;
+}
+
+SearchResult run_search(const Study& study, const SearchRunOptions& options) {
+  const SearchSpace space(study);
+  ContinuousProblem relaxation(study, space, ContinuousProblem::Mode::relaxation, space.base());
+  const Evaluator evaluator(study);
+  SearchResult result;
+  OptimizerReport& o = result.optimizer;
+  o.options = study.search_options;
+  o.strategy = strategy_of(space);
+  o.raw_grid_size = space.discrete_size();
+  o.raw_grid = space.discrete_count();
+  describe_relaxation(relaxation, space, o);
+
+  const NloptSettings settings = nlopt_settings(study.search_options, options.stop);
+  BuildableOptions buildable_options{options.top, options.stop, settings, std::nullopt};
+  BuildableResult b;
+  auto interrupted = [&] {
+    return std::any_of(o.relaxation_runs.begin(), o.relaxation_runs.end(),
+                       [](const RunRecord& r) { return r.summary.interrupted; });
+  };
+  if (o.strategy == SearchStrategy::discrete) {
+    b = search_buildable(study, space, buildable_options);
+    if (!b.interrupted) {
+      o.relaxation_runs =
+          relaxation.solve(settings, relaxation_starts(relaxation, o.options, b.candidates));
+    }
+  } else {
+    o.relaxation_runs = relaxation.solve(settings, relaxation_starts(relaxation, o.options, {}));
+    if (o.strategy == SearchStrategy::continuous || interrupted()) {
+      b = continuous_only(study, relaxation, interrupted());
+    } else {
+      if (relaxation.best()) buildable_options.hint = relaxation.best()->design;
+      b = search_buildable(study, space, buildable_options);
+    }
+    b.candidates = recheck(evaluator, std::move(b.candidates), o.recheck_evaluations);
+  }
+  o.lookups = b.lookups;
+  o.relaxation_evaluations = relaxation.model_evaluations();
+  o.buildable_evaluations = b.model_evaluations;
+  o.designs_judged = b.designs_judged;
+  o.designs_checked = b.designs_checked;
+  o.combination_runs = b.continuous_runs;
+  o.combination_terminations = b.terminations;
+  for (std::size_t i = 0; i < o.relaxation_runs.size(); ++i) {
+    const auto& best = relaxation.best();
+    if (best && o.relaxation_runs[i].best_objective == best->objective) {
+      o.best_run = i;
+      break;
+    }
+  }
+
+  if (const auto& best = relaxation.best()) {
+    const Evaluation e = evaluator.evaluate(best->design);
+    ++o.recheck_evaluations;
+    if (e.verdict == Verdict::feasible)
+      o.relaxed_optimum = SearchPoint{best->design, e.metrics, e.objective};
+  }
+  // A buildable design is a point of the relaxation: the bound is never worse than it (a local
+  // optimiser may stop at a worse local optimum of the relaxation).
+  if (!b.candidates.empty() && !o.relaxation_runs.empty()) {
+    const Candidate& c = b.candidates.front();
+    const double objective = c.metrics[study.objective->metric];
+    const bool better = !o.relaxed_optimum ||
+                        (study.objective->maximize ? objective > o.relaxed_optimum->objective
+                                                   : objective < o.relaxed_optimum->objective);
+    if (better) o.relaxed_optimum = SearchPoint{c.design, c.metrics, objective};
+  }
+  const bool stopped = b.interrupted || interrupted();
+  if (b.counts.feasible == 0 && !stopped) {
+    if (!relaxation.best()) o.binding = relaxation.binding();
+    if (!o.binding) o.binding = buildable_binding(study, b);
+  }
+  result.sweep.counts = b.counts;
+  result.sweep.candidates = std::move(b.candidates);
+  result.sweep.interrupted = stopped;
+  return result;
+}
+
+}  // namespace drivesweep

@@ -1,0 +1,73 @@
+# Checks that PNG files are whole, valid PNGs of a sensible size; `cmake -P` script, one ctest
+# case (tests/report_cli_tests.cmake).
+#
+#   cmake -DDIR=folder -DFILES="a.png;b.png" [-DMIN_SIDE=400] [-DMAX_SIDE=4000]
+#         [-DMIN_BYTES=8000] -P check_png.cmake
+#
+# For each file: it exists; it starts with the 8-byte PNG signature (89 50 4E 47 0D 0A 1A 0A)
+# and then the IHDR chunk (length 13, type "IHDR"); the width and height in IHDR (big-endian
+# 32-bit) are within [MIN_SIDE, MAX_SIDE]; it ends with the IEND chunk (a truncated file does
+# not); and it is at least MIN_BYTES long (a blank image compresses to far less).
+
+cmake_minimum_required(VERSION 3.25)
+foreach(required DIR FILES)
+  if(NOT DEFINED ${required})
+    message(FATAL_ERROR "check_png.cmake: ${required} is not set")
+  endif()
+endforeach()
+if(NOT DEFINED MIN_SIDE)
+  set(MIN_SIDE 400)
+endif()
+if(NOT DEFINED MAX_SIDE)
+  set(MAX_SIDE 4000)
+endif()
+if(NOT DEFINED MIN_BYTES)
+  set(MIN_BYTES 8000)
+endif()
+
+set(failures "")
+foreach(name IN LISTS FILES)
+  set(f "${DIR}/${name}")
+  if(NOT EXISTS "${f}")
+    string(APPEND failures "  - ${name}: missing (is python3-matplotlib installed? scripts/test installs it)\n")
+    continue()
+  endif()
+  file(SIZE "${f}" bytes)
+  file(READ "${f}" head LIMIT 24 HEX)
+  string(LENGTH "${head}" head_length)
+  if(head_length LESS 48)
+    string(APPEND failures "  - ${name}: only ${bytes} bytes, too short for a PNG\n")
+    continue()
+  endif()
+  string(SUBSTRING "${head}" 0 16 signature)
+  string(SUBSTRING "${head}" 16 16 ihdr)
+  if(NOT signature STREQUAL "89504e470d0a1a0a")
+    string(APPEND failures "  - ${name}: no PNG signature (starts ${signature})\n")
+    continue()
+  endif()
+  if(NOT ihdr STREQUAL "0000000d49484452")
+    string(APPEND failures "  - ${name}: the first chunk is not a 13-byte IHDR (${ihdr})\n")
+    continue()
+  endif()
+  string(SUBSTRING "${head}" 32 8 width_hex)
+  string(SUBSTRING "${head}" 40 8 height_hex)
+  math(EXPR width "0x${width_hex}")
+  math(EXPR height "0x${height_hex}")
+  if(width LESS MIN_SIDE OR width GREATER MAX_SIDE OR height LESS MIN_SIDE OR
+     height GREATER MAX_SIDE)
+    string(APPEND failures
+           "  - ${name}: ${width} x ${height} px, not within ${MIN_SIDE}..${MAX_SIDE} px\n")
+  endif()
+  math(EXPR tail_offset "${bytes} - 12")
+  file(READ "${f}" tail OFFSET ${tail_offset} HEX)
+  if(NOT tail STREQUAL "0000000049454e44ae426082")
+    string(APPEND failures "  - ${name}: does not end with the IEND chunk (truncated?)\n")
+  endif()
+  if(bytes LESS MIN_BYTES)
+    string(APPEND failures "  - ${name}: only ${bytes} bytes (a blank plot?)\n")
+  endif()
+  message(STATUS "${name}: PNG ${width} x ${height} px, ${bytes} bytes")
+endforeach()
+if(NOT failures STREQUAL "")
+  message(FATAL_ERROR "PNG check failed in ${DIR}:\n${failures}")
+endif()

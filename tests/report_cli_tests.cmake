@@ -1,0 +1,135 @@
+# Command-line tests of the design-review output (issue 6): the "report" block's bad input, the
+# Pareto, sensitivity and plot files of a run, the PNGs themselves, a missing plotting tool, and
+# determinism across --jobs. Included from tests/CMakeLists.txt after cli_tests.cmake, whose
+# drivesweep_cli_case() runs each case (see there for its arguments).
+#
+# The missing tool is simulated through DRIVESWEEP_PYTHON, the interpreter drivesweep runs
+# scripts/plot.py with (include/drivesweep/report/plot_runner.hpp): a path that does not exist
+# (no python3), and tests/data/report/python_without_matplotlib (a python3 whose
+# `import matplotlib` fails).
+
+if(NOT COMMAND drivesweep_cli_case OR NOT COMMAND drivesweep_cli_take)
+  return()
+endif()
+
+set(REPORT_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data/report)
+set(REPORT_PNGS speed_time.png distance_time.png pareto_front.png objective_heatmap.png)
+set(REPORT_TABLES results.csv results.json report.md pareto.csv)
+
+# A bad "report" block: validate and run both exit 2 with the message; run writes nothing.
+# The rows after FILE (TEXT ..., ERROR_LINES n) are forwarded whole by drivesweep_cli_take.
+function(report_bad_study NAME FILE)
+  drivesweep_cli_begin()
+  drivesweep_cli_put(ARGS validate ${REPORT_DATA}/${FILE} EXIT 2)
+  drivesweep_cli_take(2 ${ARGC})
+  drivesweep_cli_end(report.bad.${NAME}.validate)
+  drivesweep_cli_begin()
+  drivesweep_cli_put(ARGS run ${REPORT_DATA}/${FILE} --out out --quiet --plots EXIT 2 ABSENT out)
+  drivesweep_cli_take(2 ${ARGC})
+  drivesweep_cli_end(report.bad.${NAME}.run)
+endfunction()
+
+report_bad_study(pareto_unknown_metric bad_pareto_unknown_metric.json ERROR_LINES 1
+  TEXT [[bad_pareto_unknown_metric.json: /report/pareto/1/maximize = "top_sped_mph"; not a metric; did you mean "top_speed_mph"?]])
+report_bad_study(pareto_one_metric bad_pareto_one_metric.json ERROR_LINES 1
+  TEXT [[bad_pareto_one_metric.json: /report/pareto = [{"minimize":"time_to_distance_s"}]; needs at least two metrics]])
+report_bad_study(sensitivity_range bad_sensitivity_range.json ERROR_LINES 2
+  TEXT "bad_sensitivity_range.json: /report/sensitivity/drivetrain_efficiency/1 = 1.2; must be in (0, 1] (the physical range of drivetrain_efficiency)"
+       "bad_sensitivity_range.json: /report/sensitivity/speed_factor = [0.9,0.8]; low must be < high")
+report_bad_study(unknown_key bad_report_key.json ERROR_LINES 1
+  TEXT [[bad_report_key.json: /report/plot: unknown key; did you mean "plots"?]])
+
+# A run that asks for everything: the tables, pareto.csv, the plot data and four PNGs, and a
+# report.md in the issue's order with the PNGs linked relatively.
+set(report_files "")
+foreach(f IN LISTS REPORT_TABLES REPORT_PNGS)
+  list(APPEND report_files out/${f})
+endforeach()
+drivesweep_cli_case(report.plots
+  ARGS run ${REPORT_DATA}/review_sweep.json --out out --quiet --jobs 2
+  TEXT "Wrote pareto.csv"
+       "Plotted speed_time.png distance_time.png pareto_front.png objective_heatmap.png"
+  REJECT "warning"
+  PRESENT ${report_files} out/plot-data.json
+  FILE_MATCHES
+    out/report.md "## Question.*## Assumptions never measured.*## Counts.*## Ranked designs.*## Pareto front.*## Sensitivity to the assumptions.*## Plots"
+    out/report.md "\\| friction_coefficient \\| 1 \\| 0\\.7 to 1\\.1 \\|"
+    out/report.md "\\*\\*knee\\*\\*"
+    out/report.md "!\\[Speed against time\\]\\(speed_time\\.png\\).*!\\[Distance against time\\]\\(distance_time\\.png\\).*!\\[Pareto front\\]\\(pareto_front\\.png\\).*!\\[Heat map of the objective\\]\\(objective_heatmap\\.png\\)"
+    out/results.json [["pareto": {.*"complete": true.*"front": \[]]
+    out/results.json [["sensitivity": {.*"worst_case": {]]
+    out/pareto.csv "^rank,total_weight_lb,friction_coefficient,"
+  FIXTURE_SETUP report_plots)
+add_test(NAME cli.report.plots_are_valid_pngs
+         COMMAND ${CMAKE_COMMAND} -DDIR=${DRIVESWEEP_CLI_WORK}/report.plots/out
+                 "-DFILES=${REPORT_PNGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake)
+set_tests_properties(cli.report.plots_are_valid_pngs PROPERTIES
+                     LABELS cli FIXTURES_REQUIRED report_plots)
+
+# The default study (studies/shear-force-sweep.json, what scripts/run runs) with its plots.
+drivesweep_cli_case(report.default_study
+  ARGS run ${STUDIES}/shear-force-sweep.json --out out --quiet
+  TEXT "Wrote pareto.csv" "Plotted speed_time.png"
+  REJECT "warning"
+  PRESENT out/pareto.csv out/report.md
+  FILE_MATCHES out/report.md "## Sensitivity to the assumptions.*mu = 0\\.7.*## Plots.*objective_heatmap\\.png"
+  FIXTURE_SETUP report_default_plots)
+add_test(NAME cli.report.default_study_pngs
+         COMMAND ${CMAKE_COMMAND} -DDIR=${DRIVESWEEP_CLI_WORK}/report.default_study/out
+                 "-DFILES=${REPORT_PNGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake)
+set_tests_properties(cli.report.default_study_pngs PROPERTIES
+                     LABELS cli FIXTURES_REQUIRED report_default_plots)
+
+# --plots on a study without a "report" block: the motion plots and the heat map; the Pareto
+# scatter is left out, and report.md says why.
+drivesweep_cli_case(report.plots_flag
+  ARGS run ${GOOD}/small_sweep.json --plots --out out --quiet
+  TEXT "Plotted speed_time.png distance_time.png objective_heatmap.png"
+  PRESENT out/speed_time.png out/distance_time.png out/objective_heatmap.png
+  ABSENT out/pareto_front.png out/pareto.csv
+  FILE_MATCHES out/report.md "Not drawn: Pareto scatter: the study lists no Pareto metrics")
+
+# The plotting tool missing: one warning naming the install command, exit 0 as without plots,
+# every table written, no PNG (an older run's PNG is removed), and report.md says so.
+foreach(tool no_python no_matplotlib)
+  if(tool STREQUAL "no_python")
+    set(python ${REPORT_DATA}/no_such_dir/python3)
+    set(says "python3 was not found (tried ${python})")
+  else()
+    set(python ${REPORT_DATA}/python_without_matplotlib)
+    set(says "matplotlib is missing for ${python}")
+  endif()
+  set(tables "")
+  foreach(f IN LISTS REPORT_TABLES)
+    list(APPEND tables out/${f})
+  endforeach()
+  drivesweep_cli_case(report.${tool}
+    ARGS run ${REPORT_DATA}/review_sweep.json --out out --quiet
+    EXIT 0
+    TEXT "warning: plots not drawn: ${says}; install it with `apt-get install python3-matplotlib`. The tables were written"
+    EXPECT "^[^\n]*\n(.*\n)?Wrote out/results.csv, results.json, report.md\nWrote pareto.csv\nwarning: [^\n]*\n$"
+    REJECT "Plotted"
+    TOUCH out/speed_time.png "an older run's plot"
+    PRESENT ${tables} out/plot-data.json
+    ABSENT out/speed_time.png out/distance_time.png out/pareto_front.png out/objective_heatmap.png
+    FILE_MATCHES out/report.md "## Plots\n\n\\*\\*Plots were asked for but not drawn\\*\\*: [^\n]*apt-get install python3-matplotlib"
+                 out/report.md "## Pareto front.*## Sensitivity to the assumptions")
+  set_tests_properties(cli.report.${tool} PROPERTIES ENVIRONMENT "DRIVESWEEP_PYTHON=${python}")
+endforeach()
+
+# Nothing feasible with plots asked for: exit 1 as without plots, nothing to draw, no crash.
+drivesweep_cli_case(report.plots_nothing_feasible
+  ARGS run ${BAD}/infeasible.json --plots --out out --quiet
+  EXIT 1 TEXT "no feasible design"
+  PRESENT out/report.md ABSENT out/speed_time.png
+  FILE_MATCHES out/report.md "Not drawn: Speed and distance against time: no feasible design")
+
+# The same bytes for any number of threads: tables, the Pareto front, the plot data and PNGs.
+set(identical "")
+foreach(f IN LISTS REPORT_TABLES REPORT_PNGS)
+  list(APPEND identical out@VARIANT@/${f})
+endforeach()
+drivesweep_cli_case(report.determinism
+  ARGS run ${REPORT_DATA}/review_sweep.json --jobs @VARIANT@ --out out@VARIANT@ --quiet
+  VARIANTS 1 3 8
+  IDENTICAL ${identical} out@VARIANT@/plot-data.json)
