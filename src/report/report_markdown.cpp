@@ -32,7 +32,7 @@ void write_parameters(std::ostringstream& out, const Study& study) {
     if (is_varying(p)) {
       const bool linked = axis->same_as != nullptr;
       swept.rows.push_back({std::string(p->name), axis->written,
-                            linked            ? std::string("linked")
+                            linked             ? std::string("linked")
                             : axis->continuous ? std::string("continuous")
                                                : std::to_string(axis->values.size())});
       continue;

@@ -1,4 +1,5 @@
 #include "study/report_section.hpp"
+#include "study/metric_name.hpp"
 
 #include <array>
 #include <cmath>
@@ -101,18 +102,10 @@ class ReportReader {
   }
 
   std::optional<Metric> read_metric(const json& v, const std::string& pointer) {
-    if (!v.is_string()) {
-      value_error(pointer, v, "must be a metric name (a string)");
-      return std::nullopt;
-    }
-    const std::string name = v.get<std::string>();
-    if (auto m = parse_metric(name)) return m;
-    std::vector<std::string_view> names;
-    for (const auto& mi : metric_table()) names.push_back(mi.name);
-    std::string hint = did_you_mean(name, names);
-    if (hint.empty()) hint = "; see the metric names in product.md";
-    value_error(pointer, v, "not a metric" + hint);
-    return std::nullopt;
+    std::string rule;
+    const auto m = metric_from_json(v, rule);
+    if (!m) value_error(pointer, v, rule);
+    return m;
   }
 
   bool metric_needs_met(Metric m, const std::string& pointer) {

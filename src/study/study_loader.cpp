@@ -1,4 +1,5 @@
 #include "drivesweep/study/study_loader.hpp"
+#include "study/metric_name.hpp"
 
 #include <algorithm>
 #include <array>
@@ -127,18 +128,10 @@ class StudyReader {
   }
 
   std::optional<Metric> read_metric(const json& v, const std::string& pointer) {
-    if (!v.is_string()) {
-      value_error(pointer, v, "must be a metric name (a string)");
-      return std::nullopt;
-    }
-    const std::string name = v.get<std::string>();
-    if (auto m = parse_metric(name)) return m;
-    std::vector<std::string_view> names;
-    for (const auto& mi : metric_table()) names.push_back(mi.name);
-    std::string hint = did_you_mean(name, names);
-    if (hint.empty()) hint = "; see the metric names in product.md";
-    value_error(pointer, v, "not a metric" + hint);
-    return std::nullopt;
+    std::string rule;
+    const auto m = metric_from_json(v, rule);
+    if (!m) value_error(pointer, v, rule);
+    return m;
   }
 
   // --- parameters --------------------------------------------------------------------------
