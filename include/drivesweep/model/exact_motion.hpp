@@ -46,7 +46,10 @@ class ExactMotion {
   [[nodiscard]] static double angle_after(const Phase& p, double tau) noexcept;
   [[nodiscard]] static double exponential_angle(const Phase& p, double tau) noexcept;
   [[nodiscard]] static double time_to_angle(const Phase& p, double angle) noexcept;
-  void push(const Phase& p) noexcept;
+  // u = tau / T at which an exponential phase has turned `remaining` more radians.
+  [[nodiscard]] static double exponential_time_to_angle(const Phase& p, double remaining) noexcept;
+  // Appends a phase with the given start, lasting forever until its caller says otherwise.
+  Phase& start_phase(Kind kind, double t_s, double omega, double angle) noexcept;
 
   // Only the first count_ are set: no time spent clearing the rest (this is the sweep's hot path).
   std::array<Phase, TorqueSpeedCurve::kMaxSegments + 1> phases_;

@@ -9,10 +9,10 @@
 namespace drivesweep {
 
 struct TorqueSegment {
-  double omega_start_rad_s = 0;  // segment covers [omega_start, omega_end)
-  double omega_end_rad_s = 0;
-  double torque_at_zero_nm = 0;   // a: the line's value extrapolated to omega = 0
-  double slope_nm_s_per_rad = 0;  // b <= 0: torque falls (or stays flat) with speed
+  double omega_start_rad_s;  // segment covers [omega_start, omega_end)
+  double omega_end_rad_s;
+  double torque_at_zero_nm;   // a: the line's value extrapolated to omega = 0
+  double slope_nm_s_per_rad;  // b <= 0: torque falls (or stays flat) with speed
 
   [[nodiscard]] constexpr double torque_at(double omega) const noexcept {
     return torque_at_zero_nm + slope_nm_s_per_rad * omega;
@@ -33,7 +33,7 @@ class TorqueSpeedCurve {
   [[nodiscard]] double torque_at(double omega_rad_s) const noexcept;
 
  private:
-  std::array<TorqueSegment, kMaxSegments> seg_{};
+  std::array<TorqueSegment, kMaxSegments> seg_;  // only the first count_ are set
   std::size_t count_ = 0;
 };
 
