@@ -5,6 +5,11 @@
 #include "drivesweep/model/drive_constants.hpp"
 
 namespace drivesweep {
+namespace {
+bool is_rear_axle_metric(Metric m) noexcept {
+  return m == Metric::k_sys_rear_m_per_rad || m == Metric::wheel_speed_mismatch_percent;
+}
+}  // namespace
 
 std::string_view to_string(Verdict v) noexcept {
   switch (v) {
@@ -31,6 +36,12 @@ Evaluator::Evaluator(const Study& study) noexcept : study_(study) {
     const double t = study.constraints.ride_height->tolerance_in;
     ride_height_tolerance_in_ = t > 0.0 ? t : kRideHeightRoundOffIn;
   }
+  if (study.constraints.wheel_speed_match)
+    wheel_speed_match_ = &*study.constraints.wheel_speed_match;
+  reads_rear_axle_ = study.objective && is_rear_axle_metric(study.objective->metric);
+  for (const MetricLimit& limit : study.constraints.limits) {
+    reads_rear_axle_ = reads_rear_axle_ || is_rear_axle_metric(limit.metric);
+  }
 }
 
 double Evaluator::rank_key(double objective) const noexcept {
@@ -49,15 +60,11 @@ bool Evaluator::meets_ride_height(const Design& d) const noexcept {
 
 bool Evaluator::meets_wheel_speed_match(const Design& d) const noexcept {
   if (!study_.constraints.wheel_speed_match) return true;
-  const WheelSpeedMatch& w = *study_.constraints.wheel_speed_match;
-  const double k_front = axle_k_sys_m_per_rad(d.front_wheel_diameter_in, d.gearbox_reduction,
-                                              d.front_pulley_teeth, d.front_motor_pulley_teeth);
-  const double k_rear = axle_k_sys_m_per_rad(d.rear_wheel_diameter_in, d.gearbox_reduction,
-                                             d.rear_pulley_teeth, d.rear_motor_pulley_teeth);
-  if (w.max_k_sys_difference_m_per_rad) {
-    return std::fabs(k_front - k_rear) <= *w.max_k_sys_difference_m_per_rad;
-  }
-  return wheel_speed_mismatch_percent(k_front, k_rear) <= *w.max_mismatch_percent;
+  return meets_wheel_speed_match(
+      axle_k_sys_m_per_rad(d.front_wheel_diameter_in, d.gearbox_reduction, d.front_pulley_teeth,
+                           d.front_motor_pulley_teeth),
+      axle_k_sys_m_per_rad(d.rear_wheel_diameter_in, d.gearbox_reduction, d.rear_pulley_teeth,
+                           d.rear_motor_pulley_teeth));
 }
 
 bool Evaluator::meets_limits(const Metrics& m) const noexcept {

@@ -119,6 +119,8 @@ void PrunedPlan::build_rear_combos(const std::vector<AxisSlot>& rear) {
     rear_.push_back({motor / pulley, d.rear_pulley_teeth, d.rear_motor_pulley_teeth, index_part});
   });
   std::sort(rear_.begin(), rear_.end());
+  rear_ratios_.reserve(rear_.size());
+  for (const RearCombo& c : rear_) rear_ratios_.push_back(c.ratio_part);
 }
 
 std::uint64_t PrunedPlan::set_outer(std::uint64_t outer_index, Design& d) const noexcept {
@@ -149,13 +151,10 @@ std::pair<std::size_t, std::size_t> PrunedPlan::rear_window(const Design& d) con
   const double to_ratio = d.gearbox_reduction / (rear_radius_m * multiplier);
   const double lo = std::max(0.0, (k_front - tolerance) * to_ratio) * (1.0 - kWindowSlack);
   const double hi = (k_front + tolerance) * to_ratio * (1.0 + kWindowSlack);
-  const auto first =
-      std::lower_bound(rear_.begin(), rear_.end(), lo,
-                       [](const RearCombo& c, double x) { return c.ratio_part < x; });
-  const auto last = std::upper_bound(first, rear_.end(), hi,
-                                     [](double x, const RearCombo& c) { return x < c.ratio_part; });
-  return {static_cast<std::size_t>(first - rear_.begin()),
-          static_cast<std::size_t>(last - rear_.begin())};
+  const auto first = std::lower_bound(rear_ratios_.begin(), rear_ratios_.end(), lo);
+  const auto last = std::upper_bound(first, rear_ratios_.end(), hi);
+  return {static_cast<std::size_t>(first - rear_ratios_.begin()),
+          static_cast<std::size_t>(last - rear_ratios_.begin())};
 }
 
 void PrunedPlan::evaluate_group(std::uint64_t g, WorkerState& state) const {
@@ -167,31 +166,49 @@ void PrunedPlan::evaluate_group(std::uint64_t g, WorkerState& state) const {
   grid_->apply_links(d);  // rear-belt parameters linked to outer ones
   const auto [first, last] = rear_window(d);
   state.reject(Verdict::wheel_speed_match, rear_.size() - (last - first));
+  const double k_front = axle_k_sys_m_per_rad(d.front_wheel_diameter_in, d.gearbox_reduction,
+                                              d.front_pulley_teeth, d.front_motor_pulley_teeth);
   // The motion depends on K_front only, so it is computed once per group; unless the rear
   // pulley has inertia, whose reflected share I_rp / (G R_b)^2 (eq. 44) depends on R_b.
   const bool motion_needs_rear = d.rear_pulley_inertia_kg_m2 != 0.0;
+  // Then, unless a limit or the objective reads a rear-axle metric, so are the verdict and the
+  // rank key, and a design without an observer costs its K_rear and one comparison.
+  const bool verdict_shared = !motion_needs_rear && !evaluator_->reads_rear_axle_metrics();
   std::optional<Metrics> front;
+  Verdict shared_verdict = Verdict::feasible;
+  double shared_key = 0;
   for (std::size_t i = first; i < last; ++i) {
     const RearCombo& combo = rear_[i];
     if (pulley_in_rear_) d.rear_pulley_teeth = combo.pulley_teeth;
     if (motor_in_rear_) d.rear_motor_pulley_teeth = combo.motor_pulley_teeth;
-    if (!evaluator_->meets_wheel_speed_match(d)) {
+    const double k_rear = axle_k_sys_m_per_rad(d.rear_wheel_diameter_in, d.gearbox_reduction,
+                                               d.rear_pulley_teeth, d.rear_motor_pulley_teeth);
+    if (!evaluator_->meets_wheel_speed_match(k_front, k_rear)) {
       state.reject(Verdict::wheel_speed_match);
       continue;
     }
     if (!front || motion_needs_rear) {
       front = compute_metrics(d, study_->simulation, study_->distance_m);
+      double objective = 0;
+      shared_verdict = evaluator_->judge(*front, objective);
+      if (shared_verdict == Verdict::feasible) shared_key = evaluator_->rank_key(objective);
+    }
+    const std::uint64_t index = index_base + combo.index_part;
+    if (verdict_shared && !state.observer) {
+      if (shared_verdict == Verdict::feasible) {
+        state.accept(shared_key, index);
+      } else {
+        state.reject(shared_verdict);
+      }
+      continue;
     }
     Metrics m = *front;
-    const double k_rear = axle_k_sys_m_per_rad(d.rear_wheel_diameter_in, d.gearbox_reduction,
-                                               d.rear_pulley_teeth, d.rear_motor_pulley_teeth);
     m[Metric::k_sys_rear_m_per_rad] = k_rear;
-    m[Metric::wheel_speed_mismatch_percent] =
-        wheel_speed_mismatch_percent(m[Metric::k_sys_front_m_per_rad], k_rear);
+    m[Metric::wheel_speed_mismatch_percent] = wheel_speed_mismatch_percent(k_front, k_rear);
     double objective = 0;
-    const Verdict v = evaluator_->judge(m, objective);
+    const Verdict v = verdict_shared ? shared_verdict : evaluator_->judge(m, objective);
     if (v == Verdict::feasible) {
-      state.accept(evaluator_->rank_key(objective), index_base + combo.index_part, d, m);
+      state.accept(verdict_shared ? shared_key : evaluator_->rank_key(objective), index, d, m);
     } else {
       state.reject(v);
     }

@@ -70,8 +70,9 @@ class PrunedPlan {
   const Evaluator* evaluator_;
   std::vector<AxisSlot> outer_;
   std::uint64_t outer_count_ = 1;
-  std::vector<WheelPair> pairs_;  // those that meet the ride height
-  std::vector<RearCombo> rear_;   // sorted by ratio_part
+  std::vector<WheelPair> pairs_;     // those that meet the ride height
+  std::vector<RearCombo> rear_;      // sorted by ratio_part
+  std::vector<double> rear_ratios_;  // their ratio_part, packed for the binary search
   std::uint64_t ride_rejected_ = 0;
   bool pulley_in_rear_ = false;  // rear_pulley_teeth comes from the rear-belt axes
   bool motor_in_rear_ = false;   // rear_motor_pulley_teeth likewise

@@ -4,12 +4,11 @@
 
 namespace drivesweep {
 
-void TopK::offer(double key, std::uint64_t index) {
-  const RankedIndex entry{key, index};
+void TopK::insert(const RankedIndex& entry) {
   if (heap_.size() < k_) {
     heap_.push_back(entry);
     std::push_heap(heap_.begin(), heap_.end());
-  } else if (k_ > 0 && entry < heap_.front()) {
+  } else {
     std::pop_heap(heap_.begin(), heap_.end());
     heap_.back() = entry;
     std::push_heap(heap_.begin(), heap_.end());

@@ -17,9 +17,13 @@ struct WorkerState {
     counts.by_verdict[static_cast<std::size_t>(v)] += how_many;
   }
   void accept(double rank_key, std::uint64_t grid_index, const Design& d, const Metrics& m) {
+    accept(rank_key, grid_index);
+    if (observer) observer->observe(grid_index, d, m);
+  }
+  // A feasible design when there is no observer to see its metrics.
+  void accept(double rank_key, std::uint64_t grid_index) {
     ++counts.feasible;
     best.offer(rank_key, grid_index);
-    if (observer) observer->observe(grid_index, d, m);
   }
 
   Counts counts;

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "drivesweep/model/design.hpp"
+#include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/study/study.hpp"
 
@@ -31,6 +32,19 @@ class Evaluator {
   [[nodiscard]] Evaluation evaluate(const Design& d) const noexcept;
   [[nodiscard]] bool meets_ride_height(const Design& d) const noexcept;
   [[nodiscard]] bool meets_wheel_speed_match(const Design& d) const noexcept;
+  // The same check on the two axles' K_sys, as axle_k_sys_m_per_rad gives them.
+  [[nodiscard]] bool meets_wheel_speed_match(double k_front, double k_rear) const noexcept {
+    if (!wheel_speed_match_) return true;
+    if (wheel_speed_match_->max_k_sys_difference_m_per_rad) {
+      const double difference = k_front > k_rear ? k_front - k_rear : k_rear - k_front;
+      return difference <= *wheel_speed_match_->max_k_sys_difference_m_per_rad;
+    }
+    return wheel_speed_mismatch_percent(k_front, k_rear) <=
+           *wheel_speed_match_->max_mismatch_percent;
+  }
+  // Whether the limits or the objective read a rear-axle metric (K_rear or the mismatch): if
+  // not, designs that differ only in their rear belt get the same verdict and rank key.
+  [[nodiscard]] bool reads_rear_axle_metrics() const noexcept { return reads_rear_axle_; }
   [[nodiscard]] bool meets_limits(const Metrics& m) const noexcept;
   // The verdict of a design that met the geometric constraints, from its metrics: limits, then
   // whether the objective was reached. Sets `objective` to the objective metric's value.
@@ -45,6 +59,8 @@ class Evaluator {
   Metric objective_metric_ = Metric::time_to_distance_s;
   bool maximize_ = false;
   double ride_height_tolerance_in_ = 0;
+  bool reads_rear_axle_ = false;
+  const WheelSpeedMatch* wheel_speed_match_ = nullptr;  // into study_, or none
 };
 
 }  // namespace drivesweep

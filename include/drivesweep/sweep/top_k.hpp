@@ -20,13 +20,19 @@ class TopK {
  public:
   explicit TopK(std::size_t k) : k_(k) { heap_.reserve(k); }
 
-  void offer(double key, std::uint64_t index);
+  void offer(double key, std::uint64_t index) {
+    // Most offers in a large sweep lose to the worst kept entry: decide those here, inline.
+    if (heap_.size() == k_ && (k_ == 0 || !(RankedIndex{key, index} < heap_.front()))) return;
+    insert({key, index});
+  }
   void merge(const TopK& other);
   // Best first.
   [[nodiscard]] std::vector<RankedIndex> sorted() const;
   [[nodiscard]] std::size_t size() const noexcept { return heap_.size(); }
 
  private:
+  void insert(const RankedIndex& entry);  // when it belongs among the K best
+
   std::size_t k_;
   std::vector<RankedIndex> heap_;  // max-heap: the worst kept entry on top
 };
