@@ -96,6 +96,7 @@ void apply_overrides(DesignInput& input, const std::vector<std::string>& assignm
       diag.add("--set " + a + ": " + name + " " + rule);
       continue;
     }
+    if (value == 0.0) value = 0.0;  // -0 is 0: never a "-0" in an output file
     input.design.*p->member = value;
   }
   diag.throw_if_any();

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "drivesweep/io/input_error.hpp"
+#include "drivesweep/io/system_reason.hpp"
+#include "io/utf8.hpp"
 
 namespace drivesweep {
 namespace {
@@ -23,59 +25,13 @@ constexpr std::size_t kDescribeMaxChars = 60;
 
 bool is_json_space(char c) noexcept { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
-bool is_continuation(unsigned char c) noexcept { return (c & 0xC0U) == 0x80U; }
-
-// Offset of the first byte that does not start a well-formed UTF-8 sequence (Unicode Table
-// 3-7), or npos.
-std::size_t first_invalid_utf8(std::string_view s) noexcept {
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const auto b0 = static_cast<unsigned char>(s[i]);
-    if (b0 < 0x80U) {
-      ++i;
-      continue;
-    }
-    std::size_t len = 0;
-    unsigned char lo = 0x80U, hi = 0xBFU;  // allowed range of the second byte
-    if (b0 >= 0xC2U && b0 <= 0xDFU) {
-      len = 2;
-    } else if (b0 >= 0xE0U && b0 <= 0xEFU) {
-      len = 3;
-      if (b0 == 0xE0U) lo = 0xA0U;  // no overlongs
-      if (b0 == 0xEDU) hi = 0x9FU;  // no surrogates
-    } else if (b0 >= 0xF0U && b0 <= 0xF4U) {
-      len = 4;
-      if (b0 == 0xF0U) lo = 0x90U;  // no overlongs
-      if (b0 == 0xF4U) hi = 0x8FU;  // nothing above U+10FFFF
-    } else {
-      return i;
-    }
-    for (std::size_t k = 1; k < len; ++k) {
-      if (i + k >= s.size()) return i;
-      const auto b = static_cast<unsigned char>(s[i + k]);
-      if (k == 1 ? (b < lo || b > hi) : !is_continuation(b)) return i;
-    }
-    i += len;
-  }
-  return std::string_view::npos;
-}
+using text::is_continuation;
 
 // "<path>:LINE:COL" for a byte offset into valid UTF-8 text; COL counts code points.
 std::string location(const std::string& path, std::string_view text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  std::size_t line = 1;
-  std::size_t line_start = text.starts_with(kBom) ? kBom.size() : 0;
-  for (std::size_t i = 0; i < offset; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      line_start = i + 1;
-    }
-  }
-  std::size_t column = 1;
-  for (std::size_t i = std::min(line_start, offset); i < offset; ++i) {
-    if (!is_continuation(static_cast<unsigned char>(text[i]))) ++column;
-  }
-  return path + ":" + std::to_string(line) + ":" + std::to_string(column);
+  const text::TextPosition p =
+      text::position_of(text, offset, text.starts_with(kBom) ? kBom.size() : 0);
+  return path + ":" + std::to_string(p.line) + ":" + std::to_string(p.column);
 }
 
 // nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 7: syntax error
@@ -231,16 +187,6 @@ const char* article_and_type(const json& v) {
   }
 }
 
-std::string lowercase_first(std::string s) {
-  if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') s[0] = static_cast<char>(s[0] - 'A' + 'a');
-  return s;
-}
-
-std::string errno_reason(int err) {
-  if (err == ENOENT) return "no such file";
-  return lowercase_first(std::generic_category().message(err));
-}
-
 struct FileCloser {
   void operator()(std::FILE* f) const noexcept { std::fclose(f); }
 };
@@ -283,7 +229,17 @@ JsonDocument parse_json_text(std::string_view text, const std::string& path_for_
   if (std::all_of(body.begin(), body.end(), is_json_space)) {
     throw InputError(path + ": file is empty; expected a JSON object");
   }
-  if (const std::size_t bad = first_invalid_utf8(text); bad != std::string_view::npos) {
+  if (text::starts_with_utf16_bom(text)) {
+    throw InputError(path +
+                     ": UTF-16 text (it starts with a UTF-16 byte order mark); save it as "
+                     "UTF-8");
+  }
+  // A NUL byte is binary data: nlohmann would read it as the end of the input.
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    throw InputError(location(path, text, nul) +
+                     ": a NUL byte: binary data, not JSON text; expected a JSON object");
+  }
+  if (const std::size_t bad = text::first_invalid_utf8(text); bad != std::string_view::npos) {
     throw InputError(location(path, text, bad) + ": not valid UTF-8");
   }
 
@@ -337,14 +293,14 @@ JsonDocument read_json_file(const std::filesystem::path& path) {
   errno = 0;
   const std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
   if (!file) {
-    throw InputError(shown + ": cannot open: " + errno_reason(errno != 0 ? errno : EIO));
+    throw InputError(shown + ": cannot open: " + system_reason(errno != 0 ? errno : EIO));
   }
   std::string text;
   char buffer[1 << 16];
   std::size_t n = 0;
   while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, n);
   if (std::ferror(file.get())) {
-    throw InputError(shown + ": cannot read: " + errno_reason(errno != 0 ? errno : EIO));
+    throw InputError(shown + ": cannot read: " + system_reason(errno != 0 ? errno : EIO));
   }
   return parse_json_text(text, shown);
 }

@@ -13,8 +13,10 @@
 #include <vector>
 
 #include "drivesweep/io/input_error.hpp"
+#include "drivesweep/io/system_reason.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/model/validation.hpp"
+#include "io/utf8.hpp"
 
 namespace drivesweep {
 namespace {
@@ -126,6 +128,7 @@ Number parse_number(std::string_view text) {
   } else if (!std::isfinite(out.value)) {
     out.problem = "is not a finite number";
   }
+  if (out.value == 0.0) out.value = 0.0;  // "-0" is 0: never a "-0" in an output file
   return out;
 }
 
@@ -135,6 +138,22 @@ TemplateContents parse_template(std::string_view text, const std::string& path_f
   if (text.starts_with(kUtf8Bom)) text.remove_prefix(kUtf8Bom.size());
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
     throw InputError(path_for_messages + ": file is empty");
+  }
+  // Binary data and non-UTF-8 text are reported where they start, not as 16 missing lines.
+  if (text::starts_with_utf16_bom(text)) {
+    throw InputError(path_for_messages +
+                     ": UTF-16 text (it starts with a UTF-16 byte order mark); save it as UTF-8");
+  }
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    const text::TextPosition p = text::position_of(text, nul);
+    throw InputError(path_for_messages + ":" + std::to_string(p.line) + ":" +
+                     std::to_string(p.column) +
+                     ": a NUL byte: binary data, not a DrivetrainInputTemplate.txt text file");
+  }
+  if (const std::size_t bad = text::first_invalid_utf8(text); bad != std::string_view::npos) {
+    const text::TextPosition p = text::position_of(text, bad);
+    throw InputError(path_for_messages + ":" + std::to_string(p.line) + ":" +
+                     std::to_string(p.column) + ": not valid UTF-8; save the template as UTF-8");
   }
 
   TemplateContents out;
@@ -226,14 +245,15 @@ TemplateContents read_template(const std::filesystem::path& path) {
   if (status.type() == std::filesystem::file_type::not_found) {
     throw InputError(name + ": cannot open: no such file");
   }
-  if (ec) throw InputError(name + ": cannot open: " + ec.message());
+  if (ec) throw InputError(name + ": cannot open: " + system_reason(ec));
   if (std::filesystem::is_directory(status)) {
     throw InputError(name + ": is a directory, not a file");
   }
 
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw InputError(name + ": cannot open: " + std::generic_category().message(errno));
+    throw InputError(name + ": cannot open: " + system_reason(errno != 0 ? errno : EIO));
   }
   std::ostringstream contents;
   contents << in.rdbuf();

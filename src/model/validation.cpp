@@ -1,6 +1,8 @@
 #include "drivesweep/model/validation.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "drivesweep/model/parameters.hpp"
 
@@ -46,8 +48,13 @@ std::vector<Problem> validate(const SimulationSettings& s) {
   if (dt_ok && end_ok && s.time_step_s > s.total_time_s) {
     out.push_back({"time_step_s", s.time_step_s, "must be <= total_time_s"});
   } else if (dt_ok && end_ok && s.total_time_s / s.time_step_s > kMaxEulerSteps) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", s.total_time_s);
+    std::string total = buffer;
+    if (const auto plus = total.find("e+"); plus != std::string::npos) total.erase(plus + 1, 1);
     out.push_back({"time_step_s", s.time_step_s,
-                   "must give at most 1e7 steps over total_time_s (total_time_s / time_step_s)"});
+                   "must give at most 1e7 steps over total_time_s = " + total +
+                       " (total_time_s / time_step_s)"});
   }
   return out;
 }

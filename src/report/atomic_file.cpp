@@ -5,8 +5,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <string>
+
+#include "drivesweep/io/system_reason.hpp"
 
 namespace drivesweep {
 namespace {
@@ -21,7 +22,10 @@ AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
   const std::filesystem::path dir = path_.parent_path();
   std::string pattern = (dir / ("." + path_.filename().string() + ".tmp-XXXXXX")).string();
   const int fd = ::mkstemp(pattern.data());
-  if (fd < 0) fail(path_, std::string("cannot create a file here: ") + std::strerror(errno));
+  if (fd < 0) {
+    const int err = errno;
+    fail(path_, "cannot create a file here: " + system_reason(err));
+  }
   ::fchmod(fd, 0644);
   ::close(fd);
   tmp_ = pattern;
@@ -45,7 +49,8 @@ void AtomicFile::commit() {
   out_.close();
   if (!out_) fail(path_, "cannot write (disk full?)");
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-    fail(path_, std::string("cannot replace: ") + std::strerror(errno));
+    const int err = errno;
+    fail(path_, "cannot replace: " + system_reason(err));
   }
   committed_ = true;
 }
@@ -62,9 +67,10 @@ void prepare_output_folder(const std::filesystem::path& dir) {
     fail(dir, "exists and is not a folder; give --out a folder");
   }
   std::filesystem::create_directories(dir, ec);
-  if (ec) fail(dir, "cannot create the output folder: " + ec.message());
+  if (ec) fail(dir, "cannot create the output folder: " + system_reason(ec));
   if (::access(dir.c_str(), W_OK | X_OK) != 0) {
-    fail(dir, std::string("output folder is not writable: ") + std::strerror(errno));
+    const int err = errno;
+    fail(dir, "output folder is not writable: " + system_reason(err));
   }
 }
 

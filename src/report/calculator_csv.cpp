@@ -1,5 +1,8 @@
 #include "drivesweep/report/calculator_csv.hpp"
 
+#include <cmath>
+#include <string>
+
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/trajectory.hpp"
@@ -8,7 +11,9 @@
 namespace drivesweep {
 
 void write_calculator_csv(std::ostream& out, const Design& d, const SimulationSettings& s) {
-  const auto v = [](double x) { return format_value(x); };
+  // A value that cannot be computed (NaN or infinity at the extremes of the inputs' ranges) is
+  // an empty field, as in results.csv: never "nan" or "inf" in the file.
+  const auto v = [](double x) { return std::isfinite(x) ? format_value(x) : std::string(); };
   out << "--- CONFIGURATION SPECS ---\n"
       << "Total Weight (lb)," << v(d.total_weight_lb) << "\n"
       << "Battery Voltage (V)," << v(d.battery_voltage_v) << "\n"

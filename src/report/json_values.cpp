@@ -1,5 +1,7 @@
 #include "drivesweep/report/json_values.hpp"
 
+#include <cmath>
+
 #include "drivesweep/report/result_columns.hpp"
 
 namespace drivesweep {
@@ -9,8 +11,10 @@ nlohmann::ordered_json parameters_json(const Design& d,
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (const ParameterInfo* p : which) {
     const double value = d.*p->member;
-    if (p->is_integer) {
-      j[std::string(p->name)] = static_cast<long long>(value);  // tooth counts are whole
+    // Tooth counts are whole. One beyond 2^53 (say 1e300, which "> 0" accepts) is written as
+    // the double it is: casting it to long long is undefined (it printed a negative count).
+    if (p->is_integer && std::fabs(value) <= 9007199254740992.0) {
+      j[std::string(p->name)] = static_cast<long long>(value);
     } else {
       j[std::string(p->name)] = value;
     }

@@ -1,6 +1,8 @@
+#include <cmath>
 #include <sstream>
 
 #include "drivesweep/io/number_format.hpp"
+#include "drivesweep/model/units.hpp"
 #include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/results_files.hpp"
@@ -66,6 +68,57 @@ void write_counts(std::ostringstream& out, const SweepResult& result) {
   }
 }
 
+// Says which ranked values could not be computed and why: they are "-" in the table, null in
+// results.json and empty in results.csv, never NaN or infinity. A time to the distance is
+// "not reached" when the rest of the design's motion is finite.
+void write_missing_values(std::ostringstream& out, const Study& study, const SweepResult& result) {
+  const std::string of = " of " + std::to_string(result.candidates.size()) + " designs): ";
+  const std::string extreme =
+      "cannot be computed for the design's inputs (an overflow or 0/0 at the extremes of their "
+      "ranges)";
+  std::vector<std::string> lines;
+  for (Metric m : result_metrics(study)) {
+    if (info(m).is_boolean) continue;
+    std::size_t too_slow = 0, standing = 0, uncomputable = 0;
+    for (const Candidate& c : result.candidates) {
+      if (std::isfinite(c.metrics[m])) continue;
+      const double end_speed = c.metrics[Metric::speed_at_end_mph];
+      const bool motion_finite = std::isfinite(c.metrics[Metric::top_speed_mph]) &&
+                                 std::isfinite(c.metrics[Metric::max_accel_g]) &&
+                                 std::isfinite(end_speed);
+      if (m != Metric::time_to_distance_s || !study.distance_m || !motion_finite) {
+        ++uncomputable;
+      } else if (end_speed > 0.0) {
+        ++too_slow;
+      } else {
+        ++standing;
+      }
+    }
+    const std::string name = "- `" + std::string(to_string(m)) + "` (";
+    if (too_slow + standing > 0) {
+      const std::string distance =
+          format_significant(*study.distance_m / units::kMetresPerFoot, 6) + " ft (" +
+          format_significant(*study.distance_m, 6) + " m)";
+      if (too_slow > 0) {
+        lines.push_back(name + std::to_string(too_slow) + of + "the design does not cover " +
+                        distance + " within the " + format_value(study.simulation.total_time_s) +
+                        " s simulated; a longer `total_time_s` would give its time");
+      }
+      if (standing > 0) {
+        lines.push_back(name + std::to_string(standing) + of +
+                        "the design does not move (no drive force, e.g. a current limit of 0 A), "
+                        "so it never covers " +
+                        distance);
+      }
+    }
+    if (uncomputable > 0) lines.push_back(name + std::to_string(uncomputable) + of + extreme);
+  }
+  if (lines.empty()) return;
+  out << "\n**Values that cannot be computed** are `-` above, `null` in results.json and empty "
+         "in results.csv:\n\n";
+  for (const std::string& l : lines) out << l << "\n";
+}
+
 }  // namespace
 
 std::string report_markdown(const Study& study, const SweepResult& result,
@@ -93,6 +146,7 @@ std::string report_markdown(const Study& study, const SweepResult& result,
     out << "The best " << result.candidates.size() << " (ties broken by grid order). Every "
         << "parameter and metric of each is in results.csv and results.json.\n\n"
         << ranked_table(study, result, result.candidates.size()).to_markdown();
+    write_missing_values(out, study, result);
   }
   out << review_markdown(study, result, plots);  // Pareto, sensitivity, plots: when asked for
   return out.str();

@@ -109,6 +109,7 @@ class StudyReader {
       value_error(pointer, v, "must be finite");
       return false;
     }
+    if (out == 0.0) out = 0.0;  // -0.0 is 0: never a "-0" in an output file
     return true;
   }
 
@@ -247,6 +248,13 @@ class StudyReader {
     }
     if (step) return stepped_range(info, *step, pointer, std::move(axis));
     if (count) return linspace(info, *count, pointer, std::move(axis));
+    if (info.is_integer && axis.to - axis.from + 1 > kMaxAxisValues) {
+      // A tooth-count interval is searched as the whole numbers in it (search_space.cpp).
+      value_error(pointer, v,
+                  "a tooth-count interval holds " + format_value(axis.to - axis.from + 1) +
+                      " whole numbers; at most 1e7 per axis");
+      return std::nullopt;
+    }
     axis.continuous = true;
     axis.written = format_value(axis.from) + " to " + format_value(axis.to) + " (continuous)";
     return axis;
@@ -262,8 +270,10 @@ class StudyReader {
     }
     const double span = (axis.to - axis.from) / step;
     if (span + 1 > kMaxAxisValues) {
-      value_error(pointer + "/step", step_json,
-                  "gives " + format_value(std::floor(span) + 1) + " values; at most 1e7 per axis");
+      // span is infinite for, say, "to": 1e308 with step 0.25: no "inf" in the message.
+      const std::string n =
+          std::isfinite(span) ? format_value(std::floor(span) + 1) : std::string("more than 1e308");
+      value_error(pointer + "/step", step_json, "gives " + n + " values; at most 1e7 per axis");
       return std::nullopt;
     }
     // Values from + i*step, never accumulated; `to` is kept despite round-off in the ratio.
@@ -350,7 +360,39 @@ class StudyReader {
         if (next == nullptr || next->same_as == nullptr) break;
         at = next->same_as;
       }
+      // The linked parameter takes the values of the chain's end: each must meet its own rule.
+      for (const double x : values_of(axis).value_or(std::vector<double>{})) {
+        if (const std::string rule = parameter_rule_violation(*axis.parameter, x); !rule.empty()) {
+          error(child("/parameters", axis.parameter->name) + "/same_as",
+                " = \"" + std::string(axis.same_as->name) + "\"; gives " +
+                    std::string(axis.parameter->name) + " = " + format_value(x) + ", which " +
+                    rule);
+          break;
+        }
+      }
     }
+  }
+
+  // The values a parameter's designs take: its own (a continuous interval's ends), or those of
+  // the end of its same_as chain (the Table 5 value when the study leaves that out). None after
+  // a cycle, a value that failed to read, or a p or q not given: each is reported elsewhere.
+  std::optional<std::vector<double>> values_of(const ParameterAxis& axis) const {
+    const ParameterAxis* at = &axis;
+    std::set<const ParameterInfo*> visited;
+    while (at->same_as != nullptr) {
+      if (!visited.insert(at->parameter).second) return std::nullopt;
+      const ParameterAxis* next = study_.axis(at->same_as);
+      if (next == nullptr) {  // left out of the study, or it failed to read
+        const json* params = member(doc_.root, "parameters");
+        const std::string name(at->same_as->name);
+        if (params != nullptr && params->contains(name)) return std::nullopt;
+        const double table5 = study_.base.*at->same_as->member;
+        if (table5 < 0.0) return std::nullopt;  // p or q, not given: check_base_design says so
+        return std::vector<double>{table5};
+      }
+      at = next;
+    }
+    return at->continuous ? std::vector<double>{at->from, at->to} : at->values;
   }
 
   void check_base_design() {
@@ -358,8 +400,9 @@ class StudyReader {
     // and the smallest q decide it for the whole grid.
     auto smallest = [&](const char* name) {
       const ParameterAxis* a = study_.axis(find_parameter(name));
-      if (a == nullptr || a->values.empty()) return -1.0;
-      return *std::min_element(a->values.begin(), a->values.end());
+      const auto values = a ? values_of(*a) : std::nullopt;  // a link takes its chain's values
+      if (!values || values->empty()) return -1.0;
+      return *std::min_element(values->begin(), values->end());
     };
     const double p_min = smallest("cog_from_rear_contact_in");
     const double q_min = smallest("cog_to_front_contact_in");
@@ -369,8 +412,13 @@ class StudyReader {
                 "must be > 0 for every design (with cog_from_rear_contact_in = " +
                 format_value(p_min) + ")");
     }
-    const bool has_p = study_.axis(find_parameter("cog_from_rear_contact_in")) != nullptr;
-    const bool has_q = study_.axis(find_parameter("cog_to_front_contact_in")) != nullptr;
+    // Given in the file, valid or not: an invalid p is reported once, not also as "missing".
+    const json* params = member(doc_.root, "parameters");
+    auto given = [&](const char* name) {
+      return params != nullptr && member(*params, name) != nullptr;
+    };
+    const bool has_p = given("cog_from_rear_contact_in");
+    const bool has_q = given("cog_to_front_contact_in");
     if (has_p != has_q) {
       error(has_p ? "/parameters/cog_from_rear_contact_in" : "/parameters/cog_to_front_contact_in",
             ": the normal loads need both cog_from_rear_contact_in and cog_to_front_contact_in");

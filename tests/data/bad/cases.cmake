@@ -207,12 +207,200 @@ drivesweep_bad_study(search_unknown search_unknown.json
   TEXT [[search_unknown.json: /search/method = "annealing"; must be "grid" or "nlopt"]])
 drivesweep_bad_study(output_top_zero output_top_zero.json
   TEXT "output_top_zero.json: /output/top = 0; must be a whole number from 1 to 1000000")
-# A grid in which some combinations have p + q = 0 (no normal loads can be computed).
-# KNOWN PRODUCT BUG (fails): the p + q > 0 rule is checked for the base design only; validate
-# accepts this study and run counts the p = q = 0 design as "unreachable", exit 0.
+# A grid in which some combinations have p + q = 0 (no normal loads can be computed): the rule
+# holds for every design of the grid, not only the base design.
 drivesweep_bad_study(cog_sum_zero_in_grid cog_sum_zero_in_grid.json
   TEXT "cog_sum_zero_in_grid.json: /parameters/cog_to_front_contact_in"
        "cog_from_rear_contact_in + cog_to_front_contact_in must be > 0")
+
+# ---------------------------------------------------------------------------------------------
+# The hardening issue: the rest of the bad-input corpus, for `validate` and `run --out out`
+# (exit 2, one "error: " line per problem, nothing written). The unreadable file is made at
+# test time (tests/hardening_cli_tests.cmake: cli.hardening.unreadable_*).
+# ---------------------------------------------------------------------------------------------
+# Files that are not JSON text: the message names the file and line:col.
+drivesweep_bad_study(not_json not_json.json ERROR_LINES 1
+  TEXT "not_json.json:1:2: invalid JSON: invalid literal")
+drivesweep_bad_study(top_level_string top_level_string.json ERROR_LINES 1
+  TEXT "top_level_string.json: top level is a string; expected a JSON object")
+drivesweep_bad_study(binary_file binary.json ERROR_LINES 1
+  TEXT "binary.json:1:8: a NUL byte: binary data, not JSON text; expected a JSON object")
+drivesweep_bad_study(latin1 latin1.json ERROR_LINES 1
+  TEXT "latin1.json:3:29: not valid UTF-8")
+drivesweep_bad_study(utf16 utf16.json ERROR_LINES 1
+  TEXT "utf16.json: UTF-16 text (it starts with a UTF-16 byte order mark); save it as UTF-8")
+drivesweep_bad_design(binary_design binary.json ERROR_LINES 1
+  TEXT "binary.json:1:8: a NUL byte: binary data, not JSON text")
+drivesweep_bad_design(latin1_design latin1.json ERROR_LINES 1
+  TEXT "latin1.json:3:29: not valid UTF-8")
+
+# Huge, tiny and negative-zero numbers, where a range makes them invalid.
+drivesweep_bad_study(speed_factor_1e308 speed_factor_1e308.json ERROR_LINES 1
+  TEXT "speed_factor_1e308.json: /parameters/speed_factor = 1e+308; must be in (0, 1]")
+drivesweep_bad_study(range_to_1e308 range_to_1e308.json ERROR_LINES 1
+  TEXT "range_to_1e308.json: /parameters/front_wheel_diameter_in/step = 0.25; gives more than 1e308 values; at most 1e7 per axis")
+drivesweep_bad_study(time_step_1e-308 time_step_1e-308.json ERROR_LINES 1
+  TEXT "time_step_1e-308.json: /simulation/time_step_s = 1e-308; must give at most 1e7 steps over total_time_s = 5 ")
+drivesweep_bad_study(total_time_1e308 total_time_1e308.json ERROR_LINES 1
+  TEXT "total_time_1e308.json: /simulation/time_step_s = 0.02; must give at most 1e7 steps over total_time_s = 1e308 ")
+drivesweep_bad_study(weight_tiny_negative weight_tiny_negative.json ERROR_LINES 1
+  TEXT "weight_tiny_negative.json: /parameters/total_weight_lb = -1e-308; must be > 0")
+drivesweep_bad_study(wheel_minus_zero wheel_minus_zero.json ERROR_LINES 1
+  TEXT "wheel_minus_zero.json: /parameters/front_wheel_diameter_in = 0; must be > 0")
+drivesweep_bad_study(gearbox_minus_zero gearbox_minus_zero.json ERROR_LINES 1
+  TEXT "gearbox_minus_zero.json: /parameters/gearbox_reduction/1 = -0.0; must be > 0")
+
+# Wrong types, section by section.
+drivesweep_bad_study(name_not_string name_not_string.json ERROR_LINES 1
+  TEXT "name_not_string.json: /name = 42; must be a string")
+drivesweep_bad_study(parameters_not_object parameters_not_object.json ERROR_LINES 1
+  TEXT "parameters_not_object.json: /parameters = [19,2.5]; must be an object")
+drivesweep_bad_study(parameter_boolean parameter_boolean.json ERROR_LINES 1
+  TEXT [[parameter_boolean.json: /parameters/gearbox_reduction = true; must be a number, a list, a {"from","to","step"|"count"} range or {"same_as": NAME}]])
+drivesweep_bad_study(simulation_not_object simulation_not_object.json ERROR_LINES 1
+  TEXT [[simulation_not_object.json: /simulation = "exact"; must be an object]])
+drivesweep_bad_study(simulation_method_number simulation_method_number.json ERROR_LINES 1
+  TEXT [[simulation_method_number.json: /simulation/method = 1; must be "exact" or "euler"]])
+drivesweep_bad_study(constraints_not_object constraints_not_object.json ERROR_LINES 1
+  TEXT [[constraints_not_object.json: /constraints = ["ride_height"]; must be an object]])
+drivesweep_bad_study(ride_height_offset_string ride_height_offset_string.json ERROR_LINES 1
+  TEXT [[ride_height_offset_string.json: /constraints/ride_height/rear_radius_minus_front_radius_in = "0.5"; must be a number]])
+drivesweep_bad_study(wheel_speed_match_number wheel_speed_match_number.json ERROR_LINES 1
+  TEXT "wheel_speed_match_number.json: /constraints/wheel_speed_match = 0.5; must be an object")
+drivesweep_bad_study(limits_not_list limits_not_list.json ERROR_LINES 1
+  TEXT [[limits_not_list.json: /constraints/limits = {"metric":"traction_ratio","min":1}; must be a list of {"metric", "min"?, "max"?}]])
+drivesweep_bad_study(limit_not_object limit_not_object.json ERROR_LINES 1
+  TEXT "limit_not_object.json: /constraints/limits/0 = 1.0; must be an object")
+drivesweep_bad_study(limit_min_string limit_min_string.json ERROR_LINES 1
+  TEXT [[limit_min_string.json: /constraints/limits/0/min = "1"; must be a number]])
+drivesweep_bad_study(limit_metric_number limit_metric_number.json ERROR_LINES 1
+  TEXT "limit_metric_number.json: /constraints/limits/0/metric = 7; must be a metric name (a string)")
+drivesweep_bad_study(objective_not_object objective_not_object.json ERROR_LINES 1
+  TEXT [[objective_not_object.json: /objective = "time_to_distance_s"; must be an object]])
+drivesweep_bad_study(objective_metric_number objective_metric_number.json ERROR_LINES 1
+  TEXT "objective_metric_number.json: /objective/maximize = 3; must be a metric name (a string)")
+drivesweep_bad_study(objective_distance_string objective_distance_string.json ERROR_LINES 1
+  TEXT [[objective_distance_string.json: /objective/distance_ft = "16"; must be a number]])
+drivesweep_bad_study(output_not_object output_not_object.json ERROR_LINES 1
+  TEXT "output_not_object.json: /output = 20; must be an object")
+drivesweep_bad_study(output_top_string output_top_string.json ERROR_LINES 1
+  TEXT [[output_top_string.json: /output/top = "20"; must be a whole number from 1 to 1000000]])
+drivesweep_bad_study(search_not_object search_not_object.json ERROR_LINES 1
+  TEXT [[search_not_object.json: /search = "grid"; must be an object]])
+drivesweep_bad_study(search_method_number search_method_number.json ERROR_LINES 1
+  TEXT [[search_method_number.json: /search/method = 1; must be "grid" or "nlopt"]])
+drivesweep_bad_study(report_not_object report_not_object.json ERROR_LINES 1
+  TEXT "report_not_object.json: /report = true; must be an object")
+drivesweep_bad_study(report_plots_string report_plots_string.json ERROR_LINES 1
+  TEXT [[report_plots_string.json: /report/plots = "yes"; must be true or false]])
+drivesweep_bad_study(report_pareto_not_list report_pareto_not_list.json ERROR_LINES 1
+  TEXT [[report_pareto_not_list.json: /report/pareto = {"minimize":"time_to_distance_s"}; must be a list of {"minimize": METRIC} or {"maximize": METRIC}]])
+
+# Physical ranges not covered above.
+drivesweep_bad_study(gearbox_negative gearbox_negative.json ERROR_LINES 1
+  TEXT "gearbox_negative.json: /parameters/gearbox_reduction/1 = -19; must be > 0")
+drivesweep_bad_study(range_teeth_from_zero range_teeth_from_zero.json ERROR_LINES 1
+  TEXT "range_teeth_from_zero.json: /parameters/front_pulley_teeth/from = 0; must be > 0")
+drivesweep_bad_study(efficiency_in_range_above_one efficiency_in_range_above_one.json ERROR_LINES 1
+  TEXT "efficiency_in_range_above_one.json: /parameters/drivetrain_efficiency/to = 1.1; must be in (0, 1]")
+drivesweep_bad_study(inertia_negative inertia_negative.json ERROR_LINES 1
+  TEXT "inertia_negative.json: /parameters/rotor_inertia_kg_m2 = -1e-05; must be >= 0")
+# One line: the invalid p is not also reported as missing.
+drivesweep_bad_study(cog_negative cog_negative.json ERROR_LINES 1
+  TEXT "cog_negative.json: /parameters/cog_from_rear_contact_in = -1; must be >= 0")
+drivesweep_bad_study(ride_height_tolerance_negative ride_height_tolerance_negative.json ERROR_LINES 1
+  TEXT "ride_height_tolerance_negative.json: /constraints/ride_height/tolerance_in = -0.01; must be >= 0")
+drivesweep_bad_study(wheel_speed_match_negative wheel_speed_match_negative.json ERROR_LINES 1
+  TEXT "wheel_speed_match_negative.json: /constraints/wheel_speed_match/max_mismatch_percent = -0.5; must be >= 0")
+drivesweep_bad_study(distance_negative distance_negative.json ERROR_LINES 1
+  TEXT "distance_negative.json: /objective/distance_ft = -16; must be > 0")
+
+# Every grid-spec rule of the study loader not covered above: one file per rule.
+drivesweep_bad_study(range_missing_to range_missing_to.json ERROR_LINES 1
+  TEXT [[range_missing_to.json: /parameters/front_pulley_teeth: a range needs "from" and "to" (and "step" or "count"), or use {"same_as": NAME}]])
+drivesweep_bad_study(range_unknown_key range_unknown_key.json ERROR_LINES 1
+  TEXT [[range_unknown_key.json: /parameters/front_pulley_teeth/stpe: unknown key; did you mean "step"?]])
+drivesweep_bad_study(range_step_and_count range_step_and_count.json ERROR_LINES 1
+  TEXT [[range_step_and_count.json: /parameters/front_wheel_diameter_in: give "step" or "count", not both]])
+drivesweep_bad_study(range_from_string range_from_string.json ERROR_LINES 1
+  TEXT [[range_from_string.json: /parameters/front_pulley_teeth/from = "12"; must be a number]])
+drivesweep_bad_study(range_step_string range_step_string.json ERROR_LINES 1
+  TEXT [[range_step_string.json: /parameters/front_wheel_diameter_in/step = "0.25"; must be a number]])
+drivesweep_bad_study(range_step_fraction_teeth range_step_fraction_teeth.json ERROR_LINES 1
+  TEXT "range_step_fraction_teeth.json: /parameters/front_pulley_teeth/step = 0.5; must be a whole number of teeth")
+drivesweep_bad_study(count_too_large count_too_large.json ERROR_LINES 1
+  TEXT "count_too_large.json: /parameters/front_wheel_diameter_in/count = 100000000.0; must be <= 1e7 values per axis")
+drivesweep_bad_study(count_teeth_fraction count_teeth_fraction.json ERROR_LINES 1
+  TEXT "count_teeth_fraction.json: /parameters/front_pulley_teeth/count = 4; must be a whole number of teeth")
+drivesweep_bad_study(list_item_string list_item_string.json ERROR_LINES 1
+  TEXT [[list_item_string.json: /parameters/gearbox_reduction/1 = "19"; must be a number]])
+drivesweep_bad_study(list_item_null list_item_null.json ERROR_LINES 1
+  TEXT "list_item_null.json: /parameters/gearbox_reduction/1 = null; must be a number")
+drivesweep_bad_study(same_as_not_string same_as_not_string.json ERROR_LINES 1
+  TEXT "same_as_not_string.json: /parameters/rear_motor_pulley_teeth/same_as = 30; must be a parameter name")
+drivesweep_bad_study(same_as_extra_key same_as_extra_key.json ERROR_LINES 1
+  TEXT "same_as_extra_key.json: /parameters/rear_motor_pulley_teeth/from: unknown key")
+drivesweep_bad_study(same_as_kind_mismatch same_as_kind_mismatch.json ERROR_LINES 1
+  TEXT [[same_as_kind_mismatch.json: /parameters/rear_wheel_diameter_in/same_as = "front_pulley_teeth"; links a tooth count and a real-valued parameter; link like with like]])
+drivesweep_bad_study(same_as_three_cycle same_as_three_cycle.json ERROR_LINES 3
+  TEXT [[same_as_three_cycle.json: /parameters/front_motor_pulley_teeth/same_as = "rear_motor_pulley_teeth"; same_as links form a cycle]]
+       [[same_as_three_cycle.json: /parameters/rear_motor_pulley_teeth/same_as = "rear_pulley_teeth"; same_as links form a cycle]]
+       [[same_as_three_cycle.json: /parameters/rear_pulley_teeth/same_as = "front_motor_pulley_teeth"; same_as links form a cycle]])
+drivesweep_bad_study(cog_only_one cog_only_one.json ERROR_LINES 1
+  TEXT "cog_only_one.json: /parameters/cog_from_rear_contact_in: the normal loads need both cog_from_rear_contact_in and cog_to_front_contact_in")
+
+# A section that lacks what it needs, or says one thing twice.
+drivesweep_bad_study(objective_without_metric objective_without_metric.json ERROR_LINES 1
+  TEXT [[objective_without_metric.json: /objective: needs "minimize" or "maximize" with a metric name]])
+drivesweep_bad_study(objective_two_distances objective_two_distances.json ERROR_LINES 1
+  TEXT [[objective_two_distances.json: /objective: give "distance_ft" or "distance_m", not both]])
+drivesweep_bad_study(objective_needs_cog objective_needs_cog.json ERROR_LINES 1
+  TEXT "objective_needs_cog.json: /objective: front_normal_load_n needs cog_from_rear_contact_in and cog_to_front_contact_in")
+drivesweep_bad_study(limit_time_without_distance limit_time_without_distance.json ERROR_LINES 1
+  TEXT "limit_time_without_distance.json: /constraints/limits/0: time_to_distance_s needs /objective/distance_ft or /objective/distance_m")
+drivesweep_bad_study(limit_without_bounds limit_without_bounds.json ERROR_LINES 1
+  TEXT [[limit_without_bounds.json: /constraints/limits/0: needs "min", "max" or both]])
+drivesweep_bad_study(limit_without_metric limit_without_metric.json ERROR_LINES 1
+  TEXT [[limit_without_metric.json: /constraints/limits/0: needs "metric"]])
+drivesweep_bad_study(wheel_speed_match_both wheel_speed_match_both.json ERROR_LINES 1
+  TEXT [[wheel_speed_match_both.json: /constraints/wheel_speed_match: give exactly one of "max_mismatch_percent" or "max_k_sys_difference_m_per_rad"]])
+drivesweep_bad_study(ride_height_without_offset ride_height_without_offset.json ERROR_LINES 1
+  TEXT [[ride_height_without_offset.json: /constraints/ride_height: needs "rear_radius_minus_front_radius_in"]])
+
+# Templates that are not UTF-8 text (kept here, beside the JSON ones): file:line:col.
+foreach(command simulate import)
+  if(command STREQUAL "simulate")
+    set(writes --csv out.csv)
+    set(written out.csv)
+  else()
+    set(writes -o design.json)
+    set(written design.json)
+  endif()
+  drivesweep_cli_case(bad.template.latin1.${command}
+    ARGS ${command} ${BAD}/template_latin1.txt ${writes}
+    EXIT 2 ERROR_LINES 1 ABSENT ${written}
+    TEXT "template_latin1.txt:5:32: not valid UTF-8; save the template as UTF-8")
+  drivesweep_cli_case(bad.template.nul_byte.${command}
+    ARGS ${command} ${BAD}/template_nul.txt ${writes}
+    EXIT 2 ERROR_LINES 1 ABSENT ${written}
+    TEXT "template_nul.txt:21:23: a NUL byte: binary data, not a DrivetrainInputTemplate.txt text file")
+endforeach()
+drivesweep_cli_case(bad.template.binary_file.import
+  ARGS import ${BAD}/binary.json -o design.json
+  EXIT 2 ERROR_LINES 1 ABSENT design.json
+  TEXT "binary.json:1:8: a NUL byte: binary data, not a DrivetrainInputTemplate.txt text file")
+drivesweep_cli_case(bad.template.directory.import
+  ARGS import ${BAD}/a_directory.json -o design.json
+  EXIT 2 ERROR_LINES 1 ABSENT design.json
+  TEXT "a_directory.json: is a directory, not a file")
+drivesweep_cli_case(bad.template.missing_file.import
+  ARGS import no_such_template.txt -o design.json
+  EXIT 2 ERROR_LINES 1 ABSENT design.json
+  TEXT "no_such_template.txt: cannot open: no such file")
+drivesweep_cli_case(bad.template.utf16.import
+  ARGS import ${BAD}/utf16.json -o design.json
+  EXIT 2 ERROR_LINES 1 ABSENT design.json
+  TEXT "utf16.json: UTF-16 text (it starts with a UTF-16 byte order mark); save it as UTF-8")
 
 drivesweep_cli_case(bad.max_designs_100.validate
   ARGS validate ${GOOD}/small_sweep.json --max-designs 100
@@ -235,13 +423,28 @@ drivesweep_cli_case(infeasible.run
   EXIT 1 TEXT "no feasible design: limits rejected the most (4 of 4)"
   PRESENT out/results.json out/results.csv out/report.md
   FILE_MATCHES out/results.json [["feasible": 0,]])
+# Constraints that can never hold: the study is valid (validate exits 0), the run finds nothing
+# feasible (exit 1, the constraint named) and writes complete files.
+foreach(never limit ride_height)
+  drivesweep_cli_case(infeasible.never_holds_${never}.validate
+    ARGS validate ${BAD}/never_holds_${never}.json
+    TEXT "valid study")
+endforeach()
+drivesweep_cli_case(infeasible.never_holds_limit.run
+  ARGS run ${BAD}/never_holds_limit.json --out out --quiet
+  EXIT 1 TEXT "no feasible design: limits rejected the most (8 of 8)"
+  PRESENT out/results.json out/results.csv out/report.md)
+drivesweep_cli_case(infeasible.never_holds_ride_height.run
+  ARGS run ${BAD}/never_holds_ride_height.json --out out --quiet
+  EXIT 1 TEXT "no feasible design: ride_height rejected the most (4 of 4)"
+  PRESENT out/results.json out/results.csv out/report.md)
 
 # Usage errors: CLI11's own messages, exit 2.
 drivesweep_cli_case(usage.no_subcommand
   ARGS EXIT 2 NO_ERROR_FORMAT TEXT "A subcommand is required")
-# KNOWN PRODUCT BUG (fails): prints "A subcommand is required", never naming "frobnicate".
 drivesweep_cli_case(usage.unknown_subcommand
-  ARGS frobnicate EXIT 2 NO_ERROR_FORMAT TEXT "frobnicate")
+  ARGS frobnicate EXIT 2 NO_ERROR_FORMAT
+  TEXT [["frobnicate" is not a drivesweep command; the commands are simulate, import, validate and run]])
 drivesweep_cli_case(usage.validate_without_file
   ARGS validate EXIT 2 NO_ERROR_FORMAT TEXT "study is required")
 drivesweep_cli_case(usage.simulate_two_files
@@ -250,10 +453,10 @@ drivesweep_cli_case(usage.simulate_two_files
 drivesweep_cli_case(usage.jobs_zero
   ARGS run ${STUDIES}/shear-force.json --jobs 0 --out out EXIT 2 NO_ERROR_FORMAT
   TEXT "--jobs: Value 0 not in range 1 to 1024" ABSENT out)
-# KNOWN PRODUCT BUG (fails): --max-designs nan is accepted and disables the grid-size check.
+# NaN would disable the grid-size check: refused like any number that is not finite and > 0.
 drivesweep_cli_case(usage.max_designs_nan
   ARGS validate ${GOOD}/small_sweep.json --max-designs nan EXIT 2 NO_ERROR_FORMAT
-  TEXT "--max-designs")
+  TEXT "--max-designs: must be a finite number > 0, not nan")
 
 # ---------------------------------------------------------------------------------------------
 # Good cases: exit 0
@@ -321,8 +524,7 @@ drivesweep_cli_case(good.max_designs_exact
   ARGS run ${GOOD}/small_sweep.json --max-designs 841 --out out --quiet --top 2 --jobs 2
   TEXT "Designs: 841 raw, 3 feasible"
   FILE_MATCHES out/results.json [["rank": 2,]])
-# KNOWN PRODUCT BUG (fails): "count": 3.0 is rejected with "= 3.0; must be a whole number >= 1",
-# while tooth counts accept 20.0.
+# "count": 3.0 is a whole number, as a tooth count of 20.0 is.
 drivesweep_cli_case(good.count_written_as_float
   ARGS validate ${GOOD}/count_written_as_float.json
   TEXT "Raw grid: 3 designs")
@@ -344,3 +546,16 @@ drivesweep_cli_case(determinism.jobs_1_2_8
   ARGS run ${STUDIES}/shear-force-sweep.json --jobs @VARIANT@ --out out@VARIANT@ --quiet
   VARIANTS 1 2 8
   IDENTICAL out@VARIANT@/results.json out@VARIANT@/results.csv out@VARIANT@/report.md)
+
+# Found with the fuzz harness (fuzz/study_loader_fuzz.cpp); each exited 0 or ran out of memory
+# (bad_alloc, exit 134) before its fix.
+drivesweep_bad_study(fuzz_same_as_breaks_rule fuzz_same_as_breaks_rule.json
+  TEXT [=[fuzz_same_as_breaks_rule.json: /parameters/speed_factor/same_as = "gearbox_reduction"; gives speed_factor = 19, which must be in (0, 1]]=])
+drivesweep_bad_study(fuzz_same_as_cog_sum_zero fuzz_same_as_cog_sum_zero.json
+  TEXT "fuzz_same_as_cog_sum_zero.json: " "cog_from_rear_contact_in + cog_to_front_contact_in must be > 0 for every design")
+drivesweep_bad_study(fuzz_tooth_interval_huge fuzz_tooth_interval_huge.json
+  TEXT "fuzz_tooth_interval_huge.json: " "a tooth-count interval holds 1e+12 whole numbers; at most 1e7 per axis")
+drivesweep_bad_study(fuzz_tooth_interval_1e300 fuzz_tooth_interval_1e300.json
+  TEXT "fuzz_tooth_interval_1e300.json: " "nothing to optimise")
+drivesweep_bad_study(fuzz_belt_table_huge fuzz_belt_table_huge.json
+  TEXT "fuzz_belt_table_huge.json: " "the buildable search enumerates 1e+14 combinations, more than --max-designs")

@@ -1,0 +1,223 @@
+#!/usr/bin/env bash
+# Command-line hardening checks that need what a cmake -P script cannot do: send a signal to a
+# running drivesweep and time its exit, or run drivesweep as an unprivileged user. Run by ctest
+# (tests/hardening_cli_tests.cmake); exit 0 pass, 1 fail, 77 skipped (SKIP_RETURN_CODE).
+#
+#   hardening_cli.sh signal INT|TERM DRIVESWEEP STUDY WORK_DIR
+#       `run STUDY --no-prune --jobs 2 --out out`, the signal once it is sweeping: it must exit
+#       130 within 1 s of the signal, with out/results.json (valid JSON, "interrupted": true),
+#       results.csv and report.md, and no temporary file left in out/.
+#   hardening_cli.sh unreadable_study DRIVESWEEP WORK_DIR
+#   hardening_cli.sh unreadable_template DRIVESWEEP TEMPLATE WORK_DIR
+#       a study / template of mode 000: exit 2, "FILE: cannot open: permission denied", nothing
+#       written.
+#   hardening_cli.sh unwritable_out DRIVESWEEP STUDY WORK_DIR
+#       --out an existing folder of mode 555, and a folder to create inside it: exit 2 at once
+#       (STUDY is one that sweeps for hours with --no-prune), the folder left empty.
+#
+# As root, permissions do not stop reading or writing, so the unprivileged cases run drivesweep
+# as user and group 65534 (nobody) through `setpriv`; they are skipped when that is impossible.
+
+set -u
+readonly SKIP=77
+failures=()
+fail() { failures+=("$*"); }
+finish() {
+  if ((${#failures[@]} > 0)); then
+    printf 'FAILED: %s\n' "${failures[@]}" >&2
+    exit 1
+  fi
+  echo "passed"
+  exit 0
+}
+skip() {
+  echo "SKIPPED: $*"
+  exit "$SKIP"
+}
+now_ms() { echo $(($(date +%s%N) / 1000000)); }
+python() {
+  if [[ -x /usr/bin/python3 ]]; then /usr/bin/python3 "$@"; else python3 "$@"; fi
+}
+
+fresh_dir() {
+  rm -rf "$1"
+  mkdir -p "$1"
+  chmod 755 "$1"
+}
+
+# Sets RUN_AS: the command prefix that makes permissions bite (empty when not root).
+choose_unprivileged_runner() {
+  local drivesweep=$1
+  if [[ $(id -u) -ne 0 ]]; then
+    RUN_AS=()
+    return
+  fi
+  command -v setpriv >/dev/null || skip "running as root and setpriv is not installed"
+  RUN_AS=(setpriv --reuid=65534 --regid=65534 --clear-groups)
+  "${RUN_AS[@]}" true 2>/dev/null || skip "running as root and setpriv cannot switch to uid 65534"
+  "${RUN_AS[@]}" test -x "$drivesweep" ||
+    skip "uid 65534 cannot run $drivesweep (a folder above it is not searchable)"
+}
+
+# Runs drivesweep "$@" in the current folder; sets EXIT, OUT, ERR and ELAPSED_MS.
+run_captured() {
+  local start
+  start=$(now_ms)
+  "$@" >stdout.txt 2>stderr.txt
+  EXIT=$?
+  ELAPSED_MS=$(($(now_ms) - start))
+  OUT=$(cat stdout.txt)
+  ERR=$(cat stderr.txt)
+  rm -f stdout.txt stderr.txt
+}
+
+expect_bad_input() {  # WHAT FRAGMENT: exit 2, nothing on stdout, the fragment on stderr
+  local what=$1 fragment=$2
+  [[ $EXIT -eq 2 ]] || fail "$what: exit code $EXIT, expected 2 (stderr: $ERR)"
+  [[ -z $OUT ]] || fail "$what: stdout is not empty: $OUT"
+  [[ $ERR == *"$fragment"* ]] || fail "$what: stderr lacks \"$fragment\": $ERR"
+  [[ $ERR =~ ^error:\  ]] || fail "$what: stderr does not start with \"error: \": $ERR"
+}
+
+case_signal() {
+  local signal=$1 drivesweep=$2 study=$3 work=$4
+  fresh_dir "$work"
+  cd "$work" || exit 1
+  # The signal goes to drivesweep itself (no wrapper in between); every wait below is bounded.
+  "$drivesweep" run "$study" --no-prune --jobs 2 --out out --quiet >stdout.txt 2>stderr.txt &
+  local pid=$!
+  # The output folder is made just before the sweep starts (and the handler is installed).
+  local waited=0
+  while [[ ! -d out ]] && ((waited < 200)) && kill -0 "$pid" 2>/dev/null; do
+    sleep 0.05
+    waited=$((waited + 1))
+  done
+  [[ -d out ]] || fail "out/ was not created within 10 s"
+  sleep 1  # well into the sweep, which takes hours without pruning
+  kill -0 "$pid" 2>/dev/null || fail "drivesweep ended before the signal: $(cat stderr.txt)"
+  local sent
+  sent=$(now_ms)
+  kill -s "$signal" "$pid"
+  # Give it 10 s at most (the rule is 1 s); then it is killed and the case fails.
+  local polls=0
+  while kill -0 "$pid" 2>/dev/null && ((polls < 1000)); do
+    sleep 0.01
+    polls=$((polls + 1))
+  done
+  local took=$(($(now_ms) - sent))
+  if kill -0 "$pid" 2>/dev/null; then
+    kill -s KILL "$pid"
+    fail "still running 10 s after SIG$signal; killed"
+  fi
+  wait "$pid"
+  local code=$?
+  echo "SIG$signal: exit code $code, $took ms after the signal"
+  [[ $code -eq 130 ]] || fail "exit code $code after SIG$signal, expected 130"
+  ((took <= 1000)) || fail "took $took ms after SIG$signal to exit, more than 1 s"
+  grep -q "^interrupted: " stderr.txt || fail "stderr does not say \"interrupted: \": $(cat stderr.txt)"
+
+  for f in results.json results.csv report.md; do
+    [[ -f out/$f ]] || fail "out/$f was not written"
+  done
+  if [[ -f out/results.json ]]; then
+    python - out/results.json <<'EOF' || fail "out/results.json is not valid JSON with \"interrupted\": true"
+import json, sys
+doc = json.load(open(sys.argv[1]))
+sys.exit(0 if doc.get("interrupted") is True else 1)
+EOF
+    grep -q '"interrupted": true' out/results.json ||
+      fail "out/results.json lacks the literal \"interrupted\": true"
+  fi
+  if [[ -f out/results.csv ]]; then
+    head -n 1 out/results.csv | grep -q '^rank,' || fail "out/results.csv has no header line"
+  fi
+  if [[ -f out/report.md ]]; then
+    grep -q "The run was interrupted" out/report.md || fail "out/report.md does not say it was interrupted"
+  fi
+  # Nothing else: no temporary file (AtomicFile writes ".NAME.tmp-XXXXXX" beside NAME).
+  local extra
+  extra=$(cd out && ls -A | grep -v -x -e results.json -e results.csv -e report.md)
+  [[ -z $extra ]] || fail "out/ holds files a run does not write: $extra"
+  finish
+}
+
+# make_unreadable FILE WORK: mode 000 for FILE (skips when that does not stop this user), and a
+# WORK folder the unprivileged run may write in, should it (wrongly) get as far as writing.
+make_unreadable() {
+  chmod 000 "$1"
+  if [[ ${#RUN_AS[@]} -eq 0 ]] && [[ -r $1 ]]; then
+    skip "mode 000 does not stop this user from reading (CAP_DAC_OVERRIDE?)"
+  fi
+  chmod 777 "$2"
+}
+
+case_unreadable_study() {
+  local drivesweep=$1 work=$2
+  choose_unprivileged_runner "$drivesweep"
+  fresh_dir "$work"
+  cd "$work" || exit 1
+  printf '{"name": "unreadable", "objective": {"maximize": "top_speed_mph"}}\n' >unreadable.json
+  make_unreadable unreadable.json "$work"
+  run_captured "${RUN_AS[@]}" "$drivesweep" validate unreadable.json
+  expect_bad_input "validate" "unreadable.json: cannot open: permission denied"
+  run_captured "${RUN_AS[@]}" "$drivesweep" run unreadable.json --out out --quiet
+  expect_bad_input "run" "unreadable.json: cannot open: permission denied"
+  [[ ! -e out ]] || fail "run on an unreadable study created out/"
+  run_captured "${RUN_AS[@]}" "$drivesweep" simulate unreadable.json --csv out.csv
+  expect_bad_input "simulate" "unreadable.json: cannot open: permission denied"
+  [[ ! -e out.csv ]] || fail "simulate on an unreadable design wrote out.csv"
+  finish
+}
+
+case_unreadable_template() {
+  local drivesweep=$1 template=$2 work=$3
+  choose_unprivileged_runner "$drivesweep"
+  fresh_dir "$work"
+  cd "$work" || exit 1
+  cp "$template" unreadable.txt
+  make_unreadable unreadable.txt "$work"
+  run_captured "${RUN_AS[@]}" "$drivesweep" import unreadable.txt -o design.json
+  expect_bad_input "import" "unreadable.txt: cannot open: permission denied"
+  [[ ! -e design.json ]] || fail "import of an unreadable template wrote design.json"
+  finish
+}
+
+case_unwritable_out() {
+  local drivesweep=$1 study=$2 work=$3
+  choose_unprivileged_runner "$drivesweep"
+  fresh_dir "$work"
+  cd "$work" || exit 1
+  cp "$study" study.json
+  chmod 644 study.json
+  mkdir locked
+  chmod 555 locked
+  if [[ ${#RUN_AS[@]} -eq 0 ]] && [[ -w locked ]]; then
+    skip "mode 555 does not stop this user from writing (CAP_DAC_OVERRIDE?)"
+  fi
+  # An existing folder that cannot be written.
+  run_captured "${RUN_AS[@]}" "$drivesweep" run study.json --no-prune --out locked --quiet
+  expect_bad_input "--out locked" "locked: output folder is not writable: permission denied"
+  ((ELAPSED_MS < 5000)) || fail "--out locked: the error came after $ELAPSED_MS ms, not before any work"
+  # A folder to create where that is not allowed.
+  run_captured "${RUN_AS[@]}" "$drivesweep" run study.json --no-prune --out locked/new --quiet
+  expect_bad_input "--out locked/new" "locked/new: cannot create the output folder: "
+  ((ELAPSED_MS < 5000)) || fail "--out locked/new: the error came after $ELAPSED_MS ms, not before any work"
+  local left
+  left=$(ls -A locked)
+  [[ -z $left ]] || fail "locked/ is not empty: $left"
+  chmod 755 locked
+  finish
+}
+
+mode=${1:-}
+shift || true
+case $mode in
+  signal) case_signal "$@" ;;
+  unreadable_study) case_unreadable_study "$@" ;;
+  unreadable_template) case_unreadable_template "$@" ;;
+  unwritable_out) case_unwritable_out "$@" ;;
+  *)
+    echo "usage: $0 signal|unreadable_study|unreadable_template|unwritable_out ARG..." >&2
+    exit 2
+    ;;
+esac

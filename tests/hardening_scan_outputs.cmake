@@ -1,0 +1,58 @@
+# No NaN, infinity or negative zero in a run's text output files; `cmake -P` script, one ctest
+# case (tests/hardening_cli_tests.cmake), run after the case that wrote the files.
+#
+#   cmake -DDIR=folder -DFILES="results.csv;results.json" [-DJSON="results.json"]
+#         -P hardening_scan_outputs.cmake
+#
+# Each of FILES must exist and hold no token nan, inf or infinity (any case, with or without a
+# sign; "infeasible" and "information" are words, not tokens) and no number -0 / -0.0 (a "-0"
+# input is 0). Each of JSON must also be read by Python's json module (which would take NaN
+# and Infinity, so the token check is what keeps them out), when a python3 is there.
+
+cmake_minimum_required(VERSION 3.25)
+foreach(required DIR FILES)
+  if(NOT DEFINED ${required})
+    message(FATAL_ERROR "hardening_scan_outputs.cmake: ${required} is not set")
+  endif()
+endforeach()
+
+set(nonfinite "(^|[^A-Za-z0-9_])[-+]?([Nn][Aa][Nn]|[Ii][Nn][Ff]([Ii][Nn][Ii][Tt][Yy])?)([^A-Za-z0-9_]|$)")
+set(minus_zero "(^|[^A-Za-z0-9_.eE])-0(\\.0+)?([^0-9.eE]|$)")
+
+set(failures "")
+foreach(name IN LISTS FILES)
+  set(f "${DIR}/${name}")
+  if(NOT EXISTS "${f}")
+    string(APPEND failures "  - ${name} was not written\n")
+    continue()
+  endif()
+  file(READ "${f}" content)
+  if(content MATCHES "${nonfinite}")
+    string(APPEND failures "  - ${name} holds a non-finite number: \"${CMAKE_MATCH_0}\"\n")
+  endif()
+  if(content MATCHES "${minus_zero}")
+    string(APPEND failures "  - ${name} holds a negative zero: \"${CMAKE_MATCH_0}\"\n")
+  endif()
+endforeach()
+
+find_program(python NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT python)
+  find_program(python NAMES python3)
+endif()
+foreach(name IN LISTS JSON)
+  if(NOT python OR NOT EXISTS "${DIR}/${name}")
+    continue()
+  endif()
+  execute_process(COMMAND "${python}" -c "import json, sys; json.load(open(sys.argv[1]))"
+                          "${DIR}/${name}"
+                  RESULT_VARIABLE code ERROR_VARIABLE err)
+  if(NOT code STREQUAL "0")
+    string(APPEND failures "  - ${name} is not valid JSON: ${err}\n")
+  endif()
+endforeach()
+
+if(NOT failures STREQUAL "")
+  message(FATAL_ERROR "output files in ${DIR}:\n${failures}")
+endif()
+list(JOIN FILES ", " shown)
+message(STATUS "${shown}: no nan, inf or -0")
