@@ -3,6 +3,8 @@ project(drivesweep VERSION 0.1.0 LANGUAGES CXX)
 
 option(DRIVESWEEP_BUILD_TESTS "Build the test suite" ON)
 option(DRIVESWEEP_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
+option(DRIVESWEEP_BUILD_FUZZERS "Build the libFuzzer targets (needs clang; instruments every target)"
+       OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -17,6 +19,19 @@ if(TARGET NLopt::nlopt_cxx)
   set(DRIVESWEEP_NLOPT_TARGET NLopt::nlopt_cxx)
 else()
   set(DRIVESWEEP_NLOPT_TARGET NLopt::nlopt)
+endif()
+
+# The fuzz tree (scripts/fuzz, build/fuzz): every target, the library included, gets the
+# sanitizers and libFuzzer's coverage instrumentation; fuzz/ links the libFuzzer driver.
+if(DRIVESWEEP_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DRIVESWEEP_BUILD_FUZZERS needs clang (libFuzzer), not "
+                        "${CMAKE_CXX_COMPILER_ID}: configure a fresh build directory with "
+                        "CXX=clang++, or run scripts/fuzz")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Warnings for the project's own code only; not exported to users of the library.
@@ -56,4 +71,7 @@ if(DRIVESWEEP_BUILD_TESTS)
 endif()
 if(DRIVESWEEP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(DRIVESWEEP_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

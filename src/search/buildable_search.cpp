@@ -19,6 +19,8 @@ const ParameterInfo* param(const char* name) { return find_parameter(name); }
 // Widens a lookup window so that round-off in its bounds never drops a value the exact check
 // (the Evaluator) would accept.
 constexpr double kWindowSlack = 1e-9;
+// The rear belt's pulley-and-motor combinations are listed (and sorted) up to this many.
+constexpr double kMaxBeltCombos = 1e7;
 
 std::size_t first_failing_limit(const Study& study, const Metrics& m) {
   const auto& limits = study.constraints.limits;
@@ -166,6 +168,11 @@ class Enumerator {
     const SpaceAxis* motor = belt_motor_ == kNone ? nullptr : &space_.axes()[belt_motor_];
     const std::size_t np = pulley ? pulley->values.size() : 1;
     const std::size_t nm = motor ? motor->values.size() : 1;
+    if (static_cast<double>(np) * static_cast<double>(nm) > kMaxBeltCombos) {
+      // Too many to list: both stay free axes, counted against --max-designs like the others.
+      belt_pulley_ = belt_motor_ = kNone;
+      return;
+    }
     for (std::size_t i = 0; i < np; ++i) {
       for (std::size_t j = 0; j < nm; ++j) {
         BeltCombo c;

@@ -16,9 +16,11 @@ const ParameterInfo* chain_root(const Study& study, const ParameterInfo* p) {
 }
 
 // A tooth-count interval is the set of whole tooth counts in it: teeth are always discrete.
+// Counted, not accumulated (t += 1 stops changing t above 2^53); the loader caps the count.
 std::vector<double> whole_numbers_in(double from, double to) {
   std::vector<double> out;
-  for (double t = std::ceil(from); t <= to; t += 1.0) out.push_back(t);
+  const double first = std::ceil(from);
+  for (double i = 0; i <= to - first; ++i) out.push_back(first + i);
   return out;
 }
 
