@@ -3,6 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -64,26 +65,47 @@ void BM_EulerEvaluator_dt0_002(benchmark::State& state) {
   run(state, SimulationSettings{Method::euler, 0.002, 5.0});
 }
 
-// The engine on the sweep study (about 1e6 raw designs, one thread), per raw design: what the
-// exact evaluator costs once pruning and shared K_sys evaluation are in.
-void BM_SweepStudyPerRawDesign(benchmark::State& state) {
+// One libm exp on the arguments the time solve sees (0.5 to 8), the calls independent of one
+// another: what the exact evaluator's 3.7 exp calls a design (on the sample above) would cost if
+// nothing waited on their results. The evaluator does wait: its steps are a chain.
+void BM_LibmExp(benchmark::State& state) {
+  std::vector<double> arguments;
+  for (double x = -8.0; x <= -0.5; x += 0.01) arguments.push_back(x);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(std::exp(arguments[i]));
+    if (++i == arguments.size()) i = 0;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
+// The engine on the sweep study (about 1e6 raw designs), in-process: run_sweep alone, without
+// loading the study or writing files. Arguments: prune (1) or --no-prune (0), threads. Wall time:
+// the sweep runs on worker threads.
+void BM_SweepStudy(benchmark::State& state) {
   const Study study =
       load_study_file(std::string(DRIVESWEEP_STUDIES_DIR) + "/shear-force-sweep.json");
   SweepOptions options;
-  options.jobs = 1;
+  options.prune = state.range(0) != 0;
+  options.jobs = static_cast<unsigned>(state.range(1));
   std::uint64_t designs = 0;
   for (auto _ : state) {
     const SweepResult r = run_sweep(study, options);
-    designs += r.counts.total;
+    designs = r.counts.total;
     benchmark::DoNotOptimize(r.counts.feasible);
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(designs));
-  state.counters["ns_per_raw_design"] = benchmark::Counter(
-      static_cast<double>(designs), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["raw_designs"] = static_cast<double>(designs);
 }
 
 BENCHMARK(BM_ExactEvaluator);
-BENCHMARK(BM_SweepStudyPerRawDesign)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LibmExp);
+BENCHMARK(BM_SweepStudy)
+    ->ArgNames({"prune", "jobs"})
+    ->Args({1, 1})
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_EulerEvaluator_dt0_02);
 BENCHMARK(BM_EulerEvaluator_dt0_002);
 

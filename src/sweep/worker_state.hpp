@@ -10,7 +10,9 @@
 
 namespace drivesweep {
 
-struct WorkerState {
+// Cache-line aligned: the workers' states sit side by side in one vector, and their counts
+// change on every design (unaligned, two cores would fight over the line they share).
+struct alignas(64) WorkerState {
   explicit WorkerState(std::size_t top) : best(top) {}
 
   void reject(Verdict v, std::uint64_t how_many = 1) noexcept {
