@@ -8,12 +8,10 @@
 #include "drivesweep/search/continuous_problem.hpp"
 #include "drivesweep/search/nlopt_algorithms.hpp"
 #include "drivesweep/search/search_space.hpp"
+#include "drivesweep/sweep/grid.hpp"
 
 namespace drivesweep {
 namespace {
-
-// 2^63: grid indices of the discrete axes must fit in 64 bits.
-constexpr double kMaxDiscreteCombinations = 9.2e18;
 
 std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
@@ -103,7 +101,7 @@ void check_search_study(const Study& study, double max_combinations) {
              "fixed by a constraint (" + eliminated_names(relaxation) + ")" + use_grid);
     diag.throw_if_any();
   }
-  if (space.discrete_size() > kMaxDiscreteCombinations) {
+  if (space.discrete_size() > kMaxIndexableDesigns) {
     diag.add(study.path + ": /parameters: the discrete axes have " +
              format_significant(space.discrete_size(), 4) +
              " combinations, more than a 64-bit grid index holds; make an axis continuous");

@@ -559,3 +559,12 @@ drivesweep_bad_study(fuzz_tooth_interval_1e300 fuzz_tooth_interval_1e300.json
   TEXT "fuzz_tooth_interval_1e300.json: " "nothing to optimise")
 drivesweep_bad_study(fuzz_belt_table_huge fuzz_belt_table_huge.json
   TEXT "fuzz_belt_table_huge.json: " "the buildable search enumerates 1e+14 combinations, more than --max-designs")
+
+# A raw grid past 2^63 designs cannot be indexed: an error even when --max-designs allows it
+# (such a grid once wrapped round to fewer designs and ran).
+drivesweep_cli_case(bad.grid_beyond_64_bits
+  ARGS validate ${BAD}/grid_beyond_64_bits.json --max-designs 1e30
+  EXIT 2 TEXT "grid_beyond_64_bits.json: /parameters: the raw grid has 1e+20 designs, more than a 64-bit grid index holds")
+drivesweep_cli_case(bad.grid_beyond_64_bits.run
+  ARGS run ${BAD}/grid_beyond_64_bits.json --max-designs 1e30 --out out --quiet
+  EXIT 2 ABSENT out TEXT "more than a 64-bit grid index holds; narrow a range")
