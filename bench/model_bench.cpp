@@ -66,8 +66,8 @@ void BM_EulerEvaluator_dt0_002(benchmark::State& state) {
 }
 
 // One libm exp on the arguments the time solve sees (0.5 to 8), the calls independent of one
-// another: what the exact evaluator's 3.7 exp calls a design (on the sample above) would cost if
-// nothing waited on their results. The evaluator does wait: its steps are a chain.
+// another: the share of the exact evaluator's cost that its 3.7 exp calls a design (on the
+// sample above) take.
 void BM_LibmExp(benchmark::State& state) {
   std::vector<double> arguments;
   for (double x = -8.0; x <= -0.5; x += 0.01) arguments.push_back(x);
