@@ -8,7 +8,6 @@
 #include "drivesweep/search/continuous_problem.hpp"
 #include "drivesweep/search/nlopt_algorithms.hpp"
 #include "drivesweep/search/search_space.hpp"
-#include "drivesweep/sweep/grid.hpp"
 
 namespace drivesweep {
 namespace {

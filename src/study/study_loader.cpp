@@ -210,7 +210,9 @@ class StudyReader {
       }
       axis.values.push_back(x);
     }
-    if (!ok) return std::nullopt;
+    if (!ok || !fits_the_grid_index(static_cast<double>(axis.values.size()), pointer, v)) {
+      return std::nullopt;
+    }
     axis.written = "[";
     for (std::size_t i = 0; i < axis.values.size(); ++i) {
       axis.written += (i ? ", " : "") + format_value(axis.values[i]);
@@ -260,6 +262,22 @@ class StudyReader {
     return axis;
   }
 
+  // Whether an axis of n values can be listed: not if it takes the listed grid past what a
+  // 64-bit index holds (the grid check would reject it, after listing gigabytes of values).
+  bool fits_the_grid_index(double n, const std::string& pointer, const json& raw) {
+    if (listed_designs_ * n > kMaxIndexableDesigns) {
+      if (!grid_index_overflow_reported_) {  // once: every later axis would say the same
+        value_error(pointer, raw,
+                    "gives " + format_value(n) + " values, which with the axes before it make " +
+                        "more designs than a 64-bit grid index holds (9.2e18)");
+      }
+      grid_index_overflow_reported_ = true;
+      return false;
+    }
+    listed_designs_ *= n;
+    return true;
+  }
+
   std::optional<ParameterAxis> stepped_range(const ParameterInfo& info, const json& step_json,
                                              const std::string& pointer, ParameterAxis axis) {
     double step = 0;
@@ -278,6 +296,9 @@ class StudyReader {
     }
     // Values from + i*step, never accumulated; `to` is kept despite round-off in the ratio.
     const auto n = static_cast<std::size_t>(std::floor(span + 1e-9 * std::max(1.0, span))) + 1;
+    if (!fits_the_grid_index(static_cast<double>(n), pointer + "/step", step_json)) {
+      return std::nullopt;
+    }
     axis.values.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
       double x = axis.from + static_cast<double>(i) * step;
@@ -302,6 +323,7 @@ class StudyReader {
       return std::nullopt;
     }
     const auto n = static_cast<std::size_t>(count);
+    if (!fits_the_grid_index(count, pointer + "/count", count_json)) return std::nullopt;
     for (std::size_t i = 0; i < n; ++i) {
       const double x = n == 1       ? axis.from
                        : i + 1 == n ? axis.to
@@ -628,6 +650,8 @@ class StudyReader {
   Diagnostics diag_;
   Study study_;
   bool cog_given_ = false;
+  double listed_designs_ = 1.0;  // product of the sizes of the axes listed so far
+  bool grid_index_overflow_reported_ = false;
 };
 
 // FNV-1a, 64 bit: a stable fingerprint of the study's canonical JSON for results.json.

@@ -61,6 +61,11 @@ struct Objective {
 
 enum class SearchMethod { grid, nlopt };
 
+// Grid indices are 64-bit: no grid (or combination of a search's discrete axes) beyond about
+// 2^63 designs can be enumerated, whatever --max-designs allows. The loader lists no axis that
+// would take the listed ones past it, so that memory stays bounded.
+inline constexpr double kMaxIndexableDesigns = 9.2e18;
+
 struct Study {
   std::string path;  // as given, for messages and reports
   std::string name;

@@ -49,8 +49,4 @@ class Grid {
 // The raw grid size as a double, for a size check before any work (it may exceed 2^64).
 [[nodiscard]] double raw_grid_size(const Study& study) noexcept;
 
-// Grid indices are 64-bit: no grid (or combination of a search's discrete axes) beyond about
-// 2^63 designs can be enumerated, whatever --max-designs allows.
-inline constexpr double kMaxIndexableDesigns = 9.2e18;
-
 }  // namespace drivesweep

@@ -561,10 +561,13 @@ drivesweep_bad_study(fuzz_belt_table_huge fuzz_belt_table_huge.json
   TEXT "fuzz_belt_table_huge.json: " "the buildable search enumerates 1e+14 combinations, more than --max-designs")
 
 # A raw grid past 2^63 designs cannot be indexed: an error even when --max-designs allows it
-# (such a grid once wrapped round to fewer designs and ran).
+# (such a grid once wrapped round to fewer designs and ran), found before the axis that takes
+# the grid past it is listed (15 ranges of 1e7 values once took 1.2 GB before the grid check).
 drivesweep_cli_case(bad.grid_beyond_64_bits
   ARGS validate ${BAD}/grid_beyond_64_bits.json --max-designs 1e30
-  EXIT 2 TEXT "grid_beyond_64_bits.json: /parameters: the raw grid has 1e+20 designs, more than a 64-bit grid index holds")
+  EXIT 2 TEXT "grid_beyond_64_bits.json: /parameters/rear_wheel_diameter_in/step = 1; gives 1e+05 values, which with the axes before it make more designs than a 64-bit grid index holds")
 drivesweep_cli_case(bad.grid_beyond_64_bits.run
   ARGS run ${BAD}/grid_beyond_64_bits.json --max-designs 1e30 --out out --quiet
-  EXIT 2 ABSENT out TEXT "more than a 64-bit grid index holds; narrow a range")
+  EXIT 2 ABSENT out TEXT "more designs than a 64-bit grid index holds")
+drivesweep_bad_study(grid_beyond_64_bits_lists grid_beyond_64_bits_lists.json
+  TEXT "grid_beyond_64_bits_lists.json: /parameters/total_weight_lb = " "gives 100 values, which with the axes before it make more designs than a 64-bit grid index holds (9.2e18)")
