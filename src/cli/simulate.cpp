@@ -38,12 +38,6 @@ struct SimulateOptions {
 // The default distance of the time_to_distance_s headline: the spec author's 16 ft question.
 constexpr double kDefaultDistanceFt = 16.0;
 
-// A value for the console: "-" where it cannot be computed (NaN or infinity at the extremes of
-// the inputs' ranges), as in the run's tables.
-std::string finite_cell(double x, int digits) {
-  return std::isfinite(x) ? format_significant(x, digits) : std::string("-");
-}
-
 // Mismatches below this are round-off of a synced design (e.g. 1.7e-14 % on the spec's own).
 constexpr double kSyncedMismatchPercent = 1e-9;
 
@@ -105,9 +99,9 @@ void print_time_table(const DesignInput& in) {
     if (r.time_s + 1e-9 < next_print) return;
     next_print += every_s;
     t.rows.push_back(
-        {finite_cell(r.time_s, 4), finite_cell(units::mph_from_m_per_s(r.speed_m_per_s), 5),
-         finite_cell(r.accel_m_per_s2 / units::kStandardGravity, 4), finite_cell(r.force_n, 5),
-         finite_cell(r.torque_nm, 5), r.traction_limited ? "LIMIT" : "MOTOR"});
+        {format_cell(r.time_s, 4), format_cell(units::mph_from_m_per_s(r.speed_m_per_s), 5),
+         format_cell(r.accel_m_per_s2 / units::kStandardGravity, 4), format_cell(r.force_n, 5),
+         format_cell(r.torque_nm, 5), r.traction_limited ? "LIMIT" : "MOTOR"});
   });
   std::cout << t.to_console() << "(" << t.rows.size() << " of " << rows
             << " rows shown; --csv OUT writes every step)\n\n";
@@ -116,7 +110,7 @@ void print_time_table(const DesignInput& in) {
 std::string headline_value(Metric m, double x) {
   if (m == Metric::time_to_distance_s && !std::isfinite(x)) return "not reached";
   if (info(m).is_boolean) return x != 0.0 ? "yes" : "no";
-  return finite_cell(x, 6);
+  return format_cell(x, 6);
 }
 
 void print_headlines(const DesignInput& in, bool mismatched) {
@@ -171,13 +165,13 @@ bool report_mismatch(const DesignInput& in) {
   std::cout << "WARNING: the front and rear wheels do not roll at the same speed (eq. 23).\n"
             << "  K_sys front " << format_significant(c.k_sys_front_m_per_rad, 8) << " m/rad, rear "
             << format_significant(c.k_sys_rear_m_per_rad, 8) << " m/rad: mismatch "
-            << finite_cell(pct, 4) << " %.\n"
+            << format_cell(pct, 4) << " %.\n"
             << "  The axles will fight each other; the two result columns below, computed with\n"
             << "  each axle's K_sys, bound what such a drivetrain does.\n";
   if (std::isfinite(teeth) && std::isfinite(wheel_in)) {
     std::cout << "  To sync it: rear_pulley_teeth " << format_value(nearest_teeth) << " (exact "
               << format_significant(teeth, 6) << ", leaves "
-              << finite_cell(wheel_speed_mismatch_percent(derive_constants(with_teeth)), 3)
+              << format_cell(wheel_speed_mismatch_percent(derive_constants(with_teeth)), 3)
               << " %), or rear_wheel_diameter_in " << format_significant(wheel_in, 6)
               << " (mind the ride height).\n";
   } else {

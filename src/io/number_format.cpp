@@ -21,4 +21,8 @@ std::string format_significant(double x, int digits) {
   return buf;
 }
 
+std::string format_cell(double x, int digits) {
+  return std::isfinite(x) ? format_significant(x, digits) : std::string("-");
+}
+
 }  // namespace drivesweep

@@ -67,10 +67,9 @@ std::vector<Metric> key_metrics(const Study& study) {
 
 std::string table_cell(Metric m, double value) {
   if (info(m).is_boolean) return value != 0.0 ? "yes" : "no";
-  if (!std::isfinite(value)) return "-";
   // A synced design's mismatch is round-off (1e-14 %): show it as the 0 it is.
   if (m == Metric::wheel_speed_mismatch_percent && std::fabs(value) < 1e-9) return "0";
-  return format_significant(value, 5);
+  return format_cell(value, 5);
 }
 
 }  // namespace drivesweep

@@ -159,10 +159,8 @@ void write_comparison(std::ostringstream& out, const Study& study, const SearchR
   TextTable t{{"design", objective_name(study)}, {}};
   for (const SpaceAxis& a : space.axes()) t.headers.emplace_back(a.parameter->name);
   auto row = [&](const std::string& label, const Design& d, double objective) {
-    std::vector<std::string> cells{label, format_significant(objective, 8)};
-    for (const SpaceAxis& a : space.axes()) {
-      cells.push_back(format_significant(d.*a.parameter->member, 6));
-    }
+    std::vector<std::string> cells{label, format_cell(objective, 8)};
+    for (const SpaceAxis& a : space.axes()) cells.push_back(format_cell(d.*a.parameter->member, 6));
     t.rows.push_back(std::move(cells));
   };
   if (o.relaxed_optimum) {
@@ -178,7 +176,7 @@ void write_comparison(std::ostringstream& out, const Study& study, const SearchR
   }
   out << t.to_markdown() << "\n";
   if (auto gap = gap_percent(o, r.sweep, study)) {
-    out << "The best buildable design is " << format_significant(*gap, 4)
+    out << "The best buildable design is " << format_cell(*gap, 4)
         << " % from the continuous optimum.\n\n";
   }
 }
@@ -190,7 +188,7 @@ void write_runs(std::ostringstream& out, const OptimizerReport& o) {
     std::string termination(to_string(r.summary.termination));
     if (r.summary.flagged()) termination += " (flagged success)";
     t.rows.push_back({r.start, termination, std::to_string(r.summary.evaluations),
-                      r.best_objective ? format_significant(*r.best_objective, 8) : "-"});
+                      r.best_objective ? format_cell(*r.best_objective, 8) : "-"});
   }
   out << "Relaxation runs:\n\n" << t.to_markdown() << "\n";
 }
@@ -310,13 +308,13 @@ std::string search_console_summary(const Study& study, const SearchResult& r) {
   out << "\nCost: " << evaluations_text(o) << "\n";
   if (o.relaxed_optimum) {
     out << "Continuous optimum (a bound): " << objective_name(study) << " "
-        << format_significant(o.relaxed_optimum->objective, 8) << "\n";
+        << format_cell(o.relaxed_optimum->objective, 8) << "\n";
   }
   if (!r.sweep.candidates.empty()) {
     out << "Best buildable design: " << objective_name(study) << " "
-        << format_significant(r.sweep.candidates.front().metrics[study.objective->metric], 8);
+        << format_cell(r.sweep.candidates.front().metrics[study.objective->metric], 8);
     if (auto gap = gap_percent(o, r.sweep, study)) {
-      out << " (" << format_significant(*gap, 4) << " % from the bound)";
+      out << " (" << format_cell(*gap, 4) << " % from the bound)";
     }
     out << "\n";
   }

@@ -11,4 +11,8 @@ namespace drivesweep {
 // Fixed number of significant digits for console and Markdown tables ("1.0998", "15.51").
 [[nodiscard]] std::string format_significant(double x, int digits);
 
+// format_significant for a table cell: "-" for a value that cannot be computed (NaN or
+// infinity), never "nan" or "inf".
+[[nodiscard]] std::string format_cell(double x, int digits);
+
 }  // namespace drivesweep
