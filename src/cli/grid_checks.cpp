@@ -25,11 +25,7 @@ void check_grid_study(const Study& study, double max_designs) {
   }
   diag.throw_if_any();
   const double size = raw_grid_size(study);
-  if (size > kMaxIndexableDesigns) {
-    diag.add(study.path + ": /parameters: the raw grid has " + format_significant(size, 4) +
-             " designs, more than a 64-bit grid index holds; narrow a range, coarsen a step, " +
-             "or search it with \"search\": {\"method\": \"nlopt\"}");
-  } else if (size > max_designs) {
+  if (size > max_designs) {
     diag.add(study.path + ": /parameters: the raw grid has " + format_significant(size, 4) +
              " designs, more than --max-designs (" + format_significant(max_designs, 4) +
              "); narrow a range, coarsen a step, or raise --max-designs");

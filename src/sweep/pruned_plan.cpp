@@ -136,11 +136,10 @@ std::uint64_t PrunedPlan::set_outer(std::uint64_t outer_index, Design& d) const 
   return index_part;
 }
 
-std::pair<std::size_t, std::size_t> PrunedPlan::rear_window(const Design& d) const noexcept {
+std::pair<std::size_t, std::size_t> PrunedPlan::rear_window(const Design& d,
+                                                            double k_front) const noexcept {
   const auto& match = study_->constraints.wheel_speed_match;
   if (!match) return {0, rear_.size()};
-  const double k_front = axle_k_sys_m_per_rad(d.front_wheel_diameter_in, d.gearbox_reduction,
-                                              d.front_pulley_teeth, d.front_motor_pulley_teeth);
   const double tolerance = match->max_k_sys_difference_m_per_rad
                                ? *match->max_k_sys_difference_m_per_rad
                                : *match->max_mismatch_percent / 100.0 * k_front;
@@ -164,10 +163,10 @@ void PrunedPlan::evaluate_group(std::uint64_t g, WorkerState& state) const {
   d.front_wheel_diameter_in = pair.front_in;
   d.rear_wheel_diameter_in = pair.rear_in;
   grid_->apply_links(d);  // rear-belt parameters linked to outer ones
-  const auto [first, last] = rear_window(d);
-  state.reject(Verdict::wheel_speed_match, rear_.size() - (last - first));
   const double k_front = axle_k_sys_m_per_rad(d.front_wheel_diameter_in, d.gearbox_reduction,
                                               d.front_pulley_teeth, d.front_motor_pulley_teeth);
+  const auto [first, last] = rear_window(d, k_front);
+  state.reject(Verdict::wheel_speed_match, rear_.size() - (last - first));
   // The motion depends on K_front only, so it is computed once per group; unless the rear
   // pulley has inertia, whose reflected share I_rp / (G R_b)^2 (eq. 44) depends on R_b.
   const bool motion_needs_rear = d.rear_pulley_inertia_kg_m2 != 0.0;

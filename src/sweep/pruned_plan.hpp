@@ -62,8 +62,10 @@ class PrunedPlan {
   void build_wheel_pairs(const std::vector<AxisSlot>& wheels);
   void build_rear_combos(const std::vector<AxisSlot>& rear);
   std::uint64_t set_outer(std::uint64_t outer_index, Design& d) const noexcept;
-  // The visited range of rear_ (all of it without a wheel-speed constraint).
-  [[nodiscard]] std::pair<std::size_t, std::size_t> rear_window(const Design& d) const noexcept;
+  // The visited range of rear_ (all of it without a wheel-speed constraint), for the group's
+  // design d and its K_front.
+  [[nodiscard]] std::pair<std::size_t, std::size_t> rear_window(const Design& d,
+                                                                double k_front) const noexcept;
 
   const Study* study_;
   const Grid* grid_;

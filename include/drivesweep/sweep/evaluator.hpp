@@ -4,6 +4,7 @@
 // reached. Pure and const: threads share one Evaluator.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <string_view>
 
@@ -36,8 +37,7 @@ class Evaluator {
   [[nodiscard]] bool meets_wheel_speed_match(double k_front, double k_rear) const noexcept {
     if (!wheel_speed_match_) return true;
     if (wheel_speed_match_->max_k_sys_difference_m_per_rad) {
-      const double difference = k_front > k_rear ? k_front - k_rear : k_rear - k_front;
-      return difference <= *wheel_speed_match_->max_k_sys_difference_m_per_rad;
+      return std::fabs(k_front - k_rear) <= *wheel_speed_match_->max_k_sys_difference_m_per_rad;
     }
     return wheel_speed_mismatch_percent(k_front, k_rear) <=
            *wheel_speed_match_->max_mismatch_percent;
