@@ -34,6 +34,10 @@ if(DRIVESWEEP_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# No fused multiply-add unless the source writes one: the scalar model and its vectorised batch
+# form must round alike on every instruction set, and results must not change with -march.
+add_compile_options(-ffp-contract=off)
+
 # Warnings for the project's own code only; not exported to users of the library.
 add_library(drivesweep_warnings INTERFACE)
 target_compile_options(drivesweep_warnings INTERFACE

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "drivesweep/model/metrics.hpp"
+#include "drivesweep/model/portable_exp.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -79,6 +80,19 @@ void BM_LibmExp(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
+// The same on portable_exp, which the exact motion uses (scalar here; the batch evaluator runs it
+// eight lanes at a time).
+void BM_PortableExp(benchmark::State& state) {
+  std::vector<double> arguments;
+  for (double x = -8.0; x <= -0.5; x += 0.01) arguments.push_back(x);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(portable_exp(arguments[i]));
+    if (++i == arguments.size()) i = 0;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
 // The engine on the sweep study (about 1e6 raw designs), in-process: run_sweep alone, without
 // loading the study or writing files. Arguments: prune (1) or --no-prune (0), threads. Wall time:
 // the sweep runs on worker threads.
@@ -99,6 +113,7 @@ void BM_SweepStudy(benchmark::State& state) {
 
 BENCHMARK(BM_ExactEvaluator);
 BENCHMARK(BM_LibmExp);
+BENCHMARK(BM_PortableExp);
 BENCHMARK(BM_SweepStudy)
     ->ArgNames({"prune", "jobs"})
     ->Args({1, 1})

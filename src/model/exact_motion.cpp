@@ -5,53 +5,17 @@
 #include <cstddef>
 #include <limits>
 
+#include "drivesweep/model/exponential_time_solve.hpp"
+#include "drivesweep/model/portable_exp.hpp"
+
 namespace drivesweep {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// A few ulps: how close to its asymptote a segment's end may be and still count as the asymptote.
-constexpr double kRoundOff = 0x1p-50;
 
-// 1/(k+2)! for k = 0..19: the coefficients of (u + expm1(-u)) / u^2 in powers of -u.
-constexpr std::array<double, 20> kExcessSeries = [] {
-  std::array<double, 20> c{};
-  double inverse_factorial = 0.5;
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    c[k] = inverse_factorial;
-    inverse_factorial /= static_cast<double>(k + 3);
-  }
-  return c;
-}();
-
-// u + expm1(-u) = u^2/2! - u^3/3! + ...: both forms are exact in exact arithmetic, but the
-// direct one cancels for small u, so below 1 the series is summed (20 terms: the next is below
-// 1e-16 of the sum), by Horner's rule on fixed coefficients.
+// u + expm1(-u): both forms are exact in exact arithmetic, but the direct one cancels for small
+// u, so below 1 the series is summed.
 double excess_over_exponential(double u) noexcept {
-  if (u >= 1.0) return u + std::expm1(-u);
-  double sum = 0.0;
-  for (std::size_t k = kExcessSeries.size(); k-- > 0;) sum = sum * -u + kExcessSeries[k];
-  return sum * u * u;
-}
-
-// Where the Lambert W series below is summed instead of solved by Newton's method.
-constexpr double kLambertSeriesLimit = 0.05;
-
-// W_0(z) = sum_n (-n)^(n-1) / n! z^n for -0.05 <= z <= 0: its terms shrink by e|z| <= 0.14,
-// so 17 of them leave an error below 1e-17.
-constexpr std::array<double, 17> kLambertSeries = [] {
-  std::array<double, 17> c{};
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const double n = static_cast<double>(i + 1);
-    double term = 1.0;  // (-n)^(n-1) / n!, built factor by factor: -n/k for k = 1..n-1, then 1/n
-    for (std::size_t k = 1; k < i + 1; ++k) term *= -n / static_cast<double>(k);
-    c[i] = term / n;
-  }
-  return c;
-}();
-
-double lambert_w0_near_zero(double z) noexcept {
-  double sum = 0.0;
-  for (std::size_t i = kLambertSeries.size(); i-- > 0;) sum = sum * z + kLambertSeries[i];
-  return sum * z;
+  return u >= 1.0 ? u + std::expm1(-u) : time_solve::excess_series(u);
 }
 }  // namespace
 
@@ -96,7 +60,7 @@ ExactMotion::ExactMotion(const TorqueSpeedCurve& curve, double inertia_eq_kg_m2,
       p->omega_target = -s.torque_at_zero_nm / s.slope_nm_s_per_rad;
       p->time_constant_s = -inertia_ / s.slope_nm_s_per_rad;
       // An end within round-off of w* (the motor line's own zero, omega_NL) is never reached.
-      if (p->omega_target - s.omega_end_rad_s > kRoundOff * p->omega_target) {
+      if (p->omega_target - s.omega_end_rad_s > kAsymptoteRoundOff * p->omega_target) {
         p->duration_s = p->time_constant_s *
                         std::log((p->omega_target - omega) / (p->omega_target - s.omega_end_rad_s));
       }
@@ -120,7 +84,8 @@ double ExactMotion::omega_after(const Phase& p, double tau) noexcept {
     case Kind::constant_accel:
       return p.omega_start + p.alpha * tau;
     case Kind::exponential:
-      return p.omega_target - (p.omega_target - p.omega_start) * std::exp(-tau / p.time_constant_s);
+      return p.omega_target -
+             (p.omega_target - p.omega_start) * portable_exp(-tau / p.time_constant_s);
     case Kind::hold:
       break;
   }
@@ -139,32 +104,18 @@ double ExactMotion::angle_after(const Phase& p, double tau) noexcept {
   return p.angle_start + p.omega_start * tau;
 }
 
-// In u = tau/T the angle reached is T w* [(1 - beta) u + beta (u + expm1(-u))], beta =
-// (w* - w0) / w*, so the root solves u = c - beta exp(-u), with c = a + beta and a =
-// remaining / (T w*): u = c + W_0(z), z = -beta exp(-c). Near z = 0 (u above about 3) the series
-// of W_0 gives u at once. Otherwise Newton's method runs from that partial sum, which lies above
-// the root; the function is convex and increasing, so the iterates fall monotonically, each error
-// about (F''/2F') times the square of the last step: stop once that is below an ulp.
+// Eq. (59) solved for the time: see exponential_time_solve.hpp.
 double ExactMotion::exponential_time_to_angle(const Phase& p, double remaining) noexcept {
   const double beta = (p.omega_target - p.omega_start) / p.omega_target;
   const double a = remaining / (p.time_constant_s * p.omega_target);
-  const double c = a + beta;
-  const double z = -beta * std::exp(-c);
-  // Every term of the series is negative, so a partial sum starts Newton above the root.
-  double u = c + lambert_w0_near_zero(z);
-  if (z >= -kLambertSeriesLimit) return u;
-  for (int i = 0; i < 100; ++i) {
-    // One exp serves F and F': for u >= 1, u + expm1(-u) = (u + e) - 1 loses nothing.
-    const double e = std::exp(-u);
-    const double excess = u >= 1.0 ? (u + e) - 1.0 : excess_over_exponential(u);
-    const double f = (1.0 - beta) * u + beta * excess - a;
-    if (!(f > 0.0)) break;
-    const double slope = 1.0 - beta * e;
-    const double step = f / slope;
-    const double next = u - step;
-    if (!(next < u)) break;
-    u = next;
-    if (beta * e / (2.0 * slope) * step * step <= 0x1p-56 * u) break;
+  const time_solve::Start start = time_solve::start(beta, a);
+  double u = start.u;
+  if (start.is_the_root) return u;
+  for (int i = 0; i < time_solve::kMaxNewtonSteps; ++i) {
+    const time_solve::Step step = time_solve::newton_step(u, beta, a);
+    if (!step.moved) break;
+    u = step.u;
+    if (step.converged) break;
   }
   return u;
 }

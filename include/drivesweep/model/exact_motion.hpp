@@ -10,6 +10,10 @@
 
 namespace drivesweep {
 
+// A few ulps: how close to its asymptote (w* = -a/b) a falling segment's end may be and still
+// count as the asymptote, never reached.
+inline constexpr double kAsymptoteRoundOff = 0x1p-50;
+
 class ExactMotion {
  public:
   // inertia_eq_kg_m2 > 0 and k_sys_m_per_rad > 0 are preconditions.
