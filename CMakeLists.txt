@@ -42,6 +42,9 @@ add_compile_options(-ffp-contract=off)
 add_library(drivesweep_warnings INTERFACE)
 target_compile_options(drivesweep_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+  # lanes.hpp passes eight-double vectors by value between inline functions, never across an ABI
+  # boundary; GCC notes that their ABI differs with and without AVX-512.
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>
   # GCC 12 at -O2 flags `"literal" + std::string` with a false -Wrestrict (GCC bug 105329).
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
@@ -52,7 +55,21 @@ file(GLOB_RECURSE DRIVESWEEP_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sweep/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/search/*.cpp)
+# The batch evaluator's kernel has one build per instruction set (src/model/metrics_lanes_*.cpp);
+# compute_metrics_batch runs the fastest the CPU supports. Off x86-64 only the baseline is built.
+set(DRIVESWEEP_X86 OFF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(DRIVESWEEP_X86 ON)
+else()
+  list(FILTER DRIVESWEEP_CORE_SOURCES EXCLUDE REGEX "metrics_lanes_avx")
+endif()
 add_library(drivesweep_core STATIC ${DRIVESWEEP_CORE_SOURCES})
+if(DRIVESWEEP_X86)
+  target_compile_definitions(drivesweep_core PRIVATE DRIVESWEEP_LANE_KERNELS_X86=1)
+  set_source_files_properties(src/model/metrics_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+  set_source_files_properties(src/model/metrics_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mavx512cd")
+endif()
 add_library(drivesweep::core ALIAS drivesweep_core)
 target_include_directories(drivesweep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -3,13 +3,16 @@
 
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "drivesweep/model/metrics.hpp"
+#include "drivesweep/model/metrics_batch.hpp"
 #include "drivesweep/model/portable_exp.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/study/study_loader.hpp"
@@ -59,6 +62,23 @@ void run(benchmark::State& state, const SimulationSettings& s) {
 }
 
 void BM_ExactEvaluator(benchmark::State& state) { run(state, SimulationSettings{}); }
+
+// The same designs through the batch evaluator, kBatchLanes at a time; items are designs.
+void BM_BatchEvaluator(benchmark::State& state) {
+  std::vector<Design> designs = sample_designs();
+  designs.resize(designs.size() / kBatchLanes * kBatchLanes);
+  std::array<Metrics, kBatchLanes> out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    compute_metrics_batch(std::span(designs).subspan(i, kBatchLanes), SimulationSettings{},
+                          kDistance16Ft, out);
+    benchmark::DoNotOptimize(out);
+    i += kBatchLanes;
+    if (i == designs.size()) i = 0;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(kBatchLanes));
+}
 void BM_EulerEvaluator_dt0_02(benchmark::State& state) {
   run(state, SimulationSettings{Method::euler, 0.02, 5.0});
 }
@@ -112,6 +132,7 @@ void BM_SweepStudy(benchmark::State& state) {
 }
 
 BENCHMARK(BM_ExactEvaluator);
+BENCHMARK(BM_BatchEvaluator);
 BENCHMARK(BM_LibmExp);
 BENCHMARK(BM_PortableExp);
 BENCHMARK(BM_SweepStudy)

@@ -24,3 +24,11 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/search_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/prune_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/hardening_cli_tests.cmake)
+
+# The AVX2 and AVX-512 builds of the batch kernel share no code with the rest of the program.
+if(DRIVESWEEP_X86)
+  add_test(NAME build.lane_kernels_share_no_code
+           COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+                   "-DOBJECTS=$<TARGET_OBJECTS:drivesweep_core>"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/lane_objects_check.cmake)
+endif()

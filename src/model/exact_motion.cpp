@@ -108,11 +108,11 @@ double ExactMotion::angle_after(const Phase& p, double tau) noexcept {
 double ExactMotion::exponential_time_to_angle(const Phase& p, double remaining) noexcept {
   const double beta = (p.omega_target - p.omega_start) / p.omega_target;
   const double a = remaining / (p.time_constant_s * p.omega_target);
-  const time_solve::Start start = time_solve::start(beta, a);
+  const auto start = time_solve::start(beta, a);
   double u = start.u;
   if (start.is_the_root) return u;
   for (int i = 0; i < time_solve::kMaxNewtonSteps; ++i) {
-    const time_solve::Step step = time_solve::newton_step(u, beta, a);
+    const auto step = time_solve::newton_step(u, beta, a);
     if (!step.moved) break;
     u = step.u;
     if (step.converged) break;

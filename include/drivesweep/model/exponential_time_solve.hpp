@@ -13,6 +13,8 @@
 #include <array>
 #include <cstddef>
 
+#include "drivesweep/model/lanes.hpp"
+#include "drivesweep/model/polynomial.hpp"
 #include "drivesweep/model/portable_exp.hpp"
 
 namespace drivesweep::time_solve {
@@ -29,11 +31,11 @@ inline constexpr std::array<double, 20> kExcessSeries = [] {
 }();
 
 // u + expm1(-u) = u^2/2! - u^3/3! + ... for u < 1, where the direct form cancels: 20 terms (the
-// next is below 1e-16 of the sum), by Horner's rule on fixed coefficients.
-[[nodiscard]] inline double excess_series(double u) noexcept {
-  double sum = 0.0;
-  for (std::size_t k = kExcessSeries.size(); k-- > 0;) sum = sum * -u + kExcessSeries[k];
-  return sum * u * u;
+// next is below 1e-16 of the sum). Real is double or
+// LaneDoubles, here and below.
+template <class Real>
+[[nodiscard, gnu::always_inline]] inline Real excess_series(Real u) noexcept {
+  return polynomial(kExcessSeries, -u) * u * u;
 }
 
 // Where the Lambert W series below is summed instead of solved by Newton's method.
@@ -52,42 +54,46 @@ inline constexpr std::array<double, 17> kLambertSeries = [] {
   return c;
 }();
 
-[[nodiscard]] inline double lambert_w0_near_zero(double z) noexcept {
-  double sum = 0.0;
-  for (std::size_t i = kLambertSeries.size(); i-- > 0;) sum = sum * z + kLambertSeries[i];
-  return sum * z;
+template <class Real>
+[[nodiscard, gnu::always_inline]] inline Real lambert_w0_near_zero(Real z) noexcept {
+  return polynomial(kLambertSeries, z) * z;
 }
 
+template <class Real>
 struct Start {
-  double u;          // the partial sum of the series: the root, or Newton's starting point
-  bool is_the_root;  // the series alone has converged
+  Real u;                  // the partial sum of the series: the root, or Newton's starting point
+  Mask<Real> is_the_root;  // the series alone has converged
 };
 
 // From beta = (w* - w0) / w* and a = remaining / (T w*).
-[[nodiscard]] inline Start start(double beta, double a) noexcept {
-  const double c = a + beta;
-  const double z = -beta * portable_exp(-c);
+template <class Real>
+[[nodiscard, gnu::always_inline]] inline Start<Real> start(Real beta, Real a) noexcept {
+  const Real c = a + beta;
+  const Real z = -beta * portable_exp(-c);
   // Every term of the series is negative, so a partial sum starts Newton above the root.
   return {c + lambert_w0_near_zero(z), z >= -kLambertSeriesLimit};
 }
 
+template <class Real>
 struct Step {
-  double u;        // the next iterate
-  bool moved;      // false: the iterate did not fall, u is the root to round-off
-  bool converged;  // the next step would change u by less than an ulp
+  Real u;                // the next iterate
+  Mask<Real> moved;      // false: the iterate did not fall, u is the root to round-off
+  Mask<Real> converged;  // the next step would change u by less than an ulp
 };
 
 // One Newton step on F(u) = (1 - beta) u + beta (u + expm1(-u)) - a.
-[[nodiscard]] inline Step newton_step(double u, double beta, double a) noexcept {
+template <class Real>
+[[nodiscard, gnu::always_inline]] inline Step<Real> newton_step(Real u, Real beta,
+                                                                Real a) noexcept {
   // One exp serves F and F': for u >= 1, u + expm1(-u) = (u + e) - 1 loses nothing.
-  const double e = portable_exp(-u);
-  const double excess = u >= 1.0 ? (u + e) - 1.0 : excess_series(u);
-  const double f = (1.0 - beta) * u + beta * excess - a;
-  const double slope = 1.0 - beta * e;
-  const double step = f / slope;
-  const double next = u - step;
-  const bool moved = f > 0.0 && next < u;
-  return {moved ? next : u, moved, beta * e / (2.0 * slope) * step * step <= 0x1p-56 * next};
+  const Real e = portable_exp(-u);
+  const Real excess = select(u >= 1.0, (u + e) - 1.0, excess_series(u));
+  const Real f = (1.0 - beta) * u + beta * excess - a;
+  const Real slope = 1.0 - beta * e;
+  const Real step = f / slope;
+  const Real next = u - step;
+  const Mask<Real> moved = (f > 0.0) & (next < u);
+  return {select(moved, next, u), moved, beta * e / (2.0 * slope) * step * step <= 0x1p-56 * next};
 }
 
 // The most Newton steps taken; in practice four or five.

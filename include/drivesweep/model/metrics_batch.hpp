@@ -1,0 +1,38 @@
+#pragma once
+// compute_metrics for up to eight designs at once, bit for bit the same as one by one: the
+// constants (eqs. 60-69) and the exact motion of the clamped motor curve (eqs. 57-59, 74-75)
+// side by side in vector lanes, with AVX-512 or AVX2 where the CPU has them. The sweep's hot path.
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "drivesweep/model/design.hpp"
+#include "drivesweep/model/drive_constants.hpp"
+#include "drivesweep/model/lanes.hpp"
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/model/simulation_settings.hpp"
+
+namespace drivesweep {
+
+inline constexpr std::size_t kBatchLanes = kLaneCount;
+
+// out[i] = compute_metrics(designs[i], s, distance_m, axle) for every i, with
+// designs.size() == out.size() <= kBatchLanes. What the lanes do not cover is computed one by one
+// by compute_metrics: the Euler method, and motor curves made degenerate by underflow.
+void compute_metrics_batch(std::span<const Design> designs, const SimulationSettings& s,
+                           std::optional<double> distance_m, std::span<Metrics> out,
+                           Axle axle = Axle::front) noexcept;
+
+// The builds of the lanes' kernel: every one gives the same bits. The batch above runs the
+// fastest this CPU supports; tests run each.
+enum class LaneKernel { baseline, avx2, avx512 };
+[[nodiscard]] std::vector<LaneKernel> supported_lane_kernels();  // baseline first, fastest last
+[[nodiscard]] LaneKernel fastest_lane_kernel() noexcept;
+// The same with a given kernel, one of supported_lane_kernels().
+void compute_metrics_batch(std::span<const Design> designs, const SimulationSettings& s,
+                           std::optional<double> distance_m, std::span<Metrics> out, Axle axle,
+                           LaneKernel kernel) noexcept;
+
+}  // namespace drivesweep

@@ -1,0 +1,3 @@
+// The batch kernel built for AVX2 (CMakeLists.txt sets the flags).
+#define DRIVESWEEP_LANE_KERNEL kernel_avx2
+#include "model/metrics_lanes_kernel.inc"

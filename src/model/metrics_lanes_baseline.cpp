@@ -1,0 +1,3 @@
+// The batch kernel built for the x86-64 baseline (or the build's own target).
+#define DRIVESWEEP_LANE_KERNEL kernel_baseline
+#include "model/metrics_lanes_kernel.inc"

@@ -1,0 +1,192 @@
+// The batch evaluator's kernel, included by one translation unit per instruction set
+// (metrics_lanes_*.cpp), each of which names the function DRIVESWEEP_LANE_KERNEL. The whole unit
+// is compiled for its instruction set, so the vector operations below, and those of the inline
+// helpers they call, are lowered for it. Every helper has internal linkage or is always inlined:
+// no out-of-line copy built for one instruction set can be shared with another unit (a ctest
+// checks the objects for that).
+//
+// Each stage is the scalar path's formulas on eight lanes at once, its operations in its order:
+// IEEE arithmetic rounds a lane as it rounds a double.
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+#include "drivesweep/model/exact_motion.hpp"
+#include "drivesweep/model/exponential_time_solve.hpp"
+#include "drivesweep/model/lanes.hpp"
+#include "drivesweep/model/portable_exp.hpp"
+#include "drivesweep/model/units.hpp"
+#include "model/metrics_lanes.hpp"
+
+#ifndef DRIVESWEEP_LANE_KERNEL
+#error "define DRIVESWEEP_LANE_KERNEL to the kernel's name before including this file"
+#endif
+
+namespace drivesweep::lanes {
+namespace {
+
+using V = LaneDoubles;
+using M = LaneMask;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kLargest = std::numeric_limits<double>::max();
+
+[[gnu::always_inline]] inline V broadcast(double x) { return V{} + x; }
+
+// derive_constants and motion_constants (eqs. 60-69, 44) for the chosen axle.
+struct LaneConstants {
+  V k_front, k_rear, k, kt, omega_nl, tau0, tau_limit, inertia, weight;
+};
+
+// The motion of the clamped motor curve: an optional flat phase at tau_limit up to the knee,
+// then the exponential approach to omega_NL that never ends (ExactMotion's phases for it).
+struct LaneMotion {
+  V alpha, flat_time, flat_angle, exp_omega_start, omega_target, time_constant;
+  M has_torque, has_flat;
+};
+
+[[gnu::always_inline]] inline V& at(LaneResults& r, Metric m) {
+  return r.metric[static_cast<std::size_t>(m)];
+}
+
+[[gnu::always_inline]] inline LaneConstants constants(const LaneDesigns& d,
+                                                      bool rear_axle) noexcept {
+  using namespace units;
+  LaneConstants c;
+  const V mass = d.weight_lb / 2.0 * kKgPerLb;                        // (60)
+  c.weight = mass * kStandardGravity;                                 // (61)
+  const V front_radius = d.front_diameter_in / 2.0 * kMetresPerInch;  // (62)
+  const V rear_radius = d.rear_diameter_in / 2.0 * kMetresPerInch;    // (62)
+  const V front_ratio = d.front_pulley / d.front_motor_pulley;        // (63)
+  const V rear_ratio = d.rear_pulley / d.rear_motor_pulley;           // (63)
+  c.k_front = front_radius / (d.gear * front_ratio);                  // (64)
+  c.k_rear = rear_radius / (d.gear * rear_ratio);
+  c.kt = 60.0 / (2.0 * kPi * d.kv);                                    // (65)
+  c.omega_nl = d.kv * d.volts * d.speed_factor * kRadPerSecondPerRpm;  // (66)
+  c.tau0 = d.amps * c.kt * d.efficiency;                               // (67)
+  const V front_reduction = d.gear * front_ratio;
+  const V rear_reduction = d.gear * rear_ratio;
+  const V extra = d.front_pulley_inertia / (front_reduction * front_reduction) +
+                  d.rear_pulley_inertia / (rear_reduction * rear_reduction) + d.rotor_inertia;
+  c.k = rear_axle ? c.k_rear : c.k_front;
+  c.tau_limit = d.mu * c.weight * c.k;   // (68)
+  c.inertia = mass * c.k * c.k + extra;  // (44)
+  return c;
+}
+
+// The metrics of compute_metrics that need no motion.
+[[gnu::always_inline]] inline void static_metrics(const LaneDesigns& d, const LaneConstants& c,
+                                                  LaneResults& r) noexcept {
+  const V applied = select(c.tau_limit < c.tau0, c.tau_limit, c.tau0);  // std::min
+  const V difference = select(c.k_front > c.k_rear, c.k_front - c.k_rear, c.k_rear - c.k_front);
+  at(r, Metric::k_sys_front_m_per_rad) = c.k_front;
+  at(r, Metric::k_sys_rear_m_per_rad) = c.k_rear;
+  at(r, Metric::wheel_speed_mismatch_percent) = 100.0 * difference / c.k_front;
+  at(r, Metric::top_speed_mph) = c.k * c.omega_nl / units::kMetresPerSecondPerMph;  // (72)
+  at(r, Metric::stall_torque_nm) = c.tau0;
+  at(r, Metric::traction_limit_torque_nm) = c.tau_limit;
+  at(r, Metric::traction_ratio) = c.tau0 / c.tau_limit;
+  at(r, Metric::traction_limited_at_stall) = select(c.tau0 >= c.tau_limit, broadcast(1.0), V{});
+  at(r, Metric::pushing_force_robot_n) = 2.0 * applied / c.k;                        // (70)
+  at(r, Metric::max_accel_g) = applied * c.k / c.inertia / units::kStandardGravity;  // (49)
+  at(r, Metric::traction_current_limit_a) = c.tau_limit / (c.kt * d.efficiency);
+}
+
+// clamped_motor_curve and ExactMotion's constructor on it. A lane is covered when its phases are
+// the usual ones: none (no torque), or an optional flat phase and a never-ending exponential one.
+[[gnu::always_inline]] inline LaneMotion motion(const LaneConstants& c, LaneResults& r) noexcept {
+  LaneMotion m;
+  m.has_torque = (c.tau0 > 0.0) & (c.tau_limit > 0.0) & (c.omega_nl > 0.0);
+  const V slope = -c.tau0 / c.omega_nl;  // eq. (35)
+  const V knee = c.omega_nl * (1.0 - c.tau_limit / c.tau0);
+  m.has_flat = m.has_torque & (c.tau0 > c.tau_limit) & (knee > 0.0);
+  m.alpha = c.tau_limit / c.inertia;  // eq. (57)
+  m.flat_time = select(m.has_flat, knee / m.alpha, V{});
+  m.flat_angle =
+      select(m.has_flat, 0.0 + 0.0 * m.flat_time + 0.5 * m.alpha * m.flat_time * m.flat_time, V{});
+  m.exp_omega_start = select(m.has_flat, knee, V{});
+  m.omega_target = -c.tau0 / slope;
+  m.time_constant = -c.inertia / slope;
+  const M usual = (slope != 0.0) & (m.flat_time <= kLargest) & (m.time_constant <= kLargest) &
+                  (m.exp_omega_start < c.omega_nl) & (c.tau0 + slope * m.exp_omega_start > 0.0) &
+                  ~(m.omega_target - c.omega_nl > kAsymptoteRoundOff * m.omega_target);
+  r.covered = ~m.has_torque | usual;
+  at(r, Metric::traction_limited_time_s) = m.flat_time;  // ExactMotion::flat_first_segment_time
+  return m;
+}
+
+// The exponential phase's u = tau / T at which it has turned the remaining angle, in the lanes
+// that ask for it: each takes the steps ExactMotion would, until its own iteration stops
+// (exponential_time_solve.hpp).
+[[gnu::always_inline]] inline V solve_exponential_time(M asks, V beta, V a) noexcept {
+  const time_solve::Start<V> start = time_solve::start(beta, a);
+  V u = start.u;
+  M active = asks & ~start.is_the_root;
+  for (int i = 0; i < time_solve::kMaxNewtonSteps && any_of(active); ++i) {
+    const time_solve::Step<V> step = time_solve::newton_step(u, beta, a);
+    const M moves = active & step.moved;
+    u = select(moves, step.u, u);
+    active = moves & ~step.converged;
+  }
+  return u;
+}
+
+// ExactMotion::time_to_distance, then compute_metrics' cut at total_time_s.
+[[gnu::always_inline]] inline V time_to_distance(const LaneConstants& c, const LaneMotion& m,
+                                                 const LaneSettings& s) noexcept {
+  if (s.distance_m != s.distance_m) return broadcast(kNaN);  // no distance asked for
+  if (!(s.distance_m > 0.0)) return V{};
+  const V angle = s.distance_m / c.k;
+  const M flat = m.has_flat & (angle <= m.flat_angle);
+  // The flat phase, w0 = 0: tau = 2 remaining / (0 + sqrt(0 + 2 alpha remaining)).
+  const V flat_remaining = angle - 0.0;
+  V root = 0.0 * 0.0 + 2.0 * m.alpha * flat_remaining;
+  for (std::size_t l = 0; l < kLaneCount; ++l) root[l] = std::sqrt(root[l]);
+  const V in_flat = 0.0 + 2.0 * flat_remaining / (0.0 + root);
+  // The exponential phase.
+  const V remaining = angle - m.flat_angle;
+  const V beta = (m.omega_target - m.exp_omega_start) / m.omega_target;
+  const V a = remaining / (m.time_constant * m.omega_target);
+  const V u = solve_exponential_time(m.has_torque & ~flat, beta, a);
+  const V in_exponential = m.flat_time + m.time_constant * u;
+  const V t = select(m.has_torque, select(flat, in_flat, in_exponential), broadcast(kInf));
+  return select(t > s.total_time_s, broadcast(kInf), t);
+}
+
+// ExactMotion::speed_at(total_time_s), in mph.
+[[gnu::always_inline]] inline V speed_at_end_mph(const LaneConstants& c, const LaneMotion& m,
+                                                 const LaneSettings& s) noexcept {
+  const double t = s.total_time_s;
+  const M flat = m.has_flat & ~(t >= m.flat_time);
+  const V tau = t - m.flat_time;
+  const V in_exponential =
+      m.omega_target - (m.omega_target - m.exp_omega_start) * portable_exp(-tau / m.time_constant);
+  const V in_flat = 0.0 + m.alpha * (t - 0.0);
+  const V omega = select(m.has_torque, select(flat, in_flat, in_exponential), V{});
+  return c.k * omega / units::kMetresPerSecondPerMph;
+}
+
+// normal_loads, eqs. (31), (33); NaN without a centre of gravity.
+[[gnu::always_inline]] inline void normal_loads(const LaneDesigns& d, const LaneConstants& c,
+                                                LaneResults& r) noexcept {
+  const M has_cog = (d.cog_p >= 0.0) & (d.cog_q >= 0.0);
+  const V front_share = d.cog_p / (d.cog_p + d.cog_q);
+  at(r, Metric::front_normal_load_n) = select(has_cog, c.weight * front_share, broadcast(kNaN));
+  at(r, Metric::rear_normal_load_n) =
+      select(has_cog, c.weight * (1.0 - front_share), broadcast(kNaN));
+}
+
+}  // namespace
+
+void DRIVESWEEP_LANE_KERNEL(const LaneDesigns& d, const LaneSettings& s, LaneResults& r) noexcept {
+  const LaneConstants c = constants(d, s.rear_axle);
+  static_metrics(d, c, r);
+  const LaneMotion m = motion(c, r);
+  at(r, Metric::time_to_distance_s) = time_to_distance(c, m, s);
+  at(r, Metric::speed_at_end_mph) = speed_at_end_mph(c, m, s);
+  normal_loads(d, c, r);
+}
+
+}  // namespace drivesweep::lanes
