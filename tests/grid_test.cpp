@@ -17,6 +17,7 @@
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
+#include "drivesweep/sweep/grid_cursor.hpp"
 
 namespace drivesweep {
 namespace {
@@ -241,6 +242,66 @@ TEST(Grid, ShippedSweepHasTheProductOfItsRanges) {
   EXPECT_EQ(second.current_limit_a, 40.0);
   EXPECT_EQ(second.rear_pulley_teeth, 13.0);  // the last varying parameter moves first
   EXPECT_EQ(second.rear_wheel_diameter_in, 1.5);
+}
+
+}  // namespace
+}  // namespace drivesweep
+
+namespace drivesweep {
+namespace {
+
+// kMixedAxes' designs in index order, from nested loops written out here.
+std::vector<Design> mixed_axes_in_loop_order() {
+  std::vector<Design> out;
+  for (double current : {90.0, 50.0, 70.0}) {
+    for (double speed_factor : {0.9, 0.8}) {
+      for (double front_wheel : {2.0, 2.5, 3.0}) {
+        for (double front_pulley : {24.0, 18.0}) {
+          for (double rear_wheel : {3.0, 3.5, 4.0}) {
+            Design d;
+            d.total_weight_lb = 28;
+            d.gearbox_reduction = 19;
+            d.current_limit_a = current;
+            d.speed_factor = speed_factor;
+            d.front_wheel_diameter_in = front_wheel;
+            d.front_pulley_teeth = front_pulley;
+            d.rear_wheel_diameter_in = rear_wheel;
+            out.push_back(d);
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+TEST(GridCursor, FromAnyStartWalksTheNestedLoopsToTheEnd) {
+  const Study study = study_from(kMixedAxes);
+  const Grid grid(study);
+  const std::vector<Design> want = mixed_axes_in_loop_order();
+  ASSERT_EQ(want.size(), grid.size());
+  for (std::uint64_t start = 0; start < grid.size(); ++start) {
+    GridCursor cursor(grid, start);
+    for (std::uint64_t i = start;; ++i) {
+      ASSERT_TRUE(same_design(cursor.design(), want[i])) << "start " << start << ", index " << i;
+      if (i + 1 == grid.size()) break;
+      cursor.advance();
+    }
+  }
+}
+
+TEST(GridCursor, CopiesSameAsLinksAtEveryStep) {
+  const Study study = study_from(kChain);
+  const Grid grid(study);
+  GridCursor cursor(grid, 0);
+  for (std::uint64_t i = 0; i < grid.size(); ++i) {
+    const Design& d = cursor.design();
+    EXPECT_EQ(d.rear_wheel_diameter_in, d.front_wheel_diameter_in) << "index " << i;
+    EXPECT_EQ(d.rear_pulley_teeth, d.rear_motor_pulley_teeth) << "index " << i;
+    EXPECT_EQ(d.front_pulley_teeth, d.rear_motor_pulley_teeth) << "index " << i;
+    EXPECT_TRUE(same_design(d, grid.design_at(i))) << "index " << i;
+    if (i + 1 < grid.size()) cursor.advance();
+  }
 }
 
 }  // namespace

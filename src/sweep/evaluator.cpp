@@ -1,8 +1,10 @@
 #include "drivesweep/sweep/evaluator.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "drivesweep/model/drive_constants.hpp"
+#include "drivesweep/model/metrics_batch.hpp"
 
 namespace drivesweep {
 namespace {
@@ -77,19 +79,45 @@ bool Evaluator::meets_limits(const Metrics& m) const noexcept {
   return true;
 }
 
+Verdict Evaluator::geometric_verdict(const Design& d) const noexcept {
+  if (!meets_ride_height(d)) return Verdict::ride_height;
+  if (!meets_wheel_speed_match(d)) return Verdict::wheel_speed_match;
+  return Verdict::feasible;
+}
+
 Evaluation Evaluator::evaluate(const Design& d) const noexcept {
   Evaluation e;
-  if (!meets_ride_height(d)) {
-    e.verdict = Verdict::ride_height;
-    return e;
-  }
-  if (!meets_wheel_speed_match(d)) {
-    e.verdict = Verdict::wheel_speed_match;
-    return e;
-  }
+  e.verdict = geometric_verdict(d);
+  if (e.verdict != Verdict::feasible) return e;
   e.metrics = compute_metrics(d, study_.simulation, study_.distance_m);
   e.verdict = judge(e.metrics, e.objective);
   return e;
+}
+
+void Evaluator::evaluate_batch(std::span<const Design> designs,
+                               std::span<Evaluation> out) const noexcept {
+  std::array<Design, kBatchLanes> lanes;
+  std::array<std::size_t, kBatchLanes> slot;
+  std::array<Metrics, kBatchLanes> metrics;
+  std::size_t filled = 0;
+  auto flush = [&] {
+    compute_metrics_batch(std::span(lanes).first(filled), study_.simulation, study_.distance_m,
+                          std::span(metrics).first(filled));
+    for (std::size_t l = 0; l < filled; ++l) {
+      Evaluation& e = out[slot[l]];
+      e.metrics = metrics[l];
+      e.verdict = judge(e.metrics, e.objective);
+    }
+    filled = 0;
+  };
+  for (std::size_t i = 0; i < designs.size(); ++i) {
+    out[i].verdict = geometric_verdict(designs[i]);
+    if (out[i].verdict != Verdict::feasible) continue;
+    lanes[filled] = designs[i];
+    slot[filled++] = i;
+    if (filled == kBatchLanes) flush();
+  }
+  if (filled > 0) flush();
 }
 
 Verdict Evaluator::judge(const Metrics& m, double& objective) const noexcept {

@@ -1,8 +1,11 @@
 #include "sweep/pruned_plan.hpp"
 
 #include <algorithm>
+#include <array>
+#include <span>
 
 #include "drivesweep/model/drive_constants.hpp"
+#include "drivesweep/model/metrics_batch.hpp"
 #include "drivesweep/model/units.hpp"
 
 namespace drivesweep {
@@ -13,7 +16,8 @@ enum class Group { outer, wheels, rear };
 // Sub-grids larger than this are not listed; the plain enumeration takes such studies.
 constexpr std::uint64_t kMaxListed = 10'000'000;
 // The K_rear window is widened by this much before the exact check, so that round-off in the
-// window's arithmetic can never drop a design the exact check would pass.
+// window's arithmetic (a few ulps: it multiplies by reciprocals where the check divides) can never
+// drop a design the exact check would pass.
 constexpr double kWindowSlack = 1e-9;
 
 Group group_of(const ParameterInfo* p) {
@@ -107,7 +111,9 @@ std::optional<PrunedPlan> PrunedPlan::make(const Study& study, const Grid& grid,
 void PrunedPlan::build_wheel_pairs(const std::vector<AxisSlot>& wheels) {
   for_each_combination(wheels, *grid_, [&](std::uint64_t index_part, const Design& d) {
     if (evaluator_->meets_ride_height(d)) {
-      pairs_.push_back({d.front_wheel_diameter_in, d.rear_wheel_diameter_in, index_part});
+      const double rear_radius_m = d.rear_wheel_diameter_in / 2.0 * units::kMetresPerInch;
+      pairs_.push_back(
+          {d.front_wheel_diameter_in, d.rear_wheel_diameter_in, 1.0 / rear_radius_m, index_part});
     }
   });
 }
@@ -136,63 +142,127 @@ std::uint64_t PrunedPlan::set_outer(std::uint64_t outer_index, Design& d) const 
   return index_part;
 }
 
-std::pair<std::size_t, std::size_t> PrunedPlan::rear_window(const Design& d,
-                                                            double k_front) const noexcept {
+void PrunedPlan::set_rear_window(GroupSetup& group, const WheelPair& pair) const noexcept {
   const auto& match = study_->constraints.wheel_speed_match;
-  if (!match) return {0, rear_.size()};
+  group.first = 0;
+  group.last = rear_.size();
+  if (!match) return;
+  const Design& d = group.design;
+  const double k_front = group.k_front;
   const double tolerance = match->max_k_sys_difference_m_per_rad
                                ? *match->max_k_sys_difference_m_per_rad
-                               : *match->max_mismatch_percent / 100.0 * k_front;
-  // K_rear = r_b (T_motor / T_pulley) / G, and T_motor / T_pulley = ratio_part * multiplier.
-  const double multiplier = (motor_in_rear_ ? 1.0 : d.rear_motor_pulley_teeth) /
-                            (pulley_in_rear_ ? 1.0 : d.rear_pulley_teeth);
-  const double rear_radius_m = d.rear_wheel_diameter_in / 2.0 * units::kMetresPerInch;
-  const double to_ratio = d.gearbox_reduction / (rear_radius_m * multiplier);
+                               : *match->max_mismatch_percent * 0.01 * k_front;
+  // K_rear = r_b (T_motor / T_pulley) / G, and T_motor / T_pulley = ratio_part * (the rear-belt
+  // teeth outside the rear-belt axes), so ratio_part = K_rear * to_ratio.
+  const double to_ratio = d.gearbox_reduction * pair.inverse_rear_radius_m *
+                          (pulley_in_rear_ ? 1.0 : d.rear_pulley_teeth) /
+                          (motor_in_rear_ ? 1.0 : d.rear_motor_pulley_teeth);
   const double lo = std::max(0.0, (k_front - tolerance) * to_ratio) * (1.0 - kWindowSlack);
   const double hi = (k_front + tolerance) * to_ratio * (1.0 + kWindowSlack);
   const auto first = std::lower_bound(rear_ratios_.begin(), rear_ratios_.end(), lo);
   const auto last = std::upper_bound(first, rear_ratios_.end(), hi);
-  return {static_cast<std::size_t>(first - rear_ratios_.begin()),
-          static_cast<std::size_t>(last - rear_ratios_.begin())};
+  group.first = static_cast<std::size_t>(first - rear_ratios_.begin());
+  group.last = static_cast<std::size_t>(last - rear_ratios_.begin());
 }
 
-void PrunedPlan::evaluate_group(std::uint64_t g, WorkerState& state) const {
-  const WheelPair& pair = pairs_[static_cast<std::size_t>(g % pairs_.size())];
-  Design d;
-  const std::uint64_t index_base = set_outer(g / pairs_.size(), d) + pair.index_part;
+PrunedPlan::GroupSetup PrunedPlan::start_group(const Design& outer, std::uint64_t outer_index_part,
+                                               const WheelPair& pair) const noexcept {
+  GroupSetup group;
+  Design& d = group.design;
+  d = outer;
+  group.index_base = outer_index_part + pair.index_part;
   d.front_wheel_diameter_in = pair.front_in;
   d.rear_wheel_diameter_in = pair.rear_in;
   grid_->apply_links(d);  // rear-belt parameters linked to outer ones
-  const double k_front = axle_k_sys_m_per_rad(d.front_wheel_diameter_in, d.gearbox_reduction,
-                                              d.front_pulley_teeth, d.front_motor_pulley_teeth);
-  const auto [first, last] = rear_window(d, k_front);
-  state.reject(Verdict::wheel_speed_match, rear_.size() - (last - first));
-  // The motion depends on K_front only, so it is computed once per group; unless the rear
-  // pulley has inertia, whose reflected share I_rp / (G R_b)^2 (eq. 44) depends on R_b.
-  const bool motion_needs_rear = d.rear_pulley_inertia_kg_m2 != 0.0;
-  // Then, unless a limit or the objective reads a rear-axle metric, so are the verdict and the
-  // rank key, and a design without an observer costs its K_rear and one comparison.
-  const bool verdict_shared = !motion_needs_rear && !evaluator_->reads_rear_axle_metrics();
-  std::optional<Metrics> front;
+  group.k_front = axle_k_sys_m_per_rad(d.front_wheel_diameter_in, d.gearbox_reduction,
+                                       d.front_pulley_teeth, d.front_motor_pulley_teeth);
+  set_rear_window(group, pair);
+  // The motion depends on K_front only, so it is computed once per group, for the group's first
+  // design that meets the wheel-speed match; unless the rear pulley has inertia, whose reflected
+  // share I_rp / (G R_b)^2 (eq. 44) depends on R_b: then per design.
+  group.motion_needs_rear = d.rear_pulley_inertia_kg_m2 != 0.0;
+  group.first_match = group.last;
+  for (std::size_t i = group.first; i < group.last && !group.motion_needs_rear; ++i) {
+    set_rear(rear_[i], d);
+    if (meets_match(d, group.k_front)) {
+      group.first_match = i;
+      break;
+    }
+  }
+  return group;
+}
+
+void PrunedPlan::set_rear(const RearCombo& combo, Design& d) const noexcept {
+  if (pulley_in_rear_) d.rear_pulley_teeth = combo.pulley_teeth;
+  if (motor_in_rear_) d.rear_motor_pulley_teeth = combo.motor_pulley_teeth;
+}
+
+double PrunedPlan::k_rear(const Design& d) const noexcept {
+  return axle_k_sys_m_per_rad(d.rear_wheel_diameter_in, d.gearbox_reduction, d.rear_pulley_teeth,
+                              d.rear_motor_pulley_teeth);
+}
+
+bool PrunedPlan::meets_match(const Design& d, double k_front) const noexcept {
+  return evaluator_->meets_wheel_speed_match(k_front, k_rear(d));
+}
+
+void PrunedPlan::evaluate_groups(std::uint64_t begin, std::uint64_t end, WorkerState& state) const {
+  // Groups kBatchLanes at a time: their shared metrics fill the evaluator's vector lanes.
+  std::array<GroupSetup, kBatchLanes> groups;
+  std::array<Design, kBatchLanes> shared_designs;
+  std::array<Metrics, kBatchLanes> shared_metrics;
+  std::array<std::size_t, kBatchLanes> lane_of;
+  // Group g is wheel pair g % pairs, outer combination g / pairs: consecutive groups step
+  // through the pairs, and the outer design is set again only when they wrap round.
+  std::uint64_t outer_index = begin / pairs_.size();
+  std::size_t pair = static_cast<std::size_t>(begin % pairs_.size());
+  Design outer;
+  std::uint64_t outer_index_part = set_outer(outer_index, outer);
+  for (std::uint64_t block = begin; block < end; block += kBatchLanes) {
+    const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(end - block, kBatchLanes));
+    std::size_t lanes = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      groups[j] = start_group(outer, outer_index_part, pairs_[pair]);
+      if (++pair == pairs_.size() && block + j + 1 < end) {
+        pair = 0;
+        outer_index_part = set_outer(++outer_index, outer);
+      }
+      if (groups[j].first_match == groups[j].last) continue;
+      lane_of[j] = lanes;
+      shared_designs[lanes] = groups[j].design;
+      set_rear(rear_[groups[j].first_match], shared_designs[lanes++]);
+    }
+    compute_metrics_batch(std::span(shared_designs).first(lanes), study_->simulation,
+                          study_->distance_m, std::span(shared_metrics).first(lanes));
+    for (std::size_t j = 0; j < n; ++j) {
+      const bool has_shared = groups[j].first_match != groups[j].last;
+      finish_group(groups[j], has_shared ? &shared_metrics[lane_of[j]] : nullptr, state);
+    }
+  }
+}
+
+void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, WorkerState& state) const {
+  Design& d = group.design;
+  state.reject(Verdict::wheel_speed_match, rear_.size() - (group.last - group.first));
+  // Unless a limit or the objective reads a rear-axle metric, the verdict and the rank key are
+  // shared too, and a design without an observer costs its K_rear and one comparison.
+  const bool verdict_shared = !group.motion_needs_rear && !evaluator_->reads_rear_axle_metrics();
   Verdict shared_verdict = Verdict::feasible;
   double shared_key = 0;
-  for (std::size_t i = first; i < last; ++i) {
+  if (shared != nullptr) {
+    double objective = 0;
+    shared_verdict = evaluator_->judge(*shared, objective);
+    if (shared_verdict == Verdict::feasible) shared_key = evaluator_->rank_key(objective);
+  }
+  for (std::size_t i = group.first; i < group.last; ++i) {
     const RearCombo& combo = rear_[i];
-    if (pulley_in_rear_) d.rear_pulley_teeth = combo.pulley_teeth;
-    if (motor_in_rear_) d.rear_motor_pulley_teeth = combo.motor_pulley_teeth;
-    const double k_rear = axle_k_sys_m_per_rad(d.rear_wheel_diameter_in, d.gearbox_reduction,
-                                               d.rear_pulley_teeth, d.rear_motor_pulley_teeth);
-    if (!evaluator_->meets_wheel_speed_match(k_front, k_rear)) {
+    set_rear(combo, d);
+    const double k_rear_here = k_rear(d);
+    if (!evaluator_->meets_wheel_speed_match(group.k_front, k_rear_here)) {
       state.reject(Verdict::wheel_speed_match);
       continue;
     }
-    if (!front || motion_needs_rear) {
-      front = compute_metrics(d, study_->simulation, study_->distance_m);
-      double objective = 0;
-      shared_verdict = evaluator_->judge(*front, objective);
-      if (shared_verdict == Verdict::feasible) shared_key = evaluator_->rank_key(objective);
-    }
-    const std::uint64_t index = index_base + combo.index_part;
+    const std::uint64_t index = group.index_base + combo.index_part;
     if (verdict_shared && !state.observer) {
       if (shared_verdict == Verdict::feasible) {
         state.accept(shared_key, index);
@@ -201,9 +271,11 @@ void PrunedPlan::evaluate_group(std::uint64_t g, WorkerState& state) const {
       }
       continue;
     }
-    Metrics m = *front;
-    m[Metric::k_sys_rear_m_per_rad] = k_rear;
-    m[Metric::wheel_speed_mismatch_percent] = wheel_speed_mismatch_percent(k_front, k_rear);
+    Metrics m = group.motion_needs_rear ? compute_metrics(d, study_->simulation, study_->distance_m)
+                                        : *shared;
+    m[Metric::k_sys_rear_m_per_rad] = k_rear_here;
+    m[Metric::wheel_speed_mismatch_percent] =
+        wheel_speed_mismatch_percent(group.k_front, k_rear_here);
     double objective = 0;
     const Verdict v = verdict_shared ? shared_verdict : evaluator_->judge(m, objective);
     if (v == Verdict::feasible) {

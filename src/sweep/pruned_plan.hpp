@@ -35,8 +35,8 @@ class PrunedPlan {
   // Raw designs whose wheel pair fails the ride height: counted, not enumerated.
   [[nodiscard]] std::uint64_t ride_height_rejections() const noexcept { return ride_rejected_; }
 
-  // Evaluates every design of group g into `state`.
-  void evaluate_group(std::uint64_t g, WorkerState& state) const;
+  // Evaluates every design of groups [begin, end) into `state`, in group order.
+  void evaluate_groups(std::uint64_t begin, std::uint64_t end, WorkerState& state) const;
 
  private:
   struct AxisSlot {
@@ -45,6 +45,7 @@ class PrunedPlan {
   };
   struct WheelPair {
     double front_in, rear_in;
+    double inverse_rear_radius_m;  // for the K_rear window
     std::uint64_t index_part;
   };
   struct RearCombo {
@@ -57,15 +58,33 @@ class PrunedPlan {
     }
   };
 
+  // One group's design (outer parameters and wheels set), its K_front, the visited window of
+  // rear_, and the first design in it that meets the wheel-speed match (last if none, or if the
+  // motion is computed per design).
+  struct GroupSetup {
+    Design design;
+    std::uint64_t index_base = 0;
+    double k_front = 0;
+    std::size_t first = 0, last = 0, first_match = 0;
+    bool motion_needs_rear = false;
+  };
+
   PrunedPlan(const Study& study, const Grid& grid, const Evaluator& evaluator)
       : study_(&study), grid_(&grid), evaluator_(&evaluator) {}
   void build_wheel_pairs(const std::vector<AxisSlot>& wheels);
   void build_rear_combos(const std::vector<AxisSlot>& rear);
   std::uint64_t set_outer(std::uint64_t outer_index, Design& d) const noexcept;
-  // The visited range of rear_ (all of it without a wheel-speed constraint), for the group's
-  // design d and its K_front.
-  [[nodiscard]] std::pair<std::size_t, std::size_t> rear_window(const Design& d,
-                                                                double k_front) const noexcept;
+  void set_rear(const RearCombo& combo, Design& d) const noexcept;
+  [[nodiscard]] double k_rear(const Design& d) const noexcept;
+  [[nodiscard]] bool meets_match(const Design& d, double k_front) const noexcept;
+  [[nodiscard]] GroupSetup start_group(const Design& outer, std::uint64_t outer_index_part,
+                                       const WheelPair& pair) const noexcept;
+  // Counts and ranks the group's designs; `shared` is the metrics of its first match (null when
+  // there is none or the motion is computed per design).
+  void finish_group(GroupSetup& group, const Metrics* shared, WorkerState& state) const;
+  // Sets group.first and group.last, the visited range of rear_ (all of it without a
+  // wheel-speed constraint), from the group's design and K_front.
+  void set_rear_window(GroupSetup& group, const WheelPair& pair) const noexcept;
 
   const Study* study_;
   const Grid* grid_;

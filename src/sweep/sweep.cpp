@@ -1,11 +1,14 @@
 #include "drivesweep/sweep/sweep.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <optional>
+#include <span>
 #include <thread>
 
 #include "drivesweep/sweep/grid.hpp"
+#include "drivesweep/sweep/grid_cursor.hpp"
 #include "drivesweep/sweep/top_k.hpp"
 #include "sweep/pruned_plan.hpp"
 #include "sweep/worker_state.hpp"
@@ -17,6 +20,8 @@ namespace {
 // enough that the counter is never contended. Plain: grid indices; pruned: groups.
 constexpr std::uint64_t kPlainChunk = 1u << 14;
 constexpr std::uint64_t kGroupChunk = 64;
+// Designs the plain enumeration hands the evaluator at once: a few batches of lanes.
+constexpr std::uint64_t kPlainBlock = 64;
 
 struct SharedProgress {
   std::atomic<std::uint64_t> next{0};   // the next unclaimed work item
@@ -42,35 +47,46 @@ void claim_chunks(std::uint64_t item_count, std::uint64_t chunk, SharedProgress&
   }
 }
 
-// Every raw design in turn: the reference the pruned plan is tested against (--no-prune).
+// Every raw design in turn: the reference the pruned plan is tested against (--no-prune). The
+// designs are taken kPlainBlock at a time, so that the evaluator can fill its vector lanes.
 void plain_worker(const Grid& grid, const Evaluator& evaluator, SharedProgress& progress,
                   const std::atomic<bool>* stop, WorkerState& state) {
-  Design design;
-  claim_chunks(grid.size(), kPlainChunk, progress, stop,
-               [&](std::uint64_t begin, std::uint64_t end) {
-                 for (std::uint64_t i = begin; i < end; ++i) {
-                   grid.design_at(i, design);
-                   const Evaluation e = evaluator.evaluate(design);
-                   if (e.verdict == Verdict::feasible) {
-                     state.accept(evaluator.rank_key(e.objective), i, design, e.metrics);
-                   } else {
-                     state.reject(e.verdict);
-                   }
-                 }
-                 return end - begin;
-               });
+  std::array<Design, kPlainBlock> designs;
+  std::array<Evaluation, kPlainBlock> evaluations;
+  claim_chunks(
+      grid.size(), kPlainChunk, progress, stop, [&](std::uint64_t begin, std::uint64_t end) {
+        GridCursor cursor(grid, begin);
+        for (std::uint64_t block = begin; block < end; block += kPlainBlock) {
+          const auto n = static_cast<std::size_t>(std::min(end - block, kPlainBlock));
+          for (std::size_t j = 0; j < n; ++j) {
+            designs[j] = cursor.design();
+            if (block + j + 1 < end) cursor.advance();
+          }
+          evaluator.evaluate_batch(std::span(designs).first(n), std::span(evaluations).first(n));
+          for (std::size_t j = 0; j < n; ++j) {
+            const Evaluation& e = evaluations[j];
+            if (e.verdict == Verdict::feasible) {
+              state.accept(evaluator.rank_key(e.objective), block + j, designs[j], e.metrics);
+            } else {
+              state.reject(e.verdict);
+            }
+          }
+        }
+        return end - begin;
+      });
 }
 
 void pruned_worker(const PrunedPlan& plan, SharedProgress& progress, const std::atomic<bool>* stop,
                    WorkerState& state) {
   claim_chunks(plan.group_count(), kGroupChunk, progress, stop,
                [&](std::uint64_t begin, std::uint64_t end) {
-                 for (std::uint64_t g = begin; g < end; ++g) plan.evaluate_group(g, state);
+                 plan.evaluate_groups(begin, end, state);
                  return (end - begin) * plan.designs_per_group();
                });
 }
 
-// Runs `worker(state)` on `jobs` threads while the calling thread reports progress.
+// Runs `worker(state)` on `jobs` threads while the calling thread reports progress; one job
+// without progress to report runs on the calling thread.
 template <class Worker>
 std::vector<WorkerState> run_workers(const SweepOptions& options, std::uint64_t total,
                                      SharedProgress& progress, Worker&& worker) {
@@ -79,6 +95,10 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, std::uint64_t 
   for (unsigned j = 0; j < jobs; ++j) {
     states.emplace_back(options.top);
     if (options.make_observer) states.back().observer = options.make_observer();
+  }
+  if (jobs == 1 && !options.progress) {  // nothing to report: no thread to start
+    worker(states[0]);
+    return states;
   }
   std::atomic<unsigned> finished{0};
   std::vector<std::jthread> threads;

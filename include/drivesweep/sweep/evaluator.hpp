@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <span>
 #include <string_view>
 
 #include "drivesweep/model/design.hpp"
@@ -31,6 +32,11 @@ class Evaluator {
   explicit Evaluator(const Study& study) noexcept;  // refers to the study: keep it alive
 
   [[nodiscard]] Evaluation evaluate(const Design& d) const noexcept;
+  // out[i] = evaluate(designs[i]) for every i (designs.size() == out.size()), with the designs
+  // that meet the geometric constraints computed kBatchLanes at a time by compute_metrics_batch.
+  void evaluate_batch(std::span<const Design> designs, std::span<Evaluation> out) const noexcept;
+  // The geometric constraints alone: feasible, ride_height or wheel_speed_match.
+  [[nodiscard]] Verdict geometric_verdict(const Design& d) const noexcept;
   [[nodiscard]] bool meets_ride_height(const Design& d) const noexcept;
   [[nodiscard]] bool meets_wheel_speed_match(const Design& d) const noexcept;
   // The same check on the two axles' K_sys, as axle_k_sys_m_per_rad gives them.
