@@ -30,33 +30,6 @@ lanes::Kernel kernel_of(LaneKernel k) noexcept {
   return lanes::kernel_baseline;
 }
 
-lanes::LaneDesigns to_lanes(std::span<const Design> designs) noexcept {
-  lanes::LaneDesigns lanes;
-  for (std::size_t l = 0; l < kLaneCount; ++l) {
-    const Design& d = designs[l < designs.size() ? l : designs.size() - 1];
-    lanes.weight_lb[l] = d.total_weight_lb;
-    lanes.mu[l] = d.friction_coefficient;
-    lanes.kv[l] = d.motor_kv_rpm_per_volt;
-    lanes.volts[l] = d.battery_voltage_v;
-    lanes.amps[l] = d.current_limit_a;
-    lanes.speed_factor[l] = d.speed_factor;
-    lanes.efficiency[l] = d.drivetrain_efficiency;
-    lanes.gear[l] = d.gearbox_reduction;
-    lanes.front_diameter_in[l] = d.front_wheel_diameter_in;
-    lanes.front_pulley[l] = d.front_pulley_teeth;
-    lanes.front_motor_pulley[l] = d.front_motor_pulley_teeth;
-    lanes.rear_diameter_in[l] = d.rear_wheel_diameter_in;
-    lanes.rear_pulley[l] = d.rear_pulley_teeth;
-    lanes.rear_motor_pulley[l] = d.rear_motor_pulley_teeth;
-    lanes.front_pulley_inertia[l] = d.front_pulley_inertia_kg_m2;
-    lanes.rear_pulley_inertia[l] = d.rear_pulley_inertia_kg_m2;
-    lanes.rotor_inertia[l] = d.rotor_inertia_kg_m2;
-    lanes.cog_p[l] = d.cog_from_rear_contact_in;
-    lanes.cog_q[l] = d.cog_to_front_contact_in;
-  }
-  return lanes;
-}
-
 }  // namespace
 
 std::vector<LaneKernel> supported_lane_kernels() {
@@ -101,17 +74,12 @@ void compute_metrics_batch(std::span<const Design> designs, const SimulationSett
     }
     return;
   }
-  const lanes::LaneDesigns lanes = to_lanes(designs);
   const lanes::LaneSettings settings{s.total_time_s, distance_m ? *distance_m : kNaN,
                                      axle == Axle::rear};
-  lanes::LaneResults results;
-  kernel_of(kernel)(lanes, settings, results);
+  const unsigned uncovered =
+      kernel_of(kernel)(designs.data(), designs.size(), settings, out.data());
   for (std::size_t i = 0; i < designs.size(); ++i) {
-    if (results.covered[i] == 0) {
-      out[i] = compute_metrics(designs[i], s, distance_m, axle);
-      continue;
-    }
-    for (std::size_t m = 0; m < kMetricCount; ++m) out[i].values[m] = results.metric[m][i];
+    if ((uncovered >> i & 1u) != 0) out[i] = compute_metrics(designs[i], s, distance_m, axle);
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 
 #include "drivesweep/model/exact_motion.hpp"
@@ -36,6 +37,20 @@ constexpr double kLargest = std::numeric_limits<double>::max();
 [[gnu::always_inline]] inline V broadcast(double x) { return V{} + x; }
 
 // derive_constants and motion_constants (eqs. 60-69, 44) for the chosen axle.
+// One design per lane; lanes past the batch's size repeat its last design.
+struct LaneDesigns {
+  V weight_lb, mu, kv, volts, amps, speed_factor, efficiency, gear;
+  V front_diameter_in, front_pulley, front_motor_pulley;
+  V rear_diameter_in, rear_pulley, rear_motor_pulley;
+  V front_pulley_inertia, rear_pulley_inertia, rotor_inertia;
+  V cog_p, cog_q;
+};
+
+struct LaneResults {
+  V metric[kMetricCount];  // indexed by Metric
+  M covered;               // clear: the lane's design is left to compute_metrics
+};
+
 struct LaneConstants {
   V k_front, k_rear, k, kt, omega_nl, tau0, tau_limit, inertia, weight;
 };
@@ -178,15 +193,84 @@ struct LaneMotion {
       select(has_cog, c.weight * (1.0 - front_share), broadcast(kNaN));
 }
 
+// Design is its 19 doubles in a row: eight designs' fields 0-7, 8-15 and 11-18 are three 8x8
+// blocks, each loaded row by row and transposed into one vector per field.
+constexpr std::size_t kDesignFields = 19;
+static_assert(sizeof(Design) == kDesignFields * sizeof(double));
+constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
+
+[[gnu::always_inline]] inline LaneDesigns gather(const Design* designs,
+                                                 std::size_t count) noexcept {
+  V block[3][kLaneCount];
+  for (std::size_t b = 0; b < 3; ++b) {
+    for (std::size_t l = 0; l < kLaneCount; ++l) {
+      const Design& design = designs[l < count ? l : count - 1];
+      __builtin_memcpy(&block[b][l],
+                       reinterpret_cast<const char*>(&design) + kBlockStart[b] * sizeof(double),
+                       sizeof(V));
+    }
+    transpose(block[b]);
+  }
+  const auto field = [&](std::size_t offset) {
+    const std::size_t i = offset / sizeof(double);
+    const std::size_t b = i < 8 ? 0 : i < 16 ? 1 : 2;
+    return block[b][i - kBlockStart[b]];
+  };
+  LaneDesigns d;
+  d.weight_lb = field(offsetof(Design, total_weight_lb));
+  d.mu = field(offsetof(Design, friction_coefficient));
+  d.kv = field(offsetof(Design, motor_kv_rpm_per_volt));
+  d.volts = field(offsetof(Design, battery_voltage_v));
+  d.amps = field(offsetof(Design, current_limit_a));
+  d.speed_factor = field(offsetof(Design, speed_factor));
+  d.efficiency = field(offsetof(Design, drivetrain_efficiency));
+  d.gear = field(offsetof(Design, gearbox_reduction));
+  d.front_diameter_in = field(offsetof(Design, front_wheel_diameter_in));
+  d.front_pulley = field(offsetof(Design, front_pulley_teeth));
+  d.front_motor_pulley = field(offsetof(Design, front_motor_pulley_teeth));
+  d.rear_diameter_in = field(offsetof(Design, rear_wheel_diameter_in));
+  d.rear_pulley = field(offsetof(Design, rear_pulley_teeth));
+  d.rear_motor_pulley = field(offsetof(Design, rear_motor_pulley_teeth));
+  d.front_pulley_inertia = field(offsetof(Design, front_pulley_inertia_kg_m2));
+  d.rear_pulley_inertia = field(offsetof(Design, rear_pulley_inertia_kg_m2));
+  d.rotor_inertia = field(offsetof(Design, rotor_inertia_kg_m2));
+  d.cog_p = field(offsetof(Design, cog_from_rear_contact_in));
+  d.cog_q = field(offsetof(Design, cog_to_front_contact_in));
+  return d;
+}
+
+// The results, one vector per metric, transposed back into one Metrics per design (16 doubles:
+// two 8x8 blocks); returns the lanes not covered, bit l for lane l.
+[[gnu::always_inline]] inline unsigned scatter(LaneResults& r, std::size_t count,
+                                               Metrics* out) noexcept {
+  static_assert(kMetricCount == 2 * kLaneCount);
+  V block[2][kLaneCount];
+  for (std::size_t b = 0; b < 2; ++b) {
+    for (std::size_t m = 0; m < kLaneCount; ++m) block[b][m] = r.metric[b * kLaneCount + m];
+    transpose(block[b]);
+  }
+  unsigned uncovered = 0;
+  for (std::size_t l = 0; l < count; ++l) {
+    __builtin_memcpy(&out[l].values[0], &block[0][l], sizeof(V));
+    __builtin_memcpy(&out[l].values[kLaneCount], &block[1][l], sizeof(V));
+    if (r.covered[l] == 0) uncovered |= 1u << l;
+  }
+  return uncovered;
+}
+
 }  // namespace
 
-void DRIVESWEEP_LANE_KERNEL(const LaneDesigns& d, const LaneSettings& s, LaneResults& r) noexcept {
+unsigned DRIVESWEEP_LANE_KERNEL(const Design* designs, std::size_t count, const LaneSettings& s,
+                                Metrics* out) noexcept {
+  const LaneDesigns d = gather(designs, count);
+  LaneResults r;
   const LaneConstants c = constants(d, s.rear_axle);
   static_metrics(d, c, r);
   const LaneMotion m = motion(c, r);
   at(r, Metric::time_to_distance_s) = time_to_distance(c, m, s);
   at(r, Metric::speed_at_end_mph) = speed_at_end_mph(c, m, s);
   normal_loads(d, c, r);
+  return scatter(r, count, out);
 }
 
 }  // namespace drivesweep::lanes

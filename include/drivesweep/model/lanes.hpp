@@ -52,6 +52,27 @@ using Mask = typename MaskOf<Real>::type;
   return reinterpret_cast<LaneDoubles>(bits);
 }
 
+// Transposes eight rows of eight lanes in place: afterwards rows[j][i] is what rows[i][j] was.
+// Three rounds of shuffles, pairing lanes, then pairs, then quadruples.
+[[gnu::always_inline]] inline void transpose(LaneDoubles (&rows)[kLaneCount]) noexcept {
+  static_assert(kLaneCount == 8);
+  LaneDoubles t[8], u[8];
+  for (std::size_t i = 0; i < 8; i += 2) {
+    t[i] = __builtin_shufflevector(rows[i], rows[i + 1], 0, 8, 2, 10, 4, 12, 6, 14);
+    t[i + 1] = __builtin_shufflevector(rows[i], rows[i + 1], 1, 9, 3, 11, 5, 13, 7, 15);
+  }
+  for (std::size_t i = 0; i < 8; i += 4) {
+    for (std::size_t k = 0; k < 2; ++k) {
+      u[i + k] = __builtin_shufflevector(t[i + k], t[i + k + 2], 0, 1, 8, 9, 4, 5, 12, 13);
+      u[i + k + 2] = __builtin_shufflevector(t[i + k], t[i + k + 2], 2, 3, 10, 11, 6, 7, 14, 15);
+    }
+  }
+  for (std::size_t k = 0; k < 4; ++k) {
+    rows[k] = __builtin_shufflevector(u[k], u[k + 4], 0, 1, 2, 3, 8, 9, 10, 11);
+    rows[k + 4] = __builtin_shufflevector(u[k], u[k + 4], 4, 5, 6, 7, 12, 13, 14, 15);
+  }
+}
+
 [[nodiscard, gnu::always_inline]] inline bool any_of(bool m) noexcept { return m; }
 [[nodiscard, gnu::always_inline]] inline bool any_of(LaneMask m) noexcept {
   std::int64_t any = 0;

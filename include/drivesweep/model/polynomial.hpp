@@ -5,28 +5,39 @@
 // rounding error is as small for the series here, whose terms shrink.
 
 #include <array>
+#include <bit>
 #include <cstddef>
 
 namespace drivesweep {
+
+namespace polynomial_detail {
+// c[First] + ... + c[First + Count - 1] x^(Count - 1), where powers[k] = x^(2^k): the lower half
+// (a power of two of the terms) plus x^half times the upper, each split again, all at compile
+// time so that the result is straight-line code.
+template <std::size_t First, std::size_t Count, class Real, std::size_t N, std::size_t P>
+[[nodiscard, gnu::always_inline]] inline Real estrin(const std::array<double, N>& c,
+                                                     const std::array<Real, P>& powers) noexcept {
+  if constexpr (Count == 1) {
+    return Real{} + c[First];
+  } else {
+    constexpr std::size_t kLog = std::bit_width(Count - 1) - 1;  // half = 2^kLog < Count
+    constexpr std::size_t kHalf = std::size_t{1} << kLog;
+    return estrin<First, kHalf>(c, powers) +
+           estrin<First + kHalf, Count - kHalf>(c, powers) * powers[kLog];
+  }
+}
+}  // namespace polynomial_detail
 
 // Real is double or LaneDoubles (lanes.hpp).
 template <class Real, std::size_t N>
 [[nodiscard, gnu::always_inline]] inline Real polynomial(const std::array<double, N>& c,
                                                          Real x) noexcept {
   static_assert(N > 0);
-  std::array<Real, N> level;
-  std::size_t width = 0;
-  for (std::size_t i = 0; i + 1 < N; i += 2) level[width++] = c[i] + c[i + 1] * x;
-  if (N % 2 == 1) level[width++] = Real{} + c[N - 1];
-  Real power = x;
-  while (width > 1) {
-    power = power * power;
-    std::size_t next = 0;
-    for (std::size_t i = 0; i + 1 < width; i += 2) level[next++] = level[i] + level[i + 1] * power;
-    if (width % 2 == 1) level[next++] = level[width - 1];
-    width = next;
-  }
-  return level[0];
+  constexpr std::size_t kPowers = N > 1 ? std::bit_width(N - 1) : 1;
+  std::array<Real, kPowers> powers;
+  powers[0] = x;
+  for (std::size_t k = 1; k < kPowers; ++k) powers[k] = powers[k - 1] * powers[k - 1];
+  return polynomial_detail::estrin<0, N>(c, powers);
 }
 
 }  // namespace drivesweep
