@@ -3,10 +3,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <random>
 #include <span>
 #include <string>
 #include <vector>
@@ -64,9 +66,12 @@ void run(benchmark::State& state, const SimulationSettings& s) {
 void BM_ExactEvaluator(benchmark::State& state) { run(state, SimulationSettings{}); }
 
 // The same designs through the batch evaluator, kBatchLanes at a time; items are designs.
+// Argument 0: in the sample's (grid) order, as the sweep hands them over; 1: shuffled, so that
+// the lanes of a batch need different numbers of Newton steps.
 void BM_BatchEvaluator(benchmark::State& state) {
   std::vector<Design> designs = sample_designs();
   designs.resize(designs.size() / kBatchLanes * kBatchLanes);
+  if (state.range(0) != 0) std::shuffle(designs.begin(), designs.end(), std::mt19937_64(1));
   std::array<Metrics, kBatchLanes> out;
   std::size_t i = 0;
   for (auto _ : state) {
@@ -87,8 +92,7 @@ void BM_EulerEvaluator_dt0_002(benchmark::State& state) {
 }
 
 // One libm exp on the arguments the time solve sees (0.5 to 8), the calls independent of one
-// another: the share of the exact evaluator's cost that its 3.7 exp calls a design (on the
-// sample above) take.
+// another: the baseline for portable_exp, which the model uses instead.
 void BM_LibmExp(benchmark::State& state) {
   std::vector<double> arguments;
   for (double x = -8.0; x <= -0.5; x += 0.01) arguments.push_back(x);
@@ -132,7 +136,7 @@ void BM_SweepStudy(benchmark::State& state) {
 }
 
 BENCHMARK(BM_ExactEvaluator);
-BENCHMARK(BM_BatchEvaluator);
+BENCHMARK(BM_BatchEvaluator)->ArgName("shuffled")->Arg(0)->Arg(1);
 BENCHMARK(BM_LibmExp);
 BENCHMARK(BM_PortableExp);
 BENCHMARK(BM_SweepStudy)

@@ -85,9 +85,12 @@ struct Step {
 template <class Real>
 [[nodiscard, gnu::always_inline]] inline Step<Real> newton_step(Real u, Real beta,
                                                                 Real a) noexcept {
-  // One exp serves F and F': for u >= 1, u + expm1(-u) = (u + e) - 1 loses nothing.
+  // One exp serves F and F': for u >= 1, u + expm1(-u) = (u + e) - 1 loses nothing. The series
+  // is summed only where some u is below 1 (a select keeps each lane's own choice).
   const Real e = portable_exp(-u);
-  const Real excess = select(u >= 1.0, (u + e) - 1.0, excess_series(u));
+  const Mask<Real> direct = u >= 1.0;
+  const Real excess =
+      all_of(direct) ? (u + e) - 1.0 : select(direct, (u + e) - 1.0, excess_series(u));
   const Real f = (1.0 - beta) * u + beta * excess - a;
   const Real slope = 1.0 - beta * e;
   const Real step = f / slope;

@@ -73,6 +73,12 @@ using Mask = typename MaskOf<Real>::type;
   }
 }
 
+[[nodiscard, gnu::always_inline]] inline bool all_of(bool m) noexcept { return m; }
+[[nodiscard, gnu::always_inline]] inline bool all_of(LaneMask m) noexcept {
+  std::int64_t all = -1;
+  for (std::size_t l = 0; l < kLaneCount; ++l) all &= m[l];
+  return all != 0;
+}
 [[nodiscard, gnu::always_inline]] inline bool any_of(bool m) noexcept { return m; }
 [[nodiscard, gnu::always_inline]] inline bool any_of(LaneMask m) noexcept {
   std::int64_t any = 0;
