@@ -64,11 +64,15 @@ else()
   list(FILTER DRIVESWEEP_CORE_SOURCES EXCLUDE REGEX "metrics_lanes_avx")
 endif()
 add_library(drivesweep_core STATIC ${DRIVESWEEP_CORE_SOURCES})
+# The kernel reads no errno, so its square roots may be vector instructions (the same roots).
+set_source_files_properties(src/model/metrics_lanes_baseline.cpp PROPERTIES COMPILE_OPTIONS
+                            -fno-math-errno)
 if(DRIVESWEEP_X86)
   target_compile_definitions(drivesweep_core PRIVATE DRIVESWEEP_LANE_KERNELS_X86=1)
-  set_source_files_properties(src/model/metrics_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+  set_source_files_properties(src/model/metrics_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx2;-fno-math-errno")
   set_source_files_properties(src/model/metrics_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS
-                              "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mavx512cd")
+                              "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mavx512cd;-fno-math-errno")
 endif()
 add_library(drivesweep::core ALIAS drivesweep_core)
 target_include_directories(drivesweep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -36,7 +36,6 @@ constexpr double kLargest = std::numeric_limits<double>::max();
 
 [[gnu::always_inline]] inline V broadcast(double x) { return V{} + x; }
 
-// derive_constants and motion_constants (eqs. 60-69, 44) for the chosen axle.
 // One design per lane; lanes past the batch's size repeat its last design.
 struct LaneDesigns {
   V weight_lb, mu, kv, volts, amps, speed_factor, efficiency, gear;
@@ -51,6 +50,7 @@ struct LaneResults {
   M covered;               // clear: the lane's design is left to compute_metrics
 };
 
+// derive_constants and motion_constants (eqs. 60-69, 44) for the chosen axle.
 struct LaneConstants {
   V k_front, k_rear, k, kt, omega_nl, tau0, tau_limit, inertia, weight;
 };
@@ -205,7 +205,7 @@ constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
   for (std::size_t b = 0; b < 3; ++b) {
     for (std::size_t l = 0; l < kLaneCount; ++l) {
       const Design& design = designs[l < count ? l : count - 1];
-      __builtin_memcpy(&block[b][l],
+      std::memcpy(&block[b][l],
                        reinterpret_cast<const char*>(&design) + kBlockStart[b] * sizeof(double),
                        sizeof(V));
     }
@@ -251,8 +251,8 @@ constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
   }
   unsigned uncovered = 0;
   for (std::size_t l = 0; l < count; ++l) {
-    __builtin_memcpy(&out[l].values[0], &block[0][l], sizeof(V));
-    __builtin_memcpy(&out[l].values[kLaneCount], &block[1][l], sizeof(V));
+    std::memcpy(&out[l].values[0], &block[0][l], sizeof(V));
+    std::memcpy(&out[l].values[kLaneCount], &block[1][l], sizeof(V));
     if (r.covered[l] == 0) uncovered |= 1u << l;
   }
   return uncovered;
