@@ -94,30 +94,15 @@ Evaluation Evaluator::evaluate(const Design& d) const noexcept {
   return e;
 }
 
-void Evaluator::evaluate_batch(std::span<const Design> designs,
-                               std::span<Evaluation> out) const noexcept {
-  std::array<Design, kBatchLanes> lanes;
-  std::array<std::size_t, kBatchLanes> slot;
+void Evaluator::judge_batch(std::span<const Design> designs,
+                            std::span<Evaluation> out) const noexcept {
   std::array<Metrics, kBatchLanes> metrics;
-  std::size_t filled = 0;
-  auto flush = [&] {
-    compute_metrics_batch(std::span(lanes).first(filled), study_.simulation, study_.distance_m,
-                          std::span(metrics).first(filled));
-    for (std::size_t l = 0; l < filled; ++l) {
-      Evaluation& e = out[slot[l]];
-      e.metrics = metrics[l];
-      e.verdict = judge(e.metrics, e.objective);
-    }
-    filled = 0;
-  };
-  for (std::size_t i = 0; i < designs.size(); ++i) {
-    out[i].verdict = geometric_verdict(designs[i]);
-    if (out[i].verdict != Verdict::feasible) continue;
-    lanes[filled] = designs[i];
-    slot[filled++] = i;
-    if (filled == kBatchLanes) flush();
+  const std::span<Metrics> lanes = std::span(metrics).first(designs.size());
+  compute_metrics_batch(designs, study_.simulation, study_.distance_m, lanes);
+  for (std::size_t l = 0; l < designs.size(); ++l) {
+    out[l].metrics = lanes[l];
+    out[l].verdict = judge(out[l].metrics, out[l].objective);
   }
-  if (filled > 0) flush();
 }
 
 Verdict Evaluator::judge(const Metrics& m, double& objective) const noexcept {

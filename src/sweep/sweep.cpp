@@ -7,6 +7,7 @@
 #include <span>
 #include <thread>
 
+#include "drivesweep/model/metrics_batch.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/grid_cursor.hpp"
 #include "drivesweep/sweep/top_k.hpp"
@@ -20,8 +21,6 @@ namespace {
 // enough that the counter is never contended. Plain: grid indices; pruned: groups.
 constexpr std::uint64_t kPlainChunk = 1u << 14;
 constexpr std::uint64_t kGroupChunk = 64;
-// Designs the plain enumeration hands the evaluator at once: a few batches of lanes.
-constexpr std::uint64_t kPlainBlock = 64;
 
 struct SharedProgress {
   std::atomic<std::uint64_t> next{0};   // the next unclaimed work item
@@ -47,33 +46,43 @@ void claim_chunks(std::uint64_t item_count, std::uint64_t chunk, SharedProgress&
   }
 }
 
-// Every raw design in turn: the reference the pruned plan is tested against (--no-prune). The
-// designs are taken kPlainBlock at a time, so that the evaluator can fill its vector lanes.
+// Every raw design in turn: the reference the pruned plan is tested against (--no-prune). Those
+// that meet the geometric constraints are judged kBatchLanes at a time, in grid order.
 void plain_worker(const Grid& grid, const Evaluator& evaluator, SharedProgress& progress,
                   const std::atomic<bool>* stop, WorkerState& state) {
-  std::array<Design, kPlainBlock> designs;
-  std::array<Evaluation, kPlainBlock> evaluations;
-  claim_chunks(
-      grid.size(), kPlainChunk, progress, stop, [&](std::uint64_t begin, std::uint64_t end) {
-        GridCursor cursor(grid, begin);
-        for (std::uint64_t block = begin; block < end; block += kPlainBlock) {
-          const auto n = static_cast<std::size_t>(std::min(end - block, kPlainBlock));
-          for (std::size_t j = 0; j < n; ++j) {
-            designs[j] = cursor.design();
-            if (block + j + 1 < end) cursor.advance();
-          }
-          evaluator.evaluate_batch(std::span(designs).first(n), std::span(evaluations).first(n));
-          for (std::size_t j = 0; j < n; ++j) {
-            const Evaluation& e = evaluations[j];
-            if (e.verdict == Verdict::feasible) {
-              state.accept(evaluator.rank_key(e.objective), block + j, designs[j], e.metrics);
-            } else {
-              state.reject(e.verdict);
-            }
-          }
-        }
-        return end - begin;
-      });
+  std::array<Design, kBatchLanes> pending;
+  std::array<std::uint64_t, kBatchLanes> pending_index;
+  std::array<Evaluation, kBatchLanes> evaluations;
+  std::size_t n = 0;
+  auto judge_pending = [&] {
+    evaluator.judge_batch(std::span(pending).first(n), std::span(evaluations).first(n));
+    for (std::size_t l = 0; l < n; ++l) {
+      const Evaluation& e = evaluations[l];
+      if (e.verdict == Verdict::feasible) {
+        state.accept(evaluator.rank_key(e.objective), pending_index[l], pending[l], e.metrics);
+      } else {
+        state.reject(e.verdict);
+      }
+    }
+    n = 0;
+  };
+  claim_chunks(grid.size(), kPlainChunk, progress, stop,
+               [&](std::uint64_t begin, std::uint64_t end) {
+                 GridCursor cursor(grid, begin);
+                 for (std::uint64_t i = begin; i < end; ++i) {
+                   const Verdict v = evaluator.geometric_verdict(cursor.design());
+                   if (v != Verdict::feasible) {
+                     state.reject(v);
+                   } else {
+                     pending[n] = cursor.design();
+                     pending_index[n++] = i;
+                     if (n == kBatchLanes) judge_pending();
+                   }
+                   if (i + 1 < end) cursor.advance();
+                 }
+                 if (n > 0) judge_pending();
+                 return end - begin;
+               });
 }
 
 void pruned_worker(const PrunedPlan& plan, SharedProgress& progress, const std::atomic<bool>* stop,

@@ -32,9 +32,9 @@ class Evaluator {
   explicit Evaluator(const Study& study) noexcept;  // refers to the study: keep it alive
 
   [[nodiscard]] Evaluation evaluate(const Design& d) const noexcept;
-  // out[i] = evaluate(designs[i]) for every i (designs.size() == out.size()), with the designs
-  // that meet the geometric constraints computed kBatchLanes at a time by compute_metrics_batch.
-  void evaluate_batch(std::span<const Design> designs, std::span<Evaluation> out) const noexcept;
+  // out[i] = evaluate(designs[i]) for up to kBatchLanes designs that met the geometric
+  // constraints (designs.size() == out.size()): their metrics computed by compute_metrics_batch.
+  void judge_batch(std::span<const Design> designs, std::span<Evaluation> out) const noexcept;
   // The geometric constraints alone: feasible, ride_height or wheel_speed_match.
   [[nodiscard]] Verdict geometric_verdict(const Design& d) const noexcept;
   [[nodiscard]] bool meets_ride_height(const Design& d) const noexcept;
