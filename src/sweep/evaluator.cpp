@@ -1,7 +1,9 @@
 #include "drivesweep/sweep/evaluator.hpp"
 
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/metrics_batch.hpp"
@@ -47,10 +49,17 @@ Evaluator::Evaluator(const Study& study) noexcept : study_(study) {
 }
 
 double Evaluator::rank_key(double objective) const noexcept {
-  int exponent = 0;
-  const double mantissa = std::frexp(maximize_ ? -objective : objective, &exponent);
-  constexpr int kBits = 40;
-  return std::ldexp(std::nearbyint(std::ldexp(mantissa, kBits)), exponent - kBits);
+  // Rounded to 40 significant bits, half to even, on the bits: the low 13 of the 52 stored
+  // fraction bits go, and a carry out of the fraction gives the next power of two. (Subnormals,
+  // which no objective reaches, round at the same bit.)
+  constexpr int kDropped = 52 - 39;  // 40 significant bits, the implicit one among them
+  constexpr std::uint64_t kLow = (std::uint64_t{1} << kDropped) - 1;
+  constexpr std::uint64_t kHalf = std::uint64_t{1} << (kDropped - 1);
+  auto bits = std::bit_cast<std::uint64_t>(maximize_ ? -objective : objective);
+  const std::uint64_t low = bits & kLow;
+  bits &= ~kLow;
+  if (low > kHalf || (low == kHalf && (bits >> kDropped & 1) != 0)) bits += kLow + 1;
+  return std::bit_cast<double>(bits);
 }
 
 bool Evaluator::meets_ride_height(const Design& d) const noexcept {

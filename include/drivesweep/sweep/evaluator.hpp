@@ -58,6 +58,7 @@ class Evaluator {
   // Smaller is better: the objective value, negated when maximising, rounded to 40 bits of
   // mantissa (about 12 significant digits). Designs that differ only by round-off (the same
   // K_sys reached through other parts) then tie, and the tie goes to grid order on any build.
+  // Precondition: objective is finite.
   [[nodiscard]] double rank_key(double objective) const noexcept;
 
  private:
