@@ -142,12 +142,12 @@ std::uint64_t PrunedPlan::set_outer(std::uint64_t outer_index, Design& d) const 
   return index_part;
 }
 
-void PrunedPlan::set_rear_window(GroupSetup& group, const WheelPair& pair) const noexcept {
+void PrunedPlan::set_rear_window(GroupSetup& group, const Design& d,
+                                 const WheelPair& pair) const noexcept {
   const auto& match = study_->constraints.wheel_speed_match;
   group.first = 0;
   group.last = rear_.size();
   if (!match) return;
-  const Design& d = group.design;
   const double k_front = group.k_front;
   const double tolerance = match->max_k_sys_difference_m_per_rad
                                ? *match->max_k_sys_difference_m_per_rad
@@ -165,18 +165,14 @@ void PrunedPlan::set_rear_window(GroupSetup& group, const WheelPair& pair) const
   group.last = static_cast<std::size_t>(last - rear_ratios_.begin());
 }
 
-PrunedPlan::GroupSetup PrunedPlan::start_group(const Design& outer, std::uint64_t outer_index_part,
-                                               const WheelPair& pair) const noexcept {
-  GroupSetup group;
+void PrunedPlan::start_group(const Design& outer, std::uint64_t outer_index_part,
+                             const WheelPair& pair, GroupSetup& group) const noexcept {
   Design& d = group.design;
   d = outer;
   group.index_base = outer_index_part + pair.index_part;
   d.front_wheel_diameter_in = pair.front_in;
   d.rear_wheel_diameter_in = pair.rear_in;
   grid_->apply_links(d);  // rear-belt parameters linked to outer ones
-  group.k_front = axle_k_sys_m_per_rad(d.front_wheel_diameter_in, d.gearbox_reduction,
-                                       d.front_pulley_teeth, d.front_motor_pulley_teeth);
-  set_rear_window(group, pair);
   // The motion depends on K_front only, so it is computed once per group, for the group's first
   // design that meets the wheel-speed match; unless the rear pulley has inertia, whose reflected
   // share I_rp / (G R_b)^2 (eq. 44) depends on R_b: then per design.
@@ -189,7 +185,6 @@ PrunedPlan::GroupSetup PrunedPlan::start_group(const Design& outer, std::uint64_
       break;
     }
   }
-  return group;
 }
 
 void PrunedPlan::set_rear(const RearCombo& combo, Design& d) const noexcept {
@@ -207,38 +202,65 @@ bool PrunedPlan::meets_match(const Design& d, double k_front) const noexcept {
 }
 
 void PrunedPlan::evaluate_groups(std::uint64_t begin, std::uint64_t end, WorkerState& state) const {
-  // Groups kBatchLanes at a time: their shared metrics fill the evaluator's vector lanes.
-  std::array<GroupSetup, kBatchLanes> groups;
+  // Groups are set up in order and queued. Those with a match (a fifth of them, say) put their
+  // shared metrics into one batch, computed when its lanes are full or the queue is; then the
+  // queued groups are finished in order. A batch per eight groups would run mostly empty lanes.
+  constexpr std::size_t kQueue = 64;
+  std::array<GroupSetup, kQueue> queue;
+  std::array<std::size_t, kQueue> lane_of;
   std::array<Design, kBatchLanes> shared_designs;
   std::array<Metrics, kBatchLanes> shared_metrics;
-  std::array<std::size_t, kBatchLanes> lane_of;
+  std::size_t queued = 0;
+  std::size_t lanes = 0;
+  const auto finish_queued = [&] {
+    compute_metrics_batch(std::span(shared_designs).first(lanes), study_->simulation,
+                          study_->distance_m, std::span(shared_metrics).first(lanes));
+    for (std::size_t j = 0; j < queued; ++j) {
+      const bool has_shared = queue[j].first_match != queue[j].last;
+      finish_group(queue[j], has_shared ? &shared_metrics[lane_of[j]] : nullptr, state);
+    }
+    queued = 0;
+    lanes = 0;
+  };
   // Group g is wheel pair g % pairs, outer combination g / pairs: consecutive groups step
-  // through the pairs, and the outer design is set again only when they wrap round.
+  // through the pairs, and the outer design is set again only when they wrap round. Its links
+  // are applied at once: none leads from a wheel or a rear-belt axis into it (make).
   std::uint64_t outer_index = begin / pairs_.size();
   std::size_t pair = static_cast<std::size_t>(begin % pairs_.size());
   Design outer;
-  std::uint64_t outer_index_part = set_outer(outer_index, outer);
-  for (std::uint64_t block = begin; block < end; block += kBatchLanes) {
-    const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(end - block, kBatchLanes));
-    std::size_t lanes = 0;
-    for (std::size_t j = 0; j < n; ++j) {
-      groups[j] = start_group(outer, outer_index_part, pairs_[pair]);
-      if (++pair == pairs_.size() && block + j + 1 < end) {
-        pair = 0;
-        outer_index_part = set_outer(++outer_index, outer);
+  std::uint64_t outer_index_part = 0;
+  const auto set_outer_design = [&] {
+    outer_index_part = set_outer(outer_index, outer);
+    grid_->apply_links(outer);
+  };
+  set_outer_design();
+  for (std::uint64_t g = begin; g < end; ++g) {
+    const WheelPair& wheels = pairs_[pair];
+    GroupSetup& group = queue[queued];
+    // K_front and the K_rear window need only the outer design and the wheels: a group with
+    // no rear-belt combination in its window (most of them) is counted without being built.
+    group.k_front = axle_k_sys_m_per_rad(wheels.front_in, outer.gearbox_reduction,
+                                         outer.front_pulley_teeth, outer.front_motor_pulley_teeth);
+    set_rear_window(group, outer, wheels);
+    if (group.first == group.last) {
+      state.reject(Verdict::wheel_speed_match, rear_.size());
+    } else {
+      start_group(outer, outer_index_part, wheels, group);
+      if (group.first_match != group.last) {
+        lane_of[queued] = lanes;
+        shared_designs[lanes] = group.design;
+        set_rear(rear_[group.first_match], shared_designs[lanes++]);
       }
-      if (groups[j].first_match == groups[j].last) continue;
-      lane_of[j] = lanes;
-      shared_designs[lanes] = groups[j].design;
-      set_rear(rear_[groups[j].first_match], shared_designs[lanes++]);
+      ++queued;
     }
-    compute_metrics_batch(std::span(shared_designs).first(lanes), study_->simulation,
-                          study_->distance_m, std::span(shared_metrics).first(lanes));
-    for (std::size_t j = 0; j < n; ++j) {
-      const bool has_shared = groups[j].first_match != groups[j].last;
-      finish_group(groups[j], has_shared ? &shared_metrics[lane_of[j]] : nullptr, state);
+    if (++pair == pairs_.size() && g + 1 < end) {
+      pair = 0;
+      ++outer_index;
+      set_outer_design();
     }
+    if (lanes == kBatchLanes || queued == kQueue) finish_queued();
   }
+  if (queued > 0) finish_queued();
 }
 
 void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, WorkerState& state) const {

@@ -77,14 +77,16 @@ class PrunedPlan {
   void set_rear(const RearCombo& combo, Design& d) const noexcept;
   [[nodiscard]] double k_rear(const Design& d) const noexcept;
   [[nodiscard]] bool meets_match(const Design& d, double k_front) const noexcept;
-  [[nodiscard]] GroupSetup start_group(const Design& outer, std::uint64_t outer_index_part,
-                                       const WheelPair& pair) const noexcept;
+  // Builds the group's design on the outer one and finds its first match; group.k_front and
+  // its window are set.
+  void start_group(const Design& outer, std::uint64_t outer_index_part, const WheelPair& pair,
+                   GroupSetup& group) const noexcept;
   // Counts and ranks the group's designs; `shared` is the metrics of its first match (null when
   // there is none or the motion is computed per design).
   void finish_group(GroupSetup& group, const Metrics* shared, WorkerState& state) const;
   // Sets group.first and group.last, the visited range of rear_ (all of it without a
-  // wheel-speed constraint), from the group's design and K_front.
-  void set_rear_window(GroupSetup& group, const WheelPair& pair) const noexcept;
+  // wheel-speed constraint), from group.k_front, the wheels and the outer parameters of d.
+  void set_rear_window(GroupSetup& group, const Design& d, const WheelPair& pair) const noexcept;
 
   const Study* study_;
   const Grid* grid_;
