@@ -153,8 +153,17 @@ SweepResult merge(std::vector<WorkerState>& states, const Grid& grid, const Eval
     c.rank = result.candidates.size() + 1;
     c.grid_index = r.index;
     grid.design_at(r.index, c.design);
-    c.metrics = evaluator.evaluate(c.design).metrics;
     result.candidates.push_back(c);
+  }
+  // The ranked designs' metrics, kBatchLanes at a time (every one met the constraints).
+  std::array<Design, kBatchLanes> designs;
+  std::array<Evaluation, kBatchLanes> evaluations;
+  for (std::size_t begin = 0; begin < result.candidates.size(); begin += kBatchLanes) {
+    const std::size_t n = std::min(kBatchLanes, result.candidates.size() - begin);
+    for (std::size_t l = 0; l < n; ++l) designs[l] = result.candidates[begin + l].design;
+    evaluator.judge_batch(std::span(designs).first(n), std::span(evaluations).first(n));
+    for (std::size_t l = 0; l < n; ++l)
+      result.candidates[begin + l].metrics = evaluations[l].metrics;
   }
   return result;
 }
