@@ -111,9 +111,10 @@ std::optional<PrunedPlan> PrunedPlan::make(const Study& study, const Grid& grid,
 void PrunedPlan::build_wheel_pairs(const std::vector<AxisSlot>& wheels) {
   for_each_combination(wheels, *grid_, [&](std::uint64_t index_part, const Design& d) {
     if (evaluator_->meets_ride_height(d)) {
+      const double front_radius_m = d.front_wheel_diameter_in / 2.0 * units::kMetresPerInch;
       const double rear_radius_m = d.rear_wheel_diameter_in / 2.0 * units::kMetresPerInch;
-      pairs_.push_back(
-          {d.front_wheel_diameter_in, d.rear_wheel_diameter_in, 1.0 / rear_radius_m, index_part});
+      pairs_.push_back({d.front_wheel_diameter_in, d.rear_wheel_diameter_in, front_radius_m,
+                        1.0 / rear_radius_m, index_part});
     }
   });
 }
@@ -142,21 +143,15 @@ std::uint64_t PrunedPlan::set_outer(std::uint64_t outer_index, Design& d) const 
   return index_part;
 }
 
-void PrunedPlan::set_rear_window(GroupSetup& group, const Design& d,
-                                 const WheelPair& pair) const noexcept {
+void PrunedPlan::set_rear_window(GroupSetup& group, double k_front,
+                                 double to_ratio) const noexcept {
   const auto& match = study_->constraints.wheel_speed_match;
   group.first = 0;
   group.last = rear_.size();
   if (!match) return;
-  const double k_front = group.k_front;
   const double tolerance = match->max_k_sys_difference_m_per_rad
                                ? *match->max_k_sys_difference_m_per_rad
                                : *match->max_mismatch_percent * 0.01 * k_front;
-  // K_rear = r_b (T_motor / T_pulley) / G, and T_motor / T_pulley = ratio_part * (the rear-belt
-  // teeth outside the rear-belt axes), so ratio_part = K_rear * to_ratio.
-  const double to_ratio = d.gearbox_reduction * pair.inverse_rear_radius_m *
-                          (pulley_in_rear_ ? 1.0 : d.rear_pulley_teeth) /
-                          (motor_in_rear_ ? 1.0 : d.rear_motor_pulley_teeth);
   const double lo = std::max(0.0, (k_front - tolerance) * to_ratio) * (1.0 - kWindowSlack);
   const double hi = (k_front + tolerance) * to_ratio * (1.0 + kWindowSlack);
   const auto first = std::lower_bound(rear_ratios_.begin(), rear_ratios_.end(), lo);
@@ -229,22 +224,36 @@ void PrunedPlan::evaluate_groups(std::uint64_t begin, std::uint64_t end, WorkerS
   std::size_t pair = static_cast<std::size_t>(begin % pairs_.size());
   Design outer;
   std::uint64_t outer_index_part = 0;
+  // The window needs K_front and to_ratio only to a few ulps (it is widened by kWindowSlack):
+  // per group, a product of a per-outer factor and a per-wheel one.
+  double inverse_front_reduction = 0;   // 1 / (G R_f)
+  double ratio_per_inverse_radius = 0;  // to_ratio = this / r_b
   const auto set_outer_design = [&] {
     outer_index_part = set_outer(outer_index, outer);
     grid_->apply_links(outer);
+    inverse_front_reduction = 1.0 / (outer.gearbox_reduction *
+                                     (outer.front_pulley_teeth / outer.front_motor_pulley_teeth));
+    // K_rear = r_b (T_motor / T_pulley) / G, and T_motor / T_pulley = ratio_part * (the rear-belt
+    // teeth outside the rear-belt axes), so ratio_part = K_rear * to_ratio.
+    ratio_per_inverse_radius = outer.gearbox_reduction *
+                               (pulley_in_rear_ ? 1.0 : outer.rear_pulley_teeth) /
+                               (motor_in_rear_ ? 1.0 : outer.rear_motor_pulley_teeth);
   };
   set_outer_design();
   for (std::uint64_t g = begin; g < end; ++g) {
     const WheelPair& wheels = pairs_[pair];
     GroupSetup& group = queue[queued];
-    // K_front and the K_rear window need only the outer design and the wheels: a group with
-    // no rear-belt combination in its window (most of them) is counted without being built.
-    group.k_front = axle_k_sys_m_per_rad(wheels.front_in, outer.gearbox_reduction,
-                                         outer.front_pulley_teeth, outer.front_motor_pulley_teeth);
-    set_rear_window(group, outer, wheels);
+    // The K_rear window needs only the outer design and the wheels: a group with no rear-belt
+    // combination in it (most of them) is counted without being built.
+    set_rear_window(group, wheels.front_radius_m * inverse_front_reduction,
+                    ratio_per_inverse_radius * wheels.inverse_rear_radius_m);
     if (group.first == group.last) {
       state.reject(Verdict::wheel_speed_match, rear_.size());
     } else {
+      // The exact K_front, as the plain enumeration's check computes it.
+      group.k_front =
+          axle_k_sys_m_per_rad(wheels.front_in, outer.gearbox_reduction, outer.front_pulley_teeth,
+                               outer.front_motor_pulley_teeth);
       start_group(outer, outer_index_part, wheels, group);
       if (group.first_match != group.last) {
         lane_of[queued] = lanes;

@@ -45,7 +45,8 @@ class PrunedPlan {
   };
   struct WheelPair {
     double front_in, rear_in;
-    double inverse_rear_radius_m;  // for the K_rear window
+    double front_radius_m;         // for the K_rear window
+    double inverse_rear_radius_m;  // likewise
     std::uint64_t index_part;
   };
   struct RearCombo {
@@ -77,16 +78,17 @@ class PrunedPlan {
   void set_rear(const RearCombo& combo, Design& d) const noexcept;
   [[nodiscard]] double k_rear(const Design& d) const noexcept;
   [[nodiscard]] bool meets_match(const Design& d, double k_front) const noexcept;
-  // Builds the group's design on the outer one and finds its first match; group.k_front and
-  // its window are set.
+  // Builds the group's design on the outer one and finds its first match; group.k_front (exact)
+  // and its window are set.
   void start_group(const Design& outer, std::uint64_t outer_index_part, const WheelPair& pair,
                    GroupSetup& group) const noexcept;
   // Counts and ranks the group's designs; `shared` is the metrics of its first match (null when
   // there is none or the motion is computed per design).
   void finish_group(GroupSetup& group, const Metrics* shared, WorkerState& state) const;
   // Sets group.first and group.last, the visited range of rear_ (all of it without a
-  // wheel-speed constraint), from group.k_front, the wheels and the outer parameters of d.
-  void set_rear_window(GroupSetup& group, const Design& d, const WheelPair& pair) const noexcept;
+  // wheel-speed constraint), from K_front and to_ratio (ratio_part = K_rear * to_ratio), both
+  // good to a few ulps.
+  void set_rear_window(GroupSetup& group, double k_front, double to_ratio) const noexcept;
 
   const Study* study_;
   const Grid* grid_;
