@@ -74,31 +74,39 @@ TEST(Grid, VaryingAxesAreListedInParameterTableOrder) {
                                       "front_pulley_teeth", "rear_wheel_diameter_in"}));
 }
 
-TEST(Grid, DesignAtEveryIndexFollowsNestedLoopsWithTheLastParameterFastest) {
-  const Study study = study_from(kMixedAxes);  // outlives the grid, which refers to its axes
-  const Grid grid(study);
-  std::uint64_t index = 0;
+// kMixedAxes' designs in index order, from nested loops written out here.
+std::vector<Design> mixed_axes_in_loop_order() {
+  std::vector<Design> out;
   for (double current : {90.0, 50.0, 70.0}) {
     for (double speed_factor : {0.9, 0.8}) {
       for (double front_wheel : {2.0, 2.5, 3.0}) {
         for (double front_pulley : {24.0, 18.0}) {
           for (double rear_wheel : {3.0, 3.5, 4.0}) {
-            Design want;
-            want.total_weight_lb = 28;
-            want.gearbox_reduction = 19;
-            want.current_limit_a = current;
-            want.speed_factor = speed_factor;
-            want.front_wheel_diameter_in = front_wheel;
-            want.front_pulley_teeth = front_pulley;
-            want.rear_wheel_diameter_in = rear_wheel;
-            EXPECT_TRUE(same_design(grid.design_at(index), want)) << "index " << index;
-            ++index;
+            Design d;
+            d.total_weight_lb = 28;
+            d.gearbox_reduction = 19;
+            d.current_limit_a = current;
+            d.speed_factor = speed_factor;
+            d.front_wheel_diameter_in = front_wheel;
+            d.front_pulley_teeth = front_pulley;
+            d.rear_wheel_diameter_in = rear_wheel;
+            out.push_back(d);
           }
         }
       }
     }
   }
-  EXPECT_EQ(index, grid.size());
+  return out;
+}
+
+TEST(Grid, DesignAtEveryIndexFollowsNestedLoopsWithTheLastParameterFastest) {
+  const Study study = study_from(kMixedAxes);  // outlives the grid, which refers to its axes
+  const Grid grid(study);
+  const std::vector<Design> want = mixed_axes_in_loop_order();
+  for (std::uint64_t index = 0; index < want.size(); ++index) {
+    EXPECT_TRUE(same_design(grid.design_at(index), want[index])) << "index " << index;
+  }
+  EXPECT_EQ(want.size(), grid.size());
 }
 
 TEST(Grid, DesignAtIntoAnExistingDesignOverwritesEveryField) {
@@ -242,37 +250,6 @@ TEST(Grid, ShippedSweepHasTheProductOfItsRanges) {
   EXPECT_EQ(second.current_limit_a, 40.0);
   EXPECT_EQ(second.rear_pulley_teeth, 13.0);  // the last varying parameter moves first
   EXPECT_EQ(second.rear_wheel_diameter_in, 1.5);
-}
-
-}  // namespace
-}  // namespace drivesweep
-
-namespace drivesweep {
-namespace {
-
-// kMixedAxes' designs in index order, from nested loops written out here.
-std::vector<Design> mixed_axes_in_loop_order() {
-  std::vector<Design> out;
-  for (double current : {90.0, 50.0, 70.0}) {
-    for (double speed_factor : {0.9, 0.8}) {
-      for (double front_wheel : {2.0, 2.5, 3.0}) {
-        for (double front_pulley : {24.0, 18.0}) {
-          for (double rear_wheel : {3.0, 3.5, 4.0}) {
-            Design d;
-            d.total_weight_lb = 28;
-            d.gearbox_reduction = 19;
-            d.current_limit_a = current;
-            d.speed_factor = speed_factor;
-            d.front_wheel_diameter_in = front_wheel;
-            d.front_pulley_teeth = front_pulley;
-            d.rear_wheel_diameter_in = rear_wheel;
-            out.push_back(d);
-          }
-        }
-      }
-    }
-  }
-  return out;
 }
 
 TEST(GridCursor, FromAnyStartWalksTheNestedLoopsToTheEnd) {

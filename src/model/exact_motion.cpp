@@ -1,6 +1,5 @@
 #include "drivesweep/model/exact_motion.hpp"
 
-#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>

@@ -1,7 +1,6 @@
 #include "drivesweep/model/metrics_batch.hpp"
 
 #include <cassert>
-#include <cstdint>
 #include <limits>
 #include <vector>
 
