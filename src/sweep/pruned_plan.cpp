@@ -196,6 +196,19 @@ bool PrunedPlan::meets_match(const Design& d, double k_front) const noexcept {
   return evaluator_->meets_wheel_speed_match(k_front, k_rear(d));
 }
 
+void PrunedPlan::set_outer_design(std::uint64_t outer_index, OuterDesign& outer) const noexcept {
+  Design& d = outer.design;
+  outer.index_part = set_outer(outer_index, d);
+  grid_->apply_links(d);  // none leads from a wheel or a rear-belt axis into it (make)
+  outer.inverse_front_reduction =
+      1.0 / (d.gearbox_reduction * (d.front_pulley_teeth / d.front_motor_pulley_teeth));
+  // K_rear = r_b (T_motor / T_pulley) / G, and T_motor / T_pulley = ratio_part * (the rear-belt
+  // teeth outside the rear-belt axes), so ratio_part = K_rear * to_ratio.
+  outer.ratio_per_inverse_radius = d.gearbox_reduction *
+                                   (pulley_in_rear_ ? 1.0 : d.rear_pulley_teeth) /
+                                   (motor_in_rear_ ? 1.0 : d.rear_motor_pulley_teeth);
+}
+
 void PrunedPlan::evaluate_groups(std::uint64_t begin, std::uint64_t end, WorkerState& state) const {
   // Groups are set up in order and queued. Those with a match (a fifth of them, say) put their
   // shared metrics into one batch, computed when its lanes are full or the queue is; then the
@@ -218,43 +231,26 @@ void PrunedPlan::evaluate_groups(std::uint64_t begin, std::uint64_t end, WorkerS
     lanes = 0;
   };
   // Group g is wheel pair g % pairs, outer combination g / pairs: consecutive groups step
-  // through the pairs, and the outer design is set again only when they wrap round. Its links
-  // are applied at once: none leads from a wheel or a rear-belt axis into it (make).
+  // through the pairs, and the outer design is set again only when they wrap round.
   std::uint64_t outer_index = begin / pairs_.size();
   std::size_t pair = static_cast<std::size_t>(begin % pairs_.size());
-  Design outer;
-  std::uint64_t outer_index_part = 0;
-  // The window needs K_front and to_ratio only to a few ulps (it is widened by kWindowSlack):
-  // per group, a product of a per-outer factor and a per-wheel one.
-  double inverse_front_reduction = 0;   // 1 / (G R_f)
-  double ratio_per_inverse_radius = 0;  // to_ratio = this / r_b
-  const auto set_outer_design = [&] {
-    outer_index_part = set_outer(outer_index, outer);
-    grid_->apply_links(outer);
-    inverse_front_reduction = 1.0 / (outer.gearbox_reduction *
-                                     (outer.front_pulley_teeth / outer.front_motor_pulley_teeth));
-    // K_rear = r_b (T_motor / T_pulley) / G, and T_motor / T_pulley = ratio_part * (the rear-belt
-    // teeth outside the rear-belt axes), so ratio_part = K_rear * to_ratio.
-    ratio_per_inverse_radius = outer.gearbox_reduction *
-                               (pulley_in_rear_ ? 1.0 : outer.rear_pulley_teeth) /
-                               (motor_in_rear_ ? 1.0 : outer.rear_motor_pulley_teeth);
-  };
-  set_outer_design();
+  OuterDesign outer;
+  set_outer_design(outer_index, outer);
   for (std::uint64_t g = begin; g < end; ++g) {
     const WheelPair& wheels = pairs_[pair];
     GroupSetup& group = queue[queued];
     // The K_rear window needs only the outer design and the wheels: a group with no rear-belt
     // combination in it (most of them) is counted without being built.
-    set_rear_window(group, wheels.front_radius_m * inverse_front_reduction,
-                    ratio_per_inverse_radius * wheels.inverse_rear_radius_m);
+    set_rear_window(group, wheels.front_radius_m * outer.inverse_front_reduction,
+                    outer.ratio_per_inverse_radius * wheels.inverse_rear_radius_m);
     if (group.first == group.last) {
       state.reject(Verdict::wheel_speed_match, rear_.size());
     } else {
       // The exact K_front, as the plain enumeration's check computes it.
-      group.k_front =
-          axle_k_sys_m_per_rad(wheels.front_in, outer.gearbox_reduction, outer.front_pulley_teeth,
-                               outer.front_motor_pulley_teeth);
-      start_group(outer, outer_index_part, wheels, group);
+      const Design& d = outer.design;
+      group.k_front = axle_k_sys_m_per_rad(wheels.front_in, d.gearbox_reduction,
+                                           d.front_pulley_teeth, d.front_motor_pulley_teeth);
+      start_group(d, outer.index_part, wheels, group);
       if (group.first_match != group.last) {
         lane_of[queued] = lanes;
         shared_designs[lanes] = group.design;
@@ -264,8 +260,7 @@ void PrunedPlan::evaluate_groups(std::uint64_t begin, std::uint64_t end, WorkerS
     }
     if (++pair == pairs_.size() && g + 1 < end) {
       pair = 0;
-      ++outer_index;
-      set_outer_design();
+      set_outer_design(++outer_index, outer);
     }
     if (lanes == kBatchLanes || queued == kQueue) finish_queued();
   }

@@ -70,11 +70,21 @@ class PrunedPlan {
     bool motion_needs_rear = false;
   };
 
+  // The outer parameters of a run of groups, links applied, and the per-outer factors of their
+  // K_rear windows, which need K_front and to_ratio only to a few ulps (kWindowSlack widens them).
+  struct OuterDesign {
+    Design design;
+    std::uint64_t index_part = 0;
+    double inverse_front_reduction = 0;   // 1 / (G R_f)
+    double ratio_per_inverse_radius = 0;  // to_ratio = this / r_b
+  };
+
   PrunedPlan(const Study& study, const Grid& grid, const Evaluator& evaluator)
       : study_(&study), grid_(&grid), evaluator_(&evaluator) {}
   void build_wheel_pairs(const std::vector<AxisSlot>& wheels);
   void build_rear_combos(const std::vector<AxisSlot>& rear);
   std::uint64_t set_outer(std::uint64_t outer_index, Design& d) const noexcept;
+  void set_outer_design(std::uint64_t outer_index, OuterDesign& outer) const noexcept;
   void set_rear(const RearCombo& combo, Design& d) const noexcept;
   [[nodiscard]] double k_rear(const Design& d) const noexcept;
   [[nodiscard]] bool meets_match(const Design& d, double k_front) const noexcept;
