@@ -715,6 +715,67 @@ TEST(PrunedSweep, VaryingGearboxAndFriction) {
                    Plan::pruned);
 }
 
+// --- runs: groups that differ only in the motion axes --------------------------------------
+// The outer axes split into kinematic ones (gearbox, belts, and whatever a belt is linked to),
+// which with the wheels decide the K_rear window, and motion ones, whose groups share it.
+
+TEST(PrunedSweep, MotionAxesBeforeAndAfterTheKinematicOnes) {
+  // In grid order the weight, friction and current limit come before the gearbox and the
+  // belts, the rotor inertia after them: runs of 2 x 2 x 3 x 2 groups share a window.
+  const Agreement r = expect_agreement({.parameters = R"(
+    "total_weight_lb": [25, 30],
+    "friction_coefficient": [0.8, 1.1],
+    "current_limit_a": [40, 70, 100],
+    "gearbox_reduction": [12, 19],
+    "front_motor_pulley_teeth": [16, 20],
+    "rear_motor_pulley_teeth": [12, 18],
+    "front_pulley_teeth": {"from": 12, "to": 36, "step": 6},
+    "rear_pulley_teeth": {"from": 12, "to": 36, "step": 3},
+    "front_wheel_diameter_in": {"from": 1.5, "to": 3.0, "step": 0.5},
+    "rear_wheel_diameter_in": {"from": 2.0, "to": 4.0, "step": 0.5},
+    "rotor_inertia_kg_m2": [0, 2e-6])"},
+                                       Plan::pruned);
+  EXPECT_GT(r.plain.counts.feasible, 50u);
+}
+
+TEST(PrunedSweep, RearPulleyInertiaAsAMotionAxis) {
+  // One run holds groups with and without a rear pulley inertia: the motion is shared by the
+  // designs of the ones without it and computed per design in the others.
+  const Agreement r = expect_agreement({.parameters = R"(
+    "current_limit_a": [50, 90],
+    "gearbox_reduction": 19,
+    "front_motor_pulley_teeth": 30,
+    "rear_motor_pulley_teeth": {"same_as": "front_motor_pulley_teeth"},
+    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 1},
+    "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.5},
+    "rear_wheel_diameter_in": {"from": 2.5, "to": 4.5, "step": 0.5},
+    "rear_pulley_inertia_kg_m2": [0, 2e-5])",
+                                        .constraints = R"(
+    "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
+    "wheel_speed_match": {"max_mismatch_percent": 2},
+    "limits": [{"metric": "traction_ratio", "min": 1.0}])"},
+                                       Plan::pruned);
+  EXPECT_GT(r.plain.counts.feasible, 20u);
+}
+
+TEST(PrunedSweep, GearboxLinkedToAMotionTypeParameter) {
+  // The gearbox follows the current limit's values: the current limit sets the gearbox, so it
+  // is a kinematic axis, and the window moves with it.
+  const Agreement r = expect_agreement({.parameters = R"(
+    "current_limit_a": [12, 19, 27],
+    "friction_coefficient": [0.9, 1.2],
+    "gearbox_reduction": {"same_as": "current_limit_a"},
+    "front_motor_pulley_teeth": [24, 30],
+    "rear_motor_pulley_teeth": 30,
+    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 1},
+    "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.5},
+    "rear_wheel_diameter_in": {"from": 2.5, "to": 4.5, "step": 0.5})"},
+                                       Plan::pruned);
+  EXPECT_GT(r.plain.counts.feasible, 20u);
+}
+
 // --- nothing feasible, interrupted ----------------------------------------------------------
 
 TEST(PrunedSweep, NothingFeasible) {

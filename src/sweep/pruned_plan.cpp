@@ -1,7 +1,6 @@
 #include "sweep/pruned_plan.hpp"
 
 #include <algorithm>
-#include <array>
 #include <span>
 
 #include "drivesweep/model/drive_constants.hpp"
@@ -36,22 +35,44 @@ bool is_varying(const Study& study, const ParameterInfo* p) {
   return a != nullptr && a->varies();
 }
 
-// Calls f(digit index part, design) for every combination of `slots` on top of `base`.
+// The parameters of K_front and K_rear besides the wheels (eqs. 62-64).
+bool sets_gearbox_or_belt(double Design::*member) {
+  return member == &Design::gearbox_reduction || member == &Design::front_pulley_teeth ||
+         member == &Design::front_motor_pulley_teeth || member == &Design::rear_pulley_teeth ||
+         member == &Design::rear_motor_pulley_teeth;
+}
+
+// An outer axis that sets the gearbox or a belt, itself or through a same_as link.
+bool is_kinematic(const ParameterInfo* p, const Grid& grid) {
+  if (sets_gearbox_or_belt(p->member)) return true;
+  return std::ranges::any_of(grid.links(), [&](const Grid::Link& link) {
+    return link.root == p && sets_gearbox_or_belt(link.target->member);
+  });
+}
+
+// Sets the digits of combination `index` of `slots` (the last slot fastest) in d; returns their
+// part of the grid index.
+template <class Slots>
+std::uint64_t set_digits(const Slots& slots, std::uint64_t index, Design& d) noexcept {
+  std::uint64_t index_part = 0;
+  for (auto it = slots.rbegin(); it != slots.rend(); ++it) {
+    const std::uint64_t n = it->axis->values.size();
+    const std::uint64_t digit = index % n;
+    index /= n;
+    d.*it->axis->parameter->member = it->axis->values[static_cast<std::size_t>(digit)];
+    index_part += digit * it->stride;
+  }
+  return index_part;
+}
+
+// Calls f(grid index part, design) for every combination of `slots` on top of the grid's base.
 template <class Slots, class F>
 void for_each_combination(const Slots& slots, const Grid& grid, F&& f) {
   std::uint64_t count = 1;
   for (const auto& s : slots) count *= s.axis->values.size();
   for (std::uint64_t c = 0; c < count; ++c) {
     Design d = grid.base();
-    std::uint64_t rest = c;
-    std::uint64_t index_part = 0;
-    for (auto it = slots.rbegin(); it != slots.rend(); ++it) {
-      const std::uint64_t n = it->axis->values.size();
-      const std::uint64_t digit = rest % n;
-      rest /= n;
-      d.*it->axis->parameter->member = it->axis->values[static_cast<std::size_t>(digit)];
-      index_part += digit * it->stride;
-    }
+    const std::uint64_t index_part = set_digits(slots, c, d);
     grid.apply_links(d);
     f(index_part, d);
   }
@@ -68,8 +89,13 @@ std::optional<PrunedPlan> PrunedPlan::make(const Study& study, const Grid& grid,
     const AxisSlot slot{grid.varying()[k], grid.stride(k)};
     switch (group_of(slot.axis->parameter)) {
       case Group::outer:
-        plan.outer_.push_back(slot);
-        plan.outer_count_ *= slot.axis->values.size();
+        if (is_kinematic(slot.axis->parameter, grid)) {
+          plan.kinematic_.push_back(slot);
+          plan.kinematic_count_ *= slot.axis->values.size();
+        } else {
+          plan.motion_.push_back(slot);
+          plan.motion_count_ *= slot.axis->values.size();
+        }
         break;
       case Group::wheels:
         wheels.push_back(slot);
@@ -104,7 +130,8 @@ std::optional<PrunedPlan> PrunedPlan::make(const Study& study, const Grid& grid,
   plan.motor_in_rear_ = from_rear(&Design::rear_motor_pulley_teeth);
   plan.build_wheel_pairs(wheels);
   plan.build_rear_combos(rear);
-  plan.ride_rejected_ = (wheel_count - plan.pairs_.size()) * plan.outer_count_ * rear_count;
+  plan.ride_rejected_ =
+      (wheel_count - plan.pairs_.size()) * plan.kinematic_count_ * plan.motion_count_ * rear_count;
   return plan;
 }
 
@@ -130,19 +157,6 @@ void PrunedPlan::build_rear_combos(const std::vector<AxisSlot>& rear) {
   for (const RearCombo& c : rear_) rear_ratios_.push_back(c.ratio_part);
 }
 
-std::uint64_t PrunedPlan::set_outer(std::uint64_t outer_index, Design& d) const noexcept {
-  d = grid_->base();
-  std::uint64_t index_part = 0;
-  for (auto it = outer_.rbegin(); it != outer_.rend(); ++it) {
-    const std::uint64_t n = it->axis->values.size();
-    const std::uint64_t digit = outer_index % n;
-    outer_index /= n;
-    d.*it->axis->parameter->member = it->axis->values[static_cast<std::size_t>(digit)];
-    index_part += digit * it->stride;
-  }
-  return index_part;
-}
-
 void PrunedPlan::set_rear_window(GroupSetup& group, double k_front,
                                  double to_ratio) const noexcept {
   const auto& match = study_->constraints.wheel_speed_match;
@@ -160,23 +174,22 @@ void PrunedPlan::set_rear_window(GroupSetup& group, double k_front,
   group.last = static_cast<std::size_t>(last - rear_ratios_.begin());
 }
 
-void PrunedPlan::start_group(const Design& outer, std::uint64_t outer_index_part,
-                             const WheelPair& pair, GroupSetup& group) const noexcept {
-  Design& d = group.design;
-  d = outer;
-  group.index_base = outer_index_part + pair.index_part;
+void PrunedPlan::start_run(const OuterDesign& outer, const WheelPair& pair,
+                           GroupSetup& run) const noexcept {
+  Design& d = run.design;
+  d = outer.design;
+  run.index_base = outer.index_part + pair.index_part;
   d.front_wheel_diameter_in = pair.front_in;
   d.rear_wheel_diameter_in = pair.rear_in;
   grid_->apply_links(d);  // rear-belt parameters linked to outer ones
-  // The motion depends on K_front only, so it is computed once per group, for the group's first
-  // design that meets the wheel-speed match; unless the rear pulley has inertia, whose reflected
-  // share I_rp / (G R_b)^2 (eq. 44) depends on R_b: then per design.
-  group.motion_needs_rear = d.rear_pulley_inertia_kg_m2 != 0.0;
-  group.first_match = group.last;
-  for (std::size_t i = group.first; i < group.last && !group.motion_needs_rear; ++i) {
+  // The exact K_front, as the plain enumeration's check computes it.
+  run.k_front = axle_k_sys_m_per_rad(pair.front_in, d.gearbox_reduction, d.front_pulley_teeth,
+                                     d.front_motor_pulley_teeth);
+  run.first_match = run.last;
+  for (std::size_t i = run.first; i < run.last; ++i) {
     set_rear(rear_[i], d);
-    if (meets_match(d, group.k_front)) {
-      group.first_match = i;
+    if (meets_match(d, run.k_front)) {
+      run.first_match = i;
       break;
     }
   }
@@ -196,9 +209,11 @@ bool PrunedPlan::meets_match(const Design& d, double k_front) const noexcept {
   return evaluator_->meets_wheel_speed_match(k_front, k_rear(d));
 }
 
-void PrunedPlan::set_outer_design(std::uint64_t outer_index, OuterDesign& outer) const noexcept {
+void PrunedPlan::set_outer_design(std::uint64_t kinematic_index,
+                                  OuterDesign& outer) const noexcept {
   Design& d = outer.design;
-  outer.index_part = set_outer(outer_index, d);
+  d = grid_->base();
+  outer.index_part = set_digits(kinematic_, kinematic_index, d);
   grid_->apply_links(d);  // none leads from a wheel or a rear-belt axis into it (make)
   outer.inverse_front_reduction =
       1.0 / (d.gearbox_reduction * (d.front_pulley_teeth / d.front_motor_pulley_teeth));
@@ -209,62 +224,75 @@ void PrunedPlan::set_outer_design(std::uint64_t outer_index, OuterDesign& outer)
                                    (motor_in_rear_ ? 1.0 : d.rear_motor_pulley_teeth);
 }
 
-void PrunedPlan::evaluate_groups(std::uint64_t begin, std::uint64_t end, WorkerState& state) const {
-  // Groups are set up in order and queued. Those with a match (a fifth of them, say) put their
-  // shared metrics into one batch, computed when its lanes are full or the queue is; then the
-  // queued groups are finished in order. A batch per eight groups would run mostly empty lanes.
-  constexpr std::size_t kQueue = 64;
-  std::array<GroupSetup, kQueue> queue;
-  std::array<std::size_t, kQueue> lane_of;
-  std::array<Design, kBatchLanes> shared_designs;
-  std::array<Metrics, kBatchLanes> shared_metrics;
-  std::size_t queued = 0;
-  std::size_t lanes = 0;
-  const auto finish_queued = [&] {
-    compute_metrics_batch(std::span(shared_designs).first(lanes), study_->simulation,
-                          study_->distance_m, std::span(shared_metrics).first(lanes));
-    for (std::size_t j = 0; j < queued; ++j) {
-      const bool has_shared = queue[j].first_match != queue[j].last;
-      finish_group(queue[j], has_shared ? &shared_metrics[lane_of[j]] : nullptr, state);
-    }
-    queued = 0;
-    lanes = 0;
-  };
-  // Group g is wheel pair g % pairs, outer combination g / pairs: consecutive groups step
-  // through the pairs, and the outer design is set again only when they wrap round.
-  std::uint64_t outer_index = begin / pairs_.size();
-  std::size_t pair = static_cast<std::size_t>(begin % pairs_.size());
+void PrunedPlan::evaluate_groups(std::uint64_t begin, std::uint64_t end, GroupQueue& queue,
+                                 WorkerState& state) const {
+  std::uint64_t motion = begin % motion_count_;
+  const std::uint64_t run = begin / motion_count_;
+  std::uint64_t kinematic = run / pairs_.size();
+  std::size_t pair = static_cast<std::size_t>(run % pairs_.size());
+  // Consecutive runs step through the pairs; the outer design is set again when they wrap round.
   OuterDesign outer;
-  set_outer_design(outer_index, outer);
-  for (std::uint64_t g = begin; g < end; ++g) {
-    const WheelPair& wheels = pairs_[pair];
-    GroupSetup& group = queue[queued];
-    // The K_rear window needs only the outer design and the wheels: a group with no rear-belt
-    // combination in it (most of them) is counted without being built.
-    set_rear_window(group, wheels.front_radius_m * outer.inverse_front_reduction,
-                    outer.ratio_per_inverse_radius * wheels.inverse_rear_radius_m);
-    if (group.first == group.last) {
-      state.reject(Verdict::wheel_speed_match, rear_.size());
-    } else {
-      // The exact K_front, as the plain enumeration's check computes it.
-      const Design& d = outer.design;
-      group.k_front = axle_k_sys_m_per_rad(wheels.front_in, d.gearbox_reduction,
-                                           d.front_pulley_teeth, d.front_motor_pulley_teeth);
-      start_group(d, outer.index_part, wheels, group);
-      if (group.first_match != group.last) {
-        lane_of[queued] = lanes;
-        shared_designs[lanes] = group.design;
-        set_rear(rear_[group.first_match], shared_designs[lanes++]);
-      }
-      ++queued;
-    }
-    if (++pair == pairs_.size() && g + 1 < end) {
+  set_outer_design(kinematic, outer);
+  for (std::uint64_t g = begin; g < end;) {
+    const std::uint64_t groups = std::min(end - g, motion_count_ - motion);
+    evaluate_run(outer, pairs_[pair], motion, groups, queue, state);
+    g += groups;
+    motion = 0;
+    if (++pair == pairs_.size() && g < end) {
       pair = 0;
-      set_outer_design(++outer_index, outer);
+      set_outer_design(++kinematic, outer);
     }
-    if (lanes == kBatchLanes || queued == kQueue) finish_queued();
   }
-  if (queued > 0) finish_queued();
+  if (queue.queued > 0) finish_queued(queue, state);
+}
+
+void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, std::uint64_t motion,
+                              std::uint64_t groups, GroupQueue& queue, WorkerState& state) const {
+  GroupSetup run;
+  // The K_rear window needs only the outer design and the wheels: a run with no rear-belt
+  // combination in it (most of them) is counted without being built.
+  set_rear_window(run, pair.front_radius_m * outer.inverse_front_reduction,
+                  outer.ratio_per_inverse_radius * pair.inverse_rear_radius_m);
+  if (run.first == run.last) {
+    state.reject(Verdict::wheel_speed_match, groups * rear_.size());
+    return;
+  }
+  start_run(outer, pair, run);
+  for (std::uint64_t m = motion; m < motion + groups; ++m) {
+    GroupSetup& group = queue.groups[queue.queued];
+    group = run;
+    if (!motion_.empty()) {
+      group.index_base += set_digits(motion_, m, group.design);
+      grid_->apply_links(group.design);
+    }
+    // The motion depends on K_front only, so it is shared by the group's designs; unless the
+    // rear pulley has inertia, whose reflected share I_rp / (G R_b)^2 (eq. 44) depends on R_b:
+    // then per design.
+    group.motion_needs_rear = group.design.rear_pulley_inertia_kg_m2 != 0.0;
+    if (group.motion_needs_rear) group.first_match = group.last;
+    if (group.first_match != group.last) {
+      queue.lane_of[queue.queued] = queue.lanes;
+      Design& shared = queue.shared_designs[queue.lanes++];
+      shared = group.design;
+      set_rear(rear_[group.first_match], shared);
+    }
+    ++queue.queued;
+    if (queue.lanes == kBatchLanes || queue.queued == GroupQueue::kSize) {
+      finish_queued(queue, state);
+    }
+  }
+}
+
+void PrunedPlan::finish_queued(GroupQueue& queue, WorkerState& state) const {
+  compute_metrics_batch(std::span(queue.shared_designs).first(queue.lanes), study_->simulation,
+                        study_->distance_m, std::span(queue.shared_metrics).first(queue.lanes));
+  for (std::size_t j = 0; j < queue.queued; ++j) {
+    GroupSetup& group = queue.groups[j];
+    const bool has_shared = group.first_match != group.last;
+    finish_group(group, has_shared ? &queue.shared_metrics[queue.lane_of[j]] : nullptr, state);
+  }
+  queue.queued = 0;
+  queue.lanes = 0;
 }
 
 void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, WorkerState& state) const {

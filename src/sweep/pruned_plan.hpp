@@ -3,18 +3,25 @@
 //   wheels: front and rear wheel diameter (the ride-height constraint sees only these);
 //   rear belt: rear pulley and rear motor pulley teeth (with the wheels and the front axle they
 //     decide the wheel-speed match, eq. 23);
-//   outer: everything else.
+//   outer: everything else, split in two: the kinematic axes, which set the gearbox or a belt
+//     (directly or through a same_as link), and the motion axes (current limit, mass, ...), which
+//     change only the motion.
 // Wheel pairs that fail the ride height are counted arithmetically, never enumerated. For each
 // outer combination and level wheel pair (a "group"), the motion depends only on K_front (and on
 // R_b through a rear pulley inertia, when there is one; then per design), so the
 // metrics are computed once; the rear-belt combinations are sorted once by their tooth ratio and
 // only those inside the K_rear window of the wheel-speed match are visited (binary search), each
-// re-checked exactly. The counts and the ranking equal the plain enumeration's.
+// re-checked exactly. The window and its matches depend on the kinematic axes and the wheels
+// only, so they are found once per "run", the groups that differ in their motion axes alone; a
+// run with an empty window is counted without visiting its groups. The counts and the ranking
+// equal the plain enumeration's.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
 
+#include "drivesweep/model/metrics_batch.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/grid.hpp"
@@ -30,13 +37,22 @@ class PrunedPlan {
   [[nodiscard]] static std::optional<PrunedPlan> make(const Study& study, const Grid& grid,
                                                       const Evaluator& evaluator);
 
-  [[nodiscard]] std::uint64_t group_count() const noexcept { return outer_count_ * pairs_.size(); }
+  [[nodiscard]] std::uint64_t group_count() const noexcept {
+    return kinematic_count_ * pairs_.size() * motion_count_;
+  }
   [[nodiscard]] std::uint64_t designs_per_group() const noexcept { return rear_.size(); }
   // Raw designs whose wheel pair fails the ride height: counted, not enumerated.
   [[nodiscard]] std::uint64_t ride_height_rejections() const noexcept { return ride_rejected_; }
 
-  // Evaluates every design of groups [begin, end) into `state`, in group order.
-  void evaluate_groups(std::uint64_t begin, std::uint64_t end, WorkerState& state) const;
+  // The groups set up and waiting for their shared metrics' batch: a worker's buffer, made once
+  // and reused by its evaluate_groups calls (it is large, and so costly to construct).
+  struct GroupQueue;
+
+  // Evaluates every design of groups [begin, end) into `state`, in group order. Group g is
+  // motion combination g % M of run g / M (M motion combinations); run r is wheel pair r % P of
+  // kinematic combination r / P (P level wheel pairs).
+  void evaluate_groups(std::uint64_t begin, std::uint64_t end, GroupQueue& queue,
+                       WorkerState& state) const;
 
  private:
   struct AxisSlot {
@@ -49,6 +65,18 @@ class PrunedPlan {
     double inverse_rear_radius_m;  // likewise
     std::uint64_t index_part;
   };
+  // One group's design (outer parameters and wheels set), its K_front, the visited window of
+  // rear_, and the first design in it that meets the wheel-speed match (last if none, or if the
+  // motion is computed per design). A run's setup is one too, with the motion axes at their base
+  // values.
+  struct GroupSetup {
+    Design design;
+    std::uint64_t index_base = 0;
+    double k_front = 0;
+    std::size_t first = 0, last = 0, first_match = 0;
+    bool motion_needs_rear = false;
+  };
+
   struct RearCombo {
     double ratio_part;  // the rear-belt axes' share of T_motor / T_pulley
     double pulley_teeth, motor_pulley_teeth;
@@ -59,19 +87,9 @@ class PrunedPlan {
     }
   };
 
-  // One group's design (outer parameters and wheels set), its K_front, the visited window of
-  // rear_, and the first design in it that meets the wheel-speed match (last if none, or if the
-  // motion is computed per design).
-  struct GroupSetup {
-    Design design;
-    std::uint64_t index_base = 0;
-    double k_front = 0;
-    std::size_t first = 0, last = 0, first_match = 0;
-    bool motion_needs_rear = false;
-  };
-
-  // The outer parameters of a run of groups, links applied, and the per-outer factors of their
-  // K_rear windows, which need K_front and to_ratio only to a few ulps (kWindowSlack widens them).
+  // The kinematic axes of the runs of one kinematic combination (motion axes at their base
+  // values), links applied, and the per-combination factors of their K_rear windows, which need
+  // K_front and to_ratio only to a few ulps (kWindowSlack widens them).
   struct OuterDesign {
     Design design;
     std::uint64_t index_part = 0;
@@ -83,15 +101,19 @@ class PrunedPlan {
       : study_(&study), grid_(&grid), evaluator_(&evaluator) {}
   void build_wheel_pairs(const std::vector<AxisSlot>& wheels);
   void build_rear_combos(const std::vector<AxisSlot>& rear);
-  std::uint64_t set_outer(std::uint64_t outer_index, Design& d) const noexcept;
-  void set_outer_design(std::uint64_t outer_index, OuterDesign& outer) const noexcept;
+  void set_outer_design(std::uint64_t kinematic_index, OuterDesign& outer) const noexcept;
   void set_rear(const RearCombo& combo, Design& d) const noexcept;
   [[nodiscard]] double k_rear(const Design& d) const noexcept;
   [[nodiscard]] bool meets_match(const Design& d, double k_front) const noexcept;
-  // Builds the group's design on the outer one and finds its first match; group.k_front (exact)
-  // and its window are set.
-  void start_group(const Design& outer, std::uint64_t outer_index_part, const WheelPair& pair,
-                   GroupSetup& group) const noexcept;
+  // Builds the run's design on the outer one, its exact K_front and its first match; its
+  // window is set.
+  void start_run(const OuterDesign& outer, const WheelPair& pair, GroupSetup& run) const noexcept;
+  // Groups [motion, motion + groups) of the run of `outer` and `pair`: counted when the window is
+  // empty, queued otherwise.
+  void evaluate_run(const OuterDesign& outer, const WheelPair& pair, std::uint64_t motion,
+                    std::uint64_t groups, GroupQueue& queue, WorkerState& state) const;
+  // Computes the queued groups' shared metrics in one batch and finishes the groups in order.
+  void finish_queued(GroupQueue& queue, WorkerState& state) const;
   // Counts and ranks the group's designs; `shared` is the metrics of its first match (null when
   // there is none or the motion is computed per design).
   void finish_group(GroupSetup& group, const Metrics* shared, WorkerState& state) const;
@@ -103,14 +125,27 @@ class PrunedPlan {
   const Study* study_;
   const Grid* grid_;
   const Evaluator* evaluator_;
-  std::vector<AxisSlot> outer_;
-  std::uint64_t outer_count_ = 1;
+  std::vector<AxisSlot> kinematic_, motion_;  // the outer axes, in grid order
+  std::uint64_t kinematic_count_ = 1, motion_count_ = 1;
   std::vector<WheelPair> pairs_;     // those that meet the ride height
   std::vector<RearCombo> rear_;      // sorted by ratio_part
   std::vector<double> rear_ratios_;  // their ratio_part, packed for the binary search
   std::uint64_t ride_rejected_ = 0;
   bool pulley_in_rear_ = false;  // rear_pulley_teeth comes from the rear-belt axes
   bool motor_in_rear_ = false;   // rear_motor_pulley_teeth likewise
+};
+
+// Groups are set up in order and queued. Those with a match (a fifth of them, say) put their
+// shared metrics into one batch, computed when its lanes are full or the queue is; then the
+// queued groups are finished in order. A batch per eight groups would run mostly empty lanes.
+struct PrunedPlan::GroupQueue {
+  static constexpr std::size_t kSize = 64;
+  std::array<GroupSetup, kSize> groups;
+  std::array<std::size_t, kSize> lane_of;  // the lane of a group's shared metrics
+  std::array<Design, kBatchLanes> shared_designs;
+  std::array<Metrics, kBatchLanes> shared_metrics;
+  std::size_t queued = 0;
+  std::size_t lanes = 0;
 };
 
 }  // namespace drivesweep

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <span>
 #include <thread>
@@ -87,9 +88,10 @@ void plain_worker(const Grid& grid, const Evaluator& evaluator, SharedProgress& 
 
 void pruned_worker(const PrunedPlan& plan, SharedProgress& progress, const std::atomic<bool>* stop,
                    WorkerState& state) {
+  const auto queue = std::make_unique<PrunedPlan::GroupQueue>();
   claim_chunks(plan.group_count(), kGroupChunk, progress, stop,
                [&](std::uint64_t begin, std::uint64_t end) {
-                 plan.evaluate_groups(begin, end, state);
+                 plan.evaluate_groups(begin, end, *queue, state);
                  return (end - begin) * plan.designs_per_group();
                });
 }
