@@ -96,8 +96,8 @@ void pruned_worker(const PrunedPlan& plan, SharedProgress& progress, const std::
                });
 }
 
-// Runs `worker(state)` on `jobs` threads while the calling thread reports progress; one job
-// without progress to report runs on the calling thread.
+// Runs `worker(state)` on `jobs` threads. The calling thread reports progress, when there is any
+// to report; otherwise it is one of the workers.
 template <class Worker>
 std::vector<WorkerState> run_workers(const SweepOptions& options, std::uint64_t total,
                                      SharedProgress& progress, Worker&& worker) {
@@ -107,18 +107,16 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, std::uint64_t 
     states.emplace_back(options.top);
     if (options.make_observer) states.back().observer = options.make_observer();
   }
-  if (jobs == 1 && !options.progress) {  // nothing to report: no thread to start
-    worker(states[0]);
-    return states;
-  }
+  const bool caller_works = !options.progress;
   std::atomic<unsigned> finished{0};
   std::vector<std::jthread> threads;
-  for (unsigned j = 0; j < jobs; ++j) {
+  for (unsigned j = caller_works ? 1 : 0; j < jobs; ++j) {
     threads.emplace_back([&, j] {
       worker(states[j]);
       finished.fetch_add(1);
     });
   }
+  if (caller_works) worker(states[0]);
   if (options.progress) {
     while (finished.load() < jobs && progress.done.load() < total) {
       options.progress(progress.done.load());
