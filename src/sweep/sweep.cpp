@@ -48,7 +48,8 @@ void claim_chunks(std::uint64_t item_count, std::uint64_t chunk, SharedProgress&
 }
 
 // Every raw design in turn: the reference the pruned plan is tested against (--no-prune). Those
-// that meet the geometric constraints are judged kBatchLanes at a time, in grid order.
+// that meet the geometric constraints are judged kBatchLanes at a time, in grid order: a batch
+// may span chunks, and a worker claims its chunks in increasing order.
 void plain_worker(const Grid& grid, const Evaluator& evaluator, SharedProgress& progress,
                   const std::atomic<bool>* stop, WorkerState& state) {
   std::array<Design, kBatchLanes> pending;
@@ -81,9 +82,9 @@ void plain_worker(const Grid& grid, const Evaluator& evaluator, SharedProgress& 
                    }
                    if (i + 1 < end) cursor.advance();
                  }
-                 if (n > 0) judge_pending();
                  return end - begin;
                });
+  if (n > 0) judge_pending();
 }
 
 void pruned_worker(const PrunedPlan& plan, SharedProgress& progress, const std::atomic<bool>* stop,
