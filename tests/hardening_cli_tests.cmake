@@ -7,7 +7,8 @@
 #                                 (tests/hardening_cli.sh)
 #   cli.hardening.unreadable_*    a study / template of mode 000, read as an unprivileged user
 #   cli.hardening.out_*           --out that cannot be used: an error before any work
-#   cli.hardening.kept_results.*  a failed run leaves the earlier results byte for byte
+#   cli.hardening.kept_results.*  a failed run leaves the earlier results byte for byte, a run
+#                                 whose writing fails half-way included
 #                                 (tests/hardening_kept_results.cmake)
 #   cli.hardening.determinism.*   every shipped study: the same bytes for --jobs 1, 2 and 8
 #   cli.hardening.numbers.*       no NaN, infinity or -0 in any output file; what cannot be
@@ -98,6 +99,21 @@ hardening_kept_case(bad_search 2 "not an NLopt algorithm"
                     --quiet)
 hardening_kept_case(usage_error 2 "--jobs"
                     run ${GOOD}/small_sweep.json --jobs 0 --out out --quiet)
+
+# A write that fails half-way through a run's files (results.csv, 6 KB, fits under the 8 KB
+# limit; results.json, 93 KB, does not): none of them replaces the earlier run's.
+if(HARDENING_BASH)
+  add_test(NAME cli.hardening.kept_results.write_fails_midway
+           COMMAND ${CMAKE_COMMAND} -DDRIVESWEEP=$<TARGET_FILE:drivesweep>
+                   -DWORK_DIR=${HARDENING_WORK}/kept_results.write_fails_midway
+                   -DGOOD_STUDY=${GOOD}/small_sweep.json -DEXPECTED_EXIT=2
+                   "-DFRAGMENT=out/results.json: cannot write: file too large"
+                   -DFILE_SIZE_LIMIT_KB=8 -DBASH=${HARDENING_BASH}
+                   "-DFAILING_ARGS=run;${STUDIES}/shear-force-sweep.json;--out;out;--quiet"
+                   -P ${HARDENING_KEPT})
+  set_tests_properties(cli.hardening.kept_results.write_fails_midway
+                       PROPERTIES LABELS cli TIMEOUT 120)
+endif()
 
 # Nothing feasible (exit 1): the files are written whole, saying so.
 drivesweep_cli_case(hardening.infeasible_files_complete

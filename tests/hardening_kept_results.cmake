@@ -3,11 +3,13 @@
 #
 #   cmake -DDRIVESWEEP=exe -DWORK_DIR=dir -DGOOD_STUDY=study.json -DEXPECTED_EXIT=2
 #         -DFAILING_ARGS="run;bad.json;--out;out;--quiet" [-DFRAGMENT=text]
-#         -P hardening_kept_results.cmake
+#         [-DFILE_SIZE_LIMIT_KB=n -DBASH=bash] -P hardening_kept_results.cmake
 #
 # In a fresh WORK_DIR: `run GOOD_STUDY --out out --quiet` (must exit 0), the SHA256 of every
 # file in out/, then drivesweep FAILING_ARGS (in WORK_DIR): it must exit EXPECTED_EXIT, print
 # FRAGMENT, and leave out/ holding the same files with the same bytes (no temporary file).
+# FILE_SIZE_LIMIT_KB runs the failing command under `ulimit -f` with SIGXFSZ ignored: a write
+# past the limit fails (EFBIG) as a write to a full disk does (ENOSPC).
 
 cmake_minimum_required(VERSION 3.25)
 foreach(required DRIVESWEEP WORK_DIR GOOD_STUDY EXPECTED_EXIT FAILING_ARGS)
@@ -46,7 +48,13 @@ if(before STREQUAL "")
   message(FATAL_ERROR "the earlier run wrote nothing into out/")
 endif()
 
-execute_process(COMMAND "${DRIVESWEEP}" ${FAILING_ARGS}
+set(command "${DRIVESWEEP}" ${FAILING_ARGS})
+if(DEFINED FILE_SIZE_LIMIT_KB)
+  # && rather than ; : a ; would split the list when ${command} is expanded.
+  set(command "${BASH}" -c "trap '' XFSZ && ulimit -f ${FILE_SIZE_LIMIT_KB} && exec \"\$@\""
+              limited ${command})
+endif()
+execute_process(COMMAND ${command}
                 WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE code
                 OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
 set(failures "")

@@ -15,6 +15,7 @@
 #include "cli/progress_bar.hpp"
 #include "cli/run_search.hpp"
 #include "drivesweep/report/atomic_file.hpp"
+#include "drivesweep/report/output_set.hpp"
 #include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/report/results_files.hpp"
 #include "drivesweep/report/review_files.hpp"
@@ -76,10 +77,12 @@ int run_run(const RunOptions& o) {
   const SweepResult result = run_sweep(study, options);
   bar.finish();
 
-  write_file_atomically(dir / "results.csv", results_csv(study, result));
-  write_file_atomically(dir / "results.json", results_json(study, result));
-  const PlotOutcome plots = write_review_files(study, result, dir);  // pareto.csv, PNGs
-  write_file_atomically(dir / "report.md", report_markdown(study, result, plots));
+  OutputSet files(dir);  // replaced together, once every one is written
+  files.write("results.csv", results_csv(study, result));
+  files.write("results.json", results_json(study, result));
+  const PlotOutcome plots = write_review_files(study, result, files);  // pareto.csv, PNGs
+  files.write("report.md", report_markdown(study, result, plots));
+  files.commit();
 
   std::cout << study.name << ": " << describe_objective(study) << "\n";
   print_counts(result);

@@ -4,7 +4,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
-#include "drivesweep/report/atomic_file.hpp"
+#include "drivesweep/report/output_set.hpp"
 #include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/report/results_files.hpp"
 #include "drivesweep/search/search.hpp"
@@ -33,9 +33,11 @@ int run_nlopt_search(const Study& study, const std::filesystem::path& dir) {
   options.stop = &install_interrupt_flag();
   const SearchResult result = run_search(study, options);
 
-  write_file_atomically(dir / "results.csv", results_csv(study, result.sweep));
-  write_file_atomically(dir / "results.json", search_results_json(study, result));
-  write_file_atomically(dir / "report.md", search_report_markdown(study, result));
+  OutputSet files(dir);  // replaced together, once every one is written
+  files.write("results.csv", results_csv(study, result.sweep));
+  files.write("results.json", search_results_json(study, result));
+  files.write("report.md", search_report_markdown(study, result));
+  files.commit();
 
   std::cout << study.name << ": " << describe_objective(study) << "\n"
             << search_console_summary(study, result);

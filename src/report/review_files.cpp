@@ -1,8 +1,8 @@
 #include "drivesweep/report/review_files.hpp"
 
+#include <filesystem>
 #include <system_error>
 
-#include "drivesweep/report/atomic_file.hpp"
 #include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/plot_data.hpp"
 #include "drivesweep/report/plot_runner.hpp"
@@ -11,20 +11,12 @@
 namespace drivesweep {
 namespace {
 
-// The PNGs a run may draw: removed before drawing, so that a plot this run does not draw (or
-// a failed tool) never leaves an older run's PNG beside the new report.
-void remove_old_plots(const std::filesystem::path& dir) {
-  for (const char* f : {kSpeedPlotFile, kDistancePlotFile, kParetoPlotFile, kHeatMapPlotFile}) {
-    std::error_code ec;
-    std::filesystem::remove(dir / f, ec);
-  }
-}
-
-PlotOutcome draw_plots(const Study& study, const SweepResult& result,
-                       const std::filesystem::path& dir) {
+PlotOutcome draw_plots(const Study& study, const SweepResult& result, OutputSet& files) {
   PlotOutcome outcome;
   outcome.requested = true;
-  remove_old_plots(dir);
+  for (const char* f : {kSpeedPlotFile, kDistancePlotFile, kParetoPlotFile, kHeatMapPlotFile}) {
+    files.remove_on_commit(f);  // unless drawn again (kept) below
+  }
   if (result.interrupted) {
     outcome.problem = "the run was interrupted; plots are drawn for a complete run only";
     return outcome;
@@ -33,22 +25,22 @@ PlotOutcome draw_plots(const Study& study, const SweepResult& result,
   outcome.skipped = plan.skipped;
   if (plan.images.empty()) return outcome;
   outcome.data_file = kPlotDataFile;
-  write_file_atomically(dir / kPlotDataFile, plan.data.dump() + "\n");
-  const PlotRun run = run_plot_script(dir / kPlotDataFile, dir);
+  files.write(kPlotDataFile, plan.data.dump() + "\n");
+  const std::filesystem::path& staging = files.staging_folder();
+  const PlotRun run = run_plot_script(staging / kPlotDataFile, staging);
   outcome.script = run.script;
   if (!run.ok) {
     outcome.problem = run.problem;
-    remove_old_plots(dir);  // never a partial set
     return outcome;
   }
   for (const PlotImage& image : plan.images) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(dir / image.file, ec)) {
+    if (!std::filesystem::is_regular_file(staging / image.file, ec)) {
       outcome.problem = "plot.py did not write " + image.file;
-      remove_old_plots(dir);
-      return outcome;
+      return outcome;  // never a partial set
     }
   }
+  for (const PlotImage& image : plan.images) files.keep(image.file);
   outcome.images = plan.images;
   return outcome;
 }
@@ -67,13 +59,10 @@ std::string pareto_csv(const Study& study, const SweepResult& result) {
   return results_csv(study, rows);
 }
 
-PlotOutcome write_review_files(const Study& study, const SweepResult& result,
-                               const std::filesystem::path& dir) {
-  if (!study.report.pareto.empty()) {
-    write_file_atomically(dir / kParetoCsvFile, pareto_csv(study, result));
-  }
+PlotOutcome write_review_files(const Study& study, const SweepResult& result, OutputSet& files) {
+  if (!study.report.pareto.empty()) files.write(kParetoCsvFile, pareto_csv(study, result));
   if (!study.report.plots) return PlotOutcome{};
-  return draw_plots(study, result, dir);
+  return draw_plots(study, result, files);
 }
 
 std::string describe_review_files(const Study& study, const PlotOutcome& plots) {

@@ -1,12 +1,12 @@
 #pragma once
-// The files the design-review output adds to a run's folder, each written atomically:
+// The files the design-review output adds to a run's folder, staged in its OutputSet:
 // pareto.csv (the columns of results.csv) when the study lists Pareto metrics, and when plots
 // are asked for, plot-data.json and the PNGs scripts/plot.py draws from it. A missing plotting
 // tool does not fail the run: the outcome says what happened, for report.md and the console.
 
-#include <filesystem>
 #include <string>
 
+#include "drivesweep/report/output_set.hpp"
 #include "drivesweep/report/plot_outcome.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -19,9 +19,11 @@ inline constexpr const char* kParetoCsvFile = "pareto.csv";
 // table), every parameter and every metric of each group's representative.
 [[nodiscard]] std::string pareto_csv(const Study& study, const SweepResult& result);
 
-// Throws OutputError when a file cannot be written; never for the plotting tool.
+// Stages the files in `files`, the plots drawn into its staging folder; the PNGs a run may draw
+// and this one does not are removed on commit, so that an older run's never sits beside the
+// new report. Throws OutputError when a file cannot be written; never for the plotting tool.
 [[nodiscard]] PlotOutcome write_review_files(const Study& study, const SweepResult& result,
-                                             const std::filesystem::path& dir);
+                                             OutputSet& files);
 
 // The console lines for the files written ("" when the study asks for none).
 [[nodiscard]] std::string describe_review_files(const Study& study, const PlotOutcome& plots);

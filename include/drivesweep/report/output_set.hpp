@@ -1,0 +1,46 @@
+#pragma once
+// The files of one run, replaced together: each is written whole into a hidden staging folder
+// inside the output folder, and commit() moves them over the previous run's files only once
+// every one of them was written. A run that fails while writing (a full disk, a file-size limit)
+// leaves the previous run's files as they were, never a mix of the two runs.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace drivesweep {
+
+class OutputSet {
+ public:
+  // `dir` is the output folder (prepare_output_folder); the staging folder is made inside it,
+  // so that every move is a rename within one file system. Throws OutputError.
+  explicit OutputSet(std::filesystem::path dir);
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+  ~OutputSet();  // removes the staging folder and whatever commit() did not move
+
+  [[nodiscard]] const std::filesystem::path& dir() const noexcept { return dir_; }
+
+  // Writes `content` to the staged copy of dir()/name now. Throws OutputError naming
+  // dir()/name when it cannot be written whole.
+  void write(const std::string& name, std::string_view content);
+  // The staging folder: another program may write the staged copy of dir()/name there, as
+  // staging_folder()/name, and keep(name) adds it (OutputError when it is not there).
+  [[nodiscard]] const std::filesystem::path& staging_folder() const noexcept { return staging_; }
+  void keep(const std::string& name);
+  // A previous run's dir()/name that this run does not replace: removed by commit().
+  void remove_on_commit(const std::string& name);
+
+  // Removes what remove_on_commit() named, then moves the staged files into dir(), in the order
+  // they were added. Throws OutputError, before moving anything, when a target is a folder.
+  void commit();
+
+ private:
+  std::filesystem::path dir_;
+  std::filesystem::path staging_;
+  std::vector<std::string> staged_;     // names, in the order added
+  std::vector<std::string> to_remove_;  // names
+};
+
+}  // namespace drivesweep

@@ -1,0 +1,183 @@
+// OutputSet (src/report/output_set.cpp): a run's files replace the previous run's together, or
+// not at all. Each test works in a fresh folder holding an "earlier run" and reads the folder
+// back from the file system.
+
+#include <gtest/gtest.h>
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "drivesweep/report/atomic_file.hpp"
+#include "drivesweep/report/output_set.hpp"
+
+namespace drivesweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Every entry of a folder, hidden ones included: name -> contents ("/" for a folder).
+std::map<std::string, std::string> listing(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    if (e.is_directory()) {
+      out[e.path().filename().string()] = "/";
+      continue;
+    }
+    std::ifstream in(e.path(), std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    out[e.path().filename().string()] = text.str();
+  }
+  return out;
+}
+
+void write_plain(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// An output folder holding an earlier run's results.csv, results.json and an old plot.
+class OutputSetTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("drivesweep_output_set_" + std::string(info->name()) + "_" +
+                                        std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    write_plain(dir_ / "results.csv", "old csv\n");
+    write_plain(dir_ / "results.json", "old json\n");
+    write_plain(dir_ / "speed_time.png", "old png\n");
+    earlier_ = listing(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path dir_;
+  std::map<std::string, std::string> earlier_;
+};
+
+TEST_F(OutputSetTest, CommitReplacesEveryFileAndLeavesNothingElse) {
+  {
+    OutputSet files(dir_);
+    files.write("results.csv", "new csv\n");
+    files.write("results.json", "new json\n");
+    files.write("report.md", "new report\n");
+    // Before the commit: the earlier run's files as they were, and the staging folder.
+    std::map<std::string, std::string> staged = earlier_;
+    staged[files.staging_folder().filename().string()] = "/";
+    EXPECT_EQ(listing(dir_), staged);
+    files.commit();
+  }
+  const std::map<std::string, std::string> expected = {{"results.csv", "new csv\n"},
+                                                       {"results.json", "new json\n"},
+                                                       {"report.md", "new report\n"},
+                                                       {"speed_time.png", "old png\n"}};
+  EXPECT_EQ(listing(dir_), expected);
+}
+
+TEST_F(OutputSetTest, WithoutCommitTheEarlierRunIsLeftAsItWas) {
+  {
+    OutputSet files(dir_);
+    files.write("results.csv", "new csv\n");
+    files.write("report.md", "new report\n");
+    files.remove_on_commit("speed_time.png");
+  }
+  EXPECT_EQ(listing(dir_), earlier_);
+}
+
+TEST_F(OutputSetTest, AWriteThatFailsHalfWayLeavesTheEarlierRun) {
+  // A file-size limit makes the second write fail (EFBIG) as a full disk would (ENOSPC).
+  const std::string big(64 * 1024, 'x');
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  std::string error;
+  {
+    OutputSet files(dir_);
+    rlimit small = saved;
+    small.rlim_cur = 16 * 1024;
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+    try {
+      files.write("results.csv", "new csv\n");
+      files.write("results.json", big);
+      files.write("report.md", "new report\n");
+      files.commit();
+    } catch (const OutputError& e) {
+      error = e.what();
+    }
+    ::setrlimit(RLIMIT_FSIZE, &saved);
+  }
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(error, (dir_ / "results.json").string() + ": cannot write: file too large");
+  EXPECT_EQ(listing(dir_), earlier_);
+}
+
+TEST_F(OutputSetTest, RemoveOnCommitSparesAFileWrittenAgain) {
+  {
+    OutputSet files(dir_);
+    files.remove_on_commit("speed_time.png");
+    files.remove_on_commit("results.json");
+    files.remove_on_commit("never_written.png");  // not there: nothing to remove
+    files.write("results.json", "new json\n");
+    files.commit();
+  }
+  const std::map<std::string, std::string> expected = {{"results.csv", "old csv\n"},
+                                                       {"results.json", "new json\n"}};
+  EXPECT_EQ(listing(dir_), expected);
+}
+
+TEST_F(OutputSetTest, KeepMovesWhatAnotherProgramWroteIntoTheStagingFolder) {
+  {
+    OutputSet files(dir_);
+    write_plain(files.staging_folder() / "speed_time.png", "new png\n");
+    files.keep("speed_time.png");
+    try {
+      files.keep("distance_time.png");
+      ADD_FAILURE() << "keep() of a file nobody wrote did not throw";
+    } catch (const OutputError& e) {
+      EXPECT_EQ(std::string(e.what()), (dir_ / "distance_time.png").string() + ": not written");
+    }
+    files.commit();
+  }
+  std::map<std::string, std::string> expected = earlier_;
+  expected["speed_time.png"] = "new png\n";
+  EXPECT_EQ(listing(dir_), expected);
+}
+
+TEST_F(OutputSetTest, AFolderInTheWayFailsTheCommitBeforeAnythingMoves) {
+  fs::create_directory(dir_ / "report.md");
+  earlier_["report.md"] = "/";
+  std::string error;
+  {
+    OutputSet files(dir_);
+    files.write("results.csv", "new csv\n");
+    files.write("report.md", "new report\n");
+    files.remove_on_commit("speed_time.png");
+    try {
+      files.commit();
+    } catch (const OutputError& e) {
+      error = e.what();
+    }
+  }
+  EXPECT_EQ(error, (dir_ / "report.md").string() + ": is a folder; cannot replace it with a file");
+  EXPECT_EQ(listing(dir_), earlier_);
+}
+
+TEST_F(OutputSetTest, AnOutputFolderThatTakesNoFolderIsReported) {
+  try {
+    OutputSet files(dir_ / "missing");
+    ADD_FAILURE() << "no OutputError";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir_ / "missing").string() + ": cannot create a folder here: no such file");
+  }
+}
+
+}  // namespace
+}  // namespace drivesweep
