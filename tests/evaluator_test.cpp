@@ -216,6 +216,56 @@ TEST(Evaluator, KSysDifferenceCriterionComparesMetresPerRadian) {
   EXPECT_FALSE(Evaluator(study_from(rules(1e-4))).meets_wheel_speed_match(far));
 }
 
+// Evaluator::k_rear_window, the pruned sweep's and the buildable search's lookup window: every
+// K_rear that the exact check accepts, scaled, lies in it, and it is no wider than the edges
+// of the criterion (k_front (1 -+ p / 100), k_front -+ d) by more than its slack and round-off.
+TEST(Evaluator, KRearWindowHoldsEveryKRearTheCheckAccepts) {
+  const double k_front = 2.1718e-3;
+  const double scale = 1.0 / 0.3717;  // a reciprocal, as the callers pass, with its round-off
+  struct Case {
+    const char* criterion;
+    double lo_edge, hi_edge;  // the K_rear edges of the criterion, written out
+  };
+  for (const Case& c :
+       {Case{R"("max_mismatch_percent": 0.5)", k_front * 0.995, k_front * 1.005},
+        Case{R"("max_mismatch_percent": 0)", k_front, k_front},
+        Case{R"("max_mismatch_percent": 150)", 0.0, k_front * 2.5},
+        Case{R"("max_k_sys_difference_m_per_rad": 1e-4)", k_front - 1e-4, k_front + 1e-4}}) {
+    SCOPED_TRACE(c.criterion);
+    const Study study =
+        study_from(std::string(R"({"name": "w", "parameters": {"current_limit_a": [40, 80]},
+               "constraints": {"wheel_speed_match": {)") +
+                   c.criterion + R"(}}, "objective": {"maximize": "top_speed_mph"}})");
+    const Evaluator evaluator(study);
+    const Evaluator::Window w = evaluator.k_rear_window(k_front, scale);
+    EXPECT_LE(w.lo, c.lo_edge * scale);
+    EXPECT_GE(w.lo, c.lo_edge * scale * (1 - 3e-9));
+    EXPECT_GE(w.hi, c.hi_edge * scale);
+    EXPECT_LE(w.hi, c.hi_edge * scale * (1 + 3e-9));
+    // Around each edge, 200 neighbouring doubles: those the check accepts lie in the window,
+    // even when the caller's own K_rear * scale is off by ten ulps either way (its ratio comes
+    // from tooth counts, not from K_rear).
+    constexpr double kCallerRoundOff = 10 * std::numeric_limits<double>::epsilon();
+    std::size_t accepted = 0;
+    for (const double edge : {c.lo_edge, c.hi_edge}) {
+      double k = edge;
+      for (int i = 0; i < 100; ++i) k = std::nextafter(k, 0.0);
+      for (int i = 0; i < 200; ++i, k = std::nextafter(k, 1.0)) {
+        if (k <= 0.0 || !evaluator.meets_wheel_speed_match(k_front, k)) continue;
+        ++accepted;
+        EXPECT_GE(k * scale * (1 - kCallerRoundOff), w.lo) << exact(k);
+        EXPECT_LE(k * scale * (1 + kCallerRoundOff), w.hi) << exact(k);
+      }
+    }
+    EXPECT_GT(accepted, 0u);
+  }
+  const Study none = study_from(
+      R"({"name": "n", "parameters": {"current_limit_a": [40, 80]}, "objective": {"maximize": "top_speed_mph"}})");
+  const Evaluator::Window all = Evaluator(none).k_rear_window(k_front, scale);
+  EXPECT_EQ(all.lo, 0.0);
+  EXPECT_EQ(all.hi, std::numeric_limits<double>::infinity());
+}
+
 TEST(Evaluator, MinAndMaxLimitsAreInclusiveBounds) {
   Design d;
   const Metrics m = compute_metrics(d, SimulationSettings{}, std::nullopt);

@@ -16,9 +16,6 @@ namespace {
 
 const ParameterInfo* param(const char* name) { return find_parameter(name); }
 
-// Widens a lookup window so that round-off in its bounds never drops a value the exact check
-// (the Evaluator) would accept.
-constexpr double kWindowSlack = 1e-9;
 // The rear belt's pulley-and-motor combinations are listed (and sorted) up to this many.
 constexpr double kMaxBeltCombos = 1e7;
 
@@ -229,7 +226,7 @@ class Enumerator {
       return;
     }
     const double target = d.*rh_other_->member + rh_shift_in_;
-    const double half = rh_half_width_in_ + kWindowSlack * std::max(1.0, std::fabs(target));
+    const double half = rh_half_width_in_ + kLookupWindowSlack * std::max(1.0, std::fabs(target));
     std::uint64_t passed = 0;
     lookup(rh_sorted_, rh_dep_, target - half, target + half, d, index,
            [&](Design& at, std::uint64_t i) {
@@ -241,25 +238,14 @@ class Enumerator {
   }
 
   // The window of the belt's ratio share in which K_rear can meet the match (eq. 23).
-  std::pair<double, double> belt_window(const Design& d) const {
-    const WheelSpeedMatch& w = *study_.constraints.wheel_speed_match;
+  Evaluator::Window belt_window(const Design& d) const {
     const double k_front = derive_constants(d).k_sys_front_m_per_rad;
-    double k_lo = 0, k_hi = 0;
-    if (w.max_mismatch_percent) {
-      k_lo = k_front * (1.0 - *w.max_mismatch_percent / 100.0);
-      k_hi = k_front * (1.0 + *w.max_mismatch_percent / 100.0);
-    } else {
-      k_lo = k_front - *w.max_k_sys_difference_m_per_rad;
-      k_hi = k_front + *w.max_k_sys_difference_m_per_rad;
-    }
     // K_rear = (r_bw / G) (T_bm / T_bp), eq. (64) for the rear axle; the teeth outside the belt
     // come from d.
     double c = d.rear_wheel_diameter_in / 2.0 * units::kMetresPerInch / d.gearbox_reduction;
     if (belt_motor_ == kNone) c *= d.rear_motor_pulley_teeth;
     if (belt_pulley_ == kNone) c /= d.rear_pulley_teeth;
-    const double lo = k_lo / c * (1.0 - kWindowSlack);
-    const double hi = k_hi / c * (1.0 + kWindowSlack);
-    return {lo, hi};
+    return evaluator_.k_rear_window(k_front, 1.0 / c);
   }
 
   void wheel_speed_stage(Design& d, std::uint64_t index) {

@@ -1,9 +1,11 @@
 #include "drivesweep/sweep/evaluator.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/metrics_batch.hpp"
@@ -76,6 +78,15 @@ bool Evaluator::meets_wheel_speed_match(const Design& d) const noexcept {
                            d.front_motor_pulley_teeth),
       axle_k_sys_m_per_rad(d.rear_wheel_diameter_in, d.gearbox_reduction, d.rear_pulley_teeth,
                            d.rear_motor_pulley_teeth));
+}
+
+Evaluator::Window Evaluator::k_rear_window(double k_front, double scale) const noexcept {
+  if (!wheel_speed_match_) return {0.0, std::numeric_limits<double>::infinity()};
+  const double tolerance = wheel_speed_match_->max_k_sys_difference_m_per_rad
+                               ? *wheel_speed_match_->max_k_sys_difference_m_per_rad
+                               : *wheel_speed_match_->max_mismatch_percent * 0.01 * k_front;
+  return {std::max(0.0, (k_front - tolerance) * scale) * (1.0 - kLookupWindowSlack),
+          (k_front + tolerance) * scale * (1.0 + kLookupWindowSlack)};
 }
 
 bool Evaluator::meets_limits(const Metrics& m) const noexcept {

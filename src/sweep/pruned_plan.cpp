@@ -14,10 +14,6 @@ enum class Group { outer, wheels, rear };
 
 // Sub-grids larger than this are not listed; the plain enumeration takes such studies.
 constexpr std::uint64_t kMaxListed = 10'000'000;
-// The K_rear window is widened by this much before the exact check, so that round-off in the
-// window's arithmetic (a few ulps: it multiplies by reciprocals where the check divides) can never
-// drop a design the exact check would pass.
-constexpr double kWindowSlack = 1e-9;
 
 Group group_of(const ParameterInfo* p) {
   if (p->member == &Design::front_wheel_diameter_in ||
@@ -159,15 +155,12 @@ void PrunedPlan::build_rear_combos(const std::vector<AxisSlot>& rear) {
 
 void PrunedPlan::set_rear_window(GroupSetup& group, double k_front,
                                  double to_ratio) const noexcept {
-  const auto& match = study_->constraints.wheel_speed_match;
   group.first = 0;
   group.last = rear_.size();
-  if (!match) return;
-  const double tolerance = match->max_k_sys_difference_m_per_rad
-                               ? *match->max_k_sys_difference_m_per_rad
-                               : *match->max_mismatch_percent * 0.01 * k_front;
-  const double lo = std::max(0.0, (k_front - tolerance) * to_ratio) * (1.0 - kWindowSlack);
-  const double hi = (k_front + tolerance) * to_ratio * (1.0 + kWindowSlack);
+  if (!study_->constraints.wheel_speed_match) return;
+  // The window's arithmetic multiplies by reciprocals where the exact check divides: a few ulps
+  // off, which the window's slack covers.
+  const auto [lo, hi] = evaluator_->k_rear_window(k_front, to_ratio);
   const auto first = std::lower_bound(rear_ratios_.begin(), rear_ratios_.end(), lo);
   const auto last = std::upper_bound(first, rear_ratios_.end(), hi);
   group.first = static_cast<std::size_t>(first - rear_ratios_.begin());

@@ -89,7 +89,7 @@ class PrunedPlan {
 
   // The kinematic axes of the runs of one kinematic combination (motion axes at their base
   // values), links applied, and the per-combination factors of their K_rear windows, which need
-  // K_front and to_ratio only to a few ulps (kWindowSlack widens them).
+  // K_front and to_ratio only to a few ulps (kLookupWindowSlack widens them).
   struct OuterDesign {
     Design design;
     std::uint64_t index_part = 0;

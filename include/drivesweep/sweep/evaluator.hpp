@@ -27,6 +27,11 @@ struct Evaluation {
   double objective = 0;  // the objective metric's value (feasible designs)
 };
 
+// The relative width by which a lookup window (a binary search on a sorted table) is widened so
+// that round-off in its bounds (a few ulps) never drops a value the exact check accepts; every
+// value found in it is checked exactly.
+inline constexpr double kLookupWindowSlack = 1e-9;
+
 class Evaluator {
  public:
   explicit Evaluator(const Study& study) noexcept;  // refers to the study: keep it alive
@@ -48,6 +53,13 @@ class Evaluator {
     return wheel_speed_mismatch_percent(k_front, k_rear) <=
            *wheel_speed_match_->max_mismatch_percent;
   }
+  // Every K_rear * scale for which some K_rear meets the wheel-speed match with k_front lies in
+  // [lo, hi], widened by kLookupWindowSlack (so the caller's scale may carry round-off of its
+  // own); [0, +inf] without a wheel-speed constraint. Precondition: scale > 0.
+  struct Window {
+    double lo, hi;
+  };
+  [[nodiscard]] Window k_rear_window(double k_front, double scale) const noexcept;
   // Whether the limits or the objective read a rear-axle metric (K_rear or the mismatch): if
   // not, designs that differ only in their rear belt get the same verdict and rank key.
   [[nodiscard]] bool reads_rear_axle_metrics() const noexcept { return reads_rear_axle_; }
