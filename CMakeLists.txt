@@ -43,8 +43,8 @@ add_library(drivesweep_warnings INTERFACE)
 target_compile_options(drivesweep_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
   # lanes.hpp passes eight-double vectors by value between inline functions, never across an ABI
-  # boundary; GCC notes that their ABI differs with and without AVX-512.
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>
+  # boundary; GCC and Clang note that their ABI differs with and without AVX-512.
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>
   # GCC 12 at -O2 flags `"literal" + std::string` with a false -Wrestrict (GCC bug 105329).
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
