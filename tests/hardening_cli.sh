@@ -4,7 +4,8 @@
 # (tests/hardening_cli_tests.cmake); exit 0 pass, 1 fail, 77 skipped (SKIP_RETURN_CODE).
 #
 #   hardening_cli.sh signal INT|TERM DRIVESWEEP STUDY WORK_DIR
-#       `run STUDY --no-prune --jobs 2 --out out`, the signal once it is sweeping: it must exit
+#       `run STUDY --no-prune --jobs 2 --out out`, the signal once it is sweeping (or searching,
+#       for an NLopt study, which ignores --no-prune and --jobs): it must exit
 #       130 within 1 s of the signal, with out/results.json (valid JSON, "interrupted": true),
 #       results.csv and report.md, and no temporary file left in out/.
 #   hardening_cli.sh unreadable_study DRIVESWEEP WORK_DIR
@@ -134,7 +135,7 @@ EOF
   if [[ -f out/report.md ]]; then
     grep -q "The run was interrupted" out/report.md || fail "out/report.md does not say it was interrupted"
   fi
-  # Nothing else: no temporary file (AtomicFile writes ".NAME.tmp-XXXXXX" beside NAME).
+  # Nothing else: no temporary file, no staging folder (OutputSet's .drivesweep-staging-XXXXXX).
   local extra
   extra=$(cd out && ls -A | grep -v -x -e results.json -e results.csv -e report.md)
   [[ -z $extra ]] || fail "out/ holds files a run does not write: $extra"

@@ -2,9 +2,9 @@
 # (drivesweep_cli_case: see there). The bad-input corpus itself is in tests/data/bad/cases.cmake;
 # these are the cases a table row cannot express:
 #
-#   cli.hardening.signal.*        Ctrl-C / SIGTERM during `run`: exit 130 within 1 s, the results
-#                                 so far marked "interrupted": true, no temporary file
-#                                 (tests/hardening_cli.sh)
+#   cli.hardening.signal.*        Ctrl-C / SIGTERM during `run` (a sweep, or an NLopt search):
+#                                 exit 130 within 1 s, the results so far marked
+#                                 "interrupted": true, no temporary file (tests/hardening_cli.sh)
 #   cli.hardening.unreadable_*    a study / template of mode 000, read as an unprivileged user
 #   cli.hardening.out_*           --out that cannot be used: an error before any work
 #   cli.hardening.kept_results.*  a failed run leaves the earlier results byte for byte, a run
@@ -38,6 +38,12 @@ if(HARDENING_BASH)
                      ${HARDENING_WORK}/signal.${name})
     set_tests_properties(cli.hardening.signal.${name} PROPERTIES LABELS cli TIMEOUT 90)
   endforeach()
+  # The same during an NLopt search (minutes long: the Euler loop at a 0.1 ms step).
+  add_test(NAME cli.hardening.signal.search_sigint
+           COMMAND ${HARDENING_BASH} ${HARDENING_SCRIPT} signal INT
+                   $<TARGET_FILE:drivesweep> ${CMAKE_CURRENT_SOURCE_DIR}/data/search/long_search.json
+                   ${HARDENING_WORK}/signal.search_sigint)
+  set_tests_properties(cli.hardening.signal.search_sigint PROPERTIES LABELS cli TIMEOUT 90)
 
   # --- unreadable input, unwritable output (as an unprivileged user when root) --------------
   add_test(NAME cli.hardening.unreadable_study
