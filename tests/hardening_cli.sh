@@ -8,6 +8,11 @@
 #       for an NLopt study, which ignores --no-prune and --jobs): it must exit
 #       130 within 1 s of the signal, with out/results.json (valid JSON, "interrupted": true),
 #       results.csv and report.md, and no temporary file left in out/.
+#   hardening_cli.sh signal_while_plotting DRIVESWEEP STUDY WORK_DIR
+#       `run STUDY --out out` (a study that asks for plots) with a plot script that only sleeps,
+#       SIGINT once it runs: exit 130 within 1 s, "interrupted: while drawing the plots", the
+#       tables written whole (results.json "interrupted": false: the sweep was complete), no
+#       PNG, no staging folder, and the script's process gone.
 #   hardening_cli.sh unreadable_study DRIVESWEEP WORK_DIR
 #   hardening_cli.sh unreadable_template DRIVESWEEP TEMPLATE WORK_DIR
 #       a study / template of mode 000: exit 2, "FILE: cannot open: permission denied", nothing
@@ -142,6 +147,62 @@ EOF
   finish
 }
 
+case_signal_while_plotting() {
+  local drivesweep=$1 study=$2 work=$3
+  fresh_dir "$work"
+  cd "$work" || exit 1
+  # The "interpreter" is sh and the "plot script" says it started, then sleeps as itself.
+  printf 'echo $$ >started\nexec sleep 60\n' >slow_plot.sh
+  DRIVESWEEP_PYTHON=/bin/sh DRIVESWEEP_PLOT_SCRIPT="$work/slow_plot.sh" \
+    "$drivesweep" run "$study" --jobs 2 --out out --quiet >stdout.txt 2>stderr.txt &
+  local pid=$!
+  local waited=0
+  while [[ ! -s started ]] && ((waited < 400)) && kill -0 "$pid" 2>/dev/null; do
+    sleep 0.05
+    waited=$((waited + 1))
+  done
+  [[ -s started ]] || fail "the plot script did not start within 20 s: $(cat stderr.txt)"
+  local script_pid
+  script_pid=$(cat started)
+  local sent
+  sent=$(now_ms)
+  kill -s INT "$pid"
+  local polls=0
+  while kill -0 "$pid" 2>/dev/null && ((polls < 1000)); do
+    sleep 0.01
+    polls=$((polls + 1))
+  done
+  local took=$(($(now_ms) - sent))
+  if kill -0 "$pid" 2>/dev/null; then
+    kill -s KILL "$pid"
+    fail "still running 10 s after SIGINT; killed"
+  fi
+  wait "$pid"
+  local code=$?
+  echo "SIGINT while plotting: exit code $code, $took ms after the signal"
+  [[ $code -eq 130 ]] || fail "exit code $code after SIGINT, expected 130"
+  ((took <= 1000)) || fail "took $took ms after SIGINT to exit, more than 1 s"
+  grep -q "^interrupted: while drawing the plots" stderr.txt ||
+    fail "stderr does not say \"interrupted: while drawing the plots\": $(cat stderr.txt)"
+  grep -q "^warning" stderr.txt && fail "stderr warns besides: $(cat stderr.txt)"
+  if kill -0 "$script_pid" 2>/dev/null; then
+    kill -s KILL "$script_pid"
+    fail "the plot script (pid $script_pid) was still running"
+  fi
+  for f in results.json results.csv report.md pareto.csv plot-data.json; do
+    [[ -f out/$f ]] || fail "out/$f was not written"
+  done
+  grep -q '"interrupted": false' out/results.json 2>/dev/null ||
+    fail "out/results.json lacks \"interrupted\": false (the sweep itself was complete)"
+  grep -q "not drawn\*\*: interrupted" out/report.md 2>/dev/null ||
+    fail "out/report.md does not say the plots were interrupted"
+  local extra
+  extra=$(cd out && ls -A | grep -v -x -e results.json -e results.csv -e report.md \
+    -e pareto.csv -e plot-data.json)
+  [[ -z $extra ]] || fail "out/ holds files an interrupted plotting leaves out: $extra"
+  finish
+}
+
 # make_unreadable FILE WORK: mode 000 for FILE (skips when that does not stop this user), and a
 # WORK folder the unprivileged run may write in, should it (wrongly) get as far as writing.
 make_unreadable() {
@@ -214,11 +275,12 @@ mode=${1:-}
 shift || true
 case $mode in
   signal) case_signal "$@" ;;
+  signal_while_plotting) case_signal_while_plotting "$@" ;;
   unreadable_study) case_unreadable_study "$@" ;;
   unreadable_template) case_unreadable_template "$@" ;;
   unwritable_out) case_unwritable_out "$@" ;;
   *)
-    echo "usage: $0 signal|unreadable_study|unreadable_template|unwritable_out ARG..." >&2
+    echo "usage: $0 signal|signal_while_plotting|unreadable_study|unreadable_template|unwritable_out ARG..." >&2
     exit 2
     ;;
 esac

@@ -2,8 +2,8 @@
 # (drivesweep_cli_case: see there). The bad-input corpus itself is in tests/data/bad/cases.cmake;
 # these are the cases a table row cannot express:
 #
-#   cli.hardening.signal.*        Ctrl-C / SIGTERM during `run` (a sweep, or an NLopt search):
-#                                 exit 130 within 1 s, the results so far marked
+#   cli.hardening.signal.*        Ctrl-C / SIGTERM during `run` (a sweep, an NLopt search, the
+#                                 plotting): exit 130 within 1 s, the results so far marked
 #                                 "interrupted": true, no temporary file (tests/hardening_cli.sh)
 #   cli.hardening.unreadable_*    a study / template of mode 000, read as an unprivileged user
 #   cli.hardening.out_*           --out that cannot be used: an error before any work
@@ -44,6 +44,12 @@ if(HARDENING_BASH)
                    $<TARGET_FILE:drivesweep> ${CMAKE_CURRENT_SOURCE_DIR}/data/search/long_search.json
                    ${HARDENING_WORK}/signal.search_sigint)
   set_tests_properties(cli.hardening.signal.search_sigint PROPERTIES LABELS cli TIMEOUT 90)
+  # And while the plots are drawn, after a complete sweep.
+  add_test(NAME cli.hardening.signal.while_plotting
+           COMMAND ${HARDENING_BASH} ${HARDENING_SCRIPT} signal_while_plotting
+                   $<TARGET_FILE:drivesweep> ${STUDIES}/shear-force-sweep.json
+                   ${HARDENING_WORK}/signal.while_plotting)
+  set_tests_properties(cli.hardening.signal.while_plotting PROPERTIES LABELS cli TIMEOUT 90)
 
   # --- unreadable input, unwritable output (as an unprivileged user when root) --------------
   add_test(NAME cli.hardening.unreadable_study

@@ -80,7 +80,7 @@ int run_run(const RunOptions& o) {
   OutputSet files(dir);  // replaced together, once every one is written
   files.write("results.csv", results_csv(study, result));
   files.write("results.json", results_json(study, result));
-  const PlotOutcome plots = write_review_files(study, result, files);  // pareto.csv, PNGs
+  const PlotOutcome plots = write_review_files(study, result, files, options.stop);
   files.write("report.md", report_markdown(study, result, plots));
   files.commit();
 
@@ -95,6 +95,11 @@ int run_run(const RunOptions& o) {
   if (result.interrupted) {
     std::cerr << "interrupted: " << result.counts.evaluated() << " of " << result.counts.total
               << " designs evaluated; the results cover those\n";
+    return kExitInterrupted;
+  }
+  if (plots.interrupted) {
+    std::cerr << "interrupted: while drawing the plots; the tables are complete, no plot was "
+                 "drawn\n";
     return kExitInterrupted;
   }
   if (result.counts.feasible == 0) {

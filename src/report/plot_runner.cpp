@@ -1,11 +1,13 @@
 #include "drivesweep/report/plot_runner.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 
@@ -18,15 +20,23 @@ namespace {
 constexpr int kScriptNoMatplotlib = 3;
 constexpr int kNotFound = 127;
 constexpr std::size_t kMaxOutput = 1 << 16;
+// How often a running script is checked for a stop (Ctrl-C), in milliseconds.
+constexpr int kStopPollMs = 50;
 
 struct ProcessResult {
-  int exit_code = 0;   // 128 + signal when killed; kNotFound when it could not start
-  std::string output;  // stdout and stderr, the last kMaxOutput bytes
+  int exit_code = 0;         // 128 + signal when killed; kNotFound when it could not start
+  std::string output;        // stdout and stderr, the last kMaxOutput bytes
+  bool interrupted = false;  // stopped by `stop`
 };
 
-// Runs argv[0] (searched on PATH when it has no slash) with stdin from /dev/null and its
-// stdout and stderr captured.
-ProcessResult run_process(const std::vector<std::string>& args) {
+bool stopped(const std::atomic<bool>* stop) {
+  return stop != nullptr && stop->load(std::memory_order_relaxed);
+}
+
+// Runs argv[0] (searched on PATH when it has no slash) in a process group of its own, with
+// stdin from /dev/null and its stdout and stderr captured. When `stop` is set the group is
+// sent SIGTERM (within kStopPollMs); a terminal's Ctrl-C reaches only drivesweep, which sets it.
+ProcessResult run_process(const std::vector<std::string>& args, const std::atomic<bool>* stop) {
   ProcessResult r;
   int fds[2];
   if (::pipe(fds) != 0) return {kNotFound, std::strerror(errno)};
@@ -40,8 +50,13 @@ ProcessResult run_process(const std::vector<std::string>& args) {
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);
   pid_t pid = 0;
-  const int err = ::posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  const int err = ::posix_spawnp(&pid, argv[0], &actions, &attributes, argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   ::close(fds[1]);
   if (err != 0) {
@@ -50,6 +65,14 @@ ProcessResult run_process(const std::vector<std::string>& args) {
   }
   char buf[4096];
   for (;;) {
+    if (stopped(stop)) {
+      ::kill(-pid, SIGTERM);
+      r.interrupted = true;
+      break;
+    }
+    pollfd ready{fds[0], POLLIN, 0};
+    const int polled = ::poll(&ready, 1, kStopPollMs);
+    if (polled == 0 || (polled < 0 && errno == EINTR)) continue;
     const ssize_t n = ::read(fds[0], buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
@@ -107,7 +130,7 @@ std::vector<std::string> python_candidates() {
 }
 
 PlotRun run_plot_script(const std::filesystem::path& data_file,
-                        const std::filesystem::path& out_dir) {
+                        const std::filesystem::path& out_dir, const std::atomic<bool>* stop) {
   PlotRun run;
   std::filesystem::path script;
   std::vector<std::string> looked;
@@ -128,7 +151,12 @@ PlotRun run_plot_script(const std::filesystem::path& data_file,
   std::vector<std::string> missing_python, missing_matplotlib;
   for (const std::string& python : python_candidates()) {
     const ProcessResult r =
-        run_process({python, script.string(), data_file.string(), out_dir.string()});
+        run_process({python, script.string(), data_file.string(), out_dir.string()}, stop);
+    if (r.interrupted) {
+      run.interrupted = true;
+      run.problem = "interrupted (Ctrl-C or SIGTERM) while drawing them";
+      return run;
+    }
     if (r.exit_code == kNotFound) {
       missing_python.push_back(python);
       continue;

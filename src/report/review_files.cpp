@@ -11,7 +11,8 @@
 namespace drivesweep {
 namespace {
 
-PlotOutcome draw_plots(const Study& study, const SweepResult& result, OutputSet& files) {
+PlotOutcome draw_plots(const Study& study, const SweepResult& result, OutputSet& files,
+                       const std::atomic<bool>* stop) {
   PlotOutcome outcome;
   outcome.requested = true;
   for (const char* f : {kSpeedPlotFile, kDistancePlotFile, kParetoPlotFile, kHeatMapPlotFile}) {
@@ -27,10 +28,11 @@ PlotOutcome draw_plots(const Study& study, const SweepResult& result, OutputSet&
   outcome.data_file = kPlotDataFile;
   files.write(kPlotDataFile, plan.data.dump() + "\n");
   const std::filesystem::path& staging = files.staging_folder();
-  const PlotRun run = run_plot_script(staging / kPlotDataFile, staging);
+  const PlotRun run = run_plot_script(staging / kPlotDataFile, staging, stop);
   outcome.script = run.script;
   if (!run.ok) {
     outcome.problem = run.problem;
+    outcome.interrupted = run.interrupted;
     return outcome;
   }
   for (const PlotImage& image : plan.images) {
@@ -59,10 +61,11 @@ std::string pareto_csv(const Study& study, const SweepResult& result) {
   return results_csv(study, rows);
 }
 
-PlotOutcome write_review_files(const Study& study, const SweepResult& result, OutputSet& files) {
+PlotOutcome write_review_files(const Study& study, const SweepResult& result, OutputSet& files,
+                               const std::atomic<bool>* stop) {
   if (!study.report.pareto.empty()) files.write(kParetoCsvFile, pareto_csv(study, result));
   if (!study.report.plots) return PlotOutcome{};
-  return draw_plots(study, result, files);
+  return draw_plots(study, result, files, stop);
 }
 
 std::string describe_review_files(const Study& study, const PlotOutcome& plots) {
@@ -77,7 +80,7 @@ std::string describe_review_files(const Study& study, const PlotOutcome& plots) 
 }
 
 std::string plot_warning(const PlotOutcome& plots) {
-  if (plots.problem.empty()) return {};
+  if (plots.problem.empty() || plots.interrupted) return {};  // the run says it was interrupted
   return "warning: plots not drawn: " + plots.problem +
          ". The tables were written (results.csv, results.json, report.md); the run does not "
          "fail for this.\n";

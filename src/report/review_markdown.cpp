@@ -190,11 +190,13 @@ void write_plots(std::ostringstream& out, const PlotOutcome& plots, bool asked_f
   }
   if (!plots.problem.empty()) {
     out << "**Plots were asked for but not drawn**: " << plots.problem
-        << ". The tables above are complete and the run did not fail for this.";
+        << (plots.interrupted ? ". The tables above are complete."
+                              : ". The tables above are complete and the run did not fail for "
+                                "this.");
     if (!plots.data_file.empty() && !plots.script.empty()) {
-      out << " The plot data is in " << plots.data_file << "; once the tool is installed, `"
-          << "python3 " << plots.script << " " << plots.data_file
-          << " .` run in this folder draws the plots.";
+      out << " The plot data is in " << plots.data_file << "; "
+          << (plots.interrupted ? "" : "once the tool is installed, ") << "`python3 "
+          << plots.script << " " << plots.data_file << " .` run in this folder draws the plots.";
     }
     out << "\n\n";
   }

@@ -10,6 +10,7 @@
 // python3-matplotlib installs) and then python3 on PATH, the first that has matplotlib.
 // The script's exit code 3 means "matplotlib is missing" (scripts/plot.py).
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,14 +22,17 @@ inline constexpr const char* kPlotToolInstall = "apt-get install python3-matplot
 
 struct PlotRun {
   bool ok = false;
-  std::string problem;      // !ok: one line, saying how to install the tool where it is missing
-  std::string interpreter;  // the interpreter that ran the script
-  std::string script;       // the script found, if any
+  bool interrupted = false;  // `stop` was set while the script ran; it was terminated
+  std::string problem;       // !ok: one line, saying how to install the tool where it is missing
+  std::string interpreter;   // the interpreter that ran the script
+  std::string script;        // the script found, if any
 };
 
-// Draws the PNGs `data_file` asks for into `out_dir`. Never throws for a missing tool.
+// Draws the PNGs `data_file` asks for into `out_dir`. Never throws for a missing tool. When
+// `stop` (optional) is set while the script runs, the script is terminated at once.
 [[nodiscard]] PlotRun run_plot_script(const std::filesystem::path& data_file,
-                                      const std::filesystem::path& out_dir);
+                                      const std::filesystem::path& out_dir,
+                                      const std::atomic<bool>* stop = nullptr);
 
 // The candidate scripts and interpreters, in the order they are tried (see above).
 [[nodiscard]] std::vector<std::filesystem::path> plot_script_candidates();

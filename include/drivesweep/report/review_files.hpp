@@ -4,6 +4,7 @@
 // are asked for, plot-data.json and the PNGs scripts/plot.py draws from it. A missing plotting
 // tool does not fail the run: the outcome says what happened, for report.md and the console.
 
+#include <atomic>
 #include <string>
 
 #include "drivesweep/report/output_set.hpp"
@@ -22,12 +23,15 @@ inline constexpr const char* kParetoCsvFile = "pareto.csv";
 // Stages the files in `files`, the plots drawn into its staging folder; the PNGs a run may draw
 // and this one does not are removed on commit, so that an older run's never sits beside the
 // new report. Throws OutputError when a file cannot be written; never for the plotting tool.
+// `stop` (optional), set while the plots are drawn, stops the drawing: no PNG is kept.
 [[nodiscard]] PlotOutcome write_review_files(const Study& study, const SweepResult& result,
-                                             OutputSet& files);
+                                             OutputSet& files,
+                                             const std::atomic<bool>* stop = nullptr);
 
 // The console lines for the files written ("" when the study asks for none).
 [[nodiscard]] std::string describe_review_files(const Study& study, const PlotOutcome& plots);
-// One "warning: ..." line when plots were asked for and the tool failed or is missing, else "".
+// One "warning: ..." line when plots were asked for and the tool failed or is missing, else ""
+// (also when the drawing was interrupted: the run reports that itself).
 [[nodiscard]] std::string plot_warning(const PlotOutcome& plots);
 
 }  // namespace drivesweep
