@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -167,6 +168,27 @@ TEST_F(OutputSetTest, AFolderInTheWayFailsTheCommitBeforeAnythingMoves) {
   }
   EXPECT_EQ(error, (dir_ / "report.md").string() + ": is a folder; cannot replace it with a file");
   EXPECT_EQ(listing(dir_), earlier_);
+}
+
+TEST_F(OutputSetTest, AStagingFolderOfAProcessThatIsGoneIsRemoved) {
+  // A child that has exited and been reaped: its pid names no process.
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  const std::string gone = ".drivesweep-staging-" + std::to_string(child) + "-AbCdEf";
+  const std::string alive = ".drivesweep-staging-" + std::to_string(::getpid()) + "-GhIjKl";
+  const std::string other = ".drivesweep-staging-notapid";
+  for (const std::string& folder : {gone, alive, other}) {
+    fs::create_directory(dir_ / folder);
+    write_plain(dir_ / folder / "results.json", "half\n");
+  }
+  { const OutputSet files(dir_); }
+  std::map<std::string, std::string> expected = earlier_;
+  expected[alive] = "/";  // a run still writing into this folder
+  expected[other] = "/";  // not a name a run gives its folder
+  EXPECT_EQ(listing(dir_), expected);
 }
 
 TEST_F(OutputSetTest, AnOutputFolderThatTakesNoFolderIsReported) {

@@ -1,10 +1,12 @@
 #include "drivesweep/report/output_set.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <system_error>
@@ -14,6 +16,25 @@
 
 namespace drivesweep {
 namespace {
+
+// A staging folder is named after the process that made it: .drivesweep-staging-PID-XXXXXX.
+constexpr std::string_view kStagingPrefix = ".drivesweep-staging-";
+
+// The staging folders in `dir` whose process is gone (killed before it could remove its own):
+// removed. A live process's (a run writing into the same folder) is left alone.
+void remove_abandoned_staging(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with(kStagingPrefix)) continue;
+    const char* first = name.data() + kStagingPrefix.size();
+    const char* last = name.data() + name.size();
+    pid_t pid = 0;
+    const auto [end, error] = std::from_chars(first, last, pid);
+    if (error != std::errc() || end == last || *end != '-' || pid <= 0) continue;
+    if (::kill(pid, 0) != 0 && errno == ESRCH) std::filesystem::remove_all(entry.path(), ec);
+  }
+}
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
   throw OutputError(path.string() + ": " + what);
@@ -39,7 +60,9 @@ int write_new_file(const std::filesystem::path& path, std::string_view content) 
 }  // namespace
 
 OutputSet::OutputSet(std::filesystem::path dir) : dir_(std::move(dir)) {
-  std::string pattern = (dir_ / ".drivesweep-staging-XXXXXX").string();
+  remove_abandoned_staging(dir_);
+  std::string pattern =
+      (dir_ / (std::string(kStagingPrefix) + std::to_string(::getpid()) + "-XXXXXX")).string();
   if (::mkdtemp(pattern.data()) == nullptr) {
     const int err = errno;
     fail(dir_, "cannot create a folder here: " + system_reason(err));

@@ -2,7 +2,8 @@
 // The files of one run, replaced together: each is written whole into a hidden staging folder
 // inside the output folder, and commit() moves them over the previous run's files only once
 // every one of them was written. A run that fails while writing (a full disk, a file-size limit)
-// leaves the previous run's files as they were, never a mix of the two runs.
+// leaves the previous run's files as they were, never a mix of the two runs. A staging folder
+// left by a run that was killed (SIGKILL, a power cut) is removed by the next run in the folder.
 
 #include <filesystem>
 #include <string>
@@ -14,7 +15,8 @@ namespace drivesweep {
 class OutputSet {
  public:
   // `dir` is the output folder (prepare_output_folder); the staging folder is made inside it,
-  // so that every move is a rename within one file system. Throws OutputError.
+  // so that every move is a rename within one file system, and named after this process:
+  // staging folders of processes that are gone are removed first. Throws OutputError.
   explicit OutputSet(std::filesystem::path dir);
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;
