@@ -85,6 +85,31 @@ expect_bad_input() {  # WHAT FRAGMENT: exit 2, nothing on stdout, the fragment o
   [[ $ERR =~ ^error:\  ]] || fail "$what: stderr does not start with \"error: \": $ERR"
 }
 
+# signal_expecting_130 PID SIGNAL LABEL: sends SIGNAL to the drivesweep started as PID (a child
+# of this shell) and waits 10 s at most for it (the rule is 1 s; past 10 s it is killed and the
+# case fails); it must exit 130 within 1 s of the signal.
+signal_expecting_130() {
+  local pid=$1 signal=$2 label=$3
+  local sent
+  sent=$(now_ms)
+  kill -s "$signal" "$pid"
+  local polls=0
+  while kill -0 "$pid" 2>/dev/null && ((polls < 1000)); do
+    sleep 0.01
+    polls=$((polls + 1))
+  done
+  local took=$(($(now_ms) - sent))
+  if kill -0 "$pid" 2>/dev/null; then
+    kill -s KILL "$pid"
+    fail "still running 10 s after SIG$signal; killed"
+  fi
+  wait "$pid"
+  local code=$?
+  echo "$label: exit code $code, $took ms after the signal"
+  [[ $code -eq 130 ]] || fail "exit code $code after SIG$signal, expected 130"
+  ((took <= 1000)) || fail "took $took ms after SIG$signal to exit, more than 1 s"
+}
+
 case_signal() {
   local signal=$1 drivesweep=$2 study=$3 work=$4
   fresh_dir "$work"
@@ -101,25 +126,7 @@ case_signal() {
   [[ -d out ]] || fail "out/ was not created within 10 s"
   sleep 1  # well into the sweep, which takes hours without pruning
   kill -0 "$pid" 2>/dev/null || fail "drivesweep ended before the signal: $(cat stderr.txt)"
-  local sent
-  sent=$(now_ms)
-  kill -s "$signal" "$pid"
-  # Give it 10 s at most (the rule is 1 s); then it is killed and the case fails.
-  local polls=0
-  while kill -0 "$pid" 2>/dev/null && ((polls < 1000)); do
-    sleep 0.01
-    polls=$((polls + 1))
-  done
-  local took=$(($(now_ms) - sent))
-  if kill -0 "$pid" 2>/dev/null; then
-    kill -s KILL "$pid"
-    fail "still running 10 s after SIG$signal; killed"
-  fi
-  wait "$pid"
-  local code=$?
-  echo "SIG$signal: exit code $code, $took ms after the signal"
-  [[ $code -eq 130 ]] || fail "exit code $code after SIG$signal, expected 130"
-  ((took <= 1000)) || fail "took $took ms after SIG$signal to exit, more than 1 s"
+  signal_expecting_130 "$pid" "$signal" "SIG$signal"
   grep -q "^interrupted: " stderr.txt || fail "stderr does not say \"interrupted: \": $(cat stderr.txt)"
 
   for f in results.json results.csv report.md; do
@@ -164,24 +171,7 @@ case_signal_while_plotting() {
   [[ -s started ]] || fail "the plot script did not start within 20 s: $(cat stderr.txt)"
   local script_pid
   script_pid=$(cat started)
-  local sent
-  sent=$(now_ms)
-  kill -s INT "$pid"
-  local polls=0
-  while kill -0 "$pid" 2>/dev/null && ((polls < 1000)); do
-    sleep 0.01
-    polls=$((polls + 1))
-  done
-  local took=$(($(now_ms) - sent))
-  if kill -0 "$pid" 2>/dev/null; then
-    kill -s KILL "$pid"
-    fail "still running 10 s after SIGINT; killed"
-  fi
-  wait "$pid"
-  local code=$?
-  echo "SIGINT while plotting: exit code $code, $took ms after the signal"
-  [[ $code -eq 130 ]] || fail "exit code $code after SIGINT, expected 130"
-  ((took <= 1000)) || fail "took $took ms after SIGINT to exit, more than 1 s"
+  signal_expecting_130 "$pid" INT "SIGINT while plotting"
   grep -q "^interrupted: while drawing the plots" stderr.txt ||
     fail "stderr does not say \"interrupted: while drawing the plots\": $(cat stderr.txt)"
   grep -q "^warning" stderr.txt && fail "stderr warns besides: $(cat stderr.txt)"

@@ -29,10 +29,10 @@ struct PlotRun {
 };
 
 // Draws the PNGs `data_file` asks for into `out_dir`. Never throws for a missing tool. When
-// `stop` (optional) is set while the script runs, the script is terminated at once.
+// `stop` (may be null) is set while the script runs, the script is terminated at once.
 [[nodiscard]] PlotRun run_plot_script(const std::filesystem::path& data_file,
                                       const std::filesystem::path& out_dir,
-                                      const std::atomic<bool>* stop = nullptr);
+                                      const std::atomic<bool>* stop);
 
 // The candidate scripts and interpreters, in the order they are tried (see above).
 [[nodiscard]] std::vector<std::filesystem::path> plot_script_candidates();

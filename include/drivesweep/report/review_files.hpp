@@ -23,10 +23,9 @@ inline constexpr const char* kParetoCsvFile = "pareto.csv";
 // Stages the files in `files`, the plots drawn into its staging folder; the PNGs a run may draw
 // and this one does not are removed on commit, so that an older run's never sits beside the
 // new report. Throws OutputError when a file cannot be written; never for the plotting tool.
-// `stop` (optional), set while the plots are drawn, stops the drawing: no PNG is kept.
+// `stop` (may be null), set while the plots are drawn, stops the drawing: no PNG is kept.
 [[nodiscard]] PlotOutcome write_review_files(const Study& study, const SweepResult& result,
-                                             OutputSet& files,
-                                             const std::atomic<bool>* stop = nullptr);
+                                             OutputSet& files, const std::atomic<bool>* stop);
 
 // The console lines for the files written ("" when the study asks for none).
 [[nodiscard]] std::string describe_review_files(const Study& study, const PlotOutcome& plots);
