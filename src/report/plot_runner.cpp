@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "drivesweep/sweep/stop_request.hpp"
+
 extern char** environ;
 
 namespace drivesweep {
@@ -28,10 +30,6 @@ struct ProcessResult {
   std::string output;        // stdout and stderr, the last kMaxOutput bytes
   bool interrupted = false;  // stopped by `stop`
 };
-
-bool stopped(const std::atomic<bool>* stop) {
-  return stop != nullptr && stop->load(std::memory_order_relaxed);
-}
 
 // Runs argv[0] (searched on PATH when it has no slash) in a process group of its own, with
 // stdin from /dev/null and its stdout and stderr captured. When `stop` is set the group is
@@ -65,7 +63,7 @@ ProcessResult run_process(const std::vector<std::string>& args, const std::atomi
   }
   char buf[4096];
   for (;;) {
-    if (stopped(stop)) {
+    if (stop_requested(stop)) {
       ::kill(-pid, SIGTERM);
       r.interrupted = true;
       break;

@@ -9,6 +9,7 @@
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/stop_request.hpp"
 #include "search/top_designs.hpp"
 
 namespace drivesweep {
@@ -77,7 +78,7 @@ class Enumerator {
   static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
   bool stopped() {
-    if (options_.stop != nullptr && options_.stop->load(std::memory_order_relaxed)) {
+    if (stop_requested(options_.stop)) {
       result_.interrupted = true;
     }
     return result_.interrupted;

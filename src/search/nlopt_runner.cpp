@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "drivesweep/search/nlopt_algorithms.hpp"
+#include "drivesweep/sweep/stop_request.hpp"
 
 namespace drivesweep {
 namespace {
@@ -45,7 +46,7 @@ double call_back(unsigned n, const double* x, double* gradient, void* data) noex
   if (gradient != nullptr) std::fill(gradient, gradient + n, 0.0);  // derivative-free only
   if (s.error || s.interrupted) return kNloptPenalty;
   if (cb.is_objective) {
-    if (s.stop != nullptr && s.stop->load(std::memory_order_relaxed)) {
+    if (stop_requested(s.stop)) {
       s.interrupted = true;
       s.force_stop();
       return kNloptPenalty;

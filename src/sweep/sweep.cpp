@@ -11,6 +11,7 @@
 #include "drivesweep/model/metrics_batch.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/grid_cursor.hpp"
+#include "drivesweep/sweep/stop_request.hpp"
 #include "drivesweep/sweep/top_k.hpp"
 #include "sweep/pruned_plan.hpp"
 #include "sweep/worker_state.hpp"
@@ -29,16 +30,12 @@ struct SharedProgress {
   std::atomic<std::uint64_t> items{0};  // work items finished
 };
 
-bool stopped(const std::atomic<bool>* stop) {
-  return stop != nullptr && stop->load(std::memory_order_relaxed);
-}
-
 // Claims chunks of [0, item_count) until none is left or the run is stopped; calls
 // work(begin, end) for each, which returns the raw designs it accounted for.
 template <class Work>
 void claim_chunks(std::uint64_t item_count, std::uint64_t chunk, SharedProgress& progress,
                   const std::atomic<bool>* stop, Work&& work) {
-  while (!stopped(stop)) {
+  while (!stop_requested(stop)) {
     const std::uint64_t begin = progress.next.fetch_add(chunk, std::memory_order_relaxed);
     if (begin >= item_count) break;
     const std::uint64_t end = std::min(item_count, begin + chunk);
