@@ -19,7 +19,7 @@ target_compile_definitions(drivesweep_tests PRIVATE
 gtest_discover_tests(drivesweep_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests: run the real executable and check exit code and output.
-include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/search_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/prune_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report_cli_tests.cmake)

@@ -15,10 +15,6 @@
 #                                 computed is null / empty / "-", and report.md says why
 #                                 (tests/hardening_scan_outputs.cmake)
 
-if(NOT COMMAND drivesweep_cli_case)
-  return()  # tests/cli_tests.cmake is not there
-endif()
-
 set(HARDENING_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/hardening_cli.sh)
 set(HARDENING_KEPT ${CMAKE_CURRENT_SOURCE_DIR}/hardening_kept_results.cmake)
 set(HARDENING_SCAN ${CMAKE_CURRENT_SOURCE_DIR}/hardening_scan_outputs.cmake)

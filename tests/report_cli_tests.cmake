@@ -8,10 +8,6 @@
 # (no python3), and tests/data/report/python_without_matplotlib (a python3 whose
 # `import matplotlib` fails).
 
-if(NOT COMMAND drivesweep_cli_case OR NOT COMMAND drivesweep_cli_take)
-  return()
-endif()
-
 set(REPORT_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data/report)
 set(REPORT_PNGS speed_time.png distance_time.png pareto_front.png objective_heatmap.png)
 set(REPORT_TABLES results.csv results.json report.md pareto.csv)

@@ -4,10 +4,6 @@
 #   drivesweep_bad_search(NAME FILE TEXT ...)  -> "cli.search.bad.NAME.validate" and
 #     "cli.search.bad.NAME.run": exit 2, one "error: " line per problem, nothing written.
 
-if(NOT COMMAND drivesweep_cli_case)
-  return()  # tests/cli_tests.cmake is not there
-endif()
-
 set(SEARCH_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data/search)
 
 function(drivesweep_bad_search NAME FILE)
