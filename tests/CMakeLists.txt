@@ -23,7 +23,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/search_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/prune_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report_cli_tests.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/hardening_cli_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/run_outputs_cli_tests.cmake)
 
 # The AVX2 and AVX-512 builds of the batch kernel share no code with the rest of the program.
 if(DRIVESWEEP_X86)
