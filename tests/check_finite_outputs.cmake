@@ -1,8 +1,8 @@
 # No NaN, infinity or negative zero in a run's text output files; `cmake -P` script, one ctest
-# case (tests/hardening_cli_tests.cmake), run after the case that wrote the files.
+# case (tests/run_outputs_cli_tests.cmake), run after the case that wrote the files.
 #
 #   cmake -DDIR=folder -DFILES="results.csv;results.json" [-DJSON="results.json"]
-#         -P hardening_scan_outputs.cmake
+#         -P check_finite_outputs.cmake
 #
 # Each of FILES must exist and hold no token nan, inf or infinity (any case, with or without a
 # sign; "infeasible" and "information" are words, not tokens) and no number -0 / -0.0 (a "-0"
@@ -12,7 +12,7 @@
 cmake_minimum_required(VERSION 3.25)
 foreach(required DIR FILES)
   if(NOT DEFINED ${required})
-    message(FATAL_ERROR "hardening_scan_outputs.cmake: ${required} is not set")
+    message(FATAL_ERROR "check_finite_outputs.cmake: ${required} is not set")
   endif()
 endforeach()
 

@@ -1,9 +1,9 @@
 # A failed run leaves the results of an earlier run in its folder byte for byte as they were;
-# `cmake -P` script, one ctest case per failing command (tests/hardening_cli_tests.cmake).
+# `cmake -P` script, one ctest case per failing command (tests/run_outputs_cli_tests.cmake).
 #
 #   cmake -DDRIVESWEEP=exe -DWORK_DIR=dir -DGOOD_STUDY=study.json -DEXPECTED_EXIT=2
 #         -DFAILING_ARGS="run;bad.json;--out;out;--quiet" [-DFRAGMENT=text]
-#         [-DFILE_SIZE_LIMIT_KB=n -DBASH=bash] -P hardening_kept_results.cmake
+#         [-DFILE_SIZE_LIMIT_KB=n -DBASH=bash] -P check_kept_results.cmake
 #
 # In a fresh WORK_DIR: `run GOOD_STUDY --out out --quiet` (must exit 0), the SHA256 of every
 # file in out/, then drivesweep FAILING_ARGS (in WORK_DIR): it must exit EXPECTED_EXIT, print
@@ -14,7 +14,7 @@
 cmake_minimum_required(VERSION 3.25)
 foreach(required DRIVESWEEP WORK_DIR GOOD_STUDY EXPECTED_EXIT FAILING_ARGS)
   if(NOT DEFINED ${required})
-    message(FATAL_ERROR "hardening_kept_results.cmake: ${required} is not set")
+    message(FATAL_ERROR "check_kept_results.cmake: ${required} is not set")
   endif()
 endforeach()
 

@@ -1,155 +1,154 @@
-# Command-line tests of the hardening issue (issue 7), with the helpers of tests/cli_tests.cmake
-# (drivesweep_cli_case: see there). The bad-input corpus itself is in tests/data/bad/cases.cmake;
-# these are the cases a table row cannot express:
+# Command-line tests of what `drivesweep run` leaves behind, with the helpers of
+# tests/cli_tests.cmake (drivesweep_cli_case: see there). The bad-input corpus itself is in
+# tests/data/bad/cases.cmake; these are the cases a table row cannot express:
 #
-#   cli.hardening.signal.*        Ctrl-C / SIGTERM during `run` (a sweep, an NLopt search, the
-#                                 plotting): exit 130 within 1 s, the results so far marked
-#                                 "interrupted": true, no temporary file (tests/hardening_cli.sh)
-#   cli.hardening.unreadable_*    a study / template of mode 000, read as an unprivileged user
-#   cli.hardening.out_*           --out that cannot be used: an error before any work
-#   cli.hardening.kept_results.*  a failed run leaves the earlier results byte for byte, a run
-#                                 whose writing fails half-way included
-#                                 (tests/hardening_kept_results.cmake)
-#   cli.hardening.determinism.*   every shipped study: the same bytes for --jobs 1, 2 and 8
-#   cli.hardening.numbers.*       no NaN, infinity or -0 in any output file; what cannot be
-#                                 computed is null / empty / "-", and report.md says why
-#                                 (tests/hardening_scan_outputs.cmake)
+#   cli.signal.*            Ctrl-C / SIGTERM during `run` (a sweep, an NLopt search, the
+#                           plotting): exit 130 within 1 s, the results so far marked
+#                           "interrupted": true, no temporary file (signal_and_permission_cases.sh)
+#   cli.unreadable_*        a study / template of mode 000, read as an unprivileged user
+#   cli.out_*               --out that cannot be used: an error before any work
+#   cli.kept_results.*      a failed run leaves the earlier results byte for byte, a run whose
+#                           writing fails half-way included (check_kept_results.cmake)
+#   cli.determinism.*       every shipped study: the same bytes for --jobs 1, 2 and 8
+#   cli.numbers.*           no NaN, infinity or -0 in any output file; what cannot be computed
+#                           is null / empty / "-", and report.md says why
+#                           (check_finite_outputs.cmake)
 
-set(HARDENING_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/hardening_cli.sh)
-set(HARDENING_KEPT ${CMAKE_CURRENT_SOURCE_DIR}/hardening_kept_results.cmake)
-set(HARDENING_SCAN ${CMAKE_CURRENT_SOURCE_DIR}/hardening_scan_outputs.cmake)
-set(HARDENING_WORK ${CMAKE_CURRENT_BINARY_DIR}/hardening_work)
+set(SIGNAL_AND_PERMISSION_CASES ${CMAKE_CURRENT_SOURCE_DIR}/signal_and_permission_cases.sh)
+set(KEPT_RESULTS_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check_kept_results.cmake)
+set(FINITE_OUTPUTS_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check_finite_outputs.cmake)
+set(RUN_OUTPUTS_WORK ${CMAKE_CURRENT_BINARY_DIR}/run_outputs_work)
 # A study that sweeps for hours without pruning (1.4e11 raw designs): an error that comes after
 # the sweep started would time the case out instead of passing.
-set(HARDENING_LONG_STUDY ${STUDIES}/shear-force-wide.json)
-find_program(HARDENING_BASH bash)
+set(LONG_SWEEP_STUDY ${STUDIES}/shear-force-wide.json)
+find_program(DRIVESWEEP_BASH bash)
 
 # --- interruption ---------------------------------------------------------------------------
-if(HARDENING_BASH)
+if(DRIVESWEEP_BASH)
   foreach(signal INT TERM)
     string(TOLOWER "sig${signal}" name)
-    add_test(NAME cli.hardening.signal.${name}
-             COMMAND ${HARDENING_BASH} ${HARDENING_SCRIPT} signal ${signal}
-                     $<TARGET_FILE:drivesweep> ${HARDENING_LONG_STUDY}
-                     ${HARDENING_WORK}/signal.${name})
-    set_tests_properties(cli.hardening.signal.${name} PROPERTIES LABELS cli TIMEOUT 90)
+    add_test(NAME cli.signal.${name}
+             COMMAND ${DRIVESWEEP_BASH} ${SIGNAL_AND_PERMISSION_CASES} signal ${signal}
+                     $<TARGET_FILE:drivesweep> ${LONG_SWEEP_STUDY}
+                     ${RUN_OUTPUTS_WORK}/signal.${name})
+    set_tests_properties(cli.signal.${name} PROPERTIES LABELS cli TIMEOUT 90)
   endforeach()
   # The same during an NLopt search (minutes long: the Euler loop at a 0.1 ms step).
-  add_test(NAME cli.hardening.signal.search_sigint
-           COMMAND ${HARDENING_BASH} ${HARDENING_SCRIPT} signal INT
+  add_test(NAME cli.signal.search_sigint
+           COMMAND ${DRIVESWEEP_BASH} ${SIGNAL_AND_PERMISSION_CASES} signal INT
                    $<TARGET_FILE:drivesweep> ${CMAKE_CURRENT_SOURCE_DIR}/data/search/long_search.json
-                   ${HARDENING_WORK}/signal.search_sigint)
-  set_tests_properties(cli.hardening.signal.search_sigint PROPERTIES LABELS cli TIMEOUT 90)
+                   ${RUN_OUTPUTS_WORK}/signal.search_sigint)
+  set_tests_properties(cli.signal.search_sigint PROPERTIES LABELS cli TIMEOUT 90)
   # And while the plots are drawn, after a complete sweep.
-  add_test(NAME cli.hardening.signal.while_plotting
-           COMMAND ${HARDENING_BASH} ${HARDENING_SCRIPT} signal_while_plotting
+  add_test(NAME cli.signal.while_plotting
+           COMMAND ${DRIVESWEEP_BASH} ${SIGNAL_AND_PERMISSION_CASES} signal_while_plotting
                    $<TARGET_FILE:drivesweep> ${STUDIES}/shear-force-sweep.json
-                   ${HARDENING_WORK}/signal.while_plotting)
-  set_tests_properties(cli.hardening.signal.while_plotting PROPERTIES LABELS cli TIMEOUT 90)
+                   ${RUN_OUTPUTS_WORK}/signal.while_plotting)
+  set_tests_properties(cli.signal.while_plotting PROPERTIES LABELS cli TIMEOUT 90)
 
   # --- unreadable input, unwritable output (as an unprivileged user when root) --------------
-  add_test(NAME cli.hardening.unreadable_study
-           COMMAND ${HARDENING_BASH} ${HARDENING_SCRIPT} unreadable_study
-                   $<TARGET_FILE:drivesweep> ${HARDENING_WORK}/unreadable_study)
-  add_test(NAME cli.hardening.unreadable_template
-           COMMAND ${HARDENING_BASH} ${HARDENING_SCRIPT} unreadable_template
+  add_test(NAME cli.unreadable_study
+           COMMAND ${DRIVESWEEP_BASH} ${SIGNAL_AND_PERMISSION_CASES} unreadable_study
+                   $<TARGET_FILE:drivesweep> ${RUN_OUTPUTS_WORK}/unreadable_study)
+  add_test(NAME cli.unreadable_template
+           COMMAND ${DRIVESWEEP_BASH} ${SIGNAL_AND_PERMISSION_CASES} unreadable_template
                    $<TARGET_FILE:drivesweep> ${REFERENCE}/DrivetrainInputTemplate.txt
-                   ${HARDENING_WORK}/unreadable_template)
-  add_test(NAME cli.hardening.out_not_writable
-           COMMAND ${HARDENING_BASH} ${HARDENING_SCRIPT} unwritable_out
-                   $<TARGET_FILE:drivesweep> ${HARDENING_LONG_STUDY}
-                   ${HARDENING_WORK}/out_not_writable)
-  set_tests_properties(cli.hardening.unreadable_study cli.hardening.unreadable_template
-                       cli.hardening.out_not_writable
+                   ${RUN_OUTPUTS_WORK}/unreadable_template)
+  add_test(NAME cli.out_not_writable
+           COMMAND ${DRIVESWEEP_BASH} ${SIGNAL_AND_PERMISSION_CASES} unwritable_out
+                   $<TARGET_FILE:drivesweep> ${LONG_SWEEP_STUDY}
+                   ${RUN_OUTPUTS_WORK}/out_not_writable)
+  set_tests_properties(cli.unreadable_study cli.unreadable_template
+                       cli.out_not_writable
                        PROPERTIES LABELS cli TIMEOUT 60 SKIP_RETURN_CODE 77)
 endif()
 
 # --- output safety: --out errors come before any work ---------------------------------------
 # /proc takes no new folder, even from root.
-drivesweep_cli_case(hardening.out_cannot_be_created
-  ARGS run ${HARDENING_LONG_STUDY} --no-prune --out /proc/drivesweep-out --quiet
+drivesweep_cli_case(out_cannot_be_created
+  ARGS run ${LONG_SWEEP_STUDY} --no-prune --out /proc/drivesweep-out --quiet
   EXIT 2 ERROR_LINES 1
   TEXT "/proc/drivesweep-out: cannot create the output folder: ")
-drivesweep_cli_case(hardening.out_is_a_file_before_work
-  ARGS run ${HARDENING_LONG_STUDY} --no-prune --out taken --quiet
+drivesweep_cli_case(out_is_a_file_before_work
+  ARGS run ${LONG_SWEEP_STUDY} --no-prune --out taken --quiet
   EXIT 2 ERROR_LINES 1 TOUCH taken "a file, not a folder\n"
   TEXT "taken: exists and is not a folder; give --out a folder")
 # Without --out the folder is the study's name: the same check.
-drivesweep_cli_case(hardening.default_out_is_a_file
+drivesweep_cli_case(default_out_is_a_file
   ARGS run ${STUDIES}/shear-force.json --quiet
   EXIT 2 ERROR_LINES 1 TOUCH shear-force "a file, not a folder\n"
   TEXT "shear-force: exists and is not a folder; give --out a folder")
-set_tests_properties(cli.hardening.out_cannot_be_created cli.hardening.out_is_a_file_before_work
+set_tests_properties(cli.out_cannot_be_created cli.out_is_a_file_before_work
                      PROPERTIES TIMEOUT 30)
 # A missing parent is made, as the default folder is (product.md does not ask for an error).
-drivesweep_cli_case(hardening.out_parents_created
+drivesweep_cli_case(out_parents_created
   ARGS run ${STUDIES}/shear-force.json --out new/nested/out --quiet
   TEXT "Wrote new/nested/out/results.csv, results.json, report.md"
   PRESENT new/nested/out/results.csv new/nested/out/results.json new/nested/out/report.md)
 
 # A failed run leaves the earlier results in DIR byte for byte, and no temporary file.
-function(hardening_kept_case NAME EXPECTED_EXIT FRAGMENT)
-  add_test(NAME cli.hardening.kept_results.${NAME}
+function(kept_results_case NAME EXPECTED_EXIT FRAGMENT)
+  add_test(NAME cli.kept_results.${NAME}
            COMMAND ${CMAKE_COMMAND} -DDRIVESWEEP=$<TARGET_FILE:drivesweep>
-                   -DWORK_DIR=${HARDENING_WORK}/kept_results.${NAME}
+                   -DWORK_DIR=${RUN_OUTPUTS_WORK}/kept_results.${NAME}
                    -DGOOD_STUDY=${GOOD}/small_sweep.json -DEXPECTED_EXIT=${EXPECTED_EXIT}
-                   "-DFRAGMENT=${FRAGMENT}" "-DFAILING_ARGS=${ARGN}" -P ${HARDENING_KEPT})
-  set_tests_properties(cli.hardening.kept_results.${NAME} PROPERTIES LABELS cli TIMEOUT 120)
+                   "-DFRAGMENT=${FRAGMENT}" "-DFAILING_ARGS=${ARGN}" -P ${KEPT_RESULTS_CHECK})
+  set_tests_properties(cli.kept_results.${NAME} PROPERTIES LABELS cli TIMEOUT 120)
 endfunction()
-hardening_kept_case(bad_study 2 "speed_factor_above_one.json: /parameters/speed_factor = 1.2"
+kept_results_case(bad_study 2 "speed_factor_above_one.json: /parameters/speed_factor = 1.2"
                     run ${BAD}/speed_factor_above_one.json --out out --quiet)
-hardening_kept_case(bad_file 2 "binary.json:1:8: a NUL byte"
+kept_results_case(bad_file 2 "binary.json:1:8: a NUL byte"
                     run ${BAD}/binary.json --out out --quiet)
-hardening_kept_case(grid_too_large 2 "more than --max-designs (100)"
+kept_results_case(grid_too_large 2 "more than --max-designs (100)"
                     run ${GOOD}/small_sweep.json --max-designs 100 --out out --quiet)
-hardening_kept_case(bad_search 2 "not an NLopt algorithm"
+kept_results_case(bad_search 2 "not an NLopt algorithm"
                     run ${CMAKE_CURRENT_SOURCE_DIR}/data/search/unknown_algorithm.json --out out
                     --quiet)
-hardening_kept_case(usage_error 2 "--jobs"
+kept_results_case(usage_error 2 "--jobs"
                     run ${GOOD}/small_sweep.json --jobs 0 --out out --quiet)
 
 # A write that fails half-way through a run's files (results.csv, 6 KB, fits under the 8 KB
 # limit; results.json, 93 KB, does not): none of them replaces the earlier run's.
-if(HARDENING_BASH)
-  add_test(NAME cli.hardening.kept_results.write_fails_midway
+if(DRIVESWEEP_BASH)
+  add_test(NAME cli.kept_results.write_fails_midway
            COMMAND ${CMAKE_COMMAND} -DDRIVESWEEP=$<TARGET_FILE:drivesweep>
-                   -DWORK_DIR=${HARDENING_WORK}/kept_results.write_fails_midway
+                   -DWORK_DIR=${RUN_OUTPUTS_WORK}/kept_results.write_fails_midway
                    -DGOOD_STUDY=${GOOD}/small_sweep.json -DEXPECTED_EXIT=2
                    "-DFRAGMENT=out/results.json: cannot write: file too large"
-                   -DFILE_SIZE_LIMIT_KB=8 -DBASH=${HARDENING_BASH}
+                   -DFILE_SIZE_LIMIT_KB=8 -DBASH=${DRIVESWEEP_BASH}
                    "-DFAILING_ARGS=run;${STUDIES}/shear-force-sweep.json;--out;out;--quiet"
-                   -P ${HARDENING_KEPT})
-  set_tests_properties(cli.hardening.kept_results.write_fails_midway
+                   -P ${KEPT_RESULTS_CHECK})
+  set_tests_properties(cli.kept_results.write_fails_midway
                        PROPERTIES LABELS cli TIMEOUT 120)
 endif()
 
 # Nothing feasible (exit 1): the files are written whole, saying so.
-drivesweep_cli_case(hardening.infeasible_files_complete
+drivesweep_cli_case(infeasible_files_complete
   ARGS run ${BAD}/never_holds_limit.json --out out --quiet
   EXIT 1 TEXT "no feasible design: limits rejected the most (8 of 8)"
   FILE_MATCHES
     out/results.json "^{\n  \"study\": \"never_holds_limit\",.*\"interrupted\": false,.*\"feasible\": 0,.*\"limits\": 8,.*\"candidates\": \\[\\]\n}\n$"
     out/results.csv "^rank,[^\n]*,speed_at_end_mph\n$"
     out/report.md "\\| \\*\\*feasible\\*\\* \\| \\*\\*0\\*\\* \\|.*No design meets every constraint\\.\n$"
-  FIXTURE_SETUP hardening_infeasible)
-add_test(NAME cli.hardening.infeasible_files_parse
-         COMMAND ${CMAKE_COMMAND} -DDIR=${DRIVESWEEP_CLI_WORK}/hardening.infeasible_files_complete/out
+  FIXTURE_SETUP run_outputs_infeasible)
+add_test(NAME cli.infeasible_files_parse
+         COMMAND ${CMAKE_COMMAND} -DDIR=${DRIVESWEEP_CLI_WORK}/infeasible_files_complete/out
                  "-DFILES=results.json;results.csv;report.md" -DJSON=results.json
-                 -P ${HARDENING_SCAN})
-set_tests_properties(cli.hardening.infeasible_files_parse PROPERTIES
-                     LABELS cli FIXTURES_REQUIRED hardening_infeasible)
+                 -P ${FINITE_OUTPUTS_CHECK})
+set_tests_properties(cli.infeasible_files_parse PROPERTIES
+                     LABELS cli FIXTURES_REQUIRED run_outputs_infeasible)
 
 # --- determinism: every shipped study, the same bytes whatever --jobs -------------------------
 # An NLopt search does not use --jobs, so its three runs are three runs with the same seed.
 # Covered elsewhere: shear-force-sweep.json (cli.determinism.jobs_1_2_8, with its plots in
 # cli.report.*), shear-force-optimize.json (cli.search.determinism.cobyla).
-file(GLOB hardening_studies ${STUDIES}/*.json)
-foreach(study IN LISTS hardening_studies)
+file(GLOB shipped_studies ${STUDIES}/*.json)
+foreach(study IN LISTS shipped_studies)
   get_filename_component(stem ${study} NAME_WE)
   if(stem STREQUAL "shear-force-sweep" OR stem STREQUAL "shear-force-optimize")
     continue()
   endif()
-  drivesweep_cli_case(hardening.determinism.${stem}
+  drivesweep_cli_case(determinism.${stem}
     ARGS run ${study} --jobs @VARIANT@ --out out@VARIANT@ --quiet
     VARIANTS 1 2 8
     IDENTICAL out@VARIANT@/results.json out@VARIANT@/results.csv out@VARIANT@/report.md)
@@ -158,56 +157,56 @@ endforeach()
 # --- numerical safety ----------------------------------------------------------------------
 # A distance no design covers in the simulated time, ranked by another metric: null in JSON,
 # an empty CSV field (time_to_distance_s is the 28th of 29 columns), "-" and a reason in report.md.
-string(REPEAT "[^,\n]*," 26 hardening_fields_2_to_27)  # CMake regexes have no {n}
-drivesweep_cli_case(hardening.numbers.unreachable_distance
+string(REPEAT "[^,\n]*," 26 csv_fields_2_to_27)  # CMake regexes have no {n}
+drivesweep_cli_case(numbers.unreachable_distance
   ARGS run ${GOOD}/unreachable_distance.json --out out --quiet
   TEXT "Designs: 4 raw, 4 feasible"
   FILE_MATCHES
     out/results.json [["time_to_distance_s": null,]]
-    out/results.csv ",time_to_distance_s,speed_at_end_mph\n1,${hardening_fields_2_to_27},[^,\n]+\n"
+    out/results.csv ",time_to_distance_s,speed_at_end_mph\n1,${csv_fields_2_to_27},[^,\n]+\n"
     out/report.md "\\| 1 \\| 0 \\| 15 \\| 19\\.648 \\| - \\|"
     out/report.md "`time_to_distance_s` \\(2 of 4 designs\\): the design does not cover 1000 ft \\(304\\.8 m\\) within the 2 s simulated"
     out/report.md "`time_to_distance_s` \\(2 of 4 designs\\): the design does not move"
-  FIXTURE_SETUP hardening_unreachable)
-add_test(NAME cli.hardening.numbers.unreachable_distance_scan
+  FIXTURE_SETUP run_outputs_unreachable)
+add_test(NAME cli.numbers.unreachable_distance_scan
          COMMAND ${CMAKE_COMMAND}
-                 -DDIR=${DRIVESWEEP_CLI_WORK}/hardening.numbers.unreachable_distance/out
+                 -DDIR=${DRIVESWEEP_CLI_WORK}/numbers.unreachable_distance/out
                  "-DFILES=results.json;results.csv;report.md" -DJSON=results.json
-                 -P ${HARDENING_SCAN})
-set_tests_properties(cli.hardening.numbers.unreachable_distance_scan PROPERTIES
-                     LABELS cli FIXTURES_REQUIRED hardening_unreachable)
+                 -P ${FINITE_OUTPUTS_CHECK})
+set_tests_properties(cli.numbers.unreachable_distance_scan PROPERTIES
+                     LABELS cli FIXTURES_REQUIRED run_outputs_unreachable)
 
 # Valid inputs at the extremes (1e-308, 1e308, 1e300 teeth, minus zero) through every output: the
 # tables, the Pareto front, the sensitivity table and the plot data.
-drivesweep_cli_case(hardening.numbers.extreme_values
+drivesweep_cli_case(numbers.extreme_values
   ARGS run ${GOOD}/extreme_values.json --out out --quiet --jobs 2
   TEXT "Designs: 162 raw, 126 feasible" "Wrote pareto.csv"
   REJECT "(^|[^A-Za-z])([Nn][Aa][Nn]|[Ii][Nn][Ff])([^A-Za-z]|$)"
   FILE_MATCHES
     out/results.json [["front_pulley_teeth": 1e\+300,]]
     out/report.md "\\*\\*Values that cannot be computed\\*\\*.*`traction_ratio` \\([0-9]+ of 126 designs\\): cannot be computed"
-  FIXTURE_SETUP hardening_extreme)
-add_test(NAME cli.hardening.numbers.extreme_values_scan
-         COMMAND ${CMAKE_COMMAND} -DDIR=${DRIVESWEEP_CLI_WORK}/hardening.numbers.extreme_values/out
+  FIXTURE_SETUP run_outputs_extreme)
+add_test(NAME cli.numbers.extreme_values_scan
+         COMMAND ${CMAKE_COMMAND} -DDIR=${DRIVESWEEP_CLI_WORK}/numbers.extreme_values/out
                  "-DFILES=results.json;results.csv;report.md;pareto.csv;plot-data.json"
-                 "-DJSON=results.json;plot-data.json" -P ${HARDENING_SCAN})
-set_tests_properties(cli.hardening.numbers.extreme_values_scan PROPERTIES
-                     LABELS cli FIXTURES_REQUIRED hardening_extreme)
+                 "-DJSON=results.json;plot-data.json" -P ${FINITE_OUTPUTS_CHECK})
+set_tests_properties(cli.numbers.extreme_values_scan PROPERTIES
+                     LABELS cli FIXTURES_REQUIRED run_outputs_extreme)
 
 # The calculator's CSV and console on a design whose motion cannot be computed.
-drivesweep_cli_case(hardening.numbers.simulate_csv
+drivesweep_cli_case(numbers.simulate_csv
   ARGS simulate --set front_wheel_diameter_in=1e-308 --method exact --csv out.csv
   TEXT "Wrote out.csv" EXPECT "\nmax_accel_g +- "
   REJECT "(^|[^A-Za-z])([Nn][Aa][Nn]|[Ii][Nn][Ff])([^A-Za-z]|$)"
   FILE_MATCHES out.csv "\nTime\\(s\\),Speed\\(mph\\),Accel\\(g\\),Force\\(N\\),Torque\\(Nm\\),Status,Distance\\(m\\)\n0,[^\n]*,LIMIT,\n"
-  FIXTURE_SETUP hardening_simulate_csv)
-add_test(NAME cli.hardening.numbers.simulate_csv_scan
-         COMMAND ${CMAKE_COMMAND} -DDIR=${DRIVESWEEP_CLI_WORK}/hardening.numbers.simulate_csv
-                 -DFILES=out.csv -P ${HARDENING_SCAN})
-set_tests_properties(cli.hardening.numbers.simulate_csv_scan PROPERTIES
-                     LABELS cli FIXTURES_REQUIRED hardening_simulate_csv)
+  FIXTURE_SETUP run_outputs_simulate_csv)
+add_test(NAME cli.numbers.simulate_csv_scan
+         COMMAND ${CMAKE_COMMAND} -DDIR=${DRIVESWEEP_CLI_WORK}/numbers.simulate_csv
+                 -DFILES=out.csv -P ${FINITE_OUTPUTS_CHECK})
+set_tests_properties(cli.numbers.simulate_csv_scan PROPERTIES
+                     LABELS cli FIXTURES_REQUIRED run_outputs_simulate_csv)
 # "-0" on the command line is 0.
-drivesweep_cli_case(hardening.numbers.minus_zero_set
+drivesweep_cli_case(numbers.minus_zero_set
   ARGS simulate --set current_limit_a=-0 --json
   TEXT [["current_limit_a": 0.0,]]
   REJECT [[-0\.0]])

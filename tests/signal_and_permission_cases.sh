@@ -1,23 +1,23 @@
 #!/usr/bin/env bash
-# Command-line hardening checks that need what a cmake -P script cannot do: send a signal to a
+# Command-line checks that need what a cmake -P script cannot do: send a signal to a
 # running drivesweep and time its exit, or run drivesweep as an unprivileged user. Run by ctest
-# (tests/hardening_cli_tests.cmake); exit 0 pass, 1 fail, 77 skipped (SKIP_RETURN_CODE).
+# (tests/run_outputs_cli_tests.cmake); exit 0 pass, 1 fail, 77 skipped (SKIP_RETURN_CODE).
 #
-#   hardening_cli.sh signal INT|TERM DRIVESWEEP STUDY WORK_DIR
+#   signal_and_permission_cases.sh signal INT|TERM DRIVESWEEP STUDY WORK_DIR
 #       `run STUDY --no-prune --jobs 2 --out out`, the signal once it is sweeping (or searching,
 #       for an NLopt study, which ignores --no-prune and --jobs): it must exit
 #       130 within 1 s of the signal, with out/results.json (valid JSON, "interrupted": true),
 #       results.csv and report.md, and no temporary file left in out/.
-#   hardening_cli.sh signal_while_plotting DRIVESWEEP STUDY WORK_DIR
+#   signal_and_permission_cases.sh signal_while_plotting DRIVESWEEP STUDY WORK_DIR
 #       `run STUDY --out out` (a study that asks for plots) with a plot script that only sleeps,
 #       SIGINT once it runs: exit 130 within 1 s, "interrupted: while drawing the plots", the
 #       tables written whole (results.json "interrupted": false: the sweep was complete), no
 #       PNG, no staging folder, and the script's process gone.
-#   hardening_cli.sh unreadable_study DRIVESWEEP WORK_DIR
-#   hardening_cli.sh unreadable_template DRIVESWEEP TEMPLATE WORK_DIR
+#   signal_and_permission_cases.sh unreadable_study DRIVESWEEP WORK_DIR
+#   signal_and_permission_cases.sh unreadable_template DRIVESWEEP TEMPLATE WORK_DIR
 #       a study / template of mode 000: exit 2, "FILE: cannot open: permission denied", nothing
 #       written.
-#   hardening_cli.sh unwritable_out DRIVESWEEP STUDY WORK_DIR
+#   signal_and_permission_cases.sh unwritable_out DRIVESWEEP STUDY WORK_DIR
 #       --out an existing folder of mode 555, and a folder to create inside it: exit 2 at once
 #       (STUDY is one that sweeps for hours with --no-prune), the folder left empty.
 #
