@@ -1,5 +1,5 @@
-# Command-line tests of the design-review output (issue 6): the "report" block's bad input, the
-# Pareto, sensitivity and plot files of a run, the PNGs themselves, a missing plotting tool, and
+# Command-line tests of the design-review output: the "report" block's bad input, the Pareto,
+# sensitivity and plot files of a run, the PNGs themselves, a missing plotting tool, and
 # determinism across --jobs. Included from tests/CMakeLists.txt after cli_tests.cmake, whose
 # drivesweep_cli_case() runs each case (see there for its arguments).
 #
@@ -36,7 +36,8 @@ report_bad_study(unknown_key bad_report_key.json ERROR_LINES 1
   TEXT [[bad_report_key.json: /report/plot: unknown key; did you mean "plots"?]])
 
 # A run that asks for everything: the tables, pareto.csv, the plot data and four PNGs, and a
-# report.md in the issue's order with the PNGs linked relatively.
+# report.md that reads as a review page (question, assumptions, counts, ranked designs, Pareto
+# front, sensitivity, plots) with the PNGs linked relatively.
 set(report_files "")
 foreach(f IN LISTS REPORT_TABLES REPORT_PNGS)
   list(APPEND report_files out/${f})

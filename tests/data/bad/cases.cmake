@@ -8,7 +8,7 @@
 # EXPECT are CMake regexes.
 
 # ---------------------------------------------------------------------------------------------
-# The model issue: broken design files, `simulate FILE --csv out.csv` (no out.csv written)
+# Broken design files: `simulate FILE --csv out.csv` (no out.csv written)
 # ---------------------------------------------------------------------------------------------
 drivesweep_bad_design(missing_file no_such_design.json
   TEXT "no_such_design.json: cannot open: no such file")
@@ -144,7 +144,7 @@ drivesweep_cli_case(bad.distance_zero
   EXIT 2 TEXT "--distance-ft 0: must be > 0")
 
 # ---------------------------------------------------------------------------------------------
-# The sweep issue: broken studies, for `validate` and `run --out out` (no results written)
+# Broken studies, for `validate` and `run --out out` (no results written)
 # ---------------------------------------------------------------------------------------------
 drivesweep_bad_study(missing_file no_such_study.json
   TEXT "no_such_study.json: cannot open: no such file")
@@ -201,8 +201,7 @@ drivesweep_bad_study(number_out_of_range number_overflow.json
   TEXT "number_overflow.json:3:38: number out of range: 1e400 does not fit in a double")
 drivesweep_bad_study(simulation_method wrong_simulation_method.json
   TEXT [[wrong_simulation_method.json: /simulation/method = "runge-kutta"; must be "exact" or "euler"]])
-# "search": {"method": "nlopt"} is valid since the NLopt issue; its bad input is in
-# tests/search_cli_tests.cmake.
+# "search": {"method": "nlopt"} is valid; its bad input is in tests/search_cli_tests.cmake.
 drivesweep_bad_study(search_unknown search_unknown.json
   TEXT [[search_unknown.json: /search/method = "annealing"; must be "grid" or "nlopt"]])
 drivesweep_bad_study(output_top_zero output_top_zero.json
@@ -214,9 +213,9 @@ drivesweep_bad_study(cog_sum_zero_in_grid cog_sum_zero_in_grid.json
        "cog_from_rear_contact_in + cog_to_front_contact_in must be > 0")
 
 # ---------------------------------------------------------------------------------------------
-# The hardening issue: the rest of the bad-input corpus, for `validate` and `run --out out`
-# (exit 2, one "error: " line per problem, nothing written). The unreadable file is made at
-# test time (tests/hardening_cli_tests.cmake: cli.hardening.unreadable_*).
+# The rest of the bad-input corpus, for `validate` and `run --out out` (exit 2, one "error: "
+# line per problem, nothing written). The unreadable file is made at test time
+# (tests/run_outputs_cli_tests.cmake: cli.unreadable_*).
 # ---------------------------------------------------------------------------------------------
 # Files that are not JSON text: the message names the file and line:col.
 drivesweep_bad_study(not_json not_json.json ERROR_LINES 1
