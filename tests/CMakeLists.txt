@@ -7,11 +7,26 @@ else()
   find_library(DRIVESWEEP_GMOCK gmock REQUIRED)
 endif()
 
+# What the tests share (tests/support/): closeness with messages, studies written from their
+# sections, the problems of bad input, where the reference, test data and studies are, and the
+# values the tests compute by hand. Included as "support/NAME.hpp".
+file(GLOB DRIVESWEEP_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(drivesweep_test_support STATIC ${DRIVESWEEP_TEST_SUPPORT_SOURCES})
+target_include_directories(drivesweep_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(drivesweep_test_support PUBLIC drivesweep::core GTest::gtest
+                      PRIVATE drivesweep_warnings)
+get_filename_component(DRIVESWEEP_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+target_compile_definitions(drivesweep_test_support PRIVATE
+  DRIVESWEEP_REFERENCE_DIR="${DRIVESWEEP_SHARED_DIR}/reference"
+  DRIVESWEEP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  DRIVESWEEP_STUDIES_DIR="${PROJECT_SOURCE_DIR}/studies")
+
 file(GLOB DRIVESWEEP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(drivesweep_tests ${DRIVESWEEP_TEST_SOURCES})
-target_link_libraries(drivesweep_tests PRIVATE drivesweep::core GTest::gtest_main ${DRIVESWEEP_GMOCK} drivesweep_warnings)
+target_link_libraries(drivesweep_tests PRIVATE drivesweep_test_support GTest::gtest_main
+                      ${DRIVESWEEP_GMOCK} drivesweep_warnings)
 target_include_directories(drivesweep_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-get_filename_component(DRIVESWEEP_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
 target_compile_definitions(drivesweep_tests PRIVATE
   DRIVESWEEP_REFERENCE_DIR="${DRIVESWEEP_SHARED_DIR}/reference"
   DRIVESWEEP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

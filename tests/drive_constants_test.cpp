@@ -4,11 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <fstream>
-#include <iomanip>
 #include <limits>
-#include <numbers>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -16,36 +12,25 @@
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
+#include "support/by_hand.hpp"
+#include "support/near.hpp"
+#include "support/paths.hpp"
 
 namespace drivesweep {
 namespace {
 
-// The spec's fixed constants (Section 11.3), written out independently of units.hpp.
-constexpr double kLb = 0.45359237;  // kg per lb, eq. (60)
-constexpr double kG = 9.80665;      // m/s^2, eq. (61)
-constexpr double kIn = 0.0254;      // m per in, eq. (62)
-constexpr double kPi = std::numbers::pi;
+using test::kG;
+using test::kIn;
+using test::kLb;
+using test::kPi;
+using test::near_rel;
 
 // Relative accuracy of a short chain of double operations (a few roundings): the code and the
 // hand formula may group the same product differently.
 constexpr double kFewUlps = 1e-14;
 
-nlohmann::json load_reference() {
-  std::ifstream in(std::string(DRIVESWEEP_REFERENCE_DIR) + "/default-design.json");
-  EXPECT_TRUE(in.good()) << "cannot open the reference default-design.json";
-  return nlohmann::json::parse(in);
-}
-
-::testing::AssertionResult near_rel(double got, double want, double tol) {
-  const double err = std::fabs(got - want);
-  if (err <= tol * std::fabs(want)) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << std::setprecision(17) << "got " << got << ", want " << want << ", relative error "
-         << err / std::fabs(want) << " > " << tol;
-}
-
 TEST(Design, DefaultsAreTheSpecTable5Parameters) {
-  const nlohmann::json ref = load_reference();
+  const nlohmann::json ref = test::reference_json("default-design.json");
   const nlohmann::json& p = ref.at("parameters");
   const Design d;
   EXPECT_EQ(d.total_weight_lb, p.at("total_weight_lb").get<double>());
@@ -70,7 +55,7 @@ TEST(Design, DefaultsAreTheSpecTable5Parameters) {
 }
 
 TEST(SimulationSettings, DefaultsAreExactWithTheTemplateStepAndEnd) {
-  const nlohmann::json ref = load_reference();
+  const nlohmann::json ref = test::reference_json("default-design.json");
   const SimulationSettings s;
   EXPECT_EQ(s.method, Method::exact);
   EXPECT_EQ(s.time_step_s, ref.at("simulation").at("time_step_s").get<double>());
@@ -78,7 +63,7 @@ TEST(SimulationSettings, DefaultsAreExactWithTheTemplateStepAndEnd) {
 }
 
 TEST(DriveConstants, DefaultDesignReproducesReferenceConstants) {
-  const nlohmann::json ref = load_reference().at("constants");
+  const nlohmann::json ref = test::reference_json("default-design.json").at("constants");
   const Design d;
   const DriveConstants c = derive_constants(d);
   const MotionConstants m = motion_constants(d, c, Axle::front);
@@ -160,7 +145,7 @@ TEST(DriveConstants, RearAxleMotionConstantsUseRearSystemConstant) {
 }
 
 TEST(DriveConstants, MismatchedExampleReproducesReferenceSystemConstants) {
-  const nlohmann::json ref = load_reference().at("mismatched_example");
+  const nlohmann::json ref = test::reference_json("default-design.json").at("mismatched_example");
   Design d;
   d.rear_pulley_teeth = ref.at("change").at("rear_pulley_teeth").get<double>();
   const DriveConstants c = derive_constants(d);

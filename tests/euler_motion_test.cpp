@@ -20,21 +20,18 @@
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/euler_motion.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
+#include "support/by_hand.hpp"
+#include "support/near.hpp"
+#include "support/paths.hpp"
 
 namespace drivesweep {
 namespace {
 
-constexpr double kG = 9.80665;  // m/s^2
-constexpr double kFt = 0.3048;  // m per ft
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using test::kFt;
+using test::kG;
+using test::near_rel;
 
-::testing::AssertionResult near_rel(double got, double want, double tol) {
-  const double err = std::fabs(got - want);
-  if (err <= tol * std::fabs(want)) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << std::setprecision(17) << "got " << got << ", want " << want << ", relative error "
-         << err / std::fabs(want) << " > " << tol;
-}
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Relative check, or absolute 1e-12 where the reference is exactly 0.
 ::testing::AssertionResult matches_reference(double got, double want) {
@@ -51,7 +48,7 @@ struct CsvRow {
 };
 
 std::vector<CsvRow> load_reference_csv() {
-  std::ifstream in(std::string(DRIVESWEEP_REFERENCE_DIR) + "/default-design-euler-dt0.02.csv");
+  std::ifstream in(test::reference_path("default-design-euler-dt0.02.csv"));
   EXPECT_TRUE(in.good()) << "cannot open the reference Euler CSV";
   std::vector<CsvRow> rows;
   std::string line;
@@ -95,9 +92,10 @@ std::vector<EulerRow> collect_rows(const MotionConstants& c, const SimulationSet
 }
 
 double reference_exact_time_16_ft() {
-  std::ifstream in(std::string(DRIVESWEEP_REFERENCE_DIR) + "/default-design.json");
-  EXPECT_TRUE(in.good()) << "cannot open the reference default-design.json";
-  return nlohmann::json::parse(in).at("time_to_distance_s").at("16_ft").get<double>();
+  return test::reference_json("default-design.json")
+      .at("time_to_distance_s")
+      .at("16_ft")
+      .get<double>();
 }
 
 TEST(EulerMotion, DefaultDesignReproducesReferenceCsvRowByRow) {

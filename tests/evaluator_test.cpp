@@ -9,24 +9,23 @@
 #include <cstdio>
 #include <limits>
 #include <string>
-#include <string_view>
 
-#include "drivesweep/io/json_document.hpp"
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/study/study.hpp"
-#include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
+#include "support/by_hand.hpp"
+#include "support/study_text.hpp"
 
 namespace drivesweep {
 namespace {
 
-constexpr double kMetresPerInch = 0.0254;
-constexpr double kMetresPerFoot = 0.3048;  // the definition of the foot, nearest double
-
-Study study_from(std::string_view text) {
-  return load_study(parse_json_text(text, "evaluator.json"));
-}
+using test::k_front_by_hand;
+using test::k_rear_by_hand;
+using test::kFt;
+using test::mismatch_percent_by_hand;
+using test::rounded_to_40_bits;
+using test::study_from;
 
 std::string exact(double x) {
   char buf[40];
@@ -34,31 +33,18 @@ std::string exact(double x) {
   return buf;
 }
 
-// Spec eqs. (62)-(64): K = r / (G R), R = driven teeth / motor teeth.
-double k_front(const Design& d) {
-  return (d.front_wheel_diameter_in / 2 * kMetresPerInch) /
-         (d.gearbox_reduction * (d.front_pulley_teeth / d.front_motor_pulley_teeth));
-}
-double k_rear(const Design& d) {
-  return (d.rear_wheel_diameter_in / 2 * kMetresPerInch) /
-         (d.gearbox_reduction * (d.rear_pulley_teeth / d.rear_motor_pulley_teeth));
-}
-double mismatch_percent(const Design& d) {
-  return 100 * std::fabs(k_front(d) - k_rear(d)) / k_front(d);
-}
-
 // The shipped sweep's constraints and objective.
-constexpr std::string_view kShearForceRules = R"({
-  "name": "rules",
-  "parameters": {"current_limit_a": [40, 80]},
-  "simulation": {"method": "exact", "time_step_s": 0.02, "total_time_s": 5.0},
-  "constraints": {
-    "ride_height": {"rear_radius_minus_front_radius_in": 0.5, "tolerance_in": 0.0},
-    "wheel_speed_match": {"max_mismatch_percent": 0.5},
-    "limits": [{"metric": "traction_ratio", "min": 1.0}]
-  },
-  "objective": {"minimize": "time_to_distance_s", "distance_ft": 16}
-})";
+const std::string kShearForceRules =
+    test::shear_force_question("rules", R"("current_limit_a": [40, 80])").json();
+
+// Two current limits ranked by top speed, under `constraints` (a JSON object's insides).
+std::string top_speed_study(const std::string& constraints) {
+  return test::StudyText{.name = "rules",
+                         .parameters = R"("current_limit_a": [40, 80])",
+                         .constraints = constraints,
+                         .objective = R"("maximize": "top_speed_mph")"}
+      .json();
+}
 
 TEST(Evaluator, VerdictNamesAreTheCountsNamesOfProductMd) {
   EXPECT_EQ(to_string(Verdict::feasible), "feasible");
@@ -74,7 +60,7 @@ TEST(Evaluator, Table5DesignIsFeasibleWithItsMetricsAndObjective) {
   const Design d;  // 2.5/3.5 in wheels (0.5 in rise), 20/28 teeth (K_front = K_rear), 80 A
   const Evaluation e = evaluator.evaluate(d);
   EXPECT_EQ(e.verdict, Verdict::feasible);
-  const Metrics want = compute_metrics(d, SimulationSettings{}, 16 * kMetresPerFoot);
+  const Metrics want = compute_metrics(d, SimulationSettings{}, 16 * kFt);
   for (std::size_t i = 0; i < kMetricCount; ++i) {
     if (std::isnan(want.values[i])) {
       EXPECT_TRUE(std::isnan(e.metrics.values[i])) << to_string(static_cast<Metric>(i));
@@ -92,7 +78,7 @@ TEST(Evaluator, RideHeightIsCheckedFirstEvenWhenTheWheelsAreAlsoOutOfSync) {
   Design d;
   d.rear_wheel_diameter_in = 3.0;  // rise 0.25 in
   d.rear_pulley_teeth = 36;
-  ASSERT_GT(mismatch_percent(d), 0.5);
+  ASSERT_GT(mismatch_percent_by_hand(d), 0.5);
   EXPECT_FALSE(evaluator.meets_ride_height(d));
   EXPECT_FALSE(evaluator.meets_wheel_speed_match(d));
   EXPECT_EQ(evaluator.evaluate(d).verdict, Verdict::ride_height);
@@ -104,7 +90,7 @@ TEST(Evaluator, WheelSpeedMatchIsCheckedBeforeTheLimits) {
   Design d;
   d.rear_pulley_teeth = 30;  // K_rear 6.7 % below K_front
   d.current_limit_a = 10;    // and far below traction
-  ASSERT_GT(mismatch_percent(d), 0.5);
+  ASSERT_GT(mismatch_percent_by_hand(d), 0.5);
   EXPECT_TRUE(evaluator.meets_ride_height(d));
   EXPECT_FALSE(evaluator.meets_wheel_speed_match(d));
   EXPECT_EQ(evaluator.evaluate(d).verdict, Verdict::wheel_speed_match);
@@ -115,7 +101,7 @@ TEST(Evaluator, DesignBelowTheTractionRatioLimitIsRejectedByLimitsWithItsMetrics
   const Evaluator evaluator(study);
   Design d;
   d.current_limit_a = 20;
-  const Metrics want = compute_metrics(d, SimulationSettings{}, 16 * kMetresPerFoot);
+  const Metrics want = compute_metrics(d, SimulationSettings{}, 16 * kFt);
   ASSERT_LT(want[Metric::traction_ratio], 1.0);
   const Evaluation e = evaluator.evaluate(d);
   EXPECT_EQ(e.verdict, Verdict::limits);
@@ -180,12 +166,11 @@ TEST(Evaluator, RideHeightToleranceBoundsTheRiseError) {
 TEST(Evaluator, MismatchPercentLimitIsInclusive) {
   Design d;
   d.rear_pulley_teeth = 29;
-  const double mismatch = mismatch_percent(d);
+  const double mismatch = mismatch_percent_by_hand(d);
   ASSERT_GT(mismatch, 1.0);
   const auto rules = [](double max_percent) {
-    return R"({"name": "m", "parameters": {"current_limit_a": [40, 80]},
-               "constraints": {"wheel_speed_match": {"max_mismatch_percent": )" +
-           exact(max_percent) + R"(}}, "objective": {"maximize": "top_speed_mph"}})";
+    return top_speed_study(R"("wheel_speed_match": {"max_mismatch_percent": )" +
+                           exact(max_percent) + "}");
   };
   const Study at = study_from(rules(mismatch));
   EXPECT_TRUE(Evaluator(at).meets_wheel_speed_match(d));
@@ -198,12 +183,11 @@ TEST(Evaluator, MismatchPercentLimitIsInclusive) {
 TEST(Evaluator, KSysDifferenceCriterionComparesMetresPerRadian) {
   Design d;
   d.rear_pulley_teeth = 29;
-  const double diff = std::fabs(k_front(d) - k_rear(d));
+  const double diff = std::fabs(k_front_by_hand(d) - k_rear_by_hand(d));
   ASSERT_GT(diff, 0.0);
   const auto rules = [](double max_diff) {
-    return R"({"name": "k", "parameters": {"current_limit_a": [40, 80]},
-               "constraints": {"wheel_speed_match": {"max_k_sys_difference_m_per_rad": )" +
-           exact(max_diff) + R"(}}, "objective": {"maximize": "top_speed_mph"}})";
+    return top_speed_study(R"("wheel_speed_match": {"max_k_sys_difference_m_per_rad": )" +
+                           exact(max_diff) + "}");
   };
   EXPECT_TRUE(Evaluator(study_from(rules(diff))).meets_wheel_speed_match(d));
   EXPECT_FALSE(Evaluator(study_from(rules(std::nextafter(diff, 0.0)))).meets_wheel_speed_match(d));
@@ -212,7 +196,7 @@ TEST(Evaluator, KSysDifferenceCriterionComparesMetresPerRadian) {
   EXPECT_TRUE(Evaluator(study_from(rules(1e-4))).meets_wheel_speed_match(d));
   Design far = d;
   far.rear_pulley_teeth = 24;
-  ASSERT_GT(std::fabs(k_front(far) - k_rear(far)), 1e-4);
+  ASSERT_GT(std::fabs(k_front_by_hand(far) - k_rear_by_hand(far)), 1e-4);
   EXPECT_FALSE(Evaluator(study_from(rules(1e-4))).meets_wheel_speed_match(far));
 }
 
@@ -233,9 +217,7 @@ TEST(Evaluator, KRearWindowHoldsEveryKRearTheCheckAccepts) {
         Case{R"("max_k_sys_difference_m_per_rad": 1e-4)", k_front - 1e-4, k_front + 1e-4}}) {
     SCOPED_TRACE(c.criterion);
     const Study study =
-        study_from(std::string(R"({"name": "w", "parameters": {"current_limit_a": [40, 80]},
-               "constraints": {"wheel_speed_match": {)") +
-                   c.criterion + R"(}}, "objective": {"maximize": "top_speed_mph"}})");
+        study_from(top_speed_study(std::string(R"("wheel_speed_match": {)") + c.criterion + "}"));
     const Evaluator evaluator(study);
     const Evaluator::Window w = evaluator.k_rear_window(k_front, scale);
     EXPECT_LE(w.lo, c.lo_edge * scale);
@@ -259,8 +241,7 @@ TEST(Evaluator, KRearWindowHoldsEveryKRearTheCheckAccepts) {
     }
     EXPECT_GT(accepted, 0u);
   }
-  const Study none = study_from(
-      R"({"name": "n", "parameters": {"current_limit_a": [40, 80]}, "objective": {"maximize": "top_speed_mph"}})");
+  const Study none = study_from(top_speed_study(""));
   const Evaluator::Window all = Evaluator(none).k_rear_window(k_front, scale);
   EXPECT_EQ(all.lo, 0.0);
   EXPECT_EQ(all.hi, std::numeric_limits<double>::infinity());
@@ -271,9 +252,7 @@ TEST(Evaluator, MinAndMaxLimitsAreInclusiveBounds) {
   const Metrics m = compute_metrics(d, SimulationSettings{}, std::nullopt);
   const double stall = m[Metric::stall_torque_nm];
   const auto rules = [](const std::string& limit) {
-    return R"({"name": "l", "parameters": {"current_limit_a": [40, 80]},
-               "constraints": {"limits": [)" +
-           limit + R"(]}, "objective": {"maximize": "top_speed_mph"}})";
+    return top_speed_study(R"("limits": [)" + limit + "]");
   };
   const auto verdict = [&](const std::string& limit) {
     return Evaluator(study_from(rules(limit))).evaluate(d).verdict;
@@ -327,16 +306,6 @@ TEST(Evaluator, WithoutConstraintsEveryReachingDesignIsFeasible) {
             compute_metrics(odd, SimulationSettings{}, 3.0)[Metric::time_to_distance_s]);
 }
 
-// x rounded to 40 significant bits, ties to even, as evaluator.hpp documents the rank key: for
-// |x| < 2^e, |x| + 2^(e+12) has its last bit worth 2^(e-40).
-double rounded_to_40_bits(double x) {
-  int e = 0;
-  static_cast<void>(std::frexp(x, &e));
-  const double c = std::ldexp(1.0, e + 12);
-  const double r = (std::fabs(x) + c) - c;
-  return x < 0 ? -r : r;
-}
-
 TEST(Evaluator, MaximisedObjectiveIsTheMetricAndItsRankKeyIsNegated) {
   const Study study = study_from(R"({
     "name": "fast",
@@ -359,8 +328,8 @@ TEST(Evaluator, MinimisedObjectiveRankKeyIsTheValueToFortyBits) {
   const Evaluator evaluator(study);
   EXPECT_EQ(evaluator.rank_key(1.25), 1.25);
   EXPECT_LT(evaluator.rank_key(1.0), evaluator.rank_key(2.0));
-  const double t = compute_metrics(Design{}, SimulationSettings{},
-                                   16 * kMetresPerFoot)[Metric::time_to_distance_s];
+  const double t =
+      compute_metrics(Design{}, SimulationSettings{}, 16 * kFt)[Metric::time_to_distance_s];
   EXPECT_EQ(evaluator.rank_key(t), rounded_to_40_bits(t));
   // 1 + 2^-39 needs 40 bits and is kept; 2^-41 more than 1 is round-off.
   EXPECT_EQ(evaluator.rank_key(1.0 + std::ldexp(1.0, -39)), 1.0 + std::ldexp(1.0, -39));
@@ -372,8 +341,7 @@ TEST(Evaluator, RankKeyTiesObjectivesThatDifferOnlyByRoundOff) {
   const double a = 19.648341553630477;
   const double b = 19.648341553630484;
   ASSERT_NE(a, b);
-  const Study fast = study_from(R"({"name": "fast", "parameters": {"current_limit_a": [40, 80]},
-                                    "objective": {"maximize": "top_speed_mph"}})");
+  const Study fast = study_from(top_speed_study(""));
   const Study quick = study_from(kShearForceRules);
   for (const Study* s : {&fast, &quick}) {
     const Evaluator evaluator(*s);
@@ -397,9 +365,9 @@ TEST(Evaluator, EulerMethodStudyUsesTheEulerMetrics) {
   euler.method = Method::euler;
   euler.time_step_s = 0.01;
   euler.total_time_s = 3;
-  const double want = compute_metrics(d, euler, 12 * kMetresPerFoot)[Metric::time_to_distance_s];
+  const double want = compute_metrics(d, euler, 12 * kFt)[Metric::time_to_distance_s];
   const double exact_time =
-      compute_metrics(d, SimulationSettings{}, 12 * kMetresPerFoot)[Metric::time_to_distance_s];
+      compute_metrics(d, SimulationSettings{}, 12 * kFt)[Metric::time_to_distance_s];
   ASSERT_NE(want, exact_time);  // else this test could not tell the methods apart
   EXPECT_EQ(Evaluator(study).evaluate(d).objective, want);
 }

@@ -7,10 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <fstream>
-#include <iomanip>
 #include <limits>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -20,24 +17,21 @@
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/exact_motion.hpp"
 #include "drivesweep/model/torque_curve.hpp"
+#include "support/by_hand.hpp"
+#include "support/near.hpp"
+#include "support/paths.hpp"
 
 namespace drivesweep {
 namespace {
 
-constexpr double kLb = 0.45359237;  // kg per lb, eq. (60)
-constexpr double kG = 9.80665;      // m/s^2, eq. (61)
-constexpr double kIn = 0.0254;      // m per in, eq. (62)
-constexpr double kFt = 0.3048;      // m per ft
-constexpr double kPi = std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using test::kFt;
+using test::kG;
+using test::kIn;
+using test::kLb;
+using test::kPi;
+using test::near_rel;
 
-::testing::AssertionResult near_rel(double got, double want, double tol) {
-  const double err = std::fabs(got - want);
-  if (err <= tol * std::fabs(want)) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << std::setprecision(17) << "got " << got << ", want " << want << ", relative error "
-         << err / std::fabs(want) << " > " << tol;
-}
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The ODE's constants for the front axle, from the spec's eqs. (60)-(68) and (44) with
 // footnote 2's G-corrected pulley terms, written out independently of derive_constants.
@@ -201,12 +195,6 @@ Design with_extra_inertia() {
   return d;
 }
 
-nlohmann::json load_reference() {
-  std::ifstream in(std::string(DRIVESWEEP_REFERENCE_DIR) + "/default-design.json");
-  EXPECT_TRUE(in.good()) << "cannot open the reference default-design.json";
-  return nlohmann::json::parse(in);
-}
-
 TEST(ExactMotion, TractionLimitedPhaseAcceleratesAtMuG) {
   for (double mu : {1.0, 0.7}) {
     Design d;
@@ -239,8 +227,10 @@ TEST(ExactMotion, TractionLimitedPhaseEndsAtTheKneeSpeed) {
   const double w_knee = o.w_nl * (1.0 - o.tau_limit / o.tau0);
   const double t_knee = o.k * w_knee / (o.mu * kG);
   EXPECT_TRUE(near_rel(e.flat_first_segment_time(), t_knee, 1e-13));
-  const double ref =
-      load_reference().at("metrics_for_distance_16_ft").at("traction_limited_time_s").get<double>();
+  const double ref = test::reference_json("default-design.json")
+                         .at("metrics_for_distance_16_ft")
+                         .at("traction_limited_time_s")
+                         .get<double>();
   EXPECT_TRUE(near_rel(e.flat_first_segment_time(), ref, 1e-9));
   EXPECT_TRUE(near_rel(e.motor_speed_at(t_knee), w_knee, 1e-13));
 }
@@ -295,7 +285,7 @@ TEST(ExactMotion, DefaultDesignMatchesRk4) {
 
 TEST(ExactMotion, Rk4ReferenceReproducesReferenceTimes) {
   // Checks the checker: the test's RK4 against the independent reference values.
-  const nlohmann::json ref = load_reference().at("time_to_distance_s");
+  const nlohmann::json ref = test::reference_json("default-design.json").at("time_to_distance_s");
   const Rk4 rk(hand_ode(Design{}), 2.0);
   EXPECT_TRUE(near_rel(rk.time_to_distance(8 * kFt), ref.at("8_ft").get<double>(), 1e-9));
   EXPECT_TRUE(near_rel(rk.time_to_distance(16 * kFt), ref.at("16_ft").get<double>(), 1e-9));

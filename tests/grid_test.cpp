@@ -11,18 +11,19 @@
 #include <string_view>
 #include <vector>
 
-#include "drivesweep/io/json_document.hpp"
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/grid_cursor.hpp"
+#include "support/paths.hpp"
+#include "support/study_text.hpp"
 
 namespace drivesweep {
 namespace {
 
-Study study_from(std::string_view text) { return load_study(parse_json_text(text, "grid.json")); }
+using test::study_from;
 
 // Every field of the two designs is the same double.
 ::testing::AssertionResult same_design(const Design& got, const Design& want) {
@@ -232,8 +233,7 @@ TEST(Grid, StudyWithNothingVaryingHasOneDesignTheBase) {
 }
 
 TEST(Grid, ShippedSweepHasTheProductOfItsRanges) {
-  const Study study =
-      load_study_file(std::string(DRIVESWEEP_STUDIES_DIR) + "/shear-force-sweep.json");
+  const Study study = load_study_file(test::study_path("shear-force-sweep.json"));
   const Grid grid(study);
   // Driven pulleys 12..40 (29 each), wheels 1.5..4.5 step 0.25 (13 each), current 40..100
   // step 10 (7); gearbox [19] and the motor pulleys do not vary.

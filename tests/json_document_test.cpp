@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "drivesweep/io/input_error.hpp"
+#include "support/problems.hpp"
 
 namespace drivesweep {
 namespace {
@@ -24,25 +25,13 @@ using nlohmann::json;
   return ::testing::AssertionFailure() << '"' << text << "\" does not contain \"" << part << '"';
 }
 
-// The problems thrown by parse_json_text(text, "s.json"); fails the test if nothing is thrown.
+// The problems thrown by parse_json_text(text, "s.json") and read_json_file(path); a test
+// failure when nothing is thrown.
 std::vector<std::string> problems_of_text(std::string_view text) {
-  try {
-    (void)parse_json_text(text, "s.json");
-  } catch (const InputError& e) {
-    return e.problems();
-  }
-  ADD_FAILURE() << "no InputError for: " << text;
-  return {};
+  return test::problems_of([&] { (void)parse_json_text(text, "s.json"); }, text);
 }
-
 std::vector<std::string> problems_of_file(const fs::path& path) {
-  try {
-    (void)read_json_file(path);
-  } catch (const InputError& e) {
-    return e.problems();
-  }
-  ADD_FAILURE() << "no InputError for file: " << path;
-  return {};
+  return test::problems_of([&] { (void)read_json_file(path); }, path.string());
 }
 
 // A uniquely named temporary file (or directory), removed when the test ends.

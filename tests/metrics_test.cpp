@@ -6,11 +6,8 @@
 
 #include <cmath>
 #include <cstddef>
-#include <fstream>
-#include <iomanip>
 #include <iterator>
 #include <limits>
-#include <numbers>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -20,35 +17,27 @@
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
+#include "support/by_hand.hpp"
+#include "support/near.hpp"
+#include "support/paths.hpp"
 
 namespace drivesweep {
 namespace {
 
-constexpr double kLb = 0.45359237;  // kg per lb
-constexpr double kG = 9.80665;      // m/s^2
-constexpr double kIn = 0.0254;      // m per in
-constexpr double kFt = 0.3048;      // m per ft
-constexpr double kMph = 0.44704;    // m/s per mph, exact
-constexpr double kPi = std::numbers::pi;
+using test::kFt;
+using test::kG;
+using test::kIn;
+using test::kLb;
+using test::kMph;
+using test::kPi;
+using test::near_rel;
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRefTol = 1e-9;
 
-::testing::AssertionResult near_rel(double got, double want, double tol) {
-  const double err = std::fabs(got - want);
-  if (err <= tol * std::fabs(want)) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << std::setprecision(17) << "got " << got << ", want " << want << ", relative error "
-         << err / std::fabs(want) << " > " << tol;
-}
-
-nlohmann::json load_reference() {
-  std::ifstream in(std::string(DRIVESWEEP_REFERENCE_DIR) + "/default-design.json");
-  EXPECT_TRUE(in.good()) << "cannot open the reference default-design.json";
-  return nlohmann::json::parse(in);
-}
-
 TEST(Metrics, DefaultDesignReproducesEveryReferenceMetricFor16Feet) {
-  const nlohmann::json ref = load_reference().at("metrics_for_distance_16_ft");
+  const nlohmann::json ref =
+      test::reference_json("default-design.json").at("metrics_for_distance_16_ft");
   const Metrics m = compute_metrics(Design{}, SimulationSettings{}, 16 * kFt);
   std::size_t checked = 0;
   for (const auto& [name, value] : ref.items()) {
@@ -70,7 +59,7 @@ TEST(Metrics, DefaultDesignReproducesEveryReferenceMetricFor16Feet) {
 }
 
 TEST(Metrics, DefaultDesignReproducesReferenceTimesToDistance) {
-  const nlohmann::json ref = load_reference().at("time_to_distance_s");
+  const nlohmann::json ref = test::reference_json("default-design.json").at("time_to_distance_s");
   for (const auto& [key, feet] :
        {std::pair{"8_ft", 8.0}, std::pair{"16_ft", 16.0}, std::pair{"24_ft", 24.0}}) {
     const Metrics m = compute_metrics(Design{}, SimulationSettings{}, feet * kFt);
@@ -79,7 +68,7 @@ TEST(Metrics, DefaultDesignReproducesReferenceTimesToDistance) {
 }
 
 TEST(Metrics, MismatchedExampleReproducesReference) {
-  const nlohmann::json ref = load_reference().at("mismatched_example");
+  const nlohmann::json ref = test::reference_json("default-design.json").at("mismatched_example");
   Design d;
   d.rear_pulley_teeth = ref.at("change").at("rear_pulley_teeth").get<double>();
   const Metrics m = compute_metrics(d, SimulationSettings{}, 16 * kFt);
@@ -235,7 +224,10 @@ TEST(Metrics, EulerMethodSpeedAtEndIsTheLastReferenceRow) {
   const Metrics m = compute_metrics(Design{}, s, 16 * kFt);
   EXPECT_TRUE(near_rel(m[Metric::speed_at_end_mph], 6.934416729 / kMph, 1e-9));
   // Euler's time is within a first-order error of the exact one (~1e-2 s at dt = 0.02).
-  const double exact = load_reference().at("time_to_distance_s").at("16_ft").get<double>();
+  const double exact = test::reference_json("default-design.json")
+                           .at("time_to_distance_s")
+                           .at("16_ft")
+                           .get<double>();
   EXPECT_NEAR(m[Metric::time_to_distance_s], exact, 0.05);
 }
 

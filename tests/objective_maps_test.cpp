@@ -13,13 +13,12 @@
 #include <utility>
 #include <vector>
 
-#include "drivesweep/io/json_document.hpp"
 #include "drivesweep/report/objective_maps.hpp"
 #include "drivesweep/report/review_observer.hpp"
-#include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/sweep.hpp"
+#include "support/study_text.hpp"
 
 namespace drivesweep {
 namespace {
@@ -95,7 +94,7 @@ std::optional<HeatMap> heat_map_of(const Study& study, unsigned jobs) {
 }
 
 TEST(ObjectiveMaps, ChoosesThePairTheRuleNamesAndFillsItsCellsWithTheBest) {
-  const Study study = load_study(parse_json_text(kStudy, "t.json"));
+  const Study study = test::study_from(kStudy, "t.json");
   const std::vector<const ParameterInfo*> swept{
       find_parameter("current_limit_a"), find_parameter("front_wheel_diameter_in"),
       find_parameter("front_pulley_teeth"), find_parameter("rear_wheel_diameter_in")};
@@ -143,7 +142,7 @@ TEST(ObjectiveMaps, ChoosesThePairTheRuleNamesAndFillsItsCellsWithTheBest) {
 }
 
 TEST(ObjectiveMaps, TheSameForAnyNumberOfThreads) {
-  const Study study = load_study(parse_json_text(kStudy, "t.json"));
+  const Study study = test::study_from(kStudy, "t.json");
   const auto one = heat_map_of(study, 1);
   ASSERT_TRUE(one);
   for (unsigned jobs : {2u, 3u, 7u}) {

@@ -17,20 +17,21 @@
 #include <string_view>
 #include <vector>
 
-#include "drivesweep/io/json_document.hpp"
 #include "drivesweep/report/pareto_archive.hpp"
 #include "drivesweep/report/pareto_front.hpp"
 #include "drivesweep/report/results_files.hpp"
 #include "drivesweep/report/review_observer.hpp"
-#include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/sweep.hpp"
+#include "support/by_hand.hpp"
+#include "support/study_text.hpp"
 
 namespace drivesweep {
 namespace {
 
-Study study_of(std::string_view text) { return load_study(parse_json_text(text, "t.json")); }
+using test::rounded_to_40_bits;
+using test::study_from;
 
 // Synced, level designs over two pulleys and the wheels: two metrics.
 constexpr std::string_view kPulleys = R"({
@@ -102,13 +103,6 @@ struct Point {
   std::vector<double> keys;  // smaller is better
 };
 
-double round_to_40_bits(double x) {
-  if (x == 0 || !std::isfinite(x)) return x + 0.0;
-  int e = 0;
-  const double m = std::frexp(x, &e);
-  return std::ldexp(std::nearbyint(std::ldexp(m, 40)), e - 40);
-}
-
 std::vector<double> plain_keys(const Study& study, const Metrics& m) {
   std::vector<double> k;
   for (const ParetoMetric& p : study.report.pareto) {
@@ -118,7 +112,7 @@ std::vector<double> plain_keys(const Study& study, const Metrics& m) {
     } else if (p.maximize) {
       v = -v;
     }
-    k.push_back(round_to_40_bits(v));
+    k.push_back(rounded_to_40_bits(v));
   }
   return k;
 }
@@ -196,7 +190,7 @@ void expect_same_front(const std::vector<ParetoGroup>& got, const std::vector<Re
 class StreamedParetoMatchesBruteForce : public ::testing::TestWithParam<std::string_view> {};
 
 TEST_P(StreamedParetoMatchesBruteForce, ForAnyNumberOfThreads) {
-  const Study study = study_of(GetParam());
+  const Study study = study_from(GetParam());
   const std::vector<RefGroup> want = brute_force_front(study);
   ASSERT_FALSE(want.empty());
   for (unsigned jobs : {1u, 2u, 3u, 8u}) {
@@ -214,24 +208,24 @@ INSTANTIATE_TEST_SUITE_P(Studies, StreamedParetoMatchesBruteForce,
 
 TEST(ParetoArchive, TheTestStudiesExerciseGroupsAndLongFronts) {
   // Guards the brute-force comparison against trivial fronts.
-  for (const RefGroup& g : brute_force_front(study_of(kTies))) EXPECT_GE(g.count, 3u);
+  for (const RefGroup& g : brute_force_front(study_from(kTies))) EXPECT_GE(g.count, 3u);
   // Designs #1-#3 of kPulleys reach the same K_sys through other wheels and pulleys: their
   // times differ by round-off only and must group, not dominate one another.
   std::uint64_t largest_group = 0;
-  for (const RefGroup& g : brute_force_front(study_of(kPulleys))) {
+  for (const RefGroup& g : brute_force_front(study_from(kPulleys))) {
     largest_group = std::max(largest_group, g.count);
   }
   EXPECT_GE(largest_group, 3u);
-  EXPECT_GE(brute_force_front(study_of(kThreeMetrics)).size(), 10u);
+  EXPECT_GE(brute_force_front(study_from(kThreeMetrics)).size(), 10u);
   bool unreached_on_front = false;
-  for (const RefGroup& g : brute_force_front(study_of(kUnreached))) {
+  for (const RefGroup& g : brute_force_front(study_from(kUnreached))) {
     unreached_on_front = unreached_on_front || std::isinf(g.keys[0]);
   }
   EXPECT_TRUE(unreached_on_front) << "the fastest design never reaches 16 ft in 1 s";
 }
 
 TEST(ParetoArchive, AnySplitAndOrderMergesToTheSameFront) {
-  const Study study = study_of(kThreeMetrics);
+  const Study study = study_from(kThreeMetrics);
   const Grid grid(study);
   const Evaluator evaluator(study);
   struct Seen {
@@ -322,7 +316,7 @@ TEST(ParetoFront, KneeIsNearestTheUtopiaPointInNormalisedSpace) {
 }
 
 TEST(ParetoFront, CapIsReportedInReportAndJson) {
-  const Study study = study_of(kThreeMetrics);
+  const Study study = study_from(kThreeMetrics);
   const Grid grid(study);
   const Evaluator evaluator(study);
   auto observer = std::make_unique<ReviewObserver>(study, 3);

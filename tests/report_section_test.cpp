@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "drivesweep/io/input_error.hpp"
-#include "drivesweep/io/json_document.hpp"
 #include "drivesweep/model/parameters.hpp"
-#include "drivesweep/study/study_loader.hpp"
+#include "support/problems.hpp"
+#include "support/study_text.hpp"
 
 namespace drivesweep {
 namespace {
@@ -30,20 +30,15 @@ std::string study_with_report(std::string_view report) {
          std::string(report) + "}}";
 }
 
-Study study_of(std::string_view text) { return load_study(parse_json_text(text, "s.json")); }
+using test::study_from;
 
+// The problems load_study reports for the study with `report`.
 std::vector<std::string> problems_of(std::string_view report) {
-  try {
-    (void)study_of(study_with_report(report));
-  } catch (const InputError& e) {
-    return e.problems();
-  }
-  ADD_FAILURE() << "no InputError for report: " << report;
-  return {};
+  return test::study_problems(study_with_report(report));
 }
 
 TEST(ReportSection, ReadsParetoSensitivityAndPlots) {
-  const Study s = study_of(study_with_report(
+  const Study s = study_from(study_with_report(
       R"("pareto": [{"minimize": "time_to_distance_s"}, {"maximize": "top_speed_mph"}],
          "sensitivity": {"speed_factor": [0.8, 0.9], "friction_coefficient": [0.7, 1.1]},
          "plots": true)"));
@@ -62,7 +57,7 @@ TEST(ReportSection, ReadsParetoSensitivityAndPlots) {
 }
 
 TEST(ReportSection, AbsentMeansNothingAsked) {
-  const Study s = study_of(R"({"objective": {"maximize": "top_speed_mph"}})");
+  const Study s = study_from(R"({"objective": {"maximize": "top_speed_mph"}})");
   EXPECT_TRUE(s.report.pareto.empty());
   EXPECT_TRUE(s.report.sensitivity.empty());
   EXPECT_FALSE(s.report.plots);
@@ -163,12 +158,8 @@ TEST(ReportSection, UnknownKeyHasAHintAndAllProblemsComeAtOnce) {
 }
 
 TEST(ReportSection, ReportMustBeAnObject) {
-  try {
-    (void)study_of(R"({"report": [1]})");
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.problems(), ElementsAre("s.json: /report = [1]; must be an object"));
-  }
+  EXPECT_THAT(test::study_problems(R"({"report": [1]})"),
+              ElementsAre("s.json: /report = [1]; must be an object"));
 }
 
 }  // namespace

@@ -17,19 +17,20 @@
 
 #include <nlohmann/json.hpp>
 
-#include "drivesweep/io/json_document.hpp"
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/report/results_files.hpp"
 #include "drivesweep/study/study.hpp"
-#include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/sweep.hpp"
+#include "support/by_hand.hpp"
+#include "support/study_text.hpp"
 
 namespace drivesweep {
 namespace {
 
-constexpr double kMetresPerFoot = 0.3048;  // the definition of the foot, nearest double
+using test::kFt;
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -76,7 +77,7 @@ constexpr std::string_view kSpeedStudy = R"({
   "output": {"top": 2}
 })";
 
-Study study_from(std::string_view text) { return load_study(parse_json_text(text, "files.json")); }
+using test::study_from;
 
 SweepResult sweep(const Study& study) {
   SweepOptions options;
@@ -137,12 +138,12 @@ SweepResult hand_built(const Study& study) {
   Candidate a;
   a.rank = 1;
   a.grid_index = 17;
-  a.metrics = compute_metrics(a.design, study.simulation, 16 * kMetresPerFoot);
+  a.metrics = compute_metrics(a.design, study.simulation, 16 * kFt);
   Candidate b;
   b.rank = 2;
   b.grid_index = 4;
   b.design.current_limit_a = 60;
-  b.metrics = compute_metrics(b.design, study.simulation, 16 * kMetresPerFoot);
+  b.metrics = compute_metrics(b.design, study.simulation, 16 * kFt);
   b.metrics[Metric::time_to_distance_s] = kInf;
   b.metrics[Metric::speed_at_end_mph] = kNaN;
   b.metrics[Metric::traction_limited_time_s] = -kInf;

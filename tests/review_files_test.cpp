@@ -12,14 +12,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "drivesweep/io/json_document.hpp"
 #include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/plot_data.hpp"
 #include "drivesweep/report/results_files.hpp"
 #include "drivesweep/report/review_files.hpp"
 #include "drivesweep/report/review_observer.hpp"
-#include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/sweep.hpp"
+#include "support/study_text.hpp"
 
 namespace drivesweep {
 namespace {
@@ -42,7 +41,7 @@ constexpr std::string_view kStudy = R"({
 })";
 
 struct Run {
-  Study study = load_study(parse_json_text(kStudy, "t.json"));
+  Study study = test::study_from(kStudy, "t.json");
   SweepResult result;
   Run() {
     SweepOptions o;

@@ -13,11 +13,11 @@
 #include <tuple>
 #include <vector>
 
-#include "drivesweep/io/json_document.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/report/sensitivity.hpp"
-#include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/sweep.hpp"
+#include "support/by_hand.hpp"
+#include "support/study_text.hpp"
 
 namespace drivesweep {
 namespace {
@@ -45,7 +45,7 @@ constexpr std::string_view kStudy = R"({
 })";
 
 struct Fixture {
-  Study study = load_study(parse_json_text(kStudy, "t.json"));
+  Study study = test::study_from(kStudy, "t.json");
   SweepResult result;
   SensitivityTable table;
   Fixture() {
@@ -80,12 +80,7 @@ Metrics direct(const Study& s, Design d, const Change& c) {
 
 // The ranking's tie rule: objectives equal to 40 bits of mantissa tie (designs #1-#3 reach the
 // same K_sys with other parts and differ by round-off only).
-double round_to_40_bits(double x) {
-  if (x == 0 || !std::isfinite(x)) return x;
-  int e = 0;
-  const double m = std::frexp(x, &e);
-  return std::ldexp(std::nearbyint(std::ldexp(m, 40)), e - 40);
-}
+using test::rounded_to_40_bits;
 
 // The study's one limit and its objective, checked plainly (the geometry does not change).
 bool meets_constraints(const Metrics& m) {
@@ -151,7 +146,7 @@ TEST(Sensitivity, RanksFollowThePlainRule) {
     std::vector<std::tuple<bool, double, std::size_t>> order;
     for (const Candidate& c : f.result.candidates) {
       const Metrics m = direct(f.study, c.design, kChanges[k]);
-      order.emplace_back(!meets_constraints(m), round_to_40_bits(m[Metric::time_to_distance_s]),
+      order.emplace_back(!meets_constraints(m), rounded_to_40_bits(m[Metric::time_to_distance_s]),
                          c.rank);
     }
     std::sort(order.begin(), order.end());
@@ -186,13 +181,13 @@ TEST(Sensitivity, WorstCaseIsOverTheNominalAndEveryChange) {
 // (and at efficiency 0.7) the 19:1 design can no longer break traction: it fails the limit and
 // ranks after the 40:1 design although it is still faster.
 TEST(Sensitivity, ADesignThatBreaksALimitRanksAfterThoseThatDoNot) {
-  const Study study = load_study(parse_json_text(R"({
+  const Study study = test::study_from(R"({
     "parameters": {"gearbox_reduction": [19, 40], "current_limit_a": 32},
     "constraints": {"limits": [{"metric": "traction_ratio", "min": 1.0}]},
     "objective": {"minimize": "time_to_distance_s", "distance_ft": 16},
     "report": {"sensitivity": {"friction_coefficient": [0.7, 1.1],
                                "drivetrain_efficiency": [0.7, 0.9]}}})",
-                                                 "t.json"));
+                                       "t.json");
   SweepOptions o;
   o.top = 2;
   const SweepResult r = run_sweep(study, o);

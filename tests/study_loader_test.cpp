@@ -11,9 +11,11 @@
 #include <vector>
 
 #include "drivesweep/io/input_error.hpp"
-#include "drivesweep/io/json_document.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/sweep/grid.hpp"
+#include "support/paths.hpp"
+#include "support/problems.hpp"
+#include "support/study_text.hpp"
 
 namespace drivesweep {
 namespace {
@@ -23,23 +25,12 @@ using ::testing::ElementsAreArray;
 using ::testing::HasSubstr;
 using ::testing::SizeIs;
 
-// The study in `text`, read as if from "s.json".
-Study study_of(std::string_view text) { return load_study(parse_json_text(text, "s.json")); }
-
-// The problems load_study reports for `text`; fails the test if it reports none.
-std::vector<std::string> problems_of(std::string_view text) {
-  try {
-    (void)study_of(text);
-  } catch (const InputError& e) {
-    return e.problems();
-  }
-  ADD_FAILURE() << "no InputError for: " << text;
-  return {};
-}
+using test::study_from;
+using test::study_problems;
 
 // The values of `name` in a study whose parameters are `parameters` (a JSON object's body).
 std::vector<double> axis_values(std::string_view parameters, std::string_view name) {
-  const Study study = study_of("{\"parameters\": {" + std::string(parameters) + "}}");
+  const Study study = study_from("{\"parameters\": {" + std::string(parameters) + "}}");
   const ParameterAxis* axis = study.axis(find_parameter(name));
   if (axis == nullptr) {
     ADD_FAILURE() << name << " is not an axis of the study";
@@ -129,14 +120,15 @@ TEST(StudyLoaderAxis, ListKeepsTheStudysOrder) {
 }
 
 TEST(StudyLoaderAxis, ScalarSetsTheBaseDesign) {
-  const Study study = study_of(R"({"parameters": {"gearbox_reduction": 15}})");
+  const Study study = study_from(R"({"parameters": {"gearbox_reduction": 15}})");
   EXPECT_EQ(study.base.gearbox_reduction, 15.0);
   ASSERT_THAT(study.axes, SizeIs(1));
   EXPECT_FALSE(study.axes[0].varies());
 }
 
 TEST(StudyLoaderAxis, BareIntervalIsContinuous) {
-  const Study study = study_of(R"({"parameters": {"gearbox_reduction": {"from": 10, "to": 30}}})");
+  const Study study =
+      study_from(R"({"parameters": {"gearbox_reduction": {"from": 10, "to": 30}}})");
   const ParameterAxis* axis = study.axis(find_parameter("gearbox_reduction"));
   ASSERT_NE(axis, nullptr);
   EXPECT_TRUE(axis->continuous);
@@ -148,7 +140,7 @@ TEST(StudyLoaderAxis, BareIntervalIsContinuous) {
 
 TEST(StudyLoaderSameAs, ChainsResolveToTheSource) {
   // front_pulley_teeth -> rear_motor_pulley_teeth -> front_motor_pulley_teeth = [28, 30]
-  const Study study = study_of(R"({"parameters": {
+  const Study study = study_from(R"({"parameters": {
       "front_pulley_teeth": {"same_as": "rear_motor_pulley_teeth"},
       "rear_motor_pulley_teeth": {"same_as": "front_motor_pulley_teeth"},
       "front_motor_pulley_teeth": [28, 30]}})");
@@ -165,14 +157,14 @@ TEST(StudyLoaderSameAs, ChainsResolveToTheSource) {
 
 TEST(StudyLoaderSameAs, LinkToAnOmittedParameterTakesItsDefault) {
   const Study study =
-      study_of(R"({"parameters": {"rear_pulley_teeth": {"same_as": "front_pulley_teeth"}}})");
+      study_from(R"({"parameters": {"rear_pulley_teeth": {"same_as": "front_pulley_teeth"}}})");
   const Design d = Grid(study).design_at(0);
   EXPECT_EQ(d.rear_pulley_teeth, 20.0);
   EXPECT_EQ(d.front_pulley_teeth, 20.0);
 }
 
 TEST(StudyLoaderSameAs, CycleIsAnError) {
-  const auto problems = problems_of(R"({"parameters": {
+  const auto problems = study_problems(R"({"parameters": {
       "front_motor_pulley_teeth": {"same_as": "rear_motor_pulley_teeth"},
       "rear_motor_pulley_teeth": {"same_as": "front_motor_pulley_teeth"}}})");
   ASSERT_THAT(problems, ::testing::Not(::testing::IsEmpty()));
@@ -183,7 +175,7 @@ TEST(StudyLoaderSameAs, CycleIsAnError) {
 // --- defaults ---------------------------------------------------------------------------------
 
 TEST(StudyLoaderDefaults, OmittedParametersTakeSpecTable5) {
-  const Study study = study_of(R"({"parameters": {}})");
+  const Study study = study_from(R"({"parameters": {}})");
   const Design& d = study.base;
   EXPECT_EQ(d.total_weight_lb, 30.0);
   EXPECT_EQ(d.friction_coefficient, 1.0);
@@ -210,7 +202,7 @@ TEST(StudyLoaderDefaults, OmittedParametersTakeSpecTable5) {
 }
 
 TEST(StudyLoaderDefaults, EmptyStudyIsOneDesign) {
-  const Study study = study_of("{}");
+  const Study study = study_from("{}");
   EXPECT_EQ(Grid(study).size(), std::uint64_t{1});
   EXPECT_FALSE(study.objective.has_value());
 }
@@ -220,9 +212,9 @@ TEST(StudyLoaderDefaults, EmptyStudyIsOneDesign) {
 TEST(StudyLoaderObjective, DistanceFtConvertsWith0_3048Exactly) {
   // 1 ft = 0.3048 m exactly; 12 * 0.0254 in floating point is 0.30479999999999996.
   for (const double feet : {16.0, 8.0, 2.5}) {
-    const Study study = study_of(R"({"objective": {"minimize": "time_to_distance_s",
+    const Study study = study_from(R"({"objective": {"minimize": "time_to_distance_s",
                                                    "distance_ft": )" +
-                                 std::to_string(feet) + "}}");
+                                   std::to_string(feet) + "}}");
     ASSERT_TRUE(study.distance_m.has_value());
     EXPECT_EQ(*study.distance_m, feet * 0.3048) << std::setprecision(17) << feet << " ft gives "
                                                 << *study.distance_m << " m, not " << feet * 0.3048;
@@ -231,7 +223,7 @@ TEST(StudyLoaderObjective, DistanceFtConvertsWith0_3048Exactly) {
 
 TEST(StudyLoaderObjective, DistanceMIsTakenAsGiven) {
   const Study study =
-      study_of(R"({"objective": {"maximize": "top_speed_mph", "distance_m": 4.8768}})");
+      study_from(R"({"objective": {"maximize": "top_speed_mph", "distance_m": 4.8768}})");
   ASSERT_TRUE(study.objective.has_value());
   EXPECT_TRUE(study.objective->maximize);
   EXPECT_EQ(study.objective->metric, Metric::top_speed_mph);
@@ -242,7 +234,7 @@ TEST(StudyLoaderObjective, DistanceMIsTakenAsGiven) {
 // --- problems ---------------------------------------------------------------------------------
 
 TEST(StudyLoaderProblems, AllReportedAtOnce) {
-  const auto problems = problems_of(R"({
+  const auto problems = study_problems(R"({
     "parameters": {
       "total_weight_lb": 0,
       "front_pulley_teeth": {"from": 12, "to": 40, "step": 0},
@@ -260,7 +252,7 @@ TEST(StudyLoaderProblems, AllReportedAtOnce) {
 }
 
 TEST(StudyLoaderProblems, ProblemsAcrossSectionsAreAllReported) {
-  const auto problems = problems_of(R"({
+  const auto problems = study_problems(R"({
     "parameters": {"speed_factor": 1.2},
     "simulation": {"method": "rk4"},
     "objective": {"minimize": "top_sped_mph"},
@@ -274,37 +266,30 @@ TEST(StudyLoaderProblems, ProblemsAcrossSectionsAreAllReported) {
 }
 
 TEST(StudyLoaderProblems, UnknownKeyHasAHint) {
-  const auto problems = problems_of(R"({"constraints": {"ride_hieght": {}}})");
+  const auto problems = study_problems(R"({"constraints": {"ride_hieght": {}}})");
   ASSERT_THAT(problems, SizeIs(1));
   EXPECT_EQ(problems[0],
             "s.json: /constraints/ride_hieght: unknown key; did you mean \"ride_height\"?");
 }
 
 TEST(StudyLoaderProblems, ToothCountMustBeWhole) {
-  const auto problems = problems_of(R"({"parameters": {"rear_pulley_teeth": [28, 28.5]}})");
+  const auto problems = study_problems(R"({"parameters": {"rear_pulley_teeth": [28, 28.5]}})");
   ASSERT_THAT(problems, SizeIs(1));
   EXPECT_THAT(problems[0], HasSubstr("/parameters/rear_pulley_teeth/1 = 28.5"));
   EXPECT_THAT(problems[0], HasSubstr("whole number of teeth"));
 }
 
 TEST(StudyLoaderProblems, LoadStudyFileNamesTheFile) {
-  const std::filesystem::path file =
-      std::filesystem::path(DRIVESWEEP_TEST_DATA_DIR) / "bad" / "range_step_zero.json";
-  try {
-    (void)load_study_file(file);
-    ADD_FAILURE() << "no InputError for " << file;
-  } catch (const InputError& e) {
-    ASSERT_THAT(e.problems(), SizeIs(1));
-    EXPECT_EQ(e.problems()[0],
-              file.string() + ": /parameters/front_pulley_teeth/step = 0; must be > 0");
-  }
+  const std::filesystem::path file = test::test_data_path("bad/range_step_zero.json");
+  const auto problems = test::problems_of([&] { (void)load_study_file(file); }, file.string());
+  ASSERT_THAT(problems, SizeIs(1));
+  EXPECT_EQ(problems[0], file.string() + ": /parameters/front_pulley_teeth/step = 0; must be > 0");
 }
 
 // --- the shipped studies ----------------------------------------------------------------------
 
 TEST(StudyLoaderShipped, ShearForceSweepGrid) {
-  const Study study =
-      load_study_file(std::filesystem::path(DRIVESWEEP_STUDIES_DIR) / "shear-force-sweep.json");
+  const Study study = load_study_file(test::study_path("shear-force-sweep.json"));
   EXPECT_EQ(study.name, "shear-force-sweep");
   // 29 x 29 driven pulleys, 13 x 13 wheels, 7 current limits.
   EXPECT_EQ(Grid(study).size(), std::uint64_t{29 * 29 * 13 * 13 * 7});

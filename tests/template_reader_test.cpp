@@ -4,30 +4,23 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "drivesweep/io/input_error.hpp"
+#include "support/paths.hpp"
+#include "support/problems.hpp"
 
 namespace drivesweep {
 namespace {
 
 using Lines = std::vector<std::string>;
 
-const std::filesystem::path kReference =
-    std::filesystem::path(DRIVESWEEP_REFERENCE_DIR) / "DrivetrainInputTemplate.txt";
-const std::filesystem::path kTemplates =
-    std::filesystem::path(DRIVESWEEP_TEST_DATA_DIR) / "templates";
+using test::file_text;
 
-std::string file_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
+const std::filesystem::path kReference = test::reference_path("DrivetrainInputTemplate.txt");
+const std::filesystem::path kTemplates = test::test_data_path("templates");
 
 // The text with its one occurrence of `from` replaced by `to`.
 std::string replaced(std::string text, std::string_view from, std::string_view to) {
@@ -39,24 +32,13 @@ std::string replaced(std::string text, std::string_view from, std::string_view t
   return text.replace(at, from.size(), to);
 }
 
-// The problems InputError lists when `read` throws it; a test failure when it does not.
-template <typename F>
-std::vector<std::string> problems_of(F&& read) {
-  try {
-    read();
-  } catch (const InputError& e) {
-    return e.problems();
-  }
-  ADD_FAILURE() << "expected InputError";
-  return {};
-}
-
+// The problems InputError lists when reading the file or parsing the text throws it; a test
+// failure when it does not.
 std::vector<std::string> problems_reading(const std::filesystem::path& path) {
-  return problems_of([&] { (void)read_template(path); });
+  return test::problems_of([&] { (void)read_template(path); }, path.string());
 }
-
 std::vector<std::string> problems_parsing(const std::string& text) {
-  return problems_of([&] { (void)parse_template(text, "t.txt"); });
+  return test::problems_of([&] { (void)parse_template(text, "t.txt"); }, text);
 }
 
 // The spec's Table 5, written out rather than taken from Design{}'s defaults.
