@@ -3,7 +3,7 @@
 // field by field, the same ranking (grid indices, rank by rank) and byte-identical results.json
 // and results.csv. top is 200 or more where ties are possible, so that tie-breaking by grid
 // index and the order of near-equal designs are compared too. The pruned run is also repeated on
-// three threads. Each test also checks whether the pruned plan was used or the study fell back
+// three threads. Each study also says whether the pruned plan is used or the study falls back
 // to the plain enumeration, so that an agreement is never the plain path agreeing with itself.
 
 #include <gtest/gtest.h>
@@ -22,14 +22,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "drivesweep/io/json_document.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/report/results_files.hpp"
 #include "drivesweep/study/study.hpp"
-#include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/sweep.hpp"
+#include "support/study_text.hpp"
 #include "sweep/pruned_plan.hpp"
 
 namespace drivesweep {
@@ -37,43 +36,27 @@ namespace {
 
 // --- studies --------------------------------------------------------------------------------
 
-constexpr std::string_view kSyncedAndLevel = R"(
-    "ride_height": {"rear_radius_minus_front_radius_in": 0.5, "tolerance_in": 0.0},
-    "wheel_speed_match": {"max_mismatch_percent": 0.5},
-    "limits": [{"metric": "traction_ratio", "min": 1.0}])";
-constexpr std::string_view kFastestTo16Ft =
-    R"("minimize": "time_to_distance_s", "distance_ft": 16)";
-constexpr std::string_view kExact5s =
-    R"("method": "exact", "time_step_s": 0.02, "total_time_s": 5)";
-
-// A study file from the insides of its sections.
+// A study file from the insides of its sections: by default the shipped sweep's question.
 struct StudySpec {
-  std::string_view parameters;
-  std::string_view constraints = kSyncedAndLevel;
-  std::string_view objective = kFastestTo16Ft;
-  std::string_view simulation = kExact5s;
+  std::string parameters;
+  std::string constraints{test::kShearForceConstraints};
+  std::string objective{test::kFastestTo16Ft};
+  std::string simulation{test::kExact5s};
   int top = 200;
 };
 
 std::string to_json(const StudySpec& s) {
-  std::string text = R"({"name": "prune-check", "parameters": {)";
-  text += s.parameters;
-  text += R"(}, "simulation": {)";
-  text += s.simulation;
-  text += R"(}, "constraints": {)";
-  text += s.constraints;
-  text += R"(}, "objective": {)";
-  text += s.objective;
-  text += R"(}, "search": {"method": "grid"}, "output": {"top": )";
-  text += std::to_string(s.top);
-  text += "}}";
-  return text;
+  return test::StudyText{.name = "prune-check",
+                         .parameters = s.parameters,
+                         .simulation = s.simulation,
+                         .constraints = s.constraints,
+                         .objective = s.objective,
+                         .search = R"("method": "grid")",
+                         .top = s.top}
+      .json();
 }
 
-Study study_from_text(std::string_view text) {
-  return load_study(parse_json_text(text, "prune-check.json"));
-}
-Study study_of(const StudySpec& s) { return study_from_text(to_json(s)); }
+Study study_of(const StudySpec& s) { return test::study_from(to_json(s), "prune-check.json"); }
 
 // --- running and comparing ------------------------------------------------------------------
 
@@ -183,11 +166,6 @@ Agreement expect_agreement(const Study& study, Plan plan) {
   return r;
 }
 
-Agreement expect_agreement(const StudySpec& spec, Plan plan) {
-  SCOPED_TRACE(to_json(spec));
-  return expect_agreement(study_of(spec), plan);
-}
-
 // Neighbours in the ranking with exactly equal objective values (ties broken by grid index).
 std::size_t exact_ties(const Study& study, const SweepResult& r) {
   const Metric m = study.objective->metric;
@@ -198,7 +176,15 @@ std::size_t exact_ties(const Study& study, const SweepResult& r) {
   return n;
 }
 
-// --- the sweep study's structure ------------------------------------------------------------
+// --- the studies, run both ways -------------------------------------------------------------
+
+// A study, whether the pruned plan serves it, and what else its runs must show.
+struct PruneCase {
+  std::string name;
+  StudySpec spec;
+  Plan plan = Plan::pruned;
+  void (*also)(const Study& study, const Agreement& r) = nullptr;
+};
 
 // studies/shear-force-sweep.json with coarser wheels and current: one motor pulley part for
 // both belts (rear_motor_pulley_teeth same_as a fixed front one), both driven pulleys 12-40.
@@ -212,63 +198,6 @@ constexpr std::string_view kSweepStructure = R"(
     "rear_wheel_diameter_in": {"from": 1.5, "to": 4.5, "step": 0.5},
     "current_limit_a": {"from": 40, "to": 100, "step": 20})";
 
-TEST(PrunedSweep, SweepStudyStructure) {
-  const StudySpec spec{.parameters = kSweepStructure};
-  const Agreement r = expect_agreement(spec, Plan::pruned);
-  EXPECT_GT(r.plain.counts.feasible, 50u);
-  EXPECT_GT(exact_ties(study_of(spec), r.plain), 0u);  // the same K through other parts
-}
-
-TEST(PrunedSweep, SweepStudyStructureWithVaryingMotorPulley) {
-  // rear_motor_pulley_teeth follows a varying outer parameter: set per group.
-  expect_agreement({.parameters = R"(
-    "gearbox_reduction": 19,
-    "front_motor_pulley_teeth": [24, 30, 36],
-    "rear_motor_pulley_teeth": {"same_as": "front_motor_pulley_teeth"},
-    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
-    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 2},
-    "front_wheel_diameter_in": {"from": 1.5, "to": 4.5, "step": 0.5},
-    "rear_wheel_diameter_in": {"from": 1.5, "to": 4.5, "step": 0.5},
-    "current_limit_a": [40, 70, 100])"},
-                   Plan::pruned);
-}
-
-TEST(PrunedSweep, SweepStudyStructureTopOne) {
-  // Ties at the very top: only the first by grid index may be kept.
-  expect_agreement({.parameters = kSweepStructure, .top = 1}, Plan::pruned);
-}
-
-// --- same_as links --------------------------------------------------------------------------
-
-TEST(PrunedSweep, IndependentMotorPulleys) {
-  const Agreement r = expect_agreement({.parameters = R"(
-    "gearbox_reduction": [12, 19],
-    "front_motor_pulley_teeth": {"from": 12, "to": 20, "step": 4},
-    "rear_motor_pulley_teeth": {"from": 12, "to": 20, "step": 2},
-    "front_pulley_teeth": {"from": 12, "to": 30, "step": 3},
-    "rear_pulley_teeth": {"from": 12, "to": 30, "step": 2},
-    "front_wheel_diameter_in": {"from": 1.5, "to": 3.0, "step": 0.25},
-    "rear_wheel_diameter_in": {"from": 1.5, "to": 3.0, "step": 0.25},
-    "current_limit_a": 80)"},
-                                       Plan::pruned);
-  EXPECT_GT(r.plain.counts.feasible, 0u);
-}
-
-TEST(PrunedSweep, RearPulleySameAsFrontPulley) {
-  // Only the rear motor pulley is left in the rear-belt group.
-  const Agreement r = expect_agreement({.parameters = R"(
-    "gearbox_reduction": [12, 19],
-    "front_motor_pulley_teeth": [14, 16, 18, 20],
-    "rear_motor_pulley_teeth": {"from": 10, "to": 30, "step": 2},
-    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
-    "rear_pulley_teeth": {"same_as": "front_pulley_teeth"},
-    "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25},
-    "rear_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25},
-    "current_limit_a": 100)"},
-                                       Plan::pruned);
-  EXPECT_GT(r.plain.counts.feasible, 0u);
-}
-
 constexpr std::string_view kSameWheels = R"(
     "gearbox_reduction": 19,
     "front_motor_pulley_teeth": {"from": 16, "to": 24, "step": 2},
@@ -279,168 +208,18 @@ constexpr std::string_view kSameWheels = R"(
     "rear_wheel_diameter_in": {"same_as": "front_wheel_diameter_in"},
     "current_limit_a": [50, 80])";
 
-TEST(PrunedSweep, RearWheelSameAsFrontFailsTheRideHeight) {
-  // Equal wheels are never 0.5 in apart: every design fails the ride height, counted only.
-  const Agreement r = expect_agreement({.parameters = kSameWheels}, Plan::pruned);
-  EXPECT_EQ(r.plain.counts.rejected(Verdict::ride_height), r.plain.counts.total);
-  EXPECT_TRUE(r.plain.candidates.empty());
-}
-
-TEST(PrunedSweep, RearWheelSameAsFrontWithOffsetZero) {
-  const Agreement r = expect_agreement({.parameters = kSameWheels, .constraints = R"(
-    "ride_height": {"rear_radius_minus_front_radius_in": 0.0},
-    "wheel_speed_match": {"max_mismatch_percent": 0.5},
-    "limits": [{"metric": "traction_ratio", "min": 1.0}])"},
-                                       Plan::pruned);
-  EXPECT_EQ(r.plain.counts.rejected(Verdict::ride_height), 0u);
-  EXPECT_GT(r.plain.counts.feasible, 200u);
-}
-
-TEST(PrunedSweep, WheelLinkedToFixedParameter) {
-  // The rear wheel follows a fixed front wheel; only the belts vary.
-  expect_agreement({.parameters = R"(
-    "gearbox_reduction": [12, 19, 27],
-    "front_motor_pulley_teeth": {"from": 12, "to": 30, "step": 2},
-    "rear_motor_pulley_teeth": {"from": 12, "to": 30, "step": 2},
-    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
-    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 2},
-    "front_wheel_diameter_in": 2.5,
-    "rear_wheel_diameter_in": {"same_as": "front_wheel_diameter_in"},
-    "current_limit_a": [50, 80])",
-                    .constraints = R"(
-    "ride_height": {"rear_radius_minus_front_radius_in": 0},
-    "wheel_speed_match": {"max_mismatch_percent": 1})"},
-                   Plan::pruned);
-}
-
-TEST(PrunedSweep, WheelLinkedToFixedOuterParameter) {
-  // A wheel linked across the groups to a parameter that does not vary: a constant.
-  const Agreement r = expect_agreement({.parameters = R"(
-    "battery_voltage_v": 3.0,
+// The rear wheel follows battery_voltage_v, after the belts of these parameters.
+constexpr std::string_view kWheelLinkedToTheVoltage = R"(
     "gearbox_reduction": [12, 19],
     "front_motor_pulley_teeth": {"from": 12, "to": 24, "step": 2},
     "rear_motor_pulley_teeth": {"from": 12, "to": 24, "step": 2},
     "front_pulley_teeth": {"from": 12, "to": 40, "step": 4},
     "rear_pulley_teeth": {"from": 12, "to": 40, "step": 4},
     "front_wheel_diameter_in": {"from": 1.5, "to": 3.0, "step": 0.125},
-    "rear_wheel_diameter_in": {"same_as": "battery_voltage_v"})",
-                                        .constraints = R"(
+    "rear_wheel_diameter_in": {"same_as": "battery_voltage_v"})";
+constexpr std::string_view kLevelAndSynced = R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
-    "wheel_speed_match": {"max_mismatch_percent": 0.5})",
-                                        .objective = R"("maximize": "pushing_force_robot_n")"},
-                                       Plan::pruned);
-  EXPECT_GT(r.plain.counts.feasible, 0u);
-}
-
-TEST(PrunedSweep, WheelLinkedToVaryingOuterParameterFallsBack) {
-  expect_agreement({.parameters = R"(
-    "battery_voltage_v": [2.5, 3.0],
-    "gearbox_reduction": [12, 19],
-    "front_motor_pulley_teeth": {"from": 12, "to": 24, "step": 2},
-    "rear_motor_pulley_teeth": {"from": 12, "to": 24, "step": 2},
-    "front_pulley_teeth": {"from": 12, "to": 40, "step": 4},
-    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 4},
-    "front_wheel_diameter_in": {"from": 1.5, "to": 3.0, "step": 0.125},
-    "rear_wheel_diameter_in": {"same_as": "battery_voltage_v"})",
-                    .constraints = R"(
-    "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
-    "wheel_speed_match": {"max_mismatch_percent": 0.5})",
-                    .objective = R"("maximize": "pushing_force_robot_n")"},
-                   Plan::falls_back);
-}
-
-TEST(PrunedSweep, RearMotorPulleySameAsRearPulley) {
-  // A link inside the rear-belt group: the rear belt is always 1:1.
-  const Agreement r = expect_agreement({.parameters = R"(
-    "gearbox_reduction": 19,
-    "front_motor_pulley_teeth": {"from": 12, "to": 30, "step": 2},
-    "rear_motor_pulley_teeth": {"same_as": "rear_pulley_teeth"},
-    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
-    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 2},
-    "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25},
-    "rear_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25})"},
-                                       Plan::pruned);
-  EXPECT_GT(r.plain.counts.feasible, 0u);
-}
-
-TEST(PrunedSweep, OuterParameterLinkedToRearOneFallsBack) {
-  const Agreement r = expect_agreement({.parameters = R"(
-    "gearbox_reduction": 19,
-    "front_motor_pulley_teeth": {"same_as": "rear_motor_pulley_teeth"},
-    "rear_motor_pulley_teeth": {"from": 12, "to": 30, "step": 2},
-    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
-    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 2},
-    "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25},
-    "rear_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25},
-    "current_limit_a": 90)"},
-                                       Plan::falls_back);
-  EXPECT_GT(r.plain.counts.feasible, 0u);
-}
-
-TEST(PrunedSweep, FrontPulleyLinkedToRearPulleyFallsBack) {
-  expect_agreement({.parameters = R"(
-    "gearbox_reduction": 19,
-    "front_motor_pulley_teeth": {"from": 12, "to": 30, "step": 3},
-    "rear_motor_pulley_teeth": {"from": 12, "to": 30, "step": 3},
-    "front_pulley_teeth": {"same_as": "rear_pulley_teeth"},
-    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 2},
-    "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25},
-    "rear_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25})"},
-                   Plan::falls_back);
-}
-
-// --- value lists and axes -------------------------------------------------------------------
-
-TEST(PrunedSweep, UnsortedLists) {
-  const Agreement r = expect_agreement({.parameters = R"(
-    "gearbox_reduction": [27, 5, 19, 12],
-    "friction_coefficient": [1.1, 0.7],
-    "front_motor_pulley_teeth": [20, 12, 16],
-    "rear_motor_pulley_teeth": [16, 24, 12, 20],
-    "front_pulley_teeth": [30, 12, 24, 18, 36, 15],
-    "rear_pulley_teeth": [36, 18, 40, 12, 24, 30, 15, 20],
-    "front_wheel_diameter_in": [2.5, 1.5, 3.0, 2.0, 3.5],
-    "rear_wheel_diameter_in": [3.5, 2.5, 4.5, 2.0, 3.0, 4.0])"},
-                                       Plan::pruned);
-  EXPECT_GT(r.plain.counts.feasible, 0u);
-}
-
-TEST(PrunedSweep, LinspaceWheelsAndOnlyOneWheelVarying) {
-  // Linspace values carry round-off into the ride height; only the front wheel varies.
-  expect_agreement({.parameters = R"(
-    "gearbox_reduction": 19,
-    "front_motor_pulley_teeth": {"from": 12, "to": 24, "step": 2},
-    "rear_motor_pulley_teeth": {"from": 12, "to": 24, "step": 3},
-    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
-    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 2},
-    "front_wheel_diameter_in": {"from": 1.2, "to": 2.7, "count": 16},
-    "rear_wheel_diameter_in": 3.1)"},
-                   Plan::pruned);
-  expect_agreement({.parameters = R"(
-    "gearbox_reduction": 19,
-    "front_motor_pulley_teeth": {"from": 12, "to": 24, "step": 4},
-    "rear_motor_pulley_teeth": {"from": 12, "to": 24, "step": 4},
-    "front_pulley_teeth": {"from": 12, "to": 40, "step": 4},
-    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 4},
-    "front_wheel_diameter_in": {"from": 1.1, "to": 2.6, "count": 11},
-    "rear_wheel_diameter_in": {"from": 2.1, "to": 3.6, "step": 0.1})"},
-                   Plan::pruned);
-}
-
-TEST(PrunedSweep, NoRearBeltAxis) {
-  // Fixed rear belt: one design per group.
-  expect_agreement({.parameters = R"(
-    "gearbox_reduction": [12, 19],
-    "front_motor_pulley_teeth": {"from": 12, "to": 30, "step": 2},
-    "rear_motor_pulley_teeth": 18,
-    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
-    "rear_pulley_teeth": 24,
-    "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.125},
-    "rear_wheel_diameter_in": {"from": 1.5, "to": 4.5, "step": 0.125})"},
-                   Plan::pruned);
-}
-
-// --- constraints ----------------------------------------------------------------------------
+    "wheel_speed_match": {"max_mismatch_percent": 0.5})";
 
 constexpr std::string_view kBelts = R"(
     "gearbox_reduction": [12, 19],
@@ -452,25 +231,216 @@ constexpr std::string_view kBelts = R"(
     "rear_wheel_diameter_in": {"from": 1.5, "to": 4.0, "step": 0.5},
     "current_limit_a": 70)";
 
-TEST(PrunedSweep, NoWheelSpeedMatch) {
-  // Every rear-belt combination is visited; the mismatch still reported per design.
-  const Agreement r = expect_agreement({.parameters = kBelts, .constraints = R"(
-    "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
-    "limits": [{"metric": "traction_ratio", "min": 1.0}])"},
-                                       Plan::pruned);
-  EXPECT_EQ(r.plain.counts.rejected(Verdict::wheel_speed_match), 0u);
+// The rear pulley's inertia reflects through the rear belt, I / (G R_b)^2 (eq. 44 with the
+// footnote's terms), so with rear_pulley_inertia_kg_m2 > 0 the equivalent inertia, and with it
+// the acceleration and the time to distance, differ between the designs of one group (same outer
+// parameters and wheels, other rear belt). The pruned plan computes the motion once per group.
+// The smallest such study: two designs, one group, both within the 10 % wheel-speed window.
+constexpr std::string_view kRearInertiaTwoDesigns = R"(
+    "rear_pulley_inertia_kg_m2": 2e-4,
+    "gearbox_reduction": 19,
+    "front_motor_pulley_teeth": 24,
+    "rear_motor_pulley_teeth": 12,
+    "front_pulley_teeth": 24,
+    "rear_pulley_teeth": [17, 18],
+    "front_wheel_diameter_in": 2.0,
+    "rear_wheel_diameter_in": 3.0)";
+
+void some_feasible(const Study&, const Agreement& r) { EXPECT_GT(r.plain.counts.feasible, 0u); }
+
+void add_structure_cases(std::vector<PruneCase>& cases) {
+  cases.push_back({"SweepStudyStructure",
+                   {.parameters = std::string(kSweepStructure)},
+                   Plan::pruned,
+                   [](const Study& study, const Agreement& r) {
+                     EXPECT_GT(r.plain.counts.feasible, 50u);
+                     EXPECT_GT(exact_ties(study, r.plain), 0u);  // the same K through other parts
+                   }});
+  // rear_motor_pulley_teeth follows a varying outer parameter: set per group.
+  cases.push_back({"SweepStudyStructureWithVaryingMotorPulley", {.parameters = R"(
+    "gearbox_reduction": 19,
+    "front_motor_pulley_teeth": [24, 30, 36],
+    "rear_motor_pulley_teeth": {"same_as": "front_motor_pulley_teeth"},
+    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "front_wheel_diameter_in": {"from": 1.5, "to": 4.5, "step": 0.5},
+    "rear_wheel_diameter_in": {"from": 1.5, "to": 4.5, "step": 0.5},
+    "current_limit_a": [40, 70, 100])"}});
+  // Ties at the very top: only the first by grid index may be kept.
+  cases.push_back(
+      {"SweepStudyStructureTopOne", {.parameters = std::string(kSweepStructure), .top = 1}});
 }
 
-TEST(PrunedSweep, NoRideHeight) {
-  const Agreement r = expect_agreement({.parameters = kBelts, .constraints = R"(
+void add_link_cases(std::vector<PruneCase>& cases) {
+  cases.push_back({"IndependentMotorPulleys",
+                   {.parameters = R"(
+    "gearbox_reduction": [12, 19],
+    "front_motor_pulley_teeth": {"from": 12, "to": 20, "step": 4},
+    "rear_motor_pulley_teeth": {"from": 12, "to": 20, "step": 2},
+    "front_pulley_teeth": {"from": 12, "to": 30, "step": 3},
+    "rear_pulley_teeth": {"from": 12, "to": 30, "step": 2},
+    "front_wheel_diameter_in": {"from": 1.5, "to": 3.0, "step": 0.25},
+    "rear_wheel_diameter_in": {"from": 1.5, "to": 3.0, "step": 0.25},
+    "current_limit_a": 80)"},
+                   Plan::pruned,
+                   some_feasible});
+  // Only the rear motor pulley is left in the rear-belt group.
+  cases.push_back({"RearPulleySameAsFrontPulley",
+                   {.parameters = R"(
+    "gearbox_reduction": [12, 19],
+    "front_motor_pulley_teeth": [14, 16, 18, 20],
+    "rear_motor_pulley_teeth": {"from": 10, "to": 30, "step": 2},
+    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "rear_pulley_teeth": {"same_as": "front_pulley_teeth"},
+    "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25},
+    "rear_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25},
+    "current_limit_a": 100)"},
+                   Plan::pruned,
+                   some_feasible});
+  // Equal wheels are never 0.5 in apart: every design fails the ride height, counted only.
+  cases.push_back({"RearWheelSameAsFrontFailsTheRideHeight",
+                   {.parameters = std::string(kSameWheels)},
+                   Plan::pruned,
+                   [](const Study&, const Agreement& r) {
+                     EXPECT_EQ(r.plain.counts.rejected(Verdict::ride_height), r.plain.counts.total);
+                     EXPECT_TRUE(r.plain.candidates.empty());
+                   }});
+  cases.push_back({"RearWheelSameAsFrontWithOffsetZero",
+                   {.parameters = std::string(kSameWheels), .constraints = R"(
+    "ride_height": {"rear_radius_minus_front_radius_in": 0.0},
     "wheel_speed_match": {"max_mismatch_percent": 0.5},
     "limits": [{"metric": "traction_ratio", "min": 1.0}])"},
-                                       Plan::pruned);
-  EXPECT_EQ(r.plain.counts.rejected(Verdict::ride_height), 0u);
+                   Plan::pruned,
+                   [](const Study&, const Agreement& r) {
+                     EXPECT_EQ(r.plain.counts.rejected(Verdict::ride_height), 0u);
+                     EXPECT_GT(r.plain.counts.feasible, 200u);
+                   }});
+  // The rear wheel follows a fixed front wheel; only the belts vary.
+  cases.push_back({"WheelLinkedToFixedParameter",
+                   {.parameters = R"(
+    "gearbox_reduction": [12, 19, 27],
+    "front_motor_pulley_teeth": {"from": 12, "to": 30, "step": 2},
+    "rear_motor_pulley_teeth": {"from": 12, "to": 30, "step": 2},
+    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "front_wheel_diameter_in": 2.5,
+    "rear_wheel_diameter_in": {"same_as": "front_wheel_diameter_in"},
+    "current_limit_a": [50, 80])",
+                    .constraints = R"(
+    "ride_height": {"rear_radius_minus_front_radius_in": 0},
+    "wheel_speed_match": {"max_mismatch_percent": 1})"}});
+  // A wheel linked across the groups to a parameter that does not vary: a constant.
+  cases.push_back({"WheelLinkedToFixedOuterParameter",
+                   {.parameters = R"(
+    "battery_voltage_v": 3.0,)" + std::string(kWheelLinkedToTheVoltage),
+                    .constraints = std::string(kLevelAndSynced),
+                    .objective = R"("maximize": "pushing_force_robot_n")"},
+                   Plan::pruned,
+                   some_feasible});
+  cases.push_back({"WheelLinkedToVaryingOuterParameterFallsBack",
+                   {.parameters = R"(
+    "battery_voltage_v": [2.5, 3.0],)" +
+                                  std::string(kWheelLinkedToTheVoltage),
+                    .constraints = std::string(kLevelAndSynced),
+                    .objective = R"("maximize": "pushing_force_robot_n")"},
+                   Plan::falls_back});
+  // A link inside the rear-belt group: the rear belt is always 1:1.
+  cases.push_back({"RearMotorPulleySameAsRearPulley",
+                   {.parameters = R"(
+    "gearbox_reduction": 19,
+    "front_motor_pulley_teeth": {"from": 12, "to": 30, "step": 2},
+    "rear_motor_pulley_teeth": {"same_as": "rear_pulley_teeth"},
+    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25},
+    "rear_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25})"},
+                   Plan::pruned,
+                   some_feasible});
+  cases.push_back({"OuterParameterLinkedToRearOneFallsBack",
+                   {.parameters = R"(
+    "gearbox_reduction": 19,
+    "front_motor_pulley_teeth": {"same_as": "rear_motor_pulley_teeth"},
+    "rear_motor_pulley_teeth": {"from": 12, "to": 30, "step": 2},
+    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25},
+    "rear_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25},
+    "current_limit_a": 90)"},
+                   Plan::falls_back,
+                   some_feasible});
+  cases.push_back({"FrontPulleyLinkedToRearPulleyFallsBack",
+                   {.parameters = R"(
+    "gearbox_reduction": 19,
+    "front_motor_pulley_teeth": {"from": 12, "to": 30, "step": 3},
+    "rear_motor_pulley_teeth": {"from": 12, "to": 30, "step": 3},
+    "front_pulley_teeth": {"same_as": "rear_pulley_teeth"},
+    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25},
+    "rear_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25})"},
+                   Plan::falls_back});
 }
 
-TEST(PrunedSweep, NoGeometricConstraintAtAll) {
-  expect_agreement({.parameters = R"(
+void add_axis_cases(std::vector<PruneCase>& cases) {
+  cases.push_back({"UnsortedLists",
+                   {.parameters = R"(
+    "gearbox_reduction": [27, 5, 19, 12],
+    "friction_coefficient": [1.1, 0.7],
+    "front_motor_pulley_teeth": [20, 12, 16],
+    "rear_motor_pulley_teeth": [16, 24, 12, 20],
+    "front_pulley_teeth": [30, 12, 24, 18, 36, 15],
+    "rear_pulley_teeth": [36, 18, 40, 12, 24, 30, 15, 20],
+    "front_wheel_diameter_in": [2.5, 1.5, 3.0, 2.0, 3.5],
+    "rear_wheel_diameter_in": [3.5, 2.5, 4.5, 2.0, 3.0, 4.0])"},
+                   Plan::pruned,
+                   some_feasible});
+  // Linspace values carry round-off into the ride height; only the front wheel varies.
+  cases.push_back({"LinspaceWheelsAndOnlyOneWheelVarying", {.parameters = R"(
+    "gearbox_reduction": 19,
+    "front_motor_pulley_teeth": {"from": 12, "to": 24, "step": 2},
+    "rear_motor_pulley_teeth": {"from": 12, "to": 24, "step": 3},
+    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "front_wheel_diameter_in": {"from": 1.2, "to": 2.7, "count": 16},
+    "rear_wheel_diameter_in": 3.1)"}});
+  cases.push_back({"LinspaceWheelsBothVarying", {.parameters = R"(
+    "gearbox_reduction": 19,
+    "front_motor_pulley_teeth": {"from": 12, "to": 24, "step": 4},
+    "rear_motor_pulley_teeth": {"from": 12, "to": 24, "step": 4},
+    "front_pulley_teeth": {"from": 12, "to": 40, "step": 4},
+    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 4},
+    "front_wheel_diameter_in": {"from": 1.1, "to": 2.6, "count": 11},
+    "rear_wheel_diameter_in": {"from": 2.1, "to": 3.6, "step": 0.1})"}});
+  // Fixed rear belt: one design per group.
+  cases.push_back({"NoRearBeltAxis", {.parameters = R"(
+    "gearbox_reduction": [12, 19],
+    "front_motor_pulley_teeth": {"from": 12, "to": 30, "step": 2},
+    "rear_motor_pulley_teeth": 18,
+    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "rear_pulley_teeth": 24,
+    "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.125},
+    "rear_wheel_diameter_in": {"from": 1.5, "to": 4.5, "step": 0.125})"}});
+}
+
+void add_constraint_cases(std::vector<PruneCase>& cases) {
+  // Every rear-belt combination is visited; the mismatch still reported per design.
+  cases.push_back({"NoWheelSpeedMatch",
+                   {.parameters = std::string(kBelts), .constraints = R"(
+    "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
+    "limits": [{"metric": "traction_ratio", "min": 1.0}])"},
+                   Plan::pruned,
+                   [](const Study&, const Agreement& r) {
+                     EXPECT_EQ(r.plain.counts.rejected(Verdict::wheel_speed_match), 0u);
+                   }});
+  cases.push_back({"NoRideHeight",
+                   {.parameters = std::string(kBelts), .constraints = R"(
+    "wheel_speed_match": {"max_mismatch_percent": 0.5},
+    "limits": [{"metric": "traction_ratio", "min": 1.0}])"},
+                   Plan::pruned,
+                   [](const Study&, const Agreement& r) {
+                     EXPECT_EQ(r.plain.counts.rejected(Verdict::ride_height), 0u);
+                   }});
+  cases.push_back({"NoGeometricConstraintAtAll",
+                   {.parameters = R"(
     "gearbox_reduction": [12, 19],
     "front_motor_pulley_teeth": [12, 18, 24],
     "rear_motor_pulley_teeth": [12, 16, 20, 24],
@@ -478,37 +448,27 @@ TEST(PrunedSweep, NoGeometricConstraintAtAll) {
     "rear_pulley_teeth": {"from": 12, "to": 40, "step": 4},
     "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.5},
     "rear_wheel_diameter_in": {"from": 1.5, "to": 4.0, "step": 0.5})",
-                    .constraints = R"("limits": [{"metric": "traction_ratio", "min": 1.0}])"},
-                   Plan::pruned);
-}
-
-TEST(PrunedSweep, CalculatorKSysDifferenceCriterion) {
-  for (const std::string_view c : {std::string_view(R"(
+                    .constraints = R"("limits": [{"metric": "traction_ratio", "min": 1.0}])"}});
+  for (const auto& [name, constraints] : {std::pair{"CalculatorKSysDifferenceCriterion", R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
-    "wheel_speed_match": {"max_k_sys_difference_m_per_rad": 1e-4})"),
-                                   std::string_view(R"(
+    "wheel_speed_match": {"max_k_sys_difference_m_per_rad": 1e-4})"},
+                                          std::pair{"CalculatorKSysDifferenceWithTraction", R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
     "wheel_speed_match": {"max_k_sys_difference_m_per_rad": 5e-6},
-    "limits": [{"metric": "traction_ratio", "min": 1.0}])"),
-                                   std::string_view(R"(
+    "limits": [{"metric": "traction_ratio", "min": 1.0}])"},
+                                          std::pair{"CalculatorKSysDifferenceZero", R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
-    "wheel_speed_match": {"max_k_sys_difference_m_per_rad": 0})")}) {
-    expect_agreement({.parameters = kBelts, .constraints = c}, Plan::pruned);
+    "wheel_speed_match": {"max_k_sys_difference_m_per_rad": 0})"}}) {
+    cases.push_back({name, {.parameters = std::string(kBelts), .constraints = constraints}});
   }
-}
-
-TEST(PrunedSweep, RideHeightTolerance) {
   // Diameters in 1/8 in steps: radii differ by multiples of 1/16 in = 0.0625 in. A tolerance
   // of 0.06 admits only the exact offset, 0.0625 (exactly representable) one step either side,
   // 0.07 the same, 0.2 three steps.
-  for (const double tolerance : {0.06, 0.0625, 0.07, 0.2}) {
-    SCOPED_TRACE(tolerance);
-    const std::string constraints =
-        R"("ride_height": {"rear_radius_minus_front_radius_in": 0.5, "tolerance_in": )" +
-        std::to_string(tolerance) +
-        R"(}, "wheel_speed_match": {"max_mismatch_percent": 0.5},
-            "limits": [{"metric": "traction_ratio", "min": 1.0}])";
-    expect_agreement({.parameters = R"(
+  for (const auto& [name, tolerance] : {std::pair{"0_06", 0.06}, std::pair{"0_0625", 0.0625},
+                                        std::pair{"0_07", 0.07}, std::pair{"0_2", 0.2}}) {
+    cases.push_back(
+        {std::string("RideHeightTolerance") + name,
+         {.parameters = R"(
     "gearbox_reduction": 19,
     "front_motor_pulley_teeth": {"from": 12, "to": 24, "step": 4},
     "rear_motor_pulley_teeth": {"from": 12, "to": 24, "step": 4},
@@ -516,87 +476,79 @@ TEST(PrunedSweep, RideHeightTolerance) {
     "rear_pulley_teeth": {"from": 12, "to": 40, "step": 4},
     "front_wheel_diameter_in": {"from": 1.5, "to": 3.0, "step": 0.125},
     "rear_wheel_diameter_in": {"from": 2.0, "to": 3.5, "step": 0.125})",
-                      .constraints = constraints},
-                     Plan::pruned);
+          .constraints =
+              R"("ride_height": {"rear_radius_minus_front_radius_in": 0.5, "tolerance_in": )" +
+              std::to_string(tolerance) +
+              R"(}, "wheel_speed_match": {"max_mismatch_percent": 0.5},
+            "limits": [{"metric": "traction_ratio", "min": 1.0}])"}});
   }
-}
-
-TEST(PrunedSweep, TightMismatchOnlyExactMatches) {
   // 0 %: only designs whose K_rear equals K_front to the last bit; the window at its edge.
-  const Agreement r = expect_agreement({.parameters = kSweepStructure, .constraints = R"(
+  cases.push_back({"TightMismatchOnlyExactMatches",
+                   {.parameters = std::string(kSweepStructure), .constraints = R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
     "wheel_speed_match": {"max_mismatch_percent": 0.0},
     "limits": [{"metric": "traction_ratio", "min": 1.0}])"},
-                                       Plan::pruned);
-  EXPECT_GT(r.plain.counts.feasible, 0u);
-  EXPECT_GT(r.plain.counts.rejected(Verdict::wheel_speed_match), 0u);
-}
-
-TEST(PrunedSweep, TightMismatchWithIndependentBelts) {
-  expect_agreement({.parameters = kBelts, .constraints = R"(
+                   Plan::pruned,
+                   [](const Study&, const Agreement& r) {
+                     EXPECT_GT(r.plain.counts.feasible, 0u);
+                     EXPECT_GT(r.plain.counts.rejected(Verdict::wheel_speed_match), 0u);
+                   }});
+  cases.push_back(
+      {"TightMismatchWithIndependentBelts", {.parameters = std::string(kBelts), .constraints = R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
-    "wheel_speed_match": {"max_mismatch_percent": 0.0})"},
-                   Plan::pruned);
-}
-
-TEST(PrunedSweep, LooseMismatch) {
+    "wheel_speed_match": {"max_mismatch_percent": 0.0})"}});
   // 20 %: ratios like 20/25 sit exactly on the edge of the window (up to round-off).
-  for (const std::string_view pct : {"20", "25", "1e-13", "100", "250"}) {
-    SCOPED_TRACE(pct);
-    const std::string constraints =
-        R"("ride_height": {"rear_radius_minus_front_radius_in": 0.5},
+  for (const auto& [name, pct] :
+       {std::pair{"20", "20"}, std::pair{"25", "25"}, std::pair{"1e_13", "1e-13"},
+        std::pair{"100", "100"}, std::pair{"250", "250"}}) {
+    cases.push_back({std::string("LooseMismatch") + name,
+                     {.parameters = std::string(kBelts),
+                      .constraints = R"("ride_height": {"rear_radius_minus_front_radius_in": 0.5},
            "wheel_speed_match": {"max_mismatch_percent": )" +
-        std::string(pct) + "}";
-    expect_agreement({.parameters = kBelts, .constraints = constraints}, Plan::pruned);
+                                     std::string(pct) + "}"}});
   }
-}
-
-TEST(PrunedSweep, LimitsOnRearDependentMetrics) {
   // The mismatch and K_rear differ design by design within a group: patched per design.
-  const Agreement r = expect_agreement({.parameters = kBelts, .constraints = R"(
+  cases.push_back({"LimitsOnRearDependentMetrics",
+                   {.parameters = std::string(kBelts), .constraints = R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
     "wheel_speed_match": {"max_mismatch_percent": 3},
     "limits": [{"metric": "wheel_speed_mismatch_percent", "max": 1.0},
                {"metric": "k_sys_rear_m_per_rad", "min": 0.0012, "max": 0.0026}])"},
-                                       Plan::pruned);
-  EXPECT_GT(r.plain.counts.feasible, 0u);
-  EXPECT_GT(r.plain.counts.rejected(Verdict::limits), 0u);
-  expect_agreement({.parameters = kBelts, .constraints = R"(
+                   Plan::pruned,
+                   [](const Study&, const Agreement& r) {
+                     EXPECT_GT(r.plain.counts.feasible, 0u);
+                     EXPECT_GT(r.plain.counts.rejected(Verdict::limits), 0u);
+                   }});
+  cases.push_back({"LimitsOnRearDependentMetricsWithoutTheMatch",
+                   {.parameters = std::string(kBelts), .constraints = R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
     "limits": [{"metric": "wheel_speed_mismatch_percent", "min": 0.5, "max": 4},
-               {"metric": "traction_ratio", "min": 1.0}])"},
-                   Plan::pruned);
+               {"metric": "traction_ratio", "min": 1.0}])"}});
 }
 
-// --- objectives -----------------------------------------------------------------------------
-
-TEST(PrunedSweep, MaximizeWheelSpeedMismatch) {
-  const Agreement r =
-      expect_agreement({.parameters = kBelts,
-                        .constraints = R"(
+void add_objective_cases(std::vector<PruneCase>& cases) {
+  cases.push_back(
+      {"MaximizeWheelSpeedMismatch",
+       {.parameters = std::string(kBelts),
+        .constraints = R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
     "wheel_speed_match": {"max_mismatch_percent": 2})",
-                        .objective = R"("maximize": "wheel_speed_mismatch_percent")"},
-                       Plan::pruned);
-  EXPECT_GT(r.plain.counts.feasible, 200u);
-}
-
-TEST(PrunedSweep, RearAndOtherObjectives) {
-  for (const std::string_view objective :
-       {std::string_view(R"("minimize": "k_sys_rear_m_per_rad")"),
-        std::string_view(R"("maximize": "top_speed_mph")"),
-        std::string_view(R"("maximize": "speed_at_end_mph")"),
-        std::string_view(R"("minimize": "traction_limited_time_s")"),
-        std::string_view(R"("minimize": "time_to_distance_s", "distance_m": 2.5)")}) {
-    SCOPED_TRACE(objective);
-    expect_agreement({.parameters = kBelts, .objective = objective}, Plan::pruned);
+        .objective = R"("maximize": "wheel_speed_mismatch_percent")"},
+       Plan::pruned,
+       [](const Study&, const Agreement& r) { EXPECT_GT(r.plain.counts.feasible, 200u); }});
+  for (const auto& [name, objective] :
+       {std::pair{"MinimizeKSysRear", R"("minimize": "k_sys_rear_m_per_rad")"},
+        std::pair{"MaximizeTopSpeed", R"("maximize": "top_speed_mph")"},
+        std::pair{"MaximizeSpeedAtEnd", R"("maximize": "speed_at_end_mph")"},
+        std::pair{"MinimizeTractionLimitedTime", R"("minimize": "traction_limited_time_s")"},
+        std::pair{"MinimizeTimeTo2_5m",
+                  R"("minimize": "time_to_distance_s", "distance_m": 2.5)"}}) {
+    cases.push_back({name, {.parameters = std::string(kBelts), .objective = objective}});
   }
-}
-
-TEST(PrunedSweep, NormalLoadsAndOuterInertias) {
   // p and q give the normal loads; the front pulley and rotor inertias reflect through the
   // front belt and the gearbox only, which are outer parameters.
-  expect_agreement({.parameters = R"(
+  cases.push_back({"NormalLoadsAndOuterInertias",
+                   {.parameters = R"(
     "cog_from_rear_contact_in": 4.0,
     "cog_to_front_contact_in": 3.0,
     "front_pulley_inertia_kg_m2": 2e-5,
@@ -611,52 +563,33 @@ TEST(PrunedSweep, NormalLoadsAndOuterInertias) {
                     .constraints = R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
     "wheel_speed_match": {"max_mismatch_percent": 2},
-    "limits": [{"metric": "front_normal_load_n", "min": 10}])"},
-                   Plan::pruned);
-}
-
-// The rear pulley's inertia reflects through the rear belt, I / (G R_b)^2 (eq. 44 with the
-// footnote's terms), so with rear_pulley_inertia_kg_m2 > 0 the equivalent inertia, and with it
-// the acceleration and the time to distance, differ between the designs of one group (same outer
-// parameters and wheels, other rear belt). The pruned plan computes the motion once per group.
-
-// The smallest such study: two designs, one group, both within the 10 % wheel-speed window.
-constexpr std::string_view kRearInertiaTwoDesigns = R"(
-    "rear_pulley_inertia_kg_m2": 2e-4,
-    "gearbox_reduction": 19,
-    "front_motor_pulley_teeth": 24,
-    "rear_motor_pulley_teeth": 12,
-    "front_pulley_teeth": 24,
-    "rear_pulley_teeth": [17, 18],
-    "front_wheel_diameter_in": 2.0,
-    "rear_wheel_diameter_in": 3.0)";
-
-TEST(PrunedSweep, RearPulleyInertiaRanking) {
+    "limits": [{"metric": "front_normal_load_n", "min": 10}])"}});
   // Plain: rear_pulley_teeth 18 (grid index 1) first, 1.51905 s, then 17 (index 0), 1.51954 s.
-  const Agreement r = expect_agreement({.parameters = kRearInertiaTwoDesigns, .constraints = R"(
+  cases.push_back({"RearPulleyInertiaRanking",
+                   {.parameters = std::string(kRearInertiaTwoDesigns), .constraints = R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
     "wheel_speed_match": {"max_mismatch_percent": 10})"},
-                                       Plan::pruned);
-  ASSERT_EQ(r.plain.candidates.size(), 2u);
-  EXPECT_EQ(r.plain.candidates[0].grid_index, 1u);
-  EXPECT_LT(r.plain.candidates[0].metrics[Metric::time_to_distance_s],
-            r.plain.candidates[1].metrics[Metric::time_to_distance_s]);
-}
-
-TEST(PrunedSweep, RearPulleyInertiaLimit) {
+                   Plan::pruned,
+                   [](const Study&, const Agreement& r) {
+                     ASSERT_EQ(r.plain.candidates.size(), 2u);
+                     EXPECT_EQ(r.plain.candidates[0].grid_index, 1u);
+                     EXPECT_LT(r.plain.candidates[0].metrics[Metric::time_to_distance_s],
+                               r.plain.candidates[1].metrics[Metric::time_to_distance_s]);
+                   }});
   // max_accel_g is 0.98015 with 18 teeth and 0.97780 with 17: a limit between them keeps one.
-  const Agreement r = expect_agreement({.parameters = kRearInertiaTwoDesigns, .constraints = R"(
+  cases.push_back({"RearPulleyInertiaLimit",
+                   {.parameters = std::string(kRearInertiaTwoDesigns), .constraints = R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
     "wheel_speed_match": {"max_mismatch_percent": 10},
     "limits": [{"metric": "max_accel_g", "min": 0.979}])"},
-                                       Plan::pruned);
-  EXPECT_EQ(r.plain.counts.feasible, 1u);
-  EXPECT_EQ(r.plain.counts.rejected(Verdict::limits), 1u);
-}
-
-TEST(PrunedSweep, RearPulleyInertiaSweep) {
+                   Plan::pruned,
+                   [](const Study&, const Agreement& r) {
+                     EXPECT_EQ(r.plain.counts.feasible, 1u);
+                     EXPECT_EQ(r.plain.counts.rejected(Verdict::limits), 1u);
+                   }});
   // The sweep study's structure with a rear pulley inertia.
-  expect_agreement({.parameters = R"(
+  cases.push_back({"RearPulleyInertiaSweep",
+                   {.parameters = R"(
     "rear_pulley_inertia_kg_m2": 2e-5,
     "gearbox_reduction": [19],
     "front_motor_pulley_teeth": 30,
@@ -669,14 +602,12 @@ TEST(PrunedSweep, RearPulleyInertiaSweep) {
                     .constraints = R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
     "wheel_speed_match": {"max_mismatch_percent": 2},
-    "limits": [{"metric": "traction_ratio", "min": 1.0}])"},
-                   Plan::pruned);
+    "limits": [{"metric": "traction_ratio", "min": 1.0}])"}});
 }
 
-// --- simulation -----------------------------------------------------------------------------
-
-TEST(PrunedSweep, EulerWithCoarseStep) {
-  expect_agreement({.parameters = R"(
+void add_simulation_cases(std::vector<PruneCase>& cases) {
+  cases.push_back({"EulerWithCoarseStep",
+                   {.parameters = R"(
     "gearbox_reduction": 19,
     "front_motor_pulley_teeth": {"from": 12, "to": 24, "step": 4},
     "rear_motor_pulley_teeth": {"from": 12, "to": 24, "step": 4},
@@ -685,25 +616,23 @@ TEST(PrunedSweep, EulerWithCoarseStep) {
     "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.25},
     "rear_wheel_diameter_in": {"from": 1.5, "to": 4.0, "step": 0.25},
     "current_limit_a": 70)",
-                    .simulation = R"("method": "euler", "time_step_s": 0.05, "total_time_s": 3)"},
-                   Plan::pruned);
-}
-
-TEST(PrunedSweep, ShortTotalTimeLeavesDesignsUnreachable) {
-  const Agreement r = expect_agreement(
-      {.parameters = kBelts, .simulation = R"("method": "exact", "total_time_s": 1.5)"},
-      Plan::pruned);
-  EXPECT_GT(r.plain.counts.rejected(Verdict::unreachable), 0u);
-  EXPECT_GT(r.plain.counts.feasible, 0u);
-  const Agreement e = expect_agreement(
-      {.parameters = kBelts,
-       .simulation = R"("method": "euler", "time_step_s": 0.04, "total_time_s": 1.5)"},
-      Plan::pruned);
-  EXPECT_GT(e.plain.counts.rejected(Verdict::unreachable), 0u);
-}
-
-TEST(PrunedSweep, VaryingGearboxAndFriction) {
-  expect_agreement({.parameters = R"(
+                    .simulation = R"("method": "euler", "time_step_s": 0.05, "total_time_s": 3)"}});
+  cases.push_back({"ShortTotalTimeLeavesDesignsUnreachable",
+                   {.parameters = std::string(kBelts),
+                    .simulation = R"("method": "exact", "total_time_s": 1.5)"},
+                   Plan::pruned,
+                   [](const Study&, const Agreement& r) {
+                     EXPECT_GT(r.plain.counts.rejected(Verdict::unreachable), 0u);
+                     EXPECT_GT(r.plain.counts.feasible, 0u);
+                   }});
+  cases.push_back({"ShortTotalTimeLeavesDesignsUnreachableByEuler",
+                   {.parameters = std::string(kBelts),
+                    .simulation = R"("method": "euler", "time_step_s": 0.04, "total_time_s": 1.5)"},
+                   Plan::pruned,
+                   [](const Study&, const Agreement& r) {
+                     EXPECT_GT(r.plain.counts.rejected(Verdict::unreachable), 0u);
+                   }});
+  cases.push_back({"VaryingGearboxAndFriction", {.parameters = R"(
     "gearbox_reduction": [5, 8.5, 12, 19, 27],
     "friction_coefficient": [0.6, 0.9, 1.2],
     "front_motor_pulley_teeth": [12, 18, 24],
@@ -711,18 +640,18 @@ TEST(PrunedSweep, VaryingGearboxAndFriction) {
     "front_pulley_teeth": {"from": 12, "to": 36, "step": 6},
     "rear_pulley_teeth": {"from": 12, "to": 36, "step": 4},
     "front_wheel_diameter_in": {"from": 1.5, "to": 3.0, "step": 0.5},
-    "rear_wheel_diameter_in": {"from": 2.0, "to": 4.0, "step": 0.5})"},
-                   Plan::pruned);
+    "rear_wheel_diameter_in": {"from": 2.0, "to": 4.0, "step": 0.5})"}});
 }
 
-// --- runs: groups that differ only in the motion axes --------------------------------------
-// The outer axes split into kinematic ones (gearbox, belts, and whatever a belt is linked to),
-// which with the wheels decide the K_rear window, and motion ones, whose groups share it.
-
-TEST(PrunedSweep, MotionAxesBeforeAndAfterTheKinematicOnes) {
+// Runs: groups that differ only in the motion axes. The outer axes split into kinematic ones
+// (gearbox, belts, and whatever a belt is linked to), which with the wheels decide the K_rear
+// window, and motion ones, whose groups share it.
+void add_motion_axis_cases(std::vector<PruneCase>& cases) {
   // In grid order the weight, friction and current limit come before the gearbox and the
   // belts, the rotor inertia after them: runs of 2 x 2 x 3 x 2 groups share a window.
-  const Agreement r = expect_agreement({.parameters = R"(
+  cases.push_back(
+      {"MotionAxesBeforeAndAfterTheKinematicOnes",
+       {.parameters = R"(
     "total_weight_lb": [25, 30],
     "friction_coefficient": [0.8, 1.1],
     "current_limit_a": [40, 70, 100],
@@ -734,14 +663,13 @@ TEST(PrunedSweep, MotionAxesBeforeAndAfterTheKinematicOnes) {
     "front_wheel_diameter_in": {"from": 1.5, "to": 3.0, "step": 0.5},
     "rear_wheel_diameter_in": {"from": 2.0, "to": 4.0, "step": 0.5},
     "rotor_inertia_kg_m2": [0, 2e-6])"},
-                                       Plan::pruned);
-  EXPECT_GT(r.plain.counts.feasible, 50u);
-}
-
-TEST(PrunedSweep, RearPulleyInertiaAsAMotionAxis) {
+       Plan::pruned,
+       [](const Study&, const Agreement& r) { EXPECT_GT(r.plain.counts.feasible, 50u); }});
   // One run holds groups with and without a rear pulley inertia: the motion is shared by the
   // designs of the ones without it and computed per design in the others.
-  const Agreement r = expect_agreement({.parameters = R"(
+  cases.push_back(
+      {"RearPulleyInertiaAsAMotionAxis",
+       {.parameters = R"(
     "current_limit_a": [50, 90],
     "gearbox_reduction": 19,
     "front_motor_pulley_teeth": 30,
@@ -751,18 +679,17 @@ TEST(PrunedSweep, RearPulleyInertiaAsAMotionAxis) {
     "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.5},
     "rear_wheel_diameter_in": {"from": 2.5, "to": 4.5, "step": 0.5},
     "rear_pulley_inertia_kg_m2": [0, 2e-5])",
-                                        .constraints = R"(
+        .constraints = R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
     "wheel_speed_match": {"max_mismatch_percent": 2},
     "limits": [{"metric": "traction_ratio", "min": 1.0}])"},
-                                       Plan::pruned);
-  EXPECT_GT(r.plain.counts.feasible, 20u);
-}
-
-TEST(PrunedSweep, GearboxLinkedToAMotionTypeParameter) {
+       Plan::pruned,
+       [](const Study&, const Agreement& r) { EXPECT_GT(r.plain.counts.feasible, 20u); }});
   // The gearbox follows the current limit's values: the current limit sets the gearbox, so it
   // is a kinematic axis, and the window moves with it.
-  const Agreement r = expect_agreement({.parameters = R"(
+  cases.push_back(
+      {"GearboxLinkedToAMotionTypeParameter",
+       {.parameters = R"(
     "current_limit_a": [12, 19, 27],
     "friction_coefficient": [0.9, 1.2],
     "gearbox_reduction": {"same_as": "current_limit_a"},
@@ -772,24 +699,49 @@ TEST(PrunedSweep, GearboxLinkedToAMotionTypeParameter) {
     "rear_pulley_teeth": {"from": 12, "to": 40, "step": 1},
     "front_wheel_diameter_in": {"from": 1.5, "to": 3.5, "step": 0.5},
     "rear_wheel_diameter_in": {"from": 2.5, "to": 4.5, "step": 0.5})"},
-                                       Plan::pruned);
-  EXPECT_GT(r.plain.counts.feasible, 20u);
-}
-
-// --- nothing feasible, interrupted ----------------------------------------------------------
-
-TEST(PrunedSweep, NothingFeasible) {
-  const Agreement r = expect_agreement({.parameters = kBelts, .constraints = R"(
+       Plan::pruned,
+       [](const Study&, const Agreement& r) { EXPECT_GT(r.plain.counts.feasible, 20u); }});
+  cases.push_back({"NothingFeasible",
+                   {.parameters = std::string(kBelts), .constraints = R"(
     "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
     "wheel_speed_match": {"max_mismatch_percent": 0.5},
     "limits": [{"metric": "top_speed_mph", "min": 1000}])"},
-                                       Plan::pruned);
-  EXPECT_EQ(r.plain.counts.feasible, 0u);
-  EXPECT_GT(r.plain.counts.rejected(Verdict::limits), 0u);
+                   Plan::pruned,
+                   [](const Study&, const Agreement& r) {
+                     EXPECT_EQ(r.plain.counts.feasible, 0u);
+                     EXPECT_GT(r.plain.counts.rejected(Verdict::limits), 0u);
+                   }});
 }
 
+std::vector<PruneCase> prune_cases() {
+  std::vector<PruneCase> cases;
+  add_structure_cases(cases);
+  add_link_cases(cases);
+  add_axis_cases(cases);
+  add_constraint_cases(cases);
+  add_objective_cases(cases);
+  add_simulation_cases(cases);
+  add_motion_axis_cases(cases);
+  return cases;
+}
+
+class PrunedSweepAgrees : public ::testing::TestWithParam<PruneCase> {};
+
+TEST_P(PrunedSweepAgrees, WithThePlainEnumeration) {
+  const PruneCase& c = GetParam();
+  SCOPED_TRACE(to_json(c.spec));
+  const Study study = study_of(c.spec);
+  const Agreement r = expect_agreement(study, c.plan);
+  if (c.also != nullptr) c.also(study, r);
+}
+
+INSTANTIATE_TEST_SUITE_P(Studies, PrunedSweepAgrees, ::testing::ValuesIn(prune_cases()),
+                         [](const ::testing::TestParamInfo<PruneCase>& i) { return i.param.name; });
+
+// --- interrupted ----------------------------------------------------------------------------
+
 TEST(PrunedSweep, StopFlagSetBeforeTheRun) {
-  const Study study = study_of({.parameters = kSweepStructure});
+  const Study study = study_of({.parameters = std::string(kSweepStructure)});
   ASSERT_TRUE(plan_applies(study));
   const std::atomic<bool> stop{true};
   for (const unsigned jobs : {1u, 3u}) {
@@ -810,7 +762,7 @@ TEST(PrunedSweep, StopFlagWithNothingToEnumerate) {
   // No wheel pair is level: the pruned plan counts every design arithmetically and has no group
   // to visit, so a stop before the run leaves it nothing undone. Whatever a path reports, a
   // result not marked interrupted must be the complete one.
-  const Study study = study_of({.parameters = kSameWheels});
+  const Study study = study_of({.parameters = std::string(kSameWheels)});
   ASSERT_TRUE(plan_applies(study));
   const Agreement complete = expect_agreement(study, Plan::pruned);
   const std::atomic<bool> stop{true};
@@ -839,7 +791,7 @@ class RandomStudies {
   std::string next(double min_designs, double max_designs) {
     while (true) {
       std::string text = draw().dump();
-      const double size = raw_grid_size(study_from_text(text));
+      const double size = raw_grid_size(test::study_from(text, "prune-check.json"));
       if (size >= min_designs && size <= max_designs) return text;
     }
   }
@@ -1001,7 +953,7 @@ TEST(PrunedSweep, RandomStudiesAgree) {
   for (int i = 0; i < 30; ++i) {
     const std::string text = random.next(2'000, 150'000);
     SCOPED_TRACE("random study " + std::to_string(i) + ": " + text);
-    const Study study = study_from_text(text);
+    const Study study = test::study_from(text, "prune-check.json");
     const bool applies = plan_applies(study);
     const Agreement r = expect_agreement(study, applies ? Plan::pruned : Plan::falls_back);
     if (applies) ++pruned;
