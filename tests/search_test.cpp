@@ -7,35 +7,27 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "drivesweep/io/input_error.hpp"
-#include "drivesweep/io/json_document.hpp"
 #include "drivesweep/search/search.hpp"
 #include "drivesweep/search/search_checks.hpp"
 #include "drivesweep/search/search_report.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/sweep.hpp"
+#include "support/near.hpp"
+#include "support/paths.hpp"
+#include "support/study_text.hpp"
 
 namespace drivesweep {
 namespace {
 
-Study study_from(const std::string& text, const std::string& name = "search.json") {
-  return load_study(parse_json_text(text, name));
-}
-
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::relative_error;
+using test::study_from;
 
 SearchResult search(const Study& study, std::size_t top = 20) {
   SearchRunOptions o;
@@ -49,8 +41,6 @@ SweepResult grid(const Study& study, std::size_t top = 20) {
   o.top = top;
   return run_sweep(study, o);
 }
-
-double relative(double a, double b) { return std::fabs(a - b) / std::fabs(b); }
 
 // --- the analytic case ----------------------------------------------------------------------
 
@@ -76,12 +66,12 @@ TEST(NloptSearch, TopSpeedUnderTractionIsWhereStallTorqueMeetsTheTractionLimit) 
   const SearchResult r = search(study);
   ASSERT_FALSE(r.sweep.candidates.empty());
   const Candidate& best = r.sweep.candidates.front();
-  EXPECT_LT(relative(best.design.front_wheel_diameter_in, wheel_star_in), 1e-6);
-  EXPECT_LT(relative(best.metrics[Metric::top_speed_mph], top_mph), 1e-6);
-  EXPECT_LT(relative(best.metrics[Metric::k_sys_front_m_per_rad], k_star), 1e-6);
+  EXPECT_LT(relative_error(best.design.front_wheel_diameter_in, wheel_star_in), 1e-6);
+  EXPECT_LT(relative_error(best.metrics[Metric::top_speed_mph], top_mph), 1e-6);
+  EXPECT_LT(relative_error(best.metrics[Metric::k_sys_front_m_per_rad], k_star), 1e-6);
   EXPECT_GE(best.metrics[Metric::traction_ratio], 1.0);  // re-checked feasible
   ASSERT_TRUE(r.optimizer.relaxed_optimum);
-  EXPECT_LT(relative(r.optimizer.relaxed_optimum->objective, top_mph), 1e-6);
+  EXPECT_LT(relative_error(r.optimizer.relaxed_optimum->objective, top_mph), 1e-6);
   EXPECT_EQ(r.optimizer.strategy, SearchStrategy::continuous);
   EXPECT_LT(r.optimizer.model_evaluations(), 1000u);
 }
@@ -101,7 +91,7 @@ void expect_same_best(const Study& grid_study, const Study& nlopt_study, bool ch
   const Metric m = grid_study.objective->metric;
   const double want = g.candidates.front().metrics[m];
   const double got = s.sweep.candidates.front().metrics[m];
-  EXPECT_LT(relative(got, want), 1e-9) << nlopt_study.path << ": " << got << " vs " << want;
+  EXPECT_LT(relative_error(got, want), 1e-9) << nlopt_study.path << ": " << got << " vs " << want;
   // A discrete study's buildable search is exact: the same counts and the same ranking.
   EXPECT_EQ(s.sweep.counts.total, g.counts.total);
   EXPECT_EQ(s.sweep.counts.feasible, g.counts.feasible);
@@ -126,35 +116,52 @@ void expect_same_best(const Study& grid_study, const Study& nlopt_study, bool ch
   }
 }
 
-TEST(NloptSearch, ShearForceOptimizeMatchesTheGridMinimisingTimeToDistance) {
-  const std::string dir = DRIVESWEEP_STUDIES_DIR;
-  const Study g = load_study_file(dir + "/shear-force-sweep.json");
-  const Study s = load_study_file(dir + "/shear-force-optimize.json");
-  ASSERT_EQ(s.search, SearchMethod::nlopt);
-  ASSERT_FALSE(s.objective->maximize);
-  ASSERT_EQ(s.objective->metric, Metric::time_to_distance_s);
+// A shipped search and the shipped grid study it answers, with what the search study asks.
+struct ShippedPair {
+  const char* name;
+  const char* grid;
+  const char* search;
+  void (*asks)(const Study& search);
+};
+
+class ShippedSearchMatchesTheGrid : public ::testing::TestWithParam<ShippedPair> {};
+
+TEST_P(ShippedSearchMatchesTheGrid, BestDesignCountsAndRanking) {
+  const Study g = load_study_file(test::study_path(GetParam().grid));
+  const Study s = load_study_file(test::study_path(GetParam().search));
+  GetParam().asks(s);
+  if (HasFatalFailure()) return;
   expect_same_best(g, s);
 }
 
-TEST(NloptSearch, TopSpeedOptimizeMatchesTheGridMaximisingTopSpeedUnderTraction) {
-  const std::string dir = DRIVESWEEP_STUDIES_DIR;
-  const Study g = load_study_file(dir + "/top-speed-under-traction.json");
-  const Study s = load_study_file(dir + "/top-speed-under-traction-optimize.json");
-  ASSERT_TRUE(s.objective->maximize);
-  ASSERT_EQ(s.objective->metric, Metric::top_speed_mph);
-  ASSERT_EQ(s.constraints.limits.size(), 1u);
-  EXPECT_EQ(s.constraints.limits[0].metric, Metric::traction_ratio);
-  expect_same_best(g, s);
-}
+INSTANTIATE_TEST_SUITE_P(
+    Studies, ShippedSearchMatchesTheGrid,
+    ::testing::Values(ShippedPair{"ShearForceMinimisingTimeToDistance", "shear-force-sweep.json",
+                                  "shear-force-optimize.json",
+                                  [](const Study& s) {
+                                    ASSERT_EQ(s.search, SearchMethod::nlopt);
+                                    ASSERT_FALSE(s.objective->maximize);
+                                    ASSERT_EQ(s.objective->metric, Metric::time_to_distance_s);
+                                  }},
+                      ShippedPair{"TopSpeedMaximisedUnderTraction", "top-speed-under-traction.json",
+                                  "top-speed-under-traction-optimize.json",
+                                  [](const Study& s) {
+                                    ASSERT_TRUE(s.objective->maximize);
+                                    ASSERT_EQ(s.objective->metric, Metric::top_speed_mph);
+                                    ASSERT_EQ(s.constraints.limits.size(), 1u);
+                                    EXPECT_EQ(s.constraints.limits[0].metric,
+                                              Metric::traction_ratio);
+                                  }}),
+    [](const ::testing::TestParamInfo<ShippedPair>& i) { return std::string(i.param.name); });
 
 // Every shipped grid study (shear-force-wide.json, 1.4e11 designs, included), searched with
 // "search": {"method": "nlopt"} instead. Studies of one design have nothing to optimise. The
 // reference is run_sweep's pruned enumeration (about a second for the wide study).
 TEST(NloptSearch, EveryShippedGridStudyAsASearchMatchesTheGrid) {
   int compared = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(DRIVESWEEP_STUDIES_DIR)) {
+  for (const auto& entry : std::filesystem::directory_iterator(test::studies_dir())) {
     if (entry.path().extension() != ".json") continue;
-    nlohmann::json j = nlohmann::json::parse(read_text(entry.path()));
+    nlohmann::json j = nlohmann::json::parse(test::file_text(entry.path()));
     if (j.contains("search") && j["search"].value("method", "grid") != "grid") continue;
     const Study g = load_study_file(entry.path());
     const double size = raw_grid_size(g);
@@ -281,7 +288,7 @@ TEST(NloptSearch, AContinuousWheelBeatsAFineGridOfWheels) {
   const double want = g.candidates.front().metrics[Metric::time_to_distance_s];
   const double got = r.sweep.candidates.front().metrics[Metric::time_to_distance_s];
   EXPECT_LE(got, want * (1 + 1e-9));
-  EXPECT_LT(relative(got, want), 1e-4);
+  EXPECT_LT(relative_error(got, want), 1e-4);
   EXPECT_EQ(r.optimizer.strategy, SearchStrategy::mixed);
   EXPECT_EQ(r.sweep.counts.total, 9u * 9u * 2u);  // one judgement per discrete combination
   EXPECT_EQ(r.sweep.counts.evaluated(), r.sweep.counts.total);
@@ -292,8 +299,7 @@ TEST(NloptSearch, AContinuousWheelBeatsAFineGridOfWheels) {
 // --- determinism, interruption, infeasibility -------------------------------------------------
 
 TEST(NloptSearch, TheSameSeedGivesByteIdenticalResultsJson) {
-  const std::string dir = DRIVESWEEP_STUDIES_DIR;
-  const Study s = load_study_file(dir + "/top-speed-under-traction-optimize.json");
+  const Study s = load_study_file(test::study_path("top-speed-under-traction-optimize.json"));
   EXPECT_EQ(search_results_json(s, search(s)), search_results_json(s, search(s)));
   const Study m = study_from(mixed(R"({"from": 1.5, "to": 3.5})",
                                    R"("search": {"method": "nlopt", "algorithm": "GN_ISRES",
@@ -302,8 +308,7 @@ TEST(NloptSearch, TheSameSeedGivesByteIdenticalResultsJson) {
 }
 
 TEST(NloptSearch, AStopRequestEndsTheSearchMarkedInterrupted) {
-  const std::string dir = DRIVESWEEP_STUDIES_DIR;
-  const Study s = load_study_file(dir + "/shear-force-optimize.json");
+  const Study s = load_study_file(test::study_path("shear-force-optimize.json"));
   std::atomic<bool> stop{true};
   SearchRunOptions o;
   o.stop = &stop;
@@ -343,7 +348,7 @@ TEST(NloptSearch, AnInfeasibleStudyNamesTheBindingLimitAndTheClosestValue) {
   const double pi = std::numbers::pi;
   const double k = 2.5 / 2 * 0.0254 / (15.0 * 20.0 / 30.0);
   const double top_mph = k * 1400.0 * 22.2 * 0.85 * 2 * pi / 60.0 / 0.44704;
-  EXPECT_LT(relative(r.optimizer.binding->reached, top_mph), 1e-6);
+  EXPECT_LT(relative_error(r.optimizer.binding->reached, top_mph), 1e-6);
 }
 
 // --- checks ---------------------------------------------------------------------------------
