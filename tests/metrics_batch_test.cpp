@@ -1,8 +1,10 @@
 // Tests of compute_metrics_batch against the plain path it must reproduce bit for bit:
-// compute_metrics called design by design (ExactMotion on the general piecewise curve).
+// compute_metrics called design by design (ExactMotion on the general piecewise curve). Each
+// build of the lanes' kernel is a test parameter; one the CPU cannot run is reported skipped.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -10,6 +12,8 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "drivesweep/model/metrics.hpp"
@@ -21,34 +25,55 @@ namespace {
 
 constexpr double kDistance16Ft = 16.0 * units::kMetresPerFoot;
 
-void expect_kernel_equals_plain(LaneKernel kernel, const std::vector<Design>& designs,
-                                const SimulationSettings& s, std::optional<double> distance,
-                                Axle axle) {
-  for (std::size_t begin = 0; begin < designs.size(); begin += kBatchLanes) {
-    const std::size_t n = std::min(kBatchLanes, designs.size() - begin);
-    std::vector<Metrics> batch(n);
-    compute_metrics_batch(std::span(designs).subspan(begin, n), s, distance, batch, axle, kernel);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Metrics plain = compute_metrics(designs[begin + i], s, distance, axle);
-      for (const MetricInfo& info : metric_table()) {
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(batch[i][info.metric]),
-                  std::bit_cast<std::uint64_t>(plain[info.metric]))
-            << "design " << begin + i << ", " << info.name << ": batch " << batch[i][info.metric]
-            << ", plain " << plain[info.metric];
+std::string kernel_name(LaneKernel kernel) {
+  switch (kernel) {
+    case LaneKernel::baseline:
+      return "baseline";
+    case LaneKernel::avx2:
+      return "avx2";
+    case LaneKernel::avx512:
+      return "avx512";
+  }
+  return "unknown";
+}
+
+// Each build of the lanes' kernel, skipped where this CPU cannot run it.
+class LaneKernelBatch : public ::testing::TestWithParam<LaneKernel> {
+ protected:
+  void SetUp() override {
+    const std::vector<LaneKernel> supported = supported_lane_kernels();
+    if (std::find(supported.begin(), supported.end(), GetParam()) == supported.end()) {
+      GTEST_SKIP() << "this CPU does not run the " << kernel_name(GetParam()) << " kernel";
+    }
+  }
+
+  // Every metric of every design, compared as bits (NaN equals NaN, 0 differs from -0).
+  void expect_batch_equals_plain(const std::vector<Design>& designs, const SimulationSettings& s,
+                                 std::optional<double> distance, Axle axle = Axle::front) const {
+    for (std::size_t begin = 0; begin < designs.size(); begin += kBatchLanes) {
+      const std::size_t n = std::min(kBatchLanes, designs.size() - begin);
+      std::vector<Metrics> batch(n);
+      compute_metrics_batch(std::span(designs).subspan(begin, n), s, distance, batch, axle,
+                            GetParam());
+      for (std::size_t i = 0; i < n; ++i) {
+        const Metrics plain = compute_metrics(designs[begin + i], s, distance, axle);
+        for (const MetricInfo& info : metric_table()) {
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(batch[i][info.metric]),
+                    std::bit_cast<std::uint64_t>(plain[info.metric]))
+              << "design " << begin + i << ", " << info.name << ": batch " << batch[i][info.metric]
+              << ", plain " << plain[info.metric];
+        }
       }
     }
   }
-}
+};
 
-// Every metric of every design, compared as bits (NaN equals NaN, 0 differs from -0), with each
-// build of the lanes' kernel this CPU runs.
-void expect_batch_equals_plain(const std::vector<Design>& designs, const SimulationSettings& s,
-                               std::optional<double> distance, Axle axle = Axle::front) {
-  for (const LaneKernel kernel : supported_lane_kernels()) {
-    SCOPED_TRACE(::testing::Message() << "kernel " << static_cast<int>(kernel));
-    expect_kernel_equals_plain(kernel, designs, s, distance, axle);
-  }
-}
+INSTANTIATE_TEST_SUITE_P(Kernels, LaneKernelBatch,
+                         ::testing::Values(LaneKernel::baseline, LaneKernel::avx2,
+                                           LaneKernel::avx512),
+                         [](const ::testing::TestParamInfo<LaneKernel>& i) {
+                           return kernel_name(i.param);
+                         });
 
 // Designs spread far beyond the shipped studies: every parameter the motion reads, drawn from
 // ranges that reach traction-limited and motor-limited starts, distances reached in the flat
@@ -90,16 +115,16 @@ std::vector<Design> random_designs(std::size_t count, std::uint64_t seed) {
   return out;
 }
 
-TEST(MetricsBatch, EqualsThePlainPathOnRandomDesigns) {
+TEST_P(LaneKernelBatch, EqualsThePlainPathOnRandomDesigns) {
   expect_batch_equals_plain(random_designs(20'000, 1), SimulationSettings{}, kDistance16Ft);
 }
 
-TEST(MetricsBatch, EqualsThePlainPathOnTheRearAxle) {
+TEST_P(LaneKernelBatch, EqualsThePlainPathOnTheRearAxle) {
   expect_batch_equals_plain(random_designs(5'000, 2), SimulationSettings{}, kDistance16Ft,
                             Axle::rear);
 }
 
-TEST(MetricsBatch, EqualsThePlainPathForDistancesFromTinyToUnreachable) {
+TEST_P(LaneKernelBatch, EqualsThePlainPathForDistancesFromTinyToUnreachable) {
   const std::vector<Design> designs = random_designs(2'000, 3);
   for (const double distance : {1e-9, 1e-3, 0.05, 1.0, 4.88, 30.0, 1e3, 1e6}) {
     SCOPED_TRACE(distance);
@@ -107,7 +132,7 @@ TEST(MetricsBatch, EqualsThePlainPathForDistancesFromTinyToUnreachable) {
   }
 }
 
-TEST(MetricsBatch, EqualsThePlainPathForShortAndLongRuns) {
+TEST_P(LaneKernelBatch, EqualsThePlainPathForShortAndLongRuns) {
   const std::vector<Design> designs = random_designs(2'000, 4);
   for (const double total : {1e-4, 0.05, 0.5, 5.0, 60.0, 1e5}) {
     SCOPED_TRACE(total);
@@ -116,11 +141,11 @@ TEST(MetricsBatch, EqualsThePlainPathForShortAndLongRuns) {
   }
 }
 
-TEST(MetricsBatch, EqualsThePlainPathWithoutADistance) {
+TEST_P(LaneKernelBatch, EqualsThePlainPathWithoutADistance) {
   expect_batch_equals_plain(random_designs(2'000, 5), SimulationSettings{}, std::nullopt);
 }
 
-TEST(MetricsBatch, EqualsThePlainPathOnTheSpecsDesignAndItsNeighbours) {
+TEST_P(LaneKernelBatch, EqualsThePlainPathOnTheSpecsDesignAndItsNeighbours) {
   // The spec's design (Table 5), then one parameter at a time across the knee: the motor line
   // meeting the traction cap (tau_0 = tau_limit) is where the flat phase appears.
   std::vector<Design> designs(1);
@@ -137,7 +162,7 @@ TEST(MetricsBatch, EqualsThePlainPathOnTheSpecsDesignAndItsNeighbours) {
   expect_batch_equals_plain(designs, SimulationSettings{}, kDistance16Ft);
 }
 
-TEST(MetricsBatch, EqualsThePlainPathWithoutTorque) {
+TEST_P(LaneKernelBatch, EqualsThePlainPathWithoutTorque) {
   // No current, no voltage: no torque at all, so the robot never moves (time +infinity).
   Design no_current;
   no_current.current_limit_a = 0.0;
@@ -149,7 +174,7 @@ TEST(MetricsBatch, EqualsThePlainPathWithoutTorque) {
                             kDistance16Ft);
 }
 
-TEST(MetricsBatch, EqualsThePlainPathForEveryBatchSize) {
+TEST_P(LaneKernelBatch, EqualsThePlainPathForEveryBatchSize) {
   const std::vector<Design> designs = random_designs(kBatchLanes, 6);
   for (std::size_t n = 1; n <= kBatchLanes; ++n) {
     SCOPED_TRACE(n);
@@ -166,12 +191,12 @@ TEST(MetricsBatch, TheBaselineKernelRunsEverywhereAndTheFastestIsChosen) {
   EXPECT_EQ(fastest_lane_kernel(), kernels.back());
 }
 
-TEST(MetricsBatch, TheEulerMethodIsComputedDesignByDesign) {
+TEST_P(LaneKernelBatch, TheEulerMethodIsComputedDesignByDesign) {
   expect_batch_equals_plain(random_designs(64, 7), SimulationSettings{Method::euler, 0.02, 5.0},
                             kDistance16Ft);
 }
 
-TEST(MetricsBatch, DegenerateCurvesFallBackToThePlainPath) {
+TEST_P(LaneKernelBatch, DegenerateCurvesFallBackToThePlainPath) {
   // Torque so small against the no-load speed that the line's slope underflows to -0: the curve
   // looks flat to ExactMotion, which the lanes leave to compute_metrics.
   Design tiny_torque;
