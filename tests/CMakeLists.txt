@@ -27,10 +27,6 @@ add_executable(drivesweep_tests ${DRIVESWEEP_TEST_SOURCES})
 target_link_libraries(drivesweep_tests PRIVATE drivesweep_test_support GTest::gtest_main
                       ${DRIVESWEEP_GMOCK} drivesweep_warnings)
 target_include_directories(drivesweep_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(drivesweep_tests PRIVATE
-  DRIVESWEEP_REFERENCE_DIR="${DRIVESWEEP_SHARED_DIR}/reference"
-  DRIVESWEEP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  DRIVESWEEP_STUDIES_DIR="${PROJECT_SOURCE_DIR}/studies")
 gtest_discover_tests(drivesweep_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests: run the real executable and check exit code and output.
