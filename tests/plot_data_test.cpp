@@ -1,0 +1,322 @@
+// Tests of plan_plots (src/report/plot_data.cpp), the data scripts/plot.py draws. The run and
+// its review are built by hand, so that every expected number is written out here: the motion
+// groups and their labels from the designs chosen, the time windows from the hand-set times,
+// the speed and distance from rest at mu g (eqs. 57-59 in the traction-limited phase), the
+// heat-map cells and the Pareto points from the values put in.
+
+#include "drivesweep/report/plot_data.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "drivesweep/model/design.hpp"
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/report/design_review.hpp"
+#include "drivesweep/sweep/sweep.hpp"
+#include "support/by_hand.hpp"
+#include "support/near.hpp"
+#include "support/study_text.hpp"
+
+namespace drivesweep {
+namespace {
+
+using json = nlohmann::ordered_json;
+using test::kFt;
+using test::kG;
+using test::kIn;
+using test::kLb;
+using test::kMph;
+using test::kPi;
+using test::near_rel;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+const Study& study() {
+  static const Study s = test::study_from(R"({"name": "plots",
+    "parameters": {"gearbox_reduction": [10, 19], "current_limit_a": [40, 60]},
+    "objective": {"minimize": "time_to_distance_s", "distance_ft": 16}})");
+  return s;
+}
+
+Candidate candidate(std::size_t rank, const Design& d, double time_s, double top_mph) {
+  Candidate c;
+  c.rank = rank;
+  c.grid_index = rank * 10;
+  c.design = d;
+  c.metrics[Metric::time_to_distance_s] = time_s;
+  c.metrics[Metric::top_speed_mph] = top_mph;
+  return c;
+}
+
+Design with_gearbox(double g) {
+  Design d;
+  d.gearbox_reduction = g;
+  return d;
+}
+
+// Ranks 1, 2 and 4 move alike (only their rear axles differ); rank 3 has another gearbox.
+SweepResult four_candidates() {
+  Design rear_wheel;
+  rear_wheel.rear_wheel_diameter_in = 3.0;
+  Design rear_pulley;
+  rear_pulley.rear_pulley_teeth = 26;
+  SweepResult r;
+  r.counts.total = r.counts.feasible = 4;
+  r.candidates = {candidate(1, Design{}, 1.234567, 19.6483), candidate(2, rear_wheel, 1.25, 19.6),
+                  candidate(3, with_gearbox(15), 1.3, 24.9), candidate(4, rear_pulley, 1.26, 19.6)};
+  return r;
+}
+
+const json* plot_of(const PlotPlan& plan, const std::string& kind, std::size_t nth = 0) {
+  for (const json& p : plan.data["plots"]) {
+    if (p["kind"] == kind && nth-- == 0) return &p;
+  }
+  return nullptr;
+}
+
+// --- nothing to plot -------------------------------------------------------------------------
+
+TEST(PlotData, NothingFeasibleSkipsEveryPlotAndSaysWhy) {
+  const PlotPlan plan = plan_plots(study(), SweepResult{}, DesignReview{});
+  EXPECT_EQ(plan.data["study"], "plots");
+  EXPECT_TRUE(plan.data["plots"].empty());
+  EXPECT_TRUE(plan.images.empty());
+  EXPECT_EQ(plan.skipped,
+            (std::vector<std::string>{
+                "Speed and distance against time: no feasible design.",
+                "Pareto scatter: the study lists no Pareto metrics (report.pareto).",
+                "Heat map: it needs two swept parameters with a feasible design between them."}));
+}
+
+// --- speed and distance against time ----------------------------------------------------------
+
+TEST(PlotData, DesignsThatMoveAlikeShareALineLabelledWithTheirRanks) {
+  const PlotPlan plan = plan_plots(study(), four_candidates(), DesignReview{});
+  const json* speed = plot_of(plan, "lines", 0);
+  const json* distance = plot_of(plan, "lines", 1);
+  ASSERT_NE(speed, nullptr);
+  ASSERT_NE(distance, nullptr);
+  EXPECT_EQ((*speed)["file"], "speed_time.png");
+  EXPECT_EQ((*distance)["file"], "distance_time.png");
+  EXPECT_EQ((*speed)["title"], "Speed against time: the best 2 motions of the 4 ranked designs");
+  ASSERT_EQ((*speed)["series"].size(), 2u);
+  ASSERT_EQ((*distance)["series"].size(), 2u);
+  // Times to 5 significant digits, the distance to 4, the top speed to 3.
+  EXPECT_EQ((*speed)["series"][0]["label"], "#1, #2, #4: 1.2346 s to 16 ft, top 19.6 mph");
+  EXPECT_EQ((*speed)["series"][1]["label"], "#3: 1.3 s to 16 ft, top 24.9 mph");
+  EXPECT_EQ((*speed)["series"][0]["highlight"], true);
+  EXPECT_EQ((*speed)["series"][1]["highlight"], false);
+  EXPECT_EQ((*distance)["series"][0]["label"], (*speed)["series"][0]["label"]);
+}
+
+TEST(PlotData, ThreeConsecutiveRanksAreWrittenAsARange) {
+  SweepResult r = four_candidates();
+  std::swap(r.candidates[2].design, r.candidates[3].design);  // rank 3 now moves like rank 1
+  const PlotPlan plan = plan_plots(study(), r, DesignReview{});
+  const json* speed = plot_of(plan, "lines");
+  ASSERT_NE(speed, nullptr);
+  EXPECT_EQ((*speed)["series"][0]["label"], "#1-#3: 1.2346 s to 16 ft, top 19.6 mph");
+  EXPECT_EQ((*speed)["series"][1]["label"], "#4: 1.26 s to 16 ft, top 19.6 mph");
+}
+
+TEST(PlotData, AtMostEightMotionsAreDrawn) {
+  SweepResult r;
+  for (std::size_t i = 0; i < 10; ++i) {
+    r.candidates.push_back(candidate(i + 1, with_gearbox(10.0 + static_cast<double>(i)),
+                                     1.0 + 0.01 * static_cast<double>(i), 20));
+  }
+  const PlotPlan plan = plan_plots(study(), r, DesignReview{});
+  const json* speed = plot_of(plan, "lines");
+  ASSERT_NE(speed, nullptr);
+  EXPECT_EQ((*speed)["series"].size(), 8u);
+  EXPECT_EQ((*speed)["series"][7]["label"], "#8: 1.07 s to 16 ft, top 20 mph");
+}
+
+// The slowest plotted time is 1.3 s: the speed plot runs to ceil(4 x 1.3) / 2 = 3 s, the
+// distance plot to ceil(13 x 1.3) / 10 = 1.7 s, each in 300 steps of the exact motion.
+TEST(PlotData, TheWindowsScaleWithTheSlowestTimeToTheDistance) {
+  const PlotPlan plan = plan_plots(study(), four_candidates(), DesignReview{});
+  const json& speed = (*plot_of(plan, "lines", 0))["series"][0];
+  const json& distance = (*plot_of(plan, "lines", 1))["series"][0];
+  for (const auto& [series, end_s] : {std::pair{&speed, 3.0}, std::pair{&distance, 1.7}}) {
+    SCOPED_TRACE(end_s);
+    const json& t = (*series)["x"];
+    ASSERT_EQ(t.size(), (*series)["y"].size());
+    ASSERT_GE(t.size(), 300u);
+    EXPECT_EQ(t[0], 0.0);
+    EXPECT_TRUE(near_rel(t[1].get<double>(), end_s / 300, 1e-5));
+    EXPECT_LE(t.back().get<double>(), end_s * (1 + 1e-5));
+    EXPECT_GE(t.back().get<double>(), end_s * (1 - 1.5 / 300));
+  }
+  // Where each line reaches 16 ft, and the objective's distance as a dashed line.
+  EXPECT_EQ(distance["mark"]["x"], 1.23457);  // 6 significant digits
+  EXPECT_EQ(distance["mark"]["y"], 16.0);
+  const json& plot = *plot_of(plan, "lines", 1);
+  EXPECT_TRUE(near_rel(plot["hline"]["y"].get<double>(), 16.0, 1e-15));
+  EXPECT_EQ(plot["hline"]["label"], "16 ft (the objective)");
+}
+
+// Table 5 starts traction-limited (stall torque 0.4365 N m above the traction limit
+// mu m g K = 0.1672 N m): it accelerates at mu g until the motor line meets the cap, at
+// omega = omega_NL (1 - tau_limit / tau_0), v = K omega (eqs. 57-59, 74-75).
+TEST(PlotData, SpeedAndDistanceFromRestAreThoseOfTheModelInMphAndFeet) {
+  const double k = 2.5 / 2 * kIn / (19.0 * 20.0 / 30.0);
+  const double tau0 = 80.0 * 60.0 / (2 * kPi * 1400.0) * 0.80;
+  const double w_nl = 1400.0 * 22.2 * 0.85 * 2 * kPi / 60.0;
+  const double tau_limit = 1.0 * 30.0 / 2 * kLb * kG * k;
+  const double t_knee = k * w_nl * (1 - tau_limit / tau0) / (1.0 * kG);
+  ASSERT_GT(t_knee, 0.3);
+  const PlotPlan plan = plan_plots(study(), four_candidates(), DesignReview{});
+  const json& speed = (*plot_of(plan, "lines", 0))["series"][0];
+  const json& distance = (*plot_of(plan, "lines", 1))["series"][0];
+  std::size_t checked = 0;
+  for (std::size_t i = 1; i < speed["x"].size() && speed["x"][i].get<double>() < t_knee; ++i) {
+    const double t = speed["x"][i].get<double>();
+    EXPECT_TRUE(near_rel(speed["y"][i].get<double>(), kG * t / kMph, 2e-5)) << "t " << t;
+    ++checked;
+  }
+  for (std::size_t i = 1; i < distance["x"].size() && distance["x"][i].get<double>() < t_knee;
+       ++i) {
+    const double t = distance["x"][i].get<double>();
+    EXPECT_TRUE(near_rel(distance["y"][i].get<double>(), 0.5 * kG * t * t / kFt, 2e-5))
+        << "t " << t;
+  }
+  EXPECT_GT(checked, 20u);
+}
+
+// --- the heat map ------------------------------------------------------------------------------
+
+DesignReview review_with_heat_map() {
+  DesignReview review;
+  HeatMap h;
+  h.x = find_parameter("gearbox_reduction");
+  h.y = find_parameter("current_limit_a");
+  h.x_values = {10, 19};
+  h.y_values = {40, 60};
+  h.best = {1.2345678, kNaN, 1.5, std::numeric_limits<double>::infinity()};
+  h.x_spread = 0.25;
+  h.y_spread = 0.125;
+  h.why = "the pair whose best objective varies most";
+  review.heat_map = h;
+  return review;
+}
+
+TEST(PlotData, HeatMapCellsAreTheBestObjectivesRowByRowWithNullWhereUnknown) {
+  const PlotPlan plan = plan_plots(study(), four_candidates(), review_with_heat_map());
+  const json* heat = plot_of(plan, "heatmap");
+  ASSERT_NE(heat, nullptr);
+  EXPECT_EQ((*heat)["file"], "objective_heatmap.png");
+  EXPECT_EQ((*heat)["x"], json({10.0, 19.0}));
+  EXPECT_EQ((*heat)["y"], json({40.0, 60.0}));
+  ASSERT_EQ((*heat)["z"].size(), 2u);
+  EXPECT_EQ((*heat)["z"][0], json({1.23457, nullptr}));
+  EXPECT_EQ((*heat)["z"][1], json({1.5, nullptr}));
+  EXPECT_EQ((*heat)["title"], "Best time to 16 ft by gearbox reduction and current limit");
+  EXPECT_EQ((*heat)["x_label"], "gearbox reduction (dimensionless)");
+  EXPECT_EQ((*heat)["y_label"], "current limit (A)");
+  EXPECT_EQ((*heat)["z_label"], "best time to 16 ft (s), lower is better");
+  EXPECT_EQ((*heat)["better"], "lower");
+  // The rank-1 design (Table 5: 19:1, 80 A) is marked.
+  EXPECT_EQ((*heat)["mark"], json({{"x", 19.0}, {"y", 80.0}, {"label", "#1"}}));
+  ASSERT_FALSE(plan.images.empty());
+  EXPECT_NE(plan.images.back().caption.find("gearbox_reduction moves the best objective by 0.25 s"),
+            std::string::npos)
+      << plan.images.back().caption;
+}
+
+// --- the Pareto scatter ------------------------------------------------------------------------
+
+ParetoGroup group(double time_s, double top_mph, double accel_g) {
+  ParetoGroup g;
+  g.metrics[Metric::time_to_distance_s] = time_s;
+  g.metrics[Metric::top_speed_mph] = top_mph;
+  g.metrics[Metric::max_accel_g] = accel_g;
+  return g;
+}
+
+FeasibleSample::Entry sampled(double time_s, double top_mph, double accel_g) {
+  FeasibleSample::Entry e;
+  e.metrics = group(time_s, top_mph, accel_g).metrics;
+  return e;
+}
+
+DesignReview review_with_front(std::vector<ParetoMetric> metrics) {
+  DesignReview review;
+  ParetoFront f;
+  f.metrics = std::move(metrics);
+  f.groups = {group(1.2, 18, 0.9), group(1.3, 22, 0.9), group(1.5, 26, 0.9)};
+  f.knee = 1;
+  review.pareto = f;
+  review.sample = {sampled(1.2, 18, 0.9), sampled(1.4, 20, 0.9), sampled(1.6, 21, 0.9)};
+  return review;
+}
+
+TEST(PlotData, TheParetoScatterShowsTheFrontTheSampleTheChosenDesignAndTheKnee) {
+  const PlotPlan plan = plan_plots(
+      study(), four_candidates(),
+      review_with_front({{Metric::time_to_distance_s, false}, {Metric::top_speed_mph, true}}));
+  const json* scatter = plot_of(plan, "scatter");
+  ASSERT_NE(scatter, nullptr);
+  EXPECT_EQ((*scatter)["x_label"], "time to 16 ft (s), lower is better");
+  EXPECT_EQ((*scatter)["y_label"], "top speed (mph), higher is better");
+  const json& sets = (*scatter)["sets"];
+  ASSERT_EQ(sets.size(), 2u);
+  // Three sampled of the run's four feasible designs.
+  EXPECT_EQ(sets[0]["label"], "a sample of 3 of the 4 feasible designs");
+  EXPECT_EQ(sets[0]["x"], json({1.2, 1.4, 1.6}));
+  EXPECT_EQ(sets[0]["y"], json({18.0, 20.0, 21.0}));
+  EXPECT_EQ(sets[1]["label"], "Pareto front, 3 groups");
+  EXPECT_EQ(sets[1]["x"], json({1.2, 1.3, 1.5}));
+  EXPECT_EQ(sets[1]["y"], json({18.0, 22.0, 26.0}));
+  const json& points = (*scatter)["points"];
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0], json({{"x", 1.23457},
+                             {"y", 19.6483},
+                             {"label", "#1, the chosen design"},
+                             {"style", "chosen"}}));
+  EXPECT_EQ(points[1], json({{"x", 1.3}, {"y", 22.0}, {"label", "knee point"}, {"style", "knee"}}));
+}
+
+TEST(PlotData, AParetoMetricThatDoesNotVaryIsLeftOffTheAxes) {
+  // max_accel_g is 0.9 on every point: the axes are the next two metrics, and the caption
+  // says what was left out.
+  const PlotPlan plan = plan_plots(study(), four_candidates(),
+                                   review_with_front({{Metric::max_accel_g, false},
+                                                      {Metric::time_to_distance_s, false},
+                                                      {Metric::top_speed_mph, true}}));
+  const json* scatter = plot_of(plan, "scatter");
+  ASSERT_NE(scatter, nullptr);
+  EXPECT_EQ((*scatter)["x_label"], "time to 16 ft (s), lower is better");
+  EXPECT_EQ((*scatter)["y_label"], "top speed (mph), higher is better");
+  bool found = false;
+  for (const PlotImage& image : plan.images) {
+    if (image.file != "pareto_front.png") continue;
+    found = true;
+    EXPECT_NE(image.caption.find("max_accel_g is left out: it is 0.9 g for every feasible design"),
+              std::string::npos)
+        << image.caption;
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(PlotData, FewerThanTwoVaryingParetoMetricsSkipTheScatter) {
+  // Only the time varies beside the flat max_accel_g: one axis, no scatter.
+  const PlotPlan plan = plan_plots(
+      study(), four_candidates(),
+      review_with_front({{Metric::max_accel_g, false}, {Metric::time_to_distance_s, false}}));
+  EXPECT_EQ(plot_of(plan, "scatter"), nullptr);
+  EXPECT_NE(std::find(plan.skipped.begin(), plan.skipped.end(),
+                      "Pareto scatter: fewer than two Pareto metrics vary over the feasible "
+                      "designs."),
+            plan.skipped.end());
+  EXPECT_EQ(plan.images.size(), 2u);  // the speed and distance plots only
+}
+
+}  // namespace
+}  // namespace drivesweep
