@@ -19,10 +19,7 @@
 namespace drivesweep {
 namespace {
 
-using test::kG;
-using test::kIn;
-using test::kLb;
-using test::kPi;
+using namespace test::spec_units;
 using test::near_rel;
 
 // Relative accuracy of a short chain of double operations (a few roundings): the code and the

@@ -27,8 +27,7 @@
 namespace drivesweep {
 namespace {
 
-using test::kFt;
-using test::kG;
+using namespace test::spec_units;
 using test::near_rel;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();

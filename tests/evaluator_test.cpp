@@ -22,7 +22,7 @@ namespace {
 
 using test::k_front_by_hand;
 using test::k_rear_by_hand;
-using test::kFt;
+using namespace test::spec_units;
 using test::mismatch_percent_by_hand;
 using test::rounded_to_40_bits;
 using test::study_from;

@@ -24,12 +24,7 @@
 namespace drivesweep {
 namespace {
 
-using test::kFt;
-using test::kG;
-using test::kIn;
-using test::kLb;
-using test::kMph;
-using test::kPi;
+using namespace test::spec_units;
 using test::near_rel;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -27,12 +27,7 @@ namespace drivesweep {
 namespace {
 
 using json = nlohmann::ordered_json;
-using test::kFt;
-using test::kG;
-using test::kIn;
-using test::kLb;
-using test::kMph;
-using test::kPi;
+using namespace test::spec_units;
 using test::near_rel;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

@@ -29,7 +29,7 @@
 namespace drivesweep {
 namespace {
 
-using test::kFt;
+using namespace test::spec_units;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

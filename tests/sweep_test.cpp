@@ -36,7 +36,7 @@
 namespace drivesweep {
 namespace {
 
-using test::kFt;
+using namespace test::spec_units;
 
 // --- the reference: a study written out as C++ values, evaluated by nested loops -----------
 

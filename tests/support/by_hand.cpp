@@ -4,6 +4,8 @@
 
 namespace drivesweep::test {
 
+using namespace spec_units;
+
 double k_front_by_hand(const Design& d) {
   return (d.front_wheel_diameter_in / 2 * kIn) /
          (d.gearbox_reduction * (d.front_pulley_teeth / d.front_motor_pulley_teeth));

@@ -9,12 +9,15 @@
 
 namespace drivesweep::test {
 
+// For formulas by hand: `using namespace test::spec_units;`.
+namespace spec_units {
 inline constexpr double kLb = 0.45359237;  // kg per lb, eq. (60)
 inline constexpr double kG = 9.80665;      // m/s^2, eq. (61)
 inline constexpr double kIn = 0.0254;      // m per in, eq. (62)
 inline constexpr double kFt = 0.3048;      // m per ft, the definition of the foot
 inline constexpr double kMph = 0.44704;    // m/s per mph, exact
 inline constexpr double kPi = std::numbers::pi;
+}  // namespace spec_units
 
 // K = r / (G R) with r = d / 2 in metres and R = driven / motor teeth, eqs. (62)-(64).
 [[nodiscard]] double k_front_by_hand(const Design& d);
