@@ -10,28 +10,24 @@
 # and Infinity, so the token check is what keeps them out), when a python3 is there.
 
 cmake_minimum_required(VERSION 3.25)
-foreach(required DIR FILES)
-  if(NOT DEFINED ${required})
-    message(FATAL_ERROR "check_finite_outputs.cmake: ${required} is not set")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/check_script.cmake)
+check_script_requires(DIR FILES)
 
 set(nonfinite "(^|[^A-Za-z0-9_])[-+]?([Nn][Aa][Nn]|[Ii][Nn][Ff]([Ii][Nn][Ii][Tt][Yy])?)([^A-Za-z0-9_]|$)")
 set(minus_zero "(^|[^A-Za-z0-9_.eE])-0(\\.0+)?([^0-9.eE]|$)")
 
-set(failures "")
 foreach(name IN LISTS FILES)
   set(f "${DIR}/${name}")
   if(NOT EXISTS "${f}")
-    string(APPEND failures "  - ${name} was not written\n")
+    fail("${name} was not written")
     continue()
   endif()
   file(READ "${f}" content)
   if(content MATCHES "${nonfinite}")
-    string(APPEND failures "  - ${name} holds a non-finite number: \"${CMAKE_MATCH_0}\"\n")
+    fail("${name} holds a non-finite number: \"${CMAKE_MATCH_0}\"")
   endif()
   if(content MATCHES "${minus_zero}")
-    string(APPEND failures "  - ${name} holds a negative zero: \"${CMAKE_MATCH_0}\"\n")
+    fail("${name} holds a negative zero: \"${CMAKE_MATCH_0}\"")
   endif()
 endforeach()
 
@@ -47,7 +43,7 @@ foreach(name IN LISTS JSON)
                           "${DIR}/${name}"
                   RESULT_VARIABLE code ERROR_VARIABLE err)
   if(NOT code STREQUAL "0")
-    string(APPEND failures "  - ${name} is not valid JSON: ${err}\n")
+    fail("${name} is not valid JSON: ${err}")
   endif()
 endforeach()
 

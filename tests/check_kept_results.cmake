@@ -12,11 +12,8 @@
 # past the limit fails (EFBIG) as a write to a full disk does (ENOSPC).
 
 cmake_minimum_required(VERSION 3.25)
-foreach(required DRIVESWEEP WORK_DIR GOOD_STUDY EXPECTED_EXIT FAILING_ARGS)
-  if(NOT DEFINED ${required})
-    message(FATAL_ERROR "check_kept_results.cmake: ${required} is not set")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/check_script.cmake)
+check_script_requires(DRIVESWEEP WORK_DIR GOOD_STUDY EXPECTED_EXIT FAILING_ARGS)
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -57,14 +54,13 @@ endif()
 execute_process(COMMAND ${command}
                 WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE code
                 OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
-set(failures "")
 if(NOT code STREQUAL EXPECTED_EXIT)
-  string(APPEND failures "  - exit code ${code}, expected ${EXPECTED_EXIT}\n")
+  fail("exit code ${code}, expected ${EXPECTED_EXIT}")
 endif()
 if(DEFINED FRAGMENT)
   string(FIND "${out}${err}" "${FRAGMENT}" at)
   if(at EQUAL -1)
-    string(APPEND failures "  - the output does not contain: ${FRAGMENT}\n")
+    fail("the output does not contain: ${FRAGMENT}")
   endif()
 endif()
 snapshot(after)

@@ -9,12 +9,9 @@
 # is passed as --jobs to the pruned run only (results never depend on the number of threads).
 
 cmake_minimum_required(VERSION 3.25)
+include(${CMAKE_CURRENT_LIST_DIR}/check_script.cmake)
 
-foreach(required DRIVESWEEP STUDY WORK_DIR)
-  if(NOT DEFINED ${required})
-    message(FATAL_ERROR "prune_cli_compare.cmake: ${required} is not set")
-  endif()
-endforeach()
+check_script_requires(DRIVESWEEP STUDY WORK_DIR)
 if(NOT DEFINED EXPECTED_EXIT)
   set(EXPECTED_EXIT 0)
 endif()
@@ -22,10 +19,6 @@ endif()
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
-set(failures "")
-macro(fail what)
-  string(APPEND failures "  - ${what}\n")
-endmacro()
 
 set(pruned_args "")
 if(DEFINED JOBS)

@@ -32,6 +32,7 @@
 # Regexes are CMake regexes matched against the whole text (`.` also matches a newline).
 
 cmake_minimum_required(VERSION 3.25)
+include(${CMAKE_CURRENT_LIST_DIR}/check_script.cmake)
 
 if(DEFINED CASE_FILE)
   include(${CASE_FILE})
@@ -55,16 +56,8 @@ else()
   endforeach()
 endif()
 
-set(failures "")
-macro(fail what)
-  string(APPEND failures "  - ${what}\n")
-endmacro()
 
-foreach(required WORK_DIR EXPECTED_EXIT)
-  if(NOT DEFINED ${required})
-    message(FATAL_ERROR "run_cli_case.cmake: ${required} is not set")
-  endif()
-endforeach()
+check_script_requires(WORK_DIR EXPECTED_EXIT)
 foreach(kind EXPECT TEXT REJECT FILE_MATCH TOUCH)
   if(NOT DEFINED ${kind}_COUNT)
     set(${kind}_COUNT 0)
