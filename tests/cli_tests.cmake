@@ -187,6 +187,19 @@ function(drivesweep_cli_case NAME)
   drivesweep_cli_end(${NAME})
 endfunction()
 
+# A check of the files a case wrote: `cmake -P CHECK` on DIR's FILES (a list given as one
+# argument) and, when given, the JSON files among them (check_finite_outputs.cmake), as ctest
+# case cli.NAME, run after the case that sets up FIXTURE.
+function(drivesweep_cli_files_check NAME FIXTURE CHECK DIR FILES)
+  if(ARGC GREATER 5)
+    add_test(NAME cli.${NAME} COMMAND ${CMAKE_COMMAND} -DDIR=${DIR} "-DFILES=${FILES}"
+                                      "-DJSON=${ARGV5}" -P ${CHECK})
+  else()
+    add_test(NAME cli.${NAME} COMMAND ${CMAKE_COMMAND} -DDIR=${DIR} "-DFILES=${FILES}" -P ${CHECK})
+  endif()
+  set_tests_properties(cli.${NAME} PROPERTIES LABELS cli FIXTURES_REQUIRED ${FIXTURE})
+endfunction()
+
 # A broken study: `validate` and `run` both reject it with exit 2, and `run` writes no results.
 function(drivesweep_bad_study NAME FILE)
   drivesweep_cli_begin()

@@ -57,11 +57,8 @@ drivesweep_cli_case(report.plots
     out/results.json [["sensitivity": {.*"worst_case": {]]
     out/pareto.csv "^rank,total_weight_lb,friction_coefficient,"
   FIXTURE_SETUP report_plots)
-add_test(NAME cli.report.plots_are_valid_pngs
-         COMMAND ${CMAKE_COMMAND} -DDIR=${DRIVESWEEP_CLI_WORK}/report.plots/out
-                 "-DFILES=${REPORT_PNGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake)
-set_tests_properties(cli.report.plots_are_valid_pngs PROPERTIES
-                     LABELS cli FIXTURES_REQUIRED report_plots)
+drivesweep_cli_files_check(report.plots_are_valid_pngs report_plots ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake
+                           ${DRIVESWEEP_CLI_WORK}/report.plots/out "${REPORT_PNGS}")
 
 # The default study (studies/shear-force-sweep.json, what scripts/run runs) with its plots.
 drivesweep_cli_case(report.default_study
@@ -71,11 +68,8 @@ drivesweep_cli_case(report.default_study
   PRESENT out/pareto.csv out/report.md
   FILE_MATCHES out/report.md "## Sensitivity to the assumptions.*mu = 0\\.7.*## Plots.*objective_heatmap\\.png"
   FIXTURE_SETUP report_default_plots)
-add_test(NAME cli.report.default_study_pngs
-         COMMAND ${CMAKE_COMMAND} -DDIR=${DRIVESWEEP_CLI_WORK}/report.default_study/out
-                 "-DFILES=${REPORT_PNGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake)
-set_tests_properties(cli.report.default_study_pngs PROPERTIES
-                     LABELS cli FIXTURES_REQUIRED report_default_plots)
+drivesweep_cli_files_check(report.default_study_pngs report_default_plots ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake
+                           ${DRIVESWEEP_CLI_WORK}/report.default_study/out "${REPORT_PNGS}")
 
 # --plots on a study without a "report" block: the motion plots and the heat map; the Pareto
 # scatter is left out, and report.md says why.

@@ -131,12 +131,9 @@ drivesweep_cli_case(infeasible_files_complete
     out/results.csv "^rank,[^\n]*,speed_at_end_mph\n$"
     out/report.md "\\| \\*\\*feasible\\*\\* \\| \\*\\*0\\*\\* \\|.*No design meets every constraint\\.\n$"
   FIXTURE_SETUP run_outputs_infeasible)
-add_test(NAME cli.infeasible_files_parse
-         COMMAND ${CMAKE_COMMAND} -DDIR=${DRIVESWEEP_CLI_WORK}/infeasible_files_complete/out
-                 "-DFILES=results.json;results.csv;report.md" -DJSON=results.json
-                 -P ${FINITE_OUTPUTS_CHECK})
-set_tests_properties(cli.infeasible_files_parse PROPERTIES
-                     LABELS cli FIXTURES_REQUIRED run_outputs_infeasible)
+drivesweep_cli_files_check(infeasible_files_parse run_outputs_infeasible ${FINITE_OUTPUTS_CHECK}
+                           ${DRIVESWEEP_CLI_WORK}/infeasible_files_complete/out
+                           "results.json;results.csv;report.md" results.json)
 
 # --- determinism: every shipped study, the same bytes whatever --jobs -------------------------
 # An NLopt search does not use --jobs, so its three runs are three runs with the same seed.
@@ -168,13 +165,10 @@ drivesweep_cli_case(numbers.unreachable_distance
     out/report.md "`time_to_distance_s` \\(2 of 4 designs\\): the design does not cover 1000 ft \\(304\\.8 m\\) within the 2 s simulated"
     out/report.md "`time_to_distance_s` \\(2 of 4 designs\\): the design does not move"
   FIXTURE_SETUP run_outputs_unreachable)
-add_test(NAME cli.numbers.unreachable_distance_scan
-         COMMAND ${CMAKE_COMMAND}
-                 -DDIR=${DRIVESWEEP_CLI_WORK}/numbers.unreachable_distance/out
-                 "-DFILES=results.json;results.csv;report.md" -DJSON=results.json
-                 -P ${FINITE_OUTPUTS_CHECK})
-set_tests_properties(cli.numbers.unreachable_distance_scan PROPERTIES
-                     LABELS cli FIXTURES_REQUIRED run_outputs_unreachable)
+drivesweep_cli_files_check(numbers.unreachable_distance_scan run_outputs_unreachable
+                           ${FINITE_OUTPUTS_CHECK}
+                           ${DRIVESWEEP_CLI_WORK}/numbers.unreachable_distance/out
+                           "results.json;results.csv;report.md" results.json)
 
 # Valid inputs at the extremes (1e-308, 1e308, 1e300 teeth, minus zero) through every output: the
 # tables, the Pareto front, the sensitivity table and the plot data.
@@ -186,12 +180,10 @@ drivesweep_cli_case(numbers.extreme_values
     out/results.json [["front_pulley_teeth": 1e\+300,]]
     out/report.md "\\*\\*Values that cannot be computed\\*\\*.*`traction_ratio` \\([0-9]+ of 126 designs\\): cannot be computed"
   FIXTURE_SETUP run_outputs_extreme)
-add_test(NAME cli.numbers.extreme_values_scan
-         COMMAND ${CMAKE_COMMAND} -DDIR=${DRIVESWEEP_CLI_WORK}/numbers.extreme_values/out
-                 "-DFILES=results.json;results.csv;report.md;pareto.csv;plot-data.json"
-                 "-DJSON=results.json;plot-data.json" -P ${FINITE_OUTPUTS_CHECK})
-set_tests_properties(cli.numbers.extreme_values_scan PROPERTIES
-                     LABELS cli FIXTURES_REQUIRED run_outputs_extreme)
+drivesweep_cli_files_check(numbers.extreme_values_scan run_outputs_extreme ${FINITE_OUTPUTS_CHECK}
+                           ${DRIVESWEEP_CLI_WORK}/numbers.extreme_values/out
+                           "results.json;results.csv;report.md;pareto.csv;plot-data.json"
+                           "results.json;plot-data.json")
 
 # The calculator's CSV and console on a design whose motion cannot be computed.
 drivesweep_cli_case(numbers.simulate_csv
@@ -200,11 +192,9 @@ drivesweep_cli_case(numbers.simulate_csv
   REJECT "(^|[^A-Za-z])([Nn][Aa][Nn]|[Ii][Nn][Ff])([^A-Za-z]|$)"
   FILE_MATCHES out.csv "\nTime\\(s\\),Speed\\(mph\\),Accel\\(g\\),Force\\(N\\),Torque\\(Nm\\),Status,Distance\\(m\\)\n0,[^\n]*,LIMIT,\n"
   FIXTURE_SETUP run_outputs_simulate_csv)
-add_test(NAME cli.numbers.simulate_csv_scan
-         COMMAND ${CMAKE_COMMAND} -DDIR=${DRIVESWEEP_CLI_WORK}/numbers.simulate_csv
-                 -DFILES=out.csv -P ${FINITE_OUTPUTS_CHECK})
-set_tests_properties(cli.numbers.simulate_csv_scan PROPERTIES
-                     LABELS cli FIXTURES_REQUIRED run_outputs_simulate_csv)
+drivesweep_cli_files_check(numbers.simulate_csv_scan run_outputs_simulate_csv
+                           ${FINITE_OUTPUTS_CHECK} ${DRIVESWEEP_CLI_WORK}/numbers.simulate_csv
+                           out.csv)
 # "-0" on the command line is 0.
 drivesweep_cli_case(numbers.minus_zero_set
   ARGS simulate --set current_limit_a=-0 --json

@@ -193,6 +193,13 @@ case_signal_while_plotting() {
   finish
 }
 
+# start_unprivileged_case DRIVESWEEP WORK: sets RUN_AS and enters a fresh WORK folder.
+start_unprivileged_case() {
+  choose_unprivileged_runner "$1"
+  fresh_dir "$2"
+  cd "$2" || exit 1
+}
+
 # make_unreadable FILE WORK: mode 000 for FILE (skips when that does not stop this user), and a
 # WORK folder the unprivileged run may write in, should it (wrongly) get as far as writing.
 make_unreadable() {
@@ -205,9 +212,7 @@ make_unreadable() {
 
 case_unreadable_study() {
   local drivesweep=$1 work=$2
-  choose_unprivileged_runner "$drivesweep"
-  fresh_dir "$work"
-  cd "$work" || exit 1
+  start_unprivileged_case "$drivesweep" "$work"
   printf '{"name": "unreadable", "objective": {"maximize": "top_speed_mph"}}\n' >unreadable.json
   make_unreadable unreadable.json "$work"
   run_captured "${RUN_AS[@]}" "$drivesweep" validate unreadable.json
@@ -223,9 +228,7 @@ case_unreadable_study() {
 
 case_unreadable_template() {
   local drivesweep=$1 template=$2 work=$3
-  choose_unprivileged_runner "$drivesweep"
-  fresh_dir "$work"
-  cd "$work" || exit 1
+  start_unprivileged_case "$drivesweep" "$work"
   cp "$template" unreadable.txt
   make_unreadable unreadable.txt "$work"
   run_captured "${RUN_AS[@]}" "$drivesweep" import unreadable.txt -o design.json
@@ -236,9 +239,7 @@ case_unreadable_template() {
 
 case_unwritable_out() {
   local drivesweep=$1 study=$2 work=$3
-  choose_unprivileged_runner "$drivesweep"
-  fresh_dir "$work"
-  cd "$work" || exit 1
+  start_unprivileged_case "$drivesweep" "$work"
   cp "$study" study.json
   chmod 644 study.json
   mkdir locked
