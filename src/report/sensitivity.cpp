@@ -7,8 +7,8 @@
 namespace drivesweep {
 namespace {
 
-// The design evaluated with one parameter changed: metrics always, the verdict as the sweep
-// would judge it.
+// The design evaluated with one parameter changed, the model run once: metrics always (also
+// when the geometry fails, where the sweep computes none), the verdict as the sweep judges it.
 SensitivityCase evaluate_changed(const Study& study, const Evaluator& evaluator, Design d,
                                  const ParameterInfo* p, double value) {
   d.*p->member = value;
@@ -16,7 +16,9 @@ SensitivityCase evaluate_changed(const Study& study, const Evaluator& evaluator,
   c.parameter = p;
   c.value = value;
   c.metrics = compute_metrics(d, study.simulation, study.distance_m);
-  c.verdict = evaluator.evaluate(d).verdict;
+  c.verdict = evaluator.geometric_verdict(d);
+  double objective = 0;
+  if (c.verdict == Verdict::feasible) c.verdict = evaluator.judge(c.metrics, objective);
   c.objective = c.metrics[study.objective->metric];
   return c;
 }

@@ -1,8 +1,8 @@
 #pragma once
-// Sensitivity of the ranked designs to the study's uncertain parameters (issue 6; the spec's
-// Section 11.2 says efficiency, speed factor and friction were never measured): each of the
-// top N designs is evaluated again with one parameter at its low and then its high value, the
-// others as designed, and ranked among the top N there.
+// Sensitivity of the ranked designs to the study's uncertain parameters (the spec's Section
+// 11.2 says efficiency, speed factor and friction were never measured): each of the top N
+// designs is evaluated again, the model run once, with one parameter at its low and then its
+// high value, the others as designed, and ranked among the top N there.
 //
 // Ranking at a changed value: the designs that still meet every constraint first, then those
 // that no longer do; within each, by the objective's rank key, ties by the nominal rank.
