@@ -16,9 +16,10 @@
 
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/json_document.hpp"
+#include "drivesweep/report/design_review.hpp"
+#include "drivesweep/report/search_report.hpp"
 #include "drivesweep/search/search.hpp"
 #include "drivesweep/search/search_checks.hpp"
-#include "drivesweep/search/search_report.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -294,11 +295,15 @@ TEST(NloptSearch, AContinuousWheelBeatsAFineGridOfWheels) {
 TEST(NloptSearch, TheSameSeedGivesByteIdenticalResultsJson) {
   const std::string dir = DRIVESWEEP_STUDIES_DIR;
   const Study s = load_study_file(dir + "/top-speed-under-traction-optimize.json");
-  EXPECT_EQ(search_results_json(s, search(s)), search_results_json(s, search(s)));
+  auto results_json_of = [](const Study& study) {
+    const SearchResult r = search(study);
+    return search_results_json(study, r, make_design_review(study, r.sweep));
+  };
+  EXPECT_EQ(results_json_of(s), results_json_of(s));
   const Study m = study_from(mixed(R"({"from": 1.5, "to": 3.5})",
                                    R"("search": {"method": "nlopt", "algorithm": "GN_ISRES",
                                         "max_evaluations": 300, "seed": 5})"));
-  EXPECT_EQ(search_results_json(m, search(m)), search_results_json(m, search(m)));
+  EXPECT_EQ(results_json_of(m), results_json_of(m));
 }
 
 TEST(NloptSearch, AStopRequestEndsTheSearchMarkedInterrupted) {
@@ -310,7 +315,7 @@ TEST(NloptSearch, AStopRequestEndsTheSearchMarkedInterrupted) {
   const SearchResult r = run_search(s, o);
   EXPECT_TRUE(r.sweep.interrupted);
   EXPECT_LT(r.sweep.counts.evaluated(), r.sweep.counts.total);
-  const auto j = nlohmann::json::parse(search_results_json(s, r));
+  const auto j = nlohmann::json::parse(search_results_json(s, r, make_design_review(s, r.sweep)));
   EXPECT_TRUE(j["interrupted"].get<bool>());
   EXPECT_TRUE(j["optimizer"]["interrupted"].get<bool>());
 

@@ -18,9 +18,12 @@
 #include <vector>
 
 #include "drivesweep/io/json_document.hpp"
+#include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/pareto_archive.hpp"
 #include "drivesweep/report/pareto_front.hpp"
-#include "drivesweep/report/results_files.hpp"
+#include "drivesweep/report/report_markdown.hpp"
+#include "drivesweep/report/results_csv.hpp"
+#include "drivesweep/report/results_json.hpp"
 #include "drivesweep/report/review_observer.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
@@ -333,9 +336,9 @@ TEST(ParetoFront, CapIsReportedInReportAndJson) {
   }
   SweepResult r;
   r.observer = std::move(observer);
-  const std::string md = report_markdown(study, r);
+  const std::string md = report_markdown(study, r, make_design_review(study, r));
   EXPECT_NE(md.find("hit its cap of 3 groups"), std::string::npos) << md;
-  const std::string json = results_json(study, r);
+  const std::string json = results_json(study, r, make_design_review(study, r));
   EXPECT_NE(json.find("\"complete\": false"), std::string::npos) << json;
 }
 

@@ -24,7 +24,10 @@
 
 #include "drivesweep/io/json_document.hpp"
 #include "drivesweep/model/metrics.hpp"
-#include "drivesweep/report/results_files.hpp"
+#include "drivesweep/report/design_review.hpp"
+#include "drivesweep/report/report_markdown.hpp"
+#include "drivesweep/report/results_csv.hpp"
+#include "drivesweep/report/results_json.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
@@ -174,12 +177,14 @@ Agreement expect_agreement(const Study& study, Plan plan) {
   const Counts& c = r.pruned.counts;
   EXPECT_EQ(c.evaluated(), c.total) << describe(c);
   EXPECT_TRUE(same_ranking(study, r.plain, r.pruned));
-  EXPECT_TRUE(
-      same_text("results.json", results_json(study, r.plain), results_json(study, r.pruned)));
+  EXPECT_TRUE(same_text("results.json",
+                        results_json(study, r.plain, make_design_review(study, r.plain)),
+                        results_json(study, r.pruned, make_design_review(study, r.pruned))));
   EXPECT_TRUE(same_text("results.csv", results_csv(study, r.plain), results_csv(study, r.pruned)));
   const SweepResult threads = sweep(study, true, 3);
-  EXPECT_TRUE(same_text("results.json (pruned, 3 threads)", results_json(study, r.plain),
-                        results_json(study, threads)));
+  EXPECT_TRUE(same_text("results.json (pruned, 3 threads)",
+                        results_json(study, r.plain, make_design_review(study, r.plain)),
+                        results_json(study, threads, make_design_review(study, threads))));
   return r;
 }
 
@@ -820,7 +825,9 @@ TEST(PrunedSweep, StopFlagWithNothingToEnumerate) {
     if (!r.interrupted) {
       EXPECT_TRUE(same_counts(complete.plain.counts, r.counts));
       EXPECT_TRUE(
-          same_text("results.json", results_json(study, complete.plain), results_json(study, r)));
+          same_text("results.json",
+                    results_json(study, complete.plain, make_design_review(study, complete.plain)),
+                    results_json(study, r, make_design_review(study, r))));
     }
   }
 }

@@ -21,7 +21,10 @@
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/parameters.hpp"
-#include "drivesweep/report/results_files.hpp"
+#include "drivesweep/report/design_review.hpp"
+#include "drivesweep/report/report_markdown.hpp"
+#include "drivesweep/report/results_csv.hpp"
+#include "drivesweep/report/results_json.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -228,7 +231,8 @@ TEST(ResultsFiles, CsvOfAResultWithoutCandidatesIsTheHeaderOnly) {
 TEST(ResultsFiles, JsonHasStudyVersionHashCountsAndCandidates) {
   const Study study = study_from(kTimeStudy);
   const SweepResult result = sweep(study);
-  const nlohmann::json j = nlohmann::json::parse(results_json(study, result));
+  const nlohmann::json j =
+      nlohmann::json::parse(results_json(study, result, make_design_review(study, result)));
   EXPECT_EQ(j.at("study"), "files-time");
   ASSERT_TRUE(j.at("version").is_string());
   EXPECT_EQ(j.at("version"), DRIVESWEEP_VERSION);
@@ -273,7 +277,8 @@ TEST(ResultsFiles, JsonHasStudyVersionHashCountsAndCandidates) {
 
 TEST(ResultsFiles, JsonWritesUnreachedAndUnknownValuesAsNullNeverNanOrInf) {
   const Study study = study_from(kTimeStudy);
-  const std::string text = results_json(study, hand_built(study));
+  const SweepResult result = hand_built(study);
+  const std::string text = results_json(study, result, make_design_review(study, result));
   EXPECT_EQ(lower(text).find("nan"), std::string::npos) << text;
   EXPECT_EQ(lower(text).find("inf"), std::string::npos) << text;
   const nlohmann::json j = nlohmann::json::parse(text);
@@ -287,8 +292,10 @@ TEST(ResultsFiles, JsonWritesUnreachedAndUnknownValuesAsNullNeverNanOrInf) {
 
 TEST(ResultsFiles, JsonCountsAreTheResultsCounts) {
   const Study study = study_from(kTimeStudy);
+  const SweepResult result = hand_built(study);
   const nlohmann::json counts =
-      nlohmann::json::parse(results_json(study, hand_built(study))).at("counts");
+      nlohmann::json::parse(results_json(study, result, make_design_review(study, result)))
+          .at("counts");
   EXPECT_EQ(counts, nlohmann::json::parse(R"({"total": 1000, "feasible": 7, "rejected":
       {"ride_height": 123, "wheel_speed_match": 456, "limits": 89, "unreachable": 325}})"));
 }
@@ -297,7 +304,9 @@ TEST(ResultsFiles, JsonStudyHashTellsStudiesApart) {
   const Study a = study_from(kTimeStudy);
   const Study b = study_from(kSpeedStudy);
   const auto hash = [](const Study& s) {
-    return nlohmann::json::parse(results_json(s, SweepResult{})).at("study_hash");
+    return nlohmann::json::parse(
+               results_json(s, SweepResult{}, make_design_review(s, SweepResult{})))
+        .at("study_hash");
   };
   EXPECT_EQ(hash(a), hash(study_from(kTimeStudy)));
   EXPECT_NE(hash(a), hash(b));
@@ -354,7 +363,7 @@ std::vector<std::vector<std::string>> ranked_rows(const std::string& report) {
 TEST(ResultsFiles, ReportStatesTheObjectiveTheCountsAndOneRowPerCandidate) {
   const Study study = study_from(kTimeStudy);
   const SweepResult result = hand_built(study);
-  const std::string report = report_markdown(study, result);
+  const std::string report = report_markdown(study, result, make_design_review(study, result));
   EXPECT_TRUE(has_line_with(report, "minimize", "time_to_distance_s")) << report;
   const auto rows = table_rows(lines(report));
   for (std::uint64_t n : {1000u, 7u, 123u, 456u, 89u, 325u}) {
@@ -374,7 +383,7 @@ TEST(ResultsFiles, ReportOfARunHasARowPerCandidateAndTheMaximisedObjective) {
   const Study study = study_from(kSpeedStudy);
   const SweepResult result = sweep(study);
   ASSERT_EQ(result.candidates.size(), 2u);
-  const std::string report = report_markdown(study, result);
+  const std::string report = report_markdown(study, result, make_design_review(study, result));
   EXPECT_TRUE(has_line_with(report, "maximize", "top_speed_mph")) << report;
   EXPECT_TRUE(has_cell(table_rows(lines(report)), std::to_string(result.counts.total)));
   EXPECT_EQ(ranked_rows(report).size(), 2u) << report;

@@ -15,7 +15,9 @@
 #include "drivesweep/io/json_document.hpp"
 #include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/plot_data.hpp"
-#include "drivesweep/report/results_files.hpp"
+#include "drivesweep/report/report_markdown.hpp"
+#include "drivesweep/report/results_csv.hpp"
+#include "drivesweep/report/results_json.hpp"
 #include "drivesweep/report/review_files.hpp"
 #include "drivesweep/report/review_observer.hpp"
 #include "drivesweep/study/study_loader.hpp"
@@ -44,12 +46,14 @@ constexpr std::string_view kStudy = R"({
 struct Run {
   Study study = load_study(parse_json_text(kStudy, "t.json"));
   SweepResult result;
+  DesignReview review;
   Run() {
     SweepOptions o;
     o.jobs = 2;
     o.top = study.top;
     o.make_observer = review_observer_factory(study);
     result = run_sweep(study, o);
+    review = make_design_review(study, result);
   }
 };
 
@@ -68,7 +72,7 @@ TEST(ReviewFiles, ReportReadsTopToBottomAsAReviewPage) {
   PlotOutcome plots;
   plots.requested = true;
   plots.images.push_back({"speed_time.png", "Speed against time", "caption"});
-  const std::string md = report_markdown(run().study, run().result, plots);
+  const std::string md = report_markdown(run().study, run().result, run().review, plots);
   const std::vector<std::string_view> order{
       "## Question",     "## Assumptions never measured",
       "## Counts",       "## Ranked designs",
@@ -89,7 +93,7 @@ TEST(ReviewFiles, ReportSaysWhenThePlotToolIsMissing) {
   plots.problem =
       "python3 was not found (tried x); install it with `apt-get install "
       "python3-matplotlib`";
-  const std::string md = report_markdown(run().study, run().result, plots);
+  const std::string md = report_markdown(run().study, run().result, run().review, plots);
   EXPECT_NE(md.find("**Plots were asked for but not drawn**: python3 was not found"),
             std::string::npos)
       << md;
@@ -99,7 +103,7 @@ TEST(ReviewFiles, ReportSaysWhenThePlotToolIsMissing) {
 }
 
 TEST(ReviewFiles, JsonBlocksHaveNoNanOrInfinityAndNullForUnreached) {
-  const std::string text = results_json(run().study, run().result);
+  const std::string text = results_json(run().study, run().result, run().review);
   EXPECT_EQ(text.find("NaN"), std::string::npos);
   EXPECT_EQ(text.find("nan"), std::string::npos);
   EXPECT_EQ(text.find("inf"), std::string::npos);
@@ -131,19 +135,55 @@ TEST(ReviewFiles, JsonBlocksHaveNoNanOrInfinityAndNullForUnreached) {
 }
 
 TEST(ReviewFiles, ParetoCsvHasTheColumnsOfResultsCsvAndOneRowPerGroup) {
-  const std::string pareto = pareto_csv(run().study, run().result);
+  ASSERT_TRUE(run().review.pareto);
+  const ParetoFront& front = *run().review.pareto;
+  const std::string pareto = pareto_csv(run().study, front);
   const std::string results = results_csv(run().study, run().result);
   EXPECT_EQ(pareto.substr(0, pareto.find('\n')), results.substr(0, results.find('\n')));
-  const DesignReview review = make_design_review(run().study, run().result);
-  ASSERT_TRUE(review.pareto);
   std::size_t rows = 0;
   for (char c : pareto) rows += c == '\n' ? 1 : 0;
-  EXPECT_EQ(rows, 1 + review.pareto->groups.size());
-  EXPECT_GE(review.pareto->groups.size(), 2u);
+  EXPECT_EQ(rows, 1 + front.groups.size());
+  EXPECT_GE(front.groups.size(), 2u);
+}
+
+// The writers show the review they are given and compute none of their own: a review with a
+// value no design has (42.25 s to 16 ft) in its Pareto front's first group and in its first
+// sensitivity case puts that value in results.json, pareto.csv, plot-data.json and report.md.
+TEST(ReviewFiles, EveryFileShowsTheOneReviewItIsGiven) {
+  DesignReview review = run().review;
+  ASSERT_TRUE(review.pareto && review.sensitivity);
+  ASSERT_FALSE(review.pareto->groups.empty());
+  ASSERT_FALSE(review.sensitivity->rows.empty());
+  ASSERT_FALSE(review.sensitivity->rows.front().cases.empty());
+  constexpr double kMarked = 42.25;
+  review.pareto->groups.front().metrics[Metric::time_to_distance_s] = kMarked;
+  review.sensitivity->rows.front().cases.front().objective = kMarked;
+  const Study& study = run().study;
+  const SweepResult& result = run().result;
+
+  const nlohmann::json j = nlohmann::json::parse(results_json(study, result, review));
+  EXPECT_EQ(j["pareto"]["front"][0]["metrics"]["time_to_distance_s"], kMarked);
+  EXPECT_EQ(j["sensitivity"]["designs"][0]["cases"][0]["objective"], kMarked);
+
+  const std::string csv = pareto_csv(study, *review.pareto);
+  const std::string first_row = csv.substr(csv.find('\n') + 1);
+  EXPECT_NE(first_row.substr(0, first_row.find('\n')).find(",42.25,"), std::string::npos) << csv;
+
+  const PlotPlan plan = plan_plots(study, result, review);
+  const auto& scatter = plan.data["plots"][2];
+  ASSERT_EQ(scatter["kind"], "scatter");
+  EXPECT_EQ(scatter["sets"][1]["style"], "front");
+  EXPECT_EQ(scatter["sets"][1]["x"][0], kMarked);
+
+  const std::string md = report_markdown(study, result, review);
+  const std::string pareto_part = md.substr(position(md, "## Pareto front"));
+  EXPECT_NE(pareto_part.find("| 42.25 |"), std::string::npos) << pareto_part;
+  const std::string sensitivity_part = md.substr(position(md, "## Sensitivity"));
+  EXPECT_NE(sensitivity_part.find("| 42.25 (#"), std::string::npos) << sensitivity_part;
 }
 
 TEST(ReviewFiles, PlotDataHasUnitsOnEveryAxisAndConsistentShapes) {
-  const DesignReview review = make_design_review(run().study, run().result);
+  const DesignReview& review = run().review;
   const PlotPlan plan = plan_plots(run().study, run().result, review);
   ASSERT_EQ(plan.images.size(), 4u);
   EXPECT_TRUE(plan.skipped.empty());

@@ -27,7 +27,10 @@
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
-#include "drivesweep/report/results_files.hpp"
+#include "drivesweep/report/design_review.hpp"
+#include "drivesweep/report/report_markdown.hpp"
+#include "drivesweep/report/results_csv.hpp"
+#include "drivesweep/report/results_json.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -815,7 +818,7 @@ TEST(Sweep, ResultsDoNotDependOnTheNumberOfThreadsOrOnPruning) {
   ASSERT_GE(one.counts.total, 100000u);
   ASSERT_GT(one.counts.feasible, study.top);
   ASSERT_EQ(one.candidates.size(), study.top);
-  const std::string json_one = results_json(study, one);
+  const std::string json_one = results_json(study, one, make_design_review(study, one));
   for (const auto& [jobs, prune] : {std::pair{2u, true}, std::pair{3u, true}, std::pair{8u, true},
                                     std::pair{1u, false}, std::pair{3u, false}}) {
     SCOPED_TRACE(trace(jobs, prune));
@@ -825,7 +828,7 @@ TEST(Sweep, ResultsDoNotDependOnTheNumberOfThreadsOrOnPruning) {
     EXPECT_EQ(many.counts.feasible, one.counts.feasible);
     EXPECT_EQ(many.counts.by_verdict, one.counts.by_verdict);
     EXPECT_TRUE(same_candidates(many.candidates, one.candidates));
-    EXPECT_EQ(results_json(study, many), json_one);
+    EXPECT_EQ(results_json(study, many, make_design_review(study, many)), json_one);
   }
 }
 

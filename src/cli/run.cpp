@@ -14,13 +14,15 @@
 #include "cli/interrupt.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/run_search.hpp"
+#include "cli/run_summary.hpp"
 #include "drivesweep/report/atomic_file.hpp"
+#include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/output_set.hpp"
-#include "drivesweep/report/ranked_table.hpp"
-#include "drivesweep/report/results_files.hpp"
+#include "drivesweep/report/report_markdown.hpp"
+#include "drivesweep/report/results_csv.hpp"
+#include "drivesweep/report/results_json.hpp"
 #include "drivesweep/report/review_files.hpp"
 #include "drivesweep/report/review_observer.hpp"
-#include "drivesweep/study/study_description.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -38,14 +40,6 @@ struct RunOptions {
   bool plots = false;     // --plots: as "report": {"plots": true}
   double max_designs = kDefaultMaxDesigns;
 };
-
-void print_counts(const SweepResult& r) {
-  const Counts& c = r.counts;
-  std::cout << "Designs: " << c.total << " raw, " << c.feasible << " feasible; rejected by "
-            << "ride_height " << c.rejected(Verdict::ride_height) << ", wheel_speed_match "
-            << c.rejected(Verdict::wheel_speed_match) << ", limits " << c.rejected(Verdict::limits)
-            << ", unreachable " << c.rejected(Verdict::unreachable) << "\n";
-}
 
 Verdict most_rejecting(const Counts& c) {
   Verdict worst = Verdict::ride_height;
@@ -76,21 +70,17 @@ int run_run(const RunOptions& o) {
   options.make_observer = review_observer_factory(study);  // Pareto archive, heat-map data
   const SweepResult result = run_sweep(study, options);
   bar.finish();
+  const DesignReview review = make_design_review(study, result);
 
   OutputSet files(dir);  // replaced together, once every one is written
   files.write("results.csv", results_csv(study, result));
-  files.write("results.json", results_json(study, result));
-  const PlotOutcome plots = write_review_files(study, result, files, options.stop);
-  files.write("report.md", report_markdown(study, result, plots));
+  files.write("results.json", results_json(study, result, review));
+  const PlotOutcome plots = write_review_files(study, result, review, files, options.stop);
+  files.write("report.md", report_markdown(study, result, review, plots));
   files.commit();
 
-  std::cout << study.name << ": " << describe_objective(study) << "\n";
-  print_counts(result);
-  if (!result.candidates.empty()) {
-    std::cout << "\n" << ranked_table(study, result, study.top).to_console();
-  }
-  std::cout << "\nWrote " << (dir / "results.csv").string() << ", results.json, report.md\n";
-  std::cout << describe_review_files(study, plots) << std::flush;
+  print_run_summary(study, result, "", dir);
+  std::cout << describe_review_files(review, plots) << std::flush;
   std::cerr << plot_warning(plots);
   if (result.interrupted) {
     std::cerr << "interrupted: " << result.counts.evaluated() << " of " << result.counts.total

@@ -4,24 +4,14 @@
 
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/run_summary.hpp"
+#include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/output_set.hpp"
-#include "drivesweep/report/ranked_table.hpp"
-#include "drivesweep/report/results_files.hpp"
+#include "drivesweep/report/results_csv.hpp"
+#include "drivesweep/report/search_report.hpp"
 #include "drivesweep/search/search.hpp"
-#include "drivesweep/search/search_report.hpp"
-#include "drivesweep/study/study_description.hpp"
 
 namespace drivesweep::cli {
-namespace {
-
-void print_counts(const Counts& c) {
-  std::cout << "Designs: " << c.total << " raw, " << c.feasible << " feasible; rejected by "
-            << "ride_height " << c.rejected(Verdict::ride_height) << ", wheel_speed_match "
-            << c.rejected(Verdict::wheel_speed_match) << ", limits " << c.rejected(Verdict::limits)
-            << ", unreachable " << c.rejected(Verdict::unreachable) << "\n";
-}
-
-}  // namespace
 
 int run_nlopt_search(const Study& study, const std::filesystem::path& dir) {
   if (study.report.plots) {
@@ -32,20 +22,15 @@ int run_nlopt_search(const Study& study, const std::filesystem::path& dir) {
   options.top = study.top;
   options.stop = &install_interrupt_flag();
   const SearchResult result = run_search(study, options);
+  const DesignReview review = make_design_review(study, result.sweep);
 
   OutputSet files(dir);  // replaced together, once every one is written
   files.write("results.csv", results_csv(study, result.sweep));
-  files.write("results.json", search_results_json(study, result));
-  files.write("report.md", search_report_markdown(study, result));
+  files.write("results.json", search_results_json(study, result, review));
+  files.write("report.md", search_report_markdown(study, result, review));
   files.commit();
 
-  std::cout << study.name << ": " << describe_objective(study) << "\n"
-            << search_console_summary(study, result);
-  print_counts(result.sweep.counts);
-  if (!result.sweep.candidates.empty()) {
-    std::cout << "\n" << ranked_table(study, result.sweep, study.top).to_console();
-  }
-  std::cout << "\nWrote " << (dir / "results.csv").string() << ", results.json, report.md\n";
+  print_run_summary(study, result.sweep, search_console_summary(study, result), dir);
   if (result.sweep.interrupted) {
     std::cerr << "interrupted: the search stopped early; the results cover what it found\n";
     return kExitInterrupted;

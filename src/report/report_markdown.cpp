@@ -1,3 +1,5 @@
+#include "drivesweep/report/report_markdown.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -5,7 +7,6 @@
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/report/result_columns.hpp"
-#include "drivesweep/report/results_files.hpp"
 #include "drivesweep/report/review_markdown.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/sweep/grid.hpp"
@@ -122,7 +123,7 @@ void write_missing_values(std::ostringstream& out, const Study& study, const Swe
 }  // namespace
 
 std::string report_markdown(const Study& study, const SweepResult& result,
-                            const PlotOutcome& plots) {
+                            const DesignReview& review, const PlotOutcome& plots) {
   std::ostringstream out;
   out << "# " << study.name << "\n\n";
   if (!study.description.empty()) out << study.description << "\n\n";
@@ -148,7 +149,7 @@ std::string report_markdown(const Study& study, const SweepResult& result,
         << ranked_table(study, result, result.candidates.size()).to_markdown();
     write_missing_values(out, study, result);
   }
-  out << review_markdown(study, result, plots);  // Pareto, sensitivity, plots: when asked for
+  out << review_markdown(study, result, review, plots);  // Pareto, sensitivity, plots: if asked
   return out.str();
 }
 

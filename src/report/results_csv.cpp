@@ -1,33 +1,36 @@
-#include <sstream>
+#include "drivesweep/report/results_csv.hpp"
 
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/report/result_columns.hpp"
-#include "drivesweep/report/results_files.hpp"
 
 namespace drivesweep {
 
-std::string results_csv(const Study& study, const SweepResult& result) {
-  const auto params = result_parameters(study);
-  const auto metrics = result_metrics(study);
-  std::ostringstream out;
-  out << "rank";
-  for (const ParameterInfo* p : params) out << ',' << p->name;
-  for (Metric m : metrics) out << ',' << to_string(m);
-  out << '\n';
-  for (const Candidate& c : result.candidates) {
-    out << c.rank;
-    for (const ParameterInfo* p : params) out << ',' << format_value(c.design.*p->member);
-    for (Metric m : metrics) {
-      out << ',';
-      if (info(m).is_boolean) {
-        out << (c.metrics[m] != 0.0 ? "true" : "false");
-      } else if (auto v = finite_or_none(c.metrics[m])) {
-        out << format_value(*v);
-      }
+ResultsCsvWriter::ResultsCsvWriter(const Study& study)
+    : parameters_(result_parameters(study)), metrics_(result_metrics(study)) {
+  out_ << "rank";
+  for (const ParameterInfo* p : parameters_) out_ << ',' << p->name;
+  for (Metric m : metrics_) out_ << ',' << to_string(m);
+  out_ << '\n';
+}
+
+void ResultsCsvWriter::add_row(std::size_t rank, const Design& d, const Metrics& m) {
+  out_ << rank;
+  for (const ParameterInfo* p : parameters_) out_ << ',' << format_value(d.*p->member);
+  for (Metric metric : metrics_) {
+    out_ << ',';
+    if (info(metric).is_boolean) {
+      out_ << (m[metric] != 0.0 ? "true" : "false");
+    } else if (auto v = finite_or_none(m[metric])) {
+      out_ << format_value(*v);
     }
-    out << '\n';
   }
-  return out.str();
+  out_ << '\n';
+}
+
+std::string results_csv(const Study& study, const SweepResult& result) {
+  ResultsCsvWriter csv(study);
+  for (const Candidate& c : result.candidates) csv.add_row(c.rank, c.design, c.metrics);
+  return csv.text();
 }
 
 }  // namespace drivesweep

@@ -1,10 +1,9 @@
-#include <cstdio>
+#include "drivesweep/report/results_json.hpp"
 
-#include <nlohmann/json.hpp>
+#include <cstdio>
 
 #include "drivesweep/report/json_values.hpp"
 #include "drivesweep/report/result_columns.hpp"
-#include "drivesweep/report/results_files.hpp"
 #include "drivesweep/report/review_json.hpp"
 
 namespace drivesweep {
@@ -29,7 +28,8 @@ std::string hex(std::uint64_t h) {
 
 }  // namespace
 
-std::string results_json(const Study& study, const SweepResult& result) {
+ordered_json results_json_object(const Study& study, const SweepResult& result,
+                                 const DesignReview& review) {
   const auto params = result_parameters(study);
   const auto metrics = result_metrics(study);
   ordered_json j;
@@ -47,8 +47,13 @@ std::string results_json(const Study& study, const SweepResult& result) {
                           {"metrics", metrics_json(c.metrics, metrics)}});
   }
   j["candidates"] = std::move(candidates);
-  add_review_json(study, result, j);  // "pareto" and "sensitivity", when the study asks
-  return j.dump(2) + "\n";
+  add_review_json(study, review, j);  // "pareto" and "sensitivity", when the study asks
+  return j;
+}
+
+std::string results_json(const Study& study, const SweepResult& result,
+                         const DesignReview& review) {
+  return results_json_object(study, result, review).dump(2) + "\n";
 }
 
 }  // namespace drivesweep

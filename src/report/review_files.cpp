@@ -3,16 +3,15 @@
 #include <filesystem>
 #include <system_error>
 
-#include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/plot_data.hpp"
 #include "drivesweep/report/plot_runner.hpp"
-#include "drivesweep/report/results_files.hpp"
+#include "drivesweep/report/results_csv.hpp"
 
 namespace drivesweep {
 namespace {
 
-PlotOutcome draw_plots(const Study& study, const SweepResult& result, OutputSet& files,
-                       const std::atomic<bool>* stop) {
+PlotOutcome draw_plots(const Study& study, const SweepResult& result, const DesignReview& review,
+                       OutputSet& files, const std::atomic<bool>* stop) {
   PlotOutcome outcome;
   outcome.requested = true;
   for (const char* f : {kSpeedPlotFile, kDistancePlotFile, kParetoPlotFile, kHeatMapPlotFile}) {
@@ -22,7 +21,7 @@ PlotOutcome draw_plots(const Study& study, const SweepResult& result, OutputSet&
     outcome.problem = "the run was interrupted; plots are drawn for a complete run only";
     return outcome;
   }
-  const PlotPlan plan = plan_plots(study, result, make_design_review(study, result));
+  const PlotPlan plan = plan_plots(study, result, review);
   outcome.skipped = plan.skipped;
   if (plan.images.empty()) return outcome;
   outcome.data_file = kPlotDataFile;
@@ -49,28 +48,26 @@ PlotOutcome draw_plots(const Study& study, const SweepResult& result, OutputSet&
 
 }  // namespace
 
-std::string pareto_csv(const Study& study, const SweepResult& result) {
-  SweepResult rows;
-  const DesignReview review = make_design_review(study, result);
-  if (review.pareto) {
-    for (const ParetoGroup& g : review.pareto->groups) {
-      rows.candidates.push_back(
-          Candidate{rows.candidates.size() + 1, g.grid_index, g.design, g.metrics});
-    }
+std::string pareto_csv(const Study& study, const ParetoFront& front) {
+  ResultsCsvWriter csv(study);
+  for (std::size_t i = 0; i < front.groups.size(); ++i) {
+    const ParetoGroup& g = front.groups[i];
+    csv.add_row(i + 1, g.design, g.metrics);
   }
-  return results_csv(study, rows);
+  return csv.text();
 }
 
-PlotOutcome write_review_files(const Study& study, const SweepResult& result, OutputSet& files,
+PlotOutcome write_review_files(const Study& study, const SweepResult& result,
+                               const DesignReview& review, OutputSet& files,
                                const std::atomic<bool>* stop) {
-  if (!study.report.pareto.empty()) files.write(kParetoCsvFile, pareto_csv(study, result));
+  if (review.pareto) files.write(kParetoCsvFile, pareto_csv(study, *review.pareto));
   if (!study.report.plots) return PlotOutcome{};
-  return draw_plots(study, result, files, stop);
+  return draw_plots(study, result, review, files, stop);
 }
 
-std::string describe_review_files(const Study& study, const PlotOutcome& plots) {
+std::string describe_review_files(const DesignReview& review, const PlotOutcome& plots) {
   std::string s;
-  if (!study.report.pareto.empty()) s += std::string("Wrote ") + kParetoCsvFile + "\n";
+  if (review.pareto) s += std::string("Wrote ") + kParetoCsvFile + "\n";
   if (!plots.images.empty()) {
     s += "Plotted";
     for (const PlotImage& i : plots.images) s += " " + i.file;

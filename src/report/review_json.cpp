@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/json_values.hpp"
 #include "drivesweep/report/result_columns.hpp"
 
@@ -102,8 +101,7 @@ ordered_json sensitivity_json(const Study& study, const SensitivityTable& t) {
 
 }  // namespace
 
-void add_review_json(const Study& study, const SweepResult& result, ordered_json& j) {
-  const DesignReview review = make_design_review(study, result);
+void add_review_json(const Study& study, const DesignReview& review, ordered_json& j) {
   if (review.pareto) j["pareto"] = pareto_json(study, *review.pareto);
   if (review.sensitivity) j["sensitivity"] = sensitivity_json(study, *review.sensitivity);
 }

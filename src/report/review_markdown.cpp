@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "drivesweep/io/number_format.hpp"
-#include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/review_files.hpp"
 #include "drivesweep/report/text_table.hpp"
@@ -240,12 +239,11 @@ std::string assumptions_markdown(const Study& study) {
 }
 
 std::string review_markdown(const Study& study, const SweepResult& result,
-                            const PlotOutcome& plots) {
+                            const DesignReview& review, const PlotOutcome& plots) {
   const ReportOptions& asked = study.report;
   if (asked.pareto.empty() && asked.sensitivity.empty() && !asked.plots && !plots.requested) {
     return {};  // a study without a "report" block: the page ends with the ranked table
   }
-  const DesignReview review = make_design_review(study, result);
   std::ostringstream out;
   out << "\n";
   if (review.pareto) {

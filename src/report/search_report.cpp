@@ -1,13 +1,13 @@
-#include "drivesweep/search/search_report.hpp"
+#include "drivesweep/report/search_report.hpp"
 
 #include <cmath>
 #include <sstream>
 
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/report/json_values.hpp"
-#include "drivesweep/report/ranked_table.hpp"
+#include "drivesweep/report/report_markdown.hpp"
 #include "drivesweep/report/result_columns.hpp"
-#include "drivesweep/report/results_files.hpp"
+#include "drivesweep/report/results_json.hpp"
 #include "drivesweep/report/text_table.hpp"
 #include "drivesweep/search/nlopt_algorithms.hpp"
 #include "drivesweep/search/search_space.hpp"
@@ -260,8 +260,9 @@ ordered_json optimizer_json(const Study& study, const SearchResult& r) {
       {"binding", binding_json(o.binding)}};
 }
 
-std::string search_results_json(const Study& study, const SearchResult& r) {
-  const ordered_json grid_style = ordered_json::parse(results_json(study, r.sweep));
+std::string search_results_json(const Study& study, const SearchResult& r,
+                                const DesignReview& review) {
+  const ordered_json grid_style = results_json_object(study, r.sweep, review);
   ordered_json out = ordered_json::object();
   for (auto it = grid_style.begin(); it != grid_style.end(); ++it) {
     out[it.key()] = it.value();
@@ -271,10 +272,11 @@ std::string search_results_json(const Study& study, const SearchResult& r) {
   return out.dump(2) + "\n";
 }
 
-std::string search_report_markdown(const Study& study, const SearchResult& r) {
+std::string search_report_markdown(const Study& study, const SearchResult& r,
+                                   const DesignReview& review) {
   const OptimizerReport& o = r.optimizer;
   std::ostringstream out;
-  out << report_markdown(study, r.sweep) << "\n## Optimizer\n\n"
+  out << report_markdown(study, r.sweep, review) << "\n## Optimizer\n\n"
       << describe_search_settings(o.options) << ". Strategy: " << to_string(o.strategy) << ": "
       << strategy_text(o) << ".\n\n";
   write_comparison(out, study, r);

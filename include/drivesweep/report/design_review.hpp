@@ -1,7 +1,8 @@
 #pragma once
-// What the design-review output adds to a run's ranked table (issue 6), computed from the run:
-// the Pareto front, the sensitivity table and the heat map, each present when the study asks
-// for it ("report" block, or --plots for the heat map).
+// What the design-review output adds to a run's ranked table, computed from the run: the Pareto
+// front, the sensitivity table and the heat map, each present when the study asks for it
+// ("report" block, or --plots for the heat map). A run builds it once and passes it to every
+// file that shows it: results.json, pareto.csv, plot-data.json and report.md.
 
 #include <optional>
 #include <vector>
@@ -22,8 +23,9 @@ struct DesignReview {
   std::vector<FeasibleSample::Entry> sample;    // plots and a Pareto front asked for
 };
 
-// Deterministic: the same for any number of threads. Precondition: the run's observer (if
-// any) was made by review_observer_factory(study).
+// Deterministic: the same for any number of threads. Runs the model for the sensitivity cases
+// (study.report.sensitivity). Precondition: the run's observer (if any) was made by
+// review_observer_factory(study).
 [[nodiscard]] DesignReview make_design_review(const Study& study, const SweepResult& result);
 
 }  // namespace drivesweep

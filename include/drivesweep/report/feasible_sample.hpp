@@ -1,6 +1,6 @@
 #pragma once
 // A bounded, deterministic sample of the feasible designs' metrics: the context points of the
-// Pareto scatter (issue 6). It keeps the `size` designs whose grid index hashes smallest
+// Pareto scatter. It keeps the `size` designs whose grid index hashes smallest
 // (splitmix64), all of them when there are fewer, so the sample is the same whatever the split
 // of the grid among threads, and memory stays at `size` entries.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The data of the heat map (issue 6): streamed over the feasible designs, the best objective at
+// The data of the heat map: streamed over the feasible designs, the best objective at
 // each value of each swept parameter and at each pair of values of two swept parameters, ties
 // broken by grid index as in the ranking, so the maps do not depend on the split among threads.
 //

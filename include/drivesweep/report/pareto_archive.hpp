@@ -1,6 +1,6 @@
 #pragma once
 // The Pareto front of a sweep, streamed: the feasible designs that no other feasible design
-// beats on every listed metric (issue 6). Designs whose metric vectors are identical form one
+// beats on every listed metric. Designs whose metric vectors are identical form one
 // group (a count and the lowest grid index as representative), so a front reached by many
 // parts combinations is listed once. The archive keeps only non-dominated groups, so its memory
 // is bounded by the front's size, and it is capped: past the cap it drops the group with the

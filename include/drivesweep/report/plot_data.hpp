@@ -1,5 +1,5 @@
 #pragma once
-// The data of a run's plots (issue 6) as the JSON that scripts/plot.py draws, and the PNGs it
+// The data of a run's plots as the JSON that scripts/plot.py draws, and the PNGs it
 // asks for. The meaning is decided here; the script only renders:
 //   - speed and distance against time of the top designs (at most kMaxPlottedMotions lines;
 //     designs with the same motion share one line), from the model's trajectory (for_each_row);

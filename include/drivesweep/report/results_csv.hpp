@@ -1,23 +1,34 @@
 #pragma once
-// The three result files of a run (product.md): results.csv, results.json and report.md.
+// results.csv (product.md): the ranked designs, one row each.
 
+#include <cstddef>
+#include <sstream>
 #include <string>
+#include <vector>
 
-#include "drivesweep/report/plot_outcome.hpp"
+#include "drivesweep/model/design.hpp"
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/model/parameters.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 
 namespace drivesweep {
 
-// Ranked: rank, every parameter, every metric; unknown values empty.
+// The table of results.csv for any list of designs (pareto.csv writes the Pareto front's):
+// rank, every parameter, every metric; unknown values empty, booleans true/false.
+class ResultsCsvWriter {
+ public:
+  explicit ResultsCsvWriter(const Study& study);  // writes the header line
+  void add_row(std::size_t rank, const Design& d, const Metrics& m);
+  [[nodiscard]] std::string text() const { return out_.str(); }
+
+ private:
+  std::vector<const ParameterInfo*> parameters_;
+  std::vector<Metric> metrics_;
+  std::ostringstream out_;
+};
+
+// The run's ranked candidates, best first.
 [[nodiscard]] std::string results_csv(const Study& study, const SweepResult& result);
-// Study name, tool version, study hash, counts, candidates. No timings: the same study gives
-// the same bytes on any machine and for any number of threads.
-[[nodiscard]] std::string results_json(const Study& study, const SweepResult& result);
-// A design-review page: the question, the fixed parameters, the constraints, the assumptions
-// never measured, the counts, the top-N table, then the Pareto, sensitivity and plots sections
-// (review_markdown.hpp; `plots` says what became of the plots).
-[[nodiscard]] std::string report_markdown(const Study& study, const SweepResult& result,
-                                          const PlotOutcome& plots = {});
 
 }  // namespace drivesweep

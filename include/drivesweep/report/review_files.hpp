@@ -7,7 +7,9 @@
 #include <atomic>
 #include <string>
 
+#include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/output_set.hpp"
+#include "drivesweep/report/pareto_front.hpp"
 #include "drivesweep/report/plot_outcome.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -18,17 +20,20 @@ inline constexpr const char* kParetoCsvFile = "pareto.csv";
 
 // The Pareto front as results.csv writes candidates: rank (the row's place in the Pareto
 // table), every parameter and every metric of each group's representative.
-[[nodiscard]] std::string pareto_csv(const Study& study, const SweepResult& result);
+[[nodiscard]] std::string pareto_csv(const Study& study, const ParetoFront& front);
 
-// Stages the files in `files`, the plots drawn into its staging folder; the PNGs a run may draw
-// and this one does not are removed on commit, so that an older run's never sits beside the
-// new report. Throws OutputError when a file cannot be written; never for the plotting tool.
-// `stop` (may be null), set while the plots are drawn, stops the drawing: no PNG is kept.
+// Stages the files of `review` (the run's, from make_design_review) in `files`, the plots drawn
+// into its staging folder; the PNGs a run may draw and this one does not are removed on commit,
+// so that an older run's never sits beside the new report. Throws OutputError when a file
+// cannot be written; never for the plotting tool. `stop` (may be null), set while the plots are
+// drawn, stops the drawing: no PNG is kept.
 [[nodiscard]] PlotOutcome write_review_files(const Study& study, const SweepResult& result,
-                                             OutputSet& files, const std::atomic<bool>* stop);
+                                             const DesignReview& review, OutputSet& files,
+                                             const std::atomic<bool>* stop);
 
-// The console lines for the files written ("" when the study asks for none).
-[[nodiscard]] std::string describe_review_files(const Study& study, const PlotOutcome& plots);
+// The console lines for the files written ("" when there were none).
+[[nodiscard]] std::string describe_review_files(const DesignReview& review,
+                                                const PlotOutcome& plots);
 // One "warning: ..." line when plots were asked for and the tool failed or is missing, else ""
 // (also when the drawing was interrupted: the run reports that itself).
 [[nodiscard]] std::string plot_warning(const PlotOutcome& plots);

@@ -1,9 +1,10 @@
 #pragma once
-// The design-review sections of report.md (issue 6): the unmeasured assumptions, the Pareto
-// table, the sensitivity table and the plots, in the order report_markdown places them.
+// The design-review sections of report.md: the unmeasured assumptions, the Pareto table, the
+// sensitivity table and the plots, in the order report_markdown places them.
 
 #include <string>
 
+#include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/plot_outcome.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -23,6 +24,6 @@ inline constexpr std::size_t kMaxParetoRowsInReport = 50;
 // "## Pareto front", "## Sensitivity to the assumptions" and "## Plots", each when asked for
 // (the plots section says how to ask when they were not); "" for a study with no "report".
 [[nodiscard]] std::string review_markdown(const Study& study, const SweepResult& result,
-                                          const PlotOutcome& plots);
+                                          const DesignReview& review, const PlotOutcome& plots);
 
 }  // namespace drivesweep

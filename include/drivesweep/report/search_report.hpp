@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "drivesweep/report/design_review.hpp"
 #include "drivesweep/search/search.hpp"
 #include "drivesweep/study/study.hpp"
 
@@ -15,10 +16,13 @@ namespace drivesweep {
 // runs), evaluations, termination, the continuous optimum, the best buildable design and, when
 // nothing is feasible, the constraint that binds.
 [[nodiscard]] nlohmann::ordered_json optimizer_json(const Study& study, const SearchResult& r);
-// results_json with the optimizer block after "counts". Deterministic: no timings.
-[[nodiscard]] std::string search_results_json(const Study& study, const SearchResult& r);
+// results_json with the optimizer block after "counts". Deterministic: no timings. `review` is
+// the search's, make_design_review(study, r.sweep).
+[[nodiscard]] std::string search_results_json(const Study& study, const SearchResult& r,
+                                              const DesignReview& review);
 // report_markdown followed by an "Optimizer" section.
-[[nodiscard]] std::string search_report_markdown(const Study& study, const SearchResult& r);
+[[nodiscard]] std::string search_report_markdown(const Study& study, const SearchResult& r,
+                                                 const DesignReview& review);
 // Console lines: the search, the evaluations, the continuous optimum and the best buildable.
 [[nodiscard]] std::string search_console_summary(const Study& study, const SearchResult& r);
 // "NLopt LN_COBYLA, at most 2000 evaluations per run, relative tolerance 1e-10, seed 1, 4 starts"
