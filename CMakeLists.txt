@@ -42,9 +42,6 @@ add_compile_options(-ffp-contract=off)
 add_library(drivesweep_warnings INTERFACE)
 target_compile_options(drivesweep_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
-  # lanes.hpp passes eight-double vectors by value between inline functions, never across an ABI
-  # boundary; GCC and Clang note that their ABI differs with and without AVX-512.
-  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>
   # GCC 12 at -O2 flags `"literal" + std::string` with a false -Wrestrict (GCC bug 105329).
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
@@ -64,15 +61,22 @@ else()
   list(FILTER DRIVESWEEP_CORE_SOURCES EXCLUDE REGEX "metrics_lanes_avx")
 endif()
 add_library(drivesweep_core STATIC ${DRIVESWEEP_CORE_SOURCES})
+# For the files that include include/drivesweep/model/detail/lanes.hpp (the kernel, and through
+# portable_exp.hpp the exact motion, its test and benchmark): lanes.hpp passes eight-double
+# vectors by value between inline functions, never across an ABI boundary, and GCC and Clang
+# note that their ABI differs with and without AVX-512.
+set(DRIVESWEEP_NO_PSABI "$<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>")
+set_source_files_properties(src/model/exact_motion.cpp PROPERTIES COMPILE_OPTIONS
+                            "${DRIVESWEEP_NO_PSABI}")
 # The kernel reads no errno, so its square roots may be vector instructions (the same roots).
 set_source_files_properties(src/model/metrics_lanes_baseline.cpp PROPERTIES COMPILE_OPTIONS
-                            -fno-math-errno)
+                            "-fno-math-errno;${DRIVESWEEP_NO_PSABI}")
 if(DRIVESWEEP_X86)
   target_compile_definitions(drivesweep_core PRIVATE DRIVESWEEP_LANE_KERNELS_X86=1)
   set_source_files_properties(src/model/metrics_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS
-                              "-mavx2;-fno-math-errno")
+                              "-mavx2;-fno-math-errno;${DRIVESWEEP_NO_PSABI}")
   set_source_files_properties(src/model/metrics_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS
-                              "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mavx512cd;-fno-math-errno")
+                              "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mavx512cd;-fno-math-errno;${DRIVESWEEP_NO_PSABI}")
 endif()
 add_library(drivesweep::core ALIAS drivesweep_core)
 target_include_directories(drivesweep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

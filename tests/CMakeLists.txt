@@ -9,6 +9,7 @@ endif()
 
 file(GLOB DRIVESWEEP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(drivesweep_tests ${DRIVESWEEP_TEST_SOURCES})
+set_source_files_properties(portable_exp_test.cpp PROPERTIES COMPILE_OPTIONS "${DRIVESWEEP_NO_PSABI}")
 target_link_libraries(drivesweep_tests PRIVATE drivesweep::core GTest::gtest_main ${DRIVESWEEP_GMOCK} drivesweep_warnings)
 target_include_directories(drivesweep_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 get_filename_component(DRIVESWEEP_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)

@@ -9,7 +9,7 @@
 #include <limits>
 #include <random>
 
-#include "drivesweep/model/portable_exp.hpp"
+#include "drivesweep/model/detail/portable_exp.hpp"
 
 namespace drivesweep {
 namespace {

@@ -4,8 +4,8 @@
 #include <cstddef>
 #include <limits>
 
-#include "drivesweep/model/exponential_time_solve.hpp"
-#include "drivesweep/model/portable_exp.hpp"
+#include "drivesweep/model/detail/exponential_time_solve.hpp"
+#include "drivesweep/model/detail/portable_exp.hpp"
 
 namespace drivesweep {
 namespace {

@@ -4,7 +4,6 @@
 #include <limits>
 #include <vector>
 
-#include "drivesweep/model/lanes.hpp"
 #include "model/metrics_lanes.hpp"
 
 namespace drivesweep {

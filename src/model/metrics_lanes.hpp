@@ -5,7 +5,6 @@
 #include <cstddef>
 
 #include "drivesweep/model/design.hpp"
-#include "drivesweep/model/lanes.hpp"
 #include "drivesweep/model/metrics.hpp"
 
 namespace drivesweep::lanes {
@@ -16,7 +15,7 @@ struct LaneSettings {
   bool rear_axle;
 };
 
-// Writes out[i] for the count <= kLaneCount designs (the exact method), and returns the lanes
+// Writes out[i] for the count <= kBatchLanes designs (the exact method), and returns the lanes
 // it does not cover, bit i for design i: the caller computes those with compute_metrics.
 using Kernel = unsigned (*)(const Design* designs, std::size_t count, const LaneSettings& s,
                             Metrics* out) noexcept;

@@ -13,10 +13,11 @@
 #include <cstring>
 #include <limits>
 
+#include "drivesweep/model/detail/exponential_time_solve.hpp"
+#include "drivesweep/model/detail/lanes.hpp"
+#include "drivesweep/model/detail/portable_exp.hpp"
 #include "drivesweep/model/exact_motion.hpp"
-#include "drivesweep/model/exponential_time_solve.hpp"
-#include "drivesweep/model/lanes.hpp"
-#include "drivesweep/model/portable_exp.hpp"
+#include "drivesweep/model/metrics_batch.hpp"
 #include "drivesweep/model/units.hpp"
 #include "model/metrics_lanes.hpp"
 
@@ -25,6 +26,9 @@
 #endif
 
 namespace drivesweep::lanes {
+
+static_assert(kBatchLanes == kLaneCount, "a batch fills the kernel's vector lanes");
+
 namespace {
 
 using V = LaneDoubles;

@@ -10,13 +10,13 @@
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/drive_constants.hpp"
-#include "drivesweep/model/lanes.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
 
 namespace drivesweep {
 
-inline constexpr std::size_t kBatchLanes = kLaneCount;
+// The kernel's vector width (detail/lanes.hpp's kLaneCount).
+inline constexpr std::size_t kBatchLanes = 8;
 
 // out[i] = compute_metrics(designs[i], s, distance_m, axle) for every i, with
 // designs.size() == out.size() <= kBatchLanes. What the lanes do not cover is computed one by one

@@ -8,8 +8,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "drivesweep/model/lanes.hpp"
-#include "drivesweep/model/polynomial.hpp"
+#include "drivesweep/model/detail/lanes.hpp"
+#include "drivesweep/model/detail/polynomial.hpp"
 
 namespace drivesweep {
 namespace exp_detail {

@@ -13,9 +13,9 @@
 #include <array>
 #include <cstddef>
 
-#include "drivesweep/model/lanes.hpp"
-#include "drivesweep/model/polynomial.hpp"
-#include "drivesweep/model/portable_exp.hpp"
+#include "drivesweep/model/detail/lanes.hpp"
+#include "drivesweep/model/detail/polynomial.hpp"
+#include "drivesweep/model/detail/portable_exp.hpp"
 
 namespace drivesweep::time_solve {
 
