@@ -40,7 +40,7 @@ void describe(const Study& study) {
 // Designs of a loaded grid study must meet every parameter rule: `simulate` and `run` evaluate
 // them unchecked. Checked: the last design, and each value of each varying axis (up to 64 each).
 void check_design(const Grid& grid, std::uint64_t index) {
-  for (const Problem& p : validate(grid.design_at(index))) {
+  for (const RangeProblem& p : validate(grid.design_at(index))) {
     fail("design " + std::to_string(index) + " of a loaded study breaks a rule: " + p.field +
          " = " + std::to_string(p.value) + "; " + p.rule);
   }

@@ -63,7 +63,7 @@ const Field& field(const std::string& name) {
 void expect_rejected(const std::string& name, double value) {
   Design d;
   field(name).set(d, value);
-  const std::vector<Problem> problems = validate(d);
+  const std::vector<RangeProblem> problems = validate(d);
   ASSERT_EQ(problems.size(), 1u) << name << " = " << value;
   EXPECT_EQ(problems[0].field, name) << name << " = " << value;
   EXPECT_FALSE(problems[0].rule.empty()) << name;
@@ -157,10 +157,10 @@ TEST(ValidateDesign, ReportsEveryProblemAtOnce) {
   d.total_weight_lb = -30.0;
   d.speed_factor = 1.5;
   d.rear_pulley_teeth = 26.5;
-  const std::vector<Problem> problems = validate(d);
+  const std::vector<RangeProblem> problems = validate(d);
   ASSERT_EQ(problems.size(), 3u);
   std::vector<std::string> names;
-  for (const Problem& p : problems) names.push_back(p.field);
+  for (const RangeProblem& p : problems) names.push_back(p.field);
   EXPECT_NE(std::find(names.begin(), names.end(), "total_weight_lb"), names.end());
   EXPECT_NE(std::find(names.begin(), names.end(), "speed_factor"), names.end());
   EXPECT_NE(std::find(names.begin(), names.end(), "rear_pulley_teeth"), names.end());
@@ -180,7 +180,7 @@ TEST(ValidateDesign, CentreOfGravityNeedsPositiveSpan) {
   Design d;
   d.cog_from_rear_contact_in = 0.0;
   d.cog_to_front_contact_in = 0.0;  // p + q = 0: the normal loads (31) divide by zero
-  const std::vector<Problem> problems = validate(d);
+  const std::vector<RangeProblem> problems = validate(d);
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_NE(problems[0].field.find("cog_"), std::string::npos);
   EXPECT_NE(problems[0].rule.find("> 0"), std::string::npos);
@@ -190,7 +190,7 @@ TEST(ValidateDesign, InfiniteCentreOfGravityIsAProblem) {
   Design d;
   d.cog_from_rear_contact_in = kInf;
   d.cog_to_front_contact_in = 5.0;
-  const std::vector<Problem> problems = validate(d);
+  const std::vector<RangeProblem> problems = validate(d);
   ASSERT_FALSE(problems.empty());
   EXPECT_EQ(problems[0].field, "cog_from_rear_contact_in");
 }
@@ -202,13 +202,13 @@ TEST(ValidateDesign, NaNCentreOfGravityIsAProblem) {
   Design p_nan;
   p_nan.cog_from_rear_contact_in = kNaN;
   p_nan.cog_to_front_contact_in = 5.0;
-  const std::vector<Problem> a = validate(p_nan);
+  const std::vector<RangeProblem> a = validate(p_nan);
   ASSERT_EQ(a.size(), 1u);
   EXPECT_EQ(a[0].field, "cog_from_rear_contact_in");
   Design q_nan;
   q_nan.cog_from_rear_contact_in = 3.0;
   q_nan.cog_to_front_contact_in = kNaN;
-  const std::vector<Problem> b = validate(q_nan);
+  const std::vector<RangeProblem> b = validate(q_nan);
   ASSERT_EQ(b.size(), 1u);
   EXPECT_EQ(b[0].field, "cog_to_front_contact_in");
 }
@@ -219,9 +219,9 @@ TEST(ValidateDesign, ProblemRulesSayWhatIsAllowed) {
   d.drivetrain_efficiency = 1.2;
   d.current_limit_a = -5.0;
   d.front_pulley_teeth = 20.5;
-  const std::vector<Problem> problems = validate(d);
+  const std::vector<RangeProblem> problems = validate(d);
   ASSERT_EQ(problems.size(), 4u);
-  for (const Problem& p : problems) {
+  for (const RangeProblem& p : problems) {
     std::string allowed;
     if (p.field == "total_weight_lb") allowed = "> 0";
     if (p.field == "drivetrain_efficiency") allowed = "(0, 1]";
@@ -240,7 +240,7 @@ SimulationSettings settings(double dt, double t_end) {
 }
 
 void expect_settings_problem(const SimulationSettings& s, const std::string& name) {
-  const std::vector<Problem> problems = validate(s);
+  const std::vector<RangeProblem> problems = validate(s);
   ASSERT_EQ(problems.size(), 1u) << "dt " << s.time_step_s << " t_end " << s.total_time_s;
   EXPECT_EQ(problems[0].field, name);
   EXPECT_FALSE(problems[0].rule.empty());
@@ -265,7 +265,7 @@ TEST(ValidateSimulationSettings, TotalTimeMustBePositiveAndFinite) {
 }
 
 TEST(ValidateSimulationSettings, BothBadGiveTwoProblems) {
-  const std::vector<Problem> problems = validate(settings(kNaN, -1.0));
+  const std::vector<RangeProblem> problems = validate(settings(kNaN, -1.0));
   ASSERT_EQ(problems.size(), 2u);
   EXPECT_EQ(problems[0].field, "time_step_s");
   EXPECT_EQ(problems[1].field, "total_time_s");

@@ -54,7 +54,7 @@ void apply_settings(const SimulateOptions& o, DesignInput& in) {
   }
   if (o.dt) in.settings.time_step_s = *o.dt;
   if (o.t_end) in.settings.total_time_s = *o.t_end;
-  for (const Problem& p : validate(in.settings)) {
+  for (const RangeProblem& p : validate(in.settings)) {
     const std::string flag = p.field == "time_step_s" ? "--dt" : "--t-end";
     diag.add(in.source + ": " + p.field + " = " + format_value(p.value) + "; " + p.rule +
              (o.dt || o.t_end ? " (" + flag + ")" : ""));

@@ -224,7 +224,7 @@ TemplateContents parse_template(std::string_view text, const std::string& path_f
     return true;
   };
   if (both_settings_read()) {
-    for (const Problem& problem : validate(out.settings)) {
+    for (const RangeProblem& problem : validate(out.settings)) {
       for (std::size_t i = 0; i < kLines.size(); ++i) {
         if (kLines[i].name != problem.field) continue;
         diagnostics.add(at(line_number[i]) + std::string(kLines[i].label) + " = " +

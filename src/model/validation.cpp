@@ -12,8 +12,8 @@ namespace {
 constexpr double kMaxEulerSteps = 1e7;
 }  // namespace
 
-std::vector<Problem> validate(const Design& d) {
-  std::vector<Problem> out;
+std::vector<RangeProblem> validate(const Design& d) {
+  std::vector<RangeProblem> out;
   for (const ParameterInfo& p : parameter_table()) {
     const double value = d.*p.member;
     // p and q are optional: negative means "not given" (NaN counts as given, and fails).
@@ -39,8 +39,8 @@ std::vector<Problem> validate(const Design& d) {
   return out;
 }
 
-std::vector<Problem> validate(const SimulationSettings& s) {
-  std::vector<Problem> out;
+std::vector<RangeProblem> validate(const SimulationSettings& s) {
+  std::vector<RangeProblem> out;
   const bool dt_ok = std::isfinite(s.time_step_s) && s.time_step_s > 0.0;
   const bool end_ok = std::isfinite(s.total_time_s) && s.total_time_s > 0.0;
   if (!dt_ok) out.push_back({"time_step_s", s.time_step_s, "must be > 0"});

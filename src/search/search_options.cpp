@@ -42,8 +42,8 @@ std::string local_rule(const std::string& name) {
 
 }  // namespace
 
-std::vector<SearchOptions::Problem> SearchOptions::validate() const {
-  std::vector<Problem> out;
+std::vector<SearchOptions::SettingProblem> SearchOptions::validate() const {
+  std::vector<SettingProblem> out;
   if (std::string rule = algorithm_rule(algorithm); !rule.empty()) {
     out.push_back({"algorithm", quoted(algorithm), rule});
   }

@@ -55,7 +55,7 @@ class SectionReader {
         out.starts = static_cast<int>(*x);
       }
     }
-    for (const SearchOptions::Problem& p : out.validate()) {
+    for (const SearchOptions::SettingProblem& p : out.validate()) {
       diag_.add(path_ + ": /search/" + p.field + " = " + p.value + "; " + p.rule);
     }
   }

@@ -468,7 +468,7 @@ class StudyReader {
       ok = read_positive(*x, "/simulation/total_time_s", study_.simulation.total_time_s) && ok;
     }
     if (!ok) return;
-    for (const Problem& p : validate(study_.simulation)) {
+    for (const RangeProblem& p : validate(study_.simulation)) {
       error("/simulation/" + p.field, " = " + format_value(p.value) + "; " + p.rule);
     }
   }

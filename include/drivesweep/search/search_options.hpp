@@ -17,14 +17,15 @@ struct SearchOptions {
   std::uint64_t seed = 1;              // nlopt::srand and the seeded start points
   int starts = 4;                      // runs on the relaxation (multistart); 1..1000
 
-  struct Problem {
+  // A setting its rule does not allow.
+  struct SettingProblem {
     std::string field;  // "max_evaluations"
     std::string value;  // as text, "0"
     std::string rule;   // "must be a whole number >= 1"
   };
   // Every problem at once: unknown or unusable algorithm names, a local_algorithm that is not a
   // local derivative-free one, numbers out of range. Empty for the defaults.
-  [[nodiscard]] std::vector<Problem> validate() const;
+  [[nodiscard]] std::vector<SettingProblem> validate() const;
 };
 
 inline constexpr int kMaxStarts = 1000;
