@@ -18,7 +18,7 @@
 #       a study / template of mode 000: exit 2, "FILE: cannot open: permission denied", nothing
 #       written.
 #   hardening_cli.sh unwritable_out DRIVESWEEP STUDY WORK_DIR
-#       --out an existing folder of mode 555, and a folder to create inside it: exit 2 at once
+#       --out an existing folder of mode 555, and a folder to create inside it: exit 3 at once
 #       (STUDY is one that sweeps for hours with --no-prune), the folder left empty.
 #
 # As root, permissions do not stop reading or writing, so the unprivileged cases run drivesweep
@@ -77,9 +77,9 @@ run_captured() {
   rm -f stdout.txt stderr.txt
 }
 
-expect_bad_input() {  # WHAT FRAGMENT: exit 2, nothing on stdout, the fragment on stderr
-  local what=$1 fragment=$2
-  [[ $EXIT -eq 2 ]] || fail "$what: exit code $EXIT, expected 2 (stderr: $ERR)"
+expect_error() {  # CODE WHAT FRAGMENT: exit CODE, nothing on stdout, the fragment on stderr
+  local code=$1 what=$2 fragment=$3
+  [[ $EXIT -eq $code ]] || fail "$what: exit code $EXIT, expected $code (stderr: $ERR)"
   [[ -z $OUT ]] || fail "$what: stdout is not empty: $OUT"
   [[ $ERR == *"$fragment"* ]] || fail "$what: stderr lacks \"$fragment\": $ERR"
   [[ $ERR =~ ^error:\  ]] || fail "$what: stderr does not start with \"error: \": $ERR"
@@ -211,12 +211,12 @@ case_unreadable_study() {
   printf '{"name": "unreadable", "objective": {"maximize": "top_speed_mph"}}\n' >unreadable.json
   make_unreadable unreadable.json "$work"
   run_captured "${RUN_AS[@]}" "$drivesweep" validate unreadable.json
-  expect_bad_input "validate" "unreadable.json: cannot open: permission denied"
+  expect_error 2 "validate" "unreadable.json: cannot open: permission denied"
   run_captured "${RUN_AS[@]}" "$drivesweep" run unreadable.json --out out --quiet
-  expect_bad_input "run" "unreadable.json: cannot open: permission denied"
+  expect_error 2 "run" "unreadable.json: cannot open: permission denied"
   [[ ! -e out ]] || fail "run on an unreadable study created out/"
   run_captured "${RUN_AS[@]}" "$drivesweep" simulate unreadable.json --csv out.csv
-  expect_bad_input "simulate" "unreadable.json: cannot open: permission denied"
+  expect_error 2 "simulate" "unreadable.json: cannot open: permission denied"
   [[ ! -e out.csv ]] || fail "simulate on an unreadable design wrote out.csv"
   finish
 }
@@ -229,7 +229,7 @@ case_unreadable_template() {
   cp "$template" unreadable.txt
   make_unreadable unreadable.txt "$work"
   run_captured "${RUN_AS[@]}" "$drivesweep" import unreadable.txt -o design.json
-  expect_bad_input "import" "unreadable.txt: cannot open: permission denied"
+  expect_error 2 "import" "unreadable.txt: cannot open: permission denied"
   [[ ! -e design.json ]] || fail "import of an unreadable template wrote design.json"
   finish
 }
@@ -248,11 +248,11 @@ case_unwritable_out() {
   fi
   # An existing folder that cannot be written.
   run_captured "${RUN_AS[@]}" "$drivesweep" run study.json --no-prune --out locked --quiet
-  expect_bad_input "--out locked" "locked: output folder is not writable: permission denied"
+  expect_error 3 "--out locked" "locked: output folder is not writable: permission denied"
   ((ELAPSED_MS < 5000)) || fail "--out locked: the error came after $ELAPSED_MS ms, not before any work"
   # A folder to create where that is not allowed.
   run_captured "${RUN_AS[@]}" "$drivesweep" run study.json --no-prune --out locked/new --quiet
-  expect_bad_input "--out locked/new" "locked/new: cannot create the output folder: "
+  expect_error 3 "--out locked/new" "locked/new: cannot create the output folder: "
   ((ELAPSED_MS < 5000)) || fail "--out locked/new: the error came after $ELAPSED_MS ms, not before any work"
   local left
   left=$(ls -A locked)

@@ -72,16 +72,16 @@ endif()
 # /proc takes no new folder, even from root.
 drivesweep_cli_case(hardening.out_cannot_be_created
   ARGS run ${HARDENING_LONG_STUDY} --no-prune --out /proc/drivesweep-out --quiet
-  EXIT 2 ERROR_LINES 1
+  EXIT 3 ERROR_LINES 1
   TEXT "/proc/drivesweep-out: cannot create the output folder: ")
 drivesweep_cli_case(hardening.out_is_a_file_before_work
   ARGS run ${HARDENING_LONG_STUDY} --no-prune --out taken --quiet
-  EXIT 2 ERROR_LINES 1 TOUCH taken "a file, not a folder\n"
+  EXIT 3 ERROR_LINES 1 TOUCH taken "a file, not a folder\n"
   TEXT "taken: exists and is not a folder; give --out a folder")
 # Without --out the folder is the study's name: the same check.
 drivesweep_cli_case(hardening.default_out_is_a_file
   ARGS run ${STUDIES}/shear-force.json --quiet
-  EXIT 2 ERROR_LINES 1 TOUCH shear-force "a file, not a folder\n"
+  EXIT 3 ERROR_LINES 1 TOUCH shear-force "a file, not a folder\n"
   TEXT "shear-force: exists and is not a folder; give --out a folder")
 set_tests_properties(cli.hardening.out_cannot_be_created cli.hardening.out_is_a_file_before_work
                      PROPERTIES TIMEOUT 30)
@@ -90,6 +90,11 @@ drivesweep_cli_case(hardening.out_parents_created
   ARGS run ${STUDIES}/shear-force.json --out new/nested/out --quiet
   TEXT "Wrote new/nested/out/results.csv, results.json, report.md"
   PRESENT new/nested/out/results.csv new/nested/out/results.json new/nested/out/report.md)
+
+# An output that cannot be written exits 3, as `--help` says.
+drivesweep_cli_case(hardening.help_lists_the_write_failure_exit_code
+  ARGS --help
+  TEXT "Exit codes: 0 success, 1 nothing feasible, 2 bad input or usage, 3 an output folder or")
 
 # A failed run leaves the earlier results in DIR byte for byte, and no temporary file.
 function(hardening_kept_case NAME EXPECTED_EXIT FRAGMENT)
@@ -118,7 +123,7 @@ if(HARDENING_BASH)
   add_test(NAME cli.hardening.kept_results.write_fails_midway
            COMMAND ${CMAKE_COMMAND} -DDRIVESWEEP=$<TARGET_FILE:drivesweep>
                    -DWORK_DIR=${HARDENING_WORK}/kept_results.write_fails_midway
-                   -DGOOD_STUDY=${GOOD}/small_sweep.json -DEXPECTED_EXIT=2
+                   -DGOOD_STUDY=${GOOD}/small_sweep.json -DEXPECTED_EXIT=3
                    "-DFRAGMENT=out/results.json: cannot write: file too large"
                    -DFILE_SIZE_LIMIT_KB=8 -DBASH=${HARDENING_BASH}
                    "-DFAILING_ARGS=run;${STUDIES}/shear-force-sweep.json;--out;out;--quiet"

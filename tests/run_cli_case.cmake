@@ -25,8 +25,8 @@
 #                     run the command once per variant ("@VARIANT@" in the arguments replaced
 #                     by it), check each run, then the IDENTICAL files (paths with "@VARIANT@")
 #                     must be byte-identical across the runs (SHA256)
-#   ERROR_LINES       for exit 2: how many "error: " lines stderr must have
-#   CHECK_ERROR_FORMAT  ON (default for exit 2): stdout empty, stderr non-empty and every line
+#   ERROR_LINES       for exit 2 or 3: how many "error: " lines stderr must have
+#   CHECK_ERROR_FORMAT  ON (default for exit 2 and 3): stdout empty, stderr non-empty and every line
 #                     starts with "error: ", and the folder holds nothing new afterwards
 #
 # Regexes are CMake regexes matched against the whole text (`.` also matches a newline).
@@ -71,7 +71,7 @@ foreach(kind EXPECT TEXT REJECT FILE_MATCH TOUCH)
   endif()
 endforeach()
 if(NOT DEFINED CHECK_ERROR_FORMAT)
-  if(EXPECTED_EXIT STREQUAL "2")
+  if(EXPECTED_EXIT STREQUAL "2" OR EXPECTED_EXIT STREQUAL "3")
     set(CHECK_ERROR_FORMAT ON)
   else()
     set(CHECK_ERROR_FORMAT OFF)
@@ -214,7 +214,8 @@ foreach(f IN LISTS IDENTICAL)
 endforeach()
 
 if(CHECK_ERROR_FORMAT)
-  # Bad input: one line per problem, each starting with "error: ", and nothing else printed.
+  # Bad input (exit 2) or an output that cannot be written (exit 3): one line per problem, each
+  # starting with "error: ", and nothing else printed.
   if(NOT out STREQUAL "")
     fail("stdout is not empty for bad input")
   endif()

@@ -5,13 +5,14 @@
 
 #include "cli/commands.hpp"
 #include "drivesweep/io/input_error.hpp"
-#include "drivesweep/report/atomic_file.hpp"
+#include "drivesweep/io/output_error.hpp"
 
 int main(int argc, char** argv) {
   using namespace drivesweep;
   CLI::App app{"drivesweep: sweep, rank and simulate robot drivetrain designs"};
   app.set_version_flag("--version", std::string("drivesweep ") + DRIVESWEEP_VERSION);
   app.require_subcommand(1);
+  app.footer(cli::kExitCodesHelp);
   int exit_code = cli::kExitOk;
   cli::setup_simulate(app, exit_code);
   cli::setup_import(app, exit_code);
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
     return cli::kExitBadInput;
   } catch (const OutputError& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return cli::kExitBadInput;
+    return cli::kExitWriteFailed;
   }
   return exit_code;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Bad input: every problem found, each one line naming the file, the JSON pointer or line, the
-// value and the rule. main() prints them and exits with code 2.
+// value and the rule. main() prints them and exits with code 2 (an output that cannot be
+// written is an OutputError, output_error.hpp).
 
 #include <stdexcept>
 #include <string>

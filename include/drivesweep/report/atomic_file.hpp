@@ -4,15 +4,11 @@
 
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
 #include <string_view>
 
-namespace drivesweep {
+#include "drivesweep/io/output_error.hpp"
 
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace drivesweep {
 
 // A file being written: stream() goes to a temporary file beside `path`; commit() flushes it and
 // renames it over `path`. Destroyed without commit(), it removes the temporary file.

@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "drivesweep/io/output_error.hpp"
+
 namespace drivesweep {
 
 class OutputSet {

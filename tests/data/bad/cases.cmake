@@ -74,7 +74,7 @@ drivesweep_cli_case(bad.csv_kept_on_bad_design
   TOUCH out.csv "the previous run's CSV\n")
 drivesweep_cli_case(bad.csv_into_missing_folder
   ARGS simulate --csv no_such_folder/out.csv
-  EXIT 2 TEXT "no_such_folder/out.csv: cannot create a file here"
+  EXIT 3 TEXT "no_such_folder/out.csv: cannot create a file here"
   ABSENT no_such_folder)
 
 # Broken templates (tests/data/templates): the message names file:line.
@@ -415,7 +415,7 @@ drivesweep_cli_case(bad.run_without_objective
   TEXT "design_with_list.json: /objective: missing; a run ranks designs by an objective")
 drivesweep_cli_case(bad.run_out_is_a_file
   ARGS run ${STUDIES}/shear-force.json --out taken --quiet
-  EXIT 2 TOUCH taken "a file, not a folder\n" TEXT "taken: exists and is not a folder; give --out a folder")
+  EXIT 3 TOUCH taken "a file, not a folder\n" TEXT "taken: exists and is not a folder; give --out a folder")
 
 # Nothing feasible: exit 1, the constraint that rejected most is named, the results are written.
 drivesweep_cli_case(infeasible.run
