@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "drivesweep/model/detail/portable_exp.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/metrics_batch.hpp"
-#include "drivesweep/model/detail/portable_exp.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/sweep.hpp"
