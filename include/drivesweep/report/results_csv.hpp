@@ -1,0 +1,34 @@
+#pragma once
+// results.csv (product.md): the ranked designs, one row each.
+
+#include <cstddef>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "drivesweep/model/design.hpp"
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/model/parameters.hpp"
+#include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/sweep.hpp"
+
+namespace drivesweep {
+
+// The table of results.csv for any list of designs (pareto.csv writes the Pareto front's):
+// rank, every parameter, every metric; unknown values empty, booleans true/false.
+class ResultsCsvWriter {
+ public:
+  explicit ResultsCsvWriter(const Study& study);  // writes the header line
+  void add_row(std::size_t rank, const Design& d, const Metrics& m);
+  [[nodiscard]] std::string text() const { return out_.str(); }
+
+ private:
+  std::vector<const ParameterInfo*> parameters_;
+  std::vector<Metric> metrics_;
+  std::ostringstream out_;
+};
+
+// The run's ranked candidates, best first.
+[[nodiscard]] std::string results_csv(const Study& study, const SweepResult& result);
+
+}  // namespace drivesweep
