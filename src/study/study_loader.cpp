@@ -666,13 +666,6 @@ std::uint64_t fnv1a(std::string_view text) {
 
 }  // namespace
 
-const ParameterAxis* Study::axis(const ParameterInfo* p) const noexcept {
-  for (const auto& a : axes) {
-    if (a.parameter == p) return &a;
-  }
-  return nullptr;
-}
-
 std::string default_study_name(const std::string& path) {
   return std::filesystem::path(path).stem().string();
 }
