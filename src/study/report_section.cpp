@@ -18,8 +18,8 @@ using nlohmann::json;
 
 class ReportReader {
  public:
-  ReportReader(const std::string& path, bool cog_given, Study& study, Diagnostics& diag)
-      : path_(path), cog_given_(cog_given), study_(study), diag_(diag) {}
+  ReportReader(const std::string& path, const MetricInputs& given, Study& study, Diagnostics& diag)
+      : path_(path), given_(given), study_(study), diag_(diag) {}
 
   void read(const json& report) {
     if (!check_keys(report, "/report", {"pareto", "sensitivity", "plots"})) return;
@@ -109,16 +109,10 @@ class ReportReader {
   }
 
   bool metric_needs_met(Metric m, const std::string& pointer) {
-    if (m == Metric::time_to_distance_s && !study_.distance_m) {
-      error(pointer, ": time_to_distance_s needs /objective/distance_ft or /objective/distance_m");
-      return false;
-    }
-    if ((m == Metric::front_normal_load_n || m == Metric::rear_normal_load_n) && !cog_given_) {
-      error(pointer, ": " + std::string(to_string(m)) +
-                         " needs cog_from_rear_contact_in and cog_to_front_contact_in");
-      return false;
-    }
-    return true;
+    const std::string need = unmet_need(m, given_);
+    if (need.empty()) return true;
+    error(pointer, ": " + need);
+    return false;
   }
 
   // --- "sensitivity": {PARAMETER: [low, high], ...} ----------------------------------------
@@ -209,16 +203,16 @@ class ReportReader {
   }
 
   const std::string& path_;
-  bool cog_given_;
+  const MetricInputs& given_;
   Study& study_;
   Diagnostics& diag_;
 };
 
 }  // namespace
 
-void read_report_section(const json& report, const std::string& path, bool cog_given, Study& study,
-                         Diagnostics& diag) {
-  ReportReader(path, cog_given, study, diag).read(report);
+void read_report_section(const json& report, const std::string& path, const MetricInputs& given,
+                         Study& study, Diagnostics& diag) {
+  ReportReader(path, given, study, diag).read(report);
 }
 
 }  // namespace drivesweep

@@ -9,14 +9,15 @@
 
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/study/study.hpp"
+#include "study/metric_needs.hpp"
 
 namespace drivesweep {
 
 // `report` is the value of /report in the study at `path`. Call it after the parameters and the
-// objective are read: it checks that a Pareto metric's needs are met (a distance for
-// time_to_distance_s, p and q for the normal loads, given as cog_given) and that a sensitivity
-// parameter is one the study holds fixed. Fills study.report; adds problems to diag.
-void read_report_section(const nlohmann::json& report, const std::string& path, bool cog_given,
-                         Study& study, Diagnostics& diag);
+// objective are read: it checks that a Pareto metric's needs are met (`given` says what the
+// study gives) and that a sensitivity parameter is one the study holds fixed. Fills
+// study.report; adds problems to diag.
+void read_report_section(const nlohmann::json& report, const std::string& path,
+                         const MetricInputs& given, Study& study, Diagnostics& diag);
 
 }  // namespace drivesweep

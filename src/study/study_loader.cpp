@@ -17,6 +17,7 @@
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/model/validation.hpp"
 #include "search/search_section.hpp"
+#include "study/metric_needs.hpp"
 #include "study/report_section.hpp"
 
 namespace drivesweep {
@@ -54,10 +55,11 @@ class StudyReader {
     if (const json* v = member(root, "output")) read_output(*v);
     resolve_links();
     check_base_design();
-    check_metric_needs();
-    if (const json* v = member(root, "report")) {
-      read_report_section(*v, doc_.path, cog_given_, study_, diag_);
-    }
+    const MetricInputs given{.distance = study_.distance_m.has_value(),
+                             .centre_of_gravity = cog_given_};
+    check_metric_needs(given);
+    if (const json* v = member(root, "report"))
+      read_report_section(*v, doc_.path, given, study_, diag_);
     diag_.throw_if_any();
     return std::move(study_);
   }
@@ -628,19 +630,14 @@ class StudyReader {
   }
 
   // Checks that need every section read: metrics that need a distance or p and q.
-  void check_metric_needs() {
+  void check_metric_needs(const MetricInputs& given) {
     auto needs = [&](Metric m, const std::string& at) {
-      if (m == Metric::time_to_distance_s && !study_.distance_m) {
-        error(at, ": time_to_distance_s needs /objective/distance_ft or /objective/distance_m");
-      }
-      if ((m == Metric::front_normal_load_n || m == Metric::rear_normal_load_n) && !cog_given_) {
-        error(at, ": " + std::string(to_string(m)) +
-                      " needs cog_from_rear_contact_in and cog_to_front_contact_in");
-      }
+      if (const std::string need = unmet_need(m, given); !need.empty()) error(at, ": " + need);
     };
     for (std::size_t i = 0; i < study_.constraints.limits.size(); ++i) {
       needs(study_.constraints.limits[i].metric, "/constraints/limits/" + std::to_string(i));
     }
+    // An objective's distance is checked where it was read, with the objective's own keys.
     if (study_.objective && study_.objective->metric != Metric::time_to_distance_s) {
       needs(study_.objective->metric, "/objective");
     }

@@ -1,0 +1,17 @@
+#include "study/metric_needs.hpp"
+
+namespace drivesweep {
+
+std::string unmet_need(Metric m, const MetricInputs& given) {
+  if (m == Metric::time_to_distance_s && !given.distance) {
+    return "time_to_distance_s needs /objective/distance_ft or /objective/distance_m";
+  }
+  if ((m == Metric::front_normal_load_n || m == Metric::rear_normal_load_n) &&
+      !given.centre_of_gravity) {
+    return std::string(to_string(m)) +
+           " needs cog_from_rear_contact_in and cog_to_front_contact_in";
+  }
+  return {};
+}
+
+}  // namespace drivesweep

@@ -1,0 +1,21 @@
+#pragma once
+// What a metric needs from a study beyond the design itself: the one rule every section that
+// names a metric (objective, limits, Pareto front) checks.
+
+#include <string>
+
+#include "drivesweep/model/metrics.hpp"
+
+namespace drivesweep {
+
+// What the study gives that some metrics need.
+struct MetricInputs {
+  bool distance = false;           // /objective/distance_ft or distance_m, for time_to_distance_s
+  bool centre_of_gravity = false;  // p and q, for the normal loads
+};
+
+// The need of `m` that `given` leaves unmet, worded for a message ("time_to_distance_s needs
+// /objective/distance_ft or /objective/distance_m"), or "" when every need is met.
+[[nodiscard]] std::string unmet_need(Metric m, const MetricInputs& given);
+
+}  // namespace drivesweep
