@@ -3,16 +3,12 @@
 // keys with did-you-mean hints, every value checked, each problem naming file, pointer, value
 // and rule.
 
-#include <string>
-
-#include <nlohmann/json.hpp>
-
-#include "drivesweep/io/input_error.hpp"
+#include "drivesweep/io/json_field.hpp"
 #include "drivesweep/search/search_options.hpp"
 
 namespace drivesweep {
 
-void read_nlopt_search_section(const nlohmann::json& section, const std::string& path,
-                               Diagnostics& diag, SearchOptions& out);
+// `section` is the study's /search; fills `out` and reports problems to the field's Diagnostics.
+void read_nlopt_search_section(const JsonField& section, SearchOptions& out);
 
 }  // namespace drivesweep

@@ -1,80 +1,41 @@
 #include "study/report_section.hpp"
-#include "study/metric_name.hpp"
 
-#include <array>
-#include <cmath>
 #include <set>
 #include <string_view>
 #include <vector>
 
-#include "drivesweep/io/json_document.hpp"
-#include "drivesweep/io/number_format.hpp"
-#include "drivesweep/io/suggest.hpp"
-
 namespace drivesweep {
 namespace {
 
-using nlohmann::json;
-
 class ReportReader {
  public:
-  ReportReader(const std::string& path, const MetricInputs& given, Study& study, Diagnostics& diag)
-      : path_(path), given_(given), study_(study), diag_(diag) {}
+  ReportReader(const MetricInputs& given, Study& study) : given_(given), study_(study) {}
 
-  void read(const json& report) {
-    if (!check_keys(report, "/report", {"pareto", "sensitivity", "plots"})) return;
-    if (auto it = report.find("pareto"); it != report.end()) read_pareto(*it);
-    if (auto it = report.find("sensitivity"); it != report.end()) read_sensitivity(*it);
-    if (auto it = report.find("plots"); it != report.end()) read_plots(*it);
+  void read(const JsonField& report) {
+    if (!report.check_keys({"pareto", "sensitivity", "plots"})) return;
+    if (const auto v = report.member("pareto")) read_pareto(*v);
+    if (const auto v = report.member("sensitivity")) read_sensitivity(*v);
+    if (const auto v = report.member("plots")) read_plots(*v);
   }
 
  private:
-  void error(const std::string& pointer, const std::string& what) {
-    diag_.add(path_ + ": " + pointer + what);
-  }
-  void value_error(const std::string& pointer, const json& v, const std::string& rule) {
-    error(pointer, " = " + describe_json_value(v) + "; " + rule);
-  }
-
-  // Unknown keys are errors with the closest allowed key as a hint; false if not an object.
-  bool check_keys(const json& obj, const std::string& pointer,
-                  std::initializer_list<std::string_view> allowed) {
-    if (!obj.is_object()) {
-      value_error(pointer, obj, "must be an object");
-      return false;
-    }
-    const std::vector<std::string_view> candidates(allowed);
-    for (const auto& [key, value] : obj.items()) {
-      bool known = false;
-      for (auto a : candidates) known = known || a == key;
-      if (!known) {
-        error(pointer + "/" + escape_pointer_token(key),
-              ": unknown key" + did_you_mean(key, candidates));
-      }
-    }
-    return true;
-  }
-
   // --- "pareto": [{"minimize": METRIC} | {"maximize": METRIC}, ...], at least two ----------
-  void read_pareto(const json& v) {
-    const std::string at = "/report/pareto";
-    if (!v.is_array()) {
-      value_error(at, v, "must be a list of {\"minimize\": METRIC} or {\"maximize\": METRIC}");
+  void read_pareto(const JsonField& v) {
+    if (!v.json().is_array()) {
+      v.value_problem("must be a list of {\"minimize\": METRIC} or {\"maximize\": METRIC}");
       return;
     }
-    if (v.size() < 2) {
-      value_error(at, v,
-                  "needs at least two metrics (a front over one metric is the ranked table)");
+    if (v.json().size() < 2) {
+      v.value_problem("needs at least two metrics (a front over one metric is the ranked table)");
       return;
     }
     std::vector<ParetoMetric> metrics;
     std::set<Metric> seen;
     bool ok = true;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      const auto m = read_pareto_metric(v[i], at + "/" + std::to_string(i));
+    for (const JsonField& item : v.elements()) {
+      const auto m = read_pareto_metric(item);
       if (m && !seen.insert(m->metric).second) {
-        value_error(at + "/" + std::to_string(i), v[i],
-                    "the metric appears twice; list each metric once");
+        item.value_problem("the metric appears twice; list each metric once");
         ok = false;
       } else if (m) {
         metrics.push_back(*m);
@@ -85,59 +46,35 @@ class ReportReader {
     if (ok) study_.report.pareto = std::move(metrics);
   }
 
-  std::optional<ParetoMetric> read_pareto_metric(const json& item, const std::string& at) {
-    if (!check_keys(item, at, {"minimize", "maximize"})) return std::nullopt;
-    const auto minimize = item.find("minimize");
-    const auto maximize = item.find("maximize");
-    const bool has_min = minimize != item.end();
-    const bool has_max = maximize != item.end();
-    if (has_min == has_max) {
-      value_error(at, item, "give exactly one of \"minimize\" or \"maximize\" with a metric name");
+  std::optional<ParetoMetric> read_pareto_metric(const JsonField& item) const {
+    if (!item.check_keys({"minimize", "maximize"})) return std::nullopt;
+    const auto minimize = item.member("minimize");
+    const auto maximize = item.member("maximize");
+    if (minimize.has_value() == maximize.has_value()) {
+      item.value_problem("give exactly one of \"minimize\" or \"maximize\" with a metric name");
       return std::nullopt;
     }
-    const std::string pointer = at + (has_min ? "/minimize" : "/maximize");
-    const auto metric = read_metric(has_min ? *minimize : *maximize, pointer);
-    if (!metric || !metric_needs_met(*metric, pointer)) return std::nullopt;
-    return ParetoMetric{*metric, has_max};
-  }
-
-  std::optional<Metric> read_metric(const json& v, const std::string& pointer) {
-    std::string rule;
-    const auto m = metric_from_json(v, rule);
-    if (!m) value_error(pointer, v, rule);
-    return m;
-  }
-
-  bool metric_needs_met(Metric m, const std::string& pointer) {
-    const std::string need = unmet_need(m, given_);
-    if (need.empty()) return true;
-    error(pointer, ": " + need);
-    return false;
+    const JsonField& name = minimize ? *minimize : *maximize;
+    const auto metric = name.metric();
+    if (!metric) return std::nullopt;
+    if (const std::string need = unmet_need(*metric, given_); !need.empty()) {
+      name.problem(need);
+      return std::nullopt;
+    }
+    return ParetoMetric{*metric, maximize.has_value()};
   }
 
   // --- "sensitivity": {PARAMETER: [low, high], ...} ----------------------------------------
-  void read_sensitivity(const json& v) {
-    const std::string at = "/report/sensitivity";
-    if (!v.is_object()) {
-      value_error(at, v, "must be an object {PARAMETER: [low, high], ...}");
+  void read_sensitivity(const JsonField& v) {
+    if (!v.expect_object("must be an object {PARAMETER: [low, high], ...}")) return;
+    if (v.json().empty()) {
+      v.problem("empty; name at least one parameter, e.g. \"friction_coefficient\": [0.7, 1.1]");
       return;
     }
-    if (v.empty()) {
-      error(at, ": empty; name at least one parameter, e.g. \"friction_coefficient\": [0.7, 1.1]");
-      return;
-    }
-    std::vector<std::string_view> names;
-    for (const auto& p : parameter_table()) names.push_back(p.name);
     std::vector<SensitivityRange> ranges;
-    for (const auto& [key, value] : v.items()) {
-      const std::string pointer = at + "/" + escape_pointer_token(key);
-      const ParameterInfo* info = find_parameter(key);
-      if (info == nullptr) {
-        error(pointer, ": unknown parameter" + did_you_mean(key, names));
-        continue;
-      }
-      if (auto range = read_range(*info, value, pointer)) ranges.push_back(*range);
-    }
+    v.for_each_parameter([&](const ParameterInfo& info, const JsonField& value) {
+      if (auto range = read_range(info, value)) ranges.push_back(*range);
+    });
     // parameter_table order, whatever the order of the file's keys.
     for (const ParameterInfo& p : parameter_table()) {
       for (const SensitivityRange& r : ranges) {
@@ -146,40 +83,35 @@ class ReportReader {
     }
   }
 
-  std::optional<SensitivityRange> read_range(const ParameterInfo& info, const json& v,
-                                             const std::string& pointer) {
-    if (!v.is_array() || v.size() != 2) {
-      value_error(pointer, v, "must be [low, high], two numbers");
+  std::optional<SensitivityRange> read_range(const ParameterInfo& info, const JsonField& v) const {
+    if (!v.json().is_array() || v.json().size() != 2) {
+      v.value_problem("must be [low, high], two numbers");
       return std::nullopt;
     }
-    SensitivityRange r{&info, 0, 0};
-    bool ok = read_value(info, v[0], pointer + "/0", r.low);
-    ok = read_value(info, v[1], pointer + "/1", r.high) && ok;
-    if (!ok) return std::nullopt;
-    if (!(r.low < r.high)) {
-      value_error(pointer, v, "low must be < high");
+    const std::vector<JsonField> ends = v.elements();
+    const auto low = read_value(info, ends[0]);
+    const auto high = read_value(info, ends[1]);
+    if (!low || !high) return std::nullopt;
+    if (!(*low < *high)) {
+      v.value_problem("low must be < high");
       return std::nullopt;
     }
-    if (!held_fixed(info, pointer)) return std::nullopt;
-    return r;
+    if (!held_fixed(info, v)) return std::nullopt;
+    return SensitivityRange{&info, *low, *high};
   }
 
-  bool read_value(const ParameterInfo& info, const json& v, const std::string& pointer,
-                  double& out) {
-    if (!v.is_number()) {
-      value_error(pointer, v, "must be a number");
-      return false;
-    }
-    out = v.get<double>();
-    const std::string rule = parameter_rule_violation(info, out);
-    if (rule.empty()) return true;
-    value_error(pointer, v, rule + " (the physical range of " + std::string(info.name) + ")");
-    return false;
+  static std::optional<double> read_value(const ParameterInfo& info, const JsonField& v) {
+    const auto x = v.number();
+    if (!x) return std::nullopt;
+    const std::string rule = parameter_rule_violation(info, *x);
+    if (rule.empty()) return x;
+    v.value_problem(rule + " (the physical range of " + std::string(info.name) + ")");
+    return std::nullopt;
   }
 
   // One-at-a-time changes need a parameter that has one value in every design: not swept, and
   // neither the source nor the target of a same_as link (changing one would break the link).
-  bool held_fixed(const ParameterInfo& info, const std::string& pointer) {
+  bool held_fixed(const ParameterInfo& info, const JsonField& at) const {
     const ParameterAxis* axis = study_.axis(&info);
     std::string why;
     if (axis != nullptr && axis->values.size() > 1) why = "is swept by the study";
@@ -188,31 +120,24 @@ class ReportReader {
       if (a.same_as == &info) why = "is the source of a same_as link";
     }
     if (why.empty()) return true;
-    error(pointer, ": " + std::string(info.name) + " " + why +
-                       "; sensitivity takes a parameter the study holds fixed");
+    at.problem(std::string(info.name) + " " + why +
+               "; sensitivity takes a parameter the study holds fixed");
     return false;
   }
 
   // --- "plots": true | false ---------------------------------------------------------------
-  void read_plots(const json& v) {
-    if (v.is_boolean()) {
-      study_.report.plots = v.get<bool>();
-    } else {
-      value_error("/report/plots", v, "must be true or false");
-    }
+  void read_plots(const JsonField& v) {
+    if (const auto plots = v.boolean()) study_.report.plots = *plots;
   }
 
-  const std::string& path_;
   const MetricInputs& given_;
   Study& study_;
-  Diagnostics& diag_;
 };
 
 }  // namespace
 
-void read_report_section(const json& report, const std::string& path, const MetricInputs& given,
-                         Study& study, Diagnostics& diag) {
-  ReportReader(path, given, study, diag).read(report);
+void read_report_section(const JsonField& report, const MetricInputs& given, Study& study) {
+  ReportReader(given, study).read(report);
 }
 
 }  // namespace drivesweep
