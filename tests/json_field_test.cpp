@@ -203,6 +203,21 @@ TEST(JsonField, ParsedTakesANameItsParserAccepts) {
                                         "s.json: /c = 2; must be \"exact\" or \"euler\""));
 }
 
+TEST(JsonField, ParameterValuesMeetTheirRule) {
+  const Reading r(R"({"a": 0.9, "b": 1.2, "c": 20.5, "d": "x"})");
+  const ParameterInfo& efficiency = *find_parameter("drivetrain_efficiency");
+  const ParameterInfo& teeth = *find_parameter("front_pulley_teeth");
+  EXPECT_EQ(r.at("a").parameter_value(efficiency), 0.9);
+  EXPECT_FALSE(r.at("b").parameter_value(efficiency).has_value());
+  EXPECT_FALSE(r.at("b").parameter_value(efficiency, " (a note)").has_value());
+  EXPECT_FALSE(r.at("c").parameter_value(teeth).has_value());
+  EXPECT_FALSE(r.at("d").parameter_value(teeth).has_value());
+  EXPECT_THAT(r.problems(), ElementsAre("s.json: /b = 1.2; must be in (0, 1]",
+                                        "s.json: /b = 1.2; must be in (0, 1] (a note)",
+                                        "s.json: /c = 20.5; must be a whole number of teeth",
+                                        "s.json: /d = \"x\"; must be a number"));
+}
+
 TEST(JsonField, MetricNames) {
   const Reading r(R"({"a": "top_speed_mph", "b": "top_sped_mph", "c": "velocity", "d": 1})");
   EXPECT_EQ(r.at("a").metric(), Metric::top_speed_mph);

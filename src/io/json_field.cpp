@@ -120,6 +120,16 @@ std::optional<double> JsonField::whole_number(double lowest, double highest,
   return std::nullopt;
 }
 
+std::optional<double> JsonField::parameter_value(const ParameterInfo& parameter,
+                                                 std::string_view note) const {
+  const auto x = number();
+  if (!x) return std::nullopt;
+  const std::string rule = parameter_rule_violation(parameter, *x);
+  if (rule.empty()) return x;
+  value_problem(rule + std::string(note));
+  return std::nullopt;
+}
+
 std::optional<std::string> JsonField::string(std::string_view rule) const {
   if (value_->is_string()) return value_->get<std::string>();
   value_problem(rule);

@@ -16,24 +16,13 @@ namespace {
 // A parameter axis may hold at most this many values; a larger range is a typo of its step.
 constexpr double kMaxAxisValues = 1e7;
 
-// A number that meets the parameter's rule, or nullopt after reporting it.
-std::optional<double> parameter_value(const ParameterInfo& info, const JsonField& v) {
-  const auto x = v.number();
-  if (!x) return std::nullopt;
-  if (const std::string rule = parameter_rule_violation(info, *x); !rule.empty()) {
-    v.value_problem(rule);
-    return std::nullopt;
-  }
-  return x;
-}
-
 }  // namespace
 
 std::optional<ParameterAxis> AxisReader::read(const ParameterInfo& info, const JsonField& v) {
   ParameterAxis axis;
   axis.parameter = &info;
   if (v.json().is_number()) {
-    const auto x = parameter_value(info, v);
+    const auto x = v.parameter_value(info);
     if (!x) return std::nullopt;
     axis.values = {*x};
     axis.written = format_value(*x);
@@ -55,7 +44,7 @@ std::optional<ParameterAxis> AxisReader::read_list(const JsonField& v, Parameter
   bool ok = true;
   std::set<double> seen;
   for (const JsonField& element : v.elements()) {
-    const auto x = parameter_value(*axis.parameter, element);
+    const auto x = element.parameter_value(*axis.parameter);
     if (!x) {
       ok = false;
     } else if (!seen.insert(*x).second) {
@@ -88,8 +77,8 @@ std::optional<ParameterAxis> AxisReader::read_range(const JsonField& v, Paramete
     return std::nullopt;
   }
   const ParameterInfo& info = *axis.parameter;
-  const auto from_value = parameter_value(info, *from);
-  const auto to_value = parameter_value(info, *to);
+  const auto from_value = from->parameter_value(info);
+  const auto to_value = to->parameter_value(info);
   const auto step = v.member("step");
   const auto count = v.member("count");
   if (step && count) {

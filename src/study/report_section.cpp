@@ -89,8 +89,9 @@ class ReportReader {
       return std::nullopt;
     }
     const std::vector<JsonField> ends = v.elements();
-    const auto low = read_value(info, ends[0]);
-    const auto high = read_value(info, ends[1]);
+    const std::string note = " (the physical range of " + std::string(info.name) + ")";
+    const auto low = ends[0].parameter_value(info, note);
+    const auto high = ends[1].parameter_value(info, note);
     if (!low || !high) return std::nullopt;
     if (!(*low < *high)) {
       v.value_problem("low must be < high");
@@ -98,15 +99,6 @@ class ReportReader {
     }
     if (!held_fixed(info, v)) return std::nullopt;
     return SensitivityRange{&info, *low, *high};
-  }
-
-  static std::optional<double> read_value(const ParameterInfo& info, const JsonField& v) {
-    const auto x = v.number();
-    if (!x) return std::nullopt;
-    const std::string rule = parameter_rule_violation(info, *x);
-    if (rule.empty()) return x;
-    v.value_problem(rule + " (the physical range of " + std::string(info.name) + ")");
-    return std::nullopt;
   }
 
   // One-at-a-time changes need a parameter that has one value in every design: not swept, and

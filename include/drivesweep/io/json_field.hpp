@@ -112,6 +112,10 @@ class JsonField {
     return std::nullopt;
   }
 
+  // A number that meets `parameter`'s rule (parameter_rule_violation); otherwise the rule is
+  // reported, followed by `note`.
+  [[nodiscard]] std::optional<double> parameter_value(const ParameterInfo& parameter,
+                                                      std::string_view note = "") const;
   // A metric name: "must be a metric name (a string)", or "not a metric" with a did-you-mean.
   [[nodiscard]] std::optional<Metric> metric() const;
   // A parameter name as a value: "must be a parameter name", or "not a parameter" with a hint.
