@@ -2,9 +2,8 @@
 // The strict JSON reader every section of a study file is read with. A JsonField is one value of
 // a parsed document together with its JSON pointer; each read either gives the value or adds one
 // line to the document's Diagnostics, so that every problem of a file is reported at once:
-//   "<file>: <pointer>: <what>"              e.g. /constraints/ride_hieght: unknown key; did ...
-//   "<file>: <pointer> = <value>; <rule>"    e.g. /parameters/gearbox_reduction/0 = -19; must be >
-//   0
+//   "<file>: <pointer>: <what>"            s.json: /constraints/ride_hieght: unknown key; ...
+//   "<file>: <pointer> = <value>; <rule>"  s.json: /parameters/gearbox_reduction/0 = -19; ...
 // A field points into its document and its Diagnostics: both must outlive it.
 
 #include <cstddef>
