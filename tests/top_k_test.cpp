@@ -1,6 +1,7 @@
 // Tests of TopK: it keeps the K smallest entries by (key, index), and merging the TopKs of any
-// split of the offers gives what one pass over all of them gives. Expected results come from
-// sorting every offer here.
+// split of the offers gives what one pass over all of them gives; with a payload (the search's
+// design and metrics) each kept entry carries the payload it was offered with. Expected results
+// come from sorting every offer here.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "drivesweep/sweep/top_k.hpp"
@@ -93,7 +95,7 @@ TEST(TopK, MergeOfAnySplitEqualsOneSinglePass) {
     for (const Offer& o : offers) single.offer(o.key, o.index);
 
     // Each offer goes to a random part; the parts are merged in a random order.
-    std::vector<TopK> split(parts, TopK(k));
+    std::vector<TopK<>> split(parts, TopK<>(k));
     std::uniform_int_distribution<std::size_t> which(0, parts - 1);
     for (const Offer& o : offers) split[which(rng)].offer(o.key, o.index);
     std::vector<std::size_t> order(parts);
@@ -161,6 +163,72 @@ TEST(TopK, RankedIndexOrdersByKeyThenIndex) {
   EXPECT_TRUE((RankedIndex{1.0, 2} < RankedIndex{1.0, 3}));
   EXPECT_FALSE((RankedIndex{1.0, 3} < RankedIndex{1.0, 3}));
   EXPECT_FALSE((RankedIndex{2.0, 0} < RankedIndex{1.0, 9}));
+}
+
+// A payload as the search's: built from the offer's arguments, kept with its entry.
+struct Label {
+  std::string text;
+  std::uint64_t offered_index = 0;
+};
+
+std::string label_of(std::uint64_t index) { return "design " + std::to_string(index); }
+
+TEST(TopK, APayloadTravelsWithItsEntryAndRanksAsWithoutOne) {
+  std::mt19937_64 rng(11);
+  for (std::size_t k : {1u, 3u, 20u}) {
+    const std::vector<Offer> offers = tied_offers(200, 4, rng);
+    TopK<> plain(k);
+    TopK<Label> labelled(k);
+    for (const Offer& o : offers) {
+      plain.offer(o.key, o.index);
+      labelled.offer(o.key, o.index, label_of(o.index), o.index);
+    }
+    const std::vector<Offer> want = expected_best(offers, k);
+    EXPECT_TRUE(same_entries(plain.sorted(), want)) << "k = " << k;
+    const auto got = labelled.sorted();
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i].key, want[i].key) << i;
+      EXPECT_EQ(got[i].index, want[i].index) << i;
+      EXPECT_EQ(got[i].payload.text, label_of(want[i].index)) << i;
+      EXPECT_EQ(got[i].payload.offered_index, want[i].index) << i;
+    }
+  }
+}
+
+TEST(TopK, MergingKeepsEachPayloadWithItsEntry) {
+  TopK<Label> a(2);
+  TopK<Label> b(2);
+  a.offer(2.0, 10, "a10", 10u);
+  a.offer(4.0, 11, "a11", 11u);
+  b.offer(1.0, 20, "b20", 20u);
+  b.offer(4.0, 3, "b3", 3u);
+  a.merge(b);
+  const auto got = a.sorted();
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0].payload.text, "b20");
+  EXPECT_EQ(got[1].payload.text, "a10");
+}
+
+// Counts the payloads built: an offer that loses to the worst kept entry builds none.
+struct Counted {
+  explicit Counted(int& built) { ++built; }
+};
+
+TEST(TopK, AnOfferThatIsNotKeptBuildsNoPayload) {
+  int built = 0;
+  TopK<Counted> top(2);
+  for (std::uint64_t i = 0; i < 100; ++i) top.offer(static_cast<double>(i), i, built);
+  EXPECT_EQ(built, 2);  // keys 0 and 1; every later offer is worse
+  top.offer(0.5, 200, built);
+  EXPECT_EQ(built, 3);
+  TopK<Counted> none(0);
+  none.offer(0.0, 0, built);
+  EXPECT_EQ(built, 3);
+}
+
+TEST(TopK, AnEntryWithoutAPayloadTakesNoMoreRoomThanItsKeyAndIndex) {
+  EXPECT_EQ(sizeof(RankedIndex), sizeof(double) + sizeof(std::uint64_t));
 }
 
 }  // namespace

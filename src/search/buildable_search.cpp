@@ -10,7 +10,7 @@
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/stop_request.hpp"
-#include "search/top_designs.hpp"
+#include "drivesweep/sweep/top_k.hpp"
 
 namespace drivesweep {
 namespace {
@@ -31,6 +31,12 @@ std::size_t first_failing_limit(const Study& study, const Metrics& m) {
   }
   return limits.size();
 }
+
+// What the search keeps of a ranked design: no model evaluation is repeated to list it.
+struct KeptDesign {
+  Design design;
+  Metrics metrics;
+};
 
 class Enumerator {
  public:
@@ -68,8 +74,9 @@ class Enumerator {
       ride_height_stage(d, index);
       if (result_.interrupted || !advance(digits)) break;
     }
-    for (const TopDesigns::Entry& e : top_.sorted()) {
-      result_.candidates.push_back({result_.candidates.size() + 1, e.index, e.design, e.metrics});
+    for (const TopK<KeptDesign>::Entry& e : top_.sorted()) {
+      result_.candidates.push_back(
+          {result_.candidates.size() + 1, e.index, e.payload.design, e.payload.metrics});
     }
     return std::move(result_);
   }
@@ -364,7 +371,7 @@ class Enumerator {
   const SearchSpace& space_;
   const BuildableOptions& options_;
   Evaluator evaluator_;
-  TopDesigns top_;
+  TopK<KeptDesign> top_;
   BuildableResult result_;
   std::vector<std::size_t> free_;
   bool rh_checkable_ = true;

@@ -131,7 +131,7 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, std::uint64_t 
 SweepResult merge(std::vector<WorkerState>& states, const Grid& grid, const Evaluator& evaluator,
                   std::size_t top) {
   SweepResult result;
-  TopK best(top);
+  TopK<> best(top);
   for (WorkerState& s : states) {
     best.merge(s.best);
     result.counts.feasible += s.counts.feasible;

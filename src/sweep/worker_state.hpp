@@ -29,7 +29,7 @@ struct alignas(64) WorkerState {
   }
 
   Counts counts;
-  TopK best;
+  TopK<> best;
   std::unique_ptr<FeasibleObserver> observer;
 };
 
