@@ -43,7 +43,7 @@ struct BuildableResult {
   std::uint64_t designs_judged = 0;     // buildable designs judged against every constraint
   std::uint64_t designs_checked = 0;    // combinations built (geometric checks, no model)
   std::uint64_t continuous_runs = 0;
-  std::array<std::uint64_t, 11> terminations{};    // of those runs, indexed by Termination
+  std::array<std::uint64_t, kTerminationCount> terminations{};  // of those runs, by Termination
   std::vector<std::uint64_t> first_failing_limit;  // per study limit, designs it rejected first
   std::vector<Elimination> lookups;                // parameters looked up instead of enumerated
   bool interrupted = false;

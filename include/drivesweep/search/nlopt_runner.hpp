@@ -4,6 +4,7 @@
 // run and is rethrown unchanged afterwards, and the caller gets a Summary (Ceres-style).
 
 #include <atomic>
+#include <cstddef>
 #include <functional>
 #include <span>
 #include <string>
@@ -24,8 +25,10 @@ enum class Termination {
   forced_stop,       // Ctrl-C (or a callback exception, which is rethrown)
   failure,
   invalid_args,
-  out_of_memory,
+  out_of_memory,  // the last: kTerminationCount follows it
 };
+inline constexpr std::size_t kTerminationCount =
+    static_cast<std::size_t>(Termination::out_of_memory) + 1;
 [[nodiscard]] std::string_view to_string(Termination t) noexcept;
 
 struct NloptSummary {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "drivesweep/search/continuous_problem.hpp"
+#include "drivesweep/search/nlopt_runner.hpp"
 #include "drivesweep/search/search_options.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -53,7 +54,7 @@ struct OptimizerReport {
   std::uint64_t designs_judged = 0;       // buildable designs (or combinations) judged
   std::uint64_t designs_checked = 0;      // geometric checks, no model
   std::uint64_t combination_runs = 0;
-  std::array<std::uint64_t, 11> combination_terminations{};
+  std::array<std::uint64_t, kTerminationCount> combination_terminations{};
   std::optional<SearchPoint> relaxed_optimum;  // re-checked feasible
   std::optional<Binding> binding;              // when no buildable design is feasible
   double raw_grid_size = 0;                    // of the discrete axes
