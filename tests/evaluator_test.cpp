@@ -155,14 +155,16 @@ TEST(Evaluator, RideHeightToleranceZeroMeansEqualUpToOneNanoinch) {
   EXPECT_FALSE(evaluator.meets_ride_height(d));
 }
 
+// A study whose one constraint is the ride height with this offset and tolerance.
+Study ride_height_study(const std::string& offset_in, const std::string& tolerance_in) {
+  return study_from(R"({"name": "tolerant", "parameters": {"current_limit_a": [40, 80]},
+                        "constraints": {"ride_height": {"rear_radius_minus_front_radius_in": )" +
+                    offset_in + R"(, "tolerance_in": )" + tolerance_in + R"(}},
+                        "objective": {"maximize": "top_speed_mph"}})");
+}
+
 TEST(Evaluator, RideHeightToleranceBoundsTheRiseError) {
-  const Study study = study_from(R"({
-    "name": "tolerant",
-    "parameters": {"current_limit_a": [40, 80]},
-    "constraints": {"ride_height": {"rear_radius_minus_front_radius_in": 0.25,
-                                    "tolerance_in": 0.01}},
-    "objective": {"maximize": "top_speed_mph"}
-  })");
+  const Study study = ride_height_study("0.25", "0.01");
   const Evaluator evaluator(study);
   Design d;
   d.front_wheel_diameter_in = 3.0;
@@ -174,6 +176,18 @@ TEST(Evaluator, RideHeightToleranceBoundsTheRiseError) {
     d.rear_wheel_diameter_in = rear;  // rise 0.2395, 0.2605, 0, 0.5
     EXPECT_FALSE(evaluator.meets_ride_height(d)) << rear;
     EXPECT_EQ(evaluator.evaluate(d).verdict, Verdict::ride_height) << rear;
+  }
+  // The bound is inclusive. With 0.125 in (all values exact in binary), front 3 in: rear 3.75
+  // and 3.25 in (rise 0.375 and 0.125) are on it, 2^-8 in of diameter beyond is out.
+  const Study wide_study = ride_height_study("0.25", "0.125");
+  const Evaluator wide(wide_study);
+  for (double rear : {3.75, 3.25}) {
+    d.rear_wheel_diameter_in = rear;
+    EXPECT_TRUE(wide.meets_ride_height(d)) << rear;
+  }
+  for (double rear : {3.7578125, 3.2421875}) {
+    d.rear_wheel_diameter_in = rear;
+    EXPECT_FALSE(wide.meets_ride_height(d)) << rear;
   }
 }
 
@@ -289,6 +303,31 @@ TEST(Evaluator, MinAndMaxLimitsAreInclusiveBounds) {
   // Every limit must hold: the second one fails.
   EXPECT_EQ(verdict("{" + metric + R"(, "min": 0.1}, {"metric": "top_speed_mph", "max": 10})"),
             Verdict::limits);
+}
+
+TEST(Evaluator, FirstFailingLimitIsTheIndexOfTheFirstLimitInStudyOrder) {
+  const Design d;
+  const Metrics m = compute_metrics(d, SimulationSettings{}, std::nullopt);
+  // The Table 5 design: stall torque within [0.1, 1] N m, top speed above 10 mph.
+  ASSERT_GE(m[Metric::stall_torque_nm], 0.1);
+  ASSERT_LE(m[Metric::stall_torque_nm], 1.0);
+  ASSERT_GT(m[Metric::top_speed_mph], 10.0);
+  const auto with_limits = [](const std::string& limits) {
+    return study_from(R"({"name": "l", "parameters": {"current_limit_a": [40, 80]},
+                          "constraints": {"limits": [)" +
+                      limits + R"(]}, "objective": {"maximize": "top_speed_mph"}})");
+  };
+  const std::string met = R"({"metric": "stall_torque_nm", "min": 0.1, "max": 1})";
+  const std::string slow = R"({"metric": "top_speed_mph", "max": 10})";
+  const std::string fast = R"({"metric": "top_speed_mph", "min": 10})";
+  const Study second_fails = with_limits(met + ", " + slow + ", " + slow);
+  EXPECT_EQ(Evaluator(second_fails).first_failing_limit(m), 1u);
+  EXPECT_FALSE(Evaluator(second_fails).meets_limits(m));
+  const Study first_fails = with_limits(slow + ", " + met);
+  EXPECT_EQ(Evaluator(first_fails).first_failing_limit(m), 0u);
+  const Study all_met = with_limits(met + ", " + fast);
+  EXPECT_EQ(Evaluator(all_met).first_failing_limit(m), 2u);  // limits.size(): none fails
+  EXPECT_TRUE(Evaluator(all_met).meets_limits(m));
 }
 
 TEST(Evaluator, LimitOnAMetricThatCannotBeComputedFails) {

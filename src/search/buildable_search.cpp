@@ -8,6 +8,7 @@
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/units.hpp"
+#include "drivesweep/search/wheel_from_ride_height.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/stop_request.hpp"
 #include "drivesweep/sweep/top_k.hpp"
@@ -19,18 +20,6 @@ const ParameterInfo* param(const char* name) { return find_parameter(name); }
 
 // The rear belt's pulley-and-motor combinations are listed (and sorted) up to this many.
 constexpr double kMaxBeltCombos = 1e7;
-
-std::size_t first_failing_limit(const Study& study, const Metrics& m) {
-  const auto& limits = study.constraints.limits;
-  for (std::size_t i = 0; i < limits.size(); ++i) {
-    const double x = m[limits[i].metric];
-    if (std::isnan(x) || (limits[i].min && !(x >= *limits[i].min)) ||
-        (limits[i].max && !(x <= *limits[i].max))) {
-      return i;
-    }
-  }
-  return limits.size();
-}
 
 // What the search keeps of a ranked design: no model evaluation is repeated to list it.
 struct KeptDesign {
@@ -119,32 +108,20 @@ class Enumerator {
   void plan_ride_height() {
     const auto& rh = study_.constraints.ride_height;
     if (!rh) return;
-    const ParameterInfo* front = param("front_wheel_diameter_in");
-    const ParameterInfo* rear = param("rear_wheel_diameter_in");
-    const ParameterInfo* wheels[] = {front, rear};
+    const ParameterInfo* wheels[] = {param("front_wheel_diameter_in"),
+                                     param("rear_wheel_diameter_in")};
     rh_checkable_ = !any_continuous(wheels);
-    if (!rh_checkable_ || space_.root(front) == space_.root(rear)) return;
-    const double two_offset = 2.0 * rh->rear_radius_minus_front_radius_in;
-    if (const auto i = space_.axis_of(rear)) {
-      rh_dep_ = *i;
-      rh_other_ = front;
-      rh_shift_in_ = two_offset;
-    } else if (const auto j = space_.axis_of(front)) {
-      rh_dep_ = *j;
-      rh_other_ = rear;
-      rh_shift_in_ = -two_offset;
-    } else {
-      return;
-    }
-    const double tol = rh->tolerance_in > 0 ? rh->tolerance_in : kRideHeightRoundOffIn;
-    rh_half_width_in_ = 2.0 * tol;
+    if (!rh_checkable_) return;
+    rh_wheel_ = wheel_from_ride_height(study_, space_, [](std::size_t) { return true; });
+    if (!rh_wheel_) return;
+    rh_dep_ = rh_wheel_->dependent_axis;
+    rh_half_width_in_ = 2.0 * rh->applied_tolerance_in();  // in diameter
     rh_sorted_ = sorted_values(rh_dep_);
-    const ParameterInfo* dep = space_.axes()[rh_dep_].parameter;
-    result_.lookups.push_back(
-        {dep, Verdict::ride_height,
-         std::string(dep->name) + ": only the values within " + format_value(rh_half_width_in_) +
-             " in of " + std::string(rh_other_->name) + (rh_shift_in_ >= 0 ? " + " : " - ") +
-             format_value(std::fabs(rh_shift_in_)) + " are built"});
+    const ParameterInfo* dep = rh_wheel_->dependent;
+    result_.lookups.push_back({dep, Verdict::ride_height,
+                               std::string(dep->name) + ": only the values within " +
+                                   format_value(rh_half_width_in_) + " in of " +
+                                   rh_wheel_->expression() + " are built"});
   }
 
   // The rear belt: the rear driven pulley and the rear motor pulley, where each has values of
@@ -233,7 +210,7 @@ class Enumerator {
       }
       return;
     }
-    const double target = d.*rh_other_->member + rh_shift_in_;
+    const double target = rh_wheel_->dependent_value(d);
     const double half = rh_half_width_in_ + kLookupWindowSlack * std::max(1.0, std::fabs(target));
     std::uint64_t passed = 0;
     lookup(rh_sorted_, rh_dep_, target - half, target + half, d, index,
@@ -299,13 +276,8 @@ class Enumerator {
     m[Metric::k_sys_rear_m_per_rad] = c.k_sys_rear_m_per_rad;
     m[Metric::wheel_speed_mismatch_percent] = wheel_speed_mismatch_percent(c);
     ++result_.designs_judged;
-    Verdict v = Verdict::feasible;
-    const double objective = m[study_.objective->metric];
-    if (!evaluator_.meets_limits(m)) {
-      v = Verdict::limits;
-    } else if (!std::isfinite(objective)) {
-      v = Verdict::unreachable;
-    }
+    double objective = 0;
+    const Verdict v = evaluator_.judge(m, objective);
     record(v, index, d, m, objective);
   }
 
@@ -362,7 +334,7 @@ class Enumerator {
     }
     reject(v, 1);
     if (v == Verdict::limits) {
-      const std::size_t i = first_failing_limit(study_, m);
+      const std::size_t i = evaluator_.first_failing_limit(m);
       if (i < result_.first_failing_limit.size()) ++result_.first_failing_limit[i];
     }
   }
@@ -376,9 +348,8 @@ class Enumerator {
   std::vector<std::size_t> free_;
   bool rh_checkable_ = true;
   bool ws_checkable_ = true;
-  std::size_t rh_dep_ = kNone;
-  const ParameterInfo* rh_other_ = nullptr;
-  double rh_shift_in_ = 0;
+  std::optional<WheelFromRideHeight> rh_wheel_;  // the wheel looked up (plan_ride_height)
+  std::size_t rh_dep_ = kNone;                   // its axis
   double rh_half_width_in_ = 0;
   std::vector<std::pair<double, std::size_t>> rh_sorted_;
   // The rear belt (plan_wheel_speed).

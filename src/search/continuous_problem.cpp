@@ -24,17 +24,10 @@ const ParameterInfo* const* wheel_speed_inputs() {
 }
 constexpr std::size_t kWheelSpeedInputs = 7;
 
-std::string describe_limit(const MetricLimit& l, bool is_max) {
-  return std::string(to_string(l.metric)) +
-         (is_max ? " <= " + format_value(*l.max) : " >= " + format_value(*l.min));
-}
-
-double ride_height_tolerance_in(const RideHeight& r) {
-  return r.tolerance_in > 0 ? r.tolerance_in : kRideHeightRoundOffIn;
-}
-
-double rise_in(const Design& d) {
-  return (d.rear_wheel_diameter_in - d.front_wheel_diameter_in) / 2.0;
+// The quantity the wheel-speed match limits: the mismatch in percent, or |K_front - K_rear|.
+double wheel_speed_measure(const WheelSpeedMatch& w, const DriveConstants& k) {
+  return w.max_mismatch_percent ? wheel_speed_mismatch_percent(k)
+                                : std::fabs(k.k_sys_front_m_per_rad - k.k_sys_rear_m_per_rad);
 }
 
 // The constrained quantity a point reached, for messages: rise, mismatch or metric value.
@@ -42,19 +35,20 @@ double reached_value(const Study& study, const ProblemConstraint& c, const Desig
                      const Metrics& m) {
   switch (c.verdict) {
     case Verdict::ride_height:
-      return rise_in(d);
-    case Verdict::wheel_speed_match: {
-      const DriveConstants k = derive_constants(d);
-      return study.constraints.wheel_speed_match->max_mismatch_percent
-                 ? wheel_speed_mismatch_percent(k)
-                 : std::fabs(k.k_sys_front_m_per_rad - k.k_sys_rear_m_per_rad);
-    }
+      return wheel_radius_difference_in(d);
+    case Verdict::wheel_speed_match:
+      return wheel_speed_measure(*study.constraints.wheel_speed_match, derive_constants(d));
     default:
       return m[study.constraints.limits[c.limit].metric];
   }
 }
 
 }  // namespace
+
+std::string describe_limit(const MetricLimit& l, bool is_max) {
+  return std::string(to_string(l.metric)) +
+         (is_max ? " <= " + format_value(*l.max) : " >= " + format_value(*l.min));
+}
 
 ContinuousProblem::ContinuousProblem(const Study& study, const SearchSpace& space, Mode mode,
                                      const Design& fixed)
@@ -93,54 +87,32 @@ ContinuousProblem::ContinuousProblem(const Study& study, const SearchSpace& spac
 
 void ContinuousProblem::eliminate_ride_height() {
   const auto& rh = study_.constraints.ride_height;
-  if (!rh || rh->tolerance_in > 0) return;
-  const ParameterInfo* front = param("front_wheel_diameter_in");
-  const ParameterInfo* rear = param("rear_wheel_diameter_in");
-  if (space_.root(front) == space_.root(rear)) return;
-  const auto i_front = space_.axis_of(front);
-  const auto i_rear = space_.axis_of(rear);
-  auto is_variable = [&](std::optional<std::size_t> i) {
-    return i && roles_[*i] == Role::variable;
-  };
-  const double two_offset = 2.0 * rh->rear_radius_minus_front_radius_in;
-  std::optional<std::size_t> dep, other;
-  if (is_variable(i_rear)) {  // d_b = d_f + 2 offset
-    dep = i_rear;
-    other = i_front;
-    rh_other_ = front;
-    rh_shift_in_ = two_offset;
-  } else if (is_variable(i_front)) {  // d_f = d_b - 2 offset
-    dep = i_front;
-    other = i_rear;
-    rh_other_ = rear;
-    rh_shift_in_ = -two_offset;
-  } else {
-    return;
-  }
-  const SpaceAxis& dep_axis = space_.axes()[*dep];
-  rh_dependent_ = dep_axis.parameter;
-  roles_[*dep] = Role::eliminated;
-  eliminations_.push_back({rh_dependent_, Verdict::ride_height,
-                           std::string(rh_dependent_->name) + " = " + std::string(rh_other_->name) +
-                               (rh_shift_in_ >= 0 ? " + " : " - ") +
-                               format_value(std::fabs(rh_shift_in_)) +
-                               " (ride_height at tolerance 0)"});
-  const double lo_dep = lo_[*dep], hi_dep = hi_[*dep];
+  if (!rh || !rh->within_round_off()) return;
+  auto is_variable = [&](std::size_t i) { return roles_[i] == Role::variable; };
+  rh_ = wheel_from_ride_height(study_, space_, is_variable);
+  if (!rh_) return;
+  const std::size_t dep = rh_->dependent_axis;
+  const std::optional<std::size_t> other = rh_->other_axis;
+  const std::string dependent_name(rh_->dependent->name);
+  const std::string other_name(rh_->other->name);
+  roles_[dep] = Role::eliminated;
+  eliminations_.push_back(
+      {rh_->dependent, Verdict::ride_height,
+       dependent_name + " = " + rh_->expression() + " (ride_height at tolerance 0)"});
+  const double lo_dep = lo_[dep], hi_dep = hi_[dep];
   std::string why;
-  if (is_variable(other)) {
-    lo_[*other] = std::max(lo_[*other], lo_dep - rh_shift_in_);
-    hi_[*other] = std::min(hi_[*other], hi_dep - rh_shift_in_);
+  if (other && is_variable(*other)) {
+    lo_[*other] = std::max(lo_[*other], lo_dep - rh_->shift_in);
+    hi_[*other] = std::min(hi_[*other], hi_dep - rh_->shift_in);
     if (lo_[*other] <= hi_[*other]) return;
-    why = "no " + std::string(rh_other_->name) + " in its range gives a " +
-          std::string(rh_dependent_->name) + " in " + format_value(lo_dep) + ".." +
-          format_value(hi_dep);
+    why = "no " + other_name + " in its range gives a " + dependent_name + " in " +
+          format_value(lo_dep) + ".." + format_value(hi_dep);
   } else {
-    const double v = fixed_.*rh_other_->member + rh_shift_in_;
+    const double v = rh_->dependent_value(fixed_);
     const double eps = 1e-12 * std::max(1.0, std::fabs(v));
     if (v >= lo_dep - eps && v <= hi_dep + eps) return;
-    why = std::string(rh_other_->name) + " " + format_value(fixed_.*rh_other_->member) + " needs " +
-          std::string(rh_dependent_->name) + " " + format_value(v) + ", outside " +
-          format_value(lo_dep) + ".." + format_value(hi_dep);
+    why = other_name + " " + format_value(fixed_.*rh_->other->member) + " needs " + dependent_name +
+          " " + format_value(v) + ", outside " + format_value(lo_dep) + ".." + format_value(hi_dep);
   }
   infeasible_ = Binding{Verdict::ride_height,
                         "ride_height (rear - front wheel radius = " +
@@ -191,17 +163,17 @@ void ContinuousProblem::add_constraints() {
                             Metrics{}};
     }
   };
-  if (c.ride_height && rh_dependent_ == nullptr) {
+  if (c.ride_height && !rh_) {
     const ParameterInfo* wheels[] = {param("front_wheel_diameter_in"),
                                      param("rear_wheel_diameter_in")};
     const std::string what = "ride_height: rear - front wheel radius = " +
                              format_value(c.ride_height->rear_radius_minus_front_radius_in) +
-                             " in within " +
-                             format_value(ride_height_tolerance_in(*c.ride_height)) + " in";
+                             " in within " + format_value(c.ride_height->applied_tolerance_in()) +
+                             " in";
     if (depends_on_variables(wheels)) {
       constraints_.push_back({Verdict::ride_height, 0, false, what});
     } else if (!evaluator_.meets_ride_height(fixed_)) {
-      fail_fixed(Verdict::ride_height, what, rise_in(fixed_));
+      fail_fixed(Verdict::ride_height, what, wheel_radius_difference_in(fixed_));
     }
   }
   if (c.wheel_speed_match) {
@@ -233,8 +205,8 @@ Design ContinuousProblem::design_at(std::span<const double> x) const {
     d.*axes[variables_[j].axis].parameter->member = x[j];
   }
   space_.apply_links(d);
-  if (rh_dependent_ != nullptr) {
-    d.*rh_dependent_->member = d.*rh_other_->member + rh_shift_in_;
+  if (rh_) {
+    d.*rh_->dependent->member = rh_->dependent_value(d);
     space_.apply_links(d);
   }
   if (rear_pulley_from_sync_) {
@@ -266,20 +238,15 @@ std::vector<double> ContinuousProblem::constraint_values(const Design& d, const 
   for (const ProblemConstraint& pc : constraints_) {
     double v = 0;
     if (pc.verdict == Verdict::ride_height) {
-      const double tol = ride_height_tolerance_in(*c.ride_height);
-      v = (std::fabs(rise_in(d) - c.ride_height->rear_radius_minus_front_radius_in) - tol) /
-          std::max(tol, 1e-3);
+      const double tol = c.ride_height->applied_tolerance_in();
+      v = (c.ride_height->deviation_in(d) - tol) / std::max(tol, 1e-3);
     } else if (pc.verdict == Verdict::wheel_speed_match) {
-      const DriveConstants k = derive_constants(d);
       const WheelSpeedMatch& w = *c.wheel_speed_match;
-      if (w.max_mismatch_percent) {
-        v = (wheel_speed_mismatch_percent(k) - *w.max_mismatch_percent) /
-            std::max(*w.max_mismatch_percent, 0.01);
-      } else {
-        const double limit = *w.max_k_sys_difference_m_per_rad;
-        v = (std::fabs(k.k_sys_front_m_per_rad - k.k_sys_rear_m_per_rad) - limit) /
-            std::max(limit, 1e-6);
-      }
+      const double limit =
+          w.max_mismatch_percent ? *w.max_mismatch_percent : *w.max_k_sys_difference_m_per_rad;
+      // Scaled by the limit, or by 0.01 % (1e-6 m/rad) when the limit is smaller.
+      const double scale = std::max(limit, w.max_mismatch_percent ? 0.01 : 1e-6);
+      v = (wheel_speed_measure(w, derive_constants(d)) - limit) / scale;
     } else {
       const MetricLimit& l = c.limits[pc.limit];
       const double x = m[l.metric];
@@ -309,8 +276,9 @@ const ContinuousProblem::Judged& ContinuousProblem::judge(std::span<const double
 
 void ContinuousProblem::track(const Design& d, const Metrics& m, double objective,
                               const std::vector<double>& g) {
-  const bool feasible = evaluator_.meets_ride_height(d) && evaluator_.meets_wheel_speed_match(d) &&
-                        evaluator_.meets_limits(m) && std::isfinite(objective);
+  double judged_objective = 0;
+  const bool feasible = evaluator_.geometric_verdict(d) == Verdict::feasible &&
+                        evaluator_.judge(m, judged_objective) == Verdict::feasible;
   if (feasible) {
     const double key = study_.objective->maximize ? -objective : objective;
     if (!best_ || key < best_key_) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <random>
 
-#include "drivesweep/io/number_format.hpp"
 #include "drivesweep/search/buildable_search.hpp"
 #include "drivesweep/search/search_space.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
@@ -104,10 +103,7 @@ std::vector<Candidate> recheck(const Evaluator& evaluator, std::vector<Candidate
 // Nothing buildable is feasible: the verdict that rejected the most, and for limits the limit
 // that failed first most often.
 Binding buildable_binding(const Study& study, const BuildableResult& b) {
-  Verdict worst = Verdict::ride_height;
-  for (Verdict v : {Verdict::wheel_speed_match, Verdict::limits, Verdict::unreachable}) {
-    if (b.counts.rejected(v) > b.counts.rejected(worst)) worst = v;
-  }
+  const Verdict worst = b.counts.most_rejecting();
   Binding binding;
   binding.verdict = worst;
   binding.description = std::string(to_string(worst));
@@ -115,8 +111,7 @@ Binding buildable_binding(const Study& study, const BuildableResult& b) {
     const auto it = std::max_element(b.first_failing_limit.begin(), b.first_failing_limit.end());
     const MetricLimit& l =
         study.constraints.limits[static_cast<std::size_t>(it - b.first_failing_limit.begin())];
-    binding.description = std::string(to_string(l.metric)) +
-                          (l.min ? " >= " + format_value(*l.min) : " <= " + format_value(*l.max));
+    binding.description = describe_limit(l, !l.min);
   }
   return binding;
 }

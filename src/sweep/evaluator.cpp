@@ -4,8 +4,11 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
+#include <vector>
 
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/metrics_batch.hpp"
@@ -14,6 +17,16 @@ namespace drivesweep {
 namespace {
 bool is_rear_axle_metric(Metric m) noexcept {
   return m == Metric::k_sys_rear_m_per_rad || m == Metric::wheel_speed_mismatch_percent;
+}
+
+// The first limit that m fails, or null. (A pointer, not an index: judge's loop then compiles to
+// a walk over the limits with no size to compute.)
+const MetricLimit* first_failing(const std::vector<MetricLimit>& limits,
+                                 const Metrics& m) noexcept {
+  for (const MetricLimit& limit : limits) {
+    if (!limit.met_by(m[limit.metric])) return &limit;
+  }
+  return nullptr;
 }
 }  // namespace
 
@@ -39,8 +52,7 @@ Evaluator::Evaluator(const Study& study) noexcept : study_(study) {
     maximize_ = study.objective->maximize;
   }
   if (study.constraints.ride_height) {
-    const double t = study.constraints.ride_height->tolerance_in;
-    ride_height_tolerance_in_ = t > 0.0 ? t : kRideHeightRoundOffIn;
+    ride_height_tolerance_in_ = study.constraints.ride_height->applied_tolerance_in();
   }
   if (study.constraints.wheel_speed_match)
     wheel_speed_match_ = &*study.constraints.wheel_speed_match;
@@ -65,10 +77,8 @@ double Evaluator::rank_key(double objective) const noexcept {
 }
 
 bool Evaluator::meets_ride_height(const Design& d) const noexcept {
-  if (!study_.constraints.ride_height) return true;
-  const double rise_in = (d.rear_wheel_diameter_in - d.front_wheel_diameter_in) / 2.0;
-  return std::fabs(rise_in - study_.constraints.ride_height->rear_radius_minus_front_radius_in) <=
-         ride_height_tolerance_in_;
+  const std::optional<RideHeight>& ride_height = study_.constraints.ride_height;
+  return !ride_height || ride_height->deviation_in(d) <= ride_height_tolerance_in_;
 }
 
 bool Evaluator::meets_wheel_speed_match(const Design& d) const noexcept {
@@ -90,13 +100,13 @@ Evaluator::Window Evaluator::k_rear_window(double k_front, double scale) const n
 }
 
 bool Evaluator::meets_limits(const Metrics& m) const noexcept {
-  for (const MetricLimit& limit : study_.constraints.limits) {
-    const double x = m[limit.metric];
-    if (std::isnan(x)) return false;
-    if (limit.min && !(x >= *limit.min)) return false;
-    if (limit.max && !(x <= *limit.max)) return false;
-  }
-  return true;
+  return first_failing(study_.constraints.limits, m) == nullptr;
+}
+
+std::size_t Evaluator::first_failing_limit(const Metrics& m) const noexcept {
+  const std::vector<MetricLimit>& limits = study_.constraints.limits;
+  const MetricLimit* failing = first_failing(limits, m);
+  return failing ? static_cast<std::size_t>(failing - limits.data()) : limits.size();
 }
 
 Verdict Evaluator::geometric_verdict(const Design& d) const noexcept {

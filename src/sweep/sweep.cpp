@@ -174,6 +174,14 @@ std::uint64_t Counts::evaluated() const noexcept {
   return n;
 }
 
+Verdict Counts::most_rejecting() const noexcept {
+  Verdict worst = Verdict::ride_height;
+  for (Verdict v : {Verdict::wheel_speed_match, Verdict::limits, Verdict::unreachable}) {
+    if (rejected(v) > rejected(worst)) worst = v;
+  }
+  return worst;
+}
+
 SweepResult run_sweep(const Study& study, const SweepOptions& options) {
   const Grid grid(study);
   const Evaluator evaluator(study);

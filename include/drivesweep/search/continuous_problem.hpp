@@ -24,6 +24,7 @@
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/search/nlopt_runner.hpp"
 #include "drivesweep/search/search_space.hpp"
+#include "drivesweep/search/wheel_from_ride_height.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 
@@ -36,6 +37,10 @@ struct ProblemConstraint {
   bool is_max = false;                // for limits: the limit's "max" (else its "min")
   std::string description;            // "traction_ratio >= 1"
 };
+
+// One side of a metric limit, as NLopt's constraint and a binding name it: "traction_ratio >= 1"
+// (the limit's max when is_max, else its min).
+[[nodiscard]] std::string describe_limit(const MetricLimit& limit, bool is_max);
 
 // A parameter removed analytically, and the rule that gives its value.
 struct Elimination {
@@ -144,10 +149,7 @@ class ContinuousProblem {
   std::vector<ProblemConstraint> constraints_;
   std::vector<Elimination> eliminations_;
   std::optional<Binding> infeasible_;
-  // Ride height: the wheel computed from the other, d_dep = d_other + shift_in.
-  const ParameterInfo* rh_dependent_ = nullptr;
-  const ParameterInfo* rh_other_ = nullptr;
-  double rh_shift_in_ = 0;
+  std::optional<WheelFromRideHeight> rh_;  // ride height: the wheel computed from the other
   bool rear_pulley_from_sync_ = false;
   NloptProblem nlopt_;
   Judged last_;

@@ -2,6 +2,7 @@
 // A study: which design parameters vary and over which buildable values, the simulation
 // settings, the constraints, the objective and the output options (product.md, "Study file").
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -36,16 +37,39 @@ struct WheelSpeedMatch {
   std::optional<double> max_k_sys_difference_m_per_rad;
 };
 
+inline constexpr double kRideHeightRoundOffIn = 1e-9;
+
+// The rear wheel radius minus the front one, in inches: what the ride height constrains.
+[[nodiscard]] inline double wheel_radius_difference_in(const Design& d) noexcept {
+  return (d.rear_wheel_diameter_in - d.front_wheel_diameter_in) / 2.0;
+}
+
 struct RideHeight {
   double rear_radius_minus_front_radius_in = 0.5;
   double tolerance_in = 0.0;  // 0 means equal up to round-off (kRideHeightRoundOffIn)
+
+  // A tolerance of 0: the wheels must differ by exactly the offset (one follows from the other).
+  [[nodiscard]] bool within_round_off() const noexcept { return !(tolerance_in > 0.0); }
+  // The tolerance the check applies: tolerance_in, or kRideHeightRoundOffIn when it is 0.
+  [[nodiscard]] double applied_tolerance_in() const noexcept {
+    return within_round_off() ? kRideHeightRoundOffIn : tolerance_in;
+  }
+  // How far d's wheel radius difference is from rear_radius_minus_front_radius_in, in inches;
+  // the design meets the ride height when this is at most applied_tolerance_in().
+  [[nodiscard]] double deviation_in(const Design& d) const noexcept {
+    return std::fabs(wheel_radius_difference_in(d) - rear_radius_minus_front_radius_in);
+  }
 };
-inline constexpr double kRideHeightRoundOffIn = 1e-9;
 
 struct MetricLimit {
   Metric metric = Metric::traction_ratio;
   std::optional<double> min;
   std::optional<double> max;
+
+  // Whether a metric value x is within the limit; NaN never is.
+  [[nodiscard]] bool met_by(double x) const noexcept {
+    return !std::isnan(x) && (!min || x >= *min) && (!max || x <= *max);
+  }
 };
 
 struct Constraints {

@@ -64,6 +64,8 @@ class Evaluator {
   // not, designs that differ only in their rear belt get the same verdict and rank key.
   [[nodiscard]] bool reads_rear_axle_metrics() const noexcept { return reads_rear_axle_; }
   [[nodiscard]] bool meets_limits(const Metrics& m) const noexcept;
+  // The index in study.constraints.limits of the first limit m fails; limits.size() if none.
+  [[nodiscard]] std::size_t first_failing_limit(const Metrics& m) const noexcept;
   // The verdict of a design that met the geometric constraints, from its metrics: limits, then
   // whether the objective was reached. Sets `objective` to the objective metric's value.
   [[nodiscard]] Verdict judge(const Metrics& m, double& objective) const noexcept;
@@ -77,7 +79,7 @@ class Evaluator {
   const Study& study_;
   Metric objective_metric_ = Metric::time_to_distance_s;
   bool maximize_ = false;
-  double ride_height_tolerance_in_ = 0;
+  double ride_height_tolerance_in_ = 0;  // RideHeight::applied_tolerance_in(), once
   bool reads_rear_axle_ = false;
   const WheelSpeedMatch* wheel_speed_match_ = nullptr;  // into study_, or none
 };

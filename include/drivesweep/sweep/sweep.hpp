@@ -25,6 +25,8 @@ struct Counts {
     return by_verdict[static_cast<std::size_t>(v)];
   }
   [[nodiscard]] std::uint64_t evaluated() const noexcept;  // feasible + every rejection
+  // The constraint that rejected the most designs (the first in verdict order on a tie).
+  [[nodiscard]] Verdict most_rejecting() const noexcept;
 };
 
 struct Candidate {
