@@ -7,7 +7,3 @@ foreach(target study_loader_fuzz template_reader_fuzz)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
-
-# `validate` runs the CLI's grid checks, which live beside the subcommands, not in the library.
-target_sources(study_loader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src/cli/grid_checks.cpp)
-target_include_directories(study_loader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -1,5 +1,5 @@
 // libFuzzer target: the bytes as a study file, read as `drivesweep validate FILE` reads it (the
-// JSON reader, the study loader, the grid checks and the description). InputError is the
+// JSON reader, the study loader, the run-readiness check and the description). InputError is the
 // expected answer to bad input (exit 2); anything else escaping, a crash or a sanitizer report is
 // a bug. For a grid study that passes, every design must also meet the parameter rules.
 
@@ -11,11 +11,11 @@
 #include <string>
 #include <string_view>
 
-#include "cli/grid_checks.hpp"
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/json_document.hpp"
 #include "drivesweep/model/validation.hpp"
 #include "drivesweep/search/search_report.hpp"
+#include "drivesweep/study/run_readiness.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
@@ -67,7 +67,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
     const Study study = load_study(parse_json_text(text, "fuzz.json"));
-    cli::check_grid_study(study, cli::kDefaultMaxDesigns);
+    check_ready_to_run(study, study.search, kDefaultMaxDesigns);
     describe(study);
     check_grid_designs(study);
   } catch (const InputError& e) {

@@ -17,8 +17,8 @@
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/json_document.hpp"
 #include "drivesweep/search/search.hpp"
-#include "drivesweep/search/search_checks.hpp"
 #include "drivesweep/search/search_report.hpp"
+#include "drivesweep/study/run_readiness.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -350,7 +350,7 @@ TEST(NloptSearch, AnInfeasibleStudyNamesTheBindingLimitAndTheClosestValue) {
 
 std::string check_message(const Study& s) {
   try {
-    check_search_study(s, 1e12);
+    check_ready_to_run(s, SearchMethod::nlopt, 1e12);
   } catch (const InputError& e) {
     return e.problems().front();
   }

@@ -10,7 +10,6 @@
 #include <thread>
 
 #include "cli/commands.hpp"
-#include "cli/grid_checks.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/run_search.hpp"
@@ -20,6 +19,7 @@
 #include "drivesweep/report/results_files.hpp"
 #include "drivesweep/report/review_files.hpp"
 #include "drivesweep/report/review_observer.hpp"
+#include "drivesweep/study/run_readiness.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
@@ -57,18 +57,21 @@ Verdict most_rejecting(const Counts& c) {
 
 int run_run(const RunOptions& o) {
   Study study = load_study_file(o.study);
-  check_grid_study(study, o.max_designs);
+  check_ready_to_run(study, study.search, o.max_designs);
   if (o.top) study.top = *o.top;
-  if (o.plots) study.report.plots = true;
   const std::filesystem::path dir =
       o.out ? std::filesystem::path(*o.out) : std::filesystem::path(study.name);
   prepare_output_folder(dir);
-  if (study.search == SearchMethod::nlopt) return run_nlopt_search(study, dir);
+  if (study.search == SearchMethod::nlopt) {
+    return run_nlopt_search(study, dir, o.max_designs, o.plots);
+  }
+  if (o.plots) study.report.plots = true;
 
   SweepOptions options;
   options.jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   options.top = study.top;
   options.prune = !o.no_prune;
+  options.max_designs = o.max_designs;
   options.stop = &install_interrupt_flag();
   ProgressBar bar(static_cast<std::uint64_t>(raw_grid_size(study)),
                   !o.quiet && ::isatty(STDERR_FILENO));

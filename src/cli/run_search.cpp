@@ -23,14 +23,16 @@ void print_counts(const Counts& c) {
 
 }  // namespace
 
-int run_nlopt_search(const Study& study, const std::filesystem::path& dir) {
-  if (study.report.plots) {
+int run_nlopt_search(const Study& study, const std::filesystem::path& dir, double max_designs,
+                     bool plots) {
+  if (plots) {
     std::cerr << "warning: --plots: an NLopt search draws no plots (they need the designs of a "
                  "grid run); writing the tables only\n";
   }
   SearchRunOptions options;
   options.top = study.top;
   options.stop = &install_interrupt_flag();
+  options.max_designs = max_designs;
   const SearchResult result = run_search(study, options);
 
   OutputSet files(dir);  // replaced together, once every one is written

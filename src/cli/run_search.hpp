@@ -8,8 +8,10 @@
 
 namespace drivesweep::cli {
 
+// max_designs: --max-designs; plots: --plots was given (a warning: a search draws none).
 // Returns the exit code: 0, 1 (nothing feasible: names the constraint that binds) or 130
 // (interrupted: what was found is written, marked "interrupted"). Throws OutputError.
-int run_nlopt_search(const Study& study, const std::filesystem::path& dir);
+int run_nlopt_search(const Study& study, const std::filesystem::path& dir, double max_designs,
+                     bool plots);
 
 }  // namespace drivesweep::cli

@@ -4,10 +4,10 @@
 #include <string>
 
 #include "cli/commands.hpp"
-#include "cli/grid_checks.hpp"
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/report/text_table.hpp"
 #include "drivesweep/search/search_report.hpp"
+#include "drivesweep/study/run_readiness.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
@@ -22,7 +22,7 @@ struct ValidateOptions {
 
 int run_validate(const ValidateOptions& o) {
   const Study study = load_study_file(o.study);
-  check_grid_study(study, o.max_designs);
+  check_ready_to_run(study, study.search, o.max_designs);
   std::cout << o.study << ": valid study \"" << study.name << "\"\n\n";
   TextTable axes{{"parameter", "values", "count"}, {}};
   for (const ParameterAxis& a : study.axes) {

@@ -136,6 +136,7 @@ std::optional<Termination> OptimizerReport::termination() const noexcept {
 }
 
 SearchResult run_search(const Study& study, const SearchRunOptions& options) {
+  check_ready_to_run(study, SearchMethod::nlopt, options.max_designs);
   const SearchSpace space(study);
   ContinuousProblem relaxation(study, space, ContinuousProblem::Mode::relaxation, space.base());
   const Evaluator evaluator(study);

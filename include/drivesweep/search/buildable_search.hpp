@@ -53,7 +53,7 @@ struct BuildableResult {
 // of the discrete axes that are enumerated (for the --max-designs check).
 [[nodiscard]] double buildable_combinations(const Study& study, const SearchSpace& space);
 
-// Precondition: the study has an objective and passed check_search_study.
+// Precondition: check_ready_to_run(study, SearchMethod::nlopt, ...) passed.
 [[nodiscard]] BuildableResult search_buildable(const Study& study, const SearchSpace& space,
                                                const BuildableOptions& options);
 

@@ -20,6 +20,7 @@
 #include "drivesweep/search/continuous_problem.hpp"
 #include "drivesweep/search/nlopt_runner.hpp"
 #include "drivesweep/search/search_options.hpp"
+#include "drivesweep/study/run_readiness.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 
@@ -76,9 +77,11 @@ struct SearchResult {
 struct SearchRunOptions {
   std::size_t top = 20;
   const std::atomic<bool>* stop = nullptr;  // Ctrl-C: NLopt is force-stopped, results kept
+  double max_designs = kDefaultMaxDesigns;  // the most buildable combinations (--max-designs)
 };
 
-// Precondition: check_search_study(study) passed.
+// The NLopt search, whatever the study's "search" says. Throws InputError first unless the
+// study is ready for it (check_ready_to_run with options.max_designs).
 [[nodiscard]] SearchResult run_search(const Study& study, const SearchRunOptions& options);
 
 }  // namespace drivesweep

@@ -44,7 +44,7 @@ class SearchSpace {
   [[nodiscard]] bool has_discrete() const noexcept;
   // The number of discrete combinations (the raw grid when nothing is continuous).
   [[nodiscard]] double discrete_size() const noexcept;
-  // The same, exactly; precondition: discrete_size() < 2^64 (check_search_study).
+  // The same, exactly; precondition: discrete_size() < 2^64 (check_ready_to_run).
   [[nodiscard]] std::uint64_t discrete_count() const noexcept;
 
  private:

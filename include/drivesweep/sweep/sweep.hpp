@@ -12,6 +12,7 @@
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
+#include "drivesweep/study/run_readiness.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 
@@ -52,6 +53,7 @@ struct SweepOptions {
   // Enumerate only what can pass the ride height and wheel-speed match, counting the rest
   // arithmetically (same counts and ranking); false runs every raw design (--no-prune).
   bool prune = true;
+  double max_designs = kDefaultMaxDesigns;  // the largest raw grid accepted (--max-designs)
   const std::atomic<bool>* stop = nullptr;  // set to stop early; the result is marked interrupted
   // Called from the calling thread about ten times a second with the designs done so far.
   std::function<void(std::uint64_t done)> progress;
@@ -66,7 +68,8 @@ struct SweepResult {
   std::unique_ptr<FeasibleObserver> observer;  // the merged observer, if one was asked for
 };
 
-// Precondition: the study loaded without errors and has an objective and no continuous axis.
+// The study's grid, whatever its "search" says. Throws InputError first unless the study is
+// ready for a grid run (check_ready_to_run with options.max_designs).
 [[nodiscard]] SweepResult run_sweep(const Study& study, const SweepOptions& options);
 
 }  // namespace drivesweep

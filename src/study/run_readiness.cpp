@@ -1,6 +1,9 @@
-#include "drivesweep/search/search_checks.hpp"
+#include "drivesweep/study/run_readiness.hpp"
 
+#include <algorithm>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/number_format.hpp"
@@ -8,6 +11,7 @@
 #include "drivesweep/search/continuous_problem.hpp"
 #include "drivesweep/search/nlopt_algorithms.hpp"
 #include "drivesweep/search/search_space.hpp"
+#include "drivesweep/sweep/grid.hpp"
 
 namespace drivesweep {
 namespace {
@@ -19,6 +23,32 @@ std::string list(const std::vector<std::string>& items) {
   for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
   return out;
 }
+
+// --- a grid run -------------------------------------------------------------------------------
+
+void check_grid_ready(const Study& study, double max_designs) {
+  Diagnostics diag;
+  if (!study.objective) {
+    diag.add(study.path + ": /objective: missing; a run ranks designs by an objective, e.g. " +
+             "{\"minimize\": \"time_to_distance_s\", \"distance_ft\": 16}");
+  }
+  for (const ParameterAxis& axis : study.axes) {
+    if (axis.continuous) {
+      diag.add(study.path + ": /parameters/" + std::string(axis.parameter->name) + " = " +
+               axis.written + "; a grid search needs discrete values: add \"step\" or \"count\"");
+    }
+  }
+  diag.throw_if_any();
+  const double size = raw_grid_size(study);
+  if (size > max_designs) {
+    diag.add(study.path + ": /parameters: the raw grid has " + format_significant(size, 4) +
+             " designs, more than --max-designs (" + format_significant(max_designs, 4) +
+             "); narrow a range, coarsen a step, or raise --max-designs");
+  }
+  diag.throw_if_any();
+}
+
+// --- an NLopt search --------------------------------------------------------------------------
 
 void check_algorithm(const Study& study, const ContinuousProblem& relaxation, std::size_t dimension,
                      Diagnostics& diag) {
@@ -67,9 +97,7 @@ std::string eliminated_names(const ContinuousProblem& p) {
   return list(names);
 }
 
-}  // namespace
-
-void check_search_study(const Study& study, double max_combinations) {
+void check_search_ready(const Study& study, double max_combinations) {
   Diagnostics diag;
   if (!study.objective) {
     diag.add(study.path + ": /objective: missing; a search optimises an objective, e.g. " +
@@ -116,6 +144,16 @@ void check_search_study(const Study& study, double max_combinations) {
     check_algorithm(study, relaxation, smallest_dimension(study, space, relaxation), diag);
   }
   diag.throw_if_any();
+}
+
+}  // namespace
+
+void check_ready_to_run(const Study& study, SearchMethod method, double max_designs) {
+  if (method == SearchMethod::nlopt) {
+    check_search_ready(study, max_designs);  // continuous axes are what an optimiser needs
+  } else {
+    check_grid_ready(study, max_designs);
+  }
 }
 
 }  // namespace drivesweep
