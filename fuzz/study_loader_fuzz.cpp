@@ -15,7 +15,7 @@
 #include "drivesweep/io/json_document.hpp"
 #include "drivesweep/model/validation.hpp"
 #include "drivesweep/report/search_report.hpp"
-#include "drivesweep/study/run_readiness.hpp"
+#include "drivesweep/search/run_readiness.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"

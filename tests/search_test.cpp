@@ -16,7 +16,7 @@
 #include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/search_report.hpp"
 #include "drivesweep/search/search.hpp"
-#include "drivesweep/study/run_readiness.hpp"
+#include "drivesweep/search/run_readiness.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/sweep.hpp"

@@ -7,7 +7,7 @@
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/report/search_report.hpp"
 #include "drivesweep/report/text_table.hpp"
-#include "drivesweep/study/run_readiness.hpp"
+#include "drivesweep/search/run_readiness.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"

@@ -183,7 +183,7 @@ Verdict Counts::most_rejecting() const noexcept {
 }
 
 SweepResult run_sweep(const Study& study, const SweepOptions& options) {
-  check_ready_to_run(study, SearchMethod::grid, options.max_designs);
+  check_grid_ready(study, options.max_designs);
   const Grid grid(study);
   const Evaluator evaluator(study);
   SharedProgress progress;

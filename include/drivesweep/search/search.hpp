@@ -20,7 +20,7 @@
 #include "drivesweep/search/continuous_problem.hpp"
 #include "drivesweep/search/nlopt_runner.hpp"
 #include "drivesweep/search/search_options.hpp"
-#include "drivesweep/study/run_readiness.hpp"
+#include "drivesweep/search/run_readiness.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 

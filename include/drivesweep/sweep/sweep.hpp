@@ -12,7 +12,7 @@
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
-#include "drivesweep/study/run_readiness.hpp"
+#include "drivesweep/sweep/grid_readiness.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 
@@ -69,7 +69,7 @@ struct SweepResult {
 };
 
 // The study's grid, whatever its "search" says. Throws InputError first unless the study is
-// ready for a grid run (check_ready_to_run with options.max_designs).
+// ready for a grid run (check_grid_ready with options.max_designs).
 [[nodiscard]] SweepResult run_sweep(const Study& study, const SweepOptions& options);
 
 }  // namespace drivesweep

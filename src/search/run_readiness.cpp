@@ -1,4 +1,4 @@
-#include "drivesweep/study/run_readiness.hpp"
+#include "drivesweep/search/run_readiness.hpp"
 
 #include <algorithm>
 #include <string>
@@ -11,7 +11,7 @@
 #include "drivesweep/search/continuous_problem.hpp"
 #include "drivesweep/search/nlopt_algorithms.hpp"
 #include "drivesweep/search/search_space.hpp"
-#include "drivesweep/sweep/grid.hpp"
+#include "drivesweep/sweep/grid_readiness.hpp"
 
 namespace drivesweep {
 namespace {
@@ -23,32 +23,6 @@ std::string list(const std::vector<std::string>& items) {
   for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
   return out;
 }
-
-// --- a grid run -------------------------------------------------------------------------------
-
-void check_grid_ready(const Study& study, double max_designs) {
-  Diagnostics diag;
-  if (!study.objective) {
-    diag.add(study.path + ": /objective: missing; a run ranks designs by an objective, e.g. " +
-             "{\"minimize\": \"time_to_distance_s\", \"distance_ft\": 16}");
-  }
-  for (const ParameterAxis& axis : study.axes) {
-    if (axis.continuous) {
-      diag.add(study.path + ": /parameters/" + std::string(axis.parameter->name) + " = " +
-               axis.written + "; a grid search needs discrete values: add \"step\" or \"count\"");
-    }
-  }
-  diag.throw_if_any();
-  const double size = raw_grid_size(study);
-  if (size > max_designs) {
-    diag.add(study.path + ": /parameters: the raw grid has " + format_significant(size, 4) +
-             " designs, more than --max-designs (" + format_significant(max_designs, 4) +
-             "); narrow a range, coarsen a step, or raise --max-designs");
-  }
-  diag.throw_if_any();
-}
-
-// --- an NLopt search --------------------------------------------------------------------------
 
 void check_algorithm(const Study& study, const ContinuousProblem& relaxation, std::size_t dimension,
                      Diagnostics& diag) {
