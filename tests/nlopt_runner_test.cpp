@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "drivesweep/search/nlopt_algorithms.hpp"
 #include "drivesweep/search/nlopt_runner.hpp"
+#include "drivesweep/study/nlopt_algorithms.hpp"
 
 namespace drivesweep {
 namespace {

@@ -9,8 +9,8 @@
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/results_json.hpp"
 #include "drivesweep/report/text_table.hpp"
-#include "drivesweep/search/nlopt_algorithms.hpp"
 #include "drivesweep/search/search_space.hpp"
+#include "drivesweep/study/nlopt_algorithms.hpp"
 
 namespace drivesweep {
 namespace {

@@ -9,7 +9,7 @@
 #include <exception>
 #include <stdexcept>
 
-#include "drivesweep/search/nlopt_algorithms.hpp"
+#include "drivesweep/study/nlopt_algorithms.hpp"
 #include "drivesweep/sweep/stop_request.hpp"
 
 namespace drivesweep {

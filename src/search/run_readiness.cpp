@@ -9,8 +9,8 @@
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/search/buildable_search.hpp"
 #include "drivesweep/search/continuous_problem.hpp"
-#include "drivesweep/search/nlopt_algorithms.hpp"
 #include "drivesweep/search/search_space.hpp"
+#include "drivesweep/study/nlopt_algorithms.hpp"
 #include "drivesweep/sweep/grid_readiness.hpp"
 
 namespace drivesweep {

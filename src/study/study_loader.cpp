@@ -11,10 +11,10 @@
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/model/validation.hpp"
-#include "search/search_section.hpp"
 #include "study/axis_reader.hpp"
 #include "study/metric_needs.hpp"
 #include "study/report_section.hpp"
+#include "study/search_section.hpp"
 
 namespace drivesweep {
 namespace {

@@ -19,8 +19,8 @@
 
 #include "drivesweep/search/continuous_problem.hpp"
 #include "drivesweep/search/nlopt_runner.hpp"
-#include "drivesweep/search/search_options.hpp"
 #include "drivesweep/search/run_readiness.hpp"
+#include "drivesweep/study/search_options.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 

@@ -13,8 +13,8 @@
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
-#include "drivesweep/search/search_options.hpp"
 #include "drivesweep/study/report_options.hpp"
+#include "drivesweep/study/search_options.hpp"
 
 namespace drivesweep {
 

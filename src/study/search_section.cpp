@@ -1,4 +1,4 @@
-#include "search/search_section.hpp"
+#include "study/search_section.hpp"
 
 #include <cstdint>
 #include <string_view>

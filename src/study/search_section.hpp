@@ -4,7 +4,7 @@
 // and rule.
 
 #include "drivesweep/io/json_field.hpp"
-#include "drivesweep/search/search_options.hpp"
+#include "drivesweep/study/search_options.hpp"
 
 namespace drivesweep {
 

@@ -1,10 +1,10 @@
-#include "drivesweep/search/search_options.hpp"
+#include "drivesweep/study/search_options.hpp"
 
 #include <string_view>
 
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/io/suggest.hpp"
-#include "drivesweep/search/nlopt_algorithms.hpp"
+#include "drivesweep/study/nlopt_algorithms.hpp"
 
 namespace drivesweep {
 namespace {

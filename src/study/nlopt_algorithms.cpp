@@ -1,4 +1,4 @@
-#include "drivesweep/search/nlopt_algorithms.hpp"
+#include "drivesweep/study/nlopt_algorithms.hpp"
 
 #include <array>
 
