@@ -37,6 +37,11 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/prune_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/run_outputs_cli_tests.cmake)
 
+# No file includes a header of a layer above its own (README, "Architecture").
+add_test(NAME build.includes_go_down_the_layers
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layer_includes_check.cmake)
+
 # The AVX2 and AVX-512 builds of the batch kernel share no code with the rest of the program.
 if(DRIVESWEEP_X86)
   add_test(NAME build.lane_kernels_share_no_code
