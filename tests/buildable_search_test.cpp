@@ -17,6 +17,7 @@
 #include <functional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "drivesweep/model/design.hpp"
@@ -68,6 +69,7 @@ struct Reference {
   std::uint64_t front_axles = 0;       // of those, distinct designs but for the rear belt
   struct Ranked {
     double key;
+    double mismatch_key;  // the secondary objective: the mismatch in units of 1e-9 %
     std::uint64_t index;
     Design design;
     Metrics metrics;
@@ -97,7 +99,9 @@ Reference brute_force(const Study& study, Design base) {
     }
     if (e.verdict == Verdict::feasible) {
       ++r.counts.feasible;
-      r.best.push_back({evaluator.rank_key(e.objective), index, base, e.metrics});
+      r.best.push_back({evaluator.objective_key(e.objective),
+                        std::nearbyint(e.metrics[Metric::wheel_speed_mismatch_percent] / 1e-9),
+                        index, base, e.metrics});
     } else {
       ++r.counts.by_verdict[static_cast<std::size_t>(e.verdict)];
     }
@@ -115,10 +119,10 @@ Reference brute_force(const Study& study, Design base) {
   };
   loop(0);
   r.front_axles = front_axles.size();
-  std::sort(r.best.begin(), r.best.end(),
-            [](const Reference::Ranked& a, const Reference::Ranked& b) {
-              return a.key < b.key || (a.key == b.key && a.index < b.index);
-            });
+  std::sort(
+      r.best.begin(), r.best.end(), [](const Reference::Ranked& a, const Reference::Ranked& b) {
+        return std::tie(a.key, a.mismatch_key, a.index) < std::tie(b.key, b.mismatch_key, b.index);
+      });
   return r;
 }
 
@@ -134,7 +138,7 @@ BuildableResult expect_matches_brute_force(const Study& study, const Reference& 
   EXPECT_EQ(got.counts.total, want.counts.total);
   EXPECT_EQ(got.counts.feasible, want.counts.feasible);
   EXPECT_EQ(got.counts.by_verdict, want.counts.by_verdict);
-  EXPECT_EQ(got.first_failing_limit, want.first_failing_limit);
+  EXPECT_EQ(got.counts.by_limit, want.first_failing_limit);
   EXPECT_EQ(got.designs_judged, want.geometric_passes);
   EXPECT_LT(got.designs_checked, want.counts.total);  // the looked-up values were not enumerated
   EXPECT_EQ(got.continuous_runs, 0u);

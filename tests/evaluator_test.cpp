@@ -357,25 +357,25 @@ TEST(Evaluator, MaximisedObjectiveIsTheMetricAndItsRankKeyIsNegated) {
   EXPECT_EQ(e.verdict, Verdict::feasible);
   const double top = compute_metrics(d, SimulationSettings{}, std::nullopt)[Metric::top_speed_mph];
   EXPECT_EQ(e.objective, top);
-  EXPECT_EQ(evaluator.rank_key(top), -rounded_to_40_bits(top));
-  EXPECT_EQ(evaluator.rank_key(20.0), -20.0);
-  EXPECT_LT(evaluator.rank_key(20.0), evaluator.rank_key(10.0));  // faster ranks first
+  EXPECT_EQ(evaluator.objective_key(top), -rounded_to_40_bits(top));
+  EXPECT_EQ(evaluator.objective_key(20.0), -20.0);
+  EXPECT_LT(evaluator.objective_key(20.0), evaluator.objective_key(10.0));  // faster ranks first
 }
 
-TEST(Evaluator, MinimisedObjectiveRankKeyIsTheValueToFortyBits) {
+TEST(Evaluator, MinimisedObjectiveKeyIsTheValueToFortyBits) {
   const Study study = study_from(kShearForceRules);
   const Evaluator evaluator(study);
-  EXPECT_EQ(evaluator.rank_key(1.25), 1.25);
-  EXPECT_LT(evaluator.rank_key(1.0), evaluator.rank_key(2.0));
+  EXPECT_EQ(evaluator.objective_key(1.25), 1.25);
+  EXPECT_LT(evaluator.objective_key(1.0), evaluator.objective_key(2.0));
   const double t =
       compute_metrics(Design{}, SimulationSettings{}, 16 * kFt)[Metric::time_to_distance_s];
-  EXPECT_EQ(evaluator.rank_key(t), rounded_to_40_bits(t));
+  EXPECT_EQ(evaluator.objective_key(t), rounded_to_40_bits(t));
   // 1 + 2^-39 needs 40 bits and is kept; 2^-41 more than 1 is round-off.
-  EXPECT_EQ(evaluator.rank_key(1.0 + std::ldexp(1.0, -39)), 1.0 + std::ldexp(1.0, -39));
-  EXPECT_EQ(evaluator.rank_key(1.0 + std::ldexp(1.0, -41)), 1.0);
+  EXPECT_EQ(evaluator.objective_key(1.0 + std::ldexp(1.0, -39)), 1.0 + std::ldexp(1.0, -39));
+  EXPECT_EQ(evaluator.objective_key(1.0 + std::ldexp(1.0, -41)), 1.0);
 }
 
-TEST(Evaluator, RankKeyTiesObjectivesThatDifferOnlyByRoundOff) {
+TEST(Evaluator, ObjectiveKeyTiesObjectivesThatDifferOnlyByRoundOff) {
   // Top speeds of the same K_sys reached through other parts (sweep_test's max-top-speed study).
   const double a = 19.648341553630477;
   const double b = 19.648341553630484;
@@ -384,12 +384,12 @@ TEST(Evaluator, RankKeyTiesObjectivesThatDifferOnlyByRoundOff) {
   const Study quick = study_from(kShearForceRules);
   for (const Study* s : {&fast, &quick}) {
     const Evaluator evaluator(*s);
-    EXPECT_EQ(evaluator.rank_key(a), evaluator.rank_key(b));
+    EXPECT_EQ(evaluator.objective_key(a), evaluator.objective_key(b));
     // A real difference, 1e-9 relative, still orders.
-    EXPECT_NE(evaluator.rank_key(a), evaluator.rank_key(a * (1 + 1e-9)));
+    EXPECT_NE(evaluator.objective_key(a), evaluator.objective_key(a * (1 + 1e-9)));
   }
-  EXPECT_LT(Evaluator(quick).rank_key(a), Evaluator(quick).rank_key(a * (1 + 1e-9)));
-  EXPECT_GT(Evaluator(fast).rank_key(a), Evaluator(fast).rank_key(a * (1 + 1e-9)));
+  EXPECT_LT(Evaluator(quick).objective_key(a), Evaluator(quick).objective_key(a * (1 + 1e-9)));
+  EXPECT_GT(Evaluator(fast).objective_key(a), Evaluator(fast).objective_key(a * (1 + 1e-9)));
 }
 
 TEST(Evaluator, EulerMethodStudyUsesTheEulerMetrics) {

@@ -84,7 +84,9 @@ std::string describe(const Counts& c) {
   s << "total " << c.total << ", feasible " << c.feasible << ", ride_height "
     << c.rejected(Verdict::ride_height) << ", wheel_speed_match "
     << c.rejected(Verdict::wheel_speed_match) << ", limits " << c.rejected(Verdict::limits)
-    << ", unreachable " << c.rejected(Verdict::unreachable);
+    << " (by limit";
+  for (const std::uint64_t n : c.by_limit) s << " " << n;
+  s << "), unreachable " << c.rejected(Verdict::unreachable);
   return s.str();
 }
 
@@ -94,7 +96,8 @@ std::string describe(const Counts& c) {
       plain.rejected(Verdict::ride_height) == pruned.rejected(Verdict::ride_height) &&
       plain.rejected(Verdict::wheel_speed_match) == pruned.rejected(Verdict::wheel_speed_match) &&
       plain.rejected(Verdict::limits) == pruned.rejected(Verdict::limits) &&
-      plain.rejected(Verdict::unreachable) == pruned.rejected(Verdict::unreachable);
+      plain.rejected(Verdict::unreachable) == pruned.rejected(Verdict::unreachable) &&
+      plain.by_limit == pruned.by_limit;
   if (same) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure()
          << "counts differ\n  plain:  " << describe(plain) << "\n  pruned: " << describe(pruned);

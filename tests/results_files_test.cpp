@@ -137,6 +137,7 @@ SweepResult hand_built(const Study& study) {
   r.counts.by_verdict[static_cast<std::size_t>(Verdict::ride_height)] = 123;
   r.counts.by_verdict[static_cast<std::size_t>(Verdict::wheel_speed_match)] = 456;
   r.counts.by_verdict[static_cast<std::size_t>(Verdict::limits)] = 89;
+  r.counts.by_limit = {89};  // the study's one limit, traction_ratio >= 1
   r.counts.by_verdict[static_cast<std::size_t>(Verdict::unreachable)] = 325;
   Candidate a;
   a.rank = 1;
@@ -297,8 +298,43 @@ TEST(ResultsFiles, JsonCountsAreTheResultsCounts) {
   const nlohmann::json counts =
       nlohmann::json::parse(results_json(study, result, make_design_review(study, result)))
           .at("counts");
-  EXPECT_EQ(counts, nlohmann::json::parse(R"({"total": 1000, "feasible": 7, "rejected":
-      {"ride_height": 123, "wheel_speed_match": 456, "limits": 89, "unreachable": 325}})"));
+  // evaluated: 7 + 123 + 456 + 89 + 325, the whole grid.
+  EXPECT_EQ(counts, nlohmann::json::parse(R"({"total": 1000, "evaluated": 1000, "feasible": 7,
+      "rejected": {"ride_height": 123, "wheel_speed_match": 456, "limits": 89, "unreachable": 325},
+      "rejected_by_limit": [{"limit": "traction_ratio >= 1", "rejected": 89}]})"));
+}
+
+TEST(ResultsFiles, JsonCountsOfAnInterruptedRunSayHowManyWereEvaluated) {
+  const Study study = study_from(kTimeStudy);
+  SweepResult result = hand_built(study);
+  result.interrupted = true;
+  result.counts.total = 5000;  // the same 1000 judged of a grid five times as large
+  const nlohmann::json counts =
+      nlohmann::json::parse(results_json(study, result, make_design_review(study, result)))
+          .at("counts");
+  EXPECT_EQ(counts.at("total"), 5000);
+  EXPECT_EQ(counts.at("evaluated"), 1000);
+}
+
+TEST(ResultsFiles, NothingFeasibleNamesTheConstraintThatRemovedTheLastDesigns) {
+  // Most designs fail the wheel-speed match, checked before the limits; the 89 left are all
+  // rejected by the limit, which is what made the difference.
+  const Study study = study_from(kTimeStudy);
+  SweepResult result = hand_built(study);
+  result.counts.feasible = 0;
+  result.counts.by_verdict[static_cast<std::size_t>(Verdict::unreachable)] = 0;
+  result.candidates.clear();
+  const std::string json = results_json(study, result, make_design_review(study, result));
+  EXPECT_EQ(nlohmann::json::parse(json).at("counts").at("last_designs_rejected_by"),
+            "traction_ratio >= 1");
+  const std::string md = report_markdown(study, result, make_design_review(study, result));
+  EXPECT_NE(md.find("No design meets every constraint: traction_ratio >= 1 removed the last "
+                    "designs standing: it rejected the 89 that met every constraint applied "
+                    "before it."),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| - of those, first failing `traction_ratio >= 1` | 89 |"), std::string::npos)
+      << md;
 }
 
 TEST(ResultsFiles, JsonStudyHashTellsStudiesApart) {

@@ -130,11 +130,11 @@ endif()
 # Nothing feasible (exit 1): the files are written whole, saying so.
 drivesweep_cli_case(infeasible_files_complete
   ARGS run ${BAD}/never_holds_limit.json --out out --quiet
-  EXIT 1 TEXT "no feasible design: limits rejected the most (8 of 8)"
+  EXIT 1 TEXT "no feasible design: traction_ratio >= 1e+06 removed the last designs standing"
   FILE_MATCHES
     out/results.json "^{\n  \"study\": \"never_holds_limit\",.*\"interrupted\": false,.*\"feasible\": 0,.*\"limits\": 8,.*\"candidates\": \\[\\]\n}\n$"
     out/results.csv "^rank,[^\n]*,speed_at_end_mph\n$"
-    out/report.md "\\| \\*\\*feasible\\*\\* \\| \\*\\*0\\*\\* \\|.*No design meets every constraint\\.\n$"
+    out/report.md "\\| \\*\\*feasible\\*\\* \\| \\*\\*0\\*\\* \\|.*No design meets every constraint: traction_ratio >= 1e\\+06 removed the last designs standing: it rejected the 8 that met every constraint applied before it\\.\n$"
   FIXTURE_SETUP run_outputs_infeasible)
 drivesweep_cli_files_check(infeasible_files_parse run_outputs_infeasible ${FINITE_OUTPUTS_CHECK}
                            ${DRIVESWEEP_CLI_WORK}/infeasible_files_complete/out

@@ -177,11 +177,13 @@ struct RefStudy {
 struct RefCounts {
   std::uint64_t total = 0, feasible = 0;
   std::uint64_t ride_height = 0, wheel_speed_match = 0, limits = 0, unreachable = 0;
+  std::vector<std::uint64_t> by_limit;  // the first limit failed, per limit in the study's order
 };
 struct RefCandidate {
   std::uint64_t index;
   double objective;
-  double key;  // smaller ranks first
+  double key;            // smaller ranks first
+  double secondary_key;  // a tie on key: the smaller wheel-speed mismatch, in units of 1e-9 %
   Design design;
   Metrics metrics;
 };
@@ -215,10 +217,13 @@ void judge(const RefStudy& s, Design d, std::uint64_t index, RefResult& r,
     return;
   }
   const Metrics m = compute_metrics(d, s.simulation, s.distance_in_metres());
-  for (const RefLimit& limit : s.limits) {
+  r.counts.by_limit.resize(s.limits.size());
+  for (std::size_t i = 0; i < s.limits.size(); ++i) {
+    const RefLimit& limit = s.limits[i];
     const double x = m[limit.metric];
     if (std::isnan(x) || (limit.min && x < *limit.min) || (limit.max && x > *limit.max)) {
       ++r.counts.limits;
+      ++r.counts.by_limit[i];
       return;
     }
   }
@@ -229,7 +234,8 @@ void judge(const RefStudy& s, Design d, std::uint64_t index, RefResult& r,
   }
   ++r.counts.feasible;
   const double key = test::rounded_to_40_bits(s.maximize ? -objective : objective);
-  feasible.push_back({index, objective, key, d, m});
+  const double mismatch = 100 * std::fabs(kf - kr) / kf;
+  feasible.push_back({index, objective, key, std::nearbyint(mismatch / 1e-9), d, m});
 }
 
 RefResult reference_sweep(const RefStudy& s) {
@@ -252,6 +258,7 @@ RefResult reference_sweep(const RefStudy& s) {
   loop(0);
   std::sort(feasible.begin(), feasible.end(), [](const RefCandidate& a, const RefCandidate& b) {
     if (a.key != b.key) return a.key < b.key;
+    if (a.secondary_key != b.secondary_key) return a.secondary_key < b.secondary_key;
     return a.index < b.index;
   });
   if (feasible.size() > s.top) feasible.resize(s.top);
@@ -278,6 +285,13 @@ bool same_value(double a, double b) { return (std::isnan(a) && std::isnan(b)) ||
   for (int i = 0; i < 6; ++i) {
     if (g[i] != w[i]) {
       return ::testing::AssertionFailure() << names[i] << ": got " << g[i] << ", want " << w[i];
+    }
+  }
+  for (std::size_t i = 0; i < want.by_limit.size(); ++i) {
+    if (i >= got.by_limit.size() || got.by_limit[i] != want.by_limit[i]) {
+      return ::testing::AssertionFailure()
+             << "limit " << i << ": got " << (i < got.by_limit.size() ? got.by_limit[i] : 0)
+             << ", want " << want.by_limit[i];
     }
   }
   return ::testing::AssertionSuccess();

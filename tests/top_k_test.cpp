@@ -40,8 +40,8 @@ std::vector<Offer> expected_best(std::vector<Offer> offers, std::size_t k) {
   for (std::size_t i = 0; i < got.size(); ++i) {
     if (got[i].key != want[i].key || got[i].index != want[i].index) {
       return ::testing::AssertionFailure()
-             << "entry " << i << ": got (" << got[i].key << ", " << got[i].index << "), want ("
-             << want[i].key << ", " << want[i].index << ")";
+             << "entry " << i << ": got (" << got[i].key.objective << "/" << got[i].key.secondary
+             << ", " << got[i].index << "), want (" << want[i].key << ", " << want[i].index << ")";
     }
   }
   return ::testing::AssertionSuccess();
@@ -228,7 +228,8 @@ TEST(TopK, AnOfferThatIsNotKeptBuildsNoPayload) {
 }
 
 TEST(TopK, AnEntryWithoutAPayloadTakesNoMoreRoomThanItsKeyAndIndex) {
-  EXPECT_EQ(sizeof(RankedIndex), sizeof(double) + sizeof(std::uint64_t));
+  EXPECT_EQ(sizeof(RankedIndex), sizeof(RankKey) + sizeof(std::uint64_t));
+  EXPECT_EQ(sizeof(RankKey), 2 * sizeof(double));
 }
 
 }  // namespace

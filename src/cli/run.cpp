@@ -88,9 +88,7 @@ int run_run(const RunOptions& o) {
     return kExitInterrupted;
   }
   if (result.counts.feasible == 0) {
-    const Verdict v = result.counts.most_rejecting();
-    std::cerr << "no feasible design: " << to_string(v) << " rejected the most ("
-              << result.counts.rejected(v) << " of " << result.counts.total << ")\n";
+    std::cerr << "no feasible design: " << no_feasible_reason(study, result.counts) << "\n";
     return kExitNothingFeasible;
   }
   return kExitOk;

@@ -8,11 +8,21 @@
 namespace drivesweep::cli {
 namespace {
 
-void print_counts(const Counts& c) {
+// Each design once, under the first constraint it fails; the limits also one by one.
+void print_counts(const Study& study, const SweepResult& result) {
+  const Counts& c = result.counts;
+  if (result.interrupted) {
+    std::cout << "Interrupted: " << c.evaluated() << " of " << c.total
+              << " designs evaluated; the counts and the ranking cover those\n";
+  }
   std::cout << "Designs: " << c.total << " raw, " << c.feasible << " feasible; rejected by "
             << "ride_height " << c.rejected(Verdict::ride_height) << ", wheel_speed_match "
-            << c.rejected(Verdict::wheel_speed_match) << ", limits " << c.rejected(Verdict::limits)
-            << ", unreachable " << c.rejected(Verdict::unreachable) << "\n";
+            << c.rejected(Verdict::wheel_speed_match) << ", limits " << c.rejected(Verdict::limits);
+  for (std::size_t i = 0; i < c.by_limit.size(); ++i) {
+    std::cout << (i == 0 ? " (" : ", ") << rejection_name(study, {Verdict::limits, i}) << ": "
+              << c.by_limit[i] << (i + 1 == c.by_limit.size() ? ")" : "");
+  }
+  std::cout << ", unreachable " << c.rejected(Verdict::unreachable) << "\n";
 }
 
 }  // namespace
@@ -20,7 +30,7 @@ void print_counts(const Counts& c) {
 void print_run_summary(const Study& study, const SweepResult& result,
                        const std::string& method_lines, const std::filesystem::path& dir) {
   std::cout << study.name << ": " << describe_objective(study) << "\n" << method_lines;
-  print_counts(result.counts);
+  print_counts(study, result);
   if (!result.candidates.empty()) {
     std::cout << "\n" << ranked_table(study, result, study.top).to_console();
   }

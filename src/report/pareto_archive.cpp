@@ -15,7 +15,7 @@ bool keys_less(const ParetoKeys& a, const ParetoKeys& b) noexcept {
 
 }  // namespace
 
-// The ranking's tie rule (Evaluator::rank_key): 40 bits of mantissa, about 12 digits.
+// The ranking's tie rule (Evaluator::objective_key): 40 bits of mantissa, about 12 digits.
 double tie_rounded(double x) noexcept {
   if (std::isnan(x)) return std::numeric_limits<double>::infinity();
   if (!std::isfinite(x) || x == 0.0) return x + 0.0;  // +-infinity as is; -0 as +0

@@ -49,24 +49,35 @@ void write_parameters(std::ostringstream& out, const Study& study) {
   out << "Fixed:\n\n" << fixed.to_markdown() << "\n";
 }
 
-void write_counts(std::ostringstream& out, const SweepResult& result) {
+void write_counts(std::ostringstream& out, const Study& study, const SweepResult& result) {
   const Counts& c = result.counts;
+  out << "## Counts\n\n";
+  if (result.interrupted) {
+    out << "**The run was interrupted**: only " << c.evaluated() << " of " << c.total
+        << " designs were evaluated; the counts and the ranking cover those.\n\n";
+  }
   TextTable t{{"designs", "count"}, {}};
   t.rows.push_back({"raw grid", std::to_string(c.total)});
   t.rows.push_back({"rejected: ride height", std::to_string(c.rejected(Verdict::ride_height))});
   t.rows.push_back(
       {"rejected: wheel-speed match", std::to_string(c.rejected(Verdict::wheel_speed_match))});
   t.rows.push_back({"rejected: metric limits", std::to_string(c.rejected(Verdict::limits))});
+  for (std::size_t i = 0; i < c.by_limit.size(); ++i) {
+    t.rows.push_back(
+        {"- of those, first failing `" + rejection_name(study, {Verdict::limits, i}) + "`",
+         std::to_string(c.by_limit[i])});
+  }
   t.rows.push_back({"rejected: distance not reached in the simulated time",
                     std::to_string(c.rejected(Verdict::unreachable))});
   t.rows.push_back({"**feasible**", "**" + std::to_string(c.feasible) + "**"});
-  out << "## Counts\n\n"
-      << "Each design is counted once, under the first constraint it fails.\n\n"
+  out << "Each design is counted once, under the first constraint it fails.\n\n"
       << t.to_markdown() << "\n";
-  if (result.interrupted) {
-    out << "**The run was interrupted**: only " << c.evaluated() << " of " << c.total
-        << " designs were evaluated; the ranking covers those.\n\n";
-  }
+}
+
+// Nothing feasible: which constraint removed the last designs standing (every design it
+// rejected met each constraint applied before it), and how many.
+void write_nothing_feasible(std::ostringstream& out, const Study& study, const Counts& c) {
+  out << "No design meets every constraint: " << no_feasible_reason(study, c) << ".\n";
 }
 
 // Says which ranked values could not be computed and why: they are "-" in the table, null in
@@ -139,10 +150,10 @@ std::string report_markdown(const Study& study, const SweepResult& result,
   out << "\n";
   write_parameters(out, study);
   out << assumptions_markdown(study);
-  write_counts(out, result);
+  write_counts(out, study, result);
   out << "## Ranked designs\n\n";
   if (result.candidates.empty()) {
-    out << "No design meets every constraint.\n";
+    write_nothing_feasible(out, study, result.counts);
   } else {
     out << "The best " << result.candidates.size() << " (ties broken by grid order). Every "
         << "parameter and metric of each is in results.csv and results.json.\n\n"

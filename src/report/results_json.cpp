@@ -11,13 +11,32 @@ namespace {
 
 using ordered_json = nlohmann::ordered_json;
 
-ordered_json counts_json(const Counts& c) {
+// Each entry of /constraints/limits under its own name, in their order.
+ordered_json by_limit_json(const Study& study, const Counts& c) {
+  ordered_json out = ordered_json::array();
+  for (std::size_t i = 0; i < c.by_limit.size(); ++i) {
+    out.push_back(
+        {{"limit", rejection_name(study, {Verdict::limits, i})}, {"rejected", c.by_limit[i]}});
+  }
+  return out;
+}
+
+ordered_json counts_json(const Study& study, const Counts& c) {
   ordered_json rejected = ordered_json::object();
   for (Verdict v :
        {Verdict::ride_height, Verdict::wheel_speed_match, Verdict::limits, Verdict::unreachable}) {
     rejected[std::string(to_string(v))] = c.rejected(v);
   }
-  return {{"total", c.total}, {"feasible", c.feasible}, {"rejected", rejected}};
+  ordered_json j = {{"total", c.total},
+                    {"evaluated", c.evaluated()},
+                    {"feasible", c.feasible},
+                    {"rejected", rejected},
+                    {"rejected_by_limit", by_limit_json(study, c)}};
+  const Rejection last = c.last_rejecting();
+  if (c.feasible == 0 && last.verdict != Verdict::feasible) {
+    j["last_designs_rejected_by"] = rejection_name(study, last);
+  }
+  return j;
 }
 
 std::string hex(std::uint64_t h) {
@@ -38,7 +57,7 @@ ordered_json results_json_object(const Study& study, const SweepResult& result,
   j["version"] = DRIVESWEEP_VERSION;
   j["study_hash"] = hex(study.hash);
   j["interrupted"] = result.interrupted;
-  j["counts"] = counts_json(result.counts);
+  j["counts"] = counts_json(study, result.counts);
   ordered_json candidates = ordered_json::array();
   for (const Candidate& c : result.candidates) {
     candidates.push_back({{"rank", c.rank},

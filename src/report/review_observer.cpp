@@ -12,7 +12,7 @@ ReviewObserver::ReviewObserver(const Study& study, std::size_t pareto_cap)
 
 void ReviewObserver::observe(std::uint64_t grid_index, const Design& d, const Metrics& m) {
   if (pareto_) pareto_->observe(grid_index, d, m);
-  if (maps_) maps_->observe(grid_index, d, m[objective_], evaluator_.rank_key(m[objective_]));
+  if (maps_) maps_->observe(grid_index, d, m[objective_], evaluator_.objective_key(m[objective_]));
   if (sample_) sample_->observe(grid_index, m);
 }
 

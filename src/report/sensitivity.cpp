@@ -17,8 +17,7 @@ SensitivityCase evaluate_changed(const Study& study, const Evaluator& evaluator,
   c.value = value;
   c.metrics = compute_metrics(d, study.simulation, study.distance_m);
   c.verdict = evaluator.geometric_verdict(d);
-  double objective = 0;
-  if (c.verdict == Verdict::feasible) c.verdict = evaluator.judge(c.metrics, objective);
+  if (c.verdict == Verdict::feasible) c.verdict = evaluator.judge(c.metrics).verdict;
   c.objective = c.metrics[study.objective->metric];
   return c;
 }
@@ -29,8 +28,7 @@ void rank_column(std::vector<SensitivityRow>& rows, std::size_t k, const Evaluat
   std::iota(order.begin(), order.end(), std::size_t{0});
   auto sort_key = [&](std::size_t r) {
     const SensitivityCase& c = rows[r].cases[k];
-    return std::tuple(c.verdict != Verdict::feasible, evaluator.rank_key(c.objective),
-                      rows[r].rank);
+    return std::tuple(c.verdict != Verdict::feasible, evaluator.rank_key(c.metrics), rows[r].rank);
   };
   std::sort(order.begin(), order.end(),
             [&](std::size_t a, std::size_t b) { return sort_key(a) < sort_key(b); });
@@ -41,10 +39,10 @@ void find_worst(SensitivityRow& row, const Evaluator& evaluator) {
   row.worst_objective = row.objective;
   row.worst_objective_case = row.cases.size();
   row.worst_rank = row.rank;
-  double worst_key = evaluator.rank_key(row.objective);
+  double worst_key = evaluator.objective_key(row.objective);
   for (std::size_t k = 0; k < row.cases.size(); ++k) {
     const SensitivityCase& c = row.cases[k];
-    const double key = evaluator.rank_key(c.objective);
+    const double key = evaluator.objective_key(c.objective);
     if (key > worst_key) {
       worst_key = key;
       row.worst_objective = c.objective;

@@ -31,7 +31,7 @@ class Enumerator {
  public:
   Enumerator(const Study& study, const SearchSpace& space, const BuildableOptions& options)
       : study_(study), space_(space), options_(options), evaluator_(study), top_(options.top) {
-    result_.first_failing_limit.assign(study.constraints.limits.size(), 0);
+    result_.counts = counts_for(study);
     result_.counts.total = space.discrete_count();
     plan_ride_height();
     plan_wheel_speed();
@@ -181,9 +181,7 @@ class Enumerator {
     return axis == kNone ? 1 : space_.axes()[axis].values.size();
   }
 
-  void reject(Verdict v, std::uint64_t n) {
-    result_.counts.by_verdict[static_cast<std::size_t>(v)] += n;
-  }
+  void reject(Verdict v, std::uint64_t n) { result_.counts.reject({v, 0}, n); }
 
   template <typename Next>
   void lookup(const std::vector<std::pair<double, std::size_t>>& sorted, std::size_t axis,
@@ -276,9 +274,7 @@ class Enumerator {
     m[Metric::k_sys_rear_m_per_rad] = c.k_sys_rear_m_per_rad;
     m[Metric::wheel_speed_mismatch_percent] = wheel_speed_mismatch_percent(c);
     ++result_.designs_judged;
-    double objective = 0;
-    const Verdict v = evaluator_.judge(m, objective);
-    record(v, index, d, m, objective);
+    record(evaluator_.judge(m), index, d, m);
   }
 
   void leaf(const Design& d, std::uint64_t index) {
@@ -295,7 +291,7 @@ class Enumerator {
     const Evaluation e = evaluator_.evaluate(d);
     ++result_.model_evaluations;
     ++result_.designs_judged;
-    record(e.verdict, index, d, e.metrics, e.objective);
+    record(e.rejection(), index, d, e.metrics);
   }
 
   // A combination of the discrete axes: NLopt optimises the continuous ones.
@@ -304,7 +300,7 @@ class Enumerator {
     ContinuousProblem p(study_, space_, ContinuousProblem::Mode::combination, d);
     ++result_.designs_judged;
     if (p.infeasible()) {
-      record(p.infeasible()->verdict, index, d, Metrics{}, 0);
+      record(p.infeasible()->rejection(), index, d, Metrics{});
       return;
     }
     const std::vector<StartPoint> start{
@@ -318,25 +314,22 @@ class Enumerator {
     }
     if (result_.interrupted) return;
     if (const auto& best = p.best()) {
-      record(Verdict::feasible, index, best->design, best->metrics, best->objective);
+      record({}, index, best->design, best->metrics);
     } else {
       const auto binding = p.binding();
-      record(binding ? binding->verdict : Verdict::limits, index, d,
-             binding ? binding->metrics : Metrics{}, 0);
+      record(binding ? binding->rejection() : Rejection{Verdict::limits, 0}, index, d,
+             binding ? binding->metrics : Metrics{});
     }
   }
 
-  void record(Verdict v, std::uint64_t index, const Design& d, const Metrics& m, double objective) {
-    if (v == Verdict::feasible) {
-      ++result_.counts.feasible;
-      top_.offer(evaluator_.rank_key(objective), index, d, m);
+  // A combination judged: r is feasible or the first constraint it fails.
+  void record(const Rejection& r, std::uint64_t index, const Design& d, const Metrics& m) {
+    if (r.verdict != Verdict::feasible) {
+      result_.counts.reject(r);
       return;
     }
-    reject(v, 1);
-    if (v == Verdict::limits) {
-      const std::size_t i = evaluator_.first_failing_limit(m);
-      if (i < result_.first_failing_limit.size()) ++result_.first_failing_limit[i];
-    }
+    ++result_.counts.feasible;
+    top_.offer(evaluator_.rank_key(m), index, d, m);
   }
 
   const Study& study_;

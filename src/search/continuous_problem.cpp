@@ -115,6 +115,7 @@ void ContinuousProblem::eliminate_ride_height() {
           " " + format_value(v) + ", outside " + format_value(lo_dep) + ".." + format_value(hi_dep);
   }
   infeasible_ = Binding{Verdict::ride_height,
+                        0,
                         "ride_height (rear - front wheel radius = " +
                             format_value(rh->rear_radius_minus_front_radius_in) + " in)",
                         why,
@@ -158,9 +159,9 @@ void ContinuousProblem::add_constraints() {
   const Constraints& c = study_.constraints;
   auto fail_fixed = [&](Verdict v, const std::string& what, double reached) {
     if (!infeasible_) {
-      infeasible_ = Binding{v,        what,  "the fixed parameters reach " + format_value(reached),
-                            reached,  false, fixed_,
-                            Metrics{}};
+      infeasible_ =
+          Binding{v,       0,     what,   "the fixed parameters reach " + format_value(reached),
+                  reached, false, fixed_, Metrics{}};
     }
   };
   if (c.ride_height && !rh_) {
@@ -276,9 +277,8 @@ const ContinuousProblem::Judged& ContinuousProblem::judge(std::span<const double
 
 void ContinuousProblem::track(const Design& d, const Metrics& m, double objective,
                               const std::vector<double>& g) {
-  double judged_objective = 0;
   const bool feasible = evaluator_.geometric_verdict(d) == Verdict::feasible &&
-                        evaluator_.judge(m, judged_objective) == Verdict::feasible;
+                        evaluator_.judge(m).verdict == Verdict::feasible;
   if (feasible) {
     const double key = study_.objective->maximize ? -objective : objective;
     if (!best_ || key < best_key_) {
@@ -300,9 +300,11 @@ void ContinuousProblem::track(const Design& d, const Metrics& m, double objectiv
   closest_violation_ = violation;
   if (worst < g.size()) {
     const ProblemConstraint& c = constraints_[worst];
-    closest_ = Binding{c.verdict, c.description, "", reached_value(study_, c, d, m), true, d, m};
+    closest_ =
+        Binding{c.verdict, c.limit, c.description, "", reached_value(study_, c, d, m), true, d, m};
   } else {  // every constraint met: the distance is not reached within total_time_s
     closest_ = Binding{Verdict::unreachable,
+                       0,
                        "unreachable (the distance is not covered within total_time_s)",
                        "",
                        m[Metric::time_to_distance_s],

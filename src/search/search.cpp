@@ -5,6 +5,7 @@
 
 #include "drivesweep/search/buildable_search.hpp"
 #include "drivesweep/search/search_space.hpp"
+#include "drivesweep/study/study_description.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 
 namespace drivesweep {
@@ -71,8 +72,8 @@ void describe_relaxation(const ContinuousProblem& p, const SearchSpace& space, O
 // With every axis continuous the relaxation is the problem, and its optimum is buildable.
 BuildableResult continuous_only(const Study& study, const ContinuousProblem& p, bool interrupted) {
   BuildableResult b;
+  b.counts = counts_for(study);
   b.counts.total = 1;
-  b.first_failing_limit.assign(study.constraints.limits.size(), 0);
   b.interrupted = interrupted;
   b.designs_judged = 1;
   if (const auto& best = p.best()) {
@@ -80,7 +81,7 @@ BuildableResult continuous_only(const Study& study, const ContinuousProblem& p, 
     b.candidates.push_back({1, 0, best->design, best->metrics});
   } else if (!interrupted) {
     const auto binding = p.binding();
-    ++b.counts.by_verdict[static_cast<std::size_t>(binding ? binding->verdict : Verdict::limits)];
+    b.counts.reject(binding ? binding->rejection() : Rejection{Verdict::limits, 0});
   }
   return b;
 }
@@ -100,18 +101,15 @@ std::vector<Candidate> recheck(const Evaluator& evaluator, std::vector<Candidate
   return out;
 }
 
-// Nothing buildable is feasible: the verdict that rejected the most, and for limits the limit
-// that failed first most often.
+// Nothing buildable is feasible: the constraint that removed the last designs standing.
 Binding buildable_binding(const Study& study, const BuildableResult& b) {
-  const Verdict worst = b.counts.most_rejecting();
+  const Rejection last = b.counts.last_rejecting();
   Binding binding;
-  binding.verdict = worst;
-  binding.description = std::string(to_string(worst));
-  if (worst == Verdict::limits && !b.first_failing_limit.empty()) {
-    const auto it = std::max_element(b.first_failing_limit.begin(), b.first_failing_limit.end());
-    const MetricLimit& l =
-        study.constraints.limits[static_cast<std::size_t>(it - b.first_failing_limit.begin())];
-    binding.description = describe_limit(l, !l.min);
+  binding.verdict = last.verdict;
+  binding.limit = last.limit;
+  binding.description = std::string(to_string(last.verdict));
+  if (last.verdict == Verdict::limits) {
+    binding.description = limit_name(study.constraints.limits[last.limit]);
   }
   return binding;
 }

@@ -35,19 +35,15 @@ std::vector<std::string> describe_constraints(const Study& study) {
                       : "wheel_speed_match: |K_front - K_rear| <= " +
                             format_value(*w.max_k_sys_difference_m_per_rad) + " m/rad");
   }
-  for (const MetricLimit& l : c.limits) {
-    std::string s = "limit: ";
-    if (l.min && l.max) {
-      s += format_value(*l.min) + " <= " + std::string(to_string(l.metric)) +
-           " <= " + format_value(*l.max);
-    } else if (l.min) {
-      s += std::string(to_string(l.metric)) + " >= " + format_value(*l.min);
-    } else {
-      s += std::string(to_string(l.metric)) + " <= " + format_value(*l.max);
-    }
-    out.push_back(s);
-  }
+  for (const MetricLimit& l : c.limits) out.push_back("limit: " + limit_name(l));
   return out;
+}
+
+std::string limit_name(const MetricLimit& l) {
+  const std::string metric(to_string(l.metric));
+  if (l.min && l.max) return format_value(*l.min) + " <= " + metric + " <= " + format_value(*l.max);
+  if (l.min) return metric + " >= " + format_value(*l.min);
+  return metric + " <= " + format_value(*l.max);
 }
 
 std::string describe_simulation(const Study& study) {

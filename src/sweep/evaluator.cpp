@@ -12,6 +12,7 @@
 
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/metrics_batch.hpp"
+#include "drivesweep/study/study_description.hpp"
 
 namespace drivesweep {
 namespace {
@@ -46,6 +47,11 @@ std::string_view to_string(Verdict v) noexcept {
   return "";
 }
 
+std::string rejection_name(const Study& study, const Rejection& r) {
+  if (r.verdict == Verdict::limits) return limit_name(study.constraints.limits[r.limit]);
+  return std::string(to_string(r.verdict));
+}
+
 Evaluator::Evaluator(const Study& study) noexcept : study_(study) {
   if (study.objective) {
     objective_metric_ = study.objective->metric;
@@ -62,7 +68,7 @@ Evaluator::Evaluator(const Study& study) noexcept : study_(study) {
   }
 }
 
-double Evaluator::rank_key(double objective) const noexcept {
+double Evaluator::objective_key(double objective) const noexcept {
   // Rounded to 40 significant bits, half to even, on the bits: the low 13 of the 52 stored
   // fraction bits go, and a carry out of the fraction gives the next power of two. (Subnormals,
   // which no objective reaches, round at the same bit.)
@@ -74,6 +80,12 @@ double Evaluator::rank_key(double objective) const noexcept {
   bits &= ~kLow;
   if (low > kHalf || (low == kHalf && (bits >> kDropped & 1) != 0)) bits += kLow + 1;
   return std::bit_cast<double>(bits);
+}
+
+double Evaluator::secondary_key(double value) noexcept {
+  const double x = kSecondaryObjective.maximize ? -value : value;
+  if (std::isnan(x)) return std::numeric_limits<double>::infinity();
+  return std::nearbyint(x / kSecondaryObjective.resolution);
 }
 
 bool Evaluator::meets_ride_height(const Design& d) const noexcept {
@@ -120,7 +132,7 @@ Evaluation Evaluator::evaluate(const Design& d) const noexcept {
   e.verdict = geometric_verdict(d);
   if (e.verdict != Verdict::feasible) return e;
   e.metrics = compute_metrics(d, study_.simulation, study_.distance_m);
-  e.verdict = judge(e.metrics, e.objective);
+  set_judgement(e);
   return e;
 }
 
@@ -131,14 +143,23 @@ void Evaluator::judge_batch(std::span<const Design> designs,
   compute_metrics_batch(designs, study_.simulation, study_.distance_m, lanes);
   for (std::size_t l = 0; l < designs.size(); ++l) {
     out[l].metrics = lanes[l];
-    out[l].verdict = judge(out[l].metrics, out[l].objective);
+    set_judgement(out[l]);
   }
 }
 
-Verdict Evaluator::judge(const Metrics& m, double& objective) const noexcept {
-  if (!meets_limits(m)) return Verdict::limits;
-  objective = m[objective_metric_];
-  return std::isfinite(objective) ? Verdict::feasible : Verdict::unreachable;
+Rejection Evaluator::judge(const Metrics& m) const noexcept {
+  const std::vector<MetricLimit>& limits = study_.constraints.limits;
+  if (const MetricLimit* failing = first_failing(limits, m)) {
+    return {Verdict::limits, static_cast<std::size_t>(failing - limits.data())};
+  }
+  return {std::isfinite(m[objective_metric_]) ? Verdict::feasible : Verdict::unreachable, 0};
+}
+
+void Evaluator::set_judgement(Evaluation& e) const noexcept {
+  const Rejection r = judge(e.metrics);
+  e.verdict = r.verdict;
+  e.limit = r.limit;
+  e.objective = e.metrics[objective_metric_];
 }
 
 }  // namespace drivesweep

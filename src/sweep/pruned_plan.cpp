@@ -74,6 +74,19 @@ void for_each_combination(const Slots& slots, const Grid& grid, F&& f) {
   }
 }
 
+// The secondary objective's value for a design of a group whose motion metrics are `shared`:
+// a rear-axle metric from the design's own K_rear (the shared metrics are of another rear belt).
+double secondary_value(const Metrics& shared, double k_front, double k_rear) noexcept {
+  switch (kSecondaryObjective.metric) {
+    case Metric::k_sys_rear_m_per_rad:
+      return k_rear;
+    case Metric::wheel_speed_mismatch_percent:
+      return wheel_speed_mismatch_percent(k_front, k_rear);
+    default:
+      return shared[kSecondaryObjective.metric];
+  }
+}
+
 }  // namespace
 
 std::optional<PrunedPlan> PrunedPlan::make(const Study& study, const Grid& grid,
@@ -291,16 +304,17 @@ void PrunedPlan::finish_queued(GroupQueue& queue, WorkerState& state) const {
 void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, WorkerState& state) const {
   Design& d = group.design;
   state.reject(Verdict::wheel_speed_match, rear_.size() - (group.last - group.first));
-  // Unless a limit or the objective reads a rear-axle metric, the verdict and the rank key are
-  // shared too, and a design without an observer costs its K_rear and one comparison.
+  // Unless a limit or the objective reads a rear-axle metric, the verdict and the objective's key
+  // are shared too, and a design without an observer costs its K_rear, one comparison and, when
+  // feasible, its secondary objective.
   const bool verdict_shared = !group.motion_needs_rear && !evaluator_->reads_rear_axle_metrics();
-  Verdict shared_verdict = Verdict::feasible;
-  double shared_key = 0;
+  Rejection shared_verdict;
+  RankKey shared_key;
   if (shared != nullptr) {
-    double objective = 0;
-    shared_verdict = evaluator_->judge(*shared, objective);
-    if (shared_verdict == Verdict::feasible) shared_key = evaluator_->rank_key(objective);
+    shared_verdict = evaluator_->judge(*shared);
+    if (shared_verdict.verdict == Verdict::feasible) shared_key = evaluator_->rank_key(*shared);
   }
+  std::uint64_t rejected_as_shared = 0;  // designs the shared verdict rejects, counted at the end
   for (std::size_t i = group.first; i < group.last; ++i) {
     const RearCombo& combo = rear_[i];
     set_rear(combo, d);
@@ -311,10 +325,12 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, WorkerSt
     }
     const std::uint64_t index = group.index_base + combo.index_part;
     if (verdict_shared && !state.observer) {
-      if (shared_verdict == Verdict::feasible) {
+      if (shared_verdict.verdict == Verdict::feasible) {
+        shared_key.secondary =
+            Evaluator::secondary_key(secondary_value(*shared, group.k_front, k_rear_here));
         state.accept(shared_key, index);
       } else {
-        state.reject(shared_verdict);
+        ++rejected_as_shared;
       }
       continue;
     }
@@ -323,14 +339,14 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, WorkerSt
     m[Metric::k_sys_rear_m_per_rad] = k_rear_here;
     m[Metric::wheel_speed_mismatch_percent] =
         wheel_speed_mismatch_percent(group.k_front, k_rear_here);
-    double objective = 0;
-    const Verdict v = verdict_shared ? shared_verdict : evaluator_->judge(m, objective);
-    if (v == Verdict::feasible) {
-      state.accept(verdict_shared ? shared_key : evaluator_->rank_key(objective), index, d, m);
+    const Rejection r = verdict_shared ? shared_verdict : evaluator_->judge(m);
+    if (r.verdict == Verdict::feasible) {
+      state.accept(evaluator_->rank_key(m), index, d, m);
     } else {
-      state.reject(v);
+      state.reject(r);
     }
   }
+  if (rejected_as_shared > 0) state.reject(shared_verdict, rejected_as_shared);
 }
 
 }  // namespace drivesweep

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <thread>
@@ -58,9 +60,9 @@ void plain_worker(const Grid& grid, const Evaluator& evaluator, SharedProgress& 
     for (std::size_t l = 0; l < n; ++l) {
       const Evaluation& e = evaluations[l];
       if (e.verdict == Verdict::feasible) {
-        state.accept(evaluator.rank_key(e.objective), pending_index[l], pending[l], e.metrics);
+        state.accept(evaluator.rank_key(e.metrics), pending_index[l], pending[l], e.metrics);
       } else {
-        state.reject(e.verdict);
+        state.reject(e.rejection());
       }
     }
     n = 0;
@@ -94,32 +96,52 @@ void pruned_worker(const PrunedPlan& plan, SharedProgress& progress, const std::
                });
 }
 
+// The calling thread's wait for the workers while it reports progress: woken by the last worker
+// to finish, so that a run ends as soon as its work does (no tick is waited out).
+class Finish {
+ public:
+  explicit Finish(unsigned workers) : left_(workers) {}
+  void one_done() {
+    const std::lock_guard lock(mutex_);
+    if (--left_ == 0) done_.notify_all();
+  }
+  // Waits until every worker is done or `interval` has passed; true when every one is done.
+  bool wait_for(std::chrono::milliseconds interval) {
+    std::unique_lock lock(mutex_);
+    return done_.wait_for(lock, interval, [&] { return left_ == 0; });
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable done_;
+  unsigned left_;
+};
+
 // Runs `worker(state)` on `jobs` threads. The calling thread reports progress, when there is any
-// to report; otherwise it is one of the workers.
+// to report, every kProgressInterval until the workers are done; otherwise it is one of them.
 template <class Worker>
-std::vector<WorkerState> run_workers(const SweepOptions& options, std::uint64_t total,
+std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& study,
                                      SharedProgress& progress, Worker&& worker) {
   const unsigned jobs = std::max(1u, options.jobs);
   std::vector<WorkerState> states;
   for (unsigned j = 0; j < jobs; ++j) {
-    states.emplace_back(options.top);
+    states.emplace_back(options.top, counts_for(study));
     if (options.make_observer) states.back().observer = options.make_observer();
   }
   const bool caller_works = !options.progress;
-  std::atomic<unsigned> finished{0};
+  Finish finish(caller_works ? jobs - 1 : jobs);
   std::vector<std::jthread> threads;
   for (unsigned j = caller_works ? 1 : 0; j < jobs; ++j) {
     threads.emplace_back([&, j] {
       worker(states[j]);
-      finished.fetch_add(1);
+      finish.one_done();
     });
   }
   if (caller_works) worker(states[0]);
   if (options.progress) {
-    while (finished.load() < jobs && progress.done.load() < total) {
+    do {
       options.progress(progress.done.load());
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
+    } while (!finish.wait_for(kProgressInterval));
   }
   threads.clear();  // joins
   if (options.progress) options.progress(progress.done.load());
@@ -128,16 +150,14 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, std::uint64_t 
 
 // Merges the workers' counts, rankings and observers; ties break by grid index, so the merge
 // order does not matter.
-SweepResult merge(std::vector<WorkerState>& states, const Grid& grid, const Evaluator& evaluator,
-                  std::size_t top) {
+SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Grid& grid,
+                  const Evaluator& evaluator, std::size_t top) {
   SweepResult result;
+  result.counts = counts_for(study);
   TopK<> best(top);
   for (WorkerState& s : states) {
     best.merge(s.best);
-    result.counts.feasible += s.counts.feasible;
-    for (std::size_t v = 0; v < kVerdictCount; ++v) {
-      result.counts.by_verdict[v] += s.counts.by_verdict[v];
-    }
+    result.counts.add(s.counts);
     if (!s.observer) continue;
     if (result.observer) {
       result.observer->merge(*s.observer);
@@ -168,18 +188,45 @@ SweepResult merge(std::vector<WorkerState>& states, const Grid& grid, const Eval
 
 }  // namespace
 
+void Counts::add(const Counts& other) noexcept {
+  feasible += other.feasible;
+  for (std::size_t v = 0; v < kVerdictCount; ++v) by_verdict[v] += other.by_verdict[v];
+  for (std::size_t i = 0; i < by_limit.size() && i < other.by_limit.size(); ++i) {
+    by_limit[i] += other.by_limit[i];
+  }
+}
+
 std::uint64_t Counts::evaluated() const noexcept {
   std::uint64_t n = feasible;
   for (std::size_t v = 1; v < kVerdictCount; ++v) n += by_verdict[v];
   return n;
 }
 
-Verdict Counts::most_rejecting() const noexcept {
-  Verdict worst = Verdict::ride_height;
-  for (Verdict v : {Verdict::wheel_speed_match, Verdict::limits, Verdict::unreachable}) {
-    if (rejected(v) > rejected(worst)) worst = v;
+Rejection Counts::last_rejecting() const noexcept {
+  if (rejected(Verdict::unreachable) > 0) return {Verdict::unreachable, 0};
+  if (rejected(Verdict::limits) > 0) {
+    for (std::size_t i = by_limit.size(); i-- > 0;) {
+      if (by_limit[i] > 0) return {Verdict::limits, i};
+    }
+    return {Verdict::limits, 0};
   }
-  return worst;
+  for (Verdict v : {Verdict::wheel_speed_match, Verdict::ride_height}) {
+    if (rejected(v) > 0) return {v, 0};
+  }
+  return {};
+}
+
+std::string no_feasible_reason(const Study& study, const Counts& c) {
+  const Rejection last = c.last_rejecting();
+  if (last.verdict == Verdict::feasible) return "no design was evaluated";
+  return rejection_name(study, last) + " removed the last designs standing: it rejected the " +
+         std::to_string(c.rejected(last)) + " that met every constraint applied before it";
+}
+
+Counts counts_for(const Study& study) {
+  Counts c;
+  c.by_limit.assign(study.constraints.limits.size(), 0);
+  return c;
 }
 
 SweepResult run_sweep(const Study& study, const SweepOptions& options) {
@@ -189,22 +236,23 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
   SharedProgress progress;
   const std::optional<PrunedPlan> plan =
       options.prune ? PrunedPlan::make(study, grid, evaluator) : std::nullopt;
+  SweepResult result;
   if (!plan) {
-    auto states = run_workers(options, grid.size(), progress, [&](WorkerState& s) {
+    auto states = run_workers(options, study, progress, [&](WorkerState& s) {
       plain_worker(grid, evaluator, progress, options.stop, s);
     });
-    SweepResult result = merge(states, grid, evaluator, options.top);
+    result = merge(states, study, grid, evaluator, options.top);
     result.interrupted = progress.items.load() < grid.size();
-    return result;
+  } else {
+    progress.done = plan->ride_height_rejections();
+    auto states = run_workers(options, study, progress, [&](WorkerState& s) {
+      pruned_worker(*plan, progress, options.stop, s);
+    });
+    result = merge(states, study, grid, evaluator, options.top);
+    result.counts.by_verdict[static_cast<std::size_t>(Verdict::ride_height)] +=
+        plan->ride_height_rejections();
+    result.interrupted = progress.items.load() < plan->group_count();
   }
-  progress.done = plan->ride_height_rejections();
-  auto states = run_workers(options, grid.size(), progress, [&](WorkerState& s) {
-    pruned_worker(*plan, progress, options.stop, s);
-  });
-  SweepResult result = merge(states, grid, evaluator, options.top);
-  result.counts.by_verdict[static_cast<std::size_t>(Verdict::ride_height)] +=
-      plan->ride_height_rejections();
-  result.interrupted = progress.items.load() < plan->group_count();
   return result;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -13,19 +14,22 @@ namespace drivesweep {
 // Cache-line aligned: the workers' states sit side by side in one vector, and their counts
 // change on every design (unaligned, two cores would fight over the line they share).
 struct alignas(64) WorkerState {
-  explicit WorkerState(std::size_t top) : best(top) {}
+  WorkerState(std::size_t top, Counts zero) : counts(std::move(zero)), best(top) {}
 
-  void reject(Verdict v, std::uint64_t how_many = 1) noexcept {
-    counts.by_verdict[static_cast<std::size_t>(v)] += how_many;
+  // n designs rejected by a geometric constraint (ride_height or wheel_speed_match).
+  void reject(Verdict v, std::uint64_t n = 1) noexcept {
+    counts.by_verdict[static_cast<std::size_t>(v)] += n;
   }
-  void accept(double rank_key, std::uint64_t grid_index, const Design& d, const Metrics& m) {
-    accept(rank_key, grid_index);
+  // n designs rejected by a limit or for not reaching the objective.
+  void reject(const Rejection& r, std::uint64_t n = 1) noexcept { counts.reject(r, n); }
+  void accept(const RankKey& key, std::uint64_t grid_index, const Design& d, const Metrics& m) {
+    accept(key, grid_index);
     if (observer) observer->observe(grid_index, d, m);
   }
   // A feasible design when there is no observer to see its metrics.
-  void accept(double rank_key, std::uint64_t grid_index) {
+  void accept(const RankKey& key, std::uint64_t grid_index) {
     ++counts.feasible;
-    best.offer(rank_key, grid_index);
+    best.offer(key, grid_index);
   }
 
   Counts counts;

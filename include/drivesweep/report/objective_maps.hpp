@@ -56,7 +56,8 @@ class ObjectiveMaps {
   // The study's swept parameters (those with values of their own; not same_as targets).
   explicit ObjectiveMaps(const Study& study);
 
-  // `objective` is the design's objective value, `key` its rank key (Evaluator::rank_key).
+  // `objective` is the design's objective value, `key` its objective's rank key
+  // (Evaluator::objective_key).
   void observe(std::uint64_t grid_index, const Design& d, double objective, double key);
   // Precondition: other was made from the same study.
   void merge(const ObjectiveMaps& other);

@@ -7,7 +7,7 @@
 // highest grid index and says so (overflowed()).
 //
 // Metric values are compared after rounding to 40 bits of mantissa (about 12 significant
-// digits), as the ranking does (Evaluator::rank_key): designs that differ only by round-off
+// digits), as the ranking does (Evaluator::objective_key): designs that differ only by round-off
 // group instead of dominating each other by 1e-16.
 
 #include <array>

@@ -5,7 +5,8 @@
 // high value, the others as designed, and ranked among the top N there.
 //
 // Ranking at a changed value: the designs that still meet every constraint first, then those
-// that no longer do; within each, by the objective's rank key, ties by the nominal rank.
+// that no longer do; within each, by the rank key (the objective, then the secondary
+// objective), ties by the nominal rank.
 // Worst case: the worst objective over the nominal value and every changed value, and the
 // worst rank over them (one parameter at a time; corners are not combined).
 

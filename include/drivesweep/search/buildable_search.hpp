@@ -44,8 +44,7 @@ struct BuildableResult {
   std::uint64_t designs_checked = 0;    // combinations built (geometric checks, no model)
   std::uint64_t continuous_runs = 0;
   std::array<std::uint64_t, kTerminationCount> terminations{};  // of those runs, by Termination
-  std::vector<std::uint64_t> first_failing_limit;  // per study limit, designs it rejected first
-  std::vector<Elimination> lookups;                // parameters looked up instead of enumerated
+  std::vector<Elimination> lookups;  // parameters looked up instead of enumerated
   bool interrupted = false;
 };
 

@@ -64,12 +64,15 @@ struct SearchPoint {
 // What keeps a problem from having any feasible design, seen at the closest point judged.
 struct Binding {
   Verdict verdict = Verdict::limits;
+  std::size_t limit = 0;    // Verdict::limits: the index in study.constraints.limits
   std::string description;  // the constraint: "top_speed_mph >= 1000"
   std::string detail;       // why, when decided without evaluations
   double reached = 0;       // the closest point's value of the constrained quantity
   bool has_point = false;   // false: decided before any evaluation (an empty interval)
   Design closest;
   Metrics metrics;  // the closest point's (when has_point)
+
+  [[nodiscard]] Rejection rejection() const noexcept { return {verdict, limit}; }
 };
 
 struct StartPoint {

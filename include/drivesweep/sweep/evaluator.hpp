@@ -7,12 +7,14 @@
 #include <cmath>
 #include <cstddef>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/rank_key.hpp"
 
 namespace drivesweep {
 
@@ -21,11 +23,36 @@ enum class Verdict : std::size_t { feasible, ride_height, wheel_speed_match, lim
 inline constexpr std::size_t kVerdictCount = 5;
 [[nodiscard]] std::string_view to_string(Verdict v) noexcept;
 
+// The first constraint a design fails (Verdict::feasible: none), down to the limit: each entry
+// of study.constraints.limits is counted under its own name.
+struct Rejection {
+  Verdict verdict = Verdict::feasible;
+  std::size_t limit = 0;  // Verdict::limits: the index in study.constraints.limits
+};
+
+// The constraint's name in counts and messages: the verdict's ("ride_height"), a limit's own
+// ("traction_ratio >= 1"). Precondition: a limit's index is one of study.constraints.limits.
+[[nodiscard]] std::string rejection_name(const Study& study, const Rejection& r);
+
 struct Evaluation {
   Verdict verdict = Verdict::feasible;
-  Metrics metrics;       // filled unless a geometric constraint failed
-  double objective = 0;  // the objective metric's value (feasible designs)
+  std::size_t limit = 0;  // Verdict::limits: the index of the first limit failed
+  Metrics metrics;        // filled unless a geometric constraint failed
+  double objective = 0;   // the objective metric's value (feasible designs)
+
+  [[nodiscard]] Rejection rejection() const noexcept { return {verdict, limit}; }
 };
+
+// The secondary objective: what breaks a tie on the objective before grid order does (README,
+// "A study and its answer"). Any metric may serve; drivesweep's is the smaller wheel-speed
+// mismatch, the better-synced design whose two belts fight least, compared to 1e-9 % (below
+// which a mismatch is round-off, as the tables show it).
+struct SecondaryObjective {
+  Metric metric = Metric::wheel_speed_mismatch_percent;
+  bool maximize = false;
+  double resolution = 1e-9;  // values closer than this tie, in the metric's unit
+};
+inline constexpr SecondaryObjective kSecondaryObjective{};
 
 // The relative width by which a lookup window (a binary search on a sorted table) is widened so
 // that round-off in its bounds (a few ulps) never drops a value the exact check accepts; every
@@ -66,16 +93,27 @@ class Evaluator {
   [[nodiscard]] bool meets_limits(const Metrics& m) const noexcept;
   // The index in study.constraints.limits of the first limit m fails; limits.size() if none.
   [[nodiscard]] std::size_t first_failing_limit(const Metrics& m) const noexcept;
-  // The verdict of a design that met the geometric constraints, from its metrics: limits, then
-  // whether the objective was reached. Sets `objective` to the objective metric's value.
-  [[nodiscard]] Verdict judge(const Metrics& m, double& objective) const noexcept;
+  // The verdict of a design that met the geometric constraints, from its metrics: the limits in
+  // their order, then whether the objective (m[objective_metric()]) was reached.
+  [[nodiscard]] Rejection judge(const Metrics& m) const noexcept;
+  [[nodiscard]] Metric objective_metric() const noexcept { return objective_metric_; }
+  // Where a feasible design with metrics m ranks: objective_key, then secondary_key.
+  [[nodiscard]] RankKey rank_key(const Metrics& m) const noexcept {
+    return {objective_key(m[objective_metric_]), secondary_key(m[kSecondaryObjective.metric])};
+  }
   // Smaller is better: the objective value, negated when maximising, rounded to 40 bits of
   // mantissa (about 12 significant digits). Designs that differ only by round-off (the same
-  // K_sys reached through other parts) then tie, and the tie goes to grid order on any build.
-  // Precondition: objective is finite.
-  [[nodiscard]] double rank_key(double objective) const noexcept;
+  // K_sys reached through other parts) then tie, and the tie goes to the secondary objective,
+  // then to grid order, on any build. Precondition: objective is finite.
+  [[nodiscard]] double objective_key(double objective) const noexcept;
+  // Smaller is better: kSecondaryObjective's value (negated when it is maximised) in units of
+  // its resolution, rounded to a whole number; +infinity when it cannot be computed.
+  [[nodiscard]] static double secondary_key(double value) noexcept;
 
  private:
+  // Sets e's verdict, limit and objective from its metrics.
+  void set_judgement(Evaluation& e) const noexcept;
+
   const Study& study_;
   Metric objective_metric_ = Metric::time_to_distance_s;
   bool maximize_ = false;

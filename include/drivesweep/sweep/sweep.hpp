@@ -4,31 +4,58 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
-#include "drivesweep/sweep/grid_readiness.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/grid_readiness.hpp"
 
 namespace drivesweep {
 
+// Each design counted once, under the first constraint it fails (product.md's order); a design
+// rejected by the limits also under the first limit it fails.
 struct Counts {
   std::uint64_t total = 0;  // the raw grid size
   std::uint64_t feasible = 0;
   std::array<std::uint64_t, kVerdictCount> by_verdict{};  // index Verdict; [feasible] unused
+  // Per entry of study.constraints.limits; sums to rejected(Verdict::limits). counts_for sizes it.
+  std::vector<std::uint64_t> by_limit;
+
   [[nodiscard]] std::uint64_t rejected(Verdict v) const noexcept {
     return by_verdict[static_cast<std::size_t>(v)];
   }
-  [[nodiscard]] std::uint64_t evaluated() const noexcept;  // feasible + every rejection
-  // The constraint that rejected the most designs (the first in verdict order on a tie).
-  [[nodiscard]] Verdict most_rejecting() const noexcept;
+  // The designs counted under r: a limit's own count, else its verdict's.
+  [[nodiscard]] std::uint64_t rejected(const Rejection& r) const noexcept {
+    return r.verdict == Verdict::limits ? by_limit[r.limit] : rejected(r.verdict);
+  }
+  // n designs rejected by r (r.verdict is not feasible).
+  void reject(const Rejection& r, std::uint64_t n = 1) noexcept {
+    by_verdict[static_cast<std::size_t>(r.verdict)] += n;
+    if (r.verdict == Verdict::limits) by_limit[r.limit] += n;
+  }
+  void add(const Counts& other) noexcept;  // other counts part of the same study's designs
+  // The designs judged: feasible + every rejection; total once a run is complete.
+  [[nodiscard]] std::uint64_t evaluated() const noexcept;
+  // The constraint that removed the last designs standing: of those that rejected any design,
+  // the last in the order they are applied (limits in their listed order). Nothing feasible,
+  // this is the one that made the difference: every design that met the constraints before it
+  // failed it. Verdict::feasible when nothing was rejected.
+  [[nodiscard]] Rejection last_rejecting() const noexcept;
 };
+
+// Zero counts for `study`: by_limit holds one entry per limit.
+[[nodiscard]] Counts counts_for(const Study& study);
+// Why nothing is feasible, from the counts: "wheel_speed_match removed the last designs
+// standing: it rejected the 12 that met every constraint applied before it".
+[[nodiscard]] std::string no_feasible_reason(const Study& study, const Counts& c);
 
 struct Candidate {
   std::size_t rank = 0;  // 1-based
@@ -47,6 +74,8 @@ class FeasibleObserver {
   virtual void merge(FeasibleObserver& other) = 0;
 };
 
+inline constexpr std::chrono::milliseconds kProgressInterval{100};
+
 struct SweepOptions {
   unsigned jobs = 1;
   std::size_t top = 20;
@@ -55,7 +84,8 @@ struct SweepOptions {
   bool prune = true;
   double max_designs = kDefaultMaxDesigns;  // the largest raw grid accepted (--max-designs)
   const std::atomic<bool>* stop = nullptr;  // set to stop early; the result is marked interrupted
-  // Called from the calling thread about ten times a second with the designs done so far.
+  // Called from the calling thread every kProgressInterval with the raw designs accounted for
+  // so far, and once more at the end; the run returns as soon as its work is done.
   std::function<void(std::uint64_t done)> progress;
   // Optional: makes one observer per worker thread (none when empty).
   std::function<std::unique_ptr<FeasibleObserver>()> make_observer;

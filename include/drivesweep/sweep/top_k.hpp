@@ -1,6 +1,6 @@
 #pragma once
-// The K best (smallest key) entries offered, ties broken by the smaller grid index, so that any
-// split of the offers among threads merges to the same result. Each entry carries a payload:
+// The K best (smallest RankKey) entries offered, ties broken by the smaller grid index, so that
+// any split of the offers among threads merges to the same result. Each entry carries a payload:
 // none for the sweep (a design is rebuilt from its grid index), the design and its metrics for
 // the search (no model evaluation is repeated to list them). Memory: O(K).
 
@@ -10,6 +10,8 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include "drivesweep/sweep/rank_key.hpp"
 
 namespace drivesweep {
 
@@ -24,7 +26,7 @@ struct NoPayload {};
 
 template <class Payload = NoPayload>
 struct RankedEntry {
-  double key = 0;
+  RankKey key;
   std::uint64_t index = 0;
   [[no_unique_address]] Payload payload{};
 
@@ -39,7 +41,7 @@ class TopK {
  public:
   using Entry = RankedEntry<Payload>;
 
-  // The heap of payload-free entries (16 bytes each) is reserved at once; entries with a payload
+  // The heap of payload-free entries (24 bytes each) is reserved at once; entries with a payload
   // take memory only as they are kept, so that a large K costs nothing unless it is filled.
   explicit TopK(std::size_t k) : k_(k) {
     if constexpr (std::is_empty_v<Payload>) heap_.reserve(k);
@@ -47,7 +49,7 @@ class TopK {
 
   // The payload is built from `payload` only when the entry is kept.
   template <class... PayloadArgs>
-  void offer(double key, std::uint64_t index, PayloadArgs&&... payload) {
+  void offer(const RankKey& key, std::uint64_t index, PayloadArgs&&... payload) {
     // Most offers in a large sweep lose to the worst kept entry: decide those here, inline.
     if (loses(key, index)) return;
     insert(Entry{key, index, Payload{std::forward<PayloadArgs>(payload)...}});
@@ -67,7 +69,7 @@ class TopK {
 
  private:
   // Whether an entry (key, index) does not belong among the K best kept so far.
-  [[nodiscard]] bool loses(double key, std::uint64_t index) const noexcept {
+  [[nodiscard]] bool loses(const RankKey& key, std::uint64_t index) const noexcept {
     return heap_.size() == k_ && (k_ == 0 || !ranks_before(RankedIndex{key, index}, heap_.front()));
   }
   void insert(const Entry& entry);  // when it belongs among the K best

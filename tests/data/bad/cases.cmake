@@ -416,10 +416,11 @@ drivesweep_cli_case(bad.run_out_is_a_file
   ARGS run ${STUDIES}/shear-force.json --out taken --quiet
   EXIT 3 TOUCH taken "a file, not a folder\n" TEXT "taken: exists and is not a folder; give --out a folder")
 
-# Nothing feasible: exit 1, the constraint that rejected most is named, the results are written.
+# Nothing feasible: exit 1, the constraint that removed the last designs standing is named (a
+# limit by its own name), the results are written.
 drivesweep_cli_case(infeasible.run
   ARGS run ${BAD}/infeasible.json --out out --quiet
-  EXIT 1 TEXT "no feasible design: limits rejected the most (4 of 4)"
+  EXIT 1 TEXT "no feasible design: top_speed_mph >= 1000 removed the last designs standing: it rejected the 4 that met every constraint applied before it"
   PRESENT out/results.json out/results.csv out/report.md
   FILE_MATCHES out/results.json [["feasible": 0,]])
 # Constraints that can never hold: the study is valid (validate exits 0), the run finds nothing
@@ -431,12 +432,23 @@ foreach(never limit ride_height)
 endforeach()
 drivesweep_cli_case(infeasible.never_holds_limit.run
   ARGS run ${BAD}/never_holds_limit.json --out out --quiet
-  EXIT 1 TEXT "no feasible design: limits rejected the most (8 of 8)"
+  EXIT 1 TEXT "no feasible design: traction_ratio >= 1e+06 removed the last designs standing: it rejected the 8"
   PRESENT out/results.json out/results.csv out/report.md)
 drivesweep_cli_case(infeasible.never_holds_ride_height.run
   ARGS run ${BAD}/never_holds_ride_height.json --out out --quiet
-  EXIT 1 TEXT "no feasible design: ride_height rejected the most (4 of 4)"
+  EXIT 1 TEXT "no feasible design: ride_height removed the last designs standing: it rejected the 4"
   PRESENT out/results.json out/results.csv out/report.md)
+# The ride height rejects the most (12 of 18) but the top-speed limit removed the last 3: the
+# limit is named, and each limit is counted under its own name in the console, results.json and
+# report.md.
+drivesweep_cli_case(infeasible.last_standing_limit.run
+  ARGS run ${BAD}/last_standing_limit.json --out out --quiet
+  EXIT 1
+  TEXT "no feasible design: top_speed_mph >= 1000 removed the last designs standing: it rejected the 3 that met every constraint applied before it"
+       "limits 6 (traction_ratio >= 2: 3, top_speed_mph >= 1000: 3)"
+  FILE_MATCHES
+    out/results.json "\"rejected_by_limit\": \\[\n *{\n *\"limit\": \"traction_ratio >= 2\",\n *\"rejected\": 3\n *},\n *{\n *\"limit\": \"top_speed_mph >= 1000\",\n *\"rejected\": 3\n *}\n *\\],\n *\"last_designs_rejected_by\": \"top_speed_mph >= 1000\""
+    out/report.md "\\| - of those, first failing `top_speed_mph >= 1000` \\| 3 \\|.*No design meets every constraint: top_speed_mph >= 1000 removed the last designs standing")
 
 # Usage errors: CLI11's own messages, exit 2.
 drivesweep_cli_case(usage.no_subcommand
