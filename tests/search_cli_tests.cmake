@@ -70,6 +70,14 @@ drivesweep_cli_case(search.infeasible.ride_height
   FILE_MATCHES out/results.json [["constraint": "ride_height"]])
 
 # --- good runs -------------------------------------------------------------------------------
+# A budget too small for any run to converge: its best point is shown, never as a bound, and
+# the buildable design is not measured against it.
+drivesweep_cli_case(search.good.budget_too_small_is_no_bound
+  ARGS run ${SEARCH_DATA}/budget_too_small.json --out out --quiet
+  TEXT "Best continuous point found (not a bound: run 1 (centre) ended maxeval_reached): top_speed_mph "
+  REJECT "a bound\\)" "from the bound"
+  FILE_MATCHES out/results.json [["continuous_optimum_is_a_bound": false]]
+    out/report.md "\\| best continuous point found \\(not a bound: run 1 \\(centre\\) ended maxeval_reached\\) \\|")
 # The analytic case: the top speed under traction is K* omega_NL = 40.488139 mph (the
 # gtest NloptSearch.TopSpeedUnderTractionIsWhereStallTorqueMeetsTheTractionLimit derives it).
 drivesweep_cli_case(search.good.analytic

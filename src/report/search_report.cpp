@@ -1,5 +1,6 @@
 #include "drivesweep/report/search_report.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -29,11 +30,18 @@ bool takes_local(const SearchOptions& o) {
 // How far the best buildable design is from the bound, in percent of the bound.
 std::optional<double> gap_percent(const OptimizerReport& o, const SweepResult& s,
                                   const Study& study) {
-  if (!o.relaxed_optimum || s.candidates.empty()) return std::nullopt;
+  if (!o.relaxed_optimum || s.candidates.empty() || o.not_a_bound()) return std::nullopt;
   const double bound = o.relaxed_optimum->objective;
   const double buildable = s.candidates.front().metrics[study.objective->metric];
   if (bound == 0) return std::nullopt;
   return 100.0 * std::fabs(buildable - bound) / std::fabs(bound);
+}
+
+// "continuous optimum (a bound)" when every relaxation run converged; otherwise what it is.
+std::string continuous_label(const OptimizerReport& o) {
+  const auto why_not = o.not_a_bound();
+  if (!why_not) return "continuous optimum (a bound)";
+  return "best continuous point found (not a bound: " + *why_not + ")";
 }
 
 // Every parameter as a real number: the relaxation's tooth counts need not be whole.
@@ -164,7 +172,7 @@ void write_comparison(std::ostringstream& out, const Study& study, const SearchR
     t.rows.push_back(std::move(cells));
   };
   if (o.relaxed_optimum) {
-    row("continuous optimum (a bound)", o.relaxed_optimum->design, o.relaxed_optimum->objective);
+    row(continuous_label(o), o.relaxed_optimum->design, o.relaxed_optimum->objective);
   }
   if (!r.sweep.candidates.empty()) {
     const Candidate& c = r.sweep.candidates.front();
@@ -256,6 +264,7 @@ ordered_json optimizer_json(const Study& study, const SearchResult& r) {
       {"interrupted", r.sweep.interrupted},
       {"continuous_optimum",
        o.relaxed_optimum ? point_json(study, *o.relaxed_optimum) : ordered_json(nullptr)},
+      {"continuous_optimum_is_a_bound", o.relaxed_optimum && !o.not_a_bound()},
       {"best_buildable", best_buildable_json(study, r)},
       {"binding", binding_json(o.binding)}};
 }
@@ -309,7 +318,9 @@ std::string search_console_summary(const Study& study, const SearchResult& r) {
   if (const auto t = o.termination()) out << "; best run: " << to_string(*t);
   out << "\nCost: " << evaluations_text(o) << "\n";
   if (o.relaxed_optimum) {
-    out << "Continuous optimum (a bound): " << objective_name(study) << " "
+    std::string label = continuous_label(o);
+    label[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(label[0])));
+    out << label << ": " << objective_name(study) << " "
         << format_cell(o.relaxed_optimum->objective, 8) << "\n";
   }
   if (!r.sweep.candidates.empty()) {

@@ -133,6 +133,26 @@ std::optional<Termination> OptimizerReport::termination() const noexcept {
   return relaxation_runs[std::min(best_run, relaxation_runs.size() - 1)].summary.termination;
 }
 
+std::optional<std::string> OptimizerReport::not_a_bound() const {
+  if (relaxation_runs.empty()) return "the continuous relaxation was not run";
+  for (std::size_t i = 0; i < relaxation_runs.size(); ++i) {
+    const NloptSummary& s = relaxation_runs[i].summary;
+    if (s.interrupted) return std::string("the search was interrupted");
+    switch (s.termination) {
+      case Termination::success:
+      case Termination::stopval_reached:
+      case Termination::ftol_reached:
+      case Termination::xtol_reached:
+      case Termination::roundoff_limited:
+        continue;
+      default:
+        return "run " + std::to_string(i + 1) + " (" + relaxation_runs[i].start + ") ended " +
+               std::string(to_string(s.termination));
+    }
+  }
+  return std::nullopt;
+}
+
 SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   check_ready_to_run(study, SearchMethod::nlopt, options.max_designs);
   const SearchSpace space(study);

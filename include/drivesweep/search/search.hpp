@@ -66,6 +66,10 @@ struct OptimizerReport {
   }
   // Of the relaxation run that found the optimum (or of the first run); none without a run.
   [[nodiscard]] std::optional<Termination> termination() const noexcept;
+  // Why relaxed_optimum is not shown as a bound ("run 2 (seeded 1) ended maxeval_reached", "the
+  // search was interrupted"); nullopt when every relaxation run converged (a tolerance, a stop
+  // value or a round-off limited success), which is when it is one.
+  [[nodiscard]] std::optional<std::string> not_a_bound() const;
 };
 
 struct SearchResult {
