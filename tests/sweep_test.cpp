@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <atomic>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -820,6 +821,22 @@ TEST_P(SweepEachWay, ProgressNeverDecreasesAndEndsAtTheGridSize) {
   EXPECT_FALSE(r.interrupted);
   EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
   EXPECT_EQ(seen.back(), r.counts.total);
+}
+
+TEST_P(SweepEachWay, WithProgressTheRunEndsWhenItsWorkDoesNotAtTheNextTick) {
+  // A tick of a minute: a progress loop that slept between ticks would take a minute; waking on
+  // the workers' end, the few-design run takes well under a second (30 s leaves a loaded
+  // machine room).
+  const Study study = min_time_study().load();
+  SweepOptions o = options(study);
+  o.progress_interval = std::chrono::minutes(1);
+  std::size_t calls = 0;
+  o.progress = [&](std::uint64_t) { ++calls; };
+  const auto start = std::chrono::steady_clock::now();
+  const SweepResult r = run_sweep(study, o);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
+  EXPECT_FALSE(r.interrupted);
+  EXPECT_GE(calls, 1u);
 }
 
 }  // namespace

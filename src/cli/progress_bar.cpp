@@ -1,11 +1,24 @@
 #include "cli/progress_bar.hpp"
 
+#include <sys/ioctl.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <string>
 
-#include "drivesweep/io/number_format.hpp"
+#include "drivesweep/report/progress_line.hpp"
 
 namespace drivesweep::cli {
+namespace {
+
+// stderr's width in columns; 80 when the terminal does not say.
+std::size_t terminal_width() {
+  winsize w{};
+  if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &w) == 0 && w.ws_col > 0) return w.ws_col;
+  return 80;
+}
+
+}  // namespace
 
 ProgressBar::ProgressBar(std::uint64_t total, bool enabled)
     : total_(total), enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
@@ -15,24 +28,22 @@ void ProgressBar::update(std::uint64_t done) {
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (elapsed < 0.5) return;
-  const double fraction = static_cast<double>(done) / static_cast<double>(total_);
-  constexpr int kWidth = 30;
-  const int filled = static_cast<int>(fraction * kWidth);
-  const double rate = static_cast<double>(done) / elapsed;
-  const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
-  std::fprintf(stderr, "\r[%s%s] %llu/%llu designs  %s/s  ETA %s s ",
-               std::string(static_cast<std::size_t>(filled), '=').c_str(),
-               std::string(static_cast<std::size_t>(kWidth - filled), ' ').c_str(),
-               static_cast<unsigned long long>(done), static_cast<unsigned long long>(total_),
-               format_significant(rate, 3).c_str(), format_significant(eta, 2).c_str());
+  // One column short of the width: a line that fills it would wrap on some terminals.
+  const std::size_t width = terminal_width();
+  const std::string line = progress_line(done, total_, elapsed, width > 1 ? width - 1 : 1);
+  // Spaces over what a longer previous line left, then back to the line's end.
+  const std::size_t pad = drawn_ > line.size() ? drawn_ - line.size() : 0;
+  std::fprintf(stderr, "\r%s%s", line.c_str(), std::string(pad, ' ').c_str());
+  if (pad > 0) std::fprintf(stderr, "\r%s", line.c_str());
   std::fflush(stderr);
-  drawn_ = true;
+  drawn_ = line.size();
 }
 
 void ProgressBar::finish() {
-  if (!drawn_) return;
-  std::fprintf(stderr, "\r%*s\r", 100, "");
+  if (drawn_ == 0) return;
+  std::fprintf(stderr, "\r%s\r", std::string(drawn_, ' ').c_str());
   std::fflush(stderr);
+  drawn_ = 0;
 }
 
 }  // namespace drivesweep::cli

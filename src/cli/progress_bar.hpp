@@ -1,7 +1,9 @@
 #pragma once
-// A progress line on stderr (done/total, designs per second, ETA) for long runs at a terminal.
+// A progress line on stderr for runs at a terminal: redrawn in place, never wider than the
+// terminal (report/progress_line.hpp gives its text).
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 
 namespace drivesweep::cli {
@@ -18,7 +20,7 @@ class ProgressBar {
  private:
   std::uint64_t total_;
   bool enabled_;
-  bool drawn_ = false;
+  std::size_t drawn_ = 0;  // the length of the line on screen
   std::chrono::steady_clock::time_point start_;
 };
 

@@ -141,7 +141,7 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& s
   if (options.progress) {
     do {
       options.progress(progress.done.load());
-    } while (!finish.wait_for(kProgressInterval));
+    } while (!finish.wait_for(options.progress_interval));
   }
   threads.clear();  // joins
   if (options.progress) options.progress(progress.done.load());

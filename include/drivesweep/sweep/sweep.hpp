@@ -84,9 +84,10 @@ struct SweepOptions {
   bool prune = true;
   double max_designs = kDefaultMaxDesigns;  // the largest raw grid accepted (--max-designs)
   const std::atomic<bool>* stop = nullptr;  // set to stop early; the result is marked interrupted
-  // Called from the calling thread every kProgressInterval with the raw designs accounted for
+  // Called from the calling thread every progress_interval with the raw designs accounted for
   // so far, and once more at the end; the run returns as soon as its work is done.
   std::function<void(std::uint64_t done)> progress;
+  std::chrono::milliseconds progress_interval = kProgressInterval;
   // Optional: makes one observer per worker thread (none when empty).
   std::function<std::unique_ptr<FeasibleObserver>()> make_observer;
 };

@@ -1,0 +1,54 @@
+// The progress display's text: grouped digits, durations, and a line that fits its width.
+
+#include "drivesweep/report/progress_line.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace drivesweep {
+namespace {
+
+TEST(ProgressLine, CountsAreGroupedByThousands) {
+  EXPECT_EQ(group_digits(0), "0");
+  EXPECT_EQ(group_digits(999), "999");
+  EXPECT_EQ(group_digits(1000), "1,000");
+  EXPECT_EQ(group_digits(2939040), "2,939,040");
+  EXPECT_EQ(group_digits(18446744073709551615u), "18,446,744,073,709,551,615");
+}
+
+TEST(ProgressLine, DurationsAreInUnitsAPersonReads) {
+  EXPECT_EQ(human_duration(0.4), "0 s");
+  EXPECT_EQ(human_duration(59.4), "59 s");
+  EXPECT_EQ(human_duration(640), "10 min 40 s");  // the "ETA 6.4e+02 s" of the old bar
+  EXPECT_EQ(human_duration(3600 + 125), "1 h 02 min");
+  EXPECT_EQ(human_duration(2 * 86400 + 5 * 3600 + 59), "2 d 05 h");
+  EXPECT_EQ(human_duration(-1), "?");
+}
+
+TEST(ProgressLine, TheFullLineHasABarAPercentageTheCountsTheRateAndTheETA) {
+  // 1,000,000 of 4,000,000 in 2 s: 500,000/s, 3,000,000 left, 6 s.
+  EXPECT_EQ(progress_line(1000000, 4000000, 2.0, 200),
+            "[=====               ] 25.0 %  1,000,000 of 4,000,000 designs  500,000/s  ETA 6 s");
+}
+
+TEST(ProgressLine, ANarrowTerminalDropsTheETAThenTheRateThenShrinksTheBar) {
+  const std::string full = progress_line(1000000, 4000000, 2.0, 200);
+  for (std::size_t width = 10; width <= full.size() + 5; ++width) {
+    const std::string line = progress_line(1000000, 4000000, 2.0, width);
+    EXPECT_LE(line.size(), width) << line;
+  }
+  EXPECT_EQ(progress_line(1000000, 4000000, 2.0, 70),
+            "[=====               ] 25.0 %  1,000,000 of 4,000,000 designs");
+  EXPECT_EQ(progress_line(1000000, 4000000, 2.0, 55),
+            "[==        ] 25.0 %  1,000,000 of 4,000,000 designs");
+  EXPECT_EQ(progress_line(1000000, 4000000, 2.0, 45), "25.0 %  1,000,000 of 4,000,000 designs");
+}
+
+TEST(ProgressLine, AFinishedRunShowsNoETA) {
+  EXPECT_EQ(progress_line(10, 10, 1.0, 200),
+            "[====================] 100.0 %  10 of 10 designs  10/s");
+}
+
+}  // namespace
+}  // namespace drivesweep
