@@ -24,8 +24,8 @@ std::vector<std::string> describe_constraints(const Study& study) {
     const RideHeight& r = *c.ride_height;
     out.push_back("ride_height: rear wheel radius - front wheel radius = " +
                   format_value(r.rear_radius_minus_front_radius_in) + " in, within " +
-                  (r.tolerance_in > 0 ? format_value(r.tolerance_in) + " in"
-                                      : std::string("round-off (1e-9 in)")));
+                  (r.within_round_off() ? std::string("round-off (1e-9 in)")
+                                        : format_value(r.tolerance_in) + " in"));
   }
   if (c.wheel_speed_match) {
     const WheelSpeedMatch& w = *c.wheel_speed_match;
