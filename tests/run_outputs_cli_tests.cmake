@@ -205,3 +205,11 @@ drivesweep_cli_case(numbers.minus_zero_set
   ARGS simulate --set current_limit_a=-0 --json
   TEXT [["current_limit_a": 0.0,]]
   REJECT [[-0\.0]])
+
+# README.md's figures are what the code prints (the sweep's console block, the spec's design's
+# rank, the NLopt cost table's evaluations).
+add_test(NAME cli.readme_figures
+         COMMAND ${CMAKE_COMMAND} -DDRIVESWEEP=$<TARGET_FILE:drivesweep>
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${RUN_OUTPUTS_WORK}/readme_figures
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_figures_check.cmake)
+set_tests_properties(cli.readme_figures PROPERTIES LABELS cli TIMEOUT 600)

@@ -1,0 +1,90 @@
+# Checks that README.md shows what drivesweep prints today: the sweep's console block of
+# `scripts/run --top 5`, the spec's design's rank among the feasible designs, and the model
+# evaluations of shear-force-optimize.json in the NLopt cost table. `cmake -P` script:
+#
+#   cmake -DDRIVESWEEP=/path/to/drivesweep -DSOURCE_DIR=repo -DWORK_DIR=dir -P readme_figures_check.cmake
+
+cmake_minimum_required(VERSION 3.25)
+include(${CMAKE_CURRENT_LIST_DIR}/check_script.cmake)
+
+check_script_requires(DRIVESWEEP SOURCE_DIR WORK_DIR)
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+file(READ "${SOURCE_DIR}/README.md" readme)
+
+# The console block: everything the run prints before its "Wrote ..." line.
+execute_process(
+  COMMAND "${DRIVESWEEP}" run "${SOURCE_DIR}/studies/shear-force-sweep.json" --top 5 --quiet
+          --out sweep
+  WORKING_DIRECTORY "${WORK_DIR}" OUTPUT_VARIABLE out RESULT_VARIABLE rc TIMEOUT 600)
+string(FIND "${out}" "\n\nWrote " end)
+if(NOT rc EQUAL 0 OR end EQUAL -1)
+  fail("shear-force-sweep.json: exit ${rc}, output:\n${out}")
+else()
+  string(SUBSTRING "${out}" 0 ${end} block)
+  string(FIND "${readme}" "```\n${block}\n```" at)
+  if(at EQUAL -1)
+    fail("README.md does not show the sweep's console block as printed:\n${block}")
+  endif()
+endif()
+
+# The spec's design (2.5 / 3.5 in wheels, 20 / 28 teeth, 80 A): its rank among all feasible ones.
+execute_process(
+  COMMAND "${DRIVESWEEP}" run "${SOURCE_DIR}/studies/shear-force-sweep.json" --top 1000 --quiet
+          --out all
+  WORKING_DIRECTORY "${WORK_DIR}" OUTPUT_QUIET RESULT_VARIABLE rc TIMEOUT 600)
+file(READ "${WORK_DIR}/all/results.json" results)
+string(JSON feasible GET "${results}" counts feasible)
+string(JSON n LENGTH "${results}" candidates)
+set(spec_rank "")
+math(EXPR last "${n} - 1")
+foreach(i RANGE ${last})
+  string(JSON p GET "${results}" candidates ${i} parameters)
+  string(JSON fw GET "${p}" front_wheel_diameter_in)
+  string(JSON rw GET "${p}" rear_wheel_diameter_in)
+  string(JSON ft GET "${p}" front_pulley_teeth)
+  string(JSON rt GET "${p}" rear_pulley_teeth)
+  string(JSON a GET "${p}" current_limit_a)
+  if(fw EQUAL 2.5 AND rw EQUAL 3.5 AND ft EQUAL 20 AND rt EQUAL 28 AND a EQUAL 80)
+    string(JSON spec_rank GET "${results}" candidates ${i} rank)
+  endif()
+endforeach()
+if(spec_rank STREQUAL "")
+  fail("the spec's design is not among the feasible designs")
+else()
+  math(EXPR tens "${spec_rank} % 100 / 10")
+  math(EXPR ones "${spec_rank} % 10")
+  set(suffix th)
+  if(NOT tens EQUAL 1 AND ones EQUAL 1)
+    set(suffix st)
+  elseif(NOT tens EQUAL 1 AND ones EQUAL 2)
+    set(suffix nd)
+  elseif(NOT tens EQUAL 1 AND ones EQUAL 3)
+    set(suffix rd)
+  endif()
+  string(FIND "${readme}" "ranks\n${spec_rank}${suffix} of the ${feasible}" at)
+  if(at EQUAL -1)
+    string(FIND "${readme}" "ranks ${spec_rank}${suffix} of the ${feasible}" at)
+  endif()
+  if(at EQUAL -1)
+    fail("README.md does not say the spec's design ranks ${spec_rank}${suffix} of the ${feasible}")
+  endif()
+endif()
+
+# The NLopt cost table's model evaluations.
+execute_process(
+  COMMAND "${DRIVESWEEP}" run "${SOURCE_DIR}/studies/shear-force-optimize.json" --quiet --out opt
+  WORKING_DIRECTORY "${WORK_DIR}" OUTPUT_VARIABLE out RESULT_VARIABLE rc TIMEOUT 600)
+if(NOT out MATCHES "Cost: ([0-9]+) model evaluations")
+  fail("shear-force-optimize.json printed no cost line:\n${out}")
+else()
+  set(evaluations ${CMAKE_MATCH_1})
+  string(FIND "${readme}" "| `shear-force-optimize.json` (minimise time over 16 ft) | ${evaluations} |" at)
+  if(at EQUAL -1)
+    fail("README.md's cost table does not give shear-force-optimize.json's ${evaluations} model evaluations")
+  endif()
+endif()
+
+if(NOT failures STREQUAL "")
+  message(FATAL_ERROR "README.md has drifted from what drivesweep prints:\n${failures}")
+endif()
