@@ -82,12 +82,6 @@ double Evaluator::objective_key(double objective) const noexcept {
   return std::bit_cast<double>(bits);
 }
 
-double Evaluator::secondary_key(double value) noexcept {
-  const double x = kSecondaryObjective.maximize ? -value : value;
-  if (std::isnan(x)) return std::numeric_limits<double>::infinity();
-  return std::nearbyint(x / kSecondaryObjective.resolution);
-}
-
 bool Evaluator::meets_ride_height(const Design& d) const noexcept {
   const std::optional<RideHeight>& ride_height = study_.constraints.ride_height;
   return !ride_height || ride_height->deviation_in(d) <= ride_height_tolerance_in_;

@@ -314,7 +314,9 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, WorkerSt
     shared_verdict = evaluator_->judge(*shared);
     if (shared_verdict.verdict == Verdict::feasible) shared_key = evaluator_->rank_key(*shared);
   }
-  std::uint64_t rejected_as_shared = 0;  // designs the shared verdict rejects, counted at the end
+  std::uint64_t rejected_as_shared = 0;    // designs the shared verdict rejects, counted at the end
+  std::uint64_t feasible_outside_top = 0;  // feasible ones no secondary key could bring into it
+  bool outside_top = false;
   for (std::size_t i = group.first; i < group.last; ++i) {
     const RearCombo& combo = rear_[i];
     set_rear(combo, d);
@@ -326,6 +328,12 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, WorkerSt
     const std::uint64_t index = group.index_base + combo.index_part;
     if (verdict_shared && !state.observer) {
       if (shared_verdict.verdict == Verdict::feasible) {
+        // Once out of the top, always out: the worst kept entry only gets better.
+        outside_top = outside_top || state.best.excludes_objective(shared_key.objective);
+        if (outside_top) {
+          ++feasible_outside_top;
+          continue;
+        }
         shared_key.secondary =
             Evaluator::secondary_key(secondary_value(*shared, group.k_front, k_rear_here));
         state.accept(shared_key, index);
@@ -347,6 +355,7 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, WorkerSt
     }
   }
   if (rejected_as_shared > 0) state.reject(shared_verdict, rejected_as_shared);
+  state.counts.feasible += feasible_outside_top;
 }
 
 }  // namespace drivesweep

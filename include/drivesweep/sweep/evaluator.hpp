@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
@@ -108,7 +109,11 @@ class Evaluator {
   [[nodiscard]] double objective_key(double objective) const noexcept;
   // Smaller is better: kSecondaryObjective's value (negated when it is maximised) in units of
   // its resolution, rounded to a whole number; +infinity when it cannot be computed.
-  [[nodiscard]] static double secondary_key(double value) noexcept;
+  [[nodiscard]] static double secondary_key(double value) noexcept {
+    const double x = kSecondaryObjective.maximize ? -value : value;
+    if (std::isnan(x)) return std::numeric_limits<double>::infinity();
+    return std::nearbyint(x / kSecondaryObjective.resolution);
+  }
 
  private:
   // Sets e's verdict, limit and objective from its metrics.

@@ -66,6 +66,11 @@ class TopK {
     return out;
   }
   [[nodiscard]] std::size_t size() const noexcept { return heap_.size(); }
+  // Whether any entry of objective key `objective` loses, whatever its secondary key and index:
+  // K entries are kept and the worst of them has a smaller objective key.
+  [[nodiscard]] bool excludes_objective(double objective) const noexcept {
+    return heap_.size() == k_ && (k_ == 0 || heap_.front().key.objective < objective);
+  }
 
  private:
   // Whether an entry (key, index) does not belong among the K best kept so far.
