@@ -216,6 +216,64 @@ TEST(JsonDocument, OverflowingNumberIsAnErrorNotInfinity) {
   EXPECT_EQ(problems[0], "s.json:2:4: number out of range: -1e400 does not fit in a double");
 }
 
+// Opens `depth` arrays inside each other under "x", then closes them.
+std::string nested_arrays(std::size_t depth) {
+  return "{\"x\": " + std::string(depth, '[') + std::string(depth, ']') + "}";
+}
+
+TEST(JsonDocument, NestingUpToTheLimitIsRead) {
+  // The top-level object is one level: kMaxJsonNesting - 1 arrays inside it reach the limit.
+  const auto doc = parse_json_text(nested_arrays(kMaxJsonNesting - 1), "s.json");
+  EXPECT_TRUE(doc.root["x"].is_array());
+}
+
+TEST(JsonDocument, NestingPastTheLimitIsAnErrorAtItsBracket) {
+  // {"x": [[[... : the 65th level opens with the 64th '[', at column 7 + 63 = 70.
+  const auto problems = problems_of_text(nested_arrays(kMaxJsonNesting));
+  ASSERT_EQ(problems.size(), 1U);
+  EXPECT_EQ(problems[0],
+            "s.json:1:70: arrays and objects nested more than 64 deep; a study or design needs "
+            "only a few levels");
+}
+
+TEST(JsonDocument, SeventyThousandNestedArraysAreAnErrorNotACrash) {
+  const auto problems = problems_of_text("{\n\"a\": \"[[{\",\n\"x\":" + nested_arrays(70000));
+  ASSERT_EQ(problems.size(), 1U);
+  // Brackets inside the string do not count: line 3 is "x":{"x": [[[..., its first '[' (column
+  // 11) opens the third level (after the document and the object under "x"), so the 63rd, at
+  // column 11 + 62 = 73, opens the 65th.
+  EXPECT_TRUE(Contains(problems[0], "s.json:3:73: arrays and objects nested more than 64 deep"));
+}
+
+TEST(JsonDocument, WholeNumbersADoubleCannotHoldAreErrors) {
+  // 2^53 + 1, 2^64 - 1 (a uint64), 2^64 + 1 (past uint64: nlohmann reads a double), and
+  // -(2^63 + 1) (past int64).
+  const auto problems = problems_of_text(
+      R"({"a": 9007199254740993, "b": [1, 18446744073709551615], "c": 18446744073709551617,)"
+      R"( "d": -9223372036854775809})");
+  ASSERT_EQ(problems.size(), 4U);
+  const std::string rule =
+      "; not exactly representable: beyond 2^53 = 9007199254740992 a double holds only some "
+      "whole numbers, and this one would read as ";
+  EXPECT_EQ(problems[0], "s.json: /a = 9007199254740993" + rule + "9007199254740992");
+  EXPECT_EQ(problems[1], "s.json: /b/1 = 18446744073709551615" + rule + "18446744073709551616");
+  EXPECT_EQ(problems[2], "s.json: /c = 18446744073709551617" + rule + "18446744073709551616");
+  EXPECT_EQ(problems[3], "s.json: /d = -9223372036854775809" + rule + "-9223372036854775808");
+}
+
+TEST(JsonDocument, WholeNumbersADoubleHoldsAreRead) {
+  // 2^53, 2^60, 2^64 (past uint64, exact as a double), -2^63, and a fraction or an exponent,
+  // which are not written as whole numbers.
+  const auto doc = parse_json_text(
+      R"({"a": 9007199254740992, "b": 1152921504606846976, "c": 18446744073709551616,)"
+      R"( "d": -9223372036854775808, "e": 9007199254740993.0, "f": 1e30})",
+      "s.json");
+  EXPECT_EQ(doc.root["a"].get<double>(), 0x1p53);
+  EXPECT_EQ(doc.root["b"].get<double>(), 0x1p60);
+  EXPECT_EQ(doc.root["c"].get<double>(), 0x1p64);
+  EXPECT_EQ(doc.root["d"].get<double>(), -0x1p63);
+}
+
 TEST(JsonDocument, NegativeZeroFloatKeepsItsSign) {
   // Characterises nlohmann: "-0.0" stays a negative double, "-0" becomes integer 0.
   const auto doc = parse_json_text(R"({"f": -0.0, "i": -0})", "s.json");

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <set>
@@ -57,6 +59,52 @@ std::string short_reason(std::string what) {
   return what;
 }
 
+// Offset of the bracket that opens the (kMaxJsonNesting + 1)-th level of arrays and objects, or
+// npos. Brackets inside strings do not count; the text is valid UTF-8 and may be malformed JSON
+// (the parser reports that).
+std::size_t first_too_deep(std::string_view text) noexcept {
+  std::size_t depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;  // the escaped character, whatever it is
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonNesting) return i;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::string_view::npos;
+}
+
+// The exact decimal value of a whole double ("18446744073709551616").
+std::string exact_decimal(double whole) {
+  char buffer[400];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, whole, std::chars_format::fixed, 0);
+  return std::string(buffer, result.ptr);
+}
+
+// Whether a number token is written as a whole number: digits, with an optional leading '-'.
+bool is_whole_number_literal(std::string_view raw) noexcept {
+  if (raw.starts_with('-')) raw.remove_prefix(1);
+  return !raw.empty() && raw.find_first_not_of("0123456789") == std::string_view::npos;
+}
+
+// The rule a whole number that a double cannot hold breaks, and what it would read as.
+std::string inexact_whole_number_rule(double read_as) {
+  return "; not exactly representable: beyond 2^53 = 9007199254740992 a double holds only some "
+         "whole numbers, and this one would read as " +
+         exact_decimal(read_as);
+}
+
 // Builds the DOM and records duplicate keys with their exact JSON pointer.
 class StrictSax final : public nlohmann::json_sax<json> {
  public:
@@ -64,9 +112,25 @@ class StrictSax final : public nlohmann::json_sax<json> {
 
   bool null() override { return add(json(nullptr)); }
   bool boolean(bool v) override { return add(json(v)); }
-  bool number_integer(number_integer_t v) override { return add(json(v)); }
-  bool number_unsigned(number_unsigned_t v) override { return add(json(v)); }
-  bool number_float(number_float_t v, const string_t& /*raw*/) override { return add(json(v)); }
+  bool number_integer(number_integer_t v) override {
+    const auto d = static_cast<double>(v);  // -2^63 <= d <= 2^63: exact or rounded
+    if (d >= 0x1p63 || static_cast<number_integer_t>(d) != v) inexact(std::to_string(v), d);
+    return add(json(v));
+  }
+  bool number_unsigned(number_unsigned_t v) override {
+    const auto d = static_cast<double>(v);  // 0 <= d <= 2^64
+    if (d >= 0x1p64 || static_cast<number_unsigned_t>(d) != v) inexact(std::to_string(v), d);
+    return add(json(v));
+  }
+  bool number_float(number_float_t v, const string_t& raw) override {
+    // A whole number beyond 64 bits reaches here as a double; compare its digits with the text.
+    if (is_whole_number_literal(raw) && std::isfinite(v)) {
+      std::string_view digits(raw);
+      if (digits.starts_with('-')) digits.remove_prefix(1);
+      if (exact_decimal(std::fabs(v)) != digits) inexact(raw, v);
+    }
+    return add(json(v));
+  }
   bool string(string_t& v) override { return add(json(std::move(v))); }
   bool binary(binary_t& v) override { return add(json::binary(v)); }  // not used by JSON text
 
@@ -79,8 +143,8 @@ class StrictSax final : public nlohmann::json_sax<json> {
     Frame& f = frames_.back();
     f.key = k;
     if (!f.keys.insert(k).second) {
-      duplicates_.push_back(path_ + ": " + pointer() + ": duplicate key " + quote(k) +
-                            "; each key may appear once");
+      problems_.push_back(path_ + ": " + pointer() + ": duplicate key " + quote(k) +
+                          "; each key may appear once");
     }
     return true;
   }
@@ -113,7 +177,8 @@ class StrictSax final : public nlohmann::json_sax<json> {
   [[nodiscard]] const std::string& error_token() const noexcept { return error_token_; }
   [[nodiscard]] int error_id() const noexcept { return error_id_; }
   [[nodiscard]] const std::string& error_what() const noexcept { return error_what_; }
-  [[nodiscard]] std::vector<std::string>& duplicates() noexcept { return duplicates_; }
+  // Duplicate keys and inexact whole numbers, in document order.
+  [[nodiscard]] std::vector<std::string>& problems() noexcept { return problems_; }
   [[nodiscard]] json& root() noexcept { return root_; }
 
  private:
@@ -128,14 +193,26 @@ class StrictSax final : public nlohmann::json_sax<json> {
     return json(s).dump(-1, ' ', false, json::error_handler_t::replace);
   }
 
-  // Pointer of the member or element currently being read, through every open frame.
-  [[nodiscard]] std::string pointer() const {
+  // Pointer of the member or element currently being read, through every open frame; with
+  // `next`, of the value about to be placed (in an array: its next element).
+  [[nodiscard]] std::string pointer(bool next = false) const {
     std::string p;
-    for (const Frame& f : frames_) {
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      const bool placing = next && i + 1 == frames_.size();
       p += '/';
-      p += f.value->is_object() ? escape_pointer_token(f.key) : std::to_string(f.elements - 1);
+      p += f.value->is_object() ? escape_pointer_token(f.key)
+                                : std::to_string(placing ? f.elements : f.elements - 1);
     }
     return p;
+  }
+
+  // Records a whole number, written as `text`, that reads as the different double `read_as`.
+  void inexact(const std::string& text, double read_as) {
+    std::string shown = text.size() > 40 ? text.substr(0, 37) + "..." : text;
+    const std::string at = pointer(/*next=*/true);
+    problems_.push_back(path_ + ": " + (at.empty() ? "/" : at) + " = " + shown +
+                        inexact_whole_number_rule(read_as));
   }
 
   // Stores a new value where the parser is and returns its address.
@@ -162,7 +239,7 @@ class StrictSax final : public nlohmann::json_sax<json> {
   std::string path_;
   json root_;
   std::vector<Frame> frames_;
-  std::vector<std::string> duplicates_;
+  std::vector<std::string> problems_;
   bool failed_ = false;
   std::size_t error_position_ = 0;
   std::string error_token_;
@@ -242,6 +319,11 @@ JsonDocument parse_json_text(std::string_view text, const std::string& path_for_
   if (const std::size_t bad = text::first_invalid_utf8(text); bad != std::string_view::npos) {
     throw InputError(location(path, text, bad) + ": not valid UTF-8");
   }
+  if (const std::size_t deep = first_too_deep(text); deep != std::string_view::npos) {
+    throw InputError(location(path, text, deep) + ": arrays and objects nested more than " +
+                     std::to_string(kMaxJsonNesting) +
+                     " deep; a study or design needs only a few levels");
+  }
 
   StrictSax sax(path);
   json::sax_parse(text.begin(), text.end(), &sax, json::input_format_t::json, /*strict=*/true);
@@ -274,7 +356,7 @@ JsonDocument parse_json_text(std::string_view text, const std::string& path_for_
     problems.push_back(path + ": top level is " + article_and_type(sax.root()) +
                        "; expected a JSON object");
   }
-  for (std::string& d : sax.duplicates()) problems.push_back(std::move(d));
+  for (std::string& p : sax.problems()) problems.push_back(std::move(p));
   if (!problems.empty()) throw InputError(std::move(problems));
   return JsonDocument{path, std::move(sax.root())};
 }

@@ -8,6 +8,7 @@
 
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/json_field.hpp"
+#include "drivesweep/io/json_fingerprint.hpp"
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/model/validation.hpp"
@@ -19,8 +20,6 @@
 namespace drivesweep {
 namespace {
 
-std::uint64_t fnv1a(std::string_view text);
-
 // Reads one study document, collecting every problem with its JSON pointer.
 class StudyReader {
  public:
@@ -29,7 +28,7 @@ class StudyReader {
   Study read() {
     study_.path = doc_.path;
     study_.name = default_study_name(doc_.path);
-    study_.hash = fnv1a(doc_.root.dump());
+    study_.hash = json_fingerprint(doc_.root);
     root_.check_keys({"name", "description", "parameters", "simulation", "constraints", "objective",
                       "search", "output", "report"});
     if (const auto v = root_.member("name")) {
@@ -344,16 +343,6 @@ class StudyReader {
   Study study_;
   bool cog_given_ = false;
 };
-
-// FNV-1a, 64 bit: a stable fingerprint of the study's canonical JSON for results.json.
-std::uint64_t fnv1a(std::string_view text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (char ch : text) {
-    h ^= static_cast<unsigned char>(ch);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
 
 }  // namespace
 

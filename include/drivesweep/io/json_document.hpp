@@ -1,8 +1,10 @@
 #pragma once
 // Strict JSON reading: every file-level problem (missing, unreadable, empty, bad UTF-8, syntax,
-// number overflow, duplicate keys, non-object top level) becomes one InputError line that starts
-// with the user's path, so later stages only ever see a well-formed object.
+// nesting too deep, number overflow, a whole number a double cannot hold, duplicate keys,
+// non-object top level) becomes one InputError line that starts with the user's path, so later
+// stages only ever see a well-formed object of bounded depth whose numbers read exactly.
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -10,6 +12,10 @@
 #include <nlohmann/json.hpp>
 
 namespace drivesweep {
+
+// Arrays and objects nested deeper than this are refused (a study needs a handful of levels), so
+// that nothing that walks a document can exhaust the stack.
+inline constexpr std::size_t kMaxJsonNesting = 64;
 
 struct JsonDocument {
   std::string path;     // as given by the user, used as-is in every message
@@ -21,10 +27,11 @@ struct JsonDocument {
 // parse_json_text reports.
 [[nodiscard]] JsonDocument read_json_file(const std::filesystem::path& path);
 
-// Parses `text` strictly. Throws InputError for empty text, invalid UTF-8 and syntax errors
-// ("<path>:LINE:COL: ...", 1-based, COL counts characters; reported alone), and otherwise for
-// every duplicate key ("<path>: /a/0/b: duplicate key ...") and a non-object top level.
-// A leading UTF-8 byte order mark is accepted.
+// Parses `text` strictly. Throws InputError for empty text, invalid UTF-8, nesting deeper than
+// kMaxJsonNesting and syntax errors ("<path>:LINE:COL: ...", 1-based, COL counts characters;
+// reported alone), and otherwise for every duplicate key ("<path>: /a/0/b: duplicate key ..."),
+// every whole number that a double cannot hold exactly ("<path>: /a = 9007199254740993; ...")
+// and a non-object top level. A leading UTF-8 byte order mark is accepted.
 [[nodiscard]] JsonDocument parse_json_text(std::string_view text,
                                            const std::string& path_for_messages);
 

@@ -62,6 +62,10 @@ drivesweep_bad_design(three_problems three_problems.json ERROR_LINES 3
   TEXT "three_problems.json: /parameters/total_weight_lb = 0; must be > 0"
        "three_problems.json: /parameters/speed_factor = 1.2; must be in (0, 1]"
        "three_problems.json: /parameters/front_pulley_teeth = 20.5; must be a whole number of teeth")
+# A whole number a double cannot hold is refused, not rounded (18446744073709551617 read as
+# ...616).
+drivesweep_bad_design(teeth_beyond_64_bits teeth_beyond_64_bits.json ERROR_LINES 1
+  TEXT "teeth_beyond_64_bits.json: /parameters/front_pulley_teeth = 18446744073709551617; not exactly representable: beyond 2^53 = 9007199254740992 a double holds only some whole numbers, and this one would read as 18446744073709551616")
 drivesweep_bad_design(simulate_list design_with_list.json
   TEXT "design_with_list.json: /parameters/gearbox_reduction = [15, 19]; simulate takes one design")
 drivesweep_bad_design(simulate_range design_with_range.json
@@ -558,6 +562,11 @@ drivesweep_bad_study(fuzz_tooth_interval_1e300 fuzz_tooth_interval_1e300.json
   TEXT "fuzz_tooth_interval_1e300.json: " "nothing to optimise")
 drivesweep_bad_study(fuzz_belt_table_huge fuzz_belt_table_huge.json
   TEXT "fuzz_belt_table_huge.json: " "the buildable search enumerates 1e+14 combinations, more than --max-designs")
+
+# 70,000 arrays nested inside each other crashed validate and run with a stack overflow (exit 139)
+# while the study was hashed: the reader refuses nesting past 64 levels, at its line and column.
+drivesweep_bad_study(fuzz_deep_nesting fuzz_deep_nesting.json ERROR_LINES 1
+  TEXT "fuzz_deep_nesting.json:1:116: arrays and objects nested more than 64 deep")
 
 # A raw grid past 2^63 designs cannot be indexed: an error even when --max-designs allows it
 # (such a grid once wrapped round to fewer designs and ran), found before the axis that takes
