@@ -175,28 +175,36 @@ drivesweep_cli_files_check(numbers.unreachable_distance_scan run_outputs_unreach
                            ${DRIVESWEEP_CLI_WORK}/numbers.unreachable_distance/out
                            "results.json;results.csv;report.md" results.json)
 
-# Valid inputs at the extremes (1e-308, 1e308, 1e300 teeth, minus zero) through every output: the
-# tables, the Pareto front, the sensitivity table and the plot data.
+# Valid inputs at the extremes (each parameter's hard bounds, minus zero) through every output:
+# the tables, the Pareto front, the sensitivity table and the plot data. No constraint: every
+# design is feasible.
 drivesweep_cli_case(numbers.extreme_values
   ARGS run ${GOOD}/extreme_values.json --out out --quiet --jobs 2
-  TEXT "Designs: 162 raw, 126 feasible" "Wrote pareto.csv"
+  TEXT "Designs: 162 raw, 162 feasible" "Wrote pareto.csv"
   REJECT "(^|[^A-Za-z])([Nn][Aa][Nn]|[Ii][Nn][Ff])([^A-Za-z]|$)"
   FILE_MATCHES
-    out/results.json [["front_pulley_teeth": 1e\+300,]]
-    out/report.md "\\*\\*Values that cannot be computed\\*\\*.*`traction_ratio` \\([0-9]+ of 126 designs\\): cannot be computed"
+    out/results.json [["front_pulley_teeth": 10000,]]
+    out/report.md "\\*\\*Values that cannot be computed\\*\\*.*`time_to_distance_s` \\([0-9]+ of 162 designs\\): the design does not move"
   FIXTURE_SETUP run_outputs_extreme)
 drivesweep_cli_files_check(numbers.extreme_values_scan run_outputs_extreme ${FINITE_OUTPUTS_CHECK}
                            ${DRIVESWEEP_CLI_WORK}/numbers.extreme_values/out
                            "results.json;results.csv;report.md;pareto.csv;plot-data.json"
                            "results.json;plot-data.json")
 
-# The calculator's CSV and console on a design whose motion cannot be computed.
+# The calculator's CSV and console on a design that never moves (a 0 A current limit) at the
+# hard bounds of its wheels and gearbox: what cannot be computed is "-" or empty.
 drivesweep_cli_case(numbers.simulate_csv
-  ARGS simulate --set front_wheel_diameter_in=1e-308 --method exact --csv out.csv
-  TEXT "Wrote out.csv" EXPECT "\nmax_accel_g +- "
+  ARGS simulate --set front_wheel_diameter_in=0.001 --set rear_wheel_diameter_in=10000
+       --set gearbox_reduction=100000 --set current_limit_a=0 --method exact --csv out.csv
+  TEXT "Wrote out.csv" EXPECT "\ntime_to_distance_s \\(16 ft\\) +not reached"
   REJECT "(^|[^A-Za-z])([Nn][Aa][Nn]|[Ii][Nn][Ff])([^A-Za-z]|$)"
-  FILE_MATCHES out.csv "\nTime\\(s\\),Speed\\(mph\\),Accel\\(g\\),Force\\(N\\),Torque\\(Nm\\),Status,Distance\\(m\\)\n0,[^\n]*,LIMIT,\n"
+  FILE_MATCHES out.csv "\nTime\\(s\\),Speed\\(mph\\),Accel\\(g\\),Force\\(N\\),Torque\\(Nm\\),Status,Distance\\(m\\)\n0,0,0,0,0,LIMIT,0\n"
   FIXTURE_SETUP run_outputs_simulate_csv)
+# Past a hard bound (1e-308 in, which once made the motion uncomputable): an error.
+drivesweep_cli_case(numbers.simulate_past_hard_bound
+  ARGS simulate --set front_wheel_diameter_in=1e-308 --csv out.csv
+  EXIT 2 ABSENT out.csv
+  TEXT "--set front_wheel_diameter_in=1e-308: front_wheel_diameter_in must be >= 0.001 in: below that the model's arithmetic is meaningless")
 drivesweep_cli_files_check(numbers.simulate_csv_scan run_outputs_simulate_csv
                            ${FINITE_OUTPUTS_CHECK} ${DRIVESWEEP_CLI_WORK}/numbers.simulate_csv
                            out.csv)

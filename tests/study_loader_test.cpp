@@ -286,6 +286,30 @@ TEST(StudyLoaderProblems, LoadStudyFileNamesTheFile) {
   EXPECT_EQ(problems[0], file.string() + ": /parameters/front_pulley_teeth/step = 0; must be > 0");
 }
 
+// --- warnings ---------------------------------------------------------------------------------
+
+TEST(StudyLoaderWarnings, ImplausibleValuesAreReadWithAWarningAtTheirPointer) {
+  // A list element and a range's end: each value outside its plausible range, where it is.
+  const Study study =
+      study_from(R"({"parameters": {"battery_voltage_v": [22.2, 100],)"
+                 R"( "front_wheel_diameter_in": {"from": 2, "to": 60, "step": 58}}})");
+  EXPECT_THAT(axis_values(R"("battery_voltage_v": [22.2, 100])", "battery_voltage_v"),
+              ElementsAre(22.2, 100));
+  EXPECT_THAT(
+      study.warnings,
+      ElementsAre("s.json: /parameters/battery_voltage_v/1 = 100; outside the plausible range for "
+                  "a robot drive, 3 to 60 V",
+                  "s.json: /parameters/front_wheel_diameter_in/to = 60; outside the plausible "
+                  "range for a robot drive, 0.5 to 12 in; a metric length written in inches? "
+                  "60 mm = 2.362 in"));
+}
+
+TEST(StudyLoaderWarnings, PlausibleStudiesHaveNone) {
+  for (const char* name : {"shear-force-sweep.json", "shear-force-wide.json", "shear-force.json"}) {
+    EXPECT_THAT(load_study_file(test::study_path(name)).warnings, SizeIs(0)) << name;
+  }
+}
+
 // --- the shipped studies ----------------------------------------------------------------------
 
 TEST(StudyLoaderShipped, ShearForceSweepGrid) {

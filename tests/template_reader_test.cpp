@@ -142,6 +142,23 @@ TEST(TemplateParse, IgnoresOtherLinesWithAColon) {
   EXPECT_DOUBLE_EQ(parse_template(text, "t.txt").design.gearbox_reduction, 12.5);
 }
 
+TEST(TemplateParse, ImplausibleValueIsReadWithAWarningNamingItsLine) {
+  const std::string text =
+      replaced(std::string(kNonDefaultTemplate), "Front Wheel Diameter (in): 2.0",
+               "Front Wheel Diameter (in): 60");
+  const TemplateContents c = parse_template(text, "t.txt");
+  EXPECT_DOUBLE_EQ(c.design.front_wheel_diameter_in, 60.0);
+  // Line 4; 60 mm = 60 / 25.4 in. The 0 A current limit on line 13 is implausible too.
+  ASSERT_EQ(c.warnings.size(), 2U);
+  EXPECT_EQ(c.warnings[0],
+            "t.txt:4: Front Wheel Diameter (in) = 60; outside the plausible range for a robot "
+            "drive, 0.5 to 12 in; a metric length written in inches? 60 mm = 2.362 in "
+            "(front_wheel_diameter_in)");
+  EXPECT_EQ(c.warnings[1],
+            "t.txt:13: Current Limit (Amps) = 0; outside the plausible range for a robot drive, 1 "
+            "to 500 A (current_limit_a)");
+}
+
 TEST(TemplateParse, AcceptsLeadingPlusAndExponent) {
   const std::string text = replaced(std::string(kNonDefaultTemplate), "Gearbox Reduction: 12.5",
                                     "Gearbox Reduction: +1.25e1");

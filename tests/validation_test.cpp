@@ -124,8 +124,26 @@ TEST(ValidateDesign, EfficiencyAndSpeedFactorMustBeInTheUnitInterval) {
     expect_rejected(name, 2.0);
     expect_rejected(name, kNaN);
     expect_accepted(name, 1.0);
-    expect_accepted(name, 1e-6);
+    expect_accepted(name, 1e-3);
+    expect_rejected(name, 1e-6);  // below the hard bound: the model's arithmetic breaks down
   }
+}
+
+TEST(ValidateDesign, ValuesPastTheHardBoundsAreProblems) {
+  // Meaningless to the model's arithmetic, whatever the rule's sign says: a 1e308 in wheel, a
+  // 1e6 V battery, 2^64 teeth, a 1e-308 lb robot.
+  expect_rejected("front_wheel_diameter_in", 1e308);
+  expect_rejected("battery_voltage_v", 1e6);
+  expect_rejected("rear_pulley_teeth", 18446744073709551616.0);
+  expect_rejected("total_weight_lb", 1e-308);
+  expect_rejected("current_limit_a", 1e6);
+  expect_rejected("rotor_inertia_kg_m2", 1e4);
+  // The bounds themselves are allowed: 0.001 to 10000 in, 10000 teeth, 0.001 to 100000 lb.
+  expect_accepted("front_wheel_diameter_in", 10000.0);
+  expect_accepted("front_wheel_diameter_in", 0.001);
+  expect_accepted("rear_pulley_teeth", 10000.0);
+  expect_accepted("total_weight_lb", 0.001);
+  expect_accepted("total_weight_lb", 100000.0);
 }
 
 TEST(ValidateDesign, CurrentLimitAndInertiasMayBeZeroButNotNegative) {

@@ -2,6 +2,10 @@
 // The subcommands of the drivesweep executable, one file each (CLI11 subcom_in_files).
 // Each setup_x registers its options and a callback; the callback stores its exit code.
 
+#include <iostream>
+#include <string>
+#include <vector>
+
 #include <CLI/CLI.hpp>
 
 namespace drivesweep::cli {
@@ -30,6 +34,11 @@ inline const CLI::Validator kFinitePositive(
       return "must be a finite number > 0, not " + text;
     },
     "POSITIVE");
+
+// Prints each warning of an input (values allowed but unlikely) as "warning: ..." on stderr.
+inline void print_warnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
+}
 
 void setup_simulate(CLI::App& app, int& exit_code);
 void setup_import(CLI::App& app, int& exit_code);

@@ -44,6 +44,7 @@ DesignInput from_study(const Study& study) {
   in.settings = study.simulation;
   in.method_given = study.method_given;
   in.distance_m = study.distance_m;
+  in.warnings = study.warnings;
   return in;
 }
 
@@ -64,6 +65,7 @@ DesignInput load_design_input(const std::optional<std::string>& file) {
     in.design = t.design;
     in.settings = t.settings;
     in.method_given = true;  // the calculator's own file: its integrator
+    in.warnings = t.warnings;
     return in;
   }
   return from_study(load_study_file(*file));
@@ -95,6 +97,9 @@ void apply_overrides(DesignInput& input, const std::vector<std::string>& assignm
     if (std::string rule = parameter_rule_violation(*p, value); !rule.empty()) {
       diag.add("--set " + a + ": " + name + " " + rule);
       continue;
+    }
+    if (std::string why = implausibility(*p, value); !why.empty()) {
+      input.warnings.push_back("--set " + a + ": " + why);
     }
     if (value == 0.0) value = 0.0;  // -0 is 0: never a "-0" in an output file
     input.design.*p->member = value;

@@ -16,15 +16,16 @@ struct DesignInput {
   std::string name;
   Design design;
   SimulationSettings settings;
-  bool method_given = false;         // the file chose its method
-  std::optional<double> distance_m;  // from the file's objective
+  bool method_given = false;          // the file chose its method
+  std::optional<double> distance_m;   // from the file's objective
+  std::vector<std::string> warnings;  // the file's and --set's implausible values
 };
 
 // Throws InputError. A JSON file must be a study whose parameters are all scalars.
 [[nodiscard]] DesignInput load_design_input(const std::optional<std::string>& file);
 
 // Applies NAME=VALUE overrides, each checked against the parameter's rule; throws InputError
-// listing every bad one.
+// listing every bad one. An implausible value adds a warning.
 void apply_overrides(DesignInput& input, const std::vector<std::string>& assignments);
 
 }  // namespace drivesweep::cli

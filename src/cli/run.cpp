@@ -52,6 +52,7 @@ Verdict most_rejecting(const Counts& c) {
 int run_run(const RunOptions& o) {
   Study study = load_study_file(o.study);
   check_grid_study(study, o.max_designs);
+  print_warnings(study.warnings);
   if (o.top) study.top = *o.top;
   if (o.plots) study.report.plots = true;
   const std::filesystem::path dir =

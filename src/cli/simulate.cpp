@@ -185,6 +185,7 @@ int run_simulate(const SimulateOptions& o) {
   DesignInput in = load_design_input(o.file);
   apply_overrides(in, o.set);
   apply_settings(o, in);
+  print_warnings(in.warnings);
   if (o.csv) {
     AtomicFile file(*o.csv);
     write_calculator_csv(file.stream(), in.design, in.settings);

@@ -23,6 +23,7 @@ struct ValidateOptions {
 int run_validate(const ValidateOptions& o) {
   const Study study = load_study_file(o.study);
   check_grid_study(study, o.max_designs);
+  print_warnings(study.warnings);
   std::cout << o.study << ": valid study \"" << study.name << "\"\n\n";
   TextTable axes{{"parameter", "values", "count"}, {}};
   for (const ParameterAxis& a : study.axes) {

@@ -26,14 +26,20 @@ JsonPlace JsonPlace::child(std::size_t index) const {
   return JsonPlace(*file_, pointer_ + "/" + std::to_string(index), *diagnostics_);
 }
 
+std::string JsonPlace::where() const {
+  return *file_ + ": " + (pointer_.empty() ? std::string("/") : pointer_);
+}
+
 void JsonPlace::problem(std::string_view what) const {
-  diagnostics_->add(*file_ + ": " + (pointer_.empty() ? std::string("/") : pointer_) + ": " +
-                    std::string(what));
+  diagnostics_->add(where() + ": " + std::string(what));
 }
 
 void JsonPlace::value_problem(std::string_view shown, std::string_view rule) const {
-  diagnostics_->add(*file_ + ": " + (pointer_.empty() ? std::string("/") : pointer_) + " = " +
-                    std::string(shown) + "; " + std::string(rule));
+  diagnostics_->add(where() + " = " + std::string(shown) + "; " + std::string(rule));
+}
+
+void JsonPlace::value_warning(std::string_view shown, std::string_view why) const {
+  diagnostics_->warn(where() + " = " + std::string(shown) + "; " + std::string(why));
 }
 
 void JsonField::value_problem(std::string_view rule) const {
@@ -125,9 +131,14 @@ std::optional<double> JsonField::parameter_value(const ParameterInfo& parameter,
   const auto x = number();
   if (!x) return std::nullopt;
   const std::string rule = parameter_rule_violation(parameter, *x);
-  if (rule.empty()) return x;
-  value_problem(rule + std::string(note));
-  return std::nullopt;
+  if (!rule.empty()) {
+    value_problem(rule + std::string(note));
+    return std::nullopt;
+  }
+  if (const std::string why = implausibility(parameter, *x); !why.empty()) {
+    place_.value_warning(describe_json_value(*value_), why);
+  }
+  return x;
 }
 
 std::optional<std::string> JsonField::string(std::string_view rule) const {

@@ -205,6 +205,10 @@ TemplateContents parse_template(std::string_view text, const std::string& path_f
                       std::string(entry.name) + ")");
       return;
     }
+    if (const std::string why = implausibility(*info, parsed.value); !why.empty()) {
+      diagnostics.warn(where + " = " + std::string(value) + "; " + why + " (" +
+                       std::string(entry.name) + ")");
+    }
     out.design.*(info->member) = parsed.value;
     value_text[*index] = value;
   });
@@ -235,6 +239,7 @@ TemplateContents parse_template(std::string_view text, const std::string& path_f
   }
 
   diagnostics.throw_if_any();
+  out.warnings = diagnostics.warnings();
   return out;
 }
 

@@ -1,62 +1,212 @@
 #include "drivesweep/model/parameters.hpp"
 
 #include <array>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace drivesweep {
 namespace {
 
 using R = ParameterRule;
+
+// Hard bounds (outside: an error) leave room for any drive that could be built, three orders of
+// magnitude and more past the plausible ranges, and stop where the model's products and
+// quotients (K_sys = r / (G R), I_eq = m K_sys^2, tau_0 = I k_t eta, ...) would overflow,
+// underflow or divide by a denormal. Plausible ranges (outside: a warning) span the drives of
+// combat robots from fairyweights (150 g) to heavyweights and of FRC robots.
+constexpr ValueRange kLengthHardIn{1e-3, 1e4};
+constexpr ValueRange kTeethHard{1, 1e4};
+constexpr ValueRange kTeethPlausible{8, 150};
+constexpr ValueRange kWheelPlausibleIn{0.5, 12};
+constexpr ValueRange kInertiaHardKgM2{0, 1e3};
+constexpr ValueRange kInertiaPlausibleKgM2{0, 1e-2};
+constexpr ValueRange kFactorHard{1e-3, 1};
+constexpr ValueRange kFactorPlausible{0.5, 1};
+
 constexpr std::array kTable{
-    ParameterInfo{"total_weight_lb", &Design::total_weight_lb, R::positive, false, false,
-                  "weight lb"},
-    ParameterInfo{"friction_coefficient", &Design::friction_coefficient, R::positive, false, false,
-                  "mu"},
-    ParameterInfo{"motor_kv_rpm_per_volt", &Design::motor_kv_rpm_per_volt, R::positive, false,
-                  false, "Kv rpm/V"},
-    ParameterInfo{"battery_voltage_v", &Design::battery_voltage_v, R::positive, false, false,
-                  "battery V"},
-    ParameterInfo{"current_limit_a", &Design::current_limit_a, R::non_negative, false, false,
-                  "limit A"},
-    ParameterInfo{"speed_factor", &Design::speed_factor, R::unit_interval, false, false,
-                  "speed factor"},
-    ParameterInfo{"drivetrain_efficiency", &Design::drivetrain_efficiency, R::unit_interval, false,
-                  false, "efficiency"},
-    ParameterInfo{"gearbox_reduction", &Design::gearbox_reduction, R::positive, false, false,
-                  "gearbox"},
-    ParameterInfo{"front_wheel_diameter_in", &Design::front_wheel_diameter_in, R::positive, false,
-                  false, "front wheel in"},
-    ParameterInfo{"front_pulley_teeth", &Design::front_pulley_teeth, R::positive, true, false,
-                  "front pulley T"},
-    ParameterInfo{"front_motor_pulley_teeth", &Design::front_motor_pulley_teeth, R::positive, true,
-                  false, "front motor pulley T"},
-    ParameterInfo{"rear_wheel_diameter_in", &Design::rear_wheel_diameter_in, R::positive, false,
-                  false, "rear wheel in"},
-    ParameterInfo{"rear_pulley_teeth", &Design::rear_pulley_teeth, R::positive, true, false,
-                  "rear pulley T"},
-    ParameterInfo{"rear_motor_pulley_teeth", &Design::rear_motor_pulley_teeth, R::positive, true,
-                  false, "rear motor pulley T"},
-    ParameterInfo{"front_pulley_inertia_kg_m2", &Design::front_pulley_inertia_kg_m2,
-                  R::non_negative, false, true, "front pulley I kg m^2"},
-    ParameterInfo{"rear_pulley_inertia_kg_m2", &Design::rear_pulley_inertia_kg_m2, R::non_negative,
-                  false, true, "rear pulley I kg m^2"},
-    ParameterInfo{"rotor_inertia_kg_m2", &Design::rotor_inertia_kg_m2, R::non_negative, false, true,
-                  "rotor I kg m^2"},
-    ParameterInfo{"cog_from_rear_contact_in", &Design::cog_from_rear_contact_in, R::non_negative,
-                  false, true, "p in"},
-    ParameterInfo{"cog_to_front_contact_in", &Design::cog_to_front_contact_in, R::non_negative,
-                  false, true, "q in"},
+    ParameterInfo{.name = "total_weight_lb",
+                  .member = &Design::total_weight_lb,
+                  .rule = R::positive,
+                  .unit = "lb",
+                  .label = "weight lb",
+                  .hard = {1e-3, 1e5},
+                  .plausible = {0.1, 400},
+                  .description = "The whole robot's weight W; each side carries half"},
+    ParameterInfo{.name = "friction_coefficient",
+                  .member = &Design::friction_coefficient,
+                  .rule = R::positive,
+                  .unit = "",
+                  .label = "mu",
+                  .hard = {1e-3, 100},
+                  .plausible = {0.1, 2},
+                  .description = "Wheel-to-floor friction coefficient mu: the traction limit"},
+    ParameterInfo{.name = "motor_kv_rpm_per_volt",
+                  .member = &Design::motor_kv_rpm_per_volt,
+                  .rule = R::positive,
+                  .unit = "rpm/V",
+                  .label = "Kv rpm/V",
+                  .hard = {1e-2, 1e6},
+                  .plausible = {10, 20000},
+                  .description = "Motor speed constant K_v (k_t = 60 / (2 pi K_v))"},
+    ParameterInfo{.name = "battery_voltage_v",
+                  .member = &Design::battery_voltage_v,
+                  .rule = R::positive,
+                  .unit = "V",
+                  .label = "battery V",
+                  .hard = {1e-3, 1e4},
+                  .plausible = {3, 60},
+                  .description = "Battery voltage V: sets the no-load speed"},
+    ParameterInfo{.name = "current_limit_a",
+                  .member = &Design::current_limit_a,
+                  .rule = R::non_negative,
+                  .unit = "A",
+                  .label = "limit A",
+                  .hard = {0, 1e5},
+                  .plausible = {1, 500},
+                  .description = "ESC current limit I_lim: sets the stall torque I_lim k_t eta"},
+    ParameterInfo{.name = "speed_factor",
+                  .member = &Design::speed_factor,
+                  .rule = R::unit_interval,
+                  .unit = "",
+                  .label = "speed factor",
+                  .hard = kFactorHard,
+                  .plausible = kFactorPlausible,
+                  .description = "s: the share of K_v V reached at no load (sag, ESC and "
+                                 "winding losses)"},
+    ParameterInfo{.name = "drivetrain_efficiency",
+                  .member = &Design::drivetrain_efficiency,
+                  .rule = R::unit_interval,
+                  .unit = "",
+                  .label = "efficiency",
+                  .hard = kFactorHard,
+                  .plausible = kFactorPlausible,
+                  .description = "Drivetrain efficiency eta: scales the stall torque"},
+    ParameterInfo{.name = "gearbox_reduction",
+                  .member = &Design::gearbox_reduction,
+                  .rule = R::positive,
+                  .unit = "",
+                  .label = "gearbox",
+                  .hard = {1e-3, 1e5},
+                  .plausible = {0.5, 500},
+                  .description = "Gearbox reduction G: motor turns per gearbox output turn"},
+    ParameterInfo{.name = "front_wheel_diameter_in",
+                  .member = &Design::front_wheel_diameter_in,
+                  .rule = R::positive,
+                  .unit = "in",
+                  .label = "front wheel in",
+                  .hard = kLengthHardIn,
+                  .plausible = kWheelPlausibleIn,
+                  .description = "Front wheel diameter, 2 r_fw"},
+    ParameterInfo{.name = "front_pulley_teeth",
+                  .member = &Design::front_pulley_teeth,
+                  .rule = R::positive,
+                  .unit = "teeth",
+                  .label = "front pulley T",
+                  .hard = kTeethHard,
+                  .plausible = kTeethPlausible,
+                  .description = "Front belt's driven (wheel) pulley, T_fp",
+                  .is_integer = true},
+    ParameterInfo{.name = "front_motor_pulley_teeth",
+                  .member = &Design::front_motor_pulley_teeth,
+                  .rule = R::positive,
+                  .unit = "teeth",
+                  .label = "front motor pulley T",
+                  .hard = kTeethHard,
+                  .plausible = kTeethPlausible,
+                  .description = "Front belt's driving (gearbox-side) pulley",
+                  .is_integer = true},
+    ParameterInfo{.name = "rear_wheel_diameter_in",
+                  .member = &Design::rear_wheel_diameter_in,
+                  .rule = R::positive,
+                  .unit = "in",
+                  .label = "rear wheel in",
+                  .hard = kLengthHardIn,
+                  .plausible = kWheelPlausibleIn,
+                  .description = "Rear (back) wheel diameter, 2 r_bw"},
+    ParameterInfo{.name = "rear_pulley_teeth",
+                  .member = &Design::rear_pulley_teeth,
+                  .rule = R::positive,
+                  .unit = "teeth",
+                  .label = "rear pulley T",
+                  .hard = kTeethHard,
+                  .plausible = kTeethPlausible,
+                  .description = "Rear belt's driven (wheel) pulley, T_bp",
+                  .is_integer = true},
+    ParameterInfo{.name = "rear_motor_pulley_teeth",
+                  .member = &Design::rear_motor_pulley_teeth,
+                  .rule = R::positive,
+                  .unit = "teeth",
+                  .label = "rear motor pulley T",
+                  .hard = kTeethHard,
+                  .plausible = kTeethPlausible,
+                  .description = "Rear belt's driving (gearbox-side) pulley",
+                  .is_integer = true},
+    ParameterInfo{.name = "front_pulley_inertia_kg_m2",
+                  .member = &Design::front_pulley_inertia_kg_m2,
+                  .rule = R::non_negative,
+                  .unit = "kg m^2",
+                  .label = "front pulley I kg m^2",
+                  .hard = kInertiaHardKgM2,
+                  .plausible = kInertiaPlausibleKgM2,
+                  .description = "Front driven pulley's inertia I_fp (eq. 44); 0 as the calculator",
+                  .is_optional = true},
+    ParameterInfo{.name = "rear_pulley_inertia_kg_m2",
+                  .member = &Design::rear_pulley_inertia_kg_m2,
+                  .rule = R::non_negative,
+                  .unit = "kg m^2",
+                  .label = "rear pulley I kg m^2",
+                  .hard = kInertiaHardKgM2,
+                  .plausible = kInertiaPlausibleKgM2,
+                  .description = "Rear driven pulley's inertia I_rp (eq. 44); 0 as the calculator",
+                  .is_optional = true},
+    ParameterInfo{.name = "rotor_inertia_kg_m2",
+                  .member = &Design::rotor_inertia_kg_m2,
+                  .rule = R::non_negative,
+                  .unit = "kg m^2",
+                  .label = "rotor I kg m^2",
+                  .hard = kInertiaHardKgM2,
+                  .plausible = kInertiaPlausibleKgM2,
+                  .description = "Motor rotor's inertia I_m (eq. 44); 0 as the calculator",
+                  .is_optional = true},
+    ParameterInfo{.name = "cog_from_rear_contact_in",
+                  .member = &Design::cog_from_rear_contact_in,
+                  .rule = R::non_negative,
+                  .unit = "in",
+                  .label = "p in",
+                  .hard = {0, 1e4},
+                  .plausible = {0, 48},
+                  .description = "p: centre of gravity ahead of the rear wheel's floor contact "
+                                 "(with q: the normal loads)",
+                  .is_optional = true},
+    ParameterInfo{.name = "cog_to_front_contact_in",
+                  .member = &Design::cog_to_front_contact_in,
+                  .rule = R::non_negative,
+                  .unit = "in",
+                  .label = "q in",
+                  .hard = {0, 1e4},
+                  .plausible = {0, 48},
+                  .description = "q: centre of gravity behind the front wheel's floor contact "
+                                 "(with p: the normal loads)",
+                  .is_optional = true},
 };
 
-}  // namespace
+// Shortest round-trip text ("0.0635", "60"), as format_value writes numbers.
+std::string number(double x) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
+}
 
-std::span<const ParameterInfo> parameter_table() noexcept { return kTable; }
+// A bound or a converted length, to `digits` significant digits: "100000", "0.001", "2.362".
+std::string rounded(double x, int digits = 6) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, x);
+  return buffer;
+}
 
-const ParameterInfo* find_parameter(std::string_view name) noexcept {
-  for (const auto& info : kTable) {
-    if (info.name == name) return &info;
-  }
-  return nullptr;
+std::string with_unit(const std::string& text, std::string_view unit) {
+  return unit.empty() ? text : text + " " + std::string(unit);
 }
 
 std::string_view describe(ParameterRule rule) noexcept {
@@ -71,24 +221,84 @@ std::string_view describe(ParameterRule rule) noexcept {
   return "";
 }
 
-std::string parameter_rule_violation(const ParameterInfo& info, double value) {
-  bool ok = std::isfinite(value);
-  switch (info.rule) {
+bool meets(ParameterRule rule, double value) noexcept {
+  switch (rule) {
     case R::positive:
-      ok = ok && value > 0.0;
-      break;
+      return value > 0.0;
     case R::unit_interval:
-      ok = ok && value > 0.0 && value <= 1.0;
-      break;
+      return value > 0.0 && value <= 1.0;
     case R::non_negative:
-      ok = ok && value >= 0.0;
-      break;
+      return value >= 0.0;
   }
-  if (!ok)
+  return false;
+}
+
+// The metric slips that make a length in inches plausible: "60 mm = 2.362 in".
+std::string unit_slips(const ParameterInfo& info, double value) {
+  struct Slip {
+    std::string_view unit;
+    double inches_per_unit;
+  };
+  constexpr Slip kSlips[] = {{"mm", 1 / 25.4}, {"cm", 1 / 2.54}, {"m", 1 / 0.0254}};
+  std::string out;
+  for (const Slip& s : kSlips) {
+    const double inches = value * s.inches_per_unit;
+    if (!info.plausible.contains(inches)) continue;
+    out += (out.empty() ? "" : " or ") + number(value) + " " + std::string(s.unit) + " = " +
+           rounded(inches, 4) + " in";
+  }
+  return out.empty() ? out : "; a metric length written in inches? " + out;
+}
+
+}  // namespace
+
+std::span<const ParameterInfo> parameter_table() noexcept { return kTable; }
+
+const ParameterInfo* find_parameter(std::string_view name) noexcept {
+  for (const auto& info : kTable) {
+    if (info.name == name) return &info;
+  }
+  return nullptr;
+}
+
+std::string parameter_rule_violation(const ParameterInfo& info, double value) {
+  if (!std::isfinite(value) || !meets(info.rule, value)) {
     return "must be " + std::string(describe(info.rule)) +
            (std::isfinite(value) ? "" : " and finite");
+  }
   if (info.is_integer && value != std::floor(value)) return "must be a whole number of teeth";
+  if (value > info.hard.max) {
+    return "must be <= " + with_unit(rounded(info.hard.max), info.unit) +
+           ": beyond that the model's arithmetic is meaningless";
+  }
+  if (value < info.hard.min) {
+    return "must be >= " + with_unit(rounded(info.hard.min), info.unit) +
+           ": below that the model's arithmetic is meaningless";
+  }
   return {};
+}
+
+std::string describe_rule(const ParameterInfo& info) {
+  const std::string range = rounded(info.hard.min) + " to " + rounded(info.hard.max);
+  return with_unit(info.is_integer ? "whole, " + range : range, info.unit);
+}
+
+std::string describe_plausible_range(const ParameterInfo& info) {
+  return with_unit(rounded(info.plausible.min) + " to " + rounded(info.plausible.max), info.unit);
+}
+
+std::string implausibility(const ParameterInfo& info, double value) {
+  if (info.plausible.contains(value)) return {};
+  std::string out =
+      "outside the plausible range for a robot drive, " + describe_plausible_range(info);
+  if (info.unit == "in") out += unit_slips(info, value);
+  return out;
+}
+
+std::optional<double> default_value(const ParameterInfo& info) noexcept {
+  const double value = Design{}.*info.member;
+  if (info.is_optional && value < 0.0) return std::nullopt;  // p and q: not given
+  return value;
 }
 
 }  // namespace drivesweep

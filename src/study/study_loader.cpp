@@ -50,6 +50,7 @@ class StudyReader {
     check_metric_needs(given);
     if (const auto v = root_.member("report")) read_report_section(*v, given, study_);
     diag_.throw_if_any();
+    study_.warnings = diag_.warnings();
     return std::move(study_);
   }
 

@@ -20,17 +20,22 @@ class InputError : public std::runtime_error {
   std::vector<std::string> problems_;
 };
 
-// Collects problems while a file is read, so that all of them are reported at once.
+// Collects problems while a file is read, so that all of them are reported at once, and
+// warnings: values that are allowed but unlikely (an implausible wheel size), shown to the user
+// when the input has no problem.
 class Diagnostics {
  public:
   void add(std::string problem) { problems_.push_back(std::move(problem)); }
+  void warn(std::string warning) { warnings_.push_back(std::move(warning)); }
   [[nodiscard]] bool empty() const noexcept { return problems_.empty(); }
   [[nodiscard]] const std::vector<std::string>& problems() const noexcept { return problems_; }
-  // Throws InputError with everything collected, if anything was.
+  [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return warnings_; }
+  // Throws InputError with every problem collected, if any was.
   void throw_if_any() const;
 
  private:
   std::vector<std::string> problems_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace drivesweep

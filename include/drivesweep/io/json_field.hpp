@@ -44,8 +44,12 @@ class JsonPlace {
   void problem(std::string_view what) const;
   // "<file>: <pointer> = <shown>; <rule>".
   void value_problem(std::string_view shown, std::string_view rule) const;
+  // A warning, "<file>: <pointer> = <shown>; <why>", for a value that is allowed but unlikely.
+  void value_warning(std::string_view shown, std::string_view why) const;
 
  private:
+  [[nodiscard]] std::string where() const;  // "<file>: <pointer>", the top level as "/"
+
   const std::string* file_;
   std::string pointer_;
   Diagnostics* diagnostics_;
@@ -112,7 +116,8 @@ class JsonField {
   }
 
   // A number that meets `parameter`'s rule (parameter_rule_violation); otherwise the rule is
-  // reported, followed by `note`.
+  // reported, followed by `note`. A value outside the parameter's plausible range is read with a
+  // warning that says so (implausibility).
   [[nodiscard]] std::optional<double> parameter_value(const ParameterInfo& parameter,
                                                       std::string_view note = "") const;
   // A metric name: "must be a metric name (a string)", or "not a metric" with a did-you-mean.

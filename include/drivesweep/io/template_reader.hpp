@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
@@ -16,6 +17,9 @@ namespace drivesweep {
 struct TemplateContents {
   Design design;  // every design field the template sets; others keep defaults
   SimulationSettings settings{.method = Method::euler};  // the spec calculator's integrator
+  // "<path>:<line>: <label> = 60; outside the plausible range ..." for values allowed but
+  // unlikely (parameters.hpp, implausibility).
+  std::vector<std::string> warnings;
 };
 
 // Reads the template at `path`. Throws InputError listing every problem, one line each

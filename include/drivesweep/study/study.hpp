@@ -82,6 +82,9 @@ struct Study {
   SearchOptions search_options;  // the NLopt settings when search is nlopt
   std::size_t top = 20;
   ReportOptions report;  // the "report" block: Pareto front, sensitivity, plots
+  // Values the study may hold but probably does not mean ("<file>: <pointer> = 60; outside the
+  // plausible range ..."): shown as warnings by the commands that read it.
+  std::vector<std::string> warnings;
 
   [[nodiscard]] const ParameterAxis* axis(const ParameterInfo* p) const noexcept;
 };

@@ -66,6 +66,28 @@ drivesweep_bad_design(three_problems three_problems.json ERROR_LINES 3
 # ...616).
 drivesweep_bad_design(teeth_beyond_64_bits teeth_beyond_64_bits.json ERROR_LINES 1
   TEXT "teeth_beyond_64_bits.json: /parameters/front_pulley_teeth = 18446744073709551617; not exactly representable: beyond 2^53 = 9007199254740992 a double holds only some whole numbers, and this one would read as 18446744073709551616")
+# Past a parameter's hard bound the model's arithmetic means nothing: an error (a 1e308 in wheel,
+# a 1e6 V battery were ranked).
+drivesweep_bad_design(wheel_1e308 wheel_1e308.json ERROR_LINES 1
+  TEXT "wheel_1e308.json: /parameters/front_wheel_diameter_in = 1e+308; must be <= 10000 in: beyond that the model's arithmetic is meaningless")
+drivesweep_bad_study(battery_1e6_v battery_1e6_v.json ERROR_LINES 1
+  TEXT "battery_1e6_v.json: /parameters/battery_voltage_v = 1000000.0; must be <= 10000 V: beyond that the model's arithmetic is meaningless")
+# Outside the plausible range of a robot drive: a warning naming the range and, for a length,
+# the unit slip; the study is valid and runs (60 mm wheels written as inches ranked at 372 mph).
+foreach(command validate run)
+  set(options)
+  if(command STREQUAL "run")
+    set(options --out out --quiet)
+  endif()
+  drivesweep_cli_case(warning.wheel_60_in.${command}
+    ARGS ${command} ${BAD}/wheel_60_in.json ${options}
+    TEXT "warning: ${BAD}/wheel_60_in.json: /parameters/front_wheel_diameter_in = 60; outside the plausible range for a robot drive, 0.5 to 12 in; a metric length written in inches? 60 mm = 2.362 in"
+         "warning: ${BAD}/wheel_60_in.json: /parameters/rear_wheel_diameter_in = 61; outside the plausible range for a robot drive, 0.5 to 12 in; a metric length written in inches? 61 mm = 2.402 in")
+endforeach()
+drivesweep_cli_case(warning.set_battery_1000_v
+  ARGS simulate --set battery_voltage_v=1000 --json
+  TEXT "warning: --set battery_voltage_v=1000: outside the plausible range for a robot drive, 3 to 60 V"
+       [["battery_voltage_v": 1000]])
 drivesweep_bad_design(simulate_list design_with_list.json
   TEXT "design_with_list.json: /parameters/gearbox_reduction = [15, 19]; simulate takes one design")
 drivesweep_bad_design(simulate_range design_with_range.json
@@ -241,7 +263,9 @@ drivesweep_bad_design(latin1_design latin1.json ERROR_LINES 1
 drivesweep_bad_study(speed_factor_1e308 speed_factor_1e308.json ERROR_LINES 1
   TEXT "speed_factor_1e308.json: /parameters/speed_factor = 1e+308; must be in (0, 1]")
 drivesweep_bad_study(range_to_1e308 range_to_1e308.json ERROR_LINES 1
-  TEXT "range_to_1e308.json: /parameters/front_wheel_diameter_in/step = 0.25; gives more than 1e308 values; at most 1e7 per axis")
+  TEXT "range_to_1e308.json: /parameters/front_wheel_diameter_in/to = 1e+308; must be <= 10000 in: beyond that the model's arithmetic is meaningless")
+drivesweep_bad_study(range_step_denormal range_step_denormal.json ERROR_LINES 1
+  TEXT "range_step_denormal.json: /parameters/front_wheel_diameter_in/step = 1e-320; gives more than 1e308 values; at most 1e7 per axis")
 drivesweep_bad_study(time_step_1e-308 time_step_1e-308.json ERROR_LINES 1
   TEXT "time_step_1e-308.json: /simulation/time_step_s = 1e-308; must give at most 1e7 steps over total_time_s = 5 ")
 drivesweep_bad_study(total_time_1e308 total_time_1e308.json ERROR_LINES 1
@@ -556,12 +580,13 @@ drivesweep_bad_study(fuzz_same_as_breaks_rule fuzz_same_as_breaks_rule.json
   TEXT [=[fuzz_same_as_breaks_rule.json: /parameters/speed_factor/same_as = "gearbox_reduction"; gives speed_factor = 19, which must be in (0, 1]]=])
 drivesweep_bad_study(fuzz_same_as_cog_sum_zero fuzz_same_as_cog_sum_zero.json
   TEXT "fuzz_same_as_cog_sum_zero.json: " "cog_from_rear_contact_in + cog_to_front_contact_in must be > 0 for every design")
-drivesweep_bad_study(fuzz_tooth_interval_huge fuzz_tooth_interval_huge.json
-  TEXT "fuzz_tooth_interval_huge.json: " "a tooth-count interval holds 1e+12 whole numbers; at most 1e7 per axis")
-drivesweep_bad_study(fuzz_tooth_interval_1e300 fuzz_tooth_interval_1e300.json
-  TEXT "fuzz_tooth_interval_1e300.json: " "nothing to optimise")
+# Tooth counts past their hard bound (10000) are refused as they are read.
+drivesweep_bad_study(fuzz_tooth_interval_huge fuzz_tooth_interval_huge.json ERROR_LINES 1
+  TEXT "fuzz_tooth_interval_huge.json: /parameters/rear_pulley_teeth/to = 1000000000000.0; must be <= 10000 teeth")
+drivesweep_bad_study(fuzz_tooth_interval_1e300 fuzz_tooth_interval_1e300.json ERROR_LINES 2
+  TEXT "fuzz_tooth_interval_1e300.json: /parameters/rear_pulley_teeth/from = 1e+300; must be <= 10000 teeth")
 drivesweep_bad_study(fuzz_belt_table_huge fuzz_belt_table_huge.json
-  TEXT "fuzz_belt_table_huge.json: " "the buildable search enumerates 1e+14 combinations, more than --max-designs")
+  TEXT "fuzz_belt_table_huge.json: " "the buildable search enumerates 1e+16 combinations, more than --max-designs")
 
 # 70,000 arrays nested inside each other crashed validate and run with a stack overflow (exit 139)
 # while the study was hashed: the reader refuses nesting past 64 levels, at its line and column.
@@ -573,7 +598,7 @@ drivesweep_bad_study(fuzz_deep_nesting fuzz_deep_nesting.json ERROR_LINES 1
 # the grid past it is listed (15 ranges of 1e7 values once took 1.2 GB before the grid check).
 drivesweep_cli_case(bad.grid_beyond_64_bits
   ARGS validate ${BAD}/grid_beyond_64_bits.json --max-designs 1e30
-  EXIT 2 TEXT "grid_beyond_64_bits.json: /parameters/rear_wheel_diameter_in/step = 1; gives 1e+05 values, which with the axes before it make more designs than a 64-bit grid index holds")
+  EXIT 2 TEXT "grid_beyond_64_bits.json: /parameters/rear_wheel_diameter_in/step = 0.1; gives 1e+05 values, which with the axes before it make more designs than a 64-bit grid index holds")
 drivesweep_cli_case(bad.grid_beyond_64_bits.run
   ARGS run ${BAD}/grid_beyond_64_bits.json --max-designs 1e30 --out out --quiet
   EXIT 2 ABSENT out TEXT "more designs than a 64-bit grid index holds")
