@@ -87,6 +87,11 @@ drivesweep_cli_case(search.good.isres
 drivesweep_cli_case(search.good.tooth_count_interval
   ARGS run ${SEARCH_DATA}/tooth_count_interval.json --out out --quiet
   TEXT "Designs: 426387 raw, " "Best buildable design: top_speed_mph 31.023697")
+# validate counts a whole-number interval's designs as the search does (it once showed it as
+# continuous and counted 14703 raw designs): 29 x 29 pulleys, 13 x 13 wheels, 3 limits.
+drivesweep_cli_case(search.good.tooth_count_interval.validate
+  ARGS validate ${SEARCH_DATA}/tooth_count_interval.json
+  TEXT "Raw grid: 426387 designs" EXPECT "front_pulley_teeth +12\\.\\.40 +29\n")
 drivesweep_cli_case(search.good.validate_shows_search
   ARGS validate ${STUDIES}/shear-force-optimize.json
   TEXT "valid study" "Search: NLopt LN_COBYLA, at most 2000 evaluations per run")

@@ -136,6 +136,16 @@ TEST(StudyLoaderAxis, BareIntervalIsContinuous) {
   EXPECT_EQ(axis->to, 30.0);
 }
 
+TEST(StudyLoaderAxis, BareWholeNumberIntervalIsEveryWholeNumberInIt) {
+  const Study study =
+      study_from(R"({"parameters": {"front_pulley_teeth": {"from": 12, "to": 16}}})");
+  const ParameterAxis* axis = study.axis(find_parameter("front_pulley_teeth"));
+  ASSERT_NE(axis, nullptr);
+  EXPECT_FALSE(axis->continuous);
+  EXPECT_THAT(axis->values, ElementsAre(12.0, 13.0, 14.0, 15.0, 16.0));
+  EXPECT_EQ(axis->written, "12..16");
+}
+
 // --- same_as ----------------------------------------------------------------------------------
 
 TEST(StudyLoaderSameAs, ChainsResolveToTheSource) {

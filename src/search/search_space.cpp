@@ -1,6 +1,6 @@
 #include "drivesweep/search/search_space.hpp"
 
-#include <cmath>
+#include <algorithm>
 
 namespace drivesweep {
 namespace {
@@ -15,26 +15,17 @@ const ParameterInfo* chain_root(const Study& study, const ParameterInfo* p) {
   return at;
 }
 
-// A tooth-count interval is the set of whole tooth counts in it: teeth are always discrete.
-// Counted, not accumulated (t += 1 stops changing t above 2^53); the loader caps the count.
-std::vector<double> whole_numbers_in(double from, double to) {
-  std::vector<double> out;
-  const double first = std::ceil(from);
-  for (double i = 0; i <= to - first; ++i) out.push_back(first + i);
-  return out;
-}
-
 SpaceAxis make_axis(const ParameterAxis& a) {
   SpaceAxis s;
   s.parameter = a.parameter;
   s.written = a.written;
-  if (a.continuous && !a.parameter->is_integer) {
+  if (a.continuous) {  // a real interval (a whole-number one is its whole numbers, listed)
     s.continuous = true;
     s.lo = a.from;
     s.hi = a.to;
     return s;
   }
-  s.values = a.continuous ? whole_numbers_in(a.from, a.to) : a.values;
+  s.values = a.values;
   s.lo = s.hi = s.values.empty() ? 0.0 : s.values.front();
   for (double v : s.values) {
     s.lo = std::min(s.lo, v);

@@ -94,11 +94,11 @@ std::optional<ParameterAxis> AxisReader::read_range(const JsonField& v, Paramete
   }
   if (step) return stepped_range(*step, std::move(axis));
   if (count) return linspace(*count, std::move(axis));
-  if (info.is_integer && axis.to - axis.from + 1 > kMaxAxisValues) {
-    // A tooth-count interval is searched as the whole numbers in it (search_space.cpp).
-    v.value_problem("a tooth-count interval holds " + format_value(axis.to - axis.from + 1) +
-                    " whole numbers; at most 1e7 per axis");
-    return std::nullopt;
+  if (info.is_integer) {
+    // A whole-number interval is every whole number in it, in a grid and a search alike.
+    auto whole = values_by_step(1.0, v, std::move(axis));
+    if (whole) whole->written = format_value(whole->from) + ".." + format_value(whole->to);
+    return whole;
   }
   axis.continuous = true;
   axis.written = format_value(axis.from) + " to " + format_value(axis.to) + " (continuous)";
@@ -130,25 +130,33 @@ std::optional<ParameterAxis> AxisReader::stepped_range(const JsonField& step_fie
     step_field.value_problem("must be a whole number of teeth");
     return std::nullopt;
   }
+  auto stepped = values_by_step(step, step_field, std::move(axis));
+  if (stepped) {
+    stepped->written = format_value(stepped->from) + ".." + format_value(stepped->to) + " step " +
+                       format_value(step);
+  }
+  return stepped;
+}
+
+std::optional<ParameterAxis> AxisReader::values_by_step(double step, const JsonField& at,
+                                                        ParameterAxis axis) {
   const double span = (axis.to - axis.from) / step;
   if (span + 1 > kMaxAxisValues) {
-    // span is infinite for, say, "to": 1e308 with step 0.25: no "inf" in the message.
+    // span is infinite for, say, a step of 1e-320: no "inf" in the message.
     const std::string n =
         std::isfinite(span) ? format_value(std::floor(span) + 1) : std::string("more than 1e308");
-    step_field.value_problem("gives " + n + " values; at most 1e7 per axis");
+    at.value_problem("gives " + n + " values; at most 1e7 per axis");
     return std::nullopt;
   }
   // Values from + i*step, never accumulated; `to` is kept despite round-off in the ratio.
   const auto n = static_cast<std::size_t>(std::floor(span + 1e-9 * std::max(1.0, span))) + 1;
-  if (!fits_the_grid_index(static_cast<double>(n), step_field)) return std::nullopt;
+  if (!fits_the_grid_index(static_cast<double>(n), at)) return std::nullopt;
   axis.values.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     double x = axis.from + static_cast<double>(i) * step;
     if (std::fabs(x - axis.to) <= 1e-9 * std::max(1.0, std::fabs(axis.to))) x = axis.to;
     axis.values.push_back(x);
   }
-  axis.written =
-      format_value(axis.from) + ".." + format_value(axis.to) + " step " + format_value(step);
   return axis;
 }
 

@@ -551,6 +551,14 @@ drivesweep_cli_case(good.max_designs_exact
   ARGS run ${GOOD}/small_sweep.json --max-designs 841 --out out --quiet --top 2 --jobs 2
   TEXT "Designs: 841 raw, 3 feasible"
   FILE_MATCHES out/results.json [["rank": 2,]])
+# A bare whole-number interval in a grid is every whole number in it (a grid once rejected it):
+# validate and run count 5 x 5 designs.
+drivesweep_cli_case(good.bare_tooth_interval_grid.validate
+  ARGS validate ${GOOD}/bare_tooth_interval_grid.json
+  TEXT "Raw grid: 25 designs" EXPECT "front_pulley_teeth +18\\.\\.22 +5\n")
+drivesweep_cli_case(good.bare_tooth_interval_grid.run
+  ARGS run ${GOOD}/bare_tooth_interval_grid.json --out out --quiet
+  TEXT "Designs: 25 raw, 25 feasible")
 # "count": 3.0 is a whole number, as a tooth count of 20.0 is.
 drivesweep_cli_case(good.count_written_as_float
   ARGS validate ${GOOD}/count_written_as_float.json
