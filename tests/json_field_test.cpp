@@ -224,11 +224,11 @@ TEST(JsonField, MetricNames) {
   EXPECT_FALSE(r.at("b").metric().has_value());
   EXPECT_FALSE(r.at("c").metric().has_value());
   EXPECT_FALSE(r.at("d").metric().has_value());
-  EXPECT_THAT(
-      r.problems(),
-      ElementsAre("s.json: /b = \"top_sped_mph\"; not a metric; did you mean \"top_speed_mph\"?",
-                  "s.json: /c = \"velocity\"; not a metric; see the metric names in product.md",
-                  "s.json: /d = 1; must be a metric name (a string)"));
+  EXPECT_THAT(r.problems(),
+              ElementsAre("s.json: /b = \"top_sped_mph\"; not a metric; did you mean "
+                          "\"top_speed_mph\"? (see drivesweep list metrics)",
+                          "s.json: /c = \"velocity\"; not a metric; see drivesweep list metrics",
+                          "s.json: /d = 1; must be a metric name (a string)"));
 }
 
 TEST(JsonField, ParameterNames) {
@@ -238,7 +238,7 @@ TEST(JsonField, ParameterNames) {
   EXPECT_EQ(r.at("c").parameter_name(), nullptr);
   EXPECT_THAT(r.problems(),
               ElementsAre("s.json: /b = \"gearbox_reductoin\"; not a parameter; did you mean "
-                          "\"gearbox_reduction\"?",
+                          "\"gearbox_reduction\"? (see drivesweep list parameters)",
                           "s.json: /c = [1]; must be a parameter name"));
 }
 
@@ -256,10 +256,11 @@ TEST(JsonField, ForEachParameterReportsUnknownKeysInKeyOrder) {
       seen,
       ElementsAre(std::pair<std::string, std::string>{"gearbox_reduction", "/p/gearbox_reduction"},
                   std::pair<std::string, std::string>{"total_weight_lb", "/p/total_weight_lb"}));
-  EXPECT_THAT(r.problems(), ElementsAre("s.json: /p/a_typo: unknown parameter",
-                                        "s.json: /p/gearbox_reduction = \"x\"; must be a number",
-                                        "s.json: /p/speed_factr: unknown parameter; did you mean "
-                                        "\"speed_factor\"?"));
+  EXPECT_THAT(r.problems(),
+              ElementsAre("s.json: /p/a_typo: unknown parameter; see drivesweep list parameters",
+                          "s.json: /p/gearbox_reduction = \"x\"; must be a number",
+                          "s.json: /p/speed_factr: unknown parameter; did you mean "
+                          "\"speed_factor\"? (see drivesweep list parameters)"));
 }
 
 TEST(JsonField, EveryProblemIsCollectedAndThrownTogether) {

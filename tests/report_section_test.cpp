@@ -67,7 +67,8 @@ TEST(ReportSection, UnknownParetoMetricHasAHint) {
   EXPECT_THAT(problems_of(R"("pareto": [{"minimize": "time_to_distanc_s"},
                                         {"maximize": "top_speed_mph"}])"),
               ElementsAre(R"(s.json: /report/pareto/0/minimize = "time_to_distanc_s"; not a )"
-                          R"(metric; did you mean "time_to_distance_s"?)"));
+                          R"(metric; did you mean "time_to_distance_s"? )"
+                          R"((see drivesweep list metrics))"));
 }
 
 TEST(ReportSection, FewerThanTwoParetoMetrics) {
@@ -124,7 +125,8 @@ TEST(ReportSection, SensitivityLowMustBeBelowHigh) {
 TEST(ReportSection, SensitivityUnknownParameterHasAHint) {
   EXPECT_THAT(problems_of(R"("sensitivity": {"friction_coeficient": [0.7, 1.1]})"),
               ElementsAre(R"(s.json: /report/sensitivity/friction_coeficient: unknown )"
-                          R"(parameter; did you mean "friction_coefficient"?)"));
+                          R"(parameter; did you mean "friction_coefficient"? )"
+                          R"((see drivesweep list parameters))"));
 }
 
 TEST(ReportSection, SensitivityNeedsAFixedParameter) {

@@ -40,9 +40,15 @@ inline void print_warnings(const std::vector<std::string>& warnings) {
   for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
 }
 
+// "simulate, import, ... and version": every command of `app`, in the order they were set up.
+[[nodiscard]] std::string command_names(const CLI::App& app);
+
 void setup_simulate(CLI::App& app, int& exit_code);
 void setup_import(CLI::App& app, int& exit_code);
 void setup_validate(CLI::App& app, int& exit_code);
 void setup_run(CLI::App& app, int& exit_code);
+void setup_list(CLI::App& app, int& exit_code);
+void setup_help(CLI::App& app, int& exit_code);     // `help [COMMAND]`, as --help
+void setup_version(CLI::App& app, int& exit_code);  // `version`, as --version
 
 }  // namespace drivesweep::cli

@@ -6,7 +6,7 @@
 
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/json_document.hpp"
-#include "drivesweep/io/suggest.hpp"
+#include "drivesweep/io/name_hint.hpp"
 #include "drivesweep/io/template_reader.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/study/study_loader.hpp"
@@ -73,8 +73,6 @@ DesignInput load_design_input(const std::optional<std::string>& file) {
 
 void apply_overrides(DesignInput& input, const std::vector<std::string>& assignments) {
   Diagnostics diag;
-  std::vector<std::string_view> names;
-  for (const ParameterInfo& p : parameter_table()) names.push_back(p.name);
   for (const std::string& a : assignments) {
     const auto eq = a.find('=');
     if (eq == std::string::npos) {
@@ -85,7 +83,8 @@ void apply_overrides(DesignInput& input, const std::vector<std::string>& assignm
     const std::string text = a.substr(eq + 1);
     const ParameterInfo* p = find_parameter(name);
     if (p == nullptr) {
-      diag.add("--set " + a + ": unknown parameter \"" + name + "\"" + did_you_mean(name, names));
+      diag.add("--set " + a + ": unknown parameter \"" + name + "\"" +
+               unknown_name_hint(name, NameKind::parameter));
       continue;
     }
     double value = 0;

@@ -20,6 +20,7 @@ struct ImportOptions {
 
 int run_import(const ImportOptions& o) {
   const TemplateContents t = read_template(o.template_file);
+  print_warnings(t.warnings);
   const std::string json = design_json(default_study_name(o.template_file), t.design, t.settings);
   if (!o.output) {
     std::cout << json;

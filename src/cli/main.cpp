@@ -9,7 +9,7 @@
 
 int main(int argc, char** argv) {
   using namespace drivesweep;
-  CLI::App app{"drivesweep: sweep, rank and simulate robot drivetrain designs"};
+  CLI::App app{"drivesweep: sweep, rank and simulate robot drivetrain designs", "drivesweep"};
   app.set_version_flag("--version", std::string("drivesweep ") + DRIVESWEEP_VERSION);
   app.require_subcommand(1);
   app.footer(cli::kExitCodesHelp);
@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   cli::setup_import(app, exit_code);
   cli::setup_validate(app, exit_code);
   cli::setup_run(app, exit_code);
+  cli::setup_list(app, exit_code);
+  cli::setup_help(app, exit_code);
+  cli::setup_version(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
@@ -25,9 +28,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::RequiredError& e) {
     // `drivesweep frobnicate`: name the word that is not a command.
     if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
-      std::cerr << "error: \"" << argv[1]
-                << "\" is not a drivesweep command; the commands are simulate, import, "
-                   "validate and run (drivesweep --help)\n";
+      std::cerr << "error: \"" << argv[1] << "\" is not a drivesweep command; the commands are "
+                << cli::command_names(app) << " (drivesweep help)\n";
       return cli::kExitBadInput;
     }
     app.exit(e);

@@ -106,11 +106,22 @@ int run_run(const RunOptions& o) {
 
 void setup_run(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<RunOptions>();
-  CLI::App* sub = app.add_subcommand("run", "Sweep a study's grid and rank the feasible designs");
+  CLI::App* sub = app.add_subcommand(
+      "run", "Rank a study's feasible designs: sweep its grid, or search it with NLopt");
+  sub->footer(
+      "A grid study (\"search\": {\"method\": \"grid\"}, the default) evaluates every\n"
+      "combination of its parameters' values; a real parameter's bare {\"from\", \"to\"} needs\n"
+      "a \"step\" or \"count\" there. An NLopt study (\"search\": {\"method\": \"nlopt\"})\n"
+      "optimises its bare intervals as continuous and finds the best buildable design\n"
+      "without walking the grid. Either writes DIR/results.csv, results.json and report.md\n"
+      "(with a \"report\" block also pareto.csv and plots), replacing what an earlier run\n"
+      "wrote there; DIR is --out, else the study's name made a safe folder name.\n\n" +
+      std::string(kExitCodesHelp));
   sub->add_option("study", opts->study, "Study JSON")->required();
   sub->add_option("--jobs,-j", opts->jobs, "Threads (default: every core)")
       ->check(CLI::Range(1u, 1024u));
-  sub->add_option("--out,-o", opts->out, "Output folder (default: the study's name)");
+  sub->add_option("--out,-o", opts->out,
+                  "Output folder (default: the study's name as a folder here, made safe)");
   sub->add_option("--top", opts->top, "How many ranked designs to keep and show")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
   sub->add_flag("--quiet,-q", opts->quiet, "No progress bar");

@@ -3,20 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "drivesweep/io/name_hint.hpp"
 #include "drivesweep/io/suggest.hpp"
 
 namespace drivesweep {
-namespace {
-
-// The names of a table's entries (parameters, metrics), for did-you-mean hints.
-template <class Table>
-std::vector<std::string_view> names_of(const Table& table) {
-  std::vector<std::string_view> names;
-  for (const auto& entry : table) names.push_back(entry.name);
-  return names;
-}
-
-}  // namespace
 
 JsonPlace JsonPlace::child(std::string_view key) const {
   return JsonPlace(*file_, pointer_ + "/" + escape_pointer_token(key), *diagnostics_);
@@ -157,9 +147,7 @@ std::optional<Metric> JsonField::metric() const {
   const auto name = string("must be a metric name (a string)");
   if (!name) return std::nullopt;
   if (const auto m = parse_metric(*name)) return m;
-  std::string hint = did_you_mean(*name, names_of(metric_table()));
-  if (hint.empty()) hint = "; see the metric names in product.md";
-  value_problem("not a metric" + hint);
+  value_problem("not a metric" + unknown_name_hint(*name, NameKind::metric));
   return std::nullopt;
 }
 
@@ -167,13 +155,13 @@ const ParameterInfo* JsonField::parameter_name() const {
   const auto name = string("must be a parameter name");
   if (!name) return nullptr;
   if (const ParameterInfo* info = find_parameter(*name)) return info;
-  value_problem("not a parameter" + did_you_mean(*name, names_of(parameter_table())));
+  value_problem("not a parameter" + unknown_name_hint(*name, NameKind::parameter));
   return nullptr;
 }
 
 const ParameterInfo* JsonField::parameter_key(std::string_view key, const JsonPlace& at) {
   if (const ParameterInfo* info = find_parameter(key)) return info;
-  at.problem("unknown parameter" + did_you_mean(key, names_of(parameter_table())));
+  at.problem("unknown parameter" + unknown_name_hint(key, NameKind::parameter));
   return nullptr;
 }
 

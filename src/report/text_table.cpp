@@ -17,8 +17,13 @@ std::string TextTable::to_console() const {
     for (std::size_t c = 0; c < width.size(); ++c) {
       const std::string& cell = c < cells.size() ? cells[c] : std::string();
       const std::string pad(width[c] - cell.size(), ' ');
-      out += c == 0 ? cell + pad : "  " + pad + cell;  // names left, numbers right
+      if (c == 0 || all_left) {
+        out += (c == 0 ? "" : "  ") + cell + pad;
+      } else {
+        out += "  " + pad + cell;  // names left, numbers right
+      }
     }
+    if (all_left) out.erase(out.find_last_not_of(' ') + 1);  // the last column's padding
     return out + "\n";
   };
   std::string out = line(headers);

@@ -34,11 +34,15 @@ enum class Metric : std::size_t {
 };
 inline constexpr std::size_t kMetricCount = 16;
 
+// One row of the metric table: what `drivesweep list metrics`, the schema and the tables show.
+// A metric is added with one row in metrics.cpp (and its enumerator above).
 struct MetricInfo {
   Metric metric;
   std::string_view name;
-  std::string_view label;  // short header with unit, for console tables
-  bool is_boolean;
+  std::string_view label;        // short header with unit, for console tables
+  bool is_boolean;               // 0 or 1: "yes" or "no" in words
+  std::string_view unit;         // as in the name ("m/rad", "mph", "N m"); "" if dimensionless
+  std::string_view description;  // one line: what it is, per side or for the robot
 };
 
 [[nodiscard]] std::span<const MetricInfo> metric_table() noexcept;

@@ -205,6 +205,13 @@ drivesweep_bad_study(limit_unknown_metric limit_unknown_metric.json
   TEXT [[limit_unknown_metric.json: /constraints/limits/0/metric = "top_sped_mph"; not a metric; did you mean "top_speed_mph"?]])
 drivesweep_bad_study(objective_unknown_metric objective_unknown_metric.json
   TEXT [[objective_unknown_metric.json: /objective/maximize = "top_speed_mp"; not a metric; did you mean "top_speed_mph"?]])
+# A name of the other table is named as such, the closest name of either table is suggested, and
+# the message points to the list (unknown names once listed nothing).
+drivesweep_bad_study(metric_as_parameter metric_as_parameter.json ERROR_LINES 2
+  TEXT [[metric_as_parameter.json: /parameters/top_sped_mph: unknown parameter; did you mean the metric "top_speed_mph"? (see drivesweep list parameters)]]
+       [[metric_as_parameter.json: /parameters/top_speed_mph: unknown parameter; "top_speed_mph" is a metric, not a parameter (see drivesweep list parameters)]])
+drivesweep_bad_study(parameter_as_metric parameter_as_metric.json ERROR_LINES 1
+  TEXT [[parameter_as_metric.json: /constraints/limits/0/metric = "gearbox_reduction"; not a metric; "gearbox_reduction" is a parameter, not a metric (see drivesweep list metrics)]])
 drivesweep_bad_study(limit_min_above_max limit_min_above_max.json
   TEXT "limit_min_above_max.json: /constraints/limits/0/min = 20; must be <= max (10)")
 drivesweep_bad_study(two_objectives two_objectives.json
@@ -471,7 +478,7 @@ drivesweep_cli_case(usage.no_subcommand
   ARGS EXIT 2 NO_ERROR_FORMAT TEXT "A subcommand is required")
 drivesweep_cli_case(usage.unknown_subcommand
   ARGS frobnicate EXIT 2 NO_ERROR_FORMAT
-  TEXT [["frobnicate" is not a drivesweep command; the commands are simulate, import, validate and run]])
+  TEXT [["frobnicate" is not a drivesweep command; the commands are simulate, import, validate, run, list, help and version (drivesweep help)]])
 drivesweep_cli_case(usage.validate_without_file
   ARGS validate EXIT 2 NO_ERROR_FORMAT TEXT "study is required")
 drivesweep_cli_case(usage.simulate_two_files
@@ -490,7 +497,37 @@ drivesweep_cli_case(usage.max_designs_nan
 # ---------------------------------------------------------------------------------------------
 drivesweep_cli_case(good.version ARGS --version EXPECT "^drivesweep [0-9]+\\.[0-9]+\\.[0-9]+\n$")
 drivesweep_cli_case(good.help
-  ARGS --help TEXT "simulate" "import" "validate" "run" "--version")
+  ARGS --help TEXT "simulate" "import" "validate" "run" "list" "help" "version" "--version")
+# help and version as commands (they were options only).
+drivesweep_cli_case(good.help_command
+  ARGS help TEXT "Usage: drivesweep [OPTIONS] SUBCOMMAND" SAME_OUTPUT_AS --help)
+drivesweep_cli_case(good.help_command_run
+  ARGS help run TEXT "Usage: drivesweep run [OPTIONS] study" SAME_OUTPUT_AS run --help)
+drivesweep_cli_case(good.version_command
+  ARGS version EXPECT "^drivesweep [0-9]+\\.[0-9]+\\.[0-9]+\n$" SAME_OUTPUT_AS --version)
+drivesweep_cli_case(bad.help_unknown_command
+  ARGS help frobnicate EXIT 2 ERROR_LINES 1
+  TEXT "help frobnicate: not a drivesweep command; the commands are simulate, import, validate, run, list, help and version")
+# run --help says it sweeps a grid or searches with NLopt (it said only that it swept a grid).
+drivesweep_cli_case(good.run_help
+  ARGS run --help
+  TEXT "sweep its grid, or search it with NLopt" [["search": {"method": "grid"}]]
+       [["search": {"method": "nlopt"}]] "Exit codes: 0 success")
+# The names a study may use, with unit, rule, default and description, from the tables the
+# loader reads them with (they were only in a document outside the repository).
+drivesweep_cli_case(good.list_parameters
+  ARGS list parameters
+  EXPECT "\nname +unit +allowed +plausible +default +description\n"
+         "\nfront_wheel_diameter_in +in +0\\.001 to 10000 in +0\\.5 to 12 in +2\\.5 +Front wheel diameter, 2 r_fw\n"
+         "\nfront_pulley_teeth +teeth +whole, 1 to 10000 teeth +8 to 150 teeth +20 +Front belt's driven"
+         "\ncog_from_rear_contact_in +in +0 to 10000 in +0 to 48 in +not set +p: ")
+drivesweep_cli_case(good.list_metrics
+  ARGS list metrics
+  EXPECT "\nname +unit +description\n"
+         "\ntop_speed_mph +mph +No-load top speed K_sys omega_NL \\(eq\\. 72\\)\n"
+         "\ntraction_ratio +- +tau_0 / tau_limit")
+drivesweep_cli_case(usage.list_unknown
+  ARGS list parts EXIT 2 NO_ERROR_FORMAT TEXT "what: parts not in {parameters,metrics}")
 drivesweep_cli_case(good.simulate_help
   ARGS simulate --help TEXT "--set" "--method" "--csv" "--json" "--distance-ft")
 drivesweep_cli_case(good.simulate_default
