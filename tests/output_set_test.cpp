@@ -1,6 +1,8 @@
 // OutputSet (src/report/output_set.cpp): a run's files replace the previous run's together, or
-// not at all. Each test works in a fresh folder holding an "earlier run" and reads the folder
-// back from the file system.
+// not at all, and the manifest lets the next run remove what this one wrote and it does not.
+// Each test works in a fresh folder holding an "earlier run" (written by hand, so without a
+// manifest: a user's files as far as OutputSet knows) and reads the folder back from the file
+// system.
 
 #include <gtest/gtest.h>
 
@@ -75,10 +77,13 @@ TEST_F(OutputSetTest, CommitReplacesEveryFileAndLeavesNothingElse) {
     EXPECT_EQ(listing(dir_), staged);
     files.commit();
   }
-  const std::map<std::string, std::string> expected = {{"results.csv", "new csv\n"},
-                                                       {"results.json", "new json\n"},
-                                                       {"report.md", "new report\n"},
-                                                       {"speed_time.png", "old png\n"}};
+  // speed_time.png is in no manifest: not a file drivesweep wrote, so it stays.
+  const std::map<std::string, std::string> expected = {
+      {"results.csv", "new csv\n"},
+      {"results.json", "new json\n"},
+      {"report.md", "new report\n"},
+      {"speed_time.png", "old png\n"},
+      {".drivesweep-files", "results.csv\nresults.json\nreport.md\n"}};
   EXPECT_EQ(listing(dir_), expected);
 }
 
@@ -87,7 +92,6 @@ TEST_F(OutputSetTest, WithoutCommitTheEarlierRunIsLeftAsItWas) {
     OutputSet files(dir_);
     files.write("results.csv", "new csv\n");
     files.write("report.md", "new report\n");
-    files.remove_on_commit("speed_time.png");
   }
   EXPECT_EQ(listing(dir_), earlier_);
 }
@@ -119,18 +123,51 @@ TEST_F(OutputSetTest, AWriteThatFailsHalfWayLeavesTheEarlierRun) {
   EXPECT_EQ(listing(dir_), earlier_);
 }
 
-TEST_F(OutputSetTest, RemoveOnCommitSparesAFileWrittenAgain) {
+TEST_F(OutputSetTest, AFileTheLastRunWroteAndThisOneDoesNotIsRemovedAndNothingElse) {
+  {
+    OutputSet first(dir_);  // a run with a Pareto front and plot data
+    first.write("results.json", "first json\n");
+    first.write("pareto.csv", "first pareto\n");
+    first.write("plot-data.json", "first plot data\n");
+    first.commit();
+  }
+  write_plain(dir_ / "notes.txt", "the user's own\n");
+  {
+    OutputSet second(dir_);  // one without
+    second.write("results.json", "second json\n");
+    second.write("report.md", "second report\n");
+    second.commit();
+  }
+  // pareto.csv and plot-data.json were the first run's: gone. results.csv and speed_time.png
+  // (the hand-written earlier run) and notes.txt are no run's: kept.
+  const std::map<std::string, std::string> expected = {
+      {"results.csv", "old csv\n"},      {"results.json", "second json\n"},
+      {"report.md", "second report\n"},  {"speed_time.png", "old png\n"},
+      {"notes.txt", "the user's own\n"}, {".drivesweep-files", "results.json\nreport.md\n"}};
+  EXPECT_EQ(listing(dir_), expected);
+}
+
+TEST_F(OutputSetTest, AManifestNamesOnlyFilesOfItsFolder) {
+  // A manifest edited by hand (or by anything else) cannot make a run remove a file elsewhere,
+  // a folder, or itself.
+  const fs::path outside = dir_.parent_path() / (dir_.filename().string() + "_outside.txt");
+  write_plain(outside, "outside\n");
+  fs::create_directory(dir_ / "a_folder");
+  write_plain(dir_ / ".drivesweep-files", "../" + outside.filename().string() + "\n" +
+                                              outside.string() + "\na_folder\n..\n" +
+                                              ".drivesweep-files\n\nspeed_time.png\n");
   {
     OutputSet files(dir_);
-    files.remove_on_commit("speed_time.png");
-    files.remove_on_commit("results.json");
-    files.remove_on_commit("never_written.png");  // not there: nothing to remove
     files.write("results.json", "new json\n");
     files.commit();
   }
+  EXPECT_TRUE(fs::exists(outside));
+  fs::remove(outside);
   const std::map<std::string, std::string> expected = {{"results.csv", "old csv\n"},
-                                                       {"results.json", "new json\n"}};
-  EXPECT_EQ(listing(dir_), expected);
+                                                       {"results.json", "new json\n"},
+                                                       {"a_folder", "/"},
+                                                       {".drivesweep-files", "results.json\n"}};
+  EXPECT_EQ(listing(dir_), expected);  // speed_time.png, a plain name of the folder, went
 }
 
 TEST_F(OutputSetTest, KeepMovesWhatAnotherProgramWroteIntoTheStagingFolder) {
@@ -148,6 +185,7 @@ TEST_F(OutputSetTest, KeepMovesWhatAnotherProgramWroteIntoTheStagingFolder) {
   }
   std::map<std::string, std::string> expected = earlier_;
   expected["speed_time.png"] = "new png\n";
+  expected[".drivesweep-files"] = "speed_time.png\n";
   EXPECT_EQ(listing(dir_), expected);
 }
 
@@ -159,7 +197,6 @@ TEST_F(OutputSetTest, AFolderInTheWayFailsTheCommitBeforeAnythingMoves) {
     OutputSet files(dir_);
     files.write("results.csv", "new csv\n");
     files.write("report.md", "new report\n");
-    files.remove_on_commit("speed_time.png");
     try {
       files.commit();
     } catch (const OutputError& e) {

@@ -81,7 +81,8 @@ drivesweep_cli_case(report.plots_flag
   FILE_MATCHES out/report.md "Not drawn: Pareto scatter: the study lists no Pareto metrics")
 
 # The plotting tool missing: one warning naming the install command, exit 0 as without plots,
-# every table written, no PNG (an older run's PNG is removed), and report.md says so.
+# every table written, no PNG (an older run's PNG, in its manifest, is removed), and report.md
+# says so.
 foreach(tool no_python no_matplotlib)
   if(tool STREQUAL "no_python")
     set(python ${REPORT_DATA}/no_such_dir/python3)
@@ -100,7 +101,7 @@ foreach(tool no_python no_matplotlib)
     TEXT "warning: plots not drawn: ${says}; install it with `apt-get install python3-matplotlib`. The tables were written"
     EXPECT "^[^\n]*\n(.*\n)?Wrote out/results.csv, results.json, report.md\nWrote pareto.csv\nwarning: [^\n]*\n$"
     REJECT "Plotted"
-    TOUCH out/speed_time.png "an older run's plot"
+    TOUCH out/speed_time.png "an older run's plot" out/.drivesweep-files "speed_time.png\n"
     PRESENT ${tables} out/plot-data.json
     ABSENT out/speed_time.png out/distance_time.png out/pareto_front.png out/objective_heatmap.png
     FILE_MATCHES out/report.md "## Plots\n\n\\*\\*Plots were asked for but not drawn\\*\\*: [^\n]*apt-get install python3-matplotlib"

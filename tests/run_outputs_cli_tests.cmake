@@ -13,6 +13,8 @@
 #   cli.numbers.*           no NaN, infinity or -0 in any output file; what cannot be computed
 #                           is null / empty / "-", and report.md says why
 #                           (check_finite_outputs.cmake)
+#   cli.output_folder.*     a run removes what the previous run wrote in its folder, and nothing
+#                           else (the folder's manifest, .drivesweep-files)
 
 set(SIGNAL_AND_PERMISSION_CASES ${CMAKE_CURRENT_SOURCE_DIR}/signal_and_permission_cases.sh)
 set(KEPT_RESULTS_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check_kept_results.cmake)
@@ -213,3 +215,21 @@ drivesweep_cli_case(numbers.minus_zero_set
   ARGS simulate --set current_limit_a=-0 --json
   TEXT [["current_limit_a": 0.0,]]
   REJECT [[-0\.0]])
+
+# --- the output folder ------------------------------------------------------------------------
+# A run removes every file the previous run wrote in its folder and does not write again, and
+# nothing else: a study with a Pareto front and plots, then one without, into the same folder
+# (pareto.csv and plot-data.json were left beside the second run's results).
+drivesweep_cli_case(output_folder.first_run
+  ARGS run ${REPORT_DATA}/review_sweep.json --out out --quiet
+  TOUCH out/notes.txt "the user's own notes"
+  PRESENT out/pareto.csv out/plot-data.json out/speed_time.png out/notes.txt
+  FIXTURE_SETUP output_folder_first_run)
+drivesweep_cli_case(output_folder.second_run_removes_the_first_runs_files
+  ARGS run ${GOOD}/small_sweep.json --out ${DRIVESWEEP_CLI_WORK}/output_folder.first_run/out --quiet
+  PRESENT ../output_folder.first_run/out/results.json ../output_folder.first_run/out/notes.txt
+  ABSENT ../output_folder.first_run/out/pareto.csv ../output_folder.first_run/out/plot-data.json
+         ../output_folder.first_run/out/speed_time.png
+  FILE_MATCHES ../output_folder.first_run/out/.drivesweep-files "^results.csv\nresults.json\nreport.md\n$"
+               ../output_folder.first_run/out/notes.txt "^the user's own notes$"
+  FIXTURE_REQUIRED output_folder_first_run)

@@ -147,9 +147,11 @@ EOF
   if [[ -f out/report.md ]]; then
     grep -q "The run was interrupted" out/report.md || fail "out/report.md does not say it was interrupted"
   fi
-  # Nothing else: no temporary file, no staging folder (OutputSet's .drivesweep-staging-XXXXXX).
+  # Nothing else: no temporary file, no staging folder (OutputSet's .drivesweep-staging-XXXXXX);
+  # the manifest (.drivesweep-files) lists what the run wrote.
   local extra
-  extra=$(cd out && ls -A | grep -v -x -e results.json -e results.csv -e report.md)
+  extra=$(cd out && ls -A | grep -v -x -e results.json -e results.csv -e report.md \
+    -e .drivesweep-files)
   [[ -z $extra ]] || fail "out/ holds files a run does not write: $extra"
   finish
 }
@@ -188,7 +190,7 @@ case_signal_while_plotting() {
     fail "out/report.md does not say the plots were interrupted"
   local extra
   extra=$(cd out && ls -A | grep -v -x -e results.json -e results.csv -e report.md \
-    -e pareto.csv -e plot-data.json)
+    -e pareto.csv -e plot-data.json -e .drivesweep-files)
   [[ -z $extra ]] || fail "out/ holds files an interrupted plotting leaves out: $extra"
   finish
 }

@@ -56,7 +56,7 @@ int run_run(const RunOptions& o) {
   if (o.top) study.top = *o.top;
   if (o.plots) study.report.plots = true;
   const std::filesystem::path dir =
-      o.out ? std::filesystem::path(*o.out) : std::filesystem::path(study.name);
+      o.out ? std::filesystem::path(*o.out) : std::filesystem::path(study.output_folder);
   prepare_output_folder(dir);
   if (study.search == SearchMethod::nlopt) return run_nlopt_search(study, dir);
 

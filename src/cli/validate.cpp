@@ -5,9 +5,11 @@
 
 #include "cli/commands.hpp"
 #include "cli/grid_checks.hpp"
+#include "drivesweep/io/json_document.hpp"
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/report/search_report.hpp"
 #include "drivesweep/report/text_table.hpp"
+#include "drivesweep/study/output_folder.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
@@ -19,6 +21,19 @@ struct ValidateOptions {
   std::string study;
   double max_designs = kDefaultMaxDesigns;
 };
+
+// Where run writes without --out, and why that is not the study's name when it is not.
+std::string describe_output_folder(const Study& study) {
+  std::string why;
+  if (study.output_folder != study.name) {
+    const std::string name = describe_json_value(study.name);
+    why = safe_folder_name(study.name).empty()
+              ? "from the file's name: the study's name " + name + " gives no folder name; "
+              : "from the name " + name +
+                    ": letters, digits, '.', '_' and '-' only, inside this folder; ";
+  }
+  return study.output_folder + "/ (" + why + "run --out DIR writes elsewhere)";
+}
 
 int run_validate(const ValidateOptions& o) {
   const Study study = load_study_file(o.study);
@@ -46,7 +61,8 @@ int run_validate(const ValidateOptions& o) {
   if (constraints.empty()) std::cout << " none";
   std::cout << "\n";
   for (const std::string& c : constraints) std::cout << "  " << c << "\n";
-  std::cout << "Output: the best " << study.top << " designs\n";
+  std::cout << "Output: the best " << study.top << " designs\n"
+            << "Output folder: " << describe_output_folder(study) << "\n";
   if (study.search == SearchMethod::nlopt) {
     std::cout << "Search: " << describe_search_settings(study.search_options) << "\n";
   }

@@ -9,7 +9,9 @@
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <system_error>
+#include <vector>
 
 #include "drivesweep/io/system_reason.hpp"
 #include "drivesweep/report/atomic_file.hpp"
@@ -57,6 +59,41 @@ int write_new_file(const std::filesystem::path& path, std::string_view content) 
   return err;
 }
 
+// The file names the folder's manifest lists, or none. A line that is not a plain file name of
+// the folder (a path, "..", the manifest itself, a staging folder) is ignored: commit() removes
+// only files in the folder.
+std::vector<std::string> manifest_names(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  std::ifstream in(dir / kManifestFile);
+  for (std::string line; std::getline(in, line);) {
+    const bool plain = !line.empty() && line != "." && line != ".." &&
+                       line.find('/') == std::string::npos && line.find('\0') == std::string::npos;
+    if (plain && line != kManifestFile && !line.starts_with(kStagingPrefix)) names.push_back(line);
+  }
+  return names;
+}
+
+// Writes the manifest listing `names` beside the staged files and moves it into `dir`.
+void write_manifest(const std::filesystem::path& staging, const std::filesystem::path& dir,
+                    const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += name + "\n";
+  const std::filesystem::path staged = staging / kManifestFile;
+  std::error_code ec;
+  std::filesystem::remove(staged, ec);
+  if (const int err = write_new_file(staged, text); err != 0) {
+    fail(dir / kManifestFile, "cannot write: " + system_reason(err));
+  }
+  if (std::rename(staged.c_str(), (dir / kManifestFile).c_str()) != 0) {
+    const int err = errno;
+    fail(dir / kManifestFile, "cannot replace: " + system_reason(err));
+  }
+}
+
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 }  // namespace
 
 OutputSet::OutputSet(std::filesystem::path dir) : dir_(std::move(dir)) {
@@ -87,8 +124,6 @@ void OutputSet::keep(const std::string& name) {
   staged_.push_back(name);
 }
 
-void OutputSet::remove_on_commit(const std::string& name) { to_remove_.push_back(name); }
-
 void OutputSet::commit() {
   for (const std::string& name : staged_) {
     std::error_code ec;
@@ -96,10 +131,22 @@ void OutputSet::commit() {
       fail(dir_ / name, "is a folder; cannot replace it with a file");
     }
   }
-  for (const std::string& name : to_remove_) {
-    if (std::find(staged_.begin(), staged_.end(), name) != staged_.end()) continue;
+  // Until every file is in place the manifest lists both runs' files, so that a run killed on
+  // the way leaves none that the next run would not remove.
+  const std::vector<std::string> earlier = manifest_names(dir_);
+  std::vector<std::string> both = staged_;
+  for (const std::string& name : earlier) {
+    if (!contains(both, name)) both.push_back(name);
+  }
+  write_manifest(staging_, dir_, both);
+  for (const std::string& name : earlier) {
+    if (contains(staged_, name)) continue;
     std::error_code ec;
-    std::filesystem::remove(dir_ / name, ec);
+    const auto type = std::filesystem::symlink_status(dir_ / name, ec).type();
+    if (type == std::filesystem::file_type::regular ||
+        type == std::filesystem::file_type::symlink) {
+      std::filesystem::remove(dir_ / name, ec);
+    }
   }
   for (const std::string& name : staged_) {
     if (std::rename((staging_ / name).c_str(), (dir_ / name).c_str()) != 0) {
@@ -107,8 +154,8 @@ void OutputSet::commit() {
       fail(dir_ / name, "cannot replace: " + system_reason(err));
     }
   }
+  write_manifest(staging_, dir_, staged_);
   staged_.clear();
-  to_remove_.clear();
 }
 
 }  // namespace drivesweep

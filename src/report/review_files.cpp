@@ -14,9 +14,6 @@ PlotOutcome draw_plots(const Study& study, const SweepResult& result, const Desi
                        OutputSet& files, const std::atomic<bool>* stop) {
   PlotOutcome outcome;
   outcome.requested = true;
-  for (const char* f : {kSpeedPlotFile, kDistancePlotFile, kParetoPlotFile, kHeatMapPlotFile}) {
-    files.remove_on_commit(f);  // unless drawn again (kept) below
-  }
   if (result.interrupted) {
     outcome.problem = "the run was interrupted; plots are drawn for a complete run only";
     return outcome;

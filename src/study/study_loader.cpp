@@ -12,6 +12,7 @@
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/model/validation.hpp"
+#include "drivesweep/study/output_folder.hpp"
 #include "search/search_section.hpp"
 #include "study/axis_reader.hpp"
 #include "study/metric_needs.hpp"
@@ -34,6 +35,7 @@ class StudyReader {
     if (const auto v = root_.member("name")) {
       if (auto name = v->string()) study_.name = std::move(*name);
     }
+    study_.output_folder = output_folder_name(study_.name, default_study_name(doc_.path));
     if (const auto v = root_.member("description")) {
       if (auto description = v->string()) study_.description = std::move(*description);
     }

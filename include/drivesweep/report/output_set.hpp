@@ -4,6 +4,8 @@
 // every one of them was written. A run that fails while writing (a full disk, a file-size limit)
 // leaves the previous run's files as they were, never a mix of the two runs. A staging folder
 // left by a run that was killed (SIGKILL, a power cut) is removed by the next run in the folder.
+// The folder's manifest (kManifestFile) lists the files the last run wrote; commit() removes
+// those this run does not write again, and nothing else in the folder.
 
 #include <filesystem>
 #include <string>
@@ -13,6 +15,9 @@
 #include "drivesweep/io/output_error.hpp"
 
 namespace drivesweep {
+
+// The manifest: one file name a line, the files drivesweep's last commit() wrote in the folder.
+inline constexpr std::string_view kManifestFile = ".drivesweep-files";
 
 class OutputSet {
  public:
@@ -33,18 +38,16 @@ class OutputSet {
   // staging_folder()/name, and keep(name) adds it (OutputError when it is not there).
   [[nodiscard]] const std::filesystem::path& staging_folder() const noexcept { return staging_; }
   void keep(const std::string& name);
-  // A previous run's dir()/name that this run does not replace: removed by commit().
-  void remove_on_commit(const std::string& name);
 
-  // Removes what remove_on_commit() named, then moves the staged files into dir(), in the order
-  // they were added. Throws OutputError, before moving anything, when a target is a folder.
+  // Removes the files the manifest lists that this run did not write, moves the staged files
+  // into dir(), in the order they were added, and makes the manifest list them. Throws
+  // OutputError, before moving anything, when a target is a folder.
   void commit();
 
  private:
   std::filesystem::path dir_;
   std::filesystem::path staging_;
-  std::vector<std::string> staged_;     // names, in the order added
-  std::vector<std::string> to_remove_;  // names
+  std::vector<std::string> staged_;  // names, in the order added
 };
 
 }  // namespace drivesweep

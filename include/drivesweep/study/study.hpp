@@ -69,6 +69,7 @@ inline constexpr double kMaxIndexableDesigns = 9.2e18;
 struct Study {
   std::string path;  // as given, for messages and reports
   std::string name;
+  std::string output_folder;  // where run writes without --out: the name made safe
   std::string description;
   std::uint64_t hash = 0;           // of the study's canonical JSON
   Design base;                      // Table 5 defaults overlaid with the study's scalars

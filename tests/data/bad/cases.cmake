@@ -451,6 +451,22 @@ drivesweep_cli_case(bad.run_out_is_a_file
   ARGS run ${STUDIES}/shear-force.json --out taken --quiet
   EXIT 3 TOUCH taken "a file, not a folder\n" TEXT "taken: exists and is not a folder; give --out a folder")
 
+# The output folder is the study's name made safe, inside the working folder; validate shows it
+# and run writes there ("../escaped" and absolute names wrote outside it; "", ".", a tab and a
+# 300-character name passed validate and failed or misbehaved in run).
+foreach(row "escapes;escaped" "absolute;tmp-drivesweep-escaped" "empty;name_empty" "dot;name_dot"
+            "tab;name_tab" "300_chars;xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx")
+  list(GET row 0 which)
+  list(GET row 1 folder)
+  drivesweep_cli_case(output_folder.name_${which}.validate
+    ARGS validate ${BAD}/name_${which}.json
+    TEXT "Output folder: ${folder}/ (")
+  drivesweep_cli_case(output_folder.name_${which}.run
+    ARGS run ${BAD}/name_${which}.json --quiet
+    TEXT "Wrote ${folder}/results.csv, results.json, report.md"
+    PRESENT ${folder}/results.json ${folder}/report.md
+    ABSENT ../escaped)
+endforeach()
 # Nothing feasible: exit 1, the constraint that rejected most is named, the results are written.
 drivesweep_cli_case(infeasible.run
   ARGS run ${BAD}/infeasible.json --out out --quiet
