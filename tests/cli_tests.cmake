@@ -240,3 +240,17 @@ set(STUDIES ${PROJECT_SOURCE_DIR}/studies)
 get_filename_component(REFERENCE ${PROJECT_SOURCE_DIR}/../shared/reference ABSOLUTE)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/data/bad/cases.cmake)
+
+# The plain CSV read as a spreadsheet tool reads it, with no options (numpy, which
+# python3-matplotlib brings): 251 rows of seven named columns, times 0, 0.02, ... 5.
+# Debian's python3 first, whose packages (python3-matplotlib, python3-jsonschema) scripts/common.sh
+# installs, as drivesweep's plotting does.
+find_program(DRIVESWEEP_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(DRIVESWEEP_PYTHON3 python3)
+if(DRIVESWEEP_PYTHON3)
+  add_test(NAME cli.simulate_csv_plain_reads_with_no_options
+           COMMAND ${DRIVESWEEP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_plain_csv.py
+                   ${DRIVESWEEP_CLI_WORK}/good.simulate_csv_plain/out.csv)
+  set_tests_properties(cli.simulate_csv_plain_reads_with_no_options PROPERTIES
+                       LABELS cli FIXTURES_REQUIRED cli_csv_plain)
+endif()

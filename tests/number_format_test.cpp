@@ -26,6 +26,17 @@ TEST(NumberFormat, SignificantKeepsTheGivenDigits) {
   EXPECT_EQ(format_significant(15.5127, 4), "15.51");
 }
 
+TEST(NumberFormat, AtStepRoundsToTheStepsDecimals) {
+  EXPECT_EQ(format_at_step(0.02 + 0.02 + 0.02, 0.02), "0.06");  // 0.06000000000000001
+  EXPECT_EQ(format_at_step(4.999999999999981, 0.02), "5");
+  EXPECT_EQ(format_at_step(0.0, 0.02), "0");
+  EXPECT_EQ(format_at_step(0.1, 0.02), "0.1");  // trailing zeros go
+  EXPECT_EQ(format_at_step(0.0125000000000001, 0.0025), "0.0125");
+  EXPECT_EQ(format_at_step(0.00003000000000000001, 1e-05), "0.00003");
+  EXPECT_EQ(format_at_step(12.000000001, 1.0), "12");
+  EXPECT_EQ(format_at_step(-0.0000001, 0.02), "0");  // never "-0"
+}
+
 TEST(NumberFormat, CellIsADashForWhatCannotBeComputed) {
   EXPECT_EQ(format_cell(kInf, 5), "-");
   EXPECT_EQ(format_cell(-kInf, 5), "-");

@@ -32,6 +32,7 @@ struct SimulateOptions {
   std::optional<double> t_end;
   std::optional<double> distance_ft;
   std::optional<std::string> csv;
+  bool csv_plain = false;
   bool json = false;
 };
 
@@ -188,7 +189,8 @@ int run_simulate(const SimulateOptions& o) {
   print_warnings(in.warnings);
   if (o.csv) {
     AtomicFile file(*o.csv);
-    write_calculator_csv(file.stream(), in.design, in.settings);
+    write_calculator_csv(file.stream(), in.design, in.settings,
+                         o.csv_plain ? CsvLayout::plain : CsvLayout::calculator);
     file.commit();
   }
   if (o.json) {
@@ -229,7 +231,12 @@ void setup_simulate(CLI::App& app, int& exit_code) {
   sub->add_option("--dt", opts->dt, "Time step in s");
   sub->add_option("--t-end", opts->t_end, "Simulated time in s");
   sub->add_option("--distance-ft", opts->distance_ft, "Distance for time_to_distance_s (16)");
-  sub->add_option("--csv", opts->csv, "Write the calculator's CSV, one row per step");
+  CLI::Option* csv =
+      sub->add_option("--csv", opts->csv, "Write the calculator's CSV, one row per step");
+  sub->add_flag("--csv-plain", opts->csv_plain,
+                "With --csv: one header row (time_s,speed_mph,...) and the rows only, no "
+                "configuration block")
+      ->needs(csv);
   sub->add_flag("--json", opts->json, "Print {\"parameters\", \"metrics\"} as JSON");
   sub->callback([opts, &exit_code] { exit_code = run_simulate(*opts); });
 }

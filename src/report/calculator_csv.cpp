@@ -10,10 +10,24 @@
 
 namespace drivesweep {
 
-void write_calculator_csv(std::ostream& out, const Design& d, const SimulationSettings& s) {
-  // A value that cannot be computed (NaN or infinity at the extremes of the inputs' ranges) is
-  // an empty field, as in results.csv: never "nan" or "inf" in the file.
-  const auto v = [](double x) { return std::isfinite(x) ? format_value(x) : std::string(); };
+namespace {
+
+// Each column: its header in the calculator's layout and in the plain one.
+struct Column {
+  const char* calculator;
+  const char* plain;
+};
+constexpr Column kColumns[] = {{"Time(s)", "time_s"},        {"Speed(mph)", "speed_mph"},
+                               {"Accel(g)", "accel_g"},      {"Force(N)", "force_n"},
+                               {"Torque(Nm)", "torque_nm"},  {"Status", "status"},
+                               {"Distance(m)", "distance_m"}};
+
+// A value that cannot be computed (NaN or infinity at the extremes of the inputs' ranges) is an
+// empty field, as in results.csv: never "nan" or "inf" in the file.
+std::string field(double x) { return std::isfinite(x) ? format_value(x) : std::string(); }
+
+void write_configuration(std::ostream& out, const Design& d, const SimulationSettings& s) {
+  const auto v = field;
   out << "--- CONFIGURATION SPECS ---\n"
       << "Total Weight (lb)," << v(d.total_weight_lb) << "\n"
       << "Battery Voltage (V)," << v(d.battery_voltage_v) << "\n"
@@ -34,14 +48,25 @@ void write_calculator_csv(std::ostream& out, const Design& d, const SimulationSe
       << "Speed Factor," << v(d.speed_factor) << "\n"
       << "Method," << to_string(s.method) << "\n"
       << "Time Step (s)," << v(s.time_step_s) << "\n"
-      << "Total Simulation Time (s)," << v(s.total_time_s) << "\n\n"
-      << "Time(s),Speed(mph),Accel(g),Force(N),Torque(Nm),Status,Distance(m)\n";
+      << "Total Simulation Time (s)," << v(s.total_time_s) << "\n\n";
+}
+
+}  // namespace
+
+void write_calculator_csv(std::ostream& out, const Design& d, const SimulationSettings& s,
+                          CsvLayout layout) {
+  if (layout == CsvLayout::calculator) write_configuration(out, d, s);
+  for (const Column& c : kColumns) {
+    out << (&c == kColumns ? "" : ",") << (layout == CsvLayout::plain ? c.plain : c.calculator);
+  }
+  out << "\n";
   const DriveConstants c = derive_constants(d);
   for_each_row(motion_constants(d, c, Axle::front), s, [&](const EulerRow& r) {
-    out << v(r.time_s) << ',' << v(units::mph_from_m_per_s(r.speed_m_per_s)) << ','
-        << v(r.accel_m_per_s2 / units::kStandardGravity) << ',' << v(r.force_n) << ','
-        << v(r.torque_nm) << ',' << (r.traction_limited ? "LIMIT" : "MOTOR") << ','
-        << v(r.distance_m) << '\n';
+    out << format_at_step(r.time_s, s.time_step_s) << ','
+        << field(units::mph_from_m_per_s(r.speed_m_per_s)) << ','
+        << field(r.accel_m_per_s2 / units::kStandardGravity) << ',' << field(r.force_n) << ','
+        << field(r.torque_nm) << ',' << (r.traction_limited ? "LIMIT" : "MOTOR") << ','
+        << field(r.distance_m) << '\n';
   });
 }
 

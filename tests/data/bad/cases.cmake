@@ -557,7 +557,19 @@ drivesweep_cli_case(good.simulate_template_csv
   TEXT "Wrote out.csv"
   FILE_MATCHES out.csv "\nTime\\(s\\),Speed\\(mph\\),Accel\\(g\\),Force\\(N\\),Torque\\(Nm\\),Status"
                out.csv "\n0,0,1,66\\.72332"
-               out.csv "\n4\\.9999[0-9]*,15\\.5118[0-9]*,")
+               out.csv "\n5,15\\.5118[0-9]*,")
+# --csv-plain: one header row and the rows only, which numpy reads with no options; times at
+# the step's precision in both layouts (the last row's time was 4.999999999999981).
+drivesweep_cli_case(good.simulate_csv_plain
+  ARGS simulate ${REFERENCE}/DrivetrainInputTemplate.txt --csv out.csv --csv-plain
+  TEXT "Wrote out.csv"
+  FILE_MATCHES out.csv "^time_s,speed_mph,accel_g,force_n,torque_nm,status,distance_m\n0,0,1,66\\.72332"
+               out.csv "\n0\\.06,1\\.3162110773085183,"
+               out.csv "\n5,15\\.5118[0-9]*,[^\n]*,MOTOR,[^,\n]+\n$"
+  REJECT "CONFIGURATION"
+  FIXTURE_SETUP cli_csv_plain)
+drivesweep_cli_case(usage.csv_plain_without_csv
+  ARGS simulate --csv-plain EXIT 2 NO_ERROR_FORMAT TEXT "--csv-plain requires --csv")
 drivesweep_cli_case(good.simulate_json
   ARGS simulate --json
   EXPECT "^{.*}\n$"
