@@ -6,7 +6,8 @@ set -euo pipefail
 DRIVESWEEP_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 DRIVESWEEP_PACKAGES=(cmake ninja-build g++ libnlopt-cxx-dev nlohmann-json3-dev libcli11-dev
                      libgtest-dev libgmock-dev libbenchmark-dev
-                     python3-matplotlib)  # scripts/plot.py: the plots of `drivesweep run`
+                     python3-matplotlib   # scripts/plot.py: the plots of `drivesweep run`
+                     python3-jsonschema)  # tests/check_schema.py: the study schema's test
 
 # Installs the Debian packages that are not installed yet (apt-get update first).
 ensure_packages() {

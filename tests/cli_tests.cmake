@@ -253,4 +253,12 @@ if(DRIVESWEEP_PYTHON3)
                    ${DRIVESWEEP_CLI_WORK}/good.simulate_csv_plain/out.csv)
   set_tests_properties(cli.simulate_csv_plain_reads_with_no_options PROPERTIES
                        LABELS cli FIXTURES_REQUIRED cli_csv_plain)
+  # The shipped schema is what `drivesweep schema` prints; every shipped study and good test file
+  # validates against it with a real validator (python3-jsonschema), and on the bad-input corpus
+  # the schema and `drivesweep validate` agree (tests/check_schema.py).
+  add_test(NAME cli.schema_agrees_with_the_loader
+           COMMAND ${DRIVESWEEP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
+                   $<TARGET_FILE:drivesweep> ${PROJECT_SOURCE_DIR}/schema/study.schema.json
+                   ${PROJECT_SOURCE_DIR}/studies ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set_tests_properties(cli.schema_agrees_with_the_loader PROPERTIES LABELS cli TIMEOUT 300)
 endif()

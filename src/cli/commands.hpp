@@ -48,6 +48,7 @@ void setup_import(CLI::App& app, int& exit_code);
 void setup_validate(CLI::App& app, int& exit_code);
 void setup_run(CLI::App& app, int& exit_code);
 void setup_list(CLI::App& app, int& exit_code);
+void setup_schema(CLI::App& app, int& exit_code);
 void setup_help(CLI::App& app, int& exit_code);     // `help [COMMAND]`, as --help
 void setup_version(CLI::App& app, int& exit_code);  // `version`, as --version
 

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   cli::setup_validate(app, exit_code);
   cli::setup_run(app, exit_code);
   cli::setup_list(app, exit_code);
+  cli::setup_schema(app, exit_code);
   cli::setup_help(app, exit_code);
   cli::setup_version(app, exit_code);
   try {

@@ -30,8 +30,11 @@ class StudyReader {
     study_.path = doc_.path;
     study_.name = default_study_name(doc_.path);
     study_.hash = json_fingerprint(doc_.root);
-    root_.check_keys({"name", "description", "parameters", "simulation", "constraints", "objective",
-                      "search", "output", "report"});
+    root_.check_keys({"$schema", "name", "description", "parameters", "simulation", "constraints",
+                      "objective", "search", "output", "report"});
+    if (const auto v = root_.member("$schema")) {
+      (void)v->string("must be a string: the path or URL of drivesweep's study schema");
+    }
     if (const auto v = root_.member("name")) {
       if (auto name = v->string()) study_.name = std::move(*name);
     }

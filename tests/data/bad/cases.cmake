@@ -287,6 +287,8 @@ drivesweep_bad_study(gearbox_minus_zero gearbox_minus_zero.json ERROR_LINES 1
 # Wrong types, section by section.
 drivesweep_bad_study(name_not_string name_not_string.json ERROR_LINES 1
   TEXT "name_not_string.json: /name = 42; must be a string")
+drivesweep_bad_study(schema_key_number schema_key_number.json ERROR_LINES 1
+  TEXT "schema_key_number.json: /$schema = 7; must be a string: the path or URL of drivesweep's study schema")
 drivesweep_bad_study(parameters_not_object parameters_not_object.json ERROR_LINES 1
   TEXT "parameters_not_object.json: /parameters = [19,2.5]; must be an object")
 drivesweep_bad_study(parameter_boolean parameter_boolean.json ERROR_LINES 1
@@ -624,6 +626,9 @@ drivesweep_cli_case(good.bare_tooth_interval_grid.validate
 drivesweep_cli_case(good.bare_tooth_interval_grid.run
   ARGS run ${GOOD}/bare_tooth_interval_grid.json --out out --quiet
   TEXT "Designs: 25 raw, 25 feasible")
+# A study may name the schema ("$schema"), so that editors complete and check it.
+drivesweep_cli_case(good.schema_key
+  ARGS validate ${GOOD}/with_schema_key.json TEXT "valid study \"with_schema_key\"")
 # "count": 3.0 is a whole number, as a tooth count of 20.0 is.
 drivesweep_cli_case(good.count_written_as_float
   ARGS validate ${GOOD}/count_written_as_float.json

@@ -1,0 +1,201 @@
+#include "drivesweep/study/study_schema.hpp"
+
+#include <string>
+#include <string_view>
+
+#include "drivesweep/io/number_format.hpp"
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/model/parameters.hpp"
+#include "drivesweep/search/nlopt_algorithms.hpp"
+#include "drivesweep/search/search_options.hpp"
+
+namespace drivesweep {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// An object with exactly these properties (a typo is an error, as in the loader).
+Json strict_object(Json properties, const char* description = nullptr) {
+  Json o{{"type", "object"}};
+  if (description != nullptr) o["description"] = description;
+  o["properties"] = std::move(properties);
+  o["additionalProperties"] = false;
+  return o;
+}
+
+Json number_above(double lowest) { return Json{{"type", "number"}, {"exclusiveMinimum", lowest}}; }
+Json number_from(double lowest) { return Json{{"type", "number"}, {"minimum", lowest}}; }
+Json whole_number(double lowest, double highest) {
+  return Json{{"type", "integer"}, {"minimum", lowest}, {"maximum", highest}};
+}
+
+Json metric_names() {
+  Json names = Json::array();
+  for (const MetricInfo& m : metric_table()) names.push_back(m.name);
+  return Json{{"enum", std::move(names)}};
+}
+
+Json parameter_names() {
+  Json names = Json::array();
+  for (const ParameterInfo& p : parameter_table()) names.push_back(p.name);
+  return Json{{"enum", std::move(names)}};
+}
+
+// One value of the parameter: its rule and hard bounds (parameter_rule_violation).
+Json parameter_number(const ParameterInfo& p) {
+  Json n{{"type", p.is_integer ? "integer" : "number"}};
+  if (p.rule == ParameterRule::non_negative) {
+    n["minimum"] = p.hard.min;
+  } else {  // > 0, and at least the hard bound
+    n["exclusiveMinimum"] = 0;
+    n["minimum"] = p.hard.min;
+  }
+  n["maximum"] = p.hard.max;
+  return n;
+}
+
+// The grammar of a parameter's values (axis_reader.hpp): a number, a list, a range, a linspace,
+// a bare interval or a same_as link.
+Json parameter_values(const ParameterInfo& p) {
+  const Json number{{"$ref", "#/definitions/" + std::string(p.name)}};
+  const Json step = p.is_integer ? whole_number(1, p.hard.max) : number_above(0);
+  std::string description(p.description);
+  description += " (" + (p.unit.empty() ? std::string("no unit") : std::string(p.unit)) +
+                 "; allowed " + describe_rule(p) + ", plausible " + describe_plausible_range(p);
+  const auto d = default_value(p);
+  description += d ? "; default " + format_value(*d) + ")" : "; not set by default)";
+  Json any = Json::array();
+  any.push_back(number);
+  any.push_back(Json{{"type", "array"}, {"minItems", 1}, {"uniqueItems", true}, {"items", number}});
+  any.push_back(strict_object({{"from", number}, {"to", number}, {"step", step}}));
+  any.back()["required"] = {"from", "to", "step"};
+  any.push_back(strict_object({{"from", number}, {"to", number}, {"count", whole_number(1, 1e7)}}));
+  any.back()["required"] = {"from", "to", "count"};
+  any.push_back(strict_object({{"from", number}, {"to", number}}));
+  any.back()["required"] = {"from", "to"};
+  any.push_back(strict_object({{"same_as", parameter_names()}}));
+  any.back()["required"] = {"same_as"};
+  return Json{{"description", std::move(description)}, {"anyOf", std::move(any)}};
+}
+
+Json parameters_section() {
+  Json properties = Json::object();
+  for (const ParameterInfo& p : parameter_table()) properties[p.name] = parameter_values(p);
+  return strict_object(std::move(properties),
+                       "Design parameters: a value, a list, a range {from, to, step}, a linspace "
+                       "{from, to, count}, an interval {from, to} or {same_as: NAME}; those left "
+                       "out take the spec's Table 5 values (drivesweep list parameters)");
+}
+
+Json simulation_section() {
+  return strict_object({{"method", {{"enum", {"exact", "euler"}}}},
+                        {"time_step_s", number_above(0)},
+                        {"total_time_s", number_above(0)}});
+}
+
+Json constraints_section() {
+  Json ride_height = strict_object({{"rear_radius_minus_front_radius_in", {{"type", "number"}}},
+                                    {"tolerance_in", number_from(0)}});
+  ride_height["required"] = {"rear_radius_minus_front_radius_in"};
+  Json by_percent = strict_object({{"max_mismatch_percent", number_from(0)}});
+  by_percent["required"] = {"max_mismatch_percent"};
+  Json by_difference = strict_object({{"max_k_sys_difference_m_per_rad", number_from(0)}});
+  by_difference["required"] = {"max_k_sys_difference_m_per_rad"};
+  Json limit = strict_object(
+      {{"metric", metric_names()}, {"min", {{"type", "number"}}}, {"max", {{"type", "number"}}}});
+  limit["required"] = {"metric"};
+  limit["anyOf"] = {{{"required", {"min"}}}, {{"required", {"max"}}}};
+  return strict_object({{"ride_height", std::move(ride_height)},
+                        {"wheel_speed_match", {{"oneOf", {by_percent, by_difference}}}},
+                        {"limits", {{"type", "array"}, {"items", std::move(limit)}}}},
+                       "Applied in the order ride_height, wheel_speed_match, limits");
+}
+
+Json objective_section() {
+  Json objective = strict_object({{"minimize", metric_names()},
+                                  {"maximize", metric_names()},
+                                  {"distance_ft", number_above(0)},
+                                  {"distance_m", number_above(0)}});
+  objective["oneOf"] = {{{"required", {"minimize"}}}, {{"required", {"maximize"}}}};
+  objective["not"] = {{"required", {"distance_ft", "distance_m"}}};
+  return objective;
+}
+
+Json search_section() {
+  Json algorithms = Json::array();
+  Json local = Json::array();
+  for (const AlgorithmInfo& a : nlopt_algorithms()) {
+    algorithms.push_back(a.name);
+    if (a.scope == AlgorithmScope::local) local.push_back(a.name);
+  }
+  Json grid = strict_object({{"method", {{"const", "grid"}}}});
+  Json nlopt =
+      strict_object({{"method", {{"const", "nlopt"}}},
+                     {"algorithm", {{"enum", std::move(algorithms)}}},
+                     {"local_algorithm", {{"enum", std::move(local)}}},
+                     {"max_evaluations", whole_number(1, 1e9)},
+                     {"relative_tolerance",
+                      {{"type", "number"}, {"exclusiveMinimum", 0}, {"exclusiveMaximum", 1}}},
+                     {"seed", whole_number(0, 9007199254740992.0)},
+                     {"starts", whole_number(1, kMaxStarts)}});
+  nlopt["required"] = {"method"};
+  return Json{{"anyOf", {std::move(grid), std::move(nlopt)}}};
+}
+
+Json report_section() {
+  Json pareto_metric = Json{{"oneOf",
+                             {strict_object({{"minimize", metric_names()}}),
+                              strict_object({{"maximize", metric_names()}})}}};
+  pareto_metric["oneOf"][0]["required"] = {"minimize"};
+  pareto_metric["oneOf"][1]["required"] = {"maximize"};
+  Json sensitivity = Json::object();
+  for (const ParameterInfo& p : parameter_table()) {
+    const Json end{{"$ref", "#/definitions/" + std::string(p.name)}};
+    sensitivity[p.name] = Json{{"type", "array"}, {"items", end}, {"minItems", 2}, {"maxItems", 2}};
+  }
+  Json sensitivity_section = strict_object(std::move(sensitivity));
+  sensitivity_section["minProperties"] = 1;
+  return strict_object({{"pareto",
+                         {{"type", "array"},
+                          {"minItems", 2},
+                          {"uniqueItems", true},
+                          {"items", std::move(pareto_metric)}}},
+                        {"sensitivity", std::move(sensitivity_section)},
+                        {"plots", {{"type", "boolean"}}}});
+}
+
+}  // namespace
+
+Json study_schema() {
+  Json schema{{"$schema", "http://json-schema.org/draft-07/schema#"},
+              {"title", "drivesweep study or design"},
+              {"description",
+               "A drivesweep study (drivesweep validate, run) or design (a study whose "
+               "parameters are all single values: drivesweep simulate). Generated by "
+               "`drivesweep schema` from the parameter and metric tables; the loader checks "
+               "more (a range's from <= to, same_as cycles, the grid's size)."}};
+  Json properties{
+      {"$schema", {{"type", "string"}, {"description", "This schema's path or URL, for editors"}}},
+      {"name",
+       {{"type", "string"},
+        {"description",
+         "The study's name; run writes to it as a folder (made safe) unless --out "
+         "says otherwise"}}},
+      {"description", {{"type", "string"}}},
+      {"parameters", parameters_section()},
+      {"simulation", simulation_section()},
+      {"constraints", constraints_section()},
+      {"objective", objective_section()},
+      {"search", search_section()},
+      {"output", strict_object({{"top", whole_number(1, 1e6)}})},
+      {"report", report_section()}};
+  schema["type"] = "object";
+  schema["properties"] = std::move(properties);
+  schema["additionalProperties"] = false;
+  Json definitions = Json::object();  // one value of each parameter
+  for (const ParameterInfo& p : parameter_table()) definitions[p.name] = parameter_number(p);
+  schema["definitions"] = std::move(definitions);
+  return schema;
+}
+
+}  // namespace drivesweep
