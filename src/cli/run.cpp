@@ -10,7 +10,6 @@
 #include <thread>
 
 #include "cli/commands.hpp"
-#include "cli/grid_checks.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/run_search.hpp"
@@ -23,6 +22,7 @@
 #include "drivesweep/report/results_json.hpp"
 #include "drivesweep/report/review_files.hpp"
 #include "drivesweep/report/review_observer.hpp"
+#include "drivesweep/search/run_readiness.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -41,29 +41,24 @@ struct RunOptions {
   double max_designs = kDefaultMaxDesigns;
 };
 
-Verdict most_rejecting(const Counts& c) {
-  Verdict worst = Verdict::ride_height;
-  for (Verdict v : {Verdict::wheel_speed_match, Verdict::limits, Verdict::unreachable}) {
-    if (c.rejected(v) > c.rejected(worst)) worst = v;
-  }
-  return worst;
-}
-
 int run_run(const RunOptions& o) {
   Study study = load_study_file(o.study);
-  check_grid_study(study, o.max_designs);
+  check_ready_to_run(study, study.search, o.max_designs);
   print_warnings(study.warnings);
   if (o.top) study.top = *o.top;
-  if (o.plots) study.report.plots = true;
   const std::filesystem::path dir =
       o.out ? std::filesystem::path(*o.out) : std::filesystem::path(study.output_folder);
   prepare_output_folder(dir);
-  if (study.search == SearchMethod::nlopt) return run_nlopt_search(study, dir);
+  if (study.search == SearchMethod::nlopt) {
+    return run_nlopt_search(study, dir, o.max_designs, o.plots);
+  }
+  if (o.plots) study.report.plots = true;
 
   SweepOptions options;
   options.jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   options.top = study.top;
   options.prune = !o.no_prune;
+  options.max_designs = o.max_designs;
   options.stop = &install_interrupt_flag();
   ProgressBar bar(static_cast<std::uint64_t>(raw_grid_size(study)),
                   !o.quiet && ::isatty(STDERR_FILENO));
@@ -94,7 +89,7 @@ int run_run(const RunOptions& o) {
     return kExitInterrupted;
   }
   if (result.counts.feasible == 0) {
-    const Verdict v = most_rejecting(result.counts);
+    const Verdict v = result.counts.most_rejecting();
     std::cerr << "no feasible design: " << to_string(v) << " rejected the most ("
               << result.counts.rejected(v) << " of " << result.counts.total << ")\n";
     return kExitNothingFeasible;

@@ -13,14 +13,16 @@
 
 namespace drivesweep::cli {
 
-int run_nlopt_search(const Study& study, const std::filesystem::path& dir) {
-  if (study.report.plots) {
+int run_nlopt_search(const Study& study, const std::filesystem::path& dir, double max_designs,
+                     bool plots) {
+  if (plots) {
     std::cerr << "warning: --plots: an NLopt search draws no plots (they need the designs of a "
                  "grid run); writing the tables only\n";
   }
   SearchRunOptions options;
   options.top = study.top;
   options.stop = &install_interrupt_flag();
+  options.max_designs = max_designs;
   const SearchResult result = run_search(study, options);
   const DesignReview review = make_design_review(study, result.sweep);
 

@@ -4,11 +4,11 @@
 #include <string>
 
 #include "cli/commands.hpp"
-#include "cli/grid_checks.hpp"
 #include "drivesweep/io/json_document.hpp"
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/report/search_report.hpp"
 #include "drivesweep/report/text_table.hpp"
+#include "drivesweep/search/run_readiness.hpp"
 #include "drivesweep/study/output_folder.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/study/study_loader.hpp"
@@ -37,7 +37,7 @@ std::string describe_output_folder(const Study& study) {
 
 int run_validate(const ValidateOptions& o) {
   const Study study = load_study_file(o.study);
-  check_grid_study(study, o.max_designs);
+  check_ready_to_run(study, study.search, o.max_designs);
   print_warnings(study.warnings);
   std::cout << o.study << ": valid study \"" << study.name << "\"\n\n";
   TextTable axes{{"parameter", "values", "count"}, {}};

@@ -13,10 +13,10 @@
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/model/validation.hpp"
 #include "drivesweep/study/output_folder.hpp"
-#include "search/search_section.hpp"
 #include "study/axis_reader.hpp"
 #include "study/metric_needs.hpp"
 #include "study/report_section.hpp"
+#include "study/search_section.hpp"
 
 namespace drivesweep {
 namespace {

@@ -6,8 +6,8 @@
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/parameters.hpp"
-#include "drivesweep/search/nlopt_algorithms.hpp"
-#include "drivesweep/search/search_options.hpp"
+#include "drivesweep/study/nlopt_algorithms.hpp"
+#include "drivesweep/study/search_options.hpp"
 
 namespace drivesweep {
 namespace {

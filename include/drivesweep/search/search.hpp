@@ -18,7 +18,9 @@
 #include <vector>
 
 #include "drivesweep/search/continuous_problem.hpp"
-#include "drivesweep/search/search_options.hpp"
+#include "drivesweep/search/nlopt_runner.hpp"
+#include "drivesweep/search/run_readiness.hpp"
+#include "drivesweep/study/search_options.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 
@@ -53,7 +55,7 @@ struct OptimizerReport {
   std::uint64_t designs_judged = 0;       // buildable designs (or combinations) judged
   std::uint64_t designs_checked = 0;      // geometric checks, no model
   std::uint64_t combination_runs = 0;
-  std::array<std::uint64_t, 11> combination_terminations{};
+  std::array<std::uint64_t, kTerminationCount> combination_terminations{};
   std::optional<SearchPoint> relaxed_optimum;  // re-checked feasible
   std::optional<Binding> binding;              // when no buildable design is feasible
   double raw_grid_size = 0;                    // of the discrete axes
@@ -75,9 +77,11 @@ struct SearchResult {
 struct SearchRunOptions {
   std::size_t top = 20;
   const std::atomic<bool>* stop = nullptr;  // Ctrl-C: NLopt is force-stopped, results kept
+  double max_designs = kDefaultMaxDesigns;  // the most buildable combinations (--max-designs)
 };
 
-// Precondition: check_search_study(study) passed.
+// The NLopt search, whatever the study's "search" says. Throws InputError first unless the
+// study is ready for it (check_ready_to_run with options.max_designs).
 [[nodiscard]] SearchResult run_search(const Study& study, const SearchRunOptions& options);
 
 }  // namespace drivesweep

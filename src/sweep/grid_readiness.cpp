@@ -1,17 +1,14 @@
-#include "cli/grid_checks.hpp"
+#include "drivesweep/sweep/grid_readiness.hpp"
+
+#include <string>
 
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/number_format.hpp"
-#include "drivesweep/search/search_checks.hpp"
 #include "drivesweep/sweep/grid.hpp"
 
-namespace drivesweep::cli {
+namespace drivesweep {
 
-void check_grid_study(const Study& study, double max_designs) {
-  if (study.search == SearchMethod::nlopt) {
-    check_search_study(study, max_designs);  // continuous axes are what an optimiser needs
-    return;
-  }
+void check_grid_ready(const Study& study, double max_designs) {
   Diagnostics diag;
   if (!study.objective) {
     diag.add(study.path + ": /objective: missing; a run ranks designs by an objective, e.g. " +
@@ -33,4 +30,4 @@ void check_grid_study(const Study& study, double max_designs) {
   diag.throw_if_any();
 }
 
-}  // namespace drivesweep::cli
+}  // namespace drivesweep
