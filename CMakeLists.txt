@@ -94,6 +94,24 @@ add_executable(drivesweep ${DRIVESWEEP_CLI_SOURCES})
 target_link_libraries(drivesweep PRIVATE drivesweep::core CLI11::CLI11 drivesweep_warnings)
 target_include_directories(drivesweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
+# The man page, written from the help text (cmake/man_page.cmake).
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/drivesweep.1
+  COMMAND ${CMAKE_COMMAND} -DDRIVESWEEP=$<TARGET_FILE:drivesweep> -DVERSION=${PROJECT_VERSION}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/drivesweep.1 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/man_page.cmake
+  DEPENDS drivesweep ${CMAKE_CURRENT_SOURCE_DIR}/cmake/man_page.cmake
+  COMMENT "Writing the man page drivesweep.1 from drivesweep's help")
+add_custom_target(drivesweep_man_page ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/drivesweep.1)
+
+# cmake --install: the program, plot.py where the installed program looks for it
+# (<bin>/../share/drivesweep, src/report/plot_runner.cpp), the schema, the studies as examples
+# and the man page.
+include(GNUInstallDirs)
+install(TARGETS drivesweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS scripts/plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/drivesweep)
+install(FILES schema/study.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/drivesweep)
+install(DIRECTORY studies/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples FILES_MATCHING PATTERN "*.json")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/drivesweep.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+
 if(DRIVESWEEP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -49,3 +49,9 @@ if(DRIVESWEEP_X86)
                    "-DOBJECTS=$<TARGET_OBJECTS:drivesweep_core>"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/lane_objects_check.cmake)
 endif()
+
+# cmake --install into a temporary prefix, and the installed program runs a shipped study with
+# its plots drawn by the installed plot.py (tests/install_check.sh).
+add_test(NAME install.installed_program_runs_a_shipped_study
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR})
+set_tests_properties(install.installed_program_runs_a_shipped_study PROPERTIES TIMEOUT 600)

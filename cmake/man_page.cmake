@@ -1,0 +1,42 @@
+# Writes the man page drivesweep.1 from the program's own help text: `DRIVESWEEP --help` as the
+# description, then `DRIVESWEEP help COMMAND` for every command it lists.
+#   cmake -DDRIVESWEEP=path/to/drivesweep -DVERSION=0.1.0 -DOUT=drivesweep.1 -P man_page.cmake
+
+function(help_text out_var)
+  execute_process(COMMAND ${DRIVESWEEP} ${ARGN} OUTPUT_VARIABLE text RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${DRIVESWEEP} ${ARGN} failed (exit ${rc})")
+  endif()
+  set(${out_var} "${text}" PARENT_SCOPE)
+endfunction()
+
+# The text as roff, verbatim: backslashes escaped, no line read as a request.
+function(roff_verbatim out_var text)
+  string(REPLACE "\\" "\\e" text "${text}")
+  string(REGEX REPLACE "(^|\n)([.'])" "\\1\\\\&\\2" text "${text}")
+  string(REGEX REPLACE "\n+$" "" text "${text}")
+  set(${out_var} ".nf\n${text}\n.fi\n" PARENT_SCOPE)
+endfunction()
+
+help_text(main --help)
+# The commands: the lines after "Subcommands:" that start with two spaces and a name.
+string(REGEX REPLACE ".*\nSubcommands:\n" "" listed "${main}")
+string(REGEX REPLACE "\n\n.*" "" listed "${listed}")
+string(REGEX MATCHALL "(^|\n)  [a-z]+" commands "${listed}")
+list(TRANSFORM commands STRIP)
+
+string(REGEX MATCH "^[^\n]*" summary "${main}")
+string(REGEX REPLACE "^drivesweep: " "" summary "${summary}")
+string(REPLACE "-" "\\-" summary "${summary}")
+roff_verbatim(description "${main}")
+set(page ".TH DRIVESWEEP 1 \"\" \"drivesweep ${VERSION}\" \"User Commands\"\n")
+string(APPEND page ".SH NAME\ndrivesweep \\- ${summary}\n")
+string(APPEND page ".SH SYNOPSIS\n.B drivesweep\n\\fICOMMAND\\fR [\\fIOPTIONS\\fR]\n")
+string(APPEND page ".SH DESCRIPTION\n${description}")
+string(APPEND page ".SH COMMANDS\n")
+foreach(command IN LISTS commands)
+  help_text(text help ${command})
+  roff_verbatim(text "${text}")
+  string(APPEND page ".SS ${command}\n${text}")
+endforeach()
+file(WRITE ${OUT} "${page}")

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# cmake --install into a temporary prefix, then the installed program on a shipped study:
+#   install_check.sh CMAKE BUILD_DIR
+# Checks that the program, plot.py, the schema, the studies and the man page are where a user
+# looks for them, that the installed program runs an installed example with --plots and draws
+# them with the installed plot.py (not the source tree's), and that the man page has every command's help.
+set -euo pipefail
+cmake_command=$1 build_dir=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+prefix=$work/prefix
+fail() { echo "install_check: $*" >&2; exit 1; }
+
+"$cmake_command" --install "$build_dir" --prefix "$prefix" >/dev/null
+for f in bin/drivesweep share/drivesweep/plot.py share/drivesweep/study.schema.json \
+         share/doc/drivesweep/examples/top-speed-under-traction.json \
+         share/man/man1/drivesweep.1; do
+  [[ -f $prefix/$f ]] || fail "$prefix/$f was not installed"
+done
+[[ -x $prefix/bin/drivesweep ]] || fail "bin/drivesweep is not executable"
+examples=$(find "$prefix/share/doc/drivesweep/examples" -name '*.json' | wc -l)
+shipped=$(find "$(dirname "$0")/../studies" -name '*.json' | wc -l)
+[[ $examples -eq $shipped ]] || fail "$examples examples installed, $shipped studies shipped"
+"$prefix/bin/drivesweep" schema | cmp -s - "$prefix/share/drivesweep/study.schema.json" ||
+  fail "the installed schema is not what the installed program prints"
+
+# A python3 that notes which plot script it was given, then runs it.
+cat > "$work/python" <<SCRIPT
+#!/bin/sh
+echo "\$1" >> "$work/scripts-run"
+exec /usr/bin/python3 "\$@"
+SCRIPT
+chmod +x "$work/python"
+(cd "$work" && DRIVESWEEP_PYTHON=$work/python "$prefix/bin/drivesweep" run --quiet --plots \
+   --out out "$prefix/share/doc/drivesweep/examples/top-speed-under-traction.json" > run.txt) ||
+  fail "the installed drivesweep run failed: $(cat "$work/run.txt")"
+for f in results.csv results.json report.md; do
+  [[ -s $work/out/$f ]] || fail "the installed run wrote no $f"
+done
+ls "$work"/out/*.png >/dev/null 2>&1 || fail "the installed run drew no plot"
+used=$(sort -u "$work/scripts-run" | xargs -r realpath -m)
+[[ $used == "$prefix/share/drivesweep/plot.py" ]] ||
+  fail "plots drawn with $used, not the installed $prefix/share/drivesweep/plot.py"
+
+page=$prefix/share/man/man1/drivesweep.1
+grep -q '^\.TH DRIVESWEEP 1 ' "$page" || fail "$page has no .TH title line"
+for command in simulate import validate run list schema help version; do
+  grep -q "^\.SS $command\$" "$page" || fail "the man page has no section for $command"
+done
+grep -q -- "--csv-plain" "$page" || fail "the man page does not show simulate --csv-plain"
+echo "install_check: installed into $prefix and ran $prefix/bin/drivesweep"
