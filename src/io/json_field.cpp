@@ -3,20 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "drivesweep/io/name_hint.hpp"
 #include "drivesweep/io/suggest.hpp"
 
 namespace drivesweep {
-namespace {
-
-// The names of a table's entries (parameters, metrics), for did-you-mean hints.
-template <class Table>
-std::vector<std::string_view> names_of(const Table& table) {
-  std::vector<std::string_view> names;
-  for (const auto& entry : table) names.push_back(entry.name);
-  return names;
-}
-
-}  // namespace
 
 JsonPlace JsonPlace::child(std::string_view key) const {
   return JsonPlace(*file_, pointer_ + "/" + escape_pointer_token(key), *diagnostics_);
@@ -26,14 +16,20 @@ JsonPlace JsonPlace::child(std::size_t index) const {
   return JsonPlace(*file_, pointer_ + "/" + std::to_string(index), *diagnostics_);
 }
 
+std::string JsonPlace::where() const {
+  return *file_ + ": " + (pointer_.empty() ? std::string("/") : pointer_);
+}
+
 void JsonPlace::problem(std::string_view what) const {
-  diagnostics_->add(*file_ + ": " + (pointer_.empty() ? std::string("/") : pointer_) + ": " +
-                    std::string(what));
+  diagnostics_->add(where() + ": " + std::string(what));
 }
 
 void JsonPlace::value_problem(std::string_view shown, std::string_view rule) const {
-  diagnostics_->add(*file_ + ": " + (pointer_.empty() ? std::string("/") : pointer_) + " = " +
-                    std::string(shown) + "; " + std::string(rule));
+  diagnostics_->add(where() + " = " + std::string(shown) + "; " + std::string(rule));
+}
+
+void JsonPlace::value_warning(std::string_view shown, std::string_view why) const {
+  diagnostics_->warn(where() + " = " + std::string(shown) + "; " + std::string(why));
 }
 
 void JsonField::value_problem(std::string_view rule) const {
@@ -125,9 +121,14 @@ std::optional<double> JsonField::parameter_value(const ParameterInfo& parameter,
   const auto x = number();
   if (!x) return std::nullopt;
   const std::string rule = parameter_rule_violation(parameter, *x);
-  if (rule.empty()) return x;
-  value_problem(rule + std::string(note));
-  return std::nullopt;
+  if (!rule.empty()) {
+    value_problem(rule + std::string(note));
+    return std::nullopt;
+  }
+  if (const std::string why = implausibility(parameter, *x); !why.empty()) {
+    place_.value_warning(describe_json_value(*value_), why);
+  }
+  return x;
 }
 
 std::optional<std::string> JsonField::string(std::string_view rule) const {
@@ -146,9 +147,7 @@ std::optional<Metric> JsonField::metric() const {
   const auto name = string("must be a metric name (a string)");
   if (!name) return std::nullopt;
   if (const auto m = parse_metric(*name)) return m;
-  std::string hint = did_you_mean(*name, names_of(metric_table()));
-  if (hint.empty()) hint = "; see the metric names in product.md";
-  value_problem("not a metric" + hint);
+  value_problem("not a metric" + unknown_name_hint(*name, NameKind::metric));
   return std::nullopt;
 }
 
@@ -156,13 +155,13 @@ const ParameterInfo* JsonField::parameter_name() const {
   const auto name = string("must be a parameter name");
   if (!name) return nullptr;
   if (const ParameterInfo* info = find_parameter(*name)) return info;
-  value_problem("not a parameter" + did_you_mean(*name, names_of(parameter_table())));
+  value_problem("not a parameter" + unknown_name_hint(*name, NameKind::parameter));
   return nullptr;
 }
 
 const ParameterInfo* JsonField::parameter_key(std::string_view key, const JsonPlace& at) {
   if (const ParameterInfo* info = find_parameter(key)) return info;
-  at.problem("unknown parameter" + did_you_mean(key, names_of(parameter_table())));
+  at.problem("unknown parameter" + unknown_name_hint(key, NameKind::parameter));
   return nullptr;
 }
 
