@@ -11,8 +11,8 @@
 
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/json_document.hpp"
-#include "drivesweep/search/search.hpp"
 #include "drivesweep/search/run_readiness.hpp"
+#include "drivesweep/search/search.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 

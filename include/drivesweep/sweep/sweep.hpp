@@ -12,9 +12,9 @@
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
-#include "drivesweep/sweep/grid_readiness.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/grid_readiness.hpp"
 
 namespace drivesweep {
 
