@@ -6,7 +6,7 @@
 
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/json_document.hpp"
-#include "drivesweep/io/suggest.hpp"
+#include "drivesweep/io/name_hint.hpp"
 #include "drivesweep/io/template_reader.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/study/study_loader.hpp"
@@ -44,6 +44,7 @@ DesignInput from_study(const Study& study) {
   in.settings = study.simulation;
   in.method_given = study.method_given;
   in.distance_m = study.distance_m;
+  in.warnings = study.warnings;
   return in;
 }
 
@@ -64,6 +65,7 @@ DesignInput load_design_input(const std::optional<std::string>& file) {
     in.design = t.design;
     in.settings = t.settings;
     in.method_given = true;  // the calculator's own file: its integrator
+    in.warnings = t.warnings;
     return in;
   }
   return from_study(load_study_file(*file));
@@ -71,8 +73,6 @@ DesignInput load_design_input(const std::optional<std::string>& file) {
 
 void apply_overrides(DesignInput& input, const std::vector<std::string>& assignments) {
   Diagnostics diag;
-  std::vector<std::string_view> names;
-  for (const ParameterInfo& p : parameter_table()) names.push_back(p.name);
   for (const std::string& a : assignments) {
     const auto eq = a.find('=');
     if (eq == std::string::npos) {
@@ -83,7 +83,8 @@ void apply_overrides(DesignInput& input, const std::vector<std::string>& assignm
     const std::string text = a.substr(eq + 1);
     const ParameterInfo* p = find_parameter(name);
     if (p == nullptr) {
-      diag.add("--set " + a + ": unknown parameter \"" + name + "\"" + did_you_mean(name, names));
+      diag.add("--set " + a + ": unknown parameter \"" + name + "\"" +
+               unknown_name_hint(name, NameKind::parameter));
       continue;
     }
     double value = 0;
@@ -95,6 +96,9 @@ void apply_overrides(DesignInput& input, const std::vector<std::string>& assignm
     if (std::string rule = parameter_rule_violation(*p, value); !rule.empty()) {
       diag.add("--set " + a + ": " + name + " " + rule);
       continue;
+    }
+    if (std::string why = implausibility(*p, value); !why.empty()) {
+      input.warnings.push_back("--set " + a + ": " + why);
     }
     if (value == 0.0) value = 0.0;  // -0 is 0: never a "-0" in an output file
     input.design.*p->member = value;

@@ -62,6 +62,32 @@ drivesweep_bad_design(three_problems three_problems.json ERROR_LINES 3
   TEXT "three_problems.json: /parameters/total_weight_lb = 0; must be > 0"
        "three_problems.json: /parameters/speed_factor = 1.2; must be in (0, 1]"
        "three_problems.json: /parameters/front_pulley_teeth = 20.5; must be a whole number of teeth")
+# A whole number a double cannot hold is refused, not rounded (18446744073709551617 read as
+# ...616).
+drivesweep_bad_design(teeth_beyond_64_bits teeth_beyond_64_bits.json ERROR_LINES 1
+  TEXT "teeth_beyond_64_bits.json: /parameters/front_pulley_teeth = 18446744073709551617; not exactly representable: beyond 2^53 = 9007199254740992 a double holds only some whole numbers, and this one would read as 18446744073709551616")
+# Past a parameter's hard bound the model's arithmetic means nothing: an error (a 1e308 in wheel,
+# a 1e6 V battery were ranked).
+drivesweep_bad_design(wheel_1e308 wheel_1e308.json ERROR_LINES 1
+  TEXT "wheel_1e308.json: /parameters/front_wheel_diameter_in = 1e+308; must be <= 10000 in: beyond that the model's arithmetic is meaningless")
+drivesweep_bad_study(battery_1e6_v battery_1e6_v.json ERROR_LINES 1
+  TEXT "battery_1e6_v.json: /parameters/battery_voltage_v = 1000000.0; must be <= 10000 V: beyond that the model's arithmetic is meaningless")
+# Outside the plausible range of a robot drive: a warning naming the range and, for a length,
+# the unit slip; the study is valid and runs (60 mm wheels written as inches ranked at 372 mph).
+foreach(command validate run)
+  set(options)
+  if(command STREQUAL "run")
+    set(options --out out --quiet)
+  endif()
+  drivesweep_cli_case(warning.wheel_60_in.${command}
+    ARGS ${command} ${BAD}/wheel_60_in.json ${options}
+    TEXT "warning: ${BAD}/wheel_60_in.json: /parameters/front_wheel_diameter_in = 60; outside the plausible range for a robot drive, 0.5 to 12 in; a metric length written in inches? 60 mm = 2.362 in"
+         "warning: ${BAD}/wheel_60_in.json: /parameters/rear_wheel_diameter_in = 61; outside the plausible range for a robot drive, 0.5 to 12 in; a metric length written in inches? 61 mm = 2.402 in")
+endforeach()
+drivesweep_cli_case(warning.set_battery_1000_v
+  ARGS simulate --set battery_voltage_v=1000 --json
+  TEXT "warning: --set battery_voltage_v=1000: outside the plausible range for a robot drive, 3 to 60 V"
+       [["battery_voltage_v": 1000]])
 drivesweep_bad_design(simulate_list design_with_list.json
   TEXT "design_with_list.json: /parameters/gearbox_reduction = [15, 19]; simulate takes one design")
 drivesweep_bad_design(simulate_range design_with_range.json
@@ -179,6 +205,13 @@ drivesweep_bad_study(limit_unknown_metric limit_unknown_metric.json
   TEXT [[limit_unknown_metric.json: /constraints/limits/0/metric = "top_sped_mph"; not a metric; did you mean "top_speed_mph"?]])
 drivesweep_bad_study(objective_unknown_metric objective_unknown_metric.json
   TEXT [[objective_unknown_metric.json: /objective/maximize = "top_speed_mp"; not a metric; did you mean "top_speed_mph"?]])
+# A name of the other table is named as such, the closest name of either table is suggested, and
+# the message points to the list (unknown names once listed nothing).
+drivesweep_bad_study(metric_as_parameter metric_as_parameter.json ERROR_LINES 2
+  TEXT [[metric_as_parameter.json: /parameters/top_sped_mph: unknown parameter; did you mean the metric "top_speed_mph"? (see drivesweep list parameters)]]
+       [[metric_as_parameter.json: /parameters/top_speed_mph: unknown parameter; "top_speed_mph" is a metric, not a parameter (see drivesweep list parameters)]])
+drivesweep_bad_study(parameter_as_metric parameter_as_metric.json ERROR_LINES 1
+  TEXT [[parameter_as_metric.json: /constraints/limits/0/metric = "gearbox_reduction"; not a metric; "gearbox_reduction" is a parameter, not a metric (see drivesweep list metrics)]])
 drivesweep_bad_study(limit_min_above_max limit_min_above_max.json
   TEXT "limit_min_above_max.json: /constraints/limits/0/min = 20; must be <= max (10)")
 drivesweep_bad_study(two_objectives two_objectives.json
@@ -237,7 +270,9 @@ drivesweep_bad_design(latin1_design latin1.json ERROR_LINES 1
 drivesweep_bad_study(speed_factor_1e308 speed_factor_1e308.json ERROR_LINES 1
   TEXT "speed_factor_1e308.json: /parameters/speed_factor = 1e+308; must be in (0, 1]")
 drivesweep_bad_study(range_to_1e308 range_to_1e308.json ERROR_LINES 1
-  TEXT "range_to_1e308.json: /parameters/front_wheel_diameter_in/step = 0.25; gives more than 1e308 values; at most 1e7 per axis")
+  TEXT "range_to_1e308.json: /parameters/front_wheel_diameter_in/to = 1e+308; must be <= 10000 in: beyond that the model's arithmetic is meaningless")
+drivesweep_bad_study(range_step_denormal range_step_denormal.json ERROR_LINES 1
+  TEXT "range_step_denormal.json: /parameters/front_wheel_diameter_in/step = 1e-320; gives more than 1e308 values; at most 1e7 per axis")
 drivesweep_bad_study(time_step_1e-308 time_step_1e-308.json ERROR_LINES 1
   TEXT "time_step_1e-308.json: /simulation/time_step_s = 1e-308; must give at most 1e7 steps over total_time_s = 5 ")
 drivesweep_bad_study(total_time_1e308 total_time_1e308.json ERROR_LINES 1
@@ -252,6 +287,8 @@ drivesweep_bad_study(gearbox_minus_zero gearbox_minus_zero.json ERROR_LINES 1
 # Wrong types, section by section.
 drivesweep_bad_study(name_not_string name_not_string.json ERROR_LINES 1
   TEXT "name_not_string.json: /name = 42; must be a string")
+drivesweep_bad_study(schema_key_number schema_key_number.json ERROR_LINES 1
+  TEXT "schema_key_number.json: /$schema = 7; must be a string: the path or URL of drivesweep's study schema")
 drivesweep_bad_study(parameters_not_object parameters_not_object.json ERROR_LINES 1
   TEXT "parameters_not_object.json: /parameters = [19,2.5]; must be an object")
 drivesweep_bad_study(parameter_boolean parameter_boolean.json ERROR_LINES 1
@@ -416,6 +453,22 @@ drivesweep_cli_case(bad.run_out_is_a_file
   ARGS run ${STUDIES}/shear-force.json --out taken --quiet
   EXIT 3 TOUCH taken "a file, not a folder\n" TEXT "taken: exists and is not a folder; give --out a folder")
 
+# The output folder is the study's name made safe, inside the working folder; validate shows it
+# and run writes there ("../escaped" and absolute names wrote outside it; "", ".", a tab and a
+# 300-character name passed validate and failed or misbehaved in run).
+foreach(row "escapes;escaped" "absolute;tmp-drivesweep-escaped" "empty;name_empty" "dot;name_dot"
+            "tab;name_tab" "300_chars;xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx")
+  list(GET row 0 which)
+  list(GET row 1 folder)
+  drivesweep_cli_case(output_folder.name_${which}.validate
+    ARGS validate ${BAD}/name_${which}.json
+    TEXT "Output folder: ${folder}/ (")
+  drivesweep_cli_case(output_folder.name_${which}.run
+    ARGS run ${BAD}/name_${which}.json --quiet
+    TEXT "Wrote ${folder}/results.csv, results.json, report.md"
+    PRESENT ${folder}/results.json ${folder}/report.md
+    ABSENT ../escaped)
+endforeach()
 # Nothing feasible: exit 1, the constraint that removed the last designs standing is named (a
 # limit by its own name), the results are written.
 drivesweep_cli_case(infeasible.run
@@ -455,7 +508,7 @@ drivesweep_cli_case(usage.no_subcommand
   ARGS EXIT 2 NO_ERROR_FORMAT TEXT "A subcommand is required")
 drivesweep_cli_case(usage.unknown_subcommand
   ARGS frobnicate EXIT 2 NO_ERROR_FORMAT
-  TEXT [["frobnicate" is not a drivesweep command; the commands are simulate, import, validate and run]])
+  TEXT [["frobnicate" is not a drivesweep command; the commands are simulate, import, validate, run, list, schema, help and version (drivesweep help)]])
 drivesweep_cli_case(usage.validate_without_file
   ARGS validate EXIT 2 NO_ERROR_FORMAT TEXT "study is required")
 drivesweep_cli_case(usage.simulate_two_files
@@ -474,7 +527,37 @@ drivesweep_cli_case(usage.max_designs_nan
 # ---------------------------------------------------------------------------------------------
 drivesweep_cli_case(good.version ARGS --version EXPECT "^drivesweep [0-9]+\\.[0-9]+\\.[0-9]+\n$")
 drivesweep_cli_case(good.help
-  ARGS --help TEXT "simulate" "import" "validate" "run" "--version")
+  ARGS --help TEXT "simulate" "import" "validate" "run" "list" "help" "version" "--version")
+# help and version as commands (they were options only).
+drivesweep_cli_case(good.help_command
+  ARGS help TEXT "Usage: drivesweep [OPTIONS] SUBCOMMAND" SAME_OUTPUT_AS --help)
+drivesweep_cli_case(good.help_command_run
+  ARGS help run TEXT "Usage: drivesweep run [OPTIONS] study" SAME_OUTPUT_AS run --help)
+drivesweep_cli_case(good.version_command
+  ARGS version EXPECT "^drivesweep [0-9]+\\.[0-9]+\\.[0-9]+\n$" SAME_OUTPUT_AS --version)
+drivesweep_cli_case(bad.help_unknown_command
+  ARGS help frobnicate EXIT 2 ERROR_LINES 1
+  TEXT "help frobnicate: not a drivesweep command; the commands are simulate, import, validate, run, list, schema, help and version")
+# run --help says it sweeps a grid or searches with NLopt (it said only that it swept a grid).
+drivesweep_cli_case(good.run_help
+  ARGS run --help
+  TEXT "sweep its grid, or search it with NLopt" [["search": {"method": "grid"}]]
+       [["search": {"method": "nlopt"}]] "Exit codes: 0 success")
+# The names a study may use, with unit, rule, default and description, from the tables the
+# loader reads them with (they were only in a document outside the repository).
+drivesweep_cli_case(good.list_parameters
+  ARGS list parameters
+  EXPECT "\nname +unit +allowed +plausible +default +description\n"
+         "\nfront_wheel_diameter_in +in +0\\.001 to 10000 in +0\\.5 to 12 in +2\\.5 +Front wheel diameter, 2 r_fw\n"
+         "\nfront_pulley_teeth +teeth +whole, 1 to 10000 teeth +8 to 150 teeth +20 +Front belt's driven"
+         "\ncog_from_rear_contact_in +in +0 to 10000 in +0 to 48 in +not set +p: ")
+drivesweep_cli_case(good.list_metrics
+  ARGS list metrics
+  EXPECT "\nname +unit +description\n"
+         "\ntop_speed_mph +mph +No-load top speed K_sys omega_NL \\(eq\\. 72\\)\n"
+         "\ntraction_ratio +- +tau_0 / tau_limit")
+drivesweep_cli_case(usage.list_unknown
+  ARGS list parts EXIT 2 NO_ERROR_FORMAT TEXT "what: parts not in {parameters,metrics}")
 drivesweep_cli_case(good.simulate_help
   ARGS simulate --help TEXT "--set" "--method" "--csv" "--json" "--distance-ft")
 drivesweep_cli_case(good.simulate_default
@@ -488,7 +571,19 @@ drivesweep_cli_case(good.simulate_template_csv
   TEXT "Wrote out.csv"
   FILE_MATCHES out.csv "\nTime\\(s\\),Speed\\(mph\\),Accel\\(g\\),Force\\(N\\),Torque\\(Nm\\),Status"
                out.csv "\n0,0,1,66\\.72332"
-               out.csv "\n4\\.9999[0-9]*,15\\.5118[0-9]*,")
+               out.csv "\n5,15\\.5118[0-9]*,")
+# --csv-plain: one header row and the rows only, which numpy reads with no options; times at
+# the step's precision in both layouts (the last row's time was 4.999999999999981).
+drivesweep_cli_case(good.simulate_csv_plain
+  ARGS simulate ${REFERENCE}/DrivetrainInputTemplate.txt --csv out.csv --csv-plain
+  TEXT "Wrote out.csv"
+  FILE_MATCHES out.csv "^time_s,speed_mph,accel_g,force_n,torque_nm,status,distance_m\n0,0,1,66\\.72332"
+               out.csv "\n0\\.06,1\\.3162110773085183,"
+               out.csv "\n5,15\\.5118[0-9]*,[^\n]*,MOTOR,[^,\n]+\n$"
+  REJECT "CONFIGURATION"
+  FIXTURE_SETUP cli_csv_plain)
+drivesweep_cli_case(usage.csv_plain_without_csv
+  ARGS simulate --csv-plain EXIT 2 NO_ERROR_FORMAT TEXT "--csv-plain requires --csv")
 drivesweep_cli_case(good.simulate_json
   ARGS simulate --json
   EXPECT "^{.*}\n$"
@@ -535,6 +630,17 @@ drivesweep_cli_case(good.max_designs_exact
   ARGS run ${GOOD}/small_sweep.json --max-designs 841 --out out --quiet --top 2 --jobs 2
   TEXT "Designs: 841 raw, 3 feasible"
   FILE_MATCHES out/results.json [["rank": 2,]])
+# A bare whole-number interval in a grid is every whole number in it (a grid once rejected it):
+# validate and run count 5 x 5 designs.
+drivesweep_cli_case(good.bare_tooth_interval_grid.validate
+  ARGS validate ${GOOD}/bare_tooth_interval_grid.json
+  TEXT "Raw grid: 25 designs" EXPECT "front_pulley_teeth +18\\.\\.22 +5\n")
+drivesweep_cli_case(good.bare_tooth_interval_grid.run
+  ARGS run ${GOOD}/bare_tooth_interval_grid.json --out out --quiet
+  TEXT "Designs: 25 raw, 25 feasible")
+# A study may name the schema ("$schema"), so that editors complete and check it.
+drivesweep_cli_case(good.schema_key
+  ARGS validate ${GOOD}/with_schema_key.json TEXT "valid study \"with_schema_key\"")
 # "count": 3.0 is a whole number, as a tooth count of 20.0 is.
 drivesweep_cli_case(good.count_written_as_float
   ARGS validate ${GOOD}/count_written_as_float.json
@@ -564,19 +670,25 @@ drivesweep_bad_study(fuzz_same_as_breaks_rule fuzz_same_as_breaks_rule.json
   TEXT [=[fuzz_same_as_breaks_rule.json: /parameters/speed_factor/same_as = "gearbox_reduction"; gives speed_factor = 19, which must be in (0, 1]]=])
 drivesweep_bad_study(fuzz_same_as_cog_sum_zero fuzz_same_as_cog_sum_zero.json
   TEXT "fuzz_same_as_cog_sum_zero.json: " "cog_from_rear_contact_in + cog_to_front_contact_in must be > 0 for every design")
-drivesweep_bad_study(fuzz_tooth_interval_huge fuzz_tooth_interval_huge.json
-  TEXT "fuzz_tooth_interval_huge.json: " "a tooth-count interval holds 1e+12 whole numbers; at most 1e7 per axis")
-drivesweep_bad_study(fuzz_tooth_interval_1e300 fuzz_tooth_interval_1e300.json
-  TEXT "fuzz_tooth_interval_1e300.json: " "nothing to optimise")
+# Tooth counts past their hard bound (10000) are refused as they are read.
+drivesweep_bad_study(fuzz_tooth_interval_huge fuzz_tooth_interval_huge.json ERROR_LINES 1
+  TEXT "fuzz_tooth_interval_huge.json: /parameters/rear_pulley_teeth/to = 1000000000000.0; must be <= 10000 teeth")
+drivesweep_bad_study(fuzz_tooth_interval_1e300 fuzz_tooth_interval_1e300.json ERROR_LINES 2
+  TEXT "fuzz_tooth_interval_1e300.json: /parameters/rear_pulley_teeth/from = 1e+300; must be <= 10000 teeth")
 drivesweep_bad_study(fuzz_belt_table_huge fuzz_belt_table_huge.json
-  TEXT "fuzz_belt_table_huge.json: " "the buildable search enumerates 1e+14 combinations, more than --max-designs")
+  TEXT "fuzz_belt_table_huge.json: " "the buildable search enumerates 1e+16 combinations, more than --max-designs")
+
+# 70,000 arrays nested inside each other crashed validate and run with a stack overflow (exit 139)
+# while the study was hashed: the reader refuses nesting past 64 levels, at its line and column.
+drivesweep_bad_study(fuzz_deep_nesting fuzz_deep_nesting.json ERROR_LINES 1
+  TEXT "fuzz_deep_nesting.json:1:116: arrays and objects nested more than 64 deep")
 
 # A raw grid past 2^63 designs cannot be indexed: an error even when --max-designs allows it
 # (such a grid once wrapped round to fewer designs and ran), found before the axis that takes
 # the grid past it is listed (15 ranges of 1e7 values once took 1.2 GB before the grid check).
 drivesweep_cli_case(bad.grid_beyond_64_bits
   ARGS validate ${BAD}/grid_beyond_64_bits.json --max-designs 1e30
-  EXIT 2 TEXT "grid_beyond_64_bits.json: /parameters/rear_wheel_diameter_in/step = 1; gives 1e+05 values, which with the axes before it make more designs than a 64-bit grid index holds")
+  EXIT 2 TEXT "grid_beyond_64_bits.json: /parameters/rear_wheel_diameter_in/step = 0.1; gives 1e+05 values, which with the axes before it make more designs than a 64-bit grid index holds")
 drivesweep_cli_case(bad.grid_beyond_64_bits.run
   ARGS run ${BAD}/grid_beyond_64_bits.json --max-designs 1e30 --out out --quiet
   EXIT 2 ABSENT out TEXT "more designs than a 64-bit grid index holds")
