@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -51,6 +52,64 @@ TEST(NloptRunner, CobylaHoldsAnInequalityConstraint) {
   const NloptSummary s = run_nlopt(p, settings("LN_COBYLA"), {0.9, 0.9});
   EXPECT_NEAR(s.x[0], 0.5, 1e-6);  // the constrained minimum sits on x0 = 0.5
   EXPECT_NEAR(s.x[1], 0.6, 1e-6);
+}
+
+// Runs that share a budget make, all together, at most its evaluations: the objective's own
+// count says so. The run that spends the last one ends budget_reached, and a run started with
+// nothing left calls the objective not once.
+TEST(NloptRunner, RunsSharingABudgetMakeAtMostItsEvaluations) {
+  for (const char* algorithm : {"LN_COBYLA", "LN_NELDERMEAD", "AUGLAG", "G_MLSL_LDS"}) {
+    SCOPED_TRACE(algorithm);
+    int calls = 0;
+    const NloptProblem p = quadratic(&calls);
+    EvaluationBudget budget(50);
+    NloptSettings s = settings(algorithm, 1000000);
+    s.local_algorithm = "LN_BOBYQA";
+    s.budget = &budget;
+    const NloptSummary first = run_nlopt(p, s, {0.9, 0.1});
+    const NloptSummary second = run_nlopt(p, s, {0.1, 0.9});
+    EXPECT_EQ(calls, 50);  // neither run converges to 1e-10 in 50 evaluations
+    EXPECT_EQ(budget.spent(), 50u);
+    EXPECT_EQ(first.evaluations + second.evaluations, 50);
+    EXPECT_EQ(second.termination, Termination::budget_reached);
+    const NloptSummary third = run_nlopt(p, s, {0.5, 0.5});
+    EXPECT_EQ(calls, 50);
+    EXPECT_EQ(third.evaluations, 0);
+    EXPECT_EQ(third.termination, Termination::budget_reached);
+    EXPECT_TRUE(third.succeeded());  // a point is returned, as after maxeval_reached
+  }
+}
+
+// A run that converges leaves the rest of the budget to the next.
+TEST(NloptRunner, AConvergedRunSpendsOnlyWhatItUsed) {
+  int calls = 0;
+  EvaluationBudget budget(100000);
+  NloptSettings s = settings("LN_COBYLA", 10);  // a budget replaces the per-run maxeval
+  s.budget = &budget;
+  const NloptSummary r = run_nlopt(quadratic(&calls), s, {0.9, 0.1});
+  EXPECT_NE(r.termination, Termination::budget_reached);
+  EXPECT_GT(r.evaluations, 10);
+  EXPECT_EQ(budget.spent(), static_cast<std::uint64_t>(calls));
+  EXPECT_EQ(budget.remaining(), 100000u - static_cast<std::uint64_t>(calls));
+}
+
+TEST(EvaluationBudget, TellsItsObserverOfEveryEvaluationAndKeepsTheBestFeasible) {
+  std::vector<std::uint64_t> seen;
+  EvaluationBudget budget(3, true, [&](const EvaluationBudget& b) { seen.push_back(b.spent()); });
+  budget.offer_feasible(2.0);
+  budget.offer_feasible(5.0);
+  budget.offer_feasible(4.0);  // maximising: 5 stays
+  ASSERT_TRUE(budget.best());
+  EXPECT_EQ(*budget.best(), 5.0);
+  EXPECT_TRUE(budget.try_spend());
+  EXPECT_TRUE(budget.try_spend());
+  EXPECT_TRUE(budget.try_spend());
+  EXPECT_FALSE(budget.try_spend());
+  EXPECT_EQ(seen, (std::vector<std::uint64_t>{1, 2, 3}));
+  EvaluationBudget minimising(1);
+  minimising.offer_feasible(2.0);
+  minimising.offer_feasible(1.0);
+  EXPECT_EQ(*minimising.best(), 1.0);
 }
 
 // Every algorithm in the table is accepted by this NLopt build and gets near the minimum.

@@ -74,10 +74,29 @@ drivesweep_cli_case(search.infeasible.ride_height
 # the buildable design is not measured against it.
 drivesweep_cli_case(search.good.budget_too_small_is_no_bound
   ARGS run ${SEARCH_DATA}/budget_too_small.json --out out --quiet
-  TEXT "Best continuous point found (not a bound: run 1 (centre) ended maxeval_reached): top_speed_mph "
+  TEXT "Best continuous point found (not a bound: run 1 (centre) ended budget_reached): top_speed_mph "
   REJECT "a bound\\)" "from the bound"
   FILE_MATCHES out/results.json [["continuous_optimum_is_a_bound": false]]
-    out/report.md "\\| best continuous point found \\(not a bound: run 1 \\(centre\\) ended maxeval_reached\\) \\|")
+    out/report.md "\\| best continuous point found \\(not a bound: run 1 \\(centre\\) ended budget_reached\\) \\|")
+# max_evaluations is the whole search's budget: 3 evaluations over both starts, said so on the
+# console, in report.md and in results.json.
+drivesweep_cli_case(search.good.budget_is_the_whole_search
+  ARGS run ${SEARCH_DATA}/budget_too_small.json --out out --quiet
+  TEXT "Budget: 3 of the budget of 3 NLopt evaluations spent; the budget was reached and the search stopped there\n"
+  FILE_MATCHES out/results.json [["max_evaluations": 3,]] out/results.json [["evaluations_spent": 3,]]
+    out/results.json [["budget_reached": true,]]
+    out/report.md "Budget: 3 of the budget of 3 NLopt evaluations spent; the budget was reached")
+# A mixed search whose budget runs out before every combination is judged stops there and says
+# so; with nothing feasible found yet it names no binding constraint (none was proven).
+drivesweep_cli_case(search.good.budget_cut_short
+  ARGS run ${SEARCH_DATA}/budget_cut_short.json --out out --quiet
+  EXIT 1
+  TEXT "before every combination of the buildable axes was judged"
+    "no feasible design found before the evaluation budget (max_evaluations 500) was spent"
+  REJECT "binds"
+  PRESENT out/results.json out/results.csv out/report.md
+  FILE_MATCHES out/results.json [["buildable_search_cut_short": true,]]
+    out/results.json [["evaluations_spent": 500,]])
 # The analytic case: the top speed under traction is K* omega_NL = 40.488139 mph (the
 # gtest NloptSearch.TopSpeedUnderTractionIsWhereStallTorqueMeetsTheTractionLimit derives it).
 drivesweep_cli_case(search.good.analytic
@@ -102,7 +121,7 @@ drivesweep_cli_case(search.good.tooth_count_interval.validate
   TEXT "Raw grid: 426387 designs" EXPECT "front_pulley_teeth +12\\.\\.40 +29\n")
 drivesweep_cli_case(search.good.validate_shows_search
   ARGS validate ${STUDIES}/shear-force-optimize.json
-  TEXT "valid study" "Search: NLopt LN_COBYLA, at most 2000 evaluations per run")
+  TEXT "valid study" "Search: NLopt LN_COBYLA, at most 2000 evaluations in all its runs")
 
 # Same seed, same bytes: a deterministic local run, and a stochastic global one.
 drivesweep_cli_case(search.determinism.cobyla

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -280,8 +281,8 @@ std::string mixed(const std::string& wheel, const std::string& search) {
 TEST(NloptSearch, AContinuousWheelBeatsAFineGridOfWheels) {
   const Study fine = study_from(
       mixed(R"({"from": 1.5, "to": 3.5, "step": 0.001})", R"("search": {"method": "grid"})"));
-  const Study s =
-      study_from(mixed(R"({"from": 1.5, "to": 3.5})", R"("search": {"method": "nlopt"})"));
+  const Study s = study_from(mixed(R"({"from": 1.5, "to": 3.5})",
+                                   R"("search": {"method": "nlopt", "max_evaluations": 1000000})"));
   const SweepResult g = grid(fine, 1);
   const SearchResult r = search(s, 5);
   ASSERT_FALSE(g.candidates.empty());
@@ -295,6 +296,62 @@ TEST(NloptSearch, AContinuousWheelBeatsAFineGridOfWheels) {
   EXPECT_EQ(r.sweep.counts.evaluated(), r.sweep.counts.total);
   ASSERT_TRUE(r.optimizer.relaxed_optimum);
   EXPECT_LE(r.optimizer.relaxed_optimum->objective, got);
+}
+
+// max_evaluations is the whole search's budget: the relaxation runs and the 162 runs on the
+// continuous wheel, one per combination, together evaluate the model at most that often (the
+// problems' own compute_metrics counts, apart from the budget's). Per run, they spent hundreds
+// of times more.
+TEST(NloptSearch, MaxEvaluationsIsTheWholeSearchsBudget) {
+  const Study s = study_from(mixed(R"({"from": 1.5, "to": 3.5})",
+                                   R"("search": {"method": "nlopt", "max_evaluations": 3000})"));
+  const SearchResult r = search(s);
+  const OptimizerReport& o = r.optimizer;
+  EXPECT_LE(o.relaxation_evaluations + o.buildable_evaluations, 3000u);
+  EXPECT_EQ(o.budget, 3000u);
+  EXPECT_EQ(o.budget_spent, 3000u);
+  EXPECT_TRUE(o.budget_reached());
+  EXPECT_TRUE(o.buildable_cut_short);
+  EXPECT_LT(r.sweep.counts.evaluated(), r.sweep.counts.total);  // stopped where it was spent
+  EXPECT_FALSE(r.sweep.interrupted);
+  std::uint64_t relaxation_spent = 0;
+  for (const RunRecord& run : o.relaxation_runs) {
+    relaxation_spent += static_cast<std::uint64_t>(run.summary.evaluations);
+  }
+  EXPECT_LE(relaxation_spent, 3000u);
+  EXPECT_GT(o.combination_terminations[static_cast<std::size_t>(Termination::budget_reached)], 0u);
+  const nlohmann::json j =
+      nlohmann::json::parse(search_results_json(s, r, make_design_review(s, r.sweep)));
+  EXPECT_EQ(j["optimizer"]["max_evaluations"], 3000);
+  EXPECT_EQ(j["optimizer"]["evaluations_spent"], 3000);
+  EXPECT_EQ(j["optimizer"]["budget_reached"], true);
+}
+
+// The progress observer hears of every evaluation spent, and the best feasible objective it
+// sees at the end is the best design's.
+TEST(NloptSearch, TheProgressObserverSeesEveryEvaluationAndTheBestSoFar) {
+  const Study s = study_from(R"({
+    "parameters": {"front_wheel_diameter_in": {"from": 2, "to": 10}},
+    "constraints": {"limits": [{"metric": "traction_ratio", "min": 1.0}]},
+    "objective": {"maximize": "top_speed_mph", "distance_ft": 16},
+    "search": {"method": "nlopt", "seed": 7}
+  })");
+  std::uint64_t calls = 0, last_spent = 0;
+  std::optional<double> best;
+  SearchRunOptions options;
+  options.progress = [&](const EvaluationBudget& b) {
+    ++calls;
+    last_spent = b.spent();
+    best = b.best();
+  };
+  const SearchResult r = run_search(s, options);
+  EXPECT_EQ(calls, r.optimizer.budget_spent);
+  EXPECT_EQ(last_spent, r.optimizer.budget_spent);
+  ASSERT_TRUE(best);
+  ASSERT_FALSE(r.sweep.candidates.empty());
+  // The observer runs before the evaluation it counts: the last one's point may not be in yet.
+  EXPECT_LE(*best, r.sweep.candidates.front().metrics[Metric::top_speed_mph]);
+  EXPECT_GT(*best, 0.999 * r.sweep.candidates.front().metrics[Metric::top_speed_mph]);
 }
 
 // --- determinism, interruption, infeasibility -------------------------------------------------

@@ -37,6 +37,11 @@ int run_nlopt_search(const Study& study, const std::filesystem::path& dir, doubl
     std::cerr << "interrupted: the search stopped early; the results cover what it found\n";
     return kExitInterrupted;
   }
+  if (result.sweep.counts.feasible == 0 && result.optimizer.buildable_cut_short) {
+    std::cerr << "no feasible design found before the evaluation budget (max_evaluations "
+              << result.optimizer.budget << ") was spent\n";
+    return kExitNothingFeasible;
+  }
   if (result.sweep.counts.feasible == 0) {
     const Binding b = result.optimizer.binding.value_or(Binding{});
     std::cerr << "no feasible design: " << describe_binding(b) << "\n";

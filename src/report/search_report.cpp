@@ -201,6 +201,16 @@ void write_runs(std::ostringstream& out, const OptimizerReport& o) {
   out << "Relaxation runs:\n\n" << t.to_markdown() << "\n";
 }
 
+// "1234 of the budget of 2000 NLopt evaluations spent", and what a spent budget cut short.
+std::string budget_text(const OptimizerReport& o) {
+  std::string s = std::to_string(o.budget_spent) + " of the budget of " + std::to_string(o.budget) +
+                  " NLopt evaluations spent";
+  if (!o.budget_reached()) return s;
+  s += "; the budget was reached and the search stopped there";
+  if (o.buildable_cut_short) s += ", before every combination of the buildable axes was judged";
+  return s;
+}
+
 std::string evaluations_text(const OptimizerReport& o) {
   std::ostringstream out;
   out << o.model_evaluations() << " model evaluations (relaxation " << o.relaxation_evaluations
@@ -225,7 +235,7 @@ std::string describe_search_settings(const SearchOptions& o) {
   std::string s = "NLopt " + o.algorithm;
   if (takes_local(o)) s += " with " + o.local_algorithm;
   return s + ", at most " + std::to_string(o.max_evaluations) +
-         " evaluations per run, relative tolerance " + format_value(o.relative_tolerance) +
+         " evaluations in all its runs, relative tolerance " + format_value(o.relative_tolerance) +
          ", seed " + std::to_string(o.seed) + ", " + std::to_string(o.starts) + " starts";
 }
 
@@ -250,7 +260,10 @@ ordered_json optimizer_json(const Study& study, const SearchResult& r) {
       {"algorithm", o.options.algorithm},
       {"local_algorithm",
        takes_local(o.options) ? ordered_json(o.options.local_algorithm) : ordered_json(nullptr)},
-      {"max_evaluations_per_run", o.options.max_evaluations},
+      {"max_evaluations", o.budget},
+      {"evaluations_spent", o.budget_spent},
+      {"budget_reached", o.budget_reached()},
+      {"buildable_search_cut_short", o.buildable_cut_short},
       {"relative_tolerance", o.options.relative_tolerance},
       {"seed", o.options.seed},
       {"starts", o.options.starts},
@@ -303,7 +316,7 @@ std::string search_report_markdown(const Study& study, const SearchResult& r,
     out << ".\n\n";
   }
   write_runs(out, o);
-  out << "Cost: " << evaluations_text(o) << ".\n";
+  out << "Cost: " << evaluations_text(o) << ".\n\nBudget: " << budget_text(o) << ".\n";
   if (o.binding) out << "\nNothing feasible: " << describe_binding(*o.binding) << ".\n";
   if (r.sweep.interrupted)
     out << "\n**The search was interrupted**; the results cover what it found.\n";
@@ -316,7 +329,7 @@ std::string search_console_summary(const Study& study, const SearchResult& r) {
   out << "Search: NLopt " << o.options.algorithm << ", " << to_string(o.strategy) << " strategy, "
       << o.options.starts << " starts";
   if (const auto t = o.termination()) out << "; best run: " << to_string(*t);
-  out << "\nCost: " << evaluations_text(o) << "\n";
+  out << "\nCost: " << evaluations_text(o) << "\nBudget: " << budget_text(o) << "\n";
   if (o.relaxed_optimum) {
     std::string label = continuous_label(o);
     label[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(label[0])));

@@ -61,7 +61,7 @@ class Enumerator {
       }
       space_.apply_links(d);
       ride_height_stage(d, index);
-      if (result_.interrupted || !advance(digits)) break;
+      if (halted() || !advance(digits)) break;
     }
     for (const TopK<KeptDesign>::Entry& e : top_.sorted()) {
       result_.candidates.push_back(
@@ -79,6 +79,9 @@ class Enumerator {
     }
     return result_.interrupted;
   }
+
+  // Interrupted, or the evaluation budget spent: no further combination is judged.
+  bool halted() const noexcept { return result_.interrupted || result_.budget_spent; }
 
   // The odometer over the free axes, last axis fastest; false after the last combination.
   bool advance(std::vector<std::size_t>& digits) const {
@@ -278,7 +281,7 @@ class Enumerator {
   }
 
   void leaf(const Design& d, std::uint64_t index) {
-    if (result_.interrupted) return;
+    if (halted()) return;
     if (!space_.has_continuous()) {
       exact(d, index);
     } else {
@@ -297,6 +300,10 @@ class Enumerator {
   // A combination of the discrete axes: NLopt optimises the continuous ones.
   void optimise(const Design& d, std::uint64_t index) {
     if (stopped()) return;
+    if (options_.nlopt.budget != nullptr && options_.nlopt.budget->exhausted()) {
+      result_.budget_spent = true;
+      return;
+    }
     ContinuousProblem p(study_, space_, ContinuousProblem::Mode::combination, d);
     ++result_.designs_judged;
     if (p.infeasible()) {
@@ -311,8 +318,10 @@ class Enumerator {
       ++result_.continuous_runs;
       ++result_.terminations[static_cast<std::size_t>(r.summary.termination)];
       if (r.summary.interrupted) result_.interrupted = true;
+      if (r.summary.termination == Termination::budget_reached) result_.budget_spent = true;
     }
     if (result_.interrupted) return;
+    if (result_.budget_spent && !p.best()) return;  // not judged to the end: neither verdict
     if (const auto& best = p.best()) {
       record({}, index, best->design, best->metrics);
     } else {

@@ -280,6 +280,7 @@ void ContinuousProblem::track(const Design& d, const Metrics& m, double objectiv
   const bool feasible = evaluator_.geometric_verdict(d) == Verdict::feasible &&
                         evaluator_.judge(m).verdict == Verdict::feasible;
   if (feasible) {
+    if (budget_ != nullptr) budget_->offer_feasible(objective);
     const double key = study_.objective->maximize ? -objective : objective;
     if (!best_ || key < best_key_) {
       best_ = SearchPoint{d, m, objective};
@@ -327,13 +328,16 @@ std::vector<RunRecord> ContinuousProblem::solve(const NloptSettings& settings,
     (void)judge({});
     return runs;
   }
+  budget_ = settings.budget;
   for (std::size_t i = 0; i < starts.size(); ++i) {
     NloptSettings s = settings;
     s.seed = settings.seed + i;
     runs.push_back({starts[i].label, run_nlopt(nlopt_, s, starts[i].x), std::nullopt});
     if (best_) runs.back().best_objective = best_->objective;
     if (runs.back().summary.interrupted) break;
+    if (settings.budget != nullptr && settings.budget->exhausted()) break;
   }
+  budget_ = nullptr;
   return runs;
 }
 

@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <exception>
+#include <limits>
 #include <stdexcept>
 
 #include "drivesweep/study/nlopt_algorithms.hpp"
@@ -19,9 +21,11 @@ namespace {
 struct RunState {
   nlopt::opt* opt = nullptr;
   const std::atomic<bool>* stop = nullptr;
+  EvaluationBudget* budget = nullptr;
   std::exception_ptr error;  // the first exception a callback threw
   int evaluations = 0;
   bool interrupted = false;
+  bool budget_spent = false;  // stopped because the budget had no evaluation left
 
   void force_stop() noexcept {
     try {
@@ -44,16 +48,21 @@ double call_back(unsigned n, const double* x, double* gradient, void* data) noex
   auto& cb = *static_cast<Callback*>(data);
   RunState& s = *cb.state;
   if (gradient != nullptr) std::fill(gradient, gradient + n, 0.0);  // derivative-free only
-  if (s.error || s.interrupted) return kNloptPenalty;
-  if (cb.is_objective) {
-    if (stop_requested(s.stop)) {
-      s.interrupted = true;
-      s.force_stop();
-      return kNloptPenalty;
-    }
-    ++s.evaluations;
+  if (s.error || s.interrupted || s.budget_spent) return kNloptPenalty;
+  if (cb.is_objective && stop_requested(s.stop)) {
+    s.interrupted = true;
+    s.force_stop();
+    return kNloptPenalty;
   }
   try {
+    if (cb.is_objective) {
+      if (s.budget != nullptr && !s.budget->try_spend()) {
+        s.budget_spent = true;
+        s.force_stop();
+        return kNloptPenalty;
+      }
+      ++s.evaluations;
+    }
     const double v = (*cb.function)(std::span<const double>(x, n));
     return std::isfinite(v) ? v : kNloptPenalty;
   } catch (...) {
@@ -98,10 +107,17 @@ nlopt::opt make_opt(const std::string& algorithm, unsigned n) {
   }
 }
 
+// NLopt's maxeval: what is left of the budget, else the settings' own.
+int max_evaluations(const NloptSettings& s) {
+  if (s.budget == nullptr) return s.max_evaluations;
+  constexpr std::uint64_t kMaxInt = static_cast<std::uint64_t>(std::numeric_limits<int>::max());
+  return static_cast<int>(std::min(s.budget->remaining(), kMaxInt));
+}
+
 void configure(nlopt::opt& opt, const NloptProblem& p, const NloptSettings& s) {
   opt.set_lower_bounds(p.lower);
   opt.set_upper_bounds(p.upper);
-  opt.set_maxeval(s.max_evaluations);
+  opt.set_maxeval(max_evaluations(s));
   opt.set_xtol_rel(s.relative_tolerance);
   opt.set_ftol_rel(s.relative_tolerance);
   if (!p.initial_step.empty()) opt.set_initial_step(p.initial_step);
@@ -110,7 +126,7 @@ void configure(nlopt::opt& opt, const NloptProblem& p, const NloptSettings& s) {
     nlopt::opt local = make_opt(s.local_algorithm, static_cast<unsigned>(p.lower.size()));
     local.set_xtol_rel(s.relative_tolerance);
     local.set_ftol_rel(s.relative_tolerance);
-    local.set_maxeval(s.max_evaluations);
+    local.set_maxeval(max_evaluations(s));
     if (!p.initial_step.empty()) local.set_initial_step(p.initial_step);
     opt.set_local_optimizer(local);
   }
@@ -151,6 +167,8 @@ std::string_view to_string(Termination t) noexcept {
       return "maxeval_reached";
     case Termination::maxtime_reached:
       return "maxtime_reached";
+    case Termination::budget_reached:
+      return "budget_reached";
     case Termination::roundoff_limited:
       return "roundoff_limited";
     case Termination::forced_stop:
@@ -173,6 +191,7 @@ bool NloptSummary::succeeded() const noexcept {
     case Termination::xtol_reached:
     case Termination::maxeval_reached:
     case Termination::maxtime_reached:
+    case Termination::budget_reached:
     case Termination::roundoff_limited:
       return true;
     default:
@@ -191,11 +210,19 @@ std::string NloptSummary::brief_report() const {
 
 NloptSummary run_nlopt(const NloptProblem& problem, const NloptSettings& settings,
                        std::vector<double> start) {
+  if (settings.budget != nullptr && settings.budget->exhausted()) {
+    NloptSummary spent;  // NLopt's maxeval 0 would mean no limit at all
+    spent.termination = Termination::budget_reached;
+    spent.x = std::move(start);
+    spent.value = kNloptPenalty;
+    return spent;
+  }
   const auto n = static_cast<unsigned>(problem.lower.size());
   nlopt::opt opt = make_opt(settings.algorithm, n);
   RunState state;
   state.opt = &opt;
   state.stop = settings.stop;
+  state.budget = settings.budget;
   Callback objective{&problem.objective, &state, true};
   std::vector<Callback> constraints;
   constraints.reserve(problem.constraints.size());
@@ -225,6 +252,12 @@ NloptSummary run_nlopt(const NloptProblem& problem, const NloptSettings& setting
   summary.x = std::move(start);
   summary.evaluations = state.evaluations;
   summary.interrupted = state.interrupted;
+  // NLopt's maxeval was the budget's remainder: reaching it, or the last evaluation refused,
+  // is the budget spent.
+  const bool out_of_budget =
+      state.budget_spent || (settings.budget != nullptr && settings.budget->exhausted() &&
+                             summary.termination == Termination::maxeval_reached);
+  if (out_of_budget && !state.interrupted) summary.termination = Termination::budget_reached;
   return summary;
 }
 

@@ -11,8 +11,10 @@
 namespace drivesweep {
 namespace {
 
-NloptSettings nlopt_settings(const SearchOptions& o, const std::atomic<bool>* stop) {
+NloptSettings nlopt_settings(const SearchOptions& o, const std::atomic<bool>* stop,
+                             EvaluationBudget& budget) {
   NloptSettings s;
+  s.budget = &budget;
   s.algorithm = o.algorithm;
   s.local_algorithm = o.local_algorithm;
   s.max_evaluations = o.max_evaluations;
@@ -166,7 +168,9 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   o.raw_grid = space.discrete_count();
   describe_relaxation(relaxation, space, o);
 
-  const NloptSettings settings = nlopt_settings(study.search_options, options.stop);
+  EvaluationBudget budget(static_cast<std::uint64_t>(study.search_options.max_evaluations),
+                          study.objective->maximize, options.progress);
+  const NloptSettings settings = nlopt_settings(study.search_options, options.stop, budget);
   BuildableOptions buildable_options{options.top, options.stop, settings, std::nullopt};
   BuildableResult b;
   auto interrupted = [&] {
@@ -196,6 +200,9 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   o.designs_checked = b.designs_checked;
   o.combination_runs = b.continuous_runs;
   o.combination_terminations = b.terminations;
+  o.budget = budget.limit();
+  o.budget_spent = budget.spent();
+  o.buildable_cut_short = b.budget_spent;
   for (std::size_t i = 0; i < o.relaxation_runs.size(); ++i) {
     const auto& best = relaxation.best();
     if (best && o.relaxation_runs[i].best_objective == best->objective) {
@@ -221,7 +228,7 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
     if (better) o.relaxed_optimum = SearchPoint{c.design, c.metrics, objective};
   }
   const bool stopped = b.interrupted || interrupted();
-  if (b.counts.feasible == 0 && !stopped) {
+  if (b.counts.feasible == 0 && !stopped && !b.budget_spent) {
     if (!relaxation.best()) o.binding = relaxation.binding();
     if (!o.binding) o.binding = buildable_binding(study, b);
   }

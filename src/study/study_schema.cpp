@@ -121,6 +121,14 @@ Json objective_section() {
   return objective;
 }
 
+Json search_budget() {
+  Json budget = whole_number(1, 1e9);
+  budget["description"] =
+      "The whole search's budget of NLopt evaluations: every run draws from it, and the "
+      "search stops where it is spent";
+  return budget;
+}
+
 Json search_section() {
   Json algorithms = Json::array();
   Json local = Json::array();
@@ -133,7 +141,7 @@ Json search_section() {
       strict_object({{"method", {{"const", "nlopt"}}},
                      {"algorithm", {{"enum", std::move(algorithms)}}},
                      {"local_algorithm", {{"enum", std::move(local)}}},
-                     {"max_evaluations", whole_number(1, 1e9)},
+                     {"max_evaluations", search_budget()},
                      {"relative_tolerance",
                       {{"type", "number"}, {"exclusiveMinimum", 0}, {"exclusiveMaximum", 1}}},
                      {"seed", whole_number(0, 9007199254740992.0)},

@@ -25,7 +25,8 @@ namespace drivesweep {
                                                  const DesignReview& review);
 // Console lines: the search, the evaluations, the continuous optimum and the best buildable.
 [[nodiscard]] std::string search_console_summary(const Study& study, const SearchResult& r);
-// "NLopt LN_COBYLA, at most 2000 evaluations per run, relative tolerance 1e-10, seed 1, 4 starts"
+// "NLopt LN_COBYLA, at most 2000 evaluations in all its runs, relative tolerance 1e-10, seed 1,
+// 4 starts"
 [[nodiscard]] std::string describe_search_settings(const SearchOptions& o);
 // "top_speed_mph >= 1000 binds: the closest point reaches 46.5" for exit 1.
 [[nodiscard]] std::string describe_binding(const Binding& b);

@@ -32,7 +32,8 @@ namespace drivesweep {
 struct BuildableOptions {
   std::size_t top = 20;
   const std::atomic<bool>* stop = nullptr;
-  NloptSettings nlopt;         // for the continuous axes, one run per combination
+  NloptSettings nlopt;         // for the continuous axes, one run per combination (its budget
+                               // shared by them all)
   std::optional<Design> hint;  // where those runs start (the relaxed optimum); else the centre
 };
 
@@ -46,6 +47,7 @@ struct BuildableResult {
   std::array<std::uint64_t, kTerminationCount> terminations{};  // of those runs, by Termination
   std::vector<Elimination> lookups;  // parameters looked up instead of enumerated
   bool interrupted = false;
+  bool budget_spent = false;  // the NLopt runs spent the evaluation budget: stopped there
 };
 
 // How many combinations search_buildable builds before its lookups: the product of the sizes

@@ -117,7 +117,8 @@ class ContinuousProblem {
   [[nodiscard]] std::vector<double> centre() const;
 
   // Runs NLopt once per start (seed + i for start i), sharing the bookkeeping; stops early when
-  // settings.stop is set. With no variables it judges the one design instead.
+  // settings.stop is set or settings.budget is spent (its last run ends budget_reached). With
+  // no variables it judges the one design instead.
   std::vector<RunRecord> solve(const NloptSettings& settings,
                                const std::vector<StartPoint>& starts);
 
@@ -162,6 +163,7 @@ class ContinuousProblem {
   std::optional<Binding> closest_;
   double closest_violation_ = 0;
   std::uint64_t evaluations_ = 0;
+  EvaluationBudget* budget_ = nullptr;  // during solve(): told of every feasible point
 };
 
 }  // namespace drivesweep

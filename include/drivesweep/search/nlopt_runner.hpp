@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "drivesweep/search/evaluation_budget.hpp"
+
 namespace drivesweep {
 
 // Why a run ended: NLopt's result codes under their own names in lower case.
@@ -21,6 +23,7 @@ enum class Termination {
   xtol_reached,
   maxeval_reached,
   maxtime_reached,
+  budget_reached,    // the search's evaluation budget (EvaluationBudget) was spent
   roundoff_limited,  // NLopt's "failure" that still returns a useful point: a flagged success
   forced_stop,       // Ctrl-C (or a callback exception, which is rethrown)
   failure,
@@ -59,10 +62,13 @@ struct NloptProblem {
 struct NloptSettings {
   std::string algorithm = "LN_COBYLA";
   std::string local_algorithm = "LN_BOBYQA";  // for the algorithms that need one
-  int max_evaluations = 2000;                 // NLopt's maxeval
+  int max_evaluations = 2000;                 // NLopt's maxeval when there is no budget
   double relative_tolerance = 1e-10;          // NLopt's xtol_rel and ftol_rel
   unsigned long seed = 1;                     // nlopt::srand before the run
   const std::atomic<bool>* stop = nullptr;    // polled in the objective: forced stop when set
+  // Shared by every run of a search: NLopt's maxeval is what is left of it, each objective
+  // evaluation spends one, and a run that spends the last ends budget_reached.
+  EvaluationBudget* budget = nullptr;
 };
 
 // Value given to NLopt in place of a non-finite objective or constraint value, or after a stop
@@ -71,7 +77,8 @@ inline constexpr double kNloptPenalty = 1e10;
 
 // Runs one NLopt optimisation from `start` (clamped to the bounds). Throws std::invalid_argument
 // naming the algorithm when NLopt refuses the settings (an unknown name, constraints it cannot
-// take, too few variables); rethrows the original exception of a callback after the run.
+// take, too few variables); rethrows the original exception of a callback after the run. With a
+// budget already spent it makes no evaluation and ends budget_reached at `start`.
 [[nodiscard]] NloptSummary run_nlopt(const NloptProblem& problem, const NloptSettings& settings,
                                      std::vector<double> start);
 

@@ -8,6 +8,8 @@
 //   discrete-only studies the very design a grid run ranks first, at a fraction of the model
 //   evaluations; with continuous axes, the best over the discrete combinations, NLopt
 //   optimising the continuous axes of each.
+// Every NLopt run of a search draws from one budget, the study's max_evaluations; the search
+// stops where it is spent.
 // Runs are deterministic: the same study and seed give the same result, byte for byte.
 
 #include <array>
@@ -18,6 +20,7 @@
 #include <vector>
 
 #include "drivesweep/search/continuous_problem.hpp"
+#include "drivesweep/search/evaluation_budget.hpp"
 #include "drivesweep/search/nlopt_runner.hpp"
 #include "drivesweep/search/run_readiness.hpp"
 #include "drivesweep/study/search_options.hpp"
@@ -55,12 +58,16 @@ struct OptimizerReport {
   std::uint64_t designs_judged = 0;       // buildable designs (or combinations) judged
   std::uint64_t designs_checked = 0;      // geometric checks, no model
   std::uint64_t combination_runs = 0;
+  std::uint64_t budget = 0;        // max_evaluations: what every NLopt run of the search drew from
+  std::uint64_t budget_spent = 0;  // objective evaluations the NLopt runs made
+  bool buildable_cut_short = false;  // the budget ran out before every combination was judged
   std::array<std::uint64_t, kTerminationCount> combination_terminations{};
   std::optional<SearchPoint> relaxed_optimum;  // re-checked feasible
   std::optional<Binding> binding;              // when no buildable design is feasible
   double raw_grid_size = 0;                    // of the discrete axes
   std::uint64_t raw_grid = 0;                  // the same, exactly
 
+  [[nodiscard]] bool budget_reached() const noexcept { return budget_spent >= budget; }
   [[nodiscard]] std::uint64_t model_evaluations() const noexcept {
     return relaxation_evaluations + buildable_evaluations + recheck_evaluations;
   }
@@ -82,6 +89,7 @@ struct SearchRunOptions {
   std::size_t top = 20;
   const std::atomic<bool>* stop = nullptr;  // Ctrl-C: NLopt is force-stopped, results kept
   double max_designs = kDefaultMaxDesigns;  // the most buildable combinations (--max-designs)
+  EvaluationBudget::Observer progress;  // after every NLopt evaluation: spent, budget, best so far
 };
 
 // The NLopt search, whatever the study's "search" says. Throws InputError first unless the

@@ -12,7 +12,7 @@ struct SearchOptions {
   // The subsidiary optimiser of AUGLAG, G_MLSL and G_MLSL_LDS; ignored by the others.
   std::string local_algorithm = "LN_BOBYQA";
   bool local_algorithm_given = false;  // the study set local_algorithm itself
-  int max_evaluations = 2000;          // per NLopt run (NLopt's maxeval); > 0
+  int max_evaluations = 2000;          // the budget of all the NLopt runs of a search; > 0
   double relative_tolerance = 1e-10;   // NLopt's xtol_rel and ftol_rel; in (0, 1)
   std::uint64_t seed = 1;              // nlopt::srand and the seeded start points
   int starts = 4;                      // runs on the relaxation (multistart); 1..1000
