@@ -50,5 +50,19 @@ TEST(ProgressLine, AFinishedRunShowsNoETA) {
             "[====================] 100.0 %  10 of 10 designs  10/s");
 }
 
+// An NLopt search: evaluations of its budget, and the best feasible objective so far, which
+// stays after the rate and the ETA have gone.
+TEST(ProgressLine, ASearchCountsEvaluationsOfItsBudgetAndShowsTheBestSoFar) {
+  const ProgressCount c{1500, 2000, "evaluations", "best time_to_distance_s 1.0143647"};
+  // 1,500 of 2,000 in 3 s: 500/s, 500 left, 1 s.
+  EXPECT_EQ(progress_line(c, 3.0, 200),
+            "[===============     ] 75.0 %  1,500 of 2,000 evaluations  best "
+            "time_to_distance_s 1.0143647  500/s  ETA 1 s");
+  EXPECT_EQ(progress_line(c, 3.0, 95),
+            "[===============     ] 75.0 %  1,500 of 2,000 evaluations  best "
+            "time_to_distance_s 1.0143647");
+  EXPECT_EQ(progress_line(c, 3.0, 60), "[===============     ] 75.0 %  1,500 of 2,000 evaluations");
+}
+
 }  // namespace
 }  // namespace drivesweep

@@ -9,6 +9,8 @@
 #   cli.out_*               --out that cannot be used: an error before any work
 #   cli.kept_results.*      a failed run leaves the earlier results byte for byte, a run whose
 #                           writing fails half-way included (check_kept_results.cmake)
+#   cli.progress.*          an NLopt search on a terminal shows its progress line, and writes
+#                           the same files as without one (search_progress_check.sh)
 #   cli.determinism.*       every shipped study: the same bytes for --jobs 1, 2 and 8
 #   cli.numbers.*           no NaN, infinity or -0 in any output file; what cannot be computed
 #                           is null / empty / "-", and report.md says why
@@ -41,6 +43,16 @@ if(DRIVESWEEP_BASH)
                    $<TARGET_FILE:drivesweep> ${CMAKE_CURRENT_SOURCE_DIR}/data/search/long_search.json
                    ${RUN_OUTPUTS_WORK}/signal.search_sigint)
   set_tests_properties(cli.signal.search_sigint PROPERTIES LABELS cli TIMEOUT 90)
+  # An NLopt search on a terminal: the progress line (search_progress_check.sh).
+  find_program(DRIVESWEEP_SCRIPT script)
+  if(DRIVESWEEP_SCRIPT)
+    add_test(NAME cli.progress.search_on_a_terminal
+             COMMAND ${DRIVESWEEP_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/search_progress_check.sh
+                     $<TARGET_FILE:drivesweep>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/data/search/progress_search.json
+                     ${RUN_OUTPUTS_WORK}/progress.search_on_a_terminal)
+    set_tests_properties(cli.progress.search_on_a_terminal PROPERTIES LABELS cli TIMEOUT 120)
+  endif()
   # And while the plots are drawn, after a complete sweep.
   add_test(NAME cli.signal.while_plotting
            COMMAND ${DRIVESWEEP_BASH} ${SIGNAL_AND_PERMISSION_CASES} signal_while_plotting

@@ -20,17 +20,24 @@ std::size_t terminal_width() {
 
 }  // namespace
 
-ProgressBar::ProgressBar(std::uint64_t total, bool enabled)
-    : total_(total), enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+ProgressBar::ProgressBar(std::uint64_t total, bool enabled, std::string_view unit)
+    : total_(total), enabled_(enabled), unit_(unit), start_(std::chrono::steady_clock::now()) {}
 
-void ProgressBar::update(std::uint64_t done) {
-  if (!enabled_ || total_ == 0) return;
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  if (elapsed < 0.5) return;
+bool ProgressBar::due() const {
+  if (!enabled_ || total_ == 0) return false;
+  const auto now = std::chrono::steady_clock::now();
+  using std::chrono::milliseconds;
+  return now - start_ >= milliseconds(500) && now - last_drawn_ >= milliseconds(100);
+}
+
+void ProgressBar::update(std::uint64_t done, const std::string& note) {
+  if (!due()) return;
+  last_drawn_ = std::chrono::steady_clock::now();
+  const double elapsed = std::chrono::duration<double>(last_drawn_ - start_).count();
   // One column short of the width: a line that fills it would wrap on some terminals.
   const std::size_t width = terminal_width();
-  const std::string line = progress_line(done, total_, elapsed, width > 1 ? width - 1 : 1);
+  const std::string line =
+      progress_line(ProgressCount{done, total_, unit_, note}, elapsed, width > 1 ? width - 1 : 1);
   // Spaces over what a longer previous line left, then back to the line's end.
   const std::size_t pad = drawn_ > line.size() ? drawn_ - line.size() : 0;
   std::fprintf(stderr, "\r%s%s", line.c_str(), std::string(pad, ' ').c_str());

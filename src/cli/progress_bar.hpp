@@ -5,23 +5,33 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <string_view>
 
 namespace drivesweep::cli {
 
 class ProgressBar {
  public:
-  // Shows nothing unless `enabled` (stderr is a terminal and --quiet is off).
-  ProgressBar(std::uint64_t total, bool enabled);
-  // Redraws, once the run has lasted long enough to need a bar (half a second).
-  void update(std::uint64_t done);
+  // Shows nothing unless `enabled` (stderr is a terminal and --quiet is off). `unit` is what
+  // is counted: "designs", "evaluations".
+  ProgressBar(std::uint64_t total, bool enabled, std::string_view unit = "designs");
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
+  // Redraws, once the run has lasted long enough to need a bar (half a second), at most ten
+  // times a second; `note` follows the counts (progress_line.hpp).
+  void update(std::uint64_t done, const std::string& note = {});
+  // Whether update() would draw now: a caller can skip building its note otherwise.
+  [[nodiscard]] bool due() const;
   // Clears the line if anything was drawn.
   void finish();
 
  private:
   std::uint64_t total_;
   bool enabled_;
+  std::string_view unit_;
   std::size_t drawn_ = 0;  // the length of the line on screen
   std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_drawn_;
 };
 
 }  // namespace drivesweep::cli

@@ -50,7 +50,8 @@ int run_run(const RunOptions& o) {
       o.out ? std::filesystem::path(*o.out) : std::filesystem::path(study.output_folder);
   prepare_output_folder(dir);
   if (study.search == SearchMethod::nlopt) {
-    return run_nlopt_search(study, dir, o.max_designs, o.plots);
+    return run_nlopt_search(study, dir, o.max_designs, o.plots,
+                            !o.quiet && ::isatty(STDERR_FILENO));
   }
   if (o.plots) study.report.plots = true;
 

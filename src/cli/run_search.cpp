@@ -1,10 +1,14 @@
 #include "cli/run_search.hpp"
 
+#include <cstdint>
 #include <iostream>
+#include <string>
 
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/progress_bar.hpp"
 #include "cli/run_summary.hpp"
+#include "drivesweep/io/number_format.hpp"
 #include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/output_set.hpp"
 #include "drivesweep/report/results_csv.hpp"
@@ -12,9 +16,19 @@
 #include "drivesweep/search/search.hpp"
 
 namespace drivesweep::cli {
+namespace {
+
+// The progress line's note: "best time_to_distance_s 1.0143647", or that there is none yet.
+std::string best_so_far(const Study& study, const EvaluationBudget& budget) {
+  if (!budget.best()) return "no feasible design yet";
+  return "best " + std::string(to_string(study.objective->metric)) + " " +
+         format_cell(*budget.best(), 8);
+}
+
+}  // namespace
 
 int run_nlopt_search(const Study& study, const std::filesystem::path& dir, double max_designs,
-                     bool plots) {
+                     bool plots, bool progress) {
   if (plots) {
     std::cerr << "warning: --plots: an NLopt search draws no plots (they need the designs of a "
                  "grid run); writing the tables only\n";
@@ -23,7 +37,13 @@ int run_nlopt_search(const Study& study, const std::filesystem::path& dir, doubl
   options.top = study.top;
   options.stop = &install_interrupt_flag();
   options.max_designs = max_designs;
+  ProgressBar bar(static_cast<std::uint64_t>(study.search_options.max_evaluations), progress,
+                  "evaluations");
+  options.progress = [&bar, &study](const EvaluationBudget& budget) {
+    if (bar.due()) bar.update(budget.spent(), best_so_far(study, budget));
+  };
   const SearchResult result = run_search(study, options);
+  bar.finish();
   const DesignReview review = make_design_review(study, result.sweep);
 
   OutputSet files(dir);  // replaced together, once every one is written

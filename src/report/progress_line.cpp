@@ -49,10 +49,16 @@ std::string human_duration(double seconds) {
 
 std::string progress_line(std::uint64_t done, std::uint64_t total, double elapsed_s,
                           std::size_t width) {
-  const std::string counts =
-      percent(done, total) + "  " + group_digits(done) + " of " + group_digits(total) + " designs";
+  return progress_line(ProgressCount{done, total, "designs", {}}, elapsed_s, width);
+}
+
+std::string progress_line(const ProgressCount& count, double elapsed_s, std::size_t width) {
+  const std::uint64_t done = count.done, total = count.total;
+  const std::string counts = percent(done, total) + "  " + group_digits(done) + " of " +
+                             group_digits(total) + " " + std::string(count.unit);
   const double rate = elapsed_s > 0 ? static_cast<double>(done) / elapsed_s : 0.0;
   std::vector<std::string> extras;  // dropped from the end when the line does not fit
+  if (!count.note.empty()) extras.push_back("  " + count.note);
   if (rate > 0) {
     extras.push_back("  " + group_digits(static_cast<std::uint64_t>(rate)) + "/s");
     if (done < total) {
