@@ -46,16 +46,18 @@ SweepResult grid(const Study& study, std::size_t top = 20) {
 
 // --- the analytic case ----------------------------------------------------------------------
 
-// The spec's Table 5 robot with a continuous front wheel: top speed K omega_NL grows with K
-// (eq. 72) and traction_ratio = tau_0 / (mu m g K) falls with it (eq. 68), so the best top speed
-// under traction_ratio >= 1 is at K* = tau_0 / (mu m g).
+// The spec's Table 5 robot with a continuous front wheel, the best top speed under traction.
+constexpr const char* kTopSpeedUnderTraction = R"({
+  "parameters": {"front_wheel_diameter_in": {"from": 2, "to": 10}},
+  "constraints": {"limits": [{"metric": "traction_ratio", "min": 1.0}]},
+  "objective": {"maximize": "top_speed_mph", "distance_ft": 16},
+  "search": {"method": "nlopt", "seed": 7}
+})";
+
+// Top speed K omega_NL grows with K (eq. 72) and traction_ratio = tau_0 / (mu m g K) falls with
+// it (eq. 68), so the best top speed under traction_ratio >= 1 is at K* = tau_0 / (mu m g).
 TEST(NloptSearch, TopSpeedUnderTractionIsWhereStallTorqueMeetsTheTractionLimit) {
-  const Study study = study_from(R"({
-    "parameters": {"front_wheel_diameter_in": {"from": 2, "to": 10}},
-    "constraints": {"limits": [{"metric": "traction_ratio", "min": 1.0}]},
-    "objective": {"maximize": "top_speed_mph", "distance_ft": 16},
-    "search": {"method": "nlopt", "seed": 7}
-  })");
+  const Study study = study_from(kTopSpeedUnderTraction);
   // Hand formulas, Table 5 values: eqs. (60), (61), (65)-(68), (72).
   const double pi = std::numbers::pi;
   const double stall_torque = 80.0 * 60.0 / (2 * pi * 1400.0) * 0.80;       // I k_t eta
@@ -330,12 +332,7 @@ TEST(NloptSearch, MaxEvaluationsIsTheWholeSearchsBudget) {
 // The progress observer hears of every evaluation spent, and the best feasible objective it
 // sees at the end is the best design's.
 TEST(NloptSearch, TheProgressObserverSeesEveryEvaluationAndTheBestSoFar) {
-  const Study s = study_from(R"({
-    "parameters": {"front_wheel_diameter_in": {"from": 2, "to": 10}},
-    "constraints": {"limits": [{"metric": "traction_ratio", "min": 1.0}]},
-    "objective": {"maximize": "top_speed_mph", "distance_ft": 16},
-    "search": {"method": "nlopt", "seed": 7}
-  })");
+  const Study s = study_from(kTopSpeedUnderTraction);
   std::uint64_t calls = 0, last_spent = 0;
   std::optional<double> best;
   SearchRunOptions options;
