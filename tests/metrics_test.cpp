@@ -193,7 +193,8 @@ TEST(Metrics, ZeroCurrentLimitNeverReachesTheDistance) {
       if (mi.metric == Metric::front_normal_load_n || mi.metric == Metric::rear_normal_load_n) {
         continue;  // NaN by design without p and q
       }
-      EXPECT_FALSE(std::isnan(m[mi.metric])) << mi.name;
+      // The physical model's metrics are NaN (null) in the spec model.
+      EXPECT_EQ(std::isnan(m[mi.metric]), !computes(DriveModel::spec, mi.metric)) << mi.name;
     }
   }
 }
@@ -243,12 +244,14 @@ TEST(Metrics, NormalLoadsNeedPAndQ) {
 TEST(MetricTable, NamesAreTheProductVocabularyInOrder) {
   // product.md's metric names, in the enum's order.
   constexpr std::string_view kNames[] = {
-      "k_sys_front_m_per_rad", "k_sys_rear_m_per_rad",      "wheel_speed_mismatch_percent",
-      "top_speed_mph",         "stall_torque_nm",           "traction_limit_torque_nm",
-      "traction_ratio",        "traction_limited_at_stall", "pushing_force_robot_n",
-      "max_accel_g",           "traction_limited_time_s",   "traction_current_limit_a",
-      "time_to_distance_s",    "speed_at_end_mph",          "front_normal_load_n",
-      "rear_normal_load_n"};
+      "k_sys_front_m_per_rad", "k_sys_rear_m_per_rad", "wheel_speed_mismatch_percent",
+      "top_speed_mph", "stall_torque_nm", "traction_limit_torque_nm", "traction_ratio",
+      "traction_limited_at_stall", "pushing_force_robot_n", "max_accel_g",
+      "traction_limited_time_s", "traction_current_limit_a", "time_to_distance_s",
+      "speed_at_end_mph", "front_normal_load_n", "rear_normal_load_n",
+      // physical-model.md's
+      "peak_battery_current_a", "min_battery_voltage_v", "sprint_charge_mah", "sprint_energy_j",
+      "sprint_motor_heat_j", "sprint_temperature_rise_k"};
   ASSERT_EQ(metric_table().size(), kMetricCount);
   ASSERT_EQ(std::size(kNames), kMetricCount);
   for (std::size_t i = 0; i < kMetricCount; ++i) {
@@ -259,6 +262,8 @@ TEST(MetricTable, NamesAreTheProductVocabularyInOrder) {
     EXPECT_EQ(parse_metric(kNames[i]), mi.metric);
     EXPECT_FALSE(mi.label.empty());
     EXPECT_EQ(mi.is_boolean, mi.metric == Metric::traction_limited_at_stall) << mi.name;
+    EXPECT_EQ(computes(DriveModel::spec, mi.metric), i < kSpecMetricCount) << mi.name;
+    EXPECT_TRUE(computes(DriveModel::physical, mi.metric)) << mi.name;
   }
   EXPECT_FALSE(parse_metric("top_speed").has_value());
   EXPECT_FALSE(parse_metric("").has_value());

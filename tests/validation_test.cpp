@@ -47,8 +47,38 @@ const std::vector<Field>& fields() {
       {"front_pulley_inertia_kg_m2", [](Design& d, double v) { d.front_pulley_inertia_kg_m2 = v; }},
       {"rear_pulley_inertia_kg_m2", [](Design& d, double v) { d.rear_pulley_inertia_kg_m2 = v; }},
       {"rotor_inertia_kg_m2", [](Design& d, double v) { d.rotor_inertia_kg_m2 = v; }},
+      // The physical model's (physical-model.md, "Parameters").
+      {"motor_resistance_ohm", [](Design& d, double v) { d.motor_resistance_ohm = v; }},
+      {"motor_no_load_current_a", [](Design& d, double v) { d.motor_no_load_current_a = v; }},
+      {"motors_per_side", [](Design& d, double v) { d.motors_per_side = v; }},
+      {"battery_resistance_ohm", [](Design& d, double v) { d.battery_resistance_ohm = v; }},
+      {"esc_battery_current_limit_a",
+       [](Design& d, double v) { d.esc_battery_current_limit_a = v; }},
+      {"rolling_resistance_coefficient",
+       [](Design& d, double v) { d.rolling_resistance_coefficient = v; }},
+      {"motor_heat_capacity_j_per_k",
+       [](Design& d, double v) { d.motor_heat_capacity_j_per_k = v; }},
   };
   return kFields;
+}
+
+// The physical model's parameters, and the model a parameter is checked in.
+const char* const kPhysicalOnly[] = {
+    "motor_resistance_ohm",       "motor_no_load_current_a",     "motors_per_side",
+    "battery_resistance_ohm",     "esc_battery_current_limit_a", "rolling_resistance_coefficient",
+    "motor_heat_capacity_j_per_k"};
+DriveModel model_of(const std::string& name) {
+  for (const char* p : kPhysicalOnly) {
+    if (name == p) return DriveModel::physical;
+  }
+  return DriveModel::spec;
+}
+
+// The default design, valid in `model`: the physical model needs the motor's resistance.
+Design valid_design(DriveModel model) {
+  Design d;
+  if (model == DriveModel::physical) d.motor_resistance_ohm = 0.05;
+  return d;
 }
 
 const Field& field(const std::string& name) {
@@ -61,9 +91,9 @@ const Field& field(const std::string& name) {
 
 // The design with one field set to value is rejected with exactly one problem naming it.
 void expect_rejected(const std::string& name, double value) {
-  Design d;
+  Design d = valid_design(model_of(name));
   field(name).set(d, value);
-  const std::vector<RangeProblem> problems = validate(d);
+  const std::vector<RangeProblem> problems = validate(d, model_of(name));
   ASSERT_EQ(problems.size(), 1u) << name << " = " << value;
   EXPECT_EQ(problems[0].field, name) << name << " = " << value;
   EXPECT_FALSE(problems[0].rule.empty()) << name;
@@ -75,23 +105,81 @@ void expect_rejected(const std::string& name, double value) {
 }
 
 void expect_accepted(const std::string& name, double value) {
-  Design d;
+  Design d = valid_design(model_of(name));
   field(name).set(d, value);
-  EXPECT_TRUE(validate(d).empty()) << name << " = " << value;
+  EXPECT_TRUE(validate(d, model_of(name)).empty()) << name << " = " << value;
 }
 
 const char* const kPositive[] = {
     "total_weight_lb",    "friction_coefficient",     "motor_kv_rpm_per_volt",
     "battery_voltage_v",  "gearbox_reduction",        "front_wheel_diameter_in",
     "front_pulley_teeth", "front_motor_pulley_teeth", "rear_wheel_diameter_in",
-    "rear_pulley_teeth",  "rear_motor_pulley_teeth"};
+    "rear_pulley_teeth",  "rear_motor_pulley_teeth",  "motor_resistance_ohm",
+    "motors_per_side"};
 const char* const kUnitInterval[] = {"speed_factor", "drivetrain_efficiency"};
-const char* const kNonNegative[] = {"current_limit_a", "front_pulley_inertia_kg_m2",
-                                    "rear_pulley_inertia_kg_m2", "rotor_inertia_kg_m2"};
+const char* const kNonNegative[] = {"current_limit_a",
+                                    "front_pulley_inertia_kg_m2",
+                                    "rear_pulley_inertia_kg_m2",
+                                    "rotor_inertia_kg_m2",
+                                    "motor_no_load_current_a",
+                                    "battery_resistance_ohm",
+                                    "rolling_resistance_coefficient"};
 const char* const kTeeth[] = {"front_pulley_teeth", "front_motor_pulley_teeth", "rear_pulley_teeth",
                               "rear_motor_pulley_teeth"};
 
 TEST(ValidateDesign, DefaultsAreValid) { EXPECT_TRUE(validate(Design{}).empty()); }
+
+// physical-model.md: R_m is required, B and C_th are "none" unless given (0 here), n is a whole
+// number of motors, and B may not pull the pack to 0 V: V_oc - 2 n R_b B > 0.
+TEST(ValidatePhysicalDesign, TheMotorResistanceIsRequired) {
+  const std::vector<RangeProblem> problems = validate(Design{}, DriveModel::physical);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].field, "motor_resistance_ohm");
+  EXPECT_TRUE(validate(valid_design(DriveModel::physical), DriveModel::physical).empty());
+}
+
+TEST(ValidatePhysicalDesign, EachModelChecksOnlyItsOwnParameters) {
+  Design d = valid_design(DriveModel::physical);
+  d.speed_factor = 7.0;  // not the physical model's
+  EXPECT_TRUE(validate(d, DriveModel::physical).empty());
+  Design spec;
+  spec.motors_per_side = 0.5;  // not the spec model's
+  EXPECT_TRUE(validate(spec).empty());
+}
+
+TEST(ValidatePhysicalDesign, MotorsPerSideIsAWholeNumberOfMotors) {
+  expect_rejected("motors_per_side", 1.5);
+  expect_rejected("motors_per_side", 0.0);
+  expect_accepted("motors_per_side", 3.0);
+  Design d = valid_design(DriveModel::physical);
+  d.motors_per_side = 1.5;
+  EXPECT_EQ(validate(d, DriveModel::physical)[0].rule, "must be a whole number of motors");
+}
+
+TEST(ValidatePhysicalDesign, BatteryLimitAndHeatCapacityAreNoneAtZeroAndPositiveOtherwise) {
+  for (const char* name : {"esc_battery_current_limit_a", "motor_heat_capacity_j_per_k"}) {
+    expect_accepted(name, 0.0);
+    expect_accepted(name, 30.0);
+    expect_rejected(name, -1.0);
+    expect_rejected(name, kNaN);
+    expect_rejected(name, kInf);
+  }
+}
+
+TEST(ValidatePhysicalDesign, ABatteryLimitMustLeaveThePackAVoltage) {
+  Design d = valid_design(DriveModel::physical);
+  d.battery_resistance_ohm = 0.05;
+  d.motors_per_side = 2.0;
+  d.esc_battery_current_limit_a = 22.2 / (4.0 * 0.05);  // V_oc - M R_b B = 0
+  const std::vector<RangeProblem> problems = validate(d, DriveModel::physical);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].field, "esc_battery_current_limit_a");
+  EXPECT_EQ(problems[0].rule,
+            "must be < battery_voltage_v / (2 motors_per_side battery_resistance_ohm) = 22.2 / "
+            "(4 x 0.05) = 111 A: V_oc - M R_b B must be > 0");
+  d.esc_battery_current_limit_a = 110.9;
+  EXPECT_TRUE(validate(d, DriveModel::physical).empty());
+}
 
 TEST(ValidateDesign, EveryDesignParameterIsChecked) {
   // The fields written out here are exactly the table's non-centre-of-gravity parameters.

@@ -74,11 +74,16 @@ void print_design(const DesignInput& in) {
   std::cout << "Design: " << in.source << "\n";
   for (const ParameterInfo& p : parameter_table()) {
     const double value = in.design.*p.member;
+    if (!uses(in.settings.model, p)) continue;
     if (p.is_optional && (value == 0.0 || value < 0.0)) continue;
     std::cout << "  " << p.name << std::string(30 - p.name.size(), ' ') << format_value(value)
               << "\n";
   }
   const SimulationSettings& s = in.settings;
+  if (s.model == DriveModel::physical) {
+    std::cout << "Model: physical (winding and pack resistance, phase and battery current "
+                 "limits; physical-model.md)\n";
+  }
   std::cout << "Method: " << to_string(s.method)
             << (s.method == Method::euler ? " (the spec calculator's explicit Euler loop)"
                                           : " (closed-form solution, sampled at the time steps)")
@@ -87,14 +92,14 @@ void print_design(const DesignInput& in) {
 }
 
 void print_time_table(const DesignInput& in) {
-  const DriveConstants c = derive_constants(in.design);
-  const MotionConstants mc = motion_constants(in.design, c, Axle::front);
   // Like the calculator's console, one row per 0.1 s; --csv has every step.
   const double every_s = std::max(0.1, in.settings.time_step_s);
+  const bool physical = in.settings.model == DriveModel::physical;
   TextTable t{{"time s", "speed mph", "accel g", "force N", "torque N m", "status"}, {}};
+  if (physical) t.headers.insert(t.headers.end(), {"phase A", "pack A", "pack V"});
   double next_print = 0.0;
   std::size_t rows = 0;
-  for_each_row(mc, in.settings, [&](const EulerRow& r) {
+  for_each_row(in.design, in.settings, [&](const EulerRow& r) {
     ++rows;
     if (r.time_s + 1e-9 < next_print) return;
     next_print += every_s;
@@ -102,6 +107,11 @@ void print_time_table(const DesignInput& in) {
         {format_cell(r.time_s, 4), format_cell(units::mph_from_m_per_s(r.speed_m_per_s), 5),
          format_cell(r.accel_m_per_s2 / units::kStandardGravity, 4), format_cell(r.force_n, 5),
          format_cell(r.torque_nm, 5), r.traction_limited ? "LIMIT" : "MOTOR"});
+    if (physical) {
+      t.rows.back().insert(t.rows.back().end(),
+                           {format_cell(r.phase_current_a, 5), format_cell(r.pack_current_a, 5),
+                            format_cell(r.pack_voltage_v, 5)});
+    }
   });
   std::cout << t.to_console() << "(" << t.rows.size() << " of " << rows
             << " rows shown; --csv OUT writes every step)\n\n";
@@ -131,6 +141,14 @@ void print_headlines(const DesignInput& in, bool mismatched) {
   if (in.design.has_cog()) {
     shown.push_back(Metric::front_normal_load_n);
     shown.push_back(Metric::rear_normal_load_n);
+  }
+  if (in.settings.model == DriveModel::physical) {
+    for (std::size_t i = kSpecMetricCount; i < kMetricCount; ++i) {
+      const auto m = static_cast<Metric>(i);
+      if (m != Metric::sprint_temperature_rise_k || in.design.has_heat_capacity()) {
+        shown.push_back(m);
+      }
+    }
   }
   TextTable t{{"metric", mismatched ? "with K front" : "value"}, {}};
   std::optional<Metrics> rear;
@@ -192,15 +210,22 @@ int run_simulate(const SimulateOptions& o) {
   }
   if (o.json) {
     const Metrics m = compute_metrics(in.design, in.settings, in.distance_m);
+    const DriveModel model = in.settings.model;
     std::vector<const ParameterInfo*> params;
     for (const ParameterInfo& p : parameter_table()) {
+      if (!uses(model, p)) continue;
       if (!p.is_optional || (in.design.*p.member > 0.0)) params.push_back(&p);
     }
     std::vector<Metric> metrics;
     for (const MetricInfo& mi : metric_table()) {
+      if (!computes(model, mi.metric)) continue;
       const bool load =
           mi.metric == Metric::front_normal_load_n || mi.metric == Metric::rear_normal_load_n;
-      if (!load || in.design.has_cog()) metrics.push_back(mi.metric);
+      if (load && !in.design.has_cog()) continue;
+      if (mi.metric == Metric::sprint_temperature_rise_k && !in.design.has_heat_capacity()) {
+        continue;
+      }
+      metrics.push_back(mi.metric);
     }
     nlohmann::ordered_json j;
     j["parameters"] = parameters_json(in.design, params);

@@ -4,25 +4,15 @@
 #include <cstddef>
 #include <limits>
 
-#include "drivesweep/model/detail/exponential_time_solve.hpp"
-#include "drivesweep/model/detail/portable_exp.hpp"
+#include "drivesweep/model/detail/straight_phase.hpp"
 
 namespace drivesweep {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// u + expm1(-u): both forms are exact in exact arithmetic, but the direct one cancels for small
-// u, so below 1 the series is summed.
-double excess_over_exponential(double u) noexcept {
-  return u >= 1.0 ? u + std::expm1(-u) : time_solve::excess_series(u);
-}
 }  // namespace
 
-// Angle turned tau into an exponential phase: the integral of w* - (w* - w0) exp(-tau/T),
-// written as w0 tau + (w* - w0) T (u + expm1(-u)) with u = tau/T so that no terms cancel.
 double ExactMotion::exponential_angle(const Phase& p, double tau) noexcept {
-  return p.omega_start * tau + (p.omega_target - p.omega_start) * p.time_constant_s *
-                                   excess_over_exponential(tau / p.time_constant_s);
+  return straight_phase::exponential_angle(p.omega_start, p.omega_target, p.time_constant_s, tau);
 }
 
 ExactMotion::Phase& ExactMotion::start_phase(Kind kind, double t_s, double omega,
@@ -83,8 +73,8 @@ double ExactMotion::omega_after(const Phase& p, double tau) noexcept {
     case Kind::constant_accel:
       return p.omega_start + p.alpha * tau;
     case Kind::exponential:
-      return p.omega_target -
-             (p.omega_target - p.omega_start) * portable_exp(-tau / p.time_constant_s);
+      return straight_phase::exponential_speed(p.omega_start, p.omega_target, p.time_constant_s,
+                                               tau);
     case Kind::hold:
       break;
   }
@@ -103,29 +93,16 @@ double ExactMotion::angle_after(const Phase& p, double tau) noexcept {
   return p.angle_start + p.omega_start * tau;
 }
 
-// Eq. (59) solved for the time: see exponential_time_solve.hpp.
 double ExactMotion::exponential_time_to_angle(const Phase& p, double remaining) noexcept {
-  const double beta = (p.omega_target - p.omega_start) / p.omega_target;
-  const double a = remaining / (p.time_constant_s * p.omega_target);
-  const auto start = time_solve::start(beta, a);
-  double u = start.u;
-  if (start.is_the_root) return u;
-  for (int i = 0; i < time_solve::kMaxNewtonSteps; ++i) {
-    const auto step = time_solve::newton_step(u, beta, a);
-    if (!step.moved) break;
-    u = step.u;
-    if (step.converged) break;
-  }
-  return u;
+  return straight_phase::exponential_time_to_angle(p.omega_start, p.omega_target, p.time_constant_s,
+                                                   remaining);
 }
 
 double ExactMotion::time_to_angle(const Phase& p, double angle) noexcept {
   const double remaining = angle - p.angle_start;
   switch (p.kind) {
     case Kind::constant_accel:
-      // w0 tau + alpha tau^2 / 2 = remaining, in the form without cancellation.
-      return 2.0 * remaining /
-             (p.omega_start + std::sqrt(p.omega_start * p.omega_start + 2.0 * p.alpha * remaining));
+      return straight_phase::accel_time_to_angle(p.omega_start, p.alpha, remaining);
     case Kind::exponential:
       return p.time_constant_s * exponential_time_to_angle(p, remaining);
     case Kind::hold:

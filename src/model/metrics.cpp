@@ -6,6 +6,7 @@
 
 #include "drivesweep/model/euler_motion.hpp"
 #include "drivesweep/model/exact_motion.hpp"
+#include "drivesweep/model/physical_metrics.hpp"
 #include "drivesweep/model/torque_curve.hpp"
 #include "drivesweep/model/units.hpp"
 
@@ -30,6 +31,14 @@ constexpr std::array<MetricInfo, kMetricCount> kMetrics{{
     {M::speed_at_end_mph, "speed_at_end_mph", "end mph", false},
     {M::front_normal_load_n, "front_normal_load_n", "N front", false},
     {M::rear_normal_load_n, "rear_normal_load_n", "N rear", false},
+    {M::peak_battery_current_a, "peak_battery_current_a", "pack peak A", false,
+     DriveModel::physical},
+    {M::min_battery_voltage_v, "min_battery_voltage_v", "pack min V", false, DriveModel::physical},
+    {M::sprint_charge_mah, "sprint_charge_mah", "charge mAh", false, DriveModel::physical},
+    {M::sprint_energy_j, "sprint_energy_j", "energy J", false, DriveModel::physical},
+    {M::sprint_motor_heat_j, "sprint_motor_heat_j", "motor heat J", false, DriveModel::physical},
+    {M::sprint_temperature_rise_k, "sprint_temperature_rise_k", "motor rise K", false,
+     DriveModel::physical},
 }};
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -50,8 +59,14 @@ std::optional<Metric> parse_metric(std::string_view name) noexcept {
 
 std::string_view to_string(Metric m) noexcept { return info(m).name; }
 
+bool computes(DriveModel model, Metric m) noexcept {
+  const auto only = info(m).only_in_model;
+  return !only || *only == model;
+}
+
 Metrics compute_metrics(const Design& d, const SimulationSettings& s,
                         std::optional<double> distance_m, Axle axle) noexcept {
+  if (s.model == DriveModel::physical) return compute_physical_metrics(d, s, distance_m, axle);
   const DriveConstants c = derive_constants(d);
   const MotionConstants mc = motion_constants(d, c, axle);
   const double k = mc.k_sys_m_per_rad;
@@ -60,9 +75,7 @@ Metrics compute_metrics(const Design& d, const SimulationSettings& s,
   const double applied_at_stall = std::min(tau0, tau_limit);
 
   Metrics m;
-  m[M::k_sys_front_m_per_rad] = c.k_sys_front_m_per_rad;
-  m[M::k_sys_rear_m_per_rad] = c.k_sys_rear_m_per_rad;
-  m[M::wheel_speed_mismatch_percent] = wheel_speed_mismatch_percent(c);
+  set_geometry_metrics(d, c, m);
   m[M::top_speed_mph] = units::mph_from_m_per_s(k * mc.no_load_speed_rad_s);  // (72)
   m[M::stall_torque_nm] = tau0;
   m[M::traction_limit_torque_nm] = tau_limit;
@@ -91,7 +104,14 @@ Metrics compute_metrics(const Design& d, const SimulationSettings& s,
   if (time_to_distance > s.total_time_s) time_to_distance = kInf;
   m[M::time_to_distance_s] = time_to_distance;
   m[M::speed_at_end_mph] = units::mph_from_m_per_s(speed_at_end);
+  for (std::size_t i = kSpecMetricCount; i < kMetricCount; ++i) m.values[i] = kNaN;
+  return m;
+}
 
+void set_geometry_metrics(const Design& d, const DriveConstants& c, Metrics& m) noexcept {
+  m[M::k_sys_front_m_per_rad] = c.k_sys_front_m_per_rad;
+  m[M::k_sys_rear_m_per_rad] = c.k_sys_rear_m_per_rad;
+  m[M::wheel_speed_mismatch_percent] = wheel_speed_mismatch_percent(c);
   m[M::front_normal_load_n] = kNaN;
   m[M::rear_normal_load_n] = kNaN;
   if (d.has_cog()) {
@@ -99,7 +119,6 @@ Metrics compute_metrics(const Design& d, const SimulationSettings& s,
     m[M::front_normal_load_n] = n.front_n;
     m[M::rear_normal_load_n] = n.rear_n;
   }
-  return m;
 }
 
 }  // namespace drivesweep

@@ -66,7 +66,8 @@ void compute_metrics_batch(std::span<const Design> designs, const SimulationSett
                            LaneKernel kernel) noexcept {
   assert(designs.size() == out.size() && designs.size() <= kBatchLanes);
   if (designs.empty()) return;
-  if (s.method != Method::exact) {
+  // The lanes compute the spec model's exact motion; the rest one design at a time.
+  if (s.method != Method::exact || s.model != DriveModel::spec) {
     for (std::size_t i = 0; i < designs.size(); ++i) {
       out[i] = compute_metrics(designs[i], s, distance_m, axle);
     }

@@ -50,8 +50,8 @@ struct LaneDesigns {
 };
 
 struct LaneResults {
-  V metric[kMetricCount];  // indexed by Metric
-  M covered;               // clear: the lane's design is left to compute_metrics
+  V metric[kSpecMetricCount];  // indexed by Metric: the spec model's metrics
+  M covered;                   // clear: the lane's design is left to compute_metrics
 };
 
 // derive_constants and motion_constants (eqs. 60-69, 44) for the chosen axle.
@@ -197,10 +197,12 @@ struct LaneMotion {
       select(has_cog, c.weight * (1.0 - front_share), broadcast(kNaN));
 }
 
-// Design is its 19 doubles in a row: eight designs' fields 0-7, 8-15 and 11-18 are three 8x8
-// blocks, each loaded row by row and transposed into one vector per field.
+// The spec model's fields are Design's first 19 doubles in a row (the physical model's follow):
+// eight designs' fields 0-7, 8-15 and 11-18 are three 8x8 blocks, each loaded row by row and
+// transposed into one vector per field.
 constexpr std::size_t kDesignFields = 19;
-static_assert(sizeof(Design) == kDesignFields * sizeof(double));
+static_assert(offsetof(Design, cog_to_front_contact_in) == (kDesignFields - 1) * sizeof(double));
+static_assert(offsetof(Design, motor_resistance_ohm) == kDesignFields * sizeof(double));
 constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
 
 [[gnu::always_inline]] inline LaneDesigns gather(const Design* designs,
@@ -210,8 +212,8 @@ constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
     for (std::size_t l = 0; l < kLaneCount; ++l) {
       const Design& design = designs[l < count ? l : count - 1];
       std::memcpy(&block[b][l],
-                       reinterpret_cast<const char*>(&design) + kBlockStart[b] * sizeof(double),
-                       sizeof(V));
+                  reinterpret_cast<const char*>(&design) + kBlockStart[b] * sizeof(double),
+                  sizeof(V));
     }
     transpose(block[b]);
   }
@@ -243,11 +245,12 @@ constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
   return d;
 }
 
-// The results, one vector per metric, transposed back into one Metrics per design (16 doubles:
-// two 8x8 blocks); returns the lanes not covered, bit l for lane l.
+// The results, one vector per metric, transposed back into one Metrics per design (the spec
+// model's 16 doubles: two 8x8 blocks; the physical model's metrics NaN); returns the lanes not
+// covered, bit l for lane l.
 [[gnu::always_inline]] inline unsigned scatter(LaneResults& r, std::size_t count,
                                                Metrics* out) noexcept {
-  static_assert(kMetricCount == 2 * kLaneCount);
+  static_assert(kSpecMetricCount == 2 * kLaneCount);
   V block[2][kLaneCount];
   for (std::size_t b = 0; b < 2; ++b) {
     for (std::size_t m = 0; m < kLaneCount; ++m) block[b][m] = r.metric[b * kLaneCount + m];
@@ -257,6 +260,7 @@ constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
   for (std::size_t l = 0; l < count; ++l) {
     std::memcpy(&out[l].values[0], &block[0][l], sizeof(V));
     std::memcpy(&out[l].values[kLaneCount], &block[1][l], sizeof(V));
+    for (std::size_t m = kSpecMetricCount; m < kMetricCount; ++m) out[l].values[m] = kNaN;
     if (r.covered[l] == 0) uncovered |= 1u << l;
   }
   return uncovered;

@@ -19,7 +19,7 @@ constexpr std::array kTable{
     ParameterInfo{"current_limit_a", &Design::current_limit_a, R::non_negative, false, false,
                   "limit A"},
     ParameterInfo{"speed_factor", &Design::speed_factor, R::unit_interval, false, false,
-                  "speed factor"},
+                  "speed factor", DriveModel::spec},
     ParameterInfo{"drivetrain_efficiency", &Design::drivetrain_efficiency, R::unit_interval, false,
                   false, "efficiency"},
     ParameterInfo{"gearbox_reduction", &Design::gearbox_reduction, R::positive, false, false,
@@ -46,6 +46,21 @@ constexpr std::array kTable{
                   false, true, "p in"},
     ParameterInfo{"cog_to_front_contact_in", &Design::cog_to_front_contact_in, R::non_negative,
                   false, true, "q in"},
+    // The physical model's (physical-model.md, "Parameters").
+    ParameterInfo{"motor_resistance_ohm", &Design::motor_resistance_ohm, R::positive, false, false,
+                  "R_m ohm", DriveModel::physical},
+    ParameterInfo{"motor_no_load_current_a", &Design::motor_no_load_current_a, R::non_negative,
+                  false, false, "I_0 A", DriveModel::physical},
+    ParameterInfo{"motors_per_side", &Design::motors_per_side, R::positive, true, false,
+                  "motors/side", DriveModel::physical},
+    ParameterInfo{"battery_resistance_ohm", &Design::battery_resistance_ohm, R::non_negative, false,
+                  false, "R_b ohm", DriveModel::physical},
+    ParameterInfo{"esc_battery_current_limit_a", &Design::esc_battery_current_limit_a, R::positive,
+                  false, true, "battery limit A", DriveModel::physical},
+    ParameterInfo{"rolling_resistance_coefficient", &Design::rolling_resistance_coefficient,
+                  R::non_negative, false, false, "C_rr", DriveModel::physical},
+    ParameterInfo{"motor_heat_capacity_j_per_k", &Design::motor_heat_capacity_j_per_k, R::positive,
+                  false, true, "C_th J/K", DriveModel::physical},
 };
 
 }  // namespace
@@ -57,6 +72,33 @@ const ParameterInfo* find_parameter(std::string_view name) noexcept {
     if (info.name == name) return &info;
   }
   return nullptr;
+}
+
+bool uses(DriveModel model, const ParameterInfo& info) noexcept {
+  return !info.only_in_model || *info.only_in_model == model;
+}
+
+std::string model_rule_violation(DriveModel model, const ParameterInfo& info) {
+  if (uses(model, info)) return {};
+  if (model == DriveModel::physical) {
+    return "not used by \"model\": \"physical\" (it lumps the battery sag, ESC and winding "
+           "losses that model computes from the motor, ESC and pack); remove it";
+  }
+  return "needs \"model\": \"physical\" (a parameter of the physical model only)";
+}
+
+bool is_not_given(const ParameterInfo& info, double value) noexcept {
+  if (!info.is_optional) return false;
+  if (info.member == &Design::cog_from_rear_contact_in ||
+      info.member == &Design::cog_to_front_contact_in) {
+    return value < 0.0;  // NaN counts as given, and fails its rule
+  }
+  return info.rule == R::positive && value == 0.0;
+}
+
+std::string whole_number_rule(const ParameterInfo& info) {
+  return info.member == &Design::motors_per_side ? "must be a whole number of motors"
+                                                 : "must be a whole number of teeth";
 }
 
 std::string_view describe(ParameterRule rule) noexcept {
@@ -87,7 +129,7 @@ std::string parameter_rule_violation(const ParameterInfo& info, double value) {
   if (!ok)
     return "must be " + std::string(describe(info.rule)) +
            (std::isfinite(value) ? "" : " and finite");
-  if (info.is_integer && value != std::floor(value)) return "must be a whole number of teeth";
+  if (info.is_integer && value != std::floor(value)) return whole_number_rule(info);
   return {};
 }
 

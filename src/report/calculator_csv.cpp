@@ -30,18 +30,38 @@ void write_calculator_csv(std::ostream& out, const Design& d, const SimulationSe
       << "--------------------------,\n"
       << "Current Limit (A)," << v(d.current_limit_a) << "\n"
       << "Coeff of Friction (mu)," << v(d.friction_coefficient) << "\n"
-      << "Drivetrain Efficiency," << v(d.drivetrain_efficiency) << "\n"
-      << "Speed Factor," << v(d.speed_factor) << "\n"
-      << "Method," << to_string(s.method) << "\n"
+      << "Drivetrain Efficiency," << v(d.drivetrain_efficiency) << "\n";
+  const bool physical = s.model == DriveModel::physical;
+  if (physical) {
+    // The physical model's parts in place of the speed factor it does not use; a limit or heat
+    // capacity not given is an empty field.
+    const auto given = [&](double x) { return x > 0.0 ? v(x) : std::string(); };
+    out << "Model,physical\n"
+        << "Motor Resistance (ohm)," << v(d.motor_resistance_ohm) << "\n"
+        << "Motor No-Load Current (A)," << v(d.motor_no_load_current_a) << "\n"
+        << "Motors Per Side," << v(d.motors_per_side) << "\n"
+        << "Battery Resistance (ohm)," << v(d.battery_resistance_ohm) << "\n"
+        << "ESC Battery Current Limit (A)," << given(d.esc_battery_current_limit_a) << "\n"
+        << "Rolling Resistance Coefficient," << v(d.rolling_resistance_coefficient) << "\n"
+        << "Motor Heat Capacity (J/K)," << given(d.motor_heat_capacity_j_per_k) << "\n";
+  } else {
+    out << "Speed Factor," << v(d.speed_factor) << "\n";
+  }
+  out << "Method," << to_string(s.method) << "\n"
       << "Time Step (s)," << v(s.time_step_s) << "\n"
       << "Total Simulation Time (s)," << v(s.total_time_s) << "\n\n"
-      << "Time(s),Speed(mph),Accel(g),Force(N),Torque(Nm),Status,Distance(m)\n";
-  const DriveConstants c = derive_constants(d);
-  for_each_row(motion_constants(d, c, Axle::front), s, [&](const EulerRow& r) {
+      << "Time(s),Speed(mph),Accel(g),Force(N),Torque(Nm),Status,Distance(m)"
+      << (physical ? ",PhaseCurrent(A),PackCurrent(A),PackVoltage(V)\n" : "\n");
+  for_each_row(d, s, [&](const EulerRow& r) {
     out << v(r.time_s) << ',' << v(units::mph_from_m_per_s(r.speed_m_per_s)) << ','
         << v(r.accel_m_per_s2 / units::kStandardGravity) << ',' << v(r.force_n) << ','
         << v(r.torque_nm) << ',' << (r.traction_limited ? "LIMIT" : "MOTOR") << ','
-        << v(r.distance_m) << '\n';
+        << v(r.distance_m);
+    if (physical) {
+      out << ',' << v(r.phase_current_a) << ',' << v(r.pack_current_a) << ','
+          << v(r.pack_voltage_v);
+    }
+    out << '\n';
   });
 }
 

@@ -6,6 +6,7 @@
 
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/drive_constants.hpp"
+#include "drivesweep/model/physical_curve.hpp"
 #include "drivesweep/model/trajectory.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/report/pareto_archive.hpp"
@@ -28,8 +29,20 @@ ordered_json number(double x) {
 
 // --- speed and distance against time -------------------------------------------------------
 
-// Designs with equal motion constants (to the ranking's round-off) move identically.
-std::array<double, 5> motion_key(const Design& d) {
+// Designs with equal motion constants (to the ranking's round-off) move identically: the spec
+// model's five (the rest 0), or the physical curve's.
+using MotionKey = std::array<double, 13>;
+MotionKey motion_key(const Design& d, DriveModel model) {
+  if (model == DriveModel::physical) {
+    const PhysicalConstants c = physical_constants(d, Axle::front);
+    return {tie_rounded(c.k_sys_m_per_rad),          tie_rounded(c.torque_constant_nm_per_a),
+            tie_rounded(c.torque_per_amp_nm),        tie_rounded(c.motors_on_pack),
+            tie_rounded(c.open_circuit_v),           tie_rounded(c.motor_resistance_ohm),
+            tie_rounded(c.battery_resistance_ohm),   tie_rounded(c.phase_limit_a),
+            tie_rounded(c.battery_limit_a),          tie_rounded(c.no_load_current_a),
+            tie_rounded(c.traction_limit_torque_nm), tie_rounded(c.rolling_torque_nm),
+            tie_rounded(c.inertia_eq_kg_m2)};
+  }
   const MotionConstants c = motion_constants(d, derive_constants(d), Axle::front);
   return {tie_rounded(c.k_sys_m_per_rad), tie_rounded(c.stall_torque_nm),
           tie_rounded(c.no_load_speed_rad_s), tie_rounded(c.traction_limit_torque_nm),
@@ -41,11 +54,11 @@ struct MotionGroup {
   const Candidate* first = nullptr;
 };
 
-std::vector<MotionGroup> motion_groups(const std::vector<Candidate>& candidates) {
+std::vector<MotionGroup> motion_groups(const std::vector<Candidate>& candidates, DriveModel model) {
   std::vector<MotionGroup> groups;
-  std::vector<std::array<double, 5>> keys;
+  std::vector<MotionKey> keys;
   for (const Candidate& c : candidates) {
-    const auto key = motion_key(c.design);
+    const auto key = motion_key(c.design, model);
     const auto it = std::find(keys.begin(), keys.end(), key);
     if (it != keys.end()) {
       groups[static_cast<std::size_t>(it - keys.begin())].ranks.push_back(c.rank);
@@ -117,8 +130,7 @@ Trajectory trajectory(const Study& study, const Design& d, double t_end_s) {
   s.total_time_s = t_end_s;
   if (s.method == Method::exact) s.time_step_s = t_end_s / kExactSamples;
   Trajectory out;
-  const MotionConstants c = motion_constants(d, derive_constants(d), Axle::front);
-  for_each_row(c, s, [&](const EulerRow& row) {
+  for_each_row(d, s, [&](const EulerRow& row) {
     out.t.push_back(number(row.time_s));
     out.speed_mph.push_back(number(units::mph_from_m_per_s(row.speed_m_per_s)));
     out.distance_ft.push_back(number(row.distance_m / units::kMetresPerFoot));
@@ -131,7 +143,7 @@ void add_motion_plots(const Study& study, const SweepResult& result, PlotPlan& p
     plan.skipped.push_back("Speed and distance against time: no feasible design.");
     return;
   }
-  const std::vector<MotionGroup> groups = motion_groups(result.candidates);
+  const std::vector<MotionGroup> groups = motion_groups(result.candidates, study.simulation.model);
   const double slowest = slowest_time_s(study, groups);
   ordered_json speed = ordered_json::array(), distance = ordered_json::array();
   for (const MotionGroup& g : groups) {

@@ -127,7 +127,7 @@ std::optional<ParameterAxis> AxisReader::stepped_range(const JsonField& step_fie
   if (!step_value) return std::nullopt;
   const double step = *step_value;
   if (axis.parameter->is_integer && step != std::floor(step)) {
-    step_field.value_problem("must be a whole number of teeth");
+    step_field.value_problem(whole_number_rule(*axis.parameter));
     return std::nullopt;
   }
   const double span = (axis.to - axis.from) / step;

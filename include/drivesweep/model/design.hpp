@@ -27,9 +27,24 @@ struct Design {
   // negative means "not given".
   double cog_from_rear_contact_in = -1.0;  // p
   double cog_to_front_contact_in = -1.0;   // q
+  // The physical model's motor, ESC and pack (physical-model.md, "Parameters"); the spec model
+  // uses none of them. A value of 0 where the rule says > 0 means "not given".
+  double motor_resistance_ohm = 0.0;            // R_m, phase to phase; required by that model
+  double motor_no_load_current_a = 0.0;         // I_0
+  double motors_per_side = 1.0;                 // n
+  double battery_resistance_ohm = 0.0;          // R_b, pack and wiring, shared by every motor
+  double esc_battery_current_limit_a = 0.0;     // B, per ESC; 0: no battery-side limit
+  double rolling_resistance_coefficient = 0.0;  // C_rr
+  double motor_heat_capacity_j_per_k = 0.0;     // C_th, of one motor's windings; 0: not given
 
   [[nodiscard]] bool has_cog() const noexcept {
     return cog_from_rear_contact_in >= 0.0 && cog_to_front_contact_in >= 0.0;
+  }
+  [[nodiscard]] bool has_battery_current_limit() const noexcept {
+    return esc_battery_current_limit_a > 0.0;
+  }
+  [[nodiscard]] bool has_heat_capacity() const noexcept {
+    return motor_heat_capacity_j_per_k > 0.0;
   }
 };
 

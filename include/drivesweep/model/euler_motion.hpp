@@ -24,6 +24,10 @@ struct EulerRow {
   double torque_nm = 0;           // tau_m, eq. (75)
   double distance_m = 0;          // x_n (see run_euler)
   bool traction_limited = false;  // the "LIMIT" status
+  // The physical model's currents (physical_euler.hpp); NaN in the spec model.
+  double phase_current_a = std::numeric_limits<double>::quiet_NaN();  // I_p, one motor
+  double pack_current_a = std::numeric_limits<double>::quiet_NaN();   // M I_b
+  double pack_voltage_v = std::numeric_limits<double>::quiet_NaN();   // V_oc - M R_b I_b
 };
 
 struct EulerSummary {

@@ -9,6 +9,7 @@
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/drive_constants.hpp"
+#include "drivesweep/model/drive_model.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
 
 namespace drivesweep {
@@ -31,24 +32,39 @@ enum class Metric : std::size_t {
   speed_at_end_mph,
   front_normal_load_n,
   rear_normal_load_n,
+  // The physical model's, over the sprint (physical-model.md, "Metrics"); NaN in the spec model.
+  peak_battery_current_a,
+  min_battery_voltage_v,
+  sprint_charge_mah,
+  sprint_energy_j,
+  sprint_motor_heat_j,
+  sprint_temperature_rise_k,
 };
-inline constexpr std::size_t kMetricCount = 16;
+inline constexpr std::size_t kMetricCount = 22;
+// The metrics both models compute come first: Metric values below this.
+inline constexpr std::size_t kSpecMetricCount = 16;
+static_assert(static_cast<std::size_t>(Metric::peak_battery_current_a) == kSpecMetricCount);
+static_assert(static_cast<std::size_t>(Metric::sprint_temperature_rise_k) + 1 == kMetricCount);
 
 struct MetricInfo {
   Metric metric;
   std::string_view name;
   std::string_view label;  // short header with unit, for console tables
   bool is_boolean;
+  // The one drive model that computes the metric; none: both do.
+  std::optional<DriveModel> only_in_model = std::nullopt;
 };
 
 [[nodiscard]] std::span<const MetricInfo> metric_table() noexcept;
 [[nodiscard]] const MetricInfo& info(Metric m) noexcept;
 [[nodiscard]] std::optional<Metric> parse_metric(std::string_view name) noexcept;
 [[nodiscard]] std::string_view to_string(Metric m) noexcept;
+// Whether `model` computes the metric.
+[[nodiscard]] bool computes(DriveModel model, Metric m) noexcept;
 
 // Values indexed by Metric. A value that cannot be computed is NaN (normal loads without p and
-// q); time_to_distance_s is +infinity when the distance is not reached within total_time_s.
-// Booleans are 0 or 1.
+// q, the physical model's metrics in the spec model); time_to_distance_s is +infinity when the
+// distance is not reached within total_time_s. Booleans are 0 or 1.
 struct Metrics {
   std::array<double, kMetricCount> values{};
   [[nodiscard]] double operator[](Metric m) const noexcept {
@@ -59,8 +75,13 @@ struct Metrics {
 
 // distance_m: the distance for time_to_distance_s (> 0), or nullopt for none (NaN then).
 // The motion metrics use the given axle's K_sys; the spec's calculator uses the front.
+// s.model chooses the drive model (the physical one: physical_metrics.hpp).
 [[nodiscard]] Metrics compute_metrics(const Design& d, const SimulationSettings& s,
                                       std::optional<double> distance_m,
                                       Axle axle = Axle::front) noexcept;
+
+// The metrics of the geometry alone, alike in both models: K_sys of both axles, their mismatch,
+// and the normal loads (NaN without p and q).
+void set_geometry_metrics(const Design& d, const DriveConstants& c, Metrics& m) noexcept;
 
 }  // namespace drivesweep

@@ -20,7 +20,8 @@ inline constexpr std::size_t kBatchLanes = 8;
 
 // out[i] = compute_metrics(designs[i], s, distance_m, axle) for every i, with
 // designs.size() == out.size() <= kBatchLanes. What the lanes do not cover is computed one by one
-// by compute_metrics: the Euler method, and motor curves made degenerate by underflow.
+// by compute_metrics: the Euler method, the physical model, and motor curves made degenerate by
+// underflow.
 void compute_metrics_batch(std::span<const Design> designs, const SimulationSettings& s,
                            std::optional<double> distance_m, std::span<Metrics> out,
                            Axle axle = Axle::front) noexcept;

@@ -1,8 +1,11 @@
 #pragma once
-// How a design's motion is computed: the exact piecewise solution or the spec's Euler loop.
+// How a design's motion is computed: by which drive model, and with the exact piecewise solution
+// or the spec's Euler loop.
 
 #include <optional>
 #include <string_view>
+
+#include "drivesweep/model/drive_model.hpp"
 
 namespace drivesweep {
 
@@ -13,8 +16,9 @@ enum class Method { exact, euler };
 
 struct SimulationSettings {
   Method method = Method::exact;
-  double time_step_s = 0.02;  // dt of the Euler loop (template value, spec Table 5)
-  double total_time_s = 5.0;  // t_end
+  double time_step_s = 0.02;            // dt of the Euler loop (template value, spec Table 5)
+  double total_time_s = 5.0;            // t_end
+  DriveModel model = DriveModel::spec;  // the study's top-level "model"
 };
 
 }  // namespace drivesweep

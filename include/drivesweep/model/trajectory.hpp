@@ -4,6 +4,7 @@
 
 #include <functional>
 
+#include "drivesweep/model/design.hpp"
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/euler_motion.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
@@ -12,8 +13,10 @@ namespace drivesweep {
 
 using RowSink = std::function<void(const EulerRow&)>;
 
-// Rows for t_n = 0, dt, 2 dt, ... while t_n <= t_end (t accumulated as the calculator does).
-// With Method::exact the status uses the calculator's rule on the exact torque.
-void for_each_row(const MotionConstants& c, const SimulationSettings& s, const RowSink& sink);
+// Rows for t_n = 0, dt, 2 dt, ... while t_n <= t_end (t accumulated as the calculator does), of
+// the design's motion with the front axle's K_sys in s.model's drive model; the physical model's
+// rows carry its currents. With Method::exact the status uses the calculator's rule on the exact
+// torque.
+void for_each_row(const Design& d, const SimulationSettings& s, const RowSink& sink);
 
 }  // namespace drivesweep

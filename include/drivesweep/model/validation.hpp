@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "drivesweep/model/design.hpp"
+#include "drivesweep/model/drive_model.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
 
 namespace drivesweep {
@@ -16,8 +17,19 @@ struct RangeProblem {
   std::string rule;  // "must be > 0"
 };
 
-// Every parameter against its rule (parameters.hpp); p and q only when given, and p + q > 0.
-[[nodiscard]] std::vector<RangeProblem> validate(const Design& d);
+// Every parameter the model uses against its rule (parameters.hpp), the optional ones only when
+// given; p and q both or neither, and p + q > 0. The physical model also needs its motor's
+// resistance and, with a battery current limit B, V_oc - M R_b B > 0 (physical-model.md).
+[[nodiscard]] std::vector<RangeProblem> validate(const Design& d,
+                                                 DriveModel model = DriveModel::spec);
+// The physical model's condition on a battery current limit: the open-circuit voltage less the
+// sag of every motor's ESC drawing B, V_oc - 2 n R_b B, is above 0.
+[[nodiscard]] bool battery_limit_leaves_voltage(double battery_voltage_v, double motors_per_side,
+                                                double battery_resistance_ohm,
+                                                double battery_current_limit_a) noexcept;
+// The rule as a message, with the values that break it.
+[[nodiscard]] std::string battery_limit_rule(double battery_voltage_v, double motors_per_side,
+                                             double battery_resistance_ohm);
 // time_step_s > 0, total_time_s > 0, time_step_s <= total_time_s.
 [[nodiscard]] std::vector<RangeProblem> validate(const SimulationSettings& s);
 

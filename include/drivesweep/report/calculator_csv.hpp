@@ -2,7 +2,9 @@
 // The spec calculator's CSV: its configuration header block, a blank line, then the columns
 // Time(s),Speed(mph),Accel(g),Force(N),Torque(Nm),Status one row per time step, and
 // drivesweep's extra column Distance(m) after Status. Speeds use the exact 1 mph = 0.44704 m/s
-// (the calculator rounded to 2.237 mph per m/s).
+// (the calculator rounded to 2.237 mph per m/s). A physical design's file lists its motor, ESC
+// and pack in place of the speed factor, and its rows end with PhaseCurrent(A), PackCurrent(A)
+// and PackVoltage(V).
 
 #include <ostream>
 

@@ -1,0 +1,58 @@
+#pragma once
+// The exact motion on a battery-limited segment of the physical curve (physical-model.md): there
+// each ESC draws the power P = (V_oc - M R_b B) B, so the phase current is
+// I_3 = (sqrt(E^2 + q) - E) / (2 R_m) with q = 4 R_m P, and the torque is not straight in omega.
+// Euler's substitution s = sqrt(E^2 + q) - E (so I_3 = s / (2 R_m), E = (q - s^2) / (2 s),
+// dE = -(q + s^2) / (2 s^2) ds; s falls from sqrt(q) at rest) makes the net torque
+// tau_net = A s - C, A = n eta k_t / (2 R_m), C = n eta k_t I_0 + tau_rr, and every integral of
+// I_eq d(omega)/dt = tau_net rational in s:
+//   t     = I_eq / (2 k_t)   int (q + s^2) / (s^2 (A s - C)) ds
+//   angle = I_eq / (4 k_t^2) int (q^2 - s^4) / (s^3 (A s - C)) ds
+//   heat  = I_eq / (8 R_m k_t) int (q + s^2) / (A s - C) ds          (int I_p^2 R_m dt)
+// each over s from the later point up to the earlier. Their antiderivatives are closed forms in
+// ln(A s - C) and powers of s (battery_arc.cpp). A point of the arc is named by
+// u = ln(tau_net) = ln(A s - C): the motion falls towards the top speed as u falls to -infinity,
+// and the logarithms that diverge there are differences of u, exact however close it gets.
+
+#include "drivesweep/model/physical_curve.hpp"
+
+namespace drivesweep {
+
+class BatteryArc {
+ public:
+  // Preconditions: a battery limit, R_m > 0, P > 0.
+  explicit BatteryArc(const PhysicalConstants& c) noexcept;
+
+  // u at back-EMF E; -infinity where tau_net <= 0.
+  [[nodiscard]] double log_torque_at_emf(double emf_v) const noexcept;
+  [[nodiscard]] double s_at(double u) const noexcept;        // (C + e^u) / A, V
+  [[nodiscard]] double emf_at(double u) const noexcept;      // (q - s^2) / (2 s), V
+  [[nodiscard]] double current_at(double u) const noexcept;  // I_3 = s / (2 R_m), A
+
+  // From point u_from to the later point u_to <= u_from (u_to may be -infinity): the time (s),
+  // the motor's angle turned (rad), and the heat in one motor's windings (J).
+  [[nodiscard]] double time_between(double u_from, double u_to) const noexcept;
+  [[nodiscard]] double angle_between(double u_from, double u_to) const noexcept;
+  [[nodiscard]] double heat_between(double u_from, double u_to) const noexcept;
+
+  // The later point reached after time tau_s, or after turning angle_rad, from u_from; never
+  // below u_floor (the segment's end), to full double precision.
+  [[nodiscard]] double point_after_time(double u_from, double tau_s, double u_floor) const noexcept;
+  [[nodiscard]] double point_after_angle(double u_from, double angle_rad,
+                                         double u_floor) const noexcept;
+
+ private:
+  struct Point;
+  [[nodiscard]] Point point(double u) const noexcept;
+
+  double q_ = 0;            // 4 R_m P, V^2
+  double a_ = 0;            // A, N m per V of s
+  double c_ = 0;            // C, N m
+  double r_m_ = 0;          // R_m
+  double kt_ = 0;           // k_t
+  double time_scale_ = 0;   // I_eq / (2 k_t A)
+  double angle_scale_ = 0;  // I_eq / (4 k_t^2 A)
+  double heat_scale_ = 0;   // I_eq / (8 R_m k_t A)
+};
+
+}  // namespace drivesweep

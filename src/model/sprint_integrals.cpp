@@ -1,0 +1,159 @@
+#include "drivesweep/model/sprint_integrals.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace drivesweep {
+namespace {
+
+using Kind = PhysicalMotion::Kind;
+
+// One ESC's share of a phase: int I_b dt, int I_p^2 R_m dt, and the largest I_b.
+struct PhaseCost {
+  double esc_charge_c = 0;
+  double heat_j = 0;
+  double peak_esc_current_a = 0;
+};
+
+// A flat phase: the phase current I_p is constant and E = k_t omega grows linearly in time, so
+// the ESC's power c = I_p (E + I_p R_m) does too, and with D = V_oc^2 - 4 M R_b c (linear) the
+// battery current I_b = (V_oc - sqrt(D)) / (2 M R_b) integrates exactly: the mean of sqrt(D)
+// over the phase is (2/3)(r0^2 + r0 r1 + r1^2) / (r0 + r1), r = sqrt(D) at its ends. With
+// d = V_oc - r = 4 M R_b c / (V_oc + r) (no cancellation), the mean of I_b is
+// (3 V_oc (d0 + d1) - 2 (d0^2 + d0 d1 + d1^2)) / (6 M R_b (r0 + r1)).
+PhaseCost flat_cost(const PhysicalCurve& curve, double phase_current_a, double omega0,
+                    double omega1, double tau) noexcept {
+  const PhysicalConstants& c = curve.constants();
+  const double v = c.open_circuit_v;
+  const double sag_ohm = c.motors_on_pack * c.battery_resistance_ohm;
+  const double kt = c.torque_constant_nm_per_a;
+  const double p0 = phase_current_a * (kt * omega0 + phase_current_a * c.motor_resistance_ohm);
+  const double p1 = phase_current_a * (kt * omega1 + phase_current_a * c.motor_resistance_ohm);
+  PhaseCost cost;
+  cost.heat_j = phase_current_a * phase_current_a * c.motor_resistance_ohm * tau;
+  cost.peak_esc_current_a = std::max(curve.pack_draw_at_power(p0).esc_current_a,
+                                     curve.pack_draw_at_power(p1).esc_current_a);
+  if (sag_ohm == 0.0) {
+    cost.esc_charge_c = 0.5 * (p0 + p1) / v * tau;  // I_b = c / V_oc, linear in time
+    return cost;
+  }
+  const double r0 = std::sqrt(std::max(v * v - 4.0 * sag_ohm * p0, 0.0));
+  const double r1 = std::sqrt(std::max(v * v - 4.0 * sag_ohm * p1, 0.0));
+  if (!(r0 + r1 > 0.0)) {  // at the pack's maximum-power point throughout
+    cost.esc_charge_c = v / (2.0 * sag_ohm) * tau;
+    return cost;
+  }
+  const double d0 = 4.0 * sag_ohm * p0 / (v + r0);
+  const double d1 = 4.0 * sag_ohm * p1 / (v + r1);
+  cost.esc_charge_c = tau * (3.0 * v * (d0 + d1) - 2.0 * (d0 * d0 + d0 * d1 + d1 * d1)) /
+                      (6.0 * sag_ohm * (r0 + r1));
+  return cost;
+}
+
+// A full-duty phase: I_p = I_n + j0 exp(-tau/T) with j0 = I_p(0) - I_n (I_n balances the
+// losses), so int I_p = I_n tau + j0 T g1 and int I_p^2 = I_n^2 tau + 2 I_n j0 T g1 + j0^2 T g2 / 2
+// with g1 = -expm1(-tau/T), g2 = -expm1(-2 tau/T). At full duty c = I_p (V_oc - M R_b I_p), whose
+// roots are I_p and V_oc / (M R_b) - I_p: the smaller, I_b, is the second while I_p is above
+// V_oc / (2 M R_b) (a pack loaded past its maximum-power point), the first after.
+PhaseCost full_duty_cost(const PhysicalMotion& motion, const PhysicalMotion::Phase& p,
+                         double tau) noexcept {
+  const PhysicalCurve& curve = motion.curve();
+  const PhysicalConstants& c = curve.constants();
+  const double balance = curve.balancing_current();
+  const double r = c.motor_resistance_ohm + c.motors_on_pack * c.battery_resistance_ohm;
+  const double j0 = c.torque_constant_nm_per_a / r * (p.omega_target - p.omega_start);
+  const double t_c = p.time_constant_s;
+  const auto charge_to = [&](double x) {  // int_0^x I_p
+    return balance * x + j0 * t_c * -std::expm1(-x / t_c);
+  };
+  const double g1 = -std::expm1(-tau / t_c);
+  const double g2 = -std::expm1(-2.0 * tau / t_c);
+  PhaseCost cost;
+  cost.heat_j = c.motor_resistance_ohm * (balance * balance * tau + 2.0 * balance * j0 * t_c * g1 +
+                                          0.5 * j0 * j0 * t_c * g2);
+  const double start_current = balance + j0;
+  const double end_current = balance + j0 * std::exp(-tau / t_c);
+  const double sag_ohm = c.motors_on_pack * c.battery_resistance_ohm;
+  const double all = charge_to(tau);
+  cost.peak_esc_current_a = std::max(curve.pack_draw(p.omega_start).esc_current_a,
+                                     curve.pack_draw(motion.omega_in(p, tau)).esc_current_a);
+  if (sag_ohm == 0.0 || start_current <= c.open_circuit_v / (2.0 * sag_ohm)) {
+    cost.esc_charge_c = all;
+    return cost;
+  }
+  const double knee = c.open_circuit_v / (2.0 * sag_ohm);
+  const double other_root = c.open_circuit_v / sag_ohm;
+  if (end_current >= knee) {
+    cost.esc_charge_c = other_root * tau - all;
+    return cost;
+  }
+  const double tau_knee = t_c * std::log(j0 / (knee - balance));
+  const double before = charge_to(tau_knee);
+  cost.esc_charge_c = other_root * tau_knee - before + (all - before);
+  cost.peak_esc_current_a = std::max(cost.peak_esc_current_a, knee);
+  return cost;
+}
+
+PhaseCost phase_cost(const PhysicalMotion& motion, const PhysicalMotion::Phase& p,
+                     double tau) noexcept {
+  const PhysicalCurve& curve = motion.curve();
+  const PhysicalConstants& c = curve.constants();
+  switch (p.kind) {
+    case Kind::constant_accel: {
+      const double current =
+          p.segment == SegmentKind::traction_limited ? curve.traction_current() : c.phase_limit_a;
+      return flat_cost(curve, current, p.omega_start, motion.omega_in(p, tau), tau);
+    }
+    case Kind::exponential:
+      return full_duty_cost(motion, p, tau);
+    case Kind::battery_arc: {
+      // Each ESC draws the power P: I_b is constant; the heat is the arc's closed form.
+      PhaseCost cost;
+      cost.peak_esc_current_a = curve.pack_draw_at_power(c.battery_limit_power_w).esc_current_a;
+      cost.esc_charge_c = cost.peak_esc_current_a * tau;
+      cost.heat_j = motion.arc()->heat_between(p.u_start, motion.arc_point_in(p, tau));
+      return cost;
+    }
+    case Kind::hold:
+      break;
+  }
+  // A constant speed (at rest, for a design that never moves): constant currents.
+  const double current = curve.phase_current(p.omega_start);
+  PhaseCost cost;
+  cost.peak_esc_current_a = curve.pack_draw(p.omega_start).esc_current_a;
+  cost.esc_charge_c = cost.peak_esc_current_a * tau;
+  cost.heat_j = current * current * c.motor_resistance_ohm * tau;
+  return cost;
+}
+
+}  // namespace
+
+SprintTotals sprint_totals(const PhysicalMotion& motion, double t_end_s) noexcept {
+  double esc_charge = 0;
+  double peak_esc = 0;
+  double heat = 0;
+  for (std::size_t i = 0; i < motion.size(); ++i) {
+    const PhysicalMotion::Phase& p = motion[i];
+    if (i > 0 && !(p.t_start_s < t_end_s)) break;
+    const double tau = std::max(0.0, std::min(p.duration_s, t_end_s - p.t_start_s));
+    const PhaseCost cost = phase_cost(motion, p, tau);
+    esc_charge += cost.esc_charge_c;
+    heat += cost.heat_j;
+    peak_esc = std::max(peak_esc, cost.peak_esc_current_a);
+  }
+  return sprint_totals_of_esc(motion.curve().constants(), esc_charge, peak_esc, heat);
+}
+
+SprintTotals sprint_totals_of_esc(const PhysicalConstants& c, double esc_charge_c,
+                                  double peak_esc_current_a, double heat_j) noexcept {
+  SprintTotals s;
+  s.peak_pack_current_a = c.motors_on_pack * peak_esc_current_a;
+  s.min_pack_voltage_v =
+      c.open_circuit_v - c.motors_on_pack * c.battery_resistance_ohm * peak_esc_current_a;
+  s.charge_c = c.motors_on_pack * esc_charge_c;
+  s.energy_j = c.open_circuit_v * s.charge_c;
+  s.motor_heat_j = heat_j;
+  return s;
+}
+
+}  // namespace drivesweep
