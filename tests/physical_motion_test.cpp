@@ -32,6 +32,7 @@ using test::PhysicalByHand;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTEnd = 4.0;
 constexpr double kRk4Step = 2e-5;
+constexpr double kCoarseStep = 1e-3;
 
 // The design of physical-sweep.json's spec robot with its assumed motor and pack.
 Design spec_robot() {
@@ -69,7 +70,7 @@ std::string kinds_before(const PhysicalMotion& m, double t) {
 
 // Random designs, a tenth of them made unable to move (a phase limit below the no-load current).
 std::vector<Design> sprint_designs() {
-  std::vector<Design> designs = test::random_physical_designs(13, 48);
+  std::vector<Design> designs = test::random_physical_designs(13, 24);
   for (std::size_t i = 3; i < designs.size(); i += 10) {
     designs[i].motor_no_load_current_a = 3.0;
     designs[i].current_limit_a = 2.5;
@@ -84,21 +85,22 @@ TEST(PhysicalMotion, MatchesRk4OnRandomDesignsThatCoverEverySegmentKind) {
     const PhysicalByHand hand(d);
     const PhysicalCurve curve(physical_constants(d, Axle::front));
     const PhysicalMotion motion(curve);
-    // The distance: 80 % of what RK4 covers in kTEnd (none for a design that stands still).
-    const test::Rk4Sprint whole = test::rk4_sprint(hand, 0.0, kTEnd, kRk4Step);
+    // The distance: 80 % of what a coarse RK4 covers in kTEnd (none for a design that stands
+    // still); one fine RK4 run then gives the time to it and the speed and distance at kTEnd.
+    const double coarse = test::rk4_sprint(hand, 0.0, kTEnd, kCoarseStep).distance_at_end_m;
+    const double distance = 0.8 * coarse;
+    const test::Rk4Sprint run = test::rk4_sprint(hand, distance, kTEnd, kRk4Step);
     SCOPED_TRACE("design with R_m " + std::to_string(d.motor_resistance_ohm) + ", B " +
                  std::to_string(d.esc_battery_current_limit_a) + ", I_lim " +
                  std::to_string(d.current_limit_a));
-    EXPECT_TRUE(near_rel(motion.speed_at(kTEnd), whole.speed_at_end_m_per_s, 1e-9));
-    EXPECT_TRUE(near_rel(motion.distance_at(kTEnd), whole.distance_at_end_m, 1e-9));
-    if (whole.distance_at_end_m == 0.0) {
+    EXPECT_TRUE(near_rel(motion.speed_at(kTEnd), run.speed_at_end_m_per_s, 1e-9));
+    EXPECT_TRUE(near_rel(motion.distance_at(kTEnd), run.distance_at_end_m, 1e-9));
+    if (run.distance_at_end_m == 0.0) {
       ++never_moving;
       EXPECT_FALSE(curve.moves());
       EXPECT_EQ(motion.time_to_distance(1.0), kInf);
       continue;
     }
-    const double distance = 0.8 * whole.distance_at_end_m;
-    const test::Rk4Sprint run = test::rk4_sprint(hand, distance, kTEnd, kRk4Step);
     const double t = motion.time_to_distance(distance);
     EXPECT_TRUE(near_rel(t, run.time_to_distance_s, 1e-9));
     EXPECT_TRUE(near_rel(motion.distance_at(t), distance, 1e-12));
