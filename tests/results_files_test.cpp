@@ -171,6 +171,43 @@ TEST(ResultsFiles, CsvHeaderHasTheOptionalParametersAndNormalLoadsWhenTheStudySe
             concat({{"rank"}, kParameters, kOptionalParameters, kMetrics, kLoadMetrics}));
 }
 
+// A physical study lists the physical model's parameters (not speed_factor: that model does not
+// use it) and its sprint metrics; the battery limit and heat capacity when set, and with the
+// heat capacity the temperature rise.
+TEST(ResultsFiles, CsvOfAPhysicalStudyHasThatModelsParametersAndMetrics) {
+  const std::vector<std::string> physical_parameters{"motor_resistance_ohm",
+                                                     "motor_no_load_current_a", "motors_per_side",
+                                                     "battery_resistance_ohm"};
+  const std::vector<std::string> sprint_metrics{"peak_battery_current_a", "min_battery_voltage_v",
+                                                "sprint_charge_mah", "sprint_energy_j",
+                                                "sprint_motor_heat_j"};
+  std::vector<std::string> spec_parameters = kParameters;
+  std::erase(spec_parameters, "speed_factor");
+  const Study plain = study_from(R"({"model": "physical",
+    "parameters": {"motor_resistance_ohm": 0.05, "current_limit_a": [60, 80]},
+    "objective": {"minimize": "time_to_distance_s", "distance_ft": 16}})");
+  EXPECT_EQ(split(lines(results_csv(plain, sweep(plain))).front(), ','),
+            concat({{"rank"},
+                    spec_parameters,
+                    physical_parameters,
+                    {"rolling_resistance_coefficient"},
+                    kMetrics,
+                    sprint_metrics}));
+  const Study all = study_from(R"({"model": "physical",
+    "parameters": {"motor_resistance_ohm": 0.05, "esc_battery_current_limit_a": 60,
+                   "motor_heat_capacity_j_per_k": [40, 80]},
+    "objective": {"minimize": "time_to_distance_s", "distance_ft": 16}})");
+  EXPECT_EQ(split(lines(results_csv(all, sweep(all))).front(), ','),
+            concat({{"rank"},
+                    spec_parameters,
+                    physical_parameters,
+                    {"esc_battery_current_limit_a", "rolling_resistance_coefficient",
+                     "motor_heat_capacity_j_per_k"},
+                    kMetrics,
+                    sprint_metrics,
+                    {"sprint_temperature_rise_k"}}));
+}
+
 TEST(ResultsFiles, CsvHasOneRowPerCandidateWithItsValues) {
   const Study study = study_from(kTimeStudy);
   const SweepResult result = sweep(study);

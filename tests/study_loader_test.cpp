@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "drivesweep/io/input_error.hpp"
+#include "drivesweep/model/drive_model.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "support/paths.hpp"
@@ -199,6 +200,38 @@ TEST(StudyLoaderDefaults, OmittedParametersTakeSpecTable5) {
   EXPECT_EQ(study.simulation.time_step_s, 0.02);
   EXPECT_EQ(study.simulation.total_time_s, 5.0);
   EXPECT_EQ(study.name, "s");  // the file name without its extension
+}
+
+// --- "model" ----------------------------------------------------------------------------
+
+TEST(StudyLoaderModel, TheSpecModelUnlessTheStudySaysPhysical) {
+  EXPECT_EQ(study_from("{}").simulation.model, DriveModel::spec);
+  EXPECT_EQ(study_from(R"({"model": "spec"})").simulation.model, DriveModel::spec);
+  const Study physical = study_from(R"({"model": "physical",
+      "parameters": {"motor_resistance_ohm": 0.04, "motors_per_side": [1, 2]}})");
+  EXPECT_EQ(physical.simulation.model, DriveModel::physical);
+  EXPECT_EQ(physical.base.motor_resistance_ohm, 0.04);
+  EXPECT_THAT(physical.axis(find_parameter("motors_per_side"))->values, ElementsAre(1, 2));
+}
+
+TEST(StudyLoaderModel, APhysicalStudyRanksByAndLimitsItsSprintMetrics) {
+  const Study s = study_from(R"({"model": "physical",
+      "parameters": {"motor_resistance_ohm": 0.04, "motor_heat_capacity_j_per_k": 30},
+      "constraints": {"limits": [{"metric": "peak_battery_current_a", "max": 120},
+                                 {"metric": "min_battery_voltage_v", "min": 19.2},
+                                 {"metric": "sprint_temperature_rise_k", "max": 40}]},
+      "objective": {"minimize": "sprint_charge_mah", "distance_ft": 16}})");
+  ASSERT_TRUE(s.objective.has_value());
+  EXPECT_EQ(s.objective->metric, Metric::sprint_charge_mah);
+  ASSERT_THAT(s.constraints.limits, SizeIs(3));
+  EXPECT_EQ(s.constraints.limits[2].metric, Metric::sprint_temperature_rise_k);
+}
+
+// A study whose model cannot be read is not also told that its parameters need another model.
+TEST(StudyLoaderModel, AnUnreadableModelIsTheOneProblem) {
+  EXPECT_THAT(study_problems(R"({"model": "ohmic", "parameters": {"motor_resistance_ohm": 0.04},
+      "constraints": {"limits": [{"metric": "sprint_energy_j", "max": 900}]}})"),
+              ElementsAre(R"(s.json: /model = "ohmic"; must be "spec" or "physical")"));
 }
 
 TEST(StudyLoaderDefaults, EmptyStudyIsOneDesign) {

@@ -6,9 +6,11 @@
 
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/json_document.hpp"
+#include "drivesweep/io/number_format.hpp"
 #include "drivesweep/io/suggest.hpp"
 #include "drivesweep/io/template_reader.hpp"
 #include "drivesweep/model/parameters.hpp"
+#include "drivesweep/model/validation.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
 
@@ -96,8 +98,19 @@ void apply_overrides(DesignInput& input, const std::vector<std::string>& assignm
       diag.add("--set " + a + ": " + name + " " + rule);
       continue;
     }
+    if (std::string rule = model_rule_violation(input.settings.model, *p); !rule.empty()) {
+      diag.add("--set " + a + ": " + name + " " + rule);
+      continue;
+    }
     if (value == 0.0) value = 0.0;  // -0 is 0: never a "-0" in an output file
     input.design.*p->member = value;
+  }
+  diag.throw_if_any();
+  // The rules between parameters (a battery limit that leaves the pack a voltage).
+  if (assignments.empty()) return;
+  for (const RangeProblem& p : validate(input.design, input.settings.model)) {
+    diag.add(input.source + ": " + p.field + " = " + format_value(p.value) + "; " + p.rule +
+             " (with --set)");
   }
   diag.throw_if_any();
 }

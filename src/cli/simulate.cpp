@@ -1,5 +1,6 @@
 // `drivesweep simulate [FILE]`: the spec's one-design calculator.
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <optional>
@@ -76,7 +77,8 @@ void print_design(const DesignInput& in) {
     const double value = in.design.*p.member;
     if (!uses(in.settings.model, p)) continue;
     if (p.is_optional && (value == 0.0 || value < 0.0)) continue;
-    std::cout << "  " << p.name << std::string(30 - p.name.size(), ' ') << format_value(value)
+    const std::size_t width = std::max<std::size_t>(30, p.name.size() + 1);
+    std::cout << "  " << p.name << std::string(width - p.name.size(), ' ') << format_value(value)
               << "\n";
   }
   const SimulationSettings& s = in.settings;

@@ -17,6 +17,8 @@ struct Suffix {
 // Longest first: "_rpm_per_volt" before "_v".
 constexpr std::array kSuffixes{
     Suffix{"_rpm_per_volt", "rpm/V"},
+    Suffix{"_j_per_k", "J/K"},
+    Suffix{"_ohm", "ohm"},
     Suffix{"_kg_m2", "kg m^2"},
     Suffix{"_teeth", "teeth"},
     Suffix{"_lb", "lb"},
@@ -43,6 +45,12 @@ constexpr std::array<std::pair<Metric, std::string_view>, kMetricCount> kMetricL
     {M::speed_at_end_mph, "speed at the end (mph)"},
     {M::front_normal_load_n, "front normal load per side (N)"},
     {M::rear_normal_load_n, "rear normal load per side (N)"},
+    {M::peak_battery_current_a, "peak pack current (A)"},
+    {M::min_battery_voltage_v, "lowest pack voltage (V)"},
+    {M::sprint_charge_mah, "charge per sprint (mAh)"},
+    {M::sprint_energy_j, "energy per sprint (J)"},
+    {M::sprint_motor_heat_j, "winding heat per sprint, one motor (J)"},
+    {M::sprint_temperature_rise_k, "winding temperature rise per sprint (K)"},
 }};
 
 std::string words(std::string_view name) {

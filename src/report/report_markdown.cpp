@@ -14,12 +14,6 @@
 namespace drivesweep {
 namespace {
 
-// The spec (Section 11.2) says these three inputs were never measured.
-bool is_unmeasured_assumption(const ParameterInfo& p) {
-  return p.name == "drivetrain_efficiency" || p.name == "speed_factor" ||
-         p.name == "friction_coefficient";
-}
-
 void write_parameters(std::ostringstream& out, const Study& study) {
   const auto varying = varying_parameters(study);
   auto is_varying = [&](const ParameterInfo* p) {
@@ -41,7 +35,11 @@ void write_parameters(std::ostringstream& out, const Study& study) {
       continue;
     }
     std::string note = axis == nullptr ? "spec default (Table 5)" : "set by the study";
-    if (is_unmeasured_assumption(*p)) note += "; an assumption, never measured (spec 11.2)";
+    if (never_measured(*p, study.simulation.model)) {
+      note += study.simulation.model == DriveModel::spec
+                  ? "; an assumption, never measured (spec 11.2)"
+                  : "; an estimate until measured";
+    }
     fixed.rows.push_back({std::string(p->name), format_value(study.base.*p->member), note});
   }
   out << "## Parameters\n\n";
@@ -129,8 +127,12 @@ std::string report_markdown(const Study& study, const SweepResult& result,
   if (!study.description.empty()) out << study.description << "\n\n";
   out << "## Question\n\n"
       << "- Objective: " << describe_objective(study) << "\n"
-      << "- Motion: " << describe_simulation(study) << "; per side, one motor, the spec's "
-      << "linear motor line capped at the traction limit\n"
+      << "- Motion: " << describe_simulation(study)
+      << (study.simulation.model == DriveModel::spec
+              ? "; per side, one motor, the spec's linear motor line capped at the traction limit"
+              : "; per side, motors_per_side motors on ESCs with phase and battery current "
+                "limits, winding and pack resistance, capped at the traction limit")
+      << "\n"
       << "- Raw grid: " << result.counts.total << " designs\n\n";
   out << "## Constraints\n\n";
   const auto constraints = describe_constraints(study);

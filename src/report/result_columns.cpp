@@ -7,6 +7,7 @@ namespace drivesweep {
 std::vector<const ParameterInfo*> result_parameters(const Study& study) {
   std::vector<const ParameterInfo*> out;
   for (const ParameterInfo& p : parameter_table()) {
+    if (!uses(study.simulation.model, p)) continue;
     if (!p.is_optional || study.axis(&p) != nullptr) out.push_back(&p);
   }
   return out;
@@ -14,10 +15,13 @@ std::vector<const ParameterInfo*> result_parameters(const Study& study) {
 
 std::vector<Metric> result_metrics(const Study& study) {
   std::vector<Metric> out;
+  const bool heat_capacity = study.axis(find_parameter("motor_heat_capacity_j_per_k")) != nullptr;
   for (const MetricInfo& m : metric_table()) {
+    if (!computes(study.simulation.model, m.metric)) continue;
     const bool load =
         m.metric == Metric::front_normal_load_n || m.metric == Metric::rear_normal_load_n;
     if (load && !study.base.has_cog()) continue;
+    if (m.metric == Metric::sprint_temperature_rise_k && !heat_capacity) continue;
     out.push_back(m.metric);
   }
   return out;

@@ -208,19 +208,25 @@ void write_plots(std::ostringstream& out, const PlotOutcome& plots, bool asked_f
 
 }  // namespace
 
-bool never_measured(const ParameterInfo& p) noexcept {
-  return p.name == "drivetrain_efficiency" || p.name == "speed_factor" ||
-         p.name == "friction_coefficient";
+bool never_measured(const ParameterInfo& p, DriveModel model) noexcept {
+  if (p.name == "drivetrain_efficiency" || p.name == "friction_coefficient") return true;
+  if (model == DriveModel::spec) return p.name == "speed_factor";
+  return p.name == "motor_resistance_ohm" || p.name == "battery_resistance_ohm";
 }
 
 std::string assumptions_markdown(const Study& study) {
+  const DriveModel model = study.simulation.model;
   std::ostringstream out;
   out << "## Assumptions never measured\n\n"
-      << "The spec (Section 11.2) says these inputs are estimates that were never measured. "
-         "Every result above and below depends on them.\n\n";
+      << (model == DriveModel::spec
+              ? "The spec (Section 11.2) says these inputs are estimates that were never measured. "
+              : "These inputs are estimates until measured: the drivetrain's efficiency and the "
+                "friction (spec Section 11.2), the motor's winding resistance and the pack's "
+                "resistance. ")
+      << "Every result above and below depends on them.\n\n";
   TextTable t{{"parameter", "value in this study", "sensitivity range"}, {}};
   for (const ParameterInfo& p : parameter_table()) {
-    if (!never_measured(p)) continue;
+    if (!never_measured(p, model)) continue;
     const ParameterAxis* axis = study.axis(&p);
     const std::string value = axis != nullptr && axis->values.size() > 1
                                   ? "swept: " + axis->written

@@ -11,6 +11,13 @@ std::string unmet_need(Metric m, const MetricInputs& given) {
     return std::string(to_string(m)) +
            " needs cog_from_rear_contact_in and cog_to_front_contact_in";
   }
+  if (!computes(DriveModel::spec, m) && !given.physical_model) {
+    return std::string(to_string(m)) +
+           " needs \"model\": \"physical\" (the spec model does not compute it)";
+  }
+  if (m == Metric::sprint_temperature_rise_k && !given.heat_capacity) {
+    return "sprint_temperature_rise_k needs motor_heat_capacity_j_per_k";
+  }
   return {};
 }
 

@@ -12,6 +12,8 @@ namespace drivesweep {
 struct MetricInputs {
   bool distance = false;           // /objective/distance_ft or distance_m, for time_to_distance_s
   bool centre_of_gravity = false;  // p and q, for the normal loads
+  bool physical_model = false;     // "model": "physical", for its sprint metrics
+  bool heat_capacity = false;      // motor_heat_capacity_j_per_k, for the temperature rise
 };
 
 // The need of `m` that `given` leaves unmet, worded for a message ("time_to_distance_s needs

@@ -73,7 +73,12 @@ class ReportReader {
     }
     std::vector<SensitivityRange> ranges;
     v.for_each_parameter([&](const ParameterInfo& info, const JsonField& value) {
-      if (auto range = read_range(info, value)) ranges.push_back(*range);
+      const std::string rule = model_rule_violation(study_.simulation.model, info);
+      if (!rule.empty()) {
+        value.value_problem(rule);
+      } else if (auto range = read_range(info, value)) {
+        ranges.push_back(*range);
+      }
     });
     // parameter_table order, whatever the order of the file's keys.
     for (const ParameterInfo& p : parameter_table()) {

@@ -52,9 +52,9 @@ std::vector<std::string> describe_constraints(const Study& study) {
 
 std::string describe_simulation(const Study& study) {
   const SimulationSettings& s = study.simulation;
-  std::string out = s.method == Method::exact
-                        ? std::string("exact closed-form solution")
-                        : "Euler integration, dt " + format_value(s.time_step_s) + " s";
+  std::string out = s.model == DriveModel::physical ? "physical model (physical-model.md), " : "";
+  out += s.method == Method::exact ? std::string("exact closed-form solution")
+                                   : "Euler integration, dt " + format_value(s.time_step_s) + " s";
   return out + ", " + format_value(s.total_time_s) + " s simulated";
 }
 

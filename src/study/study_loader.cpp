@@ -30,14 +30,15 @@ class StudyReader {
     study_.path = doc_.path;
     study_.name = default_study_name(doc_.path);
     study_.hash = fnv1a(doc_.root.dump());
-    root_.check_keys({"name", "description", "parameters", "simulation", "constraints", "objective",
-                      "search", "output", "report"});
+    root_.check_keys({"name", "description", "model", "parameters", "simulation", "constraints",
+                      "objective", "search", "output", "report"});
     if (const auto v = root_.member("name")) {
       if (auto name = v->string()) study_.name = std::move(*name);
     }
     if (const auto v = root_.member("description")) {
       if (auto description = v->string()) study_.description = std::move(*description);
     }
+    if (const auto v = root_.member("model")) read_model(*v);
     if (const auto v = root_.member("parameters")) read_parameters(*v);
     if (const auto v = root_.member("simulation")) read_simulation(*v);
     if (const auto v = root_.member("objective")) read_objective(*v);
@@ -46,21 +47,45 @@ class StudyReader {
     if (const auto v = root_.member("output")) read_output(*v);
     resolve_links();
     check_base_design();
-    const MetricInputs given{.distance = study_.distance_m.has_value(),
-                             .centre_of_gravity = cog_given_};
-    check_metric_needs(given);
-    if (const auto v = root_.member("report")) read_report_section(*v, given, study_);
+    if (model() == DriveModel::physical) check_physical_design();
+    const MetricInputs inputs{.distance = study_.distance_m.has_value(),
+                              .centre_of_gravity = cog_given_,
+                              .physical_model = model() == DriveModel::physical || model_unread_,
+                              .heat_capacity = given("motor_heat_capacity_j_per_k")};
+    check_metric_needs(inputs);
+    if (const auto v = root_.member("report")) {
+      read_report_section(*v, inputs, study_);
+      if (model() == DriveModel::physical) check_sensitivity_battery_limit();
+    }
     diag_.throw_if_any();
     return std::move(study_);
   }
 
  private:
-  // --- parameters --------------------------------------------------------------------------
+  // --- model and parameters ---------------------------------------------------------------
+  [[nodiscard]] DriveModel model() const noexcept { return study_.simulation.model; }
+
+  void read_model(const JsonField& v) {
+    if (const auto m = v.parsed(parse_drive_model, "must be \"spec\" or \"physical\"")) {
+      study_.simulation.model = *m;
+    } else {
+      model_unread_ = true;  // which parameters and metrics it allows is unknown
+    }
+  }
+  // Why the study's model does not allow the parameter; "" when it does or the model is unread.
+  [[nodiscard]] std::string model_rule(const ParameterInfo& info) const {
+    return model_unread_ ? std::string() : model_rule_violation(model(), info);
+  }
+
   void read_parameters(const JsonField& params) {
     if (!params.expect_object()) return;
     AxisReader axes;
     std::map<const ParameterInfo*, ParameterAxis> by_parameter;
     params.for_each_parameter([&](const ParameterInfo& info, const JsonField& value) {
+      if (const std::string rule = model_rule(info); !rule.empty()) {
+        value.value_problem(rule);
+        return;
+      }
       if (auto axis = axes.read(info, value)) by_parameter.emplace(&info, std::move(*axis));
     });
     for (const auto& p : parameter_table()) {
@@ -89,6 +114,10 @@ class StudyReader {
       if (axis.same_as == nullptr) continue;
       const JsonPlace at = parameter_place(axis.parameter->name).child("same_as");
       const std::string target = "\"" + std::string(axis.same_as->name) + "\"";
+      if (const std::string rule = model_rule(*axis.same_as); !rule.empty()) {
+        at.value_problem(target, rule);
+        continue;
+      }
       std::set<const ParameterInfo*> visited{axis.parameter};
       const ParameterInfo* link = axis.same_as;
       while (true) {
@@ -131,17 +160,24 @@ class StudyReader {
     return at->continuous ? std::vector<double>{at->from, at->to} : at->values;
   }
 
+  // The smallest or the largest value a parameter takes over the study's designs: of its values
+  // (a link takes its chain's), or the base design's when the study does not give it; none
+  // after a problem reported elsewhere.
+  std::optional<double> extreme_value(const char* name, bool largest) const {
+    const ParameterInfo* p = find_parameter(name);
+    const ParameterAxis* a = study_.axis(p);
+    if (a == nullptr) return given(name) ? std::nullopt : std::optional(study_.base.*p->member);
+    const auto values = values_of(*a);
+    if (!values || values->empty()) return std::nullopt;
+    return largest ? *std::max_element(values->begin(), values->end())
+                   : *std::min_element(values->begin(), values->end());
+  }
+
   void check_base_design() {
     // Scalars were checked where they were read. Every design needs p + q > 0: the smallest p
     // and the smallest q decide it for the whole grid.
-    auto smallest = [&](const char* name) {
-      const ParameterAxis* a = study_.axis(find_parameter(name));
-      const auto values = a ? values_of(*a) : std::nullopt;  // a link takes its chain's values
-      if (!values || values->empty()) return -1.0;
-      return *std::min_element(values->begin(), values->end());
-    };
-    const double p_min = smallest("cog_from_rear_contact_in");
-    const double q_min = smallest("cog_to_front_contact_in");
+    const double p_min = extreme_value("cog_from_rear_contact_in", false).value_or(-1.0);
+    const double q_min = extreme_value("cog_to_front_contact_in", false).value_or(-1.0);
     if (p_min >= 0.0 && q_min >= 0.0 && !(p_min + q_min > 0.0)) {
       parameter_place("cog_to_front_contact_in")
           .value_problem(format_value(q_min),
@@ -158,6 +194,77 @@ class StudyReader {
               "the normal loads need both cog_from_rear_contact_in and cog_to_front_contact_in");
     }
     cog_given_ = has_p && has_q;
+  }
+
+  // physical-model.md: the model needs the motor's resistance, and a battery current limit B
+  // must leave the pack a voltage, V_oc - 2 n R_b B > 0, in every design: the largest B, n and
+  // R_b with the smallest V_oc decide it.
+  void check_physical_design() {
+    if (!given("motor_resistance_ohm")) {
+      parameter_place("motor_resistance_ohm")
+          .problem(
+              "missing; \"model\": \"physical\" needs the motor's winding resistance, measured "
+              "phase to phase (ohm, > 0)");
+    }
+    if (!given("esc_battery_current_limit_a")) return;
+    const Extremes e = battery_limit_extremes();
+    if (!e.complete) return;
+    if (!battery_limit_leaves_voltage(e.voltage, e.motors, e.resistance, e.limit)) {
+      parameter_place("esc_battery_current_limit_a")
+          .value_problem(format_value(e.limit),
+                         battery_limit_rule(e.voltage, e.motors, e.resistance) +
+                             (e.one_design ? "" : " in every design"));
+    }
+  }
+
+  // The values that decide V_oc - 2 n R_b B > 0 over the study's designs.
+  struct Extremes {
+    double voltage = 0, motors = 0, resistance = 0, limit = 0;
+    bool complete = false;    // every one was read
+    bool one_design = false;  // none of them varies
+  };
+  Extremes battery_limit_extremes() const {
+    const auto v = extreme_value("battery_voltage_v", false);
+    const auto n = extreme_value("motors_per_side", true);
+    const auto r = extreme_value("battery_resistance_ohm", true);
+    const auto b = extreme_value("esc_battery_current_limit_a", true);
+    Extremes e;
+    e.complete = v && n && r && b;
+    if (!e.complete) return e;
+    e.voltage = *v;
+    e.motors = *n;
+    e.resistance = *r;
+    e.limit = *b;
+    e.one_design = *v == extreme_value("battery_voltage_v", true) &&
+                   *n == extreme_value("motors_per_side", false) &&
+                   *r == extreme_value("battery_resistance_ohm", false) &&
+                   *b == extreme_value("esc_battery_current_limit_a", false);
+    return e;
+  }
+
+  // A sensitivity range of V_oc, n, R_b or B takes the designs to its low or high end: the
+  // battery limit must leave the pack a voltage there too.
+  void check_sensitivity_battery_limit() {
+    Extremes e = battery_limit_extremes();
+    if (!e.complete) return;
+    for (const SensitivityRange& r : study_.report.sensitivity) {
+      Extremes at = e;
+      const std::string_view name = r.parameter->name;
+      if (name == "battery_voltage_v") at.voltage = r.low;
+      if (name == "motors_per_side") at.motors = r.high;
+      if (name == "battery_resistance_ohm") at.resistance = r.high;
+      if (name == "esc_battery_current_limit_a") at.limit = r.high;
+      if (!given("esc_battery_current_limit_a") && name != "esc_battery_current_limit_a") continue;
+      if (battery_limit_leaves_voltage(at.voltage, at.motors, at.resistance, at.limit)) continue;
+      root_.place()
+          .child("report")
+          .child("sensitivity")
+          .child(name)
+          .value_problem(
+              "[" + format_value(r.low) + ", " + format_value(r.high) + "]",
+              "takes esc_battery_current_limit_a = " + format_value(at.limit) +
+                  " past its rule: " + battery_limit_rule(at.voltage, at.motors, at.resistance));
+    }
   }
 
   // --- simulation, objective, constraints, search, output ----------------------------------
@@ -343,6 +450,7 @@ class StudyReader {
   JsonField root_;
   Study study_;
   bool cog_given_ = false;
+  bool model_unread_ = false;
 };
 
 // FNV-1a, 64 bit: a stable fingerprint of the study's canonical JSON for results.json.

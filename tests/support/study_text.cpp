@@ -23,6 +23,8 @@ void add_section(std::string& text, std::string_view key, std::string_view body)
 std::string StudyText::json() const {
   std::string text = "{";
   if (!name.empty()) text += "\"name\": \"" + name + '"';
+  if (!model.empty())
+    text += std::string(text.size() > 1 ? ", " : "") + "\"model\": \"" + model + '"';
   add_section(text, "parameters", parameters);
   add_section(text, "simulation", simulation);
   add_section(text, "constraints", constraints);

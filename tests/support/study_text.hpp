@@ -25,6 +25,7 @@ inline constexpr std::string_view kExact5s =
 // left out of the file, and `top` sets "output": {"top": n}.
 struct StudyText {
   std::string name{};
+  std::string model{};  // the top-level "model" ("physical"); left out when empty
   std::string parameters{};
   std::string simulation{};
   std::string constraints{};

@@ -11,9 +11,11 @@
 
 namespace drivesweep {
 
-// Every parameter, except optional ones (inertias, p, q) the study leaves out.
+// Every parameter the study's model uses, except optional ones (inertias, p, q, a battery
+// current limit, a heat capacity) the study leaves out.
 [[nodiscard]] std::vector<const ParameterInfo*> result_parameters(const Study& study);
-// Every metric, except the normal loads when p and q are not given.
+// Every metric the study's model computes, except the normal loads when p and q are not given
+// and the temperature rise without a heat capacity.
 [[nodiscard]] std::vector<Metric> result_metrics(const Study& study);
 // The parameters whose value differs between candidates: the grid's varying axes and links.
 [[nodiscard]] std::vector<const ParameterInfo*> varying_parameters(const Study& study);

@@ -14,9 +14,11 @@ namespace drivesweep {
 // At most this many Pareto groups in report.md; pareto.csv and results.json hold them all.
 inline constexpr std::size_t kMaxParetoRowsInReport = 50;
 
-// True for the three inputs the spec (Section 11.2) says were never measured:
-// drivetrain_efficiency, speed_factor, friction_coefficient.
-[[nodiscard]] bool never_measured(const ParameterInfo& p) noexcept;
+// True for the inputs a study of `model` rests on that were never measured: the spec model's
+// three of Section 11.2 (drivetrain_efficiency, speed_factor, friction_coefficient); the physical
+// model's drivetrain_efficiency, friction_coefficient, motor_resistance_ohm and
+// battery_resistance_ohm.
+[[nodiscard]] bool never_measured(const ParameterInfo& p, DriveModel model) noexcept;
 
 // "## Assumptions never measured": their values here and whether the sensitivity covers them.
 [[nodiscard]] std::string assumptions_markdown(const Study& study);

@@ -570,3 +570,79 @@ drivesweep_cli_case(bad.grid_beyond_64_bits.run
   EXIT 2 ABSENT out TEXT "more designs than a 64-bit grid index holds")
 drivesweep_bad_study(grid_beyond_64_bits_lists grid_beyond_64_bits_lists.json
   TEXT "grid_beyond_64_bits_lists.json: /parameters/total_weight_lb = " "gives 100 values, which with the axes before it make more designs than a 64-bit grid index holds (9.2e18)")
+
+# ---------------------------------------------------------------------------------------------
+# The physical model (physical-model.md): `validate` and `run` (drivesweep_bad_study) or
+# `simulate` (drivesweep_bad_design) reject each with one line.
+# ---------------------------------------------------------------------------------------------
+drivesweep_bad_study(physical_model_unknown physical_model_unknown.json ERROR_LINES 1
+  TEXT [[physical_model_unknown.json: /model = "electric"; must be "spec" or "physical"]])
+drivesweep_bad_study(physical_without_motor_resistance physical_without_motor_resistance.json
+  ERROR_LINES 1
+  TEXT [[physical_without_motor_resistance.json: /parameters/motor_resistance_ohm: missing; "model": "physical" needs the motor's winding resistance, measured phase to phase (ohm, > 0)]])
+drivesweep_bad_study(physical_with_speed_factor physical_with_speed_factor.json ERROR_LINES 1
+  TEXT [[physical_with_speed_factor.json: /parameters/speed_factor = 0.85; not used by "model": "physical" (it lumps the battery sag, ESC and winding losses that model computes from the motor, ESC and pack); remove it]])
+drivesweep_bad_study(physical_motor_resistance_negative physical_motor_resistance_negative.json
+  ERROR_LINES 1
+  TEXT "physical_motor_resistance_negative.json: /parameters/motor_resistance_ohm = -0.05; must be > 0")
+drivesweep_bad_study(physical_battery_resistance_negative
+  physical_battery_resistance_negative.json ERROR_LINES 1
+  TEXT "physical_battery_resistance_negative.json: /parameters/battery_resistance_ohm/1 = -0.02; must be >= 0")
+drivesweep_bad_study(physical_no_load_current_negative physical_no_load_current_negative.json
+  ERROR_LINES 1
+  TEXT "physical_no_load_current_negative.json: /parameters/motor_no_load_current_a = -1.5; must be >= 0")
+drivesweep_bad_study(physical_battery_limit_zero physical_battery_limit_zero.json ERROR_LINES 1
+  TEXT "physical_battery_limit_zero.json: /parameters/esc_battery_current_limit_a = 0; must be > 0")
+drivesweep_bad_study(physical_resistance_not_finite physical_resistance_not_finite.json
+  ERROR_LINES 1
+  TEXT "physical_resistance_not_finite.json:4:74: number out of range: 1e999 does not fit in a double")
+drivesweep_bad_study(physical_motors_fraction physical_motors_fraction.json ERROR_LINES 1
+  TEXT "physical_motors_fraction.json: /parameters/motors_per_side = 1.5; must be a whole number of motors")
+drivesweep_bad_study(physical_motors_zero physical_motors_zero.json ERROR_LINES 1
+  TEXT "physical_motors_zero.json: /parameters/motors_per_side/0 = 0; must be > 0")
+drivesweep_bad_study(physical_battery_limit_too_large physical_battery_limit_too_large.json
+  ERROR_LINES 1
+  TEXT "physical_battery_limit_too_large.json: /parameters/esc_battery_current_limit_a = 120; must be < battery_voltage_v / (2 motors_per_side battery_resistance_ohm) = 22.2 / (4 x 0.05) = 111 A: V_oc - M R_b B must be > 0 in every design")
+drivesweep_bad_design(physical_battery_limit_too_large_design
+  physical_battery_limit_too_large_design.json ERROR_LINES 1
+  TEXT "physical_battery_limit_too_large_design.json: /parameters/esc_battery_current_limit_a = 120; must be < battery_voltage_v / (2 motors_per_side battery_resistance_ohm) = 22.2 / (4 x 0.05) = 111 A: V_oc - M R_b B must be > 0")
+drivesweep_bad_study(physical_parameter_in_spec_study physical_parameter_in_spec_study.json
+  ERROR_LINES 1
+  TEXT [[physical_parameter_in_spec_study.json: /parameters/motor_resistance_ohm = 0.05; needs "model": "physical" (a parameter of the physical model only)]])
+drivesweep_bad_study(physical_same_as_in_spec_study physical_same_as_in_spec_study.json
+  ERROR_LINES 1
+  TEXT [[physical_same_as_in_spec_study.json: /parameters/current_limit_a/same_as = "esc_battery_current_limit_a"; needs "model": "physical" (a parameter of the physical model only)]])
+drivesweep_bad_study(physical_metric_limit_in_spec_study physical_metric_limit_in_spec_study.json
+  ERROR_LINES 1
+  TEXT [[physical_metric_limit_in_spec_study.json: /constraints/limits/0: peak_battery_current_a needs "model": "physical" (the spec model does not compute it)]])
+drivesweep_bad_study(physical_metric_objective_in_spec_study
+  physical_metric_objective_in_spec_study.json ERROR_LINES 1
+  TEXT [[physical_metric_objective_in_spec_study.json: /objective: sprint_charge_mah needs "model": "physical" (the spec model does not compute it)]])
+drivesweep_bad_study(physical_pareto_in_spec_study physical_pareto_in_spec_study.json
+  ERROR_LINES 1
+  TEXT [[physical_pareto_in_spec_study.json: /report/pareto/1/minimize: sprint_energy_j needs "model": "physical" (the spec model does not compute it)]])
+drivesweep_bad_study(physical_sensitivity_in_spec_study physical_sensitivity_in_spec_study.json
+  ERROR_LINES 1
+  TEXT [[physical_sensitivity_in_spec_study.json: /report/sensitivity/battery_resistance_ohm = [0.01,0.03]; needs "model": "physical" (a parameter of the physical model only)]])
+drivesweep_bad_study(physical_sensitivity_speed_factor physical_sensitivity_speed_factor.json
+  ERROR_LINES 1
+  TEXT [[physical_sensitivity_speed_factor.json: /report/sensitivity/speed_factor = [0.8,0.9]; not used by "model": "physical"]])
+drivesweep_bad_study(physical_sensitivity_breaks_battery_limit
+  physical_sensitivity_breaks_battery_limit.json ERROR_LINES 1
+  TEXT "physical_sensitivity_breaks_battery_limit.json: /report/sensitivity/battery_resistance_ohm = [0.04, 0.2]; takes esc_battery_current_limit_a = 80 past its rule: must be < battery_voltage_v / (2 motors_per_side battery_resistance_ohm) = 22.2 / (2 x 0.2) = 55.5 A: V_oc - M R_b B must be > 0")
+drivesweep_bad_study(physical_temperature_without_heat_capacity
+  physical_temperature_without_heat_capacity.json ERROR_LINES 1
+  TEXT "physical_temperature_without_heat_capacity.json: /constraints/limits/0: sprint_temperature_rise_k needs motor_heat_capacity_j_per_k")
+# --set names a parameter of the design's model, and keeps the rules between parameters.
+drivesweep_cli_case(bad.set_physical_parameter_on_spec_design
+  ARGS simulate --set motor_resistance_ohm=0.05 --csv out.csv
+  EXIT 2 ERROR_LINES 1 ABSENT out.csv
+  TEXT [[--set motor_resistance_ohm=0.05: motor_resistance_ohm needs "model": "physical" (a parameter of the physical model only)]])
+drivesweep_cli_case(bad.set_speed_factor_on_physical_design
+  ARGS simulate ${STUDIES}/physical.json --set speed_factor=0.9
+  EXIT 2 ERROR_LINES 1
+  TEXT [[--set speed_factor=0.9: speed_factor not used by "model": "physical"]])
+drivesweep_cli_case(bad.set_battery_limit_past_the_pack
+  ARGS simulate ${STUDIES}/physical.json --set esc_battery_current_limit_a=1000 --csv out.csv
+  EXIT 2 ERROR_LINES 1 ABSENT out.csv
+  TEXT "physical.json: esc_battery_current_limit_a = 1000; must be < battery_voltage_v / (2 motors_per_side battery_resistance_ohm) = 22.2 / (2 x 0.015) = 740 A: V_oc - M R_b B must be > 0 (with --set)")
