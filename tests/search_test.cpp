@@ -16,7 +16,7 @@
 #include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/search_report.hpp"
 #include "drivesweep/search/search.hpp"
-#include "drivesweep/search/search_checks.hpp"
+#include "drivesweep/search/run_readiness.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -360,7 +360,7 @@ TEST(NloptSearch, AnInfeasibleStudyNamesTheBindingLimitAndTheClosestValue) {
 
 std::string check_message(const Study& s) {
   try {
-    check_search_study(s, 1e12);
+    check_ready_to_run(s, SearchMethod::nlopt, 1e12);
   } catch (const InputError& e) {
     return e.problems().front();
   }

@@ -131,7 +131,7 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, std::uint64_t 
 SweepResult merge(std::vector<WorkerState>& states, const Grid& grid, const Evaluator& evaluator,
                   std::size_t top) {
   SweepResult result;
-  TopK best(top);
+  TopK<> best(top);
   for (WorkerState& s : states) {
     best.merge(s.best);
     result.counts.feasible += s.counts.feasible;
@@ -174,7 +174,16 @@ std::uint64_t Counts::evaluated() const noexcept {
   return n;
 }
 
+Verdict Counts::most_rejecting() const noexcept {
+  Verdict worst = Verdict::ride_height;
+  for (Verdict v : {Verdict::wheel_speed_match, Verdict::limits, Verdict::unreachable}) {
+    if (rejected(v) > rejected(worst)) worst = v;
+  }
+  return worst;
+}
+
 SweepResult run_sweep(const Study& study, const SweepOptions& options) {
+  check_grid_ready(study, options.max_designs);
   const Grid grid(study);
   const Evaluator evaluator(study);
   SharedProgress progress;

@@ -12,6 +12,7 @@
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
+#include "drivesweep/sweep/grid_readiness.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 
@@ -25,6 +26,8 @@ struct Counts {
     return by_verdict[static_cast<std::size_t>(v)];
   }
   [[nodiscard]] std::uint64_t evaluated() const noexcept;  // feasible + every rejection
+  // The constraint that rejected the most designs (the first in verdict order on a tie).
+  [[nodiscard]] Verdict most_rejecting() const noexcept;
 };
 
 struct Candidate {
@@ -50,6 +53,7 @@ struct SweepOptions {
   // Enumerate only what can pass the ride height and wheel-speed match, counting the rest
   // arithmetically (same counts and ranking); false runs every raw design (--no-prune).
   bool prune = true;
+  double max_designs = kDefaultMaxDesigns;  // the largest raw grid accepted (--max-designs)
   const std::atomic<bool>* stop = nullptr;  // set to stop early; the result is marked interrupted
   // Called from the calling thread about ten times a second with the designs done so far.
   std::function<void(std::uint64_t done)> progress;
@@ -64,7 +68,8 @@ struct SweepResult {
   std::unique_ptr<FeasibleObserver> observer;  // the merged observer, if one was asked for
 };
 
-// Precondition: the study loaded without errors and has an objective and no continuous axis.
+// The study's grid, whatever its "search" says. Throws InputError first unless the study is
+// ready for a grid run (check_grid_ready with options.max_designs).
 [[nodiscard]] SweepResult run_sweep(const Study& study, const SweepOptions& options);
 
 }  // namespace drivesweep

@@ -1,13 +1,17 @@
-#include "drivesweep/search/search_checks.hpp"
+#include "drivesweep/search/run_readiness.hpp"
 
+#include <algorithm>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/search/buildable_search.hpp"
 #include "drivesweep/search/continuous_problem.hpp"
-#include "drivesweep/search/nlopt_algorithms.hpp"
 #include "drivesweep/search/search_space.hpp"
+#include "drivesweep/study/nlopt_algorithms.hpp"
+#include "drivesweep/sweep/grid_readiness.hpp"
 
 namespace drivesweep {
 namespace {
@@ -67,9 +71,7 @@ std::string eliminated_names(const ContinuousProblem& p) {
   return list(names);
 }
 
-}  // namespace
-
-void check_search_study(const Study& study, double max_combinations) {
+void check_search_ready(const Study& study, double max_combinations) {
   Diagnostics diag;
   if (!study.objective) {
     diag.add(study.path + ": /objective: missing; a search optimises an objective, e.g. " +
@@ -116,6 +118,16 @@ void check_search_study(const Study& study, double max_combinations) {
     check_algorithm(study, relaxation, smallest_dimension(study, space, relaxation), diag);
   }
   diag.throw_if_any();
+}
+
+}  // namespace
+
+void check_ready_to_run(const Study& study, SearchMethod method, double max_designs) {
+  if (method == SearchMethod::nlopt) {
+    check_search_ready(study, max_designs);  // continuous axes are what an optimiser needs
+  } else {
+    check_grid_ready(study, max_designs);
+  }
 }
 
 }  // namespace drivesweep
