@@ -46,10 +46,12 @@ struct StudySpec {
   std::string objective{test::kFastestTo16Ft};
   std::string simulation{test::kExact5s};
   int top = 200;
+  std::string model{};  // "physical", or the spec model when empty
 };
 
 std::string to_json(const StudySpec& s) {
   return test::StudyText{.name = "prune-check",
+                         .model = s.model,
                          .parameters = s.parameters,
                          .simulation = s.simulation,
                          .constraints = s.constraints,
@@ -718,6 +720,64 @@ void add_motion_axis_cases(std::vector<PruneCase>& cases) {
                    }});
 }
 
+// The physical model (physical-model.md): its parameters are motion axes, and its sprint
+// metrics work as limits and as the objective. The spec robot's belts and wheels, coarser.
+constexpr std::string_view kPhysicalBelts = R"(
+    "gearbox_reduction": 19,
+    "front_motor_pulley_teeth": 30,
+    "rear_motor_pulley_teeth": {"same_as": "front_motor_pulley_teeth"},
+    "front_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "rear_pulley_teeth": {"from": 12, "to": 40, "step": 2},
+    "front_wheel_diameter_in": {"from": 1.5, "to": 4.5, "step": 0.5},
+    "rear_wheel_diameter_in": {"from": 1.5, "to": 4.5, "step": 0.5},
+    "motor_no_load_current_a": 1.5,
+    "rolling_resistance_coefficient": 0.02,
+    "motor_heat_capacity_j_per_k": 30,)";
+
+void add_physical_cases(std::vector<PruneCase>& cases) {
+  cases.push_back(
+      {"PhysicalModelMotionAxes",
+       {.parameters = std::string(kPhysicalBelts) + R"(
+    "current_limit_a": 80,
+    "motor_resistance_ohm": [0.03, 0.06],
+    "battery_resistance_ohm": 0.04,
+    "motors_per_side": [1, 2],
+    "esc_battery_current_limit_a": [45, 90])",
+        .model = "physical"},
+       Plan::pruned,
+       [](const Study&, const Agreement& r) { EXPECT_GT(r.plain.counts.feasible, 20u); }});
+  cases.push_back({"PhysicalModelPackAndHeatLimits",
+                   {.parameters = std::string(kPhysicalBelts) + R"(
+    "current_limit_a": [50, 90],
+    "motor_resistance_ohm": 0.035,
+    "battery_resistance_ohm": [0.015, 0.04],
+    "motors_per_side": [1, 2])",
+                    .constraints = R"(
+    "ride_height": {"rear_radius_minus_front_radius_in": 0.5, "tolerance_in": 0.0},
+    "wheel_speed_match": {"max_mismatch_percent": 0.5},
+    "limits": [{"metric": "peak_battery_current_a", "max": 120},
+               {"metric": "min_battery_voltage_v", "min": 19.2},
+               {"metric": "sprint_motor_heat_j", "max": 60}])",
+                    .model = "physical"},
+                   Plan::pruned,
+                   [](const Study&, const Agreement& r) {
+                     EXPECT_GT(r.plain.counts.feasible, 0u);
+                     EXPECT_GT(r.plain.counts.rejected(Verdict::limits), 0u);
+                   }});
+  cases.push_back(
+      {"PhysicalModelLeastChargeByEuler",
+       {.parameters = std::string(kPhysicalBelts) + R"(
+    "current_limit_a": [50, 90],
+    "motor_resistance_ohm": 0.035,
+    "battery_resistance_ohm": 0.015,
+    "motors_per_side": [1, 2])",
+        .objective = R"("minimize": "sprint_charge_mah", "distance_ft": 16)",
+        .simulation = R"("method": "euler", "time_step_s": 0.01, "total_time_s": 3)",
+        .model = "physical"},
+       Plan::pruned,
+       [](const Study&, const Agreement& r) { EXPECT_GT(r.plain.counts.feasible, 5u); }});
+}
+
 std::vector<PruneCase> prune_cases() {
   std::vector<PruneCase> cases;
   add_structure_cases(cases);
@@ -727,6 +787,7 @@ std::vector<PruneCase> prune_cases() {
   add_objective_cases(cases);
   add_simulation_cases(cases);
   add_motion_axis_cases(cases);
+  add_physical_cases(cases);
   return cases;
 }
 

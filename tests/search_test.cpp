@@ -15,8 +15,8 @@
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/search_report.hpp"
-#include "drivesweep/search/search.hpp"
 #include "drivesweep/search/run_readiness.hpp"
+#include "drivesweep/search/search.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -174,7 +174,8 @@ TEST(NloptSearch, EveryShippedGridStudyAsASearchMatchesTheGrid) {
     expect_same_best(g, s);
     ++compared;
   }
-  EXPECT_GE(compared, 3);  // shear-force-sweep, top-speed-under-traction, shear-force-wide
+  EXPECT_GE(compared, 4);  // shear-force-sweep, top-speed-under-traction, shear-force-wide,
+                           // physical-sweep
 }
 
 // The lookups (ride height, rear belt) and the shared front-axle evaluations must agree with

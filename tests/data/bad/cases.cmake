@@ -646,3 +646,19 @@ drivesweep_cli_case(bad.set_battery_limit_past_the_pack
   ARGS simulate ${STUDIES}/physical.json --set esc_battery_current_limit_a=1000 --csv out.csv
   EXIT 2 ERROR_LINES 1 ABSENT out.csv
   TEXT "physical.json: esc_battery_current_limit_a = 1000; must be < battery_voltage_v / (2 motors_per_side battery_resistance_ohm) = 22.2 / (2 x 0.015) = 740 A: V_oc - M R_b B must be > 0 (with --set)")
+# simulate --json on a physical design prints every metric of physical-model.md, and its time
+# table gains the phase current, pack current and pack voltage after the existing columns.
+drivesweep_cli_case(good.simulate_physical_json
+  ARGS simulate ${STUDIES}/physical.json --json
+  EXPECT "^{.*}\n$" [["motor_resistance_ohm": 0\.035,]]
+  TEXT [["top_speed_mph": ]] [["stall_torque_nm": ]] [["traction_limit_torque_nm": ]]
+       [["traction_ratio": ]] [["traction_current_limit_a": ]] [["pushing_force_robot_n": ]]
+       [["time_to_distance_s": ]] [["speed_at_end_mph": ]] [["peak_battery_current_a": ]]
+       [["min_battery_voltage_v": ]] [["sprint_charge_mah": ]] [["sprint_energy_j": ]]
+       [["sprint_motor_heat_j": ]] [["sprint_temperature_rise_k": ]]
+  REJECT "null" "speed_factor")
+drivesweep_cli_case(good.simulate_physical_table
+  ARGS simulate ${STUDIES}/physical.json --csv out.csv
+  TEXT "Model: physical" "status  phase A  pack A  pack V" "Wrote out.csv"
+  FILE_MATCHES out.csv "\nTime\\(s\\),Speed\\(mph\\),Accel\\(g\\),Force\\(N\\),Torque\\(Nm\\),Status,Distance\\(m\\),PhaseCurrent\\(A\\),PackCurrent\\(A\\),PackVoltage\\(V\\)\n"
+               out.csv "\n0,0,1,66\\.7233[0-9]*,0\\.1672[0-9]*,LIMIT,0,32\\.449[0-9]*,")
