@@ -1,4 +1,5 @@
-// Per-design cost of the model: the exact evaluator against the spec's Euler loop.
+// Per-design cost of the model: the exact evaluator against the spec's Euler loop, for the spec
+// model and the physical one (physical-model.md).
 // Run by scripts/bench (never by ctest); ratios are taken within one run.
 
 #include <benchmark/benchmark.h>
@@ -44,6 +45,26 @@ std::vector<Design> sample_designs() {
   return out;
 }
 
+// The same designs in the physical model: physical-sweep.json's assumed motor and pack, one or
+// two motors per side, with and without a battery current limit, so that every segment kind
+// (traction-, phase-, battery-limited, full duty) occurs.
+std::vector<Design> physical_designs() {
+  std::vector<Design> out = sample_designs();
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    Design& d = out[i];
+    d.speed_factor = 1.0;
+    d.motor_resistance_ohm = 0.035;
+    d.motor_no_load_current_a = 1.8;
+    d.battery_resistance_ohm = 0.015;
+    d.motors_per_side = i % 2 == 0 ? 1.0 : 2.0;
+    d.esc_battery_current_limit_a = i % 3 == 0 ? 30.0 : 0.0;
+    d.motor_heat_capacity_j_per_k = 30.0;
+  }
+  return out;
+}
+
+constexpr SimulationSettings kPhysicalExact{.model = DriveModel::physical};
+
 // The method's error in time to 16 ft on the spec's design, against the exact solution.
 double time_error_16ft(const SimulationSettings& s) {
   const double exact =
@@ -51,8 +72,8 @@ double time_error_16ft(const SimulationSettings& s) {
   return compute_metrics({}, s, kDistance16Ft)[Metric::time_to_distance_s] - exact;
 }
 
-void run(benchmark::State& state, const SimulationSettings& s) {
-  const std::vector<Design> designs = sample_designs();
+void run(benchmark::State& state, const SimulationSettings& s,
+         const std::vector<Design>& designs = sample_designs()) {
   std::size_t i = 0;
   for (auto _ : state) {
     const Metrics m = compute_metrics(designs[i], s, kDistance16Ft);
@@ -60,7 +81,9 @@ void run(benchmark::State& state, const SimulationSettings& s) {
     if (++i == designs.size()) i = 0;
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
-  if (s.method == Method::euler) state.counters["t16_error_s"] = time_error_16ft(s);
+  if (s.method == Method::euler && s.model == DriveModel::spec) {
+    state.counters["t16_error_s"] = time_error_16ft(s);
+  }
 }
 
 void BM_ExactEvaluator(benchmark::State& state) { run(state, SimulationSettings{}); }
@@ -68,15 +91,13 @@ void BM_ExactEvaluator(benchmark::State& state) { run(state, SimulationSettings{
 // The same designs through the batch evaluator, kBatchLanes at a time; items are designs.
 // Argument 0: in the sample's (grid) order, as the sweep hands them over; 1: shuffled, so that
 // the lanes of a batch need different numbers of Newton steps.
-void BM_BatchEvaluator(benchmark::State& state) {
-  std::vector<Design> designs = sample_designs();
+void run_batch(benchmark::State& state, const SimulationSettings& s, std::vector<Design> designs) {
   designs.resize(designs.size() / kBatchLanes * kBatchLanes);
   if (state.range(0) != 0) std::shuffle(designs.begin(), designs.end(), std::mt19937_64(1));
   std::array<Metrics, kBatchLanes> out;
   std::size_t i = 0;
   for (auto _ : state) {
-    compute_metrics_batch(std::span(designs).subspan(i, kBatchLanes), SimulationSettings{},
-                          kDistance16Ft, out);
+    compute_metrics_batch(std::span(designs).subspan(i, kBatchLanes), s, kDistance16Ft, out);
     benchmark::DoNotOptimize(out);
     i += kBatchLanes;
     if (i == designs.size()) i = 0;
@@ -84,6 +105,21 @@ void BM_BatchEvaluator(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
                           static_cast<std::int64_t>(kBatchLanes));
 }
+void BM_BatchEvaluator(benchmark::State& state) {
+  run_batch(state, SimulationSettings{}, sample_designs());
+}
+
+void BM_PhysicalExactEvaluator(benchmark::State& state) {
+  run(state, kPhysicalExact, physical_designs());
+}
+void BM_PhysicalBatchEvaluator(benchmark::State& state) {
+  run_batch(state, kPhysicalExact, physical_designs());
+}
+void BM_PhysicalEulerEvaluator_dt0_002(benchmark::State& state) {
+  run(state, SimulationSettings{Method::euler, 0.002, 5.0, DriveModel::physical},
+      physical_designs());
+}
+
 void BM_EulerEvaluator_dt0_02(benchmark::State& state) {
   run(state, SimulationSettings{Method::euler, 0.02, 5.0});
 }
@@ -117,12 +153,11 @@ void BM_PortableExp(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
-// The engine on the sweep study (about 1e6 raw designs), in-process: run_sweep alone, without
-// loading the study or writing files. Arguments: prune (1) or --no-prune (0), threads. Wall time:
+// The engine on a shipped sweep study, in-process: run_sweep alone, without loading the study or
+// writing files. Arguments: prune (1) or --no-prune (0), threads. Wall time:
 // the sweep runs on worker threads.
-void BM_SweepStudy(benchmark::State& state) {
-  const Study study =
-      load_study_file(std::string(DRIVESWEEP_STUDIES_DIR) + "/shear-force-sweep.json");
+void sweep_study(benchmark::State& state, const char* file) {
+  const Study study = load_study_file(std::string(DRIVESWEEP_STUDIES_DIR) + "/" + file);
   SweepOptions options;
   options.prune = state.range(0) != 0;
   options.jobs = static_cast<unsigned>(state.range(1));
@@ -134,6 +169,10 @@ void BM_SweepStudy(benchmark::State& state) {
   }
   state.counters["raw_designs"] = static_cast<double>(designs);
 }
+// shear-force-sweep.json: about 1e6 raw designs.
+void BM_SweepStudy(benchmark::State& state) { sweep_study(state, "shear-force-sweep.json"); }
+// physical-sweep.json: the sweep study's grid in the physical model (about 4e6 raw designs).
+void BM_PhysicalSweepStudy(benchmark::State& state) { sweep_study(state, "physical-sweep.json"); }
 
 BENCHMARK(BM_ExactEvaluator);
 BENCHMARK(BM_BatchEvaluator)->ArgName("shuffled")->Arg(0)->Arg(1);
@@ -148,6 +187,14 @@ BENCHMARK(BM_SweepStudy)
     ->UseRealTime();
 BENCHMARK(BM_EulerEvaluator_dt0_02);
 BENCHMARK(BM_EulerEvaluator_dt0_002);
+BENCHMARK(BM_PhysicalExactEvaluator);
+BENCHMARK(BM_PhysicalBatchEvaluator)->ArgName("shuffled")->Arg(0)->Arg(1);
+BENCHMARK(BM_PhysicalEulerEvaluator_dt0_002);
+BENCHMARK(BM_PhysicalSweepStudy)
+    ->ArgNames({"prune", "jobs"})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 
