@@ -427,5 +427,31 @@ TEST(ResultsFiles, ReportOfARunHasARowPerCandidateAndTheMaximisedObjective) {
   EXPECT_EQ(ranked_rows(report).size(), 2u) << report;
 }
 
+// The fixed parameters' notes say whose default a value is: the spec's Table 5 for the spec
+// model's parameters (speed_factor among them), physical-model.md for the physical model's own.
+TEST(ResultsFiles, ReportNotesWhoseDefaultEachFixedParameterIs) {
+  const std::string spec =
+      "| speed_factor | 0.85 | spec default (Table 5); an assumption, never "
+      "measured (spec 11.2) |";
+  const Study spec_study = study_from(kSpeedStudy);
+  const SweepResult spec_result = sweep(spec_study);
+  EXPECT_NE(report_markdown(spec_study, spec_result, make_design_review(spec_study, spec_result))
+                .find(spec),
+            std::string::npos);
+  const Study physical = study_from(R"({"model": "physical",
+    "parameters": {"motor_resistance_ohm": 0.05, "current_limit_a": [60, 80]},
+    "objective": {"minimize": "time_to_distance_s", "distance_ft": 16}})");
+  const SweepResult result = sweep(physical);
+  const std::string report =
+      report_markdown(physical, result, make_design_review(physical, result));
+  EXPECT_NE(report.find("| rolling_resistance_coefficient | 0 | default (physical-model.md) |"),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("| total_weight_lb | 30 | spec default (Table 5) |"), std::string::npos);
+  EXPECT_NE(report.find("| motor_resistance_ohm | 0.05 | set by the study; an estimate until "
+                        "measured |"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace drivesweep

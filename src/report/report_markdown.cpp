@@ -34,9 +34,9 @@ void write_parameters(std::ostringstream& out, const Study& study) {
                                                : std::to_string(axis->values.size())});
       continue;
     }
-    std::string note = axis != nullptr                ? "set by the study"
-                       : p->only_in_model.has_value() ? "default (physical-model.md)"
-                                                      : "spec default (Table 5)";
+    std::string note = axis != nullptr                            ? "set by the study"
+                       : p->only_in_model == DriveModel::physical ? "default (physical-model.md)"
+                                                                  : "spec default (Table 5)";
     if (never_measured(*p, study.simulation.model)) {
       note += study.simulation.model == DriveModel::spec
                   ? "; an assumption, never measured (spec 11.2)"
