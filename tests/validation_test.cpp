@@ -175,8 +175,8 @@ TEST(ValidatePhysicalDesign, ABatteryLimitMustLeaveThePackAVoltage) {
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0].field, "esc_battery_current_limit_a");
   EXPECT_EQ(problems[0].rule,
-            "must be < battery_voltage_v / (2 motors_per_side battery_resistance_ohm) = 22.2 / "
-            "(4 x 0.05) = 111 A: V_oc - M R_b B must be > 0");
+            "must be < battery_voltage_v / (2 motors_per_side battery_resistance_ohm): V_oc - M "
+            "R_b B must be > 0");
   d.esc_battery_current_limit_a = 110.9;
   EXPECT_TRUE(validate(d, DriveModel::physical).empty());
 }

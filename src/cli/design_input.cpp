@@ -11,6 +11,7 @@
 #include "drivesweep/io/template_reader.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/model/validation.hpp"
+#include "drivesweep/study/battery_limit_rule.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
 
@@ -108,8 +109,13 @@ void apply_overrides(DesignInput& input, const std::vector<std::string>& assignm
   diag.throw_if_any();
   // The rules between parameters (a battery limit that leaves the pack a voltage).
   if (assignments.empty()) return;
-  for (const RangeProblem& p : validate(input.design, input.settings.model)) {
-    diag.add(input.source + ": " + p.field + " = " + format_value(p.value) + "; " + p.rule +
+  const Design& d = input.design;
+  for (const RangeProblem& p : validate(d, input.settings.model)) {
+    const std::string rule =
+        p.rule == kBatteryLimitRule
+            ? battery_limit_rule(d.battery_voltage_v, d.motors_per_side, d.battery_resistance_ohm)
+            : p.rule;
+    diag.add(input.source + ": " + p.field + " = " + format_value(p.value) + "; " + rule +
              " (with --set)");
   }
   diag.throw_if_any();

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <string>
 
-#include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/parameters.hpp"
 
 namespace drivesweep {
@@ -21,16 +20,6 @@ bool battery_limit_leaves_voltage(double battery_voltage_v, double motors_per_si
          0.0;
 }
 
-std::string battery_limit_rule(double battery_voltage_v, double motors_per_side,
-                               double battery_resistance_ohm) {
-  const double motors = 2.0 * motors_per_side;
-  return "must be < battery_voltage_v / (2 motors_per_side battery_resistance_ohm) = " +
-         format_value(battery_voltage_v) + " / (" + format_value(motors) + " x " +
-         format_value(battery_resistance_ohm) +
-         ") = " + format_significant(battery_voltage_v / (motors * battery_resistance_ohm), 6) +
-         " A: V_oc - M R_b B must be > 0";
-}
-
 std::vector<RangeProblem> validate(const Design& d, DriveModel model) {
   std::vector<RangeProblem> out;
   for (const ParameterInfo& p : parameter_table()) {
@@ -44,9 +33,8 @@ std::vector<RangeProblem> validate(const Design& d, DriveModel model) {
   if (out.empty() && model == DriveModel::physical && d.has_battery_current_limit() &&
       !battery_limit_leaves_voltage(d.battery_voltage_v, d.motors_per_side,
                                     d.battery_resistance_ohm, d.esc_battery_current_limit_a)) {
-    out.push_back(
-        {"esc_battery_current_limit_a", d.esc_battery_current_limit_a,
-         battery_limit_rule(d.battery_voltage_v, d.motors_per_side, d.battery_resistance_ohm)});
+    out.push_back({"esc_battery_current_limit_a", d.esc_battery_current_limit_a,
+                   std::string(kBatteryLimitRule)});
   }
   const bool p_given = !(d.cog_from_rear_contact_in < 0.0);
   const bool q_given = !(d.cog_to_front_contact_in < 0.0);

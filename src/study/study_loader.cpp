@@ -11,6 +11,7 @@
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/model/validation.hpp"
+#include "drivesweep/study/battery_limit_rule.hpp"
 #include "study/axis_reader.hpp"
 #include "study/metric_needs.hpp"
 #include "study/report_section.hpp"

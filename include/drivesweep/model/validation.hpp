@@ -2,6 +2,7 @@
 // Physical-range checks of a design and of the simulation settings (style: Options::validate).
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "drivesweep/model/design.hpp"
@@ -27,9 +28,10 @@ struct RangeProblem {
 [[nodiscard]] bool battery_limit_leaves_voltage(double battery_voltage_v, double motors_per_side,
                                                 double battery_resistance_ohm,
                                                 double battery_current_limit_a) noexcept;
-// The rule as a message, with the values that break it.
-[[nodiscard]] std::string battery_limit_rule(double battery_voltage_v, double motors_per_side,
-                                             double battery_resistance_ohm);
+// The rule as validate() words it; study/battery_limit_rule.hpp words it with the values.
+inline constexpr std::string_view kBatteryLimitRule =
+    "must be < battery_voltage_v / (2 motors_per_side battery_resistance_ohm): V_oc - M R_b B "
+    "must be > 0";
 // time_step_s > 0, total_time_s > 0, time_step_s <= total_time_s.
 [[nodiscard]] std::vector<RangeProblem> validate(const SimulationSettings& s);
 
