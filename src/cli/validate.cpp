@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "drivesweep/io/number_format.hpp"
+#include "drivesweep/model/drive_model.hpp"
 #include "drivesweep/report/search_report.hpp"
 #include "drivesweep/report/text_table.hpp"
 #include "drivesweep/search/run_readiness.hpp"
@@ -34,7 +35,9 @@ int run_validate(const ValidateOptions& o) {
   if (axes.rows.empty()) {
     std::cout << "Parameters: none set; every one takes the spec's Table 5 value.\n";
   } else {
-    std::cout << "Parameters set by the study (the others take the spec's Table 5 values):\n"
+    const bool physical = study.simulation.model == DriveModel::physical;
+    std::cout << "Parameters set by the study (the others take the spec's Table 5 values"
+              << (physical ? " or physical-model.md's defaults" : "") << "):\n"
               << axes.to_console();
   }
   std::cout << "\nRaw grid: " << format_value(raw_grid_size(study)) << " designs\n"

@@ -662,3 +662,7 @@ drivesweep_cli_case(good.simulate_physical_table
   TEXT "Model: physical" "status  phase A  pack A  pack V" "Wrote out.csv"
   FILE_MATCHES out.csv "\nTime\\(s\\),Speed\\(mph\\),Accel\\(g\\),Force\\(N\\),Torque\\(Nm\\),Status,Distance\\(m\\),PhaseCurrent\\(A\\),PackCurrent\\(A\\),PackVoltage\\(V\\)\n"
                out.csv "\n0,0,1,66\\.7233[0-9]*,0\\.1672[0-9]*,LIMIT,0,32\\.449[0-9]*,")
+drivesweep_cli_case(good.validate_physical_sweep
+  ARGS validate ${STUDIES}/physical-sweep.json
+  TEXT [[valid study "physical-sweep"]] "or physical-model.md's defaults" "Raw grid: 3979612 designs"
+       "Simulation: physical model (physical-model.md), exact closed-form solution")
