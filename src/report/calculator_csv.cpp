@@ -4,16 +4,34 @@
 #include <string>
 
 #include "drivesweep/io/number_format.hpp"
-#include "drivesweep/model/drive_constants.hpp"
+#include "drivesweep/model/drive_model.hpp"
 #include "drivesweep/model/trajectory.hpp"
 #include "drivesweep/model/units.hpp"
 
 namespace drivesweep {
 
-void write_calculator_csv(std::ostream& out, const Design& d, const SimulationSettings& s) {
-  // A value that cannot be computed (NaN or infinity at the extremes of the inputs' ranges) is
-  // an empty field, as in results.csv: never "nan" or "inf" in the file.
-  const auto v = [](double x) { return std::isfinite(x) ? format_value(x) : std::string(); };
+namespace {
+
+// Each column: its header in the calculator's layout and in the plain one.
+struct Column {
+  const char* calculator;
+  const char* plain;
+};
+constexpr Column kColumns[] = {{"Time(s)", "time_s"},        {"Speed(mph)", "speed_mph"},
+                               {"Accel(g)", "accel_g"},      {"Force(N)", "force_n"},
+                               {"Torque(Nm)", "torque_nm"},  {"Status", "status"},
+                               {"Distance(m)", "distance_m"}};
+// A physical design's rows end with its currents and the pack's voltage.
+constexpr Column kPhysicalColumns[] = {{"PhaseCurrent(A)", "phase_current_a"},
+                                       {"PackCurrent(A)", "pack_current_a"},
+                                       {"PackVoltage(V)", "pack_voltage_v"}};
+
+// A value that cannot be computed (NaN or infinity at the extremes of the inputs' ranges) is an
+// empty field, as in results.csv: never "nan" or "inf" in the file.
+std::string field(double x) { return std::isfinite(x) ? format_value(x) : std::string(); }
+
+void write_configuration(std::ostream& out, const Design& d, const SimulationSettings& s) {
+  const auto v = field;
   out << "--- CONFIGURATION SPECS ---\n"
       << "Total Weight (lb)," << v(d.total_weight_lb) << "\n"
       << "Battery Voltage (V)," << v(d.battery_voltage_v) << "\n"
@@ -31,8 +49,7 @@ void write_calculator_csv(std::ostream& out, const Design& d, const SimulationSe
       << "Current Limit (A)," << v(d.current_limit_a) << "\n"
       << "Coeff of Friction (mu)," << v(d.friction_coefficient) << "\n"
       << "Drivetrain Efficiency," << v(d.drivetrain_efficiency) << "\n";
-  const bool physical = s.model == DriveModel::physical;
-  if (physical) {
+  if (s.model == DriveModel::physical) {
     // The physical model's parts in place of the speed factor it does not use; a limit or heat
     // capacity not given is an empty field.
     const auto given = [&](double x) { return x > 0.0 ? v(x) : std::string(); };
@@ -49,17 +66,32 @@ void write_calculator_csv(std::ostream& out, const Design& d, const SimulationSe
   }
   out << "Method," << to_string(s.method) << "\n"
       << "Time Step (s)," << v(s.time_step_s) << "\n"
-      << "Total Simulation Time (s)," << v(s.total_time_s) << "\n\n"
-      << "Time(s),Speed(mph),Accel(g),Force(N),Torque(Nm),Status,Distance(m)"
-      << (physical ? ",PhaseCurrent(A),PackCurrent(A),PackVoltage(V)\n" : "\n");
+      << "Total Simulation Time (s)," << v(s.total_time_s) << "\n\n";
+}
+
+}  // namespace
+
+void write_calculator_csv(std::ostream& out, const Design& d, const SimulationSettings& s,
+                          CsvLayout layout) {
+  if (layout == CsvLayout::calculator) write_configuration(out, d, s);
+  const bool physical = s.model == DriveModel::physical;
+  const auto header = [&](const Column& c) {
+    return layout == CsvLayout::plain ? c.plain : c.calculator;
+  };
+  for (const Column& c : kColumns) out << (&c == kColumns ? "" : ",") << header(c);
+  if (physical) {
+    for (const Column& c : kPhysicalColumns) out << ',' << header(c);
+  }
+  out << "\n";
   for_each_row(d, s, [&](const EulerRow& r) {
-    out << v(r.time_s) << ',' << v(units::mph_from_m_per_s(r.speed_m_per_s)) << ','
-        << v(r.accel_m_per_s2 / units::kStandardGravity) << ',' << v(r.force_n) << ','
-        << v(r.torque_nm) << ',' << (r.traction_limited ? "LIMIT" : "MOTOR") << ','
-        << v(r.distance_m);
+    out << format_at_step(r.time_s, s.time_step_s) << ','
+        << field(units::mph_from_m_per_s(r.speed_m_per_s)) << ','
+        << field(r.accel_m_per_s2 / units::kStandardGravity) << ',' << field(r.force_n) << ','
+        << field(r.torque_nm) << ',' << (r.traction_limited ? "LIMIT" : "MOTOR") << ','
+        << field(r.distance_m);
     if (physical) {
-      out << ',' << v(r.phase_current_a) << ',' << v(r.pack_current_a) << ','
-          << v(r.pack_voltage_v);
+      out << ',' << field(r.phase_current_a) << ',' << field(r.pack_current_a) << ','
+          << field(r.pack_voltage_v);
     }
     out << '\n';
   });

@@ -8,10 +8,12 @@
 
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/json_field.hpp"
+#include "drivesweep/io/json_fingerprint.hpp"
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/model/validation.hpp"
 #include "drivesweep/study/battery_limit_rule.hpp"
+#include "drivesweep/study/output_folder.hpp"
 #include "study/axis_reader.hpp"
 #include "study/metric_needs.hpp"
 #include "study/report_section.hpp"
@@ -19,8 +21,6 @@
 
 namespace drivesweep {
 namespace {
-
-std::uint64_t fnv1a(std::string_view text);
 
 // Reads one study document, collecting every problem with its JSON pointer.
 class StudyReader {
@@ -30,12 +30,16 @@ class StudyReader {
   Study read() {
     study_.path = doc_.path;
     study_.name = default_study_name(doc_.path);
-    study_.hash = fnv1a(doc_.root.dump());
-    root_.check_keys({"name", "description", "model", "parameters", "simulation", "constraints",
-                      "objective", "search", "output", "report"});
+    study_.hash = json_fingerprint(doc_.root);
+    root_.check_keys({"$schema", "name", "description", "model", "parameters", "simulation",
+                      "constraints", "objective", "search", "output", "report"});
+    if (const auto v = root_.member("$schema")) {
+      (void)v->string("must be a string: the path or URL of drivesweep's study schema");
+    }
     if (const auto v = root_.member("name")) {
       if (auto name = v->string()) study_.name = std::move(*name);
     }
+    study_.output_folder = output_folder_name(study_.name, default_study_name(doc_.path));
     if (const auto v = root_.member("description")) {
       if (auto description = v->string()) study_.description = std::move(*description);
     }
@@ -59,6 +63,7 @@ class StudyReader {
       if (model() == DriveModel::physical) check_sensitivity_battery_limit();
     }
     diag_.throw_if_any();
+    study_.warnings = diag_.warnings();
     return std::move(study_);
   }
 
@@ -453,16 +458,6 @@ class StudyReader {
   bool cog_given_ = false;
   bool model_unread_ = false;
 };
-
-// FNV-1a, 64 bit: a stable fingerprint of the study's canonical JSON for results.json.
-std::uint64_t fnv1a(std::string_view text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (char ch : text) {
-    h ^= static_cast<unsigned char>(ch);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
 
 }  // namespace
 

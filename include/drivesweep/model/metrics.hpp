@@ -46,11 +46,15 @@ inline constexpr std::size_t kSpecMetricCount = 16;
 static_assert(static_cast<std::size_t>(Metric::peak_battery_current_a) == kSpecMetricCount);
 static_assert(static_cast<std::size_t>(Metric::sprint_temperature_rise_k) + 1 == kMetricCount);
 
+// One row of the metric table: what `drivesweep list metrics`, the schema and the tables show.
+// A metric is added with one row in metrics.cpp (and its enumerator above).
 struct MetricInfo {
   Metric metric;
   std::string_view name;
-  std::string_view label;  // short header with unit, for console tables
-  bool is_boolean;
+  std::string_view label;        // short header with unit, for console tables
+  bool is_boolean;               // 0 or 1: "yes" or "no" in words
+  std::string_view unit;         // as in the name ("m/rad", "mph", "N m"); "" if dimensionless
+  std::string_view description;  // one line: what it is, per side or for the robot
   // The one drive model that computes the metric; none: both do.
   std::optional<DriveModel> only_in_model = std::nullopt;
 };

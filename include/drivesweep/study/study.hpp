@@ -93,6 +93,7 @@ inline constexpr double kMaxIndexableDesigns = 9.2e18;
 struct Study {
   std::string path;  // as given, for messages and reports
   std::string name;
+  std::string output_folder;  // where run writes without --out: the name made safe
   std::string description;
   std::uint64_t hash = 0;           // of the study's canonical JSON
   Design base;                      // Table 5 defaults overlaid with the study's scalars
@@ -106,6 +107,9 @@ struct Study {
   SearchOptions search_options;  // the NLopt settings when search is nlopt
   std::size_t top = 20;
   ReportOptions report;  // the "report" block: Pareto front, sensitivity, plots
+  // Values the study may hold but probably does not mean ("<file>: <pointer> = 60; outside the
+  // plausible range ..."): shown as warnings by the commands that read it.
+  std::vector<std::string> warnings;
 
   [[nodiscard]] const ParameterAxis* axis(const ParameterInfo* p) const noexcept;
 };
