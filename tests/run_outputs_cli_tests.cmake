@@ -132,11 +132,11 @@ endif()
 # Nothing feasible (exit 1): the files are written whole, saying so.
 drivesweep_cli_case(infeasible_files_complete
   ARGS run ${BAD}/never_holds_limit.json --out out --quiet
-  EXIT 1 TEXT "no feasible design: limits rejected the most (8 of 8)"
+  EXIT 1 TEXT "no feasible design: traction_ratio >= 1e+06 removed the last designs standing"
   FILE_MATCHES
     out/results.json "^{\n  \"study\": \"never_holds_limit\",.*\"interrupted\": false,.*\"feasible\": 0,.*\"limits\": 8,.*\"candidates\": \\[\\]\n}\n$"
     out/results.csv "^rank,[^\n]*,speed_at_end_mph\n$"
-    out/report.md "\\| \\*\\*feasible\\*\\* \\| \\*\\*0\\*\\* \\|.*No design meets every constraint\\.\n$"
+    out/report.md "\\| \\*\\*feasible\\*\\* \\| \\*\\*0\\*\\* \\|.*No design meets every constraint: traction_ratio >= 1e\\+06 removed the last designs standing: it rejected the 8 that met every constraint applied before it\\.\n$"
   FIXTURE_SETUP run_outputs_infeasible)
 drivesweep_cli_files_check(infeasible_files_parse run_outputs_infeasible ${FINITE_OUTPUTS_CHECK}
                            ${DRIVESWEEP_CLI_WORK}/infeasible_files_complete/out
@@ -233,3 +233,11 @@ drivesweep_cli_case(output_folder.second_run_removes_the_first_runs_files
   FILE_MATCHES ../output_folder.first_run/out/.drivesweep-files "^results.csv\nresults.json\nreport.md\n$"
                ../output_folder.first_run/out/notes.txt "^the user's own notes$"
   FIXTURE_REQUIRED output_folder_first_run)
+
+# README.md's figures are what the code prints (the sweep's console block, the spec's design's
+# rank, the NLopt cost table's evaluations).
+add_test(NAME cli.readme_figures
+         COMMAND ${CMAKE_COMMAND} -DDRIVESWEEP=$<TARGET_FILE:drivesweep>
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${RUN_OUTPUTS_WORK}/readme_figures
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_figures_check.cmake)
+set_tests_properties(cli.readme_figures PROPERTIES LABELS cli TIMEOUT 600)
