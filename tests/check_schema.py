@@ -22,6 +22,21 @@ import sys
 import jsonschema
 
 LOADER_ONLY = {
+    # The physical model's rules between keys: which model a parameter or metric needs, what a
+    # physical study requires, and V_oc - M R_b B > 0 across the designs.
+    "physical_battery_limit_too_large.json": "V_oc - M R_b B > 0 in every design",
+    "physical_battery_limit_too_large_design.json": "V_oc - M R_b B > 0",
+    "physical_metric_limit_in_spec_study.json": "a sprint metric needs \"model\": \"physical\"",
+    "physical_metric_objective_in_spec_study.json": "a sprint metric needs \"model\": \"physical\"",
+    "physical_parameter_in_spec_study.json": "a physical parameter needs \"model\": \"physical\"",
+    "physical_pareto_in_spec_study.json": "a sprint metric needs \"model\": \"physical\"",
+    "physical_same_as_in_spec_study.json": "a physical parameter needs \"model\": \"physical\"",
+    "physical_sensitivity_breaks_battery_limit.json": "V_oc - M R_b B > 0 at a sensitivity end",
+    "physical_sensitivity_in_spec_study.json": "a physical parameter needs \"model\": \"physical\"",
+    "physical_sensitivity_speed_factor.json": "the physical model does not use speed_factor",
+    "physical_temperature_without_heat_capacity.json": "the temperature rise needs C_th",
+    "physical_with_speed_factor.json": "the physical model does not use speed_factor",
+    "physical_without_motor_resistance.json": "a physical study needs motor_resistance_ohm",
     "bare_interval.json": "a grid needs a step or count (a search takes the interval)",
     "cog_only_one.json": "p and q come together",
     "cog_sum_zero_in_grid.json": "p + q > 0 in every design of the grid",

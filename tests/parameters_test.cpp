@@ -28,7 +28,9 @@ std::string_view unit_from_name(std::string_view name) {
       {"_a", "A"},
       {"_teeth", "teeth"},
       {"_kg_m2", "kg m^2"},
-      {"_rpm_per_volt", "rpm/V"}};
+      {"_rpm_per_volt", "rpm/V"},
+      {"_ohm", "ohm"},
+      {"_j_per_k", "J/K"}};
   for (const auto& [suffix, unit] : kSuffixes) {
     if (name.ends_with(suffix)) return unit;
   }

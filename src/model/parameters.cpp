@@ -73,7 +73,8 @@ constexpr std::array kTable{
                   .hard = kFactorHard,
                   .plausible = kFactorPlausible,
                   .description = "s: the share of K_v V reached at no load (sag, ESC and "
-                                 "winding losses)"},
+                                 "winding losses)",
+                  .only_in_model = DriveModel::spec},
     ParameterInfo{.name = "drivetrain_efficiency",
                   .member = &Design::drivetrain_efficiency,
                   .rule = R::unit_interval,
@@ -189,6 +190,77 @@ constexpr std::array kTable{
                   .description = "q: centre of gravity behind the front wheel's floor contact "
                                  "(with p: the normal loads)",
                   .is_optional = true},
+    // The physical model's (physical-model.md, "Parameters").
+    ParameterInfo{.name = "motor_resistance_ohm",
+                  .member = &Design::motor_resistance_ohm,
+                  .rule = R::positive,
+                  .unit = "ohm",
+                  .label = "R_m ohm",
+                  .hard = {1e-6, 1e3},
+                  .plausible = {0.002, 5},
+                  .description = "Motor winding resistance R_m, measured phase to phase "
+                                 "(physical model; required there)",
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "motor_no_load_current_a",
+                  .member = &Design::motor_no_load_current_a,
+                  .rule = R::non_negative,
+                  .unit = "A",
+                  .label = "I_0 A",
+                  .hard = {0, 1e4},
+                  .plausible = {0, 20},
+                  .description = "Motor no-load current I_0 at full throttle (physical model)",
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "motors_per_side",
+                  .member = &Design::motors_per_side,
+                  .rule = R::positive,
+                  .unit = "",
+                  .label = "motors/side",
+                  .hard = {1, 100},
+                  .plausible = {1, 4},
+                  .description = "Motors n driving each side, each on its own ESC (physical model)",
+                  .is_integer = true,
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "battery_resistance_ohm",
+                  .member = &Design::battery_resistance_ohm,
+                  .rule = R::non_negative,
+                  .unit = "ohm",
+                  .label = "R_b ohm",
+                  .hard = {0, 1e3},
+                  .plausible = {0, 0.5},
+                  .description = "Pack and wiring resistance R_b, shared by every motor "
+                                 "(physical model)",
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "esc_battery_current_limit_a",
+                  .member = &Design::esc_battery_current_limit_a,
+                  .rule = R::positive,
+                  .unit = "A",
+                  .label = "battery limit A",
+                  .hard = {1e-3, 1e5},
+                  .plausible = {1, 1000},
+                  .description = "Each ESC's battery-side current limit B; none when left out "
+                                 "(physical model)",
+                  .is_optional = true,
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "rolling_resistance_coefficient",
+                  .member = &Design::rolling_resistance_coefficient,
+                  .rule = R::non_negative,
+                  .unit = "",
+                  .label = "C_rr",
+                  .hard = {0, 1},
+                  .plausible = {0, 0.1},
+                  .description = "Rolling resistance coefficient C_rr (physical model)",
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "motor_heat_capacity_j_per_k",
+                  .member = &Design::motor_heat_capacity_j_per_k,
+                  .rule = R::positive,
+                  .unit = "J/K",
+                  .label = "C_th J/K",
+                  .hard = {1e-3, 1e6},
+                  .plausible = {1, 5000},
+                  .description = "Heat capacity C_th of one motor's windings, for the sprint's "
+                                 "temperature rise (physical model)",
+                  .is_optional = true,
+                  .only_in_model = DriveModel::physical},
 };
 
 // Shortest round-trip text ("0.0635", "60"), as format_value writes numbers.
@@ -261,12 +333,39 @@ const ParameterInfo* find_parameter(std::string_view name) noexcept {
   return nullptr;
 }
 
+bool uses(DriveModel model, const ParameterInfo& info) noexcept {
+  return !info.only_in_model || *info.only_in_model == model;
+}
+
+std::string model_rule_violation(DriveModel model, const ParameterInfo& info) {
+  if (uses(model, info)) return {};
+  if (model == DriveModel::physical) {
+    return "not used by \"model\": \"physical\" (it lumps the battery sag, ESC and winding "
+           "losses that model computes from the motor, ESC and pack); remove it";
+  }
+  return "needs \"model\": \"physical\" (a parameter of the physical model only)";
+}
+
+bool is_not_given(const ParameterInfo& info, double value) noexcept {
+  if (!info.is_optional) return false;
+  if (info.member == &Design::cog_from_rear_contact_in ||
+      info.member == &Design::cog_to_front_contact_in) {
+    return value < 0.0;  // NaN counts as given, and fails its rule
+  }
+  return info.rule == R::positive && value == 0.0;
+}
+
+std::string whole_number_rule(const ParameterInfo& info) {
+  return info.member == &Design::motors_per_side ? "must be a whole number of motors"
+                                                 : "must be a whole number of teeth";
+}
+
 std::string parameter_rule_violation(const ParameterInfo& info, double value) {
   if (!std::isfinite(value) || !meets(info.rule, value)) {
     return "must be " + std::string(describe(info.rule)) +
            (std::isfinite(value) ? "" : " and finite");
   }
-  if (info.is_integer && value != std::floor(value)) return "must be a whole number of teeth";
+  if (info.is_integer && value != std::floor(value)) return whole_number_rule(info);
   if (value > info.hard.max) {
     return "must be <= " + with_unit(rounded(info.hard.max), info.unit) +
            ": beyond that the model's arithmetic is meaningless";
@@ -297,7 +396,8 @@ std::string implausibility(const ParameterInfo& info, double value) {
 
 std::optional<double> default_value(const ParameterInfo& info) noexcept {
   const double value = Design{}.*info.member;
-  if (info.is_optional && value < 0.0) return std::nullopt;  // p and q: not given
+  if (is_not_given(info, value)) return std::nullopt;  // p, q, B, C_th: not given
+  if (info.member == &Design::motor_resistance_ohm) return std::nullopt;  // required, no default
   return value;
 }
 
