@@ -172,6 +172,43 @@ TEST(ResultsFiles, CsvHeaderHasTheOptionalParametersAndNormalLoadsWhenTheStudySe
             concat({{"rank"}, kParameters, kOptionalParameters, kMetrics, kLoadMetrics}));
 }
 
+// A physical study lists the physical model's parameters (not speed_factor: that model does not
+// use it) and its sprint metrics; the battery limit and heat capacity when set, and with the
+// heat capacity the temperature rise.
+TEST(ResultsFiles, CsvOfAPhysicalStudyHasThatModelsParametersAndMetrics) {
+  const std::vector<std::string> physical_parameters{"motor_resistance_ohm",
+                                                     "motor_no_load_current_a", "motors_per_side",
+                                                     "battery_resistance_ohm"};
+  const std::vector<std::string> sprint_metrics{"peak_battery_current_a", "min_battery_voltage_v",
+                                                "sprint_charge_mah", "sprint_energy_j",
+                                                "sprint_motor_heat_j"};
+  std::vector<std::string> spec_parameters = kParameters;
+  std::erase(spec_parameters, "speed_factor");
+  const Study plain = study_from(R"({"model": "physical",
+    "parameters": {"motor_resistance_ohm": 0.05, "current_limit_a": [60, 80]},
+    "objective": {"minimize": "time_to_distance_s", "distance_ft": 16}})");
+  EXPECT_EQ(split(lines(results_csv(plain, sweep(plain))).front(), ','),
+            concat({{"rank"},
+                    spec_parameters,
+                    physical_parameters,
+                    {"rolling_resistance_coefficient"},
+                    kMetrics,
+                    sprint_metrics}));
+  const Study all = study_from(R"({"model": "physical",
+    "parameters": {"motor_resistance_ohm": 0.05, "esc_battery_current_limit_a": 60,
+                   "motor_heat_capacity_j_per_k": [40, 80]},
+    "objective": {"minimize": "time_to_distance_s", "distance_ft": 16}})");
+  EXPECT_EQ(split(lines(results_csv(all, sweep(all))).front(), ','),
+            concat({{"rank"},
+                    spec_parameters,
+                    physical_parameters,
+                    {"esc_battery_current_limit_a", "rolling_resistance_coefficient",
+                     "motor_heat_capacity_j_per_k"},
+                    kMetrics,
+                    sprint_metrics,
+                    {"sprint_temperature_rise_k"}}));
+}
+
 TEST(ResultsFiles, CsvHasOneRowPerCandidateWithItsValues) {
   const Study study = study_from(kTimeStudy);
   const SweepResult result = sweep(study);
@@ -424,6 +461,32 @@ TEST(ResultsFiles, ReportOfARunHasARowPerCandidateAndTheMaximisedObjective) {
   EXPECT_TRUE(has_line_with(report, "maximize", "top_speed_mph")) << report;
   EXPECT_TRUE(has_cell(table_rows(lines(report)), std::to_string(result.counts.total)));
   EXPECT_EQ(ranked_rows(report).size(), 2u) << report;
+}
+
+// The fixed parameters' notes say whose default a value is: the spec's Table 5 for the spec
+// model's parameters (speed_factor among them), physical-model.md for the physical model's own.
+TEST(ResultsFiles, ReportNotesWhoseDefaultEachFixedParameterIs) {
+  const std::string spec =
+      "| speed_factor | 0.85 | spec default (Table 5); an assumption, never "
+      "measured (spec 11.2) |";
+  const Study spec_study = study_from(kSpeedStudy);
+  const SweepResult spec_result = sweep(spec_study);
+  EXPECT_NE(report_markdown(spec_study, spec_result, make_design_review(spec_study, spec_result))
+                .find(spec),
+            std::string::npos);
+  const Study physical = study_from(R"({"model": "physical",
+    "parameters": {"motor_resistance_ohm": 0.05, "current_limit_a": [60, 80]},
+    "objective": {"minimize": "time_to_distance_s", "distance_ft": 16}})");
+  const SweepResult result = sweep(physical);
+  const std::string report =
+      report_markdown(physical, result, make_design_review(physical, result));
+  EXPECT_NE(report.find("| rolling_resistance_coefficient | 0 | default (physical-model.md) |"),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("| total_weight_lb | 30 | spec default (Table 5) |"), std::string::npos);
+  EXPECT_NE(report.find("| motor_resistance_ohm | 0.05 | set by the study; an estimate until "
+                        "measured |"),
+            std::string::npos);
 }
 
 }  // namespace

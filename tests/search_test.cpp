@@ -177,7 +177,8 @@ TEST(NloptSearch, EveryShippedGridStudyAsASearchMatchesTheGrid) {
     expect_same_best(g, s);
     ++compared;
   }
-  EXPECT_GE(compared, 3);  // shear-force-sweep, top-speed-under-traction, shear-force-wide
+  EXPECT_GE(compared, 4);  // shear-force-sweep, top-speed-under-traction, shear-force-wide,
+                           // physical-sweep
 }
 
 // The lookups (ride height, rear belt) and the shared front-axle evaluations must agree with

@@ -7,8 +7,11 @@
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/json_document.hpp"
 #include "drivesweep/io/name_hint.hpp"
+#include "drivesweep/io/number_format.hpp"
 #include "drivesweep/io/template_reader.hpp"
 #include "drivesweep/model/parameters.hpp"
+#include "drivesweep/model/validation.hpp"
+#include "drivesweep/study/battery_limit_rule.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
 
@@ -97,11 +100,27 @@ void apply_overrides(DesignInput& input, const std::vector<std::string>& assignm
       diag.add("--set " + a + ": " + name + " " + rule);
       continue;
     }
+    if (std::string rule = model_rule_violation(input.settings.model, *p); !rule.empty()) {
+      diag.add("--set " + a + ": " + name + " " + rule);
+      continue;
+    }
     if (std::string why = implausibility(*p, value); !why.empty()) {
       input.warnings.push_back("--set " + a + ": " + why);
     }
     if (value == 0.0) value = 0.0;  // -0 is 0: never a "-0" in an output file
     input.design.*p->member = value;
+  }
+  diag.throw_if_any();
+  // The rules between parameters (a battery limit that leaves the pack a voltage).
+  if (assignments.empty()) return;
+  const Design& d = input.design;
+  for (const RangeProblem& p : validate(d, input.settings.model)) {
+    const std::string rule =
+        p.rule == kBatteryLimitRule
+            ? battery_limit_rule(d.battery_voltage_v, d.motors_per_side, d.battery_resistance_ohm)
+            : p.rule;
+    diag.add(input.source + ": " + p.field + " = " + format_value(p.value) + "; " + rule +
+             " (with --set)");
   }
   diag.throw_if_any();
 }

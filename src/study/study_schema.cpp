@@ -190,6 +190,12 @@ Json study_schema() {
          "The study's name; run writes to it as a folder (made safe) unless --out "
          "says otherwise"}}},
       {"description", {{"type", "string"}}},
+      {"model",
+       {{"enum", {"spec", "physical"}},
+        {"description",
+         "The drive model: \"spec\" (the default, the spec's lumped motor line) or "
+         "\"physical\" (winding and pack resistance, phase and battery current limits; "
+         "physical-model.md)"}}},
       {"parameters", parameters_section()},
       {"simulation", simulation_section()},
       {"constraints", constraints_section()},

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "drivesweep/model/design.hpp"
+#include "drivesweep/model/drive_model.hpp"
 
 namespace drivesweep {
 
@@ -39,16 +40,30 @@ struct ParameterInfo {
   // What a robot drive plausibly has, fairyweight to FRC and heavyweight: outside it, a warning.
   ValueRange plausible;
   std::string_view description;  // one line, for `drivesweep list parameters` and the schema
-  bool is_integer = false;       // tooth counts
+  bool is_integer = false;       // tooth counts, motors
   bool is_optional = false;      // left out of tables unless set (inertias, centre of gravity)
+  // The one drive model that uses the parameter; none: both do.
+  std::optional<DriveModel> only_in_model = std::nullopt;
 };
 
 [[nodiscard]] std::span<const ParameterInfo> parameter_table() noexcept;
 [[nodiscard]] const ParameterInfo* find_parameter(std::string_view name) noexcept;
 
+// Whether `model` uses the parameter (a study of that model may set it).
+[[nodiscard]] bool uses(DriveModel model, const ParameterInfo& info) noexcept;
+// Why a study of `model` may not set the parameter, for messages ("needs \"model\":
+// \"physical\" ..."); empty when it may.
+[[nodiscard]] std::string model_rule_violation(DriveModel model, const ParameterInfo& info);
+// The parameter's value means "not given" (an optional p, q, battery current limit or heat
+// capacity left out).
+[[nodiscard]] bool is_not_given(const ParameterInfo& info, double value) noexcept;
+
 // "must be > 0" etc.; empty when the value meets the rule, is a whole number where the parameter
 // needs one and lies within its hard bounds (NaN never does).
 [[nodiscard]] std::string parameter_rule_violation(const ParameterInfo& info, double value);
+
+// "must be a whole number of teeth" or "... of motors".
+[[nodiscard]] std::string whole_number_rule(const ParameterInfo& info);
 
 // The values the rule and the hard bounds allow, for lists: "0.001 to 10000 in",
 // "whole, 1 to 10000 teeth".
@@ -63,7 +78,8 @@ struct ParameterInfo {
 [[nodiscard]] std::string implausibility(const ParameterInfo& info, double value);
 
 // The value a study or design that leaves the parameter out takes (Design's, the spec's
-// Table 5), or nullopt for an optional parameter that is then not given (p, q).
+// Table 5), or nullopt for an optional parameter that is then not given (p, q, B, C_th) and for
+// the physical model's required motor_resistance_ohm.
 [[nodiscard]] std::optional<double> default_value(const ParameterInfo& info) noexcept;
 
 }  // namespace drivesweep

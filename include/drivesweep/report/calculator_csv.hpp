@@ -5,7 +5,10 @@
 // one header of drivesweep's names (time_s,speed_mph,...,distance_m), nothing else, for tools
 // that read a CSV with no options. Speeds use the exact 1 mph = 0.44704 m/s (the calculator
 // rounded to 2.237 mph per m/s); times are written to the decimals of the time step (0.02, not
-// the accumulated 0.019999999999999997).
+// the accumulated 0.019999999999999997). A
+// physical design's file lists its motor, ESC and pack in place of the speed factor, and its rows
+// end with PhaseCurrent(A), PackCurrent(A) and PackVoltage(V) (phase_current_a, pack_current_a,
+// pack_voltage_v).
 
 #include <ostream>
 
