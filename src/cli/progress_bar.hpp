@@ -17,6 +17,7 @@ class ProgressBar {
   ProgressBar(std::uint64_t total, bool enabled, std::string_view unit = "designs");
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
+  ~ProgressBar() { finish(); }  // no line is left behind when the run ends by an exception
   // Redraws, once the run has lasted long enough to need a bar (half a second), at most ten
   // times a second; `note` follows the counts (progress_line.hpp).
   void update(std::uint64_t done, const std::string& note = {});

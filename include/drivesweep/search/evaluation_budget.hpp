@@ -11,7 +11,7 @@ namespace drivesweep {
 
 class EvaluationBudget {
  public:
-  // Called after every evaluation spent (the search's progress display).
+  // Called each time an evaluation is spent, before it is made (the search's progress display).
   using Observer = std::function<void(const EvaluationBudget&)>;
 
   explicit EvaluationBudget(std::uint64_t limit, bool maximize = false,
