@@ -21,16 +21,15 @@ const ParameterInfo& parameter(std::string_view name) {
 
 // product.md's rule: the unit is in the name.
 std::string_view unit_from_name(std::string_view name) {
-  constexpr std::pair<std::string_view, std::string_view> kSuffixes[] = {
-      {"_lb", "lb"},
-      {"_in", "in"},
-      {"_v", "V"},
-      {"_a", "A"},
-      {"_teeth", "teeth"},
-      {"_kg_m2", "kg m^2"},
-      {"_rpm_per_volt", "rpm/V"},
-      {"_ohm", "ohm"},
-      {"_j_per_k", "J/K"}};
+  constexpr std::pair<std::string_view, std::string_view> kSuffixes[] = {{"_lb", "lb"},
+                                                                         {"_in", "in"},
+                                                                         {"_v", "V"},
+                                                                         {"_a", "A"},
+                                                                         {"_teeth", "teeth"},
+                                                                         {"_kg_m2", "kg m^2"},
+                                                                         {"_rpm_per_volt", "rpm/V"},
+                                                                         {"_ohm", "ohm"},
+                                                                         {"_j_per_k", "J/K"}};
   for (const auto& [suffix, unit] : kSuffixes) {
     if (name.ends_with(suffix)) return unit;
   }
