@@ -3,13 +3,14 @@
 #
 #   cmake -DDRIVESWEEP=exe -DWORK_DIR=dir -DGOOD_STUDY=study.json -DEXPECTED_EXIT=2
 #         -DFAILING_ARGS="run;bad.json;--out;out;--quiet" [-DFRAGMENT=text]
-#         [-DFILE_SIZE_LIMIT_KB=n -DBASH=bash] -P check_kept_results.cmake
+#         [-DFILE_SIZE_LIMIT_KB=n -DBASH=bash [-DXFSZ_DEFAULT=ON]] -P check_kept_results.cmake
 #
 # In a fresh WORK_DIR: `run GOOD_STUDY --out out --quiet` (must exit 0), the SHA256 of every
 # file in out/, then drivesweep FAILING_ARGS (in WORK_DIR): it must exit EXPECTED_EXIT, print
 # FRAGMENT, and leave out/ holding the same files with the same bytes (no temporary file).
 # FILE_SIZE_LIMIT_KB runs the failing command under `ulimit -f` with SIGXFSZ ignored: a write
-# past the limit fails (EFBIG) as a write to a full disk does (ENOSPC).
+# past the limit fails (EFBIG) as a write to a full disk does (ENOSPC). With XFSZ_DEFAULT the
+# shell leaves SIGXFSZ at its default (it kills a process that does not ignore it).
 
 cmake_minimum_required(VERSION 3.25)
 include(${CMAKE_CURRENT_LIST_DIR}/check_script.cmake)
@@ -48,7 +49,11 @@ endif()
 set(command "${DRIVESWEEP}" ${FAILING_ARGS})
 if(DEFINED FILE_SIZE_LIMIT_KB)
   # && rather than ; : a ; would split the list when ${command} is expanded.
-  set(command "${BASH}" -c "trap '' XFSZ && ulimit -f ${FILE_SIZE_LIMIT_KB} && exec \"\$@\""
+  set(ignore_xfsz "trap '' XFSZ && ")
+  if(XFSZ_DEFAULT)
+    set(ignore_xfsz "")
+  endif()
+  set(command "${BASH}" -c "${ignore_xfsz}ulimit -f ${FILE_SIZE_LIMIT_KB} && exec \"\$@\""
               limited ${command})
 endif()
 execute_process(COMMAND ${command}

@@ -139,6 +139,18 @@ if(DRIVESWEEP_BASH)
                    -P ${KEPT_RESULTS_CHECK})
   set_tests_properties(cli.kept_results.write_fails_midway
                        PROPERTIES LABELS cli TIMEOUT 120)
+  # The same with SIGXFSZ at its default, as a user's shell has it: the run is not killed
+  # mid-write, it reports the write and exits 3.
+  add_test(NAME cli.kept_results.write_past_file_size_limit
+           COMMAND ${CMAKE_COMMAND} -DDRIVESWEEP=$<TARGET_FILE:drivesweep>
+                   -DWORK_DIR=${RUN_OUTPUTS_WORK}/kept_results.write_past_file_size_limit
+                   -DGOOD_STUDY=${GOOD}/small_sweep.json -DEXPECTED_EXIT=3
+                   "-DFRAGMENT=out/results.json: cannot write: file too large"
+                   -DFILE_SIZE_LIMIT_KB=8 -DBASH=${DRIVESWEEP_BASH} -DXFSZ_DEFAULT=ON
+                   "-DFAILING_ARGS=run;${STUDIES}/shear-force-sweep.json;--out;out;--quiet"
+                   -P ${KEPT_RESULTS_CHECK})
+  set_tests_properties(cli.kept_results.write_past_file_size_limit
+                       PROPERTIES LABELS cli TIMEOUT 120)
 endif()
 
 # Nothing feasible (exit 1): the files are written whole, saying so.

@@ -1,6 +1,7 @@
 // drivesweep: robot drivetrain design from the shell. main() is the only catch point: it maps
 // error types to exit codes and prints one line per problem.
 
+#include <csignal>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -9,6 +10,9 @@
 
 int main(int argc, char** argv) {
   using namespace drivesweep;
+  // A write past a file-size limit (ulimit -f) then fails with EFBIG and is reported like a full
+  // disk (exit 3, the earlier results kept) instead of killing the run mid-write.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"drivesweep: sweep, rank and simulate robot drivetrain designs", "drivesweep"};
   app.set_version_flag("--version", std::string("drivesweep ") + DRIVESWEEP_VERSION);
   app.require_subcommand(1);
