@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "drivesweep/report/baseline_report.hpp"
 #include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/study/study_description.hpp"
 
@@ -34,6 +35,7 @@ void print_run_summary(const Study& study, const SweepResult& result,
   if (!result.candidates.empty()) {
     std::cout << "\n" << ranked_table(study, result, study.top).to_console();
   }
+  std::cout << baseline_console(study, result);
   std::cout << "\nWrote " << (dir / "results.csv").string() << ", results.json, report.md\n";
 }
 

@@ -5,6 +5,7 @@
 
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/units.hpp"
+#include "drivesweep/report/baseline_report.hpp"
 #include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/review_markdown.hpp"
@@ -164,6 +165,7 @@ std::string report_markdown(const Study& study, const SweepResult& result,
         << ranked_table(study, result, result.candidates.size()).to_markdown();
     write_missing_values(out, study, result);
   }
+  if (result.baseline) out << "\n" << baseline_markdown(study, result);
   out << review_markdown(study, result, review, plots);  // Pareto, sensitivity, plots: if asked
   return out.str();
 }

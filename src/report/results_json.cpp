@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "drivesweep/report/baseline_report.hpp"
 #include "drivesweep/report/json_values.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/review_json.hpp"
@@ -66,6 +67,7 @@ ordered_json results_json_object(const Study& study, const SweepResult& result,
                           {"metrics", metrics_json(c.metrics, metrics)}});
   }
   j["candidates"] = std::move(candidates);
+  if (result.baseline && study.baseline) j["baseline"] = baseline_json(study, result);
   add_review_json(study, review, j);  // "pareto" and "sensitivity", when the study asks
   return j;
 }

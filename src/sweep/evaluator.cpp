@@ -130,6 +130,14 @@ Evaluation Evaluator::evaluate(const Design& d) const noexcept {
   return e;
 }
 
+Evaluation Evaluator::evaluate_with_metrics(const Design& d) const noexcept {
+  Evaluation e;
+  e.metrics = compute_metrics(d, study_.simulation, study_.distance_m);
+  e.verdict = geometric_verdict(d);
+  if (e.verdict == Verdict::feasible) set_judgement(e);
+  return e;
+}
+
 void Evaluator::judge_batch(std::span<const Design> designs,
                             std::span<Evaluation> out) const noexcept {
   std::array<Metrics, kBatchLanes> metrics;

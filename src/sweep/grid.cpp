@@ -1,28 +1,16 @@
 #include "drivesweep/sweep/grid.hpp"
 
+#include <algorithm>
 #include <cassert>
 
+#include "drivesweep/model/parameters.hpp"
+
 namespace drivesweep {
-namespace {
-
-// Follows a same_as chain to the parameter that has values of its own (the loader rejected
-// cycles, so this ends).
-const ParameterInfo* link_root(const Study& study, const ParameterAxis& axis) {
-  const ParameterInfo* at = axis.same_as;
-  while (const ParameterAxis* next = study.axis(at)) {
-    if (next->same_as == nullptr) break;
-    at = next->same_as;
-  }
-  return at;
-}
-
-}  // namespace
-
 Grid::Grid(const Study& study) : base_(study.base) {
   for (const ParameterAxis& axis : study.axes) {
     assert(!axis.continuous);
     if (axis.same_as != nullptr) {
-      links_.push_back({axis.parameter, link_root(study, axis)});
+      links_.push_back({axis.parameter, study.link_root(axis)});
     } else if (axis.varies()) {
       varying_.push_back(&axis);
       size_ *= axis.values.size();
@@ -47,6 +35,21 @@ void Grid::design_at(std::uint64_t index, Design& out) const noexcept {
     index /= n;
   }
   apply_links(out);
+}
+
+std::optional<std::uint64_t> Grid::index_of(const Design& d) const noexcept {
+  std::uint64_t index = 0;
+  for (std::size_t k = 0; k < varying_.size(); ++k) {
+    const std::vector<double>& values = varying_[k]->values;
+    const auto at = std::find(values.begin(), values.end(), d.*varying_[k]->parameter->member);
+    if (at == values.end()) return std::nullopt;
+    index += static_cast<std::uint64_t>(at - values.begin()) * strides_[k];
+  }
+  const Design grid_design = design_at(index);
+  for (const ParameterInfo& p : parameter_table()) {
+    if (!(grid_design.*p.member == d.*p.member)) return std::nullopt;
+  }
+  return index;
 }
 
 Design Grid::design_at(std::uint64_t index) const noexcept {

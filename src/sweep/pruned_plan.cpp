@@ -332,6 +332,13 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, WorkerSt
         outside_top = outside_top || state.best.excludes_objective(shared_key.objective);
         if (outside_top) {
           ++feasible_outside_top;
+          // Those ahead of a baseline of a smaller objective key are counted at the end; on a
+          // tie of the objective, the secondary key decides.
+          if (state.baseline && state.baseline->key.objective == shared_key.objective) {
+            shared_key.secondary =
+                Evaluator::secondary_key(secondary_value(*shared, group.k_front, k_rear_here));
+            state.count_if_ahead(shared_key, index);
+          }
           continue;
         }
         shared_key.secondary =
@@ -356,6 +363,9 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, WorkerSt
   }
   if (rejected_as_shared > 0) state.reject(shared_verdict, rejected_as_shared);
   state.counts.feasible += feasible_outside_top;
+  if (state.baseline && shared_key.objective < state.baseline->key.objective) {
+    state.ahead_of_baseline += feasible_outside_top;
+  }
 }
 
 }  // namespace drivesweep

@@ -119,14 +119,17 @@ class Finish {
 
 // Runs `worker(state)` on `jobs` threads. The calling thread reports progress, when there is any
 // to report, every kProgressInterval until the workers are done; otherwise it is one of them.
+// Each worker counts the feasible designs ahead of `baseline`, when it is set.
 template <class Worker>
 std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& study,
+                                     const std::optional<RankedIndex>& baseline,
                                      SharedProgress& progress, Worker&& worker) {
   const unsigned jobs = std::max(1u, options.jobs);
   std::vector<WorkerState> states;
   for (unsigned j = 0; j < jobs; ++j) {
     states.emplace_back(options.top, counts_for(study));
     if (options.make_observer) states.back().observer = options.make_observer();
+    states.back().baseline = baseline;
   }
   const bool caller_works = !options.progress;
   Finish finish(caller_works ? jobs - 1 : jobs);
@@ -148,16 +151,19 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& s
   return states;
 }
 
-// Merges the workers' counts, rankings and observers; ties break by grid index, so the merge
-// order does not matter.
+// Merges the workers' counts, rankings, observers and counts of designs ahead of the baseline;
+// ties break by grid index, so the merge order does not matter.
 SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Grid& grid,
-                  const Evaluator& evaluator, std::size_t top) {
+                  const Evaluator& evaluator, std::size_t top,
+                  const std::optional<BaselineStanding>& baseline) {
   SweepResult result;
   result.counts = counts_for(study);
   TopK<> best(top);
+  std::uint64_t ahead_of_baseline = 0;
   for (WorkerState& s : states) {
     best.merge(s.best);
     result.counts.add(s.counts);
+    ahead_of_baseline += s.ahead_of_baseline;
     if (!s.observer) continue;
     if (result.observer) {
       result.observer->merge(*s.observer);
@@ -166,6 +172,8 @@ SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Gr
     }
   }
   result.counts.total = grid.size();
+  result.baseline = baseline;
+  if (baseline && baseline->feasible()) result.baseline->ahead = ahead_of_baseline;
   for (const RankedIndex& r : best.sorted()) {
     Candidate c;
     c.rank = result.candidates.size() + 1;
@@ -236,19 +244,25 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
   SharedProgress progress;
   const std::optional<PrunedPlan> plan =
       options.prune ? PrunedPlan::make(study, grid, evaluator) : std::nullopt;
+  std::optional<BaselineStanding> baseline;
+  std::optional<RankedIndex> baseline_entry;  // a feasible baseline's place in the ranking
+  if (study.baseline) {
+    baseline = judge_baseline(*study.baseline, evaluator, grid.index_of(study.baseline->design));
+    if (baseline->feasible()) baseline_entry = ranked_entry(*baseline, evaluator);
+  }
   SweepResult result;
   if (!plan) {
-    auto states = run_workers(options, study, progress, [&](WorkerState& s) {
+    auto states = run_workers(options, study, baseline_entry, progress, [&](WorkerState& s) {
       plain_worker(grid, evaluator, progress, options.stop, s);
     });
-    result = merge(states, study, grid, evaluator, options.top);
+    result = merge(states, study, grid, evaluator, options.top, baseline);
     result.interrupted = progress.items.load() < grid.size();
   } else {
     progress.done = plan->ride_height_rejections();
-    auto states = run_workers(options, study, progress, [&](WorkerState& s) {
+    auto states = run_workers(options, study, baseline_entry, progress, [&](WorkerState& s) {
       pruned_worker(*plan, progress, options.stop, s);
     });
-    result = merge(states, study, grid, evaluator, options.top);
+    result = merge(states, study, grid, evaluator, options.top, baseline);
     result.counts.by_verdict[static_cast<std::size_t>(Verdict::ride_height)] +=
         plan->ride_height_rejections();
     result.interrupted = progress.items.load() < plan->group_count();

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <utility>
 
 #include "drivesweep/sweep/evaluator.hpp"
@@ -29,12 +30,19 @@ struct alignas(64) WorkerState {
   // A feasible design when there is no observer to see its metrics.
   void accept(const RankKey& key, std::uint64_t grid_index) {
     ++counts.feasible;
+    count_if_ahead(key, grid_index);
     best.offer(key, grid_index);
+  }
+  // Counts a feasible design that ranks before the baseline (when there is a feasible one).
+  void count_if_ahead(const RankKey& key, std::uint64_t grid_index) noexcept {
+    if (baseline && ranks_before(RankedIndex{key, grid_index}, *baseline)) ++ahead_of_baseline;
   }
 
   Counts counts;
   TopK<> best;
   std::unique_ptr<FeasibleObserver> observer;
+  std::optional<RankedIndex> baseline;  // a feasible baseline's place, to count those ahead
+  std::uint64_t ahead_of_baseline = 0;
 };
 
 }  // namespace drivesweep

@@ -2,6 +2,8 @@
 // The ranked table of a run: rank, the parameters that vary, the key metrics, units in headers.
 
 #include <cstddef>
+#include <string>
+#include <vector>
 
 #include "drivesweep/report/text_table.hpp"
 #include "drivesweep/study/study.hpp"
@@ -11,5 +13,11 @@ namespace drivesweep {
 
 [[nodiscard]] TextTable ranked_table(const Study& study, const SweepResult& result,
                                      std::size_t top);
+
+// The ranked table's columns, `first` heading the first one, and no rows.
+[[nodiscard]] TextTable ranked_columns(const Study& study, std::string first);
+// One row of those columns: `first`, then the design's varying parameters and key metrics.
+[[nodiscard]] std::vector<std::string> ranked_row(const Study& study, std::string first,
+                                                  const Design& d, const Metrics& m);
 
 }  // namespace drivesweep

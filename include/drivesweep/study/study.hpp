@@ -85,6 +85,13 @@ struct Objective {
 
 enum class SearchMethod { grid, nlopt };
 
+// The current design a study's answer is compared with ("baseline"): its parameters over the
+// study's base design, same_as links it leaves alone applied.
+struct Baseline {
+  std::string source;  // the design file's name as the study gives it, or "" for parameters
+  Design design;
+};
+
 // Grid indices are 64-bit: no grid (or combination of a search's discrete axes) beyond about
 // 2^63 designs can be enumerated, whatever --max-designs allows. The loader lists no axis that
 // would take the listed ones past it, so that memory stays bounded.
@@ -107,11 +114,15 @@ struct Study {
   SearchOptions search_options;  // the NLopt settings when search is nlopt
   std::size_t top = 20;
   ReportOptions report;  // the "report" block: Pareto front, sensitivity, plots
+  std::optional<Baseline> baseline;
   // Values the study may hold but probably does not mean ("<file>: <pointer> = 60; outside the
   // plausible range ..."): shown as warnings by the commands that read it.
   std::vector<std::string> warnings;
 
   [[nodiscard]] const ParameterAxis* axis(const ParameterInfo* p) const noexcept;
+  // The end of a's same_as chain: the parameter with values of its own (or left out of the
+  // study, at its base value). Precondition: a.same_as is set and the chain has no cycle.
+  [[nodiscard]] const ParameterInfo* link_root(const ParameterAxis& a) const noexcept;
 };
 
 }  // namespace drivesweep

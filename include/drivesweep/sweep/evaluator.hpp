@@ -65,6 +65,8 @@ class Evaluator {
   explicit Evaluator(const Study& study) noexcept;  // refers to the study: keep it alive
 
   [[nodiscard]] Evaluation evaluate(const Design& d) const noexcept;
+  // evaluate, with the metrics computed even when a geometric constraint fails (a baseline's).
+  [[nodiscard]] Evaluation evaluate_with_metrics(const Design& d) const noexcept;
   // out[i] = evaluate(designs[i]) for up to kBatchLanes designs that met the geometric
   // constraints (designs.size() == out.size()): their metrics computed by compute_metrics_batch.
   void judge_batch(std::span<const Design> designs, std::span<Evaluation> out) const noexcept;

@@ -4,6 +4,7 @@
 // order) changes fastest, as the innermost of nested loops would.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "drivesweep/model/design.hpp"
@@ -35,6 +36,9 @@ class Grid {
   // digits, then every same_as link copied from its (resolved) source.
   void design_at(std::uint64_t index, Design& out) const noexcept;
   [[nodiscard]] Design design_at(std::uint64_t index) const noexcept;
+  // The grid index of the design equal to d in every parameter (values compared exactly);
+  // nullopt when d is not a design of the grid.
+  [[nodiscard]] std::optional<std::uint64_t> index_of(const Design& d) const noexcept;
   // Copies same_as sources into their targets; design_at does this already.
   void apply_links(Design& d) const noexcept;
 

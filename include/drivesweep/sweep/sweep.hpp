@@ -9,12 +9,14 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/baseline_standing.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/grid_readiness.hpp"
 
@@ -97,6 +99,9 @@ struct SweepResult {
   std::vector<Candidate> candidates;  // best first
   bool interrupted = false;
   std::unique_ptr<FeasibleObserver> observer;  // the merged observer, if one was asked for
+  // The study's baseline, if it names one: in a grid run its rank among the feasible designs
+  // evaluated, counted over all of them (not only those kept).
+  std::optional<BaselineStanding> baseline;
 };
 
 // The study's grid, whatever its "search" says. Throws InputError first unless the study is
