@@ -1,5 +1,6 @@
 # Checks that README.md shows what drivesweep prints today: the sweep's console block of
-# `scripts/run --top 5`, the spec's design's rank among the feasible designs, and the model
+# `scripts/run --top 5`, the spec's design's rank among the feasible designs (which the console's
+# baseline line must give too: the study's baseline is the spec's design), and the model
 # evaluations of shear-force-optimize.json in the NLopt cost table. `cmake -P` script:
 #
 #   cmake -DDRIVESWEEP=/path/to/drivesweep -DSOURCE_DIR=repo -DWORK_DIR=dir -P readme_figures_check.cmake
@@ -68,6 +69,13 @@ else()
   endif()
   if(at EQUAL -1)
     fail("README.md does not say the spec's design ranks ${spec_rank}${suffix} of the ${feasible}")
+  endif()
+  # The study's baseline is the spec's design: the console ranks it where the candidates do.
+  string(FIND "${block}"
+         "\nBaseline (shear-force.json): feasible; ranks ${spec_rank}${suffix} of the ${feasible} feasible designs\n"
+         at)
+  if(at EQUAL -1)
+    fail("the console does not rank the baseline ${spec_rank}${suffix} of the ${feasible}:\n${block}")
   endif()
 endif()
 

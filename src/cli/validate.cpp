@@ -7,6 +7,7 @@
 #include "drivesweep/io/json_document.hpp"
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/drive_model.hpp"
+#include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/search_report.hpp"
 #include "drivesweep/report/text_table.hpp"
 #include "drivesweep/search/run_readiness.hpp"
@@ -24,6 +25,20 @@ struct ValidateOptions {
 };
 
 // Where run writes without --out, and why that is not the study's name when it is not.
+// "shear-force.json: current_limit_a = 80, front_wheel_diameter_in = 2.5, ...": where the
+// baseline comes from and its values of the parameters the study varies.
+std::string describe_baseline(const Study& study) {
+  std::string out =
+      study.baseline->source.empty() ? "the study's parameters" : study.baseline->source;
+  const char* separator = ": ";
+  for (const ParameterInfo* p : varying_parameters(study)) {
+    out +=
+        separator + std::string(p->name) + " = " + format_value(study.baseline->design.*p->member);
+    separator = ", ";
+  }
+  return out;
+}
+
 std::string describe_output_folder(const Study& study) {
   std::string why;
   if (study.output_folder != study.name) {
@@ -66,6 +81,7 @@ int run_validate(const ValidateOptions& o) {
   for (const std::string& c : constraints) std::cout << "  " << c << "\n";
   std::cout << "Output: the best " << study.top << " designs\n"
             << "Output folder: " << describe_output_folder(study) << "\n";
+  if (study.baseline) std::cout << "Baseline: " << describe_baseline(study) << "\n";
   if (study.search == SearchMethod::nlopt) {
     std::cout << "Search: " << describe_search_settings(study.search_options) << "\n";
   }

@@ -235,6 +235,9 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   result.sweep.counts = b.counts;
   result.sweep.candidates = std::move(b.candidates);
   result.sweep.interrupted = stopped;
+  // The baseline's verdict and metrics; no rank: the search evaluates only some designs.
+  if (study.baseline)
+    result.sweep.baseline = judge_baseline(*study.baseline, evaluator, std::nullopt);
   return result;
 }
 

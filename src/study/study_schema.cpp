@@ -87,6 +87,22 @@ Json parameters_section() {
                        "out take the spec's Table 5 values (drivesweep list parameters)");
 }
 
+// One design: a single value of each parameter it names, or a design file.
+Json baseline_section() {
+  Json properties = Json::object();
+  for (const ParameterInfo& p : parameter_table()) {
+    properties[p.name] = {{"$ref", "#/definitions/" + std::string(p.name)}};
+  }
+  Json design_file{{"type", "string"},
+                   {"description",
+                    "A design file (a study whose parameters are all single "
+                    "values, as simulate reads), relative to the study"}};
+  return {{"description",
+           "The current design, ranked among the feasible ones and compared with the pick: "
+           "parameter values over the study's fixed ones, or a design file"},
+          {"oneOf", {strict_object(std::move(properties)), std::move(design_file)}}};
+}
+
 Json simulation_section() {
   return strict_object({{"method", {{"enum", {"exact", "euler"}}}},
                         {"time_step_s", number_above(0)},
@@ -202,7 +218,8 @@ Json study_schema() {
       {"objective", objective_section()},
       {"search", search_section()},
       {"output", strict_object({{"top", whole_number(1, 1e6)}})},
-      {"report", report_section()}};
+      {"report", report_section()},
+      {"baseline", baseline_section()}};
   schema["type"] = "object";
   schema["properties"] = std::move(properties);
   schema["additionalProperties"] = false;

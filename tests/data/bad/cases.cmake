@@ -266,6 +266,24 @@ drivesweep_bad_design(binary_design binary.json ERROR_LINES 1
 drivesweep_bad_design(latin1_design latin1.json ERROR_LINES 1
   TEXT "latin1.json:3:29: not valid UTF-8")
 
+# A study's "baseline": one design, as parameter values or a design file (relative to the study).
+drivesweep_bad_study(baseline_unknown_parameter baseline_unknown_parameter.json ERROR_LINES 1
+  TEXT [[baseline_unknown_parameter.json: /baseline/front_puley_teeth: unknown parameter; did you mean "front_pulley_teeth"?]])
+drivesweep_bad_study(baseline_not_scalar baseline_not_scalar.json ERROR_LINES 1
+  TEXT "baseline_not_scalar.json: /baseline/front_pulley_teeth = [20,21]; must be a number: a baseline is one design")
+drivesweep_bad_study(baseline_wrong_type baseline_wrong_type.json ERROR_LINES 1
+  TEXT "baseline_wrong_type.json: /baseline = 5; must be an object of parameter values or the name of a design file")
+drivesweep_bad_study(baseline_beyond_hard_bound baseline_beyond_hard_bound.json ERROR_LINES 1
+  TEXT "baseline_beyond_hard_bound.json: /baseline/front_wheel_diameter_in = 1e+308; must be <= 10000 in: beyond that the model's arithmetic is meaningless")
+drivesweep_bad_study(baseline_missing_file baseline_missing_file.json ERROR_LINES 1
+  TEXT [[baseline_missing_file.json: /baseline = "no_such_design.json"; in the design file: ]]
+       "no_such_design.json: cannot open: no such file")
+drivesweep_bad_study(baseline_design_file_varies baseline_design_file_varies.json ERROR_LINES 1
+  TEXT [[baseline_design_file_varies.json: /baseline = "baseline_varying_design.json"; in the design file: ]]
+       "baseline_varying_design.json: /parameters/current_limit_a = [60, 80]; a baseline is one design: give a single value")
+drivesweep_bad_study(baseline_model_mismatch baseline_model_mismatch.json ERROR_LINES 1
+  TEXT [[baseline_model_mismatch.json: /baseline = "baseline_physical_design.json"; the design file's model is "physical", the study's "spec": they must be the same]])
+
 # Huge, tiny and negative-zero numbers, where a range makes them invalid.
 drivesweep_bad_study(speed_factor_1e308 speed_factor_1e308.json ERROR_LINES 1
   TEXT "speed_factor_1e308.json: /parameters/speed_factor = 1e+308; must be in (0, 1]")
