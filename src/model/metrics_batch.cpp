@@ -1,5 +1,6 @@
 #include "drivesweep/model/metrics_batch.hpp"
 
+#include <array>
 #include <cassert>
 #include <limits>
 #include <vector>
@@ -61,7 +62,23 @@ void compute_metrics_batch(std::span<const Design> designs, const SimulationSett
   compute_metrics_batch(designs, s, distance_m, out, axle, fastest_lane_kernel());
 }
 
+void compute_metrics_batch(std::span<const Design* const> designs, const SimulationSettings& s,
+                           std::optional<double> distance_m, std::span<Metrics> out,
+                           Axle axle) noexcept {
+  compute_metrics_batch(designs, s, distance_m, out, axle, fastest_lane_kernel());
+}
+
 void compute_metrics_batch(std::span<const Design> designs, const SimulationSettings& s,
+                           std::optional<double> distance_m, std::span<Metrics> out, Axle axle,
+                           LaneKernel kernel) noexcept {
+  assert(designs.size() <= kBatchLanes);
+  std::array<const Design*, kBatchLanes> pointers{};
+  for (std::size_t i = 0; i < designs.size(); ++i) pointers[i] = &designs[i];
+  compute_metrics_batch(std::span(pointers).first(designs.size()), s, distance_m, out, axle,
+                        kernel);
+}
+
+void compute_metrics_batch(std::span<const Design* const> designs, const SimulationSettings& s,
                            std::optional<double> distance_m, std::span<Metrics> out, Axle axle,
                            LaneKernel kernel) noexcept {
   assert(designs.size() == out.size() && designs.size() <= kBatchLanes);
@@ -69,7 +86,7 @@ void compute_metrics_batch(std::span<const Design> designs, const SimulationSett
   // The lanes compute the spec model's exact motion; the rest one design at a time.
   if (s.method != Method::exact || s.model != DriveModel::spec) {
     for (std::size_t i = 0; i < designs.size(); ++i) {
-      out[i] = compute_metrics(designs[i], s, distance_m, axle);
+      out[i] = compute_metrics(*designs[i], s, distance_m, axle);
     }
     return;
   }
@@ -78,7 +95,7 @@ void compute_metrics_batch(std::span<const Design> designs, const SimulationSett
   const unsigned uncovered =
       kernel_of(kernel)(designs.data(), designs.size(), settings, out.data());
   for (std::size_t i = 0; i < designs.size(); ++i) {
-    if ((uncovered >> i & 1u) != 0) out[i] = compute_metrics(designs[i], s, distance_m, axle);
+    if ((uncovered >> i & 1u) != 0) out[i] = compute_metrics(*designs[i], s, distance_m, axle);
   }
 }
 

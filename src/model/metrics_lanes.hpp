@@ -15,17 +15,18 @@ struct LaneSettings {
   bool rear_axle;
 };
 
-// Writes out[i] for the count <= kBatchLanes designs (the exact method), and returns the lanes
-// it does not cover, bit i for design i: the caller computes those with compute_metrics.
-using Kernel = unsigned (*)(const Design* designs, std::size_t count, const LaneSettings& s,
+// Writes out[i] for the count <= kBatchLanes designs *designs[i] (the exact method), and returns
+// the lanes it does not cover, bit i for design i: the caller computes those with
+// compute_metrics.
+using Kernel = unsigned (*)(const Design* const* designs, std::size_t count, const LaneSettings& s,
                             Metrics* out) noexcept;
 
 // metrics_lanes_kernel.inc, built for the x86-64 baseline (SSE2) and, on x86-64, for AVX2 and
 // AVX-512 (F, DQ, BW, VL, CD); only call a build the CPU supports.
-unsigned kernel_baseline(const Design*, std::size_t, const LaneSettings&, Metrics*) noexcept;
+unsigned kernel_baseline(const Design* const*, std::size_t, const LaneSettings&, Metrics*) noexcept;
 #if DRIVESWEEP_LANE_KERNELS_X86
-unsigned kernel_avx2(const Design*, std::size_t, const LaneSettings&, Metrics*) noexcept;
-unsigned kernel_avx512(const Design*, std::size_t, const LaneSettings&, Metrics*) noexcept;
+unsigned kernel_avx2(const Design* const*, std::size_t, const LaneSettings&, Metrics*) noexcept;
+unsigned kernel_avx512(const Design* const*, std::size_t, const LaneSettings&, Metrics*) noexcept;
 #endif
 
 }  // namespace drivesweep::lanes

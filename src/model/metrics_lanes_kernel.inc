@@ -205,12 +205,12 @@ static_assert(offsetof(Design, cog_to_front_contact_in) == (kDesignFields - 1) *
 static_assert(offsetof(Design, motor_resistance_ohm) == kDesignFields * sizeof(double));
 constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
 
-[[gnu::always_inline]] inline LaneDesigns gather(const Design* designs,
+[[gnu::always_inline]] inline LaneDesigns gather(const Design* const* designs,
                                                  std::size_t count) noexcept {
   V block[3][kLaneCount];
   for (std::size_t b = 0; b < 3; ++b) {
     for (std::size_t l = 0; l < kLaneCount; ++l) {
-      const Design& design = designs[l < count ? l : count - 1];
+      const Design& design = *designs[l < count ? l : count - 1];
       std::memcpy(&block[b][l],
                   reinterpret_cast<const char*>(&design) + kBlockStart[b] * sizeof(double),
                   sizeof(V));
@@ -248,6 +248,11 @@ constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
 // The results, one vector per metric, transposed back into one Metrics per design (the spec
 // model's 16 doubles: two 8x8 blocks; the physical model's metrics NaN); returns the lanes not
 // covered, bit l for lane l.
+// The physical model's metrics, absent in the spec model: stored in one block copy per design.
+constexpr double kPhysicalOnlyAbsent[kMetricCount - kSpecMetricCount] = {kNaN, kNaN, kNaN,
+                                                                         kNaN, kNaN, kNaN};
+static_assert(kMetricCount - kSpecMetricCount == 6);
+
 [[gnu::always_inline]] inline unsigned scatter(LaneResults& r, std::size_t count,
                                                Metrics* out) noexcept {
   static_assert(kSpecMetricCount == 2 * kLaneCount);
@@ -260,7 +265,7 @@ constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
   for (std::size_t l = 0; l < count; ++l) {
     std::memcpy(&out[l].values[0], &block[0][l], sizeof(V));
     std::memcpy(&out[l].values[kLaneCount], &block[1][l], sizeof(V));
-    for (std::size_t m = kSpecMetricCount; m < kMetricCount; ++m) out[l].values[m] = kNaN;
+    std::memcpy(&out[l].values[kSpecMetricCount], kPhysicalOnlyAbsent, sizeof kPhysicalOnlyAbsent);
     if (r.covered[l] == 0) uncovered |= 1u << l;
   }
   return uncovered;
@@ -268,8 +273,8 @@ constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
 
 }  // namespace
 
-unsigned DRIVESWEEP_LANE_KERNEL(const Design* designs, std::size_t count, const LaneSettings& s,
-                                Metrics* out) noexcept {
+unsigned DRIVESWEEP_LANE_KERNEL(const Design* const* designs, std::size_t count,
+                                const LaneSettings& s, Metrics* out) noexcept {
   const LaneDesigns d = gather(designs, count);
   LaneResults r;
   const LaneConstants c = constants(d, s.rear_axle);

@@ -277,10 +277,11 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
     group.motion_needs_rear = group.design.rear_pulley_inertia_kg_m2 != 0.0;
     if (group.motion_needs_rear) group.first_match = group.last;
     if (group.first_match != group.last) {
+      // finish_group sets the rear of every design it visits, so the group's own design can
+      // stand for its first match until then.
+      set_rear(rear_[group.first_match], group.design);
       queue.lane_of[queue.queued] = queue.lanes;
-      Design& shared = queue.shared_designs[queue.lanes++];
-      shared = group.design;
-      set_rear(rear_[group.first_match], shared);
+      queue.shared_designs[queue.lanes++] = &group.design;
     }
     ++queue.queued;
     if (queue.lanes == kBatchLanes || queue.queued == GroupQueue::kSize) {

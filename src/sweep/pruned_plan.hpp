@@ -142,7 +142,8 @@ struct PrunedPlan::GroupQueue {
   static constexpr std::size_t kSize = 64;
   std::array<GroupSetup, kSize> groups;
   std::array<std::size_t, kSize> lane_of;  // the lane of a group's shared metrics
-  std::array<Design, kBatchLanes> shared_designs;
+  // The first match of each group with one: its queued design, with that match's rear set.
+  std::array<const Design*, kBatchLanes> shared_designs;
   std::array<Metrics, kBatchLanes> shared_metrics;
   std::size_t queued = 0;
   std::size_t lanes = 0;

@@ -25,6 +25,10 @@ inline constexpr std::size_t kBatchLanes = 8;
 void compute_metrics_batch(std::span<const Design> designs, const SimulationSettings& s,
                            std::optional<double> distance_m, std::span<Metrics> out,
                            Axle axle = Axle::front) noexcept;
+// The same on designs wherever they are: out[i] for *designs[i] (no copy into an array).
+void compute_metrics_batch(std::span<const Design* const> designs, const SimulationSettings& s,
+                           std::optional<double> distance_m, std::span<Metrics> out,
+                           Axle axle = Axle::front) noexcept;
 
 // The builds of the lanes' kernel: every one gives the same bits. The batch above runs the
 // fastest this CPU supports; tests run each.
@@ -33,6 +37,9 @@ enum class LaneKernel { baseline, avx2, avx512 };
 [[nodiscard]] LaneKernel fastest_lane_kernel() noexcept;
 // The same with a given kernel, one of supported_lane_kernels().
 void compute_metrics_batch(std::span<const Design> designs, const SimulationSettings& s,
+                           std::optional<double> distance_m, std::span<Metrics> out, Axle axle,
+                           LaneKernel kernel) noexcept;
+void compute_metrics_batch(std::span<const Design* const> designs, const SimulationSettings& s,
                            std::optional<double> distance_m, std::span<Metrics> out, Axle axle,
                            LaneKernel kernel) noexcept;
 
