@@ -67,6 +67,7 @@ double solve_falling(F f, DF df, double from, double floor, double lo) noexcept 
 // phi(w) = (ln(1 - w) + w) / w^2 and psi(w) = (ln(1 - w) + w + w^2/2) / w^3.
 struct BatteryArc::Point {
   double u, s, phi, psi;
+  double torque;  // e^u = A s - C
 };
 
 BatteryArc::BatteryArc(const PhysicalConstants& c) noexcept
@@ -99,7 +100,7 @@ double BatteryArc::current_at(double u) const noexcept { return s_at(u) / (2.0 *
 
 BatteryArc::Point BatteryArc::point(double u) const noexcept {
   const double torque = std::exp(u);  // A s - C
-  Point p{u, (c_ + torque) / a_, 0.0, 0.0};
+  Point p{u, (c_ + torque) / a_, 0.0, 0.0, torque};
   const double w = c_ / (c_ + torque);
   if (w < kSeriesLimit) {
     p.phi = polynomial(kNegativeHarmonicTail<2>, w);
@@ -113,25 +114,47 @@ BatteryArc::Point BatteryArc::point(double u) const noexcept {
   return p;
 }
 
+// The antiderivatives' terms at u_from, which a solve for a later point needs at every step:
+// computed once (the same operations, so the same bits, as each call would).
+struct BatteryArc::Anchor {
+  double u;
+  double time_term;   // phi / s^2
+  double angle_term;  // psi / s^3
+  double torque;      // e^u
+};
+
+BatteryArc::Anchor BatteryArc::anchor(double u_from) const noexcept {
+  const Point a = point(u_from);
+  return {u_from, a.phi / (a.s * a.s), a.psi / (a.s * a.s * a.s), a.torque};
+}
+
 // Antiderivatives (in s; constants dropped, ln(A s - C) = u):
 //   int (q + s^2) / (s^2 (A s - C)) ds   = (q phi(w) / s^2 + u) / A
 //   int (q^2 - s^4) / (s^3 (A s - C)) ds = (q^2 psi(w) / s^3 - s - (C / A) u) / A
 //   int (q + s^2) / (A s - C) ds         = ((q + C^2 / A^2) u + s^2 / 2 + (C / A) s) / A
 // and s_from - s_to = (e^u_from - e^u_to) / A.
+double BatteryArc::time_from(const Anchor& a, double u_to) const noexcept {
+  if (u_to == -kInf) return kInf;
+  const Point b = point(u_to);
+  return time_scale_ * (q_ * (a.time_term - b.phi / (b.s * b.s)) + (a.u - u_to));
+}
+
+double BatteryArc::angle_from(const Anchor& a, double u_to) const noexcept {
+  if (u_to == -kInf) return kInf;
+  const Point b = point(u_to);
+  const double ds = (a.torque - b.torque) / a_;
+  return angle_scale_ *
+         (q_ * q_ * (a.angle_term - b.psi / (b.s * b.s * b.s)) - ds - c_ / a_ * (a.u - u_to));
+}
+
 double BatteryArc::time_between(double u_from, double u_to) const noexcept {
   if (u_to == -kInf) return kInf;
-  const Point a = point(u_from);
-  const Point b = point(u_to);
-  return time_scale_ * (q_ * (a.phi / (a.s * a.s) - b.phi / (b.s * b.s)) + (u_from - u_to));
+  return time_from(anchor(u_from), u_to);
 }
 
 double BatteryArc::angle_between(double u_from, double u_to) const noexcept {
   if (u_to == -kInf) return kInf;
-  const Point a = point(u_from);
-  const Point b = point(u_to);
-  const double ds = (std::exp(u_from) - std::exp(u_to)) / a_;
-  return angle_scale_ * (q_ * q_ * (a.psi / (a.s * a.s * a.s) - b.psi / (b.s * b.s * b.s)) - ds -
-                         c_ / a_ * (u_from - u_to));
+  return angle_from(anchor(u_from), u_to);
 }
 
 double BatteryArc::heat_between(double u_from, double u_to) const noexcept {
@@ -148,7 +171,8 @@ double BatteryArc::heat_between(double u_from, double u_to) const noexcept {
 // time_scale (u_from - u), which bounds the root from below.
 double BatteryArc::point_after_time(double u_from, double tau_s, double u_floor) const noexcept {
   if (!(tau_s > 0.0)) return u_from;
-  const auto f = [&](double u) { return time_between(u_from, u) - tau_s; };
+  const Anchor from = anchor(u_from);
+  const auto f = [&](double u) { return time_from(from, u) - tau_s; };
   const auto df = [&](double u) {
     const double s = s_at(u);
     return -time_scale_ * (1.0 + q_ / (s * s));
@@ -160,7 +184,8 @@ double BatteryArc::point_after_time(double u_from, double tau_s, double u_floor)
 double BatteryArc::point_after_angle(double u_from, double angle_rad,
                                      double u_floor) const noexcept {
   if (!(angle_rad > 0.0)) return u_from;
-  const auto f = [&](double u) { return angle_between(u_from, u) - angle_rad; };
+  const Anchor from = anchor(u_from);
+  const auto f = [&](double u) { return angle_from(from, u) - angle_rad; };
   const auto df = [&](double u) {
     const double s = s_at(u);
     return -angle_scale_ * (q_ * q_ - s * s * s * s) / (s * s * s);

@@ -10,7 +10,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 PhysicalConstants physical_constants(const Design& d, Axle axle) noexcept {
-  const DriveConstants dc = derive_constants(d);
+  return physical_constants(d, derive_constants(d), axle);
+}
+
+PhysicalConstants physical_constants(const Design& d, const DriveConstants& dc,
+                                     Axle axle) noexcept {
   const MotionConstants mc = motion_constants(d, dc, axle);
   PhysicalConstants c;
   const double n = d.motors_per_side;

@@ -51,7 +51,7 @@ void sprint_metrics(const Design& d, const SprintTotals& t, Metrics& m) noexcept
 Metrics compute_physical_metrics(const Design& d, const SimulationSettings& s,
                                  std::optional<double> distance_m, Axle axle) noexcept {
   const DriveConstants dc = derive_constants(d);
-  const PhysicalCurve curve(physical_constants(d, axle));
+  const PhysicalCurve curve(physical_constants(d, dc, axle));
   const PhysicalMotion motion(curve);
   Metrics m;
   set_geometry_metrics(d, dc, m);

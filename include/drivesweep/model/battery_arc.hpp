@@ -43,7 +43,12 @@ class BatteryArc {
 
  private:
   struct Point;
+  struct Anchor;
   [[nodiscard]] Point point(double u) const noexcept;
+  [[nodiscard]] Anchor anchor(double u_from) const noexcept;
+  // time_between and angle_between from an anchored u_from (u_to > -infinity or not).
+  [[nodiscard]] double time_from(const Anchor& from, double u_to) const noexcept;
+  [[nodiscard]] double angle_from(const Anchor& from, double u_to) const noexcept;
 
   double q_ = 0;            // 4 R_m P, V^2
   double a_ = 0;            // A, N m per V of s

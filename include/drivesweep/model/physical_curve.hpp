@@ -38,6 +38,9 @@ struct PhysicalConstants {
 };
 
 [[nodiscard]] PhysicalConstants physical_constants(const Design& d, Axle axle) noexcept;
+// The same from d's derive_constants(d), when the caller has them.
+[[nodiscard]] PhysicalConstants physical_constants(const Design& d, const DriveConstants& dc,
+                                                   Axle axle) noexcept;
 
 // The kind of a segment: which limit sets the torque that moves the robot.
 enum class SegmentKind {
