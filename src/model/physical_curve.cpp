@@ -123,16 +123,21 @@ double PhysicalCurve::speed_where_current_falls_to(double current) const noexcep
   return std::max(emf, 0.0) / c_.torque_constant_nm_per_a;
 }
 
+// drive_torque(omega) and the least piece, from one evaluation of each piece.
 SegmentKind PhysicalCurve::kind_at(double omega) const noexcept {
-  if (drive_torque(omega) >= c_.traction_limit_torque_nm) return SegmentKind::traction_limited;
   const double emf = c_.torque_constant_nm_per_a * omega;
+  const double i1 = full_duty_current(emf);
+  const double i3 = battery_limited_current(emf);
+  const double available = std::max(std::min({i1, c_.phase_limit_a, i3}), 0.0);
+  const double drive = c_.torque_per_amp_nm * std::max(available - c_.no_load_current_a, 0.0);
+  if (drive >= c_.traction_limit_torque_nm) return SegmentKind::traction_limited;
   SegmentKind kind = SegmentKind::phase_limited;
   double least = c_.phase_limit_a;
-  if (const double i1 = full_duty_current(emf); i1 < least) {
+  if (i1 < least) {
     kind = SegmentKind::full_duty;
     least = i1;
   }
-  if (battery_limited_current(emf) < least) kind = SegmentKind::battery_limited;
+  if (i3 < least) kind = SegmentKind::battery_limited;
   return kind;
 }
 
@@ -143,7 +148,7 @@ SegmentKind PhysicalCurve::kind_at(double omega) const noexcept {
 void PhysicalCurve::build_segments() noexcept {
   const double kt = c_.torque_constant_nm_per_a;
   const double r = series_resistance_ohm_;
-  std::array<double, kMaxSegments> cuts{};
+  std::array<double, kMaxSegments> cuts;  // [0, n) set
   std::size_t n = 0;
   auto add_emf = [&](double emf) {
     const double omega = emf / kt;

@@ -29,16 +29,16 @@ PhaseCost flat_cost(const PhysicalCurve& curve, double phase_current_a, double o
   const double kt = c.torque_constant_nm_per_a;
   const double p0 = phase_current_a * (kt * omega0 + phase_current_a * c.motor_resistance_ohm);
   const double p1 = phase_current_a * (kt * omega1 + phase_current_a * c.motor_resistance_ohm);
+  // sqrt(D) at the ends, as pack_draw_at_power computes it; I_b = 2 c / (V_oc + sqrt(D)) there.
+  const double r0 = std::sqrt(std::max(v * v - 4.0 * sag_ohm * p0, 0.0));
+  const double r1 = std::sqrt(std::max(v * v - 4.0 * sag_ohm * p1, 0.0));
   PhaseCost cost;
   cost.heat_j = phase_current_a * phase_current_a * c.motor_resistance_ohm * tau;
-  cost.peak_esc_current_a = std::max(curve.pack_draw_at_power(p0).esc_current_a,
-                                     curve.pack_draw_at_power(p1).esc_current_a);
+  cost.peak_esc_current_a = std::max(2.0 * p0 / (v + r0), 2.0 * p1 / (v + r1));
   if (sag_ohm == 0.0) {
     cost.esc_charge_c = 0.5 * (p0 + p1) / v * tau;  // I_b = c / V_oc, linear in time
     return cost;
   }
-  const double r0 = std::sqrt(std::max(v * v - 4.0 * sag_ohm * p0, 0.0));
-  const double r1 = std::sqrt(std::max(v * v - 4.0 * sag_ohm * p1, 0.0));
   if (!(r0 + r1 > 0.0)) {  // at the pack's maximum-power point throughout
     cost.esc_charge_c = v / (2.0 * sag_ohm) * tau;
     return cost;
@@ -74,7 +74,7 @@ PhaseCost full_duty_cost(const PhysicalMotion& motion, const PhysicalMotion::Pha
   const double start_current = balance + j0;
   const double end_current = balance + j0 * std::exp(-tau / t_c);
   const double sag_ohm = c.motors_on_pack * c.battery_resistance_ohm;
-  const double all = charge_to(tau);
+  const double all = balance * tau + j0 * t_c * g1;  // charge_to(tau)
   cost.peak_esc_current_a = std::max(curve.pack_draw(p.omega_start).esc_current_a,
                                      curve.pack_draw(motion.omega_in(p, tau)).esc_current_a);
   if (sag_ohm == 0.0 || start_current <= c.open_circuit_v / (2.0 * sag_ohm)) {

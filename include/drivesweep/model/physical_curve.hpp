@@ -119,7 +119,8 @@ class PhysicalCurve {
   double balance_a_ = 0;
   double traction_a_ = 0;
   double top_speed_ = 0;
-  std::array<CurveSegment, kMaxSegments> seg_{};
+  // Segments [0, count_) are set (build_segments); the rest are never read, nor initialised.
+  std::array<CurveSegment, kMaxSegments> seg_;
   std::size_t count_ = 0;
 };
 

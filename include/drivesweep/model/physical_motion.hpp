@@ -67,7 +67,8 @@ class PhysicalMotion {
 
   const PhysicalCurve* curve_;
   std::optional<BatteryArc> arc_;
-  std::array<Phase, PhysicalCurve::kMaxSegments + 1> phases_{};
+  // Phases [0, count_) are set (start_phase); the rest are never read, so never initialised.
+  std::array<Phase, PhysicalCurve::kMaxSegments + 1> phases_;
   std::size_t count_ = 0;
 };
 
