@@ -160,9 +160,11 @@ double BatteryArc::angle_between(double u_from, double u_to) const noexcept {
 double BatteryArc::heat_between(double u_from, double u_to) const noexcept {
   if (u_to == -kInf) return kInf;
   const double c_over_a = c_ / a_;
-  const double s_from = s_at(u_from);
-  const double s_to = s_at(u_to);
-  const double ds = (std::exp(u_from) - std::exp(u_to)) / a_;
+  const double torque_from = std::exp(u_from);
+  const double torque_to = std::exp(u_to);
+  const double s_from = (c_ + torque_from) / a_;  // s_at(u_from)
+  const double s_to = (c_ + torque_to) / a_;      // s_at(u_to)
+  const double ds = (torque_from - torque_to) / a_;
   return heat_scale_ * ((q_ + c_over_a * c_over_a) * (u_from - u_to) + 0.5 * ds * (s_from + s_to) +
                         c_over_a * ds);
 }
