@@ -31,7 +31,8 @@ std::string describe_output_folder(const Study& study) {
     why = safe_folder_name(study.name).empty()
               ? "from the file's name: the study's name " + name + " gives no folder name; "
               : "from the name " + name +
-                    ": letters, digits, '.', '_' and '-' only, inside this folder; ";
+                    ": letters, digits, '.', '_', '-' and non-ASCII characters only, inside this "
+                    "folder; ";
   }
   return study.output_folder + "/ (" + why + "run --out DIR writes elsewhere)";
 }

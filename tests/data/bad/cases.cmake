@@ -469,6 +469,10 @@ foreach(row "escapes;escaped" "absolute;tmp-drivesweep-escaped" "empty;name_empt
     PRESENT ${folder}/results.json ${folder}/report.md
     ABSENT ../escaped)
 endforeach()
+# Non-ASCII letters are kept in the folder name, and validate says so.
+drivesweep_cli_case(output_folder.name_non_ascii.validate
+  ARGS validate ${BAD}/name_non_ascii.json
+  TEXT "Output folder: Gänge-ü-19/ (from the name \"Gänge ü/19\": letters, digits, '.', '_', '-' and non-ASCII characters only, inside this folder; run --out DIR writes elsewhere)")
 # Nothing feasible: exit 1, the constraint that removed the last designs standing is named (a
 # limit by its own name), the results are written.
 drivesweep_cli_case(infeasible.run
