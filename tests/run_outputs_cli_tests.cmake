@@ -265,3 +265,16 @@ add_test(NAME cli.readme_figures
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${RUN_OUTPUTS_WORK}/readme_figures
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_figures_check.cmake)
 set_tests_properties(cli.readme_figures PROPERTIES LABELS cli TIMEOUT 600)
+
+# A study's baseline: validate shows it, and run puts it on the console, in report.md's
+# "Baseline" section and in results.json's "baseline" (its rank is tested against a brute force
+# in baseline_test.cpp, and the shipped sweep's by cli.readme_figures).
+drivesweep_cli_case(baseline.validate_shows_it
+  ARGS validate ${STUDIES}/shear-force-sweep.json
+  TEXT "Baseline: shear-force.json: current_limit_a = 80, front_wheel_diameter_in = 2.5, front_pulley_teeth = 20, rear_wheel_diameter_in = 3.5, rear_pulley_teeth = 28\n")
+drivesweep_cli_case(baseline.off_the_grid
+  ARGS run ${GOOD}/baseline_off_grid.json --out out --quiet
+  EXPECT "Baseline \\(the study's parameters\\): feasible; not a design of the grid; it would rank [0-9]+th, between #[0-9]+ and #[0-9]+ of the [0-9]+ feasible designs\n"
+         "\nbaseline +70 +2.5 +20 +3.5 +28 "
+  FILE_MATCHES out/report.md "## Baseline\n\nThe baseline \\(the study's parameters, the study's current design\\) is feasible; not a design of the grid"
+               out/results.json "\"baseline\": {\n +\"source\": \"parameters\",\n +\"grid_index\": null,\n +\"feasible\": true,")
