@@ -251,7 +251,10 @@ TEST(MetricTable, NamesAreTheProductVocabularyInOrder) {
       "speed_at_end_mph", "front_normal_load_n", "rear_normal_load_n",
       // physical-model.md's
       "peak_battery_current_a", "min_battery_voltage_v", "sprint_charge_mah", "sprint_energy_j",
-      "sprint_motor_heat_j", "sprint_temperature_rise_k"};
+      "sprint_motor_heat_j", "sprint_temperature_rise_k",
+      // the belts constraint's (product.md, "Added formats")
+      "front_belt_teeth", "rear_belt_teeth", "front_belt_center_error_in",
+      "rear_belt_center_error_in"};
   ASSERT_EQ(metric_table().size(), kMetricCount);
   ASSERT_EQ(std::size(kNames), kMetricCount);
   for (std::size_t i = 0; i < kMetricCount; ++i) {
@@ -262,8 +265,10 @@ TEST(MetricTable, NamesAreTheProductVocabularyInOrder) {
     EXPECT_EQ(parse_metric(kNames[i]), mi.metric);
     EXPECT_FALSE(mi.label.empty());
     EXPECT_EQ(mi.is_boolean, mi.metric == Metric::traction_limited_at_stall) << mi.name;
+    // The belt metrics come from the belts constraint, not from either model.
+    EXPECT_EQ(is_belt_metric(mi.metric), i >= kFirstBeltMetric) << mi.name;
     EXPECT_EQ(computes(DriveModel::spec, mi.metric), i < kSpecMetricCount) << mi.name;
-    EXPECT_TRUE(computes(DriveModel::physical, mi.metric)) << mi.name;
+    EXPECT_EQ(computes(DriveModel::physical, mi.metric), i < kFirstBeltMetric) << mi.name;
   }
   EXPECT_FALSE(parse_metric("top_speed").has_value());
   EXPECT_FALSE(parse_metric("").has_value());

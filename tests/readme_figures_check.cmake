@@ -1,6 +1,7 @@
 # Checks that README.md shows what drivesweep prints today: the sweep's console block of
-# `scripts/run --top 5`, the spec's design's rank among the feasible designs, and the model
-# evaluations of shear-force-optimize.json in the NLopt cost table. `cmake -P` script:
+# `scripts/run --top 5` and the belted sweep's, the spec's design's rank among the feasible
+# designs, and the model evaluations of shear-force-optimize.json in the NLopt cost table.
+# `cmake -P` script:
 #
 #   cmake -DDRIVESWEEP=/path/to/drivesweep -DSOURCE_DIR=repo -DWORK_DIR=dir -P readme_figures_check.cmake
 
@@ -25,6 +26,22 @@ else()
   string(FIND "${readme}" "```\n${block}\n```" at)
   if(at EQUAL -1)
     fail("README.md does not show the sweep's console block as printed:\n${block}")
+  endif()
+endif()
+
+# The belted sweep's console block, likewise.
+execute_process(
+  COMMAND "${DRIVESWEEP}" run "${SOURCE_DIR}/studies/belted-sweep.json" --top 5 --quiet
+          --out belted
+  WORKING_DIRECTORY "${WORK_DIR}" OUTPUT_VARIABLE out RESULT_VARIABLE rc TIMEOUT 600)
+string(FIND "${out}" "\n\nWrote " end)
+if(NOT rc EQUAL 0 OR end EQUAL -1)
+  fail("belted-sweep.json: exit ${rc}, output:\n${out}")
+else()
+  string(SUBSTRING "${out}" 0 ${end} block)
+  string(FIND "${readme}" "\n${block}\n```" at)
+  if(at EQUAL -1)
+    fail("README.md does not show the belted sweep's console block as printed:\n${block}")
   endif()
 endif()
 

@@ -17,7 +17,9 @@ void print_counts(const Study& study, const SweepResult& result) {
   }
   std::cout << "Designs: " << c.total << " raw, " << c.feasible << " feasible; rejected by "
             << "ride_height " << c.rejected(Verdict::ride_height) << ", wheel_speed_match "
-            << c.rejected(Verdict::wheel_speed_match) << ", limits " << c.rejected(Verdict::limits);
+            << c.rejected(Verdict::wheel_speed_match);
+  if (study.constraints.belts) std::cout << ", belt " << c.rejected(Verdict::belt);
+  std::cout << ", limits " << c.rejected(Verdict::limits);
   for (std::size_t i = 0; i < c.by_limit.size(); ++i) {
     std::cout << (i == 0 ? " (" : ", ") << rejection_name(study, {Verdict::limits, i}) << ": "
               << c.by_limit[i] << (i + 1 == c.by_limit.size() ? ")" : "");

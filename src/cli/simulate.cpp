@@ -146,7 +146,7 @@ void print_headlines(const DesignInput& in, bool mismatched) {
     shown.push_back(Metric::rear_normal_load_n);
   }
   if (in.settings.model == DriveModel::physical) {
-    for (std::size_t i = kSpecMetricCount; i < kMetricCount; ++i) {
+    for (std::size_t i = kSpecMetricCount; i < kFirstBeltMetric; ++i) {
       const auto m = static_cast<Metric>(i);
       if (m != Metric::sprint_temperature_rise_k || in.design.has_heat_capacity()) {
         shown.push_back(m);

@@ -61,6 +61,14 @@ constexpr std::array<MetricInfo, kMetricCount> kMetrics{{
      DriveModel::physical},
     {M::sprint_temperature_rise_k, "sprint_temperature_rise_k", "motor rise K", false, "K",
      "sprint_motor_heat_j / motor_heat_capacity_j_per_k (physical model)", DriveModel::physical},
+    {M::front_belt_teeth, "front_belt_teeth", "front belt T", false, "teeth",
+     "Length in teeth of the stock front belt closest to the chassis's centre distance (belts)"},
+    {M::rear_belt_teeth, "rear_belt_teeth", "rear belt T", false, "teeth",
+     "Length in teeth of the stock rear belt closest to the chassis's centre distance (belts)"},
+    {M::front_belt_center_error_in, "front_belt_center_error_in", "front belt err in", false, "in",
+     "The front belt's exact centre distance minus the chassis's (belts)"},
+    {M::rear_belt_center_error_in, "rear_belt_center_error_in", "rear belt err in", false, "in",
+     "The rear belt's exact centre distance minus the chassis's (belts)"},
 }};
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -82,6 +90,7 @@ std::optional<Metric> parse_metric(std::string_view name) noexcept {
 std::string_view to_string(Metric m) noexcept { return info(m).name; }
 
 bool computes(DriveModel model, Metric m) noexcept {
+  if (is_belt_metric(m)) return false;
   const auto only = info(m).only_in_model;
   return !only || *only == model;
 }
@@ -141,6 +150,7 @@ void set_geometry_metrics(const Design& d, const DriveConstants& c, Metrics& m) 
     m[M::front_normal_load_n] = n.front_n;
     m[M::rear_normal_load_n] = n.rear_n;
   }
+  for (std::size_t i = kFirstBeltMetric; i < kMetricCount; ++i) m.values[i] = kNaN;
 }
 
 }  // namespace drivesweep

@@ -51,6 +51,10 @@ constexpr std::array<std::pair<Metric, std::string_view>, kMetricCount> kMetricL
     {M::sprint_energy_j, "energy per sprint (J)"},
     {M::sprint_motor_heat_j, "winding heat per sprint, one motor (J)"},
     {M::sprint_temperature_rise_k, "winding temperature rise per sprint (K)"},
+    {M::front_belt_teeth, "front belt length (teeth)"},
+    {M::rear_belt_teeth, "rear belt length (teeth)"},
+    {M::front_belt_center_error_in, "front belt centre-distance error (in)"},
+    {M::rear_belt_center_error_in, "rear belt centre-distance error (in)"},
 }};
 
 std::string words(std::string_view name) {

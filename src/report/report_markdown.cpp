@@ -61,6 +61,9 @@ void write_counts(std::ostringstream& out, const Study& study, const SweepResult
   t.rows.push_back({"rejected: ride height", std::to_string(c.rejected(Verdict::ride_height))});
   t.rows.push_back(
       {"rejected: wheel-speed match", std::to_string(c.rejected(Verdict::wheel_speed_match))});
+  if (study.constraints.belts) {
+    t.rows.push_back({"rejected: belts", std::to_string(c.rejected(Verdict::belt))});
+  }
   t.rows.push_back({"rejected: metric limits", std::to_string(c.rejected(Verdict::limits))});
   for (std::size_t i = 0; i < c.by_limit.size(); ++i) {
     t.rows.push_back(

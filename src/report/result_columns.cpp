@@ -17,6 +17,10 @@ std::vector<Metric> result_metrics(const Study& study) {
   std::vector<Metric> out;
   const bool heat_capacity = study.axis(find_parameter("motor_heat_capacity_j_per_k")) != nullptr;
   for (const MetricInfo& m : metric_table()) {
+    if (is_belt_metric(m.metric)) {
+      if (sets_belt_metric(study.constraints.belts, m.metric)) out.push_back(m.metric);
+      continue;
+    }
     if (!computes(study.simulation.model, m.metric)) continue;
     const bool load =
         m.metric == Metric::front_normal_load_n || m.metric == Metric::rear_normal_load_n;

@@ -23,8 +23,10 @@ ordered_json by_limit_json(const Study& study, const Counts& c) {
 
 ordered_json counts_json(const Study& study, const Counts& c) {
   ordered_json rejected = ordered_json::object();
-  for (Verdict v :
-       {Verdict::ride_height, Verdict::wheel_speed_match, Verdict::limits, Verdict::unreachable}) {
+  for (Verdict v : {Verdict::ride_height, Verdict::wheel_speed_match, Verdict::belt,
+                    Verdict::limits, Verdict::unreachable}) {
+    // A study without belts keeps the counts it had before they existed.
+    if (v == Verdict::belt && !study.constraints.belts) continue;
     rejected[std::string(to_string(v))] = c.rejected(v);
   }
   ordered_json j = {{"total", c.total},

@@ -238,6 +238,8 @@ class Enumerator {
     if (belt_.empty()) {
       if (ws_checkable_ && !evaluator_.meets_wheel_speed_match(d)) {
         reject(Verdict::wheel_speed_match, 1);
+      } else if (ws_checkable_ && !evaluator_.meets_belts(d)) {
+        reject(Verdict::belt, 1);
       } else {
         leaf(d, index);
       }
@@ -255,6 +257,10 @@ class Enumerator {
       space_.apply_links(d);
       if (!evaluator_.meets_wheel_speed_match(d)) continue;
       ++passed;
+      if (!evaluator_.meets_belts(d)) {
+        reject(Verdict::belt, 1);
+        continue;
+      }
       if (rear_pulley_is_inert_ && !space_.has_continuous()) {
         exact_sharing_front(d, index + it->index_part, front);
       } else {
@@ -276,6 +282,7 @@ class Enumerator {
     const DriveConstants c = derive_constants(d);
     m[Metric::k_sys_rear_m_per_rad] = c.k_sys_rear_m_per_rad;
     m[Metric::wheel_speed_mismatch_percent] = wheel_speed_mismatch_percent(c);
+    evaluator_.set_belt_metrics(d, m);
     ++result_.designs_judged;
     record(evaluator_.judge(m), index, d, m);
   }

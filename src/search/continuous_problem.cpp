@@ -191,6 +191,18 @@ void ContinuousProblem::add_constraints() {
                  wheel_speed_mismatch_percent(derive_constants(fixed_)));
     }
   }
+  // The belts depend on the pulleys' tooth counts alone, which a combination fixes (the
+  // relaxation, a bound, leaves them out).
+  const ParameterInfo* pulleys[] = {param("front_pulley_teeth"), param("front_motor_pulley_teeth"),
+                                    param("rear_pulley_teeth"), param("rear_motor_pulley_teeth")};
+  if (c.belts && !depends_on_variables(pulleys) && !evaluator_.meets_belts(fixed_)) {
+    const BeltFit front = evaluator_.front_belt(fixed_);
+    const BeltFit failed = front.fits ? evaluator_.rear_belt(fixed_) : front;
+    fail_fixed(Verdict::belt,
+               std::string("belt: no stock ") + (front.fits ? "rear" : "front") +
+                   " belt within its tolerance of the chassis's centre distance (error, in)",
+               failed.center_error_in);
+  }
   for (std::size_t i = 0; i < c.limits.size(); ++i) {
     if (c.limits[i].min)
       constraints_.push_back({Verdict::limits, i, false, describe_limit(c.limits[i], false)});
@@ -263,7 +275,8 @@ std::vector<double> ContinuousProblem::constraint_values(const Design& d, const 
 const ContinuousProblem::Judged& ContinuousProblem::judge(std::span<const double> x) {
   if (has_last_ && std::equal(x.begin(), x.end(), last_.x.begin(), last_.x.end())) return last_;
   const Design d = design_at(x);
-  const Metrics m = compute_metrics(d, study_.simulation, study_.distance_m);
+  Metrics m = compute_metrics(d, study_.simulation, study_.distance_m);
+  evaluator_.set_belt_metrics(d, m);
   ++evaluations_;
   const double objective = m[study_.objective->metric];
   last_.x.assign(x.begin(), x.end());

@@ -1,5 +1,7 @@
 #include "study/metric_needs.hpp"
 
+#include "drivesweep/study/belt_drive.hpp"
+
 namespace drivesweep {
 
 std::string unmet_need(Metric m, const MetricInputs& given) {
@@ -10,6 +12,11 @@ std::string unmet_need(Metric m, const MetricInputs& given) {
       !given.centre_of_gravity) {
     return std::string(to_string(m)) +
            " needs cog_from_rear_contact_in and cog_to_front_contact_in";
+  }
+  if (is_belt_metric(m)) {
+    const bool front = is_front_belt_metric(m);
+    if (front ? given.front_belt : given.rear_belt) return {};
+    return std::string(to_string(m)) + " needs /constraints/belts/" + (front ? "front" : "rear");
   }
   if (!computes(DriveModel::spec, m) && !given.physical_model) {
     return std::string(to_string(m)) +

@@ -14,6 +14,8 @@ struct MetricInputs {
   bool centre_of_gravity = false;  // p and q, for the normal loads
   bool physical_model = false;     // "model": "physical", for its sprint metrics
   bool heat_capacity = false;      // motor_heat_capacity_j_per_k, for the temperature rise
+  bool front_belt = false;         // /constraints/belts/front, for the front belt's metrics
+  bool rear_belt = false;          // /constraints/belts/rear likewise
 };
 
 // The need of `m` that `given` leaves unmet, worded for a message ("time_to_distance_s needs

@@ -15,6 +15,7 @@
 #include "drivesweep/study/battery_limit_rule.hpp"
 #include "drivesweep/study/output_folder.hpp"
 #include "study/axis_reader.hpp"
+#include "study/belts_section.hpp"
 #include "study/metric_needs.hpp"
 #include "study/report_section.hpp"
 #include "study/search_section.hpp"
@@ -52,11 +53,14 @@ class StudyReader {
     if (const auto v = root_.member("output")) read_output(*v);
     resolve_links();
     check_base_design();
+    check_belt_clearances();
     if (model() == DriveModel::physical) check_physical_design();
     const MetricInputs inputs{.distance = study_.distance_m.has_value(),
                               .centre_of_gravity = cog_given_,
                               .physical_model = model() == DriveModel::physical || model_unread_,
-                              .heat_capacity = given("motor_heat_capacity_j_per_k")};
+                              .heat_capacity = given("motor_heat_capacity_j_per_k"),
+                              .front_belt = belt_given("front"),
+                              .rear_belt = belt_given("rear")};
     check_metric_needs(inputs);
     if (const auto v = root_.member("report")) {
       read_report_section(*v, inputs, study_);
@@ -177,6 +181,31 @@ class StudyReader {
     if (!values || values->empty()) return std::nullopt;
     return largest ? *std::max_element(values->begin(), values->end())
                    : *std::min_element(values->begin(), values->end());
+  }
+
+  // Whether the file gives /constraints/belts/<axle>, valid or not: a metric of a belt that
+  // failed to read is not reported as needing it too.
+  [[nodiscard]] bool belt_given(std::string_view axle) const {
+    const auto constraints = root_.member("constraints");
+    const auto belts = constraints ? constraints->member("belts") : std::nullopt;
+    return belts && belts->has(axle);
+  }
+
+  // Each belt's centre distance must clear the axle's smallest pulleys.
+  void check_belt_clearances() {
+    if (!study_.constraints.belts) return;
+    const JsonPlace at = root_.place().child("constraints").child("belts");
+    auto check = [&](const std::optional<BeltDrive>& belt, const char* axle, const char* pulley,
+                     const char* motor_pulley) {
+      const auto smallest_pulley = extreme_value(pulley, false);
+      const auto smallest_motor_pulley = extreme_value(motor_pulley, false);
+      if (belt && smallest_pulley && smallest_motor_pulley) {
+        check_belt_clearance(at.child(axle), *belt, *smallest_pulley, *smallest_motor_pulley);
+      }
+    };
+    check(study_.constraints.belts->front, "front", "front_pulley_teeth",
+          "front_motor_pulley_teeth");
+    check(study_.constraints.belts->rear, "rear", "rear_pulley_teeth", "rear_motor_pulley_teeth");
   }
 
   void check_base_design() {
@@ -328,9 +357,10 @@ class StudyReader {
   }
 
   void read_constraints(const JsonField& v) {
-    v.check_keys({"ride_height", "wheel_speed_match", "limits"});
+    v.check_keys({"ride_height", "wheel_speed_match", "belts", "limits"});
     if (const auto r = v.member("ride_height")) read_ride_height(*r);
     if (const auto w = v.member("wheel_speed_match")) read_wheel_speed_match(*w);
+    if (const auto b = v.member("belts")) study_.constraints.belts = read_belts_section(*b);
     if (const auto l = v.member("limits")) read_limits(*l);
   }
 

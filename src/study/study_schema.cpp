@@ -105,10 +105,22 @@ Json constraints_section() {
       {{"metric", metric_names()}, {"min", {{"type", "number"}}}, {"max", {{"type", "number"}}}});
   limit["required"] = {"metric"};
   limit["anyOf"] = {{{"required", {"min"}}}, {{"required", {"max"}}}};
+  Json lengths = {{"oneOf",
+                   {{{"const", "any"}},
+                    {{"type", "array"}, {"minItems", 1}, {"items", whole_number(1, 100000)}}}}};
+  Json belt = strict_object({{"pitch_mm", number_above(0)},
+                             {"center_distance_in", number_above(0)},
+                             {"lengths_teeth", std::move(lengths)},
+                             {"tolerance_in", number_from(0)}},
+                            "The belt between the motor-pulley and wheel-pulley shafts");
+  belt["required"] = {"pitch_mm", "center_distance_in", "lengths_teeth"};
+  Json belts = strict_object({{"front", belt}, {"rear", belt}});
+  belts["minProperties"] = 1;
   return strict_object({{"ride_height", std::move(ride_height)},
                         {"wheel_speed_match", {{"oneOf", {by_percent, by_difference}}}},
+                        {"belts", std::move(belts)},
                         {"limits", {{"type", "array"}, {"items", std::move(limit)}}}},
-                       "Applied in the order ride_height, wheel_speed_match, limits");
+                       "Applied in the order ride_height, wheel_speed_match, belts, limits");
 }
 
 Json objective_section() {

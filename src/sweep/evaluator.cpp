@@ -17,7 +17,8 @@
 namespace drivesweep {
 namespace {
 bool is_rear_axle_metric(Metric m) noexcept {
-  return m == Metric::k_sys_rear_m_per_rad || m == Metric::wheel_speed_mismatch_percent;
+  return m == Metric::k_sys_rear_m_per_rad || m == Metric::wheel_speed_mismatch_percent ||
+         m == Metric::rear_belt_teeth || m == Metric::rear_belt_center_error_in;
 }
 
 // The first limit that m fails, or null. (A pointer, not an index: judge's loop then compiles to
@@ -39,6 +40,8 @@ std::string_view to_string(Verdict v) noexcept {
       return "ride_height";
     case Verdict::wheel_speed_match:
       return "wheel_speed_match";
+    case Verdict::belt:
+      return "belt";
     case Verdict::limits:
       return "limits";
     case Verdict::unreachable:
@@ -62,6 +65,11 @@ Evaluator::Evaluator(const Study& study) noexcept : study_(study) {
   }
   if (study.constraints.wheel_speed_match)
     wheel_speed_match_ = &*study.constraints.wheel_speed_match;
+  if (study.constraints.belts) {
+    belts_ = &*study.constraints.belts;
+    if (belts_->front) front_belt_ = &*belts_->front;
+    if (belts_->rear) rear_belt_ = &*belts_->rear;
+  }
   reads_rear_axle_ = study.objective && is_rear_axle_metric(study.objective->metric);
   for (const MetricLimit& limit : study.constraints.limits) {
     reads_rear_axle_ = reads_rear_axle_ || is_rear_axle_metric(limit.metric);
@@ -118,7 +126,14 @@ std::size_t Evaluator::first_failing_limit(const Metrics& m) const noexcept {
 Verdict Evaluator::geometric_verdict(const Design& d) const noexcept {
   if (!meets_ride_height(d)) return Verdict::ride_height;
   if (!meets_wheel_speed_match(d)) return Verdict::wheel_speed_match;
+  if (!meets_belts(d)) return Verdict::belt;
   return Verdict::feasible;
+}
+
+void Evaluator::set_belt_metrics(const Design& d, Metrics& m) const noexcept {
+  if (belts_ == nullptr) return;
+  set_front_belt_metrics(front_belt(d), m);
+  set_rear_belt_metrics(rear_belt(d), m);
 }
 
 Evaluation Evaluator::evaluate(const Design& d) const noexcept {
@@ -126,6 +141,7 @@ Evaluation Evaluator::evaluate(const Design& d) const noexcept {
   e.verdict = geometric_verdict(d);
   if (e.verdict != Verdict::feasible) return e;
   e.metrics = compute_metrics(d, study_.simulation, study_.distance_m);
+  set_belt_metrics(d, e.metrics);
   set_judgement(e);
   return e;
 }
@@ -137,6 +153,7 @@ void Evaluator::judge_batch(std::span<const Design> designs,
   compute_metrics_batch(designs, study_.simulation, study_.distance_m, lanes);
   for (std::size_t l = 0; l < designs.size(); ++l) {
     out[l].metrics = lanes[l];
+    set_belt_metrics(designs[l], out[l].metrics);
     set_judgement(out[l]);
   }
 }

@@ -292,16 +292,35 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
 void PrunedPlan::finish_queued(GroupQueue& queue, WorkerState& state) const {
   compute_metrics_batch(std::span(queue.shared_designs).first(queue.lanes), study_->simulation,
                         study_->distance_m, std::span(queue.shared_metrics).first(queue.lanes));
-  for (std::size_t j = 0; j < queue.queued; ++j) {
-    GroupSetup& group = queue.groups[j];
-    const bool has_shared = group.first_match != group.last;
-    finish_group(group, has_shared ? &queue.shared_metrics[queue.lane_of[j]] : nullptr, state);
+  if (evaluator_->has_belts()) {
+    finish_queued_groups<true>(queue, state);
+  } else {
+    finish_queued_groups<false>(queue, state);
   }
   queue.queued = 0;
   queue.lanes = 0;
 }
 
-void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, WorkerState& state) const {
+template <bool kBelts>
+void PrunedPlan::finish_queued_groups(GroupQueue& queue, WorkerState& state) const {
+  for (std::size_t j = 0; j < queue.queued; ++j) {
+    GroupSetup& group = queue.groups[j];
+    const bool has_shared = group.first_match != group.last;
+    Metrics* shared = has_shared ? &queue.shared_metrics[queue.lane_of[j]] : nullptr;
+    BeltFit front_belt;
+    if constexpr (kBelts) {
+      // The front pulleys are the group's (no link leads into them from the rear belt); a
+      // lane's metrics are its group's alone.
+      front_belt = evaluator_->front_belt(group.design);
+      if (shared != nullptr) Evaluator::set_front_belt_metrics(front_belt, *shared);
+    }
+    finish_group<kBelts>(group, shared, front_belt, state);
+  }
+}
+
+template <bool kBelts>
+void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, const BeltFit& front_belt,
+                              WorkerState& state) const {
   Design& d = group.design;
   state.reject(Verdict::wheel_speed_match, rear_.size() - (group.last - group.first));
   // Unless a limit or the objective reads a rear-axle metric, the verdict and the objective's key
@@ -325,6 +344,14 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, WorkerSt
       state.reject(Verdict::wheel_speed_match);
       continue;
     }
+    [[maybe_unused]] BeltFit rear_belt;
+    if constexpr (kBelts) {
+      if (front_belt.fits) rear_belt = evaluator_->rear_belt(d);
+      if (!front_belt.fits || !rear_belt.fits) {
+        state.reject(Verdict::belt);
+        continue;
+      }
+    }
     const std::uint64_t index = group.index_base + combo.index_part;
     if (verdict_shared && !state.observer) {
       if (shared_verdict.verdict == Verdict::feasible) {
@@ -347,6 +374,10 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, WorkerSt
     m[Metric::k_sys_rear_m_per_rad] = k_rear_here;
     m[Metric::wheel_speed_mismatch_percent] =
         wheel_speed_mismatch_percent(group.k_front, k_rear_here);
+    if constexpr (kBelts) {
+      Evaluator::set_front_belt_metrics(front_belt, m);
+      Evaluator::set_rear_belt_metrics(rear_belt, m);
+    }
     const Rejection r = verdict_shared ? shared_verdict : evaluator_->judge(m);
     if (r.verdict == Verdict::feasible) {
       state.accept(evaluator_->rank_key(m), index, d, m);

@@ -11,10 +11,10 @@
 // R_b through a rear pulley inertia, when there is one; then per design), so the
 // metrics are computed once; the rear-belt combinations are sorted once by their tooth ratio and
 // only those inside the K_rear window of the wheel-speed match are visited (binary search), each
-// re-checked exactly. The window and its matches depend on the kinematic axes and the wheels
-// only, so they are found once per "run", the groups that differ in their motion axes alone; a
-// run with an empty window is counted without visiting its groups. The counts and the ranking
-// equal the plain enumeration's.
+// re-checked exactly, then checked against the belts (the front belt once per run). The window and
+// its matches depend on the kinematic axes and the wheels only, so they are found once per "run",
+// the groups that differ in their motion axes alone; a run with an empty window is counted without
+// visiting its groups. The counts and the ranking equal the plain enumeration's.
 
 #include <array>
 #include <cstdint>
@@ -114,9 +114,16 @@ class PrunedPlan {
                     std::uint64_t groups, GroupQueue& queue, WorkerState& state) const;
   // Computes the queued groups' shared metrics in one batch and finishes the groups in order.
   void finish_queued(GroupQueue& queue, WorkerState& state) const;
+  // The queued groups finished, in a study with a belts constraint (kBelts) or without; under
+  // kBelts each group's front belt is fitted once.
+  template <bool kBelts>
+  void finish_queued_groups(GroupQueue& queue, WorkerState& state) const;
   // Counts and ranks the group's designs; `shared` is the metrics of its first match (null when
-  // there is none or the motion is computed per design).
-  void finish_group(GroupSetup& group, const Metrics* shared, WorkerState& state) const;
+  // there is none or the motion is computed per design), with the front belt's metrics under
+  // kBelts.
+  template <bool kBelts>
+  void finish_group(GroupSetup& group, const Metrics* shared, const BeltFit& front_belt,
+                    WorkerState& state) const;
   // Sets group.first and group.last, the visited range of rear_ (all of it without a
   // wheel-speed constraint), from K_front and to_ratio (ratio_part = K_rear * to_ratio), both
   // good to a few ulps.

@@ -39,12 +39,21 @@ enum class Metric : std::size_t {
   sprint_energy_j,
   sprint_motor_heat_j,
   sprint_temperature_rise_k,
+  // The belts constraint's, set when a study has one (product.md, "Added formats"); NaN
+  // otherwise.
+  front_belt_teeth,
+  rear_belt_teeth,
+  front_belt_center_error_in,
+  rear_belt_center_error_in,
 };
-inline constexpr std::size_t kMetricCount = 22;
+inline constexpr std::size_t kMetricCount = 26;
 // The metrics both models compute come first: Metric values below this.
 inline constexpr std::size_t kSpecMetricCount = 16;
 static_assert(static_cast<std::size_t>(Metric::peak_battery_current_a) == kSpecMetricCount);
-static_assert(static_cast<std::size_t>(Metric::sprint_temperature_rise_k) + 1 == kMetricCount);
+// The belts constraint's metrics come last: Metric values from this on.
+inline constexpr std::size_t kFirstBeltMetric = 22;
+static_assert(static_cast<std::size_t>(Metric::front_belt_teeth) == kFirstBeltMetric);
+static_assert(static_cast<std::size_t>(Metric::rear_belt_center_error_in) + 1 == kMetricCount);
 
 // One row of the metric table: what `drivesweep list metrics`, the schema and the tables show.
 // A metric is added with one row in metrics.cpp (and its enumerator above).
@@ -65,6 +74,10 @@ struct MetricInfo {
 [[nodiscard]] std::string_view to_string(Metric m) noexcept;
 // Whether `model` computes the metric.
 [[nodiscard]] bool computes(DriveModel model, Metric m) noexcept;
+// Whether the belts constraint sets the metric (neither model computes it).
+[[nodiscard]] constexpr bool is_belt_metric(Metric m) noexcept {
+  return static_cast<std::size_t>(m) >= kFirstBeltMetric;
+}
 
 // Values indexed by Metric. A value that cannot be computed is NaN (normal loads without p and
 // q, the physical model's metrics in the spec model); time_to_distance_s is +infinity when the

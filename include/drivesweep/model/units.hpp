@@ -8,6 +8,7 @@ namespace drivesweep::units {
 inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kKgPerLb = 0.45359237;                   // exact definition of the pound
 inline constexpr double kMetresPerInch = 0.0254;                 // exact definition of the inch
+inline constexpr double kMillimetresPerInch = 25.4;              // likewise
 inline constexpr double kMetresPerFoot = 0.3048;                 // exact definition of the foot
 inline constexpr double kStandardGravity = 9.80665;              // m/s^2, eq. (61)
 inline constexpr double kMetresPerSecondPerMph = 0.44704;        // exact: 1 mph = 0.44704 m/s

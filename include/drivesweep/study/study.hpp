@@ -13,6 +13,7 @@
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
+#include "drivesweep/study/belt_drive.hpp"
 #include "drivesweep/study/report_options.hpp"
 #include "drivesweep/study/search_options.hpp"
 
@@ -75,6 +76,7 @@ struct MetricLimit {
 struct Constraints {
   std::optional<RideHeight> ride_height;
   std::optional<WheelSpeedMatch> wheel_speed_match;
+  std::optional<Belts> belts;
   std::vector<MetricLimit> limits;
 };
 

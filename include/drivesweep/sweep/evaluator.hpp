@@ -15,13 +15,21 @@
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/belt_fit.hpp"
 #include "drivesweep/sweep/rank_key.hpp"
 
 namespace drivesweep {
 
 // The first constraint a design fails, in the order of product.md's counts.
-enum class Verdict : std::size_t { feasible, ride_height, wheel_speed_match, limits, unreachable };
-inline constexpr std::size_t kVerdictCount = 5;
+enum class Verdict : std::size_t {
+  feasible,
+  ride_height,
+  wheel_speed_match,
+  belt,
+  limits,
+  unreachable
+};
+inline constexpr std::size_t kVerdictCount = 6;
 [[nodiscard]] std::string_view to_string(Verdict v) noexcept;
 
 // The first constraint a design fails (Verdict::feasible: none), down to the limit: each entry
@@ -68,7 +76,7 @@ class Evaluator {
   // out[i] = evaluate(designs[i]) for up to kBatchLanes designs that met the geometric
   // constraints (designs.size() == out.size()): their metrics computed by compute_metrics_batch.
   void judge_batch(std::span<const Design> designs, std::span<Evaluation> out) const noexcept;
-  // The geometric constraints alone: feasible, ride_height or wheel_speed_match.
+  // The geometric constraints alone: feasible, ride_height, wheel_speed_match or belt.
   [[nodiscard]] Verdict geometric_verdict(const Design& d) const noexcept;
   [[nodiscard]] bool meets_ride_height(const Design& d) const noexcept;
   [[nodiscard]] bool meets_wheel_speed_match(const Design& d) const noexcept;
@@ -81,6 +89,29 @@ class Evaluator {
     return wheel_speed_mismatch_percent(k_front, k_rear) <=
            *wheel_speed_match_->max_mismatch_percent;
   }
+  // Whether the study has a belts constraint, and the belt each axle's pulleys take under it
+  // (its fits is true for an axle the constraint leaves free).
+  [[nodiscard]] bool has_belts() const noexcept { return belts_ != nullptr; }
+  [[nodiscard]] BeltFit front_belt(const Design& d) const noexcept {
+    return belt_fit(front_belt_, d.front_pulley_teeth, d.front_motor_pulley_teeth);
+  }
+  [[nodiscard]] BeltFit rear_belt(const Design& d) const noexcept {
+    return belt_fit(rear_belt_, d.rear_pulley_teeth, d.rear_motor_pulley_teeth);
+  }
+  [[nodiscard]] bool meets_belts(const Design& d) const noexcept {
+    return belts_ == nullptr || (front_belt(d).fits && rear_belt(d).fits);
+  }
+  // Sets both axles' belt metrics of design d in m (when the study has belts).
+  void set_belt_metrics(const Design& d, Metrics& m) const noexcept;
+  // The belt metrics of an axle's fit (NaN where the study has no belt for it).
+  static void set_front_belt_metrics(const BeltFit& fit, Metrics& m) noexcept {
+    m[Metric::front_belt_teeth] = fit.teeth;
+    m[Metric::front_belt_center_error_in] = fit.center_error_in;
+  }
+  static void set_rear_belt_metrics(const BeltFit& fit, Metrics& m) noexcept {
+    m[Metric::rear_belt_teeth] = fit.teeth;
+    m[Metric::rear_belt_center_error_in] = fit.center_error_in;
+  }
   // Every K_rear * scale for which some K_rear meets the wheel-speed match with k_front lies in
   // [lo, hi], widened by kLookupWindowSlack (so the caller's scale may carry round-off of its
   // own); [0, +inf] without a wheel-speed constraint. Precondition: scale > 0.
@@ -88,8 +119,9 @@ class Evaluator {
     double lo, hi;
   };
   [[nodiscard]] Window k_rear_window(double k_front, double scale) const noexcept;
-  // Whether the limits or the objective read a rear-axle metric (K_rear or the mismatch): if
-  // not, designs that differ only in their rear belt get the same verdict and rank key.
+  // Whether the limits or the objective read a rear-axle metric (K_rear, the mismatch or a rear
+  // belt's): if not, designs that differ only in their rear belt get the same verdict and rank
+  // key.
   [[nodiscard]] bool reads_rear_axle_metrics() const noexcept { return reads_rear_axle_; }
   [[nodiscard]] bool meets_limits(const Metrics& m) const noexcept;
   // The index in study.constraints.limits of the first limit m fails; limits.size() if none.
@@ -118,6 +150,12 @@ class Evaluator {
  private:
   // Sets e's verdict, limit and objective from its metrics.
   void set_judgement(Evaluation& e) const noexcept;
+  // The fit of the pulleys to `belt`; one that always fits (NaN metrics) without a belt.
+  [[nodiscard]] static BeltFit belt_fit(const BeltDrive* belt, double pulley_teeth,
+                                        double motor_pulley_teeth) noexcept {
+    if (belt == nullptr) return {.fits = true};
+    return fit_belt(*belt, pulley_teeth, motor_pulley_teeth);
+  }
 
   const Study& study_;
   Metric objective_metric_ = Metric::time_to_distance_s;
@@ -125,6 +163,9 @@ class Evaluator {
   double ride_height_tolerance_in_ = 0;  // RideHeight::applied_tolerance_in(), once
   bool reads_rear_axle_ = false;
   const WheelSpeedMatch* wheel_speed_match_ = nullptr;  // into study_, or none
+  const Belts* belts_ = nullptr;                        // likewise
+  const BeltDrive* front_belt_ = nullptr;               // into belts_, or none
+  const BeltDrive* rear_belt_ = nullptr;
 };
 
 }  // namespace drivesweep

@@ -790,3 +790,26 @@ drivesweep_cli_case(good.validate_physical_sweep
   ARGS validate ${STUDIES}/physical-sweep.json
   TEXT [[valid study "physical-sweep"]] "or physical-model.md's defaults" "Raw grid: 3979612 designs"
        "Simulation: physical model (physical-model.md), exact closed-form solution")
+
+# ---------------------------------------------------------------------------------------------
+# The belts constraint (product.md, "Added formats"): validate and run, exit 2, nothing written
+# ---------------------------------------------------------------------------------------------
+drivesweep_bad_study(belt_pitch_zero belt_pitch_zero.json ERROR_LINES 1
+  TEXT "belt_pitch_zero.json: /constraints/belts/front/pitch_mm = 0; must be > 0")
+drivesweep_bad_study(belt_too_close belt_too_close.json ERROR_LINES 1
+  TEXT "belt_too_close.json: /constraints/belts/front/center_distance_in = 1.2; must be > 1.3785073811109045 in, the sum of the pitch radii of the smallest pulleys (20 and 24 teeth): closer, no pulley pair fits")
+drivesweep_bad_study(belt_unknown_key belt_unknown_key.json ERROR_LINES 1
+  TEXT [[belt_unknown_key.json: /constraints/belts/rear/tolerence_in: unknown key; did you mean "tolerance_in"?]])
+drivesweep_bad_study(belt_unknown_axle belt_unknown_axle.json ERROR_LINES 2
+  TEXT [[belt_unknown_axle.json: /constraints/belts/rears: unknown key; did you mean "rear"?]]
+       [[belt_unknown_axle.json: /constraints/belts: needs "front", "rear" or both]])
+drivesweep_bad_study(belt_lengths_fraction belt_lengths_fraction.json ERROR_LINES 1
+  TEXT "belt_lengths_fraction.json: /constraints/belts/front/lengths_teeth/1 = 62.5; must be a whole number from 1 to 100000")
+drivesweep_bad_study(belt_lengths_word belt_lengths_word.json ERROR_LINES 1
+  TEXT [[belt_lengths_word.json: /constraints/belts/front/lengths_teeth = "all"; must be "any" or a non-empty list of whole tooth counts from 1 to 100000]])
+drivesweep_bad_study(belt_tolerance_negative belt_tolerance_negative.json ERROR_LINES 1
+  TEXT "belt_tolerance_negative.json: /constraints/belts/front/tolerance_in = -0.1; must be >= 0")
+drivesweep_bad_study(belt_without_center belt_without_center.json ERROR_LINES 1
+  TEXT [[belt_without_center.json: /constraints/belts/front: needs "center_distance_in"]])
+drivesweep_bad_study(belt_metric_without_belt belt_metric_without_belt.json ERROR_LINES 1
+  TEXT "belt_metric_without_belt.json: /constraints/limits/0: rear_belt_center_error_in needs /constraints/belts/rear")
