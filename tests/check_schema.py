@@ -38,6 +38,8 @@ LOADER_ONLY = {
     "physical_with_speed_factor.json": "the physical model does not use speed_factor",
     "physical_without_motor_resistance.json": "a physical study needs motor_resistance_ohm",
     "bare_interval.json": "a grid needs a step or count (a search takes the interval)",
+    "belt_metric_without_belt.json": "a belt metric needs that axle's belt",
+    "belt_too_close.json": "the centre distance clears the smallest pulleys",
     "cog_only_one.json": "p and q come together",
     "cog_sum_zero_in_grid.json": "p + q > 0 in every design of the grid",
     "count_teeth_fraction.json": "a linspace of tooth counts must give whole numbers",

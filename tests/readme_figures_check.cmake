@@ -13,37 +13,26 @@ file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 file(READ "${SOURCE_DIR}/README.md" readme)
 
-# The console block: everything the run prints before its "Wrote ..." line.
-execute_process(
-  COMMAND "${DRIVESWEEP}" run "${SOURCE_DIR}/studies/shear-force-sweep.json" --top 5 --quiet
-          --out sweep
-  WORKING_DIRECTORY "${WORK_DIR}" OUTPUT_VARIABLE out RESULT_VARIABLE rc TIMEOUT 600)
-string(FIND "${out}" "\n\nWrote " end)
-if(NOT rc EQUAL 0 OR end EQUAL -1)
-  fail("shear-force-sweep.json: exit ${rc}, output:\n${out}")
-else()
-  string(SUBSTRING "${out}" 0 ${end} block)
-  string(FIND "${readme}" "```\n${block}\n```" at)
-  if(at EQUAL -1)
-    fail("README.md does not show the sweep's console block as printed:\n${block}")
+# A study's console block, everything `run --top 5 --quiet` prints before its "Wrote ..." line,
+# must stand in README.md as printed, ending a code block (`before` is what must precede it).
+function(check_console_block study before)
+  execute_process(
+    COMMAND "${DRIVESWEEP}" run "${SOURCE_DIR}/studies/${study}" --top 5 --quiet --out "${study}.out"
+    WORKING_DIRECTORY "${WORK_DIR}" OUTPUT_VARIABLE out RESULT_VARIABLE rc TIMEOUT 600)
+  string(FIND "${out}" "\n\nWrote " end)
+  if(NOT rc EQUAL 0 OR end EQUAL -1)
+    fail("${study}: exit ${rc}, output:\n${out}")
+  else()
+    string(SUBSTRING "${out}" 0 ${end} block)
+    string(FIND "${readme}" "${before}${block}\n```" at)
+    if(at EQUAL -1)
+      fail("README.md does not show the console block of ${study} as printed:\n${block}")
+    endif()
   endif()
-endif()
-
-# The belted sweep's console block, likewise.
-execute_process(
-  COMMAND "${DRIVESWEEP}" run "${SOURCE_DIR}/studies/belted-sweep.json" --top 5 --quiet
-          --out belted
-  WORKING_DIRECTORY "${WORK_DIR}" OUTPUT_VARIABLE out RESULT_VARIABLE rc TIMEOUT 600)
-string(FIND "${out}" "\n\nWrote " end)
-if(NOT rc EQUAL 0 OR end EQUAL -1)
-  fail("belted-sweep.json: exit ${rc}, output:\n${out}")
-else()
-  string(SUBSTRING "${out}" 0 ${end} block)
-  string(FIND "${readme}" "\n${block}\n```" at)
-  if(at EQUAL -1)
-    fail("README.md does not show the belted sweep's console block as printed:\n${block}")
-  endif()
-endif()
+  set(failures "${failures}" PARENT_SCOPE)  # fail() appends to it
+endfunction()
+check_console_block(shear-force-sweep.json "```\n")
+check_console_block(belted-sweep.json "--top 5 --quiet\n")
 
 # The spec's design (2.5 / 3.5 in wheels, 20 / 28 teeth, 80 A): its rank among all feasible ones.
 execute_process(
