@@ -43,6 +43,8 @@ LOADER_ONLY = {
     "baseline_physical_design.json": "a run needs an objective (a baseline's design does not)",
     "baseline_varying_design.json": "a run needs an objective (a baseline's design does not)",
     "bare_interval.json": "a grid needs a step or count (a search takes the interval)",
+    "belt_metric_without_belt.json": "a belt metric needs that axle's belt",
+    "belt_too_close.json": "the centre distance clears the smallest pulleys",
     "cog_only_one.json": "p and q come together",
     "cog_sum_zero_in_grid.json": "p + q > 0 in every design of the grid",
     "count_teeth_fraction.json": "a linspace of tooth counts must give whole numbers",
