@@ -45,8 +45,12 @@ double solve_falling(F f, DF df, double from, double floor, double lo) noexcept 
   for (int i = 0; i < 200 && fu != 0.0; ++i) {
     const double slope = df(u);
     double next = u - fu / slope;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::fabs(next - u) <= 0x1p-52 * std::max(1.0, std::fabs(u)) || !(hi - lo > 0.0)) {
+    // A step below an ulp is convergence, tested before the bracket: at the root f is round-off,
+    // and its step may land on the bracket's end (u itself), where bisection would then halve
+    // the whole bracket down to an ulp.
+    const bool converged = std::fabs(next - u) <= 0x1p-52 * std::max(1.0, std::fabs(u));
+    if (!converged && !(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (converged || !(hi - lo > 0.0)) {
       u = next;
       break;
     }
