@@ -2,18 +2,14 @@
 
 #include <array>
 #include <cassert>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
-#include <fstream>
 #include <optional>
-#include <sstream>
-#include <system_error>
 #include <vector>
 
 #include "drivesweep/io/input_error.hpp"
-#include "drivesweep/io/system_reason.hpp"
+#include "drivesweep/io/text_file.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/model/validation.hpp"
 #include "io/utf8.hpp"
@@ -244,26 +240,7 @@ TemplateContents parse_template(std::string_view text, const std::string& path_f
 }
 
 TemplateContents read_template(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (status.type() == std::filesystem::file_type::not_found) {
-    throw InputError(name + ": cannot open: no such file");
-  }
-  if (ec) throw InputError(name + ": cannot open: " + system_reason(ec));
-  if (std::filesystem::is_directory(status)) {
-    throw InputError(name + ": is a directory, not a file");
-  }
-
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(name + ": cannot open: " + system_reason(errno != 0 ? errno : EIO));
-  }
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  if (in.bad()) throw InputError(name + ": cannot read");
-  return parse_template(contents.str(), name);
+  return parse_template(read_text_file(path), path.string());
 }
 
 bool looks_like_template(std::string_view text) {
