@@ -8,6 +8,30 @@
 #include "drivesweep/report/results_csv.hpp"
 
 namespace drivesweep {
+
+void draw_plan(const PlotPlan& plan, OutputSet& files, const std::atomic<bool>* stop,
+               PlotOutcome& outcome) {
+  outcome.data_file = kPlotDataFile;
+  files.write(kPlotDataFile, plan.data.dump() + "\n");
+  const std::filesystem::path& staging = files.staging_folder();
+  const PlotRun run = run_plot_script(staging / kPlotDataFile, staging, stop);
+  outcome.script = run.script;
+  if (!run.ok) {
+    outcome.problem = run.problem;
+    outcome.interrupted = run.interrupted;
+    return;
+  }
+  for (const PlotImage& image : plan.images) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(staging / image.file, ec)) {
+      outcome.problem = "plot.py did not write " + image.file;
+      return;  // never a partial set
+    }
+  }
+  for (const PlotImage& image : plan.images) files.keep(image.file);
+  outcome.images = plan.images;
+}
+
 namespace {
 
 PlotOutcome draw_plots(const Study& study, const SweepResult& result, const DesignReview& review,
@@ -21,25 +45,7 @@ PlotOutcome draw_plots(const Study& study, const SweepResult& result, const Desi
   const PlotPlan plan = plan_plots(study, result, review);
   outcome.skipped = plan.skipped;
   if (plan.images.empty()) return outcome;
-  outcome.data_file = kPlotDataFile;
-  files.write(kPlotDataFile, plan.data.dump() + "\n");
-  const std::filesystem::path& staging = files.staging_folder();
-  const PlotRun run = run_plot_script(staging / kPlotDataFile, staging, stop);
-  outcome.script = run.script;
-  if (!run.ok) {
-    outcome.problem = run.problem;
-    outcome.interrupted = run.interrupted;
-    return outcome;
-  }
-  for (const PlotImage& image : plan.images) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(staging / image.file, ec)) {
-      outcome.problem = "plot.py did not write " + image.file;
-      return outcome;  // never a partial set
-    }
-  }
-  for (const PlotImage& image : plan.images) files.keep(image.file);
-  outcome.images = plan.images;
+  draw_plan(plan, files, stop, outcome);
   return outcome;
 }
 

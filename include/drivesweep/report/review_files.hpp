@@ -10,6 +10,7 @@
 #include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/output_set.hpp"
 #include "drivesweep/report/pareto_front.hpp"
+#include "drivesweep/report/plot_data.hpp"
 #include "drivesweep/report/plot_outcome.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"
@@ -30,6 +31,12 @@ inline constexpr const char* kParetoCsvFile = "pareto.csv";
 [[nodiscard]] PlotOutcome write_review_files(const Study& study, const SweepResult& result,
                                              const DesignReview& review, OutputSet& files,
                                              const std::atomic<bool>* stop);
+
+// Stages the plan's plot data in `files` and draws its PNGs into the staging folder with
+// scripts/plot.py, keeping them only when every one was drawn; sets outcome's data_file, script
+// and images, or its problem. Throws OutputError when the data cannot be written.
+void draw_plan(const PlotPlan& plan, OutputSet& files, const std::atomic<bool>* stop,
+               PlotOutcome& outcome);
 
 // The console lines for the files written ("" when there were none).
 [[nodiscard]] std::string describe_review_files(const DesignReview& review,
