@@ -51,7 +51,8 @@ file(GLOB_RECURSE DRIVESWEEP_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/study/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sweep/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/search/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/search/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/fit/*.cpp)
 # The batch evaluator's kernel has one build per instruction set (src/model/metrics_lanes_*.cpp);
 # compute_metrics_batch runs the fastest the CPU supports. Off x86-64 only the baseline is built.
 set(DRIVESWEEP_X86 OFF)

@@ -4,7 +4,7 @@
 include(${CMAKE_CURRENT_LIST_DIR}/check_script.cmake)
 check_script_requires(SOURCE_DIR)
 
-set(layers model io study sweep search report cli)
+set(layers model io study sweep search report fit cli)
 file(GLOB_RECURSE files RELATIVE ${SOURCE_DIR}
      ${SOURCE_DIR}/src/*.cpp ${SOURCE_DIR}/src/*.hpp ${SOURCE_DIR}/src/*.inc
      ${SOURCE_DIR}/include/drivesweep/*.hpp)

@@ -1,0 +1,38 @@
+#pragma once
+// What `drivesweep fit` writes: fit.json (the fitted values with their standard errors and
+// correlations, each channel's residual statistics, the logs read, the optimiser's run, the
+// warnings), the console summary, fit.md, and the plot data of each log against the fitted model
+// and of its residuals (drawn by scripts/plot.py).
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "drivesweep/fit/fit_problem.hpp"
+#include "drivesweep/fit/fit_statistics.hpp"
+#include "drivesweep/fit/least_squares.hpp"
+
+namespace drivesweep {
+
+struct FitOutcome {
+  std::string design_source;  // the design file as given
+  LeastSquaresSettings settings;
+  LeastSquaresFit fit;
+  FitStatistics stats;
+  std::vector<std::string> warnings;  // identifiability
+};
+
+// The PNGs of log i (0-based): the log against the model, and its residuals.
+[[nodiscard]] std::string log_plot_file(std::size_t i);
+[[nodiscard]] std::string residual_plot_file(std::size_t i);
+
+[[nodiscard]] nlohmann::ordered_json fit_json(const FitProblem& problem, const FitOutcome& o);
+[[nodiscard]] std::string fit_summary(const FitProblem& problem, const FitOutcome& o);
+// `plots_problem` empty: the PNGs were drawn; else why not (shown in their place).
+[[nodiscard]] std::string fit_markdown(const FitProblem& problem, const FitOutcome& o,
+                                       const std::string& plots_problem);
+// {"study": "fit", "plots": [...]} in scripts/plot.py's "fit" kind.
+[[nodiscard]] nlohmann::ordered_json fit_plot_data(const FitProblem& problem, const FitOutcome& o);
+
+}  // namespace drivesweep

@@ -1,0 +1,38 @@
+#pragma once
+// The least-squares driver of `drivesweep fit`: the sum of the squared weighted residuals
+// (fit_problem.hpp) minimised by NLopt's bounded local LN_BOBYQA from several starts, the first
+// the design's own values, the others drawn from the seed in each parameter's plausible range,
+// so that the same seed gives the same fit. With several channels it fits twice: first each
+// channel weighted by its scale, then by its own noise level (the first fit's RMS residual).
+
+#include <cstddef>
+#include <vector>
+
+#include "drivesweep/fit/fit_problem.hpp"
+#include "drivesweep/search/nlopt_runner.hpp"
+
+namespace drivesweep {
+
+struct LeastSquaresSettings {
+  unsigned long seed = 1;
+  std::size_t starts = 8;
+  int max_evaluations_per_start = 4000;
+  double relative_tolerance = 1e-13;
+};
+
+struct LeastSquaresFit {
+  std::vector<double> x;  // the free parameters, then the offsets
+  double objective = 0;   // the weighted sum of squares at x
+  int evaluations = 0;    // over every start
+  std::size_t best_start = 0;
+  Termination termination = Termination::failure;  // of the run that gave x
+};
+
+// Sets the problem's channel weights. Throws std::invalid_argument when NLopt refuses the run.
+[[nodiscard]] LeastSquaresFit fit_least_squares(FitProblem& problem,
+                                                const LeastSquaresSettings& settings);
+
+// The weighted sum of squares at x; kNloptPenalty where the design breaks a rule.
+[[nodiscard]] double weighted_sum_of_squares(const FitProblem& problem, std::span<const double> x);
+
+}  // namespace drivesweep

@@ -1,0 +1,252 @@
+#include "drivesweep/fit/fit_report.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "drivesweep/fit/sprint_prediction.hpp"
+#include "drivesweep/io/number_format.hpp"
+#include "drivesweep/report/text_table.hpp"
+
+namespace drivesweep {
+namespace {
+
+// The model's curve in a log's plot: this many points over the log's time.
+constexpr std::size_t kCurvePoints = 400;
+
+nlohmann::ordered_json number(double x) {
+  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
+}
+
+std::string cell(double x) { return format_cell(x, 6); }
+
+struct Entry {
+  std::string name;
+  double value, error;
+};
+
+std::vector<Entry> entries(const FitProblem& p, const FitOutcome& o) {
+  std::vector<Entry> out;
+  for (std::size_t i = 0; i < p.parameter_count(); ++i) {
+    out.push_back({p.name(i), o.fit.x[i], o.stats.standard_error[i]});
+  }
+  return out;
+}
+
+std::string channel_label(const LogChannel& ch) { return ch.column; }
+
+}  // namespace
+
+std::string log_plot_file(std::size_t i) { return "log-" + std::to_string(i + 1) + ".png"; }
+std::string residual_plot_file(std::size_t i) {
+  return "residuals-" + std::to_string(i + 1) + ".png";
+}
+
+nlohmann::ordered_json fit_json(const FitProblem& p, const FitOutcome& o) {
+  nlohmann::ordered_json j;
+  j["design"] = o.design_source;
+  j["model"] = std::string(to_string(p.settings().model));
+  j["method"] = std::string(to_string(p.settings().method));
+  if (p.settings().method == Method::euler) j["time_step_s"] = p.settings().time_step_s;
+  j["seed"] = o.settings.seed;
+  nlohmann::ordered_json params = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < p.free().size(); ++i) {
+    const FreeParameter& f = p.free()[i];
+    params[std::string(f.info->name)] = {{"value", number(o.fit.x[i])},
+                                         {"standard_error", number(o.stats.standard_error[i])},
+                                         {"design_value", number(p.base().*(f.info->member))},
+                                         {"lower", f.bounds.min},
+                                         {"upper", f.bounds.max}};
+  }
+  j["parameters"] = std::move(params);
+  nlohmann::ordered_json offsets = nlohmann::ordered_json::array();
+  for (std::size_t l = 0; l < p.logs().size(); ++l) {
+    const std::size_t i = p.free().size() + l;
+    offsets.push_back({{"log", p.logs()[l].path},
+                       {"value", number(o.fit.x[i])},
+                       {"standard_error", number(o.stats.standard_error[i])}});
+  }
+  j["time_offsets_s"] = std::move(offsets);
+  nlohmann::ordered_json names = nlohmann::ordered_json::array();
+  nlohmann::ordered_json matrix = nlohmann::ordered_json::array();
+  for (std::size_t a = 0; a < p.parameter_count(); ++a) {
+    names.push_back(p.name(a));
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
+    for (std::size_t b = 0; b < p.parameter_count(); ++b) {
+      row.push_back(number(o.stats.correlation[a][b]));
+    }
+    matrix.push_back(std::move(row));
+  }
+  j["correlation"] = {{"names", std::move(names)}, {"matrix", std::move(matrix)}};
+  nlohmann::ordered_json residuals = nlohmann::ordered_json::array();
+  for (const ChannelFit& c : o.stats.channels) {
+    residuals.push_back({{"log", p.logs()[c.log].path},
+                         {"column", p.logs()[c.log].channels[c.channel].column},
+                         {"samples", c.samples},
+                         {"rmse", number(c.rmse)},
+                         {"r_squared", number(c.r_squared)},
+                         {"noise_level", number(c.weight)}});
+  }
+  j["residuals"] = std::move(residuals);
+  nlohmann::ordered_json logs = nlohmann::ordered_json::array();
+  for (const FitLog& log : p.logs()) {
+    nlohmann::ordered_json columns = nlohmann::ordered_json::array();
+    for (const LogChannel& ch : log.channels) columns.push_back(ch.column);
+    logs.push_back({{"path", log.path},
+                    {"rows", log.time_s.size()},
+                    {"first_time_s", log.time_s.front()},
+                    {"last_time_s", log.time_s.back()},
+                    {"columns", std::move(columns)},
+                    {"ignored_columns", log.ignored_columns},
+                    {"skipped_cells", log.skipped_cells}});
+  }
+  j["logs"] = std::move(logs);
+  j["optimizer"] = {{"algorithm", "LN_BOBYQA"},
+                    {"starts", o.settings.starts},
+                    {"best_start", o.fit.best_start},
+                    {"evaluations", o.fit.evaluations},
+                    {"termination", std::string(to_string(o.fit.termination))},
+                    {"weighted_sum_of_squares", number(o.fit.objective)},
+                    {"residual_variance", number(o.stats.residual_variance)}};
+  j["warnings"] = o.warnings;
+  return j;
+}
+
+namespace {
+
+TextTable values_table(const FitProblem& p, const FitOutcome& o) {
+  TextTable t{{"parameter", "fitted", "std error", "design file"}, {}};
+  for (const Entry& e : entries(p, o)) {
+    const std::size_t i = t.rows.size();
+    t.rows.push_back({e.name, cell(e.value), cell(e.error),
+                      i < p.free().size() ? cell(p.base().*(p.free()[i].info->member)) : ""});
+  }
+  return t;
+}
+
+TextTable residuals_table(const FitProblem& p, const FitOutcome& o) {
+  TextTable t{{"log", "column", "samples", "RMSE", "r^2"}, {}};
+  for (const ChannelFit& c : o.stats.channels) {
+    t.rows.push_back({p.logs()[c.log].path, channel_label(p.logs()[c.log].channels[c.channel]),
+                      std::to_string(c.samples), cell(c.rmse), format_cell(c.r_squared, 6)});
+  }
+  return t;
+}
+
+TextTable correlation_table(const FitProblem& p, const FitOutcome& o) {
+  TextTable t{{""}, {}};
+  for (std::size_t a = 0; a < p.parameter_count(); ++a) t.headers.push_back(std::to_string(a + 1));
+  for (std::size_t a = 0; a < p.parameter_count(); ++a) {
+    std::vector<std::string> row{std::to_string(a + 1) + " " + p.name(a)};
+    for (std::size_t b = 0; b < p.parameter_count(); ++b) {
+      row.push_back(format_cell(o.stats.correlation[a][b], 3));
+    }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+std::string heading(const FitProblem& p, const FitOutcome& o) {
+  std::ostringstream s;
+  s << p.logs().size() << (p.logs().size() == 1 ? " log" : " logs") << ", " << p.residual_count()
+    << " values, fitted to " << o.design_source << " (model " << to_string(p.settings().model)
+    << ", method " << to_string(p.settings().method);
+  if (p.settings().method == Method::euler) {
+    s << ", dt " << format_value(p.settings().time_step_s) << " s";
+  }
+  s << "); LN_BOBYQA from " << o.settings.starts << " starts (seed " << o.settings.seed << "), "
+    << o.fit.evaluations << " evaluations";
+  return s.str();
+}
+
+}  // namespace
+
+std::string fit_summary(const FitProblem& p, const FitOutcome& o) {
+  std::ostringstream s;
+  s << "Fit: " << heading(p, o) << "\n\n"
+    << values_table(p, o).to_console() << "\nResiduals:\n"
+    << residuals_table(p, o).to_console() << "\nCorrelations:\n"
+    << correlation_table(p, o).to_console();
+  for (const FitLog& log : p.logs()) {
+    if (log.skipped_cells > 0) {
+      s << log.path << ": " << log.skipped_cells << " empty cells skipped\n";
+    }
+  }
+  for (const std::string& w : o.warnings) s << "WARNING: " << w << "\n";
+  return s.str();
+}
+
+std::string fit_markdown(const FitProblem& p, const FitOutcome& o,
+                         const std::string& plots_problem) {
+  std::ostringstream s;
+  s << "# Fit\n\n"
+    << heading(p, o) << ".\n\n## Fitted values\n\n"
+    << values_table(p, o).to_markdown() << "\n## Residuals\n\n"
+    << residuals_table(p, o).to_markdown() << "\n## Correlations\n\n"
+    << correlation_table(p, o).to_markdown() << "\n";
+  if (!o.warnings.empty()) {
+    s << "## Warnings\n\n";
+    for (const std::string& w : o.warnings) s << "- " << w << "\n";
+    s << "\n";
+  }
+  s << "## Logs against the fitted model\n\n";
+  if (!plots_problem.empty()) s << "No plots: " << plots_problem << "\n";
+  for (std::size_t l = 0; l < p.logs().size() && plots_problem.empty(); ++l) {
+    s << "### " << p.logs()[l].path << "\n\n![the log and the fitted model](" << log_plot_file(l)
+      << ")\n\n![residuals](" << residual_plot_file(l) << ")\n\n";
+  }
+  return s.str();
+}
+
+nlohmann::ordered_json fit_plot_data(const FitProblem& p, const FitOutcome& o) {
+  std::vector<double> predicted;
+  (void)p.predict(o.fit.x, predicted);
+  const Design d = p.design_at(o.fit.x);
+  double until = 0.0;
+  for (std::size_t l = 0; l < p.logs().size(); ++l) {
+    until = std::max(until, p.logs()[l].time_s.back() - o.fit.x[p.free().size() + l]);
+  }
+  const SprintPrediction model(d, p.settings(), until);
+  nlohmann::ordered_json plots = nlohmann::ordered_json::array();
+  for (std::size_t l = 0; l < p.logs().size(); ++l) {
+    const FitLog& log = p.logs()[l];
+    const double offset = o.fit.x[p.free().size() + l];
+    nlohmann::ordered_json panels = nlohmann::ordered_json::array();
+    nlohmann::ordered_json residual_panels = nlohmann::ordered_json::array();
+    for (std::size_t c = 0; c < log.channels.size(); ++c) {
+      const LogChannel& ch = log.channels[c];
+      std::vector<double> t, y, rt, ry, mt, my;
+      for (std::size_t i = 0; i < p.samples().size(); ++i) {
+        const FitSample& s = p.samples()[i];
+        if (s.log != l || s.channel != c) continue;
+        t.push_back(s.time_s);
+        y.push_back(s.value);
+        ry.push_back(s.value - predicted[i]);
+      }
+      const double t0 = log.time_s.front(), t1 = log.time_s.back();
+      for (std::size_t k = 0; k < kCurvePoints; ++k) {
+        const double tk =
+            t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(kCurvePoints - 1);
+        mt.push_back(tk);
+        my.push_back(model.at(ch.quantity, tk - offset) / ch.si_per_unit);
+      }
+      panels.push_back({{"y_label", ch.column},
+                        {"points", {{"x", t}, {"y", y}, {"label", "logged"}}},
+                        {"line", {{"x", mt}, {"y", my}, {"label", "fitted model"}}}});
+      residual_panels.push_back({{"y_label", ch.column + " logged - fitted"},
+                                 {"points", {{"x", t}, {"y", ry}, {"label", "residual"}}}});
+    }
+    plots.push_back({{"kind", "fit"},
+                     {"file", log_plot_file(l)},
+                     {"title", log.path + ": logged and fitted"},
+                     {"x_label", "time in the log, s"},
+                     {"panels", std::move(panels)}});
+    plots.push_back({{"kind", "fit"},
+                     {"file", residual_plot_file(l)},
+                     {"title", log.path + ": residuals"},
+                     {"x_label", "time in the log, s"},
+                     {"panels", std::move(residual_panels)}});
+  }
+  return {{"study", "fit"}, {"plots", std::move(plots)}};
+}
+
+}  // namespace drivesweep

@@ -1,0 +1,99 @@
+#include "drivesweep/fit/identifiability.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "drivesweep/fit/sprint_prediction.hpp"
+#include "drivesweep/io/number_format.hpp"
+
+namespace drivesweep {
+namespace {
+
+struct SeparatingTest {
+  std::string_view parameter;
+  std::string_view test;
+};
+
+constexpr SeparatingTest kTests[] = {
+    {"friction_coefficient",
+     "a full-throttle launch from rest that is traction-limited at the start (the wheels slip: "
+     "raise current_limit_a or use a lower gear), or a push against a wall"},
+    {"speed_factor", "a sprint long enough to reach top speed (the speed's plateau)"},
+    {"drivetrain_efficiency",
+     "the motor-limited part of a sprint, between the launch and top speed (how fast the speed "
+     "bends over), or phase_current_a logged with the speed"},
+    {"motor_resistance_ohm",
+     "phase_current_a or battery_current_a logged with battery_voltage_v through the sprint"},
+    {"battery_resistance_ohm",
+     "battery_voltage_v logged with battery_current_a (the pack's sag is its resistance times "
+     "its current)"},
+    {"motor_no_load_current_a", "a free-spinning test: the current at top speed, wheels off"},
+    {"current_limit_a",
+     "phase_current_a logged in the launch, or a launch that is not "
+     "traction-limited"},
+    {"rolling_resistance_coefficient", "a coast-down: the throttle cut at top speed"},
+};
+
+constexpr std::string_view kGenericTest = "a log in which it changes the motion or the currents";
+
+// Whether the fitted robot's launch is traction-limited for at least two sample intervals of
+// the logs, the least that shows its slope.
+bool traction_limited_long_enough(const FitProblem& problem, std::span<const double> x) {
+  double interval = 0.0, span = 0.0;
+  for (const FitLog& log : problem.logs()) {
+    const double t = log.time_s.back() - log.time_s.front();
+    span = std::max(span, t);
+    interval = std::max(interval,
+                        t / static_cast<double>(std::max<std::size_t>(1, log.time_s.size() - 1)));
+  }
+  const SprintPrediction model(problem.design_at(x), problem.settings(), span);
+  return model.traction_limited_time_s() >= 2.0 * interval;
+}
+
+}  // namespace
+
+std::string_view separating_test(std::string_view parameter) noexcept {
+  for (const SeparatingTest& t : kTests) {
+    if (t.parameter == parameter) return t.test;
+  }
+  return kGenericTest;
+}
+
+std::vector<std::string> identifiability_warnings(const FitProblem& problem,
+                                                  std::span<const double> x,
+                                                  const FitStatistics& stats) {
+  std::vector<std::string> out;
+  const std::size_t nf = problem.free().size();
+  const auto named = [&](std::size_t i) { return std::string(problem.free()[i].info->name); };
+  for (std::size_t i = 0; i < nf; ++i) {
+    const std::string name = named(i);
+    if (name == "friction_coefficient" && !traction_limited_long_enough(problem, x)) {
+      out.push_back(
+          "friction_coefficient is not identifiable from these logs: the fitted robot is never "
+          "traction-limited in them (mu only sets the launch while the wheels slip); it is "
+          "separated by " +
+          std::string(separating_test(name)));
+    } else if (!std::isfinite(stats.standard_error[i])) {
+      out.push_back(name + " is not identifiable from these logs: they do not depend on it; " +
+                    "it is separated by " + std::string(separating_test(name)));
+    } else if (stats.standard_error[i] > std::fabs(x[i])) {
+      out.push_back(name + " is poorly identified: its standard error (" +
+                    format_significant(stats.standard_error[i], 3) + ") exceeds its value; " +
+                    "it is separated by " + std::string(separating_test(name)));
+    }
+  }
+  for (std::size_t a = 0; a < nf; ++a) {
+    for (std::size_t b = a + 1; b < nf; ++b) {
+      const double r = stats.correlation[a][b];
+      if (std::isfinite(r) && std::fabs(r) > kCorrelationLimit) {
+        out.push_back(named(a) + " and " + named(b) + " cannot be told apart from these logs " +
+                      "(correlation " + format_significant(r, 4) + "); " + named(a) +
+                      " is separated by " + std::string(separating_test(named(a))) + "; " +
+                      named(b) + " by " + std::string(separating_test(named(b))));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace drivesweep

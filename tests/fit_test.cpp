@@ -1,0 +1,225 @@
+// drivesweep fit's least squares on synthetic logs made here from known parameters: sampled
+// from the model's exact solution at irregular times (50-500 Hz) with Gaussian noise and a
+// random start, after a stretch at rest; and the spec calculator's own CSV of its template.
+
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "drivesweep/fit/fit_log.hpp"
+#include "drivesweep/fit/fit_problem.hpp"
+#include "drivesweep/fit/fit_statistics.hpp"
+#include "drivesweep/fit/least_squares.hpp"
+#include "drivesweep/io/template_reader.hpp"
+#include "drivesweep/model/drive_constants.hpp"
+#include "drivesweep/model/exact_motion.hpp"
+#include "drivesweep/model/physical_curve.hpp"
+#include "drivesweep/model/physical_motion.hpp"
+#include "drivesweep/model/torque_curve.hpp"
+#include "drivesweep/model/units.hpp"
+#include "support/paths.hpp"
+
+namespace drivesweep {
+namespace {
+
+struct Truth {
+  Design design;
+  SimulationSettings settings;
+};
+
+// The logged columns of a synthetic log, each with its noise's standard deviation.
+struct Logged {
+  LoggedQuantity quantity;
+  std::string column;
+  double sd;
+};
+
+// A log of `truth` from t = 0 (rest) to t_end in the log's clock, the throttle opening at
+// `start_s`, sampled at irregular intervals around 1 / rate_hz, each column with its own noise.
+FitLog synthetic_log(const Truth& truth, double start_s, double t_end, double rate_hz,
+                     const std::vector<Logged>& columns, unsigned seed) {
+  std::mt19937_64 engine(seed);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::uniform_real_distribution<double> jitter(0.5, 1.5);
+  const Design& d = truth.design;
+  std::optional<ExactMotion> spec;
+  std::optional<PhysicalCurve> curve;
+  std::optional<PhysicalMotion> physical;
+  if (truth.settings.model == DriveModel::physical) {
+    curve.emplace(physical_constants(d, Axle::front));
+    physical.emplace(*curve);
+  } else {
+    const MotionConstants c = motion_constants(d, derive_constants(d), Axle::front);
+    spec.emplace(
+        clamped_motor_curve(c.stall_torque_nm, c.no_load_speed_rad_s, c.traction_limit_torque_nm),
+        c.inertia_eq_kg_m2, c.k_sys_m_per_rad);
+  }
+  FitLog log;
+  log.path = "synthetic.csv";
+  for (const Logged& c : columns) {
+    log.channels.push_back({c.column, c.quantity, 1.0, {}});
+  }
+  for (double t = 0.0; t <= t_end; t += jitter(engine) / rate_hz) {
+    log.time_s.push_back(t);
+    const double tau = t - start_s;
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      double y = 0.0;
+      const double omega =
+          tau <= 0.0 ? 0.0 : (spec ? spec->motor_speed_at(tau) : physical->motor_speed_at(tau));
+      switch (columns[k].quantity) {
+        case LoggedQuantity::speed:
+          y = tau <= 0.0 ? 0.0 : (spec ? spec->speed_at(tau) : physical->speed_at(tau));
+          break;
+        case LoggedQuantity::distance:
+          y = tau <= 0.0 ? 0.0 : (spec ? spec->distance_at(tau) : physical->distance_at(tau));
+          break;
+        case LoggedQuantity::motor_speed:
+          y = omega;
+          break;
+        case LoggedQuantity::battery_current:
+          y = tau <= 0.0 ? 0.0 : curve->pack_draw(omega).pack_current_a;
+          break;
+        case LoggedQuantity::battery_voltage:
+          y = tau <= 0.0 ? d.battery_voltage_v : curve->pack_draw(omega).pack_voltage_v;
+          break;
+        case LoggedQuantity::phase_current:
+          y = tau <= 0.0 ? 0.0 : curve->phase_current(omega);
+          break;
+      }
+      log.channels[k].values.push_back(y + columns[k].sd * noise(engine));
+    }
+  }
+  return log;
+}
+
+std::vector<FreeParameter> free_parameters(const std::vector<std::string>& names) {
+  std::vector<FreeParameter> out;
+  for (const std::string& n : names) {
+    const ParameterInfo* p = find_parameter(n);
+    out.push_back({p, p->hard});
+  }
+  return out;
+}
+
+// Moves each free parameter of `d` away from its true value, as a design file's guess is.
+Design guessed(Design d, const std::vector<std::string>& names, double factor) {
+  for (const std::string& n : names) d.*(find_parameter(n)->member) *= factor;
+  return d;
+}
+
+struct Recovered {
+  LeastSquaresFit fit;
+  FitStatistics stats;
+};
+
+Recovered fit(const Truth& truth, const std::vector<std::string>& names, std::vector<FitLog> logs,
+              double guess_factor = 0.9) {
+  FitProblem problem(guessed(truth.design, names, guess_factor), truth.settings,
+                     free_parameters(names), std::move(logs), std::nullopt);
+  Recovered out;
+  out.fit = fit_least_squares(problem, LeastSquaresSettings{});
+  out.stats = fit_statistics(problem, out.fit.x);
+  return out;
+}
+
+const std::vector<std::string> kSpecFree{"friction_coefficient", "speed_factor",
+                                         "drivetrain_efficiency"};
+
+void expect_recovered(const Truth& truth, const std::vector<std::string>& names, const Recovered& r,
+                      double within_share) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const double want = truth.design.*(find_parameter(names[i])->member);
+    const double got = r.fit.x[i];
+    const double se = r.stats.standard_error[i];
+    EXPECT_LE(std::fabs(got - want), 3.0 * se) << names[i] << " " << got << " +- " << se;
+    EXPECT_LE(std::fabs(got - want), within_share * std::fabs(want)) << names[i] << " " << got;
+  }
+}
+
+TEST(FitSynthetic, SpecSpeedLogAt100HzWithSmallNoiseRecoversMuSEtaWithin2Percent) {
+  Truth truth;
+  truth.design.friction_coefficient = 0.9;
+  truth.design.speed_factor = 0.8;
+  truth.design.drivetrain_efficiency = 0.75;
+  const double start = 0.3731;
+  const FitLog log =
+      synthetic_log(truth, start, 3.0, 100.0, {{LoggedQuantity::speed, "speed_m_s", 0.01}}, 7);
+  const Recovered r = fit(truth, kSpecFree, {log});
+  expect_recovered(truth, kSpecFree, r, 0.02);
+  EXPECT_NEAR(r.fit.x[3], start, 3.0 * r.stats.standard_error[3]);
+}
+
+TEST(FitSynthetic, SpecDistanceLogAt50HzWithNoiseIsWithinThreeStandardErrors) {
+  Truth truth;
+  truth.design.friction_coefficient = 1.1;
+  truth.design.speed_factor = 0.9;
+  truth.design.drivetrain_efficiency = 0.7;
+  const FitLog log =
+      synthetic_log(truth, 0.61, 4.0, 50.0, {{LoggedQuantity::distance, "distance_m", 0.05}}, 11);
+  const Recovered r = fit(truth, kSpecFree, {log});
+  expect_recovered(truth, kSpecFree, r, 0.05);
+}
+
+TEST(FitSynthetic, SpecMotorSpeedLogAt500HzWithLargeNoiseIsWithinThreeStandardErrors) {
+  Truth truth;
+  const FitLog log = synthetic_log(truth, 0.123, 2.5, 500.0,
+                                   {{LoggedQuantity::motor_speed, "motor_speed", 20.0}}, 3);
+  const Recovered r = fit(truth, kSpecFree, {log}, 1.1);
+  expect_recovered(truth, kSpecFree, r, 0.05);
+}
+
+TEST(FitSynthetic, TwoLogsOfOneRobotAreFittedJointlyEachWithItsOffset) {
+  Truth truth;
+  truth.design.friction_coefficient = 0.8;
+  const FitLog a =
+      synthetic_log(truth, 0.25, 2.5, 100.0, {{LoggedQuantity::speed, "speed_m_s", 0.02}}, 21);
+  const FitLog b =
+      synthetic_log(truth, 0.71, 3.0, 80.0, {{LoggedQuantity::speed, "speed_m_s", 0.02}}, 22);
+  const Recovered r = fit(truth, kSpecFree, {a, b});
+  expect_recovered(truth, kSpecFree, r, 0.02);
+  EXPECT_NEAR(r.fit.x[3], 0.25, 3.0 * r.stats.standard_error[3]);
+  EXPECT_NEAR(r.fit.x[4], 0.71, 3.0 * r.stats.standard_error[4]);
+}
+
+Truth physical_truth() {
+  Truth t;
+  t.settings.model = DriveModel::physical;
+  t.design.motor_resistance_ohm = 0.035;
+  t.design.motor_no_load_current_a = 1.8;
+  t.design.battery_resistance_ohm = 0.04;
+  t.design.current_limit_a = 60.0;
+  t.design.friction_coefficient = 0.9;
+  t.design.drivetrain_efficiency = 0.8;
+  return t;
+}
+
+TEST(FitSynthetic, PhysicalLogWithPackCurrentAndVoltageRecoversTheResistances) {
+  const Truth truth = physical_truth();
+  const std::vector<std::string> free{"friction_coefficient", "drivetrain_efficiency",
+                                      "motor_resistance_ohm", "battery_resistance_ohm"};
+  const FitLog log = synthetic_log(truth, 0.42, 3.0, 100.0,
+                                   {{LoggedQuantity::speed, "speed_m_s", 0.02},
+                                    {LoggedQuantity::battery_current, "battery_current_a", 0.5},
+                                    {LoggedQuantity::battery_voltage, "battery_voltage_v", 0.02}},
+                                   5);
+  const Recovered r = fit(truth, free, {log});
+  expect_recovered(truth, free, r, 0.02);
+}
+
+TEST(FitEuler, TheSpecCalculatorsOwnCsvOfItsTemplateGivesBackItsMuSEtaTo1e6) {
+  const TemplateContents t = read_template(test::reference_path("DrivetrainInputTemplate.txt"));
+  ASSERT_EQ(t.settings.method, Method::euler);
+  const FitLog log = read_fit_log(test::reference_path("default-design-euler-dt0.02.csv"), {});
+  Truth truth{t.design, t.settings};
+  const Recovered r = fit(truth, kSpecFree, {log});
+  EXPECT_NEAR(r.fit.x[0], 1.0, 1e-6);   // the template's mu
+  EXPECT_NEAR(r.fit.x[1], 0.85, 1e-6);  // s
+  EXPECT_NEAR(r.fit.x[2], 0.80, 1e-6);  // eta
+}
+
+}  // namespace
+}  // namespace drivesweep
