@@ -175,7 +175,31 @@ def draw_heatmap(plt, plot):
     return fig
 
 
-DRAW = {"lines": draw_lines, "scatter": draw_scatter, "heatmap": draw_heatmap}
+def draw_fit(plt, plot):
+    """`drivesweep fit`: one panel per logged column, its samples as points and, when given, the
+    fitted model as a line (a residual panel has a zero line instead)."""
+    panels = plot["panels"]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(WIDTH_IN, HEIGHT_IN), dpi=DPI,
+                             layout="constrained", sharex=True, squeeze=False)
+    fig.suptitle(plot["title"], fontsize=12)
+    for ax, panel in zip(axes[:, 0], panels):
+        points = panel["points"]
+        ax.plot(finite(points["x"]), finite(points["y"]), linestyle="none", marker=".",
+                markersize=3, color=FRONT_COLOUR, label=points["label"], zorder=2)
+        line = panel.get("line")
+        if line is not None:
+            ax.plot(finite(line["x"]), finite(line["y"]), color=CHOSEN_COLOUR, linewidth=1.8,
+                    label=line["label"], zorder=3)
+        else:
+            ax.axhline(0.0, color="0.35", linestyle="--", linewidth=1.0, zorder=1)
+        ax.set_ylabel(panel["y_label"], fontsize=10)
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize=9, framealpha=0.92)
+    axes[-1, 0].set_xlabel(plot["x_label"], fontsize=11)
+    return fig
+
+
+DRAW = {"lines": draw_lines, "scatter": draw_scatter, "heatmap": draw_heatmap, "fit": draw_fit}
 
 
 def save_atomically(plt, fig, path):

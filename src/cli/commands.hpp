@@ -47,6 +47,7 @@ void setup_simulate(CLI::App& app, int& exit_code);
 void setup_import(CLI::App& app, int& exit_code);
 void setup_validate(CLI::App& app, int& exit_code);
 void setup_run(CLI::App& app, int& exit_code);
+void setup_fit(CLI::App& app, int& exit_code);
 void setup_list(CLI::App& app, int& exit_code);
 void setup_schema(CLI::App& app, int& exit_code);
 void setup_help(CLI::App& app, int& exit_code);     // `help [COMMAND]`, as --help

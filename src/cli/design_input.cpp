@@ -1,5 +1,6 @@
 #include "cli/design_input.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <sstream>
@@ -30,8 +31,18 @@ bool is_template_file(const std::string& path) {
   return looks_like_template(s);
 }
 
-DesignInput from_study(const Study& study) {
+DesignInput from_study(Study study, const std::vector<std::string>& may_be_interval) {
   Diagnostics diag;
+  std::vector<std::pair<const ParameterInfo*, ValueRange>> intervals;
+  std::erase_if(study.axes, [&](const ParameterAxis& axis) {
+    const bool taken = axis.continuous && std::find(may_be_interval.begin(), may_be_interval.end(),
+                                                    axis.parameter->name) != may_be_interval.end();
+    if (taken) {
+      intervals.push_back({axis.parameter, {axis.from, axis.to}});
+      study.base.*(axis.parameter->member) = 0.5 * (axis.from + axis.to);
+    }
+    return taken;
+  });
   for (const ParameterAxis& axis : study.axes) {
     if (axis.same_as == nullptr && (axis.values.size() != 1 || axis.continuous)) {
       diag.add(study.path + ": /parameters/" + std::string(axis.parameter->name) + " = " +
@@ -48,12 +59,18 @@ DesignInput from_study(const Study& study) {
   in.method_given = study.method_given;
   in.distance_m = study.distance_m;
   in.warnings = study.warnings;
+  in.intervals = std::move(intervals);
   return in;
 }
 
 }  // namespace
 
 DesignInput load_design_input(const std::optional<std::string>& file) {
+  return load_design_input(file, {});
+}
+
+DesignInput load_design_input(const std::optional<std::string>& file,
+                              const std::vector<std::string>& may_be_interval) {
   if (!file) {
     DesignInput in;
     in.source = "built-in default (spec Table 5)";
@@ -71,7 +88,7 @@ DesignInput load_design_input(const std::optional<std::string>& file) {
     in.warnings = t.warnings;
     return in;
   }
-  return from_study(load_study_file(*file));
+  return from_study(load_study_file(*file), may_be_interval);
 }
 
 void apply_overrides(DesignInput& input, const std::vector<std::string>& assignments) {

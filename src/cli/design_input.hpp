@@ -4,9 +4,11 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "drivesweep/model/design.hpp"
+#include "drivesweep/model/parameters.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
 
 namespace drivesweep::cli {
@@ -19,10 +21,17 @@ struct DesignInput {
   bool method_given = false;          // the file chose its method
   std::optional<double> distance_m;   // from the file's objective
   std::vector<std::string> warnings;  // the file's and --set's implausible values
+  // The {"from", "to"} intervals of the parameters the caller let be one (fit's bounds); the
+  // design holds each one's midpoint.
+  std::vector<std::pair<const ParameterInfo*, ValueRange>> intervals;
 };
 
 // Throws InputError. A JSON file must be a study whose parameters are all scalars.
 [[nodiscard]] DesignInput load_design_input(const std::optional<std::string>& file);
+// The same, where a study's parameter named in `may_be_interval` may be a continuous
+// {"from", "to"} interval (DesignInput::intervals).
+[[nodiscard]] DesignInput load_design_input(const std::optional<std::string>& file,
+                                            const std::vector<std::string>& may_be_interval);
 
 // Applies NAME=VALUE overrides, each checked against the parameter's rule; throws InputError
 // listing every bad one. An implausible value adds a warning.

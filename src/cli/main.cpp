@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   cli::setup_import(app, exit_code);
   cli::setup_validate(app, exit_code);
   cli::setup_run(app, exit_code);
+  cli::setup_fit(app, exit_code);
   cli::setup_list(app, exit_code);
   cli::setup_schema(app, exit_code);
   cli::setup_help(app, exit_code);

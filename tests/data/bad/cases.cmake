@@ -508,7 +508,7 @@ drivesweep_cli_case(usage.no_subcommand
   ARGS EXIT 2 NO_ERROR_FORMAT TEXT "A subcommand is required")
 drivesweep_cli_case(usage.unknown_subcommand
   ARGS frobnicate EXIT 2 NO_ERROR_FORMAT
-  TEXT [["frobnicate" is not a drivesweep command; the commands are simulate, import, validate, run, list, schema, help and version (drivesweep help)]])
+  TEXT [["frobnicate" is not a drivesweep command; the commands are simulate, import, validate, run, fit, list, schema, help and version (drivesweep help)]])
 drivesweep_cli_case(usage.validate_without_file
   ARGS validate EXIT 2 NO_ERROR_FORMAT TEXT "study is required")
 drivesweep_cli_case(usage.simulate_two_files
@@ -537,7 +537,7 @@ drivesweep_cli_case(good.version_command
   ARGS version EXPECT "^drivesweep [0-9]+\\.[0-9]+\\.[0-9]+\n$" SAME_OUTPUT_AS --version)
 drivesweep_cli_case(bad.help_unknown_command
   ARGS help frobnicate EXIT 2 ERROR_LINES 1
-  TEXT "help frobnicate: not a drivesweep command; the commands are simulate, import, validate, run, list, schema, help and version")
+  TEXT "help frobnicate: not a drivesweep command; the commands are simulate, import, validate, run, fit, list, schema, help and version")
 # run --help says it sweeps a grid or searches with NLopt (it said only that it swept a grid).
 drivesweep_cli_case(good.run_help
   ARGS run --help
