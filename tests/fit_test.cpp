@@ -13,6 +13,7 @@
 #include "drivesweep/fit/fit_log.hpp"
 #include "drivesweep/fit/fit_problem.hpp"
 #include "drivesweep/fit/fit_statistics.hpp"
+#include "drivesweep/fit/identifiability.hpp"
 #include "drivesweep/fit/least_squares.hpp"
 #include "drivesweep/io/template_reader.hpp"
 #include "drivesweep/model/drive_constants.hpp"
@@ -21,6 +22,7 @@
 #include "drivesweep/model/physical_motion.hpp"
 #include "drivesweep/model/torque_curve.hpp"
 #include "drivesweep/model/units.hpp"
+#include "drivesweep/report/calculator_csv.hpp"
 #include "support/paths.hpp"
 
 namespace drivesweep {
@@ -219,6 +221,78 @@ TEST(FitEuler, TheSpecCalculatorsOwnCsvOfItsTemplateGivesBackItsMuSEtaTo1e6) {
   EXPECT_NEAR(r.fit.x[0], 1.0, 1e-6);   // the template's mu
   EXPECT_NEAR(r.fit.x[1], 0.85, 1e-6);  // s
   EXPECT_NEAR(r.fit.x[2], 0.80, 1e-6);  // eta
+}
+
+TEST(FitEuler, SimulatesCsvOfTheTemplateGivesBackItsMuSEtaTo1e6) {
+  const TemplateContents t = read_template(test::reference_path("DrivetrainInputTemplate.txt"));
+  std::ostringstream csv;
+  write_calculator_csv(csv, t.design, t.settings);
+  const FitLog log = parse_fit_log(csv.str(), "simulate.csv", {});
+  const Recovered r = fit(Truth{t.design, t.settings}, kSpecFree, {log}, 1.1);
+  EXPECT_NEAR(r.fit.x[0], 1.0, 1e-6);
+  EXPECT_NEAR(r.fit.x[1], 0.85, 1e-6);
+  EXPECT_NEAR(r.fit.x[2], 0.80, 1e-6);
+}
+
+bool any_warning_has(const std::vector<std::string>& warnings, const std::string& a,
+                     const std::string& b) {
+  for (const std::string& w : warnings) {
+    if (w.find(a) != std::string::npos && w.find(b) != std::string::npos) return true;
+  }
+  return false;
+}
+
+std::vector<std::string> warnings_of(const Truth& truth, const std::vector<std::string>& names,
+                                     const FitLog& log) {
+  FitProblem problem(truth.design, truth.settings, free_parameters(names), {log}, std::nullopt);
+  const LeastSquaresFit f = fit_least_squares(problem, LeastSquaresSettings{});
+  return identifiability_warnings(problem, f.x, fit_statistics(problem, f.x));
+}
+
+TEST(FitIdentifiability, MuIsWarnedWhenTheRobotIsNeverTractionLimited) {
+  Truth truth;
+  truth.design.current_limit_a = 20.0;  // stall torque well under mu m g K: no wheel slip
+  const FitLog log =
+      synthetic_log(truth, 0.2, 3.0, 100.0, {{LoggedQuantity::speed, "speed_m_s", 0.01}}, 9);
+  const std::vector<std::string> w = warnings_of(truth, kSpecFree, log);
+  EXPECT_TRUE(any_warning_has(w, "friction_coefficient is not identifiable", "traction-limited"))
+      << (w.empty() ? "no warning" : w.front());
+  EXPECT_TRUE(any_warning_has(w, "friction_coefficient", "a full-throttle launch from rest"));
+}
+
+TEST(FitIdentifiability, AnIdentifiableFitHasNoWarning) {
+  Truth truth;
+  const FitLog log =
+      synthetic_log(truth, 0.2, 3.0, 100.0, {{LoggedQuantity::speed, "speed_m_s", 0.01}}, 9);
+  EXPECT_EQ(warnings_of(truth, kSpecFree, log), std::vector<std::string>{});
+}
+
+TEST(FitIdentifiability, TheTwoResistancesFromSpeedAloneAreWarnedWithTheTestThatSeparatesThem) {
+  const Truth truth = physical_truth();
+  const FitLog log =
+      synthetic_log(truth, 0.3, 3.0, 100.0, {{LoggedQuantity::speed, "speed_m_s", 0.01}}, 4);
+  const std::vector<std::string> w =
+      warnings_of(truth, {"motor_resistance_ohm", "battery_resistance_ohm"}, log);
+  EXPECT_TRUE(any_warning_has(w, "motor_resistance_ohm and battery_resistance_ohm",
+                              "battery_voltage_v logged with battery_current_a"))
+      << (w.empty() ? "no warning" : w.front());
+}
+
+TEST(FitSeed, TheSameSeedGivesTheSameFitAndAnotherSeedOtherStarts) {
+  Truth truth;
+  const FitLog log =
+      synthetic_log(truth, 0.3, 2.0, 60.0, {{LoggedQuantity::speed, "speed_m_s", 0.05}}, 12);
+  const auto run = [&](unsigned long seed) {
+    FitProblem problem(guessed(truth.design, kSpecFree, 0.9), truth.settings,
+                       free_parameters(kSpecFree), {log}, std::nullopt);
+    LeastSquaresSettings s;
+    s.seed = seed;
+    return fit_least_squares(problem, s);
+  };
+  const LeastSquaresFit a = run(5), b = run(5), c = run(6);
+  EXPECT_EQ(a.x, b.x);  // bit for bit
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  EXPECT_NE(a.evaluations, c.evaluations);  // other seeded starts
 }
 
 }  // namespace

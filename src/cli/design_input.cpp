@@ -19,18 +19,6 @@
 namespace drivesweep::cli {
 namespace {
 
-// A file that is not JSON but reads like the old calculator's template is read as one.
-bool is_template_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
-  const auto first = s.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
-  if (first != std::string::npos && (s[first] == '{' || s[first] == '[')) return false;
-  return looks_like_template(s);
-}
-
 DesignInput from_study(Study study, const std::vector<std::string>& may_be_interval) {
   Diagnostics diag;
   std::vector<std::pair<const ParameterInfo*, ValueRange>> intervals;
@@ -64,6 +52,17 @@ DesignInput from_study(Study study, const std::vector<std::string>& may_be_inter
 }
 
 }  // namespace
+
+bool is_template_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  const auto first = s.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
+  if (first != std::string::npos && (s[first] == '{' || s[first] == '[')) return false;
+  return looks_like_template(s);
+}
 
 DesignInput load_design_input(const std::optional<std::string>& file) {
   return load_design_input(file, {});

@@ -26,6 +26,9 @@ struct DesignInput {
   std::vector<std::pair<const ParameterInfo*, ValueRange>> intervals;
 };
 
+// A file that is not JSON but reads like the old calculator's template is read as one.
+[[nodiscard]] bool is_template_file(const std::string& path);
+
 // Throws InputError. A JSON file must be a study whose parameters are all scalars.
 [[nodiscard]] DesignInput load_design_input(const std::optional<std::string>& file);
 // The same, where a study's parameter named in `may_be_interval` may be a continuous

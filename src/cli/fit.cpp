@@ -21,6 +21,8 @@
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/name_hint.hpp"
 #include "drivesweep/io/number_format.hpp"
+#include "drivesweep/io/template_reader.hpp"
+#include "drivesweep/io/text_file.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/report/atomic_file.hpp"
 #include "drivesweep/report/output_set.hpp"
@@ -155,14 +157,35 @@ void check_options(const FitOptions& o) {
   diag.throw_if_any();
 }
 
+// The design file with the fitted values: a study file keeps everything else it says (its
+// objective, constraints and output: a study to run as it is, or to sweep from); the
+// calculator's template becomes a design file as `import` writes it.
+std::string fitted_design(const FitProblem& problem, const FitOutcome& outcome,
+                          const DesignInput& in, const FitOptions& o) {
+  const Design fitted = problem.design_at(outcome.fit.x);
+  if (is_template_file(o.design)) {
+    return design_json(in.name + "-fitted", fitted, in.settings);
+  }
+  auto j = nlohmann::ordered_json::parse(read_text_file(o.design));
+  j["name"] = in.name + "-fitted";
+  std::string fitted_names;
+  for (const FreeParameter& f : problem.free()) {
+    j["parameters"][std::string(f.info->name)] = fitted.*(f.info->member);
+    fitted_names += (fitted_names.empty() ? "" : ", ") + std::string(f.info->name);
+  }
+  std::string logs;
+  for (const FitLog& log : problem.logs()) logs += (logs.empty() ? "" : ", ") + log.path;
+  j["description"] = o.design + " with " + fitted_names + " fitted to " + logs +
+                     " by drivesweep fit (fit.json has their standard errors)";
+  return j.dump(2) + "\n";
+}
+
 void write_outputs(const FitProblem& problem, const FitOutcome& outcome, const DesignInput& in,
                    const FitOptions& o) {
   prepare_output_folder(o.out);
   OutputSet files(o.out);
   files.write("fit.json", fit_json(problem, outcome).dump(2) + "\n");
-  SimulationSettings settings = in.settings;
-  files.write("fitted-design.json",
-              design_json(in.name + "-fitted", problem.design_at(outcome.fit.x), settings));
+  files.write("fitted-design.json", fitted_design(problem, outcome, in, o));
   PlotOutcome plots;
   if (o.no_plots) {
     plots.problem = "--no-plots";

@@ -168,7 +168,8 @@ std::string fit_summary(const FitProblem& p, const FitOutcome& o) {
     << correlation_table(p, o).to_console();
   for (const FitLog& log : p.logs()) {
     if (log.skipped_cells > 0) {
-      s << log.path << ": " << log.skipped_cells << " empty cells skipped\n";
+      s << log.path << ": " << log.skipped_cells
+        << (log.skipped_cells == 1 ? " empty cell" : " empty cells") << " skipped\n";
     }
   }
   for (const std::string& w : o.warnings) s << "WARNING: " << w << "\n";

@@ -106,6 +106,13 @@ FitStatistics fit_statistics(const FitProblem& problem, std::span<const double> 
     }
     out.sensitivity.push_back(std::sqrt(normal[a][a]));
   }
+  out.column_cosine.assign(p, std::vector<double>(p, kNaN));
+  for (std::size_t a = 0; a < p; ++a) {
+    for (std::size_t b = 0; b < p; ++b) {
+      const double norms = out.sensitivity[a] * out.sensitivity[b];
+      if (norms > 0.0) out.column_cosine[a][b] = normal[a][b] / norms;
+    }
+  }
   std::vector<double> r;
   (void)problem.residuals(x, r);
   double ssr = 0.0;

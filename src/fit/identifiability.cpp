@@ -50,6 +50,14 @@ bool traction_limited_long_enough(const FitProblem& problem, std::span<const dou
   return model.traction_limited_time_s() >= 2.0 * interval;
 }
 
+// A free parameter other than i that the logs see move them as i does, or nf when none does.
+std::size_t alike_partner(const FitStatistics& stats, std::size_t i, std::size_t nf) {
+  for (std::size_t j = 0; j < nf; ++j) {
+    if (j != i && std::fabs(stats.column_cosine[i][j]) > kCorrelationLimit) return j;
+  }
+  return nf;
+}
+
 }  // namespace
 
 std::string_view separating_test(std::string_view parameter) noexcept {
@@ -73,7 +81,7 @@ std::vector<std::string> identifiability_warnings(const FitProblem& problem,
           "traction-limited in them (mu only sets the launch while the wheels slip); it is "
           "separated by " +
           std::string(separating_test(name)));
-    } else if (!std::isfinite(stats.standard_error[i])) {
+    } else if (!std::isfinite(stats.standard_error[i]) && alike_partner(stats, i, nf) == nf) {
       out.push_back(name + " is not identifiable from these logs: they do not depend on it; " +
                     "it is separated by " + std::string(separating_test(name)));
     } else if (stats.standard_error[i] > std::fabs(x[i])) {
@@ -84,12 +92,15 @@ std::vector<std::string> identifiability_warnings(const FitProblem& problem,
   }
   for (std::size_t a = 0; a < nf; ++a) {
     for (std::size_t b = a + 1; b < nf; ++b) {
-      const double r = stats.correlation[a][b];
+      const bool determined =
+          std::isfinite(stats.standard_error[a]) && std::isfinite(stats.standard_error[b]);
+      const double r = determined ? stats.correlation[a][b] : stats.column_cosine[a][b];
       if (std::isfinite(r) && std::fabs(r) > kCorrelationLimit) {
         out.push_back(named(a) + " and " + named(b) + " cannot be told apart from these logs " +
-                      "(correlation " + format_significant(r, 4) + "); " + named(a) +
-                      " is separated by " + std::string(separating_test(named(a))) + "; " +
-                      named(b) + " by " + std::string(separating_test(named(b))));
+                      (determined ? "(correlation " : "(they move the logs alike: cosine ") +
+                      format_significant(r, 4) + "); " + named(a) + " is separated by " +
+                      std::string(separating_test(named(a))) + "; " + named(b) + " by " +
+                      std::string(separating_test(named(b))));
       }
     }
   }

@@ -24,7 +24,10 @@ struct FitStatistics {
   std::vector<double> standard_error;            // per entry of x; +infinity: not determined
   std::vector<std::vector<double>> correlation;  // NaN where an entry is not determined
   std::vector<double> sensitivity;               // the norm of each column of J
-  double residual_variance = 0;                  // s^2
+  // The cosine between two columns of J: near +-1, the logs see the two parameters move them
+  // alike (defined where the correlation is not).
+  std::vector<std::vector<double>> column_cosine;
+  double residual_variance = 0;  // s^2
   std::vector<ChannelFit> channels;
 };
 

@@ -1,0 +1,96 @@
+# `drivesweep fit`: its bad input, one ctest case per row (exit 2, one "error: " line naming the
+# file and line or the option, no --out folder made), and its good runs. The row functions are
+# tests/cli_tests.cmake's; FIT is tests/data/fit.
+
+set(FIT ${CMAKE_CURRENT_SOURCE_DIR}/data/fit)
+set(FIT_TEMPLATE ${REFERENCE}/DrivetrainInputTemplate.txt)
+
+# A bad fit: `fit ARGS... --out out` exits 2, writes nothing. ARGV1.. up to TEXT are the
+# arguments, the rest the case's checks.
+function(drivesweep_bad_fit NAME)
+  drivesweep_cli_begin()
+  drivesweep_cli_put(ARGS fit)
+  drivesweep_cli_take(1 ${ARGC})
+  drivesweep_cli_put(EXIT 2 ERROR_LINES 1 ABSENT out)
+  drivesweep_cli_end(bad.fit.${NAME})
+endfunction()
+
+drivesweep_bad_fit(missing_log ${FIT}/bad/no_such.csv --design ${FIT_TEMPLATE} --out out
+  TEXT "bad/no_such.csv: cannot open: no such file")
+drivesweep_bad_fit(log_is_a_folder ${FIT}/bad --design ${FIT_TEMPLATE} --out out
+  TEXT "fit/bad: is a directory, not a file")
+drivesweep_bad_fit(empty_log ${FIT}/bad/empty.csv --design ${FIT_TEMPLATE} --out out
+  TEXT "bad/empty.csv: no header: the first line must name the columns")
+drivesweep_bad_fit(no_header ${FIT}/bad/no_header.csv --design ${FIT_TEMPLATE} --out out
+  TEXT "bad/no_header.csv:1: no header: the first line must name the columns")
+drivesweep_bad_fit(no_time_column ${FIT}/bad/no_time.csv --design ${FIT_TEMPLATE} --out out
+  TEXT "bad/no_time.csv:1: no time column: the header needs time_s or time_ms")
+drivesweep_bad_fit(no_motion_column ${FIT}/bad/no_motion.csv --design ${FIT_TEMPLATE} --out out
+  TEXT "bad/no_motion.csv:1: no motion column: the header needs one of speed_mph, speed_m_s, distance_m, distance_ft, motor_erpm")
+drivesweep_bad_fit(not_a_number ${FIT}/bad/not_a_number.csv --design ${FIT_TEMPLATE} --out out
+  TEXT [[bad/not_a_number.csv:3: column speed_mph = "abc"; must be a number]])
+drivesweep_bad_fit(infinite_cell ${FIT}/bad/infinite.csv --design ${FIT_TEMPLATE} --out out
+  TEXT "bad/infinite.csv:3: column speed_mph = inf; must be a finite number")
+drivesweep_bad_fit(nan_cell ${FIT}/bad/nan.csv --design ${FIT_TEMPLATE} --out out
+  TEXT "bad/nan.csv:3: column speed_mph = nan; must be a finite number")
+drivesweep_bad_fit(time_not_increasing ${FIT}/bad/time_not_increasing.csv --design ${FIT_TEMPLATE}
+  --out out
+  TEXT "bad/time_not_increasing.csv:4: column time_s = 0.1; time must increase (the row before has 0.1)")
+drivesweep_bad_fit(too_short ${FIT}/bad/too_short.csv --design ${FIT_TEMPLATE} --out out
+  TEXT "bad/too_short.csv: 4 samples of speed_mph; too short to fit: 3 free parameters need at least 5")
+drivesweep_bad_fit(too_short_until ${FIT}/bad/too_short.csv --design ${FIT_TEMPLATE} --until 0.15
+  --out out
+  TEXT "bad/too_short.csv: 2 samples of speed_mph up to --until 0.15; too short to fit")
+drivesweep_bad_fit(erpm_without_pole_pairs ${FIT}/bad/erpm.csv --design ${FIT_TEMPLATE} --out out
+  TEXT "bad/erpm.csv:1: column motor_erpm: needs --pole-pairs N")
+drivesweep_bad_fit(pole_pairs_not_whole ${FIT}/bad/erpm.csv --design ${FIT_TEMPLATE}
+  --pole-pairs 6.5 --out out
+  TEXT "--pole-pairs 6.5: must be a whole number")
+drivesweep_bad_fit(unknown_free ${FIT}/bad/too_short.csv --design ${FIT_TEMPLATE}
+  --free frction_coefficient --out out
+  TEXT [[--free frction_coefficient: unknown parameter; did you mean "friction_coefficient"?]])
+drivesweep_bad_fit(free_tooth_count ${FIT}/bad/too_short.csv --design ${FIT_TEMPLATE}
+  --free front_pulley_teeth --out out
+  TEXT "--free front_pulley_teeth: cannot be fitted: it is a whole number (a count, not fitted)")
+drivesweep_bad_fit(free_not_in_the_sprint ${FIT}/bad/too_short.csv --design ${FIT_TEMPLATE}
+  --free cog_to_front_contact_in --out out
+  TEXT "--free cog_to_front_contact_in: cannot be fitted: it does not change the sprint's motion or currents")
+drivesweep_bad_fit(free_not_in_the_model ${FIT}/bad/too_short.csv --design ${FIT}/fit-physical.json
+  --free speed_factor --out out
+  TEXT [[--free speed_factor: not used by "model": "physical"]])
+drivesweep_bad_fit(bounds_outside_the_rule ${FIT}/bad/too_short.csv
+  --design ${FIT}/fit-bounds-outside-rule.json --out out
+  TEXT "fit-bounds-outside-rule.json: /parameters/friction_coefficient/from = -1; must be > 0")
+drivesweep_bad_fit(interval_on_a_fixed_parameter ${FIT}/bad/too_short.csv
+  --design ${FIT}/fit-interval-not-free.json --out out
+  TEXT "fit-interval-not-free.json: /parameters/total_weight_lb = 25 to 35; only a --free parameter may be an interval (its bounds): give one value")
+
+# The shipped example log (studies/logs, README "Fitting a logged sprint") fitted to the design
+# it was made from: every output written, both plots drawn; the fitted design then simulates and
+# runs as a study.
+drivesweep_cli_case(good.fit.shipped_example
+  ARGS fit ${STUDIES}/logs/shear-force-sprint.csv --design ${STUDIES}/shear-force.json --out out
+  TEXT "1 empty cell skipped" "friction_coefficient" "Wrote out/fit.json, out/fitted-design.json, out/fit.md and 2 plots"
+  REJECT "WARNING"
+  PRESENT out/fit.json out/fitted-design.json out/fit.md out/log-1.png out/residuals-1.png
+  FILE_MATCHES out/fit.md "!\\[the log and the fitted model\\]\\(log-1.png\\)"
+  FIXTURE_SETUP cli_fit_example)
+drivesweep_cli_case(good.fit.fitted_design_simulates
+  ARGS simulate ${DRIVESWEEP_CLI_WORK}/good.fit.shipped_example/out/fitted-design.json
+  TEXT "friction_coefficient" FIXTURE_REQUIRED cli_fit_example)
+drivesweep_cli_case(good.fit.fitted_design_runs_as_a_study
+  ARGS run ${DRIVESWEEP_CLI_WORK}/good.fit.shipped_example/out/fitted-design.json --out run --quiet
+  PRESENT run/results.csv FIXTURE_REQUIRED cli_fit_example)
+
+# The same seed gives the same bytes.
+drivesweep_cli_case(good.fit.same_seed_same_fit_json
+  ARGS fit ${STUDIES}/logs/shear-force-sprint.csv --design ${STUDIES}/shear-force.json --seed 3
+       --no-plots --out @VARIANT@
+  VARIANTS a b IDENTICAL @VARIANT@/fit.json @VARIANT@/fitted-design.json)
+
+# The spec calculator's CSV of its template, fitted with its Euler loop at its step.
+drivesweep_cli_case(good.fit.spec_calculator_csv
+  ARGS fit ${REFERENCE}/default-design-euler-dt0.02.csv --design ${FIT_TEMPLATE} --no-plots
+       --out out
+  FILE_MATCHES out/fit.json "\"method\": \"euler\",\n  \"time_step_s\": 0.02"
+  FILE_MATCHES out/fitted-design.json "\"speed_factor\": 0\\.(8499999|8500000)")
