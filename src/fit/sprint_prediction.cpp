@@ -11,6 +11,24 @@
 #include "drivesweep/model/trajectory.hpp"
 
 namespace drivesweep {
+namespace {
+
+// The motion of either model's exact solution; 0 for a current.
+template <class Motion>
+double motion_at(const Motion& m, LoggedQuantity q, double t_s) noexcept {
+  switch (q) {
+    case LoggedQuantity::speed:
+      return m.speed_at(t_s);
+    case LoggedQuantity::distance:
+      return m.distance_at(t_s);
+    case LoggedQuantity::motor_speed:
+      return m.motor_speed_at(t_s);
+    default:
+      return 0.0;
+  }
+}
+
+}  // namespace
 
 // The exact solution of one of the two models; the physical one keeps its curve alive.
 struct SprintPrediction::Exact {
@@ -54,35 +72,18 @@ double SprintPrediction::at(LoggedQuantity q, double t_s) const noexcept {
     return q == LoggedQuantity::battery_voltage ? open_circuit_v_ : 0.0;
   }
   if (!exact_) return euler_at(q, t_s);
-  if (exact_->spec) {
-    const ExactMotion& m = *exact_->spec;
-    switch (q) {
-      case LoggedQuantity::speed:
-        return m.speed_at(t_s);
-      case LoggedQuantity::distance:
-        return m.distance_at(t_s);
-      case LoggedQuantity::motor_speed:
-        return m.motor_speed_at(t_s);
-      default:
-        return 0.0;  // the spec model has no currents (the fit refuses such logs)
-    }
-  }
+  if (exact_->spec) return motion_at(*exact_->spec, q, t_s);  // no currents in the spec model
   const PhysicalMotion& m = *exact_->physical;
   switch (q) {
-    case LoggedQuantity::speed:
-      return m.speed_at(t_s);
-    case LoggedQuantity::distance:
-      return m.distance_at(t_s);
-    case LoggedQuantity::motor_speed:
-      return m.motor_speed_at(t_s);
     case LoggedQuantity::battery_current:
       return exact_->curve->pack_draw(m.motor_speed_at(t_s)).pack_current_a;
     case LoggedQuantity::battery_voltage:
       return exact_->curve->pack_draw(m.motor_speed_at(t_s)).pack_voltage_v;
     case LoggedQuantity::phase_current:
       return exact_->curve->phase_current(m.motor_speed_at(t_s));
+    default:
+      return motion_at(m, q, t_s);
   }
-  return 0.0;
 }
 
 double SprintPrediction::euler_at(LoggedQuantity q, double t_s) const noexcept {
