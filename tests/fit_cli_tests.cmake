@@ -94,3 +94,11 @@ drivesweep_cli_case(good.fit.spec_calculator_csv
        --out out
   FILE_MATCHES out/fit.json "\"method\": \"euler\",\n  \"time_step_s\": 0.02"
   FILE_MATCHES out/fitted-design.json "\"speed_factor\": 0\\.(8499999|8500000)")
+
+# A design file's {"from", "to"} on a free parameter bounds its fit; fitted-design.json holds the
+# fitted value in its place.
+drivesweep_cli_case(good.fit.bounds_from_the_design_file
+  ARGS fit ${STUDIES}/logs/shear-force-sprint.csv --design ${FIT}/fit-bounded.json --no-plots
+       --out out
+  FILE_MATCHES out/fit.json "\"friction_coefficient\": {\n      \"value\": 0\\.8[0-9]*,\n[^}]*\"lower\": 0\\.5,\n      \"upper\": 0\\.9\n"
+  FILE_MATCHES out/fitted-design.json "\"friction_coefficient\": 0\\.8[0-9]*,\n")

@@ -98,6 +98,12 @@ FitLog synthetic_log(const Truth& truth, double start_s, double t_end, double ra
   return log;
 }
 
+// A start of the sprint in the log, drawn at random (seeded) between 0.1 and 0.8 s.
+double random_start(unsigned seed) {
+  std::mt19937_64 engine(seed);
+  return std::uniform_real_distribution<double>(0.1, 0.8)(engine);
+}
+
 std::vector<FreeParameter> free_parameters(const std::vector<std::string>& names) {
   std::vector<FreeParameter> out;
   for (const std::string& n : names) {
@@ -147,7 +153,7 @@ TEST(FitSynthetic, SpecSpeedLogAt100HzWithSmallNoiseRecoversMuSEtaWithin2Percent
   truth.design.friction_coefficient = 0.9;
   truth.design.speed_factor = 0.8;
   truth.design.drivetrain_efficiency = 0.75;
-  const double start = 0.3731;
+  const double start = random_start(1);
   const FitLog log =
       synthetic_log(truth, start, 3.0, 100.0, {{LoggedQuantity::speed, "speed_m_s", 0.01}}, 7);
   const Recovered r = fit(truth, kSpecFree, {log});
@@ -160,31 +166,36 @@ TEST(FitSynthetic, SpecDistanceLogAt50HzWithNoiseIsWithinThreeStandardErrors) {
   truth.design.friction_coefficient = 1.1;
   truth.design.speed_factor = 0.9;
   truth.design.drivetrain_efficiency = 0.7;
+  const double start = random_start(2);
   const FitLog log =
-      synthetic_log(truth, 0.61, 4.0, 50.0, {{LoggedQuantity::distance, "distance_m", 0.05}}, 11);
+      synthetic_log(truth, start, 4.0, 50.0, {{LoggedQuantity::distance, "distance_m", 0.05}}, 11);
   const Recovered r = fit(truth, kSpecFree, {log});
   expect_recovered(truth, kSpecFree, r, 0.05);
+  EXPECT_NEAR(r.fit.x[3], start, 3.0 * r.stats.standard_error[3]);
 }
 
 TEST(FitSynthetic, SpecMotorSpeedLogAt500HzWithLargeNoiseIsWithinThreeStandardErrors) {
   Truth truth;
-  const FitLog log = synthetic_log(truth, 0.123, 2.5, 500.0,
+  const double start = random_start(3);
+  const FitLog log = synthetic_log(truth, start, 2.5, 500.0,
                                    {{LoggedQuantity::motor_speed, "motor_speed", 20.0}}, 3);
   const Recovered r = fit(truth, kSpecFree, {log}, 1.1);
   expect_recovered(truth, kSpecFree, r, 0.05);
+  EXPECT_NEAR(r.fit.x[3], start, 3.0 * r.stats.standard_error[3]);
 }
 
 TEST(FitSynthetic, TwoLogsOfOneRobotAreFittedJointlyEachWithItsOffset) {
   Truth truth;
   truth.design.friction_coefficient = 0.8;
+  const double start_a = random_start(4), start_b = random_start(5);
   const FitLog a =
-      synthetic_log(truth, 0.25, 2.5, 100.0, {{LoggedQuantity::speed, "speed_m_s", 0.02}}, 21);
+      synthetic_log(truth, start_a, 2.5, 100.0, {{LoggedQuantity::speed, "speed_m_s", 0.02}}, 21);
   const FitLog b =
-      synthetic_log(truth, 0.71, 3.0, 80.0, {{LoggedQuantity::speed, "speed_m_s", 0.02}}, 22);
+      synthetic_log(truth, start_b, 3.0, 80.0, {{LoggedQuantity::speed, "speed_m_s", 0.02}}, 22);
   const Recovered r = fit(truth, kSpecFree, {a, b});
   expect_recovered(truth, kSpecFree, r, 0.02);
-  EXPECT_NEAR(r.fit.x[3], 0.25, 3.0 * r.stats.standard_error[3]);
-  EXPECT_NEAR(r.fit.x[4], 0.71, 3.0 * r.stats.standard_error[4]);
+  EXPECT_NEAR(r.fit.x[3], start_a, 3.0 * r.stats.standard_error[3]);
+  EXPECT_NEAR(r.fit.x[4], start_b, 3.0 * r.stats.standard_error[4]);
 }
 
 Truth physical_truth() {
@@ -203,13 +214,15 @@ TEST(FitSynthetic, PhysicalLogWithPackCurrentAndVoltageRecoversTheResistances) {
   const Truth truth = physical_truth();
   const std::vector<std::string> free{"friction_coefficient", "drivetrain_efficiency",
                                       "motor_resistance_ohm", "battery_resistance_ohm"};
-  const FitLog log = synthetic_log(truth, 0.42, 3.0, 100.0,
+  const double start = random_start(6);
+  const FitLog log = synthetic_log(truth, start, 3.0, 100.0,
                                    {{LoggedQuantity::speed, "speed_m_s", 0.02},
                                     {LoggedQuantity::battery_current, "battery_current_a", 0.5},
                                     {LoggedQuantity::battery_voltage, "battery_voltage_v", 0.02}},
                                    5);
   const Recovered r = fit(truth, free, {log});
   expect_recovered(truth, free, r, 0.02);
+  EXPECT_NEAR(r.fit.x[4], start, 3.0 * r.stats.standard_error[4]);
 }
 
 TEST(FitEuler, TheSpecCalculatorsOwnCsvOfItsTemplateGivesBackItsMuSEtaTo1e6) {
