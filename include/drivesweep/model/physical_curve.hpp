@@ -38,6 +38,9 @@ struct PhysicalConstants {
 };
 
 [[nodiscard]] PhysicalConstants physical_constants(const Design& d, Axle axle) noexcept;
+// The same from d's derive_constants(d), when the caller has them.
+[[nodiscard]] PhysicalConstants physical_constants(const Design& d, const DriveConstants& dc,
+                                                   Axle axle) noexcept;
 
 // The kind of a segment: which limit sets the torque that moves the robot.
 enum class SegmentKind {
@@ -116,7 +119,8 @@ class PhysicalCurve {
   double balance_a_ = 0;
   double traction_a_ = 0;
   double top_speed_ = 0;
-  std::array<CurveSegment, kMaxSegments> seg_{};
+  // Segments [0, count_) are set (build_segments); the rest are never read, nor initialised.
+  std::array<CurveSegment, kMaxSegments> seg_;
   std::size_t count_ = 0;
 };
 
