@@ -248,10 +248,11 @@ constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
 // The results, one vector per metric, transposed back into one Metrics per design (the spec
 // model's 16 doubles: two 8x8 blocks; the physical model's metrics NaN); returns the lanes not
 // covered, bit l for lane l.
-// The physical model's metrics, absent in the spec model: stored in one block copy per design.
-constexpr double kPhysicalOnlyAbsent[kMetricCount - kSpecMetricCount] = {kNaN, kNaN, kNaN,
-                                                                         kNaN, kNaN, kNaN};
-static_assert(kMetricCount - kSpecMetricCount == 6);
+// The metrics absent from the spec model (the physical model's, and the belts constraint's,
+// which the evaluator sets): stored in one block copy per design.
+constexpr double kAbsentInSpecModel[kMetricCount - kSpecMetricCount] = {
+    kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
+static_assert(kMetricCount - kSpecMetricCount == 10);
 
 [[gnu::always_inline]] inline unsigned scatter(LaneResults& r, std::size_t count,
                                                Metrics* out) noexcept {
@@ -265,7 +266,7 @@ static_assert(kMetricCount - kSpecMetricCount == 6);
   for (std::size_t l = 0; l < count; ++l) {
     std::memcpy(&out[l].values[0], &block[0][l], sizeof(V));
     std::memcpy(&out[l].values[kLaneCount], &block[1][l], sizeof(V));
-    std::memcpy(&out[l].values[kSpecMetricCount], kPhysicalOnlyAbsent, sizeof kPhysicalOnlyAbsent);
+    std::memcpy(&out[l].values[kSpecMetricCount], kAbsentInSpecModel, sizeof kAbsentInSpecModel);
     if (r.covered[l] == 0) uncovered |= 1u << l;
   }
   return uncovered;
