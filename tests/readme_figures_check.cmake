@@ -1,6 +1,7 @@
 # Checks that README.md shows what drivesweep prints today: the sweep's console block of
 # `scripts/run --top 5` and the belted sweep's, the spec's design's rank among the feasible
-# designs, and the model evaluations of shear-force-optimize.json in the NLopt cost table.
+# designs, the model evaluations of shear-force-optimize.json in the NLopt cost table, and the
+# worked example of `drivesweep fit`.
 # `cmake -P` script:
 #
 #   cmake -DDRIVESWEEP=/path/to/drivesweep -DSOURCE_DIR=repo -DWORK_DIR=dir -P readme_figures_check.cmake
@@ -89,6 +90,20 @@ else()
   if(at EQUAL -1)
     fail("README.md's cost table does not give shear-force-optimize.json's ${evaluations} model evaluations")
   endif()
+endif()
+
+# The worked fit example, run as README.md shows it from the repository's root (the log and the
+# design copied so the printed paths are the README's), stdout and stderr as they interleave.
+set(fit_command fit studies/logs/shear-force-sprint.csv --design studies/shear-force.json --out fit-example)
+file(COPY "${SOURCE_DIR}/studies/logs/shear-force-sprint.csv" DESTINATION "${WORK_DIR}/studies/logs")
+file(COPY "${SOURCE_DIR}/studies/shear-force.json" DESTINATION "${WORK_DIR}/studies")
+execute_process(
+  COMMAND "${DRIVESWEEP}" ${fit_command}
+  WORKING_DIRECTORY "${WORK_DIR}" OUTPUT_VARIABLE out ERROR_VARIABLE out RESULT_VARIABLE rc TIMEOUT 600)
+list(JOIN fit_command " " fit_line)
+string(FIND "${readme}" "```\n$ drivesweep ${fit_line}\n${out}```" at)
+if(NOT rc EQUAL 0 OR at EQUAL -1)
+  fail("README.md does not show `drivesweep ${fit_line}` as printed (exit ${rc}):\n${out}")
 endif()
 
 if(NOT failures STREQUAL "")
