@@ -1,6 +1,7 @@
 # Checks that README.md shows what drivesweep prints today: the sweep's console block of
 # `scripts/run --top 5` and the belted sweep's, the spec's design's rank among the feasible
-# designs, the model evaluations of shear-force-optimize.json in the NLopt cost table, and the
+# designs (which the console's baseline line must give too: the study's baseline is the spec's
+# design), the model evaluations of shear-force-optimize.json in the NLopt cost table, and the
 # worked example of `drivesweep fit`.
 # `cmake -P` script:
 #
@@ -29,6 +30,7 @@ function(check_console_block study before)
     if(at EQUAL -1)
       fail("README.md does not show the console block of ${study} as printed:\n${block}")
     endif()
+    set(block_${study} "${block}" PARENT_SCOPE)  # for checks of its lines below
   endif()
   set(failures "${failures}" PARENT_SCOPE)  # fail() appends to it
 endfunction()
@@ -75,6 +77,13 @@ else()
   endif()
   if(at EQUAL -1)
     fail("README.md does not say the spec's design ranks ${spec_rank}${suffix} of the ${feasible}")
+  endif()
+  # The study's baseline is the spec's design: the console ranks it where the candidates do.
+  string(FIND "${block_shear-force-sweep.json}"
+         "\nBaseline (shear-force.json): feasible; ranks ${spec_rank}${suffix} of the ${feasible} feasible designs\n"
+         at)
+  if(at EQUAL -1)
+    fail("the console does not rank the baseline ${spec_rank}${suffix} of the ${feasible}")
   endif()
 endif()
 
