@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <optional>
 #include <string>
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "drivesweep/io/json_document.hpp"
+#include "drivesweep/io/json_fingerprint.hpp"
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/study/study_loader.hpp"
@@ -223,6 +226,30 @@ TEST(Baseline, ParametersItDoesNotNameTakeTheStudysFixedValues) {
   EXPECT_EQ(s.baseline->design.gearbox_reduction, 19);         // the study's scalar
   EXPECT_EQ(s.baseline->design.front_motor_pulley_teeth, 30);  // likewise
   EXPECT_EQ(s.baseline->design.total_weight_lb, 30);           // Table 5
+}
+
+// A study whose baseline is a design file, written with the file into a fresh folder.
+Study load_with_baseline_file(const std::string& design_text) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "drivesweep-baseline-hash-test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "current.json") << design_text;
+  const std::string text = study_text(kWithSpecWheels, R"("current.json")");
+  std::ofstream(dir / "study.json") << text;
+  Study s = load_study(read_json_file((dir / "study.json").string()));
+  std::filesystem::remove_all(dir);
+  return s;
+}
+
+TEST(Baseline, TheStudyHashCoversTheBaselineFilesDesign) {
+  const Study a = load_with_baseline_file(R"({"parameters": {"current_limit_a": 70}})");
+  const Study b = load_with_baseline_file(R"({"parameters": {"current_limit_a": 80}})");
+  ASSERT_TRUE(a.baseline && b.baseline);
+  EXPECT_EQ(a.baseline->design.current_limit_a, 70);
+  EXPECT_NE(a.hash, b.hash);  // the same study text, another baseline design
+  // A study without a baseline file keeps the hash of its own document alone.
+  const std::string inline_text = study_text(kWithSpecWheels, R"({"current_limit_a": 70})");
+  EXPECT_EQ(load(inline_text).hash, json_fingerprint(nlohmann::json::parse(inline_text)));
 }
 
 }  // namespace

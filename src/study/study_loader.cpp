@@ -344,6 +344,8 @@ class StudyReader {
         throw InputError(path + ": /baseline: a design file has no baseline of its own");
       }
       design = load_study(doc);
+      // The results identify the baseline's design too: the hash covers both documents.
+      study_.hash = json_fingerprint(nlohmann::json::array({doc_.root, doc.root}));
     } catch (const InputError& e) {
       for (const std::string& p : e.problems()) v.value_problem("in the design file: " + p);
       return;

@@ -104,7 +104,7 @@ struct Study {
   std::string name;
   std::string output_folder;  // where run writes without --out: the name made safe
   std::string description;
-  std::uint64_t hash = 0;           // of the study's canonical JSON
+  std::uint64_t hash = 0;           // of the study's canonical JSON (and its baseline file's)
   Design base;                      // Table 5 defaults overlaid with the study's scalars
   std::vector<ParameterAxis> axes;  // every parameter the study names, in parameter_table order
   SimulationSettings simulation;
