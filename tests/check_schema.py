@@ -70,6 +70,14 @@ LOADER_ONLY = {
     "time_step_above_total.json": "time_step_s <= total_time_s",
     "time_to_distance_no_distance.json": "time_to_distance_s needs a distance",
     "total_time_1e308.json": "at most 1e7 time steps",
+    "uncertainty_distribution_without_samples.json": "distributions need \"samples\"",
+    "uncertainty_no_nominal.json": "an uncertain p or q needs a nominal value",
+    "uncertainty_pairs_beyond_64_bits.json": "designs times scenarios fit a 64-bit index",
+    "uncertainty_same_as_target.json": "an uncertain parameter is no same_as target",
+    "uncertainty_samples_without_distribution.json": "\"samples\" needs a distribution",
+    "uncertainty_swept_parameter.json": "an uncertain parameter is not swept",
+    "uncertainty_triangular_mode_outside.json": "a triangular mode lies in [from, to]",
+    "uncertainty_uniform_without_width.json": "a distribution's from < to",
 }
 
 

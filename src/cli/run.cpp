@@ -14,6 +14,7 @@
 #include "cli/progress_bar.hpp"
 #include "cli/run_search.hpp"
 #include "cli/run_summary.hpp"
+#include "drivesweep/io/input_error.hpp"
 #include "drivesweep/report/atomic_file.hpp"
 #include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/output_set.hpp"
@@ -44,6 +45,11 @@ struct RunOptions {
 int run_run(const RunOptions& o) {
   Study study = load_study_file(o.study);
   check_ready_to_run(study, study.search, o.max_designs);
+  if (study.uncertainty) {
+    throw InputError(study.path +
+                     ": /uncertainty: validate reads it, but this version of run ranks designs "
+                     "at the nominal values only; take the block out to run the plain study");
+  }
   print_warnings(study.warnings);
   if (o.top) study.top = *o.top;
   const std::filesystem::path dir =

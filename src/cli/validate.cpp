@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "drivesweep/io/json_document.hpp"
@@ -14,6 +15,7 @@
 #include "drivesweep/study/output_folder.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/study/study_loader.hpp"
+#include "drivesweep/study/uncertainty_description.hpp"
 #include "drivesweep/sweep/grid.hpp"
 
 namespace drivesweep::cli {
@@ -83,6 +85,11 @@ int run_validate(const ValidateOptions& o) {
   std::cout << "Output: the best " << study.top << " designs\n"
             << "Output folder: " << describe_output_folder(study) << "\n";
   if (study.baseline) std::cout << "Baseline: " << describe_baseline(study) << "\n";
+  if (study.uncertainty) {
+    const std::vector<std::string> lines = describe_uncertainty(study);
+    std::cout << "Uncertainty: " << lines.front() << "\n";
+    for (std::size_t i = 1; i < lines.size(); ++i) std::cout << "  " << lines[i] << "\n";
+  }
   if (study.search == SearchMethod::nlopt) {
     std::cout << "Search: " << describe_search_settings(study.search_options) << "\n";
   }

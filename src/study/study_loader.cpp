@@ -19,6 +19,7 @@
 #include "study/metric_needs.hpp"
 #include "study/report_section.hpp"
 #include "study/search_section.hpp"
+#include "study/uncertainty_section.hpp"
 
 namespace drivesweep {
 namespace {
@@ -33,7 +34,8 @@ class StudyReader {
     study_.name = default_study_name(doc_.path);
     study_.hash = json_fingerprint(doc_.root);
     root_.check_keys({"$schema", "name", "description", "model", "parameters", "simulation",
-                      "constraints", "objective", "search", "output", "report", "baseline"});
+                      "constraints", "objective", "search", "output", "report", "baseline",
+                      "uncertainty"});
     if (const auto v = root_.member("$schema")) {
       (void)v->string("must be a string: the path or URL of drivesweep's study schema");
     }
@@ -67,6 +69,9 @@ class StudyReader {
       if (model() == DriveModel::physical) check_sensitivity_battery_limit();
     }
     if (const auto v = root_.member("baseline")) read_baseline(*v);
+    if (const auto v = root_.member("uncertainty")) {
+      study_.uncertainty = read_uncertainty_section(*v, study_, !model_unread_);
+    }
     diag_.throw_if_any();
     study_.warnings = diag_.warnings();
     return std::move(study_);

@@ -8,6 +8,7 @@
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/study/nlopt_algorithms.hpp"
 #include "drivesweep/study/search_options.hpp"
+#include "drivesweep/study/study.hpp"
 
 namespace drivesweep {
 namespace {
@@ -54,16 +55,11 @@ Json parameter_number(const ParameterInfo& p) {
   return n;
 }
 
-// The grammar of a parameter's values (axis_reader.hpp): a number, a list, a range, a linspace,
-// a bare interval or a same_as link.
-Json parameter_values(const ParameterInfo& p) {
+// A discrete set of the parameter's values (axis_reader.hpp): a number, a list, a range or a
+// linspace.
+Json discrete_values(const ParameterInfo& p) {
   const Json number{{"$ref", "#/definitions/" + std::string(p.name)}};
   const Json step = p.is_integer ? whole_number(1, p.hard.max) : number_above(0);
-  std::string description(p.description);
-  description += " (" + (p.unit.empty() ? std::string("no unit") : std::string(p.unit)) +
-                 "; allowed " + describe_rule(p) + ", plausible " + describe_plausible_range(p);
-  const auto d = default_value(p);
-  description += d ? "; default " + format_value(*d) + ")" : "; not set by default)";
   Json any = Json::array();
   any.push_back(number);
   any.push_back(Json{{"type", "array"}, {"minItems", 1}, {"uniqueItems", true}, {"items", number}});
@@ -71,6 +67,19 @@ Json parameter_values(const ParameterInfo& p) {
   any.back()["required"] = {"from", "to", "step"};
   any.push_back(strict_object({{"from", number}, {"to", number}, {"count", whole_number(1, 1e7)}}));
   any.back()["required"] = {"from", "to", "count"};
+  return any;
+}
+
+// The grammar of a parameter's values (axis_reader.hpp): a number, a list, a range, a linspace,
+// a bare interval or a same_as link.
+Json parameter_values(const ParameterInfo& p) {
+  const Json number{{"$ref", "#/definitions/" + std::string(p.name)}};
+  std::string description(p.description);
+  description += " (" + (p.unit.empty() ? std::string("no unit") : std::string(p.unit)) +
+                 "; allowed " + describe_rule(p) + ", plausible " + describe_plausible_range(p);
+  const auto d = default_value(p);
+  description += d ? "; default " + format_value(*d) + ")" : "; not set by default)";
+  Json any = discrete_values(p);
   any.push_back(strict_object({{"from", number}, {"to", number}}));
   any.back()["required"] = {"from", "to"};
   any.push_back(strict_object({{"same_as", parameter_names()}}));
@@ -200,6 +209,43 @@ Json report_section() {
                         {"plots", {{"type", "boolean"}}}});
 }
 
+// An uncertain parameter: scenario values, or (a real-valued one) a distribution.
+Json uncertain_values(const ParameterInfo& p) {
+  Json any = discrete_values(p);
+  if (!p.is_integer) {
+    const Json number{{"$ref", "#/definitions/" + std::string(p.name)}};
+    any.push_back(strict_object(
+        {{"distribution", {{"const", "uniform"}}}, {"from", number}, {"to", number}}));
+    any.back()["required"] = {"distribution", "from", "to"};
+    any.push_back(strict_object(
+        {{"distribution", {{"const", "normal"}}}, {"mean", number}, {"sd", number_above(0)}}));
+    any.back()["required"] = {"distribution", "mean", "sd"};
+    any.push_back(strict_object({{"distribution", {{"const", "triangular"}}},
+                                 {"from", number},
+                                 {"mode", number},
+                                 {"to", number}}));
+    any.back()["required"] = {"distribution", "from", "mode", "to"};
+  }
+  return Json{{"anyOf", std::move(any)}};
+}
+
+Json uncertainty_section() {
+  Json properties = Json::object();
+  for (const ParameterInfo& p : parameter_table()) properties[p.name] = uncertain_values(p);
+  Json parameters = strict_object(std::move(properties),
+                                  "Assumptions, not design choices: scenario values (their grid "
+                                  "is the scenarios) or distributions, drawn \"samples\" times");
+  parameters["minProperties"] = 1;
+  Json section =
+      strict_object({{"parameters", std::move(parameters)},
+                     {"samples", whole_number(1, kMaxIndexableDesigns)},
+                     {"seed", whole_number(0, 9007199254740992.0)},
+                     {"sampling", {{"enum", {"sobol", "random"}}}}},
+                    "The scenarios every design is judged across (the same for every design)");
+  section["required"] = {"parameters"};
+  return section;
+}
+
 }  // namespace
 
 Json study_schema() {
@@ -231,7 +277,8 @@ Json study_schema() {
       {"search", search_section()},
       {"output", strict_object({{"top", whole_number(1, 1e6)}})},
       {"report", report_section()},
-      {"baseline", baseline_section()}};
+      {"baseline", baseline_section()},
+      {"uncertainty", uncertainty_section()}};
   schema["type"] = "object";
   schema["properties"] = std::move(properties);
   schema["additionalProperties"] = false;

@@ -16,6 +16,7 @@
 #include "drivesweep/study/belt_drive.hpp"
 #include "drivesweep/study/report_options.hpp"
 #include "drivesweep/study/search_options.hpp"
+#include "drivesweep/study/uncertainty.hpp"
 
 namespace drivesweep {
 
@@ -117,6 +118,8 @@ struct Study {
   std::size_t top = 20;
   ReportOptions report;  // the "report" block: Pareto front, sensitivity, plots
   std::optional<Baseline> baseline;
+  // The assumptions the designs are judged across ("uncertainty"); none: the nominal values only.
+  std::optional<Uncertainty> uncertainty;
   // Values the study may hold but probably does not mean ("<file>: <pointer> = 60; outside the
   // plausible range ..."): shown as warnings by the commands that read it.
   std::vector<std::string> warnings;

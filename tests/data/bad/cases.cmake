@@ -835,3 +835,49 @@ drivesweep_bad_study(belt_without_center belt_without_center.json ERROR_LINES 1
   TEXT [[belt_without_center.json: /constraints/belts/front: needs "center_distance_in"]])
 drivesweep_bad_study(belt_metric_without_belt belt_metric_without_belt.json ERROR_LINES 1
   TEXT "belt_metric_without_belt.json: /constraints/limits/0: rear_belt_center_error_in needs /constraints/belts/rear")
+
+# ---------------------------------------------------------------------------------------------
+# The uncertainty block (product.md, "Added formats"): validate and run, exit 2, nothing written
+# ---------------------------------------------------------------------------------------------
+drivesweep_bad_study(uncertainty_bare_interval uncertainty_bare_interval.json ERROR_LINES 1
+  TEXT [[uncertainty_bare_interval.json: /uncertainty/parameters/friction_coefficient: a bare interval gives no scenarios: add "step" or "count", or give a {"distribution": "uniform", "from", "to"}]])
+drivesweep_bad_study(uncertainty_distribution_on_teeth uncertainty_distribution_on_teeth.json ERROR_LINES 1
+  TEXT [[uncertainty_distribution_on_teeth.json: /uncertainty/parameters/front_pulley_teeth: a distribution draws real values; a whole-number parameter takes scenario values (a list or a range)]])
+drivesweep_bad_study(uncertainty_distribution_without_samples uncertainty_distribution_without_samples.json ERROR_LINES 1
+  TEXT [[uncertainty_distribution_without_samples.json: /uncertainty: needs "samples": how many times to draw the distributions]])
+drivesweep_bad_study(uncertainty_no_nominal uncertainty_no_nominal.json ERROR_LINES 1
+  TEXT [[uncertainty_no_nominal.json: /uncertainty/parameters/cog_from_rear_contact_in: has no nominal value: give it one in /parameters/cog_from_rear_contact_in (the value the scenarios vary around)]])
+drivesweep_bad_study(uncertainty_pairs_beyond_64_bits uncertainty_pairs_beyond_64_bits.json ERROR_LINES 1
+  TEXT [[uncertainty_pairs_beyond_64_bits.json: /uncertainty/samples = 1000000; gives 1e+06 scenarios, which with the 1e+14 designs of /parameters make more (design, scenario) pairs than a 64-bit index holds (9.2e18)]])
+drivesweep_bad_study(uncertainty_same_as_target uncertainty_same_as_target.json ERROR_LINES 1
+  TEXT [[uncertainty_same_as_target.json: /uncertainty/parameters/front_wheel_diameter_in: /parameters/rear_wheel_diameter_in is the same as it: a design choice, not an assumption; take the link out of /parameters or the parameter out of /uncertainty]])
+drivesweep_bad_study(uncertainty_samples_without_distribution uncertainty_samples_without_distribution.json ERROR_LINES 1
+  TEXT [[uncertainty_samples_without_distribution.json: /uncertainty/samples: draws the distributions, and /uncertainty/parameters gives none (its scenarios are the grid of its values): take it out]])
+drivesweep_bad_study(uncertainty_samples_zero uncertainty_samples_zero.json ERROR_LINES 1
+  TEXT [[uncertainty_samples_zero.json: /uncertainty/samples = 0; must be a whole number from 1 to 9.2e18]])
+drivesweep_bad_study(uncertainty_sampling_unknown uncertainty_sampling_unknown.json ERROR_LINES 1
+  TEXT [[uncertainty_sampling_unknown.json: /uncertainty/sampling = "halton"; must be "sobol" or "random"]])
+drivesweep_bad_study(uncertainty_sd_zero uncertainty_sd_zero.json ERROR_LINES 1
+  TEXT [[uncertainty_sd_zero.json: /uncertainty/parameters/drivetrain_efficiency/sd = 0; must be > 0]])
+drivesweep_bad_study(uncertainty_swept_parameter uncertainty_swept_parameter.json ERROR_LINES 1
+  TEXT [[uncertainty_swept_parameter.json: /uncertainty/parameters/friction_coefficient: is swept in /parameters/friction_coefficient ([0.7, 0.9]): a design choice, not an assumption; give it one value there (the nominal) or take it out of /uncertainty]])
+drivesweep_bad_study(uncertainty_triangular_mode_outside uncertainty_triangular_mode_outside.json ERROR_LINES 1
+  TEXT [=[uncertainty_triangular_mode_outside.json: /uncertainty/parameters/drivetrain_efficiency/mode = 0.95; must be in [from, to] = [0.7, 0.9]]=])
+drivesweep_bad_study(uncertainty_uniform_without_width uncertainty_uniform_without_width.json ERROR_LINES 1
+  TEXT [[uncertainty_uniform_without_width.json: /uncertainty/parameters/friction_coefficient/from = 0.9; must be < "to" (0.9): a distribution needs a width]])
+drivesweep_bad_study(uncertainty_unknown_distribution uncertainty_unknown_distribution.json ERROR_LINES 1
+  TEXT [[uncertainty_unknown_distribution.json: /uncertainty/parameters/friction_coefficient/distribution = "lognormal"; not a distribution; must be "uniform", "normal" or "triangular"]])
+drivesweep_bad_study(uncertainty_unknown_key uncertainty_unknown_key.json ERROR_LINES 1
+  TEXT [[uncertainty_unknown_key.json: /uncertainty/sampeling: unknown key; did you mean "sampling"?]])
+drivesweep_bad_study(uncertainty_value_breaks_rule uncertainty_value_breaks_rule.json ERROR_LINES 1
+  TEXT [=[uncertainty_value_breaks_rule.json: /uncertainty/parameters/drivetrain_efficiency/1 = 1.2; must be in (0, 1]]=])
+drivesweep_cli_case(good.validate_uncertainty
+  ARGS validate ${GOOD}/uncertainty_scenarios.json
+  TEXT "Uncertainty: 96 scenarios, the same for every design (3 value combinations x 32 sobol draws, seed 9)"
+       "  friction_coefficient: 0.7..1.1, 3 values (nominal 0.9)"
+       "  drivetrain_efficiency: triangular(0.7, 0.8, 0.9) (nominal 0.8)")
+# Until run ranks designs across the scenarios, it refuses an uncertain study rather than rank
+# it at the nominal values alone.
+drivesweep_cli_case(uncertainty.run_refuses_to_rank_at_nominal_only
+  ARGS run ${GOOD}/uncertainty_scenarios.json --out out --quiet EXIT 2 ABSENT out
+  TEXT "uncertainty_scenarios.json: /uncertainty: validate reads it, but this version of run ranks designs at the nominal values only")

@@ -1,0 +1,55 @@
+#pragma once
+// A study's "uncertainty" block (product.md, "Added formats"): parameters that are not design
+// choices, each given as scenario values (combined as a grid of scenarios) or as a distribution
+// sampled "samples" times with "seed". Every design is judged on the same scenarios.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "drivesweep/model/parameters.hpp"
+
+namespace drivesweep {
+
+// Enumerators equal their JSON strings.
+enum class DistributionKind { uniform, normal, triangular };
+enum class Sampling { sobol, random };
+
+[[nodiscard]] std::string_view to_string(DistributionKind kind) noexcept;
+[[nodiscard]] std::optional<DistributionKind> parse_distribution_kind(std::string_view s) noexcept;
+[[nodiscard]] std::string_view to_string(Sampling sampling) noexcept;
+[[nodiscard]] std::optional<Sampling> parse_sampling(std::string_view s) noexcept;
+
+// uniform on [from, to]; normal(mean, sd) truncated to the parameter's rule and hard bounds;
+// triangular on [from, to] with its peak at mode.
+struct Distribution {
+  DistributionKind kind = DistributionKind::uniform;
+  double from = 0, to = 0, mode = 0;  // uniform, triangular
+  double mean = 0, sd = 0;            // normal
+};
+
+// One uncertain parameter: its scenario values, or a distribution.
+struct UncertainParameter {
+  const ParameterInfo* parameter = nullptr;
+  std::vector<double> values;  // scenario values, in the study's order; empty for a distribution
+  std::optional<Distribution> distribution;
+  std::string written;  // how the study wrote it, e.g. "[0.7, 0.9, 1.1]" or "normal(0.9, 0.1)"
+};
+
+struct Uncertainty {
+  // In parameter_table order: the scenario value lists first form a grid (the last listed
+  // parameter fastest), and each grid point is crossed with the `samples` draws.
+  std::vector<UncertainParameter> parameters;
+  std::uint64_t samples = 1;  // draws of the distributions (1 when there are none)
+  std::uint64_t seed = 0;
+  Sampling sampling = Sampling::sobol;
+
+  // How many distributions the draws sample (the dimension of the Sobol points).
+  [[nodiscard]] std::size_t distribution_count() const noexcept;
+  // The number of scenarios: the product of the value lists' sizes times `samples`.
+  [[nodiscard]] double scenario_count() const noexcept;
+};
+
+}  // namespace drivesweep
