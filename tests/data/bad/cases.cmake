@@ -848,7 +848,7 @@ drivesweep_bad_study(uncertainty_distribution_without_samples uncertainty_distri
 drivesweep_bad_study(uncertainty_no_nominal uncertainty_no_nominal.json ERROR_LINES 1
   TEXT [[uncertainty_no_nominal.json: /uncertainty/parameters/cog_from_rear_contact_in: has no nominal value: give it one in /parameters/cog_from_rear_contact_in (the value the scenarios vary around)]])
 drivesweep_bad_study(uncertainty_pairs_beyond_64_bits uncertainty_pairs_beyond_64_bits.json ERROR_LINES 1
-  TEXT [[uncertainty_pairs_beyond_64_bits.json: /uncertainty/samples = 1000000; gives 1e+06 scenarios, which with the 1e+14 designs of /parameters make more (design, scenario) pairs than a 64-bit index holds (9.2e18)]])
+  TEXT [[uncertainty_pairs_beyond_64_bits.json: /uncertainty/samples = 10; gives 10 scenarios, which with the 1e+18 designs of /parameters make more (design, scenario) pairs than a 64-bit index holds (9.2e18)]])
 drivesweep_bad_study(uncertainty_same_as_target uncertainty_same_as_target.json ERROR_LINES 1
   TEXT [[uncertainty_same_as_target.json: /uncertainty/parameters/front_wheel_diameter_in: /parameters/rear_wheel_diameter_in is the same as it: a design choice, not an assumption; take the link out of /parameters or the parameter out of /uncertainty]])
 drivesweep_bad_study(uncertainty_samples_without_distribution uncertainty_samples_without_distribution.json ERROR_LINES 1
