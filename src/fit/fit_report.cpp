@@ -84,7 +84,7 @@ nlohmann::ordered_json fit_json(const FitProblem& p, const FitOutcome& o) {
                          {"samples", c.samples},
                          {"rmse", number(c.rmse)},
                          {"r_squared", number(c.r_squared)},
-                         {"noise_level", number(c.weight)}});
+                         {"weight", number(c.weight)}});
   }
   j["residuals"] = std::move(residuals);
   nlohmann::ordered_json logs = nlohmann::ordered_json::array();

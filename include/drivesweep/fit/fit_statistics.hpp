@@ -17,7 +17,7 @@ struct ChannelFit {
   std::size_t samples = 0;
   double rmse = 0;       // in the logged unit
   double r_squared = 0;  // 1 - SS_res / SS_tot
-  double weight = 0;     // the noise level the residuals were divided by
+  double weight = 0;     // what its residuals were divided by: its noise level, or its scale
 };
 
 struct FitStatistics {
