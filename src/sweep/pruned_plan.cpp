@@ -293,16 +293,19 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
 void PrunedPlan::finish_queued(GroupQueue& queue, WorkerState& state) const {
   compute_metrics_batch(std::span(queue.shared_designs).first(queue.lanes), study_->simulation,
                         study_->distance_m, std::span(queue.shared_metrics).first(queue.lanes));
+  const bool baseline = state.baseline.has_value();
   if (evaluator_->has_belts()) {
-    finish_queued_groups<true>(queue, state);
+    baseline ? finish_queued_groups<true, true>(queue, state)
+             : finish_queued_groups<true, false>(queue, state);
   } else {
-    finish_queued_groups<false>(queue, state);
+    baseline ? finish_queued_groups<false, true>(queue, state)
+             : finish_queued_groups<false, false>(queue, state);
   }
   queue.queued = 0;
   queue.lanes = 0;
 }
 
-template <bool kBelts>
+template <bool kBelts, bool kBaseline>
 void PrunedPlan::finish_queued_groups(GroupQueue& queue, WorkerState& state) const {
   for (std::size_t j = 0; j < queue.queued; ++j) {
     GroupSetup& group = queue.groups[j];
@@ -315,11 +318,11 @@ void PrunedPlan::finish_queued_groups(GroupQueue& queue, WorkerState& state) con
       front_belt = evaluator_->front_belt(group.design);
       if (shared != nullptr) Evaluator::set_front_belt_metrics(front_belt, *shared);
     }
-    finish_group<kBelts>(group, shared, front_belt, state);
+    finish_group<kBelts, kBaseline>(group, shared, front_belt, state);
   }
 }
 
-template <bool kBelts>
+template <bool kBelts, bool kBaseline>
 void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, const BeltFit& front_belt,
                               WorkerState& state) const {
   Design& d = group.design;
@@ -337,6 +340,13 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, const Be
   std::uint64_t rejected_as_shared = 0;    // designs the shared verdict rejects, counted at the end
   std::uint64_t feasible_outside_top = 0;  // feasible ones no secondary key could bring into it
   bool outside_top = false;
+  // Feasible designs out of the top that tie the baseline on the objective: the secondary key
+  // decides which are ahead of it (those of a smaller objective key are counted at the end).
+  [[maybe_unused]] bool ties_baseline = false;
+  if constexpr (kBaseline) {
+    ties_baseline = shared_verdict.verdict == Verdict::feasible &&
+                    state.baseline->key.objective == shared_key.objective;
+  }
   for (std::size_t i = group.first; i < group.last; ++i) {
     const RearCombo& combo = rear_[i];
     set_rear(combo, d);
@@ -360,12 +370,12 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, const Be
         outside_top = outside_top || state.best.excludes_objective(shared_key.objective);
         if (outside_top) {
           ++feasible_outside_top;
-          // Those ahead of a baseline of a smaller objective key are counted at the end; on a
-          // tie of the objective, the secondary key decides.
-          if (state.baseline && state.baseline->key.objective == shared_key.objective) {
-            shared_key.secondary =
-                Evaluator::secondary_key(secondary_value(*shared, group.k_front, k_rear_here));
-            state.count_if_ahead(shared_key, index);
+          if constexpr (kBaseline) {
+            if (ties_baseline) {
+              shared_key.secondary =
+                  Evaluator::secondary_key(secondary_value(*shared, group.k_front, k_rear_here));
+              state.count_if_ahead(shared_key, index);
+            }
           }
           continue;
         }
@@ -395,8 +405,10 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, const Be
   }
   if (rejected_as_shared > 0) state.reject(shared_verdict, rejected_as_shared);
   state.counts.feasible += feasible_outside_top;
-  if (state.baseline && shared_key.objective < state.baseline->key.objective) {
-    state.ahead_of_baseline += feasible_outside_top;
+  if constexpr (kBaseline) {
+    if (shared_key.objective < state.baseline->key.objective) {
+      state.ahead_of_baseline += feasible_outside_top;
+    }
   }
 }
 
