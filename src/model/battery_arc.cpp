@@ -79,7 +79,6 @@ BatteryArc::BatteryArc(const PhysicalConstants& c) noexcept
       a_(c.torque_per_amp_nm / (2.0 * c.motor_resistance_ohm)),
       c_(c.torque_per_amp_nm * c.no_load_current_a + c.rolling_torque_nm),
       r_m_(c.motor_resistance_ohm),
-      kt_(c.torque_constant_nm_per_a),
       time_scale_(c.inertia_eq_kg_m2 / (2.0 * c.torque_constant_nm_per_a * a_)),
       angle_scale_(c.inertia_eq_kg_m2 /
                    (4.0 * c.torque_constant_nm_per_a * c.torque_constant_nm_per_a * a_)),

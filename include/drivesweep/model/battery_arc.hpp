@@ -54,7 +54,6 @@ class BatteryArc {
   double a_ = 0;            // A, N m per V of s
   double c_ = 0;            // C, N m
   double r_m_ = 0;          // R_m
-  double kt_ = 0;           // k_t
   double time_scale_ = 0;   // I_eq / (2 k_t A)
   double angle_scale_ = 0;  // I_eq / (4 k_t^2 A)
   double heat_scale_ = 0;   // I_eq / (8 R_m k_t A)
