@@ -64,8 +64,8 @@ class Enumerator {
       if (halted() || !advance(digits)) break;
     }
     for (const TopK<KeptDesign>::Entry& e : top_.sorted()) {
-      result_.candidates.push_back(
-          {result_.candidates.size() + 1, e.index, e.payload.design, e.payload.metrics});
+      result_.candidates.push_back({result_.candidates.size() + 1, e.index, e.payload.design,
+                                    e.payload.metrics, std::nullopt});
     }
     return std::move(result_);
   }

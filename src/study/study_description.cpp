@@ -14,6 +14,9 @@ std::string describe_objective(const Study& study) {
     s += " over " + format_significant(ft, 6) + " ft (" + format_significant(*study.distance_m, 6) +
          " m)";
   }
+  if (study.objective->statistic) {
+    s += ", the " + to_string(*study.objective->statistic) + " across the scenarios";
+  }
   return s;
 }
 
@@ -41,9 +44,16 @@ std::vector<std::string> describe_constraints(const Study& study) {
 
 std::string limit_name(const MetricLimit& l) {
   const std::string metric(to_string(l.metric));
-  if (l.min && l.max) return format_value(*l.min) + " <= " + metric + " <= " + format_value(*l.max);
-  if (l.min) return metric + " >= " + format_value(*l.min);
-  return metric + " <= " + format_value(*l.max);
+  std::string name;
+  if (l.min && l.max) {
+    name = format_value(*l.min) + " <= " + metric + " <= " + format_value(*l.max);
+  } else if (l.min) {
+    name = metric + " >= " + format_value(*l.min);
+  } else {
+    name = metric + " <= " + format_value(*l.max);
+  }
+  if (l.probability) name += " with probability " + format_value(*l.probability);
+  return name;
 }
 
 std::string describe_simulation(const Study& study) {

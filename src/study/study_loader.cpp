@@ -72,6 +72,7 @@ class StudyReader {
     if (const auto v = root_.member("uncertainty")) {
       study_.uncertainty = read_uncertainty_section(*v, study_, !model_unread_);
     }
+    check_robust_keys();
     diag_.throw_if_any();
     study_.warnings = diag_.warnings();
     return std::move(study_);
@@ -440,7 +441,7 @@ class StudyReader {
   }
 
   void read_objective(const JsonField& v) {
-    if (!v.check_keys({"minimize", "maximize", "distance_ft", "distance_m"})) return;
+    if (!v.check_keys({"minimize", "maximize", "distance_ft", "distance_m", "statistic"})) return;
     const auto minimize = v.member("minimize");
     const auto maximize = v.member("maximize");
     if (minimize && maximize) {
@@ -448,8 +449,9 @@ class StudyReader {
     } else if (!minimize && !maximize) {
       v.problem("needs \"minimize\" or \"maximize\" with a metric name");
     } else if (const auto m = (minimize ? *minimize : *maximize).metric()) {
-      study_.objective = Objective{*m, maximize.has_value()};
+      study_.objective = Objective{*m, maximize.has_value(), std::nullopt};
     }
+    if (const auto statistic = v.member("statistic")) read_statistic(*statistic);
     const auto ft = v.member("distance_ft");
     const auto m = v.member("distance_m");
     if (ft && m) {
@@ -462,6 +464,50 @@ class StudyReader {
     if (study_.objective && study_.objective->metric == Metric::time_to_distance_s &&
         !study_.distance_m && !(ft || m)) {
       v.problem("time_to_distance_s needs \"distance_ft\" or \"distance_m\"");
+    }
+  }
+
+  void read_statistic(const JsonField& v) {
+    const auto text = v.string("must be \"worst\", \"mean\" or a percentile such as \"p90\"");
+    if (!text) return;
+    const auto statistic = parse_statistic(*text);
+    if (!statistic) {
+      v.value_problem("must be \"worst\", \"mean\" or a percentile such as \"p90\"");
+    } else if (statistic->kind == RobustStatistic::Kind::percentile &&
+               !(statistic->percentile > 0.0 && statistic->percentile <= 100.0)) {
+      v.value_problem("a percentile must be in (0, 100]");
+    } else if (study_.objective) {
+      study_.objective->statistic = statistic;
+    }
+  }
+
+  // A statistic or a limit's probability needs scenarios to apply to; an uncertain study's
+  // objective without a statistic ranks by the worst scenario.
+  void check_robust_keys() {
+    const JsonPlace objective = root_.place().child("objective");
+    if (!study_.uncertainty) {
+      if (study_.objective && study_.objective->statistic) {
+        objective.child("statistic")
+            .value_problem(
+                "\"" + to_string(*study_.objective->statistic) + "\"",
+                "a statistic needs an \"uncertainty\" block: without scenarios there is one value "
+                "per design");
+      }
+      const JsonPlace limits = root_.place().child("constraints").child("limits");
+      for (std::size_t i = 0; i < study_.constraints.limits.size(); ++i) {
+        if (study_.constraints.limits[i].probability) {
+          limits.child(i)
+              .child("probability")
+              .value_problem(
+                  format_value(*study_.constraints.limits[i].probability),
+                  "a probability needs an \"uncertainty\" block: without scenarios a limit holds "
+                  "or not");
+        }
+      }
+      return;
+    }
+    if (study_.objective && !study_.objective->statistic) {
+      study_.objective->statistic = RobustStatistic{RobustStatistic::Kind::worst, 0};
     }
   }
 
@@ -520,7 +566,7 @@ class StudyReader {
   }
 
   static std::optional<MetricLimit> read_limit(const JsonField& item) {
-    if (!item.check_keys({"metric", "min", "max"})) return std::nullopt;
+    if (!item.check_keys({"metric", "min", "max", "probability"})) return std::nullopt;
     const auto metric = item.member("metric");
     if (!metric) {
       item.problem("needs \"metric\"");
@@ -538,6 +584,14 @@ class StudyReader {
     if (hi) {
       limit.max = hi->number();
       ok = limit.max.has_value() && ok;
+    }
+    if (const auto p = item.member("probability")) {
+      limit.probability = p->number();
+      if (limit.probability && !(*limit.probability > 0.0 && *limit.probability <= 1.0)) {
+        p->value_problem("a probability must be in (0, 1]");
+        return std::nullopt;
+      }
+      ok = limit.probability.has_value() && ok;
     }
     if (!ok) return std::nullopt;
     limit.metric = *m;

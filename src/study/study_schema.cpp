@@ -127,7 +127,10 @@ Json constraints_section() {
   Json by_difference = strict_object({{"max_k_sys_difference_m_per_rad", number_from(0)}});
   by_difference["required"] = {"max_k_sys_difference_m_per_rad"};
   Json limit = strict_object(
-      {{"metric", metric_names()}, {"min", {{"type", "number"}}}, {"max", {{"type", "number"}}}});
+      {{"metric", metric_names()},
+       {"min", {{"type", "number"}}},
+       {"max", {{"type", "number"}}},
+       {"probability", {{"type", "number"}, {"exclusiveMinimum", 0}, {"maximum", 1}}}});
   limit["required"] = {"metric"};
   limit["anyOf"] = {{{"required", {"min"}}}, {{"required", {"max"}}}};
   Json lengths = {{"oneOf",
@@ -152,7 +155,13 @@ Json objective_section() {
   Json objective = strict_object({{"minimize", metric_names()},
                                   {"maximize", metric_names()},
                                   {"distance_ft", number_above(0)},
-                                  {"distance_m", number_above(0)}});
+                                  {"distance_m", number_above(0)},
+                                  {"statistic",
+                                   {{"type", "string"},
+                                    {"pattern", "^(worst|mean|p[0-9]+(\\.[0-9]+)?)$"},
+                                    {"description",
+                                     "Across an uncertain study's scenarios: the worst value, "
+                                     "the mean or a percentile (nearest rank), e.g. p90"}}}});
   objective["oneOf"] = {{{"required", {"minimize"}}}, {{"required", {"maximize"}}}};
   objective["not"] = {{"required", {"distance_ft", "distance_m"}}};
   return objective;

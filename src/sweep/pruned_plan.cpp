@@ -275,7 +275,8 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
     // rear pulley has inertia, whose reflected share I_rp / (G R_b)^2 (eq. 44) depends on R_b:
     // then per design.
     group.motion_needs_rear = group.design.rear_pulley_inertia_kg_m2 != 0.0;
-    if (group.motion_needs_rear) group.first_match = group.last;
+    // Across scenarios, every design's motion is its own.
+    if (group.motion_needs_rear || state.robust) group.first_match = group.last;
     if (group.first_match != group.last) {
       // finish_group sets the rear of every design it visits, so the group's own design can
       // stand for its first match until then.
@@ -291,6 +292,14 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
 }
 
 void PrunedPlan::finish_queued(GroupQueue& queue, WorkerState& state) const {
+  if (state.robust) {
+    for (std::size_t j = 0; j < queue.queued; ++j) {
+      evaluator_->has_belts() ? finish_group_across_scenarios<true>(queue.groups[j], state)
+                              : finish_group_across_scenarios<false>(queue.groups[j], state);
+    }
+    queue.queued = 0;
+    return;
+  }
   compute_metrics_batch(std::span(queue.shared_designs).first(queue.lanes), study_->simulation,
                         study_->distance_m, std::span(queue.shared_metrics).first(queue.lanes));
   const bool baseline = state.baseline.has_value();
@@ -409,6 +418,29 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, const Be
     if (shared_key.objective < state.baseline->key.objective) {
       state.ahead_of_baseline += feasible_outside_top;
     }
+  }
+}
+
+template <bool kBelts>
+void PrunedPlan::finish_group_across_scenarios(GroupSetup& group, WorkerState& state) const {
+  Design& d = group.design;
+  state.reject(Verdict::wheel_speed_match, rear_.size() - (group.last - group.first));
+  [[maybe_unused]] BeltFit front_belt;
+  if constexpr (kBelts) front_belt = evaluator_->front_belt(d);
+  for (std::size_t i = group.first; i < group.last; ++i) {
+    const RearCombo& combo = rear_[i];
+    set_rear(combo, d);
+    if (!evaluator_->meets_wheel_speed_match(group.k_front, k_rear(d))) {
+      state.reject(Verdict::wheel_speed_match);
+      continue;
+    }
+    if constexpr (kBelts) {
+      if (!front_belt.fits || !evaluator_->rear_belt(d).fits) {
+        state.reject(Verdict::belt);
+        continue;
+      }
+    }
+    state.judge_across_scenarios(d, group.index_base + combo.index_part);
   }
 }
 

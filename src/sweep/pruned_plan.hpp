@@ -125,6 +125,10 @@ class PrunedPlan {
   template <bool kBelts, bool kBaseline>
   void finish_group(GroupSetup& group, const Metrics* shared, const BeltFit& front_belt,
                     WorkerState& state) const;
+  // Judges the group's designs that meet the wheel-speed match (and the belts, under kBelts)
+  // across an uncertain study's scenarios, one by one (no metrics are shared).
+  template <bool kBelts>
+  void finish_group_across_scenarios(GroupSetup& group, WorkerState& state) const;
   // Sets group.first and group.last, the visited range of rear_ (all of it without a
   // wheel-speed constraint), from K_front and to_ratio (ratio_part = K_rear * to_ratio), both
   // good to a few ulps.

@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <condition_variable>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -13,6 +14,8 @@
 #include "drivesweep/model/metrics_batch.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/grid_cursor.hpp"
+#include "drivesweep/sweep/robust_judge.hpp"
+#include "drivesweep/sweep/scenario_set.hpp"
 #include "drivesweep/sweep/stop_request.hpp"
 #include "drivesweep/sweep/top_k.hpp"
 #include "sweep/pruned_plan.hpp"
@@ -74,6 +77,8 @@ void plain_worker(const Grid& grid, const Evaluator& evaluator, SharedProgress& 
                    const Verdict v = evaluator.geometric_verdict(cursor.design());
                    if (v != Verdict::feasible) {
                      state.reject(v);
+                   } else if (state.robust) {
+                     state.judge_across_scenarios(cursor.design(), i);
                    } else {
                      pending[n] = cursor.design();
                      pending_index[n++] = i;
@@ -95,6 +100,12 @@ void pruned_worker(const PrunedPlan& plan, SharedProgress& progress, const std::
                  return (end - begin) * plan.designs_per_group();
                });
 }
+
+// An uncertain study's scenarios (null in a plain study) and the evaluator its judges use.
+struct RobustContext {
+  const ScenarioSet* scenarios;
+  const Evaluator& evaluator;
+};
 
 // The calling thread's wait for the workers while it reports progress: woken by the last worker
 // to finish, so that a run ends as soon as its work does (no tick is waited out).
@@ -120,15 +131,23 @@ class Finish {
 // Runs `worker(state)` on `jobs` threads. The calling thread reports progress, when there is any
 // to report, every kProgressInterval until the workers are done; otherwise it is one of them.
 // Each worker counts the feasible designs ahead of `baseline`, when it is set.
+// In an uncertain study (scenarios set) each worker judges designs across them with its own
+// RobustJudge, and has no observer.
 template <class Worker>
 std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& study,
                                      const std::optional<RankedIndex>& baseline,
-                                     SharedProgress& progress, Worker&& worker) {
+                                     const RobustContext& robust, SharedProgress& progress,
+                                     Worker&& worker) {
   const unsigned jobs = std::max(1u, options.jobs);
   std::vector<WorkerState> states;
   for (unsigned j = 0; j < jobs; ++j) {
     states.emplace_back(options.top, counts_for(study));
-    if (options.make_observer) states.back().observer = options.make_observer();
+    if (robust.scenarios) {
+      states.back().robust =
+          std::make_unique<RobustJudge>(study, robust.evaluator, *robust.scenarios);
+    } else if (options.make_observer) {
+      states.back().observer = options.make_observer();
+    }
     states.back().baseline = baseline;
   }
   const bool caller_works = !options.progress;
@@ -154,8 +173,9 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& s
 // Merges the workers' counts, rankings, observers and counts of designs ahead of the baseline;
 // ties break by grid index, so the merge order does not matter.
 SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Grid& grid,
-                  const Evaluator& evaluator, std::size_t top,
+                  const RobustContext& robust, std::size_t top,
                   const std::optional<BaselineStanding>& baseline) {
+  const Evaluator& evaluator = robust.evaluator;
   SweepResult result;
   result.counts = counts_for(study);
   TopK<> best(top);
@@ -191,7 +211,30 @@ SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Gr
     for (std::size_t l = 0; l < n; ++l)
       result.candidates[begin + l].metrics = evaluations[l].metrics;
   }
+  if (robust.scenarios) {
+    RobustJudge judge(study, evaluator, *robust.scenarios);
+    for (Candidate& c : result.candidates) c.robust = judge.spread(c.design);
+  }
   return result;
+}
+
+// An uncertain study's baseline: a design that meets the geometric constraints is judged across
+// the scenarios, and its verdict is that one (its metrics stay the nominal ones); its place in
+// the ranking when it passes.
+std::optional<RankedIndex> judge_baseline_across(BaselineStanding& standing, const Study& study,
+                                                 const RobustContext& robust) {
+  Evaluation& e = standing.evaluation;
+  if (robust.evaluator.geometric_verdict(study.baseline->design) != Verdict::feasible) {
+    return std::nullopt;
+  }
+  RobustJudge judge(study, robust.evaluator, *robust.scenarios);
+  const RobustOutcome outcome = judge.judge(study.baseline->design);
+  e.verdict = outcome.rejection.verdict;
+  e.limit = outcome.rejection.limit;
+  if (!standing.feasible()) return std::nullopt;
+  e.objective = outcome.statistic;
+  return RankedIndex{judge.rank_key(study.baseline->design, outcome),
+                     standing.grid_index.value_or(std::numeric_limits<std::uint64_t>::max())};
 }
 
 }  // namespace
@@ -244,25 +287,32 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
   SharedProgress progress;
   const std::optional<PrunedPlan> plan =
       options.prune ? PrunedPlan::make(study, grid, evaluator) : std::nullopt;
+  std::optional<ScenarioSet> scenarios;
+  if (study.uncertainty) scenarios.emplace(*study.uncertainty);
+  const RobustContext robust{scenarios ? &*scenarios : nullptr, evaluator};
   std::optional<BaselineStanding> baseline;
   std::optional<RankedIndex> baseline_entry;  // a feasible baseline's place in the ranking
   if (study.baseline) {
     baseline = judge_baseline(*study.baseline, evaluator, grid.index_of(study.baseline->design));
-    if (baseline->feasible()) baseline_entry = ranked_entry(*baseline, evaluator);
+    if (scenarios) {
+      baseline_entry = judge_baseline_across(*baseline, study, robust);
+    } else if (baseline->feasible()) {
+      baseline_entry = ranked_entry(*baseline, evaluator);
+    }
   }
   SweepResult result;
   if (!plan) {
-    auto states = run_workers(options, study, baseline_entry, progress, [&](WorkerState& s) {
-      plain_worker(grid, evaluator, progress, options.stop, s);
-    });
-    result = merge(states, study, grid, evaluator, options.top, baseline);
+    auto states = run_workers(
+        options, study, baseline_entry, robust, progress,
+        [&](WorkerState& s) { plain_worker(grid, evaluator, progress, options.stop, s); });
+    result = merge(states, study, grid, robust, options.top, baseline);
     result.interrupted = progress.items.load() < grid.size();
   } else {
     progress.done = plan->ride_height_rejections();
-    auto states = run_workers(options, study, baseline_entry, progress, [&](WorkerState& s) {
-      pruned_worker(*plan, progress, options.stop, s);
-    });
-    result = merge(states, study, grid, evaluator, options.top, baseline);
+    auto states =
+        run_workers(options, study, baseline_entry, robust, progress,
+                    [&](WorkerState& s) { pruned_worker(*plan, progress, options.stop, s); });
+    result = merge(states, study, grid, robust, options.top, baseline);
     result.counts.by_verdict[static_cast<std::size_t>(Verdict::ride_height)] +=
         plan->ride_height_rejections();
     result.interrupted = progress.items.load() < plan->group_count();

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 #include "drivesweep/sweep/top_k.hpp"
 
@@ -38,11 +39,23 @@ struct alignas(64) WorkerState {
     if (baseline && ranks_before(RankedIndex{key, grid_index}, *baseline)) ++ahead_of_baseline;
   }
 
+  // A design that met the geometric constraints, judged across an uncertain study's scenarios
+  // (robust is set) and ranked by its statistic; no observer sees it.
+  void judge_across_scenarios(const Design& d, std::uint64_t grid_index) {
+    const RobustOutcome outcome = robust->judge(d);
+    if (outcome.rejection.verdict == Verdict::feasible) {
+      accept(robust->rank_key(d, outcome), grid_index);
+    } else {
+      reject(outcome.rejection);
+    }
+  }
+
   Counts counts;
   TopK<> best;
   std::unique_ptr<FeasibleObserver> observer;
   std::optional<RankedIndex> baseline;  // a feasible baseline's place, to count those ahead
   std::uint64_t ahead_of_baseline = 0;
+  std::unique_ptr<RobustJudge> robust;  // set in an uncertain study: this worker's own
 };
 
 }  // namespace drivesweep

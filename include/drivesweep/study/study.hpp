@@ -67,6 +67,8 @@ struct MetricLimit {
   Metric metric = Metric::traction_ratio;
   std::optional<double> min;
   std::optional<double> max;
+  // An uncertain study's limit holds in every scenario, or (set) in at least this share of them.
+  std::optional<double> probability;
 
   // Whether a metric value x is within the limit; NaN never is.
   [[nodiscard]] bool met_by(double x) const noexcept {
@@ -84,6 +86,9 @@ struct Constraints {
 struct Objective {
   Metric metric = Metric::time_to_distance_s;
   bool maximize = false;
+  // An uncertain study's statistic across the scenarios (the loader sets "worst" when the study
+  // gives none); none in a study without an uncertainty block.
+  std::optional<RobustStatistic> statistic;
 };
 
 enum class SearchMethod { grid, nlopt };

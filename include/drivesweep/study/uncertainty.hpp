@@ -38,6 +38,25 @@ struct UncertainParameter {
   std::string written;  // how the study wrote it, e.g. "[0.7, 0.9, 1.1]" or "normal(0.9, 0.1)"
 };
 
+// How a design's objective values across the scenarios make one number to rank by ("statistic"):
+// the worst of them, their mean, or their pNN percentile by nearest rank (the smallest value with
+// at least NN % of the values at or below it: sorted value number ceil(NN / 100 * S), counting
+// from 1, of S values). A scenario in which the objective is not reached gives the worst value
+// there is (+inf when minimising, -inf when maximising).
+struct RobustStatistic {
+  enum class Kind { worst, mean, percentile };
+  Kind kind = Kind::worst;
+  double percentile = 0;  // Kind::percentile: NN, in (0, 100]
+
+  friend bool operator==(const RobustStatistic&, const RobustStatistic&) = default;
+};
+
+// "worst", "mean" or "p" and the percentile as written ("p90", "p97.5").
+[[nodiscard]] std::string to_string(const RobustStatistic& s);
+// The statistic a string names, whatever its percentile (nullopt unless it is "worst", "mean"
+// or "p" followed by a decimal number); the caller checks the percentile's range.
+[[nodiscard]] std::optional<RobustStatistic> parse_statistic(std::string_view s);
+
 struct Uncertainty {
   // In parameter_table order: the scenario value lists first form a grid (the last listed
   // parameter fastest), and each grid point is crossed with the `samples` draws.

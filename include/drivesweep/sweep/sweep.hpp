@@ -19,6 +19,7 @@
 #include "drivesweep/sweep/baseline_standing.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/grid_readiness.hpp"
+#include "drivesweep/sweep/robust_judge.hpp"
 
 namespace drivesweep {
 
@@ -63,7 +64,9 @@ struct Candidate {
   std::size_t rank = 0;  // 1-based
   std::uint64_t grid_index = 0;
   Design design;
-  Metrics metrics;
+  Metrics metrics;  // at the nominal values
+  // An uncertain study's: its objective across the scenarios (what it is ranked by).
+  std::optional<RobustSpread> robust;
 };
 
 // Sees every feasible design of a run (for example a Pareto archive). Each worker thread gets
@@ -90,7 +93,8 @@ struct SweepOptions {
   // so far, and once more at the end; the run returns as soon as its work is done.
   std::function<void(std::uint64_t done)> progress;
   std::chrono::milliseconds progress_interval = kProgressInterval;
-  // Optional: makes one observer per worker thread (none when empty).
+  // Optional: makes one observer per worker thread (none when empty, or in an uncertain study:
+  // its designs are judged across scenarios, with no one set of metrics to observe).
   std::function<std::unique_ptr<FeasibleObserver>()> make_observer;
 };
 

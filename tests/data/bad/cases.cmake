@@ -881,3 +881,19 @@ drivesweep_cli_case(good.validate_uncertainty
 drivesweep_cli_case(uncertainty.run_refuses_to_rank_at_nominal_only
   ARGS run ${GOOD}/uncertainty_scenarios.json --out out --quiet EXIT 2 ABSENT out
   TEXT "uncertainty_scenarios.json: /uncertainty: validate reads it, but this version of run ranks designs at the nominal values only")
+# A robust objective's statistic and a limit's probability: their ranges, and scenarios to
+# apply to.
+drivesweep_bad_study(statistic_percentile_zero statistic_percentile_zero.json ERROR_LINES 1
+  TEXT [=[statistic_percentile_zero.json: /objective/statistic = "p0"; a percentile must be in (0, 100]]=])
+drivesweep_bad_study(statistic_percentile_above_100 statistic_percentile_above_100.json ERROR_LINES 1
+  TEXT [=[statistic_percentile_above_100.json: /objective/statistic = "p100.5"; a percentile must be in (0, 100]]=])
+drivesweep_bad_study(statistic_unknown statistic_unknown.json ERROR_LINES 1
+  TEXT [[statistic_unknown.json: /objective/statistic = "median"; must be "worst", "mean" or a percentile such as "p90"]])
+drivesweep_bad_study(statistic_without_uncertainty statistic_without_uncertainty.json ERROR_LINES 1
+  TEXT [[statistic_without_uncertainty.json: /objective/statistic = "p90"; a statistic needs an "uncertainty" block: without scenarios there is one value per design]])
+drivesweep_bad_study(probability_zero probability_zero.json ERROR_LINES 1
+  TEXT [=[probability_zero.json: /constraints/limits/0/probability = 0; a probability must be in (0, 1]]=])
+drivesweep_bad_study(probability_above_one probability_above_one.json ERROR_LINES 1
+  TEXT [=[probability_above_one.json: /constraints/limits/0/probability = 1.5; a probability must be in (0, 1]]=])
+drivesweep_bad_study(probability_without_uncertainty probability_without_uncertainty.json ERROR_LINES 1
+  TEXT [[probability_without_uncertainty.json: /constraints/limits/0/probability = 0.9; a probability needs an "uncertainty" block: without scenarios a limit holds or not]])

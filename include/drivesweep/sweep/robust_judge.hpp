@@ -1,0 +1,77 @@
+#pragma once
+// Judges one design across an uncertain study's scenarios (the same scenarios for every design):
+// its verdict, the statistic of its objective it ranks by, and the spread the report shows. The
+// scenarios of a design go through compute_metrics_batch kBatchLanes at a time; what is kept is
+// streamed per design (running sums and extremes, and the design's own objective values when a
+// percentile needs them: one value per scenario, reused from design to design).
+//
+// A design passes when every limit holds in every scenario, or, for a limit with a
+// "probability", in at least that share of them (the count of scenarios in which it holds and
+// the objective is reached, divided by the number of scenarios, at least the probability); a
+// scenario in which the objective is not reached fails such a limit, and counts as the worst
+// objective value there is (RobustStatistic). Then the design is ranked by the statistic, which
+// must be finite (else it is counted as unreachable).
+
+#include <cstdint>
+#include <vector>
+
+#include "drivesweep/model/design.hpp"
+#include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/rank_key.hpp"
+#include "drivesweep/sweep/scenario_set.hpp"
+
+namespace drivesweep {
+
+// A design's objective values across the scenarios.
+struct RobustSpread {
+  double statistic = 0;  // the study's statistic
+  double min = 0, mean = 0, p10 = 0, p90 = 0, max = 0;
+  // The share of scenarios in which every limit holds and the objective is reached.
+  double share_meeting = 0;
+};
+
+struct RobustOutcome {
+  Rejection rejection;   // its verdict, from the limits and the statistic
+  double statistic = 0;  // the statistic (set when feasible)
+};
+
+// The pNN percentile of values by nearest rank (RobustStatistic), sorted or not; `values` is
+// reordered. Precondition: values is not empty and 0 < percentile <= 100.
+[[nodiscard]] double nearest_rank_percentile(std::vector<double>& values, double percentile);
+
+class RobustJudge {
+ public:
+  // Refers to all three: keep them alive. Precondition: the study has an uncertainty block and
+  // an objective (with its statistic set, as the loader does), and `scenarios` is its set.
+  RobustJudge(const Study& study, const Evaluator& evaluator, const ScenarioSet& scenarios);
+
+  // The verdict of design d (which met the geometric constraints) across the scenarios.
+  [[nodiscard]] RobustOutcome judge(const Design& d);
+  // Where a feasible design with this outcome ranks: the statistic's objective key, then the
+  // nominal design's secondary objective (the wheel-speed mismatch, a geometric value).
+  [[nodiscard]] RankKey rank_key(const Design& d, const RobustOutcome& outcome) const noexcept;
+  // Its spread (what judge looks at, and p10, p90 and the share of scenarios met).
+  [[nodiscard]] RobustSpread spread(const Design& d);
+
+ private:
+  // Computes design d's metrics in every scenario, in scenario order, and keeps its objective
+  // values in values_ when `keep_values` (the worst value there is where it is not reached).
+  void run_scenarios(const Design& d, bool keep_values);
+  [[nodiscard]] double statistic(bool values_kept);
+
+  const Study& study_;
+  const Evaluator& evaluator_;
+  const ScenarioSet& scenarios_;
+  RobustStatistic statistic_;
+  bool maximize_ = false;
+  // Of the last run_scenarios: per limit, the scenarios it held in, and those in which it held
+  // with the objective reached; the scenarios meeting every limit and reaching the objective;
+  // the objective's sum, extremes and values (values_ only when kept).
+  std::vector<std::uint64_t> held_, held_and_reached_;
+  std::uint64_t meeting_ = 0;
+  double sum_ = 0, min_ = 0, max_ = 0;
+  std::vector<double> values_;
+};
+
+}  // namespace drivesweep

@@ -1,0 +1,326 @@
+// The grid sweep of an uncertain study against a brute force written here: every design of the
+// grid in turn, every scenario in turn, each through the plain one-design model
+// (compute_metrics), the statistics and verdicts computed from their definitions (product.md,
+// "Added formats"; robust_judge.hpp).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/grid.hpp"
+#include "drivesweep/sweep/robust_judge.hpp"
+#include "drivesweep/sweep/scenario_set.hpp"
+#include "drivesweep/sweep/sweep.hpp"
+#include "support/study_text.hpp"
+
+namespace drivesweep {
+namespace {
+
+// 360 raw designs: two level wheel pairs of six, two matched pulley pairs of four; at 30 A some
+// break traction at one friction and not at another.
+constexpr const char* kParameters = R"(
+    "gearbox_reduction": [11, 15, 19, 23, 27],
+    "front_motor_pulley_teeth": [14, 18],
+    "rear_motor_pulley_teeth": [14, 18],
+    "front_wheel_diameter_in": [2.5, 3],
+    "rear_wheel_diameter_in": [3, 3.5, 4],
+    "current_limit_a": [30, 40, 70])";
+
+constexpr const char* kGeometry = R"(
+    "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
+    "wheel_speed_match": {"max_mismatch_percent": 0.5})";
+
+Study robust_study(const std::string& constraints, const std::string& objective,
+                   const std::string& uncertainty, const std::string& simulation = "") {
+  return test::study_from(R"({"name": "robust", "parameters": {)" + std::string(kParameters) +
+                          R"(}, "constraints": {)" + std::string(kGeometry) + constraints +
+                          R"(}, "objective": {)" + objective + "}, " +
+                          (simulation.empty() ? "" : R"("simulation": {)" + simulation + "}, ") +
+                          R"("output": {"top": 1000}, "uncertainty": )" + uncertainty + "}");
+}
+
+SweepResult sweep(const Study& study, unsigned jobs, bool prune) {
+  SweepOptions o;
+  o.jobs = jobs;
+  o.top = study.top;
+  o.prune = prune;
+  return run_sweep(study, o);
+}
+
+struct BruteDesign {
+  std::uint64_t index = 0;
+  double statistic = 0;
+  double secondary = 0;  // the nominal design's wheel-speed mismatch, as the plain sweep ranks
+  RobustSpread spread;
+};
+
+struct BruteResult {
+  Counts counts;
+  std::vector<BruteDesign> ranked;  // feasible designs, best first
+};
+
+// Value number ceil(p / 100 * n) of the sorted values, counting from 1.
+double nearest_rank(std::vector<double> values, double p) {
+  std::sort(values.begin(), values.end());
+  const auto n = static_cast<double>(values.size());
+  std::size_t rank = 1;
+  while (static_cast<double>(rank) < p / 100.0 * n - 1e-9) ++rank;  // the smallest rank >= p n
+  return values[rank - 1];
+}
+
+BruteResult brute_force(const Study& study) {
+  const Grid grid(study);
+  const Evaluator evaluator(study);
+  const ScenarioSet scenarios(*study.uncertainty);
+  const RobustStatistic statistic = *study.objective->statistic;
+  const bool maximize = study.objective->maximize;
+  const std::vector<MetricLimit>& limits = study.constraints.limits;
+  BruteResult r;
+  r.counts = counts_for(study);
+  for (std::uint64_t i = 0; i < grid.size(); ++i) {
+    Design d;
+    grid.design_at(i, d);
+    const Verdict geometric = evaluator.geometric_verdict(d);
+    if (geometric != Verdict::feasible) {
+      r.counts.reject({geometric, 0});
+      continue;
+    }
+    std::vector<double> values;
+    std::vector<std::uint64_t> held(limits.size()), held_reached(limits.size());
+    std::uint64_t meeting = 0;
+    for (std::uint64_t s = 0; s < scenarios.size(); ++s) {
+      Design ds = d;
+      scenarios.apply(s, ds);
+      Metrics m = compute_metrics(ds, study.simulation, study.distance_m);
+      evaluator.set_belt_metrics(ds, m);
+      const double v = m[study.objective->metric];
+      const bool reached = std::isfinite(v);
+      bool all = reached;
+      for (std::size_t j = 0; j < limits.size(); ++j) {
+        const double x = m[limits[j].metric];
+        const bool holds = !std::isnan(x) && (!limits[j].min || x >= *limits[j].min) &&
+                           (!limits[j].max || x <= *limits[j].max);
+        held[j] += holds;
+        held_reached[j] += holds && reached;
+        all = all && holds;
+      }
+      meeting += all;
+      const double inf = std::numeric_limits<double>::infinity();
+      values.push_back(reached ? v : (maximize ? -inf : inf));
+    }
+    const auto n = static_cast<double>(values.size());
+    std::optional<std::size_t> failed;
+    for (std::size_t j = 0; j < limits.size() && !failed; ++j) {
+      const bool ok = limits[j].probability
+                          ? static_cast<double>(held_reached[j]) / n >= *limits[j].probability
+                          : held[j] == values.size();
+      if (!ok) failed = j;
+    }
+    if (failed) {
+      r.counts.reject({Verdict::limits, *failed});
+      continue;
+    }
+    double sum = 0;
+    for (const double v : values) sum += v;  // in scenario order, as the sweep adds them
+    RobustSpread spread;
+    spread.min = *std::min_element(values.begin(), values.end());
+    spread.max = *std::max_element(values.begin(), values.end());
+    spread.mean = sum / n;
+    spread.p10 = nearest_rank(values, 10);
+    spread.p90 = nearest_rank(values, 90);
+    spread.share_meeting = static_cast<double>(meeting) / n;
+    switch (statistic.kind) {
+      case RobustStatistic::Kind::worst:
+        spread.statistic = maximize ? spread.min : spread.max;
+        break;
+      case RobustStatistic::Kind::mean:
+        spread.statistic = spread.mean;
+        break;
+      case RobustStatistic::Kind::percentile:
+        spread.statistic = nearest_rank(values, statistic.percentile);
+        break;
+    }
+    if (!std::isfinite(spread.statistic)) {
+      r.counts.reject({Verdict::unreachable, 0});
+      continue;
+    }
+    ++r.counts.feasible;
+    const Metrics nominal = compute_metrics(d, study.simulation, study.distance_m);
+    r.ranked.push_back(
+        {i, spread.statistic, nominal[Metric::wheel_speed_mismatch_percent], spread});
+  }
+  r.counts.total = grid.size();
+  // The project's ranking: the objective (rounded as the sweep rounds it), then the secondary
+  // objective, then grid order.
+  auto key = [&](const BruteDesign& b) {
+    return std::make_tuple(evaluator.objective_key(b.statistic),
+                           Evaluator::secondary_key(b.secondary), b.index);
+  };
+  std::sort(r.ranked.begin(), r.ranked.end(),
+            [&](const BruteDesign& a, const BruteDesign& b) { return key(a) < key(b); });
+  return r;
+}
+
+void expect_same_counts(const Counts& got, const Counts& want) {
+  EXPECT_EQ(got.total, want.total);
+  EXPECT_EQ(got.feasible, want.feasible);
+  for (std::size_t v = 1; v < kVerdictCount; ++v) {
+    EXPECT_EQ(got.by_verdict[v], want.by_verdict[v]) << to_string(static_cast<Verdict>(v));
+  }
+  EXPECT_EQ(got.by_limit, want.by_limit);
+}
+
+void expect_matches_brute_force(const Study& study) {
+  const BruteResult want = brute_force(study);
+  for (const auto& [jobs, prune] :
+       {std::pair{1u, true}, std::pair{2u, true}, std::pair{1u, false}, std::pair{2u, false}}) {
+    SCOPED_TRACE("jobs " + std::to_string(jobs) + (prune ? ", pruned" : ", --no-prune"));
+    const SweepResult got = sweep(study, jobs, prune);
+    expect_same_counts(got.counts, want.counts);
+    ASSERT_EQ(got.candidates.size(), want.ranked.size());
+    for (std::size_t k = 0; k < want.ranked.size(); ++k) {
+      SCOPED_TRACE("rank " + std::to_string(k + 1));
+      const Candidate& c = got.candidates[k];
+      const BruteDesign& b = want.ranked[k];
+      EXPECT_EQ(c.grid_index, b.index);
+      ASSERT_TRUE(c.robust.has_value());
+      EXPECT_EQ(c.robust->statistic, b.spread.statistic);
+      EXPECT_EQ(c.robust->min, b.spread.min);
+      EXPECT_EQ(c.robust->mean, b.spread.mean);
+      EXPECT_EQ(c.robust->p10, b.spread.p10);
+      EXPECT_EQ(c.robust->p90, b.spread.p90);
+      EXPECT_EQ(c.robust->max, b.spread.max);
+      EXPECT_EQ(c.robust->share_meeting, b.spread.share_meeting);
+    }
+  }
+}
+
+constexpr const char* kTraction = R"(,
+    "limits": [{"metric": "traction_ratio", "min": 1.0}])";
+constexpr const char* kMuEtaGrid = R"({"parameters": {
+    "friction_coefficient": [0.7, 0.9, 1.1], "drivetrain_efficiency": [0.7, 0.8, 0.9]}})";
+
+constexpr const char* kShortRun = R"("method": "exact", "time_step_s": 0.02, "total_time_s": 1.6)";
+
+// The worst of nine scenarios; the traction limit in every one of them, which rejects designs
+// that the nominal friction would pass; a design that does not reach the distance within the
+// simulated time in one of them is unreachable.
+TEST(RobustSweep, WorstCaseMatchesTheBruteForce) {
+  const Study study =
+      robust_study(kTraction, R"("minimize": "time_to_distance_s", "distance_ft": 16,
+                   "statistic": "worst")",
+                   kMuEtaGrid, kShortRun);
+  const BruteResult want = brute_force(study);
+  ASSERT_GT(want.counts.feasible, 3u);
+  ASSERT_GT(want.counts.by_limit[0], 0u);
+  ASSERT_GT(want.counts.rejected(Verdict::unreachable), 0u);
+  expect_matches_brute_force(study);
+}
+
+// The mean over 16 Sobol draws of two distributions, a top speed maximised.
+TEST(RobustSweep, MeanOfSobolDrawsMatchesTheBruteForce) {
+  const Study study = robust_study(kTraction, R"("maximize": "top_speed_mph", "statistic": "mean")",
+                                   R"({"parameters": {
+      "friction_coefficient": {"distribution": "uniform", "from": 0.7, "to": 1.1},
+      "drivetrain_efficiency": {"distribution": "triangular", "from": 0.7, "mode": 0.8,
+                                "to": 0.9}}, "samples": 16, "seed": 3})");
+  ASSERT_GT(brute_force(study).counts.feasible, 3u);
+  expect_matches_brute_force(study);
+}
+
+// A percentile of random draws, with a traction limit that needs to hold in 60 % of them, and a
+// 1.5 s simulation in which some designs do not reach the distance in some scenarios: those
+// count as the worst time there is, and as failing the limit, and a design may still pass.
+TEST(RobustSweep, PercentileAndProbabilityLimitMatchTheBruteForce) {
+  const Study study =
+      robust_study(R"(, "limits": [{"metric": "traction_ratio", "min": 1.0, "probability": 0.6}])",
+                   R"("minimize": "time_to_distance_s", "distance_ft": 16, "statistic": "p55")",
+                   R"({"parameters": {
+      "friction_coefficient": {"distribution": "normal", "mean": 0.9, "sd": 0.15},
+      "total_weight_lb": [28, 30, 32]}, "samples": 10, "seed": 11, "sampling": "random"})",
+                   R"("method": "exact", "time_step_s": 0.02, "total_time_s": 1.5)");
+  const BruteResult want = brute_force(study);
+  ASSERT_GT(want.counts.feasible, 3u);
+  ASSERT_GT(want.counts.by_limit[0], 0u);
+  ASSERT_TRUE(std::ranges::any_of(want.ranked, [](const BruteDesign& b) {
+    return b.spread.max == std::numeric_limits<double>::infinity() && b.spread.share_meeting < 1;
+  }));
+  expect_matches_brute_force(study);
+}
+
+// Belts on both axles (the 18-tooth motor pulleys' rear belt is 0.029 in off): the pruned plan
+// fits the front belt once per group and the rear one per design, before any scenario is run.
+TEST(RobustSweep, BeltsAndP90MatchTheBruteForce) {
+  const Study study = robust_study(R"(,
+    "belts": {
+      "front": {"pitch_mm": 5, "center_distance_in": 3.0, "lengths_teeth": "any",
+                "tolerance_in": 0.05},
+      "rear": {"pitch_mm": 5, "center_distance_in": 3.5, "lengths_teeth": "any",
+               "tolerance_in": 0.02}},
+    "limits": [{"metric": "traction_ratio", "min": 1.0}])",
+                                   R"("minimize": "time_to_distance_s", "distance_ft": 16,
+                                      "statistic": "p90")",
+                                   kMuEtaGrid);
+  const BruteResult want = brute_force(study);
+  ASSERT_GT(want.counts.feasible, 3u);
+  ASSERT_GT(want.counts.rejected(Verdict::belt), 0u);
+  expect_matches_brute_force(study);
+}
+
+// The percentile's nearest rank, worked by hand: of 1..10, p10 is the first value, p15 the
+// second (ceil(1.5) = 2), p90 the ninth, p100 the last.
+TEST(RobustSweep, NearestRankPercentileByHand) {
+  std::vector<double> v{7, 3, 10, 1, 9, 2, 8, 5, 4, 6};
+  EXPECT_EQ(nearest_rank_percentile(v, 10), 1);
+  EXPECT_EQ(nearest_rank_percentile(v, 15), 2);
+  EXPECT_EQ(nearest_rank_percentile(v, 90), 9);
+  EXPECT_EQ(nearest_rank_percentile(v, 100), 10);
+  EXPECT_EQ(nearest_rank_percentile(v, 0.5), 1);
+}
+
+// One scenario at the nominal values: the plain study's counts and ranking, whatever the
+// statistic.
+TEST(RobustSweep, OneNominalScenarioGivesThePlainStudy) {
+  const std::string objective = R"("minimize": "time_to_distance_s", "distance_ft": 16)";
+  const Study plain =
+      test::study_from(R"({"name": "plain", "parameters": {)" + std::string(kParameters) +
+                       R"(}, "constraints": {)" + kGeometry + kTraction + R"(}, "objective": {)" +
+                       objective + R"(}, "output": {"top": 1000}})");
+  const SweepResult want = sweep(plain, 1, true);
+  ASSERT_GT(want.counts.feasible, 3u);
+  for (const char* statistic : {"worst", "mean", "p50"}) {
+    SCOPED_TRACE(statistic);
+    const Study robust =
+        robust_study(kTraction, objective + R"(, "statistic": ")" + statistic + "\"",
+                     R"({"parameters": {"friction_coefficient": [1]}})");
+    ASSERT_EQ(robust.base.friction_coefficient, 1.0);  // the nominal value
+    const SweepResult got = sweep(robust, 2, true);
+    expect_same_counts(got.counts, want.counts);
+    ASSERT_EQ(got.candidates.size(), want.candidates.size());
+    for (std::size_t k = 0; k < want.candidates.size(); ++k) {
+      EXPECT_EQ(got.candidates[k].grid_index, want.candidates[k].grid_index) << k;
+      EXPECT_EQ(got.candidates[k].robust->statistic,
+                want.candidates[k].metrics[Metric::time_to_distance_s]);
+    }
+  }
+}
+
+// A study without a statistic ranks by the worst scenario.
+TEST(RobustSweep, TheStatisticDefaultsToTheWorst) {
+  const Study study =
+      robust_study("", R"("minimize": "time_to_distance_s", "distance_ft": 16)", kMuEtaGrid);
+  ASSERT_TRUE(study.objective->statistic.has_value());
+  EXPECT_EQ(study.objective->statistic->kind, RobustStatistic::Kind::worst);
+}
+
+}  // namespace
+}  // namespace drivesweep
