@@ -9,11 +9,16 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
 
+#include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/metrics.hpp"
+#include "drivesweep/report/design_review.hpp"
+#include "drivesweep/report/results_csv.hpp"
+#include "drivesweep/report/results_json.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/grid.hpp"
@@ -312,6 +317,72 @@ TEST(RobustSweep, OneNominalScenarioGivesThePlainStudy) {
                 want.candidates[k].metrics[Metric::time_to_distance_s]);
     }
   }
+}
+
+// The nominal ranks, from a brute force of the study at its nominal values: the designs that
+// pass there, ranked by the objective, the mismatch and grid order.
+std::vector<std::uint64_t> nominal_ranking(const Study& study) {
+  const Grid grid(study);
+  const Evaluator evaluator(study);
+  std::vector<std::tuple<double, double, std::uint64_t>> keys;
+  for (std::uint64_t i = 0; i < grid.size(); ++i) {
+    Design d;
+    grid.design_at(i, d);
+    if (evaluator.geometric_verdict(d) != Verdict::feasible) continue;
+    const Metrics m = compute_metrics(d, study.simulation, study.distance_m);
+    if (!evaluator.meets_limits(m) || !std::isfinite(m[study.objective->metric])) continue;
+    keys.emplace_back(evaluator.objective_key(m[study.objective->metric]),
+                      Evaluator::secondary_key(m[Metric::wheel_speed_mismatch_percent]), i);
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::uint64_t> order;
+  for (const auto& k : keys) order.push_back(std::get<2>(k));
+  return order;
+}
+
+// results.csv ends each row with the design's values across the scenarios and its nominal rank,
+// as the brute force finds them; results.json carries them too. The scenarios' friction is below
+// the nominal 1, so a 30 A design that breaks traction only at the nominal values ranks.
+TEST(RobustSweep, ResultFilesCarryTheValuesAcrossTheScenarios) {
+  const Study study =
+      robust_study(kTraction, R"("minimize": "time_to_distance_s", "distance_ft": 16,
+                   "statistic": "p90")",
+                   R"({"parameters": {"friction_coefficient": [0.7, 0.9],
+                                      "drivetrain_efficiency": [0.8, 0.9]}})");
+  const BruteResult want = brute_force(study);
+  const std::vector<std::uint64_t> nominal = nominal_ranking(study);
+  ASSERT_GT(want.ranked.size(), 3u);
+  const SweepResult got = sweep(study, 2, true);
+  std::istringstream csv(results_csv(study, got));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_TRUE(
+      line.ends_with(",robust_time_to_distance_s,time_to_distance_s_min,"
+                     "time_to_distance_s_mean,time_to_distance_s_p10,"
+                     "time_to_distance_s_p90,time_to_distance_s_max,"
+                     "share_of_scenarios_meeting_limits,nominal_rank"))
+      << line;
+  bool some_rank_moved = false, some_infeasible_at_nominal = false;
+  for (const BruteDesign& b : want.ranked) {
+    ASSERT_TRUE(std::getline(csv, line));
+    const auto at = std::find(nominal.begin(), nominal.end(), b.index);
+    const std::string rank = at == nominal.end() ? "" : std::to_string(at - nominal.begin() + 1);
+    some_infeasible_at_nominal = some_infeasible_at_nominal || rank.empty();
+    const auto robust_rank = static_cast<std::size_t>(&b - want.ranked.data()) + 1;
+    some_rank_moved = some_rank_moved || (!rank.empty() && rank != std::to_string(robust_rank));
+    const RobustSpread& r = b.spread;
+    std::string tail;
+    for (const double v : {r.statistic, r.min, r.mean, r.p10, r.p90, r.max, r.share_meeting}) {
+      tail += "," + format_value(v);
+    }
+    EXPECT_TRUE(line.ends_with(tail + "," + rank)) << line << "\nwant ..." << tail << "," << rank;
+  }
+  EXPECT_TRUE(some_rank_moved);
+  EXPECT_TRUE(some_infeasible_at_nominal);
+  const std::string json = results_json(study, got, make_design_review(study, got));
+  EXPECT_NE(json.find(R"("ranked_by": "p90 time_to_distance_s across 4 scenarios")"),
+            std::string::npos);
+  EXPECT_NE(json.find(R"("across_scenarios": {)"), std::string::npos);
 }
 
 // A study without a statistic ranks by the worst scenario.

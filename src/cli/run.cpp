@@ -42,14 +42,31 @@ struct RunOptions {
   double max_designs = kDefaultMaxDesigns;
 };
 
+// What an uncertain study cannot do yet, refused rather than done at the nominal values alone:
+// the NLopt search, a Pareto front and the plots (their metrics would be one scenario's).
+void refuse_what_uncertainty_lacks(const Study& study, bool plots) {
+  if (study.search == SearchMethod::nlopt) {
+    throw InputError(study.path +
+                     ": /search/method = \"nlopt\"; an uncertain study is ranked by the grid "
+                     "sweep only (the NLopt search would rank its designs at the nominal values "
+                     "alone): use \"grid\"");
+  }
+  if (!study.report.pareto.empty()) {
+    throw InputError(study.path +
+                     ": /report/pareto: an uncertain study has no Pareto front yet: its fronts "
+                     "would be of the nominal values, not of the statistics it is ranked by");
+  }
+  if (plots || study.report.plots) {
+    throw InputError(study.path + ": " + (plots ? "--plots" : "/report/plots") +
+                     ": an uncertain study draws no plots yet: they would show the nominal "
+                     "values, not the statistics it is ranked by");
+  }
+}
+
 int run_run(const RunOptions& o) {
   Study study = load_study_file(o.study);
   check_ready_to_run(study, study.search, o.max_designs);
-  if (study.uncertainty) {
-    throw InputError(study.path +
-                     ": /uncertainty: validate reads it, but this version of run ranks designs "
-                     "at the nominal values only; take the block out to run the plain study");
-  }
+  if (study.uncertainty) refuse_what_uncertainty_lacks(study, o.plots);
   print_warnings(study.warnings);
   if (o.top) study.top = *o.top;
   const std::filesystem::path dir =

@@ -4,6 +4,7 @@
 
 #include "drivesweep/report/baseline_report.hpp"
 #include "drivesweep/report/ranked_table.hpp"
+#include "drivesweep/report/robust_report.hpp"
 #include "drivesweep/study/study_description.hpp"
 
 namespace drivesweep::cli {
@@ -35,7 +36,8 @@ void print_run_summary(const Study& study, const SweepResult& result,
   std::cout << study.name << ": " << describe_objective(study) << "\n" << method_lines;
   print_counts(study, result);
   if (!result.candidates.empty()) {
-    std::cout << "\n" << ranked_table(study, result, study.top).to_console();
+    std::cout << "\n"
+              << robust_console_note(study) << ranked_table(study, result, study.top).to_console();
   }
   std::cout << baseline_console(study, result);
   std::cout << "\nWrote " << (dir / "results.csv").string() << ", results.json, report.md\n";

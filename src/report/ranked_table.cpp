@@ -4,6 +4,7 @@
 
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/report/result_columns.hpp"
+#include "drivesweep/report/robust_report.hpp"
 
 namespace drivesweep {
 
@@ -42,6 +43,18 @@ TextTable ranked_table(const Study& study, const SweepResult& result, std::size_
   for (std::size_t i = 0; i < n; ++i) {
     const Candidate& c = result.candidates[i];
     t.rows.push_back(row_of(std::to_string(c.rank), params, metrics, c.design, c.metrics));
+  }
+  if (study.uncertainty && study.objective) {
+    // The value ranked by and the nominal rank, after the rank.
+    const Metric objective = study.objective->metric;
+    t.headers.insert(t.headers.begin() + 1,
+                     {"nominal rank", to_string(*study.objective->statistic) + " " +
+                                          std::string(info(objective).label)});
+    for (std::size_t i = 0; i < n; ++i) {
+      const Candidate& c = result.candidates[i];
+      t.rows[i].insert(t.rows[i].begin() + 1,
+                       {nominal_rank_cell(c), table_cell(objective, c.robust->statistic)});
+    }
   }
   return t;
 }

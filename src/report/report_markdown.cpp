@@ -9,6 +9,7 @@
 #include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/review_markdown.hpp"
+#include "drivesweep/report/robust_report.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/sweep/grid.hpp"
 
@@ -167,6 +168,7 @@ std::string report_markdown(const Study& study, const SweepResult& result,
         << "parameter and metric of each is in results.csv and results.json.\n\n"
         << ranked_table(study, result, result.candidates.size()).to_markdown();
     write_missing_values(out, study, result);
+    out << robust_markdown(study, result);
   }
   if (result.baseline) out << "\n" << baseline_markdown(study, result);
   out << review_markdown(study, result, review, plots);  // Pareto, sensitivity, plots: if asked

@@ -6,6 +6,7 @@
 #include "drivesweep/report/json_values.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/review_json.hpp"
+#include "drivesweep/report/robust_report.hpp"
 
 namespace drivesweep {
 namespace {
@@ -42,6 +43,24 @@ ordered_json counts_json(const Study& study, const Counts& c) {
   return j;
 }
 
+// A ranked design's objective across the scenarios (null where a value is not finite), and its
+// nominal rank (null when it has none).
+ordered_json across_scenarios_json(const Candidate& c) {
+  const RobustSpread& r = *c.robust;
+  auto value = [](double x) -> ordered_json {
+    const auto v = finite_or_none(x);
+    return v ? ordered_json(*v) : ordered_json(nullptr);
+  };
+  return {{"statistic", value(r.statistic)},
+          {"min", value(r.min)},
+          {"mean", value(r.mean)},
+          {"p10", value(r.p10)},
+          {"p90", value(r.p90)},
+          {"max", value(r.max)},
+          {"share_meeting_limits", r.share_meeting},
+          {"nominal_rank", c.nominal_rank ? ordered_json(*c.nominal_rank) : ordered_json(nullptr)}};
+}
+
 std::string hex(std::uint64_t h) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
@@ -60,6 +79,12 @@ ordered_json results_json_object(const Study& study, const SweepResult& result,
   j["version"] = DRIVESWEEP_VERSION;
   j["study_hash"] = hex(study.hash);
   j["interrupted"] = result.interrupted;
+  if (study.uncertainty && study.objective) {
+    j["uncertainty"] = {
+        {"scenarios", static_cast<std::uint64_t>(study.uncertainty->scenario_count())},
+        {"statistic", to_string(*study.objective->statistic)},
+        {"ranked_by", ranked_by(study)}};
+  }
   j["counts"] = counts_json(study, result.counts);
   ordered_json candidates = ordered_json::array();
   for (const Candidate& c : result.candidates) {
@@ -67,6 +92,7 @@ ordered_json results_json_object(const Study& study, const SweepResult& result,
                           {"grid_index", c.grid_index},
                           {"parameters", parameters_json(c.design, params)},
                           {"metrics", metrics_json(c.metrics, metrics)}});
+    if (c.robust) candidates.back()["across_scenarios"] = across_scenarios_json(c);
   }
   j["candidates"] = std::move(candidates);
   if (result.baseline && study.baseline) j["baseline"] = baseline_json(study, result);

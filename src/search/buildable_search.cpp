@@ -65,7 +65,7 @@ class Enumerator {
     }
     for (const TopK<KeptDesign>::Entry& e : top_.sorted()) {
       result_.candidates.push_back({result_.candidates.size() + 1, e.index, e.payload.design,
-                                    e.payload.metrics, std::nullopt});
+                                    e.payload.metrics, std::nullopt, std::nullopt});
     }
     return std::move(result_);
   }

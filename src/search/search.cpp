@@ -80,7 +80,7 @@ BuildableResult continuous_only(const Study& study, const ContinuousProblem& p, 
   b.designs_judged = 1;
   if (const auto& best = p.best()) {
     b.counts.feasible = 1;
-    b.candidates.push_back({1, 0, best->design, best->metrics, std::nullopt});
+    b.candidates.push_back({1, 0, best->design, best->metrics, std::nullopt, std::nullopt});
   } else if (!interrupted) {
     const auto binding = p.binding();
     b.counts.reject(binding ? binding->rejection() : Rejection{Verdict::limits, 0});

@@ -10,6 +10,7 @@
 #include <optional>
 #include <span>
 #include <thread>
+#include <unordered_map>
 
 #include "drivesweep/model/metrics_batch.hpp"
 #include "drivesweep/sweep/grid.hpp"
@@ -237,6 +238,36 @@ std::optional<RankedIndex> judge_baseline_across(BaselineStanding& standing, con
                      standing.grid_index.value_or(std::numeric_limits<std::uint64_t>::max())};
 }
 
+// The study at its nominal values alone: no scenarios, statistic or probabilities, no baseline.
+Study nominal_study(const Study& study) {
+  Study nominal = study;
+  nominal.uncertainty.reset();
+  nominal.objective->statistic.reset();
+  for (MetricLimit& limit : nominal.constraints.limits) limit.probability.reset();
+  nominal.baseline.reset();
+  return nominal;
+}
+
+// Gives an uncertain study's ranked designs their rank in a sweep of the nominal study (the
+// same enumeration, threads and stop flag; no progress or observer).
+void add_nominal_ranks(const Study& study, const SweepOptions& options, SweepResult& result) {
+  SweepOptions nominal_options;
+  nominal_options.jobs = options.jobs;
+  nominal_options.top = kNominalRanksKept;
+  nominal_options.prune = options.prune;
+  nominal_options.max_designs = options.max_designs;
+  nominal_options.stop = options.stop;
+  const SweepResult nominal = run_sweep(nominal_study(study), nominal_options);
+  result.interrupted = result.interrupted || nominal.interrupted;
+  std::unordered_map<std::uint64_t, std::size_t> rank_of;
+  for (const Candidate& c : nominal.candidates) rank_of.emplace(c.grid_index, c.rank);
+  for (Candidate& c : result.candidates) {
+    if (const auto at = rank_of.find(c.grid_index); at != rank_of.end()) {
+      c.nominal_rank = at->second;
+    }
+  }
+}
+
 }  // namespace
 
 void Counts::add(const Counts& other) noexcept {
@@ -317,6 +348,7 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
         plan->ride_height_rejections();
     result.interrupted = progress.items.load() < plan->group_count();
   }
+  if (scenarios) add_nominal_ranks(study, options, result);
   return result;
 }
 

@@ -15,11 +15,15 @@
 namespace drivesweep {
 
 // The table of results.csv for any list of designs (pareto.csv writes the Pareto front's):
-// rank, every parameter, every metric; unknown values empty, booleans true/false.
+// rank, every parameter, every metric, then any extra columns; unknown values empty, booleans
+// true/false.
 class ResultsCsvWriter {
  public:
-  explicit ResultsCsvWriter(const Study& study);  // writes the header line
-  void add_row(std::size_t rank, const Design& d, const Metrics& m);
+  // Writes the header line.
+  explicit ResultsCsvWriter(const Study& study, const std::vector<std::string>& extra = {});
+  // `extra`: the row's values of the extra columns, already written as text.
+  void add_row(std::size_t rank, const Design& d, const Metrics& m,
+               const std::vector<std::string>& extra = {});
   [[nodiscard]] std::string text() const { return out_.str(); }
 
  private:

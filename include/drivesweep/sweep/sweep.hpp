@@ -65,9 +65,16 @@ struct Candidate {
   std::uint64_t grid_index = 0;
   Design design;
   Metrics metrics;  // at the nominal values
-  // An uncertain study's: its objective across the scenarios (what it is ranked by).
+  // An uncertain study's: its objective across the scenarios (what it is ranked by), and its
+  // rank at the nominal values among the designs feasible there (none when it is infeasible
+  // there or ranks beyond kNominalRanksKept).
   std::optional<RobustSpread> robust;
+  std::optional<std::size_t> nominal_rank;
 };
+
+// How many of an uncertain study's designs ranked at the nominal values are kept to give the
+// ranked designs their nominal rank.
+inline constexpr std::size_t kNominalRanksKept = 10000;
 
 // Sees every feasible design of a run (for example a Pareto archive). Each worker thread gets
 // its own from SweepOptions::make_observer; after the run they are merged into the first, so

@@ -876,11 +876,23 @@ drivesweep_cli_case(good.validate_uncertainty
   TEXT "Uncertainty: 96 scenarios, the same for every design (3 value combinations x 32 sobol draws, seed 9)"
        "  friction_coefficient: 0.7..1.1, 3 values (nominal 0.9)"
        "  drivetrain_efficiency: triangular(0.7, 0.8, 0.9) (nominal 0.8)")
-# Until run ranks designs across the scenarios, it refuses an uncertain study rather than rank
-# it at the nominal values alone.
-drivesweep_cli_case(uncertainty.run_refuses_to_rank_at_nominal_only
-  ARGS run ${GOOD}/uncertainty_scenarios.json --out out --quiet EXIT 2 ABSENT out
-  TEXT "uncertainty_scenarios.json: /uncertainty: validate reads it, but this version of run ranks designs at the nominal values only")
+# run ranks an uncertain study's designs across its scenarios; what would show the nominal values
+# alone (the NLopt search, a Pareto front, plots) it refuses, writing nothing.
+drivesweep_cli_case(uncertainty.run_ranks_across_the_scenarios
+  ARGS run ${GOOD}/uncertainty_scenarios.json --out out --quiet
+  TEXT "uncertainty_scenarios: minimize time_to_distance_s over 16 ft (4.8768 m), the worst across the scenarios"
+       "Ranked by the worst time_to_distance_s across 96 scenarios; the other columns are at the nominal values"
+  FILE_MATCHES out/results.csv ",robust_time_to_distance_s,time_to_distance_s_min,time_to_distance_s_mean,time_to_distance_s_p10,time_to_distance_s_p90,time_to_distance_s_max,share_of_scenarios_meeting_limits,nominal_rank\n"
+               out/report.md "## Across the scenarios")
+drivesweep_cli_case(uncertainty.run_refuses_nlopt
+  ARGS run ${GOOD}/uncertainty_nlopt_search.json --out out --quiet EXIT 2 ABSENT out
+  TEXT [[uncertainty_nlopt_search.json: /search/method = "nlopt"; an uncertain study is ranked by the grid sweep only (the NLopt search would rank its designs at the nominal values alone): use "grid"]])
+drivesweep_cli_case(uncertainty.run_refuses_pareto
+  ARGS run ${GOOD}/uncertainty_pareto.json --out out --quiet EXIT 2 ABSENT out
+  TEXT "uncertainty_pareto.json: /report/pareto: an uncertain study has no Pareto front yet")
+drivesweep_cli_case(uncertainty.run_refuses_plots
+  ARGS run ${GOOD}/uncertainty_scenarios.json --out out --quiet --plots EXIT 2 ABSENT out
+  TEXT "uncertainty_scenarios.json: --plots: an uncertain study draws no plots yet")
 # A robust objective's statistic and a limit's probability: their ranges, and scenarios to
 # apply to.
 drivesweep_bad_study(statistic_percentile_zero statistic_percentile_zero.json ERROR_LINES 1

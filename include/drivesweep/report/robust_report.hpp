@@ -1,0 +1,29 @@
+#pragma once
+// What an uncertain study's outputs add for its ranked designs: the objective across the
+// scenarios (the statistic they are ranked by, its spread, the share of scenarios meeting every
+// limit) beside the nominal value and rank, in report.md, the console and results.csv/json.
+
+#include <string>
+#include <vector>
+
+#include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/sweep.hpp"
+
+namespace drivesweep {
+
+// "worst time_to_distance_s across 25 scenarios": what an uncertain study ranks by.
+[[nodiscard]] std::string ranked_by(const Study& study);
+// The console's line above the ranked table of an uncertain study ("" for another).
+[[nodiscard]] std::string robust_console_note(const Study& study);
+// report.md's section "Across the scenarios" ("" for a study without an uncertainty block).
+[[nodiscard]] std::string robust_markdown(const Study& study, const SweepResult& result);
+// The nominal rank as shown in tables: the number, or "-" when the design is infeasible at the
+// nominal values or ranks beyond kNominalRanksKept there.
+[[nodiscard]] std::string nominal_rank_cell(const Candidate& c);
+
+// results.csv's extra columns for an uncertain study, and a candidate's values in them (empty
+// where unknown).
+[[nodiscard]] std::vector<std::string> robust_csv_headers(const Study& study);
+[[nodiscard]] std::vector<std::string> robust_csv_values(const Candidate& c);
+
+}  // namespace drivesweep
