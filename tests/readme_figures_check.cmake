@@ -1,5 +1,5 @@
 # Checks that README.md shows what drivesweep prints today: the sweep's console block of
-# `scripts/run --top 5` and the belted sweep's, the spec's design's rank among the feasible
+# `scripts/run --top 5`, the belted sweep's and the robust sweep's, the spec's design's rank among the feasible
 # designs (which the console's baseline line must give too: the study's baseline is the spec's
 # design), the model evaluations of shear-force-optimize.json in the NLopt cost table, and the
 # worked example of `drivesweep fit`.
@@ -36,6 +36,7 @@ function(check_console_block study before)
 endfunction()
 check_console_block(shear-force-sweep.json "```\n")
 check_console_block(belted-sweep.json "--top 5 --quiet\n")
+check_console_block(robust-sweep.json "--top 5 --quiet\n")
 
 # The spec's design (2.5 / 3.5 in wheels, 20 / 28 teeth, 80 A): its rank among all feasible ones.
 execute_process(
