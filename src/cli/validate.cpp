@@ -72,7 +72,7 @@ int run_validate(const ValidateOptions& o) {
               << (physical ? " or physical-model.md's defaults" : "") << "):\n"
               << axes.to_console();
   }
-  std::cout << "\nRaw grid: " << format_value(raw_grid_size(study)) << " designs\n"
+  std::cout << "\nRaw grid: " << format_count(raw_grid_size(study), "design") << "\n"
             << "Simulation: " << describe_simulation(study) << "\n"
             << "Objective: " << describe_objective(study) << "\n"
             << "Constraints:";
@@ -80,7 +80,10 @@ int run_validate(const ValidateOptions& o) {
   if (constraints.empty()) std::cout << " none";
   std::cout << "\n";
   for (const std::string& c : constraints) std::cout << "  " << c << "\n";
-  std::cout << "Output: the best " << study.top << " designs\n"
+  std::cout << "Output: "
+            << (study.top == 1 ? "the best design"
+                               : "the best " + std::to_string(study.top) + " designs")
+            << "\n"
             << "Output folder: " << describe_output_folder(study) << "\n";
   if (study.baseline) std::cout << "Baseline: " << describe_baseline(study) << "\n";
   if (study.search == SearchMethod::nlopt) {

@@ -45,4 +45,8 @@ std::string format_cell(double x, int digits) {
   return std::isfinite(x) ? format_significant(x, digits) : std::string("-");
 }
 
+std::string format_count(double n, std::string_view noun) {
+  return format_value(n) + " " + std::string(noun) + (n == 1 ? "" : "s");
+}
+
 }  // namespace drivesweep

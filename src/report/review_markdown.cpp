@@ -14,11 +14,6 @@ namespace {
 
 std::string direction(const ParetoMetric& m) { return m.maximize ? "maximize" : "minimize"; }
 
-// "1 design", "3 designs".
-std::string plural(std::uint64_t n, const std::string& noun) {
-  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
-
 const SensitivityRange* range_of(const Study& study, const ParameterInfo& p) {
   for (const SensitivityRange& r : study.report.sensitivity) {
     if (r.parameter == &p) return &r;
@@ -72,8 +67,9 @@ void write_pareto(std::ostringstream& out, const Study& study, const ParetoFront
     return;
   }
   out << "The Pareto front of " << over << ": the feasible designs that no other feasible "
-      << "design matches on all of these and beats on one. It holds " << plural(f.designs, "design")
-      << " in " << plural(f.groups.size(), "group")
+      << "design matches on all of these and beats on one. It holds "
+      << format_count(static_cast<double>(f.designs), "design") << " in "
+      << format_count(static_cast<double>(f.groups.size()), "group")
       << ": designs with identical values of these metrics (to about 12 significant digits) "
          "form one group, shown by its first design in grid order; \"designs\" counts the "
          "group and \"ranked\" gives its place in the ranked table, if it has one. Ordered by "

@@ -2,6 +2,7 @@
 // Numbers as text: the shortest form that reads back to the same double ("0.1", "19", "1e-05").
 
 #include <string>
+#include <string_view>
 
 namespace drivesweep {
 
@@ -19,5 +20,8 @@ namespace drivesweep {
 // format_significant for a table cell: "-" for a value that cannot be computed (NaN or
 // infinity), never "nan" or "inf".
 [[nodiscard]] std::string format_cell(double x, int digits);
+
+// A count and its noun: "1 design", "3979612 designs" (the count as format_value writes it).
+[[nodiscard]] std::string format_count(double n, std::string_view noun);
 
 }  // namespace drivesweep

@@ -812,6 +812,9 @@ drivesweep_cli_case(good.validate_physical_sweep
   ARGS validate ${STUDIES}/physical-sweep.json
   TEXT [[valid study "physical-sweep"]] "or physical-model.md's defaults" "Raw grid: 3979612 designs"
        "Simulation: physical model (physical-model.md), exact closed-form solution")
+drivesweep_cli_case(good.validate_one_design
+  ARGS validate ${STUDIES}/physical.json
+  TEXT "Raw grid: 1 design\n" "Output: the best design\n")
 
 # ---------------------------------------------------------------------------------------------
 # The belts constraint (product.md, "Added formats"): validate and run, exit 2, nothing written
