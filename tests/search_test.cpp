@@ -167,6 +167,8 @@ TEST(NloptSearch, EveryShippedGridStudyAsASearchMatchesTheGrid) {
     if (entry.path().extension() != ".json") continue;
     nlohmann::json j = nlohmann::json::parse(test::file_text(entry.path()));
     if (j.contains("search") && j["search"].value("method", "grid") != "grid") continue;
+    // run refuses an uncertain study's NLopt search: it would rank at the nominal values alone.
+    if (j.contains("uncertainty")) continue;
     const Study g = load_study_file(entry.path());
     const double size = raw_grid_size(g);
     if (size <= 1 || size > 1e12 || !g.objective) continue;

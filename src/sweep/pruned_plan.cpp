@@ -264,6 +264,7 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
     return;
   }
   start_run(outer, pair, run);
+  const bool across_scenarios = state.robust != nullptr;  // every design's motion its own
   for (std::uint64_t m = motion; m < motion + groups; ++m) {
     GroupSetup& group = queue.groups[queue.queued];
     group = run;
@@ -275,8 +276,7 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
     // rear pulley has inertia, whose reflected share I_rp / (G R_b)^2 (eq. 44) depends on R_b:
     // then per design.
     group.motion_needs_rear = group.design.rear_pulley_inertia_kg_m2 != 0.0;
-    // Across scenarios, every design's motion is its own.
-    if (group.motion_needs_rear || state.robust) group.first_match = group.last;
+    if (group.motion_needs_rear || across_scenarios) group.first_match = group.last;
     if (group.first_match != group.last) {
       // finish_group sets the rear of every design it visits, so the group's own design can
       // stand for its first match until then.
