@@ -20,6 +20,7 @@ void print_counts(const Study& study, const SweepResult& result) {
             << "ride_height " << c.rejected(Verdict::ride_height) << ", wheel_speed_match "
             << c.rejected(Verdict::wheel_speed_match);
   if (study.constraints.belts) std::cout << ", belt " << c.rejected(Verdict::belt);
+  if (study.constraints.weight) std::cout << ", weight " << c.rejected(Verdict::weight);
   std::cout << ", limits " << c.rejected(Verdict::limits);
   for (std::size_t i = 0; i < c.by_limit.size(); ++i) {
     std::cout << (i == 0 ? " (" : ", ") << rejection_name(study, {Verdict::limits, i}) << ": "

@@ -65,6 +65,9 @@ void write_counts(std::ostringstream& out, const Study& study, const SweepResult
   if (study.constraints.belts) {
     t.rows.push_back({"rejected: belts", std::to_string(c.rejected(Verdict::belt))});
   }
+  if (study.constraints.weight) {
+    t.rows.push_back({"rejected: weight", std::to_string(c.rejected(Verdict::weight))});
+  }
   t.rows.push_back({"rejected: metric limits", std::to_string(c.rejected(Verdict::limits))});
   for (std::size_t i = 0; i < c.by_limit.size(); ++i) {
     t.rows.push_back(

@@ -25,9 +25,10 @@ ordered_json by_limit_json(const Study& study, const Counts& c) {
 ordered_json counts_json(const Study& study, const Counts& c) {
   ordered_json rejected = ordered_json::object();
   for (Verdict v : {Verdict::ride_height, Verdict::wheel_speed_match, Verdict::belt,
-                    Verdict::limits, Verdict::unreachable}) {
-    // A study without belts keeps the counts it had before they existed.
+                    Verdict::weight, Verdict::limits, Verdict::unreachable}) {
+    // A study without belts or a weight budget keeps the counts it had before they existed.
     if (v == Verdict::belt && !study.constraints.belts) continue;
+    if (v == Verdict::weight && !study.constraints.weight) continue;
     rejected[std::string(to_string(v))] = c.rejected(v);
   }
   ordered_json j = {{"total", c.total},

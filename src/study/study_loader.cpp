@@ -17,8 +17,11 @@
 #include "study/axis_reader.hpp"
 #include "study/belts_section.hpp"
 #include "study/metric_needs.hpp"
+#include "study/part_axes.hpp"
+#include "study/parts_reader.hpp"
 #include "study/report_section.hpp"
 #include "study/search_section.hpp"
+#include "study/weight_section.hpp"
 
 namespace drivesweep {
 namespace {
@@ -33,7 +36,8 @@ class StudyReader {
     study_.name = default_study_name(doc_.path);
     study_.hash = json_fingerprint(doc_.root);
     root_.check_keys({"$schema", "name", "description", "model", "parameters", "simulation",
-                      "constraints", "objective", "search", "output", "report", "baseline"});
+                      "constraints", "objective", "search", "output", "report", "baseline",
+                      "parts"});
     if (const auto v = root_.member("$schema")) {
       (void)v->string("must be a string: the path or URL of drivesweep's study schema");
     }
@@ -45,12 +49,21 @@ class StudyReader {
       if (auto description = v->string()) study_.description = std::move(*description);
     }
     if (const auto v = root_.member("model")) read_model(*v);
+    if (const auto v = root_.member("parts")) {
+      parts_ = read_parts(*v, doc_.path, model(), diag_, parts_document_);
+      parts_unread_ = !parts_;
+      if (parts_document_) {
+        // The results identify the parts too: the hash covers both documents.
+        study_.hash = json_fingerprint(nlohmann::json::array({doc_.root, *parts_document_}));
+      }
+    }
     if (const auto v = root_.member("parameters")) read_parameters(*v);
     if (const auto v = root_.member("simulation")) read_simulation(*v);
     if (const auto v = root_.member("objective")) read_objective(*v);
     if (const auto v = root_.member("constraints")) read_constraints(*v);
     if (const auto v = root_.member("search")) read_search(*v);
     if (const auto v = root_.member("output")) read_output(*v);
+    check_search_takes_parts();
     resolve_links();
     check_base_design();
     check_belt_clearances();
@@ -92,13 +105,36 @@ class StudyReader {
     if (!params.expect_object()) return;
     AxisReader axes;
     std::map<const ParameterInfo*, ParameterAxis> by_parameter;
-    params.for_each_parameter([&](const ParameterInfo& info, const JsonField& value) {
-      if (const std::string rule = model_rule(info); !rule.empty()) {
-        value.value_problem(rule);
-        return;
+    std::map<const ParameterInfo*, std::string> set_by_part;  // the kind that sets it
+    auto read_part_kind = [&](const JsonMember& m) {
+      const PartKind* kind = parts_ ? parts_->find(m.key) : nullptr;
+      // Parts that failed to read may name any key: they are reported already.
+      if (kind == nullptr) return parts_unread_ && find_parameter(m.key) == nullptr;
+      if (auto part_axes = read_part_axis(*kind, m.value)) {
+        for (ParameterAxis& a : *part_axes) {
+          set_by_part.emplace(a.parameter, kind->name);
+          set_by_parts_.insert(std::string(a.parameter->name));
+          by_parameter.insert_or_assign(a.parameter, std::move(a));
+        }
       }
-      if (auto axis = axes.read(info, value)) by_parameter.emplace(&info, std::move(*axis));
-    });
+      return true;
+    };
+    params.for_each_parameter(
+        [&](const ParameterInfo& info, const JsonField& value) {
+          if (const std::string rule = model_rule(info); !rule.empty()) {
+            value.value_problem(rule);
+            return;
+          }
+          if (auto axis = axes.read(info, value)) by_parameter.emplace(&info, std::move(*axis));
+        },
+        read_part_kind);
+    for (const auto& [p, kind] : set_by_part) {
+      if (params.has(p->name)) {
+        params.member(kind)->value_problem("sets " + std::string(p->name) + ", which /parameters/" +
+                                           std::string(p->name) +
+                                           " sets too; give it one way, by the part or directly");
+      }
+    }
     for (const auto& p : parameter_table()) {
       auto it = by_parameter.find(&p);
       if (it == by_parameter.end()) continue;
@@ -113,10 +149,10 @@ class StudyReader {
   [[nodiscard]] JsonPlace parameter_place(std::string_view name) const {
     return root_.place().child("parameters").child(name);
   }
-  // Whether the file gives the parameter, valid or not.
+  // Whether the file gives the parameter, valid or not, itself or through a part axis.
   [[nodiscard]] bool given(std::string_view name) const {
     const auto params = root_.member("parameters");
-    return params && params->has(name);
+    return (params && params->has(name)) || set_by_parts_.contains(std::string(name));
   }
 
   // Every same_as chain must end at a parameter with values; cycles are errors.
@@ -345,7 +381,9 @@ class StudyReader {
       }
       design = load_study(doc);
       // The results identify the baseline's design too: the hash covers both documents.
-      study_.hash = json_fingerprint(nlohmann::json::array({doc_.root, doc.root}));
+      study_.hash = json_fingerprint(
+          parts_document_ ? nlohmann::json::array({doc_.root, *parts_document_, doc.root})
+                          : nlohmann::json::array({doc_.root, doc.root}));
     } catch (const InputError& e) {
       for (const std::string& p : e.problems()) v.value_problem("in the design file: " + p);
       return;
@@ -461,11 +499,51 @@ class StudyReader {
   }
 
   void read_constraints(const JsonField& v) {
-    v.check_keys({"ride_height", "wheel_speed_match", "belts", "limits"});
+    v.check_keys({"ride_height", "wheel_speed_match", "belts", "weight", "limits"});
+    if (const auto w = v.member("weight")) read_weight(*w);
     if (const auto r = v.member("ride_height")) read_ride_height(*r);
     if (const auto w = v.member("wheel_speed_match")) read_wheel_speed_match(*w);
     if (const auto b = v.member("belts")) study_.constraints.belts = read_belts_section(*b);
     if (const auto l = v.member("limits")) read_limits(*l);
+  }
+
+  // The weight budget sets total_weight_lb: the base plus the chosen parts (those of a part axis
+  // with a single part here; the grid adds those of the others per design).
+  void read_weight(const JsonField& v) {
+    study_.constraints.weight = read_weight_section(v);
+    if (!study_.constraints.weight) return;
+    if (given("total_weight_lb")) {
+      parameter_place("total_weight_lb")
+          .problem(
+              "is set by /constraints/weight (its base_lb plus the chosen parts' masses); "
+              "leave it out");
+      return;
+    }
+    double total = study_.constraints.weight->base_lb;
+    for (const ParameterAxis& a : study_.axes) {
+      if (a.is_part_axis() && a.values.size() == 1) {
+        total +=
+            a.part_mass_g.front() * kPoundsPerGram * parts_per_robot(a.part_per_motor, study_.base);
+      }
+    }
+    study_.base.total_weight_lb = total;
+  }
+
+  // The NLopt search has no part axes or weight budget.
+  void check_search_takes_parts() {
+    if (study_.search != SearchMethod::nlopt) return;
+    const JsonPlace at = root_.place().child("search").child("method");
+    for (const ParameterAxis& a : study_.axes) {
+      if (a.is_part_axis() && a.values.size() > 1) {
+        at.value_problem("\"nlopt\"", "the NLopt search cannot vary the part axis /parameters/" +
+                                          a.part_kind + "; use \"grid\"");
+        return;
+      }
+    }
+    if (study_.constraints.weight) {
+      at.value_problem("\"nlopt\"",
+                       "the NLopt search does not apply /constraints/weight; use \"grid\"");
+    }
   }
 
   void read_ride_height(const JsonField& v) {
@@ -591,6 +669,10 @@ class StudyReader {
   Study study_;
   bool cog_given_ = false;
   bool model_unread_ = false;
+  std::optional<PartCatalog> parts_;
+  bool parts_unread_ = false;                     // "parts" given, with problems
+  std::set<std::string> set_by_parts_;            // the parameters the part axes set
+  std::optional<nlohmann::json> parts_document_;  // a parts file's, which the hash covers
 };
 
 }  // namespace

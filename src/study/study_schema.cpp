@@ -81,10 +81,39 @@ Json parameter_values(const ParameterInfo& p) {
 Json parameters_section() {
   Json properties = Json::object();
   for (const ParameterInfo& p : parameter_table()) properties[p.name] = parameter_values(p);
-  return strict_object(std::move(properties),
-                       "Design parameters: a value, a list, a range {from, to, step}, a linspace "
-                       "{from, to, count}, an interval {from, to} or {same_as: NAME}; those left "
-                       "out take the spec's Table 5 values (drivesweep list parameters)");
+  Json section = strict_object(std::move(properties),
+                               "Design parameters: a value, a list, a range {from, to, step}, a "
+                               "linspace {from, to, count}, an interval {from, to} or {same_as: "
+                               "NAME}; those left out take the spec's Table 5 values (drivesweep "
+                               "list parameters). A key that names a part kind takes a part name, "
+                               "a list of names or \"all\"");
+  const Json name{{"type", "string"}};
+  section["additionalProperties"] = {
+      {"oneOf",
+       {name, {{"type", "array"}, {"minItems", 1}, {"uniqueItems", true}, {"items", name}}}}};
+  return section;
+}
+
+// The parts a study chooses from: a parts file relative to the study, or the kinds inline.
+Json parts_section() {
+  Json values = Json::object();
+  for (const ParameterInfo& p : parameter_table()) {
+    values[p.name] = {{"$ref", "#/definitions/" + std::string(p.name)}};
+  }
+  Json parameters = strict_object(std::move(values), "The parameters the part sets");
+  parameters["minProperties"] = 1;
+  Json part = strict_object({{"name", {{"type", "string"}}},
+                             {"parameters", std::move(parameters)},
+                             {"mass_g", number_from(0)},
+                             {"source", {{"type", "string"}}},
+                             {"notes", {{"type", "string"}}}});
+  part["required"] = {"name", "parameters"};
+  Json kinds{{"type", "object"},
+             {"additionalProperties", {{"type", "array"}, {"minItems", 1}, {"items", part}}}};
+  return {{"description",
+           "Part kinds (motor, gearbox, ...), each a list of named parts; or a parts file "
+           "holding them, relative to the study"},
+          {"oneOf", {{{"type", "string"}}, std::move(kinds)}}};
 }
 
 // One design: a single value of each parameter it names, or a design file.
@@ -132,11 +161,17 @@ Json constraints_section() {
   belt["required"] = {"pitch_mm", "center_distance_in", "lengths_teeth"};
   Json belts = strict_object({{"front", belt}, {"rear", belt}});
   belts["minProperties"] = 1;
+  Json weight = strict_object({{"base_lb", number_above(0)}, {"max_lb", number_above(0)}},
+                              "The robot's mass: base_lb plus the chosen parts' masses, at most "
+                              "max_lb");
+  weight["required"] = {"base_lb", "max_lb"};
   return strict_object({{"ride_height", std::move(ride_height)},
                         {"wheel_speed_match", {{"oneOf", {by_percent, by_difference}}}},
                         {"belts", std::move(belts)},
+                        {"weight", std::move(weight)},
                         {"limits", {{"type", "array"}, {"items", std::move(limit)}}}},
-                       "Applied in the order ride_height, wheel_speed_match, belts, limits");
+                       "Applied in the order ride_height, wheel_speed_match, belts, weight, "
+                       "limits");
 }
 
 Json objective_section() {
@@ -224,6 +259,7 @@ Json study_schema() {
          "The drive model: \"spec\" (the default, the spec's lumped motor line) or "
          "\"physical\" (winding and pack resistance, phase and battery current limits; "
          "physical-model.md)"}}},
+      {"parts", parts_section()},
       {"parameters", parameters_section()},
       {"simulation", simulation_section()},
       {"constraints", constraints_section()},

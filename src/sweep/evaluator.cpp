@@ -42,6 +42,8 @@ std::string_view to_string(Verdict v) noexcept {
       return "wheel_speed_match";
     case Verdict::belt:
       return "belt";
+    case Verdict::weight:
+      return "weight";
     case Verdict::limits:
       return "limits";
     case Verdict::unreachable:
@@ -70,6 +72,7 @@ Evaluator::Evaluator(const Study& study) noexcept : study_(study) {
     if (belts_->front) front_belt_ = &*belts_->front;
     if (belts_->rear) rear_belt_ = &*belts_->rear;
   }
+  if (study.constraints.weight) weight_ = &*study.constraints.weight;
   reads_rear_axle_ = study.objective && is_rear_axle_metric(study.objective->metric);
   for (const MetricLimit& limit : study.constraints.limits) {
     reads_rear_axle_ = reads_rear_axle_ || is_rear_axle_metric(limit.metric);
@@ -127,6 +130,7 @@ Verdict Evaluator::geometric_verdict(const Design& d) const noexcept {
   if (!meets_ride_height(d)) return Verdict::ride_height;
   if (!meets_wheel_speed_match(d)) return Verdict::wheel_speed_match;
   if (!meets_belts(d)) return Verdict::belt;
+  if (!meets_weight(d)) return Verdict::weight;
   return Verdict::feasible;
 }
 

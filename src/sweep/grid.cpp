@@ -20,7 +20,15 @@ Grid::Grid(const Study& study) : base_(study.base) {
   for (std::size_t k = varying_.size(); k-- > 1;) {
     strides_[k - 1] = strides_[k] * varying_[k]->values.size();
   }
-  apply_links(base_);
+  followers_.resize(varying_.size());
+  for (const ParameterAxis& axis : study.axes) {
+    if (axis.zipped_with == nullptr || !axis.takes_several_values()) continue;
+    for (std::size_t k = 0; k < varying_.size(); ++k) {
+      if (varying_[k]->parameter == axis.zipped_with) followers_[k].push_back(&axis);
+    }
+  }
+  parts_mass_ = PartsMass(study, varying_, strides_);
+  finish_design(base_, 0);
 }
 
 void Grid::apply_links(Design& d) const noexcept {
@@ -29,21 +37,31 @@ void Grid::apply_links(Design& d) const noexcept {
 
 void Grid::design_at(std::uint64_t index, Design& out) const noexcept {
   out = base_;
-  for (auto it = varying_.rbegin(); it != varying_.rend(); ++it) {
-    const auto n = static_cast<std::uint64_t>((*it)->values.size());
-    out.*(*it)->parameter->member = (*it)->values[static_cast<std::size_t>(index % n)];
-    index /= n;
+  std::uint64_t rest = index;
+  for (std::size_t k = varying_.size(); k-- > 0;) {
+    const auto n = static_cast<std::uint64_t>(varying_[k]->values.size());
+    set_digit(k, static_cast<std::size_t>(rest % n), out);
+    rest /= n;
   }
-  apply_links(out);
+  finish_design(out, index);
 }
 
 std::optional<std::uint64_t> Grid::index_of(const Design& d) const noexcept {
   std::uint64_t index = 0;
   for (std::size_t k = 0; k < varying_.size(); ++k) {
     const std::vector<double>& values = varying_[k]->values;
-    const auto at = std::find(values.begin(), values.end(), d.*varying_[k]->parameter->member);
-    if (at == values.end()) return std::nullopt;
-    index += static_cast<std::uint64_t>(at - values.begin()) * strides_[k];
+    // The first value equal to d's, its followers' too (two parts may share a value).
+    std::size_t digit = 0;
+    auto matches = [&](const ParameterAxis& a) {
+      return a.values[digit] == d.*a.parameter->member;
+    };
+    while (digit < values.size() &&
+           !(matches(*varying_[k]) &&
+             std::ranges::all_of(followers_[k], [&](const auto* f) { return matches(*f); }))) {
+      ++digit;
+    }
+    if (digit == values.size()) return std::nullopt;
+    index += static_cast<std::uint64_t>(digit) * strides_[k];
   }
   const Design grid_design = design_at(index);
   for (const ParameterInfo& p : parameter_table()) {

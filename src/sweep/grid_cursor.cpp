@@ -4,7 +4,8 @@
 
 namespace drivesweep {
 
-GridCursor::GridCursor(const Grid& grid, std::uint64_t index) noexcept : grid_(&grid) {
+GridCursor::GridCursor(const Grid& grid, std::uint64_t index) noexcept
+    : grid_(&grid), index_(index) {
   assert(grid.varying().size() <= kMaxAxes);
   grid.design_at(index, design_);
   for (std::size_t k = 0; k < grid.varying().size(); ++k) {
@@ -13,10 +14,7 @@ GridCursor::GridCursor(const Grid& grid, std::uint64_t index) noexcept : grid_(&
   }
 }
 
-void GridCursor::set(std::size_t axis) noexcept {
-  const ParameterAxis& a = *grid_->varying()[axis];
-  design_.*a.parameter->member = a.values[digits_[axis]];
-}
+void GridCursor::set(std::size_t axis) noexcept { grid_->set_digit(axis, digits_[axis], design_); }
 
 void GridCursor::advance() noexcept {
   const auto& varying = grid_->varying();
@@ -28,7 +26,7 @@ void GridCursor::advance() noexcept {
     digits_[k] = 0;  // carry into the next axis out
     set(k);
   }
-  grid_->apply_links(design_);
+  grid_->finish_design(design_, ++index_);
 }
 
 }  // namespace drivesweep

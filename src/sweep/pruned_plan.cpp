@@ -26,9 +26,19 @@ Group group_of(const ParameterInfo* p) {
   return Group::outer;
 }
 
+// The group of a varying axis and its followers; none when a part axis spans groups.
+std::optional<Group> group_of(const Grid& grid, std::size_t k) {
+  const Group g = group_of(grid.varying()[k]->parameter);
+  for (const ParameterAxis* f : grid.followers(k)) {
+    if (group_of(f->parameter) != g) return std::nullopt;
+  }
+  return g;
+}
+
+// Whether the parameter's values vary over the grid (its own axis's, or a part axis's).
 bool is_varying(const Study& study, const ParameterInfo* p) {
   const ParameterAxis* a = study.axis(p);
-  return a != nullptr && a->varies();
+  return a != nullptr && a->takes_several_values();
 }
 
 // The parameters of K_front and K_rear besides the wheels (eqs. 62-64).
@@ -38,7 +48,7 @@ bool sets_gearbox_or_belt(double Design::*member) {
          member == &Design::rear_motor_pulley_teeth;
 }
 
-// An outer axis that sets the gearbox or a belt, itself or through a same_as link.
+// A parameter that sets the gearbox or a belt, itself or through a same_as link.
 bool is_kinematic(const ParameterInfo* p, const Grid& grid) {
   if (sets_gearbox_or_belt(p->member)) return true;
   return std::ranges::any_of(grid.links(), [&](const Grid::Link& link) {
@@ -46,16 +56,25 @@ bool is_kinematic(const ParameterInfo* p, const Grid& grid) {
   });
 }
 
+// Whether varying axis k (with its followers) sets the gearbox or a belt.
+bool is_kinematic(std::size_t k, const Grid& grid) {
+  return is_kinematic(grid.varying()[k]->parameter, grid) ||
+         std::ranges::any_of(grid.followers(k), [&](const ParameterAxis* f) {
+           return is_kinematic(f->parameter, grid);
+         });
+}
+
 // Sets the digits of combination `index` of `slots` (the last slot fastest) in d; returns their
 // part of the grid index.
 template <class Slots>
-std::uint64_t set_digits(const Slots& slots, std::uint64_t index, Design& d) noexcept {
+std::uint64_t set_digits(const Slots& slots, const Grid& grid, std::uint64_t index,
+                         Design& d) noexcept {
   std::uint64_t index_part = 0;
   for (auto it = slots.rbegin(); it != slots.rend(); ++it) {
     const std::uint64_t n = it->axis->values.size();
     const std::uint64_t digit = index % n;
     index /= n;
-    d.*it->axis->parameter->member = it->axis->values[static_cast<std::size_t>(digit)];
+    grid.set_digit(it->varying, static_cast<std::size_t>(digit), d);
     index_part += digit * it->stride;
   }
   return index_part;
@@ -68,7 +87,7 @@ void for_each_combination(const Slots& slots, const Grid& grid, F&& f) {
   for (const auto& s : slots) count *= s.axis->values.size();
   for (std::uint64_t c = 0; c < count; ++c) {
     Design d = grid.base();
-    const std::uint64_t index_part = set_digits(slots, c, d);
+    const std::uint64_t index_part = set_digits(slots, grid, c, d);
     grid.apply_links(d);
     f(index_part, d);
   }
@@ -95,10 +114,12 @@ std::optional<PrunedPlan> PrunedPlan::make(const Study& study, const Grid& grid,
   std::vector<AxisSlot> wheels, rear;
   std::uint64_t wheel_count = 1, rear_count = 1;
   for (std::size_t k = 0; k < grid.varying().size(); ++k) {
-    const AxisSlot slot{grid.varying()[k], grid.stride(k)};
-    switch (group_of(slot.axis->parameter)) {
+    const AxisSlot slot{grid.varying()[k], grid.stride(k), k};
+    const std::optional<Group> group = group_of(grid, k);
+    if (!group) return std::nullopt;
+    switch (*group) {
       case Group::outer:
-        if (is_kinematic(slot.axis->parameter, grid)) {
+        if (is_kinematic(k, grid)) {
           plan.kinematic_.push_back(slot);
           plan.kinematic_count_ *= slot.axis->values.size();
         } else {
@@ -117,6 +138,10 @@ std::optional<PrunedPlan> PrunedPlan::make(const Study& study, const Grid& grid,
     }
   }
   if (wheel_count > kMaxListed || rear_count > kMaxListed) return std::nullopt;
+  // The robot's mass is set per group: no part of the rear belt may carry mass.
+  for (const std::size_t k : grid.parts_mass().varying_axes_with_mass()) {
+    if (group_of(grid.varying()[k]->parameter) == Group::rear) return std::nullopt;
+  }
   for (const Grid::Link& link : grid.links()) {
     const Group target = group_of(link.target);
     const bool root_varies = is_varying(study, link.root);
@@ -127,6 +152,9 @@ std::optional<PrunedPlan> PrunedPlan::make(const Study& study, const Grid& grid,
   auto from_rear = [&](double Design::*member) {
     for (const AxisSlot& s : rear) {
       if (s.axis->parameter->member == member) return true;
+      for (const ParameterAxis* f : grid.followers(s.varying)) {
+        if (f->parameter->member == member) return true;
+      }
     }
     for (const Grid::Link& link : grid.links()) {
       if (link.target->member == member) {
@@ -219,7 +247,7 @@ void PrunedPlan::set_outer_design(std::uint64_t kinematic_index,
                                   OuterDesign& outer) const noexcept {
   Design& d = outer.design;
   d = grid_->base();
-  outer.index_part = set_digits(kinematic_, kinematic_index, d);
+  outer.index_part = set_digits(kinematic_, *grid_, kinematic_index, d);
   grid_->apply_links(d);  // none leads from a wheel or a rear-belt axis into it (make)
   outer.inverse_front_reduction =
       1.0 / (d.gearbox_reduction * (d.front_pulley_teeth / d.front_motor_pulley_teeth));
@@ -268,9 +296,11 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
     GroupSetup& group = queue.groups[queue.queued];
     group = run;
     if (!motion_.empty()) {
-      group.index_base += set_digits(motion_, m, group.design);
+      group.index_base += set_digits(motion_, *grid_, m, group.design);
       grid_->apply_links(group.design);
     }
+    // The robot's mass, the same for every design of the group (make).
+    if (grid_->parts_mass().active()) grid_->parts_mass().set_total(group.design, group.index_base);
     // The motion depends on K_front only, so it is shared by the group's designs; unless the
     // rear pulley has inertia, whose reflected share I_rp / (G R_b)^2 (eq. 44) depends on R_b:
     // then per design.
@@ -293,16 +323,18 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
 void PrunedPlan::finish_queued(GroupQueue& queue, WorkerState& state) const {
   compute_metrics_batch(std::span(queue.shared_designs).first(queue.lanes), study_->simulation,
                         study_->distance_m, std::span(queue.shared_metrics).first(queue.lanes));
-  if (evaluator_->has_belts()) {
-    finish_queued_groups<true>(queue, state);
+  if (evaluator_->has_weight()) {
+    finish_queued_groups<true, true>(queue, state);
+  } else if (evaluator_->has_belts()) {
+    finish_queued_groups<true, false>(queue, state);
   } else {
-    finish_queued_groups<false>(queue, state);
+    finish_queued_groups<false, false>(queue, state);
   }
   queue.queued = 0;
   queue.lanes = 0;
 }
 
-template <bool kBelts>
+template <bool kBelts, bool kWeight>
 void PrunedPlan::finish_queued_groups(GroupQueue& queue, WorkerState& state) const {
   for (std::size_t j = 0; j < queue.queued; ++j) {
     GroupSetup& group = queue.groups[j];
@@ -315,14 +347,16 @@ void PrunedPlan::finish_queued_groups(GroupQueue& queue, WorkerState& state) con
       front_belt = evaluator_->front_belt(group.design);
       if (shared != nullptr) Evaluator::set_front_belt_metrics(front_belt, *shared);
     }
-    finish_group<kBelts>(group, shared, front_belt, state);
+    finish_group<kBelts, kWeight>(group, shared, front_belt, state);
   }
 }
 
-template <bool kBelts>
+template <bool kBelts, bool kWeight>
 void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, const BeltFit& front_belt,
                               WorkerState& state) const {
   Design& d = group.design;
+  [[maybe_unused]] bool over_weight = false;
+  if constexpr (kWeight) over_weight = !evaluator_->meets_weight(d);
   state.reject(Verdict::wheel_speed_match, rear_.size() - (group.last - group.first));
   // Unless a limit or the objective reads a rear-axle metric, the verdict and the objective's key
   // are shared too, and a design without an observer costs its K_rear, one comparison and, when
@@ -350,6 +384,12 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, const Be
       if (front_belt.fits) rear_belt = evaluator_->rear_belt(d);
       if (!front_belt.fits || !rear_belt.fits) {
         state.reject(Verdict::belt);
+        continue;
+      }
+    }
+    if constexpr (kWeight) {
+      if (over_weight) {
+        state.reject(Verdict::weight);
         continue;
       }
     }

@@ -58,6 +58,7 @@ class PrunedPlan {
   struct AxisSlot {
     const ParameterAxis* axis;
     std::uint64_t stride;
+    std::size_t varying;  // its index in the grid's varying axes
   };
   struct WheelPair {
     double front_in, rear_in;
@@ -114,14 +115,16 @@ class PrunedPlan {
                     std::uint64_t groups, GroupQueue& queue, WorkerState& state) const;
   // Computes the queued groups' shared metrics in one batch and finishes the groups in order.
   void finish_queued(GroupQueue& queue, WorkerState& state) const;
-  // The queued groups finished, in a study with a belts constraint (kBelts) or without; under
-  // kBelts each group's front belt is fitted once.
-  template <bool kBelts>
+  // The queued groups finished, in a study with a belts constraint (kBelts) or without, and with
+  // a weight budget (kWeight: then kBelts too, its belts fitting when it has none) or without;
+  // under kBelts each group's front belt is fitted once.
+  template <bool kBelts, bool kWeight>
   void finish_queued_groups(GroupQueue& queue, WorkerState& state) const;
   // Counts and ranks the group's designs; `shared` is the metrics of its first match (null when
   // there is none or the motion is computed per design), with the front belt's metrics under
-  // kBelts.
-  template <bool kBelts>
+  // kBelts. Under kWeight, a group over the budget rejects under `weight` the designs that meet
+  // the belts.
+  template <bool kBelts, bool kWeight>
   void finish_group(GroupSetup& group, const Metrics* shared, const BeltFit& front_belt,
                     WorkerState& state) const;
   // Sets group.first and group.last, the visited range of rear_ (all of it without a

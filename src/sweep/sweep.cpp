@@ -218,7 +218,8 @@ Rejection Counts::last_rejecting() const noexcept {
     }
     return {Verdict::limits, 0};
   }
-  for (Verdict v : {Verdict::belt, Verdict::wheel_speed_match, Verdict::ride_height}) {
+  for (Verdict v :
+       {Verdict::weight, Verdict::belt, Verdict::wheel_speed_match, Verdict::ride_height}) {
     if (rejected(v) > 0) return {v, 0};
   }
   return {};

@@ -128,7 +128,12 @@ class JsonField {
   // name parameters, in key order; a key that names none is reported instead, as "unknown
   // parameter" with a did-you-mean hint. Nothing when this is not an object.
   template <class Read>
-  void for_each_parameter(Read&& read) const;
+  void for_each_parameter(Read&& read) const {
+    for_each_parameter(read, [](const JsonMember&) { return false; });
+  }
+  // for_each_parameter, but a member that `other` (bool(const JsonMember&)) takes is its own.
+  template <class Read, class Other>
+  void for_each_parameter(Read&& read, Other&& other) const;
 
  private:
   JsonField(const nlohmann::json& value, JsonPlace place)
@@ -146,9 +151,10 @@ struct JsonMember {
   JsonField value;
 };
 
-template <class Read>
-void JsonField::for_each_parameter(Read&& read) const {
+template <class Read, class Other>
+void JsonField::for_each_parameter(Read&& read, Other&& other) const {
   for (const JsonMember& m : members()) {
+    if (other(m)) continue;
     if (const ParameterInfo* info = parameter_key(m.key, m.value.place())) read(*info, m.value);
   }
 }

@@ -16,6 +16,7 @@
 #include "drivesweep/study/belt_drive.hpp"
 #include "drivesweep/study/report_options.hpp"
 #include "drivesweep/study/search_options.hpp"
+#include "drivesweep/study/weight_budget.hpp"
 
 namespace drivesweep {
 
@@ -27,8 +28,23 @@ struct ParameterAxis {
   bool continuous = false;                 // a bare {"from","to"}: only an optimiser can use it
   double from = 0, to = 0;                 // the interval or range bounds, for reports
   std::string written;                     // how the study wrote it, e.g. "12..40 step 1"
+  // A part axis (product.md, "Parts") sets several parameters at once, one axis each: the first
+  // in parameter_table order leads and holds the parts; the others follow it (zipped_with is the
+  // leader), taking their value i whenever it takes its value i.
+  const ParameterInfo* zipped_with = nullptr;
+  std::string part_kind;                // the leader's: "motor"
+  std::vector<std::string> part_names;  // the leader's: one per value
+  std::vector<double> part_mass_g;      // the leader's: one per value, 0 when not given
+  bool part_per_motor = false;  // the leader's: its kind sets the motor (its mass per motor)
 
-  [[nodiscard]] bool varies() const noexcept { return same_as == nullptr && values.size() > 1; }
+  [[nodiscard]] bool varies() const noexcept {
+    return same_as == nullptr && zipped_with == nullptr && values.size() > 1;
+  }
+  // Whether the axis's values vary over the grid, as its own or as a part axis's follower.
+  [[nodiscard]] bool takes_several_values() const noexcept {
+    return same_as == nullptr && values.size() > 1;
+  }
+  [[nodiscard]] bool is_part_axis() const noexcept { return !part_kind.empty(); }
 };
 
 struct WheelSpeedMatch {
@@ -77,6 +93,7 @@ struct Constraints {
   std::optional<RideHeight> ride_height;
   std::optional<WheelSpeedMatch> wheel_speed_match;
   std::optional<Belts> belts;
+  std::optional<WeightBudget> weight;
   std::vector<MetricLimit> limits;
 };
 

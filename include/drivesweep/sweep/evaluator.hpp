@@ -26,10 +26,11 @@ enum class Verdict : std::size_t {
   ride_height,
   wheel_speed_match,
   belt,
+  weight,
   limits,
   unreachable
 };
-inline constexpr std::size_t kVerdictCount = 6;
+inline constexpr std::size_t kVerdictCount = 7;
 [[nodiscard]] std::string_view to_string(Verdict v) noexcept;
 
 // The first constraint a design fails (Verdict::feasible: none), down to the limit: each entry
@@ -78,7 +79,7 @@ class Evaluator {
   // out[i] = evaluate(designs[i]) for up to kBatchLanes designs that met the geometric
   // constraints (designs.size() == out.size()): their metrics computed by compute_metrics_batch.
   void judge_batch(std::span<const Design> designs, std::span<Evaluation> out) const noexcept;
-  // The geometric constraints alone: feasible, ride_height, wheel_speed_match or belt.
+  // The geometric constraints alone: feasible, ride_height, wheel_speed_match, belt or weight.
   [[nodiscard]] Verdict geometric_verdict(const Design& d) const noexcept;
   [[nodiscard]] bool meets_ride_height(const Design& d) const noexcept;
   [[nodiscard]] bool meets_wheel_speed_match(const Design& d) const noexcept;
@@ -102,6 +103,11 @@ class Evaluator {
   }
   [[nodiscard]] bool meets_belts(const Design& d) const noexcept {
     return belts_ == nullptr || (front_belt(d).fits && rear_belt(d).fits);
+  }
+  // Whether the study has a weight budget, and whether d's total_weight_lb is within it.
+  [[nodiscard]] bool has_weight() const noexcept { return weight_ != nullptr; }
+  [[nodiscard]] bool meets_weight(const Design& d) const noexcept {
+    return weight_ == nullptr || d.total_weight_lb <= weight_->max_lb;
   }
   // Sets both axles' belt metrics of design d in m (when the study has belts).
   void set_belt_metrics(const Design& d, Metrics& m) const noexcept;
@@ -166,6 +172,7 @@ class Evaluator {
   bool reads_rear_axle_ = false;
   const WheelSpeedMatch* wheel_speed_match_ = nullptr;  // into study_, or none
   const Belts* belts_ = nullptr;                        // likewise
+  const WeightBudget* weight_ = nullptr;                // likewise
   const BeltDrive* front_belt_ = nullptr;               // into belts_, or none
   const BeltDrive* rear_belt_ = nullptr;
 };

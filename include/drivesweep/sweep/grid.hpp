@@ -9,6 +9,7 @@
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/parts_mass.hpp"
 
 namespace drivesweep {
 
@@ -24,6 +25,18 @@ class Grid {
   }
   // Grid-index weight of varying()[k]: the product of the sizes of the axes after it.
   [[nodiscard]] std::uint64_t stride(std::size_t k) const noexcept { return strides_[k]; }
+  // Sets digit `digit` of varying()[k] in d: its parameter, and those of a part axis's followers.
+  void set_digit(std::size_t k, std::size_t digit, Design& d) const noexcept {
+    const ParameterAxis& a = *varying_[k];
+    d.*a.parameter->member = a.values[digit];
+    for (const ParameterAxis* f : followers_[k]) d.*f->parameter->member = f->values[digit];
+  }
+  // The followers of varying()[k] (none unless it leads a part axis).
+  [[nodiscard]] const std::vector<const ParameterAxis*>& followers(std::size_t k) const noexcept {
+    return followers_[k];
+  }
+  // The robot's mass under the study's weight budget (inactive without one).
+  [[nodiscard]] const PartsMass& parts_mass() const noexcept { return parts_mass_; }
 
   // A same_as link: `target` takes the value of `root`, the end of its same_as chain.
   struct Link {
@@ -41,12 +54,19 @@ class Grid {
   [[nodiscard]] std::optional<std::uint64_t> index_of(const Design& d) const noexcept;
   // Copies same_as sources into their targets; design_at does this already.
   void apply_links(Design& d) const noexcept;
+  // apply_links, then the weight budget's total_weight_lb for the design at `index`.
+  void finish_design(Design& d, std::uint64_t index) const noexcept {
+    apply_links(d);
+    if (parts_mass_.active()) parts_mass_.set_total(d, index);
+  }
 
  private:
   Design base_;
   std::vector<const ParameterAxis*> varying_;
   std::vector<std::uint64_t> strides_;
+  std::vector<std::vector<const ParameterAxis*>> followers_;  // per varying axis
   std::vector<Link> links_;
+  PartsMass parts_mass_;
   std::uint64_t size_ = 1;
 };
 

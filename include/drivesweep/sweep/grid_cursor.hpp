@@ -29,6 +29,7 @@ class GridCursor {
 
   const Grid* grid_;
   Design design_;
+  std::uint64_t index_;
   std::array<std::size_t, kMaxAxes> digits_{};
 };
 

@@ -835,3 +835,33 @@ drivesweep_bad_study(belt_without_center belt_without_center.json ERROR_LINES 1
   TEXT [[belt_without_center.json: /constraints/belts/front: needs "center_distance_in"]])
 drivesweep_bad_study(belt_metric_without_belt belt_metric_without_belt.json ERROR_LINES 1
   TEXT "belt_metric_without_belt.json: /constraints/limits/0: rear_belt_center_error_in needs /constraints/belts/rear")
+
+# ---------------------------------------------------------------------------------------------
+# Part lists and the weight budget (product.md, "Added formats"): exit 2, nothing written
+# ---------------------------------------------------------------------------------------------
+drivesweep_bad_study(parts_unknown_name parts_unknown_name.json ERROR_LINES 1
+  TEXT [[parts_unknown_name.json: /parameters/motor/0 = "Repeat 3536 140kv"; not a part of "motor"; did you mean "Repeat 3536 1400kv"?]])
+drivesweep_bad_study(parts_missing_file parts_missing_file.json ERROR_LINES 1
+  TEXT [[parts_missing_file.json: /parts = "no_such_parts.json"; cannot read the parts file: ]]
+       "no_such_parts.json: cannot open: no such file")
+drivesweep_bad_study(parts_malformed_file parts_malformed_file.json ERROR_LINES 1
+  TEXT [[parts_malformed_file.json: /parts = "parts_malformed.parts"; cannot read the parts file: ]]
+       "parts_malformed.parts:3:65: invalid JSON: unexpected '}'")
+drivesweep_bad_study(parts_unknown_parameter parts_unknown_parameter.json ERROR_LINES 1
+  TEXT "parts_unknown_parameter.json: /parts/motor/0/parameters/motor_kv: unknown parameter")
+drivesweep_bad_study(parts_rule parts_rule.json ERROR_LINES 1
+  TEXT "parts_rule.json: /parts/gearbox/0/parameters/gearbox_reduction = -19; must be > 0")
+drivesweep_bad_study(parts_duplicate_name parts_duplicate_name.json ERROR_LINES 1
+  TEXT [[parts_duplicate_name.json: /parts/motor/1/name = "A"; names two parts of "motor"; each needs its own name]])
+drivesweep_bad_study(parts_and_parameter parts_and_parameter.json ERROR_LINES 1
+  TEXT [[parts_and_parameter.json: /parameters/motor = "A"; sets motor_kv_rpm_per_volt, which /parameters/motor_kv_rpm_per_volt sets too; give it one way, by the part or directly]])
+drivesweep_bad_study(parts_different_parameters parts_different_parameters.json ERROR_LINES 1
+  TEXT "parts_different_parameters.json: /parts/motor/1/parameters: must set the same parameters as the kind's first part (motor_kv_rpm_per_volt)")
+drivesweep_bad_study(parts_nlopt parts_nlopt.json ERROR_LINES 1
+  TEXT [[parts_nlopt.json: /search/method = "nlopt"; the NLopt search cannot vary the part axis /parameters/motor; use "grid"]])
+drivesweep_bad_study(weight_below_base weight_below_base.json ERROR_LINES 1
+  TEXT "weight_below_base.json: /constraints/weight/max_lb = 30; must be >= base_lb = 31: a budget below the base leaves no design")
+drivesweep_bad_study(weight_and_total weight_and_total.json ERROR_LINES 1
+  TEXT "weight_and_total.json: /parameters/total_weight_lb: is set by /constraints/weight (its base_lb plus the chosen parts' masses); leave it out")
+drivesweep_bad_study(weight_unknown_key weight_unknown_key.json ERROR_LINES 2
+  TEXT [[weight_unknown_key.json: /constraints/weight/max_lbs: unknown key; did you mean "max_lb"?]])

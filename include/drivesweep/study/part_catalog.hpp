@@ -1,0 +1,38 @@
+#pragma once
+// The parts a study chooses from (product.md, "Parts"): named entries grouped by kind, each
+// setting the same parameters of its kind, with an optional mass, source and notes.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "drivesweep/model/parameters.hpp"
+
+namespace drivesweep {
+
+struct Part {
+  std::string name;
+  std::vector<double> values;  // one per parameter of its kind, in the same order
+  std::optional<double> mass_g;
+  std::string source, notes;
+};
+
+struct PartKind {
+  std::string name;                              // "motor"
+  std::vector<const ParameterInfo*> parameters;  // in parameter_table order
+  std::vector<Part> parts;                       // in the file's order
+
+  // Whether the kind sets the motor: its mass counts once per motor.
+  [[nodiscard]] bool is_motor() const noexcept;
+  [[nodiscard]] const Part* find(std::string_view part_name) const noexcept;
+};
+
+struct PartCatalog {
+  std::string source;  // the parts file's name as the study gives it; "" when inline
+  std::vector<PartKind> kinds;
+
+  [[nodiscard]] const PartKind* find(std::string_view kind_name) const noexcept;
+};
+
+}  // namespace drivesweep

@@ -1,0 +1,22 @@
+#pragma once
+// The "weight" constraint (product.md, "Added formats"): the robot's mass is a base mass plus
+// the masses of the parts a design chooses, and designs heavier than the budget are rejected.
+
+#include "drivesweep/model/design.hpp"
+
+namespace drivesweep {
+
+inline constexpr double kPoundsPerGram = 1.0 / 453.59237;
+
+struct WeightBudget {
+  double base_lb = 0;  // everything but the chosen parts
+  double max_lb = 0;   // the weight class
+};
+
+// How many of one chosen part a robot carries: one per side (two sides), and a motor once per
+// motor of a side.
+[[nodiscard]] inline double parts_per_robot(bool per_motor, const Design& d) noexcept {
+  return per_motor ? 2.0 * d.motors_per_side : 2.0;
+}
+
+}  // namespace drivesweep
