@@ -20,6 +20,7 @@
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/belt_fit.hpp"
 #include "drivesweep/sweep/sweep.hpp"
+#include "support/brute_force.hpp"
 #include "support/study_text.hpp"
 
 namespace drivesweep {
@@ -152,14 +153,6 @@ Study belt_study() {
                                           .top = 500});
 }
 
-SweepResult sweep(const Study& study, bool prune, unsigned jobs = 1) {
-  SweepOptions o;
-  o.jobs = jobs;
-  o.top = study.top;
-  o.prune = prune;
-  return run_sweep(study, o);
-}
-
 // The study's designs one by one, in nested loops, each judged here in product.md's order.
 Counts brute_force_counts(const Study& study) {
   Counts c = counts_for(study);
@@ -202,14 +195,7 @@ Counts brute_force_counts(const Study& study) {
                 d.front_wheel_diameter_in = fw;
                 d.rear_wheel_diameter_in = rw;
                 d.current_limit_a = current;
-                const Metrics m = compute_metrics(d, study.simulation, study.distance_m);
-                if (!(m[Metric::traction_ratio] >= 1.0)) {
-                  c.reject({Verdict::limits, 0});
-                } else if (!std::isfinite(m[Metric::time_to_distance_s])) {
-                  c.reject({Verdict::unreachable, 0});
-                } else {
-                  ++c.feasible;
-                }
+                test::count_traction_limited_design(study, d, c);
               }
             }
           }
@@ -236,17 +222,17 @@ TEST(BeltConstraint, PrunedAndPlainCountTheBruteForcesRejections) {
   EXPECT_GT(want.rejected(Verdict::belt), 0u);
   EXPECT_GT(want.rejected(Verdict::limits), 0u);
   EXPECT_GT(want.feasible, 0u);
-  const SweepResult plain = sweep(study, false);
-  const SweepResult pruned = sweep(study, true);
+  const SweepResult plain = test::sweep(study, false);
+  const SweepResult pruned = test::sweep(study, true);
   expect_counts(want, plain.counts, "--no-prune");
   expect_counts(want, pruned.counts, "pruned");
   EXPECT_EQ(results_csv(study, plain), results_csv(study, pruned));
-  EXPECT_EQ(results_csv(study, pruned), results_csv(study, sweep(study, true, 3)));
+  EXPECT_EQ(results_csv(study, pruned), results_csv(study, test::sweep(study, true, 3)));
 }
 
 TEST(BeltConstraint, RankedDesignsCarryTheirBelts) {
   const Study study = belt_study();
-  const SweepResult r = sweep(study, true);
+  const SweepResult r = test::sweep(study, true);
   ASSERT_FALSE(r.candidates.empty());
   for (const Candidate& c : r.candidates) {
     const Design& d = c.design;

@@ -13,18 +13,11 @@
 #include "drivesweep/report/results_csv.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"
+#include "support/brute_force.hpp"
 #include "support/study_text.hpp"
 
 namespace drivesweep {
 namespace {
-
-SweepResult sweep(const Study& study, bool prune, unsigned jobs = 1) {
-  SweepOptions o;
-  o.jobs = jobs;
-  o.top = study.top;
-  o.prune = prune;
-  return run_sweep(study, o);
-}
 
 constexpr const char* kQuestion = R"(
   "constraints": {
@@ -62,12 +55,12 @@ TEST(PartAxes, APartListStudyEqualsTheStudyWithPlainParameters) {
       test::study_from(std::string(R"({"parameters": {"gearbox_reduction": [19, 12, 27],
         "motor_kv_rpm_per_volt": [1130, 1400], "front_wheel_diameter_in": [2.5, 3],)") +
                        rest + kQuestion + "}");
-  const SweepResult a = sweep(with_parts, true);
-  const SweepResult b = sweep(plain, true);
+  const SweepResult a = test::sweep(with_parts, true);
+  const SweepResult b = test::sweep(plain, true);
   ASSERT_GT(a.counts.feasible, 10u);
   EXPECT_EQ(a.counts.total, b.counts.total);
   EXPECT_EQ(results_csv(with_parts, a), results_csv(plain, b));
-  EXPECT_EQ(results_csv(with_parts, a), results_csv(with_parts, sweep(with_parts, false)));
+  EXPECT_EQ(results_csv(with_parts, a), results_csv(with_parts, test::sweep(with_parts, false)));
 }
 
 // A part that sets two parameters takes both together: the study equals the union of the
@@ -87,14 +80,14 @@ TEST(PartAxes, APartSetsAllItsParametersTogether) {
   },)";
   const Study study = test::study_from("{" + parts + R"("parameters": {"pulleys": "all",)" + rest +
                                        kQuestion + "}");
-  const SweepResult all = sweep(study, true);
+  const SweepResult all = test::sweep(study, true);
   std::uint64_t total = 0, feasible = 0;
   std::vector<Candidate> union_of_parts;
   for (const auto& [pulley, motor] : {std::pair{20, 30}, {24, 32}, {16, 30}}) {
     const Study one = test::study_from(
         R"({"parameters": {"front_pulley_teeth": )" + std::to_string(pulley) +
         R"(, "front_motor_pulley_teeth": )" + std::to_string(motor) + "," + rest + kQuestion + "}");
-    const SweepResult r = sweep(one, true);
+    const SweepResult r = test::sweep(one, true);
     total += r.counts.total;
     feasible += r.counts.feasible;
     union_of_parts.insert(union_of_parts.end(), r.candidates.begin(), r.candidates.end());
@@ -117,7 +110,7 @@ TEST(PartAxes, APartSetsAllItsParametersTogether) {
     ASSERT_NE(same, union_of_parts.end());
     EXPECT_EQ(same->metrics[Metric::time_to_distance_s], c.metrics[Metric::time_to_distance_s]);
   }
-  EXPECT_EQ(results_csv(study, all), results_csv(study, sweep(study, false)));
+  EXPECT_EQ(results_csv(study, all), results_csv(study, test::sweep(study, false)));
 }
 
 // --- the weight budget: pruned, --no-prune and the brute force ----------------------------------
@@ -198,14 +191,7 @@ Counts brute_force_counts(const Study& study) {
                   d.rear_pulley_teeth = rp;
                   d.rear_wheel_diameter_in = rw;
                   d.current_limit_a = current;
-                  const Metrics m = compute_metrics(d, study.simulation, study.distance_m);
-                  if (!(m[Metric::traction_ratio] >= 1.0)) {
-                    c.reject({Verdict::limits, 0});
-                  } else if (!std::isfinite(m[Metric::time_to_distance_s])) {
-                    c.reject({Verdict::unreachable, 0});
-                  } else {
-                    ++c.feasible;
-                  }
+                  test::count_traction_limited_design(study, d, c);
                 }
               }
             }
@@ -224,8 +210,8 @@ TEST(WeightBudget, PrunedAndPlainCountTheBruteForcesRejections) {
   EXPECT_GT(want.rejected(Verdict::weight), 0u);
   EXPECT_GT(want.rejected(Verdict::limits), 0u);
   EXPECT_GT(want.feasible, 0u);
-  const SweepResult plain = sweep(study, false);
-  const SweepResult pruned = sweep(study, true);
+  const SweepResult plain = test::sweep(study, false);
+  const SweepResult pruned = test::sweep(study, true);
   for (const SweepResult* r : {&plain, &pruned}) {
     EXPECT_EQ(r->counts.total, want.total);
     EXPECT_EQ(r->counts.feasible, want.feasible);
@@ -236,12 +222,12 @@ TEST(WeightBudget, PrunedAndPlainCountTheBruteForcesRejections) {
     }
   }
   EXPECT_EQ(results_csv(study, plain), results_csv(study, pruned));
-  EXPECT_EQ(results_csv(study, pruned), results_csv(study, sweep(study, true, 3)));
+  EXPECT_EQ(results_csv(study, pruned), results_csv(study, test::sweep(study, true, 3)));
 }
 
 TEST(WeightBudget, RankedDesignsWeighTheirParts) {
   const Study study = test::study_from(kWeightStudy);
-  const SweepResult r = sweep(study, true);
+  const SweepResult r = test::sweep(study, true);
   ASSERT_FALSE(r.candidates.empty());
   for (const Candidate& c : r.candidates) {
     const Design& d = c.design;

@@ -66,15 +66,20 @@ bool is_kinematic(std::size_t k, const Grid& grid) {
 
 // Sets the digits of combination `index` of `slots` (the last slot fastest) in d; returns their
 // part of the grid index.
+// Inlined: it runs once per group, where a call costs as much as its work.
 template <class Slots>
-std::uint64_t set_digits(const Slots& slots, const Grid& grid, std::uint64_t index,
-                         Design& d) noexcept {
+[[gnu::always_inline]] inline std::uint64_t set_digits(const Slots& slots, std::uint64_t index,
+                                                       Design& d) noexcept {
   std::uint64_t index_part = 0;
   for (auto it = slots.rbegin(); it != slots.rend(); ++it) {
     const std::uint64_t n = it->axis->values.size();
     const std::uint64_t digit = index % n;
     index /= n;
-    grid.set_digit(it->varying, static_cast<std::size_t>(digit), d);
+    const auto i = static_cast<std::size_t>(digit);
+    d.*it->axis->parameter->member = it->axis->values[i];
+    if (it->followers != nullptr) {
+      for (const ParameterAxis* f : *it->followers) d.*f->parameter->member = f->values[i];
+    }
     index_part += digit * it->stride;
   }
   return index_part;
@@ -87,7 +92,7 @@ void for_each_combination(const Slots& slots, const Grid& grid, F&& f) {
   for (const auto& s : slots) count *= s.axis->values.size();
   for (std::uint64_t c = 0; c < count; ++c) {
     Design d = grid.base();
-    const std::uint64_t index_part = set_digits(slots, grid, c, d);
+    const std::uint64_t index_part = set_digits(slots, c, d);
     grid.apply_links(d);
     f(index_part, d);
   }
@@ -114,7 +119,8 @@ std::optional<PrunedPlan> PrunedPlan::make(const Study& study, const Grid& grid,
   std::vector<AxisSlot> wheels, rear;
   std::uint64_t wheel_count = 1, rear_count = 1;
   for (std::size_t k = 0; k < grid.varying().size(); ++k) {
-    const AxisSlot slot{grid.varying()[k], grid.stride(k), k};
+    const AxisSlot slot{grid.varying()[k], grid.stride(k), k,
+                        grid.followers(k).empty() ? nullptr : &grid.followers(k)};
     const std::optional<Group> group = group_of(grid, k);
     if (!group) return std::nullopt;
     switch (*group) {
@@ -247,7 +253,7 @@ void PrunedPlan::set_outer_design(std::uint64_t kinematic_index,
                                   OuterDesign& outer) const noexcept {
   Design& d = outer.design;
   d = grid_->base();
-  outer.index_part = set_digits(kinematic_, *grid_, kinematic_index, d);
+  outer.index_part = set_digits(kinematic_, kinematic_index, d);
   grid_->apply_links(d);  // none leads from a wheel or a rear-belt axis into it (make)
   outer.inverse_front_reduction =
       1.0 / (d.gearbox_reduction * (d.front_pulley_teeth / d.front_motor_pulley_teeth));
@@ -296,7 +302,7 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
     GroupSetup& group = queue.groups[queue.queued];
     group = run;
     if (!motion_.empty()) {
-      group.index_base += set_digits(motion_, *grid_, m, group.design);
+      group.index_base += set_digits(motion_, m, group.design);
       grid_->apply_links(group.design);
     }
     // The robot's mass, the same for every design of the group (make).

@@ -58,7 +58,8 @@ class PrunedPlan {
   struct AxisSlot {
     const ParameterAxis* axis;
     std::uint64_t stride;
-    std::size_t varying;  // its index in the grid's varying axes
+    std::size_t varying;                                 // its index in the grid's varying axes
+    const std::vector<const ParameterAxis*>* followers;  // a part axis's, or null
   };
   struct WheelPair {
     double front_in, rear_in;
