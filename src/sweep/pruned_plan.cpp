@@ -275,7 +275,11 @@ void PrunedPlan::evaluate_groups(std::uint64_t begin, std::uint64_t end, GroupQu
   set_outer_design(kinematic, outer);
   for (std::uint64_t g = begin; g < end;) {
     const std::uint64_t groups = std::min(end - g, motion_count_ - motion);
-    evaluate_run(outer, pairs_[pair], motion, groups, queue, state);
+    if (grid_->parts_mass().active()) {
+      evaluate_run<true>(outer, pairs_[pair], motion, groups, queue, state);
+    } else {
+      evaluate_run<false>(outer, pairs_[pair], motion, groups, queue, state);
+    }
     g += groups;
     motion = 0;
     if (++pair == pairs_.size() && g < end) {
@@ -286,6 +290,7 @@ void PrunedPlan::evaluate_groups(std::uint64_t begin, std::uint64_t end, GroupQu
   if (queue.queued > 0) finish_queued(queue, state);
 }
 
+template <bool kWeight>
 void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, std::uint64_t motion,
                               std::uint64_t groups, GroupQueue& queue, WorkerState& state) const {
   GroupSetup run;
@@ -306,7 +311,7 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
       grid_->apply_links(group.design);
     }
     // The robot's mass, the same for every design of the group (make).
-    if (grid_->parts_mass().active()) grid_->parts_mass().set_total(group.design, group.index_base);
+    if constexpr (kWeight) grid_->parts_mass().set_total(group.design, group.index_base);
     // The motion depends on K_front only, so it is shared by the group's designs; unless the
     // rear pulley has inertia, whose reflected share I_rp / (G R_b)^2 (eq. 44) depends on R_b:
     // then per design.

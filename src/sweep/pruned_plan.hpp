@@ -111,7 +111,8 @@ class PrunedPlan {
   // window is set.
   void start_run(const OuterDesign& outer, const WheelPair& pair, GroupSetup& run) const noexcept;
   // Groups [motion, motion + groups) of the run of `outer` and `pair`: counted when the window is
-  // empty, queued otherwise.
+  // empty, queued otherwise; under kWeight (a weight budget) each group's mass set.
+  template <bool kWeight>
   void evaluate_run(const OuterDesign& outer, const WheelPair& pair, std::uint64_t motion,
                     std::uint64_t groups, GroupQueue& queue, WorkerState& state) const;
   // Computes the queued groups' shared metrics in one batch and finishes the groups in order.
