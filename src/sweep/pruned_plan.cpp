@@ -64,10 +64,11 @@ bool is_kinematic(std::size_t k, const Grid& grid) {
          });
 }
 
-// Sets the digits of combination `index` of `slots` (the last slot fastest) in d; returns their
-// part of the grid index.
+// Sets the digits of combination `index` of `slots` (the last slot fastest) in d, with a part
+// axis's followers under kFollowers (none of the slots has any without it); returns their part of
+// the grid index.
 // Inlined: it runs once per group, where a call costs as much as its work.
-template <class Slots>
+template <bool kFollowers, class Slots>
 [[gnu::always_inline]] inline std::uint64_t set_digits(const Slots& slots, std::uint64_t index,
                                                        Design& d) noexcept {
   std::uint64_t index_part = 0;
@@ -77,8 +78,10 @@ template <class Slots>
     index /= n;
     const auto i = static_cast<std::size_t>(digit);
     d.*it->axis->parameter->member = it->axis->values[i];
-    if (it->followers != nullptr) {
-      for (const ParameterAxis* f : *it->followers) d.*f->parameter->member = f->values[i];
+    if constexpr (kFollowers) {
+      if (it->followers != nullptr) {
+        for (const ParameterAxis* f : *it->followers) d.*f->parameter->member = f->values[i];
+      }
     }
     index_part += digit * it->stride;
   }
@@ -92,7 +95,7 @@ void for_each_combination(const Slots& slots, const Grid& grid, F&& f) {
   for (const auto& s : slots) count *= s.axis->values.size();
   for (std::uint64_t c = 0; c < count; ++c) {
     Design d = grid.base();
-    const std::uint64_t index_part = set_digits(slots, c, d);
+    const std::uint64_t index_part = set_digits<true>(slots, c, d);
     grid.apply_links(d);
     f(index_part, d);
   }
@@ -169,6 +172,10 @@ std::optional<PrunedPlan> PrunedPlan::make(const Study& study, const Grid& grid,
     }
     return false;
   };
+  auto leads_parts = [](const AxisSlot& s) { return s.followers != nullptr; };
+  plan.parts_ = grid.parts_mass().active() || std::ranges::any_of(plan.kinematic_, leads_parts) ||
+                std::ranges::any_of(plan.motion_, leads_parts);
+  plan.fits_belts_ = evaluator.has_belts() || evaluator.has_weight();
   plan.pulley_in_rear_ = from_rear(&Design::rear_pulley_teeth);
   plan.motor_in_rear_ = from_rear(&Design::rear_motor_pulley_teeth);
   plan.build_wheel_pairs(wheels);
@@ -253,7 +260,8 @@ void PrunedPlan::set_outer_design(std::uint64_t kinematic_index,
                                   OuterDesign& outer) const noexcept {
   Design& d = outer.design;
   d = grid_->base();
-  outer.index_part = set_digits(kinematic_, kinematic_index, d);
+  outer.index_part = parts_ ? set_digits<true>(kinematic_, kinematic_index, d)
+                            : set_digits<false>(kinematic_, kinematic_index, d);
   grid_->apply_links(d);  // none leads from a wheel or a rear-belt axis into it (make)
   outer.inverse_front_reduction =
       1.0 / (d.gearbox_reduction * (d.front_pulley_teeth / d.front_motor_pulley_teeth));
@@ -273,9 +281,10 @@ void PrunedPlan::evaluate_groups(std::uint64_t begin, std::uint64_t end, GroupQu
   // Consecutive runs step through the pairs; the outer design is set again when they wrap round.
   OuterDesign outer;
   set_outer_design(kinematic, outer);
+  const bool parts = parts_;  // read once: the loop's stores might alias it
   for (std::uint64_t g = begin; g < end;) {
     const std::uint64_t groups = std::min(end - g, motion_count_ - motion);
-    if (grid_->parts_mass().active()) {
+    if (parts) {
       evaluate_run<true>(outer, pairs_[pair], motion, groups, queue, state);
     } else {
       evaluate_run<false>(outer, pairs_[pair], motion, groups, queue, state);
@@ -290,7 +299,7 @@ void PrunedPlan::evaluate_groups(std::uint64_t begin, std::uint64_t end, GroupQu
   if (queue.queued > 0) finish_queued(queue, state);
 }
 
-template <bool kWeight>
+template <bool kParts>
 void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, std::uint64_t motion,
                               std::uint64_t groups, GroupQueue& queue, WorkerState& state) const {
   GroupSetup run;
@@ -307,11 +316,14 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
     GroupSetup& group = queue.groups[queue.queued];
     group = run;
     if (!motion_.empty()) {
-      group.index_base += set_digits(motion_, m, group.design);
+      group.index_base += set_digits<kParts>(motion_, m, group.design);
       grid_->apply_links(group.design);
     }
     // The robot's mass, the same for every design of the group (make).
-    if constexpr (kWeight) grid_->parts_mass().set_total(group.design, group.index_base);
+    if constexpr (kParts) {
+      if (grid_->parts_mass().active())
+        grid_->parts_mass().set_total(group.design, group.index_base);
+    }
     // The motion depends on K_front only, so it is shared by the group's designs; unless the
     // rear pulley has inertia, whose reflected share I_rp / (G R_b)^2 (eq. 44) depends on R_b:
     // then per design.
@@ -335,15 +347,15 @@ void PrunedPlan::finish_queued(GroupQueue& queue, WorkerState& state) const {
   compute_metrics_batch(std::span(queue.shared_designs).first(queue.lanes), study_->simulation,
                         study_->distance_m, std::span(queue.shared_metrics).first(queue.lanes));
   const bool baseline = state.baseline.has_value();
-  if (evaluator_->has_weight()) {
-    baseline ? finish_queued_groups<true, true, true>(queue, state)
-             : finish_queued_groups<true, true, false>(queue, state);
-  } else if (evaluator_->has_belts()) {
-    baseline ? finish_queued_groups<true, false, true>(queue, state)
-             : finish_queued_groups<true, false, false>(queue, state);
-  } else {
+  if (!fits_belts_) {
     baseline ? finish_queued_groups<false, false, true>(queue, state)
              : finish_queued_groups<false, false, false>(queue, state);
+  } else if (evaluator_->has_weight()) {
+    baseline ? finish_queued_groups<true, true, true>(queue, state)
+             : finish_queued_groups<true, true, false>(queue, state);
+  } else {
+    baseline ? finish_queued_groups<true, false, true>(queue, state)
+             : finish_queued_groups<true, false, false>(queue, state);
   }
   queue.queued = 0;
   queue.lanes = 0;

@@ -111,8 +111,9 @@ class PrunedPlan {
   // window is set.
   void start_run(const OuterDesign& outer, const WheelPair& pair, GroupSetup& run) const noexcept;
   // Groups [motion, motion + groups) of the run of `outer` and `pair`: counted when the window is
-  // empty, queued otherwise; under kWeight (a weight budget) each group's mass set.
-  template <bool kWeight>
+  // empty, queued otherwise; under kParts (parts_) the motion axes' followers and, under a weight
+  // budget, each group's mass set.
+  template <bool kParts>
   void evaluate_run(const OuterDesign& outer, const WheelPair& pair, std::uint64_t motion,
                     std::uint64_t groups, GroupQueue& queue, WorkerState& state) const;
   // Computes the queued groups' shared metrics in one batch and finishes the groups in order.
@@ -144,6 +145,8 @@ class PrunedPlan {
   std::vector<RearCombo> rear_;      // sorted by ratio_part
   std::vector<double> rear_ratios_;  // their ratio_part, packed for the binary search
   std::uint64_t ride_rejected_ = 0;
+  bool parts_ = false;       // an outer axis leads a part axis, or the study has a weight budget
+  bool fits_belts_ = false;  // the study has belts or a weight budget: the kBelts loop
   bool pulley_in_rear_ = false;  // rear_pulley_teeth comes from the rear-belt axes
   bool motor_in_rear_ = false;   // rear_motor_pulley_teeth likewise
 };
