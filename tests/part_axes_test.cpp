@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,23 @@ constexpr const char* kQuestion = R"(
   },
   "objective": {"minimize": "time_to_distance_s", "distance_ft": 16},
   "output": {"top": 400})";
+
+// `csv` without its columns [first, first + count) (no field of it holds a comma).
+std::string without_columns(const std::string& csv, std::size_t first, std::size_t count) {
+  std::istringstream in(csv);
+  std::string out, line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::istringstream fields_in(line);
+    for (std::string f; std::getline(fields_in, f, ',');) fields.push_back(f);
+    if (line.ends_with(',')) fields.emplace_back();
+    fields.erase(fields.begin() + static_cast<std::ptrdiff_t>(first),
+                 fields.begin() + static_cast<std::ptrdiff_t>(first + count));
+    for (std::size_t i = 0; i < fields.size(); ++i) out += (i == 0 ? "" : ",") + fields[i];
+    out += '\n';
+  }
+  return out;
+}
 
 // Parts of one parameter each, listed in an order of their own: the study that names them gives
 // the same file as the one that lists their values.
@@ -59,7 +78,9 @@ TEST(PartAxes, APartListStudyEqualsTheStudyWithPlainParameters) {
   const SweepResult b = test::sweep(plain, true);
   ASSERT_GT(a.counts.feasible, 10u);
   EXPECT_EQ(a.counts.total, b.counts.total);
-  EXPECT_EQ(results_csv(with_parts, a), results_csv(plain, b));
+  // The part study's file has a column per kind after the rank (part_columns_test.cpp): without
+  // them it is the plain study's.
+  EXPECT_EQ(without_columns(results_csv(with_parts, a), 1, 3), results_csv(plain, b));
   EXPECT_EQ(results_csv(with_parts, a), results_csv(with_parts, test::sweep(with_parts, false)));
 }
 

@@ -64,7 +64,7 @@ TextTable comparison_table(const Study& study, const SweepResult& result) {
   TextTable t = ranked_columns(study, "design");
   if (!result.candidates.empty()) {
     const Candidate& best = result.candidates.front();
-    t.rows.push_back(ranked_row(study, "#1", best.design, best.metrics));
+    t.rows.push_back(ranked_row(study, "#1", best.design, best.metrics, best.grid_index));
   }
   t.rows.push_back(
       ranked_row(study, "baseline", study.baseline->design, result.baseline->evaluation.metrics));

@@ -4,6 +4,7 @@
 
 #include "drivesweep/report/baseline_report.hpp"
 #include "drivesweep/report/json_values.hpp"
+#include "drivesweep/report/part_columns.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/review_json.hpp"
 
@@ -62,12 +63,23 @@ ordered_json results_json_object(const Study& study, const SweepResult& result,
   j["study_hash"] = hex(study.hash);
   j["interrupted"] = result.interrupted;
   j["counts"] = counts_json(study, result.counts);
+  const PartColumns parts(study);
+  const auto kinds = parts.kinds(false);
   ordered_json candidates = ordered_json::array();
   for (const Candidate& c : result.candidates) {
-    candidates.push_back({{"rank", c.rank},
-                          {"grid_index", c.grid_index},
-                          {"parameters", parameters_json(c.design, params)},
-                          {"metrics", metrics_json(c.metrics, metrics)}});
+    ordered_json candidate = {{"rank", c.rank}, {"grid_index", c.grid_index}};
+    // A study with parts names the part of each kind; one without keeps the keys it had.
+    if (!kinds.empty()) {
+      ordered_json chosen = ordered_json::object();
+      const auto names = parts.names_at(kinds, c.grid_index);
+      for (std::size_t i = 0; i < kinds.size(); ++i) {
+        chosen[parts.axis(kinds[i]).part_kind] = names[i];
+      }
+      candidate["parts"] = std::move(chosen);
+    }
+    candidate["parameters"] = parameters_json(c.design, params);
+    candidate["metrics"] = metrics_json(c.metrics, metrics);
+    candidates.push_back(std::move(candidate));
   }
   j["candidates"] = std::move(candidates);
   if (result.baseline && study.baseline) j["baseline"] = baseline_json(study, result);

@@ -55,7 +55,7 @@ std::string pareto_csv(const Study& study, const ParetoFront& front) {
   ResultsCsvWriter csv(study);
   for (std::size_t i = 0; i < front.groups.size(); ++i) {
     const ParetoGroup& g = front.groups[i];
-    csv.add_row(i + 1, g.design, g.metrics);
+    csv.add_row(i + 1, g.grid_index, g.design, g.metrics);
   }
   return csv.text();
 }

@@ -27,7 +27,8 @@ Grid::Grid(const Study& study) : base_(study.base) {
       if (varying_[k]->parameter == axis.zipped_with) followers_[k].push_back(&axis);
     }
   }
-  parts_mass_ = PartsMass(study, varying_, strides_);
+  part_choices_ = drivesweep::part_choices(study, varying_, strides_);
+  parts_mass_ = PartsMass(study, part_choices_);
   finish_design(base_, 0);
 }
 

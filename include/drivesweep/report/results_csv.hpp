@@ -2,6 +2,7 @@
 // results.csv (product.md): the ranked designs, one row each.
 
 #include <cstddef>
+#include <cstdint>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -9,20 +10,25 @@
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/parameters.hpp"
+#include "drivesweep/report/part_columns.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 
 namespace drivesweep {
 
 // The table of results.csv for any list of designs (pareto.csv writes the Pareto front's):
-// rank, every parameter, every metric; unknown values empty, booleans true/false.
+// rank, the part of each part kind (a column named after the kind), every parameter, every
+// metric; unknown values empty, booleans true/false.
 class ResultsCsvWriter {
  public:
-  explicit ResultsCsvWriter(const Study& study);  // writes the header line
-  void add_row(std::size_t rank, const Design& d, const Metrics& m);
+  explicit ResultsCsvWriter(const Study& study);  // writes the header line; keep the study alive
+  // The design at grid index `grid_index`.
+  void add_row(std::size_t rank, std::uint64_t grid_index, const Design& d, const Metrics& m);
   [[nodiscard]] std::string text() const { return out_.str(); }
 
  private:
+  PartColumns parts_;
+  std::vector<std::size_t> kinds_;
   std::vector<const ParameterInfo*> parameters_;
   std::vector<Metric> metrics_;
   std::ostringstream out_;

@@ -9,6 +9,7 @@
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/part_choice.hpp"
 #include "drivesweep/sweep/parts_mass.hpp"
 
 namespace drivesweep {
@@ -34,6 +35,10 @@ class Grid {
   // The followers of varying()[k] (none unless it leads a part axis).
   [[nodiscard]] const std::vector<const ParameterAxis*>& followers(std::size_t k) const noexcept {
     return followers_[k];
+  }
+  // Which part each of the study's part axes takes at a grid index.
+  [[nodiscard]] const std::vector<PartChoice>& part_choices() const noexcept {
+    return part_choices_;
   }
   // The robot's mass under the study's weight budget (inactive without one).
   [[nodiscard]] const PartsMass& parts_mass() const noexcept { return parts_mass_; }
@@ -66,6 +71,7 @@ class Grid {
   std::vector<std::uint64_t> strides_;
   std::vector<std::vector<const ParameterAxis*>> followers_;  // per varying axis
   std::vector<Link> links_;
+  std::vector<PartChoice> part_choices_;
   PartsMass parts_mass_;
   std::uint64_t size_ = 1;
 };

@@ -9,15 +9,15 @@
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/part_choice.hpp"
 
 namespace drivesweep {
 
 class PartsMass {
  public:
   PartsMass() = default;
-  // `varying` and `strides` are the grid's; keep the study alive.
-  PartsMass(const Study& study, const std::vector<const ParameterAxis*>& varying,
-            const std::vector<std::uint64_t>& strides);
+  // `choices` are the grid's part choices; keep the study alive.
+  PartsMass(const Study& study, std::vector<PartChoice> choices);
 
   // Whether the study has a weight budget: then set_total sets total_weight_lb.
   [[nodiscard]] bool active() const noexcept { return budget_.has_value(); }
@@ -27,13 +27,8 @@ class PartsMass {
   [[nodiscard]] std::vector<std::size_t> varying_axes_with_mass() const;
 
  private:
-  struct Term {
-    const ParameterAxis* axis;
-    std::optional<std::size_t> varying;  // the grid's varying axis, or none for a single part
-    std::uint64_t stride = 1;
-  };
   std::optional<WeightBudget> budget_;
-  std::vector<Term> terms_;
+  std::vector<PartChoice> terms_;
 };
 
 }  // namespace drivesweep
