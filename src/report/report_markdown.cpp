@@ -9,6 +9,7 @@
 #include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/review_markdown.hpp"
+#include "drivesweep/report/shopping_list.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/sweep/grid.hpp"
 
@@ -138,6 +139,9 @@ void write_missing_values(std::ostringstream& out, const Study& study, const Swe
   for (const std::string& l : lines) out << l << "\n";
 }
 
+// How many of the best designs get a shopping list.
+constexpr std::size_t kShoppingListDesigns = 3;
+
 }  // namespace
 
 std::string report_markdown(const Study& study, const SweepResult& result,
@@ -170,6 +174,7 @@ std::string report_markdown(const Study& study, const SweepResult& result,
         << "parameter and metric of each is in results.csv and results.json.\n\n"
         << ranked_table(study, result, result.candidates.size()).to_markdown();
     write_missing_values(out, study, result);
+    out << shopping_list_markdown(study, result, kShoppingListDesigns);
   }
   if (result.baseline) out << "\n" << baseline_markdown(study, result);
   out << review_markdown(study, result, review, plots);  // Pareto, sensitivity, plots: if asked

@@ -41,7 +41,9 @@ std::string TextTable::to_markdown() const {
     return out + "\n";
   };
   std::string out = line(headers) + "|";
-  for (std::size_t c = 0; c < headers.size(); ++c) out += c == 0 ? " :--- |" : " ---: |";
+  for (std::size_t c = 0; c < headers.size(); ++c) {
+    out += c == 0 || all_left ? " :--- |" : " ---: |";
+  }
   out += "\n";
   for (const auto& row : rows) out += line(row);
   return out;

@@ -81,6 +81,7 @@ class StudyReader {
     }
     if (const auto v = root_.member("baseline")) read_baseline(*v);
     diag_.throw_if_any();
+    if (parts_) study_.parts = std::move(*parts_);
     study_.warnings = diag_.warnings();
     return std::move(study_);
   }

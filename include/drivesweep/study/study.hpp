@@ -14,6 +14,7 @@
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
 #include "drivesweep/study/belt_drive.hpp"
+#include "drivesweep/study/part_catalog.hpp"
 #include "drivesweep/study/report_options.hpp"
 #include "drivesweep/study/search_options.hpp"
 #include "drivesweep/study/weight_budget.hpp"
@@ -124,6 +125,7 @@ struct Study {
   std::uint64_t hash = 0;           // of the study's canonical JSON (and its baseline file's)
   Design base;                      // Table 5 defaults overlaid with the study's scalars
   std::vector<ParameterAxis> axes;  // every parameter the study names, in parameter_table order
+  PartCatalog parts;                // the parts it chooses from (no kinds without "parts")
   SimulationSettings simulation;
   bool method_given = false;  // the study chose simulation.method itself
   Constraints constraints;
