@@ -105,13 +105,15 @@ add_custom_target(drivesweep_man_page ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/dr
 
 # cmake --install: the program, plot.py where the installed program looks for it
 # (<bin>/../share/drivesweep, src/report/plot_runner.cpp), the schema, the studies and their
-# example logs as examples, and the man page.
+# example logs as examples, the parts files, and the man page.
 include(GNUInstallDirs)
 install(TARGETS drivesweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS scripts/plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/drivesweep)
 install(FILES schema/study.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/drivesweep)
 install(DIRECTORY studies/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples FILES_MATCHING PATTERN "*.json"
         PATTERN "*.csv")
+# The parts files beside the examples, where a study's "../parts/..." finds them.
+install(DIRECTORY parts/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/parts FILES_MATCHING PATTERN "*.json")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/drivesweep.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 if(DRIVESWEEP_BUILD_TESTS)

@@ -1,5 +1,6 @@
 # Checks that README.md shows what drivesweep prints today: the sweep's console block of
-# `scripts/run --top 5` and the belted sweep's, the spec's design's rank among the feasible
+# `scripts/run --top 5`, the belted sweep's and the buildable sweep's (with its report.md's shopping
+# list for the best design), the spec's design's rank among the feasible
 # designs (which the console's baseline line must give too: the study's baseline is the spec's
 # design), the model evaluations of shear-force-optimize.json in the NLopt cost table, and the
 # worked example of `drivesweep fit`.
@@ -36,6 +37,23 @@ function(check_console_block study before)
 endfunction()
 check_console_block(shear-force-sweep.json "```\n")
 check_console_block(belted-sweep.json "--top 5 --quiet\n")
+check_console_block(buildable-sweep.json "--top 5 --quiet\n")
+
+# The buildable sweep's shopping list for its best design, as report.md gives it (the run above
+# wrote it): from its "### Rank 1" heading to the next design's.
+file(READ "${WORK_DIR}/buildable-sweep.json.out/report.md" report)
+string(FIND "${report}" "### Rank 1\n" from)
+string(FIND "${report}" "\n### Rank 2\n" to)
+if(from EQUAL -1 OR to EQUAL -1)
+  fail("buildable-sweep.json's report.md has no shopping list for ranks 1 and 2")
+else()
+  math(EXPR length "${to} - ${from} + 1")
+  string(SUBSTRING "${report}" ${from} ${length} shopping)
+  string(FIND "${readme}" "```markdown\n${shopping}```" at)
+  if(at EQUAL -1)
+    fail("README.md does not show buildable-sweep.json's shopping list as report.md gives it:\n${shopping}")
+  endif()
+endif()
 
 # The spec's design (2.5 / 3.5 in wheels, 20 / 28 teeth, 80 A): its rank among all feasible ones.
 execute_process(
