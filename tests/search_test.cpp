@@ -167,6 +167,11 @@ TEST(NloptSearch, EveryShippedGridStudyAsASearchMatchesTheGrid) {
     if (entry.path().extension() != ".json") continue;
     nlohmann::json j = nlohmann::json::parse(test::file_text(entry.path()));
     if (j.contains("search") && j["search"].value("method", "grid") != "grid") continue;
+    // The search refuses part axes and a weight budget (cli.bad.parts_nlopt).
+    if (j.contains("parts") ||
+        j.value("constraints", nlohmann::json::object()).contains("weight")) {
+      continue;
+    }
     const Study g = load_study_file(entry.path());
     const double size = raw_grid_size(g);
     if (size <= 1 || size > 1e12 || !g.objective) continue;

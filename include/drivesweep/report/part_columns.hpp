@@ -19,7 +19,8 @@ class PartColumns {
   // Keep the study alive.
   explicit PartColumns(const Study& study);
 
-  // Every part kind, in the study's order of its parameters, or only those whose part varies.
+  // Every part kind (in parameter_table order of the parameter it leads with), or only those
+  // whose part varies.
   [[nodiscard]] std::vector<std::size_t> kinds(bool varying_only) const;
   [[nodiscard]] const ParameterAxis& axis(std::size_t kind) const noexcept {
     return *choices_[kind].axis;
