@@ -58,6 +58,8 @@ class PrunedPlan {
   struct AxisSlot {
     const ParameterAxis* axis;
     std::uint64_t stride;
+    std::size_t varying;                                 // its index in the grid's varying axes
+    const std::vector<const ParameterAxis*>* followers;  // a part axis's, or null
   };
   struct WheelPair {
     double front_in, rear_in;
@@ -109,20 +111,24 @@ class PrunedPlan {
   // window is set.
   void start_run(const OuterDesign& outer, const WheelPair& pair, GroupSetup& run) const noexcept;
   // Groups [motion, motion + groups) of the run of `outer` and `pair`: counted when the window is
-  // empty, queued otherwise.
+  // empty, queued otherwise; under kParts (parts_) the motion axes' followers and, under a weight
+  // budget, each group's mass set.
+  template <bool kParts>
   void evaluate_run(const OuterDesign& outer, const WheelPair& pair, std::uint64_t motion,
                     std::uint64_t groups, GroupQueue& queue, WorkerState& state) const;
   // Computes the queued groups' shared metrics in one batch and finishes the groups in order.
   void finish_queued(GroupQueue& queue, WorkerState& state) const;
   // The queued groups finished, in a study with a belts constraint (kBelts) or without (under
-  // kBelts each group's front belt is fitted once), and with a feasible baseline whose rank is
-  // counted (kBaseline) or without.
-  template <bool kBelts, bool kBaseline>
+  // kBelts each group's front belt is fitted once), with a weight budget (kWeight: then kBelts
+  // too, its belts fitting when it has none) or without, and with a feasible baseline whose rank
+  // is counted (kBaseline) or without.
+  template <bool kBelts, bool kWeight, bool kBaseline>
   void finish_queued_groups(GroupQueue& queue, WorkerState& state) const;
   // Counts and ranks the group's designs; `shared` is the metrics of its first match (null when
   // there is none or the motion is computed per design), with the front belt's metrics under
-  // kBelts.
-  template <bool kBelts, bool kBaseline>
+  // kBelts. Under kWeight, a group over the budget rejects under `weight` the designs that meet
+  // the belts.
+  template <bool kBelts, bool kWeight, bool kBaseline>
   void finish_group(GroupSetup& group, const Metrics* shared, const BeltFit& front_belt,
                     WorkerState& state) const;
   // Sets group.first and group.last, the visited range of rear_ (all of it without a
@@ -139,6 +145,8 @@ class PrunedPlan {
   std::vector<RearCombo> rear_;      // sorted by ratio_part
   std::vector<double> rear_ratios_;  // their ratio_part, packed for the binary search
   std::uint64_t ride_rejected_ = 0;
+  bool parts_ = false;       // an outer axis leads a part axis, or the study has a weight budget
+  bool fits_belts_ = false;  // the study has belts or a weight budget: the kBelts loop
   bool pulley_in_rear_ = false;  // rear_pulley_teeth comes from the rear-belt axes
   bool motor_in_rear_ = false;   // rear_motor_pulley_teeth likewise
 };
