@@ -37,8 +37,8 @@ class StudyReader {
     study_.name = default_study_name(doc_.path);
     study_.hash = json_fingerprint(doc_.root);
     root_.check_keys({"$schema", "name", "description", "model", "parameters", "simulation",
-                      "constraints", "objective", "search", "output", "report", "baseline",
-                      "parts", "uncertainty"});
+                      "constraints", "objective", "search", "output", "report", "baseline", "parts",
+                      "uncertainty"});
     if (const auto v = root_.member("$schema")) {
       (void)v->string("must be a string: the path or URL of drivesweep's study schema");
     }
