@@ -25,6 +25,7 @@
 #include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
 #include "drivesweep/sweep/sweep.hpp"
+#include "support/brute_force.hpp"
 #include "support/study_text.hpp"
 
 namespace drivesweep {
@@ -51,14 +52,6 @@ Study robust_study(const std::string& constraints, const std::string& objective,
                           R"(}, "objective": {)" + objective + "}, " +
                           (simulation.empty() ? "" : R"("simulation": {)" + simulation + "}, ") +
                           R"("output": {"top": 1000}, "uncertainty": )" + uncertainty + "}");
-}
-
-SweepResult sweep(const Study& study, unsigned jobs, bool prune) {
-  SweepOptions o;
-  o.jobs = jobs;
-  o.top = study.top;
-  o.prune = prune;
-  return run_sweep(study, o);
 }
 
 struct BruteDesign {
@@ -189,7 +182,7 @@ void expect_matches_brute_force(const Study& study) {
   for (const auto& [jobs, prune] :
        {std::pair{1u, true}, std::pair{2u, true}, std::pair{1u, false}, std::pair{2u, false}}) {
     SCOPED_TRACE("jobs " + std::to_string(jobs) + (prune ? ", pruned" : ", --no-prune"));
-    const SweepResult got = sweep(study, jobs, prune);
+    const SweepResult got = test::sweep(study, prune, jobs);
     expect_same_counts(got.counts, want.counts);
     ASSERT_EQ(got.candidates.size(), want.ranked.size());
     for (std::size_t k = 0; k < want.ranked.size(); ++k) {
@@ -300,7 +293,7 @@ TEST(RobustSweep, OneNominalScenarioGivesThePlainStudy) {
       test::study_from(R"({"name": "plain", "parameters": {)" + std::string(kParameters) +
                        R"(}, "constraints": {)" + kGeometry + kTraction + R"(}, "objective": {)" +
                        objective + R"(}, "output": {"top": 1000}})");
-  const SweepResult want = sweep(plain, 1, true);
+  const SweepResult want = test::sweep(plain, true, 1);
   ASSERT_GT(want.counts.feasible, 3u);
   for (const char* statistic : {"worst", "mean", "p50"}) {
     SCOPED_TRACE(statistic);
@@ -308,7 +301,7 @@ TEST(RobustSweep, OneNominalScenarioGivesThePlainStudy) {
         robust_study(kTraction, objective + R"(, "statistic": ")" + statistic + "\"",
                      R"({"parameters": {"friction_coefficient": [1]}})");
     ASSERT_EQ(robust.base.friction_coefficient, 1.0);  // the nominal value
-    const SweepResult got = sweep(robust, 2, true);
+    const SweepResult got = test::sweep(robust, true, 2);
     expect_same_counts(got.counts, want.counts);
     ASSERT_EQ(got.candidates.size(), want.candidates.size());
     for (std::size_t k = 0; k < want.candidates.size(); ++k) {
@@ -352,7 +345,7 @@ TEST(RobustSweep, ResultFilesCarryTheValuesAcrossTheScenarios) {
   const BruteResult want = brute_force(study);
   const std::vector<std::uint64_t> nominal = nominal_ranking(study);
   ASSERT_GT(want.ranked.size(), 3u);
-  const SweepResult got = sweep(study, 2, true);
+  const SweepResult got = test::sweep(study, true, 2);
   std::istringstream csv(results_csv(study, got));
   std::string line;
   std::getline(csv, line);
