@@ -172,6 +172,8 @@ TEST(NloptSearch, EveryShippedGridStudyAsASearchMatchesTheGrid) {
         j.value("constraints", nlohmann::json::object()).contains("weight")) {
       continue;
     }
+    // run refuses an uncertain study's NLopt search: it would rank at the nominal values alone.
+    if (j.contains("uncertainty")) continue;
     const Study g = load_study_file(entry.path());
     const double size = raw_grid_size(g);
     if (size <= 1 || size > 1e12 || !g.objective) continue;

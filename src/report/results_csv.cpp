@@ -2,6 +2,7 @@
 
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/report/result_columns.hpp"
+#include "drivesweep/report/robust_report.hpp"
 
 namespace drivesweep {
 namespace {
@@ -17,7 +18,7 @@ std::string csv_field(const std::string& text) {
 
 }  // namespace
 
-ResultsCsvWriter::ResultsCsvWriter(const Study& study)
+ResultsCsvWriter::ResultsCsvWriter(const Study& study, const std::vector<std::string>& extra)
     : parts_(study),
       kinds_(parts_.kinds(false)),
       parameters_(result_parameters(study)),
@@ -26,11 +27,12 @@ ResultsCsvWriter::ResultsCsvWriter(const Study& study)
   for (const std::size_t k : kinds_) out_ << ',' << csv_field(parts_.axis(k).part_kind);
   for (const ParameterInfo* p : parameters_) out_ << ',' << p->name;
   for (Metric m : metrics_) out_ << ',' << to_string(m);
+  for (const std::string& e : extra) out_ << ',' << e;
   out_ << '\n';
 }
 
 void ResultsCsvWriter::add_row(std::size_t rank, std::uint64_t grid_index, const Design& d,
-                               const Metrics& m) {
+                               const Metrics& m, const std::vector<std::string>& extra) {
   out_ << rank;
   for (const std::string& name : parts_.names_at(kinds_, grid_index))
     out_ << ',' << csv_field(name);
@@ -43,13 +45,22 @@ void ResultsCsvWriter::add_row(std::size_t rank, std::uint64_t grid_index, const
       out_ << format_value(*v);
     }
   }
+  for (const std::string& e : extra) out_ << ',' << e;
   out_ << '\n';
 }
 
 std::string results_csv(const Study& study, const SweepResult& result) {
-  ResultsCsvWriter csv(study);
-  for (const Candidate& c : result.candidates)
-    csv.add_row(c.rank, c.grid_index, c.design, c.metrics);
+  if (!study.uncertainty) {
+    ResultsCsvWriter csv(study);
+    for (const Candidate& c : result.candidates)
+      csv.add_row(c.rank, c.grid_index, c.design, c.metrics);
+    return csv.text();
+  }
+  // An uncertain study's rows end with their values across the scenarios.
+  ResultsCsvWriter csv(study, robust_csv_headers(study));
+  for (const Candidate& c : result.candidates) {
+    csv.add_row(c.rank, c.grid_index, c.design, c.metrics, robust_csv_values(c));
+  }
   return csv.text();
 }
 

@@ -18,12 +18,15 @@ namespace drivesweep {
 
 // The table of results.csv for any list of designs (pareto.csv writes the Pareto front's):
 // rank, the part of each part kind (a column named after the kind), every parameter, every
-// metric; unknown values empty, booleans true/false.
+// metric, then any extra columns; unknown values empty, booleans true/false.
 class ResultsCsvWriter {
  public:
-  explicit ResultsCsvWriter(const Study& study);  // writes the header line; keep the study alive
-  // The design at grid index `grid_index`.
-  void add_row(std::size_t rank, std::uint64_t grid_index, const Design& d, const Metrics& m);
+  // Writes the header line; keep the study alive.
+  explicit ResultsCsvWriter(const Study& study, const std::vector<std::string>& extra = {});
+  // The design at grid index `grid_index`; `extra`: its values of the extra columns, already
+  // written as text.
+  void add_row(std::size_t rank, std::uint64_t grid_index, const Design& d, const Metrics& m,
+               const std::vector<std::string>& extra = {});
   [[nodiscard]] std::string text() const { return out_.str(); }
 
  private:
