@@ -16,6 +16,7 @@
 
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/metrics.hpp"
+#include "drivesweep/report/baseline_report.hpp"
 #include "drivesweep/report/design_review.hpp"
 #include "drivesweep/report/results_csv.hpp"
 #include "drivesweep/report/results_json.hpp"
@@ -376,6 +377,34 @@ TEST(RobustSweep, ResultFilesCarryTheValuesAcrossTheScenarios) {
   EXPECT_NE(json.find(R"("ranked_by": "p90 time_to_distance_s across 4 scenarios")"),
             std::string::npos);
   EXPECT_NE(json.find(R"("across_scenarios": {)"), std::string::npos);
+}
+
+// A baseline in an uncertain study is ranked, and compared with #1, by the statistic across the
+// scenarios: the brute force's third design has two designs ahead of it and loses to #1 by the
+// difference of their worst times.
+TEST(RobustSweep, TheBaselineIsComparedByTheStatistic) {
+  Study study = robust_study(kTraction, R"("minimize": "time_to_distance_s", "distance_ft": 16,
+                   "statistic": "worst")",
+                             kMuEtaGrid);
+  const BruteResult want = brute_force(study);
+  ASSERT_GT(want.ranked.size(), 3u);
+  const BruteDesign& third = want.ranked[2];
+  ASSERT_LT(want.ranked[0].statistic, third.statistic);
+  study.baseline = Baseline{"", Grid(study).design_at(third.index)};
+  const SweepResult got = test::sweep(study, true, 2);
+  ASSERT_TRUE(got.baseline.has_value());
+  ASSERT_TRUE(got.baseline->ahead.has_value());
+  EXPECT_EQ(*got.baseline->ahead, 2u);
+  const auto gain = objective_gain(study, got);
+  ASSERT_TRUE(gain.has_value());
+  EXPECT_EQ(gain->absolute, third.statistic - want.ranked[0].statistic);
+  EXPECT_NE(
+      baseline_console(study, got)
+          .find("better in the worst time_to_distance_s across 9 scenarios than the baseline: " +
+                format_significant(want.ranked[0].statistic, 5) + " against " +
+                format_significant(third.statistic, 5)),
+      std::string::npos)
+      << baseline_console(study, got);
 }
 
 // A study without a statistic ranks by the worst scenario.

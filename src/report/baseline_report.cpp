@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/report/json_values.hpp"
 #include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/report/result_columns.hpp"
+#include "drivesweep/report/robust_report.hpp"
 
 namespace drivesweep {
 namespace {
@@ -39,24 +41,43 @@ std::string rank_text(const SweepResult& result, const BaselineStanding& s, std:
          " of the " + of;
 }
 
+// The values #1 and the baseline are compared by: the objective metric's, or an uncertain
+// study's statistic across the scenarios (the baseline's only when it meets every limit there;
+// else none, NaN), which is what the designs are ranked by.
+struct ComparedValues {
+  double best = 0, base = 0;
+  std::string what;  // "time_to_distance_s", "worst time_to_distance_s across 25 scenarios"
+};
+
+ComparedValues compared_values(const Study& study, const SweepResult& result) {
+  const Metric m = study.objective->metric;
+  const Candidate& best = result.candidates.front();
+  if (study.uncertainty && best.robust) {
+    const Evaluation& e = result.baseline->evaluation;
+    return {best.robust->statistic,
+            e.verdict == Verdict::feasible ? e.objective : std::numeric_limits<double>::quiet_NaN(),
+            ranked_by(study)};
+  }
+  return {best.metrics[m], result.baseline->evaluation.metrics[m], std::string(to_string(m))};
+}
+
 // The sentence on #1 against the baseline: "#1 is 0.08541 s (7.766 %) better in
 // time_to_distance_s: 1.0144 against 1.0998".
 std::string gain_text(const Study& study, const SweepResult& result) {
   const Metric m = study.objective->metric;
-  const double best = result.candidates.front().metrics[m];
-  const double base = result.baseline->evaluation.metrics[m];
+  const ComparedValues v = compared_values(study, result);
   const auto gain = objective_gain(study, result);
   if (!gain) {
-    return "#1's " + std::string(to_string(m)) + " is " + format_cell(best, 5) +
-           ", the baseline's " + format_cell(base, 5) + ": no gain can be computed";
+    return "#1's " + v.what + " is " + format_cell(v.best, 5) + ", the baseline's " +
+           format_cell(v.base, 5) + ": no gain can be computed";
   }
   const std::string unit = info(m).unit.empty() ? "" : " " + std::string(info(m).unit);
   std::string text = "#1 is " + format_significant(std::fabs(gain->absolute), 4) + unit;
   if (gain->percent) text += " (" + format_significant(std::fabs(*gain->percent), 4) + " %)";
   text += gain->absolute > 0 ? " better" : gain->absolute < 0 ? " worse" : " no better";
-  return text + " in " + std::string(to_string(m)) +
-         " than the baseline: " + format_significant(best, 5) + " against " +
-         format_significant(base, 5);
+  return text + " in " + (study.uncertainty ? "the " : "") + v.what +
+         " than the baseline: " + format_significant(v.best, 5) + " against " +
+         format_significant(v.base, 5);
 }
 
 // #1 and the baseline, one row each, in the ranked table's columns.
@@ -81,9 +102,8 @@ std::string closing_text(const Study& study, const SweepResult& result) {
 
 std::optional<ObjectiveGain> objective_gain(const Study& study, const SweepResult& result) {
   if (!result.baseline || result.candidates.empty() || !study.objective) return std::nullopt;
-  const Metric m = study.objective->metric;
-  const double best = result.candidates.front().metrics[m];
-  const double base = result.baseline->evaluation.metrics[m];
+  const ComparedValues v = compared_values(study, result);
+  const double best = v.best, base = v.base;
   if (!std::isfinite(best) || !std::isfinite(base)) return std::nullopt;
   ObjectiveGain g;
   g.absolute = study.objective->maximize ? best - base : base - best;

@@ -111,7 +111,8 @@ class UncertaintyReader {
     return p;
   }
 
-  // An uncertain parameter is not a design choice: not swept, not linked, and it has a nominal.
+  // An uncertain parameter is not a design choice: not swept, not linked, not set by the weight
+  // budget, and it has a nominal.
   bool is_an_assumption(const ParameterInfo& info, const JsonField& value) const {
     const std::string name(info.name);
     if (model_known_) {
@@ -120,6 +121,12 @@ class UncertaintyReader {
         value.value_problem(rule);
         return false;
       }
+    }
+    if (name == "total_weight_lb" && study_.constraints.weight) {
+      value.problem(
+          "is set by /constraints/weight (its base_lb plus the chosen parts' masses), not an "
+          "assumption: take it out of /uncertainty");
+      return false;
     }
     if (const ParameterAxis* axis = study_.axis(&info)) {
       if (axis->same_as != nullptr) {

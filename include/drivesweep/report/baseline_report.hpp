@@ -13,7 +13,8 @@
 
 namespace drivesweep {
 
-// What #1 gains over the baseline in the objective: positive when #1 is better.
+// What #1 gains over the baseline in the objective (an uncertain study: in the statistic it
+// ranks by, across the scenarios): positive when #1 is better.
 struct ObjectiveGain {
   double absolute = 0;            // in the objective metric's unit
   std::optional<double> percent;  // of the baseline's value; none when that is 0

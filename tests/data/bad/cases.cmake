@@ -864,6 +864,8 @@ drivesweep_bad_study(uncertainty_sd_zero uncertainty_sd_zero.json ERROR_LINES 1
   TEXT [[uncertainty_sd_zero.json: /uncertainty/parameters/drivetrain_efficiency/sd = 0; must be > 0]])
 drivesweep_bad_study(uncertainty_swept_parameter uncertainty_swept_parameter.json ERROR_LINES 1
   TEXT [[uncertainty_swept_parameter.json: /uncertainty/parameters/friction_coefficient: is swept in /parameters/friction_coefficient ([0.7, 0.9]): a design choice, not an assumption; give it one value there (the nominal) or take it out of /uncertainty]])
+drivesweep_bad_study(uncertainty_weight_under_budget uncertainty_weight_under_budget.json ERROR_LINES 1
+  TEXT [[uncertainty_weight_under_budget.json: /uncertainty/parameters/total_weight_lb: is set by /constraints/weight (its base_lb plus the chosen parts' masses), not an assumption: take it out of /uncertainty]])
 drivesweep_bad_study(uncertainty_triangular_mode_outside uncertainty_triangular_mode_outside.json ERROR_LINES 1
   TEXT [=[uncertainty_triangular_mode_outside.json: /uncertainty/parameters/drivetrain_efficiency/mode = 0.95; must be in [from, to] = [0.7, 0.9]]=])
 drivesweep_bad_study(uncertainty_uniform_without_width uncertainty_uniform_without_width.json ERROR_LINES 1
