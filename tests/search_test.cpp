@@ -10,6 +10,8 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -357,6 +359,34 @@ TEST(NloptSearch, TheProgressObserverSeesEveryEvaluationAndTheBestSoFar) {
   // The observer runs before the evaluation it counts: the last one's point may not be in yet.
   EXPECT_LE(*best, r.sweep.candidates.front().metrics[Metric::top_speed_mph]);
   EXPECT_GT(*best, 0.999 * r.sweep.candidates.front().metrics[Metric::top_speed_mph]);
+}
+
+// A discrete study's buildable enumeration, which spends no NLopt evaluation, reports its own
+// progress before the first evaluation: the combinations built, every 256, of those of its free
+// axes. shear-force-optimize.json's rear wheel follows from the front by the ride height and its
+// rear pulley from the belt lookup, so they are 29 front pulleys x 13 front wheels x 7 current
+// limits = 2639.
+TEST(NloptSearch, TheBuildableEnumerationReportsItsProgressBeforeTheEvaluations) {
+  const Study s = load_study_file(test::study_path("shear-force-optimize.json"));
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> calls;
+  std::uint64_t calls_before_first_evaluation = 0;
+  bool evaluated = false;
+  SearchRunOptions options;
+  options.enumeration_progress = [&](std::uint64_t built, std::uint64_t total) {
+    calls.emplace_back(built, total);
+  };
+  options.progress = [&](const EvaluationBudget&) {
+    if (!evaluated) calls_before_first_evaluation = calls.size();
+    evaluated = true;
+  };
+  const SearchResult r = run_search(s, options);
+  ASSERT_EQ(r.optimizer.strategy, SearchStrategy::discrete);
+  ASSERT_EQ(calls.size(), 11u);  // 0, 256, ..., 2560
+  EXPECT_EQ(calls_before_first_evaluation, calls.size());
+  for (std::size_t i = 0; i < calls.size(); ++i) {
+    EXPECT_EQ(calls[i].first, 256u * i);
+    EXPECT_EQ(calls[i].second, 29u * 13u * 7u);
+  }
 }
 
 // --- determinism, interruption, infeasibility -------------------------------------------------

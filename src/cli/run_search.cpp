@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "cli/commands.hpp"
@@ -37,13 +38,25 @@ int run_nlopt_search(const Study& study, const std::filesystem::path& dir, doubl
   options.top = study.top;
   options.stop = &install_interrupt_flag();
   options.max_designs = max_designs;
-  ProgressBar bar(static_cast<std::uint64_t>(study.search_options.max_evaluations), progress,
-                  "evaluations");
-  options.progress = [&bar, &study](const EvaluationBudget& budget) {
-    if (bar.due()) bar.update(budget.spent(), best_so_far(study, budget));
+  // One line at a time, each timed from its own start: the buildable enumeration's combinations
+  // (which spend no NLopt evaluation) until the first evaluation, then the evaluations spent.
+  std::optional<ProgressBar> combinations_bar, evaluations_bar;
+  options.enumeration_progress = [&](std::uint64_t built, std::uint64_t total) {
+    if (evaluations_bar) return;
+    if (!combinations_bar) combinations_bar.emplace(total, progress, "combinations");
+    if (combinations_bar->due()) combinations_bar->update(built);
+  };
+  options.progress = [&](const EvaluationBudget& budget) {
+    if (!evaluations_bar) {
+      combinations_bar.reset();  // cleared from the terminal
+      evaluations_bar.emplace(static_cast<std::uint64_t>(study.search_options.max_evaluations),
+                              progress, "evaluations");
+    }
+    if (evaluations_bar->due()) evaluations_bar->update(budget.spent(), best_so_far(study, budget));
   };
   const SearchResult result = run_search(study, options);
-  bar.finish();
+  combinations_bar.reset();
+  evaluations_bar.reset();
   const DesignReview review = make_design_review(study, result.sweep);
 
   OutputSet files(dir);  // replaced together, once every one is written

@@ -50,8 +50,12 @@ class Enumerator {
   BuildableResult run() {
     std::vector<std::size_t> digits(free_.size(), 0);
     Design d;
+    const auto total = static_cast<std::uint64_t>(combinations());
     for (std::uint64_t combo = 0;; ++combo) {
-      if ((combo & 255u) == 0 && stopped()) break;
+      if ((combo & 255u) == 0) {
+        if (stopped()) break;
+        if (options_.progress) options_.progress(combo, total);
+      }
       d = space_.base();
       std::uint64_t index = 0;
       for (std::size_t k = 0; k < free_.size(); ++k) {

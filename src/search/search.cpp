@@ -171,7 +171,8 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   EvaluationBudget budget(static_cast<std::uint64_t>(study.search_options.max_evaluations),
                           study.objective->maximize, options.progress);
   const NloptSettings settings = nlopt_settings(study.search_options, options.stop, budget);
-  BuildableOptions buildable_options{options.top, options.stop, settings, std::nullopt};
+  BuildableOptions buildable_options{options.top, options.stop, settings, std::nullopt,
+                                     options.enumeration_progress};
   BuildableResult b;
   auto interrupted = [&] {
     return std::any_of(o.relaxation_runs.begin(), o.relaxation_runs.end(),

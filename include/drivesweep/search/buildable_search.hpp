@@ -17,6 +17,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -29,12 +30,19 @@
 
 namespace drivesweep {
 
+// Hears the buildable enumeration's progress: the combinations built so far and how many there
+// are.
+using EnumerationObserver = std::function<void(std::uint64_t built, std::uint64_t total)>;
+
 struct BuildableOptions {
   std::size_t top = 20;
   const std::atomic<bool>* stop = nullptr;
   NloptSettings nlopt;         // for the continuous axes, one run per combination (its budget
                                // shared by them all)
   std::optional<Design> hint;  // where those runs start (the relaxed optimum); else the centre
+  // Every 256 combinations of the discrete axes: how many were built of how many there are (a
+  // progress display for the enumeration, which spends none of the NLopt budget).
+  EnumerationObserver progress;
 };
 
 struct BuildableResult {

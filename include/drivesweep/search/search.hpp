@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "drivesweep/search/buildable_search.hpp"
 #include "drivesweep/search/continuous_problem.hpp"
 #include "drivesweep/search/evaluation_budget.hpp"
 #include "drivesweep/search/nlopt_runner.hpp"
@@ -90,6 +91,7 @@ struct SearchRunOptions {
   const std::atomic<bool>* stop = nullptr;  // Ctrl-C: NLopt is force-stopped, results kept
   double max_designs = kDefaultMaxDesigns;  // the most buildable combinations (--max-designs)
   EvaluationBudget::Observer progress;  // after every NLopt evaluation: spent, budget, best so far
+  EnumerationObserver enumeration_progress;  // the buildable enumeration's combinations built
 };
 
 // The NLopt search, whatever the study's "search" says. Throws InputError first unless the
