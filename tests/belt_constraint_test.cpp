@@ -15,7 +15,9 @@
 #include <tuple>
 #include <vector>
 
+#include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/metrics.hpp"
+#include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/report/results_csv.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/belt_fit.hpp"
@@ -244,6 +246,23 @@ TEST(BeltConstraint, RankedDesignsCarryTheirBelts) {
     EXPECT_EQ(c.metrics[Metric::rear_belt_teeth], rear.teeth);
     EXPECT_NEAR(c.metrics[Metric::front_belt_center_error_in], front.center_error_in, 1e-12);
     EXPECT_NEAR(c.metrics[Metric::rear_belt_center_error_in], rear.center_error_in, 1e-12);
+  }
+  // The ranked table shows each design's belts: its last two columns are the brute force's teeth.
+  const TextTable t = ranked_table(study, r, r.candidates.size());
+  ASSERT_GE(t.headers.size(), 2u);
+  EXPECT_EQ(t.headers[t.headers.size() - 2], "front belt T");
+  EXPECT_EQ(t.headers.back(), "rear belt T");
+  for (std::size_t i = 0; i < r.candidates.size(); ++i) {
+    const Design& d = r.candidates[i].design;
+    const auto& row = t.rows[i];
+    EXPECT_EQ(row[row.size() - 2],
+              format_value(brute_force_fit(*study.constraints.belts->front, d.front_pulley_teeth,
+                                           d.front_motor_pulley_teeth)
+                               .teeth));
+    EXPECT_EQ(row.back(),
+              format_value(brute_force_fit(*study.constraints.belts->rear, d.rear_pulley_teeth,
+                                           d.rear_motor_pulley_teeth)
+                               .teeth));
   }
 }
 

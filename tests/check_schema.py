@@ -91,6 +91,7 @@ LOADER_ONLY = {
     "uncertainty_swept_parameter.json": "an uncertain parameter is not swept",
     "uncertainty_triangular_mode_outside.json": "a triangular mode lies in [from, to]",
     "uncertainty_uniform_without_width.json": "a distribution's from < to",
+    "uncertainty_weight_under_budget.json": "a weight budget sets total_weight_lb",
 }
 
 

@@ -69,6 +69,10 @@ std::vector<Metric> key_metrics(const Study& study) {
                    Metric::max_accel_g, Metric::wheel_speed_mismatch_percent}) {
     add(m);
   }
+  if (const auto& belts = study.constraints.belts) {
+    if (belts->front) add(Metric::front_belt_teeth);
+    if (belts->rear) add(Metric::rear_belt_teeth);
+  }
   for (const MetricLimit& l : study.constraints.limits) add(l.metric);
   return out;
 }

@@ -29,7 +29,8 @@ namespace drivesweep {
 namespace drivesweep {
 
 // The metrics worth a column in the ranked tables: the objective first, then the usual
-// trade-offs (time, top speed, pushing force, traction ratio, acceleration), each once.
+// trade-offs (time, top speed, pushing force, traction ratio, acceleration), the stock belts a
+// belts constraint chooses, and the limited metrics, each once.
 [[nodiscard]] std::vector<Metric> key_metrics(const Study& study);
 
 // A value for a table cell: 4-6 significant digits, "-" where unknown, "yes"/"no" for booleans.
