@@ -27,10 +27,16 @@
 #include "drivesweep/sweep/scenario_set.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 #include "support/brute_force.hpp"
+#include "support/robust_brute_force.hpp"
 #include "support/study_text.hpp"
 
 namespace drivesweep {
 namespace {
+
+using test::BruteDesign;
+using test::BruteResult;
+using test::nearest_rank;
+using test::robust_brute_force;
 
 // 360 raw designs: two level wheel pairs of six, two matched pulley pairs of four; at 30 A some
 // break traction at one friction and not at another.
@@ -55,120 +61,6 @@ Study robust_study(const std::string& constraints, const std::string& objective,
                           R"("output": {"top": 1000}, "uncertainty": )" + uncertainty + "}");
 }
 
-struct BruteDesign {
-  std::uint64_t index = 0;
-  double statistic = 0;
-  double secondary = 0;  // the nominal design's wheel-speed mismatch, as the plain sweep ranks
-  RobustSpread spread;
-};
-
-struct BruteResult {
-  Counts counts;
-  std::vector<BruteDesign> ranked;  // feasible designs, best first
-};
-
-// Value number ceil(p / 100 * n) of the sorted values, counting from 1.
-double nearest_rank(std::vector<double> values, double p) {
-  std::sort(values.begin(), values.end());
-  const auto n = static_cast<double>(values.size());
-  std::size_t rank = 1;
-  while (static_cast<double>(rank) < p / 100.0 * n - 1e-9) ++rank;  // the smallest rank >= p n
-  return values[rank - 1];
-}
-
-BruteResult brute_force(const Study& study) {
-  const Grid grid(study);
-  const Evaluator evaluator(study);
-  const ScenarioSet scenarios(*study.uncertainty);
-  const RobustStatistic statistic = *study.objective->statistic;
-  const bool maximize = study.objective->maximize;
-  const std::vector<MetricLimit>& limits = study.constraints.limits;
-  BruteResult r;
-  r.counts = counts_for(study);
-  for (std::uint64_t i = 0; i < grid.size(); ++i) {
-    Design d;
-    grid.design_at(i, d);
-    const Verdict geometric = evaluator.geometric_verdict(d);
-    if (geometric != Verdict::feasible) {
-      r.counts.reject({geometric, 0});
-      continue;
-    }
-    std::vector<double> values;
-    std::vector<std::uint64_t> held(limits.size()), held_reached(limits.size());
-    std::uint64_t meeting = 0;
-    for (std::uint64_t s = 0; s < scenarios.size(); ++s) {
-      Design ds = d;
-      scenarios.apply(s, ds);
-      Metrics m = compute_metrics(ds, study.simulation, study.distance_m);
-      evaluator.set_belt_metrics(ds, m);
-      const double v = m[study.objective->metric];
-      const bool reached = std::isfinite(v);
-      bool all = reached;
-      for (std::size_t j = 0; j < limits.size(); ++j) {
-        const double x = m[limits[j].metric];
-        const bool holds = !std::isnan(x) && (!limits[j].min || x >= *limits[j].min) &&
-                           (!limits[j].max || x <= *limits[j].max);
-        held[j] += holds;
-        held_reached[j] += holds && reached;
-        all = all && holds;
-      }
-      meeting += all;
-      const double inf = std::numeric_limits<double>::infinity();
-      values.push_back(reached ? v : (maximize ? -inf : inf));
-    }
-    const auto n = static_cast<double>(values.size());
-    std::optional<std::size_t> failed;
-    for (std::size_t j = 0; j < limits.size() && !failed; ++j) {
-      const bool ok = limits[j].probability
-                          ? static_cast<double>(held_reached[j]) / n >= *limits[j].probability
-                          : held[j] == values.size();
-      if (!ok) failed = j;
-    }
-    if (failed) {
-      r.counts.reject({Verdict::limits, *failed});
-      continue;
-    }
-    double sum = 0;
-    for (const double v : values) sum += v;  // in scenario order, as the sweep adds them
-    RobustSpread spread;
-    spread.min = *std::min_element(values.begin(), values.end());
-    spread.max = *std::max_element(values.begin(), values.end());
-    spread.mean = sum / n;
-    spread.p10 = nearest_rank(values, 10);
-    spread.p90 = nearest_rank(values, 90);
-    spread.share_meeting = static_cast<double>(meeting) / n;
-    switch (statistic.kind) {
-      case RobustStatistic::Kind::worst:
-        spread.statistic = maximize ? spread.min : spread.max;
-        break;
-      case RobustStatistic::Kind::mean:
-        spread.statistic = spread.mean;
-        break;
-      case RobustStatistic::Kind::percentile:
-        spread.statistic = nearest_rank(values, statistic.percentile);
-        break;
-    }
-    if (!std::isfinite(spread.statistic)) {
-      r.counts.reject({Verdict::unreachable, 0});
-      continue;
-    }
-    ++r.counts.feasible;
-    const Metrics nominal = compute_metrics(d, study.simulation, study.distance_m);
-    r.ranked.push_back(
-        {i, spread.statistic, nominal[Metric::wheel_speed_mismatch_percent], spread});
-  }
-  r.counts.total = grid.size();
-  // The project's ranking: the objective (rounded as the sweep rounds it), then the secondary
-  // objective, then grid order.
-  auto key = [&](const BruteDesign& b) {
-    return std::make_tuple(evaluator.objective_key(b.statistic),
-                           Evaluator::secondary_key(b.secondary), b.index);
-  };
-  std::sort(r.ranked.begin(), r.ranked.end(),
-            [&](const BruteDesign& a, const BruteDesign& b) { return key(a) < key(b); });
-  return r;
-}
-
 void expect_same_counts(const Counts& got, const Counts& want) {
   EXPECT_EQ(got.total, want.total);
   EXPECT_EQ(got.feasible, want.feasible);
@@ -179,7 +71,7 @@ void expect_same_counts(const Counts& got, const Counts& want) {
 }
 
 void expect_matches_brute_force(const Study& study) {
-  const BruteResult want = brute_force(study);
+  const BruteResult want = robust_brute_force(study);
   for (const auto& [jobs, prune] :
        {std::pair{1u, true}, std::pair{2u, true}, std::pair{1u, false}, std::pair{2u, false}}) {
     SCOPED_TRACE("jobs " + std::to_string(jobs) + (prune ? ", pruned" : ", --no-prune"));
@@ -218,7 +110,7 @@ TEST(RobustSweep, WorstCaseMatchesTheBruteForce) {
       robust_study(kTraction, R"("minimize": "time_to_distance_s", "distance_ft": 16,
                    "statistic": "worst")",
                    kMuEtaGrid, kShortRun);
-  const BruteResult want = brute_force(study);
+  const BruteResult want = robust_brute_force(study);
   ASSERT_GT(want.counts.feasible, 3u);
   ASSERT_GT(want.counts.by_limit[0], 0u);
   ASSERT_GT(want.counts.rejected(Verdict::unreachable), 0u);
@@ -232,7 +124,7 @@ TEST(RobustSweep, MeanOfSobolDrawsMatchesTheBruteForce) {
       "friction_coefficient": {"distribution": "uniform", "from": 0.7, "to": 1.1},
       "drivetrain_efficiency": {"distribution": "triangular", "from": 0.7, "mode": 0.8,
                                 "to": 0.9}}, "samples": 16, "seed": 3})");
-  ASSERT_GT(brute_force(study).counts.feasible, 3u);
+  ASSERT_GT(robust_brute_force(study).counts.feasible, 3u);
   expect_matches_brute_force(study);
 }
 
@@ -247,7 +139,7 @@ TEST(RobustSweep, PercentileAndProbabilityLimitMatchTheBruteForce) {
       "friction_coefficient": {"distribution": "normal", "mean": 0.9, "sd": 0.15},
       "total_weight_lb": [28, 30, 32]}, "samples": 10, "seed": 11, "sampling": "random"})",
                    R"("method": "exact", "time_step_s": 0.02, "total_time_s": 1.5)");
-  const BruteResult want = brute_force(study);
+  const BruteResult want = robust_brute_force(study);
   ASSERT_GT(want.counts.feasible, 3u);
   ASSERT_GT(want.counts.by_limit[0], 0u);
   ASSERT_TRUE(std::ranges::any_of(want.ranked, [](const BruteDesign& b) {
@@ -269,7 +161,7 @@ TEST(RobustSweep, BeltsAndP90MatchTheBruteForce) {
                                    R"("minimize": "time_to_distance_s", "distance_ft": 16,
                                       "statistic": "p90")",
                                    kMuEtaGrid);
-  const BruteResult want = brute_force(study);
+  const BruteResult want = robust_brute_force(study);
   ASSERT_GT(want.counts.feasible, 3u);
   ASSERT_GT(want.counts.rejected(Verdict::belt), 0u);
   expect_matches_brute_force(study);
@@ -343,7 +235,7 @@ TEST(RobustSweep, ResultFilesCarryTheValuesAcrossTheScenarios) {
                    "statistic": "p90")",
                    R"({"parameters": {"friction_coefficient": [0.7, 0.9],
                                       "drivetrain_efficiency": [0.8, 0.9]}})");
-  const BruteResult want = brute_force(study);
+  const BruteResult want = robust_brute_force(study);
   const std::vector<std::uint64_t> nominal = nominal_ranking(study);
   ASSERT_GT(want.ranked.size(), 3u);
   const SweepResult got = test::sweep(study, true, 2);
@@ -386,7 +278,7 @@ TEST(RobustSweep, TheBaselineIsComparedByTheStatistic) {
   Study study = robust_study(kTraction, R"("minimize": "time_to_distance_s", "distance_ft": 16,
                    "statistic": "worst")",
                              kMuEtaGrid);
-  const BruteResult want = brute_force(study);
+  const BruteResult want = robust_brute_force(study);
   ASSERT_GT(want.ranked.size(), 3u);
   const BruteDesign& third = want.ranked[2];
   ASSERT_LT(want.ranked[0].statistic, third.statistic);
