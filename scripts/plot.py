@@ -199,7 +199,37 @@ def draw_fit(plt, plot):
     return fig
 
 
-DRAW = {"lines": draw_lines, "scatter": draw_scatter, "heatmap": draw_heatmap, "fit": draw_fit}
+def draw_box(plt, plot):
+    """One box per design: p10 to p90, whiskers min to max (a whisker whose end is null, not
+    reached in some scenario, stops at the box), a dot at the mean, a diamond at the statistic."""
+    fig, ax = new_figure(plt, plot)
+    boxes = plot["boxes"]
+    stats = []
+    for b in boxes:
+        low, high = b["p10"], b["p90"]
+        stats.append({"label": b["label"], "q1": low, "q3": high, "med": b["mean"],
+                      "whislo": low if b["min"] is None else b["min"],
+                      "whishi": high if b["max"] is None else b["max"]})
+    colours = [CHOSEN_COLOUR if b["highlight"] else FRONT_COLOUR for b in boxes]
+    drawn = ax.bxp(stats, positions=range(1, len(boxes) + 1), widths=0.55, showfliers=False,
+                   patch_artist=True, medianprops={"linewidth": 0})
+    for patch, colour in zip(drawn["boxes"], colours):
+        patch.set_facecolor(colour)
+        patch.set_alpha(0.35)
+        patch.set_edgecolor(colour)
+    xs = list(range(1, len(boxes) + 1))
+    means = finite([b["mean"] for b in boxes])
+    statistics = finite([b["statistic"] for b in boxes])
+    ax.scatter(xs, means, s=30, color="black", label="mean", zorder=4)
+    ax.scatter(xs, statistics, s=70, marker="D", facecolor="none", edgecolor=KNEE_COLOUR,
+               linewidth=2.0, label=plot["statistic_label"], zorder=5)
+    ax.grid(True, axis="y", alpha=0.3)
+    ax.legend(loc="best", fontsize=9, framealpha=0.92)
+    return fig
+
+
+DRAW = {"lines": draw_lines, "scatter": draw_scatter, "heatmap": draw_heatmap, "fit": draw_fit,
+        "box": draw_box}
 
 
 def save_atomically(plt, fig, path):

@@ -2,7 +2,8 @@
 // its review are built by hand, so that every expected number is written out here: the motion
 // groups and their labels from the designs chosen, the time windows from the hand-set times,
 // the speed and distance from rest at mu g (eqs. 57-59 in the traction-limited phase), the
-// heat-map cells and the Pareto points from the values put in.
+// heat-map cells and the Pareto points from the values put in; an uncertain study's boxes from
+// the nested-loop brute force over its designs and scenarios (support/robust_brute_force).
 
 #include "drivesweep/report/plot_data.hpp"
 
@@ -19,8 +20,10 @@
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/report/design_review.hpp"
 #include "drivesweep/sweep/sweep.hpp"
+#include "support/brute_force.hpp"
 #include "support/by_hand.hpp"
 #include "support/near.hpp"
+#include "support/robust_brute_force.hpp"
 #include "support/study_text.hpp"
 
 namespace drivesweep {
@@ -311,6 +314,66 @@ TEST(PlotData, FewerThanTwoVaryingParetoMetricsSkipTheScatter) {
                       "designs."),
             plan.skipped.end());
   EXPECT_EQ(plan.images.size(), 2u);  // the speed and distance plots only
+}
+
+// --- the spread across the scenarios of an uncertain study ----------------------------------
+
+// 36 designs, 12 gearboxes by 3 current limits, each across 9 scenarios of mu and eta, ranked by
+// the p90: more ranked designs than are boxed.
+const Study& uncertain_study() {
+  static const Study s = test::study_from(R"({"name": "spread",
+    "parameters": {"gearbox_reduction": {"from": 8, "to": 30, "step": 2},
+                   "current_limit_a": [40, 60, 80]},
+    "objective": {"minimize": "time_to_distance_s", "distance_ft": 16, "statistic": "p90"},
+    "uncertainty": {"parameters": {"friction_coefficient": [0.7, 0.9, 1.1],
+                                   "drivetrain_efficiency": [0.7, 0.8, 0.9]}},
+    "output": {"top": 30}})");
+  return s;
+}
+
+// A plotted value is the value to 6 significant digits: within half a unit of the 6th digit.
+void expect_plotted(const json& got, double want, const char* what) {
+  ASSERT_TRUE(got.is_number()) << what;
+  EXPECT_TRUE(test::near_rel(got.get<double>(), want, 5e-6)) << what;
+}
+
+TEST(PlotData, AnUncertainStudyBoxesEachTopDesignsSpreadAcrossTheScenarios) {
+  const Study& study = uncertain_study();
+  const test::BruteResult want = test::robust_brute_force(study);
+  ASSERT_GT(want.ranked.size(), kMaxBoxedDesigns);
+  const SweepResult result = test::sweep(study, true, 2);
+  const PlotPlan plan = plan_plots(study, result, DesignReview{});
+  ASSERT_EQ(plan.data["plots"].size(), 1u);  // the box plot alone
+  const json* box = plot_of(plan, "box");
+  ASSERT_NE(box, nullptr);
+  EXPECT_EQ((*box)["file"], "robust_spread.png");
+  EXPECT_EQ((*box)["statistic_label"], "p90 (ranked by)");
+  EXPECT_EQ((*box)["y_label"], "time to 16 ft (s), lower is better");
+  const json& boxes = (*box)["boxes"];
+  ASSERT_EQ(boxes.size(), kMaxBoxedDesigns);
+  for (std::size_t k = 0; k < kMaxBoxedDesigns; ++k) {
+    SCOPED_TRACE("rank " + std::to_string(k + 1));
+    const json& b = boxes[k];
+    const RobustSpread& w = want.ranked[k].spread;
+    EXPECT_EQ(b["label"], "#" + std::to_string(k + 1));
+    EXPECT_EQ(b["highlight"], k == 0);
+    expect_plotted(b["min"], w.min, "min");
+    expect_plotted(b["p10"], w.p10, "p10");
+    expect_plotted(b["mean"], w.mean, "mean");
+    expect_plotted(b["p90"], w.p90, "p90");
+    expect_plotted(b["max"], w.max, "max");
+    expect_plotted(b["statistic"], w.statistic, "statistic");
+    expect_plotted(b["statistic"], w.p90, "the statistic is the p90");
+  }
+  ASSERT_EQ(plan.images.size(), 1u);
+  EXPECT_EQ(plan.images[0].file, "robust_spread.png");
+  EXPECT_NE(plan.images[0].caption.find("The box spans p10 to p90 (nearest rank), the whiskers "
+                                        "min to max; the dot is the mean and the diamond the p90"),
+            std::string::npos)
+      << plan.images[0].caption;
+  ASSERT_EQ(plan.skipped.size(), 1u);  // the nominal plots, left out in one line
+  EXPECT_NE(plan.skipped[0].find("an uncertain study draws its spread across the scenarios only"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -80,6 +80,23 @@ drivesweep_cli_case(report.plots_flag
   ABSENT out/pareto_front.png out/pareto.csv
   FILE_MATCHES out/report.md "Not drawn: Pareto scatter: the study lists no Pareto metrics")
 
+# --plots on an uncertain study: the spread across the scenarios alone, linked from "Across the
+# scenarios"; the plots of the nominal values are left out in one line.
+drivesweep_cli_case(report.uncertain_plots
+  ARGS run ${GOOD}/uncertainty_scenarios.json --plots --out out --quiet
+  TEXT "Plotted robust_spread.png"
+  REJECT "warning"
+  PRESENT out/robust_spread.png out/plot-data.json
+  ABSENT out/speed_time.png out/distance_time.png out/pareto_front.png out/objective_heatmap.png
+  FILE_MATCHES
+    out/report.md "## Across the scenarios\n[^#]*drawn in \\[robust_spread\\.png\\]\\(robust_spread\\.png\\)"
+    out/report.md "## Plots\n\n### Spread across the scenarios\n\n!\\[Spread across the scenarios\\]\\(robust_spread\\.png\\)"
+    out/report.md "Not drawn: Speed, distance, Pareto and heat-map plots: an uncertain study draws its spread across the scenarios only"
+    out/plot-data.json [["kind":"box".*"boxes":\[{"label":"#1","highlight":true,"min":]]
+  FIXTURE_SETUP report_uncertain_plots)
+drivesweep_cli_files_check(report.uncertain_plots_png report_uncertain_plots ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake
+                           ${DRIVESWEEP_CLI_WORK}/report.uncertain_plots/out robust_spread.png)
+
 # The plotting tool missing: one warning naming the install command, exit 0 as without plots,
 # every table written, no PNG (an older run's PNG, in its manifest, is removed), and report.md
 # says so.

@@ -43,8 +43,8 @@ struct RunOptions {
 };
 
 // What an uncertain study cannot do yet, refused rather than done at the nominal values alone:
-// the NLopt search, a Pareto front and the plots (their metrics would be one scenario's).
-void refuse_what_uncertainty_lacks(const Study& study, bool plots) {
+// the NLopt search and a Pareto front (their metrics would be one scenario's).
+void refuse_what_uncertainty_lacks(const Study& study) {
   if (study.search == SearchMethod::nlopt) {
     throw InputError(study.path +
                      ": /search/method = \"nlopt\"; an uncertain study is ranked by the grid "
@@ -56,17 +56,12 @@ void refuse_what_uncertainty_lacks(const Study& study, bool plots) {
                      ": /report/pareto: an uncertain study has no Pareto front yet: its fronts "
                      "would be of the nominal values, not of the statistics it is ranked by");
   }
-  if (plots || study.report.plots) {
-    throw InputError(study.path + ": " + (plots ? "--plots" : "/report/plots") +
-                     ": an uncertain study draws no plots yet: they would show the nominal "
-                     "values, not the statistics it is ranked by");
-  }
 }
 
 int run_run(const RunOptions& o) {
   Study study = load_study_file(o.study);
   check_ready_to_run(study, study.search, o.max_designs);
-  if (study.uncertainty) refuse_what_uncertainty_lacks(study, o.plots);
+  if (study.uncertainty) refuse_what_uncertainty_lacks(study);
   print_warnings(study.warnings);
   if (o.top) study.top = *o.top;
   const std::filesystem::path dir =

@@ -12,6 +12,7 @@
 #include "drivesweep/report/pareto_archive.hpp"
 #include "drivesweep/report/plot_labels.hpp"
 #include "drivesweep/report/result_columns.hpp"
+#include "drivesweep/report/robust_report.hpp"
 
 namespace drivesweep {
 namespace {
@@ -328,12 +329,74 @@ void add_heat_map(const Study& study, const SweepResult& result, const HeatMap& 
            with_unit(o.metric, study, format_significant(h.y_spread, 4)) + "."});
 }
 
+// --- the spread across the scenarios ---------------------------------------------------------
+
+// One box per top design: its objective's p10 to p90 across the scenarios, whiskers from min to
+// max, the mean and the statistic it is ranked by marked (RobustSpread).
+void add_robust_spread_plot(const Study& study, const SweepResult& result, PlotPlan& plan) {
+  if (result.candidates.empty()) {
+    plan.skipped.push_back("Spread across the scenarios: no feasible design.");
+    return;
+  }
+  const std::size_t shown = std::min(result.candidates.size(), kMaxBoxedDesigns);
+  const std::string stat = to_string(*study.objective->statistic);
+  ordered_json boxes = ordered_json::array();
+  std::vector<std::size_t> open;  // ranks with a value not reached in some scenario
+  for (std::size_t k = 0; k < shown; ++k) {
+    const Candidate& c = result.candidates[k];
+    const RobustSpread& r = *c.robust;
+    if (!std::isfinite(r.min) || !std::isfinite(r.max)) open.push_back(c.rank);
+    boxes.push_back({{"label", "#" + std::to_string(c.rank)},
+                     {"highlight", c.rank == 1},
+                     {"min", number(r.min)},
+                     {"p10", number(r.p10)},
+                     {"mean", number(r.mean)},
+                     {"p90", number(r.p90)},
+                     {"max", number(r.max)},
+                     {"statistic", number(r.statistic)}});
+  }
+  const Metric m = study.objective->metric;
+  const std::string ranked = std::to_string(result.candidates.size()) + " ranked designs";
+  const std::string which = shown == result.candidates.size()
+                                ? "the " + ranked
+                                : "the top " + std::to_string(shown) + " of the " + ranked;
+  plan.data["plots"].push_back(
+      {{"kind", "box"},
+       {"file", kRobustSpreadPlotFile},
+       {"title", axis_label(m, study, false) + " across " +
+                     format_value(study.uncertainty->scenario_count()) + " scenarios, " + which +
+                     "\nbox: p10 to p90, whiskers: min to max, dot: mean, diamond: " + stat},
+       {"x_label", "rank (by the " + stat + ")"},
+       {"y_label", axis_label(m, study) + ", " +
+                       (study.objective->maximize ? "higher is better" : "lower is better")},
+       {"statistic_label", stat + " (ranked by)"},
+       {"boxes", std::move(boxes)}});
+  std::string caption = "One box per design of " + which +
+                        ", left to right by rank: " + std::string(to_string(m)) +
+                        " in each scenario (ranked by the " + ranked_by(study) +
+                        "). The box spans p10 to p90 (nearest rank), the whiskers min to max; the "
+                        "dot is the mean and the diamond the " +
+                        stat + " the designs are ranked by; the rank-1 design is red.";
+  if (!open.empty()) {
+    caption += " " + rank_list(open) +
+               ": a whisker is cut at the box, the objective not being reached in some scenario.";
+  }
+  plan.images.push_back({kRobustSpreadPlotFile, "Spread across the scenarios", caption});
+}
+
 }  // namespace
 
 PlotPlan plan_plots(const Study& study, const SweepResult& result, const DesignReview& review) {
   PlotPlan plan;
   plan.data["study"] = study.name;
   plan.data["plots"] = ordered_json::array();
+  if (study.uncertainty) {
+    add_robust_spread_plot(study, result, plan);
+    plan.skipped.push_back(
+        "Speed, distance, Pareto and heat-map plots: an uncertain study draws its spread across "
+        "the scenarios only (they would show the nominal values alone).");
+    return plan;
+  }
   add_motion_plots(study, result, plan);
   if (!review.pareto) {
     plan.skipped.push_back("Pareto scatter: the study lists no Pareto metrics (report.pareto).");

@@ -175,7 +175,7 @@ std::string report_markdown(const Study& study, const SweepResult& result,
         << "parameter and metric of each is in results.csv and results.json.\n\n"
         << ranked_table(study, result, result.candidates.size()).to_markdown();
     write_missing_values(out, study, result);
-    out << robust_markdown(study, result);
+    out << robust_markdown(study, result, plots);
     out << shopping_list_markdown(study, result, kShoppingListDesigns);
   }
   if (result.baseline) out << "\n" << baseline_markdown(study, result);

@@ -1,8 +1,10 @@
 #include "drivesweep/report/robust_report.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "drivesweep/io/number_format.hpp"
+#include "drivesweep/report/plot_data.hpp"
 #include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/text_table.hpp"
@@ -37,7 +39,8 @@ std::string nominal_rank_cell(const Candidate& c) {
   return c.nominal_rank ? std::to_string(*c.nominal_rank) : "-";
 }
 
-std::string robust_markdown(const Study& study, const SweepResult& result) {
+std::string robust_markdown(const Study& study, const SweepResult& result,
+                            const PlotOutcome& plots) {
   if (!study.uncertainty || !study.objective || result.candidates.empty()) return "";
   const std::string stat = to_string(*study.objective->statistic);
   TextTable t{{"rank", "nominal rank", "nominal", stat, "min", "mean", "p10", "p90", "max",
@@ -61,6 +64,13 @@ std::string robust_markdown(const Study& study, const SweepResult& result) {
          "values; `-`: infeasible there, or beyond the best "
       << kNominalRanksKept << ") beside it; the spread is over every scenario.\n\n"
       << t.to_markdown();
+  const bool drawn = std::any_of(plots.images.begin(), plots.images.end(), [](const PlotImage& i) {
+    return i.file == kRobustSpreadPlotFile;
+  });
+  if (drawn) {
+    out << "\nThe spread of the top designs is drawn in [" << kRobustSpreadPlotFile << "]("
+        << kRobustSpreadPlotFile << ") (under Plots, below).\n";
+  }
   return out.str();
 }
 

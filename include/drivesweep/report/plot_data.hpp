@@ -5,7 +5,9 @@
 //     designs with the same motion share one line), from the model's trajectory (for_each_row);
 //   - the Pareto front on the first two Pareto metrics that vary over it, the ranked designs
 //     for context, the rank-1 design and the knee point highlighted;
-//   - a heat map of the best objective over the two swept parameters chosen by ObjectiveMaps.
+//   - a heat map of the best objective over the two swept parameters chosen by ObjectiveMaps;
+//   - for an uncertain study, instead of the others, one box per top design (at most
+//     kMaxBoxedDesigns) of its objective's spread across the scenarios (RobustSpread).
 // No NaN or infinity is written: unknown values are null.
 
 #include <cstddef>
@@ -22,11 +24,13 @@
 namespace drivesweep {
 
 inline constexpr std::size_t kMaxPlottedMotions = 8;
+inline constexpr std::size_t kMaxBoxedDesigns = 12;
 inline constexpr const char* kPlotDataFile = "plot-data.json";
 inline constexpr const char* kSpeedPlotFile = "speed_time.png";
 inline constexpr const char* kDistancePlotFile = "distance_time.png";
 inline constexpr const char* kParetoPlotFile = "pareto_front.png";
 inline constexpr const char* kHeatMapPlotFile = "objective_heatmap.png";
+inline constexpr const char* kRobustSpreadPlotFile = "robust_spread.png";
 
 struct PlotPlan {
   nlohmann::ordered_json data;       // {"study": NAME, "plots": [{"kind", "file", ...}, ...]}

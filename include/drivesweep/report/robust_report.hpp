@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "drivesweep/report/plot_outcome.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 
@@ -15,8 +16,10 @@ namespace drivesweep {
 [[nodiscard]] std::string ranked_by(const Study& study);
 // The console's line above the ranked table of an uncertain study ("" for another).
 [[nodiscard]] std::string robust_console_note(const Study& study);
-// report.md's section "Across the scenarios" ("" for a study without an uncertainty block).
-[[nodiscard]] std::string robust_markdown(const Study& study, const SweepResult& result);
+// report.md's section "Across the scenarios" ("" for a study without an uncertainty block),
+// linking the plot of the spread when `plots` drew it.
+[[nodiscard]] std::string robust_markdown(const Study& study, const SweepResult& result,
+                                          const PlotOutcome& plots);
 // The nominal rank as shown in tables: the number, or "-" when the design is infeasible at the
 // nominal values or ranks beyond kNominalRanksKept there.
 [[nodiscard]] std::string nominal_rank_cell(const Candidate& c);

@@ -882,7 +882,8 @@ drivesweep_cli_case(good.validate_uncertainty
        "  friction_coefficient: 0.7..1.1, 3 values (nominal 0.9)"
        "  drivetrain_efficiency: triangular(0.7, 0.8, 0.9) (nominal 0.8)")
 # run ranks an uncertain study's designs across its scenarios; what would show the nominal values
-# alone (the NLopt search, a Pareto front, plots) it refuses, writing nothing.
+# alone (the NLopt search, a Pareto front) it refuses, writing nothing. Its plots:
+# tests/report_cli_tests.cmake.
 drivesweep_cli_case(uncertainty.run_ranks_across_the_scenarios
   ARGS run ${GOOD}/uncertainty_scenarios.json --out out --quiet
   TEXT "uncertainty_scenarios: minimize time_to_distance_s over 16 ft (4.8768 m), the worst across the scenarios"
@@ -895,9 +896,6 @@ drivesweep_cli_case(uncertainty.run_refuses_nlopt
 drivesweep_cli_case(uncertainty.run_refuses_pareto
   ARGS run ${GOOD}/uncertainty_pareto.json --out out --quiet EXIT 2 ABSENT out
   TEXT "uncertainty_pareto.json: /report/pareto: an uncertain study has no Pareto front yet")
-drivesweep_cli_case(uncertainty.run_refuses_plots
-  ARGS run ${GOOD}/uncertainty_scenarios.json --out out --quiet --plots EXIT 2 ABSENT out
-  TEXT "uncertainty_scenarios.json: --plots: an uncertain study draws no plots yet")
 # A robust objective's statistic and a limit's probability: their ranges, and scenarios to
 # apply to.
 drivesweep_bad_study(statistic_percentile_zero statistic_percentile_zero.json ERROR_LINES 1
