@@ -18,6 +18,8 @@
 
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/metrics_batch.hpp"
+#include "drivesweep/model/physical_curve.hpp"
+#include "drivesweep/model/physical_motion.hpp"
 #include "drivesweep/model/units.hpp"
 
 namespace drivesweep {
@@ -205,6 +207,178 @@ TEST_P(LaneKernelBatch, DegenerateCurvesFallBackToThePlainPath) {
   Design huge_inertia;
   huge_inertia.rotor_inertia_kg_m2 = 1e300;
   expect_batch_equals_plain({tiny_torque, huge_inertia, Design{}}, SimulationSettings{},
+                            kDistance16Ft);
+}
+
+// --- the physical model ------------------------------------------------------------------------
+
+constexpr SimulationSettings kPhysical{.model = DriveModel::physical};
+
+// physical-sweep.json's assumed motor and pack on the spec's robot.
+Design physical_design() {
+  Design d;
+  d.motor_resistance_ohm = 0.035;
+  d.motor_no_load_current_a = 1.8;
+  d.battery_resistance_ohm = 0.015;
+  return d;
+}
+
+// One design of each kind of curve: what limits the torque from rest, and after.
+struct PhysicalCase {
+  const char* name;
+  Design design;
+};
+
+std::vector<PhysicalCase> physical_cases() {
+  std::vector<PhysicalCase> out;
+  out.push_back({"traction-limited, then full duty", physical_design()});
+  Design phase = physical_design();
+  phase.current_limit_a = 20.0;  // below the 32 A at which the traction limit binds
+  out.push_back({"phase-limited, then full duty", phase});
+  Design full = physical_design();
+  full.motor_resistance_ohm = 1.0;  // stall current 22.2 V / 1.03 ohm: below 20 A and 32 A
+  out.push_back({"full duty from rest", full});
+  Design battery = physical_design();
+  battery.esc_battery_current_limit_a = 20.0;
+  out.push_back({"battery-limited arc", battery});
+  Design unbound = physical_design();
+  unbound.esc_battery_current_limit_a = 200.0;  // given, never the least
+  out.push_back({"battery limit never binding", unbound});
+  Design never = physical_design();
+  never.current_limit_a = 1.0;  // below the no-load current
+  out.push_back({"never moving", never});
+  Design knee = physical_design();
+  knee.battery_resistance_ohm = 0.2;
+  knee.motors_per_side = 2.0;  // the pack's maximum-power point at 22.2 / (2 * 4 * 0.2) A
+  out.push_back({"pack past its maximum-power point", knee});
+  Design rolling = physical_design();
+  rolling.rolling_resistance_coefficient = 0.05;
+  rolling.rotor_inertia_kg_m2 = 5e-6;
+  rolling.cog_from_rear_contact_in = 3.0;
+  rolling.cog_to_front_contact_in = 4.0;
+  rolling.motor_heat_capacity_j_per_k = 30.0;
+  out.push_back({"rolling resistance, inertia, centre of gravity, heat capacity", rolling});
+  Design no_sag = physical_design();
+  no_sag.battery_resistance_ohm = 0.0;
+  out.push_back({"no pack resistance", no_sag});
+  return out;
+}
+
+// The kinds of a design's curve segments, in order (empty: never moves).
+std::vector<SegmentKind> segment_kinds(const Design& d) {
+  const PhysicalCurve curve(physical_constants(d, Axle::front));
+  std::vector<SegmentKind> out;
+  for (std::size_t i = 0; i < curve.size(); ++i) out.push_back(curve[i].kind);
+  return out;
+}
+
+TEST(MetricsBatch, ThePhysicalCasesHaveTheCurvesTheyAreNamedFor) {
+  using K = SegmentKind;
+  const std::vector<PhysicalCase> cases = physical_cases();
+  EXPECT_EQ(segment_kinds(cases[0].design), (std::vector{K::traction_limited, K::full_duty}));
+  EXPECT_EQ(segment_kinds(cases[1].design), (std::vector{K::phase_limited, K::full_duty}));
+  EXPECT_EQ(segment_kinds(cases[2].design), (std::vector{K::full_duty}));
+  const std::vector<K> arc = segment_kinds(cases[3].design);
+  EXPECT_NE(std::find(arc.begin(), arc.end(), K::battery_limited), arc.end());
+  EXPECT_EQ(segment_kinds(cases[4].design), (std::vector{K::traction_limited, K::full_duty}));
+  EXPECT_TRUE(segment_kinds(cases[5].design).empty());
+  // The knee: full duty starts above V_oc / (2 M R_b).
+  const Design& knee = cases[6].design;
+  const PhysicalCurve curve(physical_constants(knee, Axle::front));
+  const double sag = 2.0 * knee.motors_per_side * knee.battery_resistance_ohm;
+  EXPECT_GT(curve.available_current(curve[curve.size() - 1].omega_start_rad_s),
+            knee.battery_voltage_v / (2.0 * sag));
+}
+
+// Physical designs over wide ranges: every segment kind, with and without a battery limit, pack
+// resistance, rolling resistance and inertia.
+std::vector<Design> random_physical_designs(std::size_t count, std::uint64_t seed) {
+  std::vector<Design> out = random_designs(count, seed);
+  std::mt19937_64 random(seed + 1000);
+  auto uniform = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(random);
+  };
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    Design& d = out[i];
+    d.motor_resistance_ohm = uniform(0.005, 0.5);
+    d.motor_no_load_current_a = i % 5 == 0 ? 0.0 : uniform(0, 4);
+    d.motors_per_side = i % 2 == 0 ? 1.0 : 2.0;
+    d.battery_resistance_ohm = i % 7 == 0 ? 0.0 : uniform(0, 0.1);
+    // The battery limit's power must stay positive: V_oc - M R_b B > 0.
+    const double most =
+        d.battery_resistance_ohm > 0.0
+            ? d.battery_voltage_v / (2.0 * d.motors_per_side * d.battery_resistance_ohm)
+            : 200.0;
+    d.esc_battery_current_limit_a = i % 3 == 0 ? uniform(0.5, 0.99) * std::min(most, 200.0) : 0.0;
+    d.rolling_resistance_coefficient = i % 4 == 0 ? uniform(0, 0.2) : 0.0;
+    d.motor_heat_capacity_j_per_k = i % 2 == 0 ? uniform(5, 100) : 0.0;
+  }
+  return out;
+}
+
+TEST(MetricsBatch, TheRandomPhysicalDesignsCoverEverySegmentKind) {
+  bool seen[4] = {};
+  std::size_t never = 0;
+  for (const Design& d : random_physical_designs(4'000, 11)) {
+    const std::vector<SegmentKind> kinds = segment_kinds(d);
+    if (kinds.empty()) ++never;
+    for (const SegmentKind k : kinds) seen[static_cast<std::size_t>(k)] = true;
+  }
+  for (const bool s : seen) EXPECT_TRUE(s);
+  EXPECT_GT(never, 0u);
+}
+
+TEST_P(LaneKernelBatch, PhysicalEqualsThePlainPathOnEveryKindOfCurve) {
+  std::vector<Design> designs;
+  for (const PhysicalCase& c : physical_cases()) designs.push_back(c.design);
+  expect_batch_equals_plain(designs, kPhysical, kDistance16Ft);
+  // Mixed within batches of eight, in many orders.
+  std::mt19937_64 random(12);
+  std::vector<Design> mixed;
+  for (int round = 0; round < 40; ++round) {
+    std::shuffle(designs.begin(), designs.end(), random);
+    mixed.insert(mixed.end(), designs.begin(), designs.end());
+  }
+  expect_batch_equals_plain(mixed, kPhysical, kDistance16Ft);
+  expect_batch_equals_plain(mixed, kPhysical, kDistance16Ft, Axle::rear);
+}
+
+TEST_P(LaneKernelBatch, PhysicalEqualsThePlainPathOnRandomDesigns) {
+  expect_batch_equals_plain(random_physical_designs(4'000, 11), kPhysical, kDistance16Ft);
+  expect_batch_equals_plain(random_physical_designs(1'000, 13), kPhysical, kDistance16Ft,
+                            Axle::rear);
+}
+
+TEST_P(LaneKernelBatch, PhysicalEqualsThePlainPathForDistancesAndRunLengths) {
+  const std::vector<Design> designs = random_physical_designs(400, 14);
+  for (const double distance : {1e-9, 0.05, 1.0, 4.88, 30.0, 1e6}) {
+    SCOPED_TRACE(distance);
+    expect_batch_equals_plain(designs, kPhysical, distance);
+  }
+  expect_batch_equals_plain(designs, kPhysical, std::nullopt);
+  for (const double total : {1e-4, 0.05, 0.5, 60.0}) {
+    SCOPED_TRACE(total);
+    SimulationSettings s = kPhysical;
+    s.total_time_s = total;
+    expect_batch_equals_plain(designs, s, kDistance16Ft);
+  }
+}
+
+TEST_P(LaneKernelBatch, PhysicalEqualsThePlainPathForEveryBatchSize) {
+  std::vector<Design> designs;
+  for (const PhysicalCase& c : physical_cases()) designs.push_back(c.design);
+  designs.resize(kBatchLanes);
+  for (std::size_t n = 1; n <= kBatchLanes; ++n) {
+    SCOPED_TRACE(n);
+    expect_batch_equals_plain(
+        std::vector<Design>(designs.begin(), designs.begin() + static_cast<std::ptrdiff_t>(n)),
+        kPhysical, kDistance16Ft);
+  }
+}
+
+TEST_P(LaneKernelBatch, PhysicalEulerIsComputedDesignByDesign) {
+  expect_batch_equals_plain(random_physical_designs(32, 15),
+                            SimulationSettings{Method::euler, 0.02, 5.0, DriveModel::physical},
                             kDistance16Ft);
 }
 

@@ -12,13 +12,14 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-lanes::Kernel kernel_of(LaneKernel k) noexcept {
+lanes::Kernel kernel_of(LaneKernel k, DriveModel model) noexcept {
+  const bool physical = model == DriveModel::physical;
   switch (k) {
 #if DRIVESWEEP_LANE_KERNELS_X86
     case LaneKernel::avx512:
-      return lanes::kernel_avx512;
+      return physical ? lanes::physical_kernel_avx512 : lanes::kernel_avx512;
     case LaneKernel::avx2:
-      return lanes::kernel_avx2;
+      return physical ? lanes::physical_kernel_avx2 : lanes::kernel_avx2;
 #else
     case LaneKernel::avx512:
     case LaneKernel::avx2:
@@ -26,7 +27,7 @@ lanes::Kernel kernel_of(LaneKernel k) noexcept {
     case LaneKernel::baseline:
       break;
   }
-  return lanes::kernel_baseline;
+  return physical ? lanes::physical_kernel_baseline : lanes::kernel_baseline;
 }
 
 }  // namespace
@@ -83,8 +84,8 @@ void compute_metrics_batch(std::span<const Design* const> designs, const Simulat
                            LaneKernel kernel) noexcept {
   assert(designs.size() == out.size() && designs.size() <= kBatchLanes);
   if (designs.empty()) return;
-  // The lanes compute the spec model's exact motion; the rest one design at a time.
-  if (s.method != Method::exact || s.model != DriveModel::spec) {
+  // The lanes compute either model's exact motion; Euler runs one design at a time.
+  if (s.method != Method::exact) {
     for (std::size_t i = 0; i < designs.size(); ++i) {
       out[i] = compute_metrics(*designs[i], s, distance_m, axle);
     }
@@ -93,7 +94,7 @@ void compute_metrics_batch(std::span<const Design* const> designs, const Simulat
   const lanes::LaneSettings settings{s.total_time_s, distance_m ? *distance_m : kNaN,
                                      axle == Axle::rear};
   const unsigned uncovered =
-      kernel_of(kernel)(designs.data(), designs.size(), settings, out.data());
+      kernel_of(kernel, s.model)(designs.data(), designs.size(), settings, out.data());
   for (std::size_t i = 0; i < designs.size(); ++i) {
     if ((uncovered >> i & 1u) != 0) out[i] = compute_metrics(*designs[i], s, distance_m, axle);
   }

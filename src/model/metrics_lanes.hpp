@@ -29,4 +29,15 @@ unsigned kernel_avx2(const Design* const*, std::size_t, const LaneSettings&, Met
 unsigned kernel_avx512(const Design* const*, std::size_t, const LaneSettings&, Metrics*) noexcept;
 #endif
 
+// The same for the physical model (metrics_lanes_physical.inc): the designs whose curve has no
+// battery-limited segment and at most a flat segment before the full-duty one.
+unsigned physical_kernel_baseline(const Design* const*, std::size_t, const LaneSettings&,
+                                  Metrics*) noexcept;
+#if DRIVESWEEP_LANE_KERNELS_X86
+unsigned physical_kernel_avx2(const Design* const*, std::size_t, const LaneSettings&,
+                              Metrics*) noexcept;
+unsigned physical_kernel_avx512(const Design* const*, std::size_t, const LaneSettings&,
+                                Metrics*) noexcept;
+#endif
+
 }  // namespace drivesweep::lanes
