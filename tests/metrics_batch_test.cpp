@@ -349,6 +349,13 @@ TEST_P(LaneKernelBatch, PhysicalEqualsThePlainPathOnRandomDesigns) {
                             Axle::rear);
 }
 
+TEST_P(LaneKernelBatch, PhysicalEqualsThePlainPathInBatchesWithoutABatteryLimit) {
+  // As in physical-sweep.json: no design of a batch has a battery-current limit.
+  std::vector<Design> designs = random_physical_designs(2'000, 16);
+  for (Design& d : designs) d.esc_battery_current_limit_a = 0.0;
+  expect_batch_equals_plain(designs, kPhysical, kDistance16Ft);
+}
+
 TEST_P(LaneKernelBatch, PhysicalEqualsThePlainPathForDistancesAndRunLengths) {
   const std::vector<Design> designs = random_physical_designs(400, 14);
   for (const double distance : {1e-9, 0.05, 1.0, 4.88, 30.0, 1e6}) {

@@ -1,5 +1,5 @@
-// Tests of portable_exp against the C library's exp, the independent computation here: within
-// 1 ulp over the whole range, and the IEEE special cases.
+// Tests of portable_exp and portable_expm1 against the C library's exp and expm1, the independent
+// computations here: within 1 ulp over their ranges, and the IEEE special cases.
 
 #include <gtest/gtest.h>
 
@@ -56,6 +56,39 @@ TEST(PortableExp, UnderflowsToZeroAndOverflowsToInfinity) {
 TEST(PortableExp, NaNStaysNaN) {
   EXPECT_TRUE(std::isnan(portable_exp(std::numeric_limits<double>::quiet_NaN())));
   EXPECT_TRUE(std::isnan(portable_exp(-std::numeric_limits<double>::quiet_NaN())));
+}
+
+void expect_expm1_within_one_ulp(double lo, double hi, int samples) {
+  std::mt19937_64 random(54321);
+  std::uniform_real_distribution<double> uniform(lo, hi);
+  for (int i = 0; i < samples; ++i) {
+    const double x = uniform(random);
+    ASSERT_LE(ulps_apart(portable_expm1(x), std::expm1(x)), 1) << "x = " << x;
+  }
+}
+
+TEST(PortableExpm1, WithinOneUlpNearZero) {
+  expect_expm1_within_one_ulp(-1e-8, 0, 100'000);
+  expect_expm1_within_one_ulp(-0.35, 0, 200'000);  // e^x = 2^0 e^r: the series alone
+}
+TEST(PortableExpm1, WithinOneUlpOnTheSprintsArguments) {
+  expect_expm1_within_one_ulp(-40, 0, 200'000);
+}
+TEST(PortableExpm1, WithinOneUlpDownToMinusOne) { expect_expm1_within_one_ulp(-745, 0, 100'000); }
+
+TEST(PortableExpm1, ExactAtZeroAndForTinyArguments) {
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(portable_expm1(0.0)), std::bit_cast<std::uint64_t>(0.0));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(portable_expm1(-0.0)), std::bit_cast<std::uint64_t>(-0.0));
+  EXPECT_EQ(portable_expm1(-1e-300), -1e-300);
+  EXPECT_EQ(portable_expm1(-1e-20), -1e-20);
+}
+
+TEST(PortableExpm1, ReachesMinusOneAndKeepsNaN) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(portable_expm1(-40.0), -1.0);
+  EXPECT_EQ(portable_expm1(-1e300), -1.0);
+  EXPECT_EQ(portable_expm1(-kInf), -1.0);
+  EXPECT_TRUE(std::isnan(portable_expm1(std::numeric_limits<double>::quiet_NaN())));
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 //
 // Each stage is the plain path's formulas (physical_curve.cpp, physical_motion.cpp,
 // sprint_integrals.cpp, physical_metrics.cpp) on eight lanes at once, its operations in its
-// order; std::min and std::max as selects on the same comparisons; libm's expm1 lane by lane.
+// order; std::min and std::max on the same comparisons; portable_expm1 in both.
 
 #ifndef DRIVESWEEP_PHYSICAL_LANE_KERNEL
 #error "define DRIVESWEEP_PHYSICAL_LANE_KERNEL to the kernel's name before including this file"
@@ -16,9 +16,10 @@
 namespace drivesweep::lanes {
 namespace {
 
-// std::min(a, b) and std::max(a, b), lane by lane.
-[[gnu::always_inline]] inline V lane_min(V a, V b) { return select(b < a, b, a); }
-[[gnu::always_inline]] inline V lane_max(V a, V b) { return select(a < b, b, a); }
+// std::min(a, b) and std::max(a, b), lane by lane: the same comparisons, which x86 has as one
+// instruction each (minpd b, a and maxpd b, a).
+[[gnu::always_inline]] inline V lane_min(V a, V b) { return b < a ? b : a; }
+[[gnu::always_inline]] inline V lane_max(V a, V b) { return a < b ? b : a; }
 
 // The kinds of a segment (SegmentKind's order), as lane values.
 constexpr double kTraction = 0.0;
@@ -66,6 +67,7 @@ struct LanePhysicalConstants {
   V phase_limit, battery_limit, battery_power, no_load_current, tau_limit, rolling_torque;
   V inertia, series_resistance, sag_resistance, balance, traction_current;
   M has_battery_limit;
+  bool any_battery_limit;
 };
 
 [[gnu::always_inline]] inline LanePhysicalConstants lane_physical_constants(
@@ -81,6 +83,7 @@ struct LanePhysicalConstants {
   q.battery_resistance = p.battery_resistance;
   q.phase_limit = d.amps;
   q.has_battery_limit = p.battery_limit > 0.0;
+  q.any_battery_limit = any_of(q.has_battery_limit);
   q.battery_limit = p.battery_limit;
   q.battery_power =
       (d.volts - q.motors_on_pack * p.battery_resistance * p.battery_limit) * p.battery_limit;
@@ -95,9 +98,11 @@ struct LanePhysicalConstants {
   return q;
 }
 
-// I_3 at back-EMF e; +infinity without a battery limit.
+// I_3 at back-EMF e; +infinity without a battery limit (in every lane when no design of the
+// batch has one, as in physical-sweep.json, without the square roots).
 [[gnu::always_inline]] inline V battery_limited_current(const LanePhysicalConstants& q,
                                                         V emf) noexcept {
+  if (!q.any_battery_limit) return broadcast(kInf);
   const V p = q.battery_power;
   const V four_rp = 4.0 * q.motor_resistance * p;
   V root = emf * emf + four_rp;
@@ -336,12 +341,8 @@ struct LaneCost {
   const V balance = q.balance;
   const V j0 = q.kt / q.series_resistance * (m.omega_target - m.exp_omega_start);
   const V t_c = m.time_constant;
-  V g1 = -tau / t_c;
-  V g2 = -2.0 * tau / t_c;
-  for (std::size_t l = 0; l < kLaneCount; ++l) {
-    g1[l] = -std::expm1(g1[l]);
-    g2[l] = -std::expm1(g2[l]);
-  }
+  const V g1 = -portable_expm1(-tau / t_c);
+  const V g2 = -portable_expm1(-2.0 * tau / t_c);
   LaneCost cost;
   cost.heat = q.motor_resistance *
               (balance * balance * tau + 2.0 * balance * j0 * t_c * g1 + 0.5 * j0 * j0 * t_c * g2);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "drivesweep/model/detail/portable_exp.hpp"
+
 namespace drivesweep {
 namespace {
 
@@ -52,7 +54,8 @@ PhaseCost flat_cost(const PhysicalCurve& curve, double phase_current_a, double o
 
 // A full-duty phase: I_p = I_n + j0 exp(-tau/T) with j0 = I_p(0) - I_n (I_n balances the
 // losses), so int I_p = I_n tau + j0 T g1 and int I_p^2 = I_n^2 tau + 2 I_n j0 T g1 + j0^2 T g2 / 2
-// with g1 = -expm1(-tau/T), g2 = -expm1(-2 tau/T). At full duty c = I_p (V_oc - M R_b I_p), whose
+// with g1 = -expm1(-tau/T), g2 = -expm1(-2 tau/T) (portable_expm1, which the batch evaluator
+// shares). At full duty c = I_p (V_oc - M R_b I_p), whose
 // roots are I_p and V_oc / (M R_b) - I_p: the smaller, I_b, is the second while I_p is above
 // V_oc / (2 M R_b) (a pack loaded past its maximum-power point), the first after.
 PhaseCost full_duty_cost(const PhysicalMotion& motion, const PhysicalMotion::Phase& p,
@@ -64,10 +67,10 @@ PhaseCost full_duty_cost(const PhysicalMotion& motion, const PhysicalMotion::Pha
   const double j0 = c.torque_constant_nm_per_a / r * (p.omega_target - p.omega_start);
   const double t_c = p.time_constant_s;
   const auto charge_to = [&](double x) {  // int_0^x I_p
-    return balance * x + j0 * t_c * -std::expm1(-x / t_c);
+    return balance * x + j0 * t_c * -portable_expm1(-x / t_c);
   };
-  const double g1 = -std::expm1(-tau / t_c);
-  const double g2 = -std::expm1(-2.0 * tau / t_c);
+  const double g1 = -portable_expm1(-tau / t_c);
+  const double g2 = -portable_expm1(-2.0 * tau / t_c);
   PhaseCost cost;
   cost.heat_j = c.motor_resistance_ohm * (balance * balance * tau + 2.0 * balance * j0 * t_c * g1 +
                                           0.5 * j0 * j0 * t_c * g2);
