@@ -21,13 +21,21 @@ std::int64_t ulps_apart(double a, double b) {
   return ia > ib ? ia - ib : ib - ia;
 }
 
-void expect_within_one_ulp(double lo, double hi, int samples) {
+// portable(x) within 1 ulp of library(x) at `samples` points drawn uniformly from [lo, hi].
+template <class Portable, class Library>
+void expect_within_one_ulp_of(Portable portable, Library library, double lo, double hi,
+                              int samples) {
   std::mt19937_64 random(12345);
   std::uniform_real_distribution<double> uniform(lo, hi);
   for (int i = 0; i < samples; ++i) {
     const double x = uniform(random);
-    ASSERT_LE(ulps_apart(portable_exp(x), std::exp(x)), 1) << "x = " << x;
+    ASSERT_LE(ulps_apart(portable(x), library(x)), 1) << "x = " << x;
   }
+}
+
+void expect_within_one_ulp(double lo, double hi, int samples) {
+  expect_within_one_ulp_of([](double x) { return portable_exp(x); },
+                           [](double x) { return std::exp(x); }, lo, hi, samples);
 }
 
 TEST(PortableExp, WithinOneUlpNearZero) { expect_within_one_ulp(-0.5, 0.5, 200'000); }
@@ -59,12 +67,8 @@ TEST(PortableExp, NaNStaysNaN) {
 }
 
 void expect_expm1_within_one_ulp(double lo, double hi, int samples) {
-  std::mt19937_64 random(54321);
-  std::uniform_real_distribution<double> uniform(lo, hi);
-  for (int i = 0; i < samples; ++i) {
-    const double x = uniform(random);
-    ASSERT_LE(ulps_apart(portable_expm1(x), std::expm1(x)), 1) << "x = " << x;
-  }
+  expect_within_one_ulp_of([](double x) { return portable_expm1(x); },
+                           [](double x) { return std::expm1(x); }, lo, hi, samples);
 }
 
 TEST(PortableExpm1, WithinOneUlpNearZero) {
