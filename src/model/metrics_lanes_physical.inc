@@ -195,25 +195,37 @@ struct LaneCurve {
   order(cut[1], cut[3]);
   order(cut[1], cut[2]);
 
-  // The runs of one kind (a third is not common), each interval ending at a cut, then at top
-  // speed (once: then start is top).
-  V start{};
+  // Interval i ends at cut i, or at top speed past a lane's cuts (sorted, so a prefix); it starts
+  // where interval i - 1 ends, which is where the plain path's last taken interval ends (a
+  // skipped one, a repeated cut, ends where it starts). The kinds at the midpoints do not depend
+  // on one another; only the runs of one kind are merged in order (a third is not common).
+  V end[kCuts + 1];
+  std::size_t intervals = 1;
+  for (std::size_t i = 0; i < kCuts; ++i) {
+    const M is_cut = cut[i] <= kLargest;
+    end[i] = select(is_cut, cut[i], top);
+    if (any_of(is_cut)) intervals = i + 2;
+  }
+  end[kCuts] = top;
+  V kinds[kCuts + 1];
+  for (std::size_t i = 0; i < intervals; ++i) {
+    const V start = i > 0 ? end[i - 1] : V{};
+    kinds[i] = curve_point(q, q.kt * (0.5 * (start + end[i]))).kind;
+  }
   V runs{};
   V kind0{}, end0{}, kind1{};
   M unusual{};
-  for (std::size_t i = 0; i <= kCuts && any_of(start < top); ++i) {
-    const V end = i < kCuts ? select(cut[i] <= kLargest, cut[i], top) : top;
-    const M takes = end > start;
-    const V kind = curve_point(q, q.kt * (0.5 * (start + end))).kind;
+  for (std::size_t i = 0; i < intervals; ++i) {
+    const V kind = kinds[i];
+    const M takes = end[i] > (i > 0 ? end[i - 1] : V{});
     const M first = takes & (runs == 0.0);
     const M same = takes & (((runs == 1.0) & (kind == kind0)) | ((runs == 2.0) & (kind == kind1)));
     const M next = takes & ~first & ~same;
     unusual |= next & (runs == 2.0);
     kind0 = select(first, kind, kind0);
-    end0 = select(first | (same & (runs == 1.0)), end, end0);
+    end0 = select(first | (same & (runs == 1.0)), end[i], end0);
     kind1 = select(next & (runs == 1.0), kind, kind1);
     runs = select(first | next, runs + 1.0, runs);
-    start = select(takes, end, start);
   }
   out.has_flat = (runs == 2.0) & ((kind0 == kTraction) | (kind0 == kPhase));
   out.flat_end = end0;
