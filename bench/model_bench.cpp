@@ -115,6 +115,13 @@ void BM_PhysicalExactEvaluator(benchmark::State& state) {
 void BM_PhysicalBatchEvaluator(benchmark::State& state) {
   run_batch(state, kPhysicalExact, physical_designs());
 }
+// The same designs without the battery-current limit, as in physical-sweep.json: every design's
+// curve is one the lanes cover (no battery-limited arc).
+void BM_PhysicalBatchEvaluatorNoBatteryLimit(benchmark::State& state) {
+  std::vector<Design> designs = physical_designs();
+  for (Design& d : designs) d.esc_battery_current_limit_a = 0.0;
+  run_batch(state, kPhysicalExact, designs);
+}
 void BM_PhysicalEulerEvaluator_dt0_002(benchmark::State& state) {
   run(state, SimulationSettings{Method::euler, 0.002, 5.0, DriveModel::physical},
       physical_designs());
@@ -189,6 +196,7 @@ BENCHMARK(BM_EulerEvaluator_dt0_02);
 BENCHMARK(BM_EulerEvaluator_dt0_002);
 BENCHMARK(BM_PhysicalExactEvaluator);
 BENCHMARK(BM_PhysicalBatchEvaluator)->ArgName("shuffled")->Arg(0)->Arg(1);
+BENCHMARK(BM_PhysicalBatchEvaluatorNoBatteryLimit)->ArgName("shuffled")->Arg(0)->Arg(1);
 BENCHMARK(BM_PhysicalEulerEvaluator_dt0_002);
 BENCHMARK(BM_PhysicalSweepStudy)
     ->ArgNames({"prune", "jobs"})
