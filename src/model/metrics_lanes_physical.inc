@@ -13,6 +13,8 @@
 #error "define DRIVESWEEP_PHYSICAL_LANE_KERNEL to the kernel's name before including this file"
 #endif
 
+#include "drivesweep/model/detail/sprint_formulas.hpp"
+
 namespace drivesweep::lanes {
 namespace {
 
@@ -306,7 +308,7 @@ struct LaneCost {
                                                      V power) noexcept {
   V root = lane_max(q.volts * q.volts - 4.0 * q.sag_resistance * power, V{});
   for (std::size_t l = 0; l < kLaneCount; ++l) root[l] = std::sqrt(root[l]);
-  return 2.0 * power / (q.volts + root);
+  return sprint_formulas::esc_current(power, q.volts, root);
 }
 
 // pack_draw(omega)'s I_b: the phase current min(I_avail, I_T) at back-EMF k_t omega.
@@ -334,13 +336,11 @@ struct LaneCost {
   }
   LaneCost cost;
   cost.heat = current * current * q.motor_resistance * tau;
-  cost.peak = lane_max(2.0 * p0 / (v + r0), 2.0 * p1 / (v + r1));
-  const V d0 = 4.0 * sag * p0 / (v + r0);
-  const V d1 = 4.0 * sag * p1 / (v + r1);
-  const V sagging =
-      tau * (3.0 * v * (d0 + d1) - 2.0 * (d0 * d0 + d0 * d1 + d1 * d1)) / (6.0 * sag * (r0 + r1));
-  const V at_maximum_power = v / (2.0 * sag) * tau;
-  const V no_sag = 0.5 * (p0 + p1) / v * tau;
+  cost.peak =
+      lane_max(sprint_formulas::esc_current(p0, v, r0), sprint_formulas::esc_current(p1, v, r1));
+  const V sagging = sprint_formulas::flat_sagging_charge(v, sag, p0, p1, r0, r1, tau);
+  const V at_maximum_power = sprint_formulas::charge_at_maximum_power(v, sag, tau);
+  const V no_sag = sprint_formulas::flat_charge_without_sag(v, p0, p1, tau);
   cost.charge = select(sag == 0.0, no_sag, select(r0 + r1 > 0.0, sagging, at_maximum_power));
   return cost;
 }
@@ -356,9 +356,8 @@ struct LaneCost {
   const V g1 = -portable_expm1(-tau / t_c);
   const V g2 = -portable_expm1(-2.0 * tau / t_c);
   LaneCost cost;
-  cost.heat = q.motor_resistance *
-              (balance * balance * tau + 2.0 * balance * j0 * t_c * g1 + 0.5 * j0 * j0 * t_c * g2);
-  cost.charge = balance * tau + j0 * t_c * g1;
+  cost.heat = sprint_formulas::full_duty_heat(q.motor_resistance, balance, j0, t_c, tau, g1, g2);
+  cost.charge = sprint_formulas::full_duty_charge(balance, j0, t_c, tau, g1);
   cost.peak =
       lane_max(esc_current_at(q, m.exp_omega_start), esc_current_at(q, exponential_speed(m, tau)));
   const V start_current = balance + j0;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "drivesweep/model/detail/sprint_formulas.hpp"
+
 namespace drivesweep {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -100,7 +102,7 @@ PackDraw PhysicalCurve::pack_draw_at_power(double power) const noexcept {
   const double sag_ohm = c_.motors_on_pack * c_.battery_resistance_ohm;
   const double discriminant = std::max(v * v - 4.0 * sag_ohm * power, 0.0);
   PackDraw p;
-  p.esc_current_a = 2.0 * power / (v + std::sqrt(discriminant));
+  p.esc_current_a = sprint_formulas::esc_current(power, v, std::sqrt(discriminant));
   p.pack_current_a = c_.motors_on_pack * p.esc_current_a;
   p.pack_voltage_v = v - sag_ohm * p.esc_current_a;
   return p;

@@ -4,11 +4,13 @@
 #include <cmath>
 
 #include "drivesweep/model/detail/portable_exp.hpp"
+#include "drivesweep/model/detail/sprint_formulas.hpp"
 
 namespace drivesweep {
 namespace {
 
 using Kind = PhysicalMotion::Kind;
+namespace sf = sprint_formulas;
 
 // One ESC's share of a phase: int I_b dt, int I_p^2 R_m dt, and the largest I_b.
 struct PhaseCost {
@@ -36,19 +38,14 @@ PhaseCost flat_cost(const PhysicalCurve& curve, double phase_current_a, double o
   const double r1 = std::sqrt(std::max(v * v - 4.0 * sag_ohm * p1, 0.0));
   PhaseCost cost;
   cost.heat_j = phase_current_a * phase_current_a * c.motor_resistance_ohm * tau;
-  cost.peak_esc_current_a = std::max(2.0 * p0 / (v + r0), 2.0 * p1 / (v + r1));
+  cost.peak_esc_current_a = std::max(sf::esc_current(p0, v, r0), sf::esc_current(p1, v, r1));
   if (sag_ohm == 0.0) {
-    cost.esc_charge_c = 0.5 * (p0 + p1) / v * tau;  // I_b = c / V_oc, linear in time
-    return cost;
+    cost.esc_charge_c = sf::flat_charge_without_sag(v, p0, p1, tau);
+  } else if (!(r0 + r1 > 0.0)) {  // at the pack's maximum-power point throughout
+    cost.esc_charge_c = sf::charge_at_maximum_power(v, sag_ohm, tau);
+  } else {
+    cost.esc_charge_c = sf::flat_sagging_charge(v, sag_ohm, p0, p1, r0, r1, tau);
   }
-  if (!(r0 + r1 > 0.0)) {  // at the pack's maximum-power point throughout
-    cost.esc_charge_c = v / (2.0 * sag_ohm) * tau;
-    return cost;
-  }
-  const double d0 = 4.0 * sag_ohm * p0 / (v + r0);
-  const double d1 = 4.0 * sag_ohm * p1 / (v + r1);
-  cost.esc_charge_c = tau * (3.0 * v * (d0 + d1) - 2.0 * (d0 * d0 + d0 * d1 + d1 * d1)) /
-                      (6.0 * sag_ohm * (r0 + r1));
   return cost;
 }
 
@@ -67,17 +64,16 @@ PhaseCost full_duty_cost(const PhysicalMotion& motion, const PhysicalMotion::Pha
   const double j0 = c.torque_constant_nm_per_a / r * (p.omega_target - p.omega_start);
   const double t_c = p.time_constant_s;
   const auto charge_to = [&](double x) {  // int_0^x I_p
-    return balance * x + j0 * t_c * -portable_expm1(-x / t_c);
+    return sf::full_duty_charge(balance, j0, t_c, x, -portable_expm1(-x / t_c));
   };
   const double g1 = -portable_expm1(-tau / t_c);
   const double g2 = -portable_expm1(-2.0 * tau / t_c);
   PhaseCost cost;
-  cost.heat_j = c.motor_resistance_ohm * (balance * balance * tau + 2.0 * balance * j0 * t_c * g1 +
-                                          0.5 * j0 * j0 * t_c * g2);
+  cost.heat_j = sf::full_duty_heat(c.motor_resistance_ohm, balance, j0, t_c, tau, g1, g2);
   const double start_current = balance + j0;
   const double end_current = balance + j0 * std::exp(-tau / t_c);
   const double sag_ohm = c.motors_on_pack * c.battery_resistance_ohm;
-  const double all = balance * tau + j0 * t_c * g1;  // charge_to(tau)
+  const double all = sf::full_duty_charge(balance, j0, t_c, tau, g1);  // charge_to(tau)
   cost.peak_esc_current_a = std::max(curve.pack_draw(p.omega_start).esc_current_a,
                                      curve.pack_draw(motion.omega_in(p, tau)).esc_current_a);
   if (sag_ohm == 0.0 || start_current <= c.open_circuit_v / (2.0 * sag_ohm)) {
