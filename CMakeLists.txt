@@ -63,12 +63,14 @@ else()
 endif()
 add_library(drivesweep_core STATIC ${DRIVESWEEP_CORE_SOURCES})
 # For the files that include include/drivesweep/model/detail/lanes.hpp (the kernel, and through
-# portable_exp.hpp both models' exact motion, the sprint integrals, its test and benchmark): lanes.hpp passes eight-double
-# vectors by value between inline functions, never across an ABI boundary, and GCC and Clang
-# note that their ABI differs with and without AVX-512.
+# portable_exp.hpp and the shared formulas both models' exact motion, the physical curve and its
+# sprint integrals, their tests and benchmark): lanes.hpp passes eight-double vectors by value
+# between inline functions, never across an ABI boundary, and GCC and Clang note that their ABI
+# differs with and without AVX-512.
 set(DRIVESWEEP_NO_PSABI "$<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>")
 set_source_files_properties(src/model/exact_motion.cpp src/model/physical_motion.cpp
-                            src/model/sprint_integrals.cpp PROPERTIES COMPILE_OPTIONS "${DRIVESWEEP_NO_PSABI}")
+                            src/model/physical_curve.cpp src/model/sprint_integrals.cpp
+                            PROPERTIES COMPILE_OPTIONS "${DRIVESWEEP_NO_PSABI}")
 # The kernel reads no errno, so its square roots may be vector instructions (the same roots).
 set_source_files_properties(src/model/metrics_lanes_baseline.cpp PROPERTIES COMPILE_OPTIONS
                             "-fno-math-errno;${DRIVESWEEP_NO_PSABI}")

@@ -13,15 +13,15 @@
 #error "define DRIVESWEEP_PHYSICAL_LANE_KERNEL to the kernel's name before including this file"
 #endif
 
+#include "drivesweep/model/detail/physical_curve_formulas.hpp"
 #include "drivesweep/model/detail/sprint_formulas.hpp"
 
 namespace drivesweep::lanes {
 namespace {
 
-// std::min(a, b) and std::max(a, b), lane by lane: the same comparisons, which x86 has as one
-// instruction each (minpd b, a and maxpd b, a).
-[[gnu::always_inline]] inline V lane_min(V a, V b) { return b < a ? b : a; }
-[[gnu::always_inline]] inline V lane_max(V a, V b) { return a < b ? b : a; }
+// std::min(a, b) and std::max(a, b), lane by lane.
+using physical_formulas::max_of;
+using physical_formulas::min_of;
 
 // The kinds of a segment (SegmentKind's order), as lane values.
 constexpr double kTraction = 0.0;
@@ -106,10 +106,10 @@ struct LanePhysicalConstants {
                                                         V emf) noexcept {
   if (!q.any_battery_limit) return broadcast(kInf);
   const V p = q.battery_power;
-  const V four_rp = 4.0 * q.motor_resistance * p;
-  V root = emf * emf + four_rp;
+  V root = physical_formulas::battery_root_argument(emf, q.motor_resistance, p);
   for (std::size_t l = 0; l < kLaneCount; ++l) root[l] = std::sqrt(root[l]);
-  return select(q.has_battery_limit, 2.0 * p / (root + emf), broadcast(kInf));
+  return select(q.has_battery_limit, physical_formulas::battery_limited_current(p, emf, root),
+                broadcast(kInf));
 }
 
 // The drive torque at back-EMF e, and the kind of segment there (PhysicalCurve::kind_at).
@@ -119,11 +119,11 @@ struct LaneCurvePoint {
 
 [[gnu::always_inline]] inline LaneCurvePoint curve_point(const LanePhysicalConstants& q,
                                                          V emf) noexcept {
-  const V i1 = (q.volts - emf) / q.series_resistance;
+  const V i1 = physical_formulas::full_duty_current(q.volts, emf, q.series_resistance);
   const V i3 = battery_limited_current(q, emf);
-  const V available = lane_max(lane_min(lane_min(i1, q.phase_limit), i3), V{});
+  const V available = physical_formulas::available_current(i1, q.phase_limit, i3);
   LaneCurvePoint point;
-  point.drive = q.torque_per_amp * lane_max(available - q.no_load_current, V{});
+  point.drive = physical_formulas::drive_torque(q.torque_per_amp, available, q.no_load_current);
   V kind = broadcast(kPhase);
   V least = q.phase_limit;
   const M full = i1 < least;
@@ -137,13 +137,9 @@ struct LaneCurvePoint {
 // PhysicalCurve::speed_where_current_falls_to.
 [[gnu::always_inline]] inline V speed_where_current_falls_to(const LanePhysicalConstants& q,
                                                              V current) noexcept {
-  V emf = q.volts - current * q.series_resistance;
-  const M battery = q.has_battery_limit & (current > 0.0);
-  emf = select(battery,
-               lane_min(emf, (q.battery_power - q.motor_resistance * current * current) / current),
-               emf);
-  const V speed = lane_max(emf, V{}) / q.kt;
-  return select(q.phase_limit > current, speed, V{});
+  return physical_formulas::speed_where_current_falls_to(current, q.volts, q.series_resistance,
+                                                         q.motor_resistance, q.battery_power, q.kt,
+                                                         q.phase_limit, q.has_battery_limit);
 }
 
 // The curve's segments when they are the common ones: an optional flat segment from rest to
@@ -155,8 +151,8 @@ struct LaneCurve {
 
 // A compare-exchange of the sorting network.
 [[gnu::always_inline]] inline void order(V& a, V& b) noexcept {
-  const V low = lane_min(a, b);
-  b = lane_max(a, b);
+  const V low = min_of(a, b);
+  b = max_of(a, b);
   a = low;
 }
 
@@ -166,7 +162,7 @@ struct LaneCurve {
 [[gnu::always_inline]] inline LaneCurve common_curve(const LanePhysicalConstants& q) noexcept {
   LaneCurve out;
   out.stall = curve_point(q, q.kt * 0.0).drive;
-  out.moves = lane_min(out.stall, q.tau_limit) - q.rolling_torque > 0.0;
+  out.moves = min_of(out.stall, q.tau_limit) - q.rolling_torque > 0.0;
   const V top = speed_where_current_falls_to(q, q.balance);
   out.top_speed = select(out.moves, top, V{});
   constexpr std::size_t kCuts = 5;
@@ -306,7 +302,7 @@ struct LaneCost {
 // pack_draw_at_power's I_b.
 [[gnu::always_inline]] inline V esc_current_at_power(const LanePhysicalConstants& q,
                                                      V power) noexcept {
-  V root = lane_max(q.volts * q.volts - 4.0 * q.sag_resistance * power, V{});
+  V root = max_of(q.volts * q.volts - 4.0 * q.sag_resistance * power, V{});
   for (std::size_t l = 0; l < kLaneCount; ++l) root[l] = std::sqrt(root[l]);
   return sprint_formulas::esc_current(power, q.volts, root);
 }
@@ -314,10 +310,10 @@ struct LaneCost {
 // pack_draw(omega)'s I_b: the phase current min(I_avail, I_T) at back-EMF k_t omega.
 [[gnu::always_inline]] inline V esc_current_at(const LanePhysicalConstants& q, V omega) noexcept {
   const V emf = q.kt * omega;
-  const V i1 = (q.volts - emf) / q.series_resistance;
+  const V i1 = physical_formulas::full_duty_current(q.volts, emf, q.series_resistance);
   const V i3 = battery_limited_current(q, q.kt * omega);
-  const V available = lane_max(lane_min(lane_min(i1, q.phase_limit), i3), V{});
-  const V phase = lane_min(available, q.traction_current);
+  const V available = physical_formulas::available_current(i1, q.phase_limit, i3);
+  const V phase = min_of(available, q.traction_current);
   return esc_current_at_power(q, phase * (emf + phase * q.motor_resistance));
 }
 
@@ -328,8 +324,8 @@ struct LaneCost {
   const V sag = q.sag_resistance;
   const V p0 = current * (q.kt * 0.0 + current * q.motor_resistance);
   const V p1 = current * (q.kt * omega1 + current * q.motor_resistance);
-  V r0 = lane_max(v * v - 4.0 * sag * p0, V{});
-  V r1 = lane_max(v * v - 4.0 * sag * p1, V{});
+  V r0 = max_of(v * v - 4.0 * sag * p0, V{});
+  V r1 = max_of(v * v - 4.0 * sag * p1, V{});
   for (std::size_t l = 0; l < kLaneCount; ++l) {
     r0[l] = std::sqrt(r0[l]);
     r1[l] = std::sqrt(r1[l]);
@@ -337,7 +333,7 @@ struct LaneCost {
   LaneCost cost;
   cost.heat = current * current * q.motor_resistance * tau;
   cost.peak =
-      lane_max(sprint_formulas::esc_current(p0, v, r0), sprint_formulas::esc_current(p1, v, r1));
+      max_of(sprint_formulas::esc_current(p0, v, r0), sprint_formulas::esc_current(p1, v, r1));
   const V sagging = sprint_formulas::flat_sagging_charge(v, sag, p0, p1, r0, r1, tau);
   const V at_maximum_power = sprint_formulas::charge_at_maximum_power(v, sag, tau);
   const V no_sag = sprint_formulas::flat_charge_without_sag(v, p0, p1, tau);
@@ -359,7 +355,7 @@ struct LaneCost {
   cost.heat = sprint_formulas::full_duty_heat(q.motor_resistance, balance, j0, t_c, tau, g1, g2);
   cost.charge = sprint_formulas::full_duty_charge(balance, j0, t_c, tau, g1);
   cost.peak =
-      lane_max(esc_current_at(q, m.exp_omega_start), esc_current_at(q, exponential_speed(m, tau)));
+      max_of(esc_current_at(q, m.exp_omega_start), esc_current_at(q, exponential_speed(m, tau)));
   const V start_current = balance + j0;
   below = (q.sag_resistance == 0.0) | (start_current <= q.volts / (2.0 * q.sag_resistance));
   return cost;
@@ -380,21 +376,21 @@ struct LanePhysicalResults {
                                                   const LanePhysicalDesigns& p,
                                                   const LanePhysicalMotion& m, V t_end,
                                                   LanePhysicalResults& r) noexcept {
-  const V flat_tau = lane_max(V{}, lane_min(m.flat_time, t_end - 0.0));
+  const V flat_tau = max_of(V{}, min_of(m.flat_time, t_end - 0.0));
   const V current = select(m.flat_is_traction, q.traction_current, q.phase_limit);
   const LaneCost flat = flat_cost(q, current, 0.0 + m.alpha * flat_tau, flat_tau);
   // The exponential phase: the first, or after a flat phase that ends before t_end.
   const M has_exponential = ~m.has_flat | (m.flat_time < t_end);
-  const V exp_tau = lane_max(V{}, lane_min(broadcast(kInf), t_end - m.flat_time));
+  const V exp_tau = max_of(V{}, min_of(broadcast(kInf), t_end - m.flat_time));
   M below{};
   const LaneCost exponential = full_duty_cost(q, m, exp_tau, below);
   r.covered &= ~has_exponential | below;
   V charge = select(m.has_flat, 0.0 + flat.charge, V{});
   V heat = select(m.has_flat, 0.0 + flat.heat, V{});
-  V peak = select(m.has_flat, lane_max(V{}, flat.peak), V{});
+  V peak = select(m.has_flat, max_of(V{}, flat.peak), V{});
   charge = select(has_exponential, charge + exponential.charge, charge);
   heat = select(has_exponential, heat + exponential.heat, heat);
-  peak = select(has_exponential, lane_max(peak, exponential.peak), peak);
+  peak = select(has_exponential, max_of(peak, exponential.peak), peak);
   const V charge_c = q.motors_on_pack * charge;
   at(r, Metric::peak_battery_current_a) = q.motors_on_pack * peak;
   at(r, Metric::min_battery_voltage_v) = q.volts - q.motors_on_pack * q.battery_resistance * peak;
@@ -427,9 +423,9 @@ struct LanePhysicalResults {
   at(r, Metric::traction_limit_torque_nm) = q.tau_limit;
   at(r, Metric::traction_ratio) = stall / q.tau_limit;
   at(r, Metric::traction_limited_at_stall) = select(stall >= q.tau_limit, broadcast(1.0), V{});
-  at(r, Metric::pushing_force_robot_n) = 2.0 * lane_min(stall, q.tau_limit) / q.k;
-  at(r, Metric::max_accel_g) = lane_max(lane_min(stall, q.tau_limit) - q.rolling_torque, V{}) *
-                               q.k / q.inertia / units::kStandardGravity;
+  at(r, Metric::pushing_force_robot_n) = 2.0 * min_of(stall, q.tau_limit) / q.k;
+  at(r, Metric::max_accel_g) = max_of(min_of(stall, q.tau_limit) - q.rolling_torque, V{}) * q.k /
+                               q.inertia / units::kStandardGravity;
   at(r, Metric::traction_current_limit_a) = q.traction_current;
 }
 

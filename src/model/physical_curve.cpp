@@ -4,11 +4,13 @@
 #include <cmath>
 #include <limits>
 
+#include "drivesweep/model/detail/physical_curve_formulas.hpp"
 #include "drivesweep/model/detail/sprint_formulas.hpp"
 
 namespace drivesweep {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+namespace pf = physical_formulas;
 }  // namespace
 
 PhysicalConstants physical_constants(const Design& d, Axle axle) noexcept {
@@ -56,7 +58,7 @@ PhysicalCurve::PhysicalCurve(const PhysicalConstants& c) noexcept
 }
 
 double PhysicalCurve::full_duty_current(double emf_v) const noexcept {
-  return (c_.open_circuit_v - emf_v) / series_resistance_ohm_;
+  return pf::full_duty_current(c_.open_circuit_v, emf_v, series_resistance_ohm_);
 }
 
 // (sqrt(E^2 + q) - E) / (2 R_m) with q = 4 R_m P, written as 2 P / (sqrt(E^2 + q) + E) so that
@@ -64,19 +66,18 @@ double PhysicalCurve::full_duty_current(double emf_v) const noexcept {
 double PhysicalCurve::battery_limited_current(double emf_v) const noexcept {
   if (!c_.has_battery_limit) return kInf;
   const double p = c_.battery_limit_power_w;
-  const double q = 4.0 * c_.motor_resistance_ohm * p;
-  return 2.0 * p / (std::sqrt(emf_v * emf_v + q) + emf_v);
+  const double root = std::sqrt(pf::battery_root_argument(emf_v, c_.motor_resistance_ohm, p));
+  return pf::battery_limited_current(p, emf_v, root);
 }
 
 double PhysicalCurve::available_current(double omega) const noexcept {
   const double emf = c_.torque_constant_nm_per_a * omega;
-  const double least =
-      std::min({full_duty_current(emf), c_.phase_limit_a, battery_limited_current(emf)});
-  return std::max(least, 0.0);
+  return pf::available_current(full_duty_current(emf), c_.phase_limit_a,
+                               battery_limited_current(emf));
 }
 
 double PhysicalCurve::drive_torque(double omega) const noexcept {
-  return c_.torque_per_amp_nm * std::max(available_current(omega) - c_.no_load_current_a, 0.0);
+  return pf::drive_torque(c_.torque_per_amp_nm, available_current(omega), c_.no_load_current_a);
 }
 
 double PhysicalCurve::applied_torque(double omega) const noexcept {
@@ -116,13 +117,10 @@ PackDraw PhysicalCurve::pack_draw(double omega) const noexcept {
 // falls to I where the first piece does: I_1 = I at E = V_oc - I (R_m + M R_b), I_3 = I at
 // E = (P - R_m I^2) / I; the flat I_lim is at or below I everywhere or nowhere.
 double PhysicalCurve::speed_where_current_falls_to(double current) const noexcept {
-  if (!(c_.phase_limit_a > current)) return 0.0;
-  double emf = c_.open_circuit_v - current * series_resistance_ohm_;
-  if (c_.has_battery_limit && current > 0.0) {
-    emf = std::min(
-        emf, (c_.battery_limit_power_w - c_.motor_resistance_ohm * current * current) / current);
-  }
-  return std::max(emf, 0.0) / c_.torque_constant_nm_per_a;
+  return pf::speed_where_current_falls_to(current, c_.open_circuit_v, series_resistance_ohm_,
+                                          c_.motor_resistance_ohm, c_.battery_limit_power_w,
+                                          c_.torque_constant_nm_per_a, c_.phase_limit_a,
+                                          c_.has_battery_limit);
 }
 
 // drive_torque(omega) and the least piece, from one evaluation of each piece.
@@ -130,8 +128,8 @@ SegmentKind PhysicalCurve::kind_at(double omega) const noexcept {
   const double emf = c_.torque_constant_nm_per_a * omega;
   const double i1 = full_duty_current(emf);
   const double i3 = battery_limited_current(emf);
-  const double available = std::max(std::min({i1, c_.phase_limit_a, i3}), 0.0);
-  const double drive = c_.torque_per_amp_nm * std::max(available - c_.no_load_current_a, 0.0);
+  const double available = pf::available_current(i1, c_.phase_limit_a, i3);
+  const double drive = pf::drive_torque(c_.torque_per_amp_nm, available, c_.no_load_current_a);
   if (drive >= c_.traction_limit_torque_nm) return SegmentKind::traction_limited;
   SegmentKind kind = SegmentKind::phase_limited;
   double least = c_.phase_limit_a;
