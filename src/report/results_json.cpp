@@ -4,6 +4,7 @@
 
 #include "drivesweep/report/baseline_report.hpp"
 #include "drivesweep/report/json_values.hpp"
+#include "drivesweep/report/part_columns.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/review_json.hpp"
 
@@ -25,9 +26,10 @@ ordered_json by_limit_json(const Study& study, const Counts& c) {
 ordered_json counts_json(const Study& study, const Counts& c) {
   ordered_json rejected = ordered_json::object();
   for (Verdict v : {Verdict::ride_height, Verdict::wheel_speed_match, Verdict::belt,
-                    Verdict::limits, Verdict::unreachable}) {
-    // A study without belts keeps the counts it had before they existed.
+                    Verdict::weight, Verdict::limits, Verdict::unreachable}) {
+    // A study without belts or a weight budget keeps the counts it had before they existed.
     if (v == Verdict::belt && !study.constraints.belts) continue;
+    if (v == Verdict::weight && !study.constraints.weight) continue;
     rejected[std::string(to_string(v))] = c.rejected(v);
   }
   ordered_json j = {{"total", c.total},
@@ -61,12 +63,23 @@ ordered_json results_json_object(const Study& study, const SweepResult& result,
   j["study_hash"] = hex(study.hash);
   j["interrupted"] = result.interrupted;
   j["counts"] = counts_json(study, result.counts);
+  const PartColumns parts(study);
+  const auto kinds = parts.kinds(false);
   ordered_json candidates = ordered_json::array();
   for (const Candidate& c : result.candidates) {
-    candidates.push_back({{"rank", c.rank},
-                          {"grid_index", c.grid_index},
-                          {"parameters", parameters_json(c.design, params)},
-                          {"metrics", metrics_json(c.metrics, metrics)}});
+    ordered_json candidate = {{"rank", c.rank}, {"grid_index", c.grid_index}};
+    // A study with parts names the part of each kind; one without keeps the keys it had.
+    if (!kinds.empty()) {
+      ordered_json chosen = ordered_json::object();
+      const auto names = parts.names_at(kinds, c.grid_index);
+      for (std::size_t i = 0; i < kinds.size(); ++i) {
+        chosen[parts.axis(kinds[i]).part_kind] = names[i];
+      }
+      candidate["parts"] = std::move(chosen);
+    }
+    candidate["parameters"] = parameters_json(c.design, params);
+    candidate["metrics"] = metrics_json(c.metrics, metrics);
+    candidates.push_back(std::move(candidate));
   }
   j["candidates"] = std::move(candidates);
   if (result.baseline && study.baseline) j["baseline"] = baseline_json(study, result);
