@@ -7,6 +7,7 @@
 #include "drivesweep/report/part_columns.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/review_json.hpp"
+#include "drivesweep/report/robust_report.hpp"
 
 namespace drivesweep {
 namespace {
@@ -44,6 +45,24 @@ ordered_json counts_json(const Study& study, const Counts& c) {
   return j;
 }
 
+// A ranked design's objective across the scenarios (null where a value is not finite), and its
+// nominal rank (null when it has none).
+ordered_json across_scenarios_json(const Candidate& c) {
+  const RobustSpread& r = *c.robust;
+  auto value = [](double x) -> ordered_json {
+    const auto v = finite_or_none(x);
+    return v ? ordered_json(*v) : ordered_json(nullptr);
+  };
+  return {{"statistic", value(r.statistic)},
+          {"min", value(r.min)},
+          {"mean", value(r.mean)},
+          {"p10", value(r.p10)},
+          {"p90", value(r.p90)},
+          {"max", value(r.max)},
+          {"share_meeting_limits", r.share_meeting},
+          {"nominal_rank", c.nominal_rank ? ordered_json(*c.nominal_rank) : ordered_json(nullptr)}};
+}
+
 std::string hex(std::uint64_t h) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
@@ -62,6 +81,12 @@ ordered_json results_json_object(const Study& study, const SweepResult& result,
   j["version"] = DRIVESWEEP_VERSION;
   j["study_hash"] = hex(study.hash);
   j["interrupted"] = result.interrupted;
+  if (study.uncertainty && study.objective) {
+    j["uncertainty"] = {
+        {"scenarios", static_cast<std::uint64_t>(study.uncertainty->scenario_count())},
+        {"statistic", to_string(*study.objective->statistic)},
+        {"ranked_by", ranked_by(study)}};
+  }
   j["counts"] = counts_json(study, result.counts);
   const PartColumns parts(study);
   const auto kinds = parts.kinds(false);
@@ -79,6 +104,7 @@ ordered_json results_json_object(const Study& study, const SweepResult& result,
     }
     candidate["parameters"] = parameters_json(c.design, params);
     candidate["metrics"] = metrics_json(c.metrics, metrics);
+    if (c.robust) candidate["across_scenarios"] = across_scenarios_json(c);
     candidates.push_back(std::move(candidate));
   }
   j["candidates"] = std::move(candidates);

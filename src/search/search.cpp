@@ -80,7 +80,7 @@ BuildableResult continuous_only(const Study& study, const ContinuousProblem& p, 
   b.designs_judged = 1;
   if (const auto& best = p.best()) {
     b.counts.feasible = 1;
-    b.candidates.push_back({1, 0, best->design, best->metrics});
+    b.candidates.push_back({1, 0, best->design, best->metrics, std::nullopt, std::nullopt});
   } else if (!interrupted) {
     const auto binding = p.binding();
     b.counts.reject(binding ? binding->rejection() : Rejection{Verdict::limits, 0});
@@ -171,7 +171,8 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   EvaluationBudget budget(static_cast<std::uint64_t>(study.search_options.max_evaluations),
                           study.objective->maximize, options.progress);
   const NloptSettings settings = nlopt_settings(study.search_options, options.stop, budget);
-  BuildableOptions buildable_options{options.top, options.stop, settings, std::nullopt};
+  BuildableOptions buildable_options{options.top, options.stop, settings, std::nullopt,
+                                     options.enumeration_progress};
   BuildableResult b;
   auto interrupted = [&] {
     return std::any_of(o.relaxation_runs.begin(), o.relaxation_runs.end(),

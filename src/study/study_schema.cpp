@@ -8,6 +8,7 @@
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/study/nlopt_algorithms.hpp"
 #include "drivesweep/study/search_options.hpp"
+#include "drivesweep/study/study.hpp"
 
 namespace drivesweep {
 namespace {
@@ -54,16 +55,11 @@ Json parameter_number(const ParameterInfo& p) {
   return n;
 }
 
-// The grammar of a parameter's values (axis_reader.hpp): a number, a list, a range, a linspace,
-// a bare interval or a same_as link.
-Json parameter_values(const ParameterInfo& p) {
+// A discrete set of the parameter's values (axis_reader.hpp): a number, a list, a range or a
+// linspace.
+Json discrete_values(const ParameterInfo& p) {
   const Json number{{"$ref", "#/definitions/" + std::string(p.name)}};
   const Json step = p.is_integer ? whole_number(1, p.hard.max) : number_above(0);
-  std::string description(p.description);
-  description += " (" + (p.unit.empty() ? std::string("no unit") : std::string(p.unit)) +
-                 "; allowed " + describe_rule(p) + ", plausible " + describe_plausible_range(p);
-  const auto d = default_value(p);
-  description += d ? "; default " + format_value(*d) + ")" : "; not set by default)";
   Json any = Json::array();
   any.push_back(number);
   any.push_back(Json{{"type", "array"}, {"minItems", 1}, {"uniqueItems", true}, {"items", number}});
@@ -71,6 +67,19 @@ Json parameter_values(const ParameterInfo& p) {
   any.back()["required"] = {"from", "to", "step"};
   any.push_back(strict_object({{"from", number}, {"to", number}, {"count", whole_number(1, 1e7)}}));
   any.back()["required"] = {"from", "to", "count"};
+  return any;
+}
+
+// The grammar of a parameter's values (axis_reader.hpp): a number, a list, a range, a linspace,
+// a bare interval or a same_as link.
+Json parameter_values(const ParameterInfo& p) {
+  const Json number{{"$ref", "#/definitions/" + std::string(p.name)}};
+  std::string description(p.description);
+  description += " (" + (p.unit.empty() ? std::string("no unit") : std::string(p.unit)) +
+                 "; allowed " + describe_rule(p) + ", plausible " + describe_plausible_range(p);
+  const auto d = default_value(p);
+  description += d ? "; default " + format_value(*d) + ")" : "; not set by default)";
+  Json any = discrete_values(p);
   any.push_back(strict_object({{"from", number}, {"to", number}}));
   any.back()["required"] = {"from", "to"};
   any.push_back(strict_object({{"same_as", parameter_names()}}));
@@ -147,7 +156,10 @@ Json constraints_section() {
   Json by_difference = strict_object({{"max_k_sys_difference_m_per_rad", number_from(0)}});
   by_difference["required"] = {"max_k_sys_difference_m_per_rad"};
   Json limit = strict_object(
-      {{"metric", metric_names()}, {"min", {{"type", "number"}}}, {"max", {{"type", "number"}}}});
+      {{"metric", metric_names()},
+       {"min", {{"type", "number"}}},
+       {"max", {{"type", "number"}}},
+       {"probability", {{"type", "number"}, {"exclusiveMinimum", 0}, {"maximum", 1}}}});
   limit["required"] = {"metric"};
   limit["anyOf"] = {{{"required", {"min"}}}, {{"required", {"max"}}}};
   Json lengths = {{"oneOf",
@@ -178,7 +190,13 @@ Json objective_section() {
   Json objective = strict_object({{"minimize", metric_names()},
                                   {"maximize", metric_names()},
                                   {"distance_ft", number_above(0)},
-                                  {"distance_m", number_above(0)}});
+                                  {"distance_m", number_above(0)},
+                                  {"statistic",
+                                   {{"type", "string"},
+                                    {"pattern", "^(worst|mean|p[0-9]+(\\.[0-9]+)?)$"},
+                                    {"description",
+                                     "Across an uncertain study's scenarios: the worst value, "
+                                     "the mean or a percentile (nearest rank), e.g. p90"}}}});
   objective["oneOf"] = {{{"required", {"minimize"}}}, {{"required", {"maximize"}}}};
   objective["not"] = {{"required", {"distance_ft", "distance_m"}}};
   return objective;
@@ -235,6 +253,43 @@ Json report_section() {
                         {"plots", {{"type", "boolean"}}}});
 }
 
+// An uncertain parameter: scenario values, or (a real-valued one) a distribution.
+Json uncertain_values(const ParameterInfo& p) {
+  Json any = discrete_values(p);
+  if (!p.is_integer) {
+    const Json number{{"$ref", "#/definitions/" + std::string(p.name)}};
+    any.push_back(strict_object(
+        {{"distribution", {{"const", "uniform"}}}, {"from", number}, {"to", number}}));
+    any.back()["required"] = {"distribution", "from", "to"};
+    any.push_back(strict_object(
+        {{"distribution", {{"const", "normal"}}}, {"mean", number}, {"sd", number_above(0)}}));
+    any.back()["required"] = {"distribution", "mean", "sd"};
+    any.push_back(strict_object({{"distribution", {{"const", "triangular"}}},
+                                 {"from", number},
+                                 {"mode", number},
+                                 {"to", number}}));
+    any.back()["required"] = {"distribution", "from", "mode", "to"};
+  }
+  return Json{{"anyOf", std::move(any)}};
+}
+
+Json uncertainty_section() {
+  Json properties = Json::object();
+  for (const ParameterInfo& p : parameter_table()) properties[p.name] = uncertain_values(p);
+  Json parameters = strict_object(std::move(properties),
+                                  "Assumptions, not design choices: scenario values (their grid "
+                                  "is the scenarios) or distributions, drawn \"samples\" times");
+  parameters["minProperties"] = 1;
+  Json section =
+      strict_object({{"parameters", std::move(parameters)},
+                     {"samples", whole_number(1, kMaxIndexableDesigns)},
+                     {"seed", whole_number(0, 9007199254740992.0)},
+                     {"sampling", {{"enum", {"sobol", "random"}}}}},
+                    "The scenarios every design is judged across (the same for every design)");
+  section["required"] = {"parameters"};
+  return section;
+}
+
 }  // namespace
 
 Json study_schema() {
@@ -267,7 +322,8 @@ Json study_schema() {
       {"search", search_section()},
       {"output", strict_object({{"top", whole_number(1, 1e6)}})},
       {"report", report_section()},
-      {"baseline", baseline_section()}};
+      {"baseline", baseline_section()},
+      {"uncertainty", uncertainty_section()}};
   schema["type"] = "object";
   schema["properties"] = std::move(properties);
   schema["additionalProperties"] = false;

@@ -17,6 +17,7 @@
 #include "drivesweep/study/part_catalog.hpp"
 #include "drivesweep/study/report_options.hpp"
 #include "drivesweep/study/search_options.hpp"
+#include "drivesweep/study/uncertainty.hpp"
 #include "drivesweep/study/weight_budget.hpp"
 
 namespace drivesweep {
@@ -83,6 +84,8 @@ struct MetricLimit {
   Metric metric = Metric::traction_ratio;
   std::optional<double> min;
   std::optional<double> max;
+  // An uncertain study's limit holds in every scenario, or (set) in at least this share of them.
+  std::optional<double> probability;
 
   // Whether a metric value x is within the limit; NaN never is.
   [[nodiscard]] bool met_by(double x) const noexcept {
@@ -101,6 +104,9 @@ struct Constraints {
 struct Objective {
   Metric metric = Metric::time_to_distance_s;
   bool maximize = false;
+  // An uncertain study's statistic across the scenarios (the loader sets "worst" when the study
+  // gives none); none in a study without an uncertainty block.
+  std::optional<RobustStatistic> statistic;
 };
 
 enum class SearchMethod { grid, nlopt };
@@ -136,6 +142,8 @@ struct Study {
   std::size_t top = 20;
   ReportOptions report;  // the "report" block: Pareto front, sensitivity, plots
   std::optional<Baseline> baseline;
+  // The assumptions the designs are judged across ("uncertainty"); none: the nominal values only.
+  std::optional<Uncertainty> uncertainty;
   // Values the study may hold but probably does not mean ("<file>: <pointer> = 60; outside the
   // plausible range ..."): shown as warnings by the commands that read it.
   std::vector<std::string> warnings;

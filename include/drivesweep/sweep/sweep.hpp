@@ -19,6 +19,7 @@
 #include "drivesweep/sweep/baseline_standing.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/grid_readiness.hpp"
+#include "drivesweep/sweep/robust_judge.hpp"
 
 namespace drivesweep {
 
@@ -63,8 +64,17 @@ struct Candidate {
   std::size_t rank = 0;  // 1-based
   std::uint64_t grid_index = 0;
   Design design;
-  Metrics metrics;
+  Metrics metrics;  // at the nominal values
+  // An uncertain study's: its objective across the scenarios (what it is ranked by), and its
+  // rank at the nominal values among the designs feasible there (none when it is infeasible
+  // there or ranks beyond kNominalRanksKept).
+  std::optional<RobustSpread> robust;
+  std::optional<std::size_t> nominal_rank;
 };
+
+// How many of an uncertain study's designs ranked at the nominal values are kept to give the
+// ranked designs their nominal rank.
+inline constexpr std::size_t kNominalRanksKept = 10000;
 
 // Sees every feasible design of a run (for example a Pareto archive). Each worker thread gets
 // its own from SweepOptions::make_observer; after the run they are merged into the first, so
@@ -90,7 +100,8 @@ struct SweepOptions {
   // so far, and once more at the end; the run returns as soon as its work is done.
   std::function<void(std::uint64_t done)> progress;
   std::chrono::milliseconds progress_interval = kProgressInterval;
-  // Optional: makes one observer per worker thread (none when empty).
+  // Optional: makes one observer per worker thread (none when empty, or in an uncertain study:
+  // its designs are judged across scenarios, with no one set of metrics to observe).
   std::function<std::unique_ptr<FeasibleObserver>()> make_observer;
 };
 
