@@ -53,8 +53,10 @@ std::optional<Part> read_part(const JsonField& v, DriveModel model,
       ok = false;
     }
   });
-  if (!ok) return std::nullopt;
-  if (set.empty() && params->members().empty()) {
+  // A key that names no parameter was reported by for_each_parameter: the part is not read, so
+  // that the kind's parameters are those of parts read whole.
+  if (!ok || set.size() != params->members().size()) return std::nullopt;
+  if (set.empty()) {
     params->problem("must set at least one parameter");
     return std::nullopt;
   }

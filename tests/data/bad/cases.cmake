@@ -926,6 +926,10 @@ drivesweep_bad_study(parts_malformed_file parts_malformed_file.json ERROR_LINES 
        "parts_malformed.parts:3:65: invalid JSON: unexpected '}'")
 drivesweep_bad_study(parts_unknown_parameter parts_unknown_parameter.json ERROR_LINES 1
   TEXT "parts_unknown_parameter.json: /parts/motor/0/parameters/motor_kv: unknown parameter")
+# An unknown key in a kind's first part, a good second part (found by the study loader's fuzzer:
+# the kind's parameters were taken from the second part, and the first part's values did not match).
+drivesweep_bad_study(parts_unknown_parameter_first parts_unknown_parameter_first.json ERROR_LINES 1
+  TEXT [[parts_unknown_parameter_first.json: /parts/motor/0/parameters/motor_kv_rpm_pEr_volt: unknown parameter; did you mean "motor_kv_rpm_per_volt"?]])
 drivesweep_bad_study(parts_rule parts_rule.json ERROR_LINES 1
   TEXT "parts_rule.json: /parts/gearbox/0/parameters/gearbox_reduction = -19; must be > 0")
 drivesweep_bad_study(parts_duplicate_name parts_duplicate_name.json ERROR_LINES 1
