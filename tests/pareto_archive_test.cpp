@@ -28,11 +28,16 @@
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 #include "support/by_hand.hpp"
+#include "support/pareto_brute_force.hpp"
 #include "support/study_text.hpp"
 
 namespace drivesweep {
 namespace {
 
+using test::all_pairs_front;
+using test::expect_same_front;
+using test::FrontPoint;
+using test::RefGroup;
 using test::rounded_to_40_bits;
 using test::study_from;
 
@@ -101,11 +106,6 @@ constexpr std::string_view kUnreached = R"({
 
 // --- the brute-force reference ------------------------------------------------------------
 
-struct Point {
-  std::uint64_t index;
-  std::vector<double> keys;  // smaller is better
-};
-
 std::vector<double> plain_keys(const Study& study, const Metrics& m) {
   std::vector<double> k;
   for (const ParetoMetric& p : study.report.pareto) {
@@ -120,19 +120,10 @@ std::vector<double> plain_keys(const Study& study, const Metrics& m) {
   return k;
 }
 
-bool plain_dominates(const std::vector<double>& a, const std::vector<double>& b) {
-  bool strictly = false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i] > b[i]) return false;
-    if (a[i] < b[i]) strictly = true;
-  }
-  return strictly;
-}
-
-std::vector<Point> feasible_points(const Study& study) {
+std::vector<FrontPoint> feasible_points(const Study& study) {
   const Grid grid(study);
   const Evaluator evaluator(study);
-  std::vector<Point> out;
+  std::vector<FrontPoint> out;
   for (std::uint64_t i = 0; i < grid.size(); ++i) {
     const Evaluation e = evaluator.evaluate(grid.design_at(i));
     if (e.verdict == Verdict::feasible) out.push_back({i, plain_keys(study, e.metrics)});
@@ -140,36 +131,8 @@ std::vector<Point> feasible_points(const Study& study) {
   return out;
 }
 
-struct RefGroup {
-  std::vector<double> keys;
-  std::uint64_t first;
-  std::uint64_t count;
-};
-
 std::vector<RefGroup> brute_force_front(const Study& study) {
-  const std::vector<Point> points = feasible_points(study);
-  std::vector<RefGroup> groups;
-  for (const Point& p : points) {
-    bool dominated = false;
-    for (const Point& q : points) dominated = dominated || plain_dominates(q.keys, p.keys);
-    if (dominated) continue;
-    bool grouped = false;
-    for (RefGroup& g : groups) {
-      if (g.keys == p.keys) {
-        ++g.count;
-        g.first = std::min(g.first, p.index);
-        grouped = true;
-      }
-    }
-    if (!grouped) groups.push_back({p.keys, p.index, 1});
-  }
-  std::sort(groups.begin(), groups.end(),
-            [](const RefGroup& a, const RefGroup& b) { return a.keys < b.keys; });
-  return groups;
-}
-
-std::vector<double> keys_of(const ParetoGroup& g) {
-  return {g.keys.values.begin(), g.keys.values.begin() + static_cast<std::ptrdiff_t>(g.keys.size)};
+  return all_pairs_front(feasible_points(study));
 }
 
 SweepResult sweep_with_archive(const Study& study, unsigned jobs) {
@@ -178,16 +141,6 @@ SweepResult sweep_with_archive(const Study& study, unsigned jobs) {
   o.top = 5;
   o.make_observer = review_observer_factory(study);
   return run_sweep(study, o);
-}
-
-void expect_same_front(const std::vector<ParetoGroup>& got, const std::vector<RefGroup>& want,
-                       const std::string& what) {
-  ASSERT_EQ(got.size(), want.size()) << what;
-  for (std::size_t i = 0; i < got.size(); ++i) {
-    EXPECT_EQ(got[i].grid_index, want[i].first) << what << " group " << i;
-    EXPECT_EQ(got[i].count, want[i].count) << what << " group " << i;
-    EXPECT_EQ(keys_of(got[i]), want[i].keys) << what << " group " << i;
-  }
 }
 
 class StreamedParetoMatchesBruteForce : public ::testing::TestWithParam<std::string_view> {};

@@ -252,6 +252,7 @@ DesignReview review_with_front(std::vector<ParetoMetric> metrics) {
   f.knee = 1;
   review.pareto = f;
   review.sample = {sampled(1.2, 18, 0.9), sampled(1.4, 20, 0.9), sampled(1.6, 21, 0.9)};
+  for (const Candidate& c : four_candidates().candidates) review.ranked_values.push_back(c.metrics);
   return review;
 }
 
@@ -371,9 +372,12 @@ TEST(PlotData, AnUncertainStudyBoxesEachTopDesignsSpreadAcrossTheScenarios) {
                                         "min to max; the dot is the mean and the diamond the p90"),
             std::string::npos)
       << plan.images[0].caption;
-  ASSERT_EQ(plan.skipped.size(), 1u);  // the nominal plots, left out in one line
-  EXPECT_NE(plan.skipped[0].find("an uncertain study draws its spread across the scenarios only"),
+  // The nominal plots, left out in one line, and the Pareto scatter of a study without a front.
+  ASSERT_EQ(plan.skipped.size(), 2u);
+  EXPECT_NE(plan.skipped[0].find("an uncertain study draws its spread across the scenarios and "
+                                 "its Pareto front over the statistics only"),
             std::string::npos);
+  EXPECT_NE(plan.skipped[1].find("the study lists no Pareto metrics"), std::string::npos);
 }
 
 }  // namespace

@@ -91,11 +91,22 @@ drivesweep_cli_case(report.uncertain_plots
   FILE_MATCHES
     out/report.md "## Across the scenarios\n[^#]*drawn in \\[robust_spread\\.png\\]\\(robust_spread\\.png\\)"
     out/report.md "## Plots\n\n### Spread across the scenarios\n\n!\\[Spread across the scenarios\\]\\(robust_spread\\.png\\)"
-    out/report.md "Not drawn: Speed, distance, Pareto and heat-map plots: an uncertain study draws its spread across the scenarios only"
+    out/report.md "Not drawn: Speed, distance and heat-map plots: an uncertain study draws its spread across the scenarios and its Pareto front over the statistics only"
+    out/report.md "Not drawn: Pareto scatter: the study lists no Pareto metrics"
     out/plot-data.json [["kind":"box".*"boxes":\[{"label":"#1","highlight":true,"min":]]
   FIXTURE_SETUP report_uncertain_plots)
 drivesweep_cli_files_check(report.uncertain_plots_png report_uncertain_plots ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake
                            ${DRIVESWEEP_CLI_WORK}/report.uncertain_plots/out robust_spread.png)
+# An uncertain study's Pareto front is drawn over the statistics across its scenarios.
+drivesweep_cli_case(report.uncertain_pareto_plot
+  ARGS run ${GOOD}/uncertainty_pareto.json --plots --out out --quiet
+  TEXT "Plotted robust_spread.png pareto_front.png"
+  REJECT "warning"
+  PRESENT out/robust_spread.png out/pareto_front.png out/pareto.csv
+  ABSENT out/speed_time.png out/distance_time.png out/objective_heatmap.png
+  FILE_MATCHES
+    out/plot-data.json [["title":"Pareto front on worst top speed and worst time to 16 ft"]]
+    out/report.md "Each value is the design's worst across the 3 scenarios")
 
 # The plotting tool missing: one warning naming the install command, exit 0 as without plots,
 # every table written, no PNG (an older run's PNG, in its manifest, is removed), and report.md

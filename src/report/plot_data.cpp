@@ -12,6 +12,7 @@
 #include "drivesweep/report/pareto_archive.hpp"
 #include "drivesweep/report/plot_labels.hpp"
 #include "drivesweep/report/result_columns.hpp"
+#include "drivesweep/report/review_files.hpp"
 #include "drivesweep/report/robust_report.hpp"
 
 namespace drivesweep {
@@ -236,6 +237,10 @@ void add_pareto_plot(const Study& study, const SweepResult& result, const Design
     return;
   }
   const Metric mx = f.metrics[axes[0]].metric, my = f.metrics[axes[1]].metric;
+  // An uncertain study's values are its statistics across the scenarios: labelled so.
+  const std::string stat =
+      study.uncertainty ? to_string(*study.objective->statistic) + " " : std::string();
+  auto label = [&](Metric m, bool unit) { return stat + axis_label(m, study, unit); };
   std::vector<const Metrics*> front, sample;
   for (const ParetoGroup& g : f.groups) front.push_back(&g.metrics);
   for (const FeasibleSample::Entry& e : review.sample) sample.push_back(&e.metrics);
@@ -258,16 +263,15 @@ void add_pareto_plot(const Study& study, const SweepResult& result, const Design
     points.push_back(
         {{"x", number(m[mx])}, {"y", number(m[my])}, {"label", label}, {"style", style}});
   };
-  if (!result.candidates.empty())
-    point(result.candidates.front().metrics, "#1, the chosen design", "chosen");
+  if (!review.ranked_values.empty())
+    point(review.ranked_values.front(), "#1, the chosen design", "chosen");
   point(f.groups[f.knee].metrics, "knee point", "knee");
   plan.data["plots"].push_back(
       {{"kind", "scatter"},
        {"file", kParetoPlotFile},
-       {"title",
-        "Pareto front on " + axis_label(mx, study, false) + " and " + axis_label(my, study, false)},
-       {"x_label", axis_label(mx, study) + ", " + direction(f.metrics[axes[0]])},
-       {"y_label", axis_label(my, study) + ", " + direction(f.metrics[axes[1]])},
+       {"title", "Pareto front on " + label(mx, false) + " and " + label(my, false)},
+       {"x_label", label(mx, true) + ", " + direction(f.metrics[axes[0]])},
+       {"y_label", label(my, true) + ", " + direction(f.metrics[axes[1]])},
        {"sets", std::move(sets)},
        {"points", std::move(points)}});
   std::string caption =
@@ -276,6 +280,11 @@ void add_pareto_plot(const Study& study, const SweepResult& result, const Design
       sampled + " (grey), on " + std::string(to_string(mx)) + " and " + std::string(to_string(my)) +
       ", the first two Pareto metrics that vary; star: the rank-1 design; "
       "diamond: the knee point.";
+  if (study.uncertainty) {
+    caption += " Each value is the design's " + stat + "across the " +
+               format_value(study.uncertainty->scenario_count()) + " scenarios (the nominal " +
+               "values are in " + kParetoCsvFile + ").";
+  }
   for (std::size_t i : constant) {
     const Metric m = f.metrics[i].metric;
     caption += varies(f, review.sample, i)
@@ -286,6 +295,18 @@ void add_pareto_plot(const Study& study, const SweepResult& result, const Design
                          " for every feasible design plotted.";
   }
   plan.images.push_back({kParetoPlotFile, "Pareto front", caption});
+}
+
+// The Pareto scatter, or why there is none.
+void add_pareto_plot_if_any(const Study& study, const SweepResult& result,
+                            const DesignReview& review, PlotPlan& plan) {
+  if (!review.pareto) {
+    plan.skipped.push_back("Pareto scatter: the study lists no Pareto metrics (report.pareto).");
+  } else if (review.pareto->groups.empty()) {
+    plan.skipped.push_back("Pareto scatter: no feasible design.");
+  } else {
+    add_pareto_plot(study, result, review, plan);
+  }
 }
 
 // --- the heat map ----------------------------------------------------------------------------
@@ -393,18 +414,14 @@ PlotPlan plan_plots(const Study& study, const SweepResult& result, const DesignR
   if (study.uncertainty) {
     add_robust_spread_plot(study, result, plan);
     plan.skipped.push_back(
-        "Speed, distance, Pareto and heat-map plots: an uncertain study draws its spread across "
-        "the scenarios only (they would show the nominal values alone).");
+        "Speed, distance and heat-map plots: an uncertain study draws its spread across the "
+        "scenarios and its Pareto front over the statistics only (they would show the nominal "
+        "values alone).");
+    add_pareto_plot_if_any(study, result, review, plan);
     return plan;
   }
   add_motion_plots(study, result, plan);
-  if (!review.pareto) {
-    plan.skipped.push_back("Pareto scatter: the study lists no Pareto metrics (report.pareto).");
-  } else if (review.pareto->groups.empty()) {
-    plan.skipped.push_back("Pareto scatter: no feasible design.");
-  } else {
-    add_pareto_plot(study, result, review, plan);
-  }
+  add_pareto_plot_if_any(study, result, review, plan);
   if (review.heat_map && study.objective) {
     add_heat_map(study, result, *review.heat_map, plan);
   } else {

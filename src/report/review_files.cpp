@@ -6,6 +6,7 @@
 #include "drivesweep/report/plot_data.hpp"
 #include "drivesweep/report/plot_runner.hpp"
 #include "drivesweep/report/results_csv.hpp"
+#include "drivesweep/report/robust_report.hpp"
 
 namespace drivesweep {
 
@@ -52,10 +53,14 @@ PlotOutcome draw_plots(const Study& study, const SweepResult& result, const Desi
 }  // namespace
 
 std::string pareto_csv(const Study& study, const ParetoFront& front) {
-  ResultsCsvWriter csv(study);
+  // An uncertain study's rows: the nominal values, then the statistics the front is over.
+  const bool robust = !front.nominal.empty();
+  ResultsCsvWriter csv(study,
+                       robust ? robust_pareto_csv_headers(study) : std::vector<std::string>{});
   for (std::size_t i = 0; i < front.groups.size(); ++i) {
     const ParetoGroup& g = front.groups[i];
-    csv.add_row(i + 1, g.grid_index, g.design, g.metrics);
+    csv.add_row(i + 1, g.grid_index, g.design, robust ? front.nominal[i] : g.metrics,
+                robust ? robust_pareto_csv_values(study, g.metrics) : std::vector<std::string>{});
   }
   return csv.text();
 }

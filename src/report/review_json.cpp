@@ -20,15 +20,21 @@ ordered_json pareto_json(const Study& study, const ParetoFront& f) {
   for (const ParetoMetric& m : f.metrics) {
     listed.push_back({{m.maximize ? "maximize" : "minimize", std::string(to_string(m.metric))}});
   }
+  std::vector<Metric> axes;
+  for (const ParetoMetric& m : f.metrics) axes.push_back(m.metric);
   ordered_json front = ordered_json::array();
   for (std::size_t i = 0; i < f.groups.size(); ++i) {
     const ParetoGroup& g = f.groups[i];
-    front.push_back({{"rank", i + 1},
-                     {"grid_index", g.grid_index},
-                     {"designs", g.count},
-                     {"knee", i == f.knee},
-                     {"parameters", parameters_json(g.design, params)},
-                     {"metrics", metrics_json(g.metrics, metrics)}});
+    // An uncertain study's group: the nominal metrics, and the statistics the front is over.
+    const bool robust = !f.nominal.empty();
+    ordered_json group{{"rank", i + 1},
+                       {"grid_index", g.grid_index},
+                       {"designs", g.count},
+                       {"knee", i == f.knee},
+                       {"parameters", parameters_json(g.design, params)},
+                       {"metrics", metrics_json(robust ? f.nominal[i] : g.metrics, metrics)}};
+    if (robust) group["across_scenarios"] = metrics_json(g.metrics, axes);
+    front.push_back(std::move(group));
   }
   return {{"metrics", std::move(listed)},
           {"groups", f.groups.size()},

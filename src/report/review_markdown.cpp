@@ -7,6 +7,7 @@
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/review_files.hpp"
+#include "drivesweep/report/robust_report.hpp"
 #include "drivesweep/report/text_table.hpp"
 
 namespace drivesweep {
@@ -23,15 +24,22 @@ const SensitivityRange* range_of(const Study& study, const ParameterInfo& p) {
 
 // --- Pareto ----------------------------------------------------------------------------------
 
-// The best rank among the ranked designs with exactly the group's metric values, or "-".
-std::string ranked_as(const ParetoFront& f, const ParetoGroup& g, const SweepResult& result) {
-  for (const Candidate& c : result.candidates) {
-    if (pareto_keys(f.metrics, c.metrics) == g.keys) return "#" + std::to_string(c.rank);
+// The best rank among the ranked designs with exactly the group's values (as the front compares
+// them: DesignReview::ranked_values), or "-".
+std::string ranked_as(const ParetoFront& f, const ParetoGroup& g, const DesignReview& review,
+                      const SweepResult& result) {
+  for (std::size_t k = 0; k < review.ranked_values.size(); ++k) {
+    if (pareto_keys(f.metrics, review.ranked_values[k]) == g.keys) {
+      return "#" + std::to_string(result.candidates[k].rank);
+    }
   }
   return "-";
 }
 
-TextTable pareto_table(const Study& study, const ParetoFront& f, const SweepResult& result) {
+// An uncertain study's metric columns hold the statistics (headed by the statistic), followed
+// by the same metrics at the nominal values.
+TextTable pareto_table(const Study& study, const ParetoFront& f, const DesignReview& review,
+                       const SweepResult& result) {
   const auto params = varying_parameters(study);
   std::vector<Metric> metrics;
   for (const ParetoMetric& m : f.metrics) metrics.push_back(m.metric);
@@ -39,23 +47,31 @@ TextTable pareto_table(const Study& study, const ParetoFront& f, const SweepResu
       std::find(metrics.begin(), metrics.end(), study.objective->metric) == metrics.end()) {
     metrics.push_back(study.objective->metric);
   }
+  const bool robust = !f.nominal.empty();
+  const std::string stat = robust ? to_string(*study.objective->statistic) + " " : "";
   TextTable t{{"#", "knee", "ranked", "designs"}, {}};
   for (const ParameterInfo* p : params) t.headers.emplace_back(p->label);
-  for (Metric m : metrics) t.headers.emplace_back(info(m).label);
+  for (Metric m : metrics) t.headers.push_back(stat + std::string(info(m).label));
+  if (robust) {
+    for (Metric m : metrics) t.headers.push_back("nominal " + std::string(info(m).label));
+  }
   const std::size_t n = std::min(f.groups.size(), kMaxParetoRowsInReport);
   for (std::size_t i = 0; i < n; ++i) {
     const ParetoGroup& g = f.groups[i];
     std::vector<std::string> row{std::to_string(i + 1), i == f.knee ? "**knee**" : "",
-                                 ranked_as(f, g, result), std::to_string(g.count)};
+                                 ranked_as(f, g, review, result), std::to_string(g.count)};
     for (const ParameterInfo* p : params) row.push_back(format_significant(g.design.*p->member, 6));
     for (Metric m : metrics) row.push_back(table_cell(m, g.metrics[m]));
+    if (robust) {
+      for (Metric m : metrics) row.push_back(table_cell(m, f.nominal[i][m]));
+    }
     t.rows.push_back(std::move(row));
   }
   return t;
 }
 
 void write_pareto(std::ostringstream& out, const Study& study, const ParetoFront& f,
-                  const SweepResult& result) {
+                  const DesignReview& review, const SweepResult& result) {
   out << "## Pareto front\n\n";
   std::string over;
   for (const ParetoMetric& m : f.metrics) {
@@ -73,7 +89,9 @@ void write_pareto(std::ostringstream& out, const Study& study, const ParetoFront
       << ": designs with identical values of these metrics (to about 12 significant digits) "
          "form one group, shown by its first design in grid order; \"designs\" counts the "
          "group and \"ranked\" gives its place in the ranked table, if it has one. Ordered by "
-         "the metrics, first metric first.\n\n";
+         "the metrics, first metric first.";
+  if (!f.nominal.empty()) out << " " << robust_pareto_note(study);
+  out << "\n\n";
   if (f.groups.size() == 1) {
     out << "**No trade-off here**: one group is at least as good as every other feasible "
            "design on every one of these metrics, so it is also the knee.\n\n";
@@ -84,7 +102,7 @@ void write_pareto(std::ostringstream& out, const Study& study, const ParetoFront
         << " groups were dropped (the last in grid order each time it was full), so this front "
            "is incomplete and, unlike the rest of this report, may differ with --jobs.\n\n";
   }
-  out << pareto_table(study, f, result).to_markdown() << "\n";
+  out << pareto_table(study, f, review, result).to_markdown() << "\n";
   if (f.groups.size() > kMaxParetoRowsInReport) {
     out << "The first " << kMaxParetoRowsInReport << " of " << f.groups.size()
         << " groups; all are in " << kParetoCsvFile << " and results.json.\n\n";
@@ -249,7 +267,7 @@ std::string review_markdown(const Study& study, const SweepResult& result,
   std::ostringstream out;
   out << "\n";
   if (review.pareto) {
-    write_pareto(out, study, *review.pareto, result);
+    write_pareto(out, study, *review.pareto, review, result);
   } else if (!asked.pareto.empty()) {
     out << "## Pareto front\n\nNot computed: only a grid run streams every feasible design "
            "through the Pareto archive.\n\n";

@@ -6,7 +6,8 @@ ReviewObserver::ReviewObserver(const Study& study, std::size_t pareto_cap)
     : evaluator_(study),
       objective_(study.objective ? study.objective->metric : Metric::time_to_distance_s) {
   if (!study.report.pareto.empty()) pareto_.emplace(study.report.pareto, pareto_cap);
-  if (study.report.plots) maps_.emplace(study);
+  // An uncertain study's plots draw no heat map (it would show the nominal values alone).
+  if (study.report.plots && !study.uncertainty) maps_.emplace(study);
   if (study.report.plots && pareto_) sample_.emplace();
 }
 
@@ -24,7 +25,7 @@ void ReviewObserver::merge(FeasibleObserver& other) {
 }
 
 std::function<std::unique_ptr<FeasibleObserver>()> review_observer_factory(const Study& study) {
-  if (study.report.pareto.empty() && !study.report.plots) return {};
+  if (study.report.pareto.empty() && (!study.report.plots || study.uncertainty)) return {};
   return [&study]() -> std::unique_ptr<FeasibleObserver> {
     return std::make_unique<ReviewObserver>(study);
   };

@@ -98,4 +98,32 @@ std::vector<std::string> robust_csv_values(const Candidate& c) {
   return out;
 }
 
+std::vector<std::string> robust_pareto_csv_headers(const Study& study) {
+  std::vector<std::string> out;
+  for (const ParetoMetric& m : study.report.pareto)
+    out.push_back("robust_" + std::string(to_string(m.metric)));
+  return out;
+}
+
+std::vector<std::string> robust_pareto_csv_values(const Study& study, const Metrics& values) {
+  std::vector<std::string> out;
+  for (const ParetoMetric& m : study.report.pareto) {
+    const double v = values[m.metric];
+    const auto finite = finite_or_none(v);
+    out.push_back(info(m.metric).is_boolean ? (v != 0.0 ? "true" : "false")
+                  : finite                  ? format_value(*finite)
+                                            : "");
+  }
+  return out;
+}
+
+std::string robust_pareto_note(const Study& study) {
+  const std::string stat = to_string(*study.objective->statistic);
+  return "Each metric is its " + stat + " across the " +
+         format_value(study.uncertainty->scenario_count()) +
+         " scenarios, taken the unfavourable way for its direction (a scenario in which it is not "
+         "reached counts as its worst value), and the front is of the designs that meet every "
+         "limit as the ranking judges them; the nominal values are beside them.";
+}
+
 }  // namespace drivesweep

@@ -547,6 +547,26 @@ class StudyReader {
     if (study_.objective && !study_.objective->statistic) {
       study_.objective->statistic = RobustStatistic{RobustStatistic::Kind::worst, 0};
     }
+    check_pareto_statistic();
+  }
+
+  // The Pareto axes of an uncertain study take the objective's statistic (AxisStatistics); a
+  // yes/no metric has a worst value and percentiles, but its mean is no yes or no.
+  void check_pareto_statistic() {
+    if (!study_.objective || study_.objective->statistic->kind != RobustStatistic::Kind::mean) {
+      return;
+    }
+    const JsonPlace pareto = root_.place().child("report").child("pareto");
+    for (std::size_t i = 0; i < study_.report.pareto.size(); ++i) {
+      const ParetoMetric& m = study_.report.pareto[i];
+      if (!info(m.metric).is_boolean) continue;
+      pareto.child(i)
+          .child(m.maximize ? "maximize" : "minimize")
+          .value_problem("\"" + std::string(to_string(m.metric)) + "\"",
+                         "a yes/no metric has no mean across the scenarios, and a Pareto axis "
+                         "takes the objective's statistic (\"mean\"): rank by \"worst\" or a "
+                         "percentile, or take the metric out of /report/pareto");
+    }
   }
 
   void read_constraints(const JsonField& v) {

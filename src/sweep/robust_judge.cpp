@@ -43,6 +43,7 @@ void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
   min_ = std::numeric_limits<double>::infinity();
   max_ = -std::numeric_limits<double>::infinity();
   values_.clear();
+  if (axes_) axes_->start();
   std::array<Design, kBatchLanes> designs;
   std::array<Metrics, kBatchLanes> metrics;
   const std::uint64_t count = scenarios_.size();
@@ -72,6 +73,7 @@ void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
       min_ = std::min(min_, value);
       max_ = std::max(max_, value);
       if (keep_values) values_.push_back(value);
+      if (axes_) axes_->add(m);
     }
   }
 }

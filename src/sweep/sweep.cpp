@@ -133,7 +133,7 @@ class Finish {
 // to report, every kProgressInterval until the workers are done; otherwise it is one of them.
 // Each worker counts the feasible designs ahead of `baseline`, when it is set.
 // In an uncertain study (scenarios set) each worker judges designs across them with its own
-// RobustJudge, and has no observer.
+// RobustJudge, whose statistics on the Pareto axes its observer (if any) sees.
 template <class Worker>
 std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& study,
                                      const std::optional<RankedIndex>& baseline,
@@ -143,11 +143,14 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& s
   std::vector<WorkerState> states;
   for (unsigned j = 0; j < jobs; ++j) {
     states.emplace_back(options.top, counts_for(study));
+    WorkerState& s = states.back();
     if (robust.scenarios) {
-      states.back().robust =
-          std::make_unique<RobustJudge>(study, robust.evaluator, *robust.scenarios);
-    } else if (options.make_observer) {
-      states.back().observer = options.make_observer();
+      s.robust = std::make_unique<RobustJudge>(study, robust.evaluator, *robust.scenarios);
+    }
+    if (options.make_observer) s.observer = options.make_observer();
+    if (s.robust && s.observer) {
+      s.axes = std::make_unique<AxisStatistics>(study);
+      s.robust->stream_to(*s.axes);
     }
     states.back().baseline = baseline;
   }

@@ -40,13 +40,16 @@ struct alignas(64) WorkerState {
   }
 
   // A design that met the geometric constraints, judged across an uncertain study's scenarios
-  // (robust is set) and ranked by its statistic; no observer sees it.
+  // (robust is set) and ranked by its statistic; the observer, if any, sees its statistics on
+  // the Pareto axes (axes is set with it).
   void judge_across_scenarios(const Design& d, std::uint64_t grid_index) {
     const RobustOutcome outcome = robust->judge(d);
-    if (outcome.rejection.verdict == Verdict::feasible) {
-      accept(robust->rank_key(d, outcome), grid_index);
-    } else {
+    if (outcome.rejection.verdict != Verdict::feasible) {
       reject(outcome.rejection);
+    } else if (observer) {
+      accept(robust->rank_key(d, outcome), grid_index, d, axes->values(outcome.statistic));
+    } else {
+      accept(robust->rank_key(d, outcome), grid_index);
     }
   }
 
@@ -56,6 +59,8 @@ struct alignas(64) WorkerState {
   std::optional<RankedIndex> baseline;  // a feasible baseline's place, to count those ahead
   std::uint64_t ahead_of_baseline = 0;
   std::unique_ptr<RobustJudge> robust;  // set in an uncertain study: this worker's own
+  // Set with the observer in an uncertain study: what robust streams each design's metrics to.
+  std::unique_ptr<AxisStatistics> axes;
 };
 
 }  // namespace drivesweep

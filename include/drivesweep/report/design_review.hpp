@@ -21,6 +21,9 @@ struct DesignReview {
   std::optional<SensitivityTable> sensitivity;  // the study lists sensitivity ranges
   std::optional<HeatMap> heat_map;              // plots asked for and two swept parameters
   std::vector<FeasibleSample::Entry> sample;    // plots and a Pareto front asked for
+  // With a Pareto front: each ranked design's values as the front compares them (its metrics,
+  // or an uncertain study's statistics across the scenarios), in rank order.
+  std::vector<Metrics> ranked_values;
 };
 
 // Deterministic: the same for any number of threads. Runs the model for the sensitivity cases

@@ -17,8 +17,11 @@ namespace drivesweep {
 struct ParetoFront {
   std::vector<ParetoMetric> metrics;
   std::vector<ParetoGroup> groups;  // ordered by the metrics, first metric first
-  std::size_t knee = 0;             // index into groups; groups is empty only if none feasible
-  std::uint64_t designs = 0;        // designs on the front: the groups' counts summed
+  // An uncertain study's: each group's design at the nominal values (its group's metrics are
+  // then its statistics across the scenarios, AxisStatistics); empty in a plain study.
+  std::vector<Metrics> nominal;
+  std::size_t knee = 0;       // index into groups; groups is empty only if none feasible
+  std::uint64_t designs = 0;  // designs on the front: the groups' counts summed
   std::size_t cap = 0;
   std::uint64_t dropped_groups = 0;  // > 0: the cap was hit and the front is incomplete
 };

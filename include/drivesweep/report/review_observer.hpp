@@ -2,7 +2,8 @@
 // The observer a run's sweep streams every feasible design to (SweepOptions::make_observer) for
 // the design-review output: the Pareto archive when the study lists Pareto metrics, and when it
 // asks for plots the objective maps of the heat map and the feasible sample of the Pareto
-// scatter. One per worker thread, merged after.
+// scatter. One per worker thread, merged after. In an uncertain study it sees each design's
+// statistics across the scenarios (SweepOptions::make_observer), and keeps no heat-map data.
 
 #include <functional>
 #include <memory>
@@ -44,7 +45,7 @@ class ReviewObserver final : public FeasibleObserver {
 };
 
 // For SweepOptions::make_observer: empty when the study asks for neither a Pareto front nor
-// plots (then the sweep streams nothing).
+// plots, or is uncertain and asks for no Pareto front (then the sweep streams nothing).
 [[nodiscard]] std::function<std::unique_ptr<FeasibleObserver>()> review_observer_factory(
     const Study& study);
 

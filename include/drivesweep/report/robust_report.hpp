@@ -29,4 +29,12 @@ namespace drivesweep {
 [[nodiscard]] std::vector<std::string> robust_csv_headers(const Study& study);
 [[nodiscard]] std::vector<std::string> robust_csv_values(const Candidate& c);
 
+// An uncertain study's Pareto front: pareto.csv's extra columns (robust_METRIC per Pareto
+// metric, after the nominal values), a group's values in them (its statistics, `values`), and
+// what report.md says the front is over ("the worst of each across 25 scenarios, ...").
+[[nodiscard]] std::vector<std::string> robust_pareto_csv_headers(const Study& study);
+[[nodiscard]] std::vector<std::string> robust_pareto_csv_values(const Study& study,
+                                                                const Metrics& values);
+[[nodiscard]] std::string robust_pareto_note(const Study& study);
+
 }  // namespace drivesweep

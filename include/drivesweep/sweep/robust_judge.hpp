@@ -17,6 +17,7 @@
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/axis_statistics.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/rank_key.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
@@ -53,6 +54,8 @@ class RobustJudge {
   [[nodiscard]] RankKey rank_key(const Design& d, const RobustOutcome& outcome) const noexcept;
   // Its spread (what judge looks at, and p10, p90 and the share of scenarios met).
   [[nodiscard]] RobustSpread spread(const Design& d);
+  // From now on each judged design's scenario metrics also go to `axes` (keep it alive).
+  void stream_to(AxisStatistics& axes) noexcept { axes_ = &axes; }
 
  private:
   // Computes design d's metrics in every scenario, in scenario order, and keeps its objective
@@ -72,6 +75,7 @@ class RobustJudge {
   std::uint64_t meeting_ = 0;
   double sum_ = 0, min_ = 0, max_ = 0;
   std::vector<double> values_;
+  AxisStatistics* axes_ = nullptr;
 };
 
 }  // namespace drivesweep

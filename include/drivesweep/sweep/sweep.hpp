@@ -100,8 +100,9 @@ struct SweepOptions {
   // so far, and once more at the end; the run returns as soon as its work is done.
   std::function<void(std::uint64_t done)> progress;
   std::chrono::milliseconds progress_interval = kProgressInterval;
-  // Optional: makes one observer per worker thread (none when empty, or in an uncertain study:
-  // its designs are judged across scenarios, with no one set of metrics to observe).
+  // Optional: makes one observer per worker thread (none when empty). In an uncertain study it
+  // sees each feasible design's statistics across the scenarios (AxisStatistics::values): on the
+  // study's Pareto axes and its objective, NaN on every other metric.
   std::function<std::unique_ptr<FeasibleObserver>()> make_observer;
 };
 

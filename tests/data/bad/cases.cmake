@@ -881,9 +881,9 @@ drivesweep_cli_case(good.validate_uncertainty
   TEXT "Uncertainty: 96 scenarios, the same for every design (3 value combinations x 32 sobol draws, seed 9)"
        "  friction_coefficient: 0.7..1.1, 3 values (nominal 0.9)"
        "  drivetrain_efficiency: triangular(0.7, 0.8, 0.9) (nominal 0.8)")
-# run ranks an uncertain study's designs across its scenarios; what would show the nominal values
-# alone (the NLopt search, a Pareto front) it refuses, writing nothing. Its plots:
-# tests/report_cli_tests.cmake.
+# run ranks an uncertain study's designs across its scenarios, and its Pareto front over their
+# statistics; what would show the nominal values alone (the NLopt search) it refuses, writing
+# nothing. Its plots: tests/report_cli_tests.cmake.
 drivesweep_cli_case(uncertainty.run_ranks_across_the_scenarios
   ARGS run ${GOOD}/uncertainty_scenarios.json --out out --quiet
   TEXT "uncertainty_scenarios: minimize time_to_distance_s over 16 ft (4.8768 m), the worst across the scenarios"
@@ -893,9 +893,11 @@ drivesweep_cli_case(uncertainty.run_ranks_across_the_scenarios
 drivesweep_cli_case(uncertainty.run_refuses_nlopt
   ARGS run ${GOOD}/uncertainty_nlopt_search.json --out out --quiet EXIT 2 ABSENT out
   TEXT [[uncertainty_nlopt_search.json: /search/method = "nlopt"; an uncertain study is ranked by the grid sweep only (the NLopt search would rank its designs at the nominal values alone): use "grid"]])
-drivesweep_cli_case(uncertainty.run_refuses_pareto
-  ARGS run ${GOOD}/uncertainty_pareto.json --out out --quiet EXIT 2 ABSENT out
-  TEXT "uncertainty_pareto.json: /report/pareto: an uncertain study has no Pareto front yet")
+drivesweep_cli_case(uncertainty.run_pareto_across_the_scenarios
+  ARGS run ${GOOD}/uncertainty_pareto.json --out out --quiet
+  TEXT "Wrote pareto.csv"
+  FILE_MATCHES out/pareto.csv ",robust_top_speed_mph,robust_time_to_distance_s\n"
+               out/report.md "Each metric is its worst across the 3 scenarios")
 # A robust objective's statistic and a limit's probability: their ranges, and scenarios to
 # apply to.
 drivesweep_bad_study(statistic_percentile_zero statistic_percentile_zero.json ERROR_LINES 1
@@ -906,6 +908,8 @@ drivesweep_bad_study(statistic_unknown statistic_unknown.json ERROR_LINES 1
   TEXT [[statistic_unknown.json: /objective/statistic = "median"; must be "worst", "mean" or a percentile such as "p90"]])
 drivesweep_bad_study(statistic_without_uncertainty statistic_without_uncertainty.json ERROR_LINES 1
   TEXT [[statistic_without_uncertainty.json: /objective/statistic = "p90"; a statistic needs an "uncertainty" block: without scenarios there is one value per design]])
+drivesweep_bad_study(pareto_yes_no_mean pareto_yes_no_mean.json ERROR_LINES 1
+  TEXT [[pareto_yes_no_mean.json: /report/pareto/1/minimize = "traction_limited_at_stall"; a yes/no metric has no mean across the scenarios, and a Pareto axis takes the objective's statistic ("mean"): rank by "worst" or a percentile, or take the metric out of /report/pareto]])
 drivesweep_bad_study(probability_zero probability_zero.json ERROR_LINES 1
   TEXT [=[probability_zero.json: /constraints/limits/0/probability = 0; a probability must be in (0, 1]]=])
 drivesweep_bad_study(probability_above_one probability_above_one.json ERROR_LINES 1
