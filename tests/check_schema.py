@@ -79,6 +79,7 @@ LOADER_ONLY = {
     "time_step_above_total.json": "time_step_s <= total_time_s",
     "time_to_distance_no_distance.json": "time_to_distance_s needs a distance",
     "total_time_1e308.json": "at most 1e7 time steps",
+    "pareto_yes_no_mean.json": "a yes/no Pareto metric has no mean across the scenarios",
     "probability_without_uncertainty.json": "a probability needs an uncertainty block",
     "statistic_percentile_above_100.json": "a percentile is in (0, 100]",
     "statistic_percentile_zero.json": "a percentile is in (0, 100]",
