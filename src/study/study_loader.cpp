@@ -573,8 +573,7 @@ class StudyReader {
     double total = study_.constraints.weight->base_lb;
     for (const ParameterAxis& a : study_.axes) {
       if (a.is_part_axis() && a.values.size() == 1) {
-        total +=
-            a.part_mass_g.front() * kPoundsPerGram * parts_per_robot(a.part_per_motor, study_.base);
+        total += part_weight_lb(a.part_mass_g.front(), a.part_per_motor, study_.base);
       }
     }
     study_.base.total_weight_lb = total;

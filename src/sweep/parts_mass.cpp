@@ -12,8 +12,7 @@ PartsMass::PartsMass(const Study& study, std::vector<PartChoice> choices)
 void PartsMass::set_total(Design& d, std::uint64_t index) const noexcept {
   double total = budget_->base_lb;
   for (const PartChoice& t : terms_) {
-    total += t.axis->part_mass_g[t.at(index)] * kPoundsPerGram *
-             parts_per_robot(t.axis->part_per_motor, d);
+    total += part_weight_lb(t.axis->part_mass_g[t.at(index)], t.axis->part_per_motor, d);
   }
   d.total_weight_lb = total;
 }

@@ -19,4 +19,10 @@ struct WeightBudget {
   return per_motor ? 2.0 * d.motors_per_side : 2.0;
 }
 
+// The pounds one chosen part adds to the robot: its mass in grams times how many it carries.
+[[nodiscard]] inline double part_weight_lb(double mass_g, bool per_motor,
+                                           const Design& d) noexcept {
+  return mass_g * kPoundsPerGram * parts_per_robot(per_motor, d);
+}
+
 }  // namespace drivesweep
