@@ -12,6 +12,11 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// A function and its derivative at one point.
+struct FunctionValue {
+  double f, slope;
+};
+
 // Below this w the series are summed: the direct forms lose about 2 / w ulps to cancellation.
 constexpr double kSeriesLimit = 0.125;
 
@@ -24,27 +29,25 @@ constexpr std::array<double, 20> kNegativeHarmonicTail = [] {
   return c;
 }();
 
-// Finds u in [floor, from] where the falling function f (f(from) < 0, f' = df) crosses 0, by
-// Newton's method kept inside a bracket (bisection where a step would leave it). `lo` is a
-// first lower end: it is moved down until f(lo) >= 0, or to `floor`, which is returned when the
-// crossing lies beyond it.
-template <class F, class DF>
-double solve_falling(F f, DF df, double from, double floor, double lo) noexcept {
+// Finds u in [floor, from] where the falling function f (f(from) < 0) crosses 0, by Newton's
+// method kept inside a bracket (bisection where a step would leave it). `f_and_slope(u)` gives f
+// and f' at u from one evaluation of the arc there. `lo` is a first lower end: it is moved down
+// until f(lo) >= 0, or to `floor`, which is returned when the crossing lies beyond it.
+template <class F>
+double solve_falling(F f_and_slope, double from, double floor, double lo) noexcept {
   double hi = from;
   double gap = std::max(from - lo, 0x1p-40 * std::max(1.0, std::fabs(from)));
   lo = std::max(from - gap, floor);
-  double f_lo = f(lo);
-  while (f_lo < 0.0) {
+  FunctionValue at = f_and_slope(lo);
+  while (at.f < 0.0) {
     if (lo == floor) return floor;
     gap *= 2.0;
     lo = std::max(floor, from - gap);
-    f_lo = f(lo);
+    at = f_and_slope(lo);
   }
   double u = lo;
-  double fu = f_lo;
-  for (int i = 0; i < 200 && fu != 0.0; ++i) {
-    const double slope = df(u);
-    double next = u - fu / slope;
+  for (int i = 0; i < 200 && at.f != 0.0; ++i) {
+    double next = u - at.f / at.slope;
     // A step below an ulp is convergence, tested before the bracket: at the root f is round-off,
     // and its step may land on the bracket's end (u itself), where bisection would then halve
     // the whole bracket down to an ulp.
@@ -55,8 +58,8 @@ double solve_falling(F f, DF df, double from, double floor, double lo) noexcept 
       break;
     }
     u = next;
-    fu = f(u);
-    if (fu > 0.0) {
+    at = f_and_slope(u);
+    if (at.f > 0.0) {
       lo = u;
     } else {
       hi = u;
@@ -117,15 +120,6 @@ BatteryArc::Point BatteryArc::point(double u) const noexcept {
   return p;
 }
 
-// The antiderivatives' terms at u_from, which a solve for a later point needs at every step:
-// computed once (the same operations, so the same bits, as each call would).
-struct BatteryArc::Anchor {
-  double u;
-  double time_term;   // phi / s^2
-  double angle_term;  // psi / s^3
-  double torque;      // e^u
-};
-
 BatteryArc::Anchor BatteryArc::anchor(double u_from) const noexcept {
   const Point a = point(u_from);
   return {u_from, a.phi / (a.s * a.s), a.psi / (a.s * a.s * a.s), a.torque};
@@ -135,19 +129,42 @@ BatteryArc::Anchor BatteryArc::anchor(double u_from) const noexcept {
 //   int (q + s^2) / (s^2 (A s - C)) ds   = (q phi(w) / s^2 + u) / A
 //   int (q^2 - s^4) / (s^3 (A s - C)) ds = (q^2 psi(w) / s^3 - s - (C / A) u) / A
 //   int (q + s^2) / (A s - C) ds         = ((q + C^2 / A^2) u + s^2 / 2 + (C / A) s) / A
-// and s_from - s_to = (e^u_from - e^u_to) / A.
+// and s_from - s_to = (e^u_from - e^u_to) / A. Each takes the later point b = point(u_to).
+double BatteryArc::time_to_point(const Anchor& a, const Point& b) const noexcept {
+  return time_scale_ * (q_ * (a.time_term - b.phi / (b.s * b.s)) + (a.u - b.u));
+}
+
+double BatteryArc::angle_to_point(const Anchor& a, const Point& b) const noexcept {
+  const double ds = (a.torque - b.torque) / a_;
+  return angle_scale_ *
+         (q_ * q_ * (a.angle_term - b.psi / (b.s * b.s * b.s)) - ds - c_ / a_ * (a.u - b.u));
+}
+
 double BatteryArc::time_from(const Anchor& a, double u_to) const noexcept {
   if (u_to == -kInf) return kInf;
-  const Point b = point(u_to);
-  return time_scale_ * (q_ * (a.time_term - b.phi / (b.s * b.s)) + (a.u - u_to));
+  return time_to_point(a, point(u_to));
 }
 
 double BatteryArc::angle_from(const Anchor& a, double u_to) const noexcept {
   if (u_to == -kInf) return kInf;
+  return angle_to_point(a, point(u_to));
+}
+
+BatteryArc::Span BatteryArc::span_from(const Anchor& a, double u_to) const noexcept {
+  if (u_to == -kInf) return {kInf, kInf};
   const Point b = point(u_to);
-  const double ds = (a.torque - b.torque) / a_;
-  return angle_scale_ *
-         (q_ * q_ * (a.angle_term - b.psi / (b.s * b.s * b.s)) - ds - c_ / a_ * (a.u - u_to));
+  return {time_to_point(a, b), angle_to_point(a, b)};
+}
+
+double BatteryArc::heat_from(const Anchor& a, double u_to) const noexcept {
+  if (u_to == -kInf) return kInf;
+  const double c_over_a = c_ / a_;
+  const double torque_to = std::exp(u_to);
+  const double s_from = (c_ + a.torque) / a_;  // s_at(u_from)
+  const double s_to = (c_ + torque_to) / a_;   // s_at(u_to)
+  const double ds = (a.torque - torque_to) / a_;
+  return heat_scale_ *
+         ((q_ + c_over_a * c_over_a) * (a.u - u_to) + 0.5 * ds * (s_from + s_to) + c_over_a * ds);
 }
 
 double BatteryArc::time_between(double u_from, double u_to) const noexcept {
@@ -162,40 +179,42 @@ double BatteryArc::angle_between(double u_from, double u_to) const noexcept {
 
 double BatteryArc::heat_between(double u_from, double u_to) const noexcept {
   if (u_to == -kInf) return kInf;
-  const double c_over_a = c_ / a_;
-  const double torque_from = std::exp(u_from);
-  const double torque_to = std::exp(u_to);
-  const double s_from = (c_ + torque_from) / a_;  // s_at(u_from)
-  const double s_to = (c_ + torque_to) / a_;      // s_at(u_to)
-  const double ds = (torque_from - torque_to) / a_;
-  return heat_scale_ * ((q_ + c_over_a * c_over_a) * (u_from - u_to) + 0.5 * ds * (s_from + s_to) +
-                        c_over_a * ds);
+  return heat_from(anchor(u_from), u_to);
 }
 
 // d(time)/du = -time_scale (1 + q / s^2); the time from u_from to u is at least
 // time_scale (u_from - u), which bounds the root from below.
-double BatteryArc::point_after_time(double u_from, double tau_s, double u_floor) const noexcept {
-  if (!(tau_s > 0.0)) return u_from;
-  const Anchor from = anchor(u_from);
-  const auto f = [&](double u) { return time_from(from, u) - tau_s; };
-  const auto df = [&](double u) {
-    const double s = s_at(u);
-    return -time_scale_ * (1.0 + q_ / (s * s));
+double BatteryArc::point_after_time(const Anchor& from, double tau_s,
+                                    double u_floor) const noexcept {
+  if (!(tau_s > 0.0)) return from.u;
+  const auto f = [&](double u) {
+    const Point b = point(u);
+    return FunctionValue{time_to_point(from, b) - tau_s, -time_scale_ * (1.0 + q_ / (b.s * b.s))};
   };
-  return solve_falling(f, df, u_from, u_floor, u_from - tau_s / time_scale_);
+  return solve_falling(f, from.u, u_floor, from.u - tau_s / time_scale_);
 }
 
 // d(angle)/du = -angle_scale (q^2 - s^4) / s^3, 0 at rest (s^2 = q).
+double BatteryArc::point_after_angle(const Anchor& from, double angle_rad,
+                                     double u_floor) const noexcept {
+  if (!(angle_rad > 0.0)) return from.u;
+  const auto f = [&](double u) {
+    const Point b = point(u);
+    return FunctionValue{angle_to_point(from, b) - angle_rad,
+                         -angle_scale_ * (q_ * q_ - b.s * b.s * b.s * b.s) / (b.s * b.s * b.s)};
+  };
+  return solve_falling(f, from.u, u_floor, from.u - 1.0);
+}
+
+double BatteryArc::point_after_time(double u_from, double tau_s, double u_floor) const noexcept {
+  if (!(tau_s > 0.0)) return u_from;
+  return point_after_time(anchor(u_from), tau_s, u_floor);
+}
+
 double BatteryArc::point_after_angle(double u_from, double angle_rad,
                                      double u_floor) const noexcept {
   if (!(angle_rad > 0.0)) return u_from;
-  const Anchor from = anchor(u_from);
-  const auto f = [&](double u) { return angle_from(from, u) - angle_rad; };
-  const auto df = [&](double u) {
-    const double s = s_at(u);
-    return -angle_scale_ * (q_ * q_ - s * s * s * s) / (s * s * s);
-  };
-  return solve_falling(f, df, u_from, u_floor, u_from - 1.0);
+  return point_after_angle(anchor(u_from), angle_rad, u_floor);
 }
 
 }  // namespace drivesweep

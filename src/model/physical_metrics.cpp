@@ -62,10 +62,16 @@ Metrics compute_physical_metrics(const Design& d, const SimulationSettings& s,
   double speed_at_end = 0.0;
   SprintTotals sprint;
   if (s.method == Method::exact) {
-    if (distance_m) time_to_distance = motion.time_to_distance(*distance_m);
-    speed_at_end = motion.speed_at(s.total_time_s);
+    // Each instant's arc point is solved once, for the speed, the time and the sprint there.
+    const PhysicalMotion::Instant end_of_run = motion.instant_at_time(s.total_time_s);
+    PhysicalMotion::Instant at_distance = end_of_run;
+    if (distance_m) {
+      at_distance = motion.instant_at_distance(*distance_m);
+      time_to_distance = at_distance.t_s;
+    }
+    speed_at_end = motion.speed_at(end_of_run);
     const bool reached = distance_m && time_to_distance <= s.total_time_s;
-    sprint = sprint_totals(motion, reached ? time_to_distance : s.total_time_s);
+    sprint = sprint_totals(motion, reached ? at_distance : end_of_run);
   } else {
     const PhysicalEulerSummary e = run_physical_euler(curve, s, distance_m.value_or(0.0));
     if (distance_m) time_to_distance = e.motion.time_to_distance_s;

@@ -9,6 +9,7 @@
 namespace drivesweep {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 PhysicalMotion::Phase& PhysicalMotion::start_phase(Kind kind, SegmentKind segment, double t_s,
@@ -60,10 +61,13 @@ bool PhysicalMotion::set_segment_motion(const CurveSegment& s, Phase& p) const n
     case SegmentKind::battery_limited: {
       const double kt = c.torque_constant_nm_per_a;
       p.kind = Kind::battery_arc;
-      p.u_start = arc_->log_torque_at_emf(kt * p.omega_start);
+      const double u_start = arc_->log_torque_at_emf(kt * p.omega_start);
       p.u_end = s.ends_at_top_speed ? -kInf : arc_->log_torque_at_emf(kt * s.omega_end_rad_s);
-      if (p.u_start == -kInf) return false;
-      p.duration_s = arc_->time_between(p.u_start, p.u_end);
+      if (u_start == -kInf) return false;
+      p.arc_start = arc_->anchor(u_start);
+      const BatteryArc::Span span = arc_->span_from(p.arc_start, p.u_end);
+      p.duration_s = span.time_s;
+      p.arc_angle_rad = span.angle_rad;
       return true;
     }
   }
@@ -101,7 +105,7 @@ const PhysicalMotion::Phase& PhysicalMotion::phase_at(double t_s) const noexcept
 
 double PhysicalMotion::arc_point_in(const Phase& p, double tau) const noexcept {
   if (tau >= p.duration_s) return p.u_end;
-  return arc_->point_after_time(p.u_start, tau, p.u_end);
+  return arc_->point_after_time(p.arc_start, tau, p.u_end);
 }
 
 double PhysicalMotion::omega_in(const Phase& p, double tau) const noexcept {
@@ -127,7 +131,8 @@ double PhysicalMotion::angle_in(const Phase& p, double tau) const noexcept {
       return p.angle_start + straight_phase::exponential_angle(p.omega_start, p.omega_target,
                                                                p.time_constant_s, tau);
     case Kind::battery_arc:
-      return p.angle_start + arc_->angle_between(p.u_start, arc_point_in(p, tau));
+      if (tau >= p.duration_s) return p.angle_start + p.arc_angle_rad;
+      return p.angle_start + arc_->angle_from(p.arc_start, arc_point_in(p, tau));
     case Kind::hold:
       break;
   }
@@ -149,7 +154,7 @@ double PhysicalMotion::net_torque_in(const Phase& p, double tau) const noexcept 
   return 0.0;
 }
 
-double PhysicalMotion::time_to_angle(const Phase& p, double angle) const noexcept {
+double PhysicalMotion::time_to_angle(const Phase& p, double angle, double& arc_u) const noexcept {
   const double remaining = angle - p.angle_start;
   switch (p.kind) {
     case Kind::constant_accel:
@@ -158,7 +163,8 @@ double PhysicalMotion::time_to_angle(const Phase& p, double angle) const noexcep
       return p.time_constant_s * straight_phase::exponential_time_to_angle(
                                      p.omega_start, p.omega_target, p.time_constant_s, remaining);
     case Kind::battery_arc:
-      return arc_->time_between(p.u_start, arc_->point_after_angle(p.u_start, remaining, p.u_end));
+      arc_u = arc_->point_after_angle(p.arc_start, remaining, p.u_end);
+      return arc_->time_from(p.arc_start, arc_u);
     case Kind::hold:
       break;
   }
@@ -186,15 +192,36 @@ double PhysicalMotion::acceleration_at(double t_s) const noexcept {
 }
 
 double PhysicalMotion::time_to_distance(double distance_m) const noexcept {
-  if (!(distance_m > 0.0)) return 0.0;
+  return instant_at_distance(distance_m).t_s;
+}
+
+PhysicalMotion::Instant PhysicalMotion::instant_at_time(double t_s) const noexcept {
+  const Phase& p = phase_at(t_s);
+  const double tau = t_s - p.t_start_s;
+  return {t_s, static_cast<std::size_t>(&p - phases_.data()),
+          p.kind == Kind::battery_arc ? arc_point_in(p, tau) : kNaN};
+}
+
+PhysicalMotion::Instant PhysicalMotion::instant_at_distance(double distance_m) const noexcept {
+  if (!(distance_m > 0.0)) return instant_at_time(0.0);
   const double angle = distance_m / curve_->constants().k_sys_m_per_rad;
   for (std::size_t i = 0; i < count_; ++i) {
     const Phase& p = phases_[i];
     if (i + 1 == count_ || angle <= phases_[i + 1].angle_start) {
-      return p.t_start_s + time_to_angle(p, angle);
+      Instant at{0.0, i, kNaN};
+      at.t_s = p.t_start_s + time_to_angle(p, angle, at.arc_u);
+      return at;
     }
   }
-  return kInf;
+  return {kInf, count_ - 1, kNaN};  // not reached: the loop ends at the last phase (count_ >= 1)
+}
+
+double PhysicalMotion::speed_at(const Instant& at) const noexcept {
+  const Phase& p = phases_[at.phase];
+  const double omega = p.kind == Kind::battery_arc
+                           ? arc_->emf_at(at.arc_u) / curve_->constants().torque_constant_nm_per_a
+                           : omega_in(p, at.t_s - p.t_start_s);
+  return curve_->constants().k_sys_m_per_rad * omega;
 }
 
 double PhysicalMotion::traction_limited_time() const noexcept {

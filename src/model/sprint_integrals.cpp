@@ -93,8 +93,9 @@ PhaseCost full_duty_cost(const PhysicalMotion& motion, const PhysicalMotion::Pha
   return cost;
 }
 
-PhaseCost phase_cost(const PhysicalMotion& motion, const PhysicalMotion::Phase& p,
-                     double tau) noexcept {
+// Phase p's cost over its first tau; on a battery arc, arc_u is the point tau reaches.
+PhaseCost phase_cost(const PhysicalMotion& motion, const PhysicalMotion::Phase& p, double tau,
+                     double arc_u) noexcept {
   const PhysicalCurve& curve = motion.curve();
   const PhysicalConstants& c = curve.constants();
   switch (p.kind) {
@@ -110,7 +111,7 @@ PhaseCost phase_cost(const PhysicalMotion& motion, const PhysicalMotion::Phase& 
       PhaseCost cost;
       cost.peak_esc_current_a = curve.pack_draw_at_power(c.battery_limit_power_w).esc_current_a;
       cost.esc_charge_c = cost.peak_esc_current_a * tau;
-      cost.heat_j = motion.arc()->heat_between(p.u_start, motion.arc_point_in(p, tau));
+      cost.heat_j = motion.arc()->heat_from(p.arc_start, arc_u);
       return cost;
     }
     case Kind::hold:
@@ -128,6 +129,12 @@ PhaseCost phase_cost(const PhysicalMotion& motion, const PhysicalMotion::Phase& 
 }  // namespace
 
 SprintTotals sprint_totals(const PhysicalMotion& motion, double t_end_s) noexcept {
+  return sprint_totals(motion, motion.instant_at_time(t_end_s));
+}
+
+SprintTotals sprint_totals(const PhysicalMotion& motion,
+                           const PhysicalMotion::Instant& end) noexcept {
+  const double t_end_s = end.t_s;
   double esc_charge = 0;
   double peak_esc = 0;
   double heat = 0;
@@ -135,7 +142,10 @@ SprintTotals sprint_totals(const PhysicalMotion& motion, double t_end_s) noexcep
     const PhysicalMotion::Phase& p = motion[i];
     if (i > 0 && !(p.t_start_s < t_end_s)) break;
     const double tau = std::max(0.0, std::min(p.duration_s, t_end_s - p.t_start_s));
-    const PhaseCost cost = phase_cost(motion, p, tau);
+    const double arc_u = p.kind != Kind::battery_arc ? 0.0
+                         : i == end.phase            ? end.arc_u
+                                                     : motion.arc_point_in(p, tau);
+    const PhaseCost cost = phase_cost(motion, p, tau, arc_u);
     esc_charge += cost.esc_charge_c;
     heat += cost.heat_j;
     peak_esc = std::max(peak_esc, cost.peak_esc_current_a);

@@ -29,26 +29,47 @@ class BatteryArc {
   [[nodiscard]] double emf_at(double u) const noexcept;      // (q - s^2) / (2 s), V
   [[nodiscard]] double current_at(double u) const noexcept;  // I_3 = s / (2 R_m), A
 
+  // The antiderivatives' terms at a start point u (phi / s^2, psi / s^3, e^u), which every span
+  // from it needs: computed once per start (the same operations, so the same bits, as each
+  // by-u call below makes).
+  struct Anchor {
+    double u;
+    double time_term;   // phi / s^2
+    double angle_term;  // psi / s^3
+    double torque;      // e^u
+  };
+  struct Span {
+    double time_s, angle_rad;
+  };
+  [[nodiscard]] Anchor anchor(double u_from) const noexcept;
+
   // From point u_from to the later point u_to <= u_from (u_to may be -infinity): the time (s),
   // the motor's angle turned (rad), and the heat in one motor's windings (J).
   [[nodiscard]] double time_between(double u_from, double u_to) const noexcept;
   [[nodiscard]] double angle_between(double u_from, double u_to) const noexcept;
   [[nodiscard]] double heat_between(double u_from, double u_to) const noexcept;
+  // The same from an anchored u_from; span_from gives the time and the angle from one point.
+  [[nodiscard]] double time_from(const Anchor& from, double u_to) const noexcept;
+  [[nodiscard]] double angle_from(const Anchor& from, double u_to) const noexcept;
+  [[nodiscard]] double heat_from(const Anchor& from, double u_to) const noexcept;
+  [[nodiscard]] Span span_from(const Anchor& from, double u_to) const noexcept;
 
   // The later point reached after time tau_s, or after turning angle_rad, from u_from; never
   // below u_floor (the segment's end), to full double precision.
   [[nodiscard]] double point_after_time(double u_from, double tau_s, double u_floor) const noexcept;
   [[nodiscard]] double point_after_angle(double u_from, double angle_rad,
                                          double u_floor) const noexcept;
+  [[nodiscard]] double point_after_time(const Anchor& from, double tau_s,
+                                        double u_floor) const noexcept;
+  [[nodiscard]] double point_after_angle(const Anchor& from, double angle_rad,
+                                         double u_floor) const noexcept;
 
  private:
   struct Point;
-  struct Anchor;
   [[nodiscard]] Point point(double u) const noexcept;
-  [[nodiscard]] Anchor anchor(double u_from) const noexcept;
-  // time_between and angle_between from an anchored u_from (u_to > -infinity or not).
-  [[nodiscard]] double time_from(const Anchor& from, double u_to) const noexcept;
-  [[nodiscard]] double angle_from(const Anchor& from, double u_to) const noexcept;
+  // From an anchor to a later point b (finite u).
+  [[nodiscard]] double time_to_point(const Anchor& a, const Point& b) const noexcept;
+  [[nodiscard]] double angle_to_point(const Anchor& a, const Point& b) const noexcept;
 
   double q_ = 0;            // 4 R_m P, V^2
   double a_ = 0;            // A, N m per V of s

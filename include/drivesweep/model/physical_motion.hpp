@@ -27,7 +27,19 @@ class PhysicalMotion {
     double alpha;            // rad/s^2, constant_accel
     double omega_target;     // rad/s, exponential: where the line's net torque is 0
     double time_constant_s;  // exponential
-    double u_start, u_end;   // battery_arc: ln(tau_net) at its ends (u_end -infinity at top speed)
+    // battery_arc: its start u = ln(tau_net) anchored, its end u (-infinity at top speed), and
+    // the angle it turns in all (+infinity to top speed).
+    BatteryArc::Anchor arc_start;
+    double u_end;
+    double arc_angle_rad;
+  };
+
+  // A moment of the motion: its time, its phase, and on a battery arc its point u (NaN on other
+  // phases), solved once and shared by whatever is evaluated there.
+  struct Instant {
+    double t_s;
+    std::size_t phase;
+    double arc_u;
   };
 
   // Refers to `curve`: keep it alive.
@@ -40,6 +52,11 @@ class PhysicalMotion {
   [[nodiscard]] double acceleration_at(double t_s) const noexcept;  // m/s^2
   // Time to cover distance_m from rest, to full double precision; +infinity if never reached.
   [[nodiscard]] double time_to_distance(double distance_m) const noexcept;
+  // The instant at time t_s >= 0, and the instant the motion has covered distance_m (its t_s as
+  // time_to_distance gives it; its arc_u the point the distance solve finds).
+  [[nodiscard]] Instant instant_at_time(double t_s) const noexcept;
+  [[nodiscard]] Instant instant_at_distance(double distance_m) const noexcept;
+  [[nodiscard]] double speed_at(const Instant& at) const noexcept;  // m/s
   // The duration of the traction-limited phase from rest; 0 when there is none.
   [[nodiscard]] double traction_limited_time() const noexcept;
 
@@ -58,7 +75,8 @@ class PhysicalMotion {
   [[nodiscard]] double arc_point_in(const Phase& p, double tau) const noexcept;
 
  private:
-  [[nodiscard]] double time_to_angle(const Phase& p, double angle) const noexcept;
+  // The time from p's start to the angle turned since rest, and on a battery arc the point there.
+  [[nodiscard]] double time_to_angle(const Phase& p, double angle, double& arc_u) const noexcept;
   Phase& start_phase(Kind kind, SegmentKind segment, double t_s, double omega,
                      double angle) noexcept;
   // Sets p's motion on segment s and its duration; false when the segment has no net torque at

@@ -19,6 +19,10 @@ struct SprintTotals {
 
 // Precondition: t_end_s >= 0 and finite.
 [[nodiscard]] SprintTotals sprint_totals(const PhysicalMotion& motion, double t_end_s) noexcept;
+// The same to an instant of the motion (finite t_s), whose arc point it takes instead of solving
+// for it again.
+[[nodiscard]] SprintTotals sprint_totals(const PhysicalMotion& motion,
+                                         const PhysicalMotion::Instant& end) noexcept;
 
 // The totals from one ESC's share: int I_b dt (C), the largest I_b (A), and one motor's heat.
 [[nodiscard]] SprintTotals sprint_totals_of_esc(const PhysicalConstants& c, double esc_charge_c,
