@@ -383,6 +383,87 @@ TEST_P(LaneKernelBatch, PhysicalEqualsThePlainPathForEveryBatchSize) {
   }
 }
 
+// Curves with a battery-limited arc, each named by its segments.
+std::vector<PhysicalCase> battery_arc_cases() {
+  std::vector<PhysicalCase> out;
+  Design after_traction = physical_design();
+  after_traction.esc_battery_current_limit_a = 20.0;  // sqrt(P / R_m) = 112 A at rest: above 32 A
+  out.push_back({"traction-limited, arc, full duty", after_traction});
+  Design after_phase = physical_design();
+  after_phase.current_limit_a = 20.0;
+  after_phase.esc_battery_current_limit_a = 15.0;
+  out.push_back({"phase-limited, arc, full duty", after_phase});
+  Design from_rest = physical_design();
+  from_rest.motor_resistance_ohm = 0.2;  // sqrt(P / R_m) = 23.6 A at rest, below 32 A
+  from_rest.motor_no_load_current_a = 0.0;
+  from_rest.esc_battery_current_limit_a = 5.0;
+  out.push_back({"arc from rest, full duty", from_rest});
+  Design to_top = physical_design();
+  to_top.esc_battery_current_limit_a = 1.5;  // B below the no-load current: I_1 = I_3 = B never
+  out.push_back({"arc from rest to top speed", to_top});
+  Design traction_to_top = to_top;
+  traction_to_top.motor_resistance_ohm = 0.02;
+  out.push_back({"traction-limited, arc to top speed", traction_to_top});
+  Design phase_to_top = to_top;
+  phase_to_top.current_limit_a = 20.0;
+  out.push_back({"phase-limited, arc to top speed", phase_to_top});
+  Design two_motors = physical_design();
+  two_motors.motors_per_side = 2.0;
+  two_motors.esc_battery_current_limit_a = 12.0;
+  two_motors.rolling_resistance_coefficient = 0.03;
+  two_motors.motor_heat_capacity_j_per_k = 30.0;
+  out.push_back({"two motors, rolling resistance: traction-limited, arc, full duty", two_motors});
+  Design no_sag = physical_design();
+  no_sag.battery_resistance_ohm = 0.0;
+  no_sag.esc_battery_current_limit_a = 10.0;
+  out.push_back({"no pack resistance: traction-limited, arc, full duty", no_sag});
+  return out;
+}
+
+TEST(MetricsBatch, TheBatteryArcCasesHaveTheCurvesTheyAreNamedFor) {
+  using K = SegmentKind;
+  const std::vector<PhysicalCase> cases = battery_arc_cases();
+  const std::vector<std::vector<K>> want = {
+      {K::traction_limited, K::battery_limited, K::full_duty},
+      {K::phase_limited, K::battery_limited, K::full_duty},
+      {K::battery_limited, K::full_duty},
+      {K::battery_limited},
+      {K::traction_limited, K::battery_limited},
+      {K::phase_limited, K::battery_limited},
+      {K::traction_limited, K::battery_limited, K::full_duty},
+      {K::traction_limited, K::battery_limited, K::full_duty}};
+  ASSERT_EQ(cases.size(), want.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    EXPECT_EQ(segment_kinds(cases[i].design), want[i]) << cases[i].name;
+  }
+}
+
+TEST_P(LaneKernelBatch, PhysicalEqualsThePlainPathWithBatteryArcsInTheBatch) {
+  // The arcs shuffled among every other kind of curve, eight to a batch, with distances and run
+  // lengths that end before, on and after each arc.
+  std::vector<Design> designs;
+  for (const PhysicalCase& c : battery_arc_cases()) designs.push_back(c.design);
+  for (const PhysicalCase& c : physical_cases()) designs.push_back(c.design);
+  std::mt19937_64 random(17);
+  std::vector<Design> mixed;
+  for (int round = 0; round < 12; ++round) {
+    std::shuffle(designs.begin(), designs.end(), random);
+    mixed.insert(mixed.end(), designs.begin(), designs.end());
+  }
+  for (const double distance : {0.05, 1.0, kDistance16Ft, 30.0}) {
+    SCOPED_TRACE(distance);
+    expect_batch_equals_plain(mixed, kPhysical, distance);
+  }
+  expect_batch_equals_plain(mixed, kPhysical, kDistance16Ft, Axle::rear);
+  expect_batch_equals_plain(mixed, kPhysical, std::nullopt);
+  for (const double total : {0.05, 0.7, 60.0}) {
+    SCOPED_TRACE(total);
+    SimulationSettings s = kPhysical;
+    s.total_time_s = total;
+    expect_batch_equals_plain(mixed, s, kDistance16Ft);
+  }
+}
+
 TEST_P(LaneKernelBatch, PhysicalEulerIsComputedDesignByDesign) {
   expect_batch_equals_plain(random_physical_designs(32, 15),
                             SimulationSettings{Method::euler, 0.02, 5.0, DriveModel::physical},

@@ -101,6 +101,34 @@ TEST(PhysicalMetrics, TheSprintEndsAtTheDistanceOrAtTheSimulatedTime) {
   EXPECT_GT(whole.charge_c, sprint.charge_c);
 }
 
+TEST(PhysicalMetrics, ASprintEndingOnABatteryArcTakesTheDistancesPointOnIt) {
+  Design d = table5_on_a_motor();
+  d.esc_battery_current_limit_a = 20.0;  // traction-limited, the arc, full duty
+  const SimulationSettings s = physical_settings();
+  const PhysicalCurve curve(physical_constants(d, Axle::front));
+  const PhysicalMotion motion(curve);
+  ASSERT_EQ(motion.size(), 3u);
+  ASSERT_EQ(motion[1].kind, PhysicalMotion::Kind::battery_arc);
+  // Half way along the arc's angle.
+  const double k = curve.constants().k_sys_m_per_rad;
+  const double distance = k * 0.5 * (motion[1].angle_start + motion[2].angle_start);
+  const PhysicalMotion::Instant at = motion.instant_at_distance(distance);
+  EXPECT_EQ(at.phase, 1u);
+  EXPECT_EQ(at.t_s, motion.time_to_distance(distance));
+  EXPECT_TRUE(near_rel(motion.distance_at(at.t_s), distance, 1e-14));
+  // The point the distance's solve found, and the one a solve by time finds: the same to
+  // round-off, so are the sprints to them.
+  const PhysicalMotion::Instant by_time = motion.instant_at_time(at.t_s);
+  EXPECT_TRUE(near_rel(at.arc_u, by_time.arc_u, 1e-14));
+  const SprintTotals sprint = sprint_totals(motion, at);
+  const SprintTotals timed = sprint_totals(motion, at.t_s);
+  EXPECT_TRUE(near_rel(sprint.motor_heat_j, timed.motor_heat_j, 1e-14));
+  EXPECT_EQ(sprint.charge_c, timed.charge_c);
+  const Metrics m = compute_metrics(d, s, distance);
+  EXPECT_EQ(m[Metric::time_to_distance_s], at.t_s);
+  EXPECT_EQ(m[Metric::sprint_motor_heat_j], sprint.motor_heat_j);
+}
+
 TEST(PhysicalMetrics, TheRearAxleUsesItsOwnKSys) {
   Design d = table5_on_a_motor();
   d.rear_pulley_teeth = 26.0;  // K_rear != K_front
