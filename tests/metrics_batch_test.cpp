@@ -407,16 +407,17 @@ std::vector<PhysicalCase> battery_arc_cases() {
   Design phase_to_top = to_top;
   phase_to_top.current_limit_a = 20.0;
   out.push_back({"phase-limited, arc to top speed", phase_to_top});
-  Design two_motors = physical_design();
-  two_motors.motors_per_side = 2.0;
-  two_motors.esc_battery_current_limit_a = 12.0;
-  two_motors.rolling_resistance_coefficient = 0.03;
-  two_motors.motor_heat_capacity_j_per_k = 30.0;
-  out.push_back({"two motors, rolling resistance: traction-limited, arc, full duty", two_motors});
-  Design no_sag = physical_design();
-  no_sag.battery_resistance_ohm = 0.0;
-  no_sag.esc_battery_current_limit_a = 10.0;
-  out.push_back({"no pack resistance: traction-limited, arc, full duty", no_sag});
+  // The other cases' rolling resistance and heat capacity, and their pack without resistance,
+  // with two motors and given a battery limit that binds after the traction limit.
+  for (const PhysicalCase& c : physical_cases()) {
+    const std::string name = c.name;
+    if (name.starts_with("rolling resistance") || name == "no pack resistance") {
+      Design d = c.design;
+      d.motors_per_side = 2.0;
+      d.esc_battery_current_limit_a = 12.0;
+      out.push_back({c.name, d});
+    }
+  }
   return out;
 }
 
