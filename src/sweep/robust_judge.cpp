@@ -7,6 +7,7 @@
 #include <span>
 
 #include "drivesweep/model/drive_constants.hpp"
+#include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/metrics_batch.hpp"
 
 namespace drivesweep {
@@ -21,6 +22,19 @@ double nearest_rank_percentile(std::vector<double>& values, double percentile) {
   return *nth;
 }
 
+namespace {
+
+// The most scenario values a judge tables (8 bytes each): past it they are drawn per pair.
+constexpr std::uint64_t kMaxTabledValues = std::uint64_t{1} << 15;
+
+bool reads_belt_metric(const Study& study, Metric objective) {
+  return is_belt_metric(objective) ||
+         std::ranges::any_of(study.constraints.limits,
+                             [](const MetricLimit& l) { return is_belt_metric(l.metric); });
+}
+
+}  // namespace
+
 RobustJudge::RobustJudge(const Study& study, const Evaluator& evaluator,
                          const ScenarioSet& scenarios)
     : study_(study),
@@ -29,7 +43,27 @@ RobustJudge::RobustJudge(const Study& study, const Evaluator& evaluator,
       statistic_(study.objective->statistic.value_or(RobustStatistic{})),
       maximize_(study.objective->maximize),
       held_(study.constraints.limits.size()),
-      held_and_reached_(study.constraints.limits.size()) {}
+      held_and_reached_(study.constraints.limits.size()),
+      reads_belts_(reads_belt_metric(study, evaluator.objective_metric())) {
+  const std::size_t parameters = scenarios.parameter_count();
+  for (std::size_t j = 0; j < parameters; ++j) {
+    members_.push_back(scenarios.parameter(j).parameter->member);
+  }
+  if (scenarios.size() > kMaxTabledValues / std::max<std::size_t>(parameters, 1)) return;
+  scenario_values_.resize(static_cast<std::size_t>(scenarios.size()) * parameters);
+  for (std::uint64_t i = 0; i < scenarios.size(); ++i) {
+    scenarios.values(i, std::span(scenario_values_).subspan(i * parameters, parameters));
+  }
+}
+
+void RobustJudge::write_scenario(std::uint64_t i, Design& lane) const noexcept {
+  if (scenario_values_.empty()) {
+    scenarios_.apply(i, lane);
+    return;
+  }
+  const double* values = scenario_values_.data() + i * members_.size();
+  for (std::size_t j = 0; j < members_.size(); ++j) lane.*members_[j] = values[j];
+}
 
 void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
   const std::vector<MetricLimit>& limits = study_.constraints.limits;
@@ -43,20 +77,24 @@ void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
   min_ = std::numeric_limits<double>::infinity();
   max_ = -std::numeric_limits<double>::infinity();
   values_.clear();
-  std::array<Design, kBatchLanes> designs;
-  std::array<Metrics, kBatchLanes> metrics;
   const std::uint64_t count = scenarios_.size();
+  // Every lane starts as d; a scenario then writes only the uncertain parameters' fields.
+  const auto used = static_cast<std::size_t>(std::min<std::uint64_t>(kBatchLanes, count));
+  std::fill_n(lanes_.begin(), used, d);
+  std::array<const Design*, kBatchLanes> lane_designs{};
+  for (std::size_t l = 0; l < kBatchLanes; ++l) lane_designs[l] = &lanes_[l];
   for (std::uint64_t begin = 0; begin < count; begin += kBatchLanes) {
     const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(kBatchLanes, count - begin));
-    for (std::size_t l = 0; l < n; ++l) {
-      designs[l] = d;
-      scenarios_.apply(begin + l, designs[l]);
+    for (std::size_t l = 0; l < n; ++l) write_scenario(begin + l, lanes_[l]);
+    if (n == 1) {
+      lane_metrics_[0] = compute_metrics(lanes_[0], study_.simulation, study_.distance_m);
+    } else {
+      compute_metrics_batch(std::span(lane_designs).first(n), study_.simulation, study_.distance_m,
+                            std::span(lane_metrics_).first(n));
     }
-    compute_metrics_batch(std::span(designs).first(n), study_.simulation, study_.distance_m,
-                          std::span(metrics).first(n));
     for (std::size_t l = 0; l < n; ++l) {
-      Metrics& m = metrics[l];
-      evaluator_.set_belt_metrics(designs[l], m);
+      Metrics& m = lane_metrics_[l];
+      if (reads_belts_) evaluator_.set_belt_metrics(lanes_[l], m);
       const double raw = m[objective];
       const bool reached = std::isfinite(raw);
       bool meets_all = reached;

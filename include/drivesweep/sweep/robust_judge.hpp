@@ -1,9 +1,10 @@
 #pragma once
 // Judges one design across an uncertain study's scenarios (the same scenarios for every design):
 // its verdict, the statistic of its objective it ranks by, and the spread the report shows. The
-// scenarios of a design go through compute_metrics_batch kBatchLanes at a time; what is kept is
-// streamed per design (running sums and extremes, and the design's own objective values when a
-// percentile needs them: one value per scenario, reused from design to design).
+// scenarios of a design go through compute_metrics_batch kBatchLanes at a time (a lone last one
+// through compute_metrics, which costs less than a batch and gives the same bits); what is kept
+// is streamed per design (running sums and extremes, and the design's own objective values when
+// a percentile needs them: one value per scenario, reused from design to design).
 //
 // A design passes when every limit holds in every scenario, or, for a limit with a
 // "probability", in at least that share of them (the count of scenarios in which it holds and
@@ -12,10 +13,13 @@
 // objective value there is (RobustStatistic). Then the design is ranked by the statistic, which
 // must be finite (else it is counted as unreachable).
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "drivesweep/model/design.hpp"
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/model/metrics_batch.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/rank_key.hpp"
@@ -58,6 +62,8 @@ class RobustJudge {
   // Computes design d's metrics in every scenario, in scenario order, and keeps its objective
   // values in values_ when `keep_values` (the worst value there is where it is not reached).
   void run_scenarios(const Design& d, bool keep_values);
+  // Writes scenario i's values into `lane`, a copy of the design.
+  void write_scenario(std::uint64_t i, Design& lane) const noexcept;
   [[nodiscard]] double statistic(bool values_kept);
 
   const Study& study_;
@@ -72,6 +78,15 @@ class RobustJudge {
   std::uint64_t meeting_ = 0;
   double sum_ = 0, min_ = 0, max_ = 0;
   std::vector<double> values_;
+  // The uncertain parameters' fields of Design, and each scenario's values of them, scenario by
+  // scenario (empty when that table would pass kMaxTabledValues: then they are drawn per pair).
+  std::vector<double Design::*> members_;
+  std::vector<double> scenario_values_;
+  // Whether the objective or a limit is a belt metric (the belts constraint's, set per scenario).
+  bool reads_belts_ = false;
+  // A batch's designs (copies of the judged one, each with its scenario's values) and metrics.
+  std::array<Design, kBatchLanes> lanes_{};
+  std::array<Metrics, kBatchLanes> lane_metrics_{};
 };
 
 }  // namespace drivesweep
