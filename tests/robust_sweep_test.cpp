@@ -167,6 +167,43 @@ TEST(RobustSweep, BeltsAndP90MatchTheBruteForce) {
   expect_matches_brute_force(study);
 }
 
+// A limit on a belt metric, which each scenario's metrics carry: the 18-tooth motor pulleys'
+// rear belt (0.029 in off) passes the belts constraint's 0.05 in and fails the limit's 0.02 in.
+TEST(RobustSweep, BeltMetricLimitMatchesTheBruteForce) {
+  const Study study = robust_study(R"(,
+    "belts": {
+      "rear": {"pitch_mm": 5, "center_distance_in": 3.5, "lengths_teeth": "any",
+               "tolerance_in": 0.05}},
+    "limits": [{"metric": "traction_ratio", "min": 1.0},
+               {"metric": "rear_belt_center_error_in", "min": -0.02, "max": 0.02}])",
+                                   R"("minimize": "time_to_distance_s", "distance_ft": 16,
+                                      "statistic": "worst")",
+                                   kMuEtaGrid);
+  const BruteResult want = robust_brute_force(study);
+  ASSERT_GT(want.counts.feasible, 3u);
+  ASSERT_GT(want.counts.by_limit[1], 0u);
+  expect_matches_brute_force(study);
+}
+
+// Scenarios on both sides of the most a judge tables (2^12 values, here two per scenario):
+// 2,048 scenarios are tabled, 2,049 drawn pair by pair; two designs each.
+TEST(RobustSweep, TabledAndDrawnScenariosMatchTheBruteForce) {
+  for (const char* samples : {"2048", "2049"}) {
+    SCOPED_TRACE(samples);
+    const Study study = test::study_from(
+        R"({"name": "robust", "parameters": {"current_limit_a": [40, 70]},
+            "objective": {"minimize": "time_to_distance_s", "distance_ft": 16,
+                          "statistic": "p90"},
+            "uncertainty": {"parameters": {
+              "friction_coefficient": {"distribution": "uniform", "from": 0.7, "to": 1.1},
+              "drivetrain_efficiency": {"distribution": "uniform", "from": 0.7, "to": 0.9}},
+              "samples": )" +
+        std::string(samples) + "}}");
+    ASSERT_EQ(robust_brute_force(study).counts.feasible, 2u);
+    expect_matches_brute_force(study);
+  }
+}
+
 // The percentile's nearest rank, worked by hand: of 1..10, p10 is the first value, p15 the
 // second (ceil(1.5) = 2), p90 the ninth, p100 the last.
 TEST(RobustSweep, NearestRankPercentileByHand) {

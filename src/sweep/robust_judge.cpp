@@ -25,7 +25,7 @@ double nearest_rank_percentile(std::vector<double>& values, double percentile) {
 namespace {
 
 // The most scenario values a judge tables (8 bytes each): past it they are drawn per pair.
-constexpr std::uint64_t kMaxTabledValues = std::uint64_t{1} << 15;
+constexpr std::uint64_t kMaxTabledValues = std::uint64_t{1} << 12;
 
 bool reads_belt_metric(const Study& study, Metric objective) {
   return is_belt_metric(objective) ||
@@ -66,17 +66,20 @@ void RobustJudge::write_scenario(std::uint64_t i, Design& lane) const noexcept {
 }
 
 void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
-  const std::vector<MetricLimit>& limits = study_.constraints.limits;
+  const std::span<const MetricLimit> limits(study_.constraints.limits);
   const Metric objective = evaluator_.objective_metric();
   const double unreached = maximize_ ? -std::numeric_limits<double>::infinity()
                                      : std::numeric_limits<double>::infinity();
   std::ranges::fill(held_, 0);
   std::ranges::fill(held_and_reached_, 0);
-  meeting_ = 0;
-  sum_ = 0;
-  min_ = std::numeric_limits<double>::infinity();
-  max_ = -std::numeric_limits<double>::infinity();
   values_.clear();
+  // Streamed in locals, scenario by scenario (the sum rounds as a plain loop's).
+  std::uint64_t* const held = held_.data();
+  std::uint64_t* const held_and_reached = held_and_reached_.data();
+  std::uint64_t meeting = 0;
+  double sum = 0;
+  double low = std::numeric_limits<double>::infinity();
+  double high = -std::numeric_limits<double>::infinity();
   const std::uint64_t count = scenarios_.size();
   // Every lane starts as d; a scenario then writes only the uncertain parameters' fields.
   const auto used = static_cast<std::size_t>(std::min<std::uint64_t>(kBatchLanes, count));
@@ -92,26 +95,32 @@ void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
       compute_metrics_batch(std::span(lane_designs).first(n), study_.simulation, study_.distance_m,
                             std::span(lane_metrics_).first(n));
     }
+    if (reads_belts_) {
+      for (std::size_t l = 0; l < n; ++l) evaluator_.set_belt_metrics(lanes_[l], lane_metrics_[l]);
+    }
     for (std::size_t l = 0; l < n; ++l) {
-      Metrics& m = lane_metrics_[l];
-      if (reads_belts_) evaluator_.set_belt_metrics(lanes_[l], m);
+      const Metrics& m = lane_metrics_[l];
       const double raw = m[objective];
       const bool reached = std::isfinite(raw);
       bool meets_all = reached;
       for (std::size_t j = 0; j < limits.size(); ++j) {
         const bool holds = limits[j].met_by(m[limits[j].metric]);
-        held_[j] += holds ? 1 : 0;
-        held_and_reached_[j] += holds && reached ? 1 : 0;
+        held[j] += holds ? 1 : 0;
+        held_and_reached[j] += holds && reached ? 1 : 0;
         meets_all = meets_all && holds;
       }
-      meeting_ += meets_all ? 1 : 0;
+      meeting += meets_all ? 1 : 0;
       const double value = reached ? raw : unreached;
-      sum_ += value;
-      min_ = std::min(min_, value);
-      max_ = std::max(max_, value);
+      sum += value;
+      low = std::min(low, value);
+      high = std::max(high, value);
       if (keep_values) values_.push_back(value);
     }
   }
+  meeting_ = meeting;
+  sum_ = sum;
+  min_ = low;
+  max_ = high;
 }
 
 double RobustJudge::statistic(bool values_kept) {
