@@ -1,5 +1,6 @@
 // Per-design cost of the model: the exact evaluator against the spec's Euler loop, for the spec
-// model and the physical one (physical-model.md).
+// model and the physical one (physical-model.md), and the cost of a (design, scenario) pair of an
+// uncertain study against that of a plain design.
 // Run by scripts/bench (never by ctest); ratios are taken within one run.
 
 #include <benchmark/benchmark.h>
@@ -19,6 +20,9 @@
 #include "drivesweep/model/metrics_batch.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/study/study_loader.hpp"
+#include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/robust_judge.hpp"
+#include "drivesweep/sweep/scenario_set.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 
 namespace {
@@ -109,6 +113,25 @@ void BM_BatchEvaluator(benchmark::State& state) {
   run_batch(state, SimulationSettings{}, sample_designs());
 }
 
+// The same designs judged across robust-sweep.json's 25 scenarios (friction coefficient and
+// drivetrain efficiency, 5 by 5), one design per iteration, as its sweep judges them; items are
+// (design, scenario) pairs, to set beside BM_BatchEvaluator's designs.
+void BM_RobustPairs(benchmark::State& state) {
+  const Study study = load_study_file(std::string(DRIVESWEEP_STUDIES_DIR) + "/robust-sweep.json");
+  const Evaluator evaluator(study);
+  const ScenarioSet scenarios(*study.uncertainty);
+  RobustJudge judge(study, evaluator, scenarios);
+  const std::vector<Design> designs = sample_designs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const RobustOutcome outcome = judge.judge(designs[i]);
+    benchmark::DoNotOptimize(outcome);
+    if (++i == designs.size()) i = 0;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(scenarios.size()));
+}
+
 void BM_PhysicalExactEvaluator(benchmark::State& state) {
   run(state, kPhysicalExact, physical_designs());
 }
@@ -183,6 +206,7 @@ void BM_PhysicalSweepStudy(benchmark::State& state) { sweep_study(state, "physic
 
 BENCHMARK(BM_ExactEvaluator);
 BENCHMARK(BM_BatchEvaluator)->ArgName("shuffled")->Arg(0)->Arg(1);
+BENCHMARK(BM_RobustPairs);
 BENCHMARK(BM_LibmExp);
 BENCHMARK(BM_PortableExp);
 BENCHMARK(BM_SweepStudy)
