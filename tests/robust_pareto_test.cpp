@@ -119,9 +119,9 @@ SweepResult sweep_with_front(const Study& study, unsigned jobs, bool prune = tru
   return run_sweep(study, o);
 }
 
-void expect_front_matches_brute_force(const Study& study) {
+void expect_front_matches_brute_force(const Study& study, std::size_t at_least = 3) {
   const std::vector<RefGroup> want = test::all_pairs_front(robust_points(study));
-  ASSERT_GE(want.size(), 3u);
+  ASSERT_GE(want.size(), at_least);
   for (const auto& [jobs, prune] :
        {std::pair{1u, true}, std::pair{2u, true}, std::pair{2u, false}}) {
     const SweepResult r = sweep_with_front(study, jobs, prune);
@@ -182,6 +182,21 @@ TEST(RobustPareto, PercentileFrontWithAProbabilityLimitMatchesTheBruteForce) {
   ASSERT_TRUE(std::ranges::any_of(
       brute.ranked, [](const test::BruteDesign& b) { return b.spread.share_meeting < 1; }));
   expect_front_matches_brute_force(study);
+}
+
+// A belt metric on the front: the belts' metrics are set in every scenario for it, though
+// neither the objective nor a limit reads one.
+TEST(RobustPareto, ABeltMetricOnTheFrontMatchesTheBruteForce) {
+  const Study study =
+      test::study_from(study_text(R"(,
+    "belts": {"front": {"pitch_mm": 5, "center_distance_in": 3.0, "lengths_teeth": "any",
+                        "tolerance_in": 0.05}},
+    "limits": [{"metric": "traction_ratio", "min": 1.0}])",
+                                  R"("minimize": "time_to_distance_s", "distance_ft": 16)",
+                                  R"([{"minimize": "time_to_distance_s"},
+                                                      {"maximize": "front_belt_center_error_in"}])",
+                                  kMuEtaGrid));
+  expect_front_matches_brute_force(study, 2);
 }
 
 // The files of a run with its Pareto front, built as `run` builds them.

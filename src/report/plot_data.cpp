@@ -240,7 +240,7 @@ void add_pareto_plot(const Study& study, const SweepResult& result, const Design
   // An uncertain study's values are its statistics across the scenarios: labelled so.
   const std::string stat =
       study.uncertainty ? to_string(*study.objective->statistic) + " " : std::string();
-  auto label = [&](Metric m, bool unit) { return stat + axis_label(m, study, unit); };
+  auto stat_label = [&](Metric m, bool unit) { return stat + axis_label(m, study, unit); };
   std::vector<const Metrics*> front, sample;
   for (const ParetoGroup& g : f.groups) front.push_back(&g.metrics);
   for (const FeasibleSample::Entry& e : review.sample) sample.push_back(&e.metrics);
@@ -269,9 +269,9 @@ void add_pareto_plot(const Study& study, const SweepResult& result, const Design
   plan.data["plots"].push_back(
       {{"kind", "scatter"},
        {"file", kParetoPlotFile},
-       {"title", "Pareto front on " + label(mx, false) + " and " + label(my, false)},
-       {"x_label", label(mx, true) + ", " + direction(f.metrics[axes[0]])},
-       {"y_label", label(my, true) + ", " + direction(f.metrics[axes[1]])},
+       {"title", "Pareto front on " + stat_label(mx, false) + " and " + stat_label(my, false)},
+       {"x_label", stat_label(mx, true) + ", " + direction(f.metrics[axes[0]])},
+       {"y_label", stat_label(my, true) + ", " + direction(f.metrics[axes[1]])},
        {"sets", std::move(sets)},
        {"points", std::move(points)}});
   std::string caption =
