@@ -182,28 +182,36 @@ double BatteryArc::heat_between(double u_from, double u_to) const noexcept {
   return heat_from(anchor(u_from), u_to);
 }
 
-// d(time)/du = -time_scale (1 + q / s^2); the time from u_from to u is at least
-// time_scale (u_from - u), which bounds the root from below.
+// d(time)/du = -time_scale (1 + q / s^2), whose size grows as u falls: the time is convex in -u,
+// and the tangent at u_from gives the first lower end (as for the angle below).
 double BatteryArc::point_after_time(const Anchor& from, double tau_s,
                                     double u_floor) const noexcept {
   if (!(tau_s > 0.0)) return from.u;
+  const auto slope_at = [&](double s) { return -time_scale_ * (1.0 + q_ / (s * s)); };
   const auto f = [&](double u) {
     const Point b = point(u);
-    return FunctionValue{time_to_point(from, b) - tau_s, -time_scale_ * (1.0 + q_ / (b.s * b.s))};
+    return FunctionValue{time_to_point(from, b) - tau_s, slope_at(b.s)};
   };
-  return solve_falling(f, from.u, u_floor, from.u - tau_s / time_scale_);
+  const double tangent_step = tau_s / -slope_at((c_ + from.torque) / a_);
+  return solve_falling(f, from.u, u_floor, from.u - (tangent_step < kInf ? tangent_step : 1.0));
 }
 
-// d(angle)/du = -angle_scale (q^2 - s^4) / s^3, 0 at rest (s^2 = q).
+// d(angle)/du = -angle_scale (q^2 - s^4) / s^3, 0 at rest (s^2 = q). Its size grows as u
+// falls (s falls), so the angle is convex in -u and the tangent at u_from reaches angle_rad no
+// later than the arc does: where it does is the first lower end, and Newton's steps from there
+// approach the root from one side.
 double BatteryArc::point_after_angle(const Anchor& from, double angle_rad,
                                      double u_floor) const noexcept {
   if (!(angle_rad > 0.0)) return from.u;
+  const auto slope_at = [&](double s) {
+    return -angle_scale_ * (q_ * q_ - s * s * s * s) / (s * s * s);
+  };
   const auto f = [&](double u) {
     const Point b = point(u);
-    return FunctionValue{angle_to_point(from, b) - angle_rad,
-                         -angle_scale_ * (q_ * q_ - b.s * b.s * b.s * b.s) / (b.s * b.s * b.s)};
+    return FunctionValue{angle_to_point(from, b) - angle_rad, slope_at(b.s)};
   };
-  return solve_falling(f, from.u, u_floor, from.u - 1.0);
+  const double tangent_step = angle_rad / -slope_at((c_ + from.torque) / a_);
+  return solve_falling(f, from.u, u_floor, from.u - (tangent_step < kInf ? tangent_step : 1.0));
 }
 
 double BatteryArc::point_after_time(double u_from, double tau_s, double u_floor) const noexcept {
