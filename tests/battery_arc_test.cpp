@@ -109,6 +109,9 @@ TEST(BatteryArc, PointsAfterATimeOrAnAngleInvertTheClosedForms) {
     const double angle = fraction * whole_angle;
     const double v = arc.point_after_angle(start, angle, end);
     EXPECT_LE(std::fabs(arc.angle_between(start, v) - angle), 1e-15 * whole_angle) << fraction;
+    // The same from the anchor, with the end's angle known (its tangent is a first guess too).
+    const double w = arc.point_after_angle(arc.anchor(start), angle, end, whole_angle);
+    EXPECT_LE(std::fabs(arc.angle_between(start, w) - angle), 1e-15 * whole_angle) << fraction;
     if (fraction >= 0.01) {
       EXPECT_TRUE(near_rel(arc.time_between(start, u), tau, 1e-13)) << fraction;
       EXPECT_TRUE(near_rel(arc.angle_between(start, v), angle, 1e-13)) << fraction;

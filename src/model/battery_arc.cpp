@@ -197,11 +197,12 @@ double BatteryArc::point_after_time(const Anchor& from, double tau_s,
 }
 
 // d(angle)/du = -angle_scale (q^2 - s^4) / s^3, 0 at rest (s^2 = q). Its size grows as u
-// falls (s falls), so the angle is convex in -u and the tangent at u_from reaches angle_rad no
-// later than the arc does: where it does is the first lower end, and Newton's steps from there
-// approach the root from one side.
-double BatteryArc::point_after_angle(const Anchor& from, double angle_rad,
-                                     double u_floor) const noexcept {
+// falls (s falls), so the angle is convex in -u and every tangent lies below it: the tangent at
+// u_from, and at u_floor (where the angle is floor_angle_rad, when that is finite), each reach
+// angle_rad no later than the arc does. The nearer is the first lower end, and Newton's steps
+// from there approach the root from one side.
+double BatteryArc::point_after_angle(const Anchor& from, double angle_rad, double u_floor,
+                                     double floor_angle_rad) const noexcept {
   if (!(angle_rad > 0.0)) return from.u;
   const auto slope_at = [&](double s) {
     return -angle_scale_ * (q_ * q_ - s * s * s * s) / (s * s * s);
@@ -211,7 +212,12 @@ double BatteryArc::point_after_angle(const Anchor& from, double angle_rad,
     return FunctionValue{angle_to_point(from, b) - angle_rad, slope_at(b.s)};
   };
   const double tangent_step = angle_rad / -slope_at((c_ + from.torque) / a_);
-  return solve_falling(f, from.u, u_floor, from.u - (tangent_step < kInf ? tangent_step : 1.0));
+  double lo = from.u - (tangent_step < kInf ? tangent_step : 1.0);
+  if (floor_angle_rad < kInf && angle_rad < floor_angle_rad) {
+    const double end_step = (floor_angle_rad - angle_rad) / -slope_at(s_at(u_floor));
+    if (end_step < kInf) lo = std::max(lo, u_floor + end_step);
+  }
+  return solve_falling(f, from.u, u_floor, lo);
 }
 
 double BatteryArc::point_after_time(double u_from, double tau_s, double u_floor) const noexcept {
@@ -222,7 +228,7 @@ double BatteryArc::point_after_time(double u_from, double tau_s, double u_floor)
 double BatteryArc::point_after_angle(double u_from, double angle_rad,
                                      double u_floor) const noexcept {
   if (!(angle_rad > 0.0)) return u_from;
-  return point_after_angle(anchor(u_from), angle_rad, u_floor);
+  return point_after_angle(anchor(u_from), angle_rad, u_floor, kInf);
 }
 
 }  // namespace drivesweep

@@ -163,7 +163,7 @@ double PhysicalMotion::time_to_angle(const Phase& p, double angle, double& arc_u
       return p.time_constant_s * straight_phase::exponential_time_to_angle(
                                      p.omega_start, p.omega_target, p.time_constant_s, remaining);
     case Kind::battery_arc:
-      arc_u = arc_->point_after_angle(p.arc_start, remaining, p.u_end);
+      arc_u = arc_->point_after_angle(p.arc_start, remaining, p.u_end, p.arc_angle_rad);
       return arc_->time_from(p.arc_start, arc_u);
     case Kind::hold:
       break;

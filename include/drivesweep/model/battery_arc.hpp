@@ -61,8 +61,10 @@ class BatteryArc {
                                          double u_floor) const noexcept;
   [[nodiscard]] double point_after_time(const Anchor& from, double tau_s,
                                         double u_floor) const noexcept;
-  [[nodiscard]] double point_after_angle(const Anchor& from, double angle_rad,
-                                         double u_floor) const noexcept;
+  // floor_angle_rad: the angle from u_from to u_floor where known (else infinity), for a first
+  // guess.
+  [[nodiscard]] double point_after_angle(const Anchor& from, double angle_rad, double u_floor,
+                                         double floor_angle_rad) const noexcept;
 
  private:
   struct Point;
