@@ -174,7 +174,7 @@ TEST(NloptSearch, EveryShippedGridStudyAsASearchMatchesTheGrid) {
         j.value("constraints", nlohmann::json::object()).contains("weight")) {
       continue;
     }
-    // run refuses an uncertain study's NLopt search: it would rank at the nominal values alone.
+    // An uncertain study's search is compared with the brute force in robust_search_test.cpp.
     if (j.contains("uncertainty")) continue;
     const Study g = load_study_file(entry.path());
     const double size = raw_grid_size(g);

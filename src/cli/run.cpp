@@ -43,14 +43,8 @@ struct RunOptions {
 };
 
 // What an uncertain study cannot do yet, refused rather than done at the nominal values alone:
-// the NLopt search and a Pareto front (their metrics would be one scenario's).
+// a Pareto front (its metrics would be one scenario's).
 void refuse_what_uncertainty_lacks(const Study& study) {
-  if (study.search == SearchMethod::nlopt) {
-    throw InputError(study.path +
-                     ": /search/method = \"nlopt\"; an uncertain study is ranked by the grid "
-                     "sweep only (the NLopt search would rank its designs at the nominal values "
-                     "alone): use \"grid\"");
-  }
   if (!study.report.pareto.empty()) {
     throw InputError(study.path +
                      ": /report/pareto: an uncertain study has no Pareto front yet: its fronts "

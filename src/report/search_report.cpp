@@ -18,8 +18,16 @@ namespace {
 
 using ordered_json = nlohmann::ordered_json;
 
+// The objective's name; an uncertain study's is its statistic's ("worst time_to_distance_s").
 std::string objective_name(const Study& study) {
-  return std::string(to_string(study.objective->metric));
+  const std::string metric(to_string(study.objective->metric));
+  if (!study.uncertainty) return metric;
+  return to_string(*study.objective->statistic) + " " + metric;
+}
+
+// An uncertain study's point also shows its objective at the nominal values.
+void add_nominal_objective(const Study& study, const Metrics& m, ordered_json& j) {
+  if (study.uncertainty) j["nominal_objective"] = m[study.objective->metric];
 }
 
 bool takes_local(const SearchOptions& o) {
@@ -32,7 +40,7 @@ std::optional<double> gap_percent(const OptimizerReport& o, const SweepResult& s
                                   const Study& study) {
   if (!o.relaxed_optimum || s.candidates.empty() || o.not_a_bound()) return std::nullopt;
   const double bound = o.relaxed_optimum->objective;
-  const double buildable = s.candidates.front().metrics[study.objective->metric];
+  const double buildable = ranked_value(study, s.candidates.front());
   if (bound == 0) return std::nullopt;
   return 100.0 * std::fabs(buildable - bound) / std::fabs(bound);
 }
@@ -117,21 +125,24 @@ ordered_json evaluations_json(const OptimizerReport& o) {
 }
 
 ordered_json point_json(const Study& study, const SearchPoint& p) {
-  return {{"objective", p.objective},
-          {"parameters", real_parameters_json(study, p.design)},
-          {"metrics", metrics_json(p.metrics, result_metrics(study))}};
+  ordered_json j = {{"objective", p.objective}};
+  add_nominal_objective(study, p.metrics, j);
+  j["parameters"] = real_parameters_json(study, p.design);
+  j["metrics"] = metrics_json(p.metrics, result_metrics(study));
+  return j;
 }
 
 ordered_json best_buildable_json(const Study& study, const SearchResult& r) {
   if (r.sweep.candidates.empty()) return nullptr;
   const Candidate& c = r.sweep.candidates.front();
-  return {{"rank", c.rank},
-          {"grid_index", c.grid_index},
-          {"objective", c.metrics[study.objective->metric]},
-          {"gap_to_continuous_optimum_percent",
-           optional_number(gap_percent(r.optimizer, r.sweep, study))},
-          {"parameters", parameters_json(c.design, result_parameters(study))},
-          {"metrics", metrics_json(c.metrics, result_metrics(study))}};
+  ordered_json j = {
+      {"rank", c.rank}, {"grid_index", c.grid_index}, {"objective", ranked_value(study, c)}};
+  add_nominal_objective(study, c.metrics, j);
+  j["gap_to_continuous_optimum_percent"] =
+      optional_number(gap_percent(r.optimizer, r.sweep, study));
+  j["parameters"] = parameters_json(c.design, result_parameters(study));
+  j["metrics"] = metrics_json(c.metrics, result_metrics(study));
+  return j;
 }
 
 ordered_json binding_json(const std::optional<Binding>& b) {
@@ -165,18 +176,22 @@ void write_comparison(std::ostringstream& out, const Study& study, const SearchR
   const OptimizerReport& o = r.optimizer;
   const SearchSpace space(study);
   TextTable t{{"design", objective_name(study)}, {}};
+  if (study.uncertainty)
+    t.headers.push_back("nominal " + std::string(to_string(study.objective->metric)));
   for (const SpaceAxis& a : space.axes()) t.headers.emplace_back(a.parameter->name);
-  auto row = [&](const std::string& label, const Design& d, double objective) {
+  auto row = [&](const std::string& label, const Design& d, double objective, const Metrics& m) {
     std::vector<std::string> cells{label, format_cell(objective, 8)};
+    if (study.uncertainty) cells.push_back(format_cell(m[study.objective->metric], 8));
     for (const SpaceAxis& a : space.axes()) cells.push_back(format_cell(d.*a.parameter->member, 6));
     t.rows.push_back(std::move(cells));
   };
   if (o.relaxed_optimum) {
-    row(continuous_label(o), o.relaxed_optimum->design, o.relaxed_optimum->objective);
+    row(continuous_label(o), o.relaxed_optimum->design, o.relaxed_optimum->objective,
+        o.relaxed_optimum->metrics);
   }
   if (!r.sweep.candidates.empty()) {
     const Candidate& c = r.sweep.candidates.front();
-    row("best buildable (rank 1)", c.design, c.metrics[study.objective->metric]);
+    row("best buildable (rank 1)", c.design, ranked_value(study, c), c.metrics);
   }
   if (t.rows.empty()) {
     out << "No feasible design was found.\n\n";
@@ -202,20 +217,25 @@ void write_runs(std::ostringstream& out, const OptimizerReport& o) {
 }
 
 // "1234 of the budget of 2000 NLopt evaluations spent", and what a spent budget cut short.
-std::string budget_text(const OptimizerReport& o) {
+std::string budget_text(const Study& study, const OptimizerReport& o) {
   std::string s = std::to_string(o.budget_spent) + " of the budget of " + std::to_string(o.budget) +
                   " NLopt evaluations spent";
+  if (study.uncertainty) {
+    s += " (each one design, judged in all " + format_value(study.uncertainty->scenario_count()) +
+         " scenarios)";
+  }
   if (!o.budget_reached()) return s;
   s += "; the budget was reached and the search stopped there";
   if (o.buildable_cut_short) s += ", before every combination of the buildable axes was judged";
   return s;
 }
 
-std::string evaluations_text(const OptimizerReport& o) {
+std::string evaluations_text(const Study& study, const OptimizerReport& o) {
   std::ostringstream out;
-  out << o.model_evaluations() << " model evaluations (relaxation " << o.relaxation_evaluations
-      << ", buildable " << o.buildable_evaluations << ", re-checks " << o.recheck_evaluations
-      << ")";
+  out << o.model_evaluations() << " model evaluations"
+      << (study.uncertainty ? ", each a design in one scenario" : "") << " (relaxation "
+      << o.relaxation_evaluations << ", buildable " << o.buildable_evaluations << ", re-checks "
+      << o.recheck_evaluations << ")";
   const double evaluations = static_cast<double>(o.model_evaluations());
   if (o.strategy == SearchStrategy::discrete) {
     out << ", " << format_significant(100.0 * evaluations / o.raw_grid_size, 3) << " % of the "
@@ -316,12 +336,23 @@ std::string search_report_markdown(const Study& study, const SearchResult& r,
     out << ".\n\n";
   }
   write_runs(out, o);
-  out << "Cost: " << evaluations_text(o) << ".\n\nBudget: " << budget_text(o) << ".\n";
+  out << "Cost: " << evaluations_text(study, o) << ".\n\nBudget: " << budget_text(study, o)
+      << ".\n";
   if (o.binding) out << "\nNothing feasible: " << describe_binding(*o.binding) << ".\n";
   if (r.sweep.interrupted)
     out << "\n**The search was interrupted**; the results cover what it found.\n";
   return out.str();
 }
+
+namespace {
+
+// An uncertain study's " (nominal 1.0143647)" after its statistic; "" for another.
+std::string nominal_note(const Study& study, const Metrics& m) {
+  if (!study.uncertainty) return "";
+  return " (nominal " + format_cell(m[study.objective->metric], 8) + ")";
+}
+
+}  // namespace
 
 std::string search_console_summary(const Study& study, const SearchResult& r) {
   const OptimizerReport& o = r.optimizer;
@@ -329,16 +360,18 @@ std::string search_console_summary(const Study& study, const SearchResult& r) {
   out << "Search: NLopt " << o.options.algorithm << ", " << to_string(o.strategy) << " strategy, "
       << o.options.starts << " starts";
   if (const auto t = o.termination()) out << "; best run: " << to_string(*t);
-  out << "\nCost: " << evaluations_text(o) << "\nBudget: " << budget_text(o) << "\n";
+  out << "\nCost: " << evaluations_text(study, o) << "\nBudget: " << budget_text(study, o) << "\n";
   if (o.relaxed_optimum) {
     std::string label = continuous_label(o);
     label[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(label[0])));
     out << label << ": " << objective_name(study) << " "
-        << format_cell(o.relaxed_optimum->objective, 8) << "\n";
+        << format_cell(o.relaxed_optimum->objective, 8)
+        << nominal_note(study, o.relaxed_optimum->metrics) << "\n";
   }
   if (!r.sweep.candidates.empty()) {
     out << "Best buildable design: " << objective_name(study) << " "
-        << format_cell(r.sweep.candidates.front().metrics[study.objective->metric], 8);
+        << format_cell(ranked_value(study, r.sweep.candidates.front()), 8)
+        << nominal_note(study, r.sweep.candidates.front().metrics);
     if (auto gap = gap_percent(o, r.sweep, study)) {
       out << " (" << format_cell(*gap, 4) << " % from the bound)";
     }

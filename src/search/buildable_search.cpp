@@ -10,6 +10,8 @@
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/search/wheel_from_ride_height.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/robust_judge.hpp"
+#include "drivesweep/sweep/scenario_set.hpp"
 #include "drivesweep/sweep/stop_request.hpp"
 #include "drivesweep/sweep/top_k.hpp"
 
@@ -33,6 +35,10 @@ class Enumerator {
       : study_(study), space_(space), options_(options), evaluator_(study), top_(options.top) {
     result_.counts = counts_for(study);
     result_.counts.total = space.discrete_count();
+    if (study.uncertainty) {
+      scenarios_.emplace(*study.uncertainty);
+      robust_ = std::make_unique<RobustJudge>(study, evaluator_, *scenarios_);
+    }
     plan_ride_height();
     plan_wheel_speed();
     for (std::size_t i = 0; i < space.axes().size(); ++i) {
@@ -70,6 +76,13 @@ class Enumerator {
     for (const TopK<KeptDesign>::Entry& e : top_.sorted()) {
       result_.candidates.push_back({result_.candidates.size() + 1, e.index, e.payload.design,
                                     e.payload.metrics, std::nullopt, std::nullopt});
+    }
+    if (robust_ && !space_.has_continuous()) {
+      // Judged across the scenarios alone: the ranked designs' nominal metrics.
+      for (Candidate& c : result_.candidates) {
+        c.metrics = evaluator_.evaluate(c.design).metrics;
+        ++result_.model_evaluations;
+      }
     }
     return std::move(result_);
   }
@@ -265,7 +278,7 @@ class Enumerator {
         reject(Verdict::belt, 1);
         continue;
       }
-      if (rear_pulley_is_inert_ && !space_.has_continuous()) {
+      if (rear_pulley_is_inert_ && !space_.has_continuous() && !robust_) {
         exact_sharing_front(d, index + it->index_part, front);
       } else {
         leaf(d, index + it->index_part);
@@ -300,8 +313,21 @@ class Enumerator {
     }
   }
 
-  // A design with every value buildable: one exact evaluation, as the grid does it.
+  // A design with every value buildable: one exact evaluation, as the grid does it (an
+  // uncertain study's: in every scenario, once it meets the geometric constraints).
   void exact(const Design& d, std::uint64_t index) {
+    if (robust_) {
+      ++result_.designs_judged;
+      const Verdict v = evaluator_.geometric_verdict(d);
+      if (v != Verdict::feasible) {
+        record({v, 0}, index, d, Metrics{});
+        return;
+      }
+      const RobustOutcome o = robust_->judge(d);
+      result_.model_evaluations += scenarios_->size();
+      record(o.rejection, index, d, Metrics{}, robust_->rank_key(d, o));
+      return;
+    }
     const Evaluation e = evaluator_.evaluate(d);
     ++result_.model_evaluations;
     ++result_.designs_judged;
@@ -334,7 +360,9 @@ class Enumerator {
     if (result_.interrupted) return;
     if (result_.budget_spent && !p.best()) return;  // not judged to the end: neither verdict
     if (const auto& best = p.best()) {
-      record({}, index, best->design, best->metrics);
+      record({}, index, best->design, best->metrics,
+             robust_ ? robust_->rank_key(best->design, {{}, best->objective})
+                     : evaluator_.rank_key(best->metrics));
     } else {
       const auto binding = p.binding();
       record(binding ? binding->rejection() : Rejection{Verdict::limits, 0}, index, d,
@@ -342,14 +370,19 @@ class Enumerator {
     }
   }
 
-  // A combination judged: r is feasible or the first constraint it fails.
+  // A combination judged: r is feasible or the first constraint it fails; a feasible one
+  // ranks by `key` (by default its metrics').
   void record(const Rejection& r, std::uint64_t index, const Design& d, const Metrics& m) {
+    record(r, index, d, m, evaluator_.rank_key(m));
+  }
+  void record(const Rejection& r, std::uint64_t index, const Design& d, const Metrics& m,
+              const RankKey& key) {
     if (r.verdict != Verdict::feasible) {
       result_.counts.reject(r);
       return;
     }
     ++result_.counts.feasible;
-    top_.offer(evaluator_.rank_key(m), index, d, m);
+    top_.offer(key, index, d, m);
   }
 
   const Study& study_;
@@ -358,6 +391,8 @@ class Enumerator {
   Evaluator evaluator_;
   TopK<KeptDesign> top_;
   BuildableResult result_;
+  std::optional<ScenarioSet> scenarios_;  // an uncertain study's, and its judge
+  std::unique_ptr<RobustJudge> robust_;
   std::vector<std::size_t> free_;
   bool rh_checkable_ = true;
   bool ws_checkable_ = true;

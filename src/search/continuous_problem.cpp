@@ -43,6 +43,21 @@ double reached_value(const Study& study, const ProblemConstraint& c, const Desig
   }
 }
 
+// The NLopt value of an objective: minimised, and the penalty where it is not finite.
+double nlopt_value(const Objective& objective, double value) {
+  if (!std::isfinite(value)) return kNloptPenalty;
+  return objective.maximize ? -value : value;
+}
+
+// The fewest of `count` scenarios that make a share of at least p, as RobustJudge counts it.
+std::uint64_t scenarios_for_share(double p, std::uint64_t count) {
+  const auto s = static_cast<double>(count);
+  auto k = static_cast<std::uint64_t>(std::ceil(p * s));
+  while (k > 1 && static_cast<double>(k - 1) / s >= p) --k;
+  while (k < count && static_cast<double>(k) / s < p) ++k;
+  return std::clamp<std::uint64_t>(k, 1, count);
+}
+
 }  // namespace
 
 std::string describe_limit(const MetricLimit& l, bool is_max) {
@@ -78,6 +93,11 @@ ContinuousProblem::ContinuousProblem(const Study& study, const SearchSpace& spac
     nlopt_.lower.push_back(v.lo);
     nlopt_.upper.push_back(v.hi);
     nlopt_.initial_step.push_back(0.1 * (v.hi - v.lo));
+  }
+  if (study.uncertainty) {
+    scenarios_.emplace(*study.uncertainty);
+    robust_ = std::make_unique<RobustJudge>(study_, evaluator_, *scenarios_);
+    robust_->observe_scenarios([this](const Design& d, const Metrics& m) { hear_scenario(d, m); });
   }
   nlopt_.objective = [this](std::span<const double> x) { return judge(x).f; };
   for (std::size_t i = 0; i < constraints_.size(); ++i) {
@@ -275,28 +295,92 @@ std::vector<double> ContinuousProblem::constraint_values(const Design& d, const 
 const ContinuousProblem::Judged& ContinuousProblem::judge(std::span<const double> x) {
   if (has_last_ && std::equal(x.begin(), x.end(), last_.x.begin(), last_.x.end())) return last_;
   const Design d = design_at(x);
+  last_.x.assign(x.begin(), x.end());
+  if (robust_) {
+    judge_across_scenarios(d);
+  } else {
+    judge_nominal(d);
+  }
+  has_last_ = true;
+  return last_;
+}
+
+void ContinuousProblem::judge_nominal(const Design& d) {
   Metrics m = compute_metrics(d, study_.simulation, study_.distance_m);
   evaluator_.set_belt_metrics(d, m);
   ++evaluations_;
   const double objective = m[study_.objective->metric];
-  last_.x.assign(x.begin(), x.end());
-  last_.f = std::isfinite(objective) ? (study_.objective->maximize ? -objective : objective)
-                                     : kNloptPenalty;
+  last_.f = nlopt_value(*study_.objective, objective);
   last_.g = constraint_values(d, m);
-  has_last_ = true;
-  track(d, m, objective, last_.g);
-  return last_;
-}
-
-void ContinuousProblem::track(const Design& d, const Metrics& m, double objective,
-                              const std::vector<double>& g) {
   const bool feasible = evaluator_.geometric_verdict(d) == Verdict::feasible &&
                         evaluator_.judge(m).verdict == Verdict::feasible;
+  track(
+      d, feasible, objective, last_.g, [&] { return m; },
+      [&](std::size_t i) { return reached_value(study_, constraints_[i], d, m); });
+}
+
+void ContinuousProblem::judge_across_scenarios(const Design& d) {
+  scenario_g_.clear();
+  scenario_reached_.clear();
+  const RobustOutcome outcome = robust_->judge(d);  // hear_scenario hears every scenario
+  evaluations_ += scenarios_->size();
+  last_.f = nlopt_value(*study_.objective, robust_->last_statistic());
+  aggregate_scenarios();
+  const bool feasible = evaluator_.geometric_verdict(d) == Verdict::feasible &&
+                        outcome.rejection.verdict == Verdict::feasible;
+  auto nominal = [&] {
+    Metrics m = compute_metrics(d, study_.simulation, study_.distance_m);
+    evaluator_.set_belt_metrics(d, m);
+    ++evaluations_;
+    return m;
+  };
+  track(d, feasible, outcome.statistic, last_.g, nominal,
+        [&](std::size_t i) { return robust_reached_[i]; });
+}
+
+void ContinuousProblem::hear_scenario(const Design& d, const Metrics& m) {
+  std::vector<double> g = constraint_values(d, m);
+  const bool reached = std::isfinite(m[study_.objective->metric]);
+  for (std::size_t i = 0; i < constraints_.size(); ++i) {
+    const ProblemConstraint& c = constraints_[i];
+    // A limit met with a probability is failed where the objective is not reached.
+    const bool by_share =
+        c.verdict == Verdict::limits && study_.constraints.limits[c.limit].probability;
+    scenario_g_.push_back(by_share && !reached ? kNloptPenalty : g[i]);
+    scenario_reached_.push_back(reached_value(study_, c, d, m));
+  }
+}
+
+void ContinuousProblem::aggregate_scenarios() {
+  const std::size_t n = constraints_.size();
+  const std::uint64_t count = scenarios_->size();
+  last_.g.assign(n, 0);
+  robust_reached_.assign(n, 0);
+  std::vector<std::pair<double, std::uint64_t>> column(count);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint64_t s = 0; s < count; ++s) column[s] = {scenario_g_[s * n + i], s};
+    const ProblemConstraint& c = constraints_[i];
+    const std::optional<double>& p = c.verdict == Verdict::limits
+                                         ? study_.constraints.limits[c.limit].probability
+                                         : std::nullopt;
+    // Every scenario: the greatest value; a share p: the k-th smallest, met when at least k
+    // scenarios meet it.
+    const std::uint64_t k = p ? scenarios_for_share(*p, count) : count;
+    const auto kth = column.begin() + static_cast<std::ptrdiff_t>(k - 1);
+    std::nth_element(column.begin(), kth, column.end());
+    last_.g[i] = kth->first;
+    robust_reached_[i] = scenario_reached_[kth->second * n + i];
+  }
+}
+
+void ContinuousProblem::track(const Design& d, bool feasible, double objective,
+                              const std::vector<double>& g, const std::function<Metrics()>& metrics,
+                              const std::function<double(std::size_t)>& reached) {
   if (feasible) {
     if (budget_ != nullptr) budget_->offer_feasible(objective);
     const double key = study_.objective->maximize ? -objective : objective;
     if (!best_ || key < best_key_) {
-      best_ = SearchPoint{d, m, objective};
+      best_ = SearchPoint{d, metrics(), objective};
       best_key_ = key;
     }
     return;
@@ -312,10 +396,10 @@ void ContinuousProblem::track(const Design& d, const Metrics& m, double objectiv
   }
   if (closest_ && !(violation < closest_violation_)) return;
   closest_violation_ = violation;
+  const Metrics m = metrics();
   if (worst < g.size()) {
     const ProblemConstraint& c = constraints_[worst];
-    closest_ =
-        Binding{c.verdict, c.limit, c.description, "", reached_value(study_, c, d, m), true, d, m};
+    closest_ = Binding{c.verdict, c.limit, c.description, "", reached(worst), true, d, m};
   } else {  // every constraint met: the distance is not reached within total_time_s
     closest_ = Binding{Verdict::unreachable,
                        0,

@@ -1,12 +1,16 @@
 #include "drivesweep/search/search.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <random>
+#include <unordered_map>
 
 #include "drivesweep/search/buildable_search.hpp"
 #include "drivesweep/search/search_space.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/robust_judge.hpp"
+#include "drivesweep/sweep/scenario_set.hpp"
 
 namespace drivesweep {
 namespace {
@@ -88,19 +92,85 @@ BuildableResult continuous_only(const Study& study, const ContinuousProblem& p, 
   return b;
 }
 
-// Re-checks NLopt's candidates with the Evaluator (style.md item 7) and ranks the survivors.
-std::vector<Candidate> recheck(const Evaluator& evaluator, std::vector<Candidate> candidates,
-                               std::uint64_t& evaluations) {
+// The grid's verdict on a design the search found (style.md item 7): the Evaluator's, or an
+// uncertain study's across its scenarios (RobustJudge), its objective then the statistic. Every
+// model evaluation is counted in `evaluations`.
+class Recheck {
+ public:
+  Recheck(const Study& study, std::uint64_t& evaluations)
+      : evaluator_(study), evaluations_(evaluations) {
+    if (!study.uncertainty) return;
+    scenarios_.emplace(*study.uncertainty);
+    judge_ = std::make_unique<RobustJudge>(study, evaluator_, *scenarios_);
+  }
+
+  [[nodiscard]] const Evaluator& evaluator() const noexcept { return evaluator_; }
+  [[nodiscard]] const ScenarioSet* scenarios() const noexcept {
+    return scenarios_ ? &*scenarios_ : nullptr;
+  }
+
+  // The design with its nominal metrics and objective, when it is feasible.
+  [[nodiscard]] std::optional<SearchPoint> feasible_point(const Design& d) {
+    const Evaluation e = evaluator_.evaluate(d);
+    ++evaluations_;
+    if (!judge_) {
+      if (e.verdict != Verdict::feasible) return std::nullopt;
+      return SearchPoint{d, e.metrics, e.objective};
+    }
+    if (evaluator_.geometric_verdict(d) != Verdict::feasible) return std::nullopt;
+    const RobustOutcome o = judge_->judge(d);
+    evaluations_ += scenarios_->size();
+    if (o.rejection.verdict != Verdict::feasible) return std::nullopt;
+    return SearchPoint{d, e.metrics, o.statistic};
+  }
+
+  // An uncertain study's: each candidate's spread across the scenarios.
+  void add_spreads(std::vector<Candidate>& candidates) {
+    if (!judge_) return;
+    for (Candidate& c : candidates) {
+      c.robust = judge_->spread(c.design);
+      evaluations_ += scenarios_->size();
+    }
+  }
+
+ private:
+  Evaluator evaluator_;
+  std::uint64_t& evaluations_;
+  std::optional<ScenarioSet> scenarios_;
+  std::unique_ptr<RobustJudge> judge_;
+};
+
+// Re-checks NLopt's candidates and ranks the survivors.
+std::vector<Candidate> recheck(Recheck& check, std::vector<Candidate> candidates) {
   std::vector<Candidate> out;
   for (Candidate& c : candidates) {
-    const Evaluation e = evaluator.evaluate(c.design);
-    ++evaluations;
-    if (e.verdict != Verdict::feasible) continue;
-    c.metrics = e.metrics;
+    const std::optional<SearchPoint> p = check.feasible_point(c.design);
+    if (!p) continue;
+    c.metrics = p->metrics;
     c.rank = out.size() + 1;
     out.push_back(std::move(c));
   }
   return out;
+}
+
+// A discrete-only uncertain study's ranked designs get their rank in the buildable search of
+// the nominal study (among its best kNominalRanksKept, as a grid run ranks them); its model
+// evaluations are the buildable search's too.
+void add_nominal_ranks(const Study& study, const SearchRunOptions& options, SearchResult& r) {
+  const Study nominal = nominal_study(study);
+  const SearchSpace space(nominal);
+  BuildableOptions o;
+  o.top = kNominalRanksKept;
+  o.stop = options.stop;
+  const BuildableResult b = search_buildable(nominal, space, o);
+  r.optimizer.buildable_evaluations += b.model_evaluations;
+  r.sweep.interrupted = r.sweep.interrupted || b.interrupted;
+  std::unordered_map<std::uint64_t, std::size_t> rank_of;
+  for (const Candidate& c : b.candidates) rank_of.emplace(c.grid_index, c.rank);
+  for (Candidate& c : r.sweep.candidates) {
+    if (const auto at = rank_of.find(c.grid_index); at != rank_of.end())
+      c.nominal_rank = at->second;
+  }
 }
 
 // Nothing buildable is feasible: the constraint that removed the last designs standing.
@@ -159,9 +229,9 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   check_ready_to_run(study, SearchMethod::nlopt, options.max_designs);
   const SearchSpace space(study);
   ContinuousProblem relaxation(study, space, ContinuousProblem::Mode::relaxation, space.base());
-  const Evaluator evaluator(study);
   SearchResult result;
   OptimizerReport& o = result.optimizer;
+  Recheck check(study, o.recheck_evaluations);
   o.options = study.search_options;
   o.strategy = strategy_of(space);
   o.raw_grid_size = space.discrete_size();
@@ -192,8 +262,9 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
       if (relaxation.best()) buildable_options.hint = relaxation.best()->design;
       b = search_buildable(study, space, buildable_options);
     }
-    b.candidates = recheck(evaluator, std::move(b.candidates), o.recheck_evaluations);
+    b.candidates = recheck(check, std::move(b.candidates));
   }
+  check.add_spreads(b.candidates);
   o.lookups = b.lookups;
   o.relaxation_evaluations = relaxation.model_evaluations();
   o.buildable_evaluations = b.model_evaluations;
@@ -212,17 +283,12 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
     }
   }
 
-  if (const auto& best = relaxation.best()) {
-    const Evaluation e = evaluator.evaluate(best->design);
-    ++o.recheck_evaluations;
-    if (e.verdict == Verdict::feasible)
-      o.relaxed_optimum = SearchPoint{best->design, e.metrics, e.objective};
-  }
+  if (const auto& best = relaxation.best()) o.relaxed_optimum = check.feasible_point(best->design);
   // A buildable design is a point of the relaxation: the bound is never worse than it (a local
   // optimiser may stop at a worse local optimum of the relaxation).
   if (!b.candidates.empty() && !o.relaxation_runs.empty()) {
     const Candidate& c = b.candidates.front();
-    const double objective = c.metrics[study.objective->metric];
+    const double objective = ranked_value(study, c);
     const bool better = !o.relaxed_optimum ||
                         (study.objective->maximize ? objective > o.relaxed_optimum->objective
                                                    : objective < o.relaxed_optimum->objective);
@@ -236,9 +302,17 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   result.sweep.counts = b.counts;
   result.sweep.candidates = std::move(b.candidates);
   result.sweep.interrupted = stopped;
+  if (study.uncertainty && o.strategy == SearchStrategy::discrete && !stopped) {
+    add_nominal_ranks(study, options, result);
+  }
   // The baseline's verdict and metrics; no rank: the search evaluates only some designs.
-  if (study.baseline)
-    result.sweep.baseline = judge_baseline(*study.baseline, evaluator, std::nullopt);
+  if (study.baseline) {
+    result.sweep.baseline = judge_baseline(*study.baseline, check.evaluator(), std::nullopt);
+    if (check.scenarios() != nullptr) {
+      (void)judge_baseline_across_scenarios(*result.sweep.baseline, study, check.evaluator(),
+                                            *check.scenarios());
+    }
+  }
   return result;
 }
 

@@ -43,6 +43,7 @@ void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
   min_ = std::numeric_limits<double>::infinity();
   max_ = -std::numeric_limits<double>::infinity();
   values_.clear();
+  values_kept_ = keep_values;
   std::array<Design, kBatchLanes> designs;
   std::array<Metrics, kBatchLanes> metrics;
   const std::uint64_t count = scenarios_.size();
@@ -57,6 +58,7 @@ void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
     for (std::size_t l = 0; l < n; ++l) {
       Metrics& m = metrics[l];
       evaluator_.set_belt_metrics(designs[l], m);
+      if (observer_) observer_(designs[l], m);
       const double raw = m[objective];
       const bool reached = std::isfinite(raw);
       bool meets_all = reached;
@@ -114,6 +116,8 @@ RankKey RobustJudge::rank_key(const Design& d, const RobustOutcome& outcome) con
                            d.rear_motor_pulley_teeth));
   return {evaluator_.objective_key(outcome.statistic), Evaluator::secondary_key(mismatch)};
 }
+
+double RobustJudge::last_statistic() { return statistic(values_kept_); }
 
 RobustSpread RobustJudge::spread(const Design& d) {
   run_scenarios(d, true);

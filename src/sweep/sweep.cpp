@@ -219,33 +219,16 @@ SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Gr
   return result;
 }
 
-// An uncertain study's baseline: a design that meets the geometric constraints is judged across
-// the scenarios, and its verdict is that one (its metrics stay the nominal ones); its place in
-// the ranking when it passes.
+// An uncertain study's baseline (judge_baseline_across_scenarios): its place in the ranking
+// when it passes.
 std::optional<RankedIndex> judge_baseline_across(BaselineStanding& standing, const Study& study,
                                                  const RobustContext& robust) {
-  Evaluation& e = standing.evaluation;
-  if (robust.evaluator.geometric_verdict(study.baseline->design) != Verdict::feasible) {
-    return std::nullopt;
-  }
-  RobustJudge judge(study, robust.evaluator, *robust.scenarios);
-  const RobustOutcome outcome = judge.judge(study.baseline->design);
-  e.verdict = outcome.rejection.verdict;
-  e.limit = outcome.rejection.limit;
-  if (!standing.feasible()) return std::nullopt;
-  e.objective = outcome.statistic;
-  return RankedIndex{judge.rank_key(study.baseline->design, outcome),
+  const std::optional<RobustOutcome> outcome =
+      judge_baseline_across_scenarios(standing, study, robust.evaluator, *robust.scenarios);
+  if (!outcome || !standing.feasible()) return std::nullopt;
+  return RankedIndex{RobustJudge(study, robust.evaluator, *robust.scenarios)
+                         .rank_key(study.baseline->design, *outcome),
                      standing.grid_index.value_or(std::numeric_limits<std::uint64_t>::max())};
-}
-
-// The study at its nominal values alone: no scenarios, statistic or probabilities, no baseline.
-Study nominal_study(const Study& study) {
-  Study nominal = study;
-  nominal.uncertainty.reset();
-  nominal.objective->statistic.reset();
-  for (MetricLimit& limit : nominal.constraints.limits) limit.probability.reset();
-  nominal.baseline.reset();
-  return nominal;
 }
 
 // Gives an uncertain study's ranked designs their rank in a sweep of the nominal study (the
@@ -269,6 +252,35 @@ void add_nominal_ranks(const Study& study, const SweepOptions& options, SweepRes
 }
 
 }  // namespace
+
+Study nominal_study(const Study& study) {
+  Study nominal = study;
+  nominal.uncertainty.reset();
+  nominal.objective->statistic.reset();
+  for (MetricLimit& limit : nominal.constraints.limits) limit.probability.reset();
+  nominal.baseline.reset();
+  return nominal;
+}
+
+double ranked_value(const Study& study, const Candidate& c) noexcept {
+  return c.robust ? c.robust->statistic : c.metrics[study.objective->metric];
+}
+
+std::optional<RobustOutcome> judge_baseline_across_scenarios(BaselineStanding& standing,
+                                                             const Study& study,
+                                                             const Evaluator& evaluator,
+                                                             const ScenarioSet& scenarios) {
+  Evaluation& e = standing.evaluation;
+  if (evaluator.geometric_verdict(study.baseline->design) != Verdict::feasible) {
+    return std::nullopt;
+  }
+  RobustJudge judge(study, evaluator, scenarios);
+  const RobustOutcome outcome = judge.judge(study.baseline->design);
+  e.verdict = outcome.rejection.verdict;
+  e.limit = outcome.rejection.limit;
+  if (standing.feasible()) e.objective = outcome.statistic;
+  return outcome;
+}
 
 void Counts::add(const Counts& other) noexcept {
   feasible += other.feasible;

@@ -4,6 +4,12 @@
 // style.md item 7 asks for (the best feasible point, judged by the grid's own Evaluator rules,
 // and the closest infeasible one with the constraint that binds there).
 //
+// An uncertain study's point is judged across its scenarios by the grid's RobustJudge (the same
+// verdict and statistic, the scenarios through the batch path): NLopt minimises the statistic,
+// and a limit's constraint value is its worst over the scenarios, or, for a limit with a
+// "probability", the value that share of the scenarios meets (where the objective is not
+// reached it is failed). One objective call is one design, whatever the number of scenarios.
+//
 // Eliminations (spec Section 4):
 // - ride_height with tolerance 0 fixes one wheel from the other: d_b = d_f + 2 * offset (the
 //   rear wheel when it varies, else the front); the other wheel's interval shrinks so that both
@@ -15,6 +21,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -27,6 +35,8 @@
 #include "drivesweep/search/wheel_from_ride_height.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/robust_judge.hpp"
+#include "drivesweep/sweep/scenario_set.hpp"
 
 namespace drivesweep {
 
@@ -54,7 +64,8 @@ struct ProblemVariable {
   double lo = 0, hi = 0;
 };
 
-// A design the search judged: its metrics and objective value.
+// A design the search judged: its metrics (at the nominal values) and objective value (an
+// uncertain study's: the statistic across the scenarios).
 struct SearchPoint {
   Design design;
   Metrics metrics;
@@ -125,6 +136,7 @@ class ContinuousProblem {
   [[nodiscard]] const std::optional<SearchPoint>& best() const noexcept { return best_; }
   // The constraint that binds when best() is empty.
   [[nodiscard]] std::optional<Binding> binding() const;
+  // Model evaluations: a design in every scenario of an uncertain study, one each.
   [[nodiscard]] std::uint64_t model_evaluations() const noexcept { return evaluations_; }
 
  private:
@@ -141,7 +153,15 @@ class ContinuousProblem {
   bool depends_on_variables(std::span<const ParameterInfo* const> inputs) const;
   [[nodiscard]] std::vector<double> constraint_values(const Design& d, const Metrics& m) const;
   const Judged& judge(std::span<const double> x);
-  void track(const Design& d, const Metrics& m, double objective, const std::vector<double>& g);
+  void judge_nominal(const Design& d);
+  void judge_across_scenarios(const Design& d);
+  void hear_scenario(const Design& d, const Metrics& m);
+  void aggregate_scenarios();
+  // Keeps the best feasible point, or while there is none the closest: metrics() gives the
+  // point's nominal metrics, reached(i) constraint i's value there, both asked only when kept.
+  void track(const Design& d, bool feasible, double objective, const std::vector<double>& g,
+             const std::function<Metrics()>& metrics,
+             const std::function<double(std::size_t)>& reached);
 
   const Study& study_;
   const SearchSpace& space_;
@@ -164,6 +184,13 @@ class ContinuousProblem {
   double closest_violation_ = 0;
   std::uint64_t evaluations_ = 0;
   EvaluationBudget* budget_ = nullptr;  // during solve(): told of every feasible point
+  // An uncertain study's scenarios and judge; of the point being judged, per scenario and
+  // constraint (flattened), the constraint values and the values they constrain, and per
+  // constraint the one picked for NLopt's.
+  std::optional<ScenarioSet> scenarios_;
+  std::unique_ptr<RobustJudge> robust_;
+  std::vector<double> scenario_g_, scenario_reached_;
+  std::vector<double> robust_reached_;
 };
 
 }  // namespace drivesweep

@@ -13,6 +13,7 @@
 // must be finite (else it is counted as unreachable).
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "drivesweep/model/design.hpp"
@@ -53,6 +54,14 @@ class RobustJudge {
   [[nodiscard]] RankKey rank_key(const Design& d, const RobustOutcome& outcome) const noexcept;
   // Its spread (what judge looks at, and p10, p90 and the share of scenarios met).
   [[nodiscard]] RobustSpread spread(const Design& d);
+  // The statistic of the design last judged, whatever its verdict (not finite where a
+  // scenario it reads is not reached).
+  [[nodiscard]] double last_statistic();
+
+  // Hears every scenario judge and spread compute, in scenario order: the design with the
+  // scenario's values and its metrics.
+  using ScenarioObserver = std::function<void(const Design&, const Metrics&)>;
+  void observe_scenarios(ScenarioObserver observer) { observer_ = std::move(observer); }
 
  private:
   // Computes design d's metrics in every scenario, in scenario order, and keeps its objective
@@ -72,6 +81,8 @@ class RobustJudge {
   std::uint64_t meeting_ = 0;
   double sum_ = 0, min_ = 0, max_ = 0;
   std::vector<double> values_;
+  bool values_kept_ = false;
+  ScenarioObserver observer_;
 };
 
 }  // namespace drivesweep

@@ -72,6 +72,12 @@ struct Candidate {
   std::optional<std::size_t> nominal_rank;
 };
 
+// What a candidate is ranked by: its objective's value, or an uncertain study's statistic.
+[[nodiscard]] double ranked_value(const Study& study, const Candidate& c) noexcept;
+
+// The study at its nominal values alone: no scenarios, statistic or probabilities, no baseline.
+[[nodiscard]] Study nominal_study(const Study& study);
+
 // How many of an uncertain study's designs ranked at the nominal values are kept to give the
 // ranked designs their nominal rank.
 inline constexpr std::size_t kNominalRanksKept = 10000;
@@ -114,6 +120,14 @@ struct SweepResult {
   // evaluated, counted over all of them (not only those kept).
   std::optional<BaselineStanding> baseline;
 };
+
+// An uncertain study's baseline, which judge_baseline judged at the nominal values: if it meets
+// the geometric constraints, judged across the scenarios, its verdict that one and, when it
+// passes, its objective the statistic (its metrics stay the nominal ones); the outcome then.
+std::optional<RobustOutcome> judge_baseline_across_scenarios(BaselineStanding& standing,
+                                                             const Study& study,
+                                                             const Evaluator& evaluator,
+                                                             const ScenarioSet& scenarios);
 
 // The study's grid, whatever its "search" says. Throws InputError first unless the study is
 // ready for a grid run (check_grid_ready with options.max_designs).

@@ -890,9 +890,12 @@ drivesweep_cli_case(uncertainty.run_ranks_across_the_scenarios
        "Ranked by the worst time_to_distance_s across 96 scenarios; the other columns are at the nominal values"
   FILE_MATCHES out/results.csv ",robust_time_to_distance_s,time_to_distance_s_min,time_to_distance_s_mean,time_to_distance_s_p10,time_to_distance_s_p90,time_to_distance_s_max,share_of_scenarios_meeting_limits,nominal_rank\n"
                out/report.md "## Across the scenarios")
-drivesweep_cli_case(uncertainty.run_refuses_nlopt
-  ARGS run ${GOOD}/uncertainty_nlopt_search.json --out out --quiet EXIT 2 ABSENT out
-  TEXT [[uncertainty_nlopt_search.json: /search/method = "nlopt"; an uncertain study is ranked by the grid sweep only (the NLopt search would rank its designs at the nominal values alone): use "grid"]])
+# The NLopt search of an uncertain study: ranked by the statistic, the same bytes for any --jobs.
+drivesweep_cli_case(uncertainty.nlopt_search_jobs_1_2
+  ARGS run ${GOOD}/uncertainty_nlopt_search.json --jobs @VARIANT@ --out out@VARIANT@ --quiet
+  VARIANTS 1 2
+  TEXT "Ranked by the worst time_to_distance_s across 3 scenarios"
+  IDENTICAL out@VARIANT@/results.json out@VARIANT@/results.csv out@VARIANT@/report.md)
 drivesweep_cli_case(uncertainty.run_refuses_pareto
   ARGS run ${GOOD}/uncertainty_pareto.json --out out --quiet EXIT 2 ABSENT out
   TEXT "uncertainty_pareto.json: /report/pareto: an uncertain study has no Pareto front yet")
@@ -910,6 +913,15 @@ drivesweep_bad_study(probability_zero probability_zero.json ERROR_LINES 1
   TEXT [=[probability_zero.json: /constraints/limits/0/probability = 0; a probability must be in (0, 1]]=])
 drivesweep_bad_study(probability_above_one probability_above_one.json ERROR_LINES 1
   TEXT [=[probability_above_one.json: /constraints/limits/0/probability = 1.5; a probability must be in (0, 1]]=])
+# The same rules in an NLopt search's study.
+drivesweep_bad_study(search_statistic_without_uncertainty search_statistic_without_uncertainty.json ERROR_LINES 1
+  TEXT [[search_statistic_without_uncertainty.json: /objective/statistic = "worst"; a statistic needs an "uncertainty" block: without scenarios there is one value per design]])
+drivesweep_bad_study(search_uncertainty_over_continuous search_uncertainty_over_continuous.json ERROR_LINES 1
+  TEXT [[search_uncertainty_over_continuous.json: /uncertainty/parameters/current_limit_a: is swept in /parameters/current_limit_a]])
+drivesweep_bad_study(search_probability_zero search_probability_zero.json ERROR_LINES 1
+  TEXT [=[search_probability_zero.json: /constraints/limits/0/probability = 0; a probability must be in (0, 1]]=])
+drivesweep_bad_study(search_percentile_zero search_percentile_zero.json ERROR_LINES 1
+  TEXT [=[search_percentile_zero.json: /objective/statistic = "p0"; a percentile must be in (0, 100]]=])
 drivesweep_bad_study(probability_without_uncertainty probability_without_uncertainty.json ERROR_LINES 1
   TEXT [[probability_without_uncertainty.json: /constraints/limits/0/probability = 0.9; a probability needs an "uncertainty" block: without scenarios a limit holds or not]])
 
