@@ -1,9 +1,9 @@
 # Checks that README.md shows what drivesweep prints today: the sweep's console block of
-# `scripts/run --top 5`, the belted sweep's, the robust sweep's and the buildable sweep's (with
-# its report.md's shopping list for the best design), the spec's design's rank among the feasible
-# designs (which the console's baseline line must give too: the study's baseline is the spec's
-# design), the model evaluations of shear-force-optimize.json in the NLopt cost table, and the
-# worked example of `drivesweep fit`.
+# `scripts/run --top 5`, the belted sweep's, the robust sweep's, its NLopt search's and the
+# buildable sweep's (with its report.md's shopping list for the best design), the spec's design's
+# rank among the feasible designs (which the console's baseline line must give too: the study's
+# baseline is the spec's design), the model evaluations of shear-force-optimize.json in the NLopt
+# cost table, and the worked example of `drivesweep fit`.
 # `cmake -P` script:
 #
 #   cmake -DDRIVESWEEP=/path/to/drivesweep -DSOURCE_DIR=repo -DWORK_DIR=dir -P readme_figures_check.cmake
@@ -38,6 +38,7 @@ endfunction()
 check_console_block(shear-force-sweep.json "```\n")
 check_console_block(belted-sweep.json "--top 5 --quiet\n")
 check_console_block(robust-sweep.json "--top 5 --quiet\n")
+check_console_block(robust-sweep-optimize.json "--top 5 --quiet\n")
 check_console_block(buildable-sweep.json "--top 5 --quiet\n")
 
 # The buildable sweep's shopping list for its best design, as report.md gives it (the run above
