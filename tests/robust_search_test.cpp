@@ -116,20 +116,24 @@ TEST(RobustSearch, PhysicalModelIsTheBruteForce) {
                                    "physical");
 }
 
-// The current limit continuous: NLopt's design is judged by the brute force alone (a study of
-// that one design, its values written with 17 digits), and beats or ties the grid's best over
-// 30..100 A in steps of 2.5 A.
+// The current limit continuous, capped by a traction ratio of at most 2.5 in half the scenarios
+// (the median time improves with the current up to where the cap binds, near 88.6 A):
+// NLopt's design is judged by the brute force alone (a study of that one design, its values
+// written with 17 digits), and beats the grid's best over 30..100 A in steps of 2.5 A.
 TEST(RobustSearch, ContinuousCurrentBeatsTheGridsBest) {
   const std::string others = R"(
     "gearbox_reduction": [15, 19, 23], "front_motor_pulley_teeth": 14,
-    "rear_motor_pulley_teeth": 14, "front_pulley_teeth": 12, "rear_pulley_teeth": 16, "front_wheel_diameter_in": 3, "rear_wheel_diameter_in": 4,
+    "rear_motor_pulley_teeth": 14, "front_pulley_teeth": 12, "rear_pulley_teeth": 16,
+    "front_wheel_diameter_in": 3, "rear_wheel_diameter_in": 4,
     "current_limit_a": )";
+  const std::string limits = R"(, "limits": [{"metric": "traction_ratio", "min": 1.0},
+      {"metric": "traction_ratio", "max": 2.5, "probability": 0.5}])";
   const std::string objective =
       R"("minimize": "time_to_distance_s", "distance_ft": 16, "statistic": "p50")";
   const Study nlopt = test::study_from(
-      study_text(others + R"({"from": 30, "to": 100})", kTraction, objective, kMuEta, "nlopt"));
+      study_text(others + R"({"from": 30, "to": 100})", limits, objective, kMuEta, "nlopt"));
   const Study grid = test::study_from(study_text(others + R"({"from": 30, "to": 100, "step": 2.5})",
-                                                 kTraction, objective, kMuEta, "grid"));
+                                                 limits, objective, kMuEta, "grid"));
   const BruteResult on_grid = robust_brute_force(grid);
   ASSERT_FALSE(on_grid.ranked.empty());
   const double grid_best = on_grid.ranked.front().statistic;
@@ -138,23 +142,20 @@ TEST(RobustSearch, ContinuousCurrentBeatsTheGridsBest) {
   ASSERT_FALSE(got.sweep.candidates.empty());
   const Candidate& best = got.sweep.candidates.front();
   ASSERT_TRUE(best.robust.has_value());
-  // The grid's points are points of the search's space: its best is no better than the
-  // search's, which NLopt converges to with xtol_rel 1e-10 (so 1e-9 s covers its tolerance).
-  EXPECT_LE(best.robust->statistic, grid_best + 1e-9);
+  // The grid's points are points of the search's space, and the optimum lies between two of
+  // them (87.5 A is the grid's best): the search does strictly better, no tolerance needed.
+  EXPECT_LT(best.robust->statistic, grid_best);
+  EXPECT_GT(best.design.current_limit_a, 87.5);
+  EXPECT_LT(best.design.current_limit_a, 90.0);
 
   char current[32];
   std::snprintf(current, sizeof current, "%.17g", best.design.current_limit_a);
   char gear[32];
   std::snprintf(gear, sizeof gear, "%.17g", best.design.gearbox_reduction);
-  const std::string one = R"(
-    "gearbox_reduction": )" +
-                          std::string(gear) +
-                          R"(, "front_motor_pulley_teeth": 14,
-    "rear_motor_pulley_teeth": 14, "front_pulley_teeth": 12, "rear_pulley_teeth": 16, "front_wheel_diameter_in": 3, "rear_wheel_diameter_in": 4,
-    "current_limit_a": )" +
-                          current;
+  std::string one = others + current;  // the gearbox's list replaced by NLopt's choice
+  one.replace(one.find("[15, 19, 23]"), 12, gear);
   const BruteResult alone =
-      robust_brute_force(test::study_from(study_text(one, kTraction, objective, kMuEta, "grid")));
+      robust_brute_force(test::study_from(study_text(one, limits, objective, kMuEta, "grid")));
   ASSERT_EQ(alone.ranked.size(), 1u);
   EXPECT_EQ(best.robust->statistic, alone.ranked.front().statistic);
 }
