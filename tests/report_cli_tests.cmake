@@ -97,6 +97,14 @@ drivesweep_cli_case(report.uncertain_plots
 drivesweep_cli_files_check(report.uncertain_plots_png report_uncertain_plots ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake
                            ${DRIVESWEEP_CLI_WORK}/report.uncertain_plots/out robust_spread.png)
 
+# An uncertain search with a continuous parameter: its designs have no nominal rank, and
+# report.md's note on the "-" says why.
+drivesweep_cli_case(report.uncertain_continuous_search_nominal_rank
+  ARGS run ${GOOD}/uncertainty_nlopt_continuous.json --out out --quiet
+  FILE_MATCHES
+    out/report.md "`-`: infeasible there, or beyond the best 10000, or the search's continuous parameters, which give no design a grid rank\\)"
+    out/report.md "\n\\| 1 +\\| - +\\|")
+
 # The plotting tool missing: one warning naming the install command, exit 0 as without plots,
 # every table written, no PNG (an older run's PNG, in its manifest, is removed), and report.md
 # says so.

@@ -23,6 +23,14 @@ std::string spread_cell(const Study& study, double value) {
 
 std::string share_percent(double share) { return format_significant(100.0 * share, 4) + " %"; }
 
+// A continuous parameter's designs are not a grid's, so the nominal values rank none of them.
+std::string nominal_rank_gap(const Study& study) {
+  const bool continuous =
+      std::ranges::any_of(study.axes, [](const ParameterAxis& a) { return a.continuous; });
+  return continuous ? ", or the search's continuous parameters, which give no design a grid rank"
+                    : "";
+}
+
 }  // namespace
 
 std::string ranked_by(const Study& study) {
@@ -62,7 +70,8 @@ std::string robust_markdown(const Study& study, const SweepResult& result,
       << objective_name(study)
       << "` at the nominal values and the rank there (among the designs feasible at the nominal "
          "values; `-`: infeasible there, or beyond the best "
-      << kNominalRanksKept << ") beside it; the spread is over every scenario.\n\n"
+      << kNominalRanksKept << nominal_rank_gap(study)
+      << ") beside it; the spread is over every scenario.\n\n"
       << t.to_markdown();
   const bool drawn = std::any_of(plots.images.begin(), plots.images.end(), [](const PlotImage& i) {
     return i.file == kRobustSpreadPlotFile;
