@@ -42,21 +42,9 @@ struct RunOptions {
   double max_designs = kDefaultMaxDesigns;
 };
 
-// What an uncertain study cannot do yet, refused rather than done at the nominal values alone:
-// the NLopt search (its metrics would be one scenario's).
-void refuse_what_uncertainty_lacks(const Study& study) {
-  if (study.search == SearchMethod::nlopt) {
-    throw InputError(study.path +
-                     ": /search/method = \"nlopt\"; an uncertain study is ranked by the grid "
-                     "sweep only (the NLopt search would rank its designs at the nominal values "
-                     "alone): use \"grid\"");
-  }
-}
-
 int run_run(const RunOptions& o) {
   Study study = load_study_file(o.study);
   check_ready_to_run(study, study.search, o.max_designs);
-  if (study.uncertainty) refuse_what_uncertainty_lacks(study);
   print_warnings(study.warnings);
   if (o.top) study.top = *o.top;
   const std::filesystem::path dir =

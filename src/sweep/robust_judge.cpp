@@ -73,6 +73,7 @@ void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
   std::ranges::fill(held_, 0);
   std::ranges::fill(held_and_reached_, 0);
   values_.clear();
+  values_kept_ = keep_values;
   if (axes_) axes_->start();
   // Streamed in locals, scenario by scenario (the sum rounds as a plain loop's).
   std::uint64_t* const held = held_.data();
@@ -101,6 +102,7 @@ void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
     }
     for (std::size_t l = 0; l < n; ++l) {
       const Metrics& m = lane_metrics_[l];
+      if (observer_) observer_(lanes_[l], m);
       const double raw = m[objective];
       const bool reached = std::isfinite(raw);
       bool meets_all = reached;
@@ -172,6 +174,8 @@ RankKey RobustJudge::rank_key(const Design& d, const RobustOutcome& outcome) con
                            d.rear_motor_pulley_teeth));
   return {evaluator_.objective_key(outcome.statistic), Evaluator::secondary_key(mismatch)};
 }
+
+double RobustJudge::last_statistic() { return statistic(values_kept_); }
 
 RobustSpread RobustJudge::spread(const Design& d) {
   run_scenarios(d, true);

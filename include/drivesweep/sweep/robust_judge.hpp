@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "drivesweep/model/design.hpp"
@@ -58,6 +59,14 @@ class RobustJudge {
   [[nodiscard]] RankKey rank_key(const Design& d, const RobustOutcome& outcome) const noexcept;
   // Its spread (what judge looks at, and p10, p90 and the share of scenarios met).
   [[nodiscard]] RobustSpread spread(const Design& d);
+  // The statistic of the design last judged, whatever its verdict (not finite where a
+  // scenario it reads is not reached).
+  [[nodiscard]] double last_statistic();
+
+  // Hears every scenario judge and spread compute, in scenario order: the design with the
+  // scenario's values and its metrics.
+  using ScenarioObserver = std::function<void(const Design&, const Metrics&)>;
+  void observe_scenarios(ScenarioObserver observer) { observer_ = std::move(observer); }
   // From now on each judged design's scenario metrics also go to `axes` (keep it alive).
   void stream_to(AxisStatistics& axes) noexcept;
 
@@ -90,6 +99,8 @@ class RobustJudge {
   // A batch's designs (copies of the judged one, each with its scenario's values) and metrics.
   std::array<Design, kBatchLanes> lanes_{};
   std::array<Metrics, kBatchLanes> lane_metrics_{};
+  bool values_kept_ = false;  // whether the last run_scenarios kept values_
+  ScenarioObserver observer_;
   AxisStatistics* axes_ = nullptr;
 };
 
