@@ -128,6 +128,19 @@ TEST(RobustSweep, MeanOfSobolDrawsMatchesTheBruteForce) {
   expect_matches_brute_force(study);
 }
 
+// A percentile of a maximised pushing force counts from the strongest: p80 is the force met or
+// beaten in 80 % of the 16 draws (the brute force sorts from the largest), as "worst" is p100.
+TEST(RobustSweep, PercentileOfAMaximisedMetricCountsFromTheBest) {
+  const Study study =
+      robust_study(kTraction, R"("maximize": "pushing_force_robot_n", "statistic": "p80")",
+                   R"({"parameters": {
+      "friction_coefficient": {"distribution": "uniform", "from": 0.7, "to": 1.1},
+      "drivetrain_efficiency": {"distribution": "uniform", "from": 0.7, "to": 0.9}},
+      "samples": 16, "seed": 5})");
+  ASSERT_GT(robust_brute_force(study).counts.feasible, 3u);
+  expect_matches_brute_force(study);
+}
+
 // A percentile of random draws, with a traction limit that needs to hold in 60 % of them, and a
 // 1.5 s simulation in which some designs do not reach the distance in some scenarios: those
 // count as the worst time there is, and as failing the limit, and a design may still pass.
@@ -213,6 +226,17 @@ TEST(RobustSweep, NearestRankPercentileByHand) {
   EXPECT_EQ(nearest_rank_percentile(v, 90), 9);
   EXPECT_EQ(nearest_rank_percentile(v, 100), 10);
   EXPECT_EQ(nearest_rank_percentile(v, 0.5), 1);
+}
+
+// Counted from the largest (a maximised metric's best end): p10 is the largest of 1..10, p15
+// the second largest, p90 the second smallest, p100 the smallest.
+TEST(RobustSweep, NearestRankPercentileFromTheLargestByHand) {
+  std::vector<double> v{7, 3, 10, 1, 9, 2, 8, 5, 4, 6};
+  EXPECT_EQ(nearest_rank_percentile(v, 10, true), 10);
+  EXPECT_EQ(nearest_rank_percentile(v, 15, true), 9);
+  EXPECT_EQ(nearest_rank_percentile(v, 90, true), 2);
+  EXPECT_EQ(nearest_rank_percentile(v, 100, true), 1);
+  EXPECT_EQ(nearest_rank_percentile(v, 0.5, true), 10);
 }
 
 // One scenario at the nominal values: the plain study's counts and ranking, whatever the

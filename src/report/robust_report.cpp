@@ -65,7 +65,8 @@ std::string robust_markdown(const Study& study, const SweepResult& result,
   std::ostringstream out;
   out << "\n## Across the scenarios\n\n"
       << "The designs are ranked by the " << ranked_by(study)
-      << " (percentiles by nearest rank; a scenario in which the objective is not reached counts "
+      << " (percentiles by nearest rank, counted from the best value; a scenario in which the "
+         "objective is not reached counts "
          "as its worst value). `"
       << objective_name(study)
       << "` at the nominal values and the rank there (among the designs feasible at the nominal "

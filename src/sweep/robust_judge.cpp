@@ -12,12 +12,13 @@
 
 namespace drivesweep {
 
-double nearest_rank_percentile(std::vector<double>& values, double percentile) {
+double nearest_rank_percentile(std::vector<double>& values, double percentile, bool from_largest) {
   // Value number ceil(NN / 100 * S) of the sorted values, counting from 1. NN * S is exact for
   // a whole NN (and S below 2^53 / 100), so the ceiling is that of the exact quotient.
   const double rank = std::ceil(percentile * static_cast<double>(values.size()) / 100.0);
-  const auto k = static_cast<std::size_t>(std::max(rank, 1.0)) - 1;
-  const auto nth = values.begin() + static_cast<std::ptrdiff_t>(std::min(k, values.size() - 1));
+  const std::size_t k = std::min(static_cast<std::size_t>(std::max(rank, 1.0)), values.size());
+  const std::size_t at = from_largest ? values.size() - k : k - 1;  // 0-based, ascending
+  const auto nth = values.begin() + static_cast<std::ptrdiff_t>(at);
   std::nth_element(values.begin(), nth, values.end());
   return *nth;
 }
@@ -145,7 +146,7 @@ double RobustJudge::statistic(bool values_kept) {
     case RobustStatistic::Kind::percentile:
       break;
   }
-  return values_kept ? nearest_rank_percentile(values_, statistic_.percentile)
+  return values_kept ? nearest_rank_percentile(values_, statistic_.percentile, maximize_)
                      : std::numeric_limits<double>::quiet_NaN();
 }
 

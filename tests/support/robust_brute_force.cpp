@@ -21,6 +21,15 @@ double nearest_rank(std::vector<double> values, double p) {
   return values[rank - 1];
 }
 
+namespace {
+
+std::vector<double> negated(std::vector<double> values) {
+  for (double& v : values) v = -v;
+  return values;
+}
+
+}  // namespace
+
 BruteResult robust_brute_force(const Study& study) {
   const Grid grid(study);
   const Evaluator evaluator(study);
@@ -90,7 +99,9 @@ BruteResult robust_brute_force(const Study& study) {
         spread.statistic = spread.mean;
         break;
       case RobustStatistic::Kind::percentile:
-        spread.statistic = nearest_rank(values, statistic.percentile);
+        // Counted from the best: a maximised objective's values from the largest.
+        spread.statistic = maximize ? -nearest_rank(negated(values), statistic.percentile)
+                                    : nearest_rank(values, statistic.percentile);
         break;
     }
     if (!std::isfinite(spread.statistic)) {

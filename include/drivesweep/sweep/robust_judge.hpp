@@ -42,9 +42,12 @@ struct RobustOutcome {
   double statistic = 0;  // the statistic (set when feasible)
 };
 
-// The pNN percentile of values by nearest rank (RobustStatistic), sorted or not; `values` is
-// reordered. Precondition: values is not empty and 0 < percentile <= 100.
-[[nodiscard]] double nearest_rank_percentile(std::vector<double>& values, double percentile);
+// The pNN percentile of values by nearest rank (RobustStatistic), sorted or not: value number
+// ceil(NN / 100 * S) counted from the smallest, or from the largest when `from_largest` (a
+// maximised metric's best end, so that p100 is its worst). `values` is reordered.
+// Precondition: values is not empty and 0 < percentile <= 100.
+[[nodiscard]] double nearest_rank_percentile(std::vector<double>& values, double percentile,
+                                             bool from_largest = false);
 
 class RobustJudge {
  public:
