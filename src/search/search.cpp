@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <memory>
 #include <random>
-#include <unordered_map>
 
 #include "drivesweep/search/buildable_search.hpp"
 #include "drivesweep/search/search_space.hpp"
@@ -165,12 +164,7 @@ void add_nominal_ranks(const Study& study, const SearchRunOptions& options, Sear
   const BuildableResult b = search_buildable(nominal, space, o);
   r.optimizer.buildable_evaluations += b.model_evaluations;
   r.sweep.interrupted = r.sweep.interrupted || b.interrupted;
-  std::unordered_map<std::uint64_t, std::size_t> rank_of;
-  for (const Candidate& c : b.candidates) rank_of.emplace(c.grid_index, c.rank);
-  for (Candidate& c : r.sweep.candidates) {
-    if (const auto at = rank_of.find(c.grid_index); at != rank_of.end())
-      c.nominal_rank = at->second;
-  }
+  set_nominal_ranks(b.candidates, r.sweep.candidates);
 }
 
 // Nothing buildable is feasible: the constraint that removed the last designs standing.

@@ -245,16 +245,20 @@ void add_nominal_ranks(const Study& study, const SweepOptions& options, SweepRes
   nominal_options.stop = options.stop;
   const SweepResult nominal = run_sweep(nominal_study(study), nominal_options);
   result.interrupted = result.interrupted || nominal.interrupted;
+  set_nominal_ranks(nominal.candidates, result.candidates);
+}
+
+}  // namespace
+
+void set_nominal_ranks(const std::vector<Candidate>& nominal, std::vector<Candidate>& ranked) {
   std::unordered_map<std::uint64_t, std::size_t> rank_of;
-  for (const Candidate& c : nominal.candidates) rank_of.emplace(c.grid_index, c.rank);
-  for (Candidate& c : result.candidates) {
+  for (const Candidate& c : nominal) rank_of.emplace(c.grid_index, c.rank);
+  for (Candidate& c : ranked) {
     if (const auto at = rank_of.find(c.grid_index); at != rank_of.end()) {
       c.nominal_rank = at->second;
     }
   }
 }
-
-}  // namespace
 
 Study nominal_study(const Study& study) {
   Study nominal = study;

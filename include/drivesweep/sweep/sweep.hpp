@@ -78,6 +78,10 @@ struct Candidate {
 // The study at its nominal values alone: no scenarios, statistic or probabilities, no baseline.
 [[nodiscard]] Study nominal_study(const Study& study);
 
+// Gives each of `ranked` its rank among `nominal`, the same grid's designs ranked at the nominal
+// values (matched by grid index; left unset for a design not among them).
+void set_nominal_ranks(const std::vector<Candidate>& nominal, std::vector<Candidate>& ranked);
+
 // How many of an uncertain study's designs ranked at the nominal values are kept to give the
 // ranked designs their nominal rank.
 inline constexpr std::size_t kNominalRanksKept = 10000;
