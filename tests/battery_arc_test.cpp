@@ -110,8 +110,16 @@ TEST(BatteryArc, PointsAfterATimeOrAnAngleInvertTheClosedForms) {
     const double v = arc.point_after_angle(start, angle, end);
     EXPECT_LE(std::fabs(arc.angle_between(start, v) - angle), 1e-15 * whole_angle) << fraction;
     // The same from the anchor, with the end's angle known (its tangent is a first guess too).
-    const double w = arc.point_after_angle(arc.anchor(start), angle, end, whole_angle);
+    const double w =
+        arc.point_after_angle(arc.anchor(start), angle, end, whole_angle, std::exp(end));
     EXPECT_LE(std::fabs(arc.angle_between(start, w) - angle), 1e-15 * whole_angle) << fraction;
+    // reach_angle finds the same point, and its time (from the solve's last point) is the
+    // closed form's there.
+    const BatteryArc::Reached reached =
+        arc.reach_angle(arc.anchor(start), angle, end, whole_angle, std::exp(end));
+    EXPECT_EQ(reached.u, w) << fraction;
+    EXPECT_LE(std::fabs(reached.time_s - arc.time_between(start, w)), 1e-15 * whole_time)
+        << fraction;
     if (fraction >= 0.01) {
       EXPECT_TRUE(near_rel(arc.time_between(start, u), tau, 1e-13)) << fraction;
       EXPECT_TRUE(near_rel(arc.angle_between(start, v), angle, 1e-13)) << fraction;

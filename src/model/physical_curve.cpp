@@ -51,7 +51,9 @@ PhysicalCurve::PhysicalCurve(const PhysicalConstants& c) noexcept
       series_resistance_ohm_(c.motor_resistance_ohm + c.motors_on_pack * c.battery_resistance_ohm) {
   balance_a_ = c_.no_load_current_a + c_.rolling_torque_nm / c_.torque_per_amp_nm;
   traction_a_ = c_.no_load_current_a + c_.traction_limit_torque_nm / c_.torque_per_amp_nm;
-  if (net_torque(0.0) > 0.0) {
+  stall_torque_ = drive_torque(0.0);
+  net_torque_at_rest_ = std::min(stall_torque_, c_.traction_limit_torque_nm) - c_.rolling_torque_nm;
+  if (net_torque_at_rest_ > 0.0) {
     top_speed_ = speed_where_current_falls_to(balance_a_);
     build_segments();
   }

@@ -22,7 +22,7 @@ constexpr double kCoulombsPerMilliampHour = 3.6;
 void curve_metrics(const PhysicalCurve& curve, Metrics& m) noexcept {
   const PhysicalConstants& c = curve.constants();
   const double k = c.k_sys_m_per_rad;
-  const double stall = curve.drive_torque(0.0);
+  const double stall = curve.stall_torque();
   const double tau_limit = c.traction_limit_torque_nm;
   m[M::top_speed_mph] = units::mph_from_m_per_s(k * curve.top_speed_rad_s());
   m[M::stall_torque_nm] = stall;
@@ -31,7 +31,7 @@ void curve_metrics(const PhysicalCurve& curve, Metrics& m) noexcept {
   m[M::traction_limited_at_stall] = stall >= tau_limit ? 1.0 : 0.0;
   m[M::pushing_force_robot_n] = 2.0 * std::min(stall, tau_limit) / k;  // both sides, at stall
   m[M::max_accel_g] =
-      std::max(curve.net_torque(0.0), 0.0) * k / c.inertia_eq_kg_m2 / units::kStandardGravity;
+      std::max(curve.net_torque_at_rest(), 0.0) * k / c.inertia_eq_kg_m2 / units::kStandardGravity;
   // The phase limit at which tau_drive at rest just equals tau_limit.
   m[M::traction_current_limit_a] = curve.traction_current();
 }

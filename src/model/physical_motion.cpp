@@ -61,11 +61,19 @@ bool PhysicalMotion::set_segment_motion(const CurveSegment& s, Phase& p) const n
     case SegmentKind::battery_limited: {
       const double kt = c.torque_constant_nm_per_a;
       p.kind = Kind::battery_arc;
-      const double u_start = arc_->log_torque_at_emf(kt * p.omega_start);
-      p.u_end = s.ends_at_top_speed ? -kInf : arc_->log_torque_at_emf(kt * s.omega_end_rad_s);
-      if (u_start == -kInf) return false;
-      p.arc_start = arc_->anchor(u_start);
-      const BatteryArc::Span span = arc_->span_from(p.arc_start, p.u_end);
+      // u = ln(tau_net) at each end, and tau_net itself (for the closed forms, not e^u again).
+      const double torque_start = arc_->torque_at_emf(kt * p.omega_start);
+      if (!(torque_start > 0.0)) return false;
+      p.arc_start = arc_->anchor(std::log(torque_start), torque_start);
+      p.arc_end_torque = s.ends_at_top_speed ? 0.0 : arc_->torque_at_emf(kt * s.omega_end_rad_s);
+      if (!(p.arc_end_torque > 0.0)) {  // the arc runs on to top speed
+        p.u_end = -kInf;
+        p.arc_end_torque = 0.0;
+        p.arc_angle_rad = kInf;
+        return true;  // duration_s stays +infinity
+      }
+      p.u_end = std::log(p.arc_end_torque);
+      const BatteryArc::Span span = arc_->span_from(p.arc_start, p.u_end, p.arc_end_torque);
       p.duration_s = span.time_s;
       p.arc_angle_rad = span.angle_rad;
       return true;
@@ -162,9 +170,12 @@ double PhysicalMotion::time_to_angle(const Phase& p, double angle, double& arc_u
     case Kind::exponential:
       return p.time_constant_s * straight_phase::exponential_time_to_angle(
                                      p.omega_start, p.omega_target, p.time_constant_s, remaining);
-    case Kind::battery_arc:
-      arc_u = arc_->point_after_angle(p.arc_start, remaining, p.u_end, p.arc_angle_rad);
-      return arc_->time_from(p.arc_start, arc_u);
+    case Kind::battery_arc: {
+      const BatteryArc::Reached at =
+          arc_->reach_angle(p.arc_start, remaining, p.u_end, p.arc_angle_rad, p.arc_end_torque);
+      arc_u = at.u;
+      return at.time_s;
+    }
     case Kind::hold:
       break;
   }

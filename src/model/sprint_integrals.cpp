@@ -5,6 +5,7 @@
 
 #include "drivesweep/model/detail/portable_exp.hpp"
 #include "drivesweep/model/detail/sprint_formulas.hpp"
+#include "drivesweep/model/detail/straight_phase.hpp"
 
 namespace drivesweep {
 namespace {
@@ -70,12 +71,16 @@ PhaseCost full_duty_cost(const PhysicalMotion& motion, const PhysicalMotion::Pha
   const double g2 = -portable_expm1(-2.0 * tau / t_c);
   PhaseCost cost;
   cost.heat_j = sf::full_duty_heat(c.motor_resistance_ohm, balance, j0, t_c, tau, g1, g2);
+  // exp(-tau / T) once, for the speed at tau (as straight_phase::exponential_speed gives it)
+  // and the phase current there.
+  const double decay = portable_exp(-tau / t_c);
+  const double end_speed = straight_phase::speed_after_decay(p.omega_start, p.omega_target, decay);
   const double start_current = balance + j0;
-  const double end_current = balance + j0 * std::exp(-tau / t_c);
+  const double end_current = balance + j0 * decay;
   const double sag_ohm = c.motors_on_pack * c.battery_resistance_ohm;
   const double all = sf::full_duty_charge(balance, j0, t_c, tau, g1);  // charge_to(tau)
   cost.peak_esc_current_a = std::max(curve.pack_draw(p.omega_start).esc_current_a,
-                                     curve.pack_draw(motion.omega_in(p, tau)).esc_current_a);
+                                     curve.pack_draw(end_speed).esc_current_a);
   if (sag_ohm == 0.0 || start_current <= c.open_circuit_v / (2.0 * sag_ohm)) {
     cost.esc_charge_c = all;
     return cost;
@@ -111,7 +116,10 @@ PhaseCost phase_cost(const PhysicalMotion& motion, const PhysicalMotion::Phase& 
       PhaseCost cost;
       cost.peak_esc_current_a = curve.pack_draw_at_power(c.battery_limit_power_w).esc_current_a;
       cost.esc_charge_c = cost.peak_esc_current_a * tau;
-      cost.heat_j = motion.arc()->heat_from(p.arc_start, arc_u);
+      const BatteryArc& arc = *motion.arc();
+      cost.heat_j = arc_u == p.u_end && p.arc_end_torque > 0.0
+                        ? arc.heat_from(p.arc_start, arc_u, p.arc_end_torque)  // the whole arc
+                        : arc.heat_from(p.arc_start, arc_u);
       return cost;
     }
     case Kind::hold:

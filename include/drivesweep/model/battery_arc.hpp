@@ -23,7 +23,8 @@ class BatteryArc {
   // Preconditions: a battery limit, R_m > 0, P > 0.
   explicit BatteryArc(const PhysicalConstants& c) noexcept;
 
-  // u at back-EMF E; -infinity where tau_net <= 0.
+  // tau_net = A s - C at back-EMF E, and u = its logarithm (-infinity where tau_net <= 0).
+  [[nodiscard]] double torque_at_emf(double emf_v) const noexcept;
   [[nodiscard]] double log_torque_at_emf(double emf_v) const noexcept;
   [[nodiscard]] double s_at(double u) const noexcept;        // (C + e^u) / A, V
   [[nodiscard]] double emf_at(double u) const noexcept;      // (q - s^2) / (2 s), V
@@ -42,6 +43,8 @@ class BatteryArc {
     double time_s, angle_rad;
   };
   [[nodiscard]] Anchor anchor(double u_from) const noexcept;
+  // The same where e^u_from is known (torque_from).
+  [[nodiscard]] Anchor anchor(double u_from, double torque_from) const noexcept;
 
   // From point u_from to the later point u_to <= u_from (u_to may be -infinity): the time (s),
   // the motor's angle turned (rad), and the heat in one motor's windings (J).
@@ -53,6 +56,9 @@ class BatteryArc {
   [[nodiscard]] double angle_from(const Anchor& from, double u_to) const noexcept;
   [[nodiscard]] double heat_from(const Anchor& from, double u_to) const noexcept;
   [[nodiscard]] Span span_from(const Anchor& from, double u_to) const noexcept;
+  // The same where e^u_to is known (torque_to; u_to finite).
+  [[nodiscard]] double heat_from(const Anchor& from, double u_to, double torque_to) const noexcept;
+  [[nodiscard]] Span span_from(const Anchor& from, double u_to, double torque_to) const noexcept;
 
   // The later point reached after time tau_s, or after turning angle_rad, from u_from; never
   // below u_floor (the segment's end), to full double precision.
@@ -61,14 +67,32 @@ class BatteryArc {
                                          double u_floor) const noexcept;
   [[nodiscard]] double point_after_time(const Anchor& from, double tau_s,
                                         double u_floor) const noexcept;
-  // floor_angle_rad: the angle from u_from to u_floor where known (else infinity), for a first
-  // guess.
+  // floor_angle_rad: the angle from u_from to u_floor where known (else infinity), and
+  // floor_torque = e^u_floor, for a first guess.
   [[nodiscard]] double point_after_angle(const Anchor& from, double angle_rad, double u_floor,
-                                         double floor_angle_rad) const noexcept;
+                                         double floor_angle_rad,
+                                         double floor_torque) const noexcept;
+  // The same point and the time from u_from to it (time_from's, to round-off).
+  struct Reached {
+    double u, time_s;
+  };
+  [[nodiscard]] Reached reach_angle(const Anchor& from, double angle_rad, double u_floor,
+                                    double floor_angle_rad, double floor_torque) const noexcept;
 
  private:
   struct Point;
   [[nodiscard]] Point point(double u) const noexcept;
+  [[nodiscard]] Point point(double u, double torque) const noexcept;  // torque = e^u, known
+  // d/du and d^2/du^2 of the time and of the angle at point b.
+  struct Slopes {
+    double first, second;
+  };
+  [[nodiscard]] Slopes time_slopes(const Point& b) const noexcept;
+  [[nodiscard]] Slopes angle_slopes(const Point& b) const noexcept;
+  // point_after_angle, leaving in `last` the last point it evaluated.
+  [[nodiscard]] double solve_angle(const Anchor& from, double angle_rad, double u_floor,
+                                   double floor_angle_rad, double floor_torque,
+                                   Point& last) const noexcept;
   // From an anchor to a later point b (finite u).
   [[nodiscard]] double time_to_point(const Anchor& a, const Point& b) const noexcept;
   [[nodiscard]] double angle_to_point(const Anchor& a, const Point& b) const noexcept;
@@ -80,6 +104,8 @@ class BatteryArc {
   double time_scale_ = 0;   // I_eq / (2 k_t A)
   double angle_scale_ = 0;  // I_eq / (4 k_t^2 A)
   double heat_scale_ = 0;   // I_eq / (8 R_m k_t A)
+  double inverse_a_ = 0;    // 1 / A
+  double a_over_c_ = 0;     // A / C (0 when C = 0, where w = 0 and the series serve)
 };
 
 }  // namespace drivesweep

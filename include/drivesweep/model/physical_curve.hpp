@@ -100,6 +100,10 @@ class PhysicalCurve {
   [[nodiscard]] double balancing_current() const noexcept { return balance_a_; }
   [[nodiscard]] double traction_current() const noexcept { return traction_a_; }
 
+  // drive_torque(0) and net_torque(0), computed once.
+  [[nodiscard]] double stall_torque() const noexcept { return stall_torque_; }
+  [[nodiscard]] double net_torque_at_rest() const noexcept { return net_torque_at_rest_; }
+
   // --- the segments -------------------------------------------------------------------------
   // Whether tau_net > 0 at rest; a design that does not never moves (no segments).
   [[nodiscard]] bool moves() const noexcept { return count_ > 0; }
@@ -118,6 +122,8 @@ class PhysicalCurve {
   double series_resistance_ohm_ = 0;  // R_m + M R_b
   double balance_a_ = 0;
   double traction_a_ = 0;
+  double stall_torque_ = 0;
+  double net_torque_at_rest_ = 0;
   double top_speed_ = 0;
   // Segments [0, count_) are set (build_segments); the rest are never read, nor initialised.
   std::array<CurveSegment, kMaxSegments> seg_;

@@ -27,10 +27,12 @@ class PhysicalMotion {
     double alpha;            // rad/s^2, constant_accel
     double omega_target;     // rad/s, exponential: where the line's net torque is 0
     double time_constant_s;  // exponential
-    // battery_arc: its start u = ln(tau_net) anchored, its end u (-infinity at top speed), and
-    // the angle it turns in all (+infinity to top speed).
+    // battery_arc: its start u = ln(tau_net) anchored, its end u (-infinity at top speed) and
+    // tau_net there (e^u_end, 0 at top speed), and the angle it turns in all (+infinity to top
+    // speed).
     BatteryArc::Anchor arc_start;
     double u_end;
+    double arc_end_torque;
     double arc_angle_rad;
   };
 

@@ -24,9 +24,13 @@ namespace drivesweep::straight_phase {
   return 2.0 * remaining / (omega0 + std::sqrt(omega0 * omega0 + 2.0 * alpha * remaining));
 }
 
+// The same from decay = exp(-tau / T), for a caller that needs that factor too.
+[[nodiscard]] inline double speed_after_decay(double omega0, double target, double decay) noexcept {
+  return target - (target - omega0) * decay;
+}
 [[nodiscard]] inline double exponential_speed(double omega0, double target, double time_constant,
                                               double tau) noexcept {
-  return target - (target - omega0) * portable_exp(-tau / time_constant);
+  return speed_after_decay(omega0, target, portable_exp(-tau / time_constant));
 }
 
 // Angle turned tau into an exponential phase: the integral of w* - (w* - w0) exp(-tau/T),
