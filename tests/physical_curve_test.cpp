@@ -59,38 +59,63 @@ TEST(PhysicalCurve, CurrentsAndTorquesAreTheDocumentsOnRandomDesigns) {
   }
 }
 
+// The curve's segments against the least piece by hand: contiguous from rest, merged, each
+// piece the least inside its segment (away from its ends by a part in 10^6), and the last one
+// ending at the top speed, where the net torque reaches 0 from above.
+void expect_segments_are_the_least_pieces(const Design& d) {
+  const PhysicalByHand hand(d);
+  const PhysicalCurve curve(physical_constants(d, Axle::front));
+  if (!curve.moves()) {
+    EXPECT_LE(hand.net_torque(0.0), 0.0);
+    EXPECT_EQ(curve.top_speed_rad_s(), 0.0);
+    return;
+  }
+  double start = 0.0;
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    const CurveSegment& s = curve[i];
+    EXPECT_EQ(s.omega_start_rad_s, start);
+    EXPECT_GT(s.omega_end_rad_s, s.omega_start_rad_s);
+    EXPECT_EQ(s.ends_at_top_speed, i + 1 == curve.size());
+    if (i > 0) {
+      EXPECT_NE(s.kind, curve[i - 1].kind);  // neighbours of one kind are merged
+    }
+    const double width = s.omega_end_rad_s - s.omega_start_rad_s;
+    for (double f : {1e-6, 0.25, 0.5, 0.75, 1.0 - 1e-6}) {
+      EXPECT_EQ(kind_letter(s.kind), hand.piece_at(s.omega_start_rad_s + f * width))
+          << "segment " << i << " at " << f;
+    }
+    start = s.omega_end_rad_s;
+  }
+  const double top = curve.top_speed_rad_s();
+  EXPECT_EQ(curve[curve.size() - 1].omega_end_rad_s, top);
+  EXPECT_TRUE(near_scaled(hand.net_torque(top), 0.0, hand.tau_limit, 1e-12));
+  EXPECT_GT(hand.net_torque(top * (1.0 - 1e-6)), 0.0);
+}
+
 TEST(PhysicalCurve, EachSegmentIsTheLeastPieceThroughoutAndEndsAtTheTopSpeed) {
   for (const Design& d : test::random_physical_designs(5, 60)) {
-    const PhysicalByHand hand(d);
-    const PhysicalCurve curve(physical_constants(d, Axle::front));
-    if (!curve.moves()) {
-      EXPECT_LE(hand.net_torque(0.0), 0.0);
-      EXPECT_EQ(curve.top_speed_rad_s(), 0.0);
-      continue;
-    }
-    double start = 0.0;
-    for (std::size_t i = 0; i < curve.size(); ++i) {
-      const CurveSegment& s = curve[i];
-      EXPECT_EQ(s.omega_start_rad_s, start);
-      EXPECT_GT(s.omega_end_rad_s, s.omega_start_rad_s);
-      EXPECT_EQ(s.ends_at_top_speed, i + 1 == curve.size());
-      if (i > 0) {
-        EXPECT_NE(s.kind, curve[i - 1].kind);  // neighbours of one kind are merged
-      }
-      // Inside the segment (away from its ends by a part in 10^6) its piece is the least.
-      const double width = s.omega_end_rad_s - s.omega_start_rad_s;
-      for (double f : {1e-6, 0.25, 0.5, 0.75, 1.0 - 1e-6}) {
-        EXPECT_EQ(kind_letter(s.kind), hand.piece_at(s.omega_start_rad_s + f * width))
-            << "segment " << i << " at " << f;
-      }
-      start = s.omega_end_rad_s;
-    }
-    // The net torque reaches 0 at the top speed, from above.
-    const double top = curve.top_speed_rad_s();
-    EXPECT_EQ(curve[curve.size() - 1].omega_end_rad_s, top);
-    EXPECT_TRUE(near_scaled(hand.net_torque(top), 0.0, hand.tau_limit, 1e-12));
-    EXPECT_GT(hand.net_torque(top * (1.0 - 1e-6)), 0.0);
+    expect_segments_are_the_least_pieces(d);
   }
+}
+
+// A low battery-current limit binds while the phase limit is still below full duty: at 40 A,
+// phase-limited from rest, battery-limited from where I_3 = 40 A, then full duty.
+TEST(PhysicalCurve, ABatteryLimitThatBindsBeforeFullDuty) {
+  Design d;
+  d.front_wheel_diameter_in = 2.5;
+  d.rear_wheel_diameter_in = 3.5;
+  d.front_pulley_teeth = 16;
+  d.current_limit_a = 40.0;
+  d.motor_resistance_ohm = 0.035;
+  d.motor_no_load_current_a = 1.8;
+  d.battery_resistance_ohm = 0.015;
+  d.esc_battery_current_limit_a = 30.0;
+  expect_segments_are_the_least_pieces(d);
+  const PhysicalCurve curve(physical_constants(d, Axle::front));
+  ASSERT_EQ(curve.size(), 3u);
+  EXPECT_EQ(curve[0].kind, SegmentKind::phase_limited);
+  EXPECT_EQ(curve[1].kind, SegmentKind::battery_limited);
+  EXPECT_EQ(curve[2].kind, SegmentKind::full_duty);
 }
 
 // I_T = tau_limit / (n eta k_t) + I_0: with that phase limit the stall torque is the traction

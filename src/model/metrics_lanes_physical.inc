@@ -27,7 +27,6 @@ using physical_formulas::min_of;
 constexpr double kTraction = 0.0;
 constexpr double kPhase = 1.0;
 constexpr double kFullDuty = 2.0;
-constexpr double kBattery = 3.0;
 
 // The physical model's fields (Design's doubles 19-25), one vector each.
 struct LanePhysicalDesigns {
@@ -112,26 +111,19 @@ struct LanePhysicalConstants {
                 broadcast(kInf));
 }
 
-// The drive torque at back-EMF e, and the kind of segment there (PhysicalCurve::kind_at).
-struct LaneCurvePoint {
-  V drive, kind;
-};
-
-[[gnu::always_inline]] inline LaneCurvePoint curve_point(const LanePhysicalConstants& q,
-                                                         V emf) noexcept {
+// The drive torque at back-EMF e (PhysicalCurve::drive_torque).
+[[gnu::always_inline]] inline V drive_torque(const LanePhysicalConstants& q, V emf) noexcept {
   const V i1 = physical_formulas::full_duty_current(q.volts, emf, q.series_resistance);
   const V i3 = battery_limited_current(q, emf);
   const V available = physical_formulas::available_current(i1, q.phase_limit, i3);
-  LaneCurvePoint point;
-  point.drive = physical_formulas::drive_torque(q.torque_per_amp, available, q.no_load_current);
-  V kind = broadcast(kPhase);
-  V least = q.phase_limit;
-  const M full = i1 < least;
-  kind = select(full, broadcast(kFullDuty), kind);
-  least = select(full, i1, least);
-  kind = select(i3 < least, broadcast(kBattery), kind);
-  point.kind = select(point.drive >= q.tau_limit, broadcast(kTraction), kind);
-  return point;
+  return physical_formulas::drive_torque(q.torque_per_amp, available, q.no_load_current);
+}
+
+// The kind of segment at back-EMF e (PhysicalCurve::kind_at).
+[[gnu::always_inline]] inline V segment_kind(const LanePhysicalConstants& q, V emf) noexcept {
+  return physical_formulas::segment_kind(q.volts, emf, q.series_resistance, q.motor_resistance,
+                                         q.battery_power, q.phase_limit, q.traction_current,
+                                         q.tau_limit, q.has_battery_limit);
 }
 
 // PhysicalCurve::speed_where_current_falls_to.
@@ -161,7 +153,7 @@ struct LaneCurve {
 // one kind merged.
 [[gnu::always_inline]] inline LaneCurve common_curve(const LanePhysicalConstants& q) noexcept {
   LaneCurve out;
-  out.stall = curve_point(q, q.kt * 0.0).drive;
+  out.stall = drive_torque(q, q.kt * 0.0);
   out.moves = min_of(out.stall, q.tau_limit) - q.rolling_torque > 0.0;
   const V top = speed_where_current_falls_to(q, q.balance);
   out.top_speed = select(out.moves, top, V{});
@@ -208,7 +200,7 @@ struct LaneCurve {
   V kinds[kCuts + 1];
   for (std::size_t i = 0; i < intervals; ++i) {
     const V start = i > 0 ? end[i - 1] : V{};
-    kinds[i] = curve_point(q, q.kt * (0.5 * (start + end[i]))).kind;
+    kinds[i] = segment_kind(q, q.kt * (0.5 * (start + end[i])));
   }
   V runs{};
   V kind0{}, end0{}, kind1{};

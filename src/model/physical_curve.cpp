@@ -125,22 +125,13 @@ double PhysicalCurve::speed_where_current_falls_to(double current) const noexcep
                                           c_.has_battery_limit);
 }
 
-// drive_torque(omega) and the least piece, from one evaluation of each piece.
+// physical_formulas::segment_kind at back-EMF k_t omega.
 SegmentKind PhysicalCurve::kind_at(double omega) const noexcept {
-  const double emf = c_.torque_constant_nm_per_a * omega;
-  const double i1 = full_duty_current(emf);
-  const double i3 = battery_limited_current(emf);
-  const double available = pf::available_current(i1, c_.phase_limit_a, i3);
-  const double drive = pf::drive_torque(c_.torque_per_amp_nm, available, c_.no_load_current_a);
-  if (drive >= c_.traction_limit_torque_nm) return SegmentKind::traction_limited;
-  SegmentKind kind = SegmentKind::phase_limited;
-  double least = c_.phase_limit_a;
-  if (i1 < least) {
-    kind = SegmentKind::full_duty;
-    least = i1;
-  }
-  if (i3 < least) kind = SegmentKind::battery_limited;
-  return kind;
+  const double kind = pf::segment_kind(c_.open_circuit_v, c_.torque_constant_nm_per_a * omega,
+                                       series_resistance_ohm_, c_.motor_resistance_ohm,
+                                       c_.battery_limit_power_w, c_.phase_limit_a, traction_a_,
+                                       c_.traction_limit_torque_nm, c_.has_battery_limit);
+  return static_cast<SegmentKind>(static_cast<int>(kind));
 }
 
 // Every speed where the kind can change, in closed form: where two pieces cross (I_1 = I_lim,

@@ -22,6 +22,16 @@ namespace drivesweep::physical_formulas {
   return a < b ? b : a;
 }
 
+// condition ? if_true : if_false on masks, on a bool or lane by lane.
+[[nodiscard, gnu::always_inline]] inline bool select_mask(bool condition, bool if_true,
+                                                          bool if_false) noexcept {
+  return condition ? if_true : if_false;
+}
+[[nodiscard, gnu::always_inline]] inline LaneMask select_mask(LaneMask condition, LaneMask if_true,
+                                                              LaneMask if_false) noexcept {
+  return (if_true & condition) | (if_false & ~condition);
+}
+
 // Full duty, pack sag included: I_1 = (V_oc - E) / (R_m + M R_b).
 template <class Real>
 [[nodiscard, gnu::always_inline]] inline Real full_duty_current(Real v, Real emf,
@@ -52,6 +62,40 @@ template <class Real>
 [[nodiscard, gnu::always_inline]] inline Real drive_torque(Real torque_per_amp, Real available,
                                                            Real no_load_current) noexcept {
   return torque_per_amp * max_of(available - no_load_current, Real{});
+}
+
+// The kind of segment at back-EMF E (SegmentKind's order as 0 to 3): traction-limited where the
+// available current is at least I_T = I_0 + tau_limit / (n eta k_t) (or tau_limit <= 0), else
+// the least piece's. Without a division or a root: with x = V_oc - E = I_1 (R_m + M R_b),
+//   I_1 < I_lim  iff  x < I_lim (R_m + M R_b);
+//   I_3 < I      iff  I (E + R_m I) > P (the power that I buys exceeds P), for I = I_lim, and for
+//                     I = I_1 times (R_m + M R_b)^2: x (E (R_m + M R_b) + R_m x) > P (R_m + M
+//                     R_b)^2;
+//   I_1 >= I_T   iff  x >= I_T (R_m + M R_b);  I_3 >= I_T  iff  I_T (E + R_m I_T) <= P.
+// Where a comparison ties, its answer is round-off's: the plain path and the lanes share this.
+template <class Real>
+[[nodiscard, gnu::always_inline]] inline Real segment_kind(Real v, Real emf, Real series_ohm,
+                                                           Real motor_ohm, Real power,
+                                                           Real phase_limit, Real traction_current,
+                                                           Real traction_torque,
+                                                           Mask<Real> has_battery_limit) noexcept {
+  const Real x = v - emf;
+  const Mask<Real> full_duty = x < phase_limit * series_ohm;
+  const Mask<Real> battery_below_full =
+      x * (emf * series_ohm + motor_ohm * x) > power * (series_ohm * series_ohm);
+  const Mask<Real> battery_below_phase = phase_limit * (emf + motor_ohm * phase_limit) > power;
+  const Mask<Real> battery =
+      has_battery_limit & select_mask(full_duty, battery_below_full, battery_below_phase);
+  const Mask<Real> traction_on_battery =
+      traction_current * (emf + motor_ohm * traction_current) <= power;
+  const Mask<Real> traction_on_full = x >= traction_current * series_ohm;
+  const Mask<Real> traction_on_phase = phase_limit >= traction_current;
+  const Mask<Real> traction =
+      (traction_torque <= 0.0) |
+      select_mask(battery, traction_on_battery,
+                  select_mask(full_duty, traction_on_full, traction_on_phase));
+  const Real kind = select(battery, Real{} + 3.0, select(full_duty, Real{} + 2.0, Real{} + 1.0));
+  return select(traction, Real{}, kind);
 }
 
 // The speed at which the available current falls to `current`: I_1 = I at
