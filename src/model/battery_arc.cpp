@@ -29,9 +29,9 @@ constexpr std::array<double, 20> kNegativeHarmonicTail = [] {
   return c;
 }();
 
-// Finds u in [floor, from] where the falling function f (f(from) < 0) crosses 0, by Newton's
-// method kept inside a bracket (bisection where a step would leave it). `f_and_slope(u)` gives f
-// and f' at u from one evaluation of the arc there. `lo` is a first lower end: it is moved down
+// Finds u in [floor, from] where the falling function f (f(from) < 0) crosses 0, by Halley's
+// method kept inside a bracket (bisection where a step would leave it). `f_and_slope(u)` gives f,
+// f' and f'' at u from one evaluation of the arc there. `lo` is a first lower end: it is moved down
 // until f(lo) >= 0, or to `floor`, which is returned when the crossing lies beyond it.
 template <class F>
 double solve_falling(F f_and_slope, double from, double floor, double lo) noexcept {
@@ -47,7 +47,14 @@ double solve_falling(F f_and_slope, double from, double floor, double lo) noexce
   }
   double u = lo;
   for (int i = 0; i < 200 && at.f != 0.0; ++i) {
-    double next = u - at.f / at.slope;
+    // Halley's step, 2 f f' / (2 f'^2 - f f''): Newton's over 1 - f f'' / (2 f'^2), which leaves
+    // an error of the third order; where that factor is far from 1 (far from the root, where the
+    // bracket keeps the steps safe), Newton's own.
+    const double slope2 = at.slope * at.slope;
+    const double denominator = 2.0 * slope2 - at.f * at.second;
+    double next = denominator > slope2 && denominator < 4.0 * slope2
+                      ? u - 2.0 * at.f * at.slope / denominator
+                      : u - at.f / at.slope;
     // A step below an ulp is convergence, tested before the bracket: at the root f is round-off,
     // and its step may land on the bracket's end (u itself), where bisection would then halve
     // the whole bracket down to an ulp.
@@ -58,8 +65,9 @@ double solve_falling(F f_and_slope, double from, double floor, double lo) noexce
     const bool inside = next > lo && next < hi;
     if (!converged && !inside) next = 0.5 * (lo + hi);
     // Newton's error after a short step d is (f'' / 2 f') d^2, f'' taken between u and the root
-    // (where it is f''(u) to a few parts in 2^20): when that is below a quarter ulp, next is the
-    // root to round-off, and evaluating there would only confirm it.
+    // (where it is f''(u) to a few parts in 2^20), and Halley's step ends within that of
+    // Newton's: when it is below a quarter ulp, next is the root to round-off, and evaluating
+    // there would only confirm it.
     const bool last = inside && step <= 0x1p-20 * scale &&
                       step * step * std::fabs(at.second) <= 0.5 * ulp * std::fabs(at.slope);
     if (converged || last || !(hi - lo > 0.0)) {

@@ -141,13 +141,6 @@ struct LaneCurve {
   M moves, has_flat, common;
 };
 
-// A compare-exchange of the sorting network.
-[[gnu::always_inline]] inline void order(V& a, V& b) noexcept {
-  const V low = min_of(a, b);
-  b = max_of(a, b);
-  a = low;
-}
-
 // PhysicalCurve's constructor: its cut points (+infinity where a lane has fewer), sorted by a
 // network, each interval up to top speed labelled by the kind at its midpoint, neighbours of
 // one kind merged.
@@ -174,16 +167,7 @@ struct LaneCurve {
                       battery & (q.sag_resistance > 0.0));
   const V traction_end = speed_where_current_falls_to(q, q.traction_current);
   cut[4] = select((traction_end > 0.0) & (traction_end < top), traction_end, broadcast(kInf));
-  // The least network for five inputs: nine compare-exchanges.
-  order(cut[0], cut[1]);
-  order(cut[3], cut[4]);
-  order(cut[2], cut[4]);
-  order(cut[2], cut[3]);
-  order(cut[0], cut[3]);
-  order(cut[0], cut[2]);
-  order(cut[1], cut[4]);
-  order(cut[1], cut[3]);
-  order(cut[1], cut[2]);
+  physical_formulas::sort_cuts(cut);
 
   // Interval i ends at cut i, or at top speed past a lane's cuts (sorted, so a prefix); it starts
   // where interval i - 1 ends, which is where the plain path's last taken interval ends (a

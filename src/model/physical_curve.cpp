@@ -141,7 +141,7 @@ SegmentKind PhysicalCurve::kind_at(double omega) const noexcept {
 void PhysicalCurve::build_segments() noexcept {
   const double kt = c_.torque_constant_nm_per_a;
   const double r = series_resistance_ohm_;
-  std::array<double, kMaxSegments> cuts;  // [0, n) set
+  double cuts[5] = {kInf, kInf, kInf, kInf, kInf};  // the ones between rest and top speed
   std::size_t n = 0;
   auto add_emf = [&](double emf) {
     const double omega = emf / kt;
@@ -163,7 +163,7 @@ void PhysicalCurve::build_segments() noexcept {
   }
   const double traction_end = speed_where_current_falls_to(traction_a_);
   if (traction_end > 0.0 && traction_end < top_speed_) cuts[n++] = traction_end;
-  std::sort(cuts.begin(), cuts.begin() + static_cast<std::ptrdiff_t>(n));
+  pf::sort_cuts(cuts);  // the n cuts first, in order
 
   double start = 0.0;
   for (std::size_t i = 0; i <= n; ++i) {

@@ -32,6 +32,26 @@ namespace drivesweep::physical_formulas {
   return (if_true & condition) | (if_false & ~condition);
 }
 
+// The curve's five cut points (+infinity where one is absent) in ascending order, by the least
+// sorting network for five: nine compare-exchanges, without a branch.
+template <class Real>
+[[gnu::always_inline]] inline void sort_cuts(Real (&cut)[5]) noexcept {
+  const auto order = [](Real& a, Real& b) {
+    const Real low = min_of(a, b);
+    b = max_of(a, b);
+    a = low;
+  };
+  order(cut[0], cut[1]);
+  order(cut[3], cut[4]);
+  order(cut[2], cut[4]);
+  order(cut[2], cut[3]);
+  order(cut[0], cut[3]);
+  order(cut[0], cut[2]);
+  order(cut[1], cut[4]);
+  order(cut[1], cut[3]);
+  order(cut[1], cut[2]);
+}
+
 // Full duty, pack sag included: I_1 = (V_oc - E) / (R_m + M R_b).
 template <class Real>
 [[nodiscard, gnu::always_inline]] inline Real full_duty_current(Real v, Real emf,
