@@ -51,7 +51,9 @@ PhysicalCurve::PhysicalCurve(const PhysicalConstants& c) noexcept
       series_resistance_ohm_(c.motor_resistance_ohm + c.motors_on_pack * c.battery_resistance_ohm) {
   balance_a_ = c_.no_load_current_a + c_.rolling_torque_nm / c_.torque_per_amp_nm;
   traction_a_ = c_.no_load_current_a + c_.traction_limit_torque_nm / c_.torque_per_amp_nm;
-  if (net_torque(0.0) > 0.0) {
+  stall_torque_ = drive_torque(0.0);
+  net_torque_at_rest_ = std::min(stall_torque_, c_.traction_limit_torque_nm) - c_.rolling_torque_nm;
+  if (net_torque_at_rest_ > 0.0) {
     top_speed_ = speed_where_current_falls_to(balance_a_);
     build_segments();
   }
@@ -123,22 +125,13 @@ double PhysicalCurve::speed_where_current_falls_to(double current) const noexcep
                                           c_.has_battery_limit);
 }
 
-// drive_torque(omega) and the least piece, from one evaluation of each piece.
+// physical_formulas::segment_kind at back-EMF k_t omega.
 SegmentKind PhysicalCurve::kind_at(double omega) const noexcept {
-  const double emf = c_.torque_constant_nm_per_a * omega;
-  const double i1 = full_duty_current(emf);
-  const double i3 = battery_limited_current(emf);
-  const double available = pf::available_current(i1, c_.phase_limit_a, i3);
-  const double drive = pf::drive_torque(c_.torque_per_amp_nm, available, c_.no_load_current_a);
-  if (drive >= c_.traction_limit_torque_nm) return SegmentKind::traction_limited;
-  SegmentKind kind = SegmentKind::phase_limited;
-  double least = c_.phase_limit_a;
-  if (i1 < least) {
-    kind = SegmentKind::full_duty;
-    least = i1;
-  }
-  if (i3 < least) kind = SegmentKind::battery_limited;
-  return kind;
+  const double kind = pf::segment_kind(c_.open_circuit_v, c_.torque_constant_nm_per_a * omega,
+                                       series_resistance_ohm_, c_.motor_resistance_ohm,
+                                       c_.battery_limit_power_w, c_.phase_limit_a, traction_a_,
+                                       c_.traction_limit_torque_nm, c_.has_battery_limit);
+  return static_cast<SegmentKind>(static_cast<int>(kind));
 }
 
 // Every speed where the kind can change, in closed form: where two pieces cross (I_1 = I_lim,
@@ -148,7 +141,7 @@ SegmentKind PhysicalCurve::kind_at(double omega) const noexcept {
 void PhysicalCurve::build_segments() noexcept {
   const double kt = c_.torque_constant_nm_per_a;
   const double r = series_resistance_ohm_;
-  std::array<double, kMaxSegments> cuts;  // [0, n) set
+  double cuts[5] = {kInf, kInf, kInf, kInf, kInf};  // the ones between rest and top speed
   std::size_t n = 0;
   auto add_emf = [&](double emf) {
     const double omega = emf / kt;
@@ -170,7 +163,7 @@ void PhysicalCurve::build_segments() noexcept {
   }
   const double traction_end = speed_where_current_falls_to(traction_a_);
   if (traction_end > 0.0 && traction_end < top_speed_) cuts[n++] = traction_end;
-  std::sort(cuts.begin(), cuts.begin() + static_cast<std::ptrdiff_t>(n));
+  pf::sort_cuts(cuts);  // the n cuts first, in order
 
   double start = 0.0;
   for (std::size_t i = 0; i <= n; ++i) {
