@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "drivesweep/model/parameters.hpp"
@@ -77,6 +78,17 @@ TEST(UncertaintySection, SobolCoversEveryRealValuedParameter) {
   std::size_t real_valued = 0;
   for (const ParameterInfo& p : parameter_table()) real_valued += p.is_integer ? 0U : 1U;
   EXPECT_LE(real_valued, kSobolMaxDimensions);
+}
+
+// Every table, plot and note of an uncertain study labels a value across the scenarios so.
+TEST(RobustStatistic, LabelPutsTheStatisticBeforeTheName) {
+  using Kind = RobustStatistic::Kind;
+  EXPECT_EQ(statistic_label(RobustStatistic{Kind::worst, 0}, "time_to_distance_s"),
+            "worst time_to_distance_s");
+  EXPECT_EQ(statistic_label(RobustStatistic{Kind::mean, 0}, "top mph"), "mean top mph");
+  EXPECT_EQ(statistic_label(RobustStatistic{Kind::percentile, 90}, "push N"), "p90 push N");
+  EXPECT_EQ(statistic_label(RobustStatistic{Kind::percentile, 97.5}, "time s"), "p97.5 time s");
+  EXPECT_EQ(statistic_label(std::nullopt, "time_to_distance_s"), "time_to_distance_s");
 }
 
 }  // namespace

@@ -22,10 +22,8 @@ namespace {
 // The progress line's note: "best time_to_distance_s 1.0143647", or that there is none yet.
 std::string best_so_far(const Study& study, const EvaluationBudget& budget) {
   if (!budget.best()) return "no feasible design yet";
-  const std::string statistic =
-      study.uncertainty ? to_string(*study.objective->statistic) + " " : "";
-  return "best " + statistic + std::string(to_string(study.objective->metric)) + " " +
-         format_cell(*budget.best(), 8);
+  return "best " + statistic_label(study.objective->statistic, to_string(study.objective->metric)) +
+         " " + format_cell(*budget.best(), 8);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/drive_constants.hpp"
@@ -238,9 +239,11 @@ void add_pareto_plot(const Study& study, const SweepResult& result, const Design
   }
   const Metric mx = f.metrics[axes[0]].metric, my = f.metrics[axes[1]].metric;
   // An uncertain study's values are its statistics across the scenarios: labelled so.
-  const std::string stat =
-      study.uncertainty ? to_string(*study.objective->statistic) + " " : std::string();
-  auto stat_label = [&](Metric m, bool unit) { return stat + axis_label(m, study, unit); };
+  const std::optional<RobustStatistic> statistic =
+      study.uncertainty ? study.objective->statistic : std::nullopt;
+  auto stat_label = [&](Metric m, bool unit) {
+    return statistic_label(statistic, axis_label(m, study, unit));
+  };
   std::vector<const Metrics*> front, sample;
   for (const ParetoGroup& g : f.groups) front.push_back(&g.metrics);
   for (const FeasibleSample::Entry& e : review.sample) sample.push_back(&e.metrics);
@@ -281,7 +284,7 @@ void add_pareto_plot(const Study& study, const SweepResult& result, const Design
       ", the first two Pareto metrics that vary; star: the rank-1 design; "
       "diamond: the knee point.";
   if (study.uncertainty) {
-    caption += " Each value is the design's " + stat + "across the " +
+    caption += " Each value is the design's " + to_string(*statistic) + " across the " +
                format_value(study.uncertainty->scenario_count()) + " scenarios (the nominal " +
                "values are in " + kParetoCsvFile + ").";
   }

@@ -70,9 +70,9 @@ TextTable ranked_table(const Study& study, const SweepResult& result, std::size_
   if (study.uncertainty && study.objective) {
     // The value ranked by and the nominal rank, after the rank.
     const Metric objective = study.objective->metric;
-    t.headers.insert(t.headers.begin() + 1,
-                     {"nominal rank", to_string(*study.objective->statistic) + " " +
-                                          std::string(info(objective).label)});
+    t.headers.insert(
+        t.headers.begin() + 1,
+        {"nominal rank", statistic_label(study.objective->statistic, info(objective).label)});
     for (std::size_t i = 0; i < n; ++i) {
       const Candidate& c = result.candidates[i];
       t.rows[i].insert(t.rows[i].begin() + 1,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "drivesweep/io/number_format.hpp"
@@ -48,10 +49,11 @@ TextTable pareto_table(const Study& study, const ParetoFront& f, const DesignRev
     metrics.push_back(study.objective->metric);
   }
   const bool robust = !f.nominal.empty();
-  const std::string stat = robust ? to_string(*study.objective->statistic) + " " : "";
+  const std::optional<RobustStatistic> statistic =
+      robust ? study.objective->statistic : std::nullopt;
   TextTable t{{"#", "knee", "ranked", "designs"}, {}};
   for (const ParameterInfo* p : params) t.headers.emplace_back(p->label);
-  for (Metric m : metrics) t.headers.push_back(stat + std::string(info(m).label));
+  for (Metric m : metrics) t.headers.push_back(statistic_label(statistic, info(m).label));
   if (robust) {
     for (Metric m : metrics) t.headers.push_back("nominal " + std::string(info(m).label));
   }

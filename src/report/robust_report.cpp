@@ -34,7 +34,7 @@ std::string nominal_rank_gap(const Study& study) {
 }  // namespace
 
 std::string ranked_by(const Study& study) {
-  return to_string(*study.objective->statistic) + " " + objective_name(study) + " across " +
+  return statistic_label(study.objective->statistic, objective_name(study)) + " across " +
          format_value(study.uncertainty->scenario_count()) + " scenarios";
 }
 

@@ -20,9 +20,7 @@ using ordered_json = nlohmann::ordered_json;
 
 // The objective's name; an uncertain study's is its statistic's ("worst time_to_distance_s").
 std::string objective_name(const Study& study) {
-  const std::string metric(to_string(study.objective->metric));
-  if (!study.uncertainty) return metric;
-  return to_string(*study.objective->statistic) + " " + metric;
+  return statistic_label(study.objective->statistic, to_string(study.objective->metric));
 }
 
 // An uncertain study's point also shows its objective at the nominal values.

@@ -49,6 +49,12 @@ std::string to_string(const RobustStatistic& s) {
   return "worst";
 }
 
+std::string statistic_label(const std::optional<RobustStatistic>& statistic,
+                            std::string_view name) {
+  if (!statistic) return std::string(name);
+  return to_string(*statistic) + " " + std::string(name);
+}
+
 std::optional<RobustStatistic> parse_statistic(std::string_view s) {
   if (s == "worst") return RobustStatistic{RobustStatistic::Kind::worst, 0};
   if (s == "mean") return RobustStatistic{RobustStatistic::Kind::mean, 0};

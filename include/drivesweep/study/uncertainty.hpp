@@ -56,6 +56,11 @@ struct RobustStatistic {
 // The statistic a string names, whatever its percentile (nullopt unless it is "worst", "mean"
 // or "p" followed by a decimal number); the caller checks the percentile's range.
 [[nodiscard]] std::optional<RobustStatistic> parse_statistic(std::string_view s);
+// How a value across the scenarios is labelled: its statistic, a space and the name of what it
+// is of ("worst time_to_distance_s", "p97.5 Top speed"); the name alone without a statistic (a
+// study without an uncertainty block has none).
+[[nodiscard]] std::string statistic_label(const std::optional<RobustStatistic>& statistic,
+                                          std::string_view name);
 
 struct Uncertainty {
   // In parameter_table order: the scenario value lists first form a grid (the last listed
