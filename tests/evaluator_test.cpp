@@ -54,6 +54,18 @@ TEST(Evaluator, VerdictNamesAreTheCountsNamesOfProductMd) {
   EXPECT_EQ(to_string(Verdict::unreachable), "unreachable");
 }
 
+// The constraints checked before any motion are the geometric ones; the limits and the
+// objective need the metrics.
+TEST(Evaluator, GeometricRejectionsAreRideHeightWheelSpeedMatchBeltAndWeight) {
+  EXPECT_FALSE(is_geometric_rejection(Verdict::feasible));
+  EXPECT_TRUE(is_geometric_rejection(Verdict::ride_height));
+  EXPECT_TRUE(is_geometric_rejection(Verdict::wheel_speed_match));
+  EXPECT_TRUE(is_geometric_rejection(Verdict::belt));
+  EXPECT_TRUE(is_geometric_rejection(Verdict::weight));
+  EXPECT_FALSE(is_geometric_rejection(Verdict::limits));
+  EXPECT_FALSE(is_geometric_rejection(Verdict::unreachable));
+}
+
 TEST(Evaluator, Table5DesignIsFeasibleWithItsMetricsAndObjective) {
   const Study study = study_from(kShearForceRules);
   const Evaluator evaluator(study);

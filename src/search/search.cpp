@@ -116,7 +116,9 @@ class Recheck {
       if (e.verdict != Verdict::feasible) return std::nullopt;
       return SearchPoint{d, e.metrics, e.objective};
     }
-    if (evaluator_.geometric_verdict(d) != Verdict::feasible) return std::nullopt;
+    // evaluate's verdict is the geometric one when that fails; else the scenarios judge the
+    // limits and the objective.
+    if (is_geometric_rejection(e.verdict)) return std::nullopt;
     const RobustOutcome o = judge_->judge(d);
     evaluations_ += scenarios_->size();
     if (o.rejection.verdict != Verdict::feasible) return std::nullopt;

@@ -32,6 +32,11 @@ enum class Verdict : std::size_t {
 };
 inline constexpr std::size_t kVerdictCount = 7;
 [[nodiscard]] std::string_view to_string(Verdict v) noexcept;
+// Whether v is a geometric constraint's rejection (ride_height, wheel_speed_match, belt or
+// weight: what geometric_verdict returns for a design that fails).
+[[nodiscard]] constexpr bool is_geometric_rejection(Verdict v) noexcept {
+  return v != Verdict::feasible && v < Verdict::limits;
+}
 
 // The first constraint a design fails (Verdict::feasible: none), down to the limit: each entry
 // of study.constraints.limits is counted under its own name.
