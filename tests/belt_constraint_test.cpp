@@ -21,6 +21,7 @@
 #include "drivesweep/report/results_csv.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/belt_fit.hpp"
+#include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 #include "support/brute_force.hpp"
 #include "support/study_text.hpp"
@@ -263,6 +264,42 @@ TEST(BeltConstraint, RankedDesignsCarryTheirBelts) {
               format_value(brute_force_fit(*study.constraints.belts->rear, d.rear_pulley_teeth,
                                            d.rear_motor_pulley_teeth)
                                .teeth));
+  }
+}
+
+// A baseline's metrics are shown whatever its verdict: both belts' metrics are those of its
+// pulleys, also when the check stops before the belts or at a front belt that does not fit.
+TEST(BeltConstraint, MetricsShownWithAnyVerdictCarryBothBelts) {
+  const Study study = belt_study();
+  const Belts& belts = *study.constraints.belts;
+  const Evaluator evaluator(study);
+  struct Case {
+    Verdict verdict;
+    double front_wheel, rear_wheel, front_pulley, rear_pulley, front_motor, rear_motor;
+  };
+  // 2.5 in wheels both miss the ride height; 2.5 and 3.5 in ones meet it, and with 12/40 front
+  // and 12/56 rear teeth the same K (1.25 * 12 / 40 = 1.75 * 12 / 56 in), but the front pair
+  // takes no stock belt at 3.0 in (the brute force says so below).
+  for (const Case& c : {Case{Verdict::ride_height, 2.5, 2.5, 20, 28, 20, 20},
+                        Case{Verdict::belt, 2.5, 3.5, 40, 56, 12, 12}}) {
+    Design d = study.base;
+    d.front_wheel_diameter_in = c.front_wheel;
+    d.rear_wheel_diameter_in = c.rear_wheel;
+    d.front_pulley_teeth = c.front_pulley;
+    d.rear_pulley_teeth = c.rear_pulley;
+    d.front_motor_pulley_teeth = c.front_motor;
+    d.rear_motor_pulley_teeth = c.rear_motor;
+    const BeltFit front = brute_force_fit(*belts.front, c.front_pulley, c.front_motor);
+    const BeltFit rear = brute_force_fit(*belts.rear, c.rear_pulley, c.rear_motor);
+    if (c.verdict == Verdict::belt) {
+      ASSERT_FALSE(front.fits);
+    }
+    const Evaluation e = evaluator.evaluate_with_metrics(d);
+    EXPECT_EQ(e.verdict, c.verdict);
+    EXPECT_EQ(e.metrics[Metric::front_belt_teeth], front.teeth);
+    EXPECT_EQ(e.metrics[Metric::rear_belt_teeth], rear.teeth);
+    EXPECT_NEAR(e.metrics[Metric::front_belt_center_error_in], front.center_error_in, 1e-12);
+    EXPECT_NEAR(e.metrics[Metric::rear_belt_center_error_in], rear.center_error_in, 1e-12);
   }
 }
 

@@ -16,8 +16,7 @@ SensitivityCase evaluate_changed(const Study& study, const Evaluator& evaluator,
   c.parameter = p;
   c.value = value;
   c.metrics = compute_metrics(d, study.simulation, study.distance_m);
-  evaluator.set_belt_metrics(d, c.metrics);
-  c.verdict = evaluator.geometric_verdict(d);
+  c.verdict = evaluator.geometric_verdict_with_belt_metrics(d, c.metrics);
   if (c.verdict == Verdict::feasible) c.verdict = evaluator.judge(c.metrics).verdict;
   c.objective = c.metrics[study.objective->metric];
   return c;

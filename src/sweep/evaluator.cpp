@@ -126,26 +126,41 @@ std::size_t Evaluator::first_failing_limit(const Metrics& m) const noexcept {
   return failing ? static_cast<std::size_t>(failing - limits.data()) : limits.size();
 }
 
-Verdict Evaluator::geometric_verdict(const Design& d) const noexcept {
+Verdict Evaluator::verdict_before_belts(const Design& d) const noexcept {
   if (!meets_ride_height(d)) return Verdict::ride_height;
   if (!meets_wheel_speed_match(d)) return Verdict::wheel_speed_match;
-  if (!meets_belts(d)) return Verdict::belt;
+  return Verdict::feasible;
+}
+
+Verdict Evaluator::verdict_from_belts(const Design& d, BeltFits& belts) const noexcept {
+  if (belts_ != nullptr) {
+    // The rear belt is fitted only when the front one fits (meets_belts' order).
+    belts.front = front_belt(d);
+    if (!belts.front.fits) return Verdict::belt;
+    belts.rear = rear_belt(d);
+    if (!belts.rear.fits) return Verdict::belt;
+  }
   if (!meets_weight(d)) return Verdict::weight;
   return Verdict::feasible;
 }
 
-void Evaluator::set_belt_metrics(const Design& d, Metrics& m) const noexcept {
-  if (belts_ == nullptr) return;
-  set_front_belt_metrics(front_belt(d), m);
-  set_rear_belt_metrics(rear_belt(d), m);
+Verdict Evaluator::geometric_verdict_with_belt_metrics(const Design& d, Metrics& m) const noexcept {
+  BeltFits belts;
+  const Verdict v = geometric_verdict(d, belts);
+  // The fits the check did not reach: both before the belts, the rear after a front that failed.
+  if (v == Verdict::ride_height || v == Verdict::wheel_speed_match) belts = fit_belts(d);
+  if (v == Verdict::belt && !belts.front.fits) belts.rear = rear_belt(d);
+  set_belt_metrics(belts, m);
+  return v;
 }
 
 Evaluation Evaluator::evaluate(const Design& d) const noexcept {
   Evaluation e;
-  e.verdict = geometric_verdict(d);
+  BeltFits belts;
+  e.verdict = geometric_verdict(d, belts);
   if (e.verdict != Verdict::feasible) return e;
   e.metrics = compute_metrics(d, study_.simulation, study_.distance_m);
-  set_belt_metrics(d, e.metrics);
+  set_belt_metrics(belts, e.metrics);
   set_judgement(e);
   return e;
 }
@@ -153,20 +168,28 @@ Evaluation Evaluator::evaluate(const Design& d) const noexcept {
 Evaluation Evaluator::evaluate_with_metrics(const Design& d) const noexcept {
   Evaluation e;
   e.metrics = compute_metrics(d, study_.simulation, study_.distance_m);
-  set_belt_metrics(d, e.metrics);
-  e.verdict = geometric_verdict(d);
+  e.verdict = geometric_verdict_with_belt_metrics(d, e.metrics);
   if (e.verdict == Verdict::feasible) set_judgement(e);
   return e;
 }
 
 void Evaluator::judge_batch(std::span<const Design> designs,
                             std::span<Evaluation> out) const noexcept {
+  std::array<BeltFits, kBatchLanes> belts;
+  if (belts_ != nullptr) {
+    for (std::size_t l = 0; l < designs.size(); ++l) belts[l] = fit_belts(designs[l]);
+  }
+  judge_batch(designs, std::span(belts).first(designs.size()), out);
+}
+
+void Evaluator::judge_batch(std::span<const Design> designs, std::span<const BeltFits> belts,
+                            std::span<Evaluation> out) const noexcept {
   std::array<Metrics, kBatchLanes> metrics;
   const std::span<Metrics> lanes = std::span(metrics).first(designs.size());
   compute_metrics_batch(designs, study_.simulation, study_.distance_m, lanes);
   for (std::size_t l = 0; l < designs.size(); ++l) {
     out[l].metrics = lanes[l];
-    set_belt_metrics(designs[l], out[l].metrics);
+    set_belt_metrics(belts[l], out[l].metrics);
     set_judgement(out[l]);
   }
 }

@@ -56,11 +56,13 @@ void claim_chunks(std::uint64_t item_count, std::uint64_t chunk, SharedProgress&
 void plain_worker(const Grid& grid, const Evaluator& evaluator, SharedProgress& progress,
                   const std::atomic<bool>* stop, WorkerState& state) {
   std::array<Design, kBatchLanes> pending;
+  std::array<BeltFits, kBatchLanes> pending_belts;  // as the geometric check fitted them
   std::array<std::uint64_t, kBatchLanes> pending_index;
   std::array<Evaluation, kBatchLanes> evaluations;
   std::size_t n = 0;
   auto judge_pending = [&] {
-    evaluator.judge_batch(std::span(pending).first(n), std::span(evaluations).first(n));
+    evaluator.judge_batch(std::span(pending).first(n), std::span(pending_belts).first(n),
+                          std::span(evaluations).first(n));
     for (std::size_t l = 0; l < n; ++l) {
       const Evaluation& e = evaluations[l];
       if (e.verdict == Verdict::feasible) {
@@ -75,7 +77,7 @@ void plain_worker(const Grid& grid, const Evaluator& evaluator, SharedProgress& 
                [&](std::uint64_t begin, std::uint64_t end) {
                  GridCursor cursor(grid, begin);
                  for (std::uint64_t i = begin; i < end; ++i) {
-                   const Verdict v = evaluator.geometric_verdict(cursor.design());
+                   const Verdict v = evaluator.geometric_verdict(cursor.design(), pending_belts[n]);
                    if (v != Verdict::feasible) {
                      state.reject(v);
                    } else if (state.robust) {

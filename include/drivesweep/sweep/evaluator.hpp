@@ -58,6 +58,13 @@ struct Evaluation {
   [[nodiscard]] Rejection rejection() const noexcept { return {verdict, limit}; }
 };
 
+// The belts a design's two axles take under a study's belts constraint; an axle the constraint
+// leaves free, or a study without one, takes a belt that always fits (NaN metrics).
+struct BeltFits {
+  BeltFit front{.fits = true};
+  BeltFit rear{.fits = true};
+};
+
 // The secondary objective: what breaks a tie on the objective before grid order does (README,
 // "A study and its answer"). Any metric may serve; drivesweep's is the smaller wheel-speed
 // mismatch, the better-synced design whose two belts fight least, compared to 1e-9 % (below
@@ -84,8 +91,28 @@ class Evaluator {
   // out[i] = evaluate(designs[i]) for up to kBatchLanes designs that met the geometric
   // constraints (designs.size() == out.size()): their metrics computed by compute_metrics_batch.
   void judge_batch(std::span<const Design> designs, std::span<Evaluation> out) const noexcept;
+  // judge_batch with each design's belts as geometric_verdict fitted them (belts[i] those of
+  // designs[i]), so that no belt is fitted twice.
+  void judge_batch(std::span<const Design> designs, std::span<const BeltFits> belts,
+                   std::span<Evaluation> out) const noexcept;
   // The geometric constraints alone: feasible, ride_height, wheel_speed_match, belt or weight.
-  [[nodiscard]] Verdict geometric_verdict(const Design& d) const noexcept;
+  [[nodiscard]] Verdict geometric_verdict(const Design& d) const noexcept {
+    const Verdict v = verdict_before_belts(d);
+    if (v != Verdict::feasible) return v;
+    BeltFits unused;
+    return verdict_from_belts(d, unused);
+  }
+  // geometric_verdict, keeping in `belts` the fits its belt check made: both of a design that
+  // passes it (as fit_belts gives them), whose metrics may then take them. (Inline, and in two
+  // steps, so that a design rejected before the belts costs no more than geometric_verdict.)
+  [[nodiscard]] Verdict geometric_verdict(const Design& d, BeltFits& belts) const noexcept {
+    const Verdict v = verdict_before_belts(d);
+    return v != Verdict::feasible ? v : verdict_from_belts(d, belts);
+  }
+  // geometric_verdict, with both axles' belt metrics set in m whatever the verdict (for metrics
+  // shown also when the geometry fails); each belt is fitted once.
+  [[nodiscard]] Verdict geometric_verdict_with_belt_metrics(const Design& d,
+                                                            Metrics& m) const noexcept;
   [[nodiscard]] bool meets_ride_height(const Design& d) const noexcept;
   [[nodiscard]] bool meets_wheel_speed_match(const Design& d) const noexcept;
   // The same check on the two axles' K_sys, as axle_k_sys_m_per_rad gives them.
@@ -114,8 +141,20 @@ class Evaluator {
   [[nodiscard]] bool meets_weight(const Design& d) const noexcept {
     return weight_ == nullptr || d.total_weight_lb <= weight_->max_lb;
   }
+  // Both axles' belts of design d.
+  [[nodiscard]] BeltFits fit_belts(const Design& d) const noexcept {
+    return {front_belt(d), rear_belt(d)};
+  }
   // Sets both axles' belt metrics of design d in m (when the study has belts).
-  void set_belt_metrics(const Design& d, Metrics& m) const noexcept;
+  void set_belt_metrics(const Design& d, Metrics& m) const noexcept {
+    if (belts_ != nullptr) set_belt_metrics(fit_belts(d), m);
+  }
+  // Sets both axles' belt metrics from their fits in m (when the study has belts).
+  void set_belt_metrics(const BeltFits& belts, Metrics& m) const noexcept {
+    if (belts_ == nullptr) return;
+    set_front_belt_metrics(belts.front, m);
+    set_rear_belt_metrics(belts.rear, m);
+  }
   // The belt metrics of an axle's fit (NaN where the study has no belt for it).
   static void set_front_belt_metrics(const BeltFit& fit, Metrics& m) noexcept {
     m[Metric::front_belt_teeth] = fit.teeth;
@@ -161,6 +200,11 @@ class Evaluator {
   }
 
  private:
+  // The geometric constraints before the belts: feasible, ride_height or wheel_speed_match.
+  [[nodiscard]] Verdict verdict_before_belts(const Design& d) const noexcept;
+  // Those after them, for a design that met the others: feasible, belt or weight, the fits
+  // made kept in `belts`.
+  [[nodiscard]] Verdict verdict_from_belts(const Design& d, BeltFits& belts) const noexcept;
   // Sets e's verdict, limit and objective from its metrics.
   void set_judgement(Evaluation& e) const noexcept;
   // The fit of the pulleys to `belt`; one that always fits (NaN metrics) without a belt.
