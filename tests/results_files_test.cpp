@@ -489,5 +489,26 @@ TEST(ResultsFiles, ReportNotesWhoseDefaultEachFixedParameterIs) {
             std::string::npos);
 }
 
+// Under a weight budget the robot's mass is no fixed value (Table 5's would be wrong): each
+// design's is the base plus its parts, which the report says instead of a row.
+TEST(ResultsFiles, ReportGivesTheWeightBudgetsMassNoFixedRow) {
+  const Study study = study_from(R"({
+    "parts": {"motor": [{"name": "m", "parameters": {"motor_kv_rpm_per_volt": 1400},
+                         "mass_g": 200}]},
+    "parameters": {"motor": "m", "front_pulley_teeth": [18, 20]},
+    "constraints": {"weight": {"base_lb": 26.5, "max_lb": 30}},
+    "objective": {"minimize": "time_to_distance_s", "distance_ft": 16}})");
+  const SweepResult result = sweep(study);
+  ASSERT_FALSE(result.candidates.empty());
+  // Two motors of 200 g on the 26.5 lb base.
+  EXPECT_DOUBLE_EQ(result.candidates.front().design.total_weight_lb, 26.5 + 400.0 / 453.59237);
+  const std::string report = report_markdown(study, result, make_design_review(study, result));
+  EXPECT_EQ(report.find("| total_weight_lb |"), std::string::npos) << report;
+  EXPECT_NE(report.find("`total_weight_lb` is each design's own under the weight budget: the 26.5 "
+                        "lb base plus its chosen parts"),
+            std::string::npos)
+      << report;
+}
+
 }  // namespace
 }  // namespace drivesweep

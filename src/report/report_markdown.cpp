@@ -17,8 +17,11 @@
 namespace drivesweep {
 namespace {
 
+// Under a weight budget total_weight_lb is no fixed value but each design's own: the base plus
+// its chosen parts.
 void write_parameters(std::ostringstream& out, const Study& study) {
   const auto varying = varying_parameters(study);
+  const ParameterInfo* weight = find_parameter("total_weight_lb");
   auto is_varying = [&](const ParameterInfo* p) {
     for (const ParameterInfo* v : varying) {
       if (v == p) return true;
@@ -37,6 +40,7 @@ void write_parameters(std::ostringstream& out, const Study& study) {
                                                : std::to_string(axis->values.size())});
       continue;
     }
+    if (p == weight && study.constraints.weight) continue;
     std::string note = axis != nullptr                            ? "set by the study"
                        : p->only_in_model == DriveModel::physical ? "default (physical-model.md)"
                                                                   : "spec default (Table 5)";
@@ -50,6 +54,11 @@ void write_parameters(std::ostringstream& out, const Study& study) {
   out << "## Parameters\n\n";
   if (!swept.rows.empty()) out << "Swept:\n\n" << swept.to_markdown() << "\n";
   out << "Fixed:\n\n" << fixed.to_markdown() << "\n";
+  if (study.constraints.weight) {
+    out << "`total_weight_lb` is each design's own under the weight budget: the "
+        << format_value(study.constraints.weight->base_lb)
+        << " lb base plus its chosen parts (the ranked table's `weight lb`).\n\n";
+  }
 }
 
 void write_counts(std::ostringstream& out, const Study& study, const SweepResult& result) {
