@@ -1,6 +1,8 @@
-// Tests of compute_metrics_batch against the plain path it must reproduce bit for bit:
-// compute_metrics called design by design (ExactMotion on the general piecewise curve). Each
-// build of the lanes' kernel is a test parameter; one the CPU cannot run is reported skipped.
+// Tests of compute_metrics_batch and compute_scenario_metrics_batch against the plain path they
+// must reproduce bit for bit: compute_metrics called design by design (ExactMotion on the general
+// piecewise curve). Each build of the lanes' kernel is a test parameter; one the CPU cannot run
+// is reported skipped. Every batch of designs is also computed as one design's scenarios: the
+// first design with every field set per lane to the lane's design's.
 
 #include <gtest/gtest.h>
 
@@ -57,6 +59,8 @@ class LaneKernelBatch : public ::testing::TestWithParam<LaneKernel> {
       std::vector<Metrics> batch(n);
       compute_metrics_batch(std::span(designs).subspan(begin, n), s, distance, batch, axle,
                             GetParam());
+      const MetricColumns columns =
+          as_scenarios(std::span(designs).subspan(begin, n), s, distance, axle, all_fields());
       for (std::size_t i = 0; i < n; ++i) {
         const Metrics plain = compute_metrics(designs[begin + i], s, distance, axle);
         for (const MetricInfo& info : metric_table()) {
@@ -64,9 +68,37 @@ class LaneKernelBatch : public ::testing::TestWithParam<LaneKernel> {
                     std::bit_cast<std::uint64_t>(plain[info.metric]))
               << "design " << begin + i << ", " << info.name << ": batch " << batch[i][info.metric]
               << ", plain " << plain[info.metric];
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(columns.at(info.metric, i)),
+                    std::bit_cast<std::uint64_t>(plain[info.metric]))
+              << "design " << begin + i << " as a scenario, " << info.name << ": lanes "
+              << columns.at(info.metric, i) << ", plain " << plain[info.metric];
         }
       }
     }
+  }
+
+  // Every field of Design, by number.
+  static std::vector<std::size_t> all_fields() {
+    std::vector<std::size_t> out(kDesignFieldCount);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = i;
+    return out;
+  }
+
+  // The designs (1 to kBatchLanes) as the scenarios of the first: `fields` set per lane to each
+  // design's values (the last design's in the lanes past them).
+  MetricColumns as_scenarios(std::span<const Design> designs, const SimulationSettings& s,
+                             std::optional<double> distance, Axle axle,
+                             const std::vector<std::size_t>& fields) const {
+    std::vector<ScenarioLanes::LaneValues> values(fields.size());
+    for (std::size_t j = 0; j < fields.size(); ++j) {
+      for (std::size_t l = 0; l < kBatchLanes; ++l) {
+        values[j][l] = design_field(designs[std::min(l, designs.size() - 1)], fields[j]);
+      }
+    }
+    const ScenarioLanes batch{&designs.front(), fields, values, designs.size()};
+    MetricColumns columns;
+    compute_scenario_metrics_batch(batch, s, distance, columns, axle, GetParam());
+    return columns;
   }
 };
 
@@ -191,6 +223,69 @@ TEST(MetricsBatch, TheBaselineKernelRunsEverywhereAndTheFastestIsChosen) {
   ASSERT_FALSE(kernels.empty());
   EXPECT_EQ(kernels.front(), LaneKernel::baseline);
   EXPECT_EQ(fastest_lane_kernel(), kernels.back());
+}
+
+TEST(MetricsBatch, DesignFieldsAreNumberedInTheirOrder) {
+  EXPECT_EQ(design_field_index(&Design::total_weight_lb), 0u);
+  EXPECT_EQ(design_field_index(&Design::drivetrain_efficiency), 6u);
+  EXPECT_EQ(design_field_index(&Design::cog_to_front_contact_in), 18u);
+  EXPECT_EQ(design_field_index(&Design::motor_heat_capacity_j_per_k), kDesignFieldCount - 1);
+  Design d;
+  set_design_field(d, 1, 0.625);
+  EXPECT_EQ(d.friction_coefficient, 0.625);
+  EXPECT_EQ(design_field(d, 7), 19.0);  // the spec's gearbox reduction
+}
+
+// A design in scenarios that set a few of its fields, as a robust study's are: the friction
+// coefficient and the efficiency, or the pack's resistance and the weight, lane by lane.
+TEST_P(LaneKernelBatch, ScenariosOfOneDesignEqualThePlainPath) {
+  const std::vector<std::size_t> friction_and_efficiency{
+      design_field_index(&Design::friction_coefficient),
+      design_field_index(&Design::drivetrain_efficiency)};
+  const std::vector<std::size_t> pack_and_weight{
+      design_field_index(&Design::battery_resistance_ohm),
+      design_field_index(&Design::total_weight_lb)};
+  std::mt19937_64 random(11);
+  auto uniform = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(random);
+  };
+  const std::vector<Design> bases = random_designs(200, 12);
+  for (const bool physical : {false, true}) {
+    const SimulationSettings s{.model = physical ? DriveModel::physical : DriveModel::spec};
+    for (std::size_t i = 0; i < bases.size(); ++i) {
+      Design base = bases[i];
+      if (physical) {
+        base.speed_factor = 1.0;
+        base.motor_resistance_ohm = uniform(0.01, 0.2);
+        base.motor_no_load_current_a = uniform(0.5, 3);
+        base.esc_battery_current_limit_a = i % 3 == 0 ? uniform(10, 60) : 0.0;
+      }
+      const std::vector<std::size_t>& fields =
+          i % 2 == 0 ? friction_and_efficiency : pack_and_weight;
+      const std::size_t count = 1 + i % kBatchLanes;
+      std::vector<ScenarioLanes::LaneValues> values(2);
+      for (std::size_t l = 0; l < kBatchLanes; ++l) {
+        values[0][l] = i % 2 == 0 ? uniform(0.3, 1.5) : uniform(0.0, 0.05);
+        values[1][l] = i % 2 == 0 ? uniform(0.5, 1.0) : uniform(10, 60);
+      }
+      const ScenarioLanes batch{&base, fields, values, count};
+      MetricColumns columns;
+      compute_scenario_metrics_batch(batch, s, kDistance16Ft, columns, Axle::front, GetParam());
+      for (std::size_t l = 0; l < count; ++l) {
+        Design plain_design = base;  // written out: the base with the lane's two values
+        set_design_field(plain_design, fields[0], values[0][l]);
+        set_design_field(plain_design, fields[1], values[1][l]);
+        const Metrics plain = compute_metrics(plain_design, s, kDistance16Ft);
+        for (const MetricInfo& info : metric_table()) {
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(columns.at(info.metric, l)),
+                    std::bit_cast<std::uint64_t>(plain[info.metric]))
+              << (physical ? "physical" : "spec") << " design " << i << ", lane " << l << ", "
+              << info.name << ": lanes " << columns.at(info.metric, l) << ", plain "
+              << plain[info.metric];
+        }
+      }
+    }
+  }
 }
 
 TEST_P(LaneKernelBatch, TheEulerMethodIsComputedDesignByDesign) {

@@ -30,6 +30,29 @@ lanes::Kernel kernel_of(LaneKernel k, DriveModel model) noexcept {
   return physical ? lanes::physical_kernel_baseline : lanes::kernel_baseline;
 }
 
+lanes::ScenarioKernel scenario_kernel_of(LaneKernel k, DriveModel model) noexcept {
+  const bool physical = model == DriveModel::physical;
+  switch (k) {
+#if DRIVESWEEP_LANE_KERNELS_X86
+    case LaneKernel::avx512:
+      return physical ? lanes::physical_scenario_kernel_avx512 : lanes::scenario_kernel_avx512;
+    case LaneKernel::avx2:
+      return physical ? lanes::physical_scenario_kernel_avx2 : lanes::scenario_kernel_avx2;
+#else
+    case LaneKernel::avx512:
+    case LaneKernel::avx2:
+#endif
+    case LaneKernel::baseline:
+      break;
+  }
+  return physical ? lanes::physical_scenario_kernel_baseline : lanes::scenario_kernel_baseline;
+}
+
+lanes::LaneSettings lane_settings(const SimulationSettings& s, std::optional<double> distance_m,
+                                  Axle axle) noexcept {
+  return {s.total_time_s, distance_m ? *distance_m : kNaN, axle == Axle::rear};
+}
+
 }  // namespace
 
 std::vector<LaneKernel> supported_lane_kernels() {
@@ -91,12 +114,50 @@ void compute_metrics_batch(std::span<const Design* const> designs, const Simulat
     }
     return;
   }
-  const lanes::LaneSettings settings{s.total_time_s, distance_m ? *distance_m : kNaN,
-                                     axle == Axle::rear};
-  const unsigned uncovered =
-      kernel_of(kernel, s.model)(designs.data(), designs.size(), settings, out.data());
+  const unsigned uncovered = kernel_of(kernel, s.model)(
+      designs.data(), designs.size(), lane_settings(s, distance_m, axle), out.data());
   for (std::size_t i = 0; i < designs.size(); ++i) {
     if ((uncovered >> i & 1u) != 0) out[i] = compute_metrics(*designs[i], s, distance_m, axle);
+  }
+}
+
+Design ScenarioLanes::design(std::size_t lane) const noexcept {
+  Design d = *base;
+  for (std::size_t j = 0; j < fields.size(); ++j) set_design_field(d, fields[j], values[j][lane]);
+  return d;
+}
+
+Metrics MetricColumns::lane(std::size_t lane) const noexcept {
+  Metrics m;
+  for (std::size_t i = 0; i < kMetricCount; ++i) m.values[i] = values[i][lane];
+  return m;
+}
+
+void MetricColumns::set_lane(std::size_t lane, const Metrics& m) noexcept {
+  for (std::size_t i = 0; i < kMetricCount; ++i) values[i][lane] = m.values[i];
+}
+
+void compute_scenario_metrics_batch(const ScenarioLanes& batch, const SimulationSettings& s,
+                                    std::optional<double> distance_m, MetricColumns& columns,
+                                    Axle axle) noexcept {
+  compute_scenario_metrics_batch(batch, s, distance_m, columns, axle, fastest_lane_kernel());
+}
+
+void compute_scenario_metrics_batch(const ScenarioLanes& batch, const SimulationSettings& s,
+                                    std::optional<double> distance_m, MetricColumns& columns,
+                                    Axle axle, LaneKernel kernel) noexcept {
+  assert(batch.count >= 1 && batch.count <= kBatchLanes &&
+         batch.fields.size() == batch.values.size());
+  // As compute_metrics_batch: the lanes compute the exact method, Euler runs lane by lane.
+  unsigned uncovered = (1u << batch.count) - 1;
+  if (s.method == Method::exact) {
+    uncovered =
+        scenario_kernel_of(kernel, s.model)(batch, lane_settings(s, distance_m, axle), columns);
+  }
+  for (std::size_t l = 0; l < batch.count; ++l) {
+    if ((uncovered >> l & 1u) != 0) {
+      columns.set_lane(l, compute_metrics(batch.design(l), s, distance_m, axle));
+    }
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
+#include "drivesweep/model/metrics_batch.hpp"
 
 namespace drivesweep::lanes {
 
@@ -21,23 +22,37 @@ struct LaneSettings {
 using Kernel = unsigned (*)(const Design* const* designs, std::size_t count, const LaneSettings& s,
                             Metrics* out) noexcept;
 
+// The same for a design in batch.count scenarios, into columns (every metric of lanes < count).
+using ScenarioKernel = unsigned (*)(const ScenarioLanes& batch, const LaneSettings& s,
+                                    MetricColumns& columns) noexcept;
+
 // metrics_lanes_kernel.inc, built for the x86-64 baseline (SSE2) and, on x86-64, for AVX2 and
 // AVX-512 (F, DQ, BW, VL, CD); only call a build the CPU supports.
 unsigned kernel_baseline(const Design* const*, std::size_t, const LaneSettings&, Metrics*) noexcept;
+unsigned scenario_kernel_baseline(const ScenarioLanes&, const LaneSettings&,
+                                  MetricColumns&) noexcept;
 #if DRIVESWEEP_LANE_KERNELS_X86
 unsigned kernel_avx2(const Design* const*, std::size_t, const LaneSettings&, Metrics*) noexcept;
 unsigned kernel_avx512(const Design* const*, std::size_t, const LaneSettings&, Metrics*) noexcept;
+unsigned scenario_kernel_avx2(const ScenarioLanes&, const LaneSettings&, MetricColumns&) noexcept;
+unsigned scenario_kernel_avx512(const ScenarioLanes&, const LaneSettings&, MetricColumns&) noexcept;
 #endif
 
 // The same for the physical model (metrics_lanes_physical.inc): the designs whose curve has no
 // battery-limited segment and at most a flat segment before the full-duty one.
 unsigned physical_kernel_baseline(const Design* const*, std::size_t, const LaneSettings&,
                                   Metrics*) noexcept;
+unsigned physical_scenario_kernel_baseline(const ScenarioLanes&, const LaneSettings&,
+                                           MetricColumns&) noexcept;
 #if DRIVESWEEP_LANE_KERNELS_X86
 unsigned physical_kernel_avx2(const Design* const*, std::size_t, const LaneSettings&,
                               Metrics*) noexcept;
 unsigned physical_kernel_avx512(const Design* const*, std::size_t, const LaneSettings&,
                                 Metrics*) noexcept;
+unsigned physical_scenario_kernel_avx2(const ScenarioLanes&, const LaneSettings&,
+                                       MetricColumns&) noexcept;
+unsigned physical_scenario_kernel_avx512(const ScenarioLanes&, const LaneSettings&,
+                                         MetricColumns&) noexcept;
 #endif
 
 }  // namespace drivesweep::lanes

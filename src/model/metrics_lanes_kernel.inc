@@ -1,5 +1,6 @@
 // The batch evaluator's kernel, included by one translation unit per instruction set
-// (metrics_lanes_*.cpp), each of which names the function DRIVESWEEP_LANE_KERNEL. The whole unit
+// (metrics_lanes_*.cpp), each of which names the functions DRIVESWEEP_LANE_KERNEL (designs in
+// lanes) and DRIVESWEEP_SCENARIO_LANE_KERNEL (one design's scenarios in lanes). The whole unit
 // is compiled for its instruction set, so the vector operations below, and those of the inline
 // helpers they call, are lowered for it. Every helper has internal linkage or is always inlined:
 // no out-of-line copy built for one instruction set can be shared with another unit (a ctest
@@ -21,8 +22,9 @@
 #include "drivesweep/model/units.hpp"
 #include "model/metrics_lanes.hpp"
 
-#ifndef DRIVESWEEP_LANE_KERNEL
-#error "define DRIVESWEEP_LANE_KERNEL to the kernel's name before including this file"
+#if !defined(DRIVESWEEP_LANE_KERNEL) || !defined(DRIVESWEEP_SCENARIO_LANE_KERNEL)
+#error \
+    "define DRIVESWEEP_LANE_KERNEL and DRIVESWEEP_SCENARIO_LANE_KERNEL before including this file"
 #endif
 
 namespace drivesweep::lanes {
@@ -197,6 +199,11 @@ struct LaneMotion {
       select(has_cog, c.weight * (1.0 - front_share), broadcast(kNaN));
 }
 
+// A batch's designs field by field: Design's doubles (design_field_index), one vector each.
+struct LaneFields {
+  V at[kDesignFieldCount];
+};
+
 // The spec model's fields are Design's first 19 doubles in a row (the physical model's follow):
 // eight designs' fields 0-7, 8-15 and 11-18 are three 8x8 blocks, each loaded row by row and
 // transposed into one vector per field.
@@ -205,23 +212,37 @@ static_assert(offsetof(Design, cog_to_front_contact_in) == (kDesignFields - 1) *
 static_assert(offsetof(Design, motor_resistance_ohm) == kDesignFields * sizeof(double));
 constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
 
-[[gnu::always_inline]] inline LaneDesigns gather(const Design* const* designs,
-                                                 std::size_t count) noexcept {
-  V block[3][kLaneCount];
-  for (std::size_t b = 0; b < 3; ++b) {
-    for (std::size_t l = 0; l < kLaneCount; ++l) {
-      const Design& design = *designs[l < count ? l : count - 1];
-      std::memcpy(&block[b][l],
-                  reinterpret_cast<const char*>(&design) + kBlockStart[b] * sizeof(double),
-                  sizeof(V));
-    }
-    transpose(block[b]);
+// Fields first to first + 7 of the designs (lanes past `count` repeat its last design).
+[[gnu::always_inline]] inline void gather_block(const Design* const* designs, std::size_t count,
+                                                std::size_t first, LaneFields& f) noexcept {
+  V block[kLaneCount];
+  for (std::size_t l = 0; l < kLaneCount; ++l) {
+    const Design& design = *designs[l < count ? l : count - 1];
+    std::memcpy(&block[l], reinterpret_cast<const char*>(&design) + first * sizeof(double),
+                sizeof(V));
   }
-  const auto field = [&](std::size_t offset) {
-    const std::size_t i = offset / sizeof(double);
-    const std::size_t b = i < 8 ? 0 : i < 16 ? 1 : 2;
-    return block[b][i - kBlockStart[b]];
-  };
+  transpose(block);
+  for (std::size_t i = 0; i < kLaneCount; ++i) f.at[first + i] = block[i];
+}
+
+// The spec model's fields of the designs.
+[[gnu::always_inline]] inline void gather(const Design* const* designs, std::size_t count,
+                                          LaneFields& f) noexcept {
+  for (const std::size_t first : kBlockStart) gather_block(designs, count, first, f);
+}
+
+// The fields 0 to `end` - 1 of a design in its scenarios: each the base design's value in every
+// lane, but for the scenarios' fields, their values lane by lane.
+[[gnu::always_inline]] inline void gather_scenarios(const ScenarioLanes& batch, std::size_t end,
+                                                    LaneFields& f) noexcept {
+  for (std::size_t i = 0; i < end; ++i) f.at[i] = broadcast(design_field(*batch.base, i));
+  for (std::size_t j = 0; j < batch.fields.size(); ++j) {
+    std::memcpy(&f.at[batch.fields[j]], batch.values[j].data(), sizeof(V));
+  }
+}
+
+[[gnu::always_inline]] inline LaneDesigns spec_designs(const LaneFields& f) noexcept {
+  const auto field = [&](std::size_t offset) { return f.at[offset / sizeof(double)]; };
   LaneDesigns d;
   d.weight_lb = field(offsetof(Design, total_weight_lb));
   d.mu = field(offsetof(Design, friction_coefficient));
@@ -272,11 +293,28 @@ static_assert(kMetricCount - kSpecMetricCount == 10);
   return uncovered;
 }
 
-}  // namespace
+// The lanes' metrics as columns: the first `stored` metrics from the lanes, the rest NaN;
+// returns the lanes below `count` not covered, bit l for lane l.
+[[gnu::always_inline]] inline unsigned store_columns(const V* metric, std::size_t stored, M covered,
+                                                     std::size_t count,
+                                                     MetricColumns& columns) noexcept {
+  for (std::size_t m = 0; m < stored; ++m) {
+    std::memcpy(columns.values[m].data(), &metric[m], sizeof(V));
+  }
+  const V absent = broadcast(kNaN);
+  for (std::size_t m = stored; m < kMetricCount; ++m) {
+    std::memcpy(columns.values[m].data(), &absent, sizeof(V));
+  }
+  unsigned uncovered = 0;
+  for (std::size_t l = 0; l < count; ++l) {
+    if (covered[l] == 0) uncovered |= 1u << l;
+  }
+  return uncovered;
+}
 
-unsigned DRIVESWEEP_LANE_KERNEL(const Design* const* designs, std::size_t count,
-                                const LaneSettings& s, Metrics* out) noexcept {
-  const LaneDesigns d = gather(designs, count);
+// compute_metrics' spec model on the lanes.
+[[gnu::always_inline]] inline LaneResults evaluate(const LaneDesigns& d,
+                                                   const LaneSettings& s) noexcept {
   LaneResults r;
   const LaneConstants c = constants(d, s.rear_axle);
   static_metrics(d, c, r);
@@ -284,7 +322,25 @@ unsigned DRIVESWEEP_LANE_KERNEL(const Design* const* designs, std::size_t count,
   at(r, Metric::time_to_distance_s) = time_to_distance(c, m, s);
   at(r, Metric::speed_at_end_mph) = speed_at_end_mph(c, m, s);
   normal_loads(d, c, r);
+  return r;
+}
+
+}  // namespace
+
+unsigned DRIVESWEEP_LANE_KERNEL(const Design* const* designs, std::size_t count,
+                                const LaneSettings& s, Metrics* out) noexcept {
+  LaneFields f;
+  gather(designs, count, f);
+  LaneResults r = evaluate(spec_designs(f), s);
   return scatter(r, count, out);
+}
+
+unsigned DRIVESWEEP_SCENARIO_LANE_KERNEL(const ScenarioLanes& batch, const LaneSettings& s,
+                                         MetricColumns& columns) noexcept {
+  LaneFields f;
+  gather_scenarios(batch, kDesignFields, f);
+  const LaneResults r = evaluate(spec_designs(f), s);
+  return store_columns(r.metric, kSpecMetricCount, r.covered, batch.count, columns);
 }
 
 }  // namespace drivesweep::lanes

@@ -1,16 +1,17 @@
 // The batch evaluator's kernel for the physical model, included after metrics_lanes_kernel.inc
-// by the same translation units (one per instruction set), which name the function
-// DRIVESWEEP_PHYSICAL_LANE_KERNEL. It covers the common curve: no battery-limited segment, and
-// an optional flat segment (traction- or phase-limited) from rest followed by the full-duty one
-// to top speed; it leaves every other design (a battery arc, a pack loaded past its
-// maximum-power point, a design that never moves) to compute_metrics.
+// by the same translation units (one per instruction set), which name the functions
+// DRIVESWEEP_PHYSICAL_LANE_KERNEL and DRIVESWEEP_PHYSICAL_SCENARIO_LANE_KERNEL. It covers the
+// common curve: no battery-limited segment, and an optional flat segment (traction- or
+// phase-limited) from rest followed by the full-duty one to top speed; it leaves every other design
+// (a battery arc, a pack loaded past its maximum-power point, a design that never moves) to
+// compute_metrics.
 //
 // Each stage is the plain path's formulas (physical_curve.cpp, physical_motion.cpp,
 // sprint_integrals.cpp, physical_metrics.cpp) on eight lanes at once, its operations in its
 // order; std::min and std::max on the same comparisons; portable_expm1 in both.
 
-#ifndef DRIVESWEEP_PHYSICAL_LANE_KERNEL
-#error "define DRIVESWEEP_PHYSICAL_LANE_KERNEL to the kernel's name before including this file"
+#if !defined(DRIVESWEEP_PHYSICAL_LANE_KERNEL) || !defined(DRIVESWEEP_PHYSICAL_SCENARIO_LANE_KERNEL)
+#error "define DRIVESWEEP_PHYSICAL_LANE_KERNEL and DRIVESWEEP_PHYSICAL_SCENARIO_LANE_KERNEL first"
 #endif
 
 #include "drivesweep/model/detail/physical_curve_formulas.hpp"
@@ -37,21 +38,10 @@ struct LanePhysicalDesigns {
 
 // Design's doubles 18-25: one more 8x8 block.
 constexpr std::size_t kPhysicalBlockStart = kDesignFields - 1;
-static_assert(sizeof(Design) == (kPhysicalBlockStart + kLaneCount) * sizeof(double));
+static_assert(kDesignFieldCount == kPhysicalBlockStart + kLaneCount);
 
-[[gnu::always_inline]] inline LanePhysicalDesigns gather_physical(const Design* const* designs,
-                                                                  std::size_t count) noexcept {
-  V block[kLaneCount];
-  for (std::size_t l = 0; l < kLaneCount; ++l) {
-    const Design& design = *designs[l < count ? l : count - 1];
-    std::memcpy(&block[l],
-                reinterpret_cast<const char*>(&design) + kPhysicalBlockStart * sizeof(double),
-                sizeof(V));
-  }
-  transpose(block);
-  const auto field = [&](std::size_t offset) {
-    return block[offset / sizeof(double) - kPhysicalBlockStart];
-  };
+[[gnu::always_inline]] inline LanePhysicalDesigns physical_designs(const LaneFields& f) noexcept {
+  const auto field = [&](std::size_t offset) { return f.at[offset / sizeof(double)]; };
   LanePhysicalDesigns p;
   p.motor_resistance = field(offsetof(Design, motor_resistance_ohm));
   p.no_load_current = field(offsetof(Design, motor_no_load_current_a));
@@ -453,12 +443,11 @@ struct LanePhysicalResults {
   return uncovered;
 }
 
-}  // namespace
-
-unsigned DRIVESWEEP_PHYSICAL_LANE_KERNEL(const Design* const* designs, std::size_t count,
-                                         const LaneSettings& s, Metrics* out) noexcept {
-  const LaneDesigns d = gather(designs, count);
-  const LanePhysicalDesigns p = gather_physical(designs, count);
+// compute_metrics' physical model on the lanes.
+[[gnu::always_inline]] inline LanePhysicalResults evaluate_physical(
+    const LaneFields& f, const LaneSettings& s) noexcept {
+  const LaneDesigns d = spec_designs(f);
+  const LanePhysicalDesigns p = physical_designs(f);
   const LaneConstants c = constants(d, s.rear_axle);
   const LanePhysicalConstants q = lane_physical_constants(d, p, c);
   const LaneCurve curve = common_curve(q);
@@ -474,7 +463,26 @@ unsigned DRIVESWEEP_PHYSICAL_LANE_KERNEL(const Design* const* designs, std::size
   at(r, Metric::speed_at_end_mph) =
       q.k * physical_speed_at(m, s.total_time_s) / units::kMetresPerSecondPerMph;
   sprint_metrics(q, p, m, t_end, r);
+  return r;
+}
+
+}  // namespace
+
+unsigned DRIVESWEEP_PHYSICAL_LANE_KERNEL(const Design* const* designs, std::size_t count,
+                                         const LaneSettings& s, Metrics* out) noexcept {
+  LaneFields f;
+  gather(designs, count, f);
+  gather_block(designs, count, kPhysicalBlockStart, f);
+  LanePhysicalResults r = evaluate_physical(f, s);
   return scatter(r, count, out);
+}
+
+unsigned DRIVESWEEP_PHYSICAL_SCENARIO_LANE_KERNEL(const ScenarioLanes& batch, const LaneSettings& s,
+                                                  MetricColumns& columns) noexcept {
+  LaneFields f;
+  gather_scenarios(batch, kDesignFieldCount, f);
+  const LanePhysicalResults r = evaluate_physical(f, s);
+  return store_columns(r.metric, kMetricCount, r.covered, batch.count, columns);
 }
 
 }  // namespace drivesweep::lanes

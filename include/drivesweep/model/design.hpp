@@ -2,6 +2,9 @@
 // The design parameters of one drivetrain, in the user units of product.md.
 // Defaults are the spec's Table 5 (the calculator's DrivetrainInputTemplate.txt).
 
+#include <cstddef>
+#include <cstring>
+
 namespace drivesweep {
 
 struct Design {
@@ -47,5 +50,27 @@ struct Design {
     return motor_heat_capacity_j_per_k > 0.0;
   }
 };
+
+// Design is its doubles in a row: the batch kernel reads them by number.
+inline constexpr std::size_t kDesignFieldCount = 26;
+static_assert(sizeof(Design) == kDesignFieldCount * sizeof(double));
+
+// The number of a field among Design's doubles (total_weight_lb is 0).
+[[nodiscard]] inline std::size_t design_field_index(double Design::*field) noexcept {
+  static const Design probe;
+  return static_cast<std::size_t>(reinterpret_cast<const char*>(&(probe.*field)) -
+                                  reinterpret_cast<const char*>(&probe)) /
+         sizeof(double);
+}
+
+// Field number `index` of a design (index < kDesignFieldCount), read and written.
+[[nodiscard]] inline double design_field(const Design& d, std::size_t index) noexcept {
+  double value;
+  std::memcpy(&value, reinterpret_cast<const char*>(&d) + index * sizeof(double), sizeof value);
+  return value;
+}
+inline void set_design_field(Design& d, std::size_t index, double value) noexcept {
+  std::memcpy(reinterpret_cast<char*>(&d) + index * sizeof(double), &value, sizeof value);
+}
 
 }  // namespace drivesweep

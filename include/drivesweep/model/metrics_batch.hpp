@@ -3,6 +3,7 @@
 // constants (eqs. 60-69) and the exact motion of the clamped motor curve (eqs. 57-59, 74-75)
 // side by side in vector lanes, with AVX-512 or AVX2 where the CPU has them. The sweep's hot path.
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -30,6 +31,38 @@ void compute_metrics_batch(std::span<const Design* const> designs, const Simulat
                            std::optional<double> distance_m, std::span<Metrics> out,
                            Axle axle = Axle::front) noexcept;
 
+// One design in up to kBatchLanes scenarios, as the robust judge hands them over: lane l is
+// *base with each of its doubles number fields[j] (design_field_index) set to values[j][l].
+// Lanes past `count` (1 <= count <= kBatchLanes) are computed and ignored: give them finite
+// values (the last lane's, say).
+struct ScenarioLanes {
+  using LaneValues = std::array<double, kBatchLanes>;
+  const Design* base = nullptr;
+  std::span<const std::size_t> fields;
+  std::span<const LaneValues> values;  // one per field
+  std::size_t count = 0;
+
+  // Lane l's design.
+  [[nodiscard]] Design design(std::size_t lane) const noexcept;
+};
+
+// The metrics of a batch's lanes, metric by metric (what the kernel's lanes hold, untransposed).
+struct MetricColumns {
+  std::array<std::array<double, kBatchLanes>, kMetricCount> values{};
+
+  [[nodiscard]] double at(Metric m, std::size_t lane) const noexcept {
+    return values[static_cast<std::size_t>(m)][lane];
+  }
+  [[nodiscard]] Metrics lane(std::size_t lane) const noexcept;
+  void set_lane(std::size_t lane, const Metrics& m) noexcept;
+};
+
+// columns.at(m, l) = compute_metrics(batch.design(l), s, distance_m, axle)[m] for every metric m
+// and lane l < batch.count, bit for bit, without a copy of the design per lane.
+void compute_scenario_metrics_batch(const ScenarioLanes& batch, const SimulationSettings& s,
+                                    std::optional<double> distance_m, MetricColumns& columns,
+                                    Axle axle = Axle::front) noexcept;
+
 // The builds of the lanes' kernel: every one gives the same bits. The batch above runs the
 // fastest this CPU supports; tests run each.
 enum class LaneKernel { baseline, avx2, avx512 };
@@ -42,5 +75,8 @@ void compute_metrics_batch(std::span<const Design> designs, const SimulationSett
 void compute_metrics_batch(std::span<const Design* const> designs, const SimulationSettings& s,
                            std::optional<double> distance_m, std::span<Metrics> out, Axle axle,
                            LaneKernel kernel) noexcept;
+void compute_scenario_metrics_batch(const ScenarioLanes& batch, const SimulationSettings& s,
+                                    std::optional<double> distance_m, MetricColumns& columns,
+                                    Axle axle, LaneKernel kernel) noexcept;
 
 }  // namespace drivesweep
