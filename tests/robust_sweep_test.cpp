@@ -199,7 +199,7 @@ TEST(RobustSweep, BeltMetricLimitMatchesTheBruteForce) {
 }
 
 // Scenarios on both sides of the most a judge tables (2^12 values, here two per scenario):
-// 2,048 scenarios are tabled, 2,049 drawn pair by pair; two designs each.
+// 2,048 scenarios are tabled, 2,049 drawn batch by batch; two designs each.
 TEST(RobustSweep, TabledAndDrawnScenariosMatchTheBruteForce) {
   for (const char* samples : {"2048", "2049"}) {
     SCOPED_TRACE(samples);

@@ -25,7 +25,7 @@ double nearest_rank_percentile(std::vector<double>& values, double percentile, b
 
 namespace {
 
-// The most scenario values a judge tables (8 bytes each): past it they are drawn per pair.
+// The most scenario values a judge tables (8 bytes each): past it they are drawn per batch.
 constexpr std::uint64_t kMaxTabledValues = std::uint64_t{1} << 12;
 
 bool reads_belt_metric(const Study& study, Metric objective) {
@@ -33,6 +33,69 @@ bool reads_belt_metric(const Study& study, Metric objective) {
          std::ranges::any_of(study.constraints.limits,
                              [](const MetricLimit& l) { return is_belt_metric(l.metric); });
 }
+
+// A design's running statistics over its scenarios, a batch of scenarios' metrics at a time,
+// kept in locals while a design runs.
+class ScenarioTally {
+ public:
+  ScenarioTally(std::span<const MetricLimit> limits, Metric objective, bool maximize,
+                std::uint64_t* held, std::uint64_t* held_and_reached,
+                std::vector<double>* kept_values)
+      : limits_(limits),
+        objective_(objective),
+        unreached_(maximize ? -std::numeric_limits<double>::infinity()
+                            : std::numeric_limits<double>::infinity()),
+        held_(held),
+        held_and_reached_(held_and_reached),
+        kept_values_(kept_values) {}
+
+  // Lanes 0 to n - 1 of `columns`, in scenario order.
+  void add(const MetricColumns& columns, std::size_t n) {
+    const std::array<double, kBatchLanes>& objective = column(columns, objective_);
+    unsigned reached = 0;  // bit l for lane l
+    for (std::size_t l = 0; l < n; ++l) reached |= std::isfinite(objective[l]) ? 1u << l : 0u;
+    unsigned meets_all = reached;
+    for (std::size_t j = 0; j < limits_.size(); ++j) {
+      const std::array<double, kBatchLanes>& x = column(columns, limits_[j].metric);
+      unsigned holds = 0;
+      for (std::size_t l = 0; l < n; ++l) holds |= limits_[j].met_by(x[l]) ? 1u << l : 0u;
+      held_[j] += lanes_set(holds, n);
+      held_and_reached_[j] += lanes_set(holds & reached, n);
+      meets_all &= holds;
+    }
+    meeting += lanes_set(meets_all, n);
+    for (std::size_t l = 0; l < n; ++l) {
+      const double value = (reached >> l & 1u) != 0 ? objective[l] : unreached_;
+      sum += value;  // scenario by scenario: rounds as a plain loop's sum
+      low = std::min(low, value);
+      high = std::max(high, value);
+      if (kept_values_ != nullptr) kept_values_->push_back(value);
+    }
+  }
+
+  std::uint64_t meeting = 0;
+  double sum = 0;
+  double low = std::numeric_limits<double>::infinity();
+  double high = -std::numeric_limits<double>::infinity();
+
+ private:
+  // The count of bits set among bits 0 to n - 1 (a loop: the baseline x86-64 has no popcnt).
+  static unsigned lanes_set(unsigned bits, std::size_t n) {
+    unsigned count = 0;
+    for (std::size_t l = 0; l < n; ++l) count += bits >> l & 1u;
+    return count;
+  }
+  static const std::array<double, kBatchLanes>& column(const MetricColumns& columns, Metric m) {
+    return columns.values[static_cast<std::size_t>(m)];
+  }
+
+  std::span<const MetricLimit> limits_;
+  Metric objective_;
+  double unreached_;
+  std::uint64_t* held_;
+  std::uint64_t* held_and_reached_;
+  std::vector<double>* kept_values_;
+};
 
 }  // namespace
 
@@ -45,87 +108,75 @@ RobustJudge::RobustJudge(const Study& study, const Evaluator& evaluator,
       maximize_(study.objective->maximize),
       held_(study.constraints.limits.size()),
       held_and_reached_(study.constraints.limits.size()),
-      reads_belts_(reads_belt_metric(study, evaluator.objective_metric())) {
+      reads_belts_(reads_belt_metric(study, evaluator.objective_metric())),
+      lane_values_(scenarios.parameter_count()) {
   const std::size_t parameters = scenarios.parameter_count();
   for (std::size_t j = 0; j < parameters; ++j) {
-    members_.push_back(scenarios.parameter(j).parameter->member);
+    fields_.push_back(design_field_index(scenarios.parameter(j).parameter->member));
   }
   if (scenarios.size() > kMaxTabledValues / std::max<std::size_t>(parameters, 1)) return;
-  scenario_values_.resize(static_cast<std::size_t>(scenarios.size()) * parameters);
-  for (std::uint64_t i = 0; i < scenarios.size(); ++i) {
-    scenarios.values(i, std::span(scenario_values_).subspan(i * parameters, parameters));
+  const std::uint64_t batches = (scenarios.size() + kBatchLanes - 1) / kBatchLanes;
+  scenario_table_.resize(static_cast<std::size_t>(batches) * parameters);
+  for (std::uint64_t b = 0; b < batches; ++b) {
+    write_lane_values(b * kBatchLanes,
+                      std::span(scenario_table_).subspan(b * parameters, parameters));
   }
 }
 
-void RobustJudge::write_scenario(std::uint64_t i, Design& lane) const noexcept {
-  if (scenario_values_.empty()) {
-    scenarios_.apply(i, lane);
-    return;
+void RobustJudge::write_lane_values(std::uint64_t begin,
+                                    std::span<ScenarioLanes::LaneValues> out) const noexcept {
+  std::array<double, kDesignFieldCount> values{};  // each uncertain parameter a field of Design
+  const std::span<double> scenario = std::span(values).first(fields_.size());
+  for (std::size_t l = 0; l < kBatchLanes; ++l) {
+    scenarios_.values(std::min(begin + l, scenarios_.size() - 1), scenario);
+    for (std::size_t j = 0; j < scenario.size(); ++j) out[j][l] = scenario[j];
   }
-  const double* values = scenario_values_.data() + i * members_.size();
-  for (std::size_t j = 0; j < members_.size(); ++j) lane.*members_[j] = values[j];
+}
+
+std::span<const ScenarioLanes::LaneValues> RobustJudge::lane_values(std::uint64_t begin) noexcept {
+  const std::size_t parameters = fields_.size();
+  if (scenario_table_.empty() && parameters > 0) {
+    write_lane_values(begin, lane_values_);
+    return lane_values_;
+  }
+  return std::span(scenario_table_).subspan(begin / kBatchLanes * parameters, parameters);
 }
 
 void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
-  const std::span<const MetricLimit> limits(study_.constraints.limits);
-  const Metric objective = evaluator_.objective_metric();
-  const double unreached = maximize_ ? -std::numeric_limits<double>::infinity()
-                                     : std::numeric_limits<double>::infinity();
   std::ranges::fill(held_, 0);
   std::ranges::fill(held_and_reached_, 0);
   values_.clear();
   values_kept_ = keep_values;
   if (axes_) axes_->start();
-  // Streamed in locals, scenario by scenario (the sum rounds as a plain loop's).
-  std::uint64_t* const held = held_.data();
-  std::uint64_t* const held_and_reached = held_and_reached_.data();
-  std::uint64_t meeting = 0;
-  double sum = 0;
-  double low = std::numeric_limits<double>::infinity();
-  double high = -std::numeric_limits<double>::infinity();
+  ScenarioTally tally(study_.constraints.limits, evaluator_.objective_metric(), maximize_,
+                      held_.data(), held_and_reached_.data(), keep_values ? &values_ : nullptr);
+  // Who needs each scenario as a design and its metrics, not only its columns' values.
+  const bool per_lane = reads_belts_ || observer_ || axes_ != nullptr;
   const std::uint64_t count = scenarios_.size();
-  // Every lane starts as d; a scenario then writes only the uncertain parameters' fields.
-  const auto used = static_cast<std::size_t>(std::min<std::uint64_t>(kBatchLanes, count));
-  std::fill_n(lanes_.begin(), used, d);
-  std::array<const Design*, kBatchLanes> lane_designs{};
-  for (std::size_t l = 0; l < kBatchLanes; ++l) lane_designs[l] = &lanes_[l];
   for (std::uint64_t begin = 0; begin < count; begin += kBatchLanes) {
     const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(kBatchLanes, count - begin));
-    for (std::size_t l = 0; l < n; ++l) write_scenario(begin + l, lanes_[l]);
+    const ScenarioLanes batch{&d, fields_, lane_values(begin), n};
     if (n == 1) {
-      lane_metrics_[0] = compute_metrics(lanes_[0], study_.simulation, study_.distance_m);
+      columns_.set_lane(0, compute_metrics(batch.design(0), study_.simulation, study_.distance_m));
     } else {
-      compute_metrics_batch(std::span(lane_designs).first(n), study_.simulation, study_.distance_m,
-                            std::span(lane_metrics_).first(n));
+      compute_scenario_metrics_batch(batch, study_.simulation, study_.distance_m, columns_);
     }
-    if (reads_belts_) {
-      for (std::size_t l = 0; l < n; ++l) evaluator_.set_belt_metrics(lanes_[l], lane_metrics_[l]);
-    }
-    for (std::size_t l = 0; l < n; ++l) {
-      const Metrics& m = lane_metrics_[l];
-      if (observer_) observer_(lanes_[l], m);
-      const double raw = m[objective];
-      const bool reached = std::isfinite(raw);
-      bool meets_all = reached;
-      for (std::size_t j = 0; j < limits.size(); ++j) {
-        const bool holds = limits[j].met_by(m[limits[j].metric]);
-        held[j] += holds ? 1 : 0;
-        held_and_reached[j] += holds && reached ? 1 : 0;
-        meets_all = meets_all && holds;
+    for (std::size_t l = 0; per_lane && l < n; ++l) {
+      const Design lane = batch.design(l);
+      Metrics m = columns_.lane(l);
+      if (reads_belts_) {
+        evaluator_.set_belt_metrics(lane, m);
+        columns_.set_lane(l, m);
       }
-      meeting += meets_all ? 1 : 0;
-      const double value = reached ? raw : unreached;
-      sum += value;
-      low = std::min(low, value);
-      high = std::max(high, value);
-      if (keep_values) values_.push_back(value);
+      if (observer_) observer_(lane, m);
       if (axes_) axes_->add(m);
     }
+    tally.add(columns_, n);
   }
-  meeting_ = meeting;
-  sum_ = sum;
-  min_ = low;
-  max_ = high;
+  meeting_ = tally.meeting;
+  sum_ = tally.sum;
+  min_ = tally.low;
+  max_ = tally.high;
 }
 
 void RobustJudge::stream_to(AxisStatistics& axes) noexcept {

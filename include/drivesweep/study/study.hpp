@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -87,10 +88,15 @@ struct MetricLimit {
   // An uncertain study's limit holds in every scenario, or (set) in at least this share of them.
   std::optional<double> probability;
 
-  // Whether a metric value x is within the limit; NaN never is.
-  [[nodiscard]] bool met_by(double x) const noexcept {
-    return !std::isnan(x) && (!min || x >= *min) && (!max || x <= *max);
+  // The bounds, an absent one infinite.
+  [[nodiscard]] double lower() const noexcept {
+    return min.value_or(-std::numeric_limits<double>::infinity());
   }
+  [[nodiscard]] double upper() const noexcept {
+    return max.value_or(std::numeric_limits<double>::infinity());
+  }
+  // Whether a metric value x is within the limit; NaN never is (it compares false).
+  [[nodiscard]] bool met_by(double x) const noexcept { return x >= lower() && x <= upper(); }
 };
 
 struct Constraints {

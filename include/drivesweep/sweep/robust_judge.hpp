@@ -1,8 +1,10 @@
 #pragma once
 // Judges one design across an uncertain study's scenarios (the same scenarios for every design):
 // its verdict, the statistic of its objective it ranks by, and the spread the report shows. The
-// scenarios of a design go through compute_metrics_batch kBatchLanes at a time (a lone last one
-// through compute_metrics, which costs less than a batch and gives the same bits); what is kept
+// scenarios of a design go through compute_scenario_metrics_batch kBatchLanes at a time (a lone
+// last one through compute_metrics, which costs less than a batch and gives the same bits),
+// their metrics read from the lanes' columns (a Metrics per scenario only for whoever needs one:
+// the belt metrics, the Pareto axes, an observer); what is kept
 // is streamed per design (running sums and extremes, and the design's own objective values when
 // a percentile needs them: one value per scenario, reused from design to design).
 //
@@ -16,6 +18,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "drivesweep/model/design.hpp"
@@ -77,8 +80,13 @@ class RobustJudge {
   // Computes design d's metrics in every scenario, in scenario order, and keeps its objective
   // values in values_ when `keep_values` (the worst value there is where it is not reached).
   void run_scenarios(const Design& d, bool keep_values);
-  // Writes scenario i's values into `lane`, a copy of the design.
-  void write_scenario(std::uint64_t i, Design& lane) const noexcept;
+  // Writes scenarios begin to begin + kBatchLanes - 1's values into `out` (one per uncertain
+  // parameter), lane by lane (the lanes past the last scenario get its values).
+  void write_lane_values(std::uint64_t begin,
+                         std::span<ScenarioLanes::LaneValues> out) const noexcept;
+  // The batch's values from scenario `begin` on (a multiple of kBatchLanes): tabled or drawn.
+  [[nodiscard]] std::span<const ScenarioLanes::LaneValues> lane_values(
+      std::uint64_t begin) noexcept;
   [[nodiscard]] double statistic(bool values_kept);
 
   const Study& study_;
@@ -93,15 +101,16 @@ class RobustJudge {
   std::uint64_t meeting_ = 0;
   double sum_ = 0, min_ = 0, max_ = 0;
   std::vector<double> values_;
-  // The uncertain parameters' fields of Design, and each scenario's values of them, scenario by
-  // scenario (empty when that table would pass kMaxTabledValues: then they are drawn per pair).
-  std::vector<double Design::*> members_;
-  std::vector<double> scenario_values_;
+  // The uncertain parameters' fields of Design (by number), and their values batch by batch
+  // (kBatchLanes scenarios at a time, one LaneValues per parameter; empty when that table would
+  // pass kMaxTabledValues: then they are drawn per batch into lane_values_).
+  std::vector<std::size_t> fields_;
+  std::vector<ScenarioLanes::LaneValues> scenario_table_;
   // Whether the objective or a limit is a belt metric (the belts constraint's, set per scenario).
   bool reads_belts_ = false;
-  // A batch's designs (copies of the judged one, each with its scenario's values) and metrics.
-  std::array<Design, kBatchLanes> lanes_{};
-  std::array<Metrics, kBatchLanes> lane_metrics_{};
+  // A drawn batch's values of the uncertain fields, lane by lane, and a batch's metrics.
+  std::vector<ScenarioLanes::LaneValues> lane_values_;
+  MetricColumns columns_;
   bool values_kept_ = false;  // whether the last run_scenarios kept values_
   ScenarioObserver observer_;
   AxisStatistics* axes_ = nullptr;
