@@ -114,22 +114,33 @@ void BM_BatchEvaluator(benchmark::State& state) {
 }
 
 // The same designs judged across robust-sweep.json's 25 scenarios (friction coefficient and
-// drivetrain efficiency, 5 by 5), one design per iteration, as its sweep judges them; items are
-// (design, scenario) pairs, to set beside BM_BatchEvaluator's designs.
+// drivetrain efficiency, 5 by 5); items are (design, scenario) pairs, to set beside
+// BM_BatchEvaluator's designs. Argument 1: kBatchLanes designs at a time, as its sweep judges
+// them (RobustJudge::judge_group); 0: one design at a time, as the NLopt search and a sweep that
+// streams Pareto statistics do.
 void BM_RobustPairs(benchmark::State& state) {
   const Study study = load_study_file(std::string(DRIVESWEEP_STUDIES_DIR) + "/robust-sweep.json");
   const Evaluator evaluator(study);
   const ScenarioSet scenarios(*study.uncertainty);
   RobustJudge judge(study, evaluator, scenarios);
-  const std::vector<Design> designs = sample_designs();
+  std::vector<Design> designs = sample_designs();
+  designs.resize(designs.size() / kBatchLanes * kBatchLanes);
+  const bool grouped = state.range(0) != 0;
+  std::array<RobustOutcome, kBatchLanes> outcomes;
   std::size_t i = 0;
   for (auto _ : state) {
-    const RobustOutcome outcome = judge.judge(designs[i]);
-    benchmark::DoNotOptimize(outcome);
-    if (++i == designs.size()) i = 0;
+    if (grouped) {
+      judge.judge_group(std::span(designs).subspan(i, kBatchLanes), outcomes);
+      i += kBatchLanes;
+    } else {
+      outcomes[0] = judge.judge(designs[i++]);
+    }
+    benchmark::DoNotOptimize(outcomes);
+    if (i == designs.size()) i = 0;
   }
+  const std::size_t designs_per_iteration = grouped ? kBatchLanes : 1;
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
-                          static_cast<std::int64_t>(scenarios.size()));
+                          static_cast<std::int64_t>(designs_per_iteration * scenarios.size()));
 }
 
 void BM_PhysicalExactEvaluator(benchmark::State& state) {
@@ -206,7 +217,7 @@ void BM_PhysicalSweepStudy(benchmark::State& state) { sweep_study(state, "physic
 
 BENCHMARK(BM_ExactEvaluator);
 BENCHMARK(BM_BatchEvaluator)->ArgName("shuffled")->Arg(0)->Arg(1);
-BENCHMARK(BM_RobustPairs);
+BENCHMARK(BM_RobustPairs)->ArgName("grouped")->Arg(0)->Arg(1);
 BENCHMARK(BM_LibmExp);
 BENCHMARK(BM_PortableExp);
 BENCHMARK(BM_SweepStudy)

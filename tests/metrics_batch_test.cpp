@@ -61,6 +61,8 @@ class LaneKernelBatch : public ::testing::TestWithParam<LaneKernel> {
                             GetParam());
       const MetricColumns columns =
           as_scenarios(std::span(designs).subspan(begin, n), s, distance, axle, all_fields());
+      const MetricColumns design_columns =
+          as_scenario_lanes(std::span(designs).subspan(begin, n), s, distance, axle);
       for (std::size_t i = 0; i < n; ++i) {
         const Metrics plain = compute_metrics(designs[begin + i], s, distance, axle);
         for (const MetricInfo& info : metric_table()) {
@@ -72,6 +74,10 @@ class LaneKernelBatch : public ::testing::TestWithParam<LaneKernel> {
                     std::bit_cast<std::uint64_t>(plain[info.metric]))
               << "design " << begin + i << " as a scenario, " << info.name << ": lanes "
               << columns.at(info.metric, i) << ", plain " << plain[info.metric];
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(design_columns.at(info.metric, i)),
+                    std::bit_cast<std::uint64_t>(plain[info.metric]))
+              << "design " << begin + i << " in scenario lanes, " << info.name << ": lanes "
+              << design_columns.at(info.metric, i) << ", plain " << plain[info.metric];
         }
       }
     }
@@ -82,6 +88,19 @@ class LaneKernelBatch : public ::testing::TestWithParam<LaneKernel> {
     std::vector<std::size_t> out(kDesignFieldCount);
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = i;
     return out;
+  }
+
+  // The designs (1 to kBatchLanes) one per lane, in a scenario that sets no field.
+  MetricColumns as_scenario_lanes(std::span<const Design> designs, const SimulationSettings& s,
+                                  std::optional<double> distance, Axle axle) const {
+    DesignColumns lanes;
+    for (std::size_t l = 0; l < kBatchLanes; ++l) {
+      lanes.set_lane(l, designs[std::min(l, designs.size() - 1)]);
+    }
+    const ScenarioLanes batch{&lanes, {}, {}, designs.size()};
+    MetricColumns columns;
+    compute_scenario_metrics_batch(batch, s, distance, columns, axle, GetParam());
+    return columns;
   }
 
   // The designs (1 to kBatchLanes) as the scenarios of the first: `fields` set per lane to each
@@ -95,7 +114,9 @@ class LaneKernelBatch : public ::testing::TestWithParam<LaneKernel> {
         values[j][l] = design_field(designs[std::min(l, designs.size() - 1)], fields[j]);
       }
     }
-    const ScenarioLanes batch{&designs.front(), fields, values, designs.size()};
+    DesignColumns first;
+    first.set_every_lane(designs.front());
+    const ScenarioLanes batch{&first, fields, values, designs.size()};
     MetricColumns columns;
     compute_scenario_metrics_batch(batch, s, distance, columns, axle, GetParam());
     return columns;
@@ -268,7 +289,9 @@ TEST_P(LaneKernelBatch, ScenariosOfOneDesignEqualThePlainPath) {
         values[0][l] = i % 2 == 0 ? uniform(0.3, 1.5) : uniform(0.0, 0.05);
         values[1][l] = i % 2 == 0 ? uniform(0.5, 1.0) : uniform(10, 60);
       }
-      const ScenarioLanes batch{&base, fields, values, count};
+      DesignColumns every_lane;
+      every_lane.set_every_lane(base);
+      const ScenarioLanes batch{&every_lane, fields, values, count};
       MetricColumns columns;
       compute_scenario_metrics_batch(batch, s, kDistance16Ft, columns, Axle::front, GetParam());
       for (std::size_t l = 0; l < count; ++l) {
@@ -282,6 +305,51 @@ TEST_P(LaneKernelBatch, ScenariosOfOneDesignEqualThePlainPath) {
               << (physical ? "physical" : "spec") << " design " << i << ", lane " << l << ", "
               << info.name << ": lanes " << columns.at(info.metric, l) << ", plain "
               << plain[info.metric];
+        }
+      }
+    }
+  }
+}
+
+// Eight designs in one scenario at a time, as the robust judge's groups run: the scenario's
+// friction coefficient and pack resistance in every lane.
+TEST_P(LaneKernelBatch, DesignsInOneScenarioEqualThePlainPath) {
+  const std::vector<std::size_t> fields{design_field_index(&Design::friction_coefficient),
+                                        design_field_index(&Design::battery_resistance_ohm)};
+  std::vector<Design> designs = random_designs(400, 13);
+  for (std::size_t i = 0; i < designs.size(); ++i) {
+    designs[i].speed_factor = 1.0;
+    designs[i].motor_resistance_ohm = 0.01 + 0.0005 * static_cast<double>(i % 300);
+    designs[i].motor_no_load_current_a = 1.5;
+    designs[i].esc_battery_current_limit_a = i % 3 == 0 ? 40.0 : 0.0;
+  }
+  const double scenarios[][2] = {{0.7, 0.0}, {1.1, 0.015}, {0.9, 0.3}};
+  for (const bool physical : {false, true}) {
+    const SimulationSettings s{.model = physical ? DriveModel::physical : DriveModel::spec};
+    for (std::size_t begin = 0; begin < designs.size(); begin += kBatchLanes) {
+      const std::size_t count = std::min(kBatchLanes, designs.size() - begin) - begin / 8 % 3;
+      DesignColumns lanes;
+      for (std::size_t l = 0; l < kBatchLanes; ++l) {
+        lanes.set_lane(l, designs[begin + std::min(l, count - 1)]);
+      }
+      for (const auto& scenario : scenarios) {
+        std::vector<ScenarioLanes::LaneValues> values(2);
+        values[0].fill(scenario[0]);
+        values[1].fill(scenario[1]);
+        MetricColumns columns;
+        compute_scenario_metrics_batch({&lanes, fields, values, count}, s, kDistance16Ft, columns,
+                                       Axle::front, GetParam());
+        for (std::size_t l = 0; l < count; ++l) {
+          Design d = designs[begin + l];  // written out: the design with the scenario's values
+          d.friction_coefficient = scenario[0];
+          d.battery_resistance_ohm = scenario[1];
+          const Metrics plain = compute_metrics(d, s, kDistance16Ft);
+          for (const MetricInfo& info : metric_table()) {
+            ASSERT_EQ(std::bit_cast<std::uint64_t>(columns.at(info.metric, l)),
+                      std::bit_cast<std::uint64_t>(plain[info.metric]))
+                << (physical ? "physical" : "spec") << " design " << begin + l << ", " << info.name
+                << ": lanes " << columns.at(info.metric, l) << ", plain " << plain[info.metric];
+          }
         }
       }
     }

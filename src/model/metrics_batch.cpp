@@ -121,8 +121,19 @@ void compute_metrics_batch(std::span<const Design* const> designs, const Simulat
   }
 }
 
+void DesignColumns::set_every_lane(const Design& d) noexcept {
+  for (std::size_t i = 0; i < kDesignFieldCount; ++i) values[i].fill(design_field(d, i));
+}
+
+void DesignColumns::set_lane(std::size_t lane, const Design& d) noexcept {
+  for (std::size_t i = 0; i < kDesignFieldCount; ++i) values[i][lane] = design_field(d, i);
+}
+
 Design ScenarioLanes::design(std::size_t lane) const noexcept {
-  Design d = *base;
+  Design d;
+  for (std::size_t i = 0; i < kDesignFieldCount; ++i) {
+    set_design_field(d, i, designs->values[i][lane]);
+  }
   for (std::size_t j = 0; j < fields.size(); ++j) set_design_field(d, fields[j], values[j][lane]);
   return d;
 }

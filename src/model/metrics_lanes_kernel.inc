@@ -231,11 +231,13 @@ constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
   for (const std::size_t first : kBlockStart) gather_block(designs, count, first, f);
 }
 
-// The fields 0 to `end` - 1 of a design in its scenarios: each the base design's value in every
-// lane, but for the scenarios' fields, their values lane by lane.
+// The fields 0 to `end` - 1 of designs in scenarios: the designs' own, but for the scenarios'
+// fields, their values.
 [[gnu::always_inline]] inline void gather_scenarios(const ScenarioLanes& batch, std::size_t end,
                                                     LaneFields& f) noexcept {
-  for (std::size_t i = 0; i < end; ++i) f.at[i] = broadcast(design_field(*batch.base, i));
+  for (std::size_t i = 0; i < end; ++i) {
+    std::memcpy(&f.at[i], batch.designs->values[i].data(), sizeof(V));
+  }
   for (std::size_t j = 0; j < batch.fields.size(); ++j) {
     std::memcpy(&f.at[batch.fields[j]], batch.values[j].data(), sizeof(V));
   }

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <span>
 
@@ -34,67 +36,174 @@ bool reads_belt_metric(const Study& study, Metric objective) {
                              [](const MetricLimit& l) { return is_belt_metric(l.metric); });
 }
 
-// A design's running statistics over its scenarios, a batch of scenarios' metrics at a time,
-// kept in locals while a design runs.
+// Tallies one design's scenarios into its ScenarioStats, a batch of them (lanes of
+// MetricColumns) at a time, in scenario order: the running values in members until finish().
 class ScenarioTally {
  public:
   ScenarioTally(std::span<const MetricLimit> limits, Metric objective, bool maximize,
-                std::uint64_t* held, std::uint64_t* held_and_reached,
-                std::vector<double>* kept_values)
+                bool keep_values, ScenarioStats& stats)
       : limits_(limits),
-        objective_(objective),
+        objective_(static_cast<std::size_t>(objective)),
         unreached_(maximize ? -std::numeric_limits<double>::infinity()
                             : std::numeric_limits<double>::infinity()),
-        held_(held),
-        held_and_reached_(held_and_reached),
-        kept_values_(kept_values) {}
+        stats_(stats) {
+    stats.held.assign(limits.size(), 0);
+    stats.held_and_reached.assign(limits.size(), 0);
+    stats.values.clear();
+    stats.values_kept = keep_values;
+  }
 
-  // Lanes 0 to n - 1 of `columns`, in scenario order.
+  // Lanes 0 to n - 1 of `columns`.
   void add(const MetricColumns& columns, std::size_t n) {
-    const std::array<double, kBatchLanes>& objective = column(columns, objective_);
-    unsigned reached = 0;  // bit l for lane l
-    for (std::size_t l = 0; l < n; ++l) reached |= std::isfinite(objective[l]) ? 1u << l : 0u;
-    unsigned meets_all = reached;
-    for (std::size_t j = 0; j < limits_.size(); ++j) {
-      const std::array<double, kBatchLanes>& x = column(columns, limits_[j].metric);
-      unsigned holds = 0;
-      for (std::size_t l = 0; l < n; ++l) holds |= limits_[j].met_by(x[l]) ? 1u << l : 0u;
-      held_[j] += lanes_set(holds, n);
-      held_and_reached_[j] += lanes_set(holds & reached, n);
-      meets_all &= holds;
-    }
-    meeting += lanes_set(meets_all, n);
+    const std::array<double, kBatchLanes>& objective = columns.values[objective_];
+    std::array<bool, kBatchLanes> reached, meets_all;
     for (std::size_t l = 0; l < n; ++l) {
-      const double value = (reached >> l & 1u) != 0 ? objective[l] : unreached_;
-      sum += value;  // scenario by scenario: rounds as a plain loop's sum
-      low = std::min(low, value);
-      high = std::max(high, value);
-      if (kept_values_ != nullptr) kept_values_->push_back(value);
+      reached[l] = std::isfinite(objective[l]);
+      meets_all[l] = reached[l];
+    }
+    for (std::size_t j = 0; j < limits_.size(); ++j) {
+      const std::array<double, kBatchLanes>& x =
+          columns.values[static_cast<std::size_t>(limits_[j].metric)];
+      std::uint64_t held = 0, held_and_reached = 0;
+      for (std::size_t l = 0; l < n; ++l) {
+        const bool holds = limits_[j].met_by(x[l]);
+        held += holds ? 1u : 0u;
+        held_and_reached += holds && reached[l] ? 1u : 0u;
+        meets_all[l] = meets_all[l] && holds;
+      }
+      stats_.held[j] += held;
+      stats_.held_and_reached[j] += held_and_reached;
+    }
+    for (std::size_t l = 0; l < n; ++l) {
+      meeting_ += meets_all[l] ? 1u : 0u;
+      const double value = reached[l] ? objective[l] : unreached_;
+      sum_ += value;  // scenario by scenario: rounds as a plain loop's sum
+      low_ = std::min(low_, value);
+      high_ = std::max(high_, value);
+      if (stats_.values_kept) stats_.values.push_back(value);
     }
   }
 
-  std::uint64_t meeting = 0;
-  double sum = 0;
-  double low = std::numeric_limits<double>::infinity();
-  double high = -std::numeric_limits<double>::infinity();
+  void finish() {
+    stats_.meeting = meeting_;
+    stats_.sum = sum_;
+    stats_.min = low_;
+    stats_.max = high_;
+  }
 
  private:
-  // The count of bits set among bits 0 to n - 1 (a loop: the baseline x86-64 has no popcnt).
-  static unsigned lanes_set(unsigned bits, std::size_t n) {
-    unsigned count = 0;
-    for (std::size_t l = 0; l < n; ++l) count += bits >> l & 1u;
-    return count;
-  }
-  static const std::array<double, kBatchLanes>& column(const MetricColumns& columns, Metric m) {
-    return columns.values[static_cast<std::size_t>(m)];
+  std::span<const MetricLimit> limits_;
+  std::size_t objective_;
+  double unreached_;
+  ScenarioStats& stats_;
+  std::uint64_t meeting_ = 0;
+  double sum_ = 0;
+  double low_ = std::numeric_limits<double>::infinity();
+  double high_ = -std::numeric_limits<double>::infinity();
+};
+
+// Two doubles side by side, and a comparison's result on them (all bits set where it holds):
+// the width every x86-64 has (SSE2); GCC and Clang lower it to scalars elsewhere.
+typedef double TwoDoubles __attribute__((vector_size(16)));
+typedef std::int64_t TwoMasks __attribute__((vector_size(16)));
+constexpr std::size_t kPairs = kBatchLanes / 2;
+
+// The same for kBatchLanes designs side by side, lane l design l, one scenario at a time: each
+// lane's running values, two lanes per vector, by ScenarioTally's formulas lane by lane
+// (isfinite as x - x == 0, std::min and std::max as their comparisons; counts as integers).
+class GroupTally {
+ public:
+  GroupTally(std::span<const MetricLimit> limits, Metric objective, bool maximize, bool keep_values,
+             std::span<ScenarioStats, kBatchLanes> stats)
+      : limits_(limits),
+        objective_(static_cast<std::size_t>(objective)),
+        unreached_(maximize ? -std::numeric_limits<double>::infinity()
+                            : std::numeric_limits<double>::infinity()),
+        keep_values_(keep_values),
+        stats_(stats),
+        held_(limits.size()),
+        held_and_reached_(limits.size()) {
+    for (const MetricLimit& limit : limits) {
+      bounds_.push_back({static_cast<std::size_t>(limit.metric), limit.lower(), limit.upper()});
+    }
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    low_.fill(TwoDoubles{kInf, kInf});
+    high_.fill(TwoDoubles{-kInf, -kInf});
+    for (ScenarioStats& s : stats) {
+      s.values.clear();
+      s.values_kept = keep_values;
+    }
   }
 
+  // The scenario's metrics of the kBatchLanes designs.
+  void add(const MetricColumns& columns) {
+    const TwoDoubles unreached{unreached_, unreached_};
+    for (std::size_t p = 0; p < kPairs; ++p) {
+      const TwoDoubles objective = pair(columns, objective_, p);
+      const TwoMasks reached = objective - objective == 0.0;
+      TwoMasks meets_all = reached;
+      for (std::size_t j = 0; j < bounds_.size(); ++j) {
+        const TwoDoubles x = pair(columns, bounds_[j].metric, p);
+        const TwoMasks at_least = x >= bounds_[j].lower;
+        const TwoMasks at_most = x <= bounds_[j].upper;
+        const TwoMasks holds = at_least & at_most;  // met_by
+        held_[j][p] -= holds;                       // a mask is -1 where it holds
+        held_and_reached_[j][p] -= holds & reached;
+        meets_all &= holds;
+      }
+      meeting_[p] -= meets_all;
+      const TwoDoubles value = reached ? objective : unreached;
+      sum_[p] += value;
+      low_[p] = value < low_[p] ? value : low_[p];     // std::min(low, value)
+      high_[p] = high_[p] < value ? value : high_[p];  // std::max(high, value)
+      if (keep_values_) {
+        stats_[2 * p].values.push_back(value[0]);
+        stats_[2 * p + 1].values.push_back(value[1]);
+      }
+    }
+  }
+
+  void finish() {
+    for (std::size_t l = 0; l < kBatchLanes; ++l) {
+      ScenarioStats& out = stats_[l];
+      out.held.resize(limits_.size());
+      out.held_and_reached.resize(limits_.size());
+      for (std::size_t j = 0; j < limits_.size(); ++j) {
+        out.held[j] = static_cast<std::uint64_t>(held_[j][l / 2][l % 2]);
+        out.held_and_reached[j] = static_cast<std::uint64_t>(held_and_reached_[j][l / 2][l % 2]);
+      }
+      out.meeting = static_cast<std::uint64_t>(meeting_[l / 2][l % 2]);
+      out.sum = sum_[l / 2][l % 2];
+      out.min = low_[l / 2][l % 2];
+      out.max = high_[l / 2][l % 2];
+    }
+  }
+
+ private:
+  using Counts = std::array<TwoMasks, kPairs>;
+
+  // Lanes 2p and 2p + 1 of metric m's column.
+  static TwoDoubles pair(const MetricColumns& columns, std::size_t m, std::size_t p) {
+    TwoDoubles v;
+    std::memcpy(&v, columns.values[m].data() + 2 * p, sizeof v);
+    return v;
+  }
+
+  // A limit's metric and bounds (MetricLimit::lower and upper).
+  struct Bounds {
+    std::size_t metric;
+    double lower, upper;
+  };
+
   std::span<const MetricLimit> limits_;
-  Metric objective_;
+  std::vector<Bounds> bounds_;
+  std::size_t objective_;
   double unreached_;
-  std::uint64_t* held_;
-  std::uint64_t* held_and_reached_;
-  std::vector<double>* kept_values_;
+  bool keep_values_;
+  std::span<ScenarioStats, kBatchLanes> stats_;
+  std::vector<Counts> held_, held_and_reached_;  // per limit
+  Counts meeting_{};
+  std::array<TwoDoubles, kPairs> sum_{}, low_, high_;
 };
 
 }  // namespace
@@ -106,8 +215,6 @@ RobustJudge::RobustJudge(const Study& study, const Evaluator& evaluator,
       scenarios_(scenarios),
       statistic_(study.objective->statistic.value_or(RobustStatistic{})),
       maximize_(study.objective->maximize),
-      held_(study.constraints.limits.size()),
-      held_and_reached_(study.constraints.limits.size()),
       reads_belts_(reads_belt_metric(study, evaluator.objective_metric())),
       lane_values_(scenarios.parameter_count()) {
   const std::size_t parameters = scenarios.parameter_count();
@@ -143,19 +250,16 @@ std::span<const ScenarioLanes::LaneValues> RobustJudge::lane_values(std::uint64_
 }
 
 void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
-  std::ranges::fill(held_, 0);
-  std::ranges::fill(held_and_reached_, 0);
-  values_.clear();
-  values_kept_ = keep_values;
   if (axes_) axes_->start();
   ScenarioTally tally(study_.constraints.limits, evaluator_.objective_metric(), maximize_,
-                      held_.data(), held_and_reached_.data(), keep_values ? &values_ : nullptr);
+                      keep_values, stats_);
   // Who needs each scenario as a design and its metrics, not only its columns' values.
   const bool per_lane = reads_belts_ || observer_ || axes_ != nullptr;
+  design_columns_.set_every_lane(d);
   const std::uint64_t count = scenarios_.size();
   for (std::uint64_t begin = 0; begin < count; begin += kBatchLanes) {
     const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(kBatchLanes, count - begin));
-    const ScenarioLanes batch{&d, fields_, lane_values(begin), n};
+    const ScenarioLanes batch{&design_columns_, fields_, lane_values(begin), n};
     if (n == 1) {
       columns_.set_lane(0, compute_metrics(batch.design(0), study_.simulation, study_.distance_m));
     } else {
@@ -173,10 +277,7 @@ void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
     }
     tally.add(columns_, n);
   }
-  meeting_ = tally.meeting;
-  sum_ = tally.sum;
-  min_ = tally.low;
-  max_ = tally.high;
+  tally.finish();
 }
 
 void RobustJudge::stream_to(AxisStatistics& axes) noexcept {
@@ -188,33 +289,63 @@ void RobustJudge::stream_to(AxisStatistics& axes) noexcept {
       });
 }
 
-double RobustJudge::statistic(bool values_kept) {
+double RobustJudge::statistic(ScenarioStats& stats) const {
   switch (statistic_.kind) {
     case RobustStatistic::Kind::worst:
-      return maximize_ ? min_ : max_;
+      return maximize_ ? stats.min : stats.max;
     case RobustStatistic::Kind::mean:
-      return sum_ / static_cast<double>(scenarios_.size());
+      return stats.sum / static_cast<double>(scenarios_.size());
     case RobustStatistic::Kind::percentile:
       break;
   }
-  return values_kept ? nearest_rank_percentile(values_, statistic_.percentile, maximize_)
-                     : std::numeric_limits<double>::quiet_NaN();
+  return stats.values_kept ? nearest_rank_percentile(stats.values, statistic_.percentile, maximize_)
+                           : std::numeric_limits<double>::quiet_NaN();
 }
 
-RobustOutcome RobustJudge::judge(const Design& d) {
-  const bool keep = statistic_.kind == RobustStatistic::Kind::percentile;
-  run_scenarios(d, keep);
+RobustOutcome RobustJudge::outcome(ScenarioStats& stats) const {
   const std::vector<MetricLimit>& limits = study_.constraints.limits;
   const auto count = static_cast<double>(scenarios_.size());
   for (std::size_t j = 0; j < limits.size(); ++j) {
-    const bool passes = limits[j].probability ? static_cast<double>(held_and_reached_[j]) / count >=
-                                                    *limits[j].probability
-                                              : held_[j] == scenarios_.size();
+    const bool passes =
+        limits[j].probability
+            ? static_cast<double>(stats.held_and_reached[j]) / count >= *limits[j].probability
+            : stats.held[j] == scenarios_.size();
     if (!passes) return {{Verdict::limits, j}, 0};
   }
-  const double s = statistic(keep);
+  const double s = statistic(stats);
   if (!std::isfinite(s)) return {{Verdict::unreachable, 0}, 0};
   return {{Verdict::feasible, 0}, s};
+}
+
+RobustOutcome RobustJudge::judge(const Design& d) {
+  run_scenarios(d, statistic_.kind == RobustStatistic::Kind::percentile);
+  return outcome(stats_);
+}
+
+void RobustJudge::judge_group(std::span<const Design> designs, std::span<RobustOutcome> out) {
+  assert(designs.size() == out.size() && designs.size() <= kBatchLanes);
+  // Design by design unless the group fills the lanes, the scenarios are tabled, and no one
+  // needs a scenario's Metrics.
+  if (designs.size() < kBatchLanes || (scenario_table_.empty() && !fields_.empty()) ||
+      reads_belts_ || observer_ || axes_ != nullptr) {
+    for (std::size_t l = 0; l < designs.size(); ++l) out[l] = judge(designs[l]);
+    return;
+  }
+  GroupTally tally(study_.constraints.limits, evaluator_.objective_metric(), maximize_,
+                   statistic_.kind == RobustStatistic::Kind::percentile, group_stats_);
+  for (std::size_t l = 0; l < kBatchLanes; ++l) design_columns_.set_lane(l, designs[l]);
+  const std::size_t parameters = fields_.size();
+  for (std::uint64_t i = 0; i < scenarios_.size(); ++i) {
+    // Scenario i's values, in every lane.
+    const std::span<const ScenarioLanes::LaneValues> tabled =
+        lane_values(i / kBatchLanes * kBatchLanes);
+    for (std::size_t j = 0; j < parameters; ++j) lane_values_[j].fill(tabled[j][i % kBatchLanes]);
+    compute_scenario_metrics_batch({&design_columns_, fields_, lane_values_, kBatchLanes},
+                                   study_.simulation, study_.distance_m, columns_);
+    tally.add(columns_);
+  }
+  tally.finish();
+  for (std::size_t l = 0; l < kBatchLanes; ++l) out[l] = outcome(group_stats_[l]);
 }
 
 RankKey RobustJudge::rank_key(const Design& d, const RobustOutcome& outcome) const noexcept {
@@ -227,18 +358,18 @@ RankKey RobustJudge::rank_key(const Design& d, const RobustOutcome& outcome) con
   return {evaluator_.objective_key(outcome.statistic), Evaluator::secondary_key(mismatch)};
 }
 
-double RobustJudge::last_statistic() { return statistic(values_kept_); }
+double RobustJudge::last_statistic() { return statistic(stats_); }
 
 RobustSpread RobustJudge::spread(const Design& d) {
   run_scenarios(d, true);
   RobustSpread s;
-  s.min = min_;
-  s.max = max_;
-  s.mean = sum_ / static_cast<double>(scenarios_.size());
-  s.share_meeting = static_cast<double>(meeting_) / static_cast<double>(scenarios_.size());
-  s.statistic = statistic(true);
-  s.p10 = nearest_rank_percentile(values_, 10);
-  s.p90 = nearest_rank_percentile(values_, 90);
+  s.min = stats_.min;
+  s.max = stats_.max;
+  s.mean = stats_.sum / static_cast<double>(scenarios_.size());
+  s.share_meeting = static_cast<double>(stats_.meeting) / static_cast<double>(scenarios_.size());
+  s.statistic = statistic(stats_);
+  s.p10 = nearest_rank_percentile(stats_.values, 10);
+  s.p90 = nearest_rank_percentile(stats_.values, 90);
   return s;
 }
 

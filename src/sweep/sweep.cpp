@@ -160,10 +160,14 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& s
   for (unsigned j = caller_works ? 1 : 0; j < jobs; ++j) {
     threads.emplace_back([&, j] {
       worker(states[j]);
+      states[j].finish();
       finish.one_done();
     });
   }
-  if (caller_works) worker(states[0]);
+  if (caller_works) {
+    worker(states[0]);
+    states[0].finish();
+  }
   if (options.progress) {
     do {
       options.progress(progress.done.load());

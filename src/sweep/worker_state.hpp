@@ -1,9 +1,11 @@
 #pragma once
 // What one worker thread of the sweep accumulates: counts, its own top-K and observer.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <utility>
 
 #include "drivesweep/sweep/evaluator.hpp"
@@ -41,16 +43,25 @@ struct alignas(64) WorkerState {
 
   // A design that met the geometric constraints, judged across an uncertain study's scenarios
   // (robust is set) and ranked by its statistic; the observer, if any, sees its statistics on
-  // the Pareto axes (axes is set with it).
+  // the Pareto axes (axes is set with it). Without an observer the designs are judged in groups
+  // of kBatchLanes (RobustJudge::judge_group): call finish() when the worker is done.
   void judge_across_scenarios(const Design& d, std::uint64_t grid_index) {
-    const RobustOutcome outcome = robust->judge(d);
-    if (outcome.rejection.verdict != Verdict::feasible) {
-      reject(outcome.rejection);
-    } else if (observer) {
-      accept(robust->rank_key(d, outcome), grid_index, d, axes->values(outcome.statistic));
-    } else {
-      accept(robust->rank_key(d, outcome), grid_index);
+    if (observer) {
+      const RobustOutcome outcome = robust->judge(d);
+      if (outcome.rejection.verdict != Verdict::feasible) {
+        reject(outcome.rejection);
+      } else {
+        accept(robust->rank_key(d, outcome), grid_index, d, axes->values(outcome.statistic));
+      }
+      return;
     }
+    robust_group[robust_pending] = d;
+    robust_group_index[robust_pending++] = grid_index;
+    if (robust_pending == kBatchLanes) judge_robust_group();
+  }
+  // Judges the designs still waiting for a group.
+  void finish() {
+    if (robust_pending > 0) judge_robust_group();
   }
 
   Counts counts;
@@ -61,6 +72,27 @@ struct alignas(64) WorkerState {
   std::unique_ptr<RobustJudge> robust;  // set in an uncertain study: this worker's own
   // Set with the observer in an uncertain study: what robust streams each design's metrics to.
   std::unique_ptr<AxisStatistics> axes;
+
+ private:
+  void judge_robust_group() {
+    const std::size_t n = robust_pending;
+    robust->judge_group(std::span(robust_group).first(n), std::span(robust_outcomes).first(n));
+    for (std::size_t l = 0; l < n; ++l) {
+      const RobustOutcome& outcome = robust_outcomes[l];
+      if (outcome.rejection.verdict != Verdict::feasible) {
+        reject(outcome.rejection);
+      } else {
+        accept(robust->rank_key(robust_group[l], outcome), robust_group_index[l]);
+      }
+    }
+    robust_pending = 0;
+  }
+
+  // The designs waiting to be judged across the scenarios as a group, with their grid indices.
+  std::array<Design, kBatchLanes> robust_group{};
+  std::array<std::uint64_t, kBatchLanes> robust_group_index{};
+  std::array<RobustOutcome, kBatchLanes> robust_outcomes{};
+  std::size_t robust_pending = 0;
 };
 
 }  // namespace drivesweep

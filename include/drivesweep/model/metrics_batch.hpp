@@ -31,13 +31,23 @@ void compute_metrics_batch(std::span<const Design* const> designs, const Simulat
                            std::optional<double> distance_m, std::span<Metrics> out,
                            Axle axle = Axle::front) noexcept;
 
-// One design in up to kBatchLanes scenarios, as the robust judge hands them over: lane l is
-// *base with each of its doubles number fields[j] (design_field_index) set to values[j][l].
-// Lanes past `count` (1 <= count <= kBatchLanes) are computed and ignored: give them finite
-// values (the last lane's, say).
-struct ScenarioLanes {
+// Designs field by field, lane by lane: values[i][l] is field i (design_field_index) of lane l's.
+struct DesignColumns {
   using LaneValues = std::array<double, kBatchLanes>;
-  const Design* base = nullptr;
+  std::array<LaneValues, kDesignFieldCount> values{};
+
+  void set_every_lane(const Design& d) noexcept;
+  void set_lane(std::size_t lane, const Design& d) noexcept;
+};
+
+// Designs in scenarios, as the robust judge hands them over: lane l is lane l of *designs with
+// its fields number fields[j] (design_field_index) set to values[j][l]. One design in up to
+// kBatchLanes scenarios (the same design in every lane), or up to kBatchLanes designs in one
+// scenario (its values in every lane). Lanes past `count` (1 <= count <= kBatchLanes) are
+// computed and ignored: give them finite values (the last lane's, say).
+struct ScenarioLanes {
+  using LaneValues = DesignColumns::LaneValues;
+  const DesignColumns* designs = nullptr;
   std::span<const std::size_t> fields;
   std::span<const LaneValues> values;  // one per field
   std::size_t count = 0;

@@ -52,6 +52,17 @@ struct RobustOutcome {
 [[nodiscard]] double nearest_rank_percentile(std::vector<double>& values, double percentile,
                                              bool from_largest = false);
 
+// What a design's scenarios add up to: per limit, the scenarios it held in, and those in which it
+// held with the objective reached; the scenarios meeting every limit and reaching the objective;
+// the objective's sum, extremes and values (only when kept).
+struct ScenarioStats {
+  std::vector<std::uint64_t> held, held_and_reached;
+  std::uint64_t meeting = 0;
+  double sum = 0, min = 0, max = 0;
+  std::vector<double> values;
+  bool values_kept = false;
+};
+
 class RobustJudge {
  public:
   // Refers to all three: keep them alive. Precondition: the study has an uncertainty block and
@@ -60,13 +71,18 @@ class RobustJudge {
 
   // The verdict of design d (which met the geometric constraints) across the scenarios.
   [[nodiscard]] RobustOutcome judge(const Design& d);
+  // out[l] = judge(designs[l]) for up to kBatchLanes designs. A full group runs its designs side
+  // by side, one scenario at a time in every lane (no lane left idle by a last, partial batch of
+  // scenarios), when the scenarios are tabled and no one needs a scenario's Metrics (belt
+  // metrics, an observer, Pareto axes); otherwise design by design.
+  void judge_group(std::span<const Design> designs, std::span<RobustOutcome> out);
   // Where a feasible design with this outcome ranks: the statistic's objective key, then the
   // nominal design's secondary objective (the wheel-speed mismatch, a geometric value).
   [[nodiscard]] RankKey rank_key(const Design& d, const RobustOutcome& outcome) const noexcept;
   // Its spread (what judge looks at, and p10, p90 and the share of scenarios met).
   [[nodiscard]] RobustSpread spread(const Design& d);
-  // The statistic of the design last judged, whatever its verdict (not finite where a
-  // scenario it reads is not reached).
+  // The statistic of the design last judged by judge or spread, whatever its verdict (not
+  // finite where a scenario it reads is not reached).
   [[nodiscard]] double last_statistic();
 
   // Hears every scenario judge and spread compute, in scenario order: the design with the
@@ -77,8 +93,8 @@ class RobustJudge {
   void stream_to(AxisStatistics& axes) noexcept;
 
  private:
-  // Computes design d's metrics in every scenario, in scenario order, and keeps its objective
-  // values in values_ when `keep_values` (the worst value there is where it is not reached).
+  // Computes design d's metrics in every scenario, in scenario order, into stats_, with its
+  // objective values when `keep_values` (the worst value there is where it is not reached).
   void run_scenarios(const Design& d, bool keep_values);
   // Writes scenarios begin to begin + kBatchLanes - 1's values into `out` (one per uncertain
   // parameter), lane by lane (the lanes past the last scenario get its values).
@@ -87,20 +103,17 @@ class RobustJudge {
   // The batch's values from scenario `begin` on (a multiple of kBatchLanes): tabled or drawn.
   [[nodiscard]] std::span<const ScenarioLanes::LaneValues> lane_values(
       std::uint64_t begin) noexcept;
-  [[nodiscard]] double statistic(bool values_kept);
+  // The statistic, and the verdict, of a design's scenarios (values reordered).
+  [[nodiscard]] double statistic(ScenarioStats& stats) const;
+  [[nodiscard]] RobustOutcome outcome(ScenarioStats& stats) const;
 
   const Study& study_;
   const Evaluator& evaluator_;
   const ScenarioSet& scenarios_;
   RobustStatistic statistic_;
   bool maximize_ = false;
-  // Of the last run_scenarios: per limit, the scenarios it held in, and those in which it held
-  // with the objective reached; the scenarios meeting every limit and reaching the objective;
-  // the objective's sum, extremes and values (values_ only when kept).
-  std::vector<std::uint64_t> held_, held_and_reached_;
-  std::uint64_t meeting_ = 0;
-  double sum_ = 0, min_ = 0, max_ = 0;
-  std::vector<double> values_;
+  ScenarioStats stats_;                                 // of the last run_scenarios
+  std::array<ScenarioStats, kBatchLanes> group_stats_;  // of the last full judge_group
   // The uncertain parameters' fields of Design (by number), and their values batch by batch
   // (kBatchLanes scenarios at a time, one LaneValues per parameter; empty when that table would
   // pass kMaxTabledValues: then they are drawn per batch into lane_values_).
@@ -108,10 +121,11 @@ class RobustJudge {
   std::vector<ScenarioLanes::LaneValues> scenario_table_;
   // Whether the objective or a limit is a belt metric (the belts constraint's, set per scenario).
   bool reads_belts_ = false;
-  // A drawn batch's values of the uncertain fields, lane by lane, and a batch's metrics.
+  // The designs in the lanes; a drawn batch's (or a group's scenario's) values of the uncertain
+  // fields, lane by lane; a batch's metrics.
+  DesignColumns design_columns_;
   std::vector<ScenarioLanes::LaneValues> lane_values_;
   MetricColumns columns_;
-  bool values_kept_ = false;  // whether the last run_scenarios kept values_
   ScenarioObserver observer_;
   AxisStatistics* axes_ = nullptr;
 };
