@@ -12,32 +12,23 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-lanes::Kernel kernel_of(LaneKernel k, DriveModel model) noexcept {
-  const bool physical = model == DriveModel::physical;
-  switch (k) {
-#if DRIVESWEEP_LANE_KERNELS_X86
-    case LaneKernel::avx512:
-      return physical ? lanes::physical_kernel_avx512 : lanes::kernel_avx512;
-    case LaneKernel::avx2:
-      return physical ? lanes::physical_kernel_avx2 : lanes::kernel_avx2;
-#else
-    case LaneKernel::avx512:
-    case LaneKernel::avx2:
-#endif
-    case LaneKernel::baseline:
-      break;
-  }
-  return physical ? lanes::physical_kernel_baseline : lanes::kernel_baseline;
-}
+// A build's kernels for one model: designs in lanes, and designs in scenarios.
+struct Kernels {
+  lanes::Kernel designs;
+  lanes::ScenarioKernel scenarios;
+};
 
-lanes::ScenarioKernel scenario_kernel_of(LaneKernel k, DriveModel model) noexcept {
+Kernels kernels_of(LaneKernel k, DriveModel model) noexcept {
+  using namespace lanes;
   const bool physical = model == DriveModel::physical;
   switch (k) {
 #if DRIVESWEEP_LANE_KERNELS_X86
     case LaneKernel::avx512:
-      return physical ? lanes::physical_scenario_kernel_avx512 : lanes::scenario_kernel_avx512;
+      return physical ? Kernels{physical_kernel_avx512, physical_scenario_kernel_avx512}
+                      : Kernels{kernel_avx512, scenario_kernel_avx512};
     case LaneKernel::avx2:
-      return physical ? lanes::physical_scenario_kernel_avx2 : lanes::scenario_kernel_avx2;
+      return physical ? Kernels{physical_kernel_avx2, physical_scenario_kernel_avx2}
+                      : Kernels{kernel_avx2, scenario_kernel_avx2};
 #else
     case LaneKernel::avx512:
     case LaneKernel::avx2:
@@ -45,7 +36,8 @@ lanes::ScenarioKernel scenario_kernel_of(LaneKernel k, DriveModel model) noexcep
     case LaneKernel::baseline:
       break;
   }
-  return physical ? lanes::physical_scenario_kernel_baseline : lanes::scenario_kernel_baseline;
+  return physical ? Kernels{physical_kernel_baseline, physical_scenario_kernel_baseline}
+                  : Kernels{kernel_baseline, scenario_kernel_baseline};
 }
 
 lanes::LaneSettings lane_settings(const SimulationSettings& s, std::optional<double> distance_m,
@@ -114,8 +106,9 @@ void compute_metrics_batch(std::span<const Design* const> designs, const Simulat
     }
     return;
   }
-  const unsigned uncovered = kernel_of(kernel, s.model)(
-      designs.data(), designs.size(), lane_settings(s, distance_m, axle), out.data());
+  const unsigned uncovered =
+      kernels_of(kernel, s.model)
+          .designs(designs.data(), designs.size(), lane_settings(s, distance_m, axle), out.data());
   for (std::size_t i = 0; i < designs.size(); ++i) {
     if ((uncovered >> i & 1u) != 0) out[i] = compute_metrics(*designs[i], s, distance_m, axle);
   }
@@ -163,7 +156,7 @@ void compute_scenario_metrics_batch(const ScenarioLanes& batch, const Simulation
   unsigned uncovered = (1u << batch.count) - 1;
   if (s.method == Method::exact) {
     uncovered =
-        scenario_kernel_of(kernel, s.model)(batch, lane_settings(s, distance_m, axle), columns);
+        kernels_of(kernel, s.model).scenarios(batch, lane_settings(s, distance_m, axle), columns);
   }
   for (std::size_t l = 0; l < batch.count; ++l) {
     if ((uncovered >> l & 1u) != 0) {
