@@ -36,6 +36,12 @@ bool reads_belt_metric(const Study& study, Metric objective) {
                              [](const MetricLimit& l) { return is_belt_metric(l.metric); });
 }
 
+// The value a scenario that does not reach the objective counts as: the worst there is.
+constexpr double unreached_value(bool maximize) {
+  return maximize ? -std::numeric_limits<double>::infinity()
+                  : std::numeric_limits<double>::infinity();
+}
+
 // Tallies one design's scenarios into its ScenarioStats, a batch of them (lanes of
 // MetricColumns) at a time, in scenario order: the running values in members until finish().
 class ScenarioTally {
@@ -44,8 +50,7 @@ class ScenarioTally {
                 bool keep_values, ScenarioStats& stats)
       : limits_(limits),
         objective_(static_cast<std::size_t>(objective)),
-        unreached_(maximize ? -std::numeric_limits<double>::infinity()
-                            : std::numeric_limits<double>::infinity()),
+        unreached_(unreached_value(maximize)),
         stats_(stats) {
     stats.held.assign(limits.size(), 0);
     stats.held_and_reached.assign(limits.size(), 0);
@@ -117,8 +122,7 @@ class GroupTally {
              std::span<ScenarioStats, kBatchLanes> stats)
       : limits_(limits),
         objective_(static_cast<std::size_t>(objective)),
-        unreached_(maximize ? -std::numeric_limits<double>::infinity()
-                            : std::numeric_limits<double>::infinity()),
+        unreached_(unreached_value(maximize)),
         keep_values_(keep_values),
         stats_(stats),
         held_(limits.size()),
@@ -253,8 +257,7 @@ void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
   if (axes_) axes_->start();
   ScenarioTally tally(study_.constraints.limits, evaluator_.objective_metric(), maximize_,
                       keep_values, stats_);
-  // Who needs each scenario as a design and its metrics, not only its columns' values.
-  const bool per_lane = reads_belts_ || observer_ || axes_ != nullptr;
+  const bool per_lane = needs_scenario_metrics();
   design_columns_.set_every_lane(d);
   const std::uint64_t count = scenarios_.size();
   for (std::uint64_t begin = 0; begin < count; begin += kBatchLanes) {
@@ -327,7 +330,7 @@ void RobustJudge::judge_group(std::span<const Design> designs, std::span<RobustO
   // Design by design unless the group fills the lanes, the scenarios are tabled, and no one
   // needs a scenario's Metrics.
   if (designs.size() < kBatchLanes || (scenario_table_.empty() && !fields_.empty()) ||
-      reads_belts_ || observer_ || axes_ != nullptr) {
+      needs_scenario_metrics()) {
     for (std::size_t l = 0; l < designs.size(); ++l) out[l] = judge(designs[l]);
     return;
   }

@@ -159,17 +159,17 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& s
   const bool caller_works = !options.progress;
   Finish finish(caller_works ? jobs - 1 : jobs);
   std::vector<std::jthread> threads;
+  const auto work = [&](WorkerState& state) {
+    worker(state);
+    state.finish();  // the designs still waiting for a group
+  };
   for (unsigned j = caller_works ? 1 : 0; j < jobs; ++j) {
     threads.emplace_back([&, j] {
-      worker(states[j]);
-      states[j].finish();
+      work(states[j]);
       finish.one_done();
     });
   }
-  if (caller_works) {
-    worker(states[0]);
-    states[0].finish();
-  }
+  if (caller_works) work(states[0]);
   if (options.progress) {
     do {
       options.progress(progress.done.load());

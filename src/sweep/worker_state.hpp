@@ -47,12 +47,7 @@ struct alignas(64) WorkerState {
   // of kBatchLanes (RobustJudge::judge_group): call finish() when the worker is done.
   void judge_across_scenarios(const Design& d, std::uint64_t grid_index) {
     if (observer) {
-      const RobustOutcome outcome = robust->judge(d);
-      if (outcome.rejection.verdict != Verdict::feasible) {
-        reject(outcome.rejection);
-      } else {
-        accept(robust->rank_key(d, outcome), grid_index, d, axes->values(outcome.statistic));
-      }
+      record_across_scenarios(d, grid_index, robust->judge(d));
       return;
     }
     robust_group[robust_pending] = d;
@@ -78,14 +73,21 @@ struct alignas(64) WorkerState {
     const std::size_t n = robust_pending;
     robust->judge_group(std::span(robust_group).first(n), std::span(robust_outcomes).first(n));
     for (std::size_t l = 0; l < n; ++l) {
-      const RobustOutcome& outcome = robust_outcomes[l];
-      if (outcome.rejection.verdict != Verdict::feasible) {
-        reject(outcome.rejection);
-      } else {
-        accept(robust->rank_key(robust_group[l], outcome), robust_group_index[l]);
-      }
+      record_across_scenarios(robust_group[l], robust_group_index[l], robust_outcomes[l]);
     }
     robust_pending = 0;
+  }
+  // Counts design d by its outcome across the scenarios, ranks it when feasible, and lets the
+  // observer, if any, see its statistics on the Pareto axes (those of the design last judged).
+  void record_across_scenarios(const Design& d, std::uint64_t grid_index,
+                               const RobustOutcome& outcome) {
+    if (outcome.rejection.verdict != Verdict::feasible) {
+      reject(outcome.rejection);
+    } else if (observer) {
+      accept(robust->rank_key(d, outcome), grid_index, d, axes->values(outcome.statistic));
+    } else {
+      accept(robust->rank_key(d, outcome), grid_index);
+    }
   }
 
   // The designs waiting to be judged across the scenarios as a group, with their grid indices.

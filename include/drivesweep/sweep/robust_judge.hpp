@@ -103,6 +103,11 @@ class RobustJudge {
   // The batch's values from scenario `begin` on (a multiple of kBatchLanes): tabled or drawn.
   [[nodiscard]] std::span<const ScenarioLanes::LaneValues> lane_values(
       std::uint64_t begin) noexcept;
+  // Whether someone needs each scenario as a design and its Metrics, not only its columns'
+  // values: the belt metrics, an observer, the Pareto axes.
+  [[nodiscard]] bool needs_scenario_metrics() const noexcept {
+    return reads_belts_ || observer_ || axes_ != nullptr;
+  }
   // The statistic, and the verdict, of a design's scenarios (values reordered).
   [[nodiscard]] double statistic(ScenarioStats& stats) const;
   [[nodiscard]] RobustOutcome outcome(ScenarioStats& stats) const;
