@@ -94,7 +94,7 @@ drivesweep_cli_case(default_out_is_a_file
   TEXT "shear-force: exists and is not a folder; give --out a folder")
 set_tests_properties(cli.out_cannot_be_created cli.out_is_a_file_before_work
                      PROPERTIES TIMEOUT 30)
-# A missing parent is made, as the default folder is (product.md does not ask for an error).
+# A missing parent is made, as the default folder is (no error is asked for).
 drivesweep_cli_case(out_parents_created
   ARGS run ${STUDIES}/shear-force.json --out new/nested/out --quiet
   TEXT "Wrote new/nested/out/results.csv, results.json, report.md"
@@ -258,17 +258,26 @@ drivesweep_cli_case(output_folder.second_run_removes_the_first_runs_files
                ../output_folder.first_run/out/notes.txt "^the user's own notes$"
   FIXTURE_REQUIRED output_folder_first_run)
 
-# README.md's figures are what the code prints (the sweep's console block, the spec's design's
-# rank, the NLopt cost table's evaluations).
-add_test(NAME cli.readme_figures
-         COMMAND ${CMAKE_COMMAND} -DDRIVESWEEP=$<TARGET_FILE:drivesweep>
-                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${RUN_OUTPUTS_WORK}/readme_figures
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_figures_check.cmake)
-set_tests_properties(cli.readme_figures PROPERTIES LABELS cli TIMEOUT 600)
+# The docs (README.md and docs/*.md) show what the code prints: every block of output is a marked
+# command's output (tests/check_docs_console.py, which also checks the spec's design's rank and
+# the NLopt cost table), every relative link resolves inside the repository, and the study
+# format's parameter and metric tables and keys are `list`'s and `schema`'s. Python 3 is
+# required (scripts/common.sh installs it with python3-matplotlib).
+add_test(NAME docs.console_blocks
+         COMMAND ${DRIVESWEEP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_docs_console.py
+                 $<TARGET_FILE:drivesweep> ${PROJECT_SOURCE_DIR} ${RUN_OUTPUTS_WORK}/docs_console)
+add_test(NAME docs.links
+         COMMAND ${DRIVESWEEP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_docs_links.py
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.study_format_tables
+         COMMAND ${DRIVESWEEP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_docs_tables.py
+                 $<TARGET_FILE:drivesweep> ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.console_blocks docs.links docs.study_format_tables
+                     PROPERTIES LABELS "cli;docs" TIMEOUT 600)
 
 # A study's baseline: validate shows it, and run puts it on the console, in report.md's
 # "Baseline" section and in results.json's "baseline" (its rank is tested against a brute force
-# in baseline_test.cpp, and the shipped sweep's by cli.readme_figures).
+# in baseline_test.cpp, and the shipped sweep's by docs.console_blocks).
 drivesweep_cli_case(baseline.validate_shows_it
   ARGS validate ${STUDIES}/shear-force-sweep.json
   TEXT "Baseline: shear-force.json: current_limit_a = 80, front_wheel_diameter_in = 2.5, front_pulley_teeth = 20, rear_wheel_diameter_in = 3.5, rear_pulley_teeth = 28\n")
