@@ -1,7 +1,7 @@
 // Per-design cost of the model: the exact evaluator against the spec's Euler loop, for the spec
-// model and the physical one (physical-model.md), and the cost of a (design, scenario) pair of an
-// uncertain study against that of a plain design.
-// Run by scripts/bench (never by ctest); ratios are taken within one run.
+// model and the physical one (docs/physical-model.md), and the cost of a (design, scenario) pair of
+// an uncertain study against that of a plain design. Run by scripts/bench (never by ctest); ratios
+// are taken within one run.
 
 #include <benchmark/benchmark.h>
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Writes studies/logs/shear-force-sprint.csv, the example log of README's "Fitting a logged
-sprint": a made-up telemetry log of the shear-force design, not a measured one.
+"""Writes studies/logs/shear-force-sprint.csv, the example log of docs/fitting.md ("A worked
+example"): a made-up telemetry log of the shear-force design, not a measured one.
 
 Usage:  python3 scripts/example_sprint_log.py SIMULATE_PLAIN_CSV OUT_CSV
 

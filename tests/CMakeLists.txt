@@ -38,7 +38,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/report_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/run_outputs_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fit_cli_tests.cmake)
 
-# No file includes a header of a layer above its own (README, "Architecture").
+# No file includes a header of a layer above its own (docs/architecture.md).
 add_test(NAME build.includes_go_down_the_layers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layer_includes_check.cmake)

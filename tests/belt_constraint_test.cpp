@@ -156,7 +156,7 @@ Study belt_study() {
                                           .top = 500});
 }
 
-// The study's designs one by one, in nested loops, each judged here in product.md's order.
+// The study's designs one by one, in nested loops, each judged here in the counts' order.
 Counts brute_force_counts(const Study& study) {
   Counts c = counts_for(study);
   const Belts& belts = *study.constraints.belts;

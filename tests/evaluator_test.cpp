@@ -1,6 +1,7 @@
 // Tests of the Evaluator: each design gets the verdict of the first constraint it fails, in the
-// order ride_height, wheel_speed_match, limits, unreachable (product.md, counts). Expected
-// verdicts come from the spec's formulas written out here; metric values from compute_metrics.
+// order ride_height, wheel_speed_match, limits, unreachable (docs/study-format.md, "Constraints").
+// Expected verdicts come from the spec's formulas written out here; metric values from
+// compute_metrics.
 
 #include <gtest/gtest.h>
 

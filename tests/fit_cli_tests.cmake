@@ -65,7 +65,7 @@ drivesweep_bad_fit(interval_on_a_fixed_parameter ${FIT}/bad/too_short.csv
   --design ${FIT}/fit-interval-not-free.json --out out
   TEXT "fit-interval-not-free.json: /parameters/total_weight_lb = 25 to 35; only a --free parameter may be an interval (its bounds): give one value")
 
-# The shipped example log (studies/logs, README "Fitting a logged sprint") fitted to the design
+# The shipped example log (studies/logs, docs/fitting.md) fitted to the design
 # it was made from: every output written, both plots drawn; the fitted design then simulates and
 # runs as a study.
 drivesweep_cli_case(good.fit.shipped_example

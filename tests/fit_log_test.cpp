@@ -1,5 +1,5 @@
-// The fit's log reader on the formats product.md names ("Fit logs") and on the calculator's own
-// CSVs; its bad input is tests/fit_cli_tests.cmake's table.
+// The fit's log reader on the formats docs/fitting.md names ("How to log a sprint") and on the
+// calculator's own CSVs; its bad input is tests/fit_cli_tests.cmake's table.
 
 #include <cmath>
 #include <sstream>

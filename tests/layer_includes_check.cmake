@@ -1,4 +1,4 @@
-# The library's layers, lowest first (README, "Architecture"): a file of one layer includes
+# The library's layers, lowest first (docs/architecture.md): a file of one layer includes
 # headers of its own layer and of the layers below it, never of one above.
 #   cmake -DSOURCE_DIR=<repo> -P layer_includes_check.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/check_script.cmake)

@@ -242,17 +242,17 @@ TEST(Metrics, NormalLoadsNeedPAndQ) {
 }
 
 TEST(MetricTable, NamesAreTheProductVocabularyInOrder) {
-  // product.md's metric names, in the enum's order.
+  // the metrics' names, in the enum's order.
   constexpr std::string_view kNames[] = {
       "k_sys_front_m_per_rad", "k_sys_rear_m_per_rad", "wheel_speed_mismatch_percent",
       "top_speed_mph", "stall_torque_nm", "traction_limit_torque_nm", "traction_ratio",
       "traction_limited_at_stall", "pushing_force_robot_n", "max_accel_g",
       "traction_limited_time_s", "traction_current_limit_a", "time_to_distance_s",
       "speed_at_end_mph", "front_normal_load_n", "rear_normal_load_n",
-      // physical-model.md's
+      // docs/physical-model.md's
       "peak_battery_current_a", "min_battery_voltage_v", "sprint_charge_mah", "sprint_energy_j",
       "sprint_motor_heat_j", "sprint_temperature_rise_k",
-      // the belts constraint's (product.md, "Added formats")
+      // the belts constraint's (docs/study-format.md)
       "front_belt_teeth", "rear_belt_teeth", "front_belt_center_error_in",
       "rear_belt_center_error_in"};
   ASSERT_EQ(metric_table().size(), kMetricCount);

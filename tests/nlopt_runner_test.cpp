@@ -1,4 +1,4 @@
-// Tests of the NLopt boundary (style.md item 7). Expected values are hand-computed: the
+// Tests of the NLopt boundary. Expected values are hand-computed: the
 // minimum of a shifted quadratic, its constrained minimum on a bound of the constraint.
 
 #include <gtest/gtest.h>

@@ -19,7 +19,7 @@ const ParameterInfo& parameter(std::string_view name) {
   return p != nullptr ? *p : parameter_table().front();
 }
 
-// product.md's rule: the unit is in the name.
+// the naming rule: the unit is in the name.
 std::string_view unit_from_name(std::string_view name) {
   constexpr std::pair<std::string_view, std::string_view> kSuffixes[] = {{"_lb", "lb"},
                                                                          {"_in", "in"},

@@ -171,7 +171,7 @@ constexpr const char* kWeightStudy = R"({
   "output": {"top": 50}
 })";
 
-// The study's designs one by one, in nested loops, each judged here in product.md's order, its
+// The study's designs one by one, in nested loops, each judged here in the counts' order, its
 // mass the base plus two motors a side times motors_per_side, two gearboxes and two front wheels.
 Counts brute_force_counts(const Study& study) {
   Counts c = counts_for(study);

@@ -1,5 +1,5 @@
-// Tests of PhysicalCurve (physical-model.md, "Equations"): its currents and torques against the
-// document's equations written out in tests/support/physical_by_hand, its segments against the
+// Tests of PhysicalCurve (docs/physical-model.md, "Equations"): its currents and torques against
+// the document's equations written out in tests/support/physical_by_hand, its segments against the
 // piece that is least at each speed, and the top speed where the net torque reaches 0.
 
 #include <gtest/gtest.h>

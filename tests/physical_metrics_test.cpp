@@ -1,7 +1,7 @@
 // Tests of the physical model's metrics (compute_metrics with SimulationSettings::model ==
-// DriveModel::physical; physical-model.md, "Metrics"): the kept metrics on the physical curve by
-// hand, the sprint's end, the temperature rise, the rear axle, and the batch evaluator giving the
-// same bits as one design at a time.
+// DriveModel::physical; docs/physical-model.md, "Metrics"): the kept metrics on the physical curve
+// by hand, the sprint's end, the temperature rise, the rear axle, and the batch evaluator giving
+// the same bits as one design at a time.
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Tests of PhysicalMotion, the exact solution of I_eq dw/dt = tau_net(w) on the physical curve
-// (physical-model.md): against a plain RK4 integration of the document's equations written out
+// (docs/physical-model.md): against a plain RK4 integration of the document's equations written out
 // in tests/support/physical_by_hand (no code of src/model), on random designs that pass through
 // every kind of segment; the limit cases the document lists; monotonicity in the resistances and
 // limits; and the Euler method's first-order convergence to the exact time.
@@ -143,8 +143,8 @@ TEST(PhysicalMotion, FullDutyAndBatteryLimitCrossTwiceInAPackPastItsMaximumPower
   EXPECT_EQ(std::string(run.pieces.begin(), run.pieces.end()), "fbf");
 }
 
-// physical-model.md: with R_b = 0, I_0 = 0, no B, n = 1 and a phase limit above the stall current
-// V/R_m the curve is the plain motor line eta k_t (V - E) / R_m: the spec model's line with
+// docs/physical-model.md: with R_b = 0, I_0 = 0, no B, n = 1 and a phase limit above the stall
+// current V/R_m the curve is the plain motor line eta k_t (V - E) / R_m: the spec model's line with
 // tau_0 = (V/R_m) k_t eta and omega_NL = K_v V (s = 1), so the two models agree.
 TEST(PhysicalMotion, WithoutSagLimitsOrLossesTheCurveIsThePlainMotorLine) {
   Design d = spec_robot();
@@ -198,7 +198,7 @@ struct Slower {
 
 // A battery limit at or below the pack's maximum-power point: one ESC drawing B leaves at least
 // half the open-circuit voltage, B <= V_oc / (2 M R_b). Beyond it P = (V_oc - M R_b B) B falls as B
-// rises, so there a lower limit buys more power (README, "The physical model").
+// rises, so there a lower limit buys more power (docs/physical-model.md).
 bool battery_limit_below_maximum_power(const Design& d) {
   return !d.has_battery_current_limit() || 2.0 * (2.0 * d.motors_per_side) *
                                                    d.battery_resistance_ohm *

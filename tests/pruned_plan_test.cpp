@@ -723,7 +723,7 @@ void add_motion_axis_cases(std::vector<PruneCase>& cases) {
                    }});
 }
 
-// The physical model (physical-model.md): its parameters are motion axes, and its sprint
+// The physical model (docs/physical-model.md): its parameters are motion axes, and its sprint
 // metrics work as limits and as the objective. The spec robot's belts and wheels, coarser.
 constexpr std::string_view kPhysicalBelts = R"(
     "gearbox_reduction": 19,

@@ -1,5 +1,6 @@
-// Tests of the three result files of a run (product.md, "Command line"): results.csv,
-// results.json and report.md. Expected column names are product.md's, written out here.
+// Tests of the three result files of a run (docs/design-review.md, "The results files"):
+// results.csv, results.json and report.md. Expected column names are the documented ones, written
+// out here.
 
 #include <gtest/gtest.h>
 
@@ -464,7 +465,7 @@ TEST(ResultsFiles, ReportOfARunHasARowPerCandidateAndTheMaximisedObjective) {
 }
 
 // The fixed parameters' notes say whose default a value is: the spec's Table 5 for the spec
-// model's parameters (speed_factor among them), physical-model.md for the physical model's own.
+// model's parameters (speed_factor among them), docs/physical-model.md for the physical ones.
 TEST(ResultsFiles, ReportNotesWhoseDefaultEachFixedParameterIs) {
   const std::string spec =
       "| speed_factor | 0.85 | spec default (Table 5); an assumption, never "

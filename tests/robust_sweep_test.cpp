@@ -1,7 +1,7 @@
 // The grid sweep of an uncertain study against a brute force written here: every design of the
 // grid in turn, every scenario in turn, each through the plain one-design model
-// (compute_metrics), the statistics and verdicts computed from their definitions (product.md,
-// "Added formats"; robust_judge.hpp).
+// (compute_metrics), the statistics and verdicts computed from their definitions
+// (docs/robust-design.md; robust_judge.hpp).
 
 #include <gtest/gtest.h>
 

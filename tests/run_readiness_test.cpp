@@ -1,6 +1,6 @@
 // Tests of check_ready_to_run, the check a study passes before any run starts, and that
 // run_sweep and run_search make it first: a study not ready for the run throws InputError with
-// every problem (the texts product.md's errors use) and no work is done.
+// every problem (the texts of the documented errors) and no work is done.
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Tests of sprint_totals, the exact integrals of the pack current and the winding heat over a
-// sprint (physical-model.md, "Metrics"): against an adaptive quadrature in the test of the
+// sprint (docs/physical-model.md, "Metrics"): against an adaptive quadrature in the test of the
 // document's currents (tests/support/physical_by_hand) along the exact motion, on random designs
 // through every kind of segment; the peak current against dense sampling; and the Euler method's
 // sums converging to them.

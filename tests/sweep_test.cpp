@@ -2,9 +2,9 @@
 // plain nested-loop evaluation written here: its own loops over the values each study lists,
 // its own ride-height, wheel-speed and limit checks from the spec's formulas, its own count of
 // the first constraint each design fails and its own ranking by (objective, grid order), the
-// objective compared at the 40 significant bits evaluator.hpp documents (README: round-off ties
-// go to grid order). Only the metric values come from compute_metrics (tested elsewhere). Each
-// study is written once, as C++ values; its study file is generated from them.
+// objective compared at the 40 significant bits evaluator.hpp documents (docs/study-format.md:
+// round-off ties go to grid order). Only the metric values come from compute_metrics (tested
+// elsewhere). Each study is written once, as C++ values; its study file is generated from them.
 
 #include <gtest/gtest.h>
 
@@ -98,8 +98,8 @@ struct RefLimit {
 
 struct RefStudy {
   std::string name{};
-  // Outermost loop first: parameter_table order, the grid's (product.md), so the last one is
-  // the innermost loop. Parameters left out keep Table 5's value.
+  // Outermost loop first: parameter_table order, the grid's (docs/study-format.md), so the last one
+  // is the innermost loop. Parameters left out keep Table 5's value.
   std::vector<RefParameter> parameters{};
   std::vector<RefLink> links{};
   std::optional<double> ride_offset_in{};

@@ -1,5 +1,5 @@
 // Tests of validate(Design) and validate(SimulationSettings): the physical rules of
-// product.md / spec Sections 10-11, each problem naming its field.
+// docs/study-format.md / spec Sections 10-11, each problem naming its field.
 
 #include <gtest/gtest.h>
 
@@ -22,7 +22,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Each design parameter by its product.md name, with a setter written here.
+// Each design parameter by its documented name, with a setter written here.
 struct Field {
   const char* name;
   std::function<void(Design&, double)> set;
@@ -47,7 +47,7 @@ const std::vector<Field>& fields() {
       {"front_pulley_inertia_kg_m2", [](Design& d, double v) { d.front_pulley_inertia_kg_m2 = v; }},
       {"rear_pulley_inertia_kg_m2", [](Design& d, double v) { d.rear_pulley_inertia_kg_m2 = v; }},
       {"rotor_inertia_kg_m2", [](Design& d, double v) { d.rotor_inertia_kg_m2 = v; }},
-      // The physical model's (physical-model.md, "Parameters").
+      // The physical model's (docs/physical-model.md, "Parameters").
       {"motor_resistance_ohm", [](Design& d, double v) { d.motor_resistance_ohm = v; }},
       {"motor_no_load_current_a", [](Design& d, double v) { d.motor_no_load_current_a = v; }},
       {"motors_per_side", [](Design& d, double v) { d.motors_per_side = v; }},
@@ -129,8 +129,8 @@ const char* const kTeeth[] = {"front_pulley_teeth", "front_motor_pulley_teeth", 
 
 TEST(ValidateDesign, DefaultsAreValid) { EXPECT_TRUE(validate(Design{}).empty()); }
 
-// physical-model.md: R_m is required, B and C_th are "none" unless given (0 here), n is a whole
-// number of motors, and B may not pull the pack to 0 V: V_oc - 2 n R_b B > 0.
+// docs/physical-model.md: R_m is required, B and C_th are "none" unless given (0 here), n is a
+// whole number of motors, and B may not pull the pack to 0 V: V_oc - 2 n R_b B > 0.
 TEST(ValidatePhysicalDesign, TheMotorResistanceIsRequired) {
   const std::vector<RangeProblem> problems = validate(Design{}, DriveModel::physical);
   ASSERT_EQ(problems.size(), 1u);

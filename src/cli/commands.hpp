@@ -11,7 +11,7 @@
 namespace drivesweep::cli {
 
 // Exit codes: 0 success, 1 nothing feasible, 2 bad input or usage, 3 an output that cannot be
-// written, 130 interrupted (kExitCodesHelp, README.md).
+// written, 130 interrupted (kExitCodesHelp, docs/commands.md).
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitNothingFeasible = 1;
 inline constexpr int kExitBadInput = 2;

@@ -190,7 +190,7 @@ constexpr std::array kTable{
                   .description = "q: centre of gravity behind the front wheel's floor contact "
                                  "(with p: the normal loads)",
                   .is_optional = true},
-    // The physical model's (physical-model.md, "Parameters").
+    // The physical model's (docs/physical-model.md, "Parameters").
     ParameterInfo{.name = "motor_resistance_ohm",
                   .member = &Design::motor_resistance_ohm,
                   .rule = R::positive,

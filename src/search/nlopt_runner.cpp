@@ -1,4 +1,4 @@
-// The only file that includes nlopt.hpp (style.md item 7).
+// The only file that includes nlopt.hpp.
 
 #include "drivesweep/search/nlopt_runner.hpp"
 

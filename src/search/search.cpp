@@ -91,7 +91,7 @@ BuildableResult continuous_only(const Study& study, const ContinuousProblem& p, 
   return b;
 }
 
-// The grid's verdict on a design the search found (style.md item 7): the Evaluator's, or an
+// The grid's verdict on a design the search found (not NLopt's): the Evaluator's, or an
 // uncertain study's across its scenarios (RobustJudge), its objective then the statistic. Every
 // model evaluation is counted in `evaluations`.
 class Recheck {

@@ -1,5 +1,5 @@
 #pragma once
-// The grammar of a parameter's values in a study file (product.md, "Study file"):
+// The grammar of a parameter's values in a study file (docs/study-format.md):
 //   19                                        one value
 //   [18, 20, 22]                              a list, each value once, in the study's order
 //   {"from": 1.5, "to": 4.5, "step": 0.25}    from + i * step, ending on "to" despite round-off

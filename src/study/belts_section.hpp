@@ -1,5 +1,5 @@
 #pragma once
-// Reads a study's /constraints/belts (product.md, "Added formats"): strict keys with
+// Reads a study's /constraints/belts (docs/study-format.md): strict keys with
 // did-you-mean hints, every value checked, each problem naming file, pointer, value and rule.
 
 #include <optional>

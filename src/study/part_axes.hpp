@@ -1,6 +1,6 @@
 #pragma once
-// A part axis (product.md, "Parts"): /parameters/KIND names parts of that kind (one name, a list
-// of names, or "all"), and becomes one axis per parameter the kind sets, zipped together.
+// A part axis (docs/parts-and-belts.md): /parameters/KIND names parts of that kind (one name, a
+// list of names, or "all"), and becomes one axis per parameter the kind sets, zipped together.
 
 #include <optional>
 #include <vector>

@@ -274,7 +274,7 @@ class StudyReader {
     cog_given_ = has_p && has_q;
   }
 
-  // physical-model.md: the model needs the motor's resistance, and a battery current limit B
+  // docs/physical-model.md: the model needs the motor's resistance, and a battery current limit B
   // must leave the pack a voltage, V_oc - 2 n R_b B > 0, in every design: the largest B, n and
   // R_b with the smallest V_oc decide it.
   void check_physical_design() {

@@ -1,5 +1,5 @@
 #pragma once
-// Reads a study's "uncertainty" block (product.md, "Added formats"): strict keys with
+// Reads a study's "uncertainty" block (docs/study-format.md): strict keys with
 // did-you-mean hints, every value checked against its parameter's rule, each problem naming
 // file, pointer, value and rule.
 

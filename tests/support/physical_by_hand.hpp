@@ -1,6 +1,6 @@
 #pragma once
-// The physical model (physical-model.md, "Equations") written out again for the tests, from the
-// document and independently of src/model: the available phase current as the least of its
+// The physical model (docs/physical-model.md, "Equations") written out again for the tests, from
+// the document and independently of src/model: the available phase current as the least of its
 // three pieces at a given speed, the torques, the currents drawn from the pack, a plain RK4
 // integration of I_eq d(omega)/dt = tau_net from rest, an adaptive quadrature, and random
 // physical designs.

@@ -1,6 +1,6 @@
 #pragma once
-// A logged sprint for `drivesweep fit` (product.md, "Fit logs"): a CSV with a header, a time
-// column (time_s or time_ms), one motion column (speed_mph, speed_m_s, distance_m,
+// A logged sprint for `drivesweep fit` (docs/fitting.md, "How to log a sprint"): a CSV with a
+// header, a time column (time_s or time_ms), one motion column (speed_mph, speed_m_s, distance_m,
 // distance_ft, or motor_erpm with the motor's pole pairs) and optionally battery_current_a
 // (the whole pack's), battery_voltage_v and phase_current_a (one motor's). The calculator's
 // own CSVs are read too: `simulate --csv` (its configuration block, then Time(s),Speed(mph),...)

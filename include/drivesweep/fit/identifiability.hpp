@@ -15,7 +15,7 @@ namespace drivesweep {
 
 inline constexpr double kCorrelationLimit = 0.99;
 
-// The test that pins the parameter down, for the warnings and the README: "a launch ...".
+// The test that pins the parameter down, for the warnings and docs/fitting.md: "a launch ...".
 [[nodiscard]] std::string_view separating_test(std::string_view parameter) noexcept;
 
 [[nodiscard]] std::vector<std::string> identifiability_warnings(const FitProblem& problem,

@@ -1,5 +1,6 @@
 #pragma once
-// The exact motion on a battery-limited segment of the physical curve (physical-model.md): there
+// The exact motion on a battery-limited segment of the physical curve
+// (docs/physical-model.md, "Equations"): there
 // each ESC draws the power P = (V_oc - M R_b B) B, so the phase current is
 // I_3 = (sqrt(E^2 + q) - E) / (2 R_m) with q = 4 R_m P, and the torque is not straight in omega.
 // Euler's substitution s = sqrt(E^2 + q) - E (so I_3 = s / (2 R_m), E = (q - s^2) / (2 s),

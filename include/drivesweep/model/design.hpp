@@ -1,5 +1,5 @@
 #pragma once
-// The design parameters of one drivetrain, in the user units of product.md.
+// The design parameters of one drivetrain, in the user units of docs/study-format.md.
 // Defaults are the spec's Table 5 (the calculator's DrivetrainInputTemplate.txt).
 
 #include <cstddef>
@@ -30,7 +30,7 @@ struct Design {
   // negative means "not given".
   double cog_from_rear_contact_in = -1.0;  // p
   double cog_to_front_contact_in = -1.0;   // q
-  // The physical model's motor, ESC and pack (physical-model.md, "Parameters"); the spec model
+  // The physical model's motor, ESC and pack (docs/physical-model.md, "Parameters"); the spec model
   // uses none of them. A value of 0 where the rule says > 0 means "not given".
   double motor_resistance_ohm = 0.0;            // R_m, phase to phase; required by that model
   double motor_no_load_current_a = 0.0;         // I_0

@@ -1,6 +1,6 @@
 #pragma once
 // Which drive model turns a design into motion: the spec's lumped motor line (eqs. 65-67, 74-75)
-// or the physical motor, ESC and battery model of physical-model.md. A study or design file
+// or the physical motor, ESC and battery model of docs/physical-model.md. A study or design file
 // selects it with the top-level key "model".
 
 #include <optional>

@@ -2,7 +2,7 @@
 // The spec calculator's explicit Euler loop, eqs. (74)-(79), reproduced exactly: the clamp
 // min(max(tau_pot, 0), tau_limit), one row per step written before the update, and the loop
 // `while t <= t_end` with `t += dt` accumulated as the calculator does. Unlike the calculator it
-// has no max(I_eq, 1e-5) guard: inputs are validated instead (see README).
+// has no max(I_eq, 1e-5) guard: inputs are validated instead (see docs/spec-model.md).
 
 #include <cmath>
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// Every per-design metric named in product.md, computed from a design in one pure call.
+// Every per-design metric of docs/study-format.md, computed from a design in one pure call.
 
 #include <array>
 #include <cstddef>
@@ -32,14 +32,14 @@ enum class Metric : std::size_t {
   speed_at_end_mph,
   front_normal_load_n,
   rear_normal_load_n,
-  // The physical model's, over the sprint (physical-model.md, "Metrics"); NaN in the spec model.
+  // The physical model's, over the sprint (docs/physical-model.md, "Metrics"); else NaN.
   peak_battery_current_a,
   min_battery_voltage_v,
   sprint_charge_mah,
   sprint_energy_j,
   sprint_motor_heat_j,
   sprint_temperature_rise_k,
-  // The belts constraint's, set when a study has one (product.md, "Added formats"); NaN
+  // The belts constraint's, set when a study has one (docs/study-format.md); NaN
   // otherwise.
   front_belt_teeth,
   rear_belt_teeth,

@@ -1,6 +1,6 @@
 #pragma once
-// The table of design parameters: stable names (product.md), where each lives in Design, the
-// physical rule its value must meet, and what a user is told about it (unit, description, the
+// The table of design parameters: stable names (docs/study-format.md), where each lives in Design,
+// the physical rule its value must meet, and what a user is told about it (unit, description, the
 // plausible range of a robot drive). One table serves study files, --set, CSV columns, JSON
 // fields, `drivesweep list parameters` and the study schema, so none of them can drift apart.
 // A parameter is added with one entry in the table (parameters.cpp); its default is Design's.

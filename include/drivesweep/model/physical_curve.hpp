@@ -1,6 +1,6 @@
 #pragma once
-// The physical model's torque-speed curve, per side (physical-model.md, "Equations"). Each ESC is
-// a lossless buck converter at full throttle; the phase current it gives at motor speed omega
+// The physical model's torque-speed curve, per side (docs/physical-model.md, "Equations"). Each ESC
+// is a lossless buck converter at full throttle; the phase current it gives at motor speed omega
 // (back-EMF E = k_t omega) is the least of
 //   full duty, pack sag included:  I_1 = (V_oc - E) / (R_m + M R_b)
 //   the phase limit:               I_lim

@@ -1,8 +1,8 @@
 #pragma once
-// Every metric of the physical model (physical-model.md, "Metrics") for one design: compute_metrics
-// with SimulationSettings::model == DriveModel::physical. The kept metrics on the physical curve,
-// and the sprint's pack and motor figures over the motion from rest to the distance (to
-// total_time_s when it is not reached, or when no distance is asked for).
+// Every metric of the physical model (docs/physical-model.md, "Metrics") for one design:
+// compute_metrics with SimulationSettings::model == DriveModel::physical. The kept metrics on the
+// physical curve, and the sprint's pack and motor figures over the motion from rest to the distance
+// (to total_time_s when it is not reached, or when no distance is asked for).
 
 #include <optional>
 

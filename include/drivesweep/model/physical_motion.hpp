@@ -1,6 +1,6 @@
 #pragma once
 // The exact solution of I_eq d(omega)/dt = tau_net(omega) from rest on the physical curve
-// (physical-model.md, "What stays true"): one phase per segment of the curve, each in closed
+// (docs/physical-model.md, "What stays true"): one phase per segment of the curve, each in closed
 // form. A flat segment (traction- or phase-limited) is constant acceleration (eq. 57), a
 // full-duty one the exponential approach to the speed where its line's net torque is 0
 // (eqs. 58-59), a battery-limited one the arc of battery_arc.hpp. No time step.

@@ -1,5 +1,5 @@
 #pragma once
-// What a sprint costs the pack and the motors (physical-model.md, "Metrics"): over the motion
+// What a sprint costs the pack and the motors (docs/physical-model.md, "Metrics"): over the motion
 // from rest to t_end, the largest pack current M I_b and the lowest pack voltage, the charge
 // drawn (int M I_b dt), the energy drawn from the cells (int V_oc M I_b dt, the pack's internal
 // loss included) and the heat in one motor's windings (int I_p^2 R_m dt). Each phase's

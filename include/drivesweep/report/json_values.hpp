@@ -1,5 +1,5 @@
 #pragma once
-// Parameters and metrics as JSON objects under their product.md names. Values that cannot be
+// Parameters and metrics as JSON objects under their documented names. Values that cannot be
 // computed or were not reached are null, booleans are true/false: no NaN or infinity is written.
 
 #include <vector>

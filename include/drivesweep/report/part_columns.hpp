@@ -1,5 +1,5 @@
 #pragma once
-// The part columns of a study's results (product.md, "Parts"): one per part kind it chooses
+// The part columns of a study's results (docs/parts-and-belts.md): one per part kind it chooses
 // from, headed by the kind's name ("motor"), naming the part each design takes.
 
 #include <cstddef>

@@ -9,7 +9,7 @@
 
 namespace drivesweep {
 
-// The parameter's name in words and its unit from the name's suffix (product.md's rule: units
+// The parameter's name in words and its unit from the name's suffix (the naming rule: units
 // in the name); "(dimensionless)" for friction, efficiency and the like.
 // with_unit false: the words alone, for titles ("front wheel diameter").
 [[nodiscard]] std::string axis_label(const ParameterInfo& p, bool with_unit = true);

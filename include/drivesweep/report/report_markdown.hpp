@@ -1,5 +1,5 @@
 #pragma once
-// report.md (product.md): a design-review page.
+// report.md (docs/design-review.md): a design-review page.
 
 #include <string>
 

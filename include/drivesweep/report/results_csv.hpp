@@ -1,5 +1,5 @@
 #pragma once
-// results.csv (product.md): the ranked designs, one row each.
+// results.csv (docs/design-review.md): the ranked designs, one row each.
 
 #include <cstddef>
 #include <cstdint>

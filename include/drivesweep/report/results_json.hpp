@@ -1,6 +1,6 @@
 #pragma once
-// results.json (product.md): the study, the tool, the counts, the ranked candidates and the
-// design review's "pareto" and "sensitivity" blocks. No timings: the same study gives the same
+// results.json (docs/design-review.md): the study, the tool, the counts, the ranked candidates and
+// the design review's "pareto" and "sensitivity" blocks. No timings: the same study gives the same
 // bytes on any machine and for any number of threads.
 
 #include <string>

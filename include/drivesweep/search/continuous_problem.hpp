@@ -1,8 +1,8 @@
 #pragma once
 // One continuous problem for NLopt, built from a study: the variables, the constraints NLopt
 // gets as g(x) <= 0 and the ones eliminated analytically, the objective, and the bookkeeping
-// style.md item 7 asks for (the best feasible point, judged by the grid's own Evaluator rules,
-// and the closest infeasible one with the constraint that binds there).
+// that keeps NLopt's verdict out of it (the best feasible point, judged by the grid's own Evaluator
+// rules, and the closest infeasible one with the constraint that binds there).
 //
 // An uncertain study's point is judged across its scenarios by the grid's RobustJudge (the same
 // verdict and statistic, the scenarios through the batch path): NLopt minimises the statistic,

@@ -1,5 +1,5 @@
 #pragma once
-// The one boundary to NLopt (style.md item 7): a run is described with plain values and
+// The one boundary to NLopt: a run is described with plain values and
 // std::function callbacks, no NLopt type leaks out, an exception thrown by a callback stops the
 // run and is rethrown unchanged afterwards, and the caller gets a Summary (Ceres-style).
 

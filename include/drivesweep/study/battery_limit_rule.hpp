@@ -1,5 +1,5 @@
 #pragma once
-// The physical model's rule on a battery current limit B (physical-model.md), worded for a
+// The physical model's rule on a battery current limit B (docs/physical-model.md), worded for a
 // message with the values that decide it: B < V_oc / (M R_b), so that V_oc - M R_b B > 0.
 
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The "belts" constraint (product.md, "Added formats"): per axle, the timing belt that joins the
+// The "belts" constraint (docs/study-format.md): per axle, the timing belt that joins the
 // motor pulley to the wheel pulley at the chassis's fixed centre distance, from a stock list.
 
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// The parts a study chooses from (product.md, "Parts"): named entries grouped by kind, each
+// The parts a study chooses from (docs/parts-and-belts.md): named entries grouped by kind, each
 // setting the same parameters of its kind, with an optional mass, source and notes.
 
 #include <optional>

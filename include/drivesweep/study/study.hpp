@@ -1,6 +1,6 @@
 #pragma once
 // A study: which design parameters vary and over which buildable values, the simulation
-// settings, the constraints, the objective and the output options (product.md, "Study file").
+// settings, the constraints, the objective and the output options (docs/study-format.md).
 
 #include <cmath>
 #include <cstddef>
@@ -31,7 +31,7 @@ struct ParameterAxis {
   bool continuous = false;                 // a bare {"from","to"}: only an optimiser can use it
   double from = 0, to = 0;                 // the interval or range bounds, for reports
   std::string written;                     // how the study wrote it, e.g. "12..40 step 1"
-  // A part axis (product.md, "Parts") sets several parameters at once, one axis each: the first
+  // A part axis (docs/parts-and-belts.md) sets several parameters at once, one axis each: the first
   // in parameter_table order leads and holds the parts; the others follow it (zipped_with is the
   // leader), taking their value i whenever it takes its value i.
   const ParameterInfo* zipped_with = nullptr;

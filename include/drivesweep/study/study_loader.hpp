@@ -1,6 +1,6 @@
 #pragma once
-// Strict loading of study files (product.md): unknown keys are errors with a did-you-mean hint,
-// every error names the file and JSON pointer, and all problems are reported at once.
+// Strict loading of study files (docs/study-format.md): unknown keys are errors with a did-you-mean
+// hint, every error names the file and JSON pointer, and all problems are reported at once.
 
 #include <filesystem>
 #include <string>

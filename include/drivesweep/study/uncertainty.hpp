@@ -1,5 +1,5 @@
 #pragma once
-// A study's "uncertainty" block (product.md, "Added formats"): parameters that are not design
+// A study's "uncertainty" block (docs/study-format.md): parameters that are not design
 // choices, each given as scenario values (combined as a grid of scenarios) or as a distribution
 // sampled "samples" times with "seed". Every design is judged on the same scenarios.
 

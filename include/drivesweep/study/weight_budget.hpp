@@ -1,5 +1,5 @@
 #pragma once
-// The "weight" constraint (product.md, "Added formats"): the robot's mass is a base mass plus
+// The "weight" constraint (docs/study-format.md): the robot's mass is a base mass plus
 // the masses of the parts a design chooses, and designs heavier than the budget are rejected.
 
 #include "drivesweep/model/design.hpp"

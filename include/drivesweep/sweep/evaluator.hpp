@@ -20,7 +20,7 @@
 
 namespace drivesweep {
 
-// The first constraint a design fails, in the order of product.md's counts.
+// The first constraint a design fails, in the order the counts use (docs/study-format.md).
 enum class Verdict : std::size_t {
   feasible,
   ride_height,
@@ -65,10 +65,10 @@ struct BeltFits {
   BeltFit rear{.fits = true};
 };
 
-// The secondary objective: what breaks a tie on the objective before grid order does (README,
-// "A study and its answer"). Any metric may serve; drivesweep's is the smaller wheel-speed
-// mismatch, the better-synced design whose two belts fight least, compared to 1e-9 % (below
-// which a mismatch is round-off, as the tables show it).
+// The secondary objective: what breaks a tie on the objective before grid order does
+// (docs/study-format.md, "Objective"). Any metric may serve; drivesweep's is the smaller
+// wheel-speed mismatch, the better-synced design whose two belts fight least, compared to 1e-9 %
+// (below which a mismatch is round-off, as the tables show it).
 struct SecondaryObjective {
   Metric metric = Metric::wheel_speed_mismatch_percent;
   bool maximize = false;

@@ -1,5 +1,5 @@
 #pragma once
-// Which part of a part axis (product.md, "Parts") the grid design at an index takes: the axis's
+// Which part of a part axis (docs/parts-and-belts.md) the grid design at an index takes: the axis's
 // digit of the grid index, or its only part when it does not vary.
 
 #include <cstddef>

@@ -23,8 +23,8 @@
 
 namespace drivesweep {
 
-// Each design counted once, under the first constraint it fails (product.md's order); a design
-// rejected by the limits also under the first limit it fails.
+// Each design counted once, under the first constraint it fails (the counts' order,
+// docs/study-format.md); a design rejected by the limits also under the first limit it fails.
 struct Counts {
   std::uint64_t total = 0;  // the raw grid size
   std::uint64_t feasible = 0;

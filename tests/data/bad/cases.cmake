@@ -4,7 +4,7 @@
 # is inside the case's folder.
 #
 # Bad input is exit 2 with one "error: " line per problem, naming the file, the JSON pointer or
-# line, the value and the rule (product.md), and no output file. TEXT fragments are literal;
+# line, the value and the rule, and no output file. TEXT fragments are literal;
 # EXPECT are CMake regexes.
 
 # ---------------------------------------------------------------------------------------------
@@ -718,7 +718,7 @@ drivesweep_bad_study(grid_beyond_64_bits_lists grid_beyond_64_bits_lists.json
   TEXT "grid_beyond_64_bits_lists.json: /parameters/total_weight_lb = " "gives 100 values, which with the axes before it make more designs than a 64-bit grid index holds (9.2e18)")
 
 # ---------------------------------------------------------------------------------------------
-# The physical model (physical-model.md): `validate` and `run` (drivesweep_bad_study) or
+# The physical model (docs/physical-model.md): `validate` and `run` (drivesweep_bad_study) or
 # `simulate` (drivesweep_bad_design) reject each with one line.
 # ---------------------------------------------------------------------------------------------
 drivesweep_bad_study(physical_model_unknown physical_model_unknown.json ERROR_LINES 1
@@ -792,7 +792,7 @@ drivesweep_cli_case(bad.set_battery_limit_past_the_pack
   ARGS simulate ${STUDIES}/physical.json --set esc_battery_current_limit_a=1000 --csv out.csv
   EXIT 2 ERROR_LINES 1 ABSENT out.csv
   TEXT "physical.json: esc_battery_current_limit_a = 1000; must be < battery_voltage_v / (2 motors_per_side battery_resistance_ohm) = 22.2 / (2 x 0.015) = 740 A: V_oc - M R_b B must be > 0 (with --set)")
-# simulate --json on a physical design prints every metric of physical-model.md, and its time
+# simulate --json on a physical design prints every metric of docs/physical-model.md, and its time
 # table gains the phase current, pack current and pack voltage after the existing columns.
 drivesweep_cli_case(good.simulate_physical_json
   ARGS simulate ${STUDIES}/physical.json --json
@@ -817,7 +817,7 @@ drivesweep_cli_case(good.validate_one_design
   TEXT "Raw grid: 1 design\n" "Output: the best design\n")
 
 # ---------------------------------------------------------------------------------------------
-# The belts constraint (product.md, "Added formats"): validate and run, exit 2, nothing written
+# The belts constraint (docs/study-format.md): validate and run, exit 2, nothing written
 # ---------------------------------------------------------------------------------------------
 drivesweep_bad_study(belt_pitch_zero belt_pitch_zero.json ERROR_LINES 1
   TEXT "belt_pitch_zero.json: /constraints/belts/front/pitch_mm = 0; must be > 0")
@@ -840,7 +840,7 @@ drivesweep_bad_study(belt_metric_without_belt belt_metric_without_belt.json ERRO
   TEXT "belt_metric_without_belt.json: /constraints/limits/0: rear_belt_center_error_in needs /constraints/belts/rear")
 
 # ---------------------------------------------------------------------------------------------
-# The uncertainty block (product.md, "Added formats"): validate and run, exit 2, nothing written
+# The uncertainty block (docs/study-format.md): validate and run, exit 2, nothing written
 # ---------------------------------------------------------------------------------------------
 drivesweep_bad_study(uncertainty_bare_interval uncertainty_bare_interval.json ERROR_LINES 1
   TEXT [[uncertainty_bare_interval.json: /uncertainty/parameters/friction_coefficient: a bare interval gives no scenarios: add "step" or "count", or give a {"distribution": "uniform", "from", "to"}]])
@@ -929,7 +929,7 @@ drivesweep_bad_study(probability_without_uncertainty probability_without_uncerta
   TEXT [[probability_without_uncertainty.json: /constraints/limits/0/probability = 0.9; a probability needs an "uncertainty" block: without scenarios a limit holds or not]])
 
 # ---------------------------------------------------------------------------------------------
-# Part lists and the weight budget (product.md, "Added formats"): exit 2, nothing written
+# Part lists and the weight budget (docs/study-format.md): exit 2, nothing written
 # ---------------------------------------------------------------------------------------------
 drivesweep_bad_study(parts_unknown_name parts_unknown_name.json ERROR_LINES 1
   TEXT [[parts_unknown_name.json: /parameters/motor/0 = "Repeat 3536 140kv"; not a part of "motor"; did you mean "Repeat 3536 1400kv"?]])

@@ -1,7 +1,7 @@
 #pragma once
-// The physical curve's pieces (physical-model.md, "Equations"; physical_curve.hpp) as templates
-// on a double or eight lanes (lanes.hpp): PhysicalCurve and the batch evaluator call the same
-// operations in the same order, so both compute the same bits. Branch-free.
+// The physical curve's pieces (docs/physical-model.md, "Equations"; physical_curve.hpp) as
+// templates on a double or eight lanes (lanes.hpp): PhysicalCurve and the batch evaluator call the
+// same operations in the same order, so both compute the same bits. Branch-free.
 
 #include "drivesweep/model/detail/lanes.hpp"
 
