@@ -186,8 +186,12 @@ def ordinal(n):
     return f"{n}{suffix}"
 
 
-def words(path):
-    return " ".join(path.read_text().split())
+def prose_words(path):
+    """The page's text outside fenced blocks, its whitespace runs as single spaces."""
+    lines, found = blocks(path.read_text())
+    for _, _, start, end in reversed(found):
+        del lines[start - 1:end + 1]
+    return " ".join(" ".join(lines).split())
 
 
 def check_spec_rank(runner, failures):
@@ -208,7 +212,7 @@ def check_spec_rank(runner, failures):
         failures.append(f"shear-force-sweep.json: the spec's design is {len(ranks)} candidates")
         return
     said = f"ranks {ordinal(ranks[0])} of the {feasible}"
-    if said not in words(runner.source / "README.md"):
+    if said not in prose_words(runner.source / "README.md"):
         failures.append(f"README.md does not say the spec's design {said}")
     _, console, _ = runner.run("drivesweep run studies/shear-force-sweep.json --top 5 --quiet")
     line = f"\nBaseline (shear-force.json): feasible; {said} feasible designs\n"
