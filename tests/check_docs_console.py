@@ -3,7 +3,7 @@
 
   check_docs_console.py [--update] DRIVESWEEP SOURCE_DIR WORK_DIR
 
-The rule for a fenced block (```INFO ... ```):
+The rule for a fenced block (```INFO ... ```, at the margin: an indented one fails):
 - INFO `json`, `sh` or `text` (a study excerpt, commands to type, a synopsis) is not output;
 - any other block (`console`, `markdown`, or no INFO at all) is output and must follow, on the
   line just before its opening fence, a marker that says what printed it:
@@ -41,7 +41,7 @@ import subprocess
 import sys
 
 NOT_OUTPUT = {"json", "sh", "text"}
-FENCE = re.compile(r"^```(\S*)\s*$")
+FENCE = re.compile(r"^(\s*)```(\S*)\s*$")
 MARKER = re.compile(r"^<!-- (output|excerpt|part of)\b(.*) -->$")
 OUTPUT = re.compile(r"^(?:, exit (\d+))?: (drivesweep .+)$")
 EXCERPT = re.compile(r'^ of (\S+) from "([^"]+)" to "([^"]+)": (drivesweep .+)$')
@@ -77,11 +77,13 @@ def blocks(text):
         if not m:
             i += 1
             continue
-        end = next((j for j in range(i + 1, len(lines)) if lines[j] == "```"), None)
+        if m.group(1):
+            raise ValueError(f"line {i + 1}: an indented fenced block; put it at the margin")
+        end = next((j for j in range(i + 1, len(lines)) if lines[j].strip() == "```"), None)
         if end is None:
             raise ValueError(f"line {i + 1}: a fenced block that never closes")
         marker = lines[i - 1] if i > 0 and MARKER.match(lines[i - 1]) else None
-        found.append((marker, m.group(1), i + 1, end))
+        found.append((marker, m.group(2), i + 1, end))
         i = end + 1
     return lines, found
 

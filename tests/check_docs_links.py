@@ -18,7 +18,7 @@ import sys
 
 LINK = re.compile(r"!?\[[^\]]*\]\(([^()\s]+)\)")
 URL = re.compile(r"^[a-z][a-z0-9+.-]*:", re.I)
-FENCE = re.compile(r"^```")
+FENCE = re.compile(r"^\s*```")
 
 
 def prose(text):
