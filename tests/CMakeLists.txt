@@ -16,9 +16,8 @@ add_library(drivesweep_test_support STATIC ${DRIVESWEEP_TEST_SUPPORT_SOURCES})
 target_include_directories(drivesweep_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(drivesweep_test_support PUBLIC drivesweep::core GTest::gtest
                       PRIVATE drivesweep_warnings)
-get_filename_component(DRIVESWEEP_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
 target_compile_definitions(drivesweep_test_support PRIVATE
-  DRIVESWEEP_REFERENCE_DIR="${DRIVESWEEP_SHARED_DIR}/reference"
+  DRIVESWEEP_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/reference"
   DRIVESWEEP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   DRIVESWEEP_STUDIES_DIR="${PROJECT_SOURCE_DIR}/studies")
 

@@ -1,5 +1,5 @@
 // The calculator's CSV (src/report/calculator_csv.cpp) against the spec's Euler loop written out
-// independently (../shared/reference/default-design-euler-dt0.02.csv, speed in m/s).
+// independently (tests/data/reference/default-design-euler-dt0.02.csv, speed in m/s).
 
 #include "drivesweep/report/calculator_csv.hpp"
 

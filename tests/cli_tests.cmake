@@ -39,7 +39,7 @@
 #
 # For exit 2 the checker also requires: nothing on stdout, every stderr line "error: ...", and
 # nothing new in the case folder. The table sees BAD, GOOD, TEMPLATES (tests/data/...), STUDIES
-# (studies/), REFERENCE (../shared/reference) and DRIVESWEEP_CLI_WORK (the case folders' parent,
+# (studies/), REFERENCE (tests/data/reference) and DRIVESWEEP_CLI_WORK (the case folders' parent,
 # cli_work/<case name>).
 
 set(DRIVESWEEP_CLI_CHECKER ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_case.cmake)
@@ -237,7 +237,7 @@ set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
 set(GOOD ${CMAKE_CURRENT_SOURCE_DIR}/data/good)
 set(TEMPLATES ${CMAKE_CURRENT_SOURCE_DIR}/data/templates)
 set(STUDIES ${PROJECT_SOURCE_DIR}/studies)
-get_filename_component(REFERENCE ${PROJECT_SOURCE_DIR}/../shared/reference ABSOLUTE)
+set(REFERENCE ${CMAKE_CURRENT_SOURCE_DIR}/data/reference)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/data/bad/cases.cmake)
 

@@ -1,5 +1,5 @@
 // Tests of derive_constants, motion_constants and normal_loads (spec Sections 4, 5, 7, 10, 11).
-// Expected values come from /work/shared/reference/default-design.json or from the spec's
+// Expected values come from tests/data/reference/default-design.json or from the spec's
 // equations written out here by hand; never from the code under test.
 
 #include <gtest/gtest.h>

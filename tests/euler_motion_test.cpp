@@ -1,5 +1,5 @@
 // Tests of run_euler, the spec calculator's explicit Euler loop (spec Section 12, eqs. 74-79).
-// Expected values come from /work/shared/reference/default-design-euler-dt0.02.csv and
+// Expected values come from tests/data/reference/default-design-euler-dt0.02.csv and
 // default-design.json, or from the spec's loop and equations written out here.
 
 #include <gtest/gtest.h>

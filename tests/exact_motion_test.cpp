@@ -1,6 +1,6 @@
 // Tests of ExactMotion, the closed-form solution of I_eq dw/dt = tau(w) from rest (spec eqs. 46,
 // 57-59). Expected values come from the spec's equations written out here, from a plain RK4
-// integration of the same ODE written here, or from /work/shared/reference/default-design.json.
+// integration of the same ODE written here, or from tests/data/reference/default-design.json.
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Tests of compute_metrics and the metric table. Expected values come from
-// /work/shared/reference/default-design.json, the reference Euler CSV, or the spec's equations
+// tests/data/reference/default-design.json, the reference Euler CSV, or the spec's equations
 // written out here by hand.
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #pragma once
-// Where the tests find their files: the independent reference values (../shared/reference),
+// Where the tests find their files: the independent reference values (tests/data/reference),
 // the test data (tests/data) and the shipped studies (studies/).
 
 #include <filesystem>
