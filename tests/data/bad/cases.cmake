@@ -578,6 +578,19 @@ drivesweep_cli_case(good.list_metrics
   EXPECT "\nname +unit +description\n"
          "\ntop_speed_mph +mph +No-load top speed K_sys omega_NL \\(eq\\. 72\\)\n"
          "\ntraction_ratio +- +tau_0 / tau_limit")
+# Named rows only, in the order given (the names a shell completion offers after `list metrics`).
+drivesweep_cli_case(good.list_named_metrics
+  ARGS list metrics traction_ratio top_speed_mph
+  EXPECT "\nname +unit +description\n-+\ntraction_ratio +- +tau_0 / tau_limit[^\n]*\ntop_speed_mph +mph +No-load top speed[^\n]*\n$"
+  REJECT "time_to_distance_s")
+drivesweep_cli_case(good.list_named_parameter
+  ARGS list parameters rear_pulley_teeth
+  EXPECT "\nrear_pulley_teeth +teeth +whole, 1 to 10000 teeth +8 to 150 teeth +28 [^\n]*\n$"
+  REJECT "front_pulley_teeth")
+drivesweep_cli_case(bad.list_unknown_names
+  ARGS list metrics top_sped_mph front_wheel_diameter_in EXIT 2 ERROR_LINES 2
+  TEXT [[list metrics top_sped_mph: not a metric; did you mean "top_speed_mph"? (see drivesweep list metrics)]]
+       [[list metrics front_wheel_diameter_in: not a metric; "front_wheel_diameter_in" is a parameter, not a metric]])
 drivesweep_cli_case(usage.list_unknown
   ARGS list parts EXIT 2 NO_ERROR_FORMAT TEXT "what: parts not in {parameters,metrics}")
 drivesweep_cli_case(good.simulate_help
