@@ -102,21 +102,44 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/drivesweep.1
   COMMAND ${CMAKE_COMMAND} -DDRIVESWEEP=$<TARGET_FILE:drivesweep> -DVERSION=${PROJECT_VERSION}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/drivesweep.1 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/man_page.cmake
   DEPENDS drivesweep ${CMAKE_CURRENT_SOURCE_DIR}/cmake/man_page.cmake
+          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/help_text.cmake
   COMMENT "Writing the man page drivesweep.1 from drivesweep's help")
 add_custom_target(drivesweep_man_page ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/drivesweep.1)
 
+# The bash completion, written from the program's help and lists (cmake/bash_completion.cmake).
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/drivesweep.bash
+  COMMAND ${CMAKE_COMMAND} -DDRIVESWEEP=$<TARGET_FILE:drivesweep>
+          -DDRIVESWEEP_VERSION=${PROJECT_VERSION}
+          -DTEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/cmake/drivesweep.bash.in
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/drivesweep.bash
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bash_completion.cmake
+  DEPENDS drivesweep ${CMAKE_CURRENT_SOURCE_DIR}/cmake/bash_completion.cmake
+          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/help_text.cmake
+          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/drivesweep.bash.in
+  COMMENT "Writing the bash completion drivesweep.bash from drivesweep's help and lists")
+add_custom_target(drivesweep_bash_completion ALL
+                  DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/drivesweep.bash)
+
 # cmake --install: the program, plot.py where the installed program looks for it
 # (<bin>/../share/drivesweep, src/report/plot_runner.cpp), the schema, the studies and their
-# example logs as examples, the parts files, and the man page.
+# example logs and the calculator's template as examples, the parts files, the man page and the
+# bash completion.
 include(GNUInstallDirs)
 install(TARGETS drivesweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS scripts/plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/drivesweep)
 install(FILES schema/study.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/drivesweep)
 install(DIRECTORY studies/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples FILES_MATCHING PATTERN "*.json"
         PATTERN "*.csv")
+# The old calculator's input template as an example for `simulate` and `import` (the tests' copy).
+install(FILES tests/data/reference/DrivetrainInputTemplate.txt
+        DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 # The parts files beside the examples, where a study's "../parts/..." finds them.
 install(DIRECTORY parts/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/parts FILES_MATCHING PATTERN "*.json")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/drivesweep.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# Where bash-completion loads a command's completion from when it is first completed.
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/drivesweep.bash
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME drivesweep)
+include(cmake/package.cmake)
 
 if(DRIVESWEEP_BUILD_TESTS)
   enable_testing()

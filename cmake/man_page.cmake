@@ -2,13 +2,7 @@
 # description, then `DRIVESWEEP help COMMAND` for every command it lists.
 #   cmake -DDRIVESWEEP=path/to/drivesweep -DVERSION=0.1.0 -DOUT=drivesweep.1 -P man_page.cmake
 
-function(help_text out_var)
-  execute_process(COMMAND ${DRIVESWEEP} ${ARGN} OUTPUT_VARIABLE text RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${DRIVESWEEP} ${ARGN} failed (exit ${rc})")
-  endif()
-  set(${out_var} "${text}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/help_text.cmake)
 
 # The text as roff, verbatim: backslashes escaped, no line read as a request.
 function(roff_verbatim out_var text)
@@ -19,11 +13,7 @@ function(roff_verbatim out_var text)
 endfunction()
 
 help_text(main --help)
-# The commands: the lines after "Subcommands:" that start with two spaces and a name.
-string(REGEX REPLACE ".*\nSubcommands:\n" "" listed "${main}")
-string(REGEX REPLACE "\n\n.*" "" listed "${listed}")
-string(REGEX MATCHALL "(^|\n)  [a-z]+" commands "${listed}")
-list(TRANSFORM commands STRIP)
+help_commands(commands "${main}")
 
 string(REGEX MATCH "^[^\n]*" summary "${main}")
 string(REGEX REPLACE "^drivesweep: " "" summary "${summary}")

@@ -1,5 +1,5 @@
-# Shared by scripts/run, scripts/test and scripts/bench: install what is missing from Debian's
-# packages, then configure and build. Source it; do not run it.
+# Shared by scripts/run, scripts/test, scripts/bench, scripts/package, ...: install what is
+# missing from Debian's packages, then configure and build. Source it; do not run it.
 
 set -euo pipefail
 
@@ -7,7 +7,8 @@ DRIVESWEEP_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 DRIVESWEEP_PACKAGES=(cmake ninja-build g++ libnlopt-cxx-dev nlohmann-json3-dev libcli11-dev
                      libgtest-dev libgmock-dev libbenchmark-dev
                      python3-matplotlib   # scripts/plot.py: the plots of `drivesweep run`
-                     python3-jsonschema)  # tests/check_schema.py: the study schema's test
+                     python3-jsonschema   # tests/check_schema.py: the study schema's test
+                     dpkg-dev)            # dpkg-shlibdeps: the package's Depends, checked
 
 # Installs the Debian packages that are not installed yet (apt-get update first).
 ensure_packages() {

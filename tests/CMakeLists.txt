@@ -55,3 +55,18 @@ endif()
 add_test(NAME install.installed_program_runs_a_shipped_study
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR})
 set_tests_properties(install.installed_program_runs_a_shipped_study PROPERTIES TIMEOUT 600)
+
+# The bash completion the build wrote, driven as bash drives it (tests/completion_check.sh).
+add_test(NAME completion.bash_completes_commands_options_and_names
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/completion_check.sh
+                 ${PROJECT_BINARY_DIR}/drivesweep.bash $<TARGET_FILE:drivesweep>)
+
+# cpack -G DEB, dpkg -x into a temporary root, and the unpacked program on the shipped examples
+# (tests/package_check.sh). Not for a sanitizer build, whose program needs the sanitizers'
+# libraries that the package does not depend on.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME package.deb_unpacked_runs_a_shipped_study
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_check.sh ${CMAKE_CPACK_COMMAND}
+                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package.deb_unpacked_runs_a_shipped_study PROPERTIES TIMEOUT 600)
+endif()

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # cmake --install into a temporary prefix, then the installed program on a shipped study:
 #   install_check.sh CMAKE BUILD_DIR
-# Checks that the program, plot.py, the schema, the studies and the man page are where a user
-# looks for them, that the installed program runs an installed example with --plots and draws
-# them with the installed plot.py (not the source tree's), and that the man page has every command's help.
+# Checks that the program, plot.py, the schema, the studies, the man page and the bash completion
+# are where a user looks for them, that the installed program runs an installed example with
+# --plots and draws them with the installed plot.py (not the source tree's), and that the man
+# page has every command's help.
 set -euo pipefail
 cmake_command=$1 build_dir=$2
 work=$(mktemp -d)
@@ -14,7 +15,7 @@ fail() { echo "install_check: $*" >&2; exit 1; }
 "$cmake_command" --install "$build_dir" --prefix "$prefix" >/dev/null
 for f in bin/drivesweep share/drivesweep/plot.py share/drivesweep/study.schema.json \
          share/doc/drivesweep/examples/top-speed-under-traction.json \
-         share/man/man1/drivesweep.1; do
+         share/man/man1/drivesweep.1 share/bash-completion/completions/drivesweep; do
   [[ -f $prefix/$f ]] || fail "$prefix/$f was not installed"
 done
 [[ -x $prefix/bin/drivesweep ]] || fail "bin/drivesweep is not executable"
