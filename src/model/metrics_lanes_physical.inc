@@ -3,8 +3,7 @@
 // DRIVESWEEP_PHYSICAL_LANE_KERNEL and DRIVESWEEP_PHYSICAL_SCENARIO_LANE_KERNEL. It covers the
 // common curve: no battery-limited segment, and an optional flat segment (traction- or
 // phase-limited) from rest followed by the full-duty one to top speed; it leaves every other design
-// (a battery arc, a pack loaded past its maximum-power point, a design that never moves) to
-// compute_metrics.
+// (a battery arc, a design that never moves) to compute_metrics.
 //
 // Each stage is the plain path's formulas (physical_curve.cpp, physical_motion.cpp,
 // sprint_integrals.cpp, physical_metrics.cpp) on eight lanes at once, its operations in its
@@ -273,14 +272,17 @@ struct LaneCost {
   return sprint_formulas::esc_current(power, q.volts, root);
 }
 
-// pack_draw(omega)'s I_b: the phase current min(I_avail, I_T) at back-EMF k_t omega.
-[[gnu::always_inline]] inline V esc_current_at(const LanePhysicalConstants& q, V omega) noexcept {
+// full_duty_pack_draw(omega)'s I_b: the phase current min(I_avail, I_T) at back-EMF k_t omega,
+// passed through (or below the pack's maximum-power point, the power balance's smaller root).
+[[gnu::always_inline]] inline V full_duty_esc_current_at(const LanePhysicalConstants& q,
+                                                         V omega) noexcept {
   const V emf = q.kt * omega;
   const V i1 = physical_formulas::full_duty_current(q.volts, emf, q.series_resistance);
   const V i3 = battery_limited_current(q, q.kt * omega);
   const V available = physical_formulas::available_current(i1, q.phase_limit, i3);
   const V phase = min_of(available, q.traction_current);
-  return esc_current_at_power(q, phase * (emf + phase * q.motor_resistance));
+  const V smaller_root = esc_current_at_power(q, phase * (emf + phase * q.motor_resistance));
+  return sprint_formulas::full_duty_esc_current(phase, smaller_root, q.volts, q.sag_resistance);
 }
 
 // flat_cost: the phase current constant, from rest to omega1 in tau.
@@ -307,11 +309,9 @@ struct LaneCost {
   return cost;
 }
 
-// full_duty_cost while the pack stays below its maximum-power point; `below` is clear in the
-// lanes where it does not (the plain path splits the phase at that point).
+// full_duty_cost: I_b = I_p, from flat_end (or rest) on for tau.
 [[gnu::always_inline]] inline LaneCost full_duty_cost(const LanePhysicalConstants& q,
-                                                      const LanePhysicalMotion& m, V tau,
-                                                      M& below) noexcept {
+                                                      const LanePhysicalMotion& m, V tau) noexcept {
   const V balance = q.balance;
   const V j0 = q.kt / q.series_resistance * (m.omega_target - m.exp_omega_start);
   const V t_c = m.time_constant;
@@ -320,10 +320,8 @@ struct LaneCost {
   LaneCost cost;
   cost.heat = sprint_formulas::full_duty_heat(q.motor_resistance, balance, j0, t_c, tau, g1, g2);
   cost.charge = sprint_formulas::full_duty_charge(balance, j0, t_c, tau, g1);
-  cost.peak =
-      max_of(esc_current_at(q, m.exp_omega_start), esc_current_at(q, exponential_speed(m, tau)));
-  const V start_current = balance + j0;
-  below = (q.sag_resistance == 0.0) | (start_current <= q.volts / (2.0 * q.sag_resistance));
+  cost.peak = max_of(full_duty_esc_current_at(q, m.exp_omega_start),
+                     full_duty_esc_current_at(q, exponential_speed(m, tau)));
   return cost;
 }
 
@@ -348,9 +346,7 @@ struct LanePhysicalResults {
   // The exponential phase: the first, or after a flat phase that ends before t_end.
   const M has_exponential = ~m.has_flat | (m.flat_time < t_end);
   const V exp_tau = max_of(V{}, min_of(broadcast(kInf), t_end - m.flat_time));
-  M below{};
-  const LaneCost exponential = full_duty_cost(q, m, exp_tau, below);
-  r.covered &= ~has_exponential | below;
+  const LaneCost exponential = full_duty_cost(q, m, exp_tau);
   V charge = select(m.has_flat, 0.0 + flat.charge, V{});
   V heat = select(m.has_flat, 0.0 + flat.heat, V{});
   V peak = select(m.has_flat, max_of(V{}, flat.peak), V{});

@@ -104,14 +104,27 @@ PackDraw PhysicalCurve::pack_draw_at_power(double power) const noexcept {
   const double v = c_.open_circuit_v;
   const double sag_ohm = c_.motors_on_pack * c_.battery_resistance_ohm;
   const double discriminant = std::max(v * v - 4.0 * sag_ohm * power, 0.0);
+  return pack_draw_of_esc(sprint_formulas::esc_current(power, v, std::sqrt(discriminant)));
+}
+
+PackDraw PhysicalCurve::pack_draw_of_esc(double esc_current_a) const noexcept {
   PackDraw p;
-  p.esc_current_a = sprint_formulas::esc_current(power, v, std::sqrt(discriminant));
-  p.pack_current_a = c_.motors_on_pack * p.esc_current_a;
-  p.pack_voltage_v = v - sag_ohm * p.esc_current_a;
+  p.esc_current_a = esc_current_a;
+  p.pack_current_a = c_.motors_on_pack * esc_current_a;
+  p.pack_voltage_v =
+      c_.open_circuit_v - c_.motors_on_pack * c_.battery_resistance_ohm * esc_current_a;
   return p;
 }
 
+PackDraw PhysicalCurve::full_duty_pack_draw(double omega) const noexcept {
+  const double phase = phase_current(omega);
+  const double smaller_root = pack_draw(phase, c_.torque_constant_nm_per_a * omega).esc_current_a;
+  return pack_draw_of_esc(sprint_formulas::full_duty_esc_current(
+      phase, smaller_root, c_.open_circuit_v, c_.motors_on_pack * c_.battery_resistance_ohm));
+}
+
 PackDraw PhysicalCurve::pack_draw(double omega) const noexcept {
+  if (kind_at(omega) == SegmentKind::full_duty) return full_duty_pack_draw(omega);
   return pack_draw(phase_current(omega), c_.torque_constant_nm_per_a * omega);
 }
 

@@ -53,9 +53,8 @@ PhaseCost flat_cost(const PhysicalCurve& curve, double phase_current_a, double o
 // A full-duty phase: I_p = I_n + j0 exp(-tau/T) with j0 = I_p(0) - I_n (I_n balances the
 // losses), so int I_p = I_n tau + j0 T g1 and int I_p^2 = I_n^2 tau + 2 I_n j0 T g1 + j0^2 T g2 / 2
 // with g1 = -expm1(-tau/T), g2 = -expm1(-2 tau/T) (portable_expm1, which the batch evaluator
-// shares). At full duty c = I_p (V_oc - M R_b I_p), whose
-// roots are I_p and V_oc / (M R_b) - I_p: the smaller, I_b, is the second while I_p is above
-// V_oc / (2 M R_b) (a pack loaded past its maximum-power point), the first after.
+// shares). At full duty the ESC passes I_p through, I_b = I_p, so the charge is int I_p dt, past
+// the pack's maximum-power point too; I_p falls, so the largest I_b is at the phase's start.
 PhaseCost full_duty_cost(const PhysicalMotion& motion, const PhysicalMotion::Phase& p,
                          double tau) noexcept {
   const PhysicalCurve& curve = motion.curve();
@@ -64,37 +63,17 @@ PhaseCost full_duty_cost(const PhysicalMotion& motion, const PhysicalMotion::Pha
   const double r = c.motor_resistance_ohm + c.motors_on_pack * c.battery_resistance_ohm;
   const double j0 = c.torque_constant_nm_per_a / r * (p.omega_target - p.omega_start);
   const double t_c = p.time_constant_s;
-  const auto charge_to = [&](double x) {  // int_0^x I_p
-    return sf::full_duty_charge(balance, j0, t_c, x, -portable_expm1(-x / t_c));
-  };
   const double g1 = -portable_expm1(-tau / t_c);
   const double g2 = -portable_expm1(-2.0 * tau / t_c);
   PhaseCost cost;
   cost.heat_j = sf::full_duty_heat(c.motor_resistance_ohm, balance, j0, t_c, tau, g1, g2);
-  // exp(-tau / T) once, for the speed at tau (as straight_phase::exponential_speed gives it)
-  // and the phase current there.
-  const double decay = portable_exp(-tau / t_c);
-  const double end_speed = straight_phase::speed_after_decay(p.omega_start, p.omega_target, decay);
-  const double start_current = balance + j0;
-  const double end_current = balance + j0 * decay;
-  const double sag_ohm = c.motors_on_pack * c.battery_resistance_ohm;
-  const double all = sf::full_duty_charge(balance, j0, t_c, tau, g1);  // charge_to(tau)
-  cost.peak_esc_current_a = std::max(curve.pack_draw(p.omega_start).esc_current_a,
-                                     curve.pack_draw(end_speed).esc_current_a);
-  if (sag_ohm == 0.0 || start_current <= c.open_circuit_v / (2.0 * sag_ohm)) {
-    cost.esc_charge_c = all;
-    return cost;
-  }
-  const double knee = c.open_circuit_v / (2.0 * sag_ohm);
-  const double other_root = c.open_circuit_v / sag_ohm;
-  if (end_current >= knee) {
-    cost.esc_charge_c = other_root * tau - all;
-    return cost;
-  }
-  const double tau_knee = t_c * std::log(j0 / (knee - balance));
-  const double before = charge_to(tau_knee);
-  cost.esc_charge_c = other_root * tau_knee - before + (all - before);
-  cost.peak_esc_current_a = std::max(cost.peak_esc_current_a, knee);
+  cost.esc_charge_c = sf::full_duty_charge(balance, j0, t_c, tau, g1);
+  // I_p falls, so the start is the larger end; both are taken (as the batch evaluator does)
+  // because below the maximum-power point I_b is the smaller root, whose round-off may not.
+  const double end_speed =
+      straight_phase::speed_after_decay(p.omega_start, p.omega_target, portable_exp(-tau / t_c));
+  cost.peak_esc_current_a = std::max(curve.full_duty_pack_draw(p.omega_start).esc_current_a,
+                                     curve.full_duty_pack_draw(end_speed).esc_current_a);
   return cost;
 }
 

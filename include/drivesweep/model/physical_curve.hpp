@@ -87,12 +87,22 @@ class PhysicalCurve {
   // The phase current drawn: I_avail, or while traction-limited what tau_limit needs (ideal
   // traction control): min(I_avail, tau_limit / (n eta k_t) + I_0).
   [[nodiscard]] double phase_current(double omega) const noexcept;
-  // The pack's state while each ESC gives phase current I_p at back-EMF E: the smaller root of
+  // The pack's state at motor speed omega: at full duty (kind_at(omega) is full_duty) as
+  // full_duty_pack_draw, under a limit as pack_draw(phase_current(omega), k_t omega).
+  [[nodiscard]] PackDraw pack_draw(double omega) const noexcept;
+  // Under a limit (the phase limit, the battery limit or traction control lowers the duty), while
+  // each ESC gives phase current I_p at back-EMF E: the smaller root of
   // I_b (V_oc - M R_b I_b) = I_p (E + I_p R_m).
   [[nodiscard]] PackDraw pack_draw(double phase_current_a, double emf_v) const noexcept;
-  [[nodiscard]] PackDraw pack_draw(double omega) const noexcept;
   // The same for an ESC output power c = I_p (E + I_p R_m), W.
   [[nodiscard]] PackDraw pack_draw_at_power(double power_w) const noexcept;
+  // At full duty, at a speed omega of a full-duty segment (its ends included): the ESC passes the
+  // phase current through, I_b = I_p (sprint_formulas::full_duty_esc_current). The same as the
+  // smaller root below the pack's maximum-power point, I_p <= V_oc / (2 M R_b); not past it.
+  [[nodiscard]] PackDraw full_duty_pack_draw(double omega) const noexcept;
+
+  // The kind of segment at omega: which limit sets the torque there.
+  [[nodiscard]] SegmentKind kind_at(double omega) const noexcept;
 
   // The phase current that balances the no-load loss and the rolling resistance,
   // I_n = I_0 + tau_rr / (n eta k_t), and the one that makes tau_drive = tau_limit,
@@ -113,7 +123,8 @@ class PhysicalCurve {
   [[nodiscard]] const CurveSegment& operator[](std::size_t i) const noexcept { return seg_[i]; }
 
  private:
-  [[nodiscard]] SegmentKind kind_at(double omega) const noexcept;
+  // The pack's state while each ESC draws esc_current_a.
+  [[nodiscard]] PackDraw pack_draw_of_esc(double esc_current_a) const noexcept;
   // The speed at which the available current falls to `current`: the least of the pieces'.
   [[nodiscard]] double speed_where_current_falls_to(double current) const noexcept;
   void build_segments() noexcept;

@@ -4,6 +4,8 @@
 // the same operations in the same order, so both compute the same bits. Each is branch-free; the
 // caller chooses among them.
 
+#include "drivesweep/model/detail/lanes.hpp"
+
 namespace drivesweep::sprint_formulas {
 
 // One ESC's battery current at output power c: I_b = 2 c / (V_oc + sqrt(D)),
@@ -11,6 +13,18 @@ namespace drivesweep::sprint_formulas {
 template <class Real>
 [[nodiscard, gnu::always_inline]] inline Real esc_current(Real power, Real v, Real root) noexcept {
   return 2.0 * power / (v + root);
+}
+
+// One ESC's battery current at full duty: the ESC passes the phase current I_p straight through.
+// Below the pack's maximum-power point, I_p <= V_oc / (2 M R_b), I_p is also the power balance's
+// smaller root, and that root (`smaller_root`, as a limited segment computes it) is kept, to the
+// bit; past it (2 M R_b I_p > V_oc, never without sag) the root is the other state, and I_p is
+// taken.
+template <class Real>
+[[nodiscard, gnu::always_inline]] inline Real full_duty_esc_current(Real phase_current,
+                                                                    Real smaller_root, Real v,
+                                                                    Real sag) noexcept {
+  return select(2.0 * sag * phase_current > v, phase_current, smaller_root);
 }
 
 // int I_b dt over a flat phase of length tau whose ESC power grows linearly from p0 to p1 (sqrt(D)
