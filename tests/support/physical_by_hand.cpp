@@ -55,9 +55,11 @@ double PhysicalByHand::phase_current(double omega) const {
   return std::min(available_current(omega), tau / (n * eta * kt) + i_0);
 }
 
-// I_b (V - M R_b I_b) = I_p (E + I_p R_m): the quadratic formula's smaller root.
+// At full duty the ESC passes I_p through; under a limit, I_b (V - M R_b I_b) = I_p (E + I_p R_m)
+// by the quadratic formula's smaller root.
 double PhysicalByHand::esc_current(double omega) const {
   const double i_p = phase_current(omega);
+  if (piece_at(omega) == 'f') return i_p;
   const double c = i_p * (kt * omega + i_p * r_m);
   if (r_b == 0.0) return c / v_oc;
   const double a = motors * r_b;

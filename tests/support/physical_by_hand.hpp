@@ -36,7 +36,8 @@ class PhysicalByHand {
   [[nodiscard]] double drive_torque(double omega) const;
   [[nodiscard]] double net_torque(double omega) const;
   [[nodiscard]] double phase_current(double omega) const;  // ideal traction control
-  [[nodiscard]] double esc_current(double omega) const;    // I_b, the smaller root
+  // I_b: I_p at full duty (piece 'f'), else the power balance's smaller root.
+  [[nodiscard]] double esc_current(double omega) const;
   // Which piece is the least at omega: 't' traction-limited, 'p' phase limit, 'f' full duty,
   // 'b' battery limit.
   [[nodiscard]] char piece_at(double omega) const;
