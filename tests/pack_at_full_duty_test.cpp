@@ -280,6 +280,30 @@ TEST(PackAtFullDuty, PastTheMaximumPowerPointTheEscPassesThePhaseCurrent) {
   }
 }
 
+// A design that never moves (the rolling resistance takes more than the drive gives) at full
+// duty from rest, past the maximum-power point: each ESC draws I_1(0) = V_oc / (R_m + M R_b)
+// throughout.
+TEST(PackAtFullDuty, AStandingDesignAtFullDutyDrawsItsFullDutyCurrent) {
+  Design d = past_the_point();
+  d.gearbox_reduction = 2.0;
+  d.current_limit_a = 200.0;
+  d.rolling_resistance_coefficient = 0.9;
+  const PhysicalByHand hand(d);
+  const double stall = 22.2 / (0.035 + 4.0 * 0.04);
+  ASSERT_GT(stall, 22.2 / (2.0 * 4.0 * 0.04));
+  ASSERT_LT(hand.drive_torque(0.0), hand.tau_rr);
+  ASSERT_LT(hand.drive_torque(0.0), hand.tau_limit);
+  for (const Method method : {Method::exact, Method::euler}) {
+    const Metrics got = compute_metrics(d, physical_settings(method), 3.0);
+    SCOPED_TRACE(std::string(to_string(method)));
+    EXPECT_EQ(got[Metric::time_to_distance_s], kInf);
+    EXPECT_TRUE(near_rel(got[Metric::peak_battery_current_a], 4.0 * stall, 1e-13));
+    EXPECT_TRUE(near_rel(got[Metric::min_battery_voltage_v], 22.2 - 0.16 * stall, 1e-13));
+    EXPECT_TRUE(near_rel(got[Metric::sprint_charge_mah] * kCoulombsPerMilliampHour,
+                         4.0 * stall * kTEnd, 1e-12));
+  }
+}
+
 // Random designs, most below the maximum-power point (nothing there changes), some past it, with
 // and without battery limits: the exact method against the plain implementation.
 TEST(PackAtFullDuty, RandomDesignsAgreeWithThePlainImplementation) {
