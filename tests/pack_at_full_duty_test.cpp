@@ -1,6 +1,6 @@
-// Tests of the pack's current at full duty (physical-model.md, "Equations"): where the ESC runs
-// at full duty (I_1 the least of the three currents, the drive not held at the traction limit)
-// it passes the pack's current straight through, I_b = I_p; under a limit I_b is the smaller root
+// Tests of the pack's current at full duty (docs/physical-model.md, "Equations"): at full duty
+// (I_1 the least of the three currents, the drive not held at the traction limit) the ESC
+// passes the pack's current straight through, I_b = I_p; under a limit I_b is the smaller root
 // of the power balance. The two differ past the pack's maximum-power point,
 // I_p > V_oc / (2 M R_b), possible only when R_m < M R_b. The peak pack current, the lowest pack
 // voltage, the sprint's charge and energy of the exact method, the lanes and Euler are checked
