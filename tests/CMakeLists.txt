@@ -37,6 +37,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/prune_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/run_outputs_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fit_cli_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/init_cli_tests.cmake)
 
 # No file includes a header of a layer above its own (README, "Architecture").
 add_test(NAME build.includes_go_down_the_layers

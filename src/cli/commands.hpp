@@ -45,6 +45,7 @@ inline void print_warnings(const std::vector<std::string>& warnings) {
 
 void setup_simulate(CLI::App& app, int& exit_code);
 void setup_import(CLI::App& app, int& exit_code);
+void setup_init(CLI::App& app, int& exit_code);  // `init NAME`: a starting study
 void setup_validate(CLI::App& app, int& exit_code);
 void setup_run(CLI::App& app, int& exit_code);
 void setup_fit(CLI::App& app, int& exit_code);

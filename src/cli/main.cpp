@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   int exit_code = cli::kExitOk;
   cli::setup_simulate(app, exit_code);
   cli::setup_import(app, exit_code);
+  cli::setup_init(app, exit_code);
   cli::setup_validate(app, exit_code);
   cli::setup_run(app, exit_code);
   cli::setup_fit(app, exit_code);
