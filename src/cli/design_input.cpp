@@ -44,7 +44,6 @@ DesignInput from_study(Study study, const std::vector<std::string>& may_be_inter
   in.name = study.name;
   in.design = Grid(study).design_at(0);
   in.settings = study.simulation;
-  in.method_given = study.method_given;
   in.distance_m = study.distance_m;
   in.warnings = study.warnings;
   in.intervals = std::move(intervals);
@@ -74,6 +73,7 @@ DesignInput load_design_input(const std::optional<std::string>& file,
     DesignInput in;
     in.source = "built-in default (spec Table 5)";
     in.name = "shear-force";
+    in.settings.method = Method::euler;  // the calculator's own design: its integrator
     return in;
   }
   if (is_template_file(*file)) {
@@ -83,7 +83,6 @@ DesignInput load_design_input(const std::optional<std::string>& file,
     in.name = default_study_name(*file);
     in.design = t.design;
     in.settings = t.settings;
-    in.method_given = true;  // the calculator's own file: its integrator
     in.warnings = t.warnings;
     return in;
   }

@@ -18,7 +18,6 @@ struct DesignInput {
   std::string name;
   Design design;
   SimulationSettings settings;
-  bool method_given = false;          // the file chose its method
   std::optional<double> distance_m;   // from the file's objective
   std::vector<std::string> warnings;  // the file's and --set's implausible values
   // The {"from", "to"} intervals of the parameters the caller let be one (fit's bounds); the

@@ -51,8 +51,6 @@ void apply_settings(const SimulateOptions& o, DesignInput& in) {
     } else {
       diag.add("--method " + *o.method + ": must be \"euler\" or \"exact\"");
     }
-  } else if (!in.method_given) {
-    in.settings.method = Method::euler;  // simulate is the spec calculator's command
   }
   if (o.dt) in.settings.time_step_s = *o.dt;
   if (o.t_end) in.settings.total_time_s = *o.t_end;
@@ -94,29 +92,66 @@ void print_design(const DesignInput& in) {
             << " s\n\n";
 }
 
+// One printed row of the time table: its numbers, column by column, and the status.
+struct TimeRow {
+  std::vector<double> values;
+  bool traction_limited = false;
+};
+
+// A column's cells: a value below kRoundOffShare of the column's largest magnitude is the
+// round-off of a zero (a force of 2.9e-14 N once top speed is reached) and prints as 0.
+constexpr double kRoundOffShare = 1e-12;
+std::vector<std::string> column_cells(const std::vector<TimeRow>& rows, std::size_t column,
+                                      int digits) {
+  double scale = 0;
+  for (const TimeRow& r : rows) scale = std::max(scale, std::fabs(r.values[column]));
+  std::vector<std::string> cells;
+  for (const TimeRow& r : rows) {
+    const double x = r.values[column];
+    cells.push_back(std::fabs(x) <= kRoundOffShare * scale ? "0" : format_cell(x, digits));
+  }
+  return cells;
+}
+
 void print_time_table(const DesignInput& in) {
   // Like the calculator's console, one row per 0.1 s; --csv has every step.
   const double every_s = std::max(0.1, in.settings.time_step_s);
   const bool physical = in.settings.model == DriveModel::physical;
-  TextTable t{{"time s", "speed mph", "accel g", "force N", "torque N m", "status"}, {}};
-  if (physical) t.headers.insert(t.headers.end(), {"phase A", "pack A", "pack V"});
+  TextTable t{{"time s", "speed mph", "distance ft", "accel g", "force N", "torque N m", "status"},
+              {}};
+  std::vector<int> digits{4, 5, 5, 4, 5, 5};
+  if (physical) {
+    t.headers.insert(t.headers.end(), {"phase A", "pack A", "pack V"});
+    digits.insert(digits.end(), {5, 5, 5});
+  }
   double next_print = 0.0;
-  std::size_t rows = 0;
+  std::size_t steps = 0;
+  std::vector<TimeRow> rows;
   for_each_row(in.design, in.settings, [&](const EulerRow& r) {
-    ++rows;
+    ++steps;
     if (r.time_s + 1e-9 < next_print) return;
     next_print += every_s;
-    t.rows.push_back(
-        {format_cell(r.time_s, 4), format_cell(units::mph_from_m_per_s(r.speed_m_per_s), 5),
-         format_cell(r.accel_m_per_s2 / units::kStandardGravity, 4), format_cell(r.force_n, 5),
-         format_cell(r.torque_nm, 5), r.traction_limited ? "LIMIT" : "MOTOR"});
+    TimeRow row{
+        {r.time_s, units::mph_from_m_per_s(r.speed_m_per_s), r.distance_m / units::kMetresPerFoot,
+         r.accel_m_per_s2 / units::kStandardGravity, r.force_n, r.torque_nm},
+        r.traction_limited};
     if (physical) {
-      t.rows.back().insert(t.rows.back().end(),
-                           {format_cell(r.phase_current_a, 5), format_cell(r.pack_current_a, 5),
-                            format_cell(r.pack_voltage_v, 5)});
+      row.values.insert(row.values.end(), {r.phase_current_a, r.pack_current_a, r.pack_voltage_v});
     }
+    rows.push_back(std::move(row));
   });
-  std::cout << t.to_console() << "(" << t.rows.size() << " of " << rows
+  std::vector<std::vector<std::string>> columns;
+  for (std::size_t c = 0; c < digits.size(); ++c)
+    columns.push_back(column_cells(rows, c, digits[c]));
+  // The status follows the motion's columns, before the physical model's currents.
+  const auto status_at = std::ranges::find(t.headers, "status") - t.headers.begin();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::vector<std::string> cells;
+    for (const std::vector<std::string>& column : columns) cells.push_back(column[i]);
+    cells.insert(cells.begin() + status_at, rows[i].traction_limited ? "LIMIT" : "MOTOR");
+    t.rows.push_back(std::move(cells));
+  }
+  std::cout << t.to_console() << "(" << t.rows.size() << " of " << steps
             << " rows shown; --csv OUT writes every step)\n\n";
 }
 
@@ -254,7 +289,9 @@ void setup_simulate(CLI::App& app, int& exit_code) {
   sub->add_option("file", opts->file,
                   "Design JSON or DrivetrainInputTemplate.txt (default: the spec's Table 5)");
   sub->add_option("--set", opts->set, "Override a parameter: NAME=VALUE (repeatable)");
-  sub->add_option("--method", opts->method, "euler (default, the calculator's) or exact");
+  sub->add_option("--method", opts->method,
+                  "exact or euler (default: the design file's, exact when it names none, as in "
+                  "a study; euler for the built-in design and a DrivetrainInputTemplate.txt)");
   sub->add_option("--dt", opts->dt, "Time step in s");
   sub->add_option("--t-end", opts->t_end, "Simulated time in s");
   sub->add_option("--distance-ft", opts->distance_ft, "Distance for time_to_distance_s (16)");

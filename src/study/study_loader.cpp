@@ -456,7 +456,6 @@ class StudyReader {
     if (const auto m = v.member("method")) {
       if (const auto method = m->parsed(parse_method, "must be \"exact\" or \"euler\"")) {
         study_.simulation.method = *method;
-        study_.method_given = true;
       }
     }
     bool ok = true;

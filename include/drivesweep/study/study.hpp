@@ -139,7 +139,6 @@ struct Study {
   std::vector<ParameterAxis> axes;  // every parameter the study names, in parameter_table order
   PartCatalog parts;                // the parts it chooses from (no kinds without "parts")
   SimulationSettings simulation;
-  bool method_given = false;  // the study chose simulation.method itself
   Constraints constraints;
   std::optional<Objective> objective;
   std::optional<double> distance_m;  // for time_to_distance_s
