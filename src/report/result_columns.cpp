@@ -69,6 +69,13 @@ std::vector<Metric> key_metrics(const Study& study) {
                    Metric::max_accel_g, Metric::wheel_speed_mismatch_percent}) {
     add(m);
   }
+  if (study.simulation.model == DriveModel::physical) {
+    // What the pack goes through in the sprint: its peak current, its sag, the charge used.
+    for (Metric m : {Metric::peak_battery_current_a, Metric::min_battery_voltage_v,
+                     Metric::sprint_charge_mah}) {
+      add(m);
+    }
+  }
   if (const auto& belts = study.constraints.belts) {
     if (belts->front) add(Metric::front_belt_teeth);
     if (belts->rear) add(Metric::rear_belt_teeth);

@@ -29,8 +29,9 @@ namespace drivesweep {
 namespace drivesweep {
 
 // The metrics worth a column in the ranked tables: the objective first, then the usual
-// trade-offs (time, top speed, pushing force, traction ratio, acceleration), the stock belts a
-// belts constraint chooses, and the limited metrics, each once.
+// trade-offs (time, top speed, pushing force, traction ratio, acceleration), in the physical
+// model the pack's peak current, lowest voltage and charge per sprint, the stock belts a belts
+// constraint chooses, and the limited metrics, each once.
 [[nodiscard]] std::vector<Metric> key_metrics(const Study& study);
 
 // A value for a table cell: 4-6 significant digits, "-" where unknown, "yes"/"no" for booleans.
