@@ -23,6 +23,7 @@ WIDTH_IN, HEIGHT_IN, DPI = 9.0, 5.6, 110  # 990 x 616 px
 CHOSEN_COLOUR = "#d62728"
 KNEE_COLOUR = "#ff7f0e"
 FRONT_COLOUR = "#1f77b4"
+BASELINE_COLOUR = "black"
 
 
 def load_matplotlib():
@@ -60,7 +61,8 @@ def draw_series(ax, drawn, mark_size):
     handles = []
     for s, colour, width, z in drawn:
         (line,) = ax.plot(finite(s["x"]), finite(s["y"]), label=s["label"], color=colour,
-                          linewidth=width, zorder=z)
+                          linewidth=width, zorder=z,
+                          linestyle="--" if s.get("baseline") else "-")
         handles.append(line)
         mark = s.get("mark")
         if mark is not None and mark["x"] is not None:
@@ -73,12 +75,20 @@ def draw_lines(plt, plot):
     fig, ax = new_figure(plt, plot)
     colours = line_colours(plt)
     drawn = []
+    others = 0
     for s in plot["series"]:
-        if s["highlight"]:
+        if s.get("baseline"):
+            drawn.append((s, BASELINE_COLOUR, 2.0, 4))
+        elif s.get("highlight"):
             drawn.append((s, CHOSEN_COLOUR, 3.0, 3))
         else:
-            drawn.append((s, colours[(len(drawn) - 1) % len(colours)], 1.6, 2))
+            drawn.append((s, colours[others % len(colours)], 1.6, 2))
+            others += 1
     handles = draw_series(ax, drawn, 7)
+    if plot.get("mark_label"):  # a legend entry for the dots
+        handles.append(ax.plot([], [], linestyle="none", marker="o", markersize=7,
+                               color="white", markeredgecolor="black",
+                               label=plot["mark_label"])[0])
     hline = plot.get("hline")
     if hline is not None:
         handles.append(ax.axhline(hline["y"], color="0.35", linestyle="--", linewidth=1.2,
@@ -87,14 +97,16 @@ def draw_lines(plt, plot):
     ax.set_ylim(bottom=0)
     ax.grid(True, alpha=0.3)
     ax.legend(handles=handles, loc="lower right", fontsize=9, framealpha=0.92)
-    zoom_on_marks(plt, ax, drawn, hline)
+    if plot.get("zoom"):
+        zoom_on_marks(plt, ax, drawn, hline)
     return fig
 
 
 def zoom_on_marks(plt, ax, drawn, hline):
-    """An inset magnifying where the lines reach their marks (the objective's distance): the
-    designs differ there by a few per cent, too little to see on the full axes."""
-    marks = [s["mark"] for s, _, _, _ in drawn if s.get("mark") and s["mark"]["x"] is not None]
+    """An inset magnifying where the ranked designs' lines reach their marks (the objective's
+    distance): they differ there by a few per cent, too little to see on the full axes."""
+    marks = [s["mark"] for s, _, _, _ in drawn
+             if s.get("mark") and s["mark"]["x"] is not None and not s.get("baseline")]
     if len(marks) < 2:
         return
     x0 = min(m["x"] for m in marks)
@@ -134,6 +146,9 @@ def draw_scatter(plt, plot):
         if p["style"] == "chosen":
             ax.scatter([p["x"]], [p["y"]], s=320, marker="*", color=CHOSEN_COLOUR,
                        edgecolor="black", linewidth=0.8, label=p["label"], zorder=5)
+        elif p["style"] == "baseline":
+            ax.scatter([p["x"]], [p["y"]], s=150, marker="X", color=BASELINE_COLOUR,
+                       edgecolor="white", linewidth=0.8, label=p["label"], zorder=6)
         else:
             ax.scatter([p["x"]], [p["y"]], s=170, marker="D", facecolor="none",
                        edgecolor=KNEE_COLOUR, linewidth=2.2, label=p["label"], zorder=4)
@@ -165,10 +180,19 @@ def draw_heatmap(plt, plot):
         setter(ticks)
         labeler([f"{values[i]:g}" for i in ticks])
     mark = plot.get("mark")
+    marked = False
     if mark is not None and mark["x"] in xs and mark["y"] in ys:
         ax.scatter([xs.index(mark["x"])], [ys.index(mark["y"])], s=260, marker="*",
                    color=CHOSEN_COLOUR, edgecolor="white", linewidth=1.0,
                    label=f'{mark["label"]}, the chosen design', zorder=5)
+        marked = True
+    baseline = plot.get("baseline")
+    if baseline is not None and baseline["x"] in xs and baseline["y"] in ys:
+        ax.scatter([xs.index(baseline["x"])], [ys.index(baseline["y"])], s=150, marker="X",
+                   color=BASELINE_COLOUR, edgecolor="white", linewidth=1.0,
+                   label=baseline["label"], zorder=6)
+        marked = True
+    if marked:
         ax.legend(loc="upper right", fontsize=9, framealpha=0.9)
     ax.text(1.0, -0.13, "grey: no feasible design", transform=ax.transAxes, ha="right",
             va="top", fontsize=8, color="0.35")

@@ -141,6 +141,41 @@ TEST(ObjectiveMaps, ChoosesThePairTheRuleNamesAndFillsItsCellsWithTheBest) {
   EXPECT_EQ(filled, cells.size());
 }
 
+// The centre of gravity sets the normal loads only: every value of it reaches the same best
+// time, so it moves the objective not at all. The wheels move it but are tied together by the
+// ride height (a diagonal, a quarter of the cells). The rule once took the largest sum of
+// spreads among the untied pairs, front wheel x centre of gravity (0 added); it now keeps to
+// the parameters that move the objective and shows the wheels' pair.
+constexpr std::string_view kFlatAxisStudy = R"({
+  "parameters": {
+    "front_wheel_diameter_in": [2, 2.5, 3, 3.5],
+    "rear_wheel_diameter_in": [2.5, 3, 3.5, 4],
+    "cog_from_rear_contact_in": [4, 5, 6],
+    "cog_to_front_contact_in": 6
+  },
+  "constraints": {"ride_height": {"rear_radius_minus_front_radius_in": 0.25}},
+  "objective": {"minimize": "time_to_distance_s", "distance_ft": 16},
+  "report": {"plots": true}
+})";
+
+TEST(ObjectiveMaps, AParameterThatMovesNoBestObjectiveIsNotAnAxis) {
+  const Study study = test::study_from(kFlatAxisStudy, "t.json");
+  const ParameterInfo* front = find_parameter("front_wheel_diameter_in");
+  const ParameterInfo* rear = find_parameter("rear_wheel_diameter_in");
+  const ParameterInfo* cog = find_parameter("cog_from_rear_contact_in");
+  const Plain p = plain_maps(study, {front, rear, cog});
+  ASSERT_EQ(spread(p.best_by_value.at(cog)), 0.0);
+  ASSERT_GT(spread(p.best_by_value.at(front)), 0.01);
+  EXPECT_DOUBLE_EQ(fill(p.cells.at({front, rear})), 0.25);
+  EXPECT_DOUBLE_EQ(fill(p.cells.at({front, cog})), 1.0);
+
+  const auto h = heat_map_of(study, 2);
+  ASSERT_TRUE(h);
+  EXPECT_EQ(h->x, front);
+  EXPECT_EQ(h->y, rear);
+  EXPECT_NE(h->why.find("tied together by a constraint"), std::string::npos) << h->why;
+}
+
 TEST(ObjectiveMaps, TheSameForAnyNumberOfThreads) {
   const Study study = test::study_from(kStudy, "t.json");
   const auto one = heat_map_of(study, 1);

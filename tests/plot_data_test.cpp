@@ -13,9 +13,11 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/report/design_review.hpp"
@@ -102,7 +104,8 @@ TEST(PlotData, DesignsThatMoveAlikeShareALineLabelledWithTheirRanks) {
   ASSERT_NE(distance, nullptr);
   EXPECT_EQ((*speed)["file"], "speed_time.png");
   EXPECT_EQ((*distance)["file"], "distance_time.png");
-  EXPECT_EQ((*speed)["title"], "Speed against time: the best 2 motions of the 4 ranked designs");
+  // Every ranked design is drawn, four designs on two lines.
+  EXPECT_EQ((*speed)["title"], "Speed against time: the 4 ranked designs (2 motions)");
   ASSERT_EQ((*speed)["series"].size(), 2u);
   ASSERT_EQ((*distance)["series"].size(), 2u);
   // Times to 5 significant digits, the distance to 4, the top speed to 3.
@@ -134,6 +137,25 @@ TEST(PlotData, AtMostEightMotionsAreDrawn) {
   ASSERT_NE(speed, nullptr);
   EXPECT_EQ((*speed)["series"].size(), 8u);
   EXPECT_EQ((*speed)["series"][7]["label"], "#8: 1.07 s to 16 ft, top 20 mph");
+  EXPECT_EQ((*speed)["title"], "Speed against time: the best 8 motions of the 10 ranked designs");
+}
+
+// The titles count in words that agree: one design is "the ranked design" (it was "the best 1
+// motions of the 1 ranked designs"), designs that all move alike "one motion".
+TEST(PlotData, TheTitlesCountTheDesignsGrammatically) {
+  SweepResult one;
+  one.candidates = {candidate(1, Design{}, 1.2, 19.6)};
+  EXPECT_EQ((*plot_of(plan_plots(study(), one, DesignReview{}), "lines"))["title"],
+            "Speed against time: the ranked design");
+  SweepResult alike = four_candidates();
+  alike.candidates[2].design = Design{};  // every design moves as Table 5's
+  EXPECT_EQ((*plot_of(plan_plots(study(), alike, DesignReview{}), "lines", 1))["title"],
+            "Distance against time: the 4 ranked designs (one motion)");
+  SweepResult distinct;
+  distinct.candidates = {candidate(1, Design{}, 1.2, 19.6),
+                         candidate(2, with_gearbox(15), 1.3, 25)};
+  EXPECT_EQ((*plot_of(plan_plots(study(), distinct, DesignReview{}), "lines"))["title"],
+            "Speed against time: the 2 ranked designs");
 }
 
 // The slowest plotted time is 1.3 s: the speed plot runs to ceil(4 x 1.3) / 2 = 3 s, the
@@ -158,6 +180,26 @@ TEST(PlotData, TheWindowsScaleWithTheSlowestTimeToTheDistance) {
   const json& plot = *plot_of(plan, "lines", 1);
   EXPECT_TRUE(near_rel(plot["hline"]["y"].get<double>(), 16.0, 1e-15));
   EXPECT_EQ(plot["hline"]["label"], "16 ft (the objective)");
+}
+
+// Both plots mark where each line covers the objective's distance: the speed plot at the speed
+// the line has then. Here the (hand-set) times fall in Table 5's traction-limited phase, where
+// v = mu g t exactly: 9.80665 m/s^2 x 0.2 s = 1.96133 m/s = 4.38735 mph.
+TEST(PlotData, TheSpeedAndDistancePlotsMarkTheObjectivesDistance) {
+  SweepResult r;
+  r.candidates = {candidate(1, Design{}, 0.2, 19.6), candidate(2, with_gearbox(15), 0.25, 25)};
+  const PlotPlan plan = plan_plots(study(), r, DesignReview{});
+  const json& speed = *plot_of(plan, "lines", 0);
+  const json& distance = *plot_of(plan, "lines", 1);
+  EXPECT_EQ(speed["series"][0]["mark"]["x"], 0.2);
+  EXPECT_TRUE(near_rel(speed["series"][0]["mark"]["y"].get<double>(), 0.2 * kG / kMph, 1e-5))
+      << speed["series"][0]["mark"];
+  EXPECT_EQ(speed["series"][1]["mark"]["x"], 0.25);
+  EXPECT_EQ(speed["mark_label"], "dots: where each line has covered 16 ft");
+  EXPECT_EQ(distance["series"][0]["mark"], json({{"x", 0.2}, {"y", 16.0}}));
+  EXPECT_EQ(distance["series"][1]["mark"], json({{"x", 0.25}, {"y", 16.0}}));
+  EXPECT_EQ(distance["zoom"], true);
+  EXPECT_FALSE(speed.contains("zoom"));
 }
 
 // Table 5 starts traction-limited (stall torque 0.4365 N m above the traction limit
@@ -378,6 +420,74 @@ TEST(PlotData, AnUncertainStudyBoxesEachTopDesignsSpreadAcrossTheScenarios) {
                                  "its Pareto front over the statistics only"),
             std::string::npos);
   EXPECT_NE(plan.skipped[1].find("the study lists no Pareto metrics"), std::string::npos);
+}
+
+// --- the baseline ----------------------------------------------------------------------------
+
+const Study& study_with_baseline(double gearbox) {
+  static std::map<double, Study> studies;
+  auto [it, fresh] = studies.try_emplace(gearbox);
+  if (fresh) {
+    it->second = test::study_from(R"({"name": "plots",
+      "parameters": {"gearbox_reduction": [10, 19], "current_limit_a": [40, 60]},
+      "objective": {"minimize": "time_to_distance_s", "distance_ft": 16},
+      "baseline": {"gearbox_reduction": )" +
+                                  format_value(gearbox) + R"(, "current_limit_a": 60}})");
+  }
+  return it->second;
+}
+
+// A feasible baseline that ranks third: 1.28 s to 16 ft, 20 mph.
+SweepResult with_baseline(SweepResult r) {
+  BaselineStanding b;
+  b.evaluation.verdict = Verdict::feasible;
+  b.evaluation.metrics[Metric::time_to_distance_s] = 1.28;
+  b.evaluation.metrics[Metric::top_speed_mph] = 20;
+  b.ahead = 2;
+  r.baseline = b;
+  return r;
+}
+
+TEST(PlotData, TheBaselineIsDrawnInTheSpeedDistanceParetoAndHeatMapPlots) {
+  const Study& s = study_with_baseline(10);
+  const PlotPlan plan = plan_plots(s, with_baseline(four_candidates()), [] {
+    DesignReview r =
+        review_with_front({{Metric::time_to_distance_s, false}, {Metric::top_speed_mph, true}});
+    r.heat_map = review_with_heat_map().heat_map;
+    return r;
+  }());
+  for (std::size_t k : {0u, 1u}) {
+    const json& series = (*plot_of(plan, "lines", k))["series"];
+    ASSERT_EQ(series.size(), 3u);  // two motions, then the baseline's
+    EXPECT_EQ(series[2]["label"], "baseline (rank 3): 1.28 s to 16 ft, top 20 mph");
+    EXPECT_EQ(series[2]["baseline"], true);
+    EXPECT_EQ(series[2]["mark"]["x"], 1.28);
+    // Its line is the baseline design's (10:1 at 60 A), not a ranked one's: at 10:1 the robot
+    // is faster than Table 5's 19:1 once past the traction-limited start.
+    EXPECT_NE(series[2]["y"], series[0]["y"]);
+  }
+  const json& points = (*plot_of(plan, "scatter"))["points"];
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(
+      points[2],
+      json({{"x", 1.28}, {"y", 20.0}, {"label", "baseline (rank 3)"}, {"style", "baseline"}}));
+  // 10:1 and 60 A are values of the heat map's axes.
+  EXPECT_EQ((*plot_of(plan, "heatmap"))["baseline"],
+            json({{"x", 10.0}, {"y", 60.0}, {"label", "baseline (rank 3)"}}));
+}
+
+TEST(PlotData, ABaselineOffTheHeatMapsValuesIsNotMarkedOnIt) {
+  const PlotPlan plan =
+      plan_plots(study_with_baseline(12), with_baseline(four_candidates()), review_with_heat_map());
+  EXPECT_FALSE(plot_of(plan, "heatmap")->contains("baseline"));
+  EXPECT_EQ((*plot_of(plan, "lines"))["series"].size(), 3u);  // still drawn against time
+}
+
+TEST(PlotData, ABaselineThatFailsAGeometricConstraintHasNoMetricsToDraw) {
+  SweepResult r = with_baseline(four_candidates());
+  r.baseline->evaluation.verdict = Verdict::ride_height;
+  const PlotPlan plan = plan_plots(study_with_baseline(10), r, DesignReview{});
+  EXPECT_EQ((*plot_of(plan, "lines"))["series"].size(), 2u);
 }
 
 }  // namespace

@@ -14,6 +14,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A pair qualifies for the heat map when at least this share of its cells is filled.
 constexpr double kMinFill = 0.5;
+// A parameter moves the best objective when its spread exceeds this share of the objective's
+// magnitude (below it, the round-off of ties such as 1.1e-16 s).
+constexpr double kNegligibleSpread = 1e-9;
 
 // The index of `value` among the ascending `sorted` values; kNone if absent (never, for a
 // design of the study's grid).
@@ -121,30 +124,64 @@ HeatMap ObjectiveMaps::make_map(const Pair& pair, const std::string& why) const 
   return m;
 }
 
-std::optional<HeatMap> ObjectiveMaps::heat_map() const {
+bool ObjectiveMaps::matters(const Axis& axis) const {
+  double scale = 0;
+  for (const BestCell& c : axis.best) {
+    if (c.filled() && std::isfinite(c.objective)) scale = std::max(scale, std::fabs(c.objective));
+  }
+  return spread(axis) > kNegligibleSpread * scale;
+}
+
+const ObjectiveMaps::Pair* ObjectiveMaps::widest_spread(
+    const std::vector<const Pair*>& pairs) const {
   const Pair* chosen = nullptr;
   double best_score = -1;
-  const Pair* fullest = nullptr;
-  double best_fill = 0;
-  for (const Pair& p : pairs_) {
-    const double f = fill(p);
-    if (f > best_fill) {
-      best_fill = f;
-      fullest = &p;
-    }
-    const double score = spread(axes_[p.a]) + spread(axes_[p.b]);
-    if (f >= kMinFill && score > best_score) {
+  for (const Pair* p : pairs) {
+    const double score = spread(axes_[p->a]) + spread(axes_[p->b]);
+    if (fill(*p) >= kMinFill && score > best_score) {
       best_score = score;
-      chosen = &p;
+      chosen = p;
     }
   }
-  if (chosen != nullptr) {
-    return make_map(*chosen,
+  return chosen;
+}
+
+const ObjectiveMaps::Pair* ObjectiveMaps::fullest(const std::vector<const Pair*>& pairs) const {
+  const Pair* chosen = nullptr;
+  double best_fill = 0;
+  for (const Pair* p : pairs) {
+    if (const double f = fill(*p); f > best_fill) {
+      best_fill = f;
+      chosen = p;
+    }
+  }
+  return chosen;
+}
+
+std::optional<HeatMap> ObjectiveMaps::heat_map() const {
+  std::vector<const Pair*> both_matter, all;
+  for (const Pair& p : pairs_) {
+    all.push_back(&p);
+    if (matters(axes_[p.a]) && matters(axes_[p.b])) both_matter.push_back(&p);
+  }
+  if (const Pair* p = widest_spread(both_matter)) {
+    return make_map(*p,
                     "the two swept parameters along which the best objective changes most "
                     "(largest sum of spreads) among pairs not tied together by a constraint");
   }
-  if (fullest != nullptr) {
-    return make_map(*fullest,
+  if (const Pair* p = fullest(both_matter)) {
+    return make_map(*p,
+                    "the pair with the most feasible cells among the swept parameters that move "
+                    "the best objective (every pair of them is tied together by a constraint)");
+  }
+  if (const Pair* p = widest_spread(all)) {
+    return make_map(*p,
+                    "the pair along which the best objective changes most (largest sum of "
+                    "spreads) among pairs not tied together by a constraint (no two swept "
+                    "parameters both move it)");
+  }
+  if (const Pair* p = fullest(all)) {
+    return make_map(*p,
                     "every pair of swept parameters is tied together by a constraint; this is "
                     "the pair with the most feasible cells");
   }

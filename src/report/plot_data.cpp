@@ -30,6 +30,27 @@ ordered_json number(double x) {
   return std::stod(format_significant(x, 6));
 }
 
+// The baseline's design and metrics, when the study names one and its metrics were computed
+// (a baseline that fails a geometric constraint has none).
+struct BaselineView {
+  const Design* design = nullptr;
+  const Metrics* metrics = nullptr;
+};
+std::optional<BaselineView> baseline_view(const Study& study, const SweepResult& result) {
+  if (!study.baseline || !result.baseline) return std::nullopt;
+  const Evaluation& e = result.baseline->evaluation;
+  if (is_geometric_rejection(e.verdict)) return std::nullopt;
+  return BaselineView{&study.baseline->design, &e.metrics};
+}
+
+// "the baseline (rank 12)", "the baseline (fails traction_ratio >= 1)".
+std::string baseline_name(const SweepResult& result) {
+  const BaselineStanding& b = *result.baseline;
+  if (b.feasible() && b.ahead) return "baseline (rank " + std::to_string(*b.ahead + 1) + ")";
+  if (b.feasible()) return "baseline";
+  return "baseline (infeasible: " + std::string(to_string(b.evaluation.verdict)) + ")";
+}
+
 // --- speed and distance against time -------------------------------------------------------
 
 // Designs with equal motion constants (to the ranking's round-off) move identically: the spec
@@ -87,14 +108,43 @@ std::string rank_list(const std::vector<std::size_t>& ranks) {
   return s;
 }
 
-std::string motion_label(const Study& study, const MotionGroup& g) {
-  const Metrics& m = g.first->metrics;
-  std::string s = rank_list(g.ranks) + ": ";
+std::string motion_summary(const Study& study, const Metrics& m) {
+  std::string s;
   if (study.distance_m && std::isfinite(m[Metric::time_to_distance_s])) {
     s += format_significant(m[Metric::time_to_distance_s], 5) + " s to " +
          format_significant(*study.distance_m / units::kMetresPerFoot, 4) + " ft, ";
   }
   return s + "top " + format_significant(m[Metric::top_speed_mph], 3) + " mph";
+}
+
+std::string motion_label(const Study& study, const MotionGroup& g) {
+  return rank_list(g.ranks) + ": " + motion_summary(study, g.first->metrics);
+}
+
+// "the 20 ranked designs", "the ranked design", "the best 8 motions of the 20 ranked designs".
+std::string plotted_designs(const std::vector<MotionGroup>& groups, std::size_t ranked) {
+  std::size_t covered = 0;
+  for (const MotionGroup& g : groups) covered += g.ranks.size();
+  const std::string designs =
+      ranked == 1 ? "the ranked design" : "the " + std::to_string(ranked) + " ranked designs";
+  if (covered < ranked) {
+    return "the best " + std::to_string(groups.size()) + " motions of " + designs;
+  }
+  if (groups.size() == ranked) return designs;
+  return designs + (groups.size() == 1 ? " (one motion)"
+                                       : " (" + std::to_string(groups.size()) + " motions)");
+}
+
+// The speed of a sampled line at time t, linearly between its samples (t inside the samples).
+std::optional<double> value_at(const ordered_json& xs, const ordered_json& ys, double t) {
+  for (std::size_t i = 1; i < xs.size(); ++i) {
+    if (xs[i].is_null() || ys[i].is_null() || xs[i - 1].is_null() || ys[i - 1].is_null()) continue;
+    const double x0 = xs[i - 1].get<double>(), x1 = xs[i].get<double>();
+    if (t < x0 || t > x1) continue;
+    const double y0 = ys[i - 1].get<double>(), y1 = ys[i].get<double>();
+    return x1 > x0 ? y0 + (y1 - y0) * (t - x0) / (x1 - x0) : y1;
+  }
+  return std::nullopt;
 }
 
 // The slowest plotted time to the study's distance; 0 when there is no distance or a plotted
@@ -141,6 +191,19 @@ Trajectory trajectory(const Study& study, const Design& d, double t_end_s) {
   return out;
 }
 
+// One line of the speed or distance plot, with a dot where it reaches the objective's
+// distance (`time_s`; none when not reached or not asked for).
+ordered_json motion_series(const std::string& label, const Trajectory& t, bool speed,
+                           std::optional<double> time_s, std::optional<double> distance_ft) {
+  const ordered_json& y = speed ? t.speed_mph : t.distance_ft;
+  ordered_json s{{"label", label}, {"x", t.t}, {"y", y}};
+  if (time_s && std::isfinite(*time_s)) {
+    const auto at = speed ? value_at(t.t, y, *time_s) : distance_ft;
+    if (at) s["mark"] = {{"x", number(*time_s)}, {"y", number(*at)}};
+  }
+  return s;
+}
+
 void add_motion_plots(const Study& study, const SweepResult& result, PlotPlan& plan) {
   if (result.candidates.empty()) {
     plan.skipped.push_back("Speed and distance against time: no feasible design.");
@@ -148,23 +211,39 @@ void add_motion_plots(const Study& study, const SweepResult& result, PlotPlan& p
   }
   const std::vector<MotionGroup> groups = motion_groups(result.candidates, study.simulation.model);
   const double slowest = slowest_time_s(study, groups);
+  const std::optional<double> distance_ft =
+      study.distance_m ? std::optional(*study.distance_m / units::kMetresPerFoot) : std::nullopt;
+  // The dots where each line reaches the objective's distance, when every plotted line does.
+  auto reached = [&](const Metrics& m) {
+    return slowest > 0 ? std::optional(m[Metric::time_to_distance_s]) : std::nullopt;
+  };
+  const double speed_end = speed_window_s(study, slowest);
+  const double distance_end = distance_window_s(study, slowest);
   ordered_json speed = ordered_json::array(), distance = ordered_json::array();
   for (const MotionGroup& g : groups) {
     const std::string label = motion_label(study, g);
     const bool chosen = g.first->rank == 1;
-    const Trajectory fast = trajectory(study, g.first->design, speed_window_s(study, slowest));
-    speed.push_back(
-        {{"label", label}, {"highlight", chosen}, {"x", fast.t}, {"y", fast.speed_mph}});
-    const Trajectory near = trajectory(study, g.first->design, distance_window_s(study, slowest));
-    ordered_json d{{"label", label}, {"highlight", chosen}, {"x", near.t}, {"y", near.distance_ft}};
-    if (slowest > 0) {  // where the line reaches the objective's distance
-      d["mark"] = {{"x", number(g.first->metrics[Metric::time_to_distance_s])},
-                   {"y", number(*study.distance_m / units::kMetresPerFoot)}};
-    }
-    distance.push_back(std::move(d));
+    const auto time = reached(g.first->metrics);
+    speed.push_back(motion_series(label, trajectory(study, g.first->design, speed_end), true, time,
+                                  distance_ft));
+    distance.push_back(motion_series(label, trajectory(study, g.first->design, distance_end), false,
+                                     time, distance_ft));
+    speed.back()["highlight"] = chosen;
+    distance.back()["highlight"] = chosen;
   }
-  const std::string which = "the best " + std::to_string(groups.size()) + " motions of the " +
-                            std::to_string(result.candidates.size()) + " ranked designs";
+  const auto baseline = baseline_view(study, result);
+  if (baseline) {
+    const std::string label =
+        baseline_name(result) + ": " + motion_summary(study, *baseline->metrics);
+    const auto time = reached(*baseline->metrics);
+    speed.push_back(motion_series(label, trajectory(study, *baseline->design, speed_end), true,
+                                  time, distance_ft));
+    distance.push_back(motion_series(label, trajectory(study, *baseline->design, distance_end),
+                                     false, time, distance_ft));
+    speed.back()["baseline"] = true;
+    distance.back()["baseline"] = true;
+  }
+  const std::string which = plotted_designs(groups, result.candidates.size());
   ordered_json sp{{"kind", "lines"},
                   {"file", kSpeedPlotFile},
                   {"title", "Speed against time: " + which},
@@ -176,25 +255,29 @@ void add_motion_plots(const Study& study, const SweepResult& result, PlotPlan& p
                   {"title", "Distance against time: " + which},
                   {"x_label", "time (s)"},
                   {"y_label", "distance (ft)"},
-                  {"series", std::move(distance)}};
-  if (study.distance_m) {
-    const double ft = *study.distance_m / units::kMetresPerFoot;
-    di["hline"] = {{"y", ft}, {"label", format_significant(ft, 4) + " ft (the objective)"}};
+                  {"series", std::move(distance)},
+                  {"zoom", true}};
+  if (distance_ft) {
+    const std::string at = format_significant(*distance_ft, 4) + " ft";
+    di["hline"] = {{"y", *distance_ft}, {"label", at + " (the objective)"}};
+    if (slowest > 0) sp["mark_label"] = "dots: where each line has covered " + at;
   }
   plan.data["plots"].push_back(std::move(sp));
   plan.data["plots"].push_back(std::move(di));
-  const std::string how = " Each line is one motion of " + which +
-                          " (designs that move identically share a line, labelled with their "
-                          "ranks); the rank-1 design is drawn thickest. Computed with the "
-                          "study's method (" +
-                          std::string(to_string(study.simulation.method)) + ").";
+  std::string how = " Each line is one motion of " + which +
+                    " (designs that move identically share a line, labelled with their ranks); "
+                    "the rank-1 design is drawn thickest";
+  if (baseline) how += ", the study's baseline dashed";
+  how += ". Computed with the study's method (" + std::string(to_string(study.simulation.method)) +
+         ").";
+  const std::string dots =
+      slowest > 0 ? " The dots mark where each line has covered the objective's distance." : "";
   plan.images.push_back(
-      {kSpeedPlotFile, "Speed against time", "Speed of the top designs from rest." + how});
+      {kSpeedPlotFile, "Speed against time", "Speed of the top designs from rest." + dots + how});
   plan.images.push_back({kDistancePlotFile, "Distance against time",
                          "Distance covered from rest, up to a little past the slowest line's "
-                         "time to the objective's distance (the dashed line); the dots mark "
-                         "where each line reaches it." +
-                             how});
+                         "time to the objective's distance (the dashed line)." +
+                             dots + how});
 }
 
 // --- the Pareto scatter ----------------------------------------------------------------------
@@ -269,6 +352,9 @@ void add_pareto_plot(const Study& study, const SweepResult& result, const Design
   if (!review.ranked_values.empty())
     point(review.ranked_values.front(), "#1, the chosen design", "chosen");
   point(f.groups[f.knee].metrics, "knee point", "knee");
+  // The baseline's nominal values; an uncertain study's front is over statistics it has not.
+  const auto baseline = study.uncertainty ? std::nullopt : baseline_view(study, result);
+  if (baseline) point(*baseline->metrics, baseline_name(result), "baseline");
   plan.data["plots"].push_back(
       {{"kind", "scatter"},
        {"file", kParetoPlotFile},
@@ -282,7 +368,8 @@ void add_pareto_plot(const Study& study, const SweepResult& result, const Design
       "among " +
       sampled + " (grey), on " + std::string(to_string(mx)) + " and " + std::string(to_string(my)) +
       ", the first two Pareto metrics that vary; star: the rank-1 design; "
-      "diamond: the knee point.";
+      "diamond: the knee point" +
+      std::string(baseline ? "; cross: the study's baseline." : ".");
   if (study.uncertainty) {
     caption += " Each value is the design's " + to_string(*statistic) + " across the " +
                format_value(study.uncertainty->scenario_count()) + " scenarios (the nominal " +
@@ -339,18 +426,29 @@ void add_heat_map(const Study& study, const SweepResult& result, const HeatMap& 
     const Design& d = result.candidates.front().design;
     plot["mark"] = {{"x", d.*h.x->member}, {"y", d.*h.y->member}, {"label", "#1"}};
   }
+  // The baseline where it falls on the map's grid of values.
+  const bool baseline_on_map =
+      study.baseline && result.baseline &&
+      std::ranges::binary_search(h.x_values, study.baseline->design.*h.x->member) &&
+      std::ranges::binary_search(h.y_values, study.baseline->design.*h.y->member);
+  if (baseline_on_map) {
+    const Design& b = study.baseline->design;
+    plot["baseline"] = {
+        {"x", b.*h.x->member}, {"y", b.*h.y->member}, {"label", baseline_name(result)}};
+  }
   plan.data["plots"].push_back(std::move(plot));
-  plan.images.push_back(
-      {kHeatMapPlotFile, "Heat map of the objective",
-       "Each cell is the best " + std::string(to_string(o.metric)) +
-           " of the feasible designs with that " + std::string(h.x->name) + " and " +
-           std::string(h.y->name) +
-           " (any values of the other parameters); grey cells "
-           "have no feasible design; the star is the rank-1 design. The axes are " +
-           h.why + ": " + std::string(h.x->name) + " moves the best objective by " +
-           with_unit(o.metric, study, format_significant(h.x_spread, 4)) + ", " +
-           std::string(h.y->name) + " by " +
-           with_unit(o.metric, study, format_significant(h.y_spread, 4)) + "."});
+  plan.images.push_back({kHeatMapPlotFile, "Heat map of the objective",
+                         "Each cell is the best " + std::string(to_string(o.metric)) +
+                             " of the feasible designs with that " + std::string(h.x->name) +
+                             " and " + std::string(h.y->name) +
+                             " (any values of the other parameters); grey cells "
+                             "have no feasible design; the star is the rank-1 design" +
+                             (baseline_on_map ? ", the cross the study's baseline" : "") +
+                             ". The axes are " + h.why + ": " + std::string(h.x->name) +
+                             " moves the best objective by " +
+                             with_unit(o.metric, study, format_significant(h.x_spread, 4)) + ", " +
+                             std::string(h.y->name) + " by " +
+                             with_unit(o.metric, study, format_significant(h.y_spread, 4)) + "."});
 }
 
 // --- the spread across the scenarios ---------------------------------------------------------
@@ -380,10 +478,10 @@ void add_robust_spread_plot(const Study& study, const SweepResult& result, PlotP
                      {"statistic", number(r.statistic)}});
   }
   const Metric m = study.objective->metric;
-  const std::string ranked = std::to_string(result.candidates.size()) + " ranked designs";
-  const std::string which = shown == result.candidates.size()
-                                ? "the " + ranked
-                                : "the top " + std::to_string(shown) + " of the " + ranked;
+  const std::size_t n = result.candidates.size();
+  const std::string ranked = n == 1 ? "ranked design" : std::to_string(n) + " ranked designs";
+  const std::string which =
+      shown == n ? "the " + ranked : "the top " + std::to_string(shown) + " of the " + ranked;
   plan.data["plots"].push_back(
       {{"kind", "box"},
        {"file", kRobustSpreadPlotFile},

@@ -96,6 +96,8 @@ std::string metric_label(Metric m, const Study& study) {
 }  // namespace
 
 std::string axis_label(const ParameterInfo& p, bool with_unit) {
+  // A count (motors per side) is a number of things, not a dimensionless ratio.
+  if (p.is_integer && p.unit.empty()) return words(p.name);
   const std::string label = parameter_label(p.name);
   return with_unit ? label : without_unit(label);
 }

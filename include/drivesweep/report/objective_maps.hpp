@@ -5,11 +5,15 @@
 //
 // Which two axes the heat map shows (heat_map()): the pair of swept parameters along which the
 // best objective changes most. For each swept parameter its spread is the range (max - min) of
-// the best objective found at each of its values. A pair qualifies when its parameters are not
-// tied to each other by a constraint: at least half of the cells between the rows and columns
-// that hold a feasible design are filled (front and rear wheel under the ride-height rule fill
-// only a diagonal). The qualifying pair with the largest sum of spreads wins, ties in
-// parameter_table order; if no pair qualifies, the best-filled pair is shown.
+// the best objective found at each of its values; the parameter moves the objective when its
+// spread is above 1e-9 of the objective's magnitude (a parameter whose every value reaches the
+// same best, as the motor count when the best designs all sit at the traction bound, does not).
+// A pair is untied when its parameters are not tied to each other by a constraint: at least half
+// of the cells between the rows and columns that hold a feasible design are filled (front and
+// rear wheel under the ride-height rule fill only a diagonal). Among the pairs of two parameters
+// that move the objective: the untied pair with the largest sum of spreads, else the best-filled
+// one. Only when no two parameters move it, the same over every pair. Ties in parameter_table
+// order.
 
 #include <cstddef>
 #include <cstdint>
@@ -76,6 +80,11 @@ class ObjectiveMaps {
     std::vector<BestCell> cells;  // [ib * axes_[a].sorted.size() + ia]
   };
   [[nodiscard]] double spread(const Axis& axis) const;
+  [[nodiscard]] bool matters(const Axis& axis) const;  // moves the best objective
+  // Of `pairs`, the untied one with the largest sum of spreads; nullptr if none is untied.
+  [[nodiscard]] const Pair* widest_spread(const std::vector<const Pair*>& pairs) const;
+  // Of `pairs`, the one with the largest share of its cells filled; nullptr if none has any.
+  [[nodiscard]] const Pair* fullest(const std::vector<const Pair*>& pairs) const;
   [[nodiscard]] double fill(const Pair& pair) const;
   [[nodiscard]] HeatMap make_map(const Pair& pair, const std::string& why) const;
 
