@@ -102,6 +102,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/drivesweep.1
   COMMAND ${CMAKE_COMMAND} -DDRIVESWEEP=$<TARGET_FILE:drivesweep> -DVERSION=${PROJECT_VERSION}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/drivesweep.1 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/man_page.cmake
   DEPENDS drivesweep ${CMAKE_CURRENT_SOURCE_DIR}/cmake/man_page.cmake
+          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/man_page_sections.roff
   COMMENT "Writing the man page drivesweep.1 from drivesweep's help")
 add_custom_target(drivesweep_man_page ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/drivesweep.1)
 

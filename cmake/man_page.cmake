@@ -1,5 +1,7 @@
 # Writes the man page drivesweep.1 from the program's own help text: `DRIVESWEEP --help` as the
-# description, then `DRIVESWEEP help COMMAND` for every command it lists.
+# description, then `DRIVESWEEP help COMMAND` for every command it lists, then the sections of
+# man_page_sections.roff beside this script (examples, study format, environment, files, exit
+# status).
 #   cmake -DDRIVESWEEP=path/to/drivesweep -DVERSION=0.1.0 -DOUT=drivesweep.1 -P man_page.cmake
 
 function(help_text out_var)
@@ -39,4 +41,6 @@ foreach(command IN LISTS commands)
   roff_verbatim(text "${text}")
   string(APPEND page ".SS ${command}\n${text}")
 endforeach()
+file(READ ${CMAKE_CURRENT_LIST_DIR}/man_page_sections.roff sections)
+string(APPEND page "${sections}")
 file(WRITE ${OUT} "${page}")

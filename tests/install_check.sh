@@ -3,7 +3,9 @@
 #   install_check.sh CMAKE BUILD_DIR
 # Checks that the program, plot.py, the schema, the studies and the man page are where a user
 # looks for them, that the installed program runs an installed example with --plots and draws
-# them with the installed plot.py (not the source tree's), and that the man page has every command's help.
+# them with the installed plot.py (not the source tree's), and that the man page has every command's help
+# and its examples, study format, environment (every DRIVESWEEP_ variable src/ reads), files and
+# exit status.
 set -euo pipefail
 cmake_command=$1 build_dir=$2
 work=$(mktemp -d)
@@ -44,8 +46,24 @@ used=$(sort -u "$work/scripts-run" | xargs -r realpath -m)
 
 page=$prefix/share/man/man1/drivesweep.1
 grep -q '^\.TH DRIVESWEEP 1 ' "$page" || fail "$page has no .TH title line"
-for command in simulate import validate run list schema help version; do
+for command in simulate import init validate run list schema help version; do
   grep -q "^\.SS $command\$" "$page" || fail "the man page has no section for $command"
 done
 grep -q -- "--csv-plain" "$page" || fail "the man page does not show simulate --csv-plain"
+for section in EXAMPLES "STUDY FORMAT" ENVIRONMENT FILES "EXIT STATUS"; do
+  grep -q "^\.SH $section\$" "$page" || fail "the man page has no $section section"
+done
+grep -q "^drivesweep init my-robot\$" "$page" || fail "the man page's examples do not start with init"
+for variable in DRIVESWEEP_PYTHON DRIVESWEEP_PLOT_SCRIPT; do
+  grep -q "^\.B $variable\$" "$page" || fail "the man page's ENVIRONMENT does not name $variable"
+done
+# Every variable the program reads is named there.
+for variable in $(grep -rhoE 'env\("DRIVESWEEP_[A-Z_]+"|getenv\("DRIVESWEEP_[A-Z_]+"' \
+                    "$(dirname "$0")/../src" | grep -oE 'DRIVESWEEP_[A-Z_]+' | sort -u); do
+  grep -q "^\.B $variable\$" "$page" || fail "the man page's ENVIRONMENT does not name $variable"
+done
+if command -v man >/dev/null; then  # the page renders without troff's warnings
+  warnings=$(MANWIDTH=80 man --warnings -l "$page" 2>&1 >/dev/null | grep -iE 'warning|error' || true)
+  [[ -z $warnings ]] || fail "man reports problems with the page: $warnings"
+fi
 echo "install_check: installed into $prefix and ran $prefix/bin/drivesweep"

@@ -530,7 +530,7 @@ drivesweep_cli_case(usage.no_subcommand
   ARGS EXIT 2 NO_ERROR_FORMAT TEXT "A subcommand is required")
 drivesweep_cli_case(usage.unknown_subcommand
   ARGS frobnicate EXIT 2 NO_ERROR_FORMAT
-  TEXT [["frobnicate" is not a drivesweep command; the commands are simulate, import, validate, run, fit, list, schema, help and version (drivesweep help)]])
+  TEXT [["frobnicate" is not a drivesweep command; the commands are simulate, import, init, validate, run, fit, list, schema, help and version (drivesweep help)]])
 drivesweep_cli_case(usage.validate_without_file
   ARGS validate EXIT 2 NO_ERROR_FORMAT TEXT "study is required")
 drivesweep_cli_case(usage.simulate_two_files
@@ -559,7 +559,7 @@ drivesweep_cli_case(good.version_command
   ARGS version EXPECT "^drivesweep [0-9]+\\.[0-9]+\\.[0-9]+\n$" SAME_OUTPUT_AS --version)
 drivesweep_cli_case(bad.help_unknown_command
   ARGS help frobnicate EXIT 2 ERROR_LINES 1
-  TEXT "help frobnicate: not a drivesweep command; the commands are simulate, import, validate, run, fit, list, schema, help and version")
+  TEXT "help frobnicate: not a drivesweep command; the commands are simulate, import, init, validate, run, fit, list, schema, help and version")
 # run --help says it sweeps a grid or searches with NLopt (it said only that it swept a grid).
 drivesweep_cli_case(good.run_help
   ARGS run --help
@@ -588,6 +588,23 @@ drivesweep_cli_case(good.simulate_default
        "Method: euler (the spec calculator's explicit Euler loop), dt 0.02 s, 5 s"
        "time_to_distance_s (16 ft)"
   REJECT "do not roll at the same speed" "error")
+# The time table has a distance column: at 0.4 s, still at the traction limit (1 g from rest,
+# the trapezoid rule exact on a linear speed), 0.5 * 9.80665 m/s^2 * (0.4 s)^2 = 0.784532 m
+# = 2.5739 ft.
+drivesweep_cli_case(good.simulate_distance_column
+  ARGS simulate
+  EXPECT "\ntime s +speed mph +distance ft +accel g +force N +torque N m +status\n"
+         "\n0\\.4 +8\\.7747 +2\\.5739 +1 +66\\.723 +0\\.16725 +LIMIT\n")
+# A force, acceleration or torque that is the round-off of zero at top speed (2.9486e-14 N
+# against 66.7 N at the start) prints as 0.
+drivesweep_cli_case(good.simulate_round_off_prints_as_zero
+  ARGS simulate ${STUDIES}/physical.json
+  EXPECT "\n3\\.4 +18\\.153 +[0-9.]+ +0 +0 +0 +MOTOR "
+  REJECT "[0-9]e-1[4-9]")
+# A design file that names no method runs the method a study runs without one: exact.
+drivesweep_cli_case(good.simulate_design_file_method_as_a_study
+  ARGS simulate ${GOOD}/same_as_design.json
+  TEXT "Method: exact (closed-form solution")
 drivesweep_cli_case(good.simulate_template_csv
   ARGS simulate ${REFERENCE}/DrivetrainInputTemplate.txt --csv out.csv
   TEXT "Wrote out.csv"
