@@ -56,3 +56,6 @@ drivesweep_cli_case(init.refuses_to_replace_the_parts_file
 drivesweep_cli_case(init.help
   ARGS help init TEXT "Usage: drivesweep init [OPTIONS] name" "--model" "--parts"
   SAME_OUTPUT_AS init --help)
+# A NAME that leaves no file name (it wrote a hidden ".json").
+drivesweep_cli_case(init.refuses_a_name_without_a_file_name
+  ARGS init .json EXIT 2 ERROR_LINES 1 TEXT [[error: init ".json": NAME must name a file]])

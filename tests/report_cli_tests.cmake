@@ -67,6 +67,12 @@ drivesweep_cli_case(report.default_study
   REJECT "warning"
   PRESENT out/pareto.csv out/report.md
   FILE_MATCHES out/report.md "## Sensitivity to the assumptions.*mu = 0\\.7.*## Plots.*objective_heatmap\\.png"
+               # Its baseline (studies/shear-force.json) drawn in each plot of designs, the dots
+               # where each line covers 16 ft in both motion plots.
+               out/plot-data.json [["label":"baseline \(rank 98\): 1\.0998 s to 16 ft, top 15\.5 mph".*"label":"baseline \(rank 98\): 1\.0998 s]]
+               out/plot-data.json [["label":"baseline \(rank 98\)","style":"baseline"]]
+               out/plot-data.json [["kind":"heatmap".*"baseline":{"x":80\.0,"y":28\.0]]
+               out/plot-data.json [["mark_label":"dots: where each line has covered 16 ft"]]
   FIXTURE_SETUP report_default_plots)
 drivesweep_cli_files_check(report.default_study_pngs report_default_plots ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake
                            ${DRIVESWEEP_CLI_WORK}/report.default_study/out "${REPORT_PNGS}")

@@ -97,7 +97,7 @@ TEST(StartingStudy, WithPartsItReadsItsPartsFileBesideIt) {
   EXPECT_TRUE(study.constraints.weight);
   EXPECT_FALSE(study.baseline);
   std::size_t part_axes = 0;
-  for (const ParameterAxis& a : study.axes) part_axes += a.is_part_axis() ? 1 : 0;
+  for (const ParameterAxis& a : study.axes) part_axes += a.is_part_axis() ? 1u : 0u;
   EXPECT_GE(part_axes, 5u);
   std::filesystem::remove_all(dir);
 }

@@ -39,9 +39,10 @@ void refuse_existing(const fs::path& path) {
 
 int run_init(const InitOptions& o) {
   const fs::path study_file = study_path(o.name);
-  const std::string stem = study_file.stem().string();
-  if (stem.empty() || !study_file.has_filename()) {
-    throw InputError("init " + o.name + ": NAME must name a file, e.g. my-robot");
+  const std::string file_name = study_file.filename().string();
+  const std::string stem = file_name.substr(0, file_name.size() - std::string(".json").size());
+  if (stem.empty() || o.name.ends_with('/')) {
+    throw InputError("init \"" + o.name + "\": NAME must name a file, e.g. my-robot");
   }
   StartingStudyOptions options{
       .name = stem,
