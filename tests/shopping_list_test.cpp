@@ -11,6 +11,7 @@
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 #include "support/brute_force.hpp"
+#include "support/problems.hpp"
 #include "support/study_text.hpp"
 
 namespace drivesweep {
@@ -88,6 +89,77 @@ TEST(ShoppingList, CountsMassesBeltsAndTotalAgainstAHandCalculation) {
   EXPECT_EQ(md.find("### Rank 2"), std::string::npos);  // one design
   EXPECT_NE(md.find("| motor | Repeat 3536 | 2 | 200 | 400 |"), std::string::npos) << md;
   EXPECT_NE(md.find("Parts: 1260 g; the robot: 29.2778 lb"), std::string::npos) << md;
+}
+
+// One pack feeds every motor: a battery part that says "per_robot": 1 is counted once, while a
+// part of a side without it is counted twice, in the weight budget and the shopping list alike.
+// The battery axis varies (two packs), so that the grid's per-design mass is checked as well.
+constexpr const char* kBatteryStudy = R"({
+  "model": "physical",
+  "parts": {
+    "battery": [{"name": "6S 1300", "parameters": {"battery_voltage_v": 22.2,
+                  "battery_resistance_ohm": 0.015}, "mass_g": 210, "per_robot": 1},
+                {"name": "4S 1500", "parameters": {"battery_voltage_v": 14.8,
+                  "battery_resistance_ohm": 0.012}, "mass_g": 170, "per_robot": 1}],
+    "front_wheel": [{"name": "w25", "parameters": {"front_wheel_diameter_in": 2.5}, "mass_g": 60}]
+  },
+  "parameters": {"battery": "all", "front_wheel": "w25", "motor_resistance_ohm": 0.035,
+                 "motor_no_load_current_a": 1.8},
+  "constraints": {"weight": {"base_lb": 28, "max_lb": 30}},
+  "objective": {"minimize": "time_to_distance_s", "distance_ft": 16},
+  "output": {"top": 2}
+})";
+
+TEST(ShoppingList, ABatteryPartCarriedOnceIsCountedOnce) {
+  const Study study = test::study_from(kBatteryStudy);
+  const SweepResult r = test::sweep(study, true);
+  ASSERT_EQ(r.candidates.size(), 2u);
+  for (const Candidate& c : r.candidates) {
+    const ShoppingList list = shopping_list(study, c);
+    ASSERT_EQ(list.items.size(), 2u);
+    const ShoppingItem& battery = list.items[0].kind == "battery" ? list.items[0] : list.items[1];
+    const ShoppingItem& wheel = list.items[0].kind == "battery" ? list.items[1] : list.items[0];
+    EXPECT_EQ(battery.count, 1.0);  // buy 1
+    EXPECT_EQ(wheel.count, 2.0);    // one a side
+    // 6S: 1 x 210 + 2 x 60 = 330 g; 4S: 1 x 170 + 2 x 60 = 290 g.
+    const double parts_g = battery.name == "6S 1300" ? 330.0 : 290.0;
+    EXPECT_DOUBLE_EQ(list.parts_mass_g, parts_g) << battery.name;
+    EXPECT_NEAR(c.design.total_weight_lb, 28.0 + parts_g / 453.59237, 1e-12) << battery.name;
+  }
+  const std::string md = shopping_list_markdown(study, r, 2);
+  EXPECT_NE(md.find("| battery | 6S 1300 | 1 | 210 | 210 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| front_wheel | w25 | 2 | 60 | 120 |"), std::string::npos) << md;
+}
+
+TEST(ShoppingList, ASingleBatteryPartCarriedOnceAddsItsMassOnce) {
+  // The battery axis takes one part: the study's own total_weight_lb, 28 lb + 210 g.
+  std::string text = kBatteryStudy;
+  text.replace(text.find("\"battery\": \"all\""), 16, "\"battery\": \"6S 1300\"");
+  const Study study = test::study_from(text);
+  EXPECT_NEAR(study.base.total_weight_lb, 28.0 + (210.0 + 120.0) / 453.59237, 1e-12);
+}
+
+TEST(ShoppingList, PerRobotMustBeAWholeNumberFromOneAndNotOnAMotor) {
+  const auto with = [](const std::string& from, const std::string& to) {
+    std::string text = kBatteryStudy;
+    text.replace(text.find(from), from.size(), to);
+    return test::study_problems(text);
+  };
+  const std::string first = "\"mass_g\": 210, \"per_robot\": 1";
+  EXPECT_EQ(with(first, "\"mass_g\": 210, \"per_robot\": 0"),
+            std::vector<std::string>{"s.json: /parts/battery/0/per_robot = 0; must be a whole "
+                                     "number from 1 to 1000"});
+  EXPECT_EQ(with(first, "\"mass_g\": 210, \"per_robot\": 1.5"),
+            std::vector<std::string>{"s.json: /parts/battery/0/per_robot = 1.5; must be a whole "
+                                     "number from 1 to 1000"});
+  EXPECT_EQ(with(first, "\"mass_g\": 210, \"per_robot\": \"one\""),
+            std::vector<std::string>{"s.json: /parts/battery/0/per_robot = \"one\"; must be a "
+                                     "whole number from 1 to 1000"});
+  EXPECT_EQ(with("\"front_wheel\": [",
+                 "\"motor\": [{\"name\": \"m\", \"parameters\": {\"motor_kv_rpm_per_volt\": "
+                 "1400}, \"per_robot\": 2}], \"front_wheel\": ["),
+            std::vector<std::string>{"s.json: /parts/motor/0/per_robot: a motor is counted once "
+                                     "per motor (2 x motors_per_side); leave per_robot out"});
 }
 
 TEST(ShoppingList, AStudyWithoutPartsHasNone) {

@@ -26,6 +26,13 @@ std::optional<ShoppingItem> belt_item(const std::optional<BeltDrive>& belt, std:
 
 std::string mass_cell(std::optional<double> g) { return g ? format_significant(*g, 6) : "-"; }
 
+// Whether a part of the catalog says how many the robot carries.
+bool says_per_robot(const PartCatalog& catalog) {
+  return std::ranges::any_of(catalog.kinds, [](const PartKind& k) {
+    return std::ranges::any_of(k.parts, [](const Part& p) { return p.per_robot.has_value(); });
+  });
+}
+
 }  // namespace
 
 ShoppingList shopping_list(const Study& study, const Candidate& c) {
@@ -34,11 +41,16 @@ ShoppingList shopping_list(const Study& study, const Candidate& c) {
   const PartColumns parts(study);
   for (const std::size_t k : parts.kinds(false)) {
     const ParameterAxis& axis = parts.axis(k);
-    const std::string& name = axis.part_names[parts.part_at(k, c.grid_index)];
+    const std::size_t chosen = parts.part_at(k, c.grid_index);
+    const std::string& name = axis.part_names[chosen];
     const PartKind* kind = study.parts.find(axis.part_kind);
     const Part* part = kind != nullptr ? kind->find(name) : nullptr;
-    ShoppingItem item{axis.part_kind, name, parts_per_robot(axis.part_per_motor, c.design),
-                      std::nullopt,   "",   ""};
+    ShoppingItem item{axis.part_kind,
+                      name,
+                      parts_per_robot(axis.part_per_robot[chosen], axis.part_per_motor, c.design),
+                      std::nullopt,
+                      "",
+                      ""};
     if (part != nullptr) {
       item.mass_each_g = part->mass_g;
       item.source = part->source;
@@ -66,8 +78,10 @@ std::string shopping_list_markdown(const Study& study, const SweepResult& result
   out << "\n## Shopping list\n\n"
       << "What to buy for "
       << (n == 1 ? "the best design" : "each of the best " + std::to_string(n))
-      << ": every part it chooses and its count per robot (a part of a side twice, a motor "
-      << "twice per motor of a side), and the belts (one a side). Sources and notes are from "
+      << ": every part it chooses and its count per robot ("
+      << (says_per_robot(study.parts) ? "its entry's per_robot, else " : "")
+      << "a part of a side twice, a motor twice per motor of a side), and the belts (one a "
+      << "side). Sources and notes are from "
       << (study.parts.source.empty() ? "the study's parts" : study.parts.source) << ".\n";
   for (std::size_t i = 0; i < n; ++i) {
     const ShoppingList list = shopping_list(study, result.candidates[i]);

@@ -79,6 +79,7 @@ std::optional<std::vector<ParameterAxis>> read_part_axis(const PartKind& kind, c
       for (const std::size_t i : *chosen) {
         axis.part_names.push_back(kind.parts[i].name);
         axis.part_mass_g.push_back(kind.parts[i].mass_g.value_or(0.0));
+        axis.part_per_robot.push_back(kind.parts[i].per_robot);
       }
     } else {
       axis.zipped_with = kind.parameters.front();

@@ -12,7 +12,9 @@ namespace {
 // One entry of a kind's list; nullopt after reporting its problems.
 std::optional<Part> read_part(const JsonField& v, DriveModel model,
                               std::vector<const ParameterInfo*>& parameters) {
-  if (!v.check_keys({"name", "parameters", "mass_g", "source", "notes"})) return std::nullopt;
+  if (!v.check_keys({"name", "parameters", "mass_g", "per_robot", "source", "notes"})) {
+    return std::nullopt;
+  }
   Part part;
   bool ok = true;
   if (const auto name = v.member("name")) {
@@ -35,6 +37,10 @@ std::optional<Part> read_part(const JsonField& v, DriveModel model,
   if (const auto mass = v.member("mass_g")) {
     part.mass_g = mass->non_negative();
     ok = part.mass_g.has_value() && ok;
+  }
+  if (const auto count = v.member("per_robot")) {
+    part.per_robot = count->whole_number(1, kMostPerRobot, "must be a whole number from 1 to 1000");
+    ok = part.per_robot.has_value() && ok;
   }
   const auto params = v.member("parameters");
   if (!params) {
@@ -101,6 +107,12 @@ std::optional<PartKind> read_kind(const JsonMember& m, DriveModel model) {
     if (!names.insert(part->name).second) {
       entry.member("name")->value_problem("names two parts of \"" + kind.name +
                                           "\"; each needs its own name");
+      ok = false;
+      continue;
+    }
+    if (part->per_robot && kind.is_motor()) {
+      entry.member("per_robot")
+          ->problem("a motor is counted once per motor (2 x motors_per_side); leave per_robot out");
       ok = false;
       continue;
     }

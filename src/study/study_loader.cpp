@@ -593,7 +593,8 @@ class StudyReader {
     double total = study_.constraints.weight->base_lb;
     for (const ParameterAxis& a : study_.axes) {
       if (a.is_part_axis() && a.values.size() == 1) {
-        total += part_weight_lb(a.part_mass_g.front(), a.part_per_motor, study_.base);
+        total += part_weight_lb(a.part_mass_g.front(), a.part_per_robot.front(), a.part_per_motor,
+                                study_.base);
       }
     }
     study_.base.total_weight_lb = total;

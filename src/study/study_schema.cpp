@@ -103,6 +103,15 @@ Json parameters_section() {
   return section;
 }
 
+// How many of a part the robot carries; without it a part of a side counts twice.
+Json per_robot_count() {
+  Json n = whole_number(1, kMostPerRobot);
+  n["description"] =
+      "How many of the part the robot carries (not for a motor); without it a part counts "
+      "twice, one a side";
+  return n;
+}
+
 // The parts a study chooses from: a parts file relative to the study, or the kinds inline.
 Json parts_section() {
   Json values = Json::object();
@@ -114,6 +123,7 @@ Json parts_section() {
   Json part = strict_object({{"name", {{"type", "string"}}},
                              {"parameters", std::move(parameters)},
                              {"mass_g", number_from(0)},
+                             {"per_robot", per_robot_count()},
                              {"source", {{"type", "string"}}},
                              {"notes", {{"type", "string"}}}});
   part["required"] = {"name", "parameters"};

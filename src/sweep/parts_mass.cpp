@@ -12,7 +12,9 @@ PartsMass::PartsMass(const Study& study, std::vector<PartChoice> choices)
 void PartsMass::set_total(Design& d, std::uint64_t index) const noexcept {
   double total = budget_->base_lb;
   for (const PartChoice& t : terms_) {
-    total += part_weight_lb(t.axis->part_mass_g[t.at(index)], t.axis->part_per_motor, d);
+    const std::size_t i = t.at(index);
+    total += part_weight_lb(t.axis->part_mass_g[i], t.axis->part_per_robot[i],
+                            t.axis->part_per_motor, d);
   }
   d.total_weight_lb = total;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The parts a study chooses from (product.md, "Parts"): named entries grouped by kind, each
-// setting the same parameters of its kind, with an optional mass, source and notes.
+// setting the same parameters of its kind, with an optional mass, count per robot, source and
+// notes.
 
 #include <optional>
 #include <string>
@@ -11,10 +12,14 @@
 
 namespace drivesweep {
 
+// The most of one part a robot may carry ("per_robot").
+inline constexpr double kMostPerRobot = 1000;
+
 struct Part {
   std::string name;
   std::vector<double> values;  // one per parameter of its kind, in the same order
   std::optional<double> mass_g;
+  std::optional<double> per_robot;  // how many the robot carries; none: parts_per_robot's rule
   std::string source, notes;
 };
 

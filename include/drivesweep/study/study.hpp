@@ -38,6 +38,7 @@ struct ParameterAxis {
   std::string part_kind;                // the leader's: "motor"
   std::vector<std::string> part_names;  // the leader's: one per value
   std::vector<double> part_mass_g;      // the leader's: one per value, 0 when not given
+  std::vector<std::optional<double>> part_per_robot;  // the leader's: one per value, as given
   bool part_per_motor = false;  // the leader's: its kind sets the motor (its mass per motor)
 
   [[nodiscard]] bool varies() const noexcept {
