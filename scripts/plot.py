@@ -179,7 +179,9 @@ def draw_fit(plt, plot):
     """`drivesweep fit`: one panel per logged column, its samples as points and, when given, the
     fitted model as a line (a residual panel has a zero line instead)."""
     panels = plot["panels"]
-    fig, axes = plt.subplots(len(panels), 1, figsize=(WIDTH_IN, HEIGHT_IN), dpi=DPI,
+    # Each panel at least 2.2 in tall, room for its y label: the figure grows past two panels.
+    height = max(HEIGHT_IN, 2.2 * len(panels) + 0.8)
+    fig, axes = plt.subplots(len(panels), 1, figsize=(WIDTH_IN, height), dpi=DPI,
                              layout="constrained", sharex=True, squeeze=False)
     fig.suptitle(plot["title"], fontsize=12)
     for ax, panel in zip(axes[:, 0], panels):

@@ -100,5 +100,68 @@ drivesweep_cli_case(good.fit.spec_calculator_csv
 drivesweep_cli_case(good.fit.bounds_from_the_design_file
   ARGS fit ${STUDIES}/logs/shear-force-sprint.csv --design ${FIT}/fit-bounded.json --no-plots
        --out out
-  FILE_MATCHES out/fit.json "\"friction_coefficient\": {\n      \"value\": 0\\.8[0-9]*,\n[^}]*\"lower\": 0\\.5,\n      \"upper\": 0\\.9\n"
+  FILE_MATCHES out/fit.json "\"friction_coefficient\": {\n      \"value\": 0\\.8[0-9]*,\n[^}]*\"lower\": 0\\.5,\n      \"upper\": 0\\.9,\n      \"at_bound\": null,\n"
   FILE_MATCHES out/fitted-design.json "\"friction_coefficient\": 0\\.8[0-9]*,\n")
+
+# A fit that is not to be trusted. The shipped log's milliseconds labelled time_s (its header
+# renamed, its times so a thousand times too long) pin friction and efficiency at their lower
+# bounds: named on the console and in fit.md and fit.json, exit 1, no fitted-design.json, and a
+# hint at the unit; --accept-bounds writes it all the same, still naming them, and exits 0.
+file(READ ${STUDIES}/logs/shear-force-sprint.csv _fit_shipped_log)
+string(REGEX REPLACE "^time_ms," "time_s," _fit_ms_as_s "${_fit_shipped_log}")
+set(FIT_MS_AS_S ${CMAKE_CURRENT_BINARY_DIR}/fit-logs/ms-labelled-time_s.csv)
+file(WRITE ${FIT_MS_AS_S} "${_fit_ms_as_s}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${STUDIES}/logs/shear-force-sprint.csv)
+drivesweep_cli_case(good.fit.bound_pinned_is_not_trusted
+  ARGS fit ${FIT_MS_AS_S} --design ${STUDIES}/shear-force.json --no-plots --out out
+  EXIT 1
+  TEXT "NOT TRUSTED: friction_coefficient = 0.001 is at its lower bound (0.001)"
+       "drivetrain_efficiency = 0.001 is at its lower bound (0.001)"
+       "fitted-design.json is not written: a fitted value is at its bound"
+       "ms-labelled-time_s.csv: its time_s spans 3400 s, long for a sprint (0.25 to 120 s): if its times are milliseconds, name the column time_ms"
+       "Wrote out/fit.json, out/fit.md"
+  PRESENT out/fit.json out/fit.md
+  ABSENT out/fitted-design.json
+  FILE_MATCHES out/fit.json "\"at_bound\": \"lower\"" out/fit.json "\"trusted\": false"
+               out/fit.json "\"fitted_design_written\": false"
+               out/fit.md "## Trust\n\n- NOT TRUSTED: friction_coefficient = 0.001 is at its lower bound")
+drivesweep_cli_case(good.fit.bound_pinned_accepted
+  ARGS fit ${FIT_MS_AS_S} --design ${STUDIES}/shear-force.json --no-plots --accept-bounds
+       --out out
+  TEXT "NOT TRUSTED: friction_coefficient = 0.001 is at its lower bound (0.001)"
+       "fitted-design.json is written all the same (--accept-bounds)"
+       "Wrote out/fit.json, out/fitted-design.json, out/fit.md"
+  PRESENT out/fit.json out/fit.md out/fitted-design.json
+  FILE_MATCHES out/fit.json "\"trusted\": false" out/fit.json "\"fitted_design_written\": true")
+
+# A robot that never moves (speed 0 throughout): its logs identify nothing, and every fitted
+# value sits at its bound; fitted-design.json, written with --accept-bounds, keeps the design
+# file's friction_coefficient (1.0), speed_factor and efficiency, and says so once.
+drivesweep_cli_case(good.fit.never_moving_is_not_trusted
+  ARGS fit ${FIT}/never-moves.csv --design ${STUDIES}/shear-force.json --no-plots --out out
+  EXIT 1
+  TEXT "friction_coefficient is not identifiable from these logs"
+  ABSENT out/fitted-design.json)
+drivesweep_cli_case(good.fit.never_moving_keeps_the_design_values
+  ARGS fit ${FIT}/never-moves.csv --design ${STUDIES}/shear-force.json --no-plots
+       --accept-bounds --out out
+  TEXT "fitted-design.json keeps the design file's friction_coefficient 1, speed_factor 0.85 and drivetrain_efficiency 0.8: the logs cannot identify them"
+  REJECT "keeps the design file's.*keeps the design file's"
+  FILE_MATCHES out/fitted-design.json "\"friction_coefficient\": 1\\.0,\n"
+               out/fitted-design.json "\"speed_factor\": 0\\.85,\n"
+               out/fitted-design.json "\"drivetrain_efficiency\": 0\\.8,\n"
+               out/fit.json "\"in_fitted_design\": \"design value\"")
+
+# Ctrl-C and SIGTERM inside a long fit: exit 130 within half a second, nothing written.
+find_program(DRIVESWEEP_BASH bash)
+if(DRIVESWEEP_BASH)
+  foreach(signal INT TERM)
+    string(TOLOWER "sig${signal}" name)
+    add_test(NAME cli.fit.signal.${name}
+             COMMAND ${DRIVESWEEP_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/fit_signal_case.sh ${signal}
+                     $<TARGET_FILE:drivesweep> ${STUDIES}/logs/shear-force-sprint.csv
+                     ${STUDIES}/shear-force.json ${CMAKE_CURRENT_BINARY_DIR}/fit_signal_work/${name})
+    set_tests_properties(cli.fit.signal.${name} PROPERTIES LABELS cli TIMEOUT 60)
+  endforeach()
+endif()

@@ -100,10 +100,11 @@ drivesweep_cli_case(out_parents_created
   TEXT "Wrote new/nested/out/results.csv, results.json, report.md"
   PRESENT new/nested/out/results.csv new/nested/out/results.json new/nested/out/report.md)
 
-# An output that cannot be written exits 3, as `--help` says.
+# An output that cannot be written exits 3, and a fit not to be trusted 1, as `--help` says.
 drivesweep_cli_case(help_lists_the_write_failure_exit_code
   ARGS --help
-  TEXT "Exit codes: 0 success, 1 nothing feasible, 2 bad input or usage, 3 an output folder or")
+  TEXT "Exit codes: 0 success, 1 nothing feasible (fit: no fit to be trusted), 2 bad input or"
+       "usage, 3 an output folder or file could not be written")
 
 # A failed run leaves the earlier results in DIR byte for byte, and no temporary file.
 function(kept_results_case NAME EXPECTED_EXIT FRAGMENT)

@@ -10,18 +10,20 @@
 
 namespace drivesweep::cli {
 
-// Exit codes: 0 success, 1 nothing feasible, 2 bad input or usage, 3 an output that cannot be
-// written, 130 interrupted (kExitCodesHelp, README.md).
+// Exit codes: 0 success, 1 nothing feasible (for fit: no fit to be trusted), 2 bad input or
+// usage, 3 an output that cannot be written, 130 interrupted (kExitCodesHelp, README.md).
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitNothingFeasible = 1;
+inline constexpr int kExitNoTrustedFit = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitWriteFailed = 3;
 inline constexpr int kExitInterrupted = 130;
 
 // The exit codes as `drivesweep --help` lists them.
 inline constexpr const char* kExitCodesHelp =
-    "Exit codes: 0 success, 1 nothing feasible, 2 bad input or usage, 3 an output folder or\n"
-    "file could not be written (earlier results are kept), 130 interrupted.";
+    "Exit codes: 0 success, 1 nothing feasible (fit: no fit to be trusted), 2 bad input or\n"
+    "usage, 3 an output folder or file could not be written (earlier results are kept), 130\n"
+    "interrupted.";
 
 // Accepts a finite number > 0 (CLI11's PositiveNumber lets NaN through).
 inline const CLI::Validator kFinitePositive(

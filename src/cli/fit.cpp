@@ -1,6 +1,8 @@
 // `drivesweep fit LOG.csv ... --design DESIGN.json`: the unmeasured parameters of a design
 // (mu, s, eta; the physical model's resistances) fitted to logged sprints.
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -11,12 +13,15 @@
 
 #include "cli/commands.hpp"
 #include "cli/design_input.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/progress_bar.hpp"
 #include "drivesweep/fit/fit_log.hpp"
 #include "drivesweep/fit/fit_problem.hpp"
 #include "drivesweep/fit/fit_report.hpp"
 #include "drivesweep/fit/fit_statistics.hpp"
 #include "drivesweep/fit/identifiability.hpp"
 #include "drivesweep/fit/least_squares.hpp"
+#include "drivesweep/fit/time_span_hint.hpp"
 #include "drivesweep/io/design_writer.hpp"
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/name_hint.hpp"
@@ -26,6 +31,7 @@
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/report/atomic_file.hpp"
 #include "drivesweep/report/output_set.hpp"
+#include "drivesweep/report/progress_line.hpp"
 #include "drivesweep/report/review_files.hpp"
 
 namespace drivesweep::cli {
@@ -40,6 +46,7 @@ struct FitOptions {
   std::optional<double> until_s;
   unsigned long seed = 1;
   bool no_plots = false;
+  bool accept_bounds = false;
 };
 
 const std::vector<std::string> kSpecDefaultFree{"friction_coefficient", "speed_factor",
@@ -160,32 +167,40 @@ void check_options(const FitOptions& o) {
 // The design file with the fitted values: a study file keeps everything else it says (its
 // objective, constraints and output: a study to run as it is, or to sweep from); the
 // calculator's template becomes a design file as `import` writes it.
+// A parameter the logs cannot identify keeps the design file's value (a bounded one, its interval).
 std::string fitted_design(const FitProblem& problem, const FitOutcome& outcome,
                           const DesignInput& in, const FitOptions& o) {
-  const Design fitted = problem.design_at(outcome.fit.x);
+  const Design fitted = problem.design_at(outcome.written_x(problem));
   if (is_template_file(o.design)) {
     return design_json(in.name + "-fitted", fitted, in.settings);
   }
   auto j = nlohmann::ordered_json::parse(read_text_file(o.design));
   j["name"] = in.name + "-fitted";
-  std::string fitted_names;
-  for (const FreeParameter& f : problem.free()) {
-    j["parameters"][std::string(f.info->name)] = fitted.*(f.info->member);
-    fitted_names += (fitted_names.empty() ? "" : ", ") + std::string(f.info->name);
+  std::string fitted_names, kept_names;
+  for (std::size_t i = 0; i < problem.free().size(); ++i) {
+    const std::string name(problem.free()[i].info->name);
+    std::string& names = outcome.identifiable(i) ? fitted_names : kept_names;
+    names += (names.empty() ? "" : ", ") + name;
+    if (outcome.identifiable(i)) j["parameters"][name] = fitted.*(problem.free()[i].info->member);
   }
   std::string logs;
   for (const FitLog& log : problem.logs()) logs += (logs.empty() ? "" : ", ") + log.path;
-  j["description"] = o.design + " with " + fitted_names + " fitted to " + logs +
-                     " by drivesweep fit (fit.json has their standard errors)";
+  j["description"] =
+      o.design + " with " + (fitted_names.empty() ? "no parameter" : fitted_names) + " fitted to " +
+      logs + " by drivesweep fit (fit.json has their standard errors)" +
+      (kept_names.empty() ? "" : "; " + kept_names + " kept, as the logs cannot identify them");
   return j.dump(2) + "\n";
 }
 
-void write_outputs(const FitProblem& problem, const FitOutcome& outcome, const DesignInput& in,
-                   const FitOptions& o) {
+// Writes the files, all or none: false, nothing written, when `stop` was set before they were.
+bool write_outputs(const FitProblem& problem, const FitOutcome& outcome, const DesignInput& in,
+                   const FitOptions& o, const std::atomic<bool>& stop) {
   prepare_output_folder(o.out);
   OutputSet files(o.out);
   files.write("fit.json", fit_json(problem, outcome).dump(2) + "\n");
-  files.write("fitted-design.json", fitted_design(problem, outcome, in, o));
+  if (outcome.writes_fitted_design()) {
+    files.write("fitted-design.json", fitted_design(problem, outcome, in, o));
+  }
   PlotOutcome plots;
   if (o.no_plots) {
     plots.problem = "--no-plots";
@@ -196,21 +211,57 @@ void write_outputs(const FitProblem& problem, const FitOutcome& outcome, const D
       plan.images.push_back({log_plot_file(l), problem.logs()[l].path, ""});
       plan.images.push_back({residual_plot_file(l), problem.logs()[l].path, ""});
     }
-    draw_plan(plan, files, nullptr, plots);
+    draw_plan(plan, files, &stop, plots);
   }
   files.write("fit.md", fit_markdown(problem, outcome, plots.problem));
+  if (stop.load() || plots.interrupted) return false;
   files.commit();
   if (!plots.problem.empty() && !o.no_plots) {
     std::cerr << "warning: plots not drawn: " << plots.problem << "\n";
   }
   const std::filesystem::path dir(o.out);
-  std::cout << "\nWrote " << (dir / "fit.json").string() << ", "
-            << (dir / "fitted-design.json").string() << ", " << (dir / "fit.md").string();
+  std::cout << "\nWrote " << (dir / "fit.json").string() << ", ";
+  if (outcome.writes_fitted_design()) std::cout << (dir / "fitted-design.json").string() << ", ";
+  std::cout << (dir / "fit.md").string();
   if (!plots.images.empty()) std::cout << " and " << plots.images.size() << " plots";
   std::cout << "\n";
+  return true;
+}
+
+// The fit, with a progress line on stderr at a terminal: "3 of 8 starts  1,234 evaluations".
+LeastSquaresFit fit_with_progress(FitProblem& problem, const LeastSquaresSettings& settings,
+                                  const std::atomic<bool>& stop) {
+  std::optional<ProgressBar> bar;
+  FitControl control;
+  control.stop = &stop;
+  control.progress = [&bar](const FitProgress& p) {
+    if (!bar) bar.emplace(p.runs, ::isatty(STDERR_FILENO) != 0, "starts");
+    if (bar->due()) {
+      bar->update(p.run, group_digits(static_cast<std::uint64_t>(p.evaluations)) + " evaluations");
+    }
+  };
+  return fit_least_squares(problem, settings, control);
+}
+
+int interrupted(const LeastSquaresFit& fit) {
+  std::cerr << "interrupted: the fit stopped after " << fit.evaluations
+            << " evaluations; nothing was written\n";
+  return kExitInterrupted;
+}
+
+// The warnings of the fitted values, then a hint for each log whose time span no sprint has.
+void judge(const FitProblem& problem, FitOutcome& outcome) {
+  outcome.at_bounds = bound_hits(problem, outcome.fit.x);
+  Identifiability id = check_identifiability(problem, outcome.fit.x, outcome.stats);
+  outcome.not_identifiable = std::move(id.not_identifiable);
+  outcome.warnings = std::move(id.warnings);
+  for (const FitLog& log : problem.logs()) {
+    if (auto hint = time_span_hint(log)) outcome.warnings.push_back(std::move(*hint));
+  }
 }
 
 int run_fit(const FitOptions& o) {
+  const std::atomic<bool>& stop = install_interrupt_flag();
   check_options(o);
   DesignInput in = load_design_input(o.design, every_parameter_name());
   const std::vector<std::string> names = free_names(o, in.settings.model);
@@ -221,12 +272,15 @@ int run_fit(const FitOptions& o) {
   FitOutcome outcome;
   outcome.design_source = o.design;
   outcome.settings.seed = o.seed;
-  outcome.fit = fit_least_squares(problem, outcome.settings);
+  outcome.accept_bounds = o.accept_bounds;
+  outcome.fit = fit_with_progress(problem, outcome.settings, stop);
+  if (outcome.fit.interrupted || stop.load()) return interrupted(outcome.fit);
   outcome.stats = fit_statistics(problem, outcome.fit.x);
-  outcome.warnings = identifiability_warnings(problem, outcome.fit.x, outcome.stats);
+  judge(problem, outcome);
+  if (stop.load()) return interrupted(outcome.fit);
   std::cout << fit_summary(problem, outcome);
-  write_outputs(problem, outcome, in, o);
-  return kExitOk;
+  if (!write_outputs(problem, outcome, in, o, stop)) return interrupted(outcome.fit);
+  return outcome.writes_fitted_design() ? kExitOk : kExitNoTrustedFit;
 }
 
 }  // namespace
@@ -250,6 +304,9 @@ void setup_fit(CLI::App& app, int& exit_code) {
       ->check(kFinitePositive);
   sub->add_option("--seed", opts->seed, "Seed of the optimiser's starts (1)");
   sub->add_flag("--no-plots", opts->no_plots, "Write no PNGs");
+  sub->add_flag("--accept-bounds", opts->accept_bounds,
+                "Write fitted-design.json even when a fitted value is at its bound (still named), "
+                "and exit 0");
   sub->callback([opts, &exit_code] { exit_code = run_fit(*opts); });
 }
 

@@ -154,6 +154,7 @@ class LogBuilder {
           time_cell_ = i;
           time_scale_ = c == "time_ms" ? 1e-3 : 1.0;
           time_name_ = std::string(c);
+          log_.time_column = time_name_;
           continue;
         }
       }

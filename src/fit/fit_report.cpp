@@ -1,10 +1,13 @@
 #include "drivesweep/fit/fit_report.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "drivesweep/fit/sprint_prediction.hpp"
 #include "drivesweep/io/number_format.hpp"
+#include "drivesweep/report/plot_decimation.hpp"
 #include "drivesweep/report/text_table.hpp"
 
 namespace drivesweep {
@@ -34,7 +37,88 @@ std::vector<Entry> entries(const FitProblem& p, const FitOutcome& o) {
 
 std::string channel_label(const LogChannel& ch) { return ch.column; }
 
+// A logged column in words with its unit, for a plot's y axis: "speed (mph)".
+std::string plot_label(const LogChannel& ch, bool residual) {
+  const bool si = ch.si_per_unit == 1.0;
+  std::string words, unit;
+  switch (ch.quantity) {
+    case LoggedQuantity::speed:
+      words = "speed", unit = si ? "m/s" : "mph";
+      break;
+    case LoggedQuantity::distance:
+      words = "distance", unit = si ? "m" : "ft";
+      break;
+    case LoggedQuantity::motor_speed:
+      words = "motor speed", unit = "erpm";
+      break;
+    case LoggedQuantity::battery_current:
+      words = "pack current", unit = "A";
+      break;
+    case LoggedQuantity::battery_voltage:
+      words = "pack voltage", unit = "V";
+      break;
+    case LoggedQuantity::phase_current:
+      words = "phase current", unit = "A";
+      break;
+  }
+  return words + (residual ? " residual" : "") + " (" + unit + ")";
+}
+
+// The lines that say whether the fit can be trusted and what fitted-design.json holds.
+std::vector<std::string> trust_lines(const FitProblem& p, const FitOutcome& o) {
+  std::vector<std::string> out;
+  if (!o.trusted()) {
+    std::string hits;
+    for (const BoundHit& h : o.at_bounds) {
+      hits += (hits.empty() ? "" : "; ") + describe_bound_hit(p, o.fit.x, h);
+    }
+    out.push_back("NOT TRUSTED: " + hits +
+                  ". A value pressed against its bound is where the optimiser stopped, not what "
+                  "the logs say: check the logs' units and the design file, or widen the bounds "
+                  "(a {\"from\", \"to\"} interval in the design file)");
+  }
+  if (!o.writes_fitted_design()) {
+    out.push_back(
+        "fitted-design.json is not written: a fitted value is at its bound (--accept-bounds "
+        "writes it all the same)");
+  } else if (!o.trusted()) {
+    out.push_back("fitted-design.json is written all the same (--accept-bounds)");
+  }
+  if (!o.not_identifiable.empty() && o.writes_fitted_design()) {
+    std::string kept;
+    for (std::size_t k = 0; k < o.not_identifiable.size(); ++k) {
+      const std::size_t i = o.not_identifiable[k];
+      kept += std::string(k == 0                               ? ""
+                          : k + 1 == o.not_identifiable.size() ? " and "
+                                                               : ", ") +
+              p.name(i) + " " + format_value(p.base().*(p.free()[i].info->member));
+    }
+    out.push_back("fitted-design.json keeps the design file's " + kept +
+                  ": the logs cannot identify " + (o.not_identifiable.size() == 1 ? "it" : "them") +
+                  " (the warnings say why)");
+  }
+  return out;
+}
+
+const char* bound_side(const FitOutcome& o, std::size_t i) {
+  for (const BoundHit& h : o.at_bounds) {
+    if (h.parameter == i) return h.upper ? "upper" : "lower";
+  }
+  return nullptr;
+}
+
 }  // namespace
+
+bool FitOutcome::identifiable(std::size_t i) const noexcept {
+  return std::find(not_identifiable.begin(), not_identifiable.end(), i) == not_identifiable.end();
+}
+
+std::vector<double> FitOutcome::written_x(const FitProblem& problem) const {
+  std::vector<double> x = fit.x;
+  for (const std::size_t i : not_identifiable)
+    x[i] = problem.base().*(problem.free()[i].info->member);
+  return x;
+}
 
 std::string log_plot_file(std::size_t i) { return "log-" + std::to_string(i + 1) + ".png"; }
 std::string residual_plot_file(std::size_t i) {
@@ -51,11 +135,16 @@ nlohmann::ordered_json fit_json(const FitProblem& p, const FitOutcome& o) {
   nlohmann::ordered_json params = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < p.free().size(); ++i) {
     const FreeParameter& f = p.free()[i];
-    params[std::string(f.info->name)] = {{"value", number(o.fit.x[i])},
-                                         {"standard_error", number(o.stats.standard_error[i])},
-                                         {"design_value", number(p.base().*(f.info->member))},
-                                         {"lower", f.bounds.min},
-                                         {"upper", f.bounds.max}};
+    const char* side = bound_side(o, i);
+    params[std::string(f.info->name)] = {
+        {"value", number(o.fit.x[i])},
+        {"standard_error", number(o.stats.standard_error[i])},
+        {"design_value", number(p.base().*(f.info->member))},
+        {"lower", f.bounds.min},
+        {"upper", f.bounds.max},
+        {"at_bound", side != nullptr ? nlohmann::ordered_json(side) : nullptr},
+        {"identifiable", o.identifiable(i)},
+        {"in_fitted_design", o.identifiable(i) ? "fitted value" : "design value"}};
   }
   j["parameters"] = std::move(params);
   nlohmann::ordered_json offsets = nlohmann::ordered_json::array();
@@ -108,6 +197,11 @@ nlohmann::ordered_json fit_json(const FitProblem& p, const FitOutcome& o) {
                     {"weighted_sum_of_squares", number(o.fit.objective)},
                     {"residual_variance", number(o.stats.residual_variance)}};
   j["warnings"] = o.warnings;
+  nlohmann::ordered_json hits = nlohmann::ordered_json::array();
+  for (const BoundHit& h : o.at_bounds) hits.push_back(describe_bound_hit(p, o.fit.x, h));
+  j["at_bounds"] = std::move(hits);
+  j["trusted"] = o.trusted();
+  j["fitted_design_written"] = o.writes_fitted_design();
   return j;
 }
 
@@ -173,6 +267,7 @@ std::string fit_summary(const FitProblem& p, const FitOutcome& o) {
     }
   }
   for (const std::string& w : o.warnings) s << "WARNING: " << w << "\n";
+  for (const std::string& line : trust_lines(p, o)) s << line << "\n";
   return s.str();
 }
 
@@ -184,6 +279,11 @@ std::string fit_markdown(const FitProblem& p, const FitOutcome& o,
     << values_table(p, o).to_markdown() << "\n## Residuals\n\n"
     << residuals_table(p, o).to_markdown() << "\n## Correlations\n\n"
     << correlation_table(p, o).to_markdown() << "\n";
+  if (const std::vector<std::string> trust = trust_lines(p, o); !trust.empty()) {
+    s << "## Trust\n\n";
+    for (const std::string& line : trust) s << "- " << line << "\n";
+    s << "\n";
+  }
   if (!o.warnings.empty()) {
     s << "## Warnings\n\n";
     for (const std::string& w : o.warnings) s << "- " << w << "\n";
@@ -198,9 +298,26 @@ std::string fit_markdown(const FitProblem& p, const FitOutcome& o,
   return s.str();
 }
 
+namespace {
+
+// The points of (t, y) a plot shows: at most kMostPlotPoints, y's envelope (plot_indices).
+std::pair<std::vector<double>, std::vector<double>> kept_for_plot(const std::vector<double>& t,
+                                                                  const std::vector<double>& y) {
+  std::pair<std::vector<double>, std::vector<double>> out;
+  for (const std::size_t i : plot_indices(y)) {
+    out.first.push_back(t[i]);
+    out.second.push_back(y[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
 nlohmann::ordered_json fit_plot_data(const FitProblem& p, const FitOutcome& o) {
   std::vector<double> predicted;
-  (void)p.predict(o.fit.x, predicted);
+  if (!p.predict(o.fit.x, predicted)) {
+    predicted.assign(p.samples().size(), std::numeric_limits<double>::quiet_NaN());
+  }
   const Design d = p.design_at(o.fit.x);
   double until = 0.0;
   for (std::size_t l = 0; l < p.logs().size(); ++l) {
@@ -215,7 +332,7 @@ nlohmann::ordered_json fit_plot_data(const FitProblem& p, const FitOutcome& o) {
     nlohmann::ordered_json residual_panels = nlohmann::ordered_json::array();
     for (std::size_t c = 0; c < log.channels.size(); ++c) {
       const LogChannel& ch = log.channels[c];
-      std::vector<double> t, y, rt, ry, mt, my;
+      std::vector<double> t, y, ry, mt, my;
       for (std::size_t i = 0; i < p.samples().size(); ++i) {
         const FitSample& s = p.samples()[i];
         if (s.log != l || s.channel != c) continue;
@@ -230,11 +347,14 @@ nlohmann::ordered_json fit_plot_data(const FitProblem& p, const FitOutcome& o) {
         mt.push_back(tk);
         my.push_back(model.at(ch.quantity, tk - offset) / ch.si_per_unit);
       }
-      panels.push_back({{"y_label", ch.column},
-                        {"points", {{"x", t}, {"y", y}, {"label", "logged"}}},
+      const auto [pt, py] = kept_for_plot(t, y);
+      const auto [rt, rpy] = kept_for_plot(t, ry);
+      panels.push_back({{"y_label", plot_label(ch, false)},
+                        {"points", {{"x", pt}, {"y", py}, {"label", "logged"}}},
                         {"line", {{"x", mt}, {"y", my}, {"label", "fitted model"}}}});
-      residual_panels.push_back({{"y_label", ch.column + " logged - fitted"},
-                                 {"points", {{"x", t}, {"y", ry}, {"label", "residual"}}}});
+      residual_panels.push_back(
+          {{"y_label", plot_label(ch, true)},
+           {"points", {{"x", rt}, {"y", rpy}, {"label", "logged - fitted"}}}});
     }
     plots.push_back({{"kind", "fit"},
                      {"file", log_plot_file(l)},

@@ -67,21 +67,23 @@ std::string_view separating_test(std::string_view parameter) noexcept {
   return kGenericTest;
 }
 
-std::vector<std::string> identifiability_warnings(const FitProblem& problem,
-                                                  std::span<const double> x,
-                                                  const FitStatistics& stats) {
-  std::vector<std::string> out;
+Identifiability check_identifiability(const FitProblem& problem, std::span<const double> x,
+                                      const FitStatistics& stats) {
+  Identifiability result;
+  std::vector<std::string>& out = result.warnings;
   const std::size_t nf = problem.free().size();
   const auto named = [&](std::size_t i) { return std::string(problem.free()[i].info->name); };
   for (std::size_t i = 0; i < nf; ++i) {
     const std::string name = named(i);
     if (name == "friction_coefficient" && !traction_limited_long_enough(problem, x)) {
+      result.not_identifiable.push_back(i);
       out.push_back(
           "friction_coefficient is not identifiable from these logs: the fitted robot is never "
           "traction-limited in them (mu only sets the launch while the wheels slip); it is "
           "separated by " +
           std::string(separating_test(name)));
     } else if (!std::isfinite(stats.standard_error[i]) && alike_partner(stats, i, nf) == nf) {
+      result.not_identifiable.push_back(i);
       out.push_back(name + " is not identifiable from these logs: they do not depend on it; " +
                     "it is separated by " + std::string(separating_test(name)));
     } else if (stats.standard_error[i] > std::fabs(x[i])) {
@@ -104,7 +106,13 @@ std::vector<std::string> identifiability_warnings(const FitProblem& problem,
       }
     }
   }
-  return out;
+  return result;
+}
+
+std::vector<std::string> identifiability_warnings(const FitProblem& problem,
+                                                  std::span<const double> x,
+                                                  const FitStatistics& stats) {
+  return check_identifiability(problem, x, stats).warnings;
 }
 
 }  // namespace drivesweep

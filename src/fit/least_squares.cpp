@@ -62,23 +62,31 @@ std::vector<double> initial_steps(const FitProblem& p) {
   return step;
 }
 
-// One run of LN_BOBYQA from x.
-NloptSummary run_from(const FitProblem& p, const LeastSquaresSettings& s, std::vector<double> x) {
+// One run of LN_BOBYQA from x; `progress.run` says which, its evaluations count on.
+NloptSummary run_from(const FitProblem& p, const LeastSquaresSettings& s, const FitControl& control,
+                      FitProgress progress, std::vector<double> x) {
   NloptProblem problem;
   problem.lower = p.lower();
   problem.upper = p.upper();
   problem.initial_step = initial_steps(p);
-  problem.objective = [&p](std::span<const double> v) { return weighted_sum_of_squares(p, v); };
+  problem.objective = [&p, &control, &progress](std::span<const double> v) {
+    const double value = weighted_sum_of_squares(p, v);
+    ++progress.evaluations;
+    if (control.progress) control.progress(progress);
+    return value;
+  };
   NloptSettings settings;
   settings.algorithm = "LN_BOBYQA";
   settings.max_evaluations = s.max_evaluations_per_start;
   settings.relative_tolerance = s.relative_tolerance;
   settings.seed = s.seed;
+  settings.stop = control.stop;
   return run_nlopt(problem, settings, std::move(x));
 }
 
 void keep_better(const NloptSummary& run, std::size_t start, LeastSquaresFit& best) {
   best.evaluations += run.evaluations;
+  best.interrupted = best.interrupted || run.interrupted;
   if (!run.x.empty() && (best.x.empty() || run.value < best.objective)) {
     best.x = run.x;
     best.objective = run.value;
@@ -127,18 +135,23 @@ double weighted_sum_of_squares(const FitProblem& problem, std::span<const double
   return std::isfinite(sum) ? sum : kNloptPenalty;
 }
 
-LeastSquaresFit fit_least_squares(FitProblem& problem, const LeastSquaresSettings& settings) {
+LeastSquaresFit fit_least_squares(FitProblem& problem, const LeastSquaresSettings& settings,
+                                  const FitControl& control) {
   set_weights(problem, nullptr);
   LeastSquaresFit best;
   const std::vector<std::vector<double>> starts = starting_points(problem, settings);
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    keep_better(run_from(problem, settings, starts[k]), k, best);
+  const bool refit = channel_count(problem) > 1;
+  const std::size_t runs = starts.size() + (refit ? 1 : 0);
+  for (std::size_t k = 0; k < starts.size() && !best.interrupted; ++k) {
+    keep_better(run_from(problem, settings, control, {k, runs, best.evaluations}, starts[k]), k,
+                best);
   }
-  if (channel_count(problem) > 1 && !best.x.empty()) {
+  if (refit && !best.x.empty() && !best.interrupted) {
     set_weights(problem, &best.x);
     const std::size_t start = best.best_start;
     best.objective = weighted_sum_of_squares(problem, best.x);
-    const NloptSummary again = run_from(problem, settings, best.x);
+    const NloptSummary again =
+        run_from(problem, settings, control, {starts.size(), runs, best.evaluations}, best.x);
     keep_better(again, start, best);
   }
   return best;

@@ -36,6 +36,7 @@ struct LogChannel {
 
 struct FitLog {
   std::string path;
+  std::string time_column;           // as the header names it: "time_s", "time_ms", "Time(s)"
   std::vector<double> time_s;        // strictly increasing
   std::vector<LogChannel> channels;  // the motion channel first
   std::size_t skipped_cells = 0;     // empty cells of the columns read (a row without time too)

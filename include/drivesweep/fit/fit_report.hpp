@@ -1,14 +1,16 @@
 #pragma once
 // What `drivesweep fit` writes: fit.json (the fitted values with their standard errors and
 // correlations, each channel's residual statistics, the logs read, the optimiser's run, the
-// warnings), the console summary, fit.md, and the plot data of each log against the fitted model
-// and of its residuals (drawn by scripts/plot.py).
+// values at a bound, the warnings), the console summary, fit.md, and the plot data of each log
+// against the fitted model and of its residuals (drawn by scripts/plot.py).
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "drivesweep/fit/bound_hits.hpp"
 #include "drivesweep/fit/fit_problem.hpp"
 #include "drivesweep/fit/fit_statistics.hpp"
 #include "drivesweep/fit/least_squares.hpp"
@@ -20,7 +22,17 @@ struct FitOutcome {
   LeastSquaresSettings settings;
   LeastSquaresFit fit;
   FitStatistics stats;
-  std::vector<std::string> warnings;  // identifiability
+  std::vector<std::string> warnings;          // identifiability, then each log's time-span hint
+  std::vector<BoundHit> at_bounds;            // the fit is not to be trusted when there is one
+  std::vector<std::size_t> not_identifiable;  // free parameters given the design's value
+  bool accept_bounds = false;                 // --accept-bounds: write the design all the same
+
+  [[nodiscard]] bool trusted() const noexcept { return at_bounds.empty(); }
+  [[nodiscard]] bool writes_fitted_design() const noexcept { return trusted() || accept_bounds; }
+  [[nodiscard]] bool identifiable(std::size_t i) const noexcept;
+  // What fitted-design.json holds: x with the design's value for each parameter the logs
+  // cannot identify.
+  [[nodiscard]] std::vector<double> written_x(const FitProblem& problem) const;
 };
 
 // The PNGs of log i (0-based): the log against the model, and its residuals.

@@ -4,6 +4,8 @@
 // value), mu when the fitted robot is never traction-limited in the logged time, and two
 // parameters whose correlation exceeds kCorrelationLimit.
 
+#include <cstddef>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,6 +20,17 @@ inline constexpr double kCorrelationLimit = 0.99;
 // The test that pins the parameter down, for the warnings and the README: "a launch ...".
 [[nodiscard]] std::string_view separating_test(std::string_view parameter) noexcept;
 
+struct Identifiability {
+  // The free parameters (indices in x) the logs do not pin down at all: a fitted value of
+  // theirs says nothing about the robot (fitted-design.json keeps the design's).
+  std::vector<std::size_t> not_identifiable;
+  std::vector<std::string> warnings;  // these, the poorly identified and the alike pairs
+};
+
+[[nodiscard]] Identifiability check_identifiability(const FitProblem& problem,
+                                                    std::span<const double> x,
+                                                    const FitStatistics& stats);
+// check_identifiability's warnings.
 [[nodiscard]] std::vector<std::string> identifiability_warnings(const FitProblem& problem,
                                                                 std::span<const double> x,
                                                                 const FitStatistics& stats);
