@@ -164,4 +164,13 @@ if(DRIVESWEEP_BASH)
                      ${STUDIES}/shear-force.json ${CMAKE_CURRENT_BINARY_DIR}/fit_signal_work/${name})
     set_tests_properties(cli.fit.signal.${name} PROPERTIES LABELS cli TIMEOUT 60)
   endforeach()
+  # On a terminal: the progress line, and the same files as without one.
+  find_program(DRIVESWEEP_SCRIPT script)
+  if(DRIVESWEEP_SCRIPT)
+    add_test(NAME cli.fit.progress_on_a_terminal
+             COMMAND ${DRIVESWEEP_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/fit_progress_check.sh
+                     $<TARGET_FILE:drivesweep> ${STUDIES}/logs/shear-force-sprint.csv
+                     ${STUDIES}/shear-force.json ${CMAKE_CURRENT_BINARY_DIR}/fit_progress_work)
+    set_tests_properties(cli.fit.progress_on_a_terminal PROPERTIES LABELS cli TIMEOUT 120)
+  endif()
 endif()
