@@ -167,7 +167,7 @@ void check_options(const FitOptions& o) {
 // The design file with the fitted values: a study file keeps everything else it says (its
 // objective, constraints and output: a study to run as it is, or to sweep from); the
 // calculator's template becomes a design file as `import` writes it.
-// A parameter the logs cannot identify keeps the design file's value (a bounded one, its interval).
+// A parameter the logs cannot identify keeps the design's value (an interval's midpoint).
 std::string fitted_design(const FitProblem& problem, const FitOutcome& outcome,
                           const DesignInput& in, const FitOptions& o) {
   const Design fitted = problem.design_at(outcome.written_x(problem));
@@ -181,7 +181,7 @@ std::string fitted_design(const FitProblem& problem, const FitOutcome& outcome,
     const std::string name(problem.free()[i].info->name);
     std::string& names = outcome.identifiable(i) ? fitted_names : kept_names;
     names += (names.empty() ? "" : ", ") + name;
-    if (outcome.identifiable(i)) j["parameters"][name] = fitted.*(problem.free()[i].info->member);
+    j["parameters"][name] = fitted.*(problem.free()[i].info->member);
   }
   std::string logs;
   for (const FitLog& log : problem.logs()) logs += (logs.empty() ? "" : ", ") + log.path;

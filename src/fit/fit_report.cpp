@@ -115,8 +115,9 @@ bool FitOutcome::identifiable(std::size_t i) const noexcept {
 
 std::vector<double> FitOutcome::written_x(const FitProblem& problem) const {
   std::vector<double> x = fit.x;
-  for (const std::size_t i : not_identifiable)
+  for (const std::size_t i : not_identifiable) {
     x[i] = problem.base().*(problem.free()[i].info->member);
+  }
   return x;
 }
 
