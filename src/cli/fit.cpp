@@ -243,10 +243,14 @@ LeastSquaresFit fit_with_progress(FitProblem& problem, const LeastSquaresSetting
   return fit_least_squares(problem, settings, control);
 }
 
-int interrupted(const LeastSquaresFit& fit) {
-  std::cerr << "interrupted: the fit stopped after " << fit.evaluations
-            << " evaluations; nothing was written\n";
+// `during`: "the fit stopped after 1,234 evaluations", "while drawing the plots".
+int interrupted(const std::string& during) {
+  std::cerr << "interrupted: " << during << "; nothing was written\n";
   return kExitInterrupted;
+}
+
+std::string stopped_after(const LeastSquaresFit& fit) {
+  return "the fit stopped after " + std::to_string(fit.evaluations) + " evaluations";
 }
 
 // The warnings of the fitted values, then a hint for each log whose time span no sprint has.
@@ -274,12 +278,14 @@ int run_fit(const FitOptions& o) {
   outcome.settings.seed = o.seed;
   outcome.accept_bounds = o.accept_bounds;
   outcome.fit = fit_with_progress(problem, outcome.settings, stop);
-  if (outcome.fit.interrupted || stop.load()) return interrupted(outcome.fit);
+  if (outcome.fit.interrupted || stop.load()) return interrupted(stopped_after(outcome.fit));
   outcome.stats = fit_statistics(problem, outcome.fit.x);
   judge(problem, outcome);
-  if (stop.load()) return interrupted(outcome.fit);
+  if (stop.load()) return interrupted("after the fit, while judging it");
   std::cout << fit_summary(problem, outcome);
-  if (!write_outputs(problem, outcome, in, o, stop)) return interrupted(outcome.fit);
+  if (!write_outputs(problem, outcome, in, o, stop)) {
+    return interrupted("while writing the files and drawing the plots");
+  }
   return outcome.writes_fitted_design() ? kExitOk : kExitNoTrustedFit;
 }
 
