@@ -481,7 +481,7 @@ TEST(ResultsFiles, ReportNotesWhoseDefaultEachFixedParameterIs) {
   const SweepResult result = sweep(physical);
   const std::string report =
       report_markdown(physical, result, make_design_review(physical, result));
-  EXPECT_NE(report.find("| rolling_resistance_coefficient | 0 | default (physical-model.md) |"),
+  EXPECT_NE(report.find("| rolling_resistance_coefficient | 0 | default (docs/physical-model.md) |"),
             std::string::npos)
       << report;
   EXPECT_NE(report.find("| total_weight_lb | 30 | spec default (Table 5) |"), std::string::npos);

@@ -295,7 +295,7 @@ void setup_fit(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<FitOptions>();
   CLI::App* sub = app.add_subcommand(
       "fit", "Fit a design's unmeasured parameters (mu, s, eta, resistances) to logged sprints");
-  sub->add_option("logs", opts->logs, "Logged sprints, CSV (product.md, \"Fit logs\")")->required();
+  sub->add_option("logs", opts->logs, "Logged sprints, CSV (docs/fitting.md, \"Logging a sprint\")")->required();
   sub->add_option("--design", opts->design, "The design: its known parameters and the model")
       ->required();
   sub->add_option("--free", opts->free,

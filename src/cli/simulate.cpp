@@ -83,7 +83,7 @@ void print_design(const DesignInput& in) {
   const SimulationSettings& s = in.settings;
   if (s.model == DriveModel::physical) {
     std::cout << "Model: physical (winding and pack resistance, phase and battery current "
-                 "limits; physical-model.md)\n";
+                 "limits; docs/physical-model.md)\n";
   }
   std::cout << "Method: " << to_string(s.method)
             << (s.method == Method::euler ? " (the spec calculator's explicit Euler loop)"

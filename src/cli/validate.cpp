@@ -71,7 +71,7 @@ int run_validate(const ValidateOptions& o) {
   } else {
     const bool physical = study.simulation.model == DriveModel::physical;
     std::cout << "Parameters set by the study (the others take the spec's Table 5 values"
-              << (physical ? " or physical-model.md's defaults" : "") << "):\n"
+              << (physical ? " or docs/physical-model.md's defaults" : "") << "):\n"
               << axes.to_console();
   }
   std::cout << "\nRaw grid: " << format_count(raw_grid_size(study), "design") << "\n"

@@ -42,7 +42,7 @@ void write_parameters(std::ostringstream& out, const Study& study) {
     }
     if (p == weight && study.constraints.weight) continue;
     std::string note = axis != nullptr                            ? "set by the study"
-                       : p->only_in_model == DriveModel::physical ? "default (physical-model.md)"
+                       : p->only_in_model == DriveModel::physical ? "default (docs/physical-model.md)"
                                                                   : "spec default (Table 5)";
     if (never_measured(*p, study.simulation.model)) {
       note += study.simulation.model == DriveModel::spec

@@ -323,7 +323,7 @@ Json study_schema() {
         {"description",
          "The drive model: \"spec\" (the default, the spec's lumped motor line) or "
          "\"physical\" (winding and pack resistance, phase and battery current limits; "
-         "physical-model.md)"}}},
+         "docs/physical-model.md)"}}},
       {"parts", parts_section()},
       {"parameters", parameters_section()},
       {"simulation", simulation_section()},

@@ -840,8 +840,8 @@ drivesweep_cli_case(good.simulate_physical_table
                out.csv "\n0,0,1,66\\.7233[0-9]*,0\\.1672[0-9]*,LIMIT,0,32\\.449[0-9]*,")
 drivesweep_cli_case(good.validate_physical_sweep
   ARGS validate ${STUDIES}/physical-sweep.json
-  TEXT [[valid study "physical-sweep"]] "or physical-model.md's defaults" "Raw grid: 3979612 designs"
-       "Simulation: physical model (physical-model.md), exact closed-form solution")
+  TEXT [[valid study "physical-sweep"]] "or docs/physical-model.md's defaults" "Raw grid: 3979612 designs"
+       "Simulation: physical model (docs/physical-model.md), exact closed-form solution")
 drivesweep_cli_case(good.validate_one_design
   ARGS validate ${STUDIES}/physical.json
   TEXT "Raw grid: 1 design\n" "Output: the best design\n")
