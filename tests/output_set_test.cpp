@@ -17,6 +17,7 @@
 #include <sstream>
 #include <string>
 
+#include "drivesweep/io/input_error.hpp"
 #include "drivesweep/report/atomic_file.hpp"
 #include "drivesweep/report/output_set.hpp"
 
@@ -199,11 +200,12 @@ TEST_F(OutputSetTest, AFolderInTheWayFailsTheCommitBeforeAnythingMoves) {
     files.write("report.md", "new report\n");
     try {
       files.commit();
-    } catch (const OutputError& e) {
-      error = e.what();
+    } catch (const InputError& e) {
+      error = e.problems().front();
     }
   }
-  EXPECT_EQ(error, (dir_ / "report.md").string() + ": is a folder; cannot replace it with a file");
+  EXPECT_EQ(error,
+            (dir_ / "report.md").string() + ": is a folder, not a file; cannot write a file there");
   EXPECT_EQ(listing(dir_), earlier_);
 }
 

@@ -1,14 +1,42 @@
 // drivesweep: robot drivetrain design from the shell. main() is the only catch point: it maps
 // error types to exit codes and prints one line per problem.
 
+#include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <iostream>
 
 #include "cli/commands.hpp"
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/output_error.hpp"
+#include "drivesweep/io/system_reason.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+// The system's reason standard output fails: a write that failed before (while the command
+// printed) left no errno behind, so one more byte is tried, which fails the same way.
+int standard_output_error() {
+  std::clearerr(stdout);
+  errno = 0;
+  if (std::fputc('\n', stdout) == EOF || std::fflush(stdout) != 0) return errno != 0 ? errno : EIO;
+  return EIO;
+}
+
+// What the command printed, flushed: a write that failed (a full disk, a closed terminal) is
+// reported like any other (exit 3), not lost at exit. A code other than 0 or 1 stands, and a
+// write failure already reported is not reported twice.
+int flush_standard_output(int exit_code) {
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
+  if (!failed || exit_code == drivesweep::cli::kExitWriteFailed) return exit_code;  // said once
+  std::cerr << "error: standard output: cannot write: "
+            << drivesweep::system_reason(standard_output_error()) << "\n";
+  return exit_code == drivesweep::cli::kExitOk || exit_code == drivesweep::cli::kExitNothingFeasible
+             ? drivesweep::cli::kExitWriteFailed
+             : exit_code;
+}
+
+int run_command(int argc, char** argv) {
   using namespace drivesweep;
   // A write past a file-size limit (ulimit -f) then fails with EFBIG and is reported like a full
   // disk (exit 3, the earlier results kept) instead of killing the run mid-write.
@@ -52,3 +80,7 @@ int main(int argc, char** argv) {
   }
   return exit_code;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return flush_standard_output(run_command(argc, argv)); }

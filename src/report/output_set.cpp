@@ -10,10 +10,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <system_error>
 #include <vector>
 
 #include "drivesweep/io/system_reason.hpp"
+#include "drivesweep/io/write_target.hpp"
 #include "drivesweep/report/atomic_file.hpp"
 
 namespace drivesweep {
@@ -90,6 +92,16 @@ void write_manifest(const std::filesystem::path& staging, const std::filesystem:
   }
 }
 
+// The staged copy of `shown`, read back to be written where it goes.
+std::string staged_content(const std::filesystem::path& staged,
+                           const std::filesystem::path& shown) {
+  std::ifstream in(staged, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in || in.bad()) fail(shown, "cannot read its staged copy back");
+  return std::move(text).str();
+}
+
 bool contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
@@ -125,11 +137,13 @@ void OutputSet::keep(const std::string& name) {
 }
 
 void OutputSet::commit() {
+  // Where each file goes (a folder in the way refused), before anything moves: a file of the
+  // folder is renamed into it; a symlink's target elsewhere, a device or a FIFO is written as
+  // AtomicFile writes it.
+  std::vector<bool> renamed;
   for (const std::string& name : staged_) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(dir_ / name, ec)) {
-      fail(dir_ / name, "is a folder; cannot replace it with a file");
-    }
+    const WriteTarget target = write_target(dir_ / name);
+    renamed.push_back(target.mode == WriteMode::replace && target.path == dir_ / name);
   }
   // Until every file is in place the manifest lists both runs' files, so that a run killed on
   // the way leaves none that the next run would not remove.
@@ -148,8 +162,11 @@ void OutputSet::commit() {
       std::filesystem::remove(dir_ / name, ec);
     }
   }
-  for (const std::string& name : staged_) {
-    if (std::rename((staging_ / name).c_str(), (dir_ / name).c_str()) != 0) {
+  for (std::size_t i = 0; i < staged_.size(); ++i) {
+    const std::string& name = staged_[i];
+    if (!renamed[i]) {
+      write_file_atomically(dir_ / name, staged_content(staging_ / name, dir_ / name));
+    } else if (std::rename((staging_ / name).c_str(), (dir_ / name).c_str()) != 0) {
       const int err = errno;
       fail(dir_ / name, "cannot replace: " + system_reason(err));
     }

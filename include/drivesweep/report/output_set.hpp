@@ -40,8 +40,10 @@ class OutputSet {
   void keep(const std::string& name);
 
   // Removes the files the manifest lists that this run did not write, moves the staged files
-  // into dir(), in the order they were added, and makes the manifest list them. Throws
-  // OutputError, before moving anything, when a target is a folder.
+  // into dir(), in the order they were added, and makes the manifest list them. A name that is
+  // a symlink gets its target replaced (the link kept); a device or a FIFO is written in place
+  // (write_target.hpp). Throws InputError, before moving anything, when a target is a folder
+  // (or a socket, a block device); OutputError when a file cannot be written.
   void commit();
 
  private:
