@@ -192,6 +192,28 @@ TEST(NloptRunner, TheStopFlagForcesAStopAndKeepsTheBestPoint) {
   EXPECT_LT(r.value, 0.36 + 0.25);  // no worse than the start (0.6^2 + 0.5^2)
 }
 
+TEST(NloptRunner, AnEvaluationTheStopCutShortNeverReachesNlopt) {
+  // The tenth evaluation sees the stop half-way (as a design's scenarios cut short do) and
+  // returns what it has: a value better than any point's. NLopt must stop without taking it.
+  std::atomic<bool> stop{false};
+  int calls = 0;
+  NloptProblem p = quadratic();
+  p.objective = [&](std::span<const double> x) {
+    if (++calls == 10) {
+      stop = true;
+      return -1e9;
+    }
+    return (x[0] - 0.3) * (x[0] - 0.3) + (x[1] - 0.6) * (x[1] - 0.6);
+  };
+  NloptSettings s = settings("LN_COBYLA");
+  s.stop = &stop;
+  const NloptSummary r = run_nlopt(p, s, {0.9, 0.1});
+  EXPECT_EQ(r.termination, Termination::forced_stop);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(calls, 10);
+  EXPECT_GE(r.value, 0.0);  // a true value of the quadratic, never the cut-short -1e9
+}
+
 TEST(NloptRunner, NonFiniteValuesReachNloptAsAFinitePenalty) {
   NloptProblem nan_everywhere = quadratic();
   nan_everywhere.objective = [](std::span<const double>) { return std::nan(""); };

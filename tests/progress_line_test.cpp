@@ -64,5 +64,11 @@ TEST(ProgressLine, ASearchCountsEvaluationsOfItsBudgetAndShowsTheBestSoFar) {
   EXPECT_EQ(progress_line(c, 3.0, 60), "[===============     ] 75.0 %  1,500 of 2,000 evaluations");
 }
 
+TEST(ProgressLine, AnUnknownTotalShowsTheCountAndTheRateOnly) {
+  // 1,234,567 pairs in 2 s: 617,283.5/s, shown whole; no percentage, bar or ETA without a total.
+  EXPECT_EQ(progress_line(ProgressCount{1234567, 0, "(design, scenario) pairs", {}}, 2.0, 200),
+            "1,234,567 (design, scenario) pairs  617,283/s");
+}
+
 }  // namespace
 }  // namespace drivesweep

@@ -787,7 +787,7 @@ TEST(Sweep, StopSetDuringARunOfEveryRawDesignInterruptsIt) {
   options.top = study.top;
   options.prune = false;
   options.stop = &stop;
-  options.progress = [&](std::uint64_t) { stop = true; };
+  options.progress = [&](const SweepProgress&) { stop = true; };
   const SweepResult r = run_sweep(study, options);
   EXPECT_TRUE(r.interrupted);
   EXPECT_LT(r.counts.evaluated(), r.counts.total);
@@ -811,8 +811,8 @@ TEST_P(SweepEachWay, ProgressNeverDecreasesAndEndsAtTheGridSize) {
   std::atomic<bool> stop{false};
   SweepOptions o = options(study);
   o.stop = &stop;  // a progress that never reaches the end stops after ~10 s, not never
-  o.progress = [&](std::uint64_t done) {
-    seen.push_back(done);
+  o.progress = [&](const SweepProgress& p) {
+    seen.push_back(p.designs);
     if (seen.size() >= 100) stop = true;
   };
   const SweepResult r = run_sweep(study, o);
@@ -831,7 +831,7 @@ TEST_P(SweepEachWay, WithProgressTheRunEndsWhenItsWorkDoesNotAtTheNextTick) {
   SweepOptions o = options(study);
   o.progress_interval = std::chrono::minutes(1);
   std::size_t calls = 0;
-  o.progress = [&](std::uint64_t) { ++calls; };
+  o.progress = [&](const SweepProgress&) { ++calls; };
   const auto start = std::chrono::steady_clock::now();
   const SweepResult r = run_sweep(study, o);
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));

@@ -24,7 +24,7 @@ ProgressBar::ProgressBar(std::uint64_t total, bool enabled, std::string_view uni
     : total_(total), enabled_(enabled), unit_(unit), start_(std::chrono::steady_clock::now()) {}
 
 bool ProgressBar::due() const {
-  if (!enabled_ || total_ == 0) return false;
+  if (!enabled_) return false;
   const auto now = std::chrono::steady_clock::now();
   using std::chrono::milliseconds;
   return now - start_ >= milliseconds(500) && now - last_drawn_ >= milliseconds(100);

@@ -13,7 +13,7 @@ namespace drivesweep::cli {
 class ProgressBar {
  public:
   // Shows nothing unless `enabled` (stderr is a terminal and --quiet is off). `unit` is what
-  // is counted: "designs", "evaluations".
+  // is counted: "designs", "evaluations", "(design, scenario) pairs".
   ProgressBar(std::uint64_t total, bool enabled, std::string_view unit = "designs");
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
@@ -21,6 +21,9 @@ class ProgressBar {
   // Redraws, once the run has lasted long enough to need a bar (half a second), at most ten
   // times a second; `note` follows the counts (progress_line.hpp).
   void update(std::uint64_t done, const std::string& note = {});
+  // A new total (an estimate that improves as the run goes; 0: not known yet, the line shows
+  // the count and the rate only).
+  void set_total(std::uint64_t total) noexcept { total_ = total; }
   // Whether update() would draw now: a caller can skip building its note otherwise.
   [[nodiscard]] bool due() const;
   // Clears the line if anything was drawn.

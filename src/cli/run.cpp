@@ -62,9 +62,16 @@ int run_run(const RunOptions& o) {
   options.prune = !o.no_prune;
   options.max_designs = o.max_designs;
   options.stop = &install_interrupt_flag();
-  ProgressBar bar(static_cast<std::uint64_t>(raw_grid_size(study)),
-                  !o.quiet && ::isatty(STDERR_FILENO));
-  options.progress = [&bar](std::uint64_t done) { bar.update(done); };
+  // An uncertain study's time goes into its (design, scenario) pairs: those are counted.
+  const bool robust = study.uncertainty.has_value();
+  ProgressBar bar(robust ? 0 : static_cast<std::uint64_t>(raw_grid_size(study)),
+                  !o.quiet && ::isatty(STDERR_FILENO),
+                  robust ? "(design, scenario) pairs" : "designs");
+  options.progress = [&bar, robust](const SweepProgress& p) {
+    if (!robust) return bar.update(p.designs);
+    bar.set_total(p.pairs_estimated);
+    bar.update(p.pairs);
+  };
   options.make_observer = review_observer_factory(study);  // Pareto archive, heat-map data
   const SweepResult result = run_sweep(study, options);
   bar.finish();

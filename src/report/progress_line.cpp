@@ -54,19 +54,21 @@ std::string progress_line(std::uint64_t done, std::uint64_t total, double elapse
 
 std::string progress_line(const ProgressCount& count, double elapsed_s, std::size_t width) {
   const std::uint64_t done = count.done, total = count.total;
-  const std::string counts = percent(done, total) + "  " + group_digits(done) + " of " +
-                             group_digits(total) + " " + std::string(count.unit);
+  const bool known = total > 0;  // else the count and the rate only
+  const std::string counts = known ? percent(done, total) + "  " + group_digits(done) + " of " +
+                                         group_digits(total) + " " + std::string(count.unit)
+                                   : group_digits(done) + " " + std::string(count.unit);
   const double rate = elapsed_s > 0 ? static_cast<double>(done) / elapsed_s : 0.0;
   std::vector<std::string> extras;  // dropped from the end when the line does not fit
   if (!count.note.empty()) extras.push_back("  " + count.note);
   if (rate > 0) {
     extras.push_back("  " + group_digits(static_cast<std::uint64_t>(rate)) + "/s");
-    if (done < total) {
+    if (known && done < total) {
       extras.push_back("  ETA " + human_duration(static_cast<double>(total - done) / rate));
     }
   }
   auto assemble = [&](std::size_t bar_width, std::size_t n_extras) {
-    std::string line = bar_width > 0 ? bar(done, total, bar_width) + " " : std::string();
+    std::string line = known && bar_width > 0 ? bar(done, total, bar_width) + " " : std::string();
     line += counts;
     for (std::size_t i = 0; i < n_extras; ++i) line += extras[i];
     return line;

@@ -38,6 +38,7 @@ class Enumerator {
     if (study.uncertainty) {
       scenarios_.emplace(*study.uncertainty);
       robust_ = std::make_unique<RobustJudge>(study, evaluator_, *scenarios_);
+      robust_->stop_on(options.stop);
     }
     plan_ride_height();
     plan_wheel_speed();
@@ -324,6 +325,10 @@ class Enumerator {
         return;
       }
       const RobustOutcome o = robust_->judge(d);
+      if (robust_->interrupted()) {
+        result_.interrupted = true;  // cut short: not counted
+        return;
+      }
       result_.model_evaluations += scenarios_->size();
       record(o.rejection, index, d, Metrics{}, robust_->rank_key(d, o));
       return;

@@ -301,7 +301,7 @@ const ContinuousProblem::Judged& ContinuousProblem::judge(std::span<const double
   } else {
     judge_nominal(d);
   }
-  has_last_ = true;
+  has_last_ = !(robust_ && robust_->interrupted());
   return last_;
 }
 
@@ -323,6 +323,12 @@ void ContinuousProblem::judge_across_scenarios(const Design& d) {
   scenario_g_.clear();
   scenario_reached_.clear();
   const RobustOutcome outcome = robust_->judge(d);  // hear_scenario hears every scenario
+  if (robust_->interrupted()) {
+    // Cut short by a stop: a value for NLopt, which stops next, and nothing kept.
+    last_.f = kNloptPenalty;
+    last_.g.assign(constraints_.size(), kNloptPenalty);
+    return;
+  }
   evaluations_ += scenarios_->size();
   last_.f = nlopt_value(*study_.objective, robust_->last_statistic());
   aggregate_scenarios();
@@ -426,6 +432,7 @@ std::vector<RunRecord> ContinuousProblem::solve(const NloptSettings& settings,
     return runs;
   }
   budget_ = settings.budget;
+  if (robust_) robust_->stop_on(settings.stop);  // a stop cuts a design's scenarios short
   for (std::size_t i = 0; i < starts.size(); ++i) {
     NloptSettings s = settings;
     s.seed = settings.seed + i;

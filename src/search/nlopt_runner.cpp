@@ -43,7 +43,8 @@ struct Callback {
 };
 
 // The C callback NLopt calls. Never lets an exception into NLopt's C code, never returns NaN or
-// infinity, and polls the stop flag once per objective evaluation.
+// infinity, and polls the stop flag before and after each evaluation (a long evaluation that
+// saw the flag gives up half-way: its value is then dropped).
 double call_back(unsigned n, const double* x, double* gradient, void* data) noexcept {
   auto& cb = *static_cast<Callback*>(data);
   RunState& s = *cb.state;
@@ -64,6 +65,13 @@ double call_back(unsigned n, const double* x, double* gradient, void* data) noex
       ++s.evaluations;
     }
     const double v = (*cb.function)(std::span<const double>(x, n));
+    if (stop_requested(s.stop)) {
+      // Stopped while the function ran (it may have given up half-way): its value counts for
+      // nothing, and NLopt stops now.
+      s.interrupted = true;
+      s.force_stop();
+      return kNloptPenalty;
+    }
     return std::isfinite(v) ? v : kNloptPenalty;
   } catch (...) {
     s.error = std::current_exception();

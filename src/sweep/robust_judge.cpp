@@ -11,6 +11,7 @@
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/metrics_batch.hpp"
+#include "drivesweep/sweep/stop_request.hpp"
 
 namespace drivesweep {
 
@@ -254,6 +255,7 @@ std::span<const ScenarioLanes::LaneValues> RobustJudge::lane_values(std::uint64_
 }
 
 void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
+  interrupted_ = false;
   if (axes_) axes_->start();
   ScenarioTally tally(study_.constraints.limits, evaluator_.objective_metric(), maximize_,
                       keep_values, stats_);
@@ -261,6 +263,10 @@ void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
   design_columns_.set_every_lane(d);
   const std::uint64_t count = scenarios_.size();
   for (std::uint64_t begin = 0; begin < count; begin += kBatchLanes) {
+    if (stop_requested(stop_)) {
+      interrupted_ = true;
+      return;
+    }
     const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(kBatchLanes, count - begin));
     const ScenarioLanes batch{&design_columns_, fields_, lane_values(begin), n};
     if (n == 1) {
@@ -331,14 +337,22 @@ void RobustJudge::judge_group(std::span<const Design> designs, std::span<RobustO
   // needs a scenario's Metrics.
   if (designs.size() < kBatchLanes || (scenario_table_.empty() && !fields_.empty()) ||
       needs_scenario_metrics()) {
-    for (std::size_t l = 0; l < designs.size(); ++l) out[l] = judge(designs[l]);
+    for (std::size_t l = 0; l < designs.size(); ++l) {
+      out[l] = judge(designs[l]);
+      if (interrupted_) return;
+    }
     return;
   }
   GroupTally tally(study_.constraints.limits, evaluator_.objective_metric(), maximize_,
                    statistic_.kind == RobustStatistic::Kind::percentile, group_stats_);
   for (std::size_t l = 0; l < kBatchLanes; ++l) design_columns_.set_lane(l, designs[l]);
   const std::size_t parameters = fields_.size();
+  interrupted_ = false;
   for (std::uint64_t i = 0; i < scenarios_.size(); ++i) {
+    if (i % kBatchLanes == 0 && stop_requested(stop_)) {
+      interrupted_ = true;
+      return;
+    }
     // Scenario i's values, in every lane.
     const std::span<const ScenarioLanes::LaneValues> tabled =
         lane_values(i / kBatchLanes * kBatchLanes);

@@ -29,11 +29,28 @@ namespace {
 // enough that the counter is never contended. Plain: grid indices; pruned: groups.
 constexpr std::uint64_t kPlainChunk = 1u << 14;
 constexpr std::uint64_t kGroupChunk = 64;
+// Within a chunk, the stop flag is polled every so many designs (a slow model's chunk of grid
+// indices takes seconds).
+constexpr std::uint64_t kStopPollDesigns = 64;
 
 struct SharedProgress {
+  explicit SharedProgress(std::uint64_t items_in_run) : item_count(items_in_run) {}
+  std::uint64_t item_count;             // the work items of the run
   std::atomic<std::uint64_t> next{0};   // the next unclaimed work item
   std::atomic<std::uint64_t> done{0};   // raw designs accounted for
   std::atomic<std::uint64_t> items{0};  // work items finished
+  std::atomic<std::uint64_t> pairs{0};  // (design, scenario) pairs computed
+
+  [[nodiscard]] SweepProgress now() const noexcept {
+    SweepProgress p{done.load(), pairs.load(), 0};
+    const std::uint64_t finished = items.load();
+    if (finished > 0 && p.pairs > 0) {
+      const double share = static_cast<double>(finished) / static_cast<double>(item_count);
+      p.pairs_estimated =
+          std::max(p.pairs, static_cast<std::uint64_t>(static_cast<double>(p.pairs) / share));
+    }
+    return p;
+  }
 };
 
 // Claims chunks of [0, item_count) until none is left or the run is stopped; calls
@@ -77,6 +94,10 @@ void plain_worker(const Grid& grid, const Evaluator& evaluator, SharedProgress& 
                [&](std::uint64_t begin, std::uint64_t end) {
                  GridCursor cursor(grid, begin);
                  for (std::uint64_t i = begin; i < end; ++i) {
+                   if (i % kStopPollDesigns == 0 && stop_requested(stop)) {
+                     state.interrupted = true;
+                     break;
+                   }
                    const Verdict v = evaluator.geometric_verdict(cursor.design(), pending_belts[n]);
                    if (v != Verdict::feasible) {
                      state.reject(v);
@@ -148,6 +169,8 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& s
     WorkerState& s = states.back();
     if (robust.scenarios) {
       s.robust = std::make_unique<RobustJudge>(study, robust.evaluator, *robust.scenarios);
+      s.robust->stop_on(options.stop);
+      s.pairs = &progress.pairs;
     }
     if (options.make_observer) s.observer = options.make_observer();
     if (s.robust && s.observer) {
@@ -172,11 +195,11 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& s
   if (caller_works) work(states[0]);
   if (options.progress) {
     do {
-      options.progress(progress.done.load());
+      options.progress(progress.now());
     } while (!finish.wait_for(options.progress_interval));
   }
   threads.clear();  // joins
-  if (options.progress) options.progress(progress.done.load());
+  if (options.progress) options.progress(progress.now());
   return states;
 }
 
@@ -191,6 +214,7 @@ SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Gr
   TopK<> best(top);
   std::uint64_t ahead_of_baseline = 0;
   for (WorkerState& s : states) {
+    result.interrupted = result.interrupted || s.interrupted;
     best.merge(s.best);
     result.counts.add(s.counts);
     ahead_of_baseline += s.ahead_of_baseline;
@@ -341,9 +365,9 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
   check_grid_ready(study, options.max_designs);
   const Grid grid(study);
   const Evaluator evaluator(study);
-  SharedProgress progress;
   const std::optional<PrunedPlan> plan =
       options.prune ? PrunedPlan::make(study, grid, evaluator) : std::nullopt;
+  SharedProgress progress(plan ? plan->group_count() : grid.size());
   std::optional<ScenarioSet> scenarios;
   if (study.uncertainty) scenarios.emplace(*study.uncertainty);
   const RobustContext robust{scenarios ? &*scenarios : nullptr, evaluator};
@@ -363,7 +387,7 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
         options, study, baseline_entry, robust, progress,
         [&](WorkerState& s) { plain_worker(grid, evaluator, progress, options.stop, s); });
     result = merge(states, study, grid, robust, options.top, baseline);
-    result.interrupted = progress.items.load() < grid.size();
+    result.interrupted = result.interrupted || progress.items.load() < grid.size();
   } else {
     progress.done = plan->ride_height_rejections();
     auto states =
@@ -372,7 +396,7 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
     result = merge(states, study, grid, robust, options.top, baseline);
     result.counts.by_verdict[static_cast<std::size_t>(Verdict::ride_height)] +=
         plan->ride_height_rejections();
-    result.interrupted = progress.items.load() < plan->group_count();
+    result.interrupted = result.interrupted || progress.items.load() < plan->group_count();
   }
   if (scenarios) add_nominal_ranks(study, options, result);
   return result;

@@ -2,6 +2,7 @@
 // What one worker thread of the sweep accumulates: counts, its own top-K and observer.
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -47,7 +48,13 @@ struct alignas(64) WorkerState {
   // of kBatchLanes (RobustJudge::judge_group): call finish() when the worker is done.
   void judge_across_scenarios(const Design& d, std::uint64_t grid_index) {
     if (observer) {
-      record_across_scenarios(d, grid_index, robust->judge(d));
+      const RobustOutcome outcome = robust->judge(d);
+      if (robust->interrupted()) {
+        interrupted = true;
+        return;
+      }
+      count_pairs(1);
+      record_across_scenarios(d, grid_index, outcome);
       return;
     }
     robust_group[robust_pending] = d;
@@ -67,15 +74,27 @@ struct alignas(64) WorkerState {
   std::unique_ptr<RobustJudge> robust;  // set in an uncertain study: this worker's own
   // Set with the observer in an uncertain study: what robust streams each design's metrics to.
   std::unique_ptr<AxisStatistics> axes;
+  // Whether the stop flag cut this worker's work short: designs it took on and did not count.
+  bool interrupted = false;
+  // In an uncertain study: where the (design, scenario) pairs judged are counted.
+  std::atomic<std::uint64_t>* pairs = nullptr;
 
  private:
   void judge_robust_group() {
     const std::size_t n = robust_pending;
     robust->judge_group(std::span(robust_group).first(n), std::span(robust_outcomes).first(n));
+    robust_pending = 0;
+    if (robust->interrupted()) {
+      interrupted = true;
+      return;
+    }
+    count_pairs(n);
     for (std::size_t l = 0; l < n; ++l) {
       record_across_scenarios(robust_group[l], robust_group_index[l], robust_outcomes[l]);
     }
-    robust_pending = 0;
+  }
+  void count_pairs(std::uint64_t designs) noexcept {
+    if (pairs) pairs->fetch_add(designs * robust->scenario_count(), std::memory_order_relaxed);
   }
   // Counts design d by its outcome across the scenarios, ranks it when feasible, and lets the
   // observer, if any, see its statistics on the Pareto axes (those of the design last judged).

@@ -15,7 +15,7 @@ namespace drivesweep {
 [[nodiscard]] std::string human_duration(double seconds);
 // What one progress line counts and what it adds after the counts.
 struct ProgressCount {
-  std::uint64_t done = 0, total = 0;
+  std::uint64_t done = 0, total = 0;  // total 0: not known yet ("1,234 designs  500/s")
   std::string_view unit = "designs";  // "evaluations" for an NLopt search
   std::string note;                   // after the counts: "best time_to_distance_s 1.0143647"
 };

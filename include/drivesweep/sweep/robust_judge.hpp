@@ -16,6 +16,7 @@
 // must be finite (else it is counted as unreachable).
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -91,6 +92,14 @@ class RobustJudge {
   void observe_scenarios(ScenarioObserver observer) { observer_ = std::move(observer); }
   // From now on each judged design's scenario metrics also go to `axes` (keep it alive).
   void stream_to(AxisStatistics& axes) noexcept;
+  // From now on judge and judge_group poll `stop` (may be null) between batches of scenarios
+  // and give up once it is set: interrupted() then says that their outcomes stand for nothing.
+  void stop_on(const std::atomic<bool>* stop) noexcept { stop_ = stop; }
+  // The scenarios each design is judged in.
+  [[nodiscard]] std::uint64_t scenario_count() const noexcept { return scenarios_.size(); }
+  // Whether the last judge or judge_group was cut short by the stop flag (a group's outcomes
+  // then stand for nothing, every one of them).
+  [[nodiscard]] bool interrupted() const noexcept { return interrupted_; }
 
  private:
   // Computes design d's metrics in every scenario, in scenario order, into stats_, with its
@@ -133,6 +142,8 @@ class RobustJudge {
   MetricColumns columns_;
   ScenarioObserver observer_;
   AxisStatistics* axes_ = nullptr;
+  const std::atomic<bool>* stop_ = nullptr;
+  bool interrupted_ = false;
 };
 
 }  // namespace drivesweep

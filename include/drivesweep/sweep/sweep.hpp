@@ -98,6 +98,16 @@ class FeasibleObserver {
 
 inline constexpr std::chrono::milliseconds kProgressInterval{100};
 
+// How far a run has got: the raw designs accounted for; in an uncertain study also the
+// (design, scenario) pairs computed, where the time goes, and the pairs the whole run is
+// estimated to take (those computed, scaled by the share of the work finished; 0 until a first
+// share of the work is).
+struct SweepProgress {
+  std::uint64_t designs = 0;
+  std::uint64_t pairs = 0;
+  std::uint64_t pairs_estimated = 0;
+};
+
 struct SweepOptions {
   unsigned jobs = 1;
   std::size_t top = 20;
@@ -106,9 +116,9 @@ struct SweepOptions {
   bool prune = true;
   double max_designs = kDefaultMaxDesigns;  // the largest raw grid accepted (--max-designs)
   const std::atomic<bool>* stop = nullptr;  // set to stop early; the result is marked interrupted
-  // Called from the calling thread every progress_interval with the raw designs accounted for
-  // so far, and once more at the end; the run returns as soon as its work is done.
-  std::function<void(std::uint64_t done)> progress;
+  // Called from the calling thread every progress_interval with how far the run has got, and
+  // once more at the end; the run returns as soon as its work is done.
+  std::function<void(const SweepProgress&)> progress;
   std::chrono::milliseconds progress_interval = kProgressInterval;
   // Optional: makes one observer per worker thread (none when empty). In an uncertain study it
   // sees each feasible design's statistics across the scenarios (AxisStatistics::values): on the
