@@ -54,6 +54,24 @@ std::string describe_output_folder(const Study& study) {
   return study.output_folder + "/ (" + why + "run --out DIR writes elsewhere)";
 }
 
+// An uncertain study's size in (design, scenario) pairs, where its time goes, and a warning
+// past kLargeRunPairs.
+void print_run_size(const Study& study) {
+  const double designs = raw_grid_size(study);
+  const double scenarios = study.uncertainty->scenario_count();
+  const double pairs = designs * scenarios;
+  std::cout << "Run size: at most " << format_value(pairs) << " (design, scenario) pairs ("
+            << format_value(designs) << " raw designs x " << format_value(scenarios)
+            << " scenarios; only the designs that meet the geometric constraints are judged "
+               "in the scenarios)\n";
+  if (pairs > kLargeRunPairs) {
+    std::cerr << "warning: " << study.path << ": up to " << format_value(pairs)
+              << " (design, scenario) pairs, more than " << format_value(kLargeRunPairs)
+              << " (about 4 min on one core at 23 ns a pair, longer with Euler or the physical "
+                 "model): fewer scenarios or a smaller grid run sooner\n";
+  }
+}
+
 int run_validate(const ValidateOptions& o) {
   const Study study = load_study_file(o.study);
   check_ready_to_run(study, study.search, o.max_designs);
@@ -92,6 +110,7 @@ int run_validate(const ValidateOptions& o) {
     const std::vector<std::string> lines = describe_uncertainty(study);
     std::cout << "Uncertainty: " << lines.front() << "\n";
     for (std::size_t i = 1; i < lines.size(); ++i) std::cout << "  " << lines[i] << "\n";
+    print_run_size(study);
   }
   if (study.search == SearchMethod::nlopt) {
     std::cout << "Search: " << describe_search_settings(study.search_options) << "\n";

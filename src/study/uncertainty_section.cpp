@@ -241,8 +241,8 @@ class UncertaintyReader {
       }
     }
     if (const auto v = section_.member("samples")) {
-      const auto n =
-          v->whole_number(1, kMaxIndexableDesigns, "must be a whole number from 1 to 9.2e18");
+      const auto n = v->whole_number(1, static_cast<double>(kMaxScenarios),
+                                     "must be a whole number from 1 to 1e6 (1,000,000)");
       if (n) uncertainty_.samples = static_cast<std::uint64_t>(*n);
       if (!n) fail();
     } else if (any_distribution) {
@@ -262,7 +262,7 @@ class UncertaintyReader {
     }
   }
 
-  // Every (design, scenario) pair has a 64-bit index.
+  // At most kMaxScenarios scenarios, and every (design, scenario) pair has a 64-bit index.
   void check_pair_count() {
     double designs = 1.0;
     for (const ParameterAxis& axis : study_.axes) {
@@ -271,6 +271,18 @@ class UncertaintyReader {
       }
     }
     const double scenarios = uncertainty_.scenario_count();
+    if (scenarios > static_cast<double>(kMaxScenarios)) {
+      const std::string what = "gives " + format_value(scenarios) +
+                               " scenarios, more than the 1e6 (1,000,000) a design may be "
+                               "judged in";
+      if (const auto samples = section_.member("samples")) {
+        samples->value_problem(what);
+      } else {
+        section_.member("parameters")->problem(what);
+      }
+      fail();
+      return;
+    }
     if (scenarios * designs <= kMaxIndexableDesigns) return;
     const std::string what = "gives " + format_value(scenarios) + " scenarios, which with the " +
                              format_value(designs) +

@@ -62,6 +62,21 @@ struct RobustStatistic {
 [[nodiscard]] std::string statistic_label(const std::optional<RobustStatistic>& statistic,
                                           std::string_view name);
 
+// The most scenarios a study may judge each design in ("samples", and the scenarios its value
+// lists and draws make together). Each design is judged in every one: at about 23 ns per
+// (design, scenario) pair (the exact method through the lanes; Euler at a fine step is far
+// slower) 1e6 scenarios cost 23 ms per design; a percentile keeps one value per scenario for each
+// of the kBatchLanes designs judged side by side (64 MB per thread at 1e6); and the sampling
+// error of a share or a percentile from N draws, at most 0.5 / sqrt(N), is 0.05 % at 1e6, far
+// below what the model itself can resolve: more draws would buy time and memory, not accuracy.
+inline constexpr std::uint64_t kMaxScenarios = 1000000;
+
+// A run whose (design, scenario) pairs, counted over the raw grid, pass this is warned about by
+// `validate`: about 4 minutes on one core at 23 ns a pair (far longer with Euler or the physical
+// model), and raw designs only bound the designs judged (those meeting the geometric
+// constraints).
+inline constexpr double kLargeRunPairs = 1e10;
+
 struct Uncertainty {
   // In parameter_table order: the scenario value lists first form a grid (the last listed
   // parameter fastest), and each grid point is crossed with the `samples` draws.
