@@ -36,6 +36,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/search_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/prune_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/run_outputs_cli_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/write_target_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fit_cli_tests.cmake)
 
 # No file includes a header of a layer above its own (README, "Architecture").

@@ -92,6 +92,7 @@ DesignInput load_design_input(const std::optional<std::string>& file,
 
 void apply_overrides(DesignInput& input, const std::vector<std::string>& assignments) {
   Diagnostics diag;
+  std::vector<std::string> given;  // the assignments read so far
   for (const std::string& a : assignments) {
     const auto eq = a.find('=');
     if (eq == std::string::npos) {
@@ -106,6 +107,15 @@ void apply_overrides(DesignInput& input, const std::vector<std::string>& assignm
                unknown_name_hint(name, NameKind::parameter));
       continue;
     }
+    const auto earlier = std::find_if(given.begin(), given.end(), [&](const std::string& g) {
+      return g.starts_with(name + "=");
+    });
+    if (earlier != given.end()) {
+      diag.add("--set " + a + ": " + name + " is set twice (--set " + *earlier + " and --set " + a +
+               "); give it once");
+      continue;
+    }
+    given.push_back(a);
     double value = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc() || end != text.data() + text.size() || text.empty()) {

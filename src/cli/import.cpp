@@ -1,4 +1,5 @@
-// `drivesweep import TEMPLATE.txt [-o DESIGN.json]`: the old calculator's input as a design JSON.
+// `drivesweep import TEMPLATE.txt [--out DESIGN.json]`: the old calculator's input as a design
+// JSON.
 
 #include <iostream>
 #include <optional>
@@ -38,7 +39,8 @@ void setup_import(CLI::App& app, int& exit_code) {
   CLI::App* sub =
       app.add_subcommand("import", "Convert a DrivetrainInputTemplate.txt to a design JSON");
   sub->add_option("template", opts->template_file, "The old calculator's input file")->required();
-  sub->add_option("-o,--output", opts->output, "Design JSON to write (default: standard output)");
+  sub->add_option("--out,-o,--output", opts->output,
+                  "Design JSON to write (default: standard output)");
   sub->callback([opts, &exit_code] { exit_code = run_import(*opts); });
 }
 

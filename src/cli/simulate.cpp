@@ -63,7 +63,7 @@ void apply_settings(const SimulateOptions& o, DesignInput& in) {
   }
   if (o.distance_ft) {
     if (!(*o.distance_ft > 0.0) || !std::isfinite(*o.distance_ft)) {
-      diag.add("--distance-ft " + format_value(*o.distance_ft) + ": must be > 0");
+      diag.add("--distance-ft " + format_value(*o.distance_ft) + ": must be a finite number > 0");
     } else {
       in.distance_m = *o.distance_ft * units::kMetresPerFoot;
     }
