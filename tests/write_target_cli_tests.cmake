@@ -3,9 +3,9 @@
 #
 #   cli.write_target.*    a device, a FIFO, a symlink, a full device, stdout on a full device, a
 #                         folder, a dangling --out link, --out "" (write_target_cases.sh)
-#   cli.signal.robust_*   Ctrl-C / SIGTERM while a design's 1e6 scenarios are being computed, in
-#                         a grid run and an NLopt study's buildable search: exit 130 within 1 s
-#                         (signal_and_permission_cases.sh)
+#   cli.signal.robust_*   Ctrl-C / SIGTERM while designs are judged across their scenarios, in a
+#                         grid run at the maximum of 1e6 scenarios and an NLopt study's buildable
+#                         search at 2e5: exit 130 within 1 s (signal_and_permission_cases.sh)
 #   cli.usage.*           samples past the maximum, validate's run size, --set given twice,
 #                         --distance-ft inf / nan, import --out and its aliases
 
@@ -30,7 +30,9 @@ if(DRIVESWEEP_BASH)
     set_tests_properties(cli.write_target.${name} PROPERTIES LABELS cli TIMEOUT 60)
   endforeach()
 
-  # A design's scenarios take 25 ms each; the grid's 40,000 designs take minutes.
+  # A design's 1e6 scenarios take 25 ms or more, its 2e5 a fifth of it; the 14,039 designs take
+  # minutes. After the stop, the one ranked design's spread is computed (one design's scenarios):
+  # the search study has fewer scenarios so that this stays well within 1 s on a loaded machine.
   foreach(signal INT TERM)
     string(TOLOWER "sig${signal}" name)
     add_test(NAME cli.signal.robust_grid_${name}
@@ -39,7 +41,7 @@ if(DRIVESWEEP_BASH)
                      ${WRITE_TARGET_WORK}/signal.robust_grid_${name})
     add_test(NAME cli.signal.robust_search_${name}
              COMMAND ${DRIVESWEEP_BASH} ${SIGNAL_AND_PERMISSION_CASES} signal ${signal}
-                     $<TARGET_FILE:drivesweep> ${INTERRUPT_DATA}/robust_search_max_samples.json
+                     $<TARGET_FILE:drivesweep> ${INTERRUPT_DATA}/robust_search_many_samples.json
                      ${WRITE_TARGET_WORK}/signal.robust_search_${name})
     set_tests_properties(cli.signal.robust_grid_${name} cli.signal.robust_search_${name}
                          PROPERTIES LABELS cli TIMEOUT 90)

@@ -167,7 +167,7 @@ drivesweep_cli_case(bad.unknown_method
   EXIT 2 TEXT [[--method rk4: must be "euler" or "exact"]])
 drivesweep_cli_case(bad.distance_zero
   ARGS simulate --distance-ft 0
-  EXIT 2 TEXT "--distance-ft 0: must be > 0")
+  EXIT 2 TEXT "--distance-ft 0: must be a finite number > 0")
 
 # ---------------------------------------------------------------------------------------------
 # Broken studies, for `validate` and `run --out out` (no results written)
