@@ -16,6 +16,11 @@ The rule for a fenced block (```INFO ... ```, at the margin: an indented one fai
                                                   the block is the file PATH that the command
                                                   wrote, from the line START up to the line END
 
+ARGS may chain commands, `drivesweep init x && drivesweep run x.json`: they run in order in the
+same folder (a later one reads what an earlier one wrote), each while the one before it exited 0,
+and the block shows each command's line `$ drivesweep ...` followed by what it printed; the exit
+code is the last run's.
+
 A `json` block may follow `<!-- part of: FILE -->`: each of its top-level keys holds in FILE (a
 repository path) what the block shows.
 
@@ -61,11 +66,27 @@ class Runner:
             folder.mkdir(parents=True)
             for name in ("studies", "parts", "tests"):
                 (folder / name).symlink_to(self.source / name, target_is_directory=True)
-            args = shlex.split(command)
-            result = subprocess.run([self.drivesweep] + args[1:], cwd=folder, stdout=subprocess.PIPE,
-                                    stderr=subprocess.STDOUT, text=True, timeout=600)
-            self.runs[command] = (result.returncode, result.stdout, folder)
+            steps = command.split(" && ")
+            rc, printed = 0, []
+            for step in steps:
+                args = shlex.split(step)
+                if args[0] != "drivesweep":
+                    rc, printed = 2, [f"not a drivesweep command: {step}"]
+                    break
+                result = subprocess.run([self.drivesweep] + args[1:], cwd=folder,
+                                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                        text=True, timeout=600)
+                rc = result.returncode
+                printed.append(f"$ {step}\n{result.stdout}" if len(steps) > 1 else result.stdout)
+                if rc != 0:
+                    break
+            self.runs[command] = (rc, "".join(printed), folder)
         return self.runs[command]
+
+    @staticmethod
+    def chained(command):
+        """Whether the command is several, whose output shows each one's command line."""
+        return " && " in command
 
 
 def blocks(text):
@@ -106,7 +127,8 @@ def expected_output(runner, marker, failures, where):
         if rc != exit_code:
             failures.append(f"{where}: `{command}` exited {rc}, not {exit_code}:\n{out}")
             return None
-        return command, out.rstrip("\n")
+        # A chain's output carries its command lines itself: no optional first `$` line.
+        return (None if runner.chained(command) else command), out.rstrip("\n")
     m = EXCERPT.match(rest)
     if kind != "excerpt" or not m:
         failures.append(f"{where}: a malformed marker: {marker}")
