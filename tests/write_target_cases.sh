@@ -12,6 +12,9 @@
 #     folder        simulate --csv DIR and import --out DIR: exit 2, one line, DIR untouched
 #     dangling_out  run STUDY --out LINK, LINK a dangling symlink: exit 2, one line naming it
 #     empty_out     run STUDY --out "": exit 2, one line, nothing written
+#     stdout_file   simulate --csv /dev/stdout (and /dev/fd/1) with stdout redirected to a file:
+#                   the file holds the whole CSV and then the whole console table, one after the
+#                   other (neither written over the other)
 #
 # NULL and FULL are /dev/null and /dev/full when not root; as root (where a wrong rename would
 # replace the system's node) they are nodes made in WORK_DIR with mknod (1, 3) and (1, 7).
@@ -89,6 +92,20 @@ case $case_name in
     [[ -L link.csv ]] || fail "link.csv is no longer a symlink"
     [[ $(readlink link.csv) == elsewhere/real.csv ]] || fail "link.csv points elsewhere now"
     is_calculator_csv elsewhere/real.csv || fail "the link's target does not hold the CSV"
+    ;;
+  stdout_file)
+    for name in /dev/stdout /dev/fd/1; do
+      "$drivesweep" simulate --csv "$name" >out.txt 2>stderr.txt
+      EXIT=$?
+      [[ $EXIT -eq 0 ]] || fail "simulate --csv $name >out.txt: exit code $EXIT ($(cat stderr.txt))"
+      [[ $(head -n 1 out.txt) == "--- CONFIGURATION SPECS ---" ]] ||
+        fail "simulate --csv $name >out.txt: the file does not start with the CSV's header"
+      is_calculator_csv out.txt || fail "simulate --csv $name >out.txt: no CSV rows' header"
+      [[ $(grep -c '^time s  speed mph' out.txt) -eq 1 ]] ||
+        fail "simulate --csv $name >out.txt: the console table is not there once"
+      csv_rows=$(grep -cE '^[0-9.]+,[-0-9.e]+,' out.txt)
+      [[ $csv_rows -eq 251 ]] || fail "simulate --csv $name >out.txt: $csv_rows CSV rows, not 251"
+    done
     ;;
   full)
     full=$(device_node full 7) || exit "$SKIP"

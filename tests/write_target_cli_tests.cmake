@@ -15,7 +15,7 @@ set(INTERRUPT_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data/interrupt)
 find_program(DRIVESWEEP_BASH bash)
 
 if(DRIVESWEEP_BASH)
-  foreach(name device fifo symlink full stdout_full folder)
+  foreach(name device fifo symlink full stdout_full stdout_file folder)
     add_test(NAME cli.write_target.${name}
              COMMAND ${DRIVESWEEP_BASH} ${WRITE_TARGET_CASES} ${name} $<TARGET_FILE:drivesweep>
                      ${WRITE_TARGET_WORK}/${name} ${TEMPLATES}/odd_spacing_crlf.txt)

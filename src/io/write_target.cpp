@@ -22,14 +22,31 @@ constexpr int kMaxLinksFollowed = 40;
   throw InputError(path.string() + ": " + what + "; cannot write a file there");
 }
 
+// The folder `link` stands in, links resolved (empty when it cannot be resolved).
+fs::path resolved_folder(const fs::path& link) {
+  std::error_code ec;
+  const fs::path folder = fs::canonical(link.parent_path().empty() ? "." : link.parent_path(), ec);
+  return ec ? fs::path() : folder;
+}
+
 // Whether `link` is an entry of a process's descriptor table (/proc/PID/fd/N, also reached
 // as /dev/fd/N or /dev/stdout): its target is an open file, which may have no path at all.
 bool is_descriptor_link(const fs::path& link) {
-  std::error_code ec;
-  const fs::path folder = fs::canonical(link.parent_path().empty() ? "." : link.parent_path(), ec);
-  if (ec || folder.filename() != "fd") return false;
-  const fs::path process = folder.parent_path();
-  return process.parent_path() == "/proc";
+  const fs::path folder = resolved_folder(link);
+  return folder.filename() == "fd" && folder.parent_path().parent_path() == "/proc";
+}
+
+// The descriptor N when `link` is this process's own /proc/PID/fd/N, else -1. A file written
+// there goes through that descriptor and shares its offset: a fresh open of /dev/stdout that a
+// shell redirected to a file would write from the file's start, over the program's other output.
+int own_descriptor(const fs::path& link) {
+  const fs::path own = fs::path("/proc") / std::to_string(::getpid()) / "fd";
+  const std::string name = link.filename().string();
+  if (resolved_folder(link) != own || name.empty() || name.size() > 9 ||
+      name.find_first_not_of("0123456789") != std::string::npos) {
+    return -1;
+  }
+  return std::stoi(name);
 }
 
 // What the object at `path` (links followed, as open() follows them) is to a writer; refuses
@@ -66,7 +83,9 @@ WriteTarget write_target(const fs::path& path) {
         refuse(path, "names an open file that cannot be reached: " + system_reason(err));
       }
       const WriteMode mode = mode_of(path, target.st_mode);
-      return {at, WriteMode::in_place, mode == WriteMode::replace};
+      const int descriptor = own_descriptor(at);
+      if (descriptor == STDOUT_FILENO) return {at, WriteMode::standard_output};
+      return {at, WriteMode::in_place, mode == WriteMode::replace, descriptor};
     }
     std::error_code ec;
     const fs::path to = fs::read_symlink(at, ec);

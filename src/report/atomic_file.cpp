@@ -27,7 +27,8 @@ AtomicFile::AtomicFile(std::filesystem::path path)
   if (target_.mode == WriteMode::standard_output) return;
   if (target_.mode == WriteMode::in_place) {
     const int flags = O_WRONLY | O_CLOEXEC | (target_.append ? O_APPEND : 0);
-    fd_ = ::open(target_.path.c_str(), flags);
+    fd_ = target_.descriptor >= 0 ? ::fcntl(target_.descriptor, F_DUPFD_CLOEXEC, 0)
+                                  : ::open(target_.path.c_str(), flags);
     if (fd_ < 0) {
       const int err = errno;
       fail(path_, "cannot open for writing: " + system_reason(err));

@@ -2,7 +2,8 @@
 // Where a file written to a path lands, and how, whatever the path names: a new path or a
 // regular file is replaced whole (a temporary file beside it, then a rename); a symlink's target
 // is, the link kept; `-` (standard output), a character device (/dev/null, a terminal), a FIFO
-// or an open descriptor (/dev/stdout, /dev/fd/N) is written in place, never renamed over.
+// or an open descriptor (/dev/stdout, /dev/fd/N) is written in place, never renamed over; the
+// program's own standard output (/dev/stdout, /dev/fd/1) as `-`, through the same stream.
 // Anything else (a folder, a socket, a block device) is refused.
 
 #include <filesystem>
@@ -23,6 +24,7 @@ struct WriteTarget {
   std::filesystem::path path;  // the file to replace or open: a symlink's target, resolved
   WriteMode mode = WriteMode::replace;
   bool append = false;  // in place: an open descriptor's regular file, written at its end
+  int descriptor = -1;  // in place: this process's own open descriptor to write through, or -1
 };
 
 // Throws InputError "PATH: is a folder, not a file; cannot write a file there" (a socket, a
