@@ -12,6 +12,9 @@
 #     folder        simulate --csv DIR and import --out DIR: exit 2, one line, DIR untouched
 #     dangling_out  run STUDY --out LINK, LINK a dangling symlink: exit 2, one line naming it
 #     empty_out     run STUDY --out "": exit 2, one line, nothing written
+#     folder_in_out run STUDY and fit (STUDY's folder's logs/shear-force-sprint.csv) with a folder
+#                   where report.md / fit.md goes in --out: exit 2, one line, before any work
+#                   (nothing on stdout: no ranked table, no fit summary)
 #     stdout_file   simulate --csv /dev/stdout (and /dev/fd/1) with stdout redirected to a file:
 #                   the file holds the whole CSV and then the whole console table, one after the
 #                   other (neither written over the other)
@@ -131,6 +134,16 @@ case $case_name in
     run_captured "$drivesweep" import "$4" --out a-folder
     expect_one_error "import --out a-folder" 2 "a-folder: is a folder, not a file"
     [[ -z $(ls -A a-folder) ]] || fail "a-folder is not empty: $(ls -A a-folder)"
+    ;;
+  folder_in_out)
+    mkdir -p out/report.md fit-out/fit.md
+    run_captured "$drivesweep" run "$4" --out out --quiet
+    expect_one_error "run --out out (report.md a folder)" 2 "out/report.md: is a folder, not a file"
+    [[ -z $OUT ]] || fail "run --out out (report.md a folder) worked first, printing: $OUT"
+    run_captured "$drivesweep" fit "$(dirname "$4")/logs/shear-force-sprint.csv" --design "$4" \
+      --out fit-out --no-plots
+    expect_one_error "fit --out fit-out (fit.md a folder)" 2 "fit-out/fit.md: is a folder, not a file"
+    [[ -z $OUT ]] || fail "fit --out fit-out (fit.md a folder) fitted first, printing: $OUT"
     ;;
   dangling_out)
     ln -s missing-folder out

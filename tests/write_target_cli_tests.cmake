@@ -23,7 +23,7 @@ if(DRIVESWEEP_BASH)
                          PROPERTIES LABELS cli TIMEOUT 60 SKIP_RETURN_CODE 77)
   endforeach()
   # A run's --out: a dangling symlink, an empty name (which a CMake list cannot pass).
-  foreach(name dangling_out empty_out)
+  foreach(name dangling_out empty_out folder_in_out)
     add_test(NAME cli.write_target.${name}
              COMMAND ${DRIVESWEEP_BASH} ${WRITE_TARGET_CASES} ${name} $<TARGET_FILE:drivesweep>
                      ${WRITE_TARGET_WORK}/${name} ${STUDIES}/shear-force.json)

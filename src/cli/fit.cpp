@@ -267,6 +267,8 @@ void judge(const FitProblem& problem, FitOutcome& outcome) {
 int run_fit(const FitOptions& o) {
   const std::atomic<bool>& stop = install_interrupt_flag();
   check_options(o);
+  // Before the fit, so that a bad --out costs no fit; the folder is made only when written.
+  check_output_folder(o.out, {"fit.json", "fitted-design.json", "fit.md"});
   DesignInput in = load_design_input(o.design, every_parameter_name());
   const std::vector<std::string> names = free_names(o, in.settings.model);
   std::vector<FreeParameter> free = free_parameters(names, in);
@@ -295,7 +297,8 @@ void setup_fit(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<FitOptions>();
   CLI::App* sub = app.add_subcommand(
       "fit", "Fit a design's unmeasured parameters (mu, s, eta, resistances) to logged sprints");
-  sub->add_option("logs", opts->logs, "Logged sprints, CSV (docs/fitting.md, \"Logging a sprint\")")->required();
+  sub->add_option("logs", opts->logs, "Logged sprints, CSV (docs/fitting.md, \"Logging a sprint\")")
+      ->required();
   sub->add_option("--design", opts->design, "The design: its known parameters and the model")
       ->required();
   sub->add_option("--free", opts->free,

@@ -49,7 +49,7 @@ int run_run(const RunOptions& o) {
   if (o.top) study.top = *o.top;
   const std::filesystem::path dir =
       o.out ? std::filesystem::path(*o.out) : std::filesystem::path(study.output_folder);
-  prepare_output_folder(dir);
+  prepare_output_folder(dir, {"results.csv", "results.json", "report.md"});
   if (study.search == SearchMethod::nlopt) {
     return run_nlopt_search(study, dir, o.max_designs, o.plots,
                             !o.quiet && ::isatty(STDERR_FILENO));

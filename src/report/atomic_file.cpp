@@ -101,7 +101,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   file.commit();
 }
 
-void prepare_output_folder(const std::filesystem::path& dir) {
+void check_output_folder(const std::filesystem::path& dir,
+                         std::initializer_list<std::string_view> files) {
   if (dir.empty()) {
     throw InputError("--out \"\": an empty folder name; give --out a folder");
   }
@@ -115,6 +116,18 @@ void prepare_output_folder(const std::filesystem::path& dir) {
   if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
     fail(dir, "exists and is not a folder; give --out a folder");
   }
+  for (std::string_view file : files) {
+    const std::filesystem::path path = dir / file;
+    if (std::filesystem::symlink_status(path, ec).type() != std::filesystem::file_type::not_found) {
+      static_cast<void>(write_target(path));  // refuses a folder, a socket, ... in the way
+    }
+  }
+}
+
+void prepare_output_folder(const std::filesystem::path& dir,
+                           std::initializer_list<std::string_view> files) {
+  check_output_folder(dir, files);
+  std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) fail(dir, "cannot create the output folder: " + system_reason(ec));
   if (::access(dir.c_str(), W_OK | X_OK) != 0) {

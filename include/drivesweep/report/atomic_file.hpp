@@ -5,6 +5,7 @@
 // target is replaced so, the link kept; `-`, a device or a FIFO is written in place.
 
 #include <filesystem>
+#include <initializer_list>
 #include <sstream>
 #include <string_view>
 
@@ -45,9 +46,15 @@ class AtomicFile {
 // path and the reason.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
-// Creates `dir` if needed and checks that it is a writable folder; throws OutputError otherwise
-// (for example when it is an existing regular file), InputError for an empty name or a dangling
-// symlink. Call before any work starts.
-void prepare_output_folder(const std::filesystem::path& dir);
+// Checks, creating nothing, that `dir` may become the output folder and that none of `files`
+// in it is a path no file can be written to (a folder in the way: write_target's refusal):
+// InputError for an empty name, a dangling symlink or such a file, OutputError when `dir` is an
+// existing non-folder. Call before any work starts, so that no work is lost to a bad --out.
+void check_output_folder(const std::filesystem::path& dir,
+                         std::initializer_list<std::string_view> files = {});
+
+// check_output_folder, then creates `dir` if needed and checks that it is writable (OutputError).
+void prepare_output_folder(const std::filesystem::path& dir,
+                           std::initializer_list<std::string_view> files = {});
 
 }  // namespace drivesweep
