@@ -522,7 +522,7 @@ class StudyReader {
   // objective without a statistic ranks by the worst scenario.
   void check_robust_keys() {
     const JsonPlace objective = root_.place().child("objective");
-    if (!study_.uncertainty) {
+    if (!study_.uncertainty && !root_.member("uncertainty")) {  // not when it was refused
       if (study_.objective && study_.objective->statistic) {
         objective.child("statistic")
             .value_problem(

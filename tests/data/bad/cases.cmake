@@ -888,6 +888,10 @@ drivesweep_bad_study(uncertainty_samples_without_distribution uncertainty_sample
   TEXT [[uncertainty_samples_without_distribution.json: /uncertainty/samples: draws the distributions, and /uncertainty/parameters gives none (its scenarios are the grid of its values): take it out]])
 drivesweep_bad_study(uncertainty_samples_zero uncertainty_samples_zero.json ERROR_LINES 1
   TEXT [[uncertainty_samples_zero.json: /uncertainty/samples = 0; must be a whole number from 1 to 1e6 (1,000,000)]])
+# A refused "uncertainty" block is the one error: the statistic that needs it is not one more.
+drivesweep_bad_study(uncertainty_samples_zero_with_statistic
+  uncertainty_samples_zero_with_statistic.json ERROR_LINES 1
+  TEXT [[uncertainty_samples_zero_with_statistic.json: /uncertainty/samples = 0; must be a whole number from 1 to 1e6 (1,000,000)]])
 drivesweep_bad_study(uncertainty_sampling_unknown uncertainty_sampling_unknown.json ERROR_LINES 1
   TEXT [[uncertainty_sampling_unknown.json: /uncertainty/sampling = "halton"; must be "sobol" or "random"]])
 drivesweep_bad_study(uncertainty_sd_zero uncertainty_sd_zero.json ERROR_LINES 1
