@@ -71,6 +71,18 @@ drivesweep_cli_case(report.default_study
 drivesweep_cli_files_check(report.default_study_pngs report_default_plots ${CMAKE_CURRENT_SOURCE_DIR}/check_png.cmake
                            ${DRIVESWEEP_CLI_WORK}/report.default_study/out "${REPORT_PNGS}")
 
+# Ties said out loud: physical-sweep's best designs tie at the traction bound; the console's
+# line after the ranked table and report.md say how many and what broke the tie (its "then",
+# then grid order), and report.md's sensitivity section states its tie tolerance.
+drivesweep_cli_case(report.ties_said_out_loud
+  ARGS run ${STUDIES}/physical-sweep.json --out out --quiet
+  EXPECT "\nTies: [0-9]+ designs tie with #1 on time_to_distance_s \\(0\\.99729 s\\); [^\n]*sprint_charge_mah \\(the study's \"then\"\\)[^\n]*put #1 first\n"
+  FILE_MATCHES
+    out/report.md "\n\\*\\*Ties\\*\\*: [0-9]+ designs tie with #1 on time_to_distance_s"
+    out/report.md "a tie on the objective goes to the smaller sprint_charge_mah \\(the study's \"then\"\\), then grid order"
+    out/report.md "Values within 0\\.001 % of each other \\(relative\\) tie")
+set_tests_properties(cli.report.ties_said_out_loud PROPERTIES TIMEOUT 300)
+
 # --plots on a study without a "report" block: the motion plots and the heat map; the Pareto
 # scatter is left out, and report.md says why.
 drivesweep_cli_case(report.plots_flag
@@ -113,7 +125,7 @@ drivesweep_cli_case(report.uncertain_pareto_plot
 drivesweep_cli_case(report.uncertain_continuous_search_nominal_rank
   ARGS run ${GOOD}/uncertainty_nlopt_continuous.json --out out --quiet
   FILE_MATCHES
-    out/report.md "`-`: infeasible there, or beyond the best 10000, or the search's continuous parameters, which give no design a grid rank\\)"
+    out/report.md "`-`: infeasible there, or the search's continuous parameters, which give no design a grid rank\\)"
     out/report.md "\n\\| 1 +\\| - +\\|")
 
 # The plotting tool missing: one warning naming the install command, exit 0 as without plots,

@@ -510,5 +510,43 @@ TEST(ResultsFiles, ReportGivesTheWeightBudgetsMassNoFixedRow) {
       << report;
 }
 
+// report.md's Constraints section lists every constraint the counts count: the belts and the
+// weight budget too, each as the study gives it.
+TEST(ResultsFiles, ReportConstraintsListEveryConstraintTheCountsCount) {
+  const Study study = study_from(R"({
+    "parts": {"motor": [{"name": "m", "parameters": {"motor_kv_rpm_per_volt": 1400},
+                         "mass_g": 200}]},
+    "parameters": {"motor": "m", "front_pulley_teeth": [18, 20], "rear_pulley_teeth": [18, 20]},
+    "constraints": {
+      "wheel_speed_match": {"max_mismatch_percent": 0.5},
+      "belts": {"front": {"pitch_mm": 5, "center_distance_in": 3.25, "tolerance_in": 0.05,
+                          "lengths_teeth": [45, 50, 60]},
+                "rear": {"pitch_mm": 5, "center_distance_in": 3.5, "lengths_teeth": "any"}},
+      "weight": {"base_lb": 26.5, "max_lb": 30},
+      "limits": [{"metric": "traction_ratio", "min": 1.0}]},
+    "objective": {"minimize": "time_to_distance_s", "distance_ft": 16}})");
+  const SweepResult result = sweep(study);
+  const std::string report = report_markdown(study, result, make_design_review(study, result));
+  const auto begin = report.find("## Constraints\n\n");
+  const auto end = report.find("## Parameters");
+  ASSERT_NE(begin, std::string::npos);
+  ASSERT_NE(end, std::string::npos);
+  const std::string section = report.substr(begin, end - begin);
+  EXPECT_EQ(section,
+            "## Constraints\n\n"
+            "- wheel_speed_match: |K_front - K_rear| / K_front <= 0.5 %\n"
+            "- belt: front 5 mm pitch, a stock length (3 listed) at 3.25 in between the shafts, "
+            "within 0.05 in\n"
+            "- belt: rear 5 mm pitch, any whole number of teeth at 3.5 in between the shafts, "
+            "within 0 in\n"
+            "- weight: 26.5 lb base + the chosen parts <= 30 lb\n"
+            "- limit: traction_ratio >= 1\n\n");
+  // Each of them is a row of the counts.
+  for (const char* row : {"| rejected: wheel-speed match |", "| rejected: belts |",
+                          "| rejected: weight |", "| rejected: metric limits |"}) {
+    EXPECT_NE(report.find(row), std::string::npos) << row;
+  }
+}
+
 }  // namespace
 }  // namespace drivesweep

@@ -128,6 +128,35 @@ TEST(RobustSweep, MeanOfSobolDrawsMatchesTheBruteForce) {
   expect_matches_brute_force(study);
 }
 
+// The objective's "then" across the scenarios: the traction-limited designs tie on their
+// pushing force, and the tie goes to the same statistic (p80, then the worst) of the time to
+// 16 ft, which the brute force computes from every scenario's time.
+TEST(RobustSweep, ThenBreaksTiesByTheSameStatisticAcrossTheScenarios) {
+  for (const char* statistic : {"p80", "worst", "mean"}) {
+    SCOPED_TRACE(statistic);
+    const Study study = robust_study(
+        kTraction,
+        R"("maximize": "pushing_force_robot_n", "distance_ft": 16, "statistic": ")" +
+            std::string(statistic) + R"(", "then": {"minimize": "time_to_distance_s"})",
+        R"({"parameters": {
+        "friction_coefficient": {"distribution": "uniform", "from": 0.7, "to": 1.1},
+        "drivetrain_efficiency": {"distribution": "uniform", "from": 0.7, "to": 0.9}},
+        "samples": 16, "seed": 5})");
+    const BruteResult want = robust_brute_force(study);
+    ASSERT_GT(want.counts.feasible, 3u);
+    // Some designs tie on the force and differ in their time: the "then" orders them.
+    const Evaluator evaluator(study);
+    bool tie_broken = false;
+    for (std::size_t k = 1; k < want.ranked.size(); ++k) {
+      tie_broken = tie_broken || (evaluator.objective_key(want.ranked[k].statistic) ==
+                                      evaluator.objective_key(want.ranked[k - 1].statistic) &&
+                                  want.ranked[k].secondary != want.ranked[k - 1].secondary);
+    }
+    EXPECT_TRUE(tie_broken);
+    expect_matches_brute_force(study);
+  }
+}
+
 // A percentile of a maximised pushing force counts from the strongest: p80 is the force met or
 // beaten in 80 % of the 16 draws (the brute force sorts from the largest), as "worst" is p100.
 TEST(RobustSweep, PercentileOfAMaximisedMetricCountsFromTheBest) {
@@ -279,7 +308,7 @@ std::vector<std::uint64_t> nominal_ranking(const Study& study) {
     const Metrics m = compute_metrics(d, study.simulation, study.distance_m);
     if (!evaluator.meets_limits(m) || !std::isfinite(m[study.objective->metric])) continue;
     keys.emplace_back(evaluator.objective_key(m[study.objective->metric]),
-                      Evaluator::secondary_key(m[Metric::wheel_speed_mismatch_percent]), i);
+                      evaluator.secondary_key(m[Metric::wheel_speed_mismatch_percent]), i);
   }
   std::sort(keys.begin(), keys.end());
   std::vector<std::uint64_t> order;

@@ -150,6 +150,19 @@ TEST(Sensitivity, RanksFollowThePlainRule) {
                          c.rank);
     }
     std::sort(order.begin(), order.end());
+    // Objectives within the stated tolerance of a run's first tie: the run keeps nominal order.
+    for (std::size_t begin = 0; begin < order.size() && !std::get<0>(order[begin]);) {
+      std::size_t end = begin + 1;
+      const double first = std::get<1>(order[begin]);
+      while (end < order.size() && !std::get<0>(order[end]) &&
+             std::get<1>(order[end]) - first <= 1e-5 * std::fabs(first)) {
+        ++end;
+      }
+      std::sort(order.begin() + static_cast<std::ptrdiff_t>(begin),
+                order.begin() + static_cast<std::ptrdiff_t>(end),
+                [](const auto& a, const auto& b) { return std::get<2>(a) < std::get<2>(b); });
+      begin = end;
+    }
     for (std::size_t place = 0; place < order.size(); ++place) {
       const std::size_t nominal = std::get<2>(order[place]);
       const SensitivityRow& row = f.table.rows[nominal - 1];
@@ -207,6 +220,60 @@ TEST(Sensitivity, ADesignThatBreaksALimitRanksAfterThoseThatDoNot) {
   EXPECT_EQ(eta_low.rank, 2u);
   EXPECT_EQ(t.rows[0].worst_rank, 2u);
   EXPECT_EQ(t.rows[0].cases[0].verdict, Verdict::feasible);  // mu = 0.7: more margin
+}
+
+// physical-sweep's tie at the traction bound, on a smaller grid: at a changed efficiency or
+// winding resistance the tied designs' times move apart by far less than the stated tolerance
+// (1e-5, relative), which is a tie, not a rank change; a design is passed only by one better by
+// more than it.
+TEST(Sensitivity, ADifferenceBelowTheToleranceIsATieNotARankChange) {
+  const Study study = test::study_from(R"({"model": "physical", "parameters": {
+      "gearbox_reduction": [19], "front_motor_pulley_teeth": 30,
+      "rear_motor_pulley_teeth": {"same_as": "front_motor_pulley_teeth"},
+      "front_pulley_teeth": {"from": 12, "to": 21, "step": 1},
+      "rear_pulley_teeth": {"from": 18, "to": 27, "step": 1},
+      "front_wheel_diameter_in": {"from": 2, "to": 3.5, "step": 0.25},
+      "rear_wheel_diameter_in": {"from": 2.5, "to": 4, "step": 0.25},
+      "current_limit_a": {"from": 60, "to": 100, "step": 20},
+      "motor_resistance_ohm": 0.035, "motor_no_load_current_a": 1.8,
+      "battery_resistance_ohm": [0.015, 0.040], "motors_per_side": [1, 2]},
+    "simulation": {"method": "exact", "time_step_s": 0.02, "total_time_s": 5},
+    "constraints": {
+      "ride_height": {"rear_radius_minus_front_radius_in": 0.5},
+      "wheel_speed_match": {"max_mismatch_percent": 0.5},
+      "limits": [{"metric": "traction_ratio", "min": 1.0}]},
+    "objective": {"minimize": "time_to_distance_s", "distance_ft": 16},
+    "output": {"top": 20},
+    "report": {"sensitivity": {"drivetrain_efficiency": [0.7, 0.9],
+                               "motor_resistance_ohm": [0.025, 0.050]}}})");
+  SweepOptions o;
+  o.top = study.top;
+  const SweepResult result = run_sweep(study, o);
+  const SensitivityTable t = compute_sensitivity(study, result.candidates);
+  constexpr double kTolerance = 1e-5;
+  bool below_tolerance_swap = false;  // what the rank key alone would have called a change
+  for (std::size_t k = 0; k < t.ranges.size() * 2; ++k) {
+    for (const SensitivityRow& a : t.rows) {
+      for (const SensitivityRow& b : t.rows) {
+        const SensitivityCase& ca = a.cases[k];
+        const SensitivityCase& cb = b.cases[k];
+        if (a.rank >= b.rank || ca.verdict != Verdict::feasible ||
+            cb.verdict != Verdict::feasible) {
+          continue;
+        }
+        const double gain = ca.objective - cb.objective;  // b faster than a by this much
+        if (gain > 0 && gain <= kTolerance * ca.objective &&
+            rounded_to_40_bits(cb.objective) < rounded_to_40_bits(ca.objective)) {
+          below_tolerance_swap = true;
+        }
+        if (cb.rank < ca.rank) {
+          EXPECT_GT(gain, kTolerance * ca.objective)
+              << "change " << k << ": #" << b.rank << " passes #" << a.rank;
+        }
+      }
+    }
+  }
+  EXPECT_TRUE(below_tolerance_swap);
 }
 
 }  // namespace

@@ -274,6 +274,46 @@ TEST(StudyLoaderObjective, DistanceMIsTakenAsGiven) {
   EXPECT_EQ(*study.distance_m, 4.8768);
 }
 
+// The objective's "then": another metric, minimised or maximised, that breaks a tie on it.
+TEST(StudyLoaderObjective, ThenNamesTheTieBreakMetric) {
+  const Study study = study_from(R"({"model": "physical",
+      "parameters": {"motor_resistance_ohm": 0.04},
+      "objective": {"minimize": "time_to_distance_s", "distance_ft": 16,
+                    "then": {"maximize": "sprint_charge_mah"}}})");
+  ASSERT_TRUE(study.objective && study.objective->then);
+  EXPECT_EQ(study.objective->then->metric, Metric::sprint_charge_mah);
+  EXPECT_TRUE(study.objective->then->maximize);
+  EXPECT_FALSE(study_from(R"({"objective": {"minimize": "top_speed_mph"}})").objective->then);
+}
+
+TEST(StudyLoaderObjective, BadThenIsOneLineWithItsPointer) {
+  const auto problem = [](const std::string& then, const std::string& model = "") {
+    const auto problems = study_problems(R"({)" + model + R"("objective": {
+        "minimize": "time_to_distance_s", "distance_ft": 16, "then": )" +
+                                         then + "}}");
+    EXPECT_EQ(problems.size(), 1u) << then << ": " << testing::PrintToString(problems);
+    return problems.empty() ? std::string() : problems.front();
+  };
+  EXPECT_THAT(
+      problem(R"({"minimize": "top_sped_mph"})"),
+      HasSubstr("s.json: /objective/then/minimize = \"top_sped_mph\"; not a metric; did you mean "
+                "\"top_speed_mph\"?"));
+  EXPECT_THAT(problem(R"("sprint_charge_mah")"),
+              HasSubstr("s.json: /objective/then = \"sprint_charge_mah\"; must be an object"));
+  EXPECT_THAT(problem(R"({})"), HasSubstr("s.json: /objective/then: needs \"minimize\" or "
+                                          "\"maximize\" with a metric name"));
+  EXPECT_THAT(problem(R"({"minimize": "top_speed_mph", "maximize": "max_accel_g"})"),
+              HasSubstr("s.json: /objective/then: give one of \"minimize\" or \"maximize\""));
+  EXPECT_THAT(problem(R"({"minimise": "top_speed_mph"})"),
+              HasSubstr("s.json: /objective/then/minimise: unknown key"));
+  EXPECT_THAT(problem(R"({"minimize": "time_to_distance_s"})"),
+              HasSubstr("s.json: /objective/then/minimize = \"time_to_distance_s\"; is the "
+                        "objective's own metric"));
+  EXPECT_EQ(problem(R"({"minimize": "sprint_charge_mah"})"),
+            "s.json: /objective/then: sprint_charge_mah needs \"model\": \"physical\" (the spec "
+            "model does not compute it)");
+}
+
 // --- problems ---------------------------------------------------------------------------------
 
 TEST(StudyLoaderProblems, AllReportedAtOnce) {

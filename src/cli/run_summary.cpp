@@ -5,6 +5,7 @@
 #include "drivesweep/report/baseline_report.hpp"
 #include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/report/robust_report.hpp"
+#include "drivesweep/report/tie_report.hpp"
 #include "drivesweep/study/study_description.hpp"
 
 namespace drivesweep::cli {
@@ -39,6 +40,9 @@ void print_run_summary(const Study& study, const SweepResult& result,
   if (!result.candidates.empty()) {
     std::cout << "\n"
               << robust_console_note(study) << ranked_table(study, result, study.top).to_console();
+    if (const std::string tie = tie_sentence(study, result); !tie.empty()) {
+      std::cout << "Ties: " << tie << "\n";
+    }
   }
   std::cout << baseline_console(study, result);
   std::cout << "\nWrote " << (dir / "results.csv").string() << ", results.json, report.md\n";

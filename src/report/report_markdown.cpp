@@ -11,6 +11,7 @@
 #include "drivesweep/report/review_markdown.hpp"
 #include "drivesweep/report/robust_report.hpp"
 #include "drivesweep/report/shopping_list.hpp"
+#include "drivesweep/report/tie_report.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/sweep/grid.hpp"
 
@@ -180,9 +181,13 @@ std::string report_markdown(const Study& study, const SweepResult& result,
   if (result.candidates.empty()) {
     write_nothing_feasible(out, study, result.counts);
   } else {
-    out << "The best " << result.candidates.size() << " (ties broken by grid order). Every "
+    out << "The best " << result.candidates.size() << "; a tie on the objective goes to "
+        << tie_break_rule(study) << ". Every "
         << "parameter and metric of each is in results.csv and results.json.\n\n"
         << ranked_table(study, result, result.candidates.size()).to_markdown();
+    if (const std::string tie = tie_sentence(study, result); !tie.empty()) {
+      out << "\n**Ties**: " << tie << ".\n";
+    }
     write_missing_values(out, study, result);
     out << robust_markdown(study, result, plots);
     out << shopping_list_markdown(study, result, kShoppingListDesigns);

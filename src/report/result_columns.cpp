@@ -64,6 +64,8 @@ std::vector<Metric> key_metrics(const Study& study) {
     if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
   };
   if (study.objective) add(study.objective->metric);
+  // The tie-break beside it, where the study names one: what orders the designs that tie.
+  if (study.objective && study.objective->then) add(study.objective->then->metric);
   if (study.distance_m) add(Metric::time_to_distance_s);
   for (Metric m : {Metric::top_speed_mph, Metric::pushing_force_robot_n, Metric::traction_ratio,
                    Metric::max_accel_g, Metric::wheel_speed_mismatch_percent}) {

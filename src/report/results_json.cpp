@@ -81,6 +81,11 @@ ordered_json results_json_object(const Study& study, const SweepResult& result,
   j["version"] = DRIVESWEEP_VERSION;
   j["study_hash"] = hex(study.hash);
   j["interrupted"] = result.interrupted;
+  // The study's tie-break, as it names it (a study without one keeps the keys it had).
+  if (study.objective && study.objective->then) {
+    const ThenObjective& then = *study.objective->then;
+    j["then"] = {{then.maximize ? "maximize" : "minimize", to_string(then.metric)}};
+  }
   if (study.uncertainty && study.objective) {
     j["uncertainty"] = {
         {"scenarios", static_cast<std::uint64_t>(study.uncertainty->scenario_count())},

@@ -187,8 +187,12 @@ void write_sensitivity(std::ostringstream& out, const Study& study, const Sensit
       << to_string(study.objective->metric) << " there, and in brackets its rank among these "
       << t.rows.size()
       << " designs at that value. Designs that still meet every constraint rank first; "
-         "\"fails X\" names the first constraint a changed design no longer meets. The worst "
-         "case is over the nominal value and every value tried.\n\n"
+         "\"fails X\" names the first constraint a changed design no longer meets. Values "
+         "within "
+      << format_significant(100 * kSensitivityTieTolerance, 2)
+      << " % of each other (relative) tie: those designs keep their nominal order, so a "
+         "difference below that is no rank change. The worst case is over the nominal value and "
+         "every value tried.\n\n"
       << pick_verdict(t) << "\n\n"
       << sensitivity_table(study, t).to_markdown() << "\n";
 }

@@ -34,8 +34,14 @@ std::string nominal_rank_gap(const Study& study) {
 }  // namespace
 
 std::string ranked_by(const Study& study) {
-  return statistic_label(study.objective->statistic, objective_name(study)) + " across " +
-         format_value(study.uncertainty->scenario_count()) + " scenarios";
+  std::string s = statistic_label(study.objective->statistic, objective_name(study)) + " across " +
+                  format_value(study.uncertainty->scenario_count()) + " scenarios";
+  if (const auto& then = study.objective->then) {
+    s += ", a tie by the " +
+         statistic_label(study.objective->statistic, std::string(to_string(then->metric))) +
+         (then->maximize ? " (maximized)" : " (minimized)");
+  }
+  return s;
 }
 
 std::string robust_console_note(const Study& study) {
@@ -70,9 +76,8 @@ std::string robust_markdown(const Study& study, const SweepResult& result,
          "as its worst value). `"
       << objective_name(study)
       << "` at the nominal values and the rank there (among the designs feasible at the nominal "
-         "values; `-`: infeasible there, or beyond the best "
-      << kNominalRanksKept << nominal_rank_gap(study)
-      << ") beside it; the spread is over every scenario.\n\n"
+         "values, counted over all of them; `-`: infeasible there"
+      << nominal_rank_gap(study) << ") beside it; the spread is over every scenario.\n\n"
       << t.to_markdown();
   const bool drawn = std::any_of(plots.images.begin(), plots.images.end(), [](const PlotImage& i) {
     return i.file == kRobustSpreadPlotFile;

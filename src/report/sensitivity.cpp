@@ -1,6 +1,8 @@
 #include "drivesweep/report/sensitivity.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <numeric>
 #include <tuple>
 
@@ -22,6 +24,30 @@ SensitivityCase evaluate_changed(const Study& study, const Evaluator& evaluator,
   return c;
 }
 
+// Whether two objective values differ by no more than kSensitivityTieTolerance of the first.
+bool within_tolerance(double reference, double value) noexcept {
+  return std::fabs(value - reference) <= kSensitivityTieTolerance * std::fabs(reference);
+}
+
+// `order` sorts the rows of column k: each run of feasible rows whose objectives lie within the
+// tolerance of the run's first goes back to the nominal order (a difference below it is a tie).
+void keep_order_within_tolerance(const std::vector<SensitivityRow>& rows, std::size_t k,
+                                 std::vector<std::size_t>& order) {
+  auto feasible = [&](std::size_t r) { return rows[r].cases[k].verdict == Verdict::feasible; };
+  for (std::size_t begin = 0; begin < order.size() && feasible(order[begin]);) {
+    const double reference = rows[order[begin]].cases[k].objective;
+    std::size_t end = begin + 1;
+    while (end < order.size() && feasible(order[end]) &&
+           within_tolerance(reference, rows[order[end]].cases[k].objective)) {
+      ++end;
+    }
+    const auto first = order.begin() + static_cast<std::ptrdiff_t>(begin);
+    std::sort(first, order.begin() + static_cast<std::ptrdiff_t>(end),
+              [&](std::size_t a, std::size_t b) { return rows[a].rank < rows[b].rank; });
+    begin = end;
+  }
+}
+
 // Ranks column `k` of the table among its rows (see sensitivity.hpp).
 void rank_column(std::vector<SensitivityRow>& rows, std::size_t k, const Evaluator& evaluator) {
   std::vector<std::size_t> order(rows.size());
@@ -32,6 +58,7 @@ void rank_column(std::vector<SensitivityRow>& rows, std::size_t k, const Evaluat
   };
   std::sort(order.begin(), order.end(),
             [&](std::size_t a, std::size_t b) { return sort_key(a) < sort_key(b); });
+  keep_order_within_tolerance(rows, k, order);
   for (std::size_t i = 0; i < order.size(); ++i) rows[order[i]].cases[k].rank = i + 1;
 }
 

@@ -1,5 +1,7 @@
 #include "drivesweep/search/buildable_search.hpp"
 
+#include "drivesweep/sweep/rank_targets.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -32,7 +34,12 @@ struct KeptDesign {
 class Enumerator {
  public:
   Enumerator(const Study& study, const SearchSpace& space, const BuildableOptions& options)
-      : study_(study), space_(space), options_(options), evaluator_(study), top_(options.top) {
+      : study_(study),
+        space_(space),
+        options_(options),
+        evaluator_(study),
+        top_(options.top),
+        targets_(options.count_ahead_of) {
     result_.counts = counts_for(study);
     result_.counts.total = space.discrete_count();
     if (study.uncertainty) {
@@ -75,7 +82,10 @@ class Enumerator {
     }
     for (const TopK<KeptDesign>::Entry& e : top_.sorted()) {
       result_.candidates.push_back({result_.candidates.size() + 1, e.index, e.payload.design,
-                                    e.payload.metrics, std::nullopt, std::nullopt});
+                                    e.payload.metrics, std::nullopt, std::nullopt, e.key});
+    }
+    for (std::size_t i = 0; i < options_.count_ahead_of.size(); ++i) {
+      result_.ahead_of_places.push_back(targets_.ahead(i));
     }
     if (robust_ && !space_.has_continuous()) {
       // Judged across the scenarios alone: the ranked designs' nominal metrics.
@@ -361,7 +371,7 @@ class Enumerator {
     if (result_.budget_spent && !p.best()) return;  // not judged to the end: neither verdict
     if (const auto& best = p.best()) {
       record({}, index, best->design, best->metrics,
-             robust_ ? robust_->rank_key(best->design, {{}, best->objective})
+             robust_ ? robust_->rank_key(best->design, {{}, best->objective, best->secondary})
                      : evaluator_.rank_key(best->metrics));
     } else {
       const auto binding = p.binding();
@@ -382,6 +392,7 @@ class Enumerator {
       return;
     }
     ++result_.counts.feasible;
+    if (!targets_.empty()) targets_.count(key, index);
     top_.offer(key, index, d, m);
   }
 
@@ -390,6 +401,7 @@ class Enumerator {
   const BuildableOptions& options_;
   Evaluator evaluator_;
   TopK<KeptDesign> top_;
+  RankTargets targets_;
   BuildableResult result_;
   std::optional<ScenarioSet> scenarios_;  // an uncertain study's, and its judge
   std::unique_ptr<RobustJudge> robust_;

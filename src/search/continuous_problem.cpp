@@ -314,8 +314,9 @@ void ContinuousProblem::judge_nominal(const Design& d) {
   last_.g = constraint_values(d, m);
   const bool feasible = evaluator_.geometric_verdict(d) == Verdict::feasible &&
                         evaluator_.judge(m).verdict == Verdict::feasible;
+  const std::optional<ThenObjective>& then = study_.objective->then;
   track(
-      d, feasible, objective, last_.g, [&] { return m; },
+      d, feasible, objective, then ? m[then->metric] : 0.0, last_.g, [&] { return m; },
       [&](std::size_t i) { return reached_value(study_, constraints_[i], d, m); });
 }
 
@@ -334,7 +335,7 @@ void ContinuousProblem::judge_across_scenarios(const Design& d) {
     ++evaluations_;
     return m;
   };
-  track(d, feasible, outcome.statistic, last_.g, nominal,
+  track(d, feasible, outcome.statistic, outcome.secondary, last_.g, nominal,
         [&](std::size_t i) { return robust_reached_[i]; });
 }
 
@@ -373,14 +374,19 @@ void ContinuousProblem::aggregate_scenarios() {
   }
 }
 
-void ContinuousProblem::track(const Design& d, bool feasible, double objective,
+void ContinuousProblem::track(const Design& d, bool feasible, double objective, double secondary,
                               const std::vector<double>& g, const std::function<Metrics()>& metrics,
                               const std::function<double(std::size_t)>& reached) {
   if (feasible) {
     if (budget_ != nullptr) budget_->offer_feasible(objective);
-    const double key = study_.objective->maximize ? -objective : objective;
+    // Without a "then" the exact objective decides (the first point found keeps a tie); with
+    // one, the objective to the ranking's resolution and then the "then" metric, as a grid ranks.
+    const RankKey key =
+        study_.objective->then
+            ? RankKey{evaluator_.objective_key(objective), evaluator_.secondary_key(secondary)}
+            : RankKey{study_.objective->maximize ? -objective : objective};
     if (!best_ || key < best_key_) {
-      best_ = SearchPoint{d, metrics(), objective};
+      best_ = SearchPoint{d, metrics(), objective, secondary};
       best_key_ = key;
     }
     return;

@@ -83,7 +83,7 @@ BuildableResult continuous_only(const Study& study, const ContinuousProblem& p, 
   b.designs_judged = 1;
   if (const auto& best = p.best()) {
     b.counts.feasible = 1;
-    b.candidates.push_back({1, 0, best->design, best->metrics, std::nullopt, std::nullopt});
+    b.candidates.push_back({1, 0, best->design, best->metrics, std::nullopt, std::nullopt, {}});
   } else if (!interrupted) {
     const auto binding = p.binding();
     b.counts.reject(binding ? binding->rejection() : Rejection{Verdict::limits, 0});
@@ -155,18 +155,20 @@ std::vector<Candidate> recheck(Recheck& check, std::vector<Candidate> candidates
 }
 
 // A discrete-only uncertain study's ranked designs get their rank in the buildable search of
-// the nominal study (among its best kNominalRanksKept, as a grid run ranks them); its model
-// evaluations are the buildable search's too.
+// the nominal study, which counts the feasible designs ahead of each (as a grid run does); its
+// model evaluations are the buildable search's too. An interrupted count gives none.
 void add_nominal_ranks(const Study& study, const SearchRunOptions& options, SearchResult& r) {
   const Study nominal = nominal_study(study);
   const SearchSpace space(nominal);
+  const NominalTargets targets = nominal_targets(nominal, r.sweep.candidates);
   BuildableOptions o;
-  o.top = kNominalRanksKept;
+  o.top = 0;
   o.stop = options.stop;
+  o.count_ahead_of = targets.places;
   const BuildableResult b = search_buildable(nominal, space, o);
   r.optimizer.buildable_evaluations += b.model_evaluations;
   r.sweep.interrupted = r.sweep.interrupted || b.interrupted;
-  set_nominal_ranks(b.candidates, r.sweep.candidates);
+  if (!b.interrupted) set_nominal_ranks(targets, b.ahead_of_places, r.sweep.candidates);
 }
 
 // Nothing buildable is feasible: the constraint that removed the last designs standing.
@@ -237,8 +239,8 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   EvaluationBudget budget(static_cast<std::uint64_t>(study.search_options.max_evaluations),
                           study.objective->maximize, options.progress);
   const NloptSettings settings = nlopt_settings(study.search_options, options.stop, budget);
-  BuildableOptions buildable_options{options.top, options.stop, settings, std::nullopt,
-                                     options.enumeration_progress};
+  BuildableOptions buildable_options{
+      options.top, options.stop, settings, std::nullopt, options.enumeration_progress, {}};
   BuildableResult b;
   auto interrupted = [&] {
     return std::any_of(o.relaxation_runs.begin(), o.relaxation_runs.end(),

@@ -17,8 +17,27 @@ std::string describe_objective(const Study& study) {
   if (study.objective->statistic) {
     s += ", the " + to_string(*study.objective->statistic) + " across the scenarios";
   }
+  if (const auto& then = study.objective->then) {
+    s += std::string("; on a tie, ") + (then->maximize ? "maximize " : "minimize ") +
+         std::string(to_string(then->metric));
+    if (study.objective->statistic) s += " (its " + to_string(*study.objective->statistic) + ")";
+  }
   return s;
 }
+
+namespace {
+
+// "5 mm pitch, a stock length (3 listed) at 3.25 in between the shafts, within 0.05 in".
+std::string describe_belt(const BeltDrive& b) {
+  const std::string lengths =
+      b.any_length() ? std::string("any whole number of teeth")
+                     : "a stock length (" + std::to_string(b.lengths_teeth.size()) + " listed)";
+  return format_value(b.pitch_mm) + " mm pitch, " + lengths + " at " +
+         format_value(b.center_distance_in) + " in between the shafts, within " +
+         format_value(b.tolerance_in) + " in";
+}
+
+}  // namespace
 
 std::vector<std::string> describe_constraints(const Study& study) {
   std::vector<std::string> out;
@@ -37,6 +56,14 @@ std::vector<std::string> describe_constraints(const Study& study) {
                             format_value(*w.max_mismatch_percent) + " %"
                       : "wheel_speed_match: |K_front - K_rear| <= " +
                             format_value(*w.max_k_sys_difference_m_per_rad) + " m/rad");
+  }
+  if (c.belts) {
+    if (c.belts->front) out.push_back("belt: front " + describe_belt(*c.belts->front));
+    if (c.belts->rear) out.push_back("belt: rear " + describe_belt(*c.belts->rear));
+  }
+  if (c.weight) {
+    out.push_back("weight: " + format_value(c.weight->base_lb) +
+                  " lb base + the chosen parts <= " + format_value(c.weight->max_lb) + " lb");
   }
   for (const MetricLimit& l : c.limits) out.push_back("limit: " + limit_name(l));
   return out;

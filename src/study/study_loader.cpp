@@ -479,7 +479,9 @@ class StudyReader {
   }
 
   void read_objective(const JsonField& v) {
-    if (!v.check_keys({"minimize", "maximize", "distance_ft", "distance_m", "statistic"})) return;
+    if (!v.check_keys({"minimize", "maximize", "distance_ft", "distance_m", "statistic", "then"})) {
+      return;
+    }
     const auto minimize = v.member("minimize");
     const auto maximize = v.member("maximize");
     if (minimize && maximize) {
@@ -487,9 +489,10 @@ class StudyReader {
     } else if (!minimize && !maximize) {
       v.problem("needs \"minimize\" or \"maximize\" with a metric name");
     } else if (const auto m = (minimize ? *minimize : *maximize).metric()) {
-      study_.objective = Objective{*m, maximize.has_value(), std::nullopt};
+      study_.objective = Objective{*m, maximize.has_value(), std::nullopt, std::nullopt};
     }
     if (const auto statistic = v.member("statistic")) read_statistic(*statistic);
+    if (const auto then = v.member("then")) read_then(*then);
     const auto ft = v.member("distance_ft");
     const auto m = v.member("distance_m");
     if (ft && m) {
@@ -503,6 +506,31 @@ class StudyReader {
         !study_.distance_m && !(ft || m)) {
       v.problem("time_to_distance_s needs \"distance_ft\" or \"distance_m\"");
     }
+  }
+
+  // The tie-break: {"minimize": metric} or {"maximize": metric}, another metric than the
+  // objective's.
+  void read_then(const JsonField& v) {
+    if (!v.check_keys({"minimize", "maximize"})) return;
+    const auto minimize = v.member("minimize");
+    const auto maximize = v.member("maximize");
+    if (minimize && maximize) {
+      v.problem("give one of \"minimize\" or \"maximize\", not both (one tie-break)");
+      return;
+    }
+    if (!minimize && !maximize) {
+      // A misspelt key has its own line already.
+      if (v.members().empty()) v.problem("needs \"minimize\" or \"maximize\" with a metric name");
+      return;
+    }
+    const JsonField& name = minimize ? *minimize : *maximize;
+    const auto m = name.metric();
+    if (!m || !study_.objective) return;
+    if (*m == study_.objective->metric) {
+      name.value_problem("is the objective's own metric: it breaks no tie on it");
+      return;
+    }
+    study_.objective->then = ThenObjective{*m, maximize.has_value()};
   }
 
   void read_statistic(const JsonField& v) {
@@ -738,6 +766,10 @@ class StudyReader {
     if (study_.objective && study_.objective->metric != Metric::time_to_distance_s) {
       const std::string need = unmet_need(study_.objective->metric, given);
       if (!need.empty()) root_.place().child("objective").problem(need);
+    }
+    if (study_.objective && study_.objective->then) {
+      const std::string need = unmet_need(study_.objective->then->metric, given);
+      if (!need.empty()) root_.place().child("objective").child("then").problem(need);
     }
   }
 

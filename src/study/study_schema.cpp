@@ -186,6 +186,16 @@ Json constraints_section() {
                        "limits");
 }
 
+// The tie-break: one metric to minimise or maximise.
+Json then_section() {
+  Json then = strict_object({{"minimize", metric_names()}, {"maximize", metric_names()}},
+                            "Breaks a tie on the objective before grid order does (across an "
+                            "uncertain study's scenarios by the objective's statistic); without "
+                            "it the smaller wheel_speed_mismatch_percent does");
+  then["oneOf"] = {{{"required", {"minimize"}}}, {{"required", {"maximize"}}}};
+  return then;
+}
+
 Json objective_section() {
   Json objective = strict_object({{"minimize", metric_names()},
                                   {"maximize", metric_names()},
@@ -196,7 +206,8 @@ Json objective_section() {
                                     {"pattern", "^(worst|mean|p[0-9]+(\\.[0-9]+)?)$"},
                                     {"description",
                                      "Across an uncertain study's scenarios: the worst value, "
-                                     "the mean or a percentile (nearest rank), e.g. p90"}}}});
+                                     "the mean or a percentile (nearest rank), e.g. p90"}}},
+                                  {"then", then_section()}});
   objective["oneOf"] = {{{"required", {"minimize"}}}, {{"required", {"maximize"}}}};
   objective["not"] = {{"required", {"distance_ft", "distance_m"}}};
   return objective;

@@ -12,6 +12,7 @@
 
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/metrics_batch.hpp"
+#include "drivesweep/study/belt_drive.hpp"
 #include "drivesweep/study/study_description.hpp"
 
 namespace drivesweep {
@@ -62,6 +63,7 @@ Evaluator::Evaluator(const Study& study) noexcept : study_(study) {
     objective_metric_ = study.objective->metric;
     maximize_ = study.objective->maximize;
   }
+  secondary_ = secondary_objective(study);
   if (study.constraints.ride_height) {
     ride_height_tolerance_in_ = study.constraints.ride_height->applied_tolerance_in();
   }
@@ -73,24 +75,32 @@ Evaluator::Evaluator(const Study& study) noexcept : study_(study) {
     if (belts_->rear) rear_belt_ = &*belts_->rear;
   }
   if (study.constraints.weight) weight_ = &*study.constraints.weight;
-  reads_rear_axle_ = study.objective && is_rear_axle_metric(study.objective->metric);
+  // A rear belt's metric as the secondary objective is the design's own, not its group's.
+  reads_rear_axle_ =
+      (study.objective && is_rear_axle_metric(study.objective->metric)) ||
+      (is_belt_metric(secondary_.metric) && !is_front_belt_metric(secondary_.metric));
   for (const MetricLimit& limit : study.constraints.limits) {
     reads_rear_axle_ = reads_rear_axle_ || is_rear_axle_metric(limit.metric);
   }
 }
 
-double Evaluator::objective_key(double objective) const noexcept {
-  // Rounded to 40 significant bits, half to even, on the bits: the low 13 of the 52 stored
-  // fraction bits go, and a carry out of the fraction gives the next power of two. (Subnormals,
-  // which no objective reaches, round at the same bit.)
+double rounded_to_40_bits(double x) noexcept {
+  // Half to even, on the bits: the low 13 of the 52 stored fraction bits go, and a carry out of
+  // the fraction gives the next power of two. (Subnormals, which no objective reaches, round at
+  // the same bit.)
   constexpr int kDropped = 52 - 39;  // 40 significant bits, the implicit one among them
   constexpr std::uint64_t kLow = (std::uint64_t{1} << kDropped) - 1;
   constexpr std::uint64_t kHalf = std::uint64_t{1} << (kDropped - 1);
-  auto bits = std::bit_cast<std::uint64_t>(maximize_ ? -objective : objective);
+  auto bits = std::bit_cast<std::uint64_t>(x);
   const std::uint64_t low = bits & kLow;
   bits &= ~kLow;
   if (low > kHalf || (low == kHalf && (bits >> kDropped & 1) != 0)) bits += kLow + 1;
   return std::bit_cast<double>(bits);
+}
+
+SecondaryObjective secondary_objective(const Study& study) noexcept {
+  if (!study.objective || !study.objective->then) return kSecondaryObjective;
+  return {study.objective->then->metric, study.objective->then->maximize, 0.0};
 }
 
 bool Evaluator::meets_ride_height(const Design& d) const noexcept {

@@ -103,14 +103,16 @@ void for_each_combination(const Slots& slots, const Grid& grid, F&& f) {
 
 // The secondary objective's value for a design of a group whose motion metrics are `shared`:
 // a rear-axle metric from the design's own K_rear (the shared metrics are of another rear belt).
-double secondary_value(const Metrics& shared, double k_front, double k_rear) noexcept {
-  switch (kSecondaryObjective.metric) {
+// (A rear belt's metric is no group's: a study ranked by one judges each design on its own.)
+double secondary_value(Metric secondary, const Metrics& shared, double k_front,
+                       double k_rear) noexcept {
+  switch (secondary) {
     case Metric::k_sys_rear_m_per_rad:
       return k_rear;
     case Metric::wheel_speed_mismatch_percent:
       return wheel_speed_mismatch_percent(k_front, k_rear);
     default:
-      return shared[kSecondaryObjective.metric];
+      return shared[secondary];
   }
 }
 
@@ -355,22 +357,22 @@ void PrunedPlan::finish_queued(GroupQueue& queue, WorkerState& state) const {
   }
   compute_metrics_batch(std::span(queue.shared_designs).first(queue.lanes), study_->simulation,
                         study_->distance_m, std::span(queue.shared_metrics).first(queue.lanes));
-  const bool baseline = state.baseline.has_value();
+  const bool targets = !state.targets.empty();
   if (!fits_belts_) {
-    baseline ? finish_queued_groups<false, false, true>(queue, state)
-             : finish_queued_groups<false, false, false>(queue, state);
+    targets ? finish_queued_groups<false, false, true>(queue, state)
+            : finish_queued_groups<false, false, false>(queue, state);
   } else if (evaluator_->has_weight()) {
-    baseline ? finish_queued_groups<true, true, true>(queue, state)
-             : finish_queued_groups<true, true, false>(queue, state);
+    targets ? finish_queued_groups<true, true, true>(queue, state)
+            : finish_queued_groups<true, true, false>(queue, state);
   } else {
-    baseline ? finish_queued_groups<true, false, true>(queue, state)
-             : finish_queued_groups<true, false, false>(queue, state);
+    targets ? finish_queued_groups<true, false, true>(queue, state)
+            : finish_queued_groups<true, false, false>(queue, state);
   }
   queue.queued = 0;
   queue.lanes = 0;
 }
 
-template <bool kBelts, bool kWeight, bool kBaseline>
+template <bool kBelts, bool kWeight, bool kTargets>
 void PrunedPlan::finish_queued_groups(GroupQueue& queue, WorkerState& state) const {
   for (std::size_t j = 0; j < queue.queued; ++j) {
     GroupSetup& group = queue.groups[j];
@@ -383,11 +385,11 @@ void PrunedPlan::finish_queued_groups(GroupQueue& queue, WorkerState& state) con
       front_belt = evaluator_->front_belt(group.design);
       if (shared != nullptr) Evaluator::set_front_belt_metrics(front_belt, *shared);
     }
-    finish_group<kBelts, kWeight, kBaseline>(group, shared, front_belt, state);
+    finish_group<kBelts, kWeight, kTargets>(group, shared, front_belt, state);
   }
 }
 
-template <bool kBelts, bool kWeight, bool kBaseline>
+template <bool kBelts, bool kWeight, bool kTargets>
 void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, const BeltFit& front_belt,
                               WorkerState& state) const {
   Design& d = group.design;
@@ -404,15 +406,17 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, const Be
     shared_verdict = evaluator_->judge(*shared);
     if (shared_verdict.verdict == Verdict::feasible) shared_key = evaluator_->rank_key(*shared);
   }
+  const Metric secondary = evaluator_->secondary().metric;
   std::uint64_t rejected_as_shared = 0;    // designs the shared verdict rejects, counted at the end
   std::uint64_t feasible_outside_top = 0;  // feasible ones no secondary key could bring into it
   bool outside_top = false;
-  // Feasible designs out of the top that tie the baseline on the objective: the secondary key
-  // decides which are ahead of it (those of a smaller objective key are counted at the end).
-  [[maybe_unused]] bool ties_baseline = false;
-  if constexpr (kBaseline) {
-    ties_baseline = shared_verdict.verdict == Verdict::feasible &&
-                    state.baseline->key.objective == shared_key.objective;
+  // Feasible designs out of the top that tie a target (the baseline, a design given its nominal
+  // rank) on the objective: each is counted by its own key (otherwise they are counted together
+  // at the end, ahead of the targets of a larger objective key).
+  [[maybe_unused]] bool ties_target = false;
+  if constexpr (kTargets) {
+    ties_target = shared_verdict.verdict == Verdict::feasible &&
+                  state.targets.ties_objective(shared_key.objective);
   }
   for (std::size_t i = group.first; i < group.last; ++i) {
     const RearCombo& combo = rear_[i];
@@ -443,17 +447,17 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, const Be
         outside_top = outside_top || state.best.excludes_objective(shared_key.objective);
         if (outside_top) {
           ++feasible_outside_top;
-          if constexpr (kBaseline) {
-            if (ties_baseline) {
-              shared_key.secondary =
-                  Evaluator::secondary_key(secondary_value(*shared, group.k_front, k_rear_here));
+          if constexpr (kTargets) {
+            if (ties_target) {
+              shared_key.secondary = evaluator_->secondary_key(
+                  secondary_value(secondary, *shared, group.k_front, k_rear_here));
               state.count_if_ahead(shared_key, index);
             }
           }
           continue;
         }
-        shared_key.secondary =
-            Evaluator::secondary_key(secondary_value(*shared, group.k_front, k_rear_here));
+        shared_key.secondary = evaluator_->secondary_key(
+            secondary_value(secondary, *shared, group.k_front, k_rear_here));
         state.accept(shared_key, index);
       } else {
         ++rejected_as_shared;
@@ -478,9 +482,10 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, const Be
   }
   if (rejected_as_shared > 0) state.reject(shared_verdict, rejected_as_shared);
   state.counts.feasible += feasible_outside_top;
-  if constexpr (kBaseline) {
-    if (shared_key.objective < state.baseline->key.objective) {
-      state.ahead_of_baseline += feasible_outside_top;
+  if (feasible_outside_top > 0) state.best_tie.add(shared_key.objective, feasible_outside_top);
+  if constexpr (kTargets) {
+    if (!ties_target && feasible_outside_top > 0) {
+      state.targets.count_all(shared_key.objective, feasible_outside_top);
     }
   }
 }

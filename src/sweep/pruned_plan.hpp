@@ -120,15 +120,15 @@ class PrunedPlan {
   void finish_queued(GroupQueue& queue, WorkerState& state) const;
   // The queued groups finished, in a study with a belts constraint (kBelts) or without (under
   // kBelts each group's front belt is fitted once), with a weight budget (kWeight: then kBelts
-  // too, its belts fitting when it has none) or without, and with a feasible baseline whose rank
-  // is counted (kBaseline) or without.
-  template <bool kBelts, bool kWeight, bool kBaseline>
+  // too, its belts fitting when it has none) or without, and with designs whose standing is
+  // counted (kTargets: a feasible baseline, designs given their nominal rank) or without.
+  template <bool kBelts, bool kWeight, bool kTargets>
   void finish_queued_groups(GroupQueue& queue, WorkerState& state) const;
   // Counts and ranks the group's designs; `shared` is the metrics of its first match (null when
   // there is none or the motion is computed per design), with the front belt's metrics under
   // kBelts. Under kWeight, a group over the budget rejects under `weight` the designs that meet
   // the belts.
-  template <bool kBelts, bool kWeight, bool kBaseline>
+  template <bool kBelts, bool kWeight, bool kTargets>
   void finish_group(GroupSetup& group, const Metrics* shared, const BeltFit& front_belt,
                     WorkerState& state) const;
   // Judges the group's designs that meet the wheel-speed match, the belts (under kBelts) and the

@@ -47,15 +47,17 @@ constexpr double unreached_value(bool maximize) {
 class ScenarioTally {
  public:
   ScenarioTally(std::span<const MetricLimit> limits, Metric objective, bool maximize,
-                bool keep_values, ScenarioStats& stats)
+                const ThenObjective* then, bool keep_values, ScenarioStats& stats)
       : limits_(limits),
         objective_(static_cast<std::size_t>(objective)),
         unreached_(unreached_value(maximize)),
+        then_(then),
         stats_(stats) {
     stats.held.assign(limits.size(), 0);
     stats.held_and_reached.assign(limits.size(), 0);
     stats.values.clear();
     stats.values_kept = keep_values;
+    stats.secondary.values.clear();
   }
 
   // Lanes 0 to n - 1 of `columns`.
@@ -87,6 +89,7 @@ class ScenarioTally {
       high_ = std::max(high_, value);
       if (stats_.values_kept) stats_.values.push_back(value);
     }
+    if (then_ != nullptr) add_secondary(columns, reached, n);
   }
 
   void finish() {
@@ -94,17 +97,40 @@ class ScenarioTally {
     stats_.sum = sum_;
     stats_.min = low_;
     stats_.max = high_;
+    stats_.secondary.sum = secondary_sum_;
+    stats_.secondary.min = secondary_low_;
+    stats_.secondary.max = secondary_high_;
   }
 
  private:
+  // The "then" metric's values, the worst there is where the objective is not reached or the
+  // metric cannot be computed.
+  void add_secondary(const MetricColumns& columns, const std::array<bool, kBatchLanes>& reached,
+                     std::size_t n) {
+    const std::array<double, kBatchLanes>& x =
+        columns.values[static_cast<std::size_t>(then_->metric)];
+    const double worst = unreached_value(then_->maximize);
+    for (std::size_t l = 0; l < n; ++l) {
+      const double value = reached[l] && !std::isnan(x[l]) ? x[l] : worst;
+      secondary_sum_ += value;
+      secondary_low_ = std::min(secondary_low_, value);
+      secondary_high_ = std::max(secondary_high_, value);
+      if (stats_.values_kept) stats_.secondary.values.push_back(value);
+    }
+  }
+
   std::span<const MetricLimit> limits_;
   std::size_t objective_;
   double unreached_;
+  const ThenObjective* then_;
   ScenarioStats& stats_;
   std::uint64_t meeting_ = 0;
   double sum_ = 0;
   double low_ = std::numeric_limits<double>::infinity();
   double high_ = -std::numeric_limits<double>::infinity();
+  double secondary_sum_ = 0;
+  double secondary_low_ = std::numeric_limits<double>::infinity();
+  double secondary_high_ = -std::numeric_limits<double>::infinity();
 };
 
 // Two doubles side by side, and a comparison's result on them (all bits set where it holds):
@@ -219,7 +245,9 @@ RobustJudge::RobustJudge(const Study& study, const Evaluator& evaluator,
       scenarios_(scenarios),
       statistic_(study.objective->statistic.value_or(RobustStatistic{})),
       maximize_(study.objective->maximize),
-      reads_belts_(reads_belt_metric(study, evaluator.objective_metric())),
+      then_(study.objective->then ? &*study.objective->then : nullptr),
+      reads_belts_(reads_belt_metric(study, evaluator.objective_metric()) ||
+                   (then_ != nullptr && is_belt_metric(then_->metric))),
       lane_values_(scenarios.parameter_count()) {
   const std::size_t parameters = scenarios.parameter_count();
   for (std::size_t j = 0; j < parameters; ++j) {
@@ -255,7 +283,7 @@ std::span<const ScenarioLanes::LaneValues> RobustJudge::lane_values(std::uint64_
 
 void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
   if (axes_) axes_->start();
-  ScenarioTally tally(study_.constraints.limits, evaluator_.objective_metric(), maximize_,
+  ScenarioTally tally(study_.constraints.limits, evaluator_.objective_metric(), maximize_, then_,
                       keep_values, stats_);
   const bool per_lane = needs_scenario_metrics();
   design_columns_.set_every_lane(d);
@@ -292,17 +320,22 @@ void RobustJudge::stream_to(AxisStatistics& axes) noexcept {
       });
 }
 
-double RobustJudge::statistic(ScenarioStats& stats) const {
+double RobustJudge::statistic_of(double sum, double min, double max, std::vector<double>& values,
+                                 bool values_kept, bool maximize) const {
   switch (statistic_.kind) {
     case RobustStatistic::Kind::worst:
-      return maximize_ ? stats.min : stats.max;
+      return maximize ? min : max;
     case RobustStatistic::Kind::mean:
-      return stats.sum / static_cast<double>(scenarios_.size());
+      return sum / static_cast<double>(scenarios_.size());
     case RobustStatistic::Kind::percentile:
       break;
   }
-  return stats.values_kept ? nearest_rank_percentile(stats.values, statistic_.percentile, maximize_)
-                           : std::numeric_limits<double>::quiet_NaN();
+  return values_kept ? nearest_rank_percentile(values, statistic_.percentile, maximize)
+                     : std::numeric_limits<double>::quiet_NaN();
+}
+
+double RobustJudge::statistic(ScenarioStats& stats) const {
+  return statistic_of(stats.sum, stats.min, stats.max, stats.values, stats.values_kept, maximize_);
 }
 
 RobustOutcome RobustJudge::outcome(ScenarioStats& stats) const {
@@ -317,7 +350,11 @@ RobustOutcome RobustJudge::outcome(ScenarioStats& stats) const {
   }
   const double s = statistic(stats);
   if (!std::isfinite(s)) return {{Verdict::unreachable, 0}, 0};
-  return {{Verdict::feasible, 0}, s};
+  if (then_ == nullptr) return {{Verdict::feasible, 0}, s};
+  ValueStats& t = stats.secondary;
+  return {{Verdict::feasible, 0},
+          s,
+          statistic_of(t.sum, t.min, t.max, t.values, stats.values_kept, then_->maximize)};
 }
 
 RobustOutcome RobustJudge::judge(const Design& d) {
@@ -327,10 +364,10 @@ RobustOutcome RobustJudge::judge(const Design& d) {
 
 void RobustJudge::judge_group(std::span<const Design> designs, std::span<RobustOutcome> out) {
   assert(designs.size() == out.size() && designs.size() <= kBatchLanes);
-  // Design by design unless the group fills the lanes, the scenarios are tabled, and no one
-  // needs a scenario's Metrics.
+  // Design by design unless the group fills the lanes, the scenarios are tabled, no one needs a
+  // scenario's Metrics and no "then" metric is tallied.
   if (designs.size() < kBatchLanes || (scenario_table_.empty() && !fields_.empty()) ||
-      needs_scenario_metrics()) {
+      needs_scenario_metrics() || then_ != nullptr) {
     for (std::size_t l = 0; l < designs.size(); ++l) out[l] = judge(designs[l]);
     return;
   }
@@ -352,13 +389,15 @@ void RobustJudge::judge_group(std::span<const Design> designs, std::span<RobustO
 }
 
 RankKey RobustJudge::rank_key(const Design& d, const RobustOutcome& outcome) const noexcept {
+  const double objective = evaluator_.objective_key(outcome.statistic);
+  if (then_ != nullptr) return {objective, evaluator_.secondary_key(outcome.secondary)};
   static_assert(kSecondaryObjective.metric == Metric::wheel_speed_mismatch_percent);
   const double mismatch = wheel_speed_mismatch_percent(
       axle_k_sys_m_per_rad(d.front_wheel_diameter_in, d.gearbox_reduction, d.front_pulley_teeth,
                            d.front_motor_pulley_teeth),
       axle_k_sys_m_per_rad(d.rear_wheel_diameter_in, d.gearbox_reduction, d.rear_pulley_teeth,
                            d.rear_motor_pulley_teeth));
-  return {evaluator_.objective_key(outcome.statistic), Evaluator::secondary_key(mismatch)};
+  return {objective, evaluator_.secondary_key(mismatch)};
 }
 
 double RobustJudge::last_statistic() { return statistic(stats_); }

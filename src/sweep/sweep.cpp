@@ -10,7 +10,6 @@
 #include <optional>
 #include <span>
 #include <thread>
-#include <unordered_map>
 
 #include "drivesweep/model/metrics_batch.hpp"
 #include "drivesweep/sweep/grid.hpp"
@@ -133,14 +132,13 @@ class Finish {
 
 // Runs `worker(state)` on `jobs` threads. The calling thread reports progress, when there is any
 // to report, every kProgressInterval until the workers are done; otherwise it is one of them.
-// Each worker counts the feasible designs ahead of `baseline`, when it is set.
+// Each worker counts the feasible designs ahead of each of `targets`.
 // In an uncertain study (scenarios set) each worker judges designs across them with its own
 // RobustJudge, whose statistics on the Pareto axes its observer (if any) sees.
 template <class Worker>
 std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& study,
-                                     const std::optional<RankedIndex>& baseline,
-                                     const RobustContext& robust, SharedProgress& progress,
-                                     Worker&& worker) {
+                                     const RankTargets& targets, const RobustContext& robust,
+                                     SharedProgress& progress, Worker&& worker) {
   const unsigned jobs = std::max(1u, options.jobs);
   std::vector<WorkerState> states;
   for (unsigned j = 0; j < jobs; ++j) {
@@ -154,7 +152,7 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& s
       s.axes = std::make_unique<AxisStatistics>(study);
       s.robust->stream_to(*s.axes);
     }
-    states.back().baseline = baseline;
+    states.back().targets = targets;
   }
   const bool caller_works = !options.progress;
   Finish finish(caller_works ? jobs - 1 : jobs);
@@ -180,20 +178,22 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& s
   return states;
 }
 
-// Merges the workers' counts, rankings, observers and counts of designs ahead of the baseline;
-// ties break by grid index, so the merge order does not matter.
+// Merges the workers' counts, rankings, observers, ties with the best and counts of designs
+// ahead of the targets (the first `places` asked for, then a feasible baseline's); ties break by
+// grid index, so the merge order does not matter.
 SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Grid& grid,
-                  const RobustContext& robust, std::size_t top,
-                  const std::optional<BaselineStanding>& baseline) {
+                  const RobustContext& robust, std::size_t top, RankTargets targets,
+                  const std::optional<BaselineStanding>& baseline, std::size_t places) {
   const Evaluator& evaluator = robust.evaluator;
   SweepResult result;
   result.counts = counts_for(study);
   TopK<> best(top);
-  std::uint64_t ahead_of_baseline = 0;
+  BestTie best_tie;
   for (WorkerState& s : states) {
     best.merge(s.best);
+    best_tie.merge(s.best_tie);
     result.counts.add(s.counts);
-    ahead_of_baseline += s.ahead_of_baseline;
+    targets.merge(s.targets);
     if (!s.observer) continue;
     if (result.observer) {
       result.observer->merge(*s.observer);
@@ -203,11 +203,17 @@ SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Gr
   }
   result.counts.total = grid.size();
   result.baseline = baseline;
-  if (baseline && baseline->feasible()) result.baseline->ahead = ahead_of_baseline;
+  for (std::size_t i = 0; i < places; ++i) result.ahead_of_places.push_back(targets.ahead(i));
+  // A feasible baseline's place is the last target (run_sweep).
+  if (baseline && baseline->feasible() && !targets.empty()) {
+    result.baseline->ahead = targets.ahead(places);
+  }
+  result.tied_with_best = best_tie.count();
   for (const RankedIndex& r : best.sorted()) {
     Candidate c;
     c.rank = result.candidates.size() + 1;
     c.grid_index = r.index;
+    c.key = r.key;
     grid.design_at(r.index, c.design);
     result.candidates.push_back(c);
   }
@@ -240,29 +246,42 @@ std::optional<RankedIndex> judge_baseline_across(BaselineStanding& standing, con
                      standing.grid_index.value_or(std::numeric_limits<std::uint64_t>::max())};
 }
 
-// Gives an uncertain study's ranked designs their rank in a sweep of the nominal study (the
-// same enumeration, threads and stop flag; no progress or observer).
+// Gives an uncertain study's ranked designs their rank in a sweep of the nominal study that
+// counts the feasible designs ahead of each (the same enumeration, threads and stop flag; no
+// progress or observer; none kept). An interrupted count gives none.
 void add_nominal_ranks(const Study& study, const SweepOptions& options, SweepResult& result) {
+  const Study nominal = nominal_study(study);
+  const NominalTargets targets = nominal_targets(nominal, result.candidates);
   SweepOptions nominal_options;
   nominal_options.jobs = options.jobs;
-  nominal_options.top = kNominalRanksKept;
+  nominal_options.top = 0;
   nominal_options.prune = options.prune;
   nominal_options.max_designs = options.max_designs;
   nominal_options.stop = options.stop;
-  const SweepResult nominal = run_sweep(nominal_study(study), nominal_options);
-  result.interrupted = result.interrupted || nominal.interrupted;
-  set_nominal_ranks(nominal.candidates, result.candidates);
+  nominal_options.count_ahead_of = targets.places;
+  const SweepResult counted = run_sweep(nominal, nominal_options);
+  result.interrupted = result.interrupted || counted.interrupted;
+  if (!counted.interrupted) set_nominal_ranks(targets, counted.ahead_of_places, result.candidates);
 }
 
 }  // namespace
 
-void set_nominal_ranks(const std::vector<Candidate>& nominal, std::vector<Candidate>& ranked) {
-  std::unordered_map<std::uint64_t, std::size_t> rank_of;
-  for (const Candidate& c : nominal) rank_of.emplace(c.grid_index, c.rank);
-  for (Candidate& c : ranked) {
-    if (const auto at = rank_of.find(c.grid_index); at != rank_of.end()) {
-      c.nominal_rank = at->second;
-    }
+NominalTargets nominal_targets(const Study& nominal, const std::vector<Candidate>& ranked) {
+  const Evaluator evaluator(nominal);
+  NominalTargets targets;
+  for (std::size_t i = 0; i < ranked.size(); ++i) {
+    const Evaluation e = evaluator.evaluate(ranked[i].design);
+    if (e.verdict != Verdict::feasible) continue;
+    targets.places.push_back({evaluator.rank_key(e.metrics), ranked[i].grid_index});
+    targets.ranked.push_back(i);
+  }
+  return targets;
+}
+
+void set_nominal_ranks(const NominalTargets& targets, const std::vector<std::uint64_t>& ahead,
+                       std::vector<Candidate>& ranked) {
+  for (std::size_t i = 0; i < targets.ranked.size() && i < ahead.size(); ++i) {
+    ranked[targets.ranked[i]].nominal_rank = static_cast<std::size_t>(ahead[i] + 1);
   }
 }
 
@@ -357,19 +376,24 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
       baseline_entry = ranked_entry(*baseline, evaluator);
     }
   }
+  // The places counted: those asked for, then a feasible baseline's.
+  std::vector<RankedIndex> places = options.count_ahead_of;
+  if (baseline_entry) places.push_back(*baseline_entry);
+  const RankTargets targets(places);
+  const std::size_t asked = options.count_ahead_of.size();
   SweepResult result;
   if (!plan) {
-    auto states = run_workers(
-        options, study, baseline_entry, robust, progress,
-        [&](WorkerState& s) { plain_worker(grid, evaluator, progress, options.stop, s); });
-    result = merge(states, study, grid, robust, options.top, baseline);
+    auto states = run_workers(options, study, targets, robust, progress, [&](WorkerState& s) {
+      plain_worker(grid, evaluator, progress, options.stop, s);
+    });
+    result = merge(states, study, grid, robust, options.top, targets, baseline, asked);
     result.interrupted = progress.items.load() < grid.size();
   } else {
     progress.done = plan->ride_height_rejections();
-    auto states =
-        run_workers(options, study, baseline_entry, robust, progress,
-                    [&](WorkerState& s) { pruned_worker(*plan, progress, options.stop, s); });
-    result = merge(states, study, grid, robust, options.top, baseline);
+    auto states = run_workers(options, study, targets, robust, progress, [&](WorkerState& s) {
+      pruned_worker(*plan, progress, options.stop, s);
+    });
+    result = merge(states, study, grid, robust, options.top, targets, baseline, asked);
     result.counts.by_verdict[static_cast<std::size_t>(Verdict::ride_height)] +=
         plan->ride_height_rejections();
     result.interrupted = progress.items.load() < plan->group_count();

@@ -8,7 +8,9 @@
 #include <span>
 #include <utility>
 
+#include "drivesweep/sweep/best_tie.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/rank_targets.hpp"
 #include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 #include "drivesweep/sweep/top_k.hpp"
@@ -33,12 +35,13 @@ struct alignas(64) WorkerState {
   // A feasible design when there is no observer to see its metrics.
   void accept(const RankKey& key, std::uint64_t grid_index) {
     ++counts.feasible;
+    best_tie.add(key.objective);
     count_if_ahead(key, grid_index);
     best.offer(key, grid_index);
   }
-  // Counts a feasible design that ranks before the baseline (when there is a feasible one).
+  // Counts a feasible design ahead of the targets it ranks before (when there are any).
   void count_if_ahead(const RankKey& key, std::uint64_t grid_index) noexcept {
-    if (baseline && ranks_before(RankedIndex{key, grid_index}, *baseline)) ++ahead_of_baseline;
+    if (!targets.empty()) targets.count(key, grid_index);
   }
 
   // A design that met the geometric constraints, judged across an uncertain study's scenarios
@@ -62,8 +65,10 @@ struct alignas(64) WorkerState {
   Counts counts;
   TopK<> best;
   std::unique_ptr<FeasibleObserver> observer;
-  std::optional<RankedIndex> baseline;  // a feasible baseline's place, to count those ahead
-  std::uint64_t ahead_of_baseline = 0;
+  // The designs whose standing is counted: a feasible baseline, the designs given a nominal
+  // rank; each worker counts those ahead of them among its own designs.
+  RankTargets targets;
+  BestTie best_tie;                     // the feasible designs at the best objective key
   std::unique_ptr<RobustJudge> robust;  // set in an uncertain study: this worker's own
   // Set with the observer in an uncertain study: what robust streams each design's metrics to.
   std::unique_ptr<AxisStatistics> axes;

@@ -10,6 +10,7 @@
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
+#include "support/by_hand.hpp"
 
 namespace drivesweep::test {
 
@@ -28,9 +29,31 @@ std::vector<double> negated(std::vector<double> values) {
   return values;
 }
 
+// The statistic of one metric's values across the scenarios (the worst there is where a
+// scenario gives none), minimised or maximised.
+double statistic_of(const RobustStatistic& statistic, const std::vector<double>& values,
+                    bool maximize) {
+  switch (statistic.kind) {
+    case RobustStatistic::Kind::worst:
+      return maximize ? *std::min_element(values.begin(), values.end())
+                      : *std::max_element(values.begin(), values.end());
+    case RobustStatistic::Kind::mean: {
+      double sum = 0;
+      for (const double v : values) sum += v;  // in scenario order, as the sweep adds them
+      return sum / static_cast<double>(values.size());
+    }
+    case RobustStatistic::Kind::percentile:
+      // Counted from the best: a maximised metric's values from the largest.
+      return maximize ? -nearest_rank(negated(values), statistic.percentile)
+                      : nearest_rank(values, statistic.percentile);
+  }
+  return 0;
+}
+
 }  // namespace
 
 BruteResult robust_brute_force(const Study& study) {
+  const std::optional<ThenObjective>& then = study.objective->then;
   const Grid grid(study);
   const Evaluator evaluator(study);
   const ScenarioSet scenarios(*study.uncertainty);
@@ -47,7 +70,7 @@ BruteResult robust_brute_force(const Study& study) {
       r.counts.reject({geometric, 0});
       continue;
     }
-    std::vector<double> values;
+    std::vector<double> values, then_values;
     std::vector<std::uint64_t> held(limits.size()), held_reached(limits.size());
     std::uint64_t meeting = 0;
     for (std::uint64_t s = 0; s < scenarios.size(); ++s) {
@@ -69,6 +92,10 @@ BruteResult robust_brute_force(const Study& study) {
       meeting += all;
       const double inf = std::numeric_limits<double>::infinity();
       values.push_back(reached ? v : (maximize ? -inf : inf));
+      if (then) {
+        const double x = m[then->metric];
+        then_values.push_back(reached && !std::isnan(x) ? x : (then->maximize ? -inf : inf));
+      }
     }
     const auto n = static_cast<double>(values.size());
     std::optional<std::size_t> failed;
@@ -91,34 +118,29 @@ BruteResult robust_brute_force(const Study& study) {
     spread.p10 = nearest_rank(values, 10);
     spread.p90 = nearest_rank(values, 90);
     spread.share_meeting = static_cast<double>(meeting) / n;
-    switch (statistic.kind) {
-      case RobustStatistic::Kind::worst:
-        spread.statistic = maximize ? spread.min : spread.max;
-        break;
-      case RobustStatistic::Kind::mean:
-        spread.statistic = spread.mean;
-        break;
-      case RobustStatistic::Kind::percentile:
-        // Counted from the best: a maximised objective's values from the largest.
-        spread.statistic = maximize ? -nearest_rank(negated(values), statistic.percentile)
-                                    : nearest_rank(values, statistic.percentile);
-        break;
-    }
+    spread.statistic = statistic_of(statistic, values, maximize);
     if (!std::isfinite(spread.statistic)) {
       r.counts.reject({Verdict::unreachable, 0});
       continue;
     }
     ++r.counts.feasible;
     const Metrics nominal = compute_metrics(d, study.simulation, study.distance_m);
-    r.ranked.push_back(
-        {i, spread.statistic, nominal[Metric::wheel_speed_mismatch_percent], spread});
+    r.ranked.push_back({i, spread.statistic,
+                        then ? statistic_of(statistic, then_values, then->maximize)
+                             : nominal[Metric::wheel_speed_mismatch_percent],
+                        spread});
   }
   r.counts.total = grid.size();
   // The project's ranking: the objective (rounded as the sweep rounds it), then the secondary
-  // objective, then grid order.
+  // objective (the "then" metric's statistic rounded to 40 bits, negated when maximised; else
+  // the nominal mismatch in units of 1e-9 %), then grid order.
   auto key = [&](const BruteDesign& b) {
-    return std::make_tuple(evaluator.objective_key(b.statistic),
-                           Evaluator::secondary_key(b.secondary), b.index);
+    const double secondary =
+        then ? (std::isnan(b.secondary)
+                    ? std::numeric_limits<double>::infinity()
+                    : rounded_to_40_bits(then->maximize ? -b.secondary : b.secondary))
+             : std::nearbyint(b.secondary / 1e-9);
+    return std::make_tuple(evaluator.objective_key(b.statistic), secondary, b.index);
   };
   std::sort(r.ranked.begin(), r.ranked.end(),
             [&](const BruteDesign& a, const BruteDesign& b) { return key(a) < key(b); });

@@ -15,7 +15,9 @@ namespace drivesweep::test {
 struct BruteDesign {
   std::uint64_t index = 0;
   double statistic = 0;
-  double secondary = 0;  // the nominal design's wheel-speed mismatch, as the plain sweep ranks
+  // The "then" metric's statistic where the study names one; else the nominal design's
+  // wheel-speed mismatch, as the plain sweep ranks.
+  double secondary = 0;
   RobustSpread spread;
 };
 
@@ -28,7 +30,8 @@ struct BruteResult {
 [[nodiscard]] double nearest_rank(std::vector<double> values, double p);
 
 // The study's counts and its feasible designs ranked as the project ranks them (the statistic,
-// rounded as the sweep rounds it, then the nominal mismatch, then grid order).
+// rounded as the sweep rounds it, then the "then" metric's statistic or the nominal mismatch,
+// then grid order).
 [[nodiscard]] BruteResult robust_brute_force(const Study& study);
 
 }  // namespace drivesweep::test

@@ -21,7 +21,7 @@ namespace drivesweep {
 [[nodiscard]] std::string robust_markdown(const Study& study, const SweepResult& result,
                                           const PlotOutcome& plots);
 // The nominal rank as shown in tables: the number, or "-" when the design is infeasible at the
-// nominal values or ranks beyond kNominalRanksKept there.
+// nominal values (or its rank was not counted: a continuous search, an interrupted run).
 [[nodiscard]] std::string nominal_rank_cell(const Candidate& c);
 
 // results.csv's extra columns for an uncertain study, and a candidate's values in them (empty

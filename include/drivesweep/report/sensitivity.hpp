@@ -6,7 +6,8 @@
 //
 // Ranking at a changed value: the designs that still meet every constraint first, then those
 // that no longer do; within each, by the rank key (the objective, then the secondary
-// objective), ties by the nominal rank.
+// objective), ties by the nominal rank. Objectives within kSensitivityTieTolerance of each other
+// (relative) tie: such designs keep their nominal order, so a change below it is no rank change.
 // Worst case: the worst objective over the nominal value and every changed value, and the
 // worst rank over them (one parameter at a time; corners are not combined).
 
@@ -21,6 +22,9 @@
 #include "drivesweep/sweep/sweep.hpp"
 
 namespace drivesweep {
+
+// The relative difference in the objective below which two designs at a changed value tie.
+inline constexpr double kSensitivityTieTolerance = 1e-5;
 
 // One design at one changed parameter value.
 struct SensitivityCase {

@@ -43,14 +43,18 @@ struct BuildableOptions {
   // Every 256 combinations of the discrete axes: how many were built of how many there are (a
   // progress display for the enumeration, which spends none of the NLopt budget).
   EnumerationObserver progress;
+  // Places (rank key, index) whose standing is counted: BuildableResult::ahead_of_places gives,
+  // for each, the feasible designs that rank before it.
+  std::vector<RankedIndex> count_ahead_of;
 };
 
 struct BuildableResult {
-  Counts counts;                        // over every combination of the discrete axes
-  std::vector<Candidate> candidates;    // best first; grid_index over the discrete axes
-  std::uint64_t model_evaluations = 0;  // compute_metrics calls
-  std::uint64_t designs_judged = 0;     // buildable designs judged against every constraint
-  std::uint64_t designs_checked = 0;    // combinations built (geometric checks, no model)
+  Counts counts;                               // over every combination of the discrete axes
+  std::vector<Candidate> candidates;           // best first; grid_index over the discrete axes
+  std::vector<std::uint64_t> ahead_of_places;  // one per BuildableOptions::count_ahead_of
+  std::uint64_t model_evaluations = 0;         // compute_metrics calls
+  std::uint64_t designs_judged = 0;            // buildable designs judged against every constraint
+  std::uint64_t designs_checked = 0;           // combinations built (geometric checks, no model)
   std::uint64_t continuous_runs = 0;
   std::array<std::uint64_t, kTerminationCount> terminations{};  // of those runs, by Termination
   std::vector<Elimination> lookups;  // parameters looked up instead of enumerated

@@ -70,6 +70,9 @@ struct SearchPoint {
   Design design;
   Metrics metrics;
   double objective = 0;
+  // The objective's "then" metric (an uncertain study's: its statistic across the scenarios),
+  // where the study names one: what breaks a tie on the objective between two points.
+  double secondary = 0;
 };
 
 // What keeps a problem from having any feasible design, seen at the closest point judged.
@@ -157,10 +160,11 @@ class ContinuousProblem {
   void judge_across_scenarios(const Design& d);
   void hear_scenario(const Design& d, const Metrics& m);
   void aggregate_scenarios();
-  // Keeps the best feasible point, or while there is none the closest: metrics() gives the
-  // point's nominal metrics, reached(i) constraint i's value there, both asked only when kept.
-  void track(const Design& d, bool feasible, double objective, const std::vector<double>& g,
-             const std::function<Metrics()>& metrics,
+  // Keeps the best feasible point (by the objective, a tie by `secondary` where the study has a
+  // "then"), or while there is none the closest: metrics() gives the point's nominal metrics,
+  // reached(i) constraint i's value there, both asked only when kept.
+  void track(const Design& d, bool feasible, double objective, double secondary,
+             const std::vector<double>& g, const std::function<Metrics()>& metrics,
              const std::function<double(std::size_t)>& reached);
 
   const Study& study_;
@@ -179,7 +183,7 @@ class ContinuousProblem {
   Judged last_;
   bool has_last_ = false;
   std::optional<SearchPoint> best_;
-  double best_key_ = 0;
+  RankKey best_key_;
   std::optional<Binding> closest_;
   double closest_violation_ = 0;
   std::uint64_t evaluations_ = 0;

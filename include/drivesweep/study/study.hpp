@@ -107,12 +107,21 @@ struct Constraints {
   std::vector<MetricLimit> limits;
 };
 
+// The objective's "then": what breaks a tie on the objective before grid order does.
+struct ThenObjective {
+  Metric metric = Metric::time_to_distance_s;
+  bool maximize = false;
+};
+
 struct Objective {
   Metric metric = Metric::time_to_distance_s;
   bool maximize = false;
   // An uncertain study's statistic across the scenarios (the loader sets "worst" when the study
   // gives none); none in a study without an uncertainty block.
   std::optional<RobustStatistic> statistic;
+  // Breaks a tie on the objective (an uncertain study's by the same statistic across the
+  // scenarios); none: the smaller wheel-speed mismatch does (kSecondaryObjective).
+  std::optional<ThenObjective> then;
 };
 
 enum class SearchMethod { grid, nlopt };

@@ -65,16 +65,23 @@ struct BeltFits {
   BeltFit rear{.fits = true};
 };
 
-// The secondary objective: what breaks a tie on the objective before grid order does (README,
-// "A study and its answer"). Any metric may serve; drivesweep's is the smaller wheel-speed
-// mismatch, the better-synced design whose two belts fight least, compared to 1e-9 % (below
-// which a mismatch is round-off, as the tables show it).
+// The secondary objective: what breaks a tie on the objective before grid order does. A study
+// names it with the objective's "then" (any metric, compared as the objective is, to about 12
+// significant digits); without one it is the smaller wheel-speed mismatch, the better-synced
+// design whose two belts fight least, compared to 1e-9 % (below which a mismatch is round-off,
+// as the tables show it).
 struct SecondaryObjective {
   Metric metric = Metric::wheel_speed_mismatch_percent;
   bool maximize = false;
-  double resolution = 1e-9;  // values closer than this tie, in the metric's unit
+  // Values closer than this tie, in the metric's unit; 0: rounded as the objective's key is.
+  double resolution = 1e-9;
 };
 inline constexpr SecondaryObjective kSecondaryObjective{};
+// The study's secondary objective: its objective's "then", else kSecondaryObjective.
+[[nodiscard]] SecondaryObjective secondary_objective(const Study& study) noexcept;
+
+// x rounded to 40 significant bits (about 12 digits), half to even: the rank keys' resolution.
+[[nodiscard]] double rounded_to_40_bits(double x) noexcept;
 
 // The relative width by which a lookup window (a binary search on a sorted table) is widened so
 // that round-off in its bounds (a few ulps) never drops a value the exact check accepts; every
@@ -182,21 +189,26 @@ class Evaluator {
   // their order, then whether the objective (m[objective_metric()]) was reached.
   [[nodiscard]] Rejection judge(const Metrics& m) const noexcept;
   [[nodiscard]] Metric objective_metric() const noexcept { return objective_metric_; }
+  [[nodiscard]] const SecondaryObjective& secondary() const noexcept { return secondary_; }
   // Where a feasible design with metrics m ranks: objective_key, then secondary_key.
   [[nodiscard]] RankKey rank_key(const Metrics& m) const noexcept {
-    return {objective_key(m[objective_metric_]), secondary_key(m[kSecondaryObjective.metric])};
+    return {objective_key(m[objective_metric_]), secondary_key(m[secondary_.metric])};
   }
   // Smaller is better: the objective value, negated when maximising, rounded to 40 bits of
   // mantissa (about 12 significant digits). Designs that differ only by round-off (the same
   // K_sys reached through other parts) then tie, and the tie goes to the secondary objective,
   // then to grid order, on any build. Precondition: objective is finite.
-  [[nodiscard]] double objective_key(double objective) const noexcept;
-  // Smaller is better: kSecondaryObjective's value (negated when it is maximised) in units of
-  // its resolution, rounded to a whole number; +infinity when it cannot be computed.
-  [[nodiscard]] static double secondary_key(double value) noexcept {
-    const double x = kSecondaryObjective.maximize ? -value : value;
+  [[nodiscard]] double objective_key(double objective) const noexcept {
+    return rounded_to_40_bits(maximize_ ? -objective : objective);
+  }
+  // Smaller is better: the secondary objective's value (negated when it is maximised) in units
+  // of its resolution, rounded to a whole number (or to 40 bits without a resolution);
+  // +infinity when it cannot be computed.
+  [[nodiscard]] double secondary_key(double value) const noexcept {
+    const double x = secondary_.maximize ? -value : value;
     if (std::isnan(x)) return std::numeric_limits<double>::infinity();
-    return std::nearbyint(x / kSecondaryObjective.resolution);
+    if (secondary_.resolution > 0) return std::nearbyint(x / secondary_.resolution);
+    return rounded_to_40_bits(x);
   }
 
  private:
@@ -217,6 +229,7 @@ class Evaluator {
   const Study& study_;
   Metric objective_metric_ = Metric::time_to_distance_s;
   bool maximize_ = false;
+  SecondaryObjective secondary_;
   double ride_height_tolerance_in_ = 0;  // RideHeight::applied_tolerance_in(), once
   bool reads_rear_axle_ = false;
   const WheelSpeedMatch* wheel_speed_match_ = nullptr;  // into study_, or none

@@ -13,7 +13,8 @@
 // the objective is reached, divided by the number of scenarios, at least the probability); a
 // scenario in which the objective is not reached fails such a limit, and counts as the worst
 // objective value there is (RobustStatistic). Then the design is ranked by the statistic, which
-// must be finite (else it is counted as unreachable).
+// must be finite (else it is counted as unreachable); a tie on it goes to the same statistic of
+// the objective's "then" metric, where the study names one.
 
 #include <array>
 #include <cstdint>
@@ -43,6 +44,9 @@ struct RobustSpread {
 struct RobustOutcome {
   Rejection rejection;   // its verdict, from the limits and the statistic
   double statistic = 0;  // the statistic (set when feasible)
+  // The same statistic of the objective's "then" metric (set when feasible and the study names
+  // one), in a scenario that does not reach the objective or cannot compute it the worst value.
+  double secondary = 0;
 };
 
 // The pNN percentile of values by nearest rank (RobustStatistic), sorted or not: value number
@@ -55,12 +59,19 @@ struct RobustOutcome {
 // What a design's scenarios add up to: per limit, the scenarios it held in, and those in which it
 // held with the objective reached; the scenarios meeting every limit and reaching the objective;
 // the objective's sum, extremes and values (only when kept).
+// One metric's running values across a design's scenarios.
+struct ValueStats {
+  double sum = 0, min = 0, max = 0;
+  std::vector<double> values;  // only when kept
+};
+
 struct ScenarioStats {
   std::vector<std::uint64_t> held, held_and_reached;
   std::uint64_t meeting = 0;
   double sum = 0, min = 0, max = 0;
   std::vector<double> values;
   bool values_kept = false;
+  ValueStats secondary;  // the "then" metric's, when the study names one
 };
 
 class RobustJudge {
@@ -77,7 +88,8 @@ class RobustJudge {
   // metrics, an observer, Pareto axes); otherwise design by design.
   void judge_group(std::span<const Design> designs, std::span<RobustOutcome> out);
   // Where a feasible design with this outcome ranks: the statistic's objective key, then the
-  // nominal design's secondary objective (the wheel-speed mismatch, a geometric value).
+  // secondary objective: the "then" metric's statistic where the study names one, else the
+  // nominal design's wheel-speed mismatch (a geometric value).
   [[nodiscard]] RankKey rank_key(const Design& d, const RobustOutcome& outcome) const noexcept;
   // Its spread (what judge looks at, and p10, p90 and the share of scenarios met).
   [[nodiscard]] RobustSpread spread(const Design& d);
@@ -111,12 +123,16 @@ class RobustJudge {
   // The statistic, and the verdict, of a design's scenarios (values reordered).
   [[nodiscard]] double statistic(ScenarioStats& stats) const;
   [[nodiscard]] RobustOutcome outcome(ScenarioStats& stats) const;
+  // The statistic of values tallied for a metric minimised or maximised.
+  [[nodiscard]] double statistic_of(double sum, double min, double max, std::vector<double>& values,
+                                    bool values_kept, bool maximize) const;
 
   const Study& study_;
   const Evaluator& evaluator_;
   const ScenarioSet& scenarios_;
   RobustStatistic statistic_;
   bool maximize_ = false;
+  const ThenObjective* then_ = nullptr;                 // the study's tie-break, if it names one
   ScenarioStats stats_;                                 // of the last run_scenarios
   std::array<ScenarioStats, kBatchLanes> group_stats_;  // of the last full judge_group
   // The uncertain parameters' fields of Design (by number), and their values batch by batch

@@ -66,10 +66,13 @@ struct Candidate {
   Design design;
   Metrics metrics;  // at the nominal values
   // An uncertain study's: its objective across the scenarios (what it is ranked by), and its
-  // rank at the nominal values among the designs feasible there (none when it is infeasible
-  // there or ranks beyond kNominalRanksKept).
+  // rank at the nominal values among the designs feasible there, counted over all of them (none
+  // when it is infeasible there, or the count was interrupted).
   std::optional<RobustSpread> robust;
   std::optional<std::size_t> nominal_rank;
+  // Where it ranks (the objective's key, then the secondary objective's): what tells whether it
+  // ties another ranked design. Unset (zero) for a design NLopt's relaxation found alone.
+  RankKey key;
 };
 
 // What a candidate is ranked by: its objective's value, or an uncertain study's statistic.
@@ -78,13 +81,19 @@ struct Candidate {
 // The study at its nominal values alone: no scenarios, statistic or probabilities, no baseline.
 [[nodiscard]] Study nominal_study(const Study& study);
 
-// Gives each of `ranked` its rank among `nominal`, the same grid's designs ranked at the nominal
-// values (matched by grid index; left unset for a design not among them).
-void set_nominal_ranks(const std::vector<Candidate>& nominal, std::vector<Candidate>& ranked);
-
-// How many of an uncertain study's designs ranked at the nominal values are kept to give the
-// ranked designs their nominal rank.
-inline constexpr std::size_t kNominalRanksKept = 10000;
+// Where an uncertain study's ranked designs stand at the nominal values: the place (rank key at
+// the nominal values, grid index) of each that is feasible there, and which of the ranked
+// designs it is. `nominal` is nominal_study(study).
+struct NominalTargets {
+  std::vector<RankedIndex> places;
+  std::vector<std::size_t> ranked;  // places[i] is that of ranked[ranked[i]]
+};
+[[nodiscard]] NominalTargets nominal_targets(const Study& nominal,
+                                             const std::vector<Candidate>& ranked);
+// Gives those designs their nominal rank: ahead[i], the feasible designs counted before
+// places[i] at the nominal values, plus one.
+void set_nominal_ranks(const NominalTargets& targets, const std::vector<std::uint64_t>& ahead,
+                       std::vector<Candidate>& ranked);
 
 // Sees every feasible design of a run (for example a Pareto archive). Each worker thread gets
 // its own from SweepOptions::make_observer; after the run they are merged into the first, so
@@ -114,6 +123,9 @@ struct SweepOptions {
   // sees each feasible design's statistics across the scenarios (AxisStatistics::values): on the
   // study's Pareto axes and its objective, NaN on every other metric.
   std::function<std::unique_ptr<FeasibleObserver>()> make_observer;
+  // Places (rank key, grid index) whose standing is counted: SweepResult::ahead_of_places gives,
+  // for each, the feasible designs that rank before it.
+  std::vector<RankedIndex> count_ahead_of;
 };
 
 struct SweepResult {
@@ -124,6 +136,10 @@ struct SweepResult {
   // The study's baseline, if it names one: in a grid run its rank among the feasible designs
   // evaluated, counted over all of them (not only those kept).
   std::optional<BaselineStanding> baseline;
+  std::vector<std::uint64_t> ahead_of_places;  // one per SweepOptions::count_ahead_of
+  // In a grid run, the feasible designs whose objective ties the best's (its objective key),
+  // itself among them, counted over every design evaluated.
+  std::optional<std::uint64_t> tied_with_best;
 };
 
 // An uncertain study's baseline, which judge_baseline judged at the nominal values: if it meets

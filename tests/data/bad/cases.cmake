@@ -205,6 +205,11 @@ drivesweep_bad_study(limit_unknown_metric limit_unknown_metric.json
   TEXT [[limit_unknown_metric.json: /constraints/limits/0/metric = "top_sped_mph"; not a metric; did you mean "top_speed_mph"?]])
 drivesweep_bad_study(objective_unknown_metric objective_unknown_metric.json
   TEXT [[objective_unknown_metric.json: /objective/maximize = "top_speed_mp"; not a metric; did you mean "top_speed_mph"?]])
+# The objective's "then" (the tie-break): a metric name with a did-you-mean, an object.
+drivesweep_bad_study(objective_then_unknown_metric objective_then_unknown_metric.json ERROR_LINES 1
+  TEXT [[objective_then_unknown_metric.json: /objective/then/maximize = "top_speed_mp"; not a metric; did you mean "top_speed_mph"?]])
+drivesweep_bad_study(objective_then_not_object objective_then_not_object.json ERROR_LINES 1
+  TEXT [[objective_then_not_object.json: /objective/then = "top_speed_mph"; must be an object]])
 # A name of the other table is named as such, the closest name of either table is suggested, and
 # the message points to the list (unknown names once listed nothing).
 drivesweep_bad_study(metric_as_parameter metric_as_parameter.json ERROR_LINES 2
