@@ -65,11 +65,10 @@ struct BeltFits {
   BeltFit rear{.fits = true};
 };
 
-// The secondary objective: what breaks a tie on the objective before grid order does. A study
-// names it with the objective's "then" (any metric, compared as the objective is, to about 12
-// significant digits); without one it is the smaller wheel-speed mismatch, the better-synced
-// design whose two belts fight least, compared to 1e-9 % (below which a mismatch is round-off,
-// as the tables show it).
+// The secondary objective: what breaks a tie on the objective before grid order does
+// (docs/study-format.md, "Objective"). Any metric may serve; drivesweep's is the smaller
+// wheel-speed mismatch, the better-synced design whose two belts fight least, compared to 1e-9 %
+// (below which a mismatch is round-off, as the tables show it).
 struct SecondaryObjective {
   Metric metric = Metric::wheel_speed_mismatch_percent;
   bool maximize = false;
@@ -77,7 +76,8 @@ struct SecondaryObjective {
   double resolution = 1e-9;
 };
 inline constexpr SecondaryObjective kSecondaryObjective{};
-// The study's secondary objective: its objective's "then", else kSecondaryObjective.
+// The study's secondary objective: its objective's "then" (any metric, compared as the objective
+// is, to about 12 significant digits), else kSecondaryObjective.
 [[nodiscard]] SecondaryObjective secondary_objective(const Study& study) noexcept;
 
 // x rounded to 40 significant bits (about 12 digits), half to even: the rank keys' resolution.
