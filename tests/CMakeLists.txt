@@ -16,9 +16,8 @@ add_library(drivesweep_test_support STATIC ${DRIVESWEEP_TEST_SUPPORT_SOURCES})
 target_include_directories(drivesweep_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(drivesweep_test_support PUBLIC drivesweep::core GTest::gtest
                       PRIVATE drivesweep_warnings)
-get_filename_component(DRIVESWEEP_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
 target_compile_definitions(drivesweep_test_support PRIVATE
-  DRIVESWEEP_REFERENCE_DIR="${DRIVESWEEP_SHARED_DIR}/reference"
+  DRIVESWEEP_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/reference"
   DRIVESWEEP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   DRIVESWEEP_STUDIES_DIR="${PROJECT_SOURCE_DIR}/studies")
 
@@ -37,8 +36,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/prune_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/run_outputs_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fit_cli_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/init_cli_tests.cmake)
 
-# No file includes a header of a layer above its own (README, "Architecture").
+# No file includes a header of a layer above its own (docs/architecture.md).
 add_test(NAME build.includes_go_down_the_layers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layer_includes_check.cmake)
@@ -56,3 +56,18 @@ endif()
 add_test(NAME install.installed_program_runs_a_shipped_study
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR})
 set_tests_properties(install.installed_program_runs_a_shipped_study PROPERTIES TIMEOUT 600)
+
+# The bash completion the build wrote, driven as bash drives it (tests/completion_check.sh).
+add_test(NAME completion.bash_completes_commands_options_and_names
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/completion_check.sh
+                 ${PROJECT_BINARY_DIR}/drivesweep.bash $<TARGET_FILE:drivesweep>)
+
+# cpack -G DEB, dpkg -x into a temporary root, and the unpacked program on the shipped examples
+# (tests/package_check.sh). Not for a sanitizer build, whose program needs the sanitizers'
+# libraries that the package does not depend on.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME package.deb_unpacked_runs_a_shipped_study
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_check.sh ${CMAKE_CPACK_COMMAND}
+                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package.deb_unpacked_runs_a_shipped_study PROPERTIES TIMEOUT 600)
+endif()

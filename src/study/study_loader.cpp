@@ -274,7 +274,7 @@ class StudyReader {
     cog_given_ = has_p && has_q;
   }
 
-  // physical-model.md: the model needs the motor's resistance, and a battery current limit B
+  // docs/physical-model.md: the model needs the motor's resistance, and a battery current limit B
   // must leave the pack a voltage, V_oc - 2 n R_b B > 0, in every design: the largest B, n and
   // R_b with the smallest V_oc decide it.
   void check_physical_design() {
@@ -456,7 +456,6 @@ class StudyReader {
     if (const auto m = v.member("method")) {
       if (const auto method = m->parsed(parse_method, "must be \"exact\" or \"euler\"")) {
         study_.simulation.method = *method;
-        study_.method_given = true;
       }
     }
     bool ok = true;
@@ -621,7 +620,8 @@ class StudyReader {
     double total = study_.constraints.weight->base_lb;
     for (const ParameterAxis& a : study_.axes) {
       if (a.is_part_axis() && a.values.size() == 1) {
-        total += part_weight_lb(a.part_mass_g.front(), a.part_per_motor, study_.base);
+        total += part_weight_lb(a.part_mass_g.front(), a.part_per_robot.front(), a.part_per_motor,
+                                study_.base);
       }
     }
     study_.base.total_weight_lb = total;

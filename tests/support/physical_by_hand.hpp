@@ -1,6 +1,6 @@
 #pragma once
-// The physical model (physical-model.md, "Equations") written out again for the tests, from the
-// document and independently of src/model: the available phase current as the least of its
+// The physical model (docs/physical-model.md, "Equations") written out again for the tests, from
+// the document and independently of src/model: the available phase current as the least of its
 // three pieces at a given speed, the torques, the currents drawn from the pack, a plain RK4
 // integration of I_eq d(omega)/dt = tau_net from rest, an adaptive quadrature, and random
 // physical designs.
@@ -36,7 +36,8 @@ class PhysicalByHand {
   [[nodiscard]] double drive_torque(double omega) const;
   [[nodiscard]] double net_torque(double omega) const;
   [[nodiscard]] double phase_current(double omega) const;  // ideal traction control
-  [[nodiscard]] double esc_current(double omega) const;    // I_b, the smaller root
+  // I_b: I_p at full duty (piece 'f'), else the power balance's smaller root.
+  [[nodiscard]] double esc_current(double omega) const;
   // Which piece is the least at omega: 't' traction-limited, 'p' phase limit, 'f' full duty,
   // 'b' battery limit.
   [[nodiscard]] char piece_at(double omega) const;

@@ -1,6 +1,6 @@
 #pragma once
 // A study: which design parameters vary and over which buildable values, the simulation
-// settings, the constraints, the objective and the output options (product.md, "Study file").
+// settings, the constraints, the objective and the output options (docs/study-format.md).
 
 #include <cmath>
 #include <cstddef>
@@ -31,13 +31,14 @@ struct ParameterAxis {
   bool continuous = false;                 // a bare {"from","to"}: only an optimiser can use it
   double from = 0, to = 0;                 // the interval or range bounds, for reports
   std::string written;                     // how the study wrote it, e.g. "12..40 step 1"
-  // A part axis (product.md, "Parts") sets several parameters at once, one axis each: the first
+  // A part axis (docs/parts-and-belts.md) sets several parameters at once, one axis each: the first
   // in parameter_table order leads and holds the parts; the others follow it (zipped_with is the
   // leader), taking their value i whenever it takes its value i.
   const ParameterInfo* zipped_with = nullptr;
   std::string part_kind;                // the leader's: "motor"
   std::vector<std::string> part_names;  // the leader's: one per value
   std::vector<double> part_mass_g;      // the leader's: one per value, 0 when not given
+  std::vector<std::optional<double>> part_per_robot;  // the leader's: one per value, as given
   bool part_per_motor = false;  // the leader's: its kind sets the motor (its mass per motor)
 
   [[nodiscard]] bool varies() const noexcept {
@@ -148,7 +149,6 @@ struct Study {
   std::vector<ParameterAxis> axes;  // every parameter the study names, in parameter_table order
   PartCatalog parts;                // the parts it chooses from (no kinds without "parts")
   SimulationSettings simulation;
-  bool method_given = false;  // the study chose simulation.method itself
   Constraints constraints;
   std::optional<Objective> objective;
   std::optional<double> distance_m;  // for time_to_distance_s

@@ -20,7 +20,7 @@
 
 namespace drivesweep {
 
-// The first constraint a design fails, in the order of product.md's counts.
+// The first constraint a design fails, in the order the counts use (docs/study-format.md).
 enum class Verdict : std::size_t {
   feasible,
   ride_height,

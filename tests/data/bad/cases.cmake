@@ -4,7 +4,7 @@
 # is inside the case's folder.
 #
 # Bad input is exit 2 with one "error: " line per problem, naming the file, the JSON pointer or
-# line, the value and the rule (product.md), and no output file. TEXT fragments are literal;
+# line, the value and the rule, and no output file. TEXT fragments are literal;
 # EXPECT are CMake regexes.
 
 # ---------------------------------------------------------------------------------------------
@@ -535,7 +535,7 @@ drivesweep_cli_case(usage.no_subcommand
   ARGS EXIT 2 NO_ERROR_FORMAT TEXT "A subcommand is required")
 drivesweep_cli_case(usage.unknown_subcommand
   ARGS frobnicate EXIT 2 NO_ERROR_FORMAT
-  TEXT [["frobnicate" is not a drivesweep command; the commands are simulate, import, validate, run, fit, list, schema, help and version (drivesweep help)]])
+  TEXT [["frobnicate" is not a drivesweep command; the commands are simulate, import, init, validate, run, fit, list, schema, help and version (drivesweep help)]])
 drivesweep_cli_case(usage.validate_without_file
   ARGS validate EXIT 2 NO_ERROR_FORMAT TEXT "study is required")
 drivesweep_cli_case(usage.simulate_two_files
@@ -564,7 +564,7 @@ drivesweep_cli_case(good.version_command
   ARGS version EXPECT "^drivesweep [0-9]+\\.[0-9]+\\.[0-9]+\n$" SAME_OUTPUT_AS --version)
 drivesweep_cli_case(bad.help_unknown_command
   ARGS help frobnicate EXIT 2 ERROR_LINES 1
-  TEXT "help frobnicate: not a drivesweep command; the commands are simulate, import, validate, run, fit, list, schema, help and version")
+  TEXT "help frobnicate: not a drivesweep command; the commands are simulate, import, init, validate, run, fit, list, schema, help and version")
 # run --help says it sweeps a grid or searches with NLopt (it said only that it swept a grid).
 drivesweep_cli_case(good.run_help
   ARGS run --help
@@ -583,6 +583,19 @@ drivesweep_cli_case(good.list_metrics
   EXPECT "\nname +unit +description\n"
          "\ntop_speed_mph +mph +No-load top speed K_sys omega_NL \\(eq\\. 72\\)\n"
          "\ntraction_ratio +- +tau_0 / tau_limit")
+# Named rows only, in the order given (the names a shell completion offers after `list metrics`).
+drivesweep_cli_case(good.list_named_metrics
+  ARGS list metrics traction_ratio top_speed_mph
+  EXPECT "\nname +unit +description\n-+\ntraction_ratio +- +tau_0 / tau_limit[^\n]*\ntop_speed_mph +mph +No-load top speed[^\n]*\n$"
+  REJECT "time_to_distance_s")
+drivesweep_cli_case(good.list_named_parameter
+  ARGS list parameters rear_pulley_teeth
+  EXPECT "\nrear_pulley_teeth +teeth +whole, 1 to 10000 teeth +8 to 150 teeth +28 [^\n]*\n$"
+  REJECT "front_pulley_teeth")
+drivesweep_cli_case(bad.list_unknown_names
+  ARGS list metrics top_sped_mph front_wheel_diameter_in EXIT 2 ERROR_LINES 2
+  TEXT [[list metrics top_sped_mph: not a metric; did you mean "top_speed_mph"? (see drivesweep list metrics)]]
+       [[list metrics front_wheel_diameter_in: not a metric; "front_wheel_diameter_in" is a parameter, not a metric]])
 drivesweep_cli_case(usage.list_unknown
   ARGS list parts EXIT 2 NO_ERROR_FORMAT TEXT "what: parts not in {parameters,metrics}")
 drivesweep_cli_case(good.simulate_help
@@ -593,6 +606,23 @@ drivesweep_cli_case(good.simulate_default
        "Method: euler (the spec calculator's explicit Euler loop), dt 0.02 s, 5 s"
        "time_to_distance_s (16 ft)"
   REJECT "do not roll at the same speed" "error")
+# The time table has a distance column: at 0.4 s, still at the traction limit (1 g from rest,
+# the trapezoid rule exact on a linear speed), 0.5 * 9.80665 m/s^2 * (0.4 s)^2 = 0.784532 m
+# = 2.5739 ft.
+drivesweep_cli_case(good.simulate_distance_column
+  ARGS simulate
+  EXPECT "\ntime s +speed mph +distance ft +accel g +force N +torque N m +status\n"
+         "\n0\\.4 +8\\.7747 +2\\.5739 +1 +66\\.723 +0\\.16725 +LIMIT\n")
+# A force, acceleration or torque that is the round-off of zero at top speed (2.9486e-14 N
+# against 66.7 N at the start) prints as 0.
+drivesweep_cli_case(good.simulate_round_off_prints_as_zero
+  ARGS simulate ${STUDIES}/physical.json
+  EXPECT "\n3\\.4 +18\\.153 +[0-9.]+ +0 +0 +0 +MOTOR "
+  REJECT "[0-9]e-1[4-9]")
+# A design file that names no method runs the method a study runs without one: exact.
+drivesweep_cli_case(good.simulate_design_file_method_as_a_study
+  ARGS simulate ${GOOD}/same_as_design.json
+  TEXT "Method: exact (closed-form solution")
 drivesweep_cli_case(good.simulate_template_csv
   ARGS simulate ${REFERENCE}/DrivetrainInputTemplate.txt --csv out.csv
   TEXT "Wrote out.csv"
@@ -723,7 +753,7 @@ drivesweep_bad_study(grid_beyond_64_bits_lists grid_beyond_64_bits_lists.json
   TEXT "grid_beyond_64_bits_lists.json: /parameters/total_weight_lb = " "gives 100 values, which with the axes before it make more designs than a 64-bit grid index holds (9.2e18)")
 
 # ---------------------------------------------------------------------------------------------
-# The physical model (physical-model.md): `validate` and `run` (drivesweep_bad_study) or
+# The physical model (docs/physical-model.md): `validate` and `run` (drivesweep_bad_study) or
 # `simulate` (drivesweep_bad_design) reject each with one line.
 # ---------------------------------------------------------------------------------------------
 drivesweep_bad_study(physical_model_unknown physical_model_unknown.json ERROR_LINES 1
@@ -797,7 +827,7 @@ drivesweep_cli_case(bad.set_battery_limit_past_the_pack
   ARGS simulate ${STUDIES}/physical.json --set esc_battery_current_limit_a=1000 --csv out.csv
   EXIT 2 ERROR_LINES 1 ABSENT out.csv
   TEXT "physical.json: esc_battery_current_limit_a = 1000; must be < battery_voltage_v / (2 motors_per_side battery_resistance_ohm) = 22.2 / (2 x 0.015) = 740 A: V_oc - M R_b B must be > 0 (with --set)")
-# simulate --json on a physical design prints every metric of physical-model.md, and its time
+# simulate --json on a physical design prints every metric of docs/physical-model.md, and its time
 # table gains the phase current, pack current and pack voltage after the existing columns.
 drivesweep_cli_case(good.simulate_physical_json
   ARGS simulate ${STUDIES}/physical.json --json
@@ -815,14 +845,14 @@ drivesweep_cli_case(good.simulate_physical_table
                out.csv "\n0,0,1,66\\.7233[0-9]*,0\\.1672[0-9]*,LIMIT,0,32\\.449[0-9]*,")
 drivesweep_cli_case(good.validate_physical_sweep
   ARGS validate ${STUDIES}/physical-sweep.json
-  TEXT [[valid study "physical-sweep"]] "or physical-model.md's defaults" "Raw grid: 3979612 designs"
-       "Simulation: physical model (physical-model.md), exact closed-form solution")
+  TEXT [[valid study "physical-sweep"]] "or docs/physical-model.md's defaults" "Raw grid: 3979612 designs"
+       "Simulation: physical model (docs/physical-model.md), exact closed-form solution")
 drivesweep_cli_case(good.validate_one_design
   ARGS validate ${STUDIES}/physical.json
   TEXT "Raw grid: 1 design\n" "Output: the best design\n")
 
 # ---------------------------------------------------------------------------------------------
-# The belts constraint (product.md, "Added formats"): validate and run, exit 2, nothing written
+# The belts constraint (docs/study-format.md): validate and run, exit 2, nothing written
 # ---------------------------------------------------------------------------------------------
 drivesweep_bad_study(belt_pitch_zero belt_pitch_zero.json ERROR_LINES 1
   TEXT "belt_pitch_zero.json: /constraints/belts/front/pitch_mm = 0; must be > 0")
@@ -845,7 +875,7 @@ drivesweep_bad_study(belt_metric_without_belt belt_metric_without_belt.json ERRO
   TEXT "belt_metric_without_belt.json: /constraints/limits/0: rear_belt_center_error_in needs /constraints/belts/rear")
 
 # ---------------------------------------------------------------------------------------------
-# The uncertainty block (product.md, "Added formats"): validate and run, exit 2, nothing written
+# The uncertainty block (docs/study-format.md): validate and run, exit 2, nothing written
 # ---------------------------------------------------------------------------------------------
 drivesweep_bad_study(uncertainty_bare_interval uncertainty_bare_interval.json ERROR_LINES 1
   TEXT [[uncertainty_bare_interval.json: /uncertainty/parameters/friction_coefficient: a bare interval gives no scenarios: add "step" or "count", or give a {"distribution": "uniform", "from", "to"}]])
@@ -934,7 +964,7 @@ drivesweep_bad_study(probability_without_uncertainty probability_without_uncerta
   TEXT [[probability_without_uncertainty.json: /constraints/limits/0/probability = 0.9; a probability needs an "uncertainty" block: without scenarios a limit holds or not]])
 
 # ---------------------------------------------------------------------------------------------
-# Part lists and the weight budget (product.md, "Added formats"): exit 2, nothing written
+# Part lists and the weight budget (docs/study-format.md): exit 2, nothing written
 # ---------------------------------------------------------------------------------------------
 drivesweep_bad_study(parts_unknown_name parts_unknown_name.json ERROR_LINES 1
   TEXT [[parts_unknown_name.json: /parameters/motor/0 = "Repeat 3536 140kv"; not a part of "motor"; did you mean "Repeat 3536 1400kv"?]])
