@@ -35,6 +35,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/search_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/prune_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/run_outputs_cli_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/write_target_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fit_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/init_cli_tests.cmake)
 
