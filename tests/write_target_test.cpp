@@ -145,9 +145,28 @@ TEST_F(WriteTargetTest, AFolderIsRefusedAsBadInput) {
 }
 
 TEST_F(WriteTargetTest, DescriptorLinksAreWrittenInPlace) {
-  // /dev/stdout is a link to /proc/self/fd/1, whatever that is (a pipe has no path at all).
-  EXPECT_EQ(write_target("/dev/stdout").mode, WriteMode::in_place);
+  // /dev/stdout is a link to /proc/self/fd/1, whatever that is (a pipe has no path at all): the
+  // program's own standard output, written through the same stream as `-`.
+  EXPECT_EQ(write_target("/dev/stdout").mode, WriteMode::standard_output);
   EXPECT_EQ(write_target("-").mode, WriteMode::standard_output);
+}
+
+TEST_F(WriteTargetTest, AnOwnDescriptorIsWrittenThroughItsOffset) {
+  // A regular file open on descriptor N: what is written to /dev/fd/N lands after what the
+  // descriptor wrote before, and what it writes after lands after that (one shared offset),
+  // where a fresh open of the link would start again at the file's beginning.
+  const fs::path file = dir_ / "shared.txt";
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  ASSERT_GE(fd, 0);
+  const std::string link = "/dev/fd/" + std::to_string(fd);
+  const WriteTarget target = write_target(link);
+  EXPECT_EQ(target.mode, WriteMode::in_place);
+  EXPECT_EQ(target.descriptor, fd);
+  ASSERT_EQ(write_all(fd, "before\n"), 0);
+  write_file_atomically(link, "through the link\n");
+  ASSERT_EQ(write_all(fd, "after\n"), 0);
+  ::close(fd);
+  EXPECT_EQ(contents(file), "before\nthrough the link\nafter\n");
 }
 
 TEST_F(WriteTargetTest, ARunsFileThatIsASymlinkKeepsTheLink) {
