@@ -44,6 +44,10 @@ add_test(NAME build.includes_go_down_the_layers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layer_includes_check.cmake)
 
+# No file names a folder outside the repository (tests/stands_alone_check.sh).
+add_test(NAME build.repository_stands_alone
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stands_alone_check.sh ${PROJECT_SOURCE_DIR})
+
 # The AVX2 and AVX-512 builds of the batch kernel share no code with the rest of the program.
 if(DRIVESWEEP_X86)
   add_test(NAME build.lane_kernels_share_no_code

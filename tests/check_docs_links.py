@@ -9,7 +9,9 @@
 - its `#anchor`, if any, must be a heading of the page it leads to (on a .md page; `(#anchor)`
   alone is the page itself), by GitHub's rule: lower case, punctuation but `-` and `_` dropped,
   spaces as `-`, a repeated heading numbered `-1`, `-2`, ...;
-- no page names a path outside the repository (`../shared`, or a `../` that climbs out).
+- no page names a path outside the repository: every `../` path written on it, in code or
+  prose, resolved from the page's folder, stays inside SOURCE_DIR (tests/stands_alone_check.sh
+  checks the whole tree for the one folder our own checkouts have beside them).
 
 Prints one line per broken link and exits 1 if there is any."""
 import pathlib
@@ -19,6 +21,7 @@ import sys
 LINK = re.compile(r"!?\[[^\]]*\]\(([^()\s]+)\)")
 URL = re.compile(r"^[a-z][a-z0-9+.-]*:", re.I)
 FENCE = re.compile(r"^\s*```")
+CLIMB = re.compile(r"(?<![\w./-])((?:\.\./)+[\w.-]*)")
 
 
 def prose(text):
@@ -55,8 +58,11 @@ def main():
     for page in pages:
         name = page.relative_to(source).as_posix()
         text = page.read_text()
-        if "../shared" in text:
-            failures.append(f"{name}: names ../shared, outside the repository")
+        for number, line in enumerate(text.split("\n"), 1):
+            for path in CLIMB.findall(line):
+                dest = (page.parent / path).resolve()
+                if dest != source and source not in dest.parents:
+                    failures.append(f"{name}:{number}: names {path}, outside the repository")
         for number, line in prose(text):
             for target in LINK.findall(line):
                 if URL.match(target):
