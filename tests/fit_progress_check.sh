@@ -7,17 +7,12 @@
 # The log is LOG (the shipped sprint, time_ms and speed_mph) sampled 100 times as densely, by
 # straight lines between its rows: a fit of a few seconds, long enough for the line to show.
 set -u
+source "$(dirname "${BASH_SOURCE[0]}")/support/case_report.sh"
 drivesweep=$1 log=$2 design=$3 work=$4
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail=0
 check() { if ! eval "$1"; then echo "FAILED: $2"; fail=1; fi; }
-awk -F, 'NR == 1 { print "time_ms,speed_mph"; next }
-  $2 != "" {
-    if (have) for (k = 0; k < 100; ++k) {
-      printf "%.3f,%.5f\n", t + (k / 100) * ($1 - t), v + (k / 100) * ($2 - v)
-    }
-    t = $1; v = $2; have = 1
-  }' "$log" >dense.csv
+densify_log "$log" 100 >dense.csv
 
 script -qfec "stty cols 100; '$drivesweep' fit dense.csv --design '$design' --no-plots --out tty" \
   typescript >/dev/null 2>&1

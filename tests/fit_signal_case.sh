@@ -10,20 +10,13 @@
 
 set -u
 signal=$1 drivesweep=$2 log=$3 design=$4 work=$5
-failures=()
-fail() { failures+=("$*"); }
+source "$(dirname "${BASH_SOURCE[0]}")/support/case_report.sh"
 now_ms() { echo $(($(date +%s%N) / 1000000)); }
 
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work" || exit 1
-awk -F, 'NR == 1 { print "time_ms,speed_mph"; next }
-  $2 != "" {
-    if (have) for (k = 0; k < 1000; ++k) {
-      printf "%.4f,%.5f\n", t + (k / 1000) * ($1 - t), v + (k / 1000) * ($2 - v)
-    }
-    t = $1; v = $2; have = 1
-  }' "$log" >long.csv
+densify_log "$log" 1000 >long.csv
 
 "$drivesweep" fit long.csv --design "$design" --no-plots --out out >stdout.txt 2>stderr.txt &
 pid=$!
@@ -54,8 +47,4 @@ else
   [[ ! -s stdout.txt ]] || fail "stdout is not empty: $(cat stdout.txt)"
 fi
 
-if ((${#failures[@]} > 0)); then
-  printf 'FAILED: %s\n' "${failures[@]}" >&2
-  exit 1
-fi
-echo "passed"
+finish

@@ -25,17 +25,7 @@
 # as user and group 65534 (nobody) through `setpriv`; they are skipped when that is impossible.
 
 set -u
-readonly SKIP=77
-failures=()
-fail() { failures+=("$*"); }
-finish() {
-  if ((${#failures[@]} > 0)); then
-    printf 'FAILED: %s\n' "${failures[@]}" >&2
-    exit 1
-  fi
-  echo "passed"
-  exit 0
-}
+source "$(dirname "${BASH_SOURCE[0]}")/support/case_report.sh"
 skip() {
   echo "SKIPPED: $*"
   exit "$SKIP"

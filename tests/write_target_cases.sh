@@ -23,17 +23,7 @@
 # replace the system's node) they are nodes made in WORK_DIR with mknod (1, 3) and (1, 7).
 
 set -u
-readonly SKIP=77
-failures=()
-fail() { failures+=("$*"); }
-finish() {
-  if ((${#failures[@]} > 0)); then
-    printf 'FAILED: %s\n' "${failures[@]}" >&2
-    exit 1
-  fi
-  echo "passed"
-  exit 0
-}
+source "$(dirname "${BASH_SOURCE[0]}")/support/case_report.sh"
 
 # device_node NAME MINOR: prints the path of a character device (1, MINOR) that may be written.
 device_node() {
