@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Shared by the command-line case scripts (tests/*_cases.sh, tests/fit_*_case.sh): a case
 # collects its failures with `fail MESSAGE` and ends with `finish` (exit 0 "passed", or exit 1
 # with one "FAILED: ..." line per failure); exit SKIP (77, ctest's SKIP_RETURN_CODE) skips it.
