@@ -43,8 +43,13 @@ if(DRIVESWEEP_BASH)
              COMMAND ${DRIVESWEEP_BASH} ${SIGNAL_AND_PERMISSION_CASES} signal ${signal}
                      $<TARGET_FILE:drivesweep> ${INTERRUPT_DATA}/robust_search_many_samples.json
                      ${WRITE_TARGET_WORK}/signal.robust_search_${name})
+    # Fifty designs kept: their spreads after the stop must not hold the answer past 1 s.
+    add_test(NAME cli.signal.robust_grid_top50_${name}
+             COMMAND ${DRIVESWEEP_BASH} ${SIGNAL_AND_PERMISSION_CASES} signal ${signal}
+                     $<TARGET_FILE:drivesweep> ${INTERRUPT_DATA}/robust_grid_max_samples_top50.json
+                     ${WRITE_TARGET_WORK}/signal.robust_grid_top50_${name})
     set_tests_properties(cli.signal.robust_grid_${name} cli.signal.robust_search_${name}
-                         PROPERTIES LABELS cli TIMEOUT 90)
+                         cli.signal.robust_grid_top50_${name} PROPERTIES LABELS cli TIMEOUT 90)
   endforeach()
 endif()
 

@@ -89,7 +89,12 @@ int run_run(const RunOptions& o) {
   std::cerr << plot_warning(plots);
   if (result.interrupted) {
     std::cerr << "interrupted: " << result.counts.evaluated() << " of " << result.counts.total
-              << " designs evaluated; the results cover those\n";
+              << " designs evaluated; the results cover those";
+    if (result.spreads_cut_at) {
+      std::cerr << " (the ranked list stops at #" << *result.spreads_cut_at
+                << ": the stop left no time for more designs' spreads across the scenarios)";
+    }
+    std::cerr << "\n";
     return kExitInterrupted;
   }
   if (plots.interrupted) {

@@ -251,11 +251,30 @@ SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Gr
     for (std::size_t l = 0; l < n; ++l)
       result.candidates[begin + l].metrics = evaluations[l].metrics;
   }
-  if (robust.scenarios) {
-    RobustJudge judge(study, evaluator, *robust.scenarios);
-    for (Candidate& c : result.candidates) c.robust = judge.spread(c.design);
-  }
   return result;
+}
+
+// How long the ranked designs' spreads across the scenarios may take once the run is stopped:
+// each is one design's every scenario (25 ms or more at a million), so that a stop is answered
+// within half a second however many designs are kept.
+constexpr std::chrono::milliseconds kSpreadTimeAfterStop{300};
+
+// Gives the ranked designs their spread across the scenarios, best first. A stopped run keeps
+// those whose spread was finished within kSpreadTimeAfterStop (at least the best) and drops the
+// rest of its ranked list, noted in spreads_cut_at: its results cover what it finished.
+void add_spreads(const Study& study, const RobustContext& robust, const std::atomic<bool>* stop,
+                 SweepResult& result) {
+  RobustJudge judge(study, robust.evaluator, *robust.scenarios);
+  const auto deadline = std::chrono::steady_clock::now() + kSpreadTimeAfterStop;
+  for (std::size_t i = 0; i < result.candidates.size(); ++i) {
+    if (i > 0 && stop_requested(stop) && std::chrono::steady_clock::now() > deadline) {
+      result.spreads_cut_at = i;
+      result.candidates.resize(i);
+      result.interrupted = true;
+      return;
+    }
+    result.candidates[i].robust = judge.spread(result.candidates[i].design);
+  }
 }
 
 // An uncertain study's baseline (judge_baseline_across_scenarios): its place in the ranking
@@ -422,7 +441,10 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
         plan->ride_height_rejections();
     result.interrupted = result.interrupted || progress.items.load() < plan->group_count();
   }
-  if (scenarios) add_nominal_ranks(study, options, result);
+  if (scenarios) {
+    add_spreads(study, robust, options.stop, result);
+    add_nominal_ranks(study, options, result);
+  }
   return result;
 }
 

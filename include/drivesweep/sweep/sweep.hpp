@@ -150,6 +150,9 @@ struct SweepResult {
   // In a grid run, the feasible designs whose objective ties the best's (its objective key),
   // itself among them, counted over every design evaluated.
   std::optional<std::uint64_t> tied_with_best;
+  // An uncertain study stopped while its ranked designs' spreads were computed: how many it kept
+  // (the ranked list is cut there; the spreads have a fixed time once a stop is asked for).
+  std::optional<std::size_t> spreads_cut_at;
 };
 
 // An uncertain study's baseline, which judge_baseline judged at the nominal values: if it meets
