@@ -481,8 +481,9 @@ TEST(ResultsFiles, ReportNotesWhoseDefaultEachFixedParameterIs) {
   const SweepResult result = sweep(physical);
   const std::string report =
       report_markdown(physical, result, make_design_review(physical, result));
-  EXPECT_NE(report.find("| rolling_resistance_coefficient | 0 | default (docs/physical-model.md) |"),
-            std::string::npos)
+  EXPECT_NE(
+      report.find("| rolling_resistance_coefficient | 0 | default (docs/physical-model.md) |"),
+      std::string::npos)
       << report;
   EXPECT_NE(report.find("| total_weight_lb | 30 | spec default (Table 5) |"), std::string::npos);
   EXPECT_NE(report.find("| motor_resistance_ohm | 0.05 | set by the study; an estimate until "

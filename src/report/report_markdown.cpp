@@ -42,9 +42,10 @@ void write_parameters(std::ostringstream& out, const Study& study) {
       continue;
     }
     if (p == weight && study.constraints.weight) continue;
-    std::string note = axis != nullptr                            ? "set by the study"
-                       : p->only_in_model == DriveModel::physical ? "default (docs/physical-model.md)"
-                                                                  : "spec default (Table 5)";
+    std::string note = axis != nullptr ? "set by the study"
+                       : p->only_in_model == DriveModel::physical
+                           ? "default (docs/physical-model.md)"
+                           : "spec default (Table 5)";
     if (never_measured(*p, study.simulation.model)) {
       note += study.simulation.model == DriveModel::spec
                   ? "; an assumption, never measured (spec 11.2)"

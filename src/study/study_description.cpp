@@ -85,7 +85,8 @@ std::string limit_name(const MetricLimit& l) {
 
 std::string describe_simulation(const Study& study) {
   const SimulationSettings& s = study.simulation;
-  std::string out = s.model == DriveModel::physical ? "physical model (docs/physical-model.md), " : "";
+  std::string out =
+      s.model == DriveModel::physical ? "physical model (docs/physical-model.md), " : "";
   out += s.method == Method::exact ? std::string("exact closed-form solution")
                                    : "Euler integration, dt " + format_value(s.time_step_s) + " s";
   return out + ", " + format_value(s.total_time_s) + " s simulated";
