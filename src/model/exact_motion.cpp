@@ -4,25 +4,17 @@
 #include <cstddef>
 #include <limits>
 
-#include "drivesweep/model/detail/straight_phase.hpp"
+#include "drivesweep/model/detail/motion_phase.hpp"
 
 namespace drivesweep {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-double ExactMotion::exponential_angle(const Phase& p, double tau) noexcept {
-  return straight_phase::exponential_angle(p.omega_start, p.omega_target, p.time_constant_s, tau);
-}
-
 ExactMotion::Phase& ExactMotion::start_phase(Kind kind, double t_s, double omega,
                                              double angle) noexcept {
   Phase& p = phases_[count_++];
-  p.kind = kind;
-  p.t_start_s = t_s;
-  p.omega_start = omega;
-  p.angle_start = angle;
-  p.duration_s = kInf;
+  motion_phase::start(p, kind, t_s, omega, angle);
   return p;
 }
 
@@ -57,70 +49,25 @@ ExactMotion::ExactMotion(const TorqueSpeedCurve& curve, double inertia_eq_kg_m2,
     if (p->duration_s == kInf) return;
     t += p->duration_s;
     omega = s.omega_end_rad_s;
-    angle = angle_after(*p, p->duration_s);
+    angle = motion_phase::angle_in(*p, p->duration_s);
   }
   start_phase(Kind::hold, t, omega, angle);
 }
 
 const ExactMotion::Phase& ExactMotion::phase_at(double t_s) const noexcept {
-  std::size_t i = 0;
-  while (i + 1 < count_ && t_s >= phases_[i + 1].t_start_s) ++i;
-  return phases_[i];
-}
-
-double ExactMotion::omega_after(const Phase& p, double tau) noexcept {
-  switch (p.kind) {
-    case Kind::constant_accel:
-      return p.omega_start + p.alpha * tau;
-    case Kind::exponential:
-      return straight_phase::exponential_speed(p.omega_start, p.omega_target, p.time_constant_s,
-                                               tau);
-    case Kind::hold:
-      break;
-  }
-  return p.omega_start;
-}
-
-double ExactMotion::angle_after(const Phase& p, double tau) noexcept {
-  switch (p.kind) {
-    case Kind::constant_accel:
-      return p.angle_start + p.omega_start * tau + 0.5 * p.alpha * tau * tau;
-    case Kind::exponential:
-      return p.angle_start + exponential_angle(p, tau);
-    case Kind::hold:
-      break;
-  }
-  return p.angle_start + p.omega_start * tau;
-}
-
-double ExactMotion::exponential_time_to_angle(const Phase& p, double remaining) noexcept {
-  return straight_phase::exponential_time_to_angle(p.omega_start, p.omega_target, p.time_constant_s,
-                                                   remaining);
-}
-
-double ExactMotion::time_to_angle(const Phase& p, double angle) noexcept {
-  const double remaining = angle - p.angle_start;
-  switch (p.kind) {
-    case Kind::constant_accel:
-      return straight_phase::accel_time_to_angle(p.omega_start, p.alpha, remaining);
-    case Kind::exponential:
-      return p.time_constant_s * exponential_time_to_angle(p, remaining);
-    case Kind::hold:
-      break;
-  }
-  return p.omega_start > 0.0 ? remaining / p.omega_start : kInf;
+  return motion_phase::at_time(phases_, count_, t_s);
 }
 
 double ExactMotion::motor_speed_at(double t_s) const noexcept {
   const Phase& p = phase_at(t_s);
-  return omega_after(p, t_s - p.t_start_s);
+  return motion_phase::speed_in(p, t_s - p.t_start_s);
 }
 
 double ExactMotion::speed_at(double t_s) const noexcept { return k_sys_ * motor_speed_at(t_s); }
 
 double ExactMotion::distance_at(double t_s) const noexcept {
   const Phase& p = phase_at(t_s);
-  return k_sys_ * angle_after(p, t_s - p.t_start_s);
+  return k_sys_ * motion_phase::angle_in(p, t_s - p.t_start_s);
 }
 
 double ExactMotion::acceleration_at(double t_s) const noexcept {
@@ -130,7 +77,7 @@ double ExactMotion::acceleration_at(double t_s) const noexcept {
     case Kind::constant_accel:
       return k_sys_ * p.alpha;
     case Kind::exponential:
-      return k_sys_ * (p.omega_target - omega_after(p, tau)) / p.time_constant_s;
+      return k_sys_ * (p.omega_target - motion_phase::speed_in(p, tau)) / p.time_constant_s;
     case Kind::hold:
       break;
   }
@@ -144,7 +91,7 @@ double ExactMotion::time_to_distance(double distance_m) const noexcept {
     const Phase& p = phases_[i];
     const bool last = i + 1 == count_;
     if (last || angle <= phases_[i + 1].angle_start) {
-      return p.t_start_s + time_to_angle(p, angle);
+      return p.t_start_s + motion_phase::time_to_angle(p, angle);
     }
   }
   return kInf;

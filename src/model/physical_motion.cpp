@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "drivesweep/model/detail/straight_phase.hpp"
+#include "drivesweep/model/detail/motion_phase.hpp"
 #include "drivesweep/model/exact_motion.hpp"
 
 namespace drivesweep {
@@ -16,12 +16,8 @@ PhysicalMotion::Phase& PhysicalMotion::start_phase(Kind kind, SegmentKind segmen
                                                    double omega, double angle) noexcept {
   Phase& p = phases_[count_++];
   p = Phase{};
-  p.kind = kind;
+  motion_phase::start(p, kind, t_s, omega, angle);
   p.segment = segment;
-  p.t_start_s = t_s;
-  p.omega_start = omega;
-  p.angle_start = angle;
-  p.duration_s = kInf;
   return p;
 }
 
@@ -106,9 +102,7 @@ PhysicalMotion::PhysicalMotion(const PhysicalCurve& curve) noexcept : curve_(&cu
 }
 
 const PhysicalMotion::Phase& PhysicalMotion::phase_at(double t_s) const noexcept {
-  std::size_t i = 0;
-  while (i + 1 < count_ && t_s >= phases_[i + 1].t_start_s) ++i;
-  return phases_[i];
+  return motion_phase::at_time(phases_, count_, t_s);
 }
 
 double PhysicalMotion::arc_point_in(const Phase& p, double tau) const noexcept {
@@ -117,34 +111,18 @@ double PhysicalMotion::arc_point_in(const Phase& p, double tau) const noexcept {
 }
 
 double PhysicalMotion::omega_in(const Phase& p, double tau) const noexcept {
-  switch (p.kind) {
-    case Kind::constant_accel:
-      return p.omega_start + p.alpha * tau;
-    case Kind::exponential:
-      return straight_phase::exponential_speed(p.omega_start, p.omega_target, p.time_constant_s,
-                                               tau);
-    case Kind::battery_arc:
-      return arc_->emf_at(arc_point_in(p, tau)) / curve_->constants().torque_constant_nm_per_a;
-    case Kind::hold:
-      break;
+  if (p.kind == Kind::battery_arc) {
+    return arc_->emf_at(arc_point_in(p, tau)) / curve_->constants().torque_constant_nm_per_a;
   }
-  return p.omega_start;
+  return motion_phase::speed_in(p, tau);
 }
 
 double PhysicalMotion::angle_in(const Phase& p, double tau) const noexcept {
-  switch (p.kind) {
-    case Kind::constant_accel:
-      return p.angle_start + p.omega_start * tau + 0.5 * p.alpha * tau * tau;
-    case Kind::exponential:
-      return p.angle_start + straight_phase::exponential_angle(p.omega_start, p.omega_target,
-                                                               p.time_constant_s, tau);
-    case Kind::battery_arc:
-      if (tau >= p.duration_s) return p.angle_start + p.arc_angle_rad;
-      return p.angle_start + arc_->angle_from(p.arc_start, arc_point_in(p, tau));
-    case Kind::hold:
-      break;
+  if (p.kind == Kind::battery_arc) {
+    if (tau >= p.duration_s) return p.angle_start + p.arc_angle_rad;
+    return p.angle_start + arc_->angle_from(p.arc_start, arc_point_in(p, tau));
   }
-  return p.angle_start + p.omega_start * tau;
+  return motion_phase::angle_in(p, tau);
 }
 
 double PhysicalMotion::net_torque_in(const Phase& p, double tau) const noexcept {
@@ -163,23 +141,11 @@ double PhysicalMotion::net_torque_in(const Phase& p, double tau) const noexcept 
 }
 
 double PhysicalMotion::time_to_angle(const Phase& p, double angle, double& arc_u) const noexcept {
-  const double remaining = angle - p.angle_start;
-  switch (p.kind) {
-    case Kind::constant_accel:
-      return straight_phase::accel_time_to_angle(p.omega_start, p.alpha, remaining);
-    case Kind::exponential:
-      return p.time_constant_s * straight_phase::exponential_time_to_angle(
-                                     p.omega_start, p.omega_target, p.time_constant_s, remaining);
-    case Kind::battery_arc: {
-      const BatteryArc::Reached at =
-          arc_->reach_angle(p.arc_start, remaining, p.u_end, p.arc_angle_rad, p.arc_end_torque);
-      arc_u = at.u;
-      return at.time_s;
-    }
-    case Kind::hold:
-      break;
-  }
-  return p.omega_start > 0.0 ? remaining / p.omega_start : kInf;
+  if (p.kind != Kind::battery_arc) return motion_phase::time_to_angle(p, angle);
+  const BatteryArc::Reached at = arc_->reach_angle(p.arc_start, angle - p.angle_start, p.u_end,
+                                                   p.arc_angle_rad, p.arc_end_torque);
+  arc_u = at.u;
+  return at.time_s;
 }
 
 double PhysicalMotion::motor_speed_at(double t_s) const noexcept {

@@ -26,8 +26,10 @@ Json strict_object(Json properties, const char* description = nullptr) {
 
 Json number_above(double lowest) { return Json{{"type", "number"}, {"exclusiveMinimum", lowest}}; }
 Json number_from(double lowest) { return Json{{"type", "number"}, {"minimum", lowest}}; }
-Json whole_number(double lowest, double highest) {
-  return Json{{"type", "integer"}, {"minimum", lowest}, {"maximum", highest}};
+Json whole_number(double lowest, double highest, const char* description = nullptr) {
+  Json n{{"type", "integer"}, {"minimum", lowest}, {"maximum", highest}};
+  if (description != nullptr) n["description"] = description;
+  return n;
 }
 
 Json metric_names() {
@@ -105,11 +107,9 @@ Json parameters_section() {
 
 // How many of a part the robot carries; without it a part of a side counts twice.
 Json per_robot_count() {
-  Json n = whole_number(1, kMostPerRobot);
-  n["description"] =
-      "How many of the part the robot carries (not for a motor); without it a part counts "
-      "twice, one a side";
-  return n;
+  return whole_number(1, kMostPerRobot,
+                      "How many of the part the robot carries (not for a motor); without it a "
+                      "part counts twice, one a side");
 }
 
 // The parts a study chooses from: a parts file relative to the study, or the kinds inline.
@@ -224,11 +224,9 @@ Json objective_section() {
 }
 
 Json search_budget() {
-  Json budget = whole_number(1, 1e9);
-  budget["description"] =
-      "The whole search's budget of NLopt evaluations: every run draws from it, and the "
-      "search stops where it is spent";
-  return budget;
+  return whole_number(1, 1e9,
+                      "The whole search's budget of NLopt evaluations: every run draws from it, "
+                      "and the search stops where it is spent");
 }
 
 Json search_section() {

@@ -272,22 +272,21 @@ class UncertaintyReader {
     }
     const double scenarios = uncertainty_.scenario_count();
     if (scenarios > static_cast<double>(kMaxScenarios)) {
-      const std::string what = "gives " + format_value(scenarios) +
-                               " scenarios, more than the 1e6 (1,000,000) a design may be "
-                               "judged in";
-      if (const auto samples = section_.member("samples")) {
-        samples->value_problem(what);
-      } else {
-        section_.member("parameters")->problem(what);
-      }
-      fail();
+      scenario_count_problem("gives " + format_value(scenarios) +
+                             " scenarios, more than the 1e6 (1,000,000) a design may be "
+                             "judged in");
       return;
     }
     if (scenarios * designs <= kMaxIndexableDesigns) return;
-    const std::string what = "gives " + format_value(scenarios) + " scenarios, which with the " +
-                             format_value(designs) +
-                             " designs of /parameters make more (design, scenario) pairs than a "
-                             "64-bit index holds (9.2e18)";
+    scenario_count_problem("gives " + format_value(scenarios) + " scenarios, which with the " +
+                           format_value(designs) +
+                           " designs of /parameters make more (design, scenario) pairs than a "
+                           "64-bit index holds (9.2e18)");
+  }
+
+  // A problem with the number of scenarios, at /uncertainty/samples when it gives that number,
+  // else at /uncertainty/parameters, whose grid of values makes it.
+  void scenario_count_problem(const std::string& what) {
     if (const auto samples = section_.member("samples")) {
       samples->value_problem(what);
     } else {

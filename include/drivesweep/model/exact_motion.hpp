@@ -46,12 +46,6 @@ class ExactMotion {
   };
 
   [[nodiscard]] const Phase& phase_at(double t_s) const noexcept;
-  [[nodiscard]] static double omega_after(const Phase& p, double tau) noexcept;
-  [[nodiscard]] static double angle_after(const Phase& p, double tau) noexcept;
-  [[nodiscard]] static double exponential_angle(const Phase& p, double tau) noexcept;
-  [[nodiscard]] static double time_to_angle(const Phase& p, double angle) noexcept;
-  // u = tau / T at which an exponential phase has turned `remaining` more radians.
-  [[nodiscard]] static double exponential_time_to_angle(const Phase& p, double remaining) noexcept;
   // Appends a phase with the given start, lasting forever until its caller says otherwise.
   Phase& start_phase(Kind kind, double t_s, double omega, double angle) noexcept;
 
