@@ -250,7 +250,8 @@ TEST(MetricsBatch, DesignFieldsAreNumberedInTheirOrder) {
   EXPECT_EQ(design_field_index(&Design::total_weight_lb), 0u);
   EXPECT_EQ(design_field_index(&Design::drivetrain_efficiency), 6u);
   EXPECT_EQ(design_field_index(&Design::cog_to_front_contact_in), 18u);
-  EXPECT_EQ(design_field_index(&Design::motor_heat_capacity_j_per_k), kDesignFieldCount - 1);
+  EXPECT_EQ(design_field_index(&Design::motor_heat_capacity_j_per_k), 25u);
+  EXPECT_EQ(design_field_index(&Design::yaw_inertia_kg_m2), kDesignFieldCount - 1);
   Design d;
   set_design_field(d, 1, 0.625);
   EXPECT_EQ(d.friction_coefficient, 0.625);

@@ -29,7 +29,11 @@ std::string_view unit_from_name(std::string_view name) {
                                                                          {"_kg_m2", "kg m^2"},
                                                                          {"_rpm_per_volt", "rpm/V"},
                                                                          {"_ohm", "ohm"},
-                                                                         {"_j_per_k", "J/K"}};
+                                                                         {"_j_per_k", "J/K"},
+                                                                         {"_k_per_w", "K/W"},
+                                                                         {"_per_k", "1/K"},
+                                                                         {"_mah", "mAh"},
+                                                                         {"_c", "C"}};
   for (const auto& [suffix, unit] : kSuffixes) {
     if (name.ends_with(suffix)) return unit;
   }

@@ -58,15 +58,44 @@ const std::vector<Field>& fields() {
        [](Design& d, double v) { d.rolling_resistance_coefficient = v; }},
       {"motor_heat_capacity_j_per_k",
        [](Design& d, double v) { d.motor_heat_capacity_j_per_k = v; }},
+      // The match model's (docs/match-model.md, "Parameters").
+      {"motor_winding_to_case_k_per_w",
+       [](Design& d, double v) { d.motor_winding_to_case_k_per_w = v; }},
+      {"motor_case_to_ambient_k_per_w",
+       [](Design& d, double v) { d.motor_case_to_ambient_k_per_w = v; }},
+      {"motor_case_heat_capacity_j_per_k",
+       [](Design& d, double v) { d.motor_case_heat_capacity_j_per_k = v; }},
+      {"motor_resistance_temperature_coefficient_per_k",
+       [](Design& d, double v) { d.motor_resistance_temperature_coefficient_per_k = v; }},
+      {"ambient_temperature_c", [](Design& d, double v) { d.ambient_temperature_c = v; }},
+      {"motor_max_winding_temperature_c",
+       [](Design& d, double v) { d.motor_max_winding_temperature_c = v; }},
+      {"battery_capacity_mah", [](Design& d, double v) { d.battery_capacity_mah = v; }},
+      {"wheelbase_in", [](Design& d, double v) { d.wheelbase_in = v; }},
+      {"track_width_in", [](Design& d, double v) { d.track_width_in = v; }},
+      {"yaw_inertia_kg_m2", [](Design& d, double v) { d.yaw_inertia_kg_m2 = v; }},
   };
   return kFields;
 }
 
 // The physical model's parameters, and the model a parameter is checked in.
-const char* const kPhysicalOnly[] = {
-    "motor_resistance_ohm",       "motor_no_load_current_a",     "motors_per_side",
-    "battery_resistance_ohm",     "esc_battery_current_limit_a", "rolling_resistance_coefficient",
-    "motor_heat_capacity_j_per_k"};
+const char* const kPhysicalOnly[] = {"motor_resistance_ohm",
+                                     "motor_no_load_current_a",
+                                     "motors_per_side",
+                                     "battery_resistance_ohm",
+                                     "esc_battery_current_limit_a",
+                                     "rolling_resistance_coefficient",
+                                     "motor_heat_capacity_j_per_k",
+                                     "motor_winding_to_case_k_per_w",
+                                     "motor_case_to_ambient_k_per_w",
+                                     "motor_case_heat_capacity_j_per_k",
+                                     "motor_resistance_temperature_coefficient_per_k",
+                                     "ambient_temperature_c",
+                                     "motor_max_winding_temperature_c",
+                                     "battery_capacity_mah",
+                                     "wheelbase_in",
+                                     "track_width_in",
+                                     "yaw_inertia_kg_m2"};
 DriveModel model_of(const std::string& name) {
   for (const char* p : kPhysicalOnly) {
     if (name == p) return DriveModel::physical;
@@ -154,6 +183,44 @@ TEST(ValidatePhysicalDesign, MotorsPerSideIsAWholeNumberOfMotors) {
   Design d = valid_design(DriveModel::physical);
   d.motors_per_side = 1.5;
   EXPECT_EQ(validate(d, DriveModel::physical)[0].rule, "must be a whole number of motors");
+}
+
+// docs/match-model.md: the match's parameters are "not given" at 0 where the rule is > 0; alpha
+// is >= 0 (copper's by default); the ambient lies in -40 to 60 C; a winding limit above it.
+TEST(ValidatePhysicalDesign, TheMatchsParametersAreNoneAtZeroAndPositiveOtherwise) {
+  for (const char* name :
+       {"motor_winding_to_case_k_per_w", "motor_case_to_ambient_k_per_w",
+        "motor_case_heat_capacity_j_per_k", "motor_max_winding_temperature_c",
+        "battery_capacity_mah", "wheelbase_in", "track_width_in", "yaw_inertia_kg_m2"}) {
+    expect_accepted(name, 0.0);
+    expect_accepted(name, 100.0);
+    expect_rejected(name, -1.0);
+    expect_rejected(name, kNaN);
+    expect_rejected(name, kInf);
+  }
+  expect_accepted("motor_resistance_temperature_coefficient_per_k", 0.0);
+  expect_rejected("motor_resistance_temperature_coefficient_per_k", -0.001);
+  EXPECT_EQ(Design{}.motor_resistance_temperature_coefficient_per_k, 0.00393);
+}
+
+TEST(ValidatePhysicalDesign, TheAmbientLiesBetweenMinus40And60AndTheWindingLimitAboveIt) {
+  expect_accepted("ambient_temperature_c", -40.0);
+  expect_accepted("ambient_temperature_c", 60.0);
+  expect_accepted("ambient_temperature_c", 0.0);
+  expect_rejected("ambient_temperature_c", -40.5);
+  expect_rejected("ambient_temperature_c", 61.0);
+  expect_rejected("ambient_temperature_c", kNaN);
+  Design d = valid_design(DriveModel::physical);
+  d.ambient_temperature_c = 61.0;
+  EXPECT_EQ(validate(d, DriveModel::physical)[0].rule, "must be from -40 to 60 C");
+  d.ambient_temperature_c = 40.0;
+  d.motor_max_winding_temperature_c = 40.0;
+  const std::vector<RangeProblem> problems = validate(d, DriveModel::physical);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].field, "motor_max_winding_temperature_c");
+  EXPECT_EQ(problems[0].rule, "must be > ambient_temperature_c (40 C)");
+  d.motor_max_winding_temperature_c = 40.5;
+  EXPECT_TRUE(validate(d, DriveModel::physical).empty());
 }
 
 TEST(ValidatePhysicalDesign, BatteryLimitAndHeatCapacityAreNoneAtZeroAndPositiveOtherwise) {

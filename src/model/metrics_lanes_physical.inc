@@ -34,9 +34,11 @@ struct LanePhysicalDesigns {
   V rolling_coefficient, heat_capacity;
 };
 
-// Design's doubles 18-25: one more 8x8 block.
+// Design's doubles 18-25: one more 8x8 block (the match model's fields follow; the kernel reads
+// none of them).
 constexpr std::size_t kPhysicalBlockStart = kDesignFields - 1;
-static_assert(kDesignFieldCount == kPhysicalBlockStart + kLaneCount);
+static_assert(offsetof(Design, motor_heat_capacity_j_per_k) ==
+              (kPhysicalBlockStart + kLaneCount - 1) * sizeof(double));
 
 [[gnu::always_inline]] inline LanePhysicalDesigns physical_designs(const LaneFields& f) noexcept {
   const auto field = [&](std::size_t offset) { return f.at[offset / sizeof(double)]; };

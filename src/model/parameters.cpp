@@ -261,6 +261,119 @@ constexpr std::array kTable{
                                  "temperature rise (physical model)",
                   .is_optional = true,
                   .only_in_model = DriveModel::physical},
+    // The match model's (docs/match-model.md, "Parameters").
+    ParameterInfo{.name = "motor_winding_to_case_k_per_w",
+                  .member = &Design::motor_winding_to_case_k_per_w,
+                  .rule = R::positive,
+                  .unit = "K/W",
+                  .label = "R_wc K/W",
+                  .hard = {1e-4, 1e4},
+                  .plausible = {0.05, 10},
+                  .description = "Thermal resistance R_wc from one motor's windings to its case "
+                                 "(physical model; a match needs it)",
+                  .is_optional = true,
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "motor_case_to_ambient_k_per_w",
+                  .member = &Design::motor_case_to_ambient_k_per_w,
+                  .rule = R::positive,
+                  .unit = "K/W",
+                  .label = "R_ca K/W",
+                  .hard = {1e-4, 1e4},
+                  .plausible = {0.1, 30},
+                  .description = "Thermal resistance R_ca from one motor's case to the ambient air "
+                                 "(physical model; a match needs it)",
+                  .is_optional = true,
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "motor_case_heat_capacity_j_per_k",
+                  .member = &Design::motor_case_heat_capacity_j_per_k,
+                  .rule = R::positive,
+                  .unit = "J/K",
+                  .label = "C_c J/K",
+                  .hard = {1e-3, 1e6},
+                  .plausible = {1, 10000},
+                  .description = "Heat capacity C_c of one motor's case and stator "
+                                 "(physical model; a match needs it)",
+                  .is_optional = true,
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "motor_resistance_temperature_coefficient_per_k",
+                  .member = &Design::motor_resistance_temperature_coefficient_per_k,
+                  .rule = R::non_negative,
+                  .unit = "1/K",
+                  .label = "alpha 1/K",
+                  .hard = {0, 0.1},
+                  .plausible = {0, 0.01},
+                  .description = "Temperature coefficient alpha of the winding resistance, "
+                                 "R(T) = R_m (1 + alpha (T - 25 C)); copper's by default "
+                                 "(physical model, a match)",
+                  .is_optional = true,
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "ambient_temperature_c",
+                  .member = &Design::ambient_temperature_c,
+                  .rule = R::within_hard,
+                  .unit = "C",
+                  .label = "T_a C",
+                  .hard = {-40, 60},
+                  .plausible = {0, 45},
+                  .description = "Ambient temperature T_a, where a match's motors start "
+                                 "(physical model)",
+                  .is_optional = true,
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "motor_max_winding_temperature_c",
+                  .member = &Design::motor_max_winding_temperature_c,
+                  .rule = R::positive,
+                  .unit = "C",
+                  .label = "T_max C",
+                  .hard = {1e-3, 1000},
+                  .plausible = {60, 250},
+                  .description = "The windings' temperature limit T_max, above the ambient; none "
+                                 "when left out (physical model)",
+                  .is_optional = true,
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "battery_capacity_mah",
+                  .member = &Design::battery_capacity_mah,
+                  .rule = R::positive,
+                  .unit = "mAh",
+                  .label = "Q mAh",
+                  .hard = {1e-3, 1e8},
+                  .plausible = {50, 50000},
+                  .description = "The pack's capacity Q, for the share of it a match uses; none "
+                                 "when left out (physical model)",
+                  .is_optional = true,
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "wheelbase_in",
+                  .member = &Design::wheelbase_in,
+                  .rule = R::positive,
+                  .unit = "in",
+                  .label = "wheelbase in",
+                  .hard = kLengthHardIn,
+                  .plausible = {1, 60},
+                  .description = "Wheelbase L, front to rear axle (physical model; a pivot turn "
+                                 "needs it)",
+                  .is_optional = true,
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "track_width_in",
+                  .member = &Design::track_width_in,
+                  .rule = R::positive,
+                  .unit = "in",
+                  .label = "track in",
+                  .hard = kLengthHardIn,
+                  .plausible = {1, 60},
+                  .description = "Track width W_t between the left and right wheels' centre lines "
+                                 "(physical model; a pivot turn needs it)",
+                  .is_optional = true,
+                  .only_in_model = DriveModel::physical},
+    ParameterInfo{.name = "yaw_inertia_kg_m2",
+                  .member = &Design::yaw_inertia_kg_m2,
+                  .rule = R::positive,
+                  .unit = "kg m^2",
+                  .label = "J kg m^2",
+                  .hard = {1e-9, 1e5},
+                  .plausible = {1e-5, 50},
+                  .description = "The robot's yaw inertia J about its centre; by default a uniform "
+                                 "plate over the wheels' footprint, W (L^2 + W_t^2) / 12 "
+                                 "(physical model)",
+                  .is_optional = true,
+                  .only_in_model = DriveModel::physical},
 };
 
 // Shortest round-trip text ("0.0635", "60"), as format_value writes numbers.
@@ -289,6 +402,8 @@ std::string_view describe(ParameterRule rule) noexcept {
       return "in (0, 1]";
     case R::non_negative:
       return ">= 0";
+    case R::within_hard:
+      return "within its bounds";
   }
   return "";
 }
@@ -301,6 +416,8 @@ bool meets(ParameterRule rule, double value) noexcept {
       return value > 0.0 && value <= 1.0;
     case R::non_negative:
       return value >= 0.0;
+    case R::within_hard:
+      return true;
   }
   return false;
 }
@@ -361,6 +478,11 @@ std::string whole_number_rule(const ParameterInfo& info) {
 }
 
 std::string parameter_rule_violation(const ParameterInfo& info, double value) {
+  if (info.rule == R::within_hard && !(std::isfinite(value) && info.hard.contains(value))) {
+    return "must be from " +
+           with_unit(rounded(info.hard.min) + " to " + rounded(info.hard.max), info.unit) +
+           (std::isfinite(value) ? "" : " and finite");
+  }
   if (!std::isfinite(value) || !meets(info.rule, value)) {
     return "must be " + std::string(describe(info.rule)) +
            (std::isfinite(value) ? "" : " and finite");

@@ -36,6 +36,13 @@ std::vector<RangeProblem> validate(const Design& d, DriveModel model) {
     out.push_back({"esc_battery_current_limit_a", d.esc_battery_current_limit_a,
                    std::string(kBatteryLimitRule)});
   }
+  if (out.empty() && model == DriveModel::physical && d.has_winding_limit() &&
+      !(d.motor_max_winding_temperature_c > d.ambient_temperature_c)) {
+    char ambient[32];
+    std::snprintf(ambient, sizeof ambient, "%.6g", d.ambient_temperature_c);
+    out.push_back({"motor_max_winding_temperature_c", d.motor_max_winding_temperature_c,
+                   std::string("must be > ambient_temperature_c (") + ambient + " C)"});
+  }
   const bool p_given = !(d.cog_from_rear_contact_in < 0.0);
   const bool q_given = !(d.cog_to_front_contact_in < 0.0);
   if (p_given != q_given) {

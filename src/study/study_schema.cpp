@@ -45,7 +45,7 @@ Json parameter_names() {
 // One value of the parameter: its rule and hard bounds (parameter_rule_violation).
 Json parameter_number(const ParameterInfo& p) {
   Json n{{"type", p.is_integer ? "integer" : "number"}};
-  if (p.rule == ParameterRule::non_negative) {
+  if (p.rule == ParameterRule::non_negative || p.rule == ParameterRule::within_hard) {
     n["minimum"] = p.hard.min;
   } else {  // > 0, and at least the hard bound
     n["exclusiveMinimum"] = 0;

@@ -38,7 +38,19 @@ struct Design {
   double battery_resistance_ohm = 0.0;          // R_b, pack and wiring, shared by every motor
   double esc_battery_current_limit_a = 0.0;     // B, per ESC; 0: no battery-side limit
   double rolling_resistance_coefficient = 0.0;  // C_rr
-  double motor_heat_capacity_j_per_k = 0.0;     // C_th, of one motor's windings; 0: not given
+  double motor_heat_capacity_j_per_k = 0.0;     // C_th (C_w), of one motor's windings; 0: not given
+  // The match model's (docs/match-model.md, "Parameters"); physical model only. A value of 0 where
+  // the rule says > 0 means "not given".
+  double motor_winding_to_case_k_per_w = 0.0;                       // R_wc
+  double motor_case_to_ambient_k_per_w = 0.0;                       // R_ca
+  double motor_case_heat_capacity_j_per_k = 0.0;                    // C_c
+  double motor_resistance_temperature_coefficient_per_k = 0.00393;  // alpha, copper
+  double ambient_temperature_c = 25.0;                              // T_a
+  double motor_max_winding_temperature_c = 0.0;                     // T_max; 0: no limit
+  double battery_capacity_mah = 0.0;                                // Q
+  double wheelbase_in = 0.0;                                        // L, front to rear axle
+  double track_width_in = 0.0;                                      // W_t, wheel centre lines
+  double yaw_inertia_kg_m2 = 0.0;  // J; 0: a uniform plate over the wheels' footprint
 
   [[nodiscard]] bool has_cog() const noexcept {
     return cog_from_rear_contact_in >= 0.0 && cog_to_front_contact_in >= 0.0;
@@ -49,10 +61,23 @@ struct Design {
   [[nodiscard]] bool has_heat_capacity() const noexcept {
     return motor_heat_capacity_j_per_k > 0.0;
   }
+  // The two-node thermal network's four parameters are all given (R_wc, R_ca, C_w, C_c).
+  [[nodiscard]] bool has_thermal_network() const noexcept {
+    return motor_winding_to_case_k_per_w > 0.0 && motor_case_to_ambient_k_per_w > 0.0 &&
+           motor_heat_capacity_j_per_k > 0.0 && motor_case_heat_capacity_j_per_k > 0.0;
+  }
+  [[nodiscard]] bool has_winding_limit() const noexcept {
+    return motor_max_winding_temperature_c > 0.0;
+  }
+  [[nodiscard]] bool has_battery_capacity() const noexcept { return battery_capacity_mah > 0.0; }
+  // The footprint a pivot turn needs (L and W_t).
+  [[nodiscard]] bool has_footprint() const noexcept {
+    return wheelbase_in > 0.0 && track_width_in > 0.0;
+  }
 };
 
 // Design is its doubles in a row: the batch kernel reads them by number.
-inline constexpr std::size_t kDesignFieldCount = 26;
+inline constexpr std::size_t kDesignFieldCount = 36;
 static_assert(sizeof(Design) == kDesignFieldCount * sizeof(double));
 
 // The number of a field among Design's doubles (total_weight_lb is 0).

@@ -19,6 +19,7 @@ enum class ParameterRule {
   positive,       // > 0
   unit_interval,  // in (0, 1]
   non_negative,   // >= 0
+  within_hard,    // any value within the hard bounds (a temperature in C)
 };
 
 // The closed interval [min, max].

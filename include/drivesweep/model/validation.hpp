@@ -20,7 +20,8 @@ struct RangeProblem {
 
 // Every parameter the model uses against its rule (parameters.hpp), the optional ones only when
 // given; p and q both or neither, and p + q > 0. The physical model also needs its motor's
-// resistance and, with a battery current limit B, V_oc - M R_b B > 0 (docs/physical-model.md).
+// resistance and, with a battery current limit B, V_oc - M R_b B > 0 (docs/physical-model.md), and
+// a winding limit T_max, when given, above the ambient T_a (docs/match-model.md).
 [[nodiscard]] std::vector<RangeProblem> validate(const Design& d,
                                                  DriveModel model = DriveModel::spec);
 // The physical model's condition on a battery current limit: the open-circuit voltage less the
