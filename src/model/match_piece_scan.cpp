@@ -1,0 +1,199 @@
+// The winding's extremes on one piece of a segment: its highest rise and the first time it
+// reaches the limit, from the slope dw/dt at a few points of the piece and bracketed solves.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <utility>
+
+#include "bracketed_root.hpp"
+#include "match_pieces.hpp"
+
+namespace drivesweep::match_detail {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Where w' has at most one root (a constant loss leaves two exponentials in w; other losses as
+// WindingSum::slope_turns_at_most_once finds) the ends suffice; elsewhere the quarters too.
+constexpr std::size_t kNodesOfConstantLoss = 2;
+constexpr std::size_t kNodesOfOtherLoss = 5;
+
+struct Node {
+  double tau, rise, slope;
+  ThermalNetwork::State state;  // set where no WindingSum serves
+  double loss_w;
+};
+
+// A decay this close to a mode's rate (relative) leaves that pair's coefficients untrusted.
+constexpr double kNearResonance = 1e-3;
+
+// w(t) on a piece under the loss sum_j c_j e^(-rho_j s) from modal state y: with
+// S_kj = c_j / (lambda_k + rho_j),
+//   w(t) = sum_k e^(lambda_k t) (y_k + beta_k sum_j S_kj) - sum_j e^(-rho_j t) sum_k beta_k S_kj,
+// a sum of exponentials sum_i a_i e^(r_i t) (rate 0: a constant), cheap to evaluate anywhere.
+struct WindingSum {
+  static constexpr std::size_t kMaxTerms = ThermalNetwork::kModes + ExponentialLoss::kMaxTerms;
+  std::array<double, kMaxTerms> rate{}, coefficient{};
+  std::size_t n = 0;
+
+  // e^(r_i t) for each term: 1 at rate 0 or t = 0, and a square where a rate is twice an earlier
+  // one (a full-duty loss decays at mu and 2 mu).
+  [[nodiscard]] std::array<double, kMaxTerms> exponentials(double t) const noexcept {
+    std::array<double, kMaxTerms> e{};
+    for (std::size_t i = 0; i < n; ++i) {
+      e[i] = 1.0;
+      if (rate[i] == 0.0 || t == 0.0) continue;
+      std::size_t half = 0;
+      while (half < i && rate[half] * 2.0 != rate[i]) ++half;
+      e[i] = half < i ? e[half] * e[half] : std::exp(rate[i] * t);
+    }
+    return e;
+  }
+  [[nodiscard]] double rise(double t) const noexcept {
+    const std::array<double, kMaxTerms> e = exponentials(t);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) sum += coefficient[i] * e[i];
+    return sum;
+  }
+  [[nodiscard]] double slope(double t) const noexcept {
+    const std::array<double, kMaxTerms> e = exponentials(t);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) sum += coefficient[i] * rate[i] * e[i];
+    return sum;
+  }
+  // Whether w' has at most one root, by Descartes' rule of signs for sums of exponentials (the
+  // real roots of sum_i b_i e^(r_i t) are at most the sign changes of the b_i in order of r_i).
+  [[nodiscard]] bool slope_turns_at_most_once() const noexcept {
+    std::array<std::size_t, kMaxTerms> order{};
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    for (std::size_t i = 1; i < n; ++i) {  // in order of rate
+      for (std::size_t j = i; j > 0 && rate[order[j]] < rate[order[j - 1]]; --j) {
+        std::swap(order[j], order[j - 1]);
+      }
+    }
+    int changes = 0;
+    double last = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double b = coefficient[order[i]] * rate[order[i]];
+      if (b == 0.0) continue;
+      if (last != 0.0 && (b > 0.0) != (last > 0.0)) ++changes;
+      last = b;
+    }
+    return changes <= 1;
+  }
+  // An upper bound of w on [t0, t1]: each term is monotone, so at most its larger end.
+  [[nodiscard]] double bound(double t0, double t1) const noexcept {
+    const std::array<double, kMaxTerms> e0 = exponentials(t0);
+    const std::array<double, kMaxTerms> e1 = exponentials(t1);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      sum += std::max(coefficient[i] * e0[i], coefficient[i] * e1[i]);
+    }
+    return sum;
+  }
+};
+
+// An upper bound of w over dt from the state x where the loss is P: the loss never rises along a
+// piece (it is constant, or falls with the speed), so each mode is at most its larger end of
+// e^(lambda t) y plus beta P int_0^dt e^(lambda s) ds <= beta P min(dt, -1 / lambda).
+double bound_from(const ThermalNetwork& net, const ThermalNetwork::State& x, double loss_w,
+                  double dt) noexcept {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+    const double free = x.mode[k] >= 0.0 ? x.mode[k] : x.mode[k] * std::exp(net.rate(k) * dt);
+    sum += free + net.gain(k) * loss_w * std::min(dt, -1.0 / net.rate(k));
+  }
+  return sum;
+}
+
+// nullopt where a decay is near a mode's rate, whose coefficients would then cancel.
+std::optional<WindingSum> winding_sum(const ThermalNetwork& net, const ExponentialLoss& loss,
+                                      const ThermalNetwork::State& start) noexcept {
+  WindingSum w;
+  std::array<double, ExponentialLoss::kMaxTerms> forced{};  // sum_k beta_k S_kj
+  for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+    const double lambda = net.rate(k);
+    double sum = 0.0;
+    for (std::size_t j = 0; j < loss.terms; ++j) {
+      const double gap = lambda + loss.decay[j];
+      if (std::fabs(gap) <= kNearResonance * std::max(-lambda, loss.decay[j])) return std::nullopt;
+      const double s = loss.coefficient[j] / gap;
+      sum += s;
+      forced[j] += net.gain(k) * s;
+    }
+    w.rate[w.n] = lambda;
+    w.coefficient[w.n++] = start.mode[k] + net.gain(k) * sum;
+  }
+  for (std::size_t j = 0; j < loss.terms; ++j) {
+    w.rate[w.n] = -loss.decay[j];
+    w.coefficient[w.n++] = -forced[j];
+  }
+  return w;
+}
+
+}  // namespace
+
+PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
+               const PieceStep& end, double tau_end, double floor_rise,
+               double limit_rise) noexcept {
+  const std::optional<WindingSum> sum = p.on_arc ? std::nullopt : winding_sum(net, p.loss, start);
+  const auto rise_at = [&](double tau) {
+    return sum ? sum->rise(tau) : net.winding_rise(advance(net, p, start, tau).state);
+  };
+  const auto slope_of = [&](double tau) {
+    return sum ? sum->slope(tau)
+               : net.winding_slope(advance(net, p, start, tau).state, loss_at(p, tau));
+  };
+  // The points looked at, with the maxima found between them, in order of time.
+  std::array<Node, 2 * kNodesOfOtherLoss> nodes{};
+  std::size_t count = 0;
+  const bool simple = p.constant || (sum && sum->slope_turns_at_most_once());
+  const std::size_t points = simple ? kNodesOfConstantLoss : kNodesOfOtherLoss;
+  for (std::size_t i = 0; i < points; ++i) {
+    Node node{};
+    node.tau = tau_end * static_cast<double>(i) / static_cast<double>(points - 1);
+    const bool inside = i > 0 && i + 1 < points;
+    if (inside && sum) {
+      node.rise = sum->rise(node.tau);
+      node.slope = sum->slope(node.tau);
+    } else {
+      node.state = i == 0 ? start : inside ? advance(net, p, start, node.tau).state : end.state;
+      node.loss_w = loss_at(p, node.tau);
+      node.rise = net.winding_rise(node.state);
+      node.slope = sum ? sum->slope(node.tau) : net.winding_slope(node.state, node.loss_w);
+    }
+    const Node* left = count > 0 ? &nodes[count - 1] : nullptr;
+    if (left != nullptr && left->slope > 0.0 && node.slope < 0.0) {
+      // A maximum between them: solved where it could be the highest yet or reach the limit.
+      const double bound = sum ? sum->bound(left->tau, node.tau)
+                               : bound_from(net, left->state, left->loss_w, node.tau - left->tau);
+      const double known = std::max({floor_rise, left->rise, node.rise});
+      if (bound > known || bound >= limit_rise) {
+        const double top = bracketed_root(slope_of, left->tau, node.tau, left->slope, node.slope);
+        Node peak{};
+        peak.tau = top;
+        peak.rise = rise_at(top);
+        nodes[count++] = peak;
+      }
+    }
+    nodes[count++] = node;
+  }
+  PieceScan out{nodes[0].rise, kNaN};
+  for (std::size_t i = 1; i < count; ++i) out.peak_rise = std::max(out.peak_rise, nodes[i].rise);
+  if (!(nodes[0].rise < limit_rise)) return out;  // NaN: no limit; reached: before the piece
+  for (std::size_t i = 1; i < count; ++i) {
+    if (nodes[i].rise < limit_rise) continue;
+    if (nodes[i].rise == limit_rise) {
+      out.limit_tau = nodes[i].tau;
+    } else {
+      const auto over = [&](double t) { return rise_at(t) - limit_rise; };
+      out.limit_tau = bracketed_root(over, nodes[i - 1].tau, nodes[i].tau,
+                                     nodes[i - 1].rise - limit_rise, nodes[i].rise - limit_rise);
+    }
+    break;
+  }
+  return out;
+}
+
+}  // namespace drivesweep::match_detail

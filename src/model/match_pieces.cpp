@@ -1,0 +1,224 @@
+#include "match_pieces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace drivesweep::match_detail {
+namespace {
+
+using Kind = PhysicalMotion::Kind;
+using Modes = ThermalNetwork::Modes;
+
+// Gauss-Legendre's 8 points on [-1, 1] (the positive half; the rule is symmetric) and weights.
+constexpr std::array<double, 4> kNodes{0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                       0.9602898564975363};
+constexpr std::array<double, 4> kWeights{0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                                         0.1012285362903763};
+constexpr double kQuadratureTolerance = 1e-13;
+constexpr int kMaxHalvings = 40;
+
+// On a battery arc at point u: the loss P = I_3^2 R = s^2 / (4 R) times dt/du's size
+// time_scale (1 + q / s^2), with A = n eta k_t / (2 R), q = 4 R P_B and time_scale =
+// I_eq / (2 k_t A) (battery_arc.hpp): P |dt/du| = time_scale (s^2 + q) / (4 R).
+struct ArcLoss {
+  const BatteryArc* arc;
+  const BatteryArc::Anchor* start;
+  double q, scale;  // scale = time_scale / (4 R)
+
+  explicit ArcLoss(const PhysicalMotion& m, const PhysicalMotion::Phase& p) noexcept
+      : arc(&*m.arc()), start(&p.arc_start) {
+    const PhysicalConstants& c = m.curve().constants();
+    const double r = c.motor_resistance_ohm;
+    const double a = c.torque_per_amp_nm / (2.0 * r);
+    q = 4.0 * r * c.battery_limit_power_w;
+    scale = c.inertia_eq_kg_m2 / (2.0 * c.torque_constant_nm_per_a * a) / (4.0 * r);
+  }
+  // Each mode's integrand at u for the convolution to time tau.
+  [[nodiscard]] Modes integrand(const ThermalNetwork& net, double u, double tau) const noexcept {
+    const double s = arc->s_at(u);
+    const double weight = scale * (s * s + q);
+    const double age = tau - arc->time_from(*start, u);
+    return {weight * std::exp(net.rate(0) * age), weight * std::exp(net.rate(1) * age)};
+  }
+};
+
+Modes gauss_legendre(const ArcLoss& f, const ThermalNetwork& net, double lo, double hi,
+                     double tau) noexcept {
+  const double mid = 0.5 * (lo + hi);
+  const double half = 0.5 * (hi - lo);
+  Modes sum{};
+  for (std::size_t i = 0; i < kNodes.size(); ++i) {
+    const Modes left = f.integrand(net, mid - half * kNodes[i], tau);
+    const Modes right = f.integrand(net, mid + half * kNodes[i], tau);
+    for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+      sum[k] += kWeights[i] * (left[k] + right[k]);
+    }
+  }
+  for (double& x : sum) x *= half;
+  return sum;
+}
+
+// int_lo^hi of the integrand, halving an interval until its two halves agree with it to the
+// tolerance (relative to the whole's first estimate; every integrand is positive).
+Modes adaptive_quadrature(const ArcLoss& f, const ThermalNetwork& net, double lo, double hi,
+                          double tau) noexcept {
+  struct Interval {
+    double lo, hi;
+    Modes estimate;
+    int depth;
+  };
+  std::array<Interval, kMaxHalvings + 2> stack{};
+  std::size_t size = 0;
+  const Modes whole = gauss_legendre(f, net, lo, hi, tau);
+  const Modes tolerance{kQuadratureTolerance * whole[0], kQuadratureTolerance * whole[1]};
+  stack[size++] = {lo, hi, whole, 0};
+  Modes total{};
+  while (size > 0) {
+    const Interval in = stack[--size];
+    const double mid = 0.5 * (in.lo + in.hi);
+    const Modes left = gauss_legendre(f, net, in.lo, mid, tau);
+    const Modes right = gauss_legendre(f, net, mid, in.hi, tau);
+    const double scale = std::ldexp(1.0, -in.depth);  // the share of the whole's tolerance
+    bool agree = true;
+    for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+      agree = agree && std::fabs(left[k] + right[k] - in.estimate[k]) <= tolerance[k] * scale;
+    }
+    if (agree || in.depth >= kMaxHalvings || !(mid > in.lo && mid < in.hi)) {
+      for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) total[k] += left[k] + right[k];
+      continue;
+    }
+    stack[size++] = {mid, in.hi, right, in.depth + 1};
+    stack[size++] = {in.lo, mid, left, in.depth + 1};
+  }
+  return total;
+}
+
+// The arc's point tau into the piece.
+double arc_point(const LossPiece& p, double tau) noexcept {
+  const PhysicalMotion::Phase& phase = (*p.motion)[p.phase];
+  if (tau >= p.duration_s) return p.arc_u_end;
+  return p.motion->arc()->point_after_time(phase.arc_start, tau, phase.u_end);
+}
+
+// The loss on a phase of a motion: constant (I_p^2 R) on a flat phase and at a held speed; on a
+// full-duty phase, with I_p = I_n + j0 e^(-s/T), R (I_n^2 + 2 I_n j0 e^(-s/T) + j0^2 e^(-2s/T)).
+LossPiece phase_piece(const PhysicalMotion& motion, std::size_t i, double tau) noexcept {
+  const PhysicalCurve& curve = motion.curve();
+  const PhysicalConstants& c = curve.constants();
+  const PhysicalMotion::Phase& p = motion[i];
+  const double r = c.motor_resistance_ohm;
+  LossPiece piece;
+  piece.duration_s = tau;
+  piece.motion = &motion;
+  piece.phase = i;
+  switch (p.kind) {
+    case Kind::constant_accel: {
+      const double current =
+          p.segment == SegmentKind::traction_limited ? curve.traction_current() : c.phase_limit_a;
+      piece.loss = ExponentialLoss::constant(current * current * r);
+      return piece;
+    }
+    case Kind::exponential: {
+      const double balance = curve.balancing_current();
+      const double series = r + c.motors_on_pack * c.battery_resistance_ohm;
+      const double j0 = c.torque_constant_nm_per_a / series * (p.omega_target - p.omega_start);
+      const double decay = 1.0 / p.time_constant_s;
+      piece.constant = false;
+      piece.loss.terms = 3;
+      piece.loss.coefficient = {r * balance * balance, 2.0 * r * balance * j0, r * j0 * j0};
+      piece.loss.decay = {0.0, decay, 2.0 * decay};
+      return piece;
+    }
+    case Kind::battery_arc:
+      piece.constant = false;
+      piece.on_arc = true;
+      return piece;
+    case Kind::hold:
+      break;
+  }
+  const double current = curve.phase_current(p.omega_start);
+  piece.loss = ExponentialLoss::constant(current * current * r);
+  return piece;
+}
+
+}  // namespace
+
+LossPiece constant_piece(double loss_w, double pack_current_a, double duration_s) noexcept {
+  LossPiece p;
+  p.duration_s = duration_s;
+  p.loss = ExponentialLoss::constant(loss_w);
+  p.pack_current_a = pack_current_a;
+  return p;
+}
+
+LossPieces motion_pieces(const PhysicalMotion& motion,
+                         const PhysicalMotion::Instant& end) noexcept {
+  LossPieces out;
+  for (std::size_t i = 0; i <= end.phase && i < motion.size(); ++i) {
+    const PhysicalMotion::Phase& p = motion[i];
+    const double tau = i == end.phase ? std::max(0.0, end.t_s - p.t_start_s) : p.duration_s;
+    LossPiece piece = phase_piece(motion, i, tau);
+    if (piece.on_arc) {
+      piece.arc_u_end =
+          i == end.phase ? end.arc_u : (p.duration_s == tau ? p.u_end : arc_point(piece, tau));
+    }
+    out.piece[out.count++] = piece;
+  }
+  return out;
+}
+
+double loss_at(const LossPiece& p, double tau) noexcept {
+  if (!p.on_arc) return p.loss.at(tau);
+  const PhysicalConstants& c = p.motion->curve().constants();
+  const double current = p.motion->arc()->current_at(arc_point(p, tau));
+  return current * current * c.motor_resistance_ohm;
+}
+
+double pack_current_at(const LossPiece& p, double tau) noexcept {
+  if (p.motion == nullptr) return p.pack_current_a;
+  const PhysicalMotion::Phase& phase = (*p.motion)[p.phase];
+  const PhysicalCurve& curve = p.motion->curve();
+  if (p.on_arc)
+    return curve.pack_draw_at_power(curve.constants().battery_limit_power_w).pack_current_a;
+  return curve.pack_draw(p.motion->omega_in(phase, tau)).pack_current_a;
+}
+
+PieceResponse response(const ThermalNetwork& net, const LossPiece& p, double tau) noexcept {
+  PieceResponse r;
+  Modes convolution{};
+  if (!p.on_arc) {
+    for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+      convolution[k] = p.loss.convolution(net.rate(k), tau);
+    }
+    r.heat_j = p.loss.heat(tau);
+  } else {
+    const PhysicalMotion::Phase& phase = (*p.motion)[p.phase];
+    const double u = tau >= p.duration_s ? p.arc_u_end : arc_point(p, tau);
+    if (u < phase.arc_start.u) {
+      convolution = adaptive_quadrature(ArcLoss(*p.motion, phase), net, u, phase.arc_start.u, tau);
+    }
+    r.heat_j = p.motion->arc()->heat_from(phase.arc_start, u);
+  }
+  for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+    r.decay[k] = std::exp(net.rate(k) * tau);
+    r.forced[k] = net.gain(k) * convolution[k];
+  }
+  return r;
+}
+
+PieceStep PieceResponse::from(const ThermalNetwork::State& start) const noexcept {
+  PieceStep step;
+  for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+    step.state.mode[k] = decay[k] * start.mode[k] + forced[k];
+  }
+  step.heat_j = heat_j;
+  return step;
+}
+
+PieceStep advance(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
+                  double tau) noexcept {
+  return response(net, p, tau).from(start);
+}
+
+}  // namespace drivesweep::match_detail

@@ -1,0 +1,74 @@
+#pragma once
+// A match segment's winding loss, piece by piece, and the thermal network's exact response to
+// each piece (docs/match-model.md): the loss is constant on a push, a rest and a flat phase of a
+// motion, a sum of exponentials on a full-duty phase (i_p = I_n + j0 e^(-s/T)), and on a
+// battery-limited arc the convolution is integrated by adaptive Gauss-Legendre quadrature in the
+// arc's point u (t(u) is a closed form there), to 1e-13 relative.
+
+#include <array>
+#include <cstddef>
+
+#include "drivesweep/model/physical_motion.hpp"
+#include "drivesweep/model/thermal_network.hpp"
+
+namespace drivesweep::match_detail {
+
+// One piece of a segment, over which the loss has one form.
+struct LossPiece {
+  double duration_s = 0;
+  ExponentialLoss loss;  // unless on a battery arc
+  bool constant = true;  // one constant term: w has at most one extremum on the piece
+  bool on_arc = false;   // a battery-limited phase of `motion`
+  double arc_u_end = 0;  // on_arc: the arc's point at duration_s
+  const PhysicalMotion* motion = nullptr;  // a sprint's or a turn's; nullptr for push and rest
+  std::size_t phase = 0;                   // the piece is motion[phase] from its start
+  double pack_current_a = 0;               // push and rest (constant): M i_b
+};
+
+// Up to one piece per phase of a motion.
+struct LossPieces {
+  std::array<LossPiece, PhysicalCurve::kMaxSegments + 1> piece{};
+  std::size_t count = 0;
+};
+
+// A push or a rest: a constant loss and pack current over duration_s.
+[[nodiscard]] LossPiece constant_piece(double loss_w, double pack_current_a,
+                                       double duration_s) noexcept;
+// The pieces of a motion from rest to `end` (a finite instant of it).
+[[nodiscard]] LossPieces motion_pieces(const PhysicalMotion& motion,
+                                       const PhysicalMotion::Instant& end) noexcept;
+
+[[nodiscard]] double loss_at(const LossPiece& p, double tau) noexcept;          // W
+[[nodiscard]] double pack_current_at(const LossPiece& p, double tau) noexcept;  // M i_b, A
+
+// The state tau (0 <= tau <= duration_s) into the piece from `start`, and the loss taken up.
+struct PieceStep {
+  ThermalNetwork::State state;
+  double heat_j = 0;
+};
+[[nodiscard]] PieceStep advance(const ThermalNetwork& net, const LossPiece& p,
+                                const ThermalNetwork::State& start, double tau) noexcept;
+
+// What the piece's first tau does to any start: each mode decays by e^(lambda_k tau) and gains
+// the forced beta_k I_k(tau); the loss taken up. It does not depend on the start, so a segment
+// solved once (alpha = 0) keeps it.
+struct PieceResponse {
+  ThermalNetwork::Modes decay{}, forced{};
+  double heat_j = 0;
+  [[nodiscard]] PieceStep from(const ThermalNetwork::State& start) const noexcept;
+};
+[[nodiscard]] PieceResponse response(const ThermalNetwork& net, const LossPiece& p,
+                                     double tau) noexcept;
+
+// Over the piece's first tau_end (whose end is `end`): the highest winding rise (its ends and
+// any maximum inside that could be above floor_rise, the highest yet), and the first tau where
+// the winding rise reaches limit_rise (NaN when it does not, or when limit_rise is NaN).
+struct PieceScan {
+  double peak_rise = 0;
+  double limit_tau = 0;
+};
+[[nodiscard]] PieceScan scan(const ThermalNetwork& net, const LossPiece& p,
+                             const ThermalNetwork::State& start, const PieceStep& end,
+                             double tau_end, double floor_rise, double limit_rise) noexcept;
+
+}  // namespace drivesweep::match_detail
