@@ -148,18 +148,34 @@ PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwo
   // The points looked at, with the maxima found between them, in order of time.
   std::array<Node, 2 * kNodesOfOtherLoss> nodes{};
   std::size_t count = 0;
-  const bool simple = p.constant || (sum && sum->slope_turns_at_most_once());
+  // The ends suffice where w' turns at most once, or where nothing inside could be the highest
+  // yet or reach the limit.
+  const double start_loss_w = loss_at(p, 0.0);
+  const double whole_bound = bound_from(net, start, start_loss_w, tau_end);
+  const bool nothing_inside =
+      whole_bound <= std::max({floor_rise, net.winding_rise(start), net.winding_rise(end.state)}) &&
+      !(whole_bound >= limit_rise);
+  const bool simple = p.constant || nothing_inside || (sum && sum->slope_turns_at_most_once());
   const std::size_t points = simple ? kNodesOfConstantLoss : kNodesOfOtherLoss;
+  // On a battery arc the points are spaced in its point u, each state from the one before.
+  std::array<ArcNode, kNodesOfOtherLoss> arc{};
+  if (p.on_arc && !simple) arc_nodes(net, p, start, tau_end, arc.data(), points);
   for (std::size_t i = 0; i < points; ++i) {
     Node node{};
     node.tau = tau_end * static_cast<double>(i) / static_cast<double>(points - 1);
     const bool inside = i > 0 && i + 1 < points;
-    if (inside && sum) {
+    if (inside && p.on_arc) {
+      node.tau = arc[i].tau;
+      node.state = arc[i].state;
+      node.loss_w = arc[i].loss_w;
+      node.rise = net.winding_rise(node.state);
+      node.slope = net.winding_slope(node.state, node.loss_w);
+    } else if (inside && sum) {
       node.rise = sum->rise(node.tau);
       node.slope = sum->slope(node.tau);
     } else {
       node.state = i == 0 ? start : inside ? advance(net, p, start, node.tau).state : end.state;
-      node.loss_w = loss_at(p, node.tau);
+      node.loss_w = i == 0 ? start_loss_w : sum ? 0.0 : loss_at(p, node.tau);  // sum: not read
       node.rise = net.winding_rise(node.state);
       node.slope = sum ? sum->slope(node.tau) : net.winding_slope(node.state, node.loss_w);
     }

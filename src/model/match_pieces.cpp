@@ -207,6 +207,38 @@ PieceResponse response(const ThermalNetwork& net, const LossPiece& p, double tau
   return r;
 }
 
+void arc_nodes(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
+               double tau_end, ArcNode* nodes, std::size_t count) noexcept {
+  const PhysicalMotion::Phase& phase = (*p.motion)[p.phase];
+  const BatteryArc& arc = *p.motion->arc();
+  const ArcLoss loss(*p.motion, phase);
+  const double r = p.motion->curve().constants().motor_resistance_ohm;
+  const double u0 = phase.arc_start.u;
+  const double u1 = arc_point(p, tau_end);
+  for (std::size_t i = 0; i < count; ++i) {
+    ArcNode& node = nodes[i];
+    const double u = i + 1 == count
+                         ? u1
+                         : u0 + (u1 - u0) * static_cast<double>(i) / static_cast<double>(count - 1);
+    node.tau = i == 0 ? 0.0 : i + 1 == count ? tau_end : arc.time_from(phase.arc_start, u);
+    const double current = arc.current_at(u);
+    node.loss_w = current * current * r;
+    if (i == 0) {
+      node.state = start;
+      continue;
+    }
+    const ArcNode& before = nodes[i - 1];
+    const double u_before =
+        u0 + (u1 - u0) * static_cast<double>(i - 1) / static_cast<double>(count - 1);
+    const Modes convolution =
+        u < u_before ? adaptive_quadrature(loss, net, u, u_before, node.tau) : Modes{};
+    for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+      node.state.mode[k] = std::exp(net.rate(k) * (node.tau - before.tau)) * before.state.mode[k] +
+                           net.gain(k) * convolution[k];
+    }
+  }
+}
+
 PieceStep PieceResponse::from(const ThermalNetwork::State& start) const noexcept {
   PieceStep step;
   for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {

@@ -49,6 +49,17 @@ struct PieceStep {
 [[nodiscard]] PieceStep advance(const ThermalNetwork& net, const LossPiece& p,
                                 const ThermalNetwork::State& start, double tau) noexcept;
 
+// Points of a battery-arc piece evenly spaced in its point u, from its start (node 0) to the
+// point its first tau_end reaches (the last node): each node's time into the piece, state (each
+// from the one before, by quadrature over the span between them) and loss.
+struct ArcNode {
+  double tau = 0;
+  ThermalNetwork::State state;
+  double loss_w = 0;
+};
+void arc_nodes(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
+               double tau_end, ArcNode* nodes, std::size_t count) noexcept;
+
 // What the piece's first tau does to any start: each mode decays by e^(lambda_k tau) and gains
 // the forced beta_k I_k(tau); the loss taken up. It does not depend on the start, so a segment
 // solved once (alpha = 0) keeps it.
