@@ -12,7 +12,7 @@
 namespace drivesweep {
 
 // The dimensions the direction numbers typed in sobol_sequence.cpp cover.
-inline constexpr std::size_t kSobolMaxDimensions = 21;
+inline constexpr std::size_t kSobolMaxDimensions = 32;
 
 class SobolSequence {
  public:
