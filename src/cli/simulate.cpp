@@ -75,7 +75,7 @@ void print_design(const DesignInput& in) {
   for (const ParameterInfo& p : parameter_table()) {
     const double value = in.design.*p.member;
     if (!uses(in.settings.model, p)) continue;
-    if (p.is_optional && (value == 0.0 || value < 0.0)) continue;
+    if (p.is_optional && (value == 0.0 || value < 0.0 || value == Design{}.*p.member)) continue;
     const std::size_t width = std::max<std::size_t>(30, p.name.size() + 1);
     std::cout << "  " << p.name << std::string(width - p.name.size(), ' ') << format_value(value)
               << "\n";
@@ -254,7 +254,8 @@ int run_simulate(const SimulateOptions& o) {
     std::vector<const ParameterInfo*> params;
     for (const ParameterInfo& p : parameter_table()) {
       if (!uses(model, p)) continue;
-      if (!p.is_optional || (in.design.*p.member > 0.0)) params.push_back(&p);
+      const double value = in.design.*p.member;
+      if (!p.is_optional || (value > 0.0 && value != Design{}.*p.member)) params.push_back(&p);
     }
     std::vector<Metric> metrics;
     for (const MetricInfo& mi : metric_table()) {
