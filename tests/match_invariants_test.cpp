@@ -88,8 +88,8 @@ TEST(MatchInvariants, TheLossIsTheHeatStoredPlusTheHeatGivenToTheAir) {
   }
 }
 
-// A push for some sixty of the slow time constants: T_w -> T_a + P (R_wc + R_ca), T_c -> T_a + P R_ca,
-// with P = i_p^2 R_m and i_p what the traction limit needs (tau_limit / (n eta k_t) + I_0).
+// A push for some sixty of the slow time constants: T_w -> T_a + P (R_wc + R_ca), T_c -> T_a + P
+// R_ca, with P = i_p^2 R_m and i_p what the traction limit needs (tau_limit / (n eta k_t) + I_0).
 TEST(MatchInvariants, AConstantLossSettlesAtTheSteadyState) {
   Design d = hot_robot();
   d.motor_resistance_temperature_coefficient_per_k = 0.0;
