@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "drivesweep/model/match.hpp"
 #include "support/by_hand.hpp"
@@ -124,6 +126,40 @@ TEST(MatchPushTurn, TheTimeToTheWindingLimitAtTheLimitsResistance) {
   d.motor_case_to_ambient_k_per_w = 0.2;
   ASSERT_LT(loss * 0.3, 95.0);
   EXPECT_TRUE(std::isnan(compute_push_turn_metrics(d, physical()).push_time_to_winding_limit_s));
+}
+
+}  // namespace
+}  // namespace drivesweep
+
+namespace drivesweep {
+namespace {
+
+// What a design lacks for a match: each thermal parameter by name, and the footprint only when
+// the cycle turns; without them the match is unreachable.
+TEST(MatchRequirements, EachMissingParameterIsNamed) {
+  Match m;
+  m.duration_s = 10.0;
+  m.cycle = {{MatchSegment::Kind::sprint, 4.0}, {MatchSegment::Kind::rest, 1.0}};
+  Design d = simple_robot();
+  d.wheelbase_in = 0.0;
+  d.motor_heat_capacity_j_per_k = 30.0;
+  std::vector<std::string> names;
+  for (const RangeProblem& p : match_problems(d, m)) names.push_back(p.field);
+  EXPECT_EQ(names, (std::vector<std::string>{"motor_winding_to_case_k_per_w",
+                                             "motor_case_to_ambient_k_per_w",
+                                             "motor_case_heat_capacity_j_per_k"}));
+  EXPECT_FALSE(run_match(d, physical(), m).reachable);
+  d.motor_winding_to_case_k_per_w = 0.8;
+  d.motor_case_to_ambient_k_per_w = 2.5;
+  d.motor_case_heat_capacity_j_per_k = 250.0;
+  EXPECT_TRUE(match_problems(d, m).empty());
+  EXPECT_TRUE(run_match(d, physical(), m).reachable);
+  m.cycle.push_back({MatchSegment::Kind::turn, kPi});
+  ASSERT_EQ(match_problems(d, m).size(), 1u);
+  EXPECT_EQ(match_problems(d, m)[0].field, "wheelbase_in");
+  EXPECT_EQ(match_problems(d, m)[0].rule,
+            "must be given: a turn in the match needs the wheels' footprint");
+  EXPECT_FALSE(run_match(d, physical(), m).reachable);
 }
 
 }  // namespace
