@@ -1,12 +1,12 @@
 // The match model's cost (docs/match-model.md) against the physical model's sprint: a 150 s
 // match of sprint, push, half turn and rest per design, items its moving segments (sprints and
 // turns), against compute_metrics of the same designs' plain sprint, measured in the same run.
-// The counter sprints_per_moving_segment is the ratio, timed in the same benchmark.
+// The counter sprints_per_moving_segment is the ratio, timed (CPU time) in the same benchmark.
 
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <cstdint>
+#include <ctime>
 #include <vector>
 
 #include "drivesweep/model/match.hpp"
@@ -76,15 +76,22 @@ std::int64_t moving_segments(const Design& d, const Match& m) {
   return n;
 }
 
+// This thread's CPU time, s: on a shared machine the wall clock counts the others' work too.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 double seconds_of_sprints(const std::vector<Design>& designs, int rounds) {
-  const auto start = std::chrono::steady_clock::now();
+  const double start = cpu_seconds();
   for (int r = 0; r < rounds; ++r) {
     for (const Design& d : designs) {
       const Metrics m = compute_metrics(d, kPhysical, kDistance16Ft);
       benchmark::DoNotOptimize(m);
     }
   }
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return cpu_seconds() - start;
 }
 
 void BM_PhysicalSprint(benchmark::State& state) {
@@ -110,15 +117,14 @@ void BM_Match(benchmark::State& state) {
   for (const Design& d : designs) moving.push_back(moving_segments(d, m));
   std::size_t i = 0;
   std::int64_t items = 0;
-  const auto start = std::chrono::steady_clock::now();
+  const double start = cpu_seconds();
   for (auto _ : state) {
     const MatchOutcome o = run_match(designs[i], kPhysical, m);
     benchmark::DoNotOptimize(o);
     items += moving[i];
     if (++i == designs.size()) i = 0;
   }
-  const double match_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double match_s = cpu_seconds() - start;
   state.SetItemsProcessed(items);
   // As many sprints as matches' moving segments, timed now: the cost ratio within this run.
   const int rounds = static_cast<int>(items / static_cast<std::int64_t>(designs.size())) + 1;
@@ -127,7 +133,20 @@ void BM_Match(benchmark::State& state) {
   state.counters["sprints_per_moving_segment"] = match_s / static_cast<double>(items) / sprint_s;
 }
 
+// The push and turn metrics every physical design gains, against BM_PhysicalSprint.
+void BM_PushTurnMetrics(benchmark::State& state) {
+  const std::vector<Design> designs = match_designs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const PushTurnMetrics m = compute_push_turn_metrics(designs[i], kPhysical);
+    benchmark::DoNotOptimize(m);
+    if (++i == designs.size()) i = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 BENCHMARK(BM_PhysicalSprint);
+BENCHMARK(BM_PushTurnMetrics);
 BENCHMARK(BM_Match)->ArgName("alpha_1e5")->Arg(0)->Arg(393);
 
 }  // namespace
