@@ -137,6 +137,14 @@ std::optional<WindingSum> winding_sum(const ThermalNetwork& net, const Exponenti
 PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
                const PieceStep& end, double tau_end, double floor_rise,
                double limit_rise) noexcept {
+  // Nothing inside could be the highest yet or reach the limit: the ends are all.
+  const double start_rise = net.winding_rise(start);
+  const double end_rise = net.winding_rise(end.state);
+  const double start_loss_w = loss_at(p, 0.0);
+  const double whole_bound = bound_from(net, start, start_loss_w, tau_end);
+  if (whole_bound <= std::max({floor_rise, start_rise, end_rise}) && !(whole_bound >= limit_rise)) {
+    return {std::max(start_rise, end_rise), kNaN};
+  }
   const std::optional<WindingSum> sum = p.on_arc ? std::nullopt : winding_sum(net, p.loss, start);
   const auto rise_at = [&](double tau) {
     return sum ? sum->rise(tau) : net.winding_rise(advance(net, p, start, tau).state);
@@ -148,14 +156,8 @@ PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwo
   // The points looked at, with the maxima found between them, in order of time.
   std::array<Node, 2 * kNodesOfOtherLoss> nodes{};
   std::size_t count = 0;
-  // The ends suffice where w' turns at most once, or where nothing inside could be the highest
-  // yet or reach the limit.
-  const double start_loss_w = loss_at(p, 0.0);
-  const double whole_bound = bound_from(net, start, start_loss_w, tau_end);
-  const bool nothing_inside =
-      whole_bound <= std::max({floor_rise, net.winding_rise(start), net.winding_rise(end.state)}) &&
-      !(whole_bound >= limit_rise);
-  const bool simple = p.constant || nothing_inside || (sum && sum->slope_turns_at_most_once());
+  // The ends suffice where w' turns at most once.
+  const bool simple = p.constant || (sum && sum->slope_turns_at_most_once());
   const std::size_t points = simple ? kNodesOfConstantLoss : kNodesOfOtherLoss;
   // On a battery arc the points are spaced in its point u, each state from the one before.
   std::array<ArcNode, kNodesOfOtherLoss> arc{};
