@@ -20,6 +20,8 @@ using Kind = MatchSegment::Kind;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kCoulombsPerMilliampHour = 3.6;
 constexpr double kResistanceReferenceC = 25.0;
+// Bounds a match's work for any accepted input (segments of a microsecond over an hour).
+constexpr std::size_t kMaxSegments = 10'000'000;
 
 MatchOutcome unreachable() noexcept {
   MatchOutcome o;
@@ -99,6 +101,7 @@ class MatchRun {
   MatchOutcome run() {
     std::size_t number = 0;
     while (t_ < m_.duration_s) {
+      if (number == kMaxSegments) return unreachable();
       const std::size_t slot = number % m_.cycle.size();
       if (!run_segment(slot, number)) return unreachable();
       ++number;

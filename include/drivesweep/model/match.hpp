@@ -32,8 +32,9 @@ struct Match {
 
 // What a match does to one design. When `reachable` is false (a sprint that does not reach its
 // distance, or a turn that cannot pivot or does not finish, within the simulation's total_time_s,
-// even one the match's end would cut short; or a design without the four thermal parameters, or
-// a turn without the footprint) every number is NaN and `sprints` is 0.
+// even one the match's end would cut short; a design without the four thermal parameters, or a
+// turn without the footprint; a match of more than 10^7 segments) every number is NaN and
+// `sprints` is 0.
 struct MatchOutcome {
   bool reachable = false;
   double peak_winding_c = 0;  // the highest T_w over the match, a maximum inside a segment included
