@@ -17,6 +17,7 @@
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/report/atomic_file.hpp"
 #include "drivesweep/report/design_review.hpp"
+#include "drivesweep/report/html_report.hpp"
 #include "drivesweep/report/output_set.hpp"
 #include "drivesweep/report/report_markdown.hpp"
 #include "drivesweep/report/results_csv.hpp"
@@ -39,6 +40,7 @@ struct RunOptions {
   bool quiet = false;
   bool no_prune = false;  // --no-prune: the plain enumeration, for checking the pruned one
   bool plots = false;     // --plots: as "report": {"plots": true}
+  bool html = false;      // --html: as "report": {"html": true}
   double max_designs = kDefaultMaxDesigns;
 };
 
@@ -51,10 +53,11 @@ int run_run(const RunOptions& o) {
       o.out ? std::filesystem::path(*o.out) : std::filesystem::path(study.output_folder);
   prepare_output_folder(dir, {"results.csv", "results.json", "report.md"});
   if (study.search == SearchMethod::nlopt) {
-    return run_nlopt_search(study, dir, o.max_designs, o.plots,
+    return run_nlopt_search(study, dir, o.max_designs, o.plots, o.html,
                             !o.quiet && ::isatty(STDERR_FILENO));
   }
   if (o.plots) study.report.plots = true;
+  if (o.html) study.report.html = true;
 
   SweepOptions options;
   options.jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -82,11 +85,13 @@ int run_run(const RunOptions& o) {
   files.write("results.json", results_json(study, result, review));
   const PlotOutcome plots = write_review_files(study, result, review, files, options.stop);
   files.write("report.md", report_markdown(study, result, review, plots));
+  const HtmlOutcome html = write_html_report(study, result, review, files);
   files.commit();
 
   print_run_summary(study, result, "", dir);
   std::cout << describe_review_files(review, plots) << std::flush;
-  std::cerr << plot_warning(plots);
+  std::cout << describe_html_report(html) << std::flush;
+  std::cerr << plot_warning(plots) << html_warning(html);
   if (result.interrupted) {
     std::cerr << "interrupted: " << result.counts.evaluated() << " of " << result.counts.total
               << " designs evaluated; the results cover those";
@@ -121,7 +126,8 @@ void setup_run(CLI::App& app, int& exit_code) {
       "a \"step\" or \"count\" there. An NLopt study (\"search\": {\"method\": \"nlopt\"})\n"
       "optimises its bare intervals as continuous and finds the best buildable design\n"
       "without walking the grid. Either writes DIR/results.csv, results.json and report.md\n"
-      "(with a \"report\" block also pareto.csv and plots), replacing what an earlier run\n"
+      "(with a \"report\" block also pareto.csv, plots and report.html), replacing what an earlier "
+      "run\n"
       "wrote there; DIR is --out, else the study's name made a safe folder name.\n\n" +
       std::string(kExitCodesHelp));
   sub->add_option("study", opts->study, "Study JSON")->required();
@@ -137,6 +143,9 @@ void setup_run(CLI::App& app, int& exit_code) {
                 "reject (same results, far slower; for checking)");
   sub->add_flag("--plots", opts->plots,
                 "Also draw PNG plots next to report.md (needs python3-matplotlib)");
+  sub->add_flag("--html", opts->html,
+                "Also write report.html next to report.md: the review as one self-contained page "
+                "(needs libjs-chart.js)");
   sub->add_option("--max-designs", opts->max_designs, "Largest raw grid accepted (1e12)")
       ->check(kFinitePositive);
   sub->callback([opts, &exit_code] { exit_code = run_run(*opts); });

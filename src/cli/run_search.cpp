@@ -29,10 +29,14 @@ std::string best_so_far(const Study& study, const EvaluationBudget& budget) {
 }  // namespace
 
 int run_nlopt_search(const Study& study, const std::filesystem::path& dir, double max_designs,
-                     bool plots, bool progress) {
+                     bool plots, bool html, bool progress) {
   if (plots) {
     std::cerr << "warning: --plots: an NLopt search draws no plots (they need the designs of a "
                  "grid run); writing the tables only\n";
+  }
+  if (html) {
+    std::cerr << "warning: --html: an NLopt search writes no report.html (its charts need the "
+                 "designs of a grid run); writing the tables only\n";
   }
   SearchRunOptions options;
   options.top = study.top;

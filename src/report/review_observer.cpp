@@ -6,9 +6,11 @@ ReviewObserver::ReviewObserver(const Study& study, std::size_t pareto_cap)
     : evaluator_(study),
       objective_(study.objective ? study.objective->metric : Metric::time_to_distance_s) {
   if (!study.report.pareto.empty()) pareto_.emplace(study.report.pareto, pareto_cap);
-  // An uncertain study's plots draw no heat map (it would show the nominal values alone).
-  if (study.report.plots && !study.uncertainty) maps_.emplace(study);
-  if (study.report.plots && pareto_) sample_.emplace();
+  // An uncertain study's plots draw no heat map (it would show the nominal values alone);
+  // report.html draws what the plots draw.
+  const bool charts = study.report.plots || study.report.html;
+  if (charts && !study.uncertainty) maps_.emplace(study);
+  if (charts && pareto_) sample_.emplace();
 }
 
 void ReviewObserver::observe(std::uint64_t grid_index, const Design& d, const Metrics& m) {
@@ -25,7 +27,8 @@ void ReviewObserver::merge(FeasibleObserver& other) {
 }
 
 std::function<std::unique_ptr<FeasibleObserver>()> review_observer_factory(const Study& study) {
-  if (study.report.pareto.empty() && (!study.report.plots || study.uncertainty)) return {};
+  const bool charts = study.report.plots || study.report.html;
+  if (study.report.pareto.empty() && (!charts || study.uncertainty)) return {};
   return [&study]() -> std::unique_ptr<FeasibleObserver> {
     return std::make_unique<ReviewObserver>(study);
   };

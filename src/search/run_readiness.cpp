@@ -78,7 +78,7 @@ void check_search_ready(const Study& study, double max_combinations) {
              "{\"minimize\": \"time_to_distance_s\", \"distance_ft\": 16}");
   }
   const ReportOptions& report = study.report;
-  if (!report.pareto.empty() || !report.sensitivity.empty() || report.plots) {
+  if (!report.pareto.empty() || !report.sensitivity.empty() || report.plots || report.html) {
     diag.add(study.path +
              ": /report: the Pareto front, sensitivity table and plots are built from a grid "
              "run's feasible designs, which an NLopt search does not visit; drop \"report\" "

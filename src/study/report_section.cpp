@@ -12,10 +12,11 @@ class ReportReader {
   ReportReader(const MetricInputs& given, Study& study) : given_(given), study_(study) {}
 
   void read(const JsonField& report) {
-    if (!report.check_keys({"pareto", "sensitivity", "plots"})) return;
+    if (!report.check_keys({"pareto", "sensitivity", "plots", "html"})) return;
     if (const auto v = report.member("pareto")) read_pareto(*v);
     if (const auto v = report.member("sensitivity")) read_sensitivity(*v);
     if (const auto v = report.member("plots")) read_plots(*v);
+    if (const auto v = report.member("html")) read_html(*v);
   }
 
  private:
@@ -125,6 +126,11 @@ class ReportReader {
   // --- "plots": true | false ---------------------------------------------------------------
   void read_plots(const JsonField& v) {
     if (const auto plots = v.boolean()) study_.report.plots = *plots;
+  }
+
+  // --- "html": true | false ----------------------------------------------------------------
+  void read_html(const JsonField& v) {
+    if (const auto html = v.boolean()) study_.report.html = *html;
   }
 
   const MetricInputs& given_;

@@ -271,7 +271,8 @@ Json report_section() {
                           {"uniqueItems", true},
                           {"items", std::move(pareto_metric)}}},
                         {"sensitivity", std::move(sensitivity_section)},
-                        {"plots", {{"type", "boolean"}}}});
+                        {"plots", {{"type", "boolean"}}},
+                        {"html", {{"type", "boolean"}}}});
 }
 
 // An uncertain parameter: scenario values, or (a real-valued one) a distribution.

@@ -1,7 +1,8 @@
 #pragma once
 // The study's "report" block (issue 6): what a design review gets beyond the ranked table.
 //   "report": {"pareto": [{"minimize": METRIC} | {"maximize": METRIC}, ...],
-//              "sensitivity": {PARAMETER: [low, high], ...}, "plots": true | false}
+//              "sensitivity": {PARAMETER: [low, high], ...}, "plots": true | false,
+//              "html": true | false}
 
 #include <vector>
 
@@ -28,6 +29,7 @@ struct ReportOptions {
   std::vector<ParetoMetric> pareto;           // empty (no front) or at least two metrics
   std::vector<SensitivityRange> sensitivity;  // in parameter_table order
   bool plots = false;                         // also set by `drivesweep run --plots`
+  bool html = false;                          // report.html; also set by `drivesweep run --html`
 };
 
 }  // namespace drivesweep

@@ -1,0 +1,511 @@
+#include "drivesweep/report/html_report_assets.hpp"
+
+namespace drivesweep {
+
+// clang-format off
+const char* const kHtmlReportStyle = R"css(body { font-family: system-ui, sans-serif; margin: 0; color: #1a1a1a; background: #ffffff; }
+nav { position: sticky; top: 0; z-index: 2; background: #f4f6f8; border-bottom: 1px solid #d0d7de;
+      padding: 0.4rem 1rem; font-size: 0.9rem; }
+nav a { margin-right: 1rem; color: #0b4f80; text-decoration: none; }
+main { padding: 0 1rem 2rem; max-width: 100rem; }
+h1 { font-size: 1.6rem; margin: 1rem 0 0.5rem; }
+h2 { font-size: 1.25rem; border-bottom: 1px solid #d0d7de; padding-bottom: 0.2rem; margin-top: 1.6rem; }
+h3 { font-size: 1.05rem; }
+p, li { line-height: 1.4; max-width: 70rem; }
+code { background: #f0f0f0; padding: 0 0.2rem; border-radius: 3px; }
+.table-box { overflow-x: auto; }
+table.data { border-collapse: collapse; font-size: 0.85rem; margin: 0.5rem 0; }
+table.data th, table.data td { border: 1px solid #d0d7de; padding: 0.2rem 0.45rem; vertical-align: top; }
+table.data th { background: #f4f6f8; text-align: left; }
+table.data td.num { text-align: right; font-variant-numeric: tabular-nums; }
+table.data tbody tr:nth-child(even) { background: #fafbfc; }
+table.data th.sortable { cursor: pointer; }
+table.data th[aria-sort="ascending"]::after { content: " \25B2"; }
+table.data th[aria-sort="descending"]::after { content: " \25BC"; }
+table.data tr.ranges th { background: #ffffff; }
+table.data tr.ranges input { width: 4.2rem; display: block; font-size: 0.75rem; }
+table.data tr.selectable { cursor: pointer; }
+table.data tr.selected { background: #ffe8e8 !important; outline: 2px solid #d62728; }
+table.data tr.baseline { background: #eeeeee; font-style: italic; }
+.filters { margin: 0.5rem 0; }
+.filters input { width: 22rem; }
+.alert { background: #fff4e5; border: 1px solid #f0a020; padding: 0.6rem; }
+#selection { background: #f4f6f8; border: 1px solid #d0d7de; padding: 0.3rem 0.6rem; font-size: 0.85rem; }
+#selection p { margin: 0.3rem 0; }
+.chart-grid { display: grid; grid-template-columns: repeat(auto-fit, minmax(34rem, 1fr)); gap: 0 1.5rem; }
+figure.chart { margin: 1rem 0; min-width: 0; }
+.chart-box { position: relative; height: 24rem; }
+figcaption, .curve-note { font-size: 0.85rem; color: #444444; }
+.skipped { font-size: 0.85rem; color: #444444; }
+)css";
+
+// The tables: every one sortable by a click on a header (numbers by value, "-" last); the
+// ranked table filterable by text and by a min and max per numeric column. The selection: ranks
+// clicked in the ranked table or on the Pareto front, the rank-1 design at first, shown in
+// #selection (data-selected: the ranks; data-pareto: the Pareto group). The charts: one per plot
+// of the JSON block, by its "kind"; the speed and distance charts show the selected designs'
+// lines and the baseline's. document.body's data-ready is set once everything is drawn.
+const char* const kHtmlReportScript = R"js((function () {
+  "use strict";
+  const data = JSON.parse(document.getElementById("plot-data").textContent);
+  const plots = data.plots || [];
+  const COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf",
+                  "#bcbd22"];
+  const CHOSEN = "#d62728";
+  const state = {selected: [], pareto: null};  // ranks; a Pareto group's index
+  const charts = [];
+
+  // --- the tables ---------------------------------------------------------------------------
+
+  function sectionTable(id) {
+    const section = document.getElementById(id);
+    return section ? section.querySelector("table.data") : null;
+  }
+  const ranked = sectionTable("ranked-designs");
+  const pareto = sectionTable("pareto-front");
+
+  // "1.192 (#1)" -> 1.192, "#2" -> 2, "-" or a name -> NaN.
+  function cellNumber(text) {
+    const m = /^#?(-?\d+(?:\.\d+)?(?:e[-+]?\d+)?)(?:\s|$|\()/i.exec(text.trim());
+    return m ? parseFloat(m[1]) : NaN;
+  }
+  function headerCells(table) { return Array.from(table.tHead.rows[0].cells); }
+  function bodyRows(table) { return Array.from(table.tBodies[0].rows); }
+  function rankOf(row) { return cellNumber(row.cells[0].textContent); }
+  // A row as "header: value" lines.
+  function describeRow(table, row) {
+    const names = headerCells(table).map(c => c.textContent);
+    return Array.from(row.cells).map((c, i) => names[i] + ": " + c.textContent);
+  }
+  function rankedRow(rank) {
+    return ranked ? bodyRows(ranked).find(r => rankOf(r) === rank) : undefined;
+  }
+  // The ranks column of the Pareto table ("#3" or "-") by group.
+  function paretoRank(group) {
+    if (!pareto) return NaN;
+    const rows = bodyRows(pareto).filter(r => cellNumber(r.cells[0].textContent) === group + 1);
+    const col = headerCells(pareto).findIndex(c => c.textContent === "ranked");
+    return rows.length && col >= 0 ? cellNumber(rows[0].cells[col].textContent) : NaN;
+  }
+
+  // Unknown values ("-") last either way; numbers by value; words alphabetically.
+  function compareCells(a, b, ascending) {
+    const x = cellNumber(a), y = cellNumber(b);
+    if (isNaN(x) !== isNaN(y)) return isNaN(x) ? 1 : -1;
+    const r = isNaN(x) ? a.localeCompare(b) : x - y;
+    return ascending ? r : -r;
+  }
+
+  function makeSortable(table) {
+    const ths = headerCells(table);
+    bodyRows(table).forEach((r, i) => { r.dataset.order = String(i); });
+    ths.forEach((th, col) => {
+      th.classList.add("sortable");
+      th.tabIndex = 0;
+      th.title = "Sort by this column";
+      const sort = () => {
+        const ascending = th.getAttribute("aria-sort") !== "ascending";
+        ths.forEach(t => t.removeAttribute("aria-sort"));
+        th.setAttribute("aria-sort", ascending ? "ascending" : "descending");
+        const rows = bodyRows(table);
+        rows.sort((a, b) => compareCells(a.cells[col].textContent, b.cells[col].textContent,
+                                         ascending) || a.dataset.order - b.dataset.order);
+        rows.forEach(r => table.tBodies[0].appendChild(r));
+      };
+      th.addEventListener("click", sort);
+      th.addEventListener("keydown", e => {
+        if (e.key === "Enter" || e.key === " ") { e.preventDefault(); sort(); }
+      });
+    });
+  }
+
+  // A text filter over every cell, and a min and max per numeric column.
+  function addFilters(table) {
+    const rows = bodyRows(table);
+    const box = document.createElement("div");
+    box.className = "filters";
+    const label = document.createElement("label");
+    label.textContent = "Filter the ranked designs: ";
+    const text = document.createElement("input");
+    text.type = "search";
+    text.id = "ranked-filter";
+    text.placeholder = "text in any cell (a part, a belt, a value)";
+    label.appendChild(text);
+    const shown = document.createElement("span");
+    shown.id = "ranked-shown";
+    box.append(label, " ", shown);
+    table.parentNode.parentNode.insertBefore(box, table.parentNode);
+    const ranges = table.tHead.insertRow(1);
+    ranges.className = "ranges";
+    const limits = [];
+    headerCells(table).forEach((th, col) => {
+      const cell = document.createElement("th");
+      const values = rows.map(r => r.cells[col].textContent.trim());
+      const numeric = values.some(v => !isNaN(cellNumber(v))) &&
+                      values.every(v => v === "-" || !isNaN(cellNumber(v)));
+      if (numeric) {
+        ["min", "max"].forEach(end => {
+          const input = document.createElement("input");
+          input.type = "number";
+          input.step = "any";
+          input.placeholder = end;
+          input.className = end;
+          input.setAttribute("aria-label", end + " " + th.textContent);
+          input.dataset.col = String(col);
+          cell.appendChild(input);
+          limits.push(input);
+        });
+      }
+      ranges.appendChild(cell);
+    });
+    const apply = () => {
+      const needle = text.value.trim().toLowerCase();
+      let count = 0;
+      rows.forEach(r => {
+        let ok = !needle || r.textContent.toLowerCase().includes(needle);
+        limits.forEach(input => {
+          if (!ok || input.value === "") return;
+          const v = cellNumber(r.cells[Number(input.dataset.col)].textContent);
+          const limit = parseFloat(input.value);
+          if (isNaN(v) || (input.className === "min" ? v < limit : v > limit)) ok = false;
+        });
+        r.hidden = !ok;
+        if (ok) count++;
+      });
+      shown.textContent = count + " of " + rows.length + " shown";
+    };
+    text.addEventListener("input", apply);
+    limits.forEach(input => input.addEventListener("input", apply));
+    apply();
+  }
+
+  // --- the selection ------------------------------------------------------------------------
+
+  function toggle(rank) {
+    const i = state.selected.indexOf(rank);
+    if (i >= 0) state.selected.splice(i, 1); else state.selected.push(rank);
+    state.selected.sort((a, b) => a - b);
+  }
+
+  function selectGroup(group) {
+    state.pareto = state.pareto === group ? null : group;
+    const rank = paretoRank(group);
+    if (!isNaN(rank)) toggle(rank);
+    update();
+  }
+
+  function renderSelection() {
+    const box = document.getElementById("selection");
+    if (!box) return;
+    box.dataset.selected = state.selected.join(",");
+    box.dataset.pareto = state.pareto === null ? "" : String(state.pareto + 1);
+    box.replaceChildren();
+    const title = document.createElement("p");
+    const names = state.selected.map(r => "#" + r);
+    if (state.pareto !== null) names.push("Pareto group " + (state.pareto + 1));
+    title.textContent = names.length ? "Selected: " + names.join(", ")
+                                     : "Nothing selected: click a row or a point.";
+    box.appendChild(title);
+    const lines = [];
+    state.selected.forEach(r => {
+      const row = rankedRow(r);
+      if (row) lines.push(describeRow(ranked, row).join("; "));
+    });
+    if (state.pareto !== null && isNaN(paretoRank(state.pareto)) && pareto) {
+      const row = bodyRows(pareto)[state.pareto];
+      if (row) lines.push(describeRow(pareto, row).join("; "));
+    }
+    lines.forEach(l => {
+      const p = document.createElement("p");
+      p.className = "selected-design";
+      p.textContent = l;
+      box.appendChild(p);
+    });
+    if (names.length) {
+      const clear = document.createElement("button");
+      clear.type = "button";
+      clear.textContent = "Clear the selection";
+      clear.addEventListener("click", () => { state.selected = []; state.pareto = null; update(); });
+      box.appendChild(clear);
+    }
+  }
+
+  function update() {
+    if (ranked) {
+      bodyRows(ranked).forEach(r => {
+        const on = state.selected.includes(rankOf(r));
+        r.classList.toggle("selected", on);
+        r.setAttribute("aria-selected", on ? "true" : "false");
+      });
+    }
+    if (pareto) {
+      bodyRows(pareto).forEach(r => {
+        const group = cellNumber(r.cells[0].textContent) - 1;
+        r.classList.toggle("selected", group === state.pareto);
+      });
+    }
+    renderSelection();
+    charts.forEach(c => { if (c.refresh) c.refresh(); c.chart.update("none"); });
+  }
+
+  // --- the charts ---------------------------------------------------------------------------
+
+  // "#1-#3, #5: ..." -> [1, 2, 3, 5].
+  function ranksOf(label) {
+    const head = label.split(":")[0];
+    const out = [];
+    head.split(",").forEach(part => {
+      const m = /#(\d+)(?:-#(\d+))?/.exec(part);
+      if (!m) return;
+      const last = m[2] ? Number(m[2]) : Number(m[1]);
+      for (let r = Number(m[1]); r <= last; r++) out.push(r);
+    });
+    return out;
+  }
+  function points(xs, ys) { return xs.map((x, i) => ({x: x, y: ys[i]})); }
+  function axis(title, extra) {
+    return Object.assign({type: "linear", title: {display: true, text: title}}, extra || {});
+  }
+
+  function linesChart(canvas, plot) {
+    const series = plot.series.map((s, i) => ({
+      label: s.label,
+      data: points(s.x, s.y),
+      showLine: true,
+      pointRadius: 0,
+      borderColor: s.baseline ? "#000000" : COLORS[i % COLORS.length],
+      backgroundColor: s.baseline ? "#000000" : COLORS[i % COLORS.length],
+      borderWidth: s.highlight ? 3 : 1.5,
+      borderDash: s.baseline ? [6, 4] : [],
+      ranks: s.baseline ? [] : ranksOf(s.label),
+      baseline: !!s.baseline,
+      mark: s.mark
+    }));
+    const datasets = series.slice();
+    const marks = {label: plot.mark_label || "where each line covers the distance", data: [],
+                   pointRadius: 5, showLine: false, backgroundColor: [], borderColor: []};
+    if (plot.mark_label) datasets.push(marks);
+    if (plot.hline) {
+      const xs = plot.series.flatMap(s => s.x);
+      datasets.push({label: plot.hline.label, showLine: true, pointRadius: 0,
+                     borderColor: "#888888", borderDash: [3, 3], borderWidth: 1,
+                     data: [{x: Math.min(...xs), y: plot.hline.y}, {x: Math.max(...xs), y: plot.hline.y}]});
+    }
+    const chart = new Chart(canvas, {
+      type: "scatter",
+      data: {datasets: datasets},
+      options: {
+        animation: false, responsive: true, maintainAspectRatio: false,
+        interaction: {mode: "nearest", intersect: false},
+        scales: {x: axis(plot.x_label), y: axis(plot.y_label)},
+        plugins: {tooltip: {callbacks: {label: ctx => ctx.dataset.label + " (" +
+          ctx.parsed.x + " s, " + ctx.parsed.y + ")"}}}
+      }
+    });
+    // The selected designs' lines and the baseline's; the rank-1 line when none is selected.
+    const refresh = () => {
+      const wanted = state.selected.length ? state.selected : [1];
+      marks.data = [];
+      series.forEach(s => {
+        s.hidden = !s.baseline && !s.ranks.some(r => wanted.includes(r));
+        if (!s.hidden && s.mark) {
+          marks.data.push({x: s.mark.x, y: s.mark.y});
+          marks.backgroundColor.push(s.borderColor);
+          marks.borderColor.push(s.borderColor);
+        }
+      });
+      marks.backgroundColor.length = marks.data.length;
+      marks.borderColor.length = marks.data.length;
+      const missing = wanted.filter(r => !series.some(s => s.ranks.includes(r)));
+      const note = canvas.closest("figure").querySelector(".curve-note") ||
+                   canvas.closest("figure").appendChild(document.createElement("p"));
+      note.className = "curve-note";
+      note.textContent = missing.length
+        ? missing.map(r => "#" + r).join(", ") + ": not among the plotted motions (the data holds " +
+          "the top designs' motions only)."
+        : "";
+    };
+    return {chart: chart, refresh: refresh};
+  }
+
+  function paretoChart(canvas, plot) {
+    const sets = plot.sets.map(s => ({
+      label: s.label,
+      data: points(s.x, s.y),
+      style: s.style,
+      pointRadius: s.style === "front" ? 5 : 2.5,
+      pointHoverRadius: s.style === "front" ? 8 : 4,
+      backgroundColor: s.style === "front" ? "#1f77b4" : "rgba(150, 150, 150, 0.45)",
+      borderColor: s.style === "front" ? "#0b4f80" : "rgba(150, 150, 150, 0.45)"
+    }));
+    const styles = {chosen: ["star", CHOSEN, 11], knee: ["rectRot", "#ff7f0e", 8],
+                    baseline: ["crossRot", "#000000", 10]};
+    const marked = plot.points.map(p => ({
+      label: p.label, style: p.style, data: [{x: p.x, y: p.y}],
+      pointStyle: styles[p.style][0], pointRadius: styles[p.style][2],
+      pointHoverRadius: styles[p.style][2] + 2, borderWidth: 2,
+      borderColor: styles[p.style][1], backgroundColor: styles[p.style][1]
+    }));
+    const front = sets.find(s => s.style === "front");
+    const selected = {label: "selected", data: [], pointRadius: 12, pointHoverRadius: 12,
+                      borderWidth: 3, borderColor: "#d62728", backgroundColor: "rgba(0,0,0,0)"};
+    const frontIndex = sets.indexOf(front);
+    const label = ctx => {
+      const ds = ctx.dataset;
+      if (ds === front) {
+        const lines = ["Pareto group " + (ctx.dataIndex + 1)];
+        const row = pareto ? bodyRows(pareto).find(
+          r => cellNumber(r.cells[0].textContent) === ctx.dataIndex + 1) : null;
+        if (row) lines.push(...describeRow(pareto, row));
+        const rank = paretoRank(ctx.dataIndex);
+        const rr = isNaN(rank) ? null : rankedRow(rank);
+        if (rr) lines.push("--- as ranked:", ...describeRow(ranked, rr));
+        return lines;
+      }
+      if (ds.style === "chosen" && rankedRow(1)) return [ds.label, ...describeRow(ranked, rankedRow(1))];
+      return ds.label + ": (" + ctx.parsed.x + ", " + ctx.parsed.y + ")";
+    };
+    const chart = new Chart(canvas, {
+      type: "scatter",
+      data: {datasets: sets.concat(marked, [selected])},
+      options: {
+        animation: false, responsive: true, maintainAspectRatio: false,
+        scales: {x: axis(plot.x_label), y: axis(plot.y_label)},
+        plugins: {tooltip: {callbacks: {label: label}}},
+        onClick: (event, elements) => {
+          const hit = elements.find(e => e.datasetIndex === frontIndex);
+          if (hit) { selectGroup(hit.index); return; }
+          const chosen = elements.find(e => chart.data.datasets[e.datasetIndex].style === "chosen");
+          if (chosen) { toggle(1); update(); }
+        }
+      }
+    });
+    const refresh = () => {
+      selected.data = [];
+      if (!front) return;
+      front.data.forEach((p, i) => {
+        if (i === state.pareto || state.selected.includes(paretoRank(i))) selected.data.push(p);
+      });
+    };
+    return {chart: chart, refresh: refresh};
+  }
+
+  // Viridis-like, from the worst value (dark) to the best (yellow).
+  function ramp(t) {
+    const stops = [[68, 1, 84], [33, 145, 140], [253, 231, 37]];
+    const u = Math.min(1, Math.max(0, t)) * (stops.length - 1);
+    const i = Math.min(stops.length - 2, Math.floor(u)), f = u - i;
+    const c = stops[i].map((v, k) => Math.round(v + f * (stops[i + 1][k] - v)));
+    return "rgb(" + c.join(", ") + ")";
+  }
+
+  function heatmapChart(canvas, plot) {
+    const values = plot.z.flat().filter(v => v !== null);
+    const lo = Math.min(...values), hi = Math.max(...values);
+    const cells = [], colors = [];
+    plot.z.forEach((row, iy) => row.forEach((v, ix) => {
+      cells.push({x: ix, y: iy, v: v});
+      const t = hi > lo ? (v - lo) / (hi - lo) : 1;
+      colors.push(v === null ? "#dddddd" : ramp(plot.better === "lower" ? 1 - t : t));
+    }));
+    const nx = plot.x.length, ny = plot.y.length;
+    const size = ctx => {
+      const a = ctx.chart.chartArea;
+      return a ? Math.max(2, Math.min(a.width / nx, a.height / ny) / 2) : 4;
+    };
+    const at = (p, label, style, color) => ({
+      label: label, data: [{x: plot.x.indexOf(p.x), y: plot.y.indexOf(p.y)}], pointStyle: style,
+      pointRadius: 10, borderWidth: 2, borderColor: color, backgroundColor: color
+    });
+    const datasets = [{label: plot.z_label, data: cells, pointStyle: "rect", pointRadius: size,
+                       pointHoverRadius: size, backgroundColor: colors, borderColor: colors}];
+    if (plot.mark) datasets.push(at(plot.mark, plot.mark.label, "star", CHOSEN));
+    if (plot.baseline) datasets.push(at(plot.baseline, plot.baseline.label, "crossRot", "#000000"));
+    const ticks = list => ({min: -0.5, max: list.length - 0.5,
+                            ticks: {stepSize: 1, callback: v => list[v] === undefined ? "" : list[v]}});
+    const chart = new Chart(canvas, {
+      type: "scatter",
+      data: {datasets: datasets},
+      options: {
+        animation: false, responsive: true, maintainAspectRatio: false,
+        scales: {x: axis(plot.x_label, ticks(plot.x)), y: axis(plot.y_label, ticks(plot.y))},
+        plugins: {tooltip: {callbacks: {label: ctx => {
+          const p = ctx.raw;
+          const where = plot.x_label + " " + plot.x[p.x] + ", " + plot.y_label + " " + plot.y[p.y];
+          return ctx.datasetIndex === 0 ? where + ": " + (p.v === null ? "no feasible design" : p.v)
+                                        : ctx.dataset.label + " (" + where + ")";
+        }}}}
+      }
+    });
+    return {chart: chart};
+  }
+
+  function boxChart(canvas, plot) {
+    const labels = plot.boxes.map(b => b.label);
+    const color = b => b.highlight ? CHOSEN : "#1f77b4";
+    const low = b => (b.min === null ? b.p10 : b.min), high = b => (b.max === null ? b.p90 : b.max);
+    const boxes = {label: "p10 to p90", data: plot.boxes.map(b => [b.p10, b.p90]),
+                   backgroundColor: plot.boxes.map(b => color(b) + "66"),
+                   borderColor: plot.boxes.map(color), borderWidth: 1.5, barPercentage: 0.6,
+                   grouped: false};
+    const whiskers = {label: "min to max", data: plot.boxes.map(b => [low(b), high(b)]),
+                      backgroundColor: "#555555", borderWidth: 0, barPercentage: 0.06,
+                      grouped: false};
+    const dot = (key, label, style) => ({type: "line", label: label, showLine: false,
+                                         data: plot.boxes.map(b => b[key]), pointStyle: style,
+                                         pointRadius: 6, backgroundColor: "#000000",
+                                         borderColor: "#000000"});
+    const chart = new Chart(canvas, {
+      type: "bar",
+      data: {labels: labels, datasets: [whiskers, boxes, dot("mean", "mean", "circle"),
+                                        dot("statistic", plot.statistic_label, "rectRot")]},
+      options: {
+        animation: false, responsive: true, maintainAspectRatio: false,
+        scales: {x: {title: {display: true, text: plot.x_label}},
+                 y: axis(plot.y_label)},
+        onClick: (event, elements) => {
+          if (elements.length) { toggle(ranksOf(labels[elements[0].index])[0]); update(); }
+        }
+      }
+    });
+    const refresh = () => {
+      boxes.borderWidth = plot.boxes.map(b => state.selected.includes(ranksOf(b.label)[0]) ? 4 : 1.5);
+    };
+    return {chart: chart, refresh: refresh};
+  }
+
+  const makers = {lines: linesChart, scatter: paretoChart, heatmap: heatmapChart, box: boxChart};
+
+  function drawCharts() {
+    if (typeof Chart === "undefined") return;
+    Chart.defaults.font.family = "system-ui, sans-serif";
+    plots.forEach((plot, k) => {
+      const canvas = document.getElementById("chart-" + k);
+      const make = makers[plot.kind];
+      if (canvas && make) charts.push(make(canvas, plot));
+    });
+  }
+
+  document.querySelectorAll("table.data").forEach(makeSortable);
+  if (ranked) {
+    addFilters(ranked);
+    bodyRows(ranked).forEach(r => {
+      r.classList.add("selectable");
+      r.addEventListener("click", () => { toggle(rankOf(r)); update(); });
+    });
+    if (bodyRows(ranked).length) state.selected = [1];
+  }
+  if (pareto) {
+    bodyRows(pareto).forEach(r => {
+      r.classList.add("selectable");
+      r.addEventListener("click", () => selectGroup(cellNumber(r.cells[0].textContent) - 1));
+    });
+  }
+  drawCharts();
+  update();
+  document.body.dataset.ready = "true";
+})();
+)js";
+// clang-format on
+
+}  // namespace drivesweep
