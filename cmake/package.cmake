@@ -24,11 +24,12 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # What the program needs to run: the shared libraries dpkg-shlibdeps finds in it (libnlopt0 for
-# the searches and fits; CLI11 and nlohmann-json are header-only), and python3 with matplotlib
-# for the plots (plot.py). tests/package_check.sh compares the libraries with dpkg-shlibdeps'.
+# the searches and fits; CLI11 and nlohmann-json are header-only), python3 with matplotlib for
+# the plots (plot.py), and Chart.js for report.html (run --html inlines libjs-chart.js's file).
+# tests/package_check.sh compares the libraries with dpkg-shlibdeps'.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
     "libc6 (>= 2.34), libgcc-s1 (>= 3.0), libnlopt0 (>= 2.7.0), libstdc++6 (>= 11), "
-    "python3, python3-matplotlib")
+    "python3, python3-matplotlib, libjs-chart.js")
 string(JOIN "" CPACK_DEBIAN_PACKAGE_DEPENDS ${CPACK_DEBIAN_PACKAGE_DEPENDS})
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS OFF)
 include(CPack)

@@ -8,6 +8,8 @@ DRIVESWEEP_PACKAGES=(cmake ninja-build g++ libnlopt-cxx-dev nlohmann-json3-dev l
                      libgtest-dev libgmock-dev libbenchmark-dev
                      python3-matplotlib   # scripts/plot.py: the plots of `drivesweep run`
                      python3-jsonschema   # tests/check_schema.py: the study schema's test
+                     libjs-chart.js       # Chart.js, inlined in `drivesweep run --html`'s page
+                     chromium python3-websocket python3-pil  # tests/check_report_html.py
                      dpkg-dev)            # dpkg-shlibdeps: the package's Depends, checked
 
 # Installs the Debian packages that are not installed yet (apt-get update first).

@@ -2,33 +2,33 @@
 """report.html in a real browser: headless Chromium (Debian's chromium) opens the page from
 disk and this script drives it over the DevTools protocol (Debian's python3-websocket):
 
-  check_report_html.py dom REPORT.html RESULTS.json
+  check_report_html.py dom REPORT.html RESULTS.json [REPORT.html RESULTS.json ...]
   check_report_html.py screenshot REPORT.html [SAVE.png]
 
 dom: after the page's scripts ran, the ranked table has one row per candidate of results.json
 (and the baseline's row when there is one), there is a canvas with a drawn chart per plot of
-the page's JSON block, a click on a header orders the rows by that column (checked against the
-order computed here from the page's own cells), a click on a point of the Pareto front (or, with
-no front drawn, on a row of the ranked table) selects that design, and the text filter hides the
-rows it does not match. A page of a run with nothing feasible must say so.
+the page's JSON block (the content of plot-data.json when the run wrote it too), a click on a
+header orders the rows by that column (checked against the order computed here from the page's
+own cells), hovering the Pareto front's first point shows its parameters and metrics, a click
+on it (or, with no front drawn, on a row of the ranked table) selects that design, and the text
+filter hides the rows it does not match. A page of a run with nothing feasible must say so.
 screenshot: a 1280x800 screenshot of the charts is not blank (many colours, not all white);
 SAVE.png keeps it.
 Either fails on any console error, uncaught exception or network request (anything but the
 file itself). Exits 77 (ctest's SKIP) when chromium is not installed."""
 import base64
 import html.parser
+import io
 import json
 import os
 import pathlib
 import re
 import shutil
-import struct
 import subprocess
 import sys
 import tempfile
 import time
 import urllib.request
-import zlib
 
 SKIP = 77
 
@@ -203,6 +203,9 @@ def check_dom(browser, page_path, results_path):
     results = json.loads(results_path.read_text())
     data = json.loads(re.search(r'<script type="application/json" id="plot-data">(.*?)</script>',
                                 page, re.S).group(1))
+    plot_data = page_path.with_name("plot-data.json")
+    if plot_data.exists() and json.loads(plot_data.read_text()) != data:
+        fail(f"the page's JSON block is not the content of {plot_data}")
     tables = Tables()
     tables.feed(page)
     ranked = tables.tables.get("ranked-designs")
@@ -219,7 +222,8 @@ def check_dom(browser, page_path, results_path):
         fail(f"{rows} rows in the ranked table after the scripts ran, {len(candidates)} candidates")
     baseline_rows = browser.evaluate(
         "document.querySelectorAll('#ranked-designs table.data tfoot tr.baseline').length")
-    wanted_baseline = 1 if candidates and "baseline" in results and "uncertainty" not in results else 0
+    wanted_baseline = int(bool(candidates) and "baseline" in results
+                          and "uncertainty" not in results)
     if baseline_rows != wanted_baseline:
         fail(f"{baseline_rows} baseline rows under the ranked table, wanted {wanted_baseline}")
 
@@ -257,8 +261,10 @@ def check_sorting(browser, ranked):
     got = browser.evaluate(order)
     values = [number(r[column]) for r in sorted(body, key=lambda r: got.index(r[0]))]
     known = [v for v in values if v is not None]
-    if known != sorted(known, reverse=True) or values[len(known):] != [None] * (len(values) - len(known)):
-        fail(f"after a second click on '{headers[column]}' the values read {values}, not descending")
+    unknown_last = values[len(known):] == [None] * (len(values) - len(known))
+    if known != sorted(known, reverse=True) or not unknown_last:
+        fail(f"after a second click on '{headers[column]}' the values read {values}, "
+             "not descending")
     browser.click_element("#ranked-designs table.data thead tr:first-child th:nth-child(1)")
 
 
@@ -284,7 +290,8 @@ def check_selection(browser, data, tables):
     one); without a front drawn, a click on the ranked table's second row adds it."""
     selected = "document.getElementById('selection').dataset"
     if browser.evaluate(f"{selected}.selected") != "1":
-        fail(f"the rank-1 design is not selected at first: {browser.evaluate(selected + '.selected')}")
+        fail("the rank-1 design is not selected at first: "
+             f"{browser.evaluate(selected + '.selected')}")
     scatter = next((k for k, p in enumerate(data["plots"]) if p["kind"] == "scatter"), None)
     if scatter is None:
         if len(tables.tables["ranked-designs"]["tbody"]) < 2:
@@ -292,7 +299,8 @@ def check_selection(browser, data, tables):
         browser.click_element("#ranked-designs table.data tbody tr:nth-child(2)")
         second = tables.tables["ranked-designs"]["tbody"][1][0]
         if browser.evaluate(f"{selected}.selected") != f"1,{second}":
-            fail(f"after a click on rank {second}'s row: {browser.evaluate(selected + '.selected')}")
+            fail(f"after a click on rank {second}'s row: "
+                 f"{browser.evaluate(selected + '.selected')}")
         return
     point = browser.evaluate(f"""(() => {{
         const canvas = document.getElementById('chart-{scatter}');
@@ -304,7 +312,14 @@ def check_selection(browser, data, tables):
         return [r.left + p.x, r.top + p.y]; }})()""")
     browser.click(*point)
     pareto = tables.tables["pareto-front"]["tbody"]
-    ranked_column = tables.tables["pareto-front"]["thead"][0].index("ranked")
+    header = tables.tables["pareto-front"]["thead"][0]
+    tooltip = browser.evaluate(f"""Chart.getChart(document.getElementById('chart-{scatter}'))
+        .tooltip.body.flatMap(b => b.lines)""")
+    first_value = f"{header[4]}: {pareto[0][4]}"  # after #, knee, ranked and designs
+    if "Pareto group 1" not in tooltip or first_value not in tooltip:
+        fail(f"hovering the front's first point shows {tooltip}; wanted 'Pareto group 1' and "
+             f"'{first_value}'")
+    ranked_column = header.index("ranked")
     rank = pareto[0][ranked_column].lstrip("#")
     wanted = "1" if rank in ("-", "1") else f"1,{rank}"
     if rank == "1":
@@ -335,72 +350,44 @@ def check_screenshot(browser, save):
 
 
 def decode_png(png):
-    """(width, height, [(r, g, b), ...]) of an 8-bit RGB or RGBA PNG, as Chromium writes them."""
-    if png[:8] != b"\x89PNG\r\n\x1a\n":
-        fail("the screenshot is no PNG")
-    pos, chunks, header = 8, b"", None
-    while pos < len(png):
-        length, kind = struct.unpack(">I4s", png[pos:pos + 8])
-        body = png[pos + 8:pos + 8 + length]
-        if kind == b"IHDR":
-            header = struct.unpack(">IIBBBBB", body)
-        elif kind == b"IDAT":
-            chunks += body
-        pos += 12 + length
-    width, height, depth, colour = header[:4]
-    if depth != 8 or colour not in (2, 6):
-        fail(f"unexpected PNG format: depth {depth}, colour type {colour}")
-    step = 3 if colour == 2 else 4
-    raw = zlib.decompress(chunks)
-    stride = width * step
-    pixels, previous = [], bytearray(stride)
-    for y in range(height):
-        kind = raw[y * (stride + 1)]
-        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - step] if i >= step else 0
-            b = previous[i]
-            c = previous[i - step] if i >= step else 0
-            if kind == 1:
-                line[i] = (line[i] + a) & 255
-            elif kind == 2:
-                line[i] = (line[i] + b) & 255
-            elif kind == 3:
-                line[i] = (line[i] + (a + b) // 2) & 255
-            elif kind == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        pixels.extend(tuple(line[i:i + 3]) for i in range(0, stride, step))
-        previous = line
-    return width, height, pixels
+    """(width, height, [(r, g, b), ...]) of the screenshot, read with Pillow (Debian's
+    python3-pil, which python3-matplotlib brings)."""
+    from PIL import Image
+
+    image = Image.open(io.BytesIO(png)).convert("RGB")
+    return image.width, image.height, list(image.getdata())
 
 
 def main():
-    if len(sys.argv) < 3 or sys.argv[1] not in ("dom", "screenshot"):
+    mode, args = (sys.argv[1], sys.argv[2:]) if len(sys.argv) > 2 else (None, [])
+    if mode not in ("dom", "screenshot") or (mode == "dom" and len(args) % 2 != 0):
         print(__doc__, file=sys.stderr)
         return 2
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
     if chromium is None:
         print("check_report_html: chromium is not installed (apt-get install chromium); skipped")
         return SKIP
-    page = pathlib.Path(sys.argv[2]).resolve()
-    if not page.is_file():
-        fail(f"{page}: no such file")
-    url = page.as_uri()
-    browser = Browser(chromium)
+    pages = args[0::2] if mode == "dom" else args[:1]
+    for page in pages:
+        if not pathlib.Path(page).is_file():
+            fail(f"{page}: no such file")
+    browser = Browser(chromium)  # one browser for every page: it takes seconds to start
     try:
-        browser.open(url)
-        if sys.argv[1] == "dom":
-            check_dom(browser, page, pathlib.Path(sys.argv[3]))
-        else:
-            check_screenshot(browser, sys.argv[3] if len(sys.argv) > 3 else None)
-        problems = browser.problems(url)
-        if problems:
-            fail("\n".join(problems))
+        for k, page in enumerate(pages):
+            page = pathlib.Path(page).resolve()
+            url = page.as_uri()
+            browser.events.clear()
+            browser.open(url)
+            if mode == "dom":
+                check_dom(browser, page, pathlib.Path(args[2 * k + 1]))
+            else:
+                check_screenshot(browser, args[1] if len(args) > 1 else None)
+            problems = browser.problems(url)
+            if problems:
+                fail(f"{page}: " + "\n".join(problems))
+            print(f"check_report_html: {mode}: {page} passed")
     finally:
         browser.close()
-    print(f"check_report_html: {sys.argv[1]}: {page} passed")
     return 0
 
 

@@ -3,11 +3,11 @@
 # then dpkg -x into a temporary root, and the unpacked program on shipped examples:
 #   package_check.sh CPACK BUILD_DIR SOURCE_DIR
 # Checks the file name (drivesweep_VERSION_ARCH.deb), the control fields, that Depends names
-# exactly the libraries dpkg-shlibdeps finds in the program plus python3 and python3-matplotlib,
-# that every file a user looks for is in it, and that the unpacked drivesweep prints its
-# version, runs an example study (its plots drawn by the unpacked plot.py), reads one that uses
-# the unpacked parts file and imports the example template, and that the unpacked bash completion
-# completes.
+# exactly the libraries dpkg-shlibdeps finds in the program plus python3, python3-matplotlib and
+# libjs-chart.js, that every file a user looks for is in it, and that the unpacked drivesweep
+# prints its version, runs an example study (its plots drawn by the unpacked plot.py, its
+# report.html with the installed Chart.js), reads one that uses the unpacked parts file and
+# imports the example template, and that the unpacked bash completion completes.
 set -euo pipefail
 cpack_command=$1 build_dir=$2 source_dir=$3
 work=$(mktemp -d)
@@ -44,17 +44,19 @@ shipped=$(find "$source_dir/studies" -maxdepth 1 -name '*.json' | wc -l)
 [[ $packed -eq $shipped ]] || fail "$packed examples packed, $shipped studies shipped"
 
 # Depends: the packages of the libraries the program links (dpkg-shlibdeps, which reads a
-# debian/control from its working folder), then what the plots need; the same set, any order.
+# debian/control from its working folder), then what the plots and report.html need; the same
+# set, any order.
 mkdir -p "$work/shlibdeps/debian"
 touch "$work/shlibdeps/debian/control"
 found=$(cd "$work/shlibdeps" && dpkg-shlibdeps -O -e "$bin" 2>/dev/null |
   sed -n 's/^shlibs:Depends=//p')
 [[ -n $found ]] || fail "dpkg-shlibdeps found no libraries in usr/bin/drivesweep"
 items() { tr ',' '\n' | sed 's/^ *//; s/ *$//' | sort; }
-wanted=$(printf '%s, python3, python3-matplotlib' "$found" | items)
+wanted=$(printf '%s, python3, python3-matplotlib, libjs-chart.js' "$found" | items)
 declared=$(field Depends | items)
-[[ $declared == "$wanted" ]] || fail "Depends: $(field Depends); dpkg-shlibdeps and the plots" \
-  "need: $(echo "$wanted" | paste -sd, | sed 's/,/, /g') (set them in cmake/package.cmake)"
+[[ $declared == "$wanted" ]] || fail "Depends: $(field Depends); dpkg-shlibdeps, the plots" \
+  "and report.html need: $(echo "$wanted" | paste -sd, | sed 's/,/, /g')" \
+  "(set them in cmake/package.cmake)"
 
 [[ $("$bin" --version) == "drivesweep $version" ]] ||
   fail "usr/bin/drivesweep --version printed $("$bin" --version)"
@@ -66,10 +68,10 @@ exec /usr/bin/python3 "\$@"
 SCRIPT
 chmod +x "$work/python"
 mkdir "$work/run"
-(cd "$work/run" && DRIVESWEEP_PYTHON=$work/python "$bin" run --quiet --plots --out out \
+(cd "$work/run" && DRIVESWEEP_PYTHON=$work/python "$bin" run --quiet --plots --html --out out \
    "$examples/top-speed-under-traction.json" > run.txt 2>&1) ||
   fail "the unpacked drivesweep run failed: $(cat "$work/run/run.txt")"
-for f in results.csv results.json report.md; do
+for f in results.csv results.json report.md report.html; do
   [[ -s $work/run/out/$f ]] || fail "the unpacked run wrote no $f"
 done
 ls "$work"/run/out/*.png >/dev/null 2>&1 || fail "the unpacked run drew no plot"

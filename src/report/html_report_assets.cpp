@@ -162,7 +162,8 @@ const char* const kHtmlReportScript = R"js((function () {
       const needle = text.value.trim().toLowerCase();
       let count = 0;
       rows.forEach(r => {
-        let ok = !needle || r.textContent.toLowerCase().includes(needle);
+        let ok = !needle ||
+                 Array.from(r.cells).some(c => c.textContent.toLowerCase().includes(needle));
         limits.forEach(input => {
           if (!ok || input.value === "") return;
           const v = cellNumber(r.cells[Number(input.dataset.col)].textContent);
@@ -370,6 +371,8 @@ const char* const kHtmlReportScript = R"js((function () {
       data: {datasets: sets.concat(marked, [selected])},
       options: {
         animation: false, responsive: true, maintainAspectRatio: false,
+        // Every dataset's point under the mouse: a front point under the star or the knee too.
+        interaction: {mode: "point", intersect: true},
         scales: {x: axis(plot.x_label), y: axis(plot.y_label)},
         plugins: {tooltip: {callbacks: {label: label}}},
         onClick: (event, elements) => {
@@ -462,7 +465,7 @@ const char* const kHtmlReportScript = R"js((function () {
       options: {
         animation: false, responsive: true, maintainAspectRatio: false,
         scales: {x: {title: {display: true, text: plot.x_label}},
-                 y: axis(plot.y_label)},
+                 y: axis(plot.y_label, {beginAtZero: false})},
         onClick: (event, elements) => {
           if (elements.length) { toggle(ranksOf(labels[elements[0].index])[0]); update(); }
         }
