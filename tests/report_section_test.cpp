@@ -151,6 +151,14 @@ TEST(ReportSection, PlotsMustBeABoolean) {
               ElementsAre(R"(s.json: /report/plots = "yes"; must be true or false)"));
 }
 
+TEST(ReportSection, HtmlAsksForTheReportPage) {
+  EXPECT_TRUE(study_from(study_with_report(R"("html": true)")).report.html);
+  EXPECT_FALSE(study_from(study_with_report(R"("html": false)")).report.html);
+  EXPECT_FALSE(study_from(study_with_report(R"("plots": true)")).report.html);
+  EXPECT_THAT(problems_of(R"("html": 1)"),
+              ElementsAre(R"(s.json: /report/html = 1; must be true or false)"));
+}
+
 TEST(ReportSection, UnknownKeyHasAHintAndAllProblemsComeAtOnce) {
   const auto p = problems_of(R"("plot": true, "pareto": [{"minimize": "speed"}],
                                 "sensitivity": {"speed_factor": [0.8, 1.5]})");

@@ -307,6 +307,8 @@ const char* const kHtmlReportScript = R"js((function () {
     const refresh = () => {
       const wanted = state.selected.length ? state.selected : [1];
       marks.data = [];
+      marks.backgroundColor = [];
+      marks.borderColor = [];
       series.forEach(s => {
         s.hidden = !s.baseline && !s.ranks.some(r => wanted.includes(r));
         if (!s.hidden && s.mark) {
@@ -315,8 +317,6 @@ const char* const kHtmlReportScript = R"js((function () {
           marks.borderColor.push(s.borderColor);
         }
       });
-      marks.backgroundColor.length = marks.data.length;
-      marks.borderColor.length = marks.data.length;
       const missing = wanted.filter(r => !series.some(s => s.ranks.includes(r)));
       const note = canvas.closest("figure").querySelector(".curve-note") ||
                    canvas.closest("figure").appendChild(document.createElement("p"));
@@ -412,27 +412,45 @@ const char* const kHtmlReportScript = R"js((function () {
       colors.push(v === null ? "#dddddd" : ramp(plot.better === "lower" ? 1 - t : t));
     }));
     const nx = plot.x.length, ny = plot.y.length;
+    // The points only catch the mouse; the plugin below fills each cell's rectangle.
     const size = ctx => {
       const a = ctx.chart.chartArea;
       return a ? Math.max(2, Math.min(a.width / nx, a.height / ny) / 2) : 4;
     };
+    const fill = {id: "cells", beforeDatasetsDraw: chart => {
+      const x = chart.scales.x, y = chart.scales.y, g = chart.ctx;
+      g.save();
+      cells.forEach((c, i) => {
+        const left = x.getPixelForValue(c.x - 0.5), right = x.getPixelForValue(c.x + 0.5);
+        const top = y.getPixelForValue(c.y + 0.5), bottom = y.getPixelForValue(c.y - 0.5);
+        g.fillStyle = colors[i];
+        g.fillRect(left, top, right - left + 0.5, bottom - top + 0.5);
+      });
+      g.restore();
+    }};
     const at = (p, label, style, color) => ({
       label: label, data: [{x: plot.x.indexOf(p.x), y: plot.y.indexOf(p.y)}], pointStyle: style,
       pointRadius: 10, borderWidth: 2, borderColor: color, backgroundColor: color
     });
     const datasets = [{label: plot.z_label, data: cells, pointStyle: "rect", pointRadius: size,
-                       pointHoverRadius: size, backgroundColor: colors, borderColor: colors}];
+                       pointHoverRadius: size, backgroundColor: "rgba(0, 0, 0, 0)",
+                       borderColor: "rgba(0, 0, 0, 0)"}];
     if (plot.mark) datasets.push(at(plot.mark, plot.mark.label, "star", CHOSEN));
     if (plot.baseline) datasets.push(at(plot.baseline, plot.baseline.label, "crossRot", "#000000"));
-    const ticks = list => ({min: -0.5, max: list.length - 0.5,
-                            ticks: {stepSize: 1, callback: v => list[v] === undefined ? "" : list[v]}});
+    const ticks = list => ({min: -0.5, max: list.length - 0.5, grid: {display: false},
+                            afterBuildTicks: scale => { scale.ticks = list.map((v, i) => ({value: i})); },
+                            ticks: {autoSkip: true, callback: v => list[v] === undefined ? "" : list[v]}});
     const chart = new Chart(canvas, {
       type: "scatter",
       data: {datasets: datasets},
+      plugins: [fill],
       options: {
         animation: false, responsive: true, maintainAspectRatio: false,
         scales: {x: axis(plot.x_label, ticks(plot.x)), y: axis(plot.y_label, ticks(plot.y))},
-        plugins: {tooltip: {callbacks: {label: ctx => {
+        plugins: {legend: {labels: {filter: item => item.datasetIndex > 0}},
+                  subtitle: {display: true, text: "colour: " + plot.z_label +
+                             " (dark: the worst here, yellow: the best; grey: none feasible)"},
+                  tooltip: {callbacks: {label: ctx => {
           const p = ctx.raw;
           const where = plot.x_label + " " + plot.x[p.x] + ", " + plot.y_label + " " + plot.y[p.y];
           return ctx.datasetIndex === 0 ? where + ": " + (p.v === null ? "no feasible design" : p.v)
