@@ -1,5 +1,6 @@
 #include "drivesweep/report/html_report.hpp"
 
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -63,9 +64,10 @@ std::string charts_section(const PlotPlan& plan, const SweepResult& result) {
     out << "<p>Not drawn: the run was interrupted; charts are drawn for a complete run "
            "only.</p>\n";
   } else if (!plan.images.empty()) {
-    out << "<p class=\"hint\">Hover a point or a line to see its design; click a point of the "
-           "Pareto front, or a row of the ranked table, to select that design (click again to "
-           "drop it): the speed and distance charts overlay the selected designs' curves.</p>\n"
+    out << "<p class=\"hint\">Hover a point or a line to see its design; click a row of the "
+           "ranked table, a point of the Pareto front or a box of the spread, to select that "
+           "design (click again to drop it): the speed and distance charts overlay the selected "
+           "designs' curves and the baseline's.</p>\n"
            "<noscript><p>The charts need JavaScript; every table of this page is complete "
            "without it.</p></noscript>\n"
            "<div id=\"selection\" data-selected=\"\" data-pareto=\"\"></div>\n";
