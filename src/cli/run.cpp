@@ -126,9 +126,8 @@ void setup_run(CLI::App& app, int& exit_code) {
       "a \"step\" or \"count\" there. An NLopt study (\"search\": {\"method\": \"nlopt\"})\n"
       "optimises its bare intervals as continuous and finds the best buildable design\n"
       "without walking the grid. Either writes DIR/results.csv, results.json and report.md\n"
-      "(with a \"report\" block also pareto.csv, plots and report.html), replacing what an earlier "
-      "run\n"
-      "wrote there; DIR is --out, else the study's name made a safe folder name.\n\n" +
+      "(with a \"report\" block also pareto.csv, plots and report.html), replacing what an\n"
+      "earlier run wrote there; DIR is --out, else the study's name made a safe folder name.\n\n" +
       std::string(kExitCodesHelp));
   sub->add_option("study", opts->study, "Study JSON")->required();
   sub->add_option("--jobs,-j", opts->jobs, "Threads (default: every core)")
