@@ -1,6 +1,9 @@
 # The library's layers, lowest first (docs/architecture.md): a file of one layer includes
-# headers of its own layer and of the layers below it, never of one above.
+# headers of its own layer and of the layers below it, never of one above. The report layer
+# formats what a run judged and judges nothing itself: no file of it includes the judges (the
+# evaluator, the judge across the scenarios) or the metrics' batch kernel.
 #   cmake -DSOURCE_DIR=<repo> -P layer_includes_check.cmake
+cmake_policy(SET CMP0057 NEW)
 include(${CMAKE_CURRENT_LIST_DIR}/check_script.cmake)
 check_script_requires(SOURCE_DIR)
 
@@ -8,6 +11,7 @@ set(layers model io study sweep search report fit cli)
 file(GLOB_RECURSE files RELATIVE ${SOURCE_DIR}
      ${SOURCE_DIR}/src/*.cpp ${SOURCE_DIR}/src/*.hpp ${SOURCE_DIR}/src/*.inc
      ${SOURCE_DIR}/include/drivesweep/*.hpp)
+set(judging_headers sweep/evaluator.hpp sweep/robust_judge.hpp model/metrics_batch.hpp)
 set(checked 0)
 foreach(file ${files})
   # src/<layer>/... or include/drivesweep/<layer>/...
@@ -27,11 +31,47 @@ foreach(file ${files})
     endif()
   endforeach()
 endforeach()
+# The report layer's files, and every project header they reach through others: none may be a
+# judging header.
+function(project_includes file out)
+  file(STRINGS ${SOURCE_DIR}/${file} lines REGEX "^#include \"")
+  set(found "")
+  foreach(line ${lines})
+    string(REGEX REPLACE "^#include \"([^\"]+)\".*$" "\\1" header "${line}")
+    if(EXISTS ${SOURCE_DIR}/include/${header})
+      list(APPEND found include/${header})
+    elseif(EXISTS ${SOURCE_DIR}/src/${header})
+      list(APPEND found src/${header})
+    endif()
+  endforeach()
+  set(${out} "${found}" PARENT_SCOPE)
+endfunction()
+foreach(file ${files})
+  if(NOT file MATCHES "^(src|include/drivesweep)/report/")
+    continue()
+  endif()
+  set(reached "")
+  project_includes(${file} pending)
+  while(pending)
+    list(POP_FRONT pending header)
+    if(header IN_LIST reached)
+      continue()
+    endif()
+    list(APPEND reached ${header})
+    foreach(judging ${judging_headers})
+      if(header STREQUAL "include/drivesweep/${judging}")
+        fail("${file} (report) reaches ${judging}: the report formats, the sweep judges")
+      endif()
+    endforeach()
+    project_includes(${header} more)
+    list(APPEND pending ${more})
+  endwhile()
+endforeach()
 if(checked LESS 100)
   fail("only ${checked} files found under ${SOURCE_DIR}/src and include/drivesweep")
 endif()
 if(failures)
-  message(FATAL_ERROR "includes that go up a layer:\n${failures}")
+  message(FATAL_ERROR "includes that go up a layer or into the judges:\n${failures}")
 endif()
 string(REPLACE ";" " < " order "${layers}")
 message(STATUS "${checked} files: every include goes down the layers ${order}")

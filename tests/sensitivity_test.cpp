@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "drivesweep/model/metrics.hpp"
-#include "drivesweep/report/sensitivity.hpp"
+#include "drivesweep/sweep/sensitivity.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 #include "support/by_hand.hpp"
 #include "support/study_text.hpp"

@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "drivesweep/report/result_columns.hpp"
-#include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/secondary_objective.hpp"
 
 namespace drivesweep {
 namespace {

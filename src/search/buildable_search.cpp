@@ -1,5 +1,6 @@
 #include "drivesweep/search/buildable_search.hpp"
 
+#include "drivesweep/search/continuous_problem.hpp"
 #include "drivesweep/sweep/rank_targets.hpp"
 
 #include <algorithm>
@@ -83,7 +84,8 @@ class Enumerator {
     }
     for (const TopK<KeptDesign>::Entry& e : top_.sorted()) {
       result_.candidates.push_back({result_.candidates.size() + 1, e.index, e.payload.design,
-                                    e.payload.metrics, std::nullopt, std::nullopt, e.key});
+                                    e.payload.metrics, std::nullopt, std::nullopt, e.key,
+                                    std::nullopt});
     }
     for (std::size_t i = 0; i < options_.count_ahead_of.size(); ++i) {
       result_.ahead_of_places.push_back(targets_.ahead(i));

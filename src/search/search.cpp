@@ -5,8 +5,10 @@
 #include <random>
 
 #include "drivesweep/search/buildable_search.hpp"
+#include "drivesweep/search/continuous_problem.hpp"
 #include "drivesweep/search/search_space.hpp"
 #include "drivesweep/study/study_description.hpp"
+#include "drivesweep/sweep/baseline_judge.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
@@ -83,7 +85,8 @@ BuildableResult continuous_only(const Study& study, const ContinuousProblem& p, 
   b.designs_judged = 1;
   if (const auto& best = p.best()) {
     b.counts.feasible = 1;
-    b.candidates.push_back({1, 0, best->design, best->metrics, std::nullopt, std::nullopt, {}});
+    b.candidates.push_back(
+        {1, 0, best->design, best->metrics, std::nullopt, std::nullopt, {}, std::nullopt});
   } else if (!interrupted) {
     const auto binding = p.binding();
     b.counts.reject(binding ? binding->rejection() : Rejection{Verdict::limits, 0});
@@ -310,6 +313,9 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
       (void)judge_baseline_across_scenarios(*result.sweep.baseline, study, check.evaluator(),
                                             *check.scenarios());
     }
+  }
+  if (!study.report.sensitivity.empty()) {
+    result.sweep.sensitivity = compute_sensitivity(study, result.sweep.candidates);
   }
   return result;
 }

@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cmath>
 #include <cstddef>
-#include <cstdint>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -13,7 +11,6 @@
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/metrics_batch.hpp"
 #include "drivesweep/study/belt_drive.hpp"
-#include "drivesweep/study/study_description.hpp"
 
 namespace drivesweep {
 namespace {
@@ -32,31 +29,6 @@ const MetricLimit* first_failing(const std::vector<MetricLimit>& limits,
   return nullptr;
 }
 }  // namespace
-
-std::string_view to_string(Verdict v) noexcept {
-  switch (v) {
-    case Verdict::feasible:
-      return "feasible";
-    case Verdict::ride_height:
-      return "ride_height";
-    case Verdict::wheel_speed_match:
-      return "wheel_speed_match";
-    case Verdict::belt:
-      return "belt";
-    case Verdict::weight:
-      return "weight";
-    case Verdict::limits:
-      return "limits";
-    case Verdict::unreachable:
-      return "unreachable";
-  }
-  return "";
-}
-
-std::string rejection_name(const Study& study, const Rejection& r) {
-  if (r.verdict == Verdict::limits) return limit_name(study.constraints.limits[r.limit]);
-  return std::string(to_string(r.verdict));
-}
 
 Evaluator::Evaluator(const Study& study) noexcept : study_(study) {
   if (study.objective) {
@@ -82,25 +54,6 @@ Evaluator::Evaluator(const Study& study) noexcept : study_(study) {
   for (const MetricLimit& limit : study.constraints.limits) {
     reads_rear_axle_ = reads_rear_axle_ || is_rear_axle_metric(limit.metric);
   }
-}
-
-double rounded_to_40_bits(double x) noexcept {
-  // Half to even, on the bits: the low 13 of the 52 stored fraction bits go, and a carry out of
-  // the fraction gives the next power of two. (Subnormals, which no objective reaches, round at
-  // the same bit.)
-  constexpr int kDropped = 52 - 39;  // 40 significant bits, the implicit one among them
-  constexpr std::uint64_t kLow = (std::uint64_t{1} << kDropped) - 1;
-  constexpr std::uint64_t kHalf = std::uint64_t{1} << (kDropped - 1);
-  auto bits = std::bit_cast<std::uint64_t>(x);
-  const std::uint64_t low = bits & kLow;
-  bits &= ~kLow;
-  if (low > kHalf || (low == kHalf && (bits >> kDropped & 1) != 0)) bits += kLow + 1;
-  return std::bit_cast<double>(bits);
-}
-
-SecondaryObjective secondary_objective(const Study& study) noexcept {
-  if (!study.objective || !study.objective->then) return kSecondaryObjective;
-  return {study.objective->then->metric, study.objective->then->maximize, 0.0};
 }
 
 bool Evaluator::meets_ride_height(const Design& d) const noexcept {
@@ -202,6 +155,17 @@ void Evaluator::judge_batch(std::span<const Design> designs, std::span<const Bel
     set_belt_metrics(belts[l], out[l].metrics);
     set_judgement(out[l]);
   }
+}
+
+std::vector<Metrics> Evaluator::metrics_of(std::span<const Design> designs) const {
+  std::vector<Metrics> out(designs.size());
+  std::array<Evaluation, kBatchLanes> evaluations;
+  for (std::size_t begin = 0; begin < designs.size(); begin += kBatchLanes) {
+    const std::size_t n = std::min(kBatchLanes, designs.size() - begin);
+    judge_batch(designs.subspan(begin, n), std::span(evaluations).first(n));
+    for (std::size_t l = 0; l < n; ++l) out[begin + l] = evaluations[l].metrics;
+  }
+  return out;
 }
 
 Rejection Evaluator::judge(const Metrics& m) const noexcept {

@@ -4,7 +4,6 @@
 #include <array>
 #include <cassert>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <span>
 
@@ -36,206 +35,6 @@ bool reads_belt_metric(const Study& study, Metric objective) {
          std::ranges::any_of(study.constraints.limits,
                              [](const MetricLimit& l) { return is_belt_metric(l.metric); });
 }
-
-// The value a scenario that does not reach the objective counts as: the worst there is.
-constexpr double unreached_value(bool maximize) {
-  return maximize ? -std::numeric_limits<double>::infinity()
-                  : std::numeric_limits<double>::infinity();
-}
-
-// Tallies one design's scenarios into its ScenarioStats, a batch of them (lanes of
-// MetricColumns) at a time, in scenario order: the running values in members until finish().
-class ScenarioTally {
- public:
-  ScenarioTally(std::span<const MetricLimit> limits, Metric objective, bool maximize,
-                const ThenObjective* then, bool keep_values, ScenarioStats& stats)
-      : limits_(limits),
-        objective_(static_cast<std::size_t>(objective)),
-        unreached_(unreached_value(maximize)),
-        then_(then),
-        stats_(stats) {
-    stats.held.assign(limits.size(), 0);
-    stats.held_and_reached.assign(limits.size(), 0);
-    stats.values.clear();
-    stats.values_kept = keep_values;
-    stats.secondary.values.clear();
-  }
-
-  // Lanes 0 to n - 1 of `columns`.
-  void add(const MetricColumns& columns, std::size_t n) {
-    const std::array<double, kBatchLanes>& objective = columns.values[objective_];
-    std::array<bool, kBatchLanes> reached, meets_all;
-    for (std::size_t l = 0; l < n; ++l) {
-      reached[l] = std::isfinite(objective[l]);
-      meets_all[l] = reached[l];
-    }
-    for (std::size_t j = 0; j < limits_.size(); ++j) {
-      const std::array<double, kBatchLanes>& x =
-          columns.values[static_cast<std::size_t>(limits_[j].metric)];
-      std::uint64_t held = 0, held_and_reached = 0;
-      for (std::size_t l = 0; l < n; ++l) {
-        const bool holds = limits_[j].met_by(x[l]);
-        held += holds ? 1u : 0u;
-        held_and_reached += holds && reached[l] ? 1u : 0u;
-        meets_all[l] = meets_all[l] && holds;
-      }
-      stats_.held[j] += held;
-      stats_.held_and_reached[j] += held_and_reached;
-    }
-    for (std::size_t l = 0; l < n; ++l) {
-      meeting_ += meets_all[l] ? 1u : 0u;
-      const double value = reached[l] ? objective[l] : unreached_;
-      sum_ += value;  // scenario by scenario: rounds as a plain loop's sum
-      low_ = std::min(low_, value);
-      high_ = std::max(high_, value);
-      if (stats_.values_kept) stats_.values.push_back(value);
-    }
-    if (then_ != nullptr) add_secondary(columns, reached, n);
-  }
-
-  void finish() {
-    stats_.meeting = meeting_;
-    stats_.sum = sum_;
-    stats_.min = low_;
-    stats_.max = high_;
-    stats_.secondary.sum = secondary_sum_;
-    stats_.secondary.min = secondary_low_;
-    stats_.secondary.max = secondary_high_;
-  }
-
- private:
-  // The "then" metric's values, the worst there is where the objective is not reached or the
-  // metric cannot be computed.
-  void add_secondary(const MetricColumns& columns, const std::array<bool, kBatchLanes>& reached,
-                     std::size_t n) {
-    const std::array<double, kBatchLanes>& x =
-        columns.values[static_cast<std::size_t>(then_->metric)];
-    const double worst = unreached_value(then_->maximize);
-    for (std::size_t l = 0; l < n; ++l) {
-      const double value = reached[l] && !std::isnan(x[l]) ? x[l] : worst;
-      secondary_sum_ += value;
-      secondary_low_ = std::min(secondary_low_, value);
-      secondary_high_ = std::max(secondary_high_, value);
-      if (stats_.values_kept) stats_.secondary.values.push_back(value);
-    }
-  }
-
-  std::span<const MetricLimit> limits_;
-  std::size_t objective_;
-  double unreached_;
-  const ThenObjective* then_;
-  ScenarioStats& stats_;
-  std::uint64_t meeting_ = 0;
-  double sum_ = 0;
-  double low_ = std::numeric_limits<double>::infinity();
-  double high_ = -std::numeric_limits<double>::infinity();
-  double secondary_sum_ = 0;
-  double secondary_low_ = std::numeric_limits<double>::infinity();
-  double secondary_high_ = -std::numeric_limits<double>::infinity();
-};
-
-// Two doubles side by side, and a comparison's result on them (all bits set where it holds):
-// the width every x86-64 has (SSE2); GCC and Clang lower it to scalars elsewhere.
-typedef double TwoDoubles __attribute__((vector_size(16)));
-typedef std::int64_t TwoMasks __attribute__((vector_size(16)));
-constexpr std::size_t kPairs = kBatchLanes / 2;
-
-// The same for kBatchLanes designs side by side, lane l design l, one scenario at a time: each
-// lane's running values, two lanes per vector, by ScenarioTally's formulas lane by lane
-// (isfinite as x - x == 0, std::min and std::max as their comparisons; counts as integers).
-class GroupTally {
- public:
-  GroupTally(std::span<const MetricLimit> limits, Metric objective, bool maximize, bool keep_values,
-             std::span<ScenarioStats, kBatchLanes> stats)
-      : limits_(limits),
-        objective_(static_cast<std::size_t>(objective)),
-        unreached_(unreached_value(maximize)),
-        keep_values_(keep_values),
-        stats_(stats),
-        held_(limits.size()),
-        held_and_reached_(limits.size()) {
-    for (const MetricLimit& limit : limits) {
-      bounds_.push_back({static_cast<std::size_t>(limit.metric), limit.lower(), limit.upper()});
-    }
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    low_.fill(TwoDoubles{kInf, kInf});
-    high_.fill(TwoDoubles{-kInf, -kInf});
-    for (ScenarioStats& s : stats) {
-      s.values.clear();
-      s.values_kept = keep_values;
-    }
-  }
-
-  // The scenario's metrics of the kBatchLanes designs.
-  void add(const MetricColumns& columns) {
-    const TwoDoubles unreached{unreached_, unreached_};
-    for (std::size_t p = 0; p < kPairs; ++p) {
-      const TwoDoubles objective = pair(columns, objective_, p);
-      const TwoMasks reached = objective - objective == 0.0;
-      TwoMasks meets_all = reached;
-      for (std::size_t j = 0; j < bounds_.size(); ++j) {
-        const TwoDoubles x = pair(columns, bounds_[j].metric, p);
-        const TwoMasks at_least = x >= bounds_[j].lower;
-        const TwoMasks at_most = x <= bounds_[j].upper;
-        const TwoMasks holds = at_least & at_most;  // met_by
-        held_[j][p] -= holds;                       // a mask is -1 where it holds
-        held_and_reached_[j][p] -= holds & reached;
-        meets_all &= holds;
-      }
-      meeting_[p] -= meets_all;
-      const TwoDoubles value = reached ? objective : unreached;
-      sum_[p] += value;
-      low_[p] = value < low_[p] ? value : low_[p];     // std::min(low, value)
-      high_[p] = high_[p] < value ? value : high_[p];  // std::max(high, value)
-      if (keep_values_) {
-        stats_[2 * p].values.push_back(value[0]);
-        stats_[2 * p + 1].values.push_back(value[1]);
-      }
-    }
-  }
-
-  void finish() {
-    for (std::size_t l = 0; l < kBatchLanes; ++l) {
-      ScenarioStats& out = stats_[l];
-      out.held.resize(limits_.size());
-      out.held_and_reached.resize(limits_.size());
-      for (std::size_t j = 0; j < limits_.size(); ++j) {
-        out.held[j] = static_cast<std::uint64_t>(held_[j][l / 2][l % 2]);
-        out.held_and_reached[j] = static_cast<std::uint64_t>(held_and_reached_[j][l / 2][l % 2]);
-      }
-      out.meeting = static_cast<std::uint64_t>(meeting_[l / 2][l % 2]);
-      out.sum = sum_[l / 2][l % 2];
-      out.min = low_[l / 2][l % 2];
-      out.max = high_[l / 2][l % 2];
-    }
-  }
-
- private:
-  using Counts = std::array<TwoMasks, kPairs>;
-
-  // Lanes 2p and 2p + 1 of metric m's column.
-  static TwoDoubles pair(const MetricColumns& columns, std::size_t m, std::size_t p) {
-    TwoDoubles v;
-    std::memcpy(&v, columns.values[m].data() + 2 * p, sizeof v);
-    return v;
-  }
-
-  // A limit's metric and bounds (MetricLimit::lower and upper).
-  struct Bounds {
-    std::size_t metric;
-    double lower, upper;
-  };
-
-  std::span<const MetricLimit> limits_;
-  std::vector<Bounds> bounds_;
-  std::size_t objective_;
-  double unreached_;
-  bool keep_values_;
-  std::span<ScenarioStats, kBatchLanes> stats_;
-  std::vector<Counts> held_, held_and_reached_;  // per limit
-  Counts meeting_{};
-  std::array<TwoDoubles, kPairs> sum_{}, low_, high_;
-};
 
 }  // namespace
 
@@ -286,7 +85,7 @@ void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
   interrupted_ = false;
   if (axes_) axes_->start();
   ScenarioTally tally(study_.constraints.limits, evaluator_.objective_metric(), maximize_, then_,
-                      keep_values, stats_);
+                      keep_values, std::span(stats_).first(1));
   const bool per_lane = needs_scenario_metrics();
   design_columns_.set_every_lane(d);
   const std::uint64_t count = scenarios_.size();
@@ -312,7 +111,7 @@ void RobustJudge::run_scenarios(const Design& d, bool keep_values) {
       if (observer_) observer_(lane, m);
       if (axes_) axes_->add(m);
     }
-    tally.add(columns_, n);
+    for (std::size_t l = 0; l < n; ++l) tally.add(0, columns_, l);
   }
   tally.finish();
 }
@@ -365,7 +164,7 @@ RobustOutcome RobustJudge::outcome(ScenarioStats& stats) const {
 
 RobustOutcome RobustJudge::judge(const Design& d) {
   run_scenarios(d, statistic_.kind == RobustStatistic::Kind::percentile);
-  return outcome(stats_);
+  return outcome(stats_[0]);
 }
 
 void RobustJudge::judge_group(std::span<const Design> designs, std::span<RobustOutcome> out) {
@@ -380,8 +179,8 @@ void RobustJudge::judge_group(std::span<const Design> designs, std::span<RobustO
     }
     return;
   }
-  GroupTally tally(study_.constraints.limits, evaluator_.objective_metric(), maximize_,
-                   statistic_.kind == RobustStatistic::Kind::percentile, group_stats_);
+  ScenarioTally tally(study_.constraints.limits, evaluator_.objective_metric(), maximize_, then_,
+                      statistic_.kind == RobustStatistic::Kind::percentile, stats_);
   for (std::size_t l = 0; l < kBatchLanes; ++l) design_columns_.set_lane(l, designs[l]);
   const std::size_t parameters = fields_.size();
   interrupted_ = false;
@@ -396,10 +195,10 @@ void RobustJudge::judge_group(std::span<const Design> designs, std::span<RobustO
     for (std::size_t j = 0; j < parameters; ++j) lane_values_[j].fill(tabled[j][i % kBatchLanes]);
     compute_scenario_metrics_batch({&design_columns_, fields_, lane_values_, kBatchLanes},
                                    study_.simulation, study_.distance_m, columns_);
-    tally.add(columns_);
+    for (std::size_t l = 0; l < kBatchLanes; ++l) tally.add(l, columns_, l);
   }
   tally.finish();
-  for (std::size_t l = 0; l < kBatchLanes; ++l) out[l] = outcome(group_stats_[l]);
+  for (std::size_t l = 0; l < kBatchLanes; ++l) out[l] = outcome(stats_[l]);
 }
 
 RankKey RobustJudge::rank_key(const Design& d, const RobustOutcome& outcome) const noexcept {
@@ -414,18 +213,20 @@ RankKey RobustJudge::rank_key(const Design& d, const RobustOutcome& outcome) con
   return {objective, evaluator_.secondary_key(mismatch)};
 }
 
-double RobustJudge::last_statistic() { return statistic(stats_); }
+double RobustJudge::last_statistic() { return statistic(stats_[0]); }
 
 RobustSpread RobustJudge::spread(const Design& d) {
   run_scenarios(d, true);
+  ScenarioStats& stats = stats_[0];
+  const auto count = static_cast<double>(scenarios_.size());
   RobustSpread s;
-  s.min = stats_.min;
-  s.max = stats_.max;
-  s.mean = stats_.sum / static_cast<double>(scenarios_.size());
-  s.share_meeting = static_cast<double>(stats_.meeting) / static_cast<double>(scenarios_.size());
-  s.statistic = statistic(stats_);
-  s.p10 = nearest_rank_percentile(stats_.values, 10);
-  s.p90 = nearest_rank_percentile(stats_.values, 90);
+  s.min = stats.min;
+  s.max = stats.max;
+  s.mean = stats.sum / count;
+  s.share_meeting = static_cast<double>(stats.meeting) / count;
+  s.statistic = statistic(stats);
+  s.p10 = nearest_rank_percentile(stats.values, 10);
+  s.p90 = nearest_rank_percentile(stats.values, 90);
   return s;
 }
 

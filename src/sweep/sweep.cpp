@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "drivesweep/model/metrics_batch.hpp"
+#include "drivesweep/sweep/baseline_judge.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/grid_cursor.hpp"
 #include "drivesweep/sweep/robust_judge.hpp"
@@ -241,15 +242,15 @@ SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Gr
     grid.design_at(r.index, c.design);
     result.candidates.push_back(c);
   }
-  // The ranked designs' metrics, kBatchLanes at a time (every one met the constraints).
-  std::array<Design, kBatchLanes> designs;
-  std::array<Evaluation, kBatchLanes> evaluations;
-  for (std::size_t begin = 0; begin < result.candidates.size(); begin += kBatchLanes) {
-    const std::size_t n = std::min(kBatchLanes, result.candidates.size() - begin);
-    for (std::size_t l = 0; l < n; ++l) designs[l] = result.candidates[begin + l].design;
-    evaluator.judge_batch(std::span(designs).first(n), std::span(evaluations).first(n));
-    for (std::size_t l = 0; l < n; ++l)
-      result.candidates[begin + l].metrics = evaluations[l].metrics;
+  // The ranked designs' metrics (every one met the constraints).
+  std::vector<Design> designs;
+  for (const Candidate& c : result.candidates) designs.push_back(c.design);
+  const std::vector<Metrics> metrics = evaluator.metrics_of(designs);
+  for (std::size_t i = 0; i < metrics.size(); ++i) result.candidates[i].metrics = metrics[i];
+  // The designs the observer shows at the nominal values (an uncertain study's Pareto groups).
+  if (result.observer) {
+    result.observer->show_at_nominal(
+        evaluator.metrics_of(result.observer->designs_shown_at_nominal()));
   }
   return result;
 }
@@ -259,12 +260,15 @@ SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Gr
 // within half a second however many designs are kept.
 constexpr std::chrono::milliseconds kSpreadTimeAfterStop{300};
 
-// Gives the ranked designs their spread across the scenarios, best first. A stopped run keeps
+// Gives the ranked designs their spread across the scenarios, best first, and in a study with
+// Pareto metrics their statistics on its axes. A stopped run keeps
 // those whose spread was finished within kSpreadTimeAfterStop (at least the best) and drops the
 // rest of its ranked list, noted in spreads_cut_at: its results cover what it finished.
 void add_spreads(const Study& study, const RobustContext& robust, const std::atomic<bool>* stop,
                  SweepResult& result) {
   RobustJudge judge(study, robust.evaluator, *robust.scenarios);
+  std::optional<AxisStatistics> axes;
+  if (!study.report.pareto.empty()) judge.stream_to(axes.emplace(study));
   const auto deadline = std::chrono::steady_clock::now() + kSpreadTimeAfterStop;
   for (std::size_t i = 0; i < result.candidates.size(); ++i) {
     if (i > 0 && stop_requested(stop) && std::chrono::steady_clock::now() > deadline) {
@@ -273,7 +277,9 @@ void add_spreads(const Study& study, const RobustContext& robust, const std::ato
       result.interrupted = true;
       return;
     }
-    result.candidates[i].robust = judge.spread(result.candidates[i].design);
+    Candidate& c = result.candidates[i];
+    c.robust = judge.spread(c.design);
+    if (axes) c.scenario_statistics = axes->values(c.robust->statistic);
   }
 }
 
@@ -337,68 +343,6 @@ Study nominal_study(const Study& study) {
   return nominal;
 }
 
-double ranked_value(const Study& study, const Candidate& c) noexcept {
-  return c.robust ? c.robust->statistic : c.metrics[study.objective->metric];
-}
-
-std::optional<RobustOutcome> judge_baseline_across_scenarios(BaselineStanding& standing,
-                                                             const Study& study,
-                                                             const Evaluator& evaluator,
-                                                             const ScenarioSet& scenarios) {
-  Evaluation& e = standing.evaluation;
-  if (evaluator.geometric_verdict(study.baseline->design) != Verdict::feasible) {
-    return std::nullopt;
-  }
-  RobustJudge judge(study, evaluator, scenarios);
-  const RobustOutcome outcome = judge.judge(study.baseline->design);
-  e.verdict = outcome.rejection.verdict;
-  e.limit = outcome.rejection.limit;
-  if (standing.feasible()) e.objective = outcome.statistic;
-  return outcome;
-}
-
-void Counts::add(const Counts& other) noexcept {
-  feasible += other.feasible;
-  for (std::size_t v = 0; v < kVerdictCount; ++v) by_verdict[v] += other.by_verdict[v];
-  for (std::size_t i = 0; i < by_limit.size() && i < other.by_limit.size(); ++i) {
-    by_limit[i] += other.by_limit[i];
-  }
-}
-
-std::uint64_t Counts::evaluated() const noexcept {
-  std::uint64_t n = feasible;
-  for (std::size_t v = 1; v < kVerdictCount; ++v) n += by_verdict[v];
-  return n;
-}
-
-Rejection Counts::last_rejecting() const noexcept {
-  if (rejected(Verdict::unreachable) > 0) return {Verdict::unreachable, 0};
-  if (rejected(Verdict::limits) > 0) {
-    for (std::size_t i = by_limit.size(); i-- > 0;) {
-      if (by_limit[i] > 0) return {Verdict::limits, i};
-    }
-    return {Verdict::limits, 0};
-  }
-  for (Verdict v :
-       {Verdict::weight, Verdict::belt, Verdict::wheel_speed_match, Verdict::ride_height}) {
-    if (rejected(v) > 0) return {v, 0};
-  }
-  return {};
-}
-
-std::string no_feasible_reason(const Study& study, const Counts& c) {
-  const Rejection last = c.last_rejecting();
-  if (last.verdict == Verdict::feasible) return "no design was evaluated";
-  return rejection_name(study, last) + " removed the last designs standing: it rejected the " +
-         std::to_string(c.rejected(last)) + " that met every constraint applied before it";
-}
-
-Counts counts_for(const Study& study) {
-  Counts c;
-  c.by_limit.assign(study.constraints.limits.size(), 0);
-  return c;
-}
-
 SweepResult run_sweep(const Study& study, const SweepOptions& options) {
   check_grid_ready(study, options.max_designs);
   const Grid grid(study);
@@ -444,6 +388,9 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
   if (scenarios) {
     add_spreads(study, robust, options.stop, result);
     add_nominal_ranks(study, options, result);
+  }
+  if (!study.report.sensitivity.empty() && study.objective) {
+    result.sensitivity = compute_sensitivity(study, result.candidates);
   }
   return result;
 }

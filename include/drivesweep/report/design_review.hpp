@@ -10,8 +10,8 @@
 #include "drivesweep/report/feasible_sample.hpp"
 #include "drivesweep/report/objective_maps.hpp"
 #include "drivesweep/report/pareto_front.hpp"
-#include "drivesweep/report/sensitivity.hpp"
 #include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/sensitivity.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 
 namespace drivesweep {
@@ -26,9 +26,9 @@ struct DesignReview {
   std::vector<Metrics> ranked_values;
 };
 
-// Deterministic: the same for any number of threads. Runs the model for the sensitivity cases
-// (study.report.sensitivity). Precondition: the run's observer (if any) was made by
-// review_observer_factory(study).
+// Deterministic: the same for any number of threads. Gathers what the run computed (its
+// observer's front and maps, its sensitivity table); judges nothing. Precondition: the run's
+// observer (if any) was made by review_observer_factory(study).
 [[nodiscard]] DesignReview make_design_review(const Study& study, const SweepResult& result);
 
 }  // namespace drivesweep

@@ -8,12 +8,12 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "drivesweep/report/feasible_sample.hpp"
 #include "drivesweep/report/objective_maps.hpp"
 #include "drivesweep/report/pareto_archive.hpp"
 #include "drivesweep/study/study.hpp"
-#include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 
 namespace drivesweep {
@@ -27,6 +27,9 @@ class ReviewObserver final : public FeasibleObserver {
   void observe(std::uint64_t grid_index, const Design& d, const Metrics& m) override;
   // Precondition: other is a ReviewObserver of the same study.
   void merge(FeasibleObserver& other) override;
+  // An uncertain study's Pareto groups, in the front's order, and their nominal metrics.
+  [[nodiscard]] std::vector<Design> designs_shown_at_nominal() const override;
+  void show_at_nominal(std::vector<Metrics> metrics) override { nominal_ = std::move(metrics); }
 
   [[nodiscard]] const ParetoArchive* pareto() const noexcept {
     return pareto_ ? &*pareto_ : nullptr;
@@ -35,13 +38,17 @@ class ReviewObserver final : public FeasibleObserver {
   [[nodiscard]] const FeasibleSample* sample() const noexcept {
     return sample_ ? &*sample_ : nullptr;
   }
+  // What show_at_nominal gave it (empty in a plain study).
+  [[nodiscard]] const std::vector<Metrics>& nominal_metrics() const noexcept { return nominal_; }
 
  private:
-  Evaluator evaluator_;
   Metric objective_;
+  bool maximize_ = false;
+  bool uncertain_ = false;
   std::optional<ParetoArchive> pareto_;
   std::optional<ObjectiveMaps> maps_;
   std::optional<FeasibleSample> sample_;
+  std::vector<Metrics> nominal_;
 };
 
 // For SweepOptions::make_observer: empty when the study asks for neither a Pareto front nor

@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "drivesweep/model/design.hpp"
-#include "drivesweep/search/continuous_problem.hpp"
 #include "drivesweep/search/nlopt_runner.hpp"
+#include "drivesweep/search/search_outcome.hpp"
 #include "drivesweep/search/search_space.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"

@@ -20,10 +20,10 @@
 #include <vector>
 
 #include "drivesweep/search/buildable_search.hpp"
-#include "drivesweep/search/continuous_problem.hpp"
 #include "drivesweep/search/evaluation_budget.hpp"
 #include "drivesweep/search/nlopt_runner.hpp"
 #include "drivesweep/search/run_readiness.hpp"
+#include "drivesweep/search/search_outcome.hpp"
 #include "drivesweep/study/search_options.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/sweep.hpp"

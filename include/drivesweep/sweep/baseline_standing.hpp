@@ -5,12 +5,9 @@
 // the grid designs it ties with on both objectives.
 
 #include <cstdint>
-#include <limits>
 #include <optional>
 
-#include "drivesweep/study/study.hpp"
-#include "drivesweep/sweep/evaluator.hpp"
-#include "drivesweep/sweep/top_k.hpp"
+#include "drivesweep/sweep/verdict.hpp"
 
 namespace drivesweep {
 
@@ -23,14 +20,5 @@ struct BaselineStanding {
 
   [[nodiscard]] bool feasible() const noexcept { return evaluation.verdict == Verdict::feasible; }
 };
-
-// The baseline's verdict and metrics, and its grid index when it is a design of the grid.
-[[nodiscard]] BaselineStanding judge_baseline(const Baseline& baseline, const Evaluator& evaluator,
-                                              std::optional<std::uint64_t> grid_index);
-
-// The entry a feasible baseline ranks as: its rank key and its grid index, or one past every
-// grid index when it is not a grid design (so that the grid designs it ties with rank first).
-[[nodiscard]] RankedIndex ranked_entry(const BaselineStanding& standing,
-                                       const Evaluator& evaluator) noexcept;
 
 }  // namespace drivesweep

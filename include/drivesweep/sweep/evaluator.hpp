@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/drive_constants.hpp"
@@ -17,46 +18,10 @@
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/belt_fit.hpp"
 #include "drivesweep/sweep/rank_key.hpp"
+#include "drivesweep/sweep/secondary_objective.hpp"
+#include "drivesweep/sweep/verdict.hpp"
 
 namespace drivesweep {
-
-// The first constraint a design fails, in the order the counts use (docs/study-format.md).
-enum class Verdict : std::size_t {
-  feasible,
-  ride_height,
-  wheel_speed_match,
-  belt,
-  weight,
-  limits,
-  unreachable
-};
-inline constexpr std::size_t kVerdictCount = 7;
-[[nodiscard]] std::string_view to_string(Verdict v) noexcept;
-// Whether v is a geometric constraint's rejection (ride_height, wheel_speed_match, belt or
-// weight: what geometric_verdict returns for a design that fails).
-[[nodiscard]] constexpr bool is_geometric_rejection(Verdict v) noexcept {
-  return v != Verdict::feasible && v < Verdict::limits;
-}
-
-// The first constraint a design fails (Verdict::feasible: none), down to the limit: each entry
-// of study.constraints.limits is counted under its own name.
-struct Rejection {
-  Verdict verdict = Verdict::feasible;
-  std::size_t limit = 0;  // Verdict::limits: the index in study.constraints.limits
-};
-
-// The constraint's name in counts and messages: the verdict's ("ride_height"), a limit's own
-// ("traction_ratio >= 1"). Precondition: a limit's index is one of study.constraints.limits.
-[[nodiscard]] std::string rejection_name(const Study& study, const Rejection& r);
-
-struct Evaluation {
-  Verdict verdict = Verdict::feasible;
-  std::size_t limit = 0;  // Verdict::limits: the index of the first limit failed
-  Metrics metrics;        // filled unless a geometric constraint failed
-  double objective = 0;   // the objective metric's value (feasible designs)
-
-  [[nodiscard]] Rejection rejection() const noexcept { return {verdict, limit}; }
-};
 
 // The belts a design's two axles take under a study's belts constraint; an axle the constraint
 // leaves free, or a study without one, takes a belt that always fits (NaN metrics).
@@ -64,24 +29,6 @@ struct BeltFits {
   BeltFit front{.fits = true};
   BeltFit rear{.fits = true};
 };
-
-// The secondary objective: what breaks a tie on the objective before grid order does
-// (docs/study-format.md, "Objective"). Any metric may serve; drivesweep's is the smaller
-// wheel-speed mismatch, the better-synced design whose two belts fight least, compared to 1e-9 %
-// (below which a mismatch is round-off, as the tables show it).
-struct SecondaryObjective {
-  Metric metric = Metric::wheel_speed_mismatch_percent;
-  bool maximize = false;
-  // Values closer than this tie, in the metric's unit; 0: rounded as the objective's key is.
-  double resolution = 1e-9;
-};
-inline constexpr SecondaryObjective kSecondaryObjective{};
-// The study's secondary objective: its objective's "then" (any metric, compared as the objective
-// is, to about 12 significant digits), else kSecondaryObjective.
-[[nodiscard]] SecondaryObjective secondary_objective(const Study& study) noexcept;
-
-// x rounded to 40 significant bits (about 12 digits), half to even: the rank keys' resolution.
-[[nodiscard]] double rounded_to_40_bits(double x) noexcept;
 
 // The relative width by which a lookup window (a binary search on a sorted table) is widened so
 // that round-off in its bounds (a few ulps) never drops a value the exact check accepts; every
@@ -102,6 +49,9 @@ class Evaluator {
   // designs[i]), so that no belt is fitted twice.
   void judge_batch(std::span<const Design> designs, std::span<const BeltFits> belts,
                    std::span<Evaluation> out) const noexcept;
+  // The metrics of designs that met every constraint checked before the metrics, kBatchLanes at
+  // a time (judge_batch's).
+  [[nodiscard]] std::vector<Metrics> metrics_of(std::span<const Design> designs) const;
   // The geometric constraints alone: feasible, ride_height, wheel_speed_match, belt or weight.
   [[nodiscard]] Verdict geometric_verdict(const Design& d) const noexcept {
     const Verdict v = verdict_before_belts(d);
@@ -194,12 +144,9 @@ class Evaluator {
   [[nodiscard]] RankKey rank_key(const Metrics& m) const noexcept {
     return {objective_key(m[objective_metric_]), secondary_key(m[secondary_.metric])};
   }
-  // Smaller is better: the objective value, negated when maximising, rounded to 40 bits of
-  // mantissa (about 12 significant digits). Designs that differ only by round-off (the same
-  // K_sys reached through other parts) then tie, and the tie goes to the secondary objective,
-  // then to grid order, on any build. Precondition: objective is finite.
+  // The study's objective_key (rank_key.hpp) of an objective value.
   [[nodiscard]] double objective_key(double objective) const noexcept {
-    return rounded_to_40_bits(maximize_ ? -objective : objective);
+    return drivesweep::objective_key(objective, maximize_);
   }
   // Smaller is better: the secondary objective's value (negated when it is maximised) in units
   // of its resolution, rounded to a whole number (or to 40 bits without a resolution);

@@ -4,8 +4,19 @@
 
 namespace drivesweep {
 
+// x rounded to 40 significant bits (about 12 digits), half to even: the rank keys' resolution.
+[[nodiscard]] double rounded_to_40_bits(double x) noexcept;
+
+// Smaller is better: the objective value, negated when maximising, rounded to 40 bits of
+// mantissa (about 12 significant digits). Designs that differ only by round-off (the same K_sys
+// reached through other parts) then tie, and the tie goes to the secondary objective, then to
+// grid order, on any build. Precondition: objective is finite.
+[[nodiscard]] inline double objective_key(double objective, bool maximize) noexcept {
+  return rounded_to_40_bits(maximize ? -objective : objective);
+}
+
 struct RankKey {
-  double objective = 0;  // Evaluator::objective_key: the objective, negated when maximised, rounded
+  double objective = 0;  // objective_key: the objective, negated when maximised, rounded
   double secondary = 0;  // Evaluator::secondary_key: the secondary objective, likewise
 
   constexpr RankKey() noexcept = default;

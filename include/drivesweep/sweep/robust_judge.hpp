@@ -28,19 +28,13 @@
 #include "drivesweep/model/metrics_batch.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/axis_statistics.hpp"
+#include "drivesweep/sweep/candidate.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/rank_key.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
+#include "drivesweep/sweep/scenario_tally.hpp"
 
 namespace drivesweep {
-
-// A design's objective values across the scenarios.
-struct RobustSpread {
-  double statistic = 0;  // the study's statistic
-  double min = 0, mean = 0, p10 = 0, p90 = 0, max = 0;
-  // The share of scenarios in which every limit holds and the objective is reached.
-  double share_meeting = 0;
-};
 
 struct RobustOutcome {
   Rejection rejection;   // its verdict, from the limits and the statistic
@@ -56,24 +50,6 @@ struct RobustOutcome {
 // Precondition: values is not empty and 0 < percentile <= 100.
 [[nodiscard]] double nearest_rank_percentile(std::vector<double>& values, double percentile,
                                              bool from_largest = false);
-
-// What a design's scenarios add up to: per limit, the scenarios it held in, and those in which it
-// held with the objective reached; the scenarios meeting every limit and reaching the objective;
-// the objective's sum, extremes and values (only when kept).
-// One metric's running values across a design's scenarios.
-struct ValueStats {
-  double sum = 0, min = 0, max = 0;
-  std::vector<double> values;  // only when kept
-};
-
-struct ScenarioStats {
-  std::vector<std::uint64_t> held, held_and_reached;
-  std::uint64_t meeting = 0;
-  double sum = 0, min = 0, max = 0;
-  std::vector<double> values;
-  bool values_kept = false;
-  ValueStats secondary;  // the "then" metric's, when the study names one
-};
 
 class RobustJudge {
  public:
@@ -141,9 +117,9 @@ class RobustJudge {
   const ScenarioSet& scenarios_;
   RobustStatistic statistic_;
   bool maximize_ = false;
-  const ThenObjective* then_ = nullptr;                 // the study's tie-break, if it names one
-  ScenarioStats stats_;                                 // of the last run_scenarios
-  std::array<ScenarioStats, kBatchLanes> group_stats_;  // of the last full judge_group
+  const ThenObjective* then_ = nullptr;  // the study's tie-break, if it names one
+  // Of the last full judge_group, design by design; stats_[0] also of the last run_scenarios.
+  std::array<ScenarioStats, kBatchLanes> stats_;
   // The uncertain parameters' fields of Design (by number), and their values batch by batch
   // (kBatchLanes scenarios at a time, one LaneValues per parameter; empty when that table would
   // pass kMaxTabledValues: then they are drawn per batch into lane_values_).

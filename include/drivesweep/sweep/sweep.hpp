@@ -17,66 +17,13 @@
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/baseline_standing.hpp"
-#include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/candidate.hpp"
+#include "drivesweep/sweep/counts.hpp"
 #include "drivesweep/sweep/grid_readiness.hpp"
-#include "drivesweep/sweep/robust_judge.hpp"
+#include "drivesweep/sweep/rank_targets.hpp"
+#include "drivesweep/sweep/sensitivity.hpp"
 
 namespace drivesweep {
-
-// Each design counted once, under the first constraint it fails (the counts' order,
-// docs/study-format.md); a design rejected by the limits also under the first limit it fails.
-struct Counts {
-  std::uint64_t total = 0;  // the raw grid size
-  std::uint64_t feasible = 0;
-  std::array<std::uint64_t, kVerdictCount> by_verdict{};  // index Verdict; [feasible] unused
-  // Per entry of study.constraints.limits; sums to rejected(Verdict::limits). counts_for sizes it.
-  std::vector<std::uint64_t> by_limit;
-
-  [[nodiscard]] std::uint64_t rejected(Verdict v) const noexcept {
-    return by_verdict[static_cast<std::size_t>(v)];
-  }
-  // The designs counted under r: a limit's own count, else its verdict's.
-  [[nodiscard]] std::uint64_t rejected(const Rejection& r) const noexcept {
-    return r.verdict == Verdict::limits ? by_limit[r.limit] : rejected(r.verdict);
-  }
-  // n designs rejected by r (r.verdict is not feasible).
-  void reject(const Rejection& r, std::uint64_t n = 1) noexcept {
-    by_verdict[static_cast<std::size_t>(r.verdict)] += n;
-    if (r.verdict == Verdict::limits) by_limit[r.limit] += n;
-  }
-  void add(const Counts& other) noexcept;  // other counts part of the same study's designs
-  // The designs judged: feasible + every rejection; total once a run is complete.
-  [[nodiscard]] std::uint64_t evaluated() const noexcept;
-  // The constraint that removed the last designs standing: of those that rejected any design,
-  // the last in the order they are applied (limits in their listed order). Nothing feasible,
-  // this is the one that made the difference: every design that met the constraints before it
-  // failed it. Verdict::feasible when nothing was rejected.
-  [[nodiscard]] Rejection last_rejecting() const noexcept;
-};
-
-// Zero counts for `study`: by_limit holds one entry per limit.
-[[nodiscard]] Counts counts_for(const Study& study);
-// Why nothing is feasible, from the counts: "wheel_speed_match removed the last designs
-// standing: it rejected the 12 that met every constraint applied before it".
-[[nodiscard]] std::string no_feasible_reason(const Study& study, const Counts& c);
-
-struct Candidate {
-  std::size_t rank = 0;  // 1-based
-  std::uint64_t grid_index = 0;
-  Design design;
-  Metrics metrics;  // at the nominal values
-  // An uncertain study's: its objective across the scenarios (what it is ranked by), and its
-  // rank at the nominal values among the designs feasible there, counted over all of them (none
-  // when it is infeasible there, or the count was interrupted).
-  std::optional<RobustSpread> robust;
-  std::optional<std::size_t> nominal_rank;
-  // Where it ranks (the objective's key, then the secondary objective's): what tells whether it
-  // ties another ranked design. Unset (zero) for a design NLopt's relaxation found alone.
-  RankKey key;
-};
-
-// What a candidate is ranked by: its objective's value, or an uncertain study's statistic.
-[[nodiscard]] double ranked_value(const Study& study, const Candidate& c) noexcept;
 
 // The study at its nominal values alone: no scenarios, statistic or probabilities, no baseline.
 [[nodiscard]] Study nominal_study(const Study& study);
@@ -103,6 +50,10 @@ class FeasibleObserver {
   virtual ~FeasibleObserver() = default;
   virtual void observe(std::uint64_t grid_index, const Design& d, const Metrics& m) = 0;
   virtual void merge(FeasibleObserver& other) = 0;
+  // The designs it shows at the nominal values too (an uncertain study's Pareto groups), in an
+  // order of its own; the run then gives it their metrics there, in that order.
+  [[nodiscard]] virtual std::vector<Design> designs_shown_at_nominal() const { return {}; }
+  virtual void show_at_nominal(std::vector<Metrics> metrics) { (void)metrics; }
 };
 
 inline constexpr std::chrono::milliseconds kProgressInterval{100};
@@ -153,15 +104,9 @@ struct SweepResult {
   // An uncertain study stopped while its ranked designs' spreads were computed: how many it kept
   // (the ranked list is cut there; the spreads have a fixed time once a stop is asked for).
   std::optional<std::size_t> spreads_cut_at;
+  // The ranked designs' sensitivity, when the study lists sensitivity ranges.
+  std::optional<SensitivityTable> sensitivity;
 };
-
-// An uncertain study's baseline, which judge_baseline judged at the nominal values: if it meets
-// the geometric constraints, judged across the scenarios, its verdict that one and, when it
-// passes, its objective the statistic (its metrics stay the nominal ones); the outcome then.
-std::optional<RobustOutcome> judge_baseline_across_scenarios(BaselineStanding& standing,
-                                                             const Study& study,
-                                                             const Evaluator& evaluator,
-                                                             const ScenarioSet& scenarios);
 
 // The study's grid, whatever its "search" says. Throws InputError first unless the study is
 // ready for a grid run (check_grid_ready with options.max_designs).

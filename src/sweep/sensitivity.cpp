@@ -1,10 +1,12 @@
-#include "drivesweep/report/sensitivity.hpp"
+#include "drivesweep/sweep/sensitivity.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <numeric>
 #include <tuple>
+
+#include "drivesweep/sweep/evaluator.hpp"
 
 namespace drivesweep {
 namespace {

@@ -18,8 +18,8 @@
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/study/study.hpp"
-#include "drivesweep/sweep/evaluator.hpp"
-#include "drivesweep/sweep/sweep.hpp"
+#include "drivesweep/sweep/candidate.hpp"
+#include "drivesweep/sweep/verdict.hpp"
 
 namespace drivesweep {
 

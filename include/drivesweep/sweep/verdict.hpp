@@ -1,0 +1,76 @@
+#pragma once
+// A design's verdict: the first constraint it fails, in the one order every part of a run applies
+// them (kConstraintOrder), and what a design judged at the nominal values carries to the outputs.
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include "drivesweep/model/metrics.hpp"
+#include "drivesweep/study/study.hpp"
+
+namespace drivesweep {
+
+// The first constraint a design fails (feasible: none).
+enum class Verdict : std::size_t {
+  feasible,
+  ride_height,
+  wheel_speed_match,
+  belt,
+  weight,
+  limits,
+  unreachable
+};
+inline constexpr std::size_t kVerdictCount = 7;
+[[nodiscard]] std::string_view to_string(Verdict v) noexcept;
+
+// The constraints in the order they are applied: a design is counted under the first it fails.
+// The first four are checked on the design alone, before its motion is computed; the limits (in
+// their listed order) and whether the objective is reached are checked on its metrics.
+inline constexpr std::array<Verdict, kVerdictCount - 1> kConstraintOrder{
+    Verdict::ride_height, Verdict::wheel_speed_match, Verdict::belt, Verdict::weight,
+    Verdict::limits,      Verdict::unreachable};
+// The constraints checked before the metrics: the first kConstraintsBeforeMetrics of the order.
+inline constexpr std::size_t kConstraintsBeforeMetrics = 4;
+
+// v's place in kConstraintOrder (kConstraintOrder.size() for feasible).
+[[nodiscard]] constexpr std::size_t constraint_position(Verdict v) noexcept {
+  for (std::size_t i = 0; i < kConstraintOrder.size(); ++i) {
+    if (kConstraintOrder[i] == v) return i;
+  }
+  return kConstraintOrder.size();
+}
+
+// Whether v rejects a design before its metrics are computed (ride_height, wheel_speed_match,
+// belt or weight).
+[[nodiscard]] constexpr bool fails_before_metrics(Verdict v) noexcept {
+  return constraint_position(v) < kConstraintsBeforeMetrics;
+}
+// fails_before_metrics under its earlier name.
+[[nodiscard]] constexpr bool is_geometric_rejection(Verdict v) noexcept {
+  return fails_before_metrics(v);
+}
+
+// The first constraint a design fails (Verdict::feasible: none), down to the limit: each entry
+// of study.constraints.limits is counted under its own name.
+struct Rejection {
+  Verdict verdict = Verdict::feasible;
+  std::size_t limit = 0;  // Verdict::limits: the index in study.constraints.limits
+};
+
+// The constraint's name in counts and messages: the verdict's ("ride_height"), a limit's own
+// ("traction_ratio >= 1"). Precondition: a limit's index is one of study.constraints.limits.
+[[nodiscard]] std::string rejection_name(const Study& study, const Rejection& r);
+
+// A design judged at the nominal values.
+struct Evaluation {
+  Verdict verdict = Verdict::feasible;
+  std::size_t limit = 0;  // Verdict::limits: the index of the first limit failed
+  Metrics metrics;        // filled unless a constraint checked before the metrics failed
+  double objective = 0;   // the objective metric's value (feasible designs)
+
+  [[nodiscard]] Rejection rejection() const noexcept { return {verdict, limit}; }
+};
+
+}  // namespace drivesweep
