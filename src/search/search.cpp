@@ -8,10 +8,10 @@
 #include "drivesweep/search/continuous_problem.hpp"
 #include "drivesweep/search/search_space.hpp"
 #include "drivesweep/study/study_description.hpp"
-#include "drivesweep/sweep/baseline_judge.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
+#include "drivesweep/sweep/study_evaluation.hpp"
 
 namespace drivesweep {
 namespace {
@@ -97,19 +97,13 @@ BuildableResult continuous_only(const Study& study, const ContinuousProblem& p, 
 // The grid's verdict on a design the search found (not NLopt's): the Evaluator's, or an
 // uncertain study's across its scenarios (RobustJudge), its objective then the statistic. Every
 // model evaluation is counted in `evaluations`.
-class Recheck {
+class FinalCheck {
  public:
-  Recheck(const Study& study, std::uint64_t& evaluations)
-      : evaluator_(study), evaluations_(evaluations) {
-    if (!study.uncertainty) return;
-    scenarios_.emplace(*study.uncertainty);
-    judge_ = std::make_unique<RobustJudge>(study, evaluator_, *scenarios_);
-  }
-
-  [[nodiscard]] const Evaluator& evaluator() const noexcept { return evaluator_; }
-  [[nodiscard]] const ScenarioSet* scenarios() const noexcept {
-    return scenarios_ ? &*scenarios_ : nullptr;
-  }
+  FinalCheck(const StudyEvaluation& evaluation, std::uint64_t& evaluations)
+      : evaluator_(evaluation.nominal()),
+        scenario_count_(evaluation.across_scenarios() ? evaluation.scenarios().size() : 0),
+        evaluations_(evaluations),
+        judge_(evaluation.judge_across_scenarios()) {}
 
   // The design with its nominal metrics and objective, when it is feasible.
   [[nodiscard]] std::optional<SearchPoint> feasible_point(const Design& d) {
@@ -121,9 +115,9 @@ class Recheck {
     }
     // evaluate's verdict is the geometric one when that fails; else the scenarios judge the
     // limits and the objective.
-    if (is_geometric_rejection(e.verdict)) return std::nullopt;
+    if (fails_before_metrics(e.verdict)) return std::nullopt;
     const RobustOutcome o = judge_->judge(d);
-    evaluations_ += scenarios_->size();
+    evaluations_ += scenario_count_;
     if (o.rejection.verdict != Verdict::feasible) return std::nullopt;
     return SearchPoint{d, e.metrics, o.statistic};
   }
@@ -133,19 +127,19 @@ class Recheck {
     if (!judge_) return;
     for (Candidate& c : candidates) {
       c.robust = judge_->spread(c.design);
-      evaluations_ += scenarios_->size();
+      evaluations_ += scenario_count_;
     }
   }
 
  private:
-  Evaluator evaluator_;
+  const Evaluator& evaluator_;
+  std::uint64_t scenario_count_;
   std::uint64_t& evaluations_;
-  std::optional<ScenarioSet> scenarios_;
   std::unique_ptr<RobustJudge> judge_;
 };
 
 // Re-checks NLopt's candidates and ranks the survivors.
-std::vector<Candidate> recheck(Recheck& check, std::vector<Candidate> candidates) {
+std::vector<Candidate> recheck(FinalCheck& check, std::vector<Candidate> candidates) {
   std::vector<Candidate> out;
   for (Candidate& c : candidates) {
     const std::optional<SearchPoint> p = check.feasible_point(c.design);
@@ -232,7 +226,8 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   ContinuousProblem relaxation(study, space, ContinuousProblem::Mode::relaxation, space.base());
   SearchResult result;
   OptimizerReport& o = result.optimizer;
-  Recheck check(study, o.recheck_evaluations);
+  const StudyEvaluation evaluation(study);  // the run's judges
+  FinalCheck check(evaluation, o.recheck_evaluations);
   o.options = study.search_options;
   o.strategy = strategy_of(space);
   o.raw_grid_size = space.discrete_size();
@@ -308,11 +303,7 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   }
   // The baseline's verdict and metrics; no rank: the search evaluates only some designs.
   if (study.baseline) {
-    result.sweep.baseline = judge_baseline(*study.baseline, check.evaluator(), std::nullopt);
-    if (check.scenarios() != nullptr) {
-      (void)judge_baseline_across_scenarios(*result.sweep.baseline, study, check.evaluator(),
-                                            *check.scenarios());
-    }
+    result.sweep.baseline = evaluation.baseline(std::nullopt).standing;
   }
   if (!study.report.sensitivity.empty()) {
     result.sweep.sensitivity = compute_sensitivity(study, result.sweep.candidates);

@@ -89,24 +89,6 @@ std::size_t Evaluator::first_failing_limit(const Metrics& m) const noexcept {
   return failing ? static_cast<std::size_t>(failing - limits.data()) : limits.size();
 }
 
-Verdict Evaluator::verdict_before_belts(const Design& d) const noexcept {
-  if (!meets_ride_height(d)) return Verdict::ride_height;
-  if (!meets_wheel_speed_match(d)) return Verdict::wheel_speed_match;
-  return Verdict::feasible;
-}
-
-Verdict Evaluator::verdict_from_belts(const Design& d, BeltFits& belts) const noexcept {
-  if (belts_ != nullptr) {
-    // The rear belt is fitted only when the front one fits (meets_belts' order).
-    belts.front = front_belt(d);
-    if (!belts.front.fits) return Verdict::belt;
-    belts.rear = rear_belt(d);
-    if (!belts.rear.fits) return Verdict::belt;
-  }
-  if (!meets_weight(d)) return Verdict::weight;
-  return Verdict::feasible;
-}
-
 Verdict Evaluator::geometric_verdict_with_belt_metrics(const Design& d, Metrics& m) const noexcept {
   BeltFits belts;
   const Verdict v = geometric_verdict(d, belts);

@@ -1,5 +1,7 @@
 #include "sweep/pruned_plan.hpp"
 
+#include "sweep/pruned_plan_axes.hpp"
+
 #include <algorithm>
 #include <span>
 
@@ -10,59 +12,8 @@
 namespace drivesweep {
 namespace {
 
-enum class Group { outer, wheels, rear };
-
 // Sub-grids larger than this are not listed; the plain enumeration takes such studies.
 constexpr std::uint64_t kMaxListed = 10'000'000;
-
-Group group_of(const ParameterInfo* p) {
-  if (p->member == &Design::front_wheel_diameter_in ||
-      p->member == &Design::rear_wheel_diameter_in) {
-    return Group::wheels;
-  }
-  if (p->member == &Design::rear_pulley_teeth || p->member == &Design::rear_motor_pulley_teeth) {
-    return Group::rear;
-  }
-  return Group::outer;
-}
-
-// The group of a varying axis and its followers; none when a part axis spans groups.
-std::optional<Group> group_of(const Grid& grid, std::size_t k) {
-  const Group g = group_of(grid.varying()[k]->parameter);
-  for (const ParameterAxis* f : grid.followers(k)) {
-    if (group_of(f->parameter) != g) return std::nullopt;
-  }
-  return g;
-}
-
-// Whether the parameter's values vary over the grid (its own axis's, or a part axis's).
-bool is_varying(const Study& study, const ParameterInfo* p) {
-  const ParameterAxis* a = study.axis(p);
-  return a != nullptr && a->takes_several_values();
-}
-
-// The parameters of K_front and K_rear besides the wheels (eqs. 62-64).
-bool sets_gearbox_or_belt(double Design::*member) {
-  return member == &Design::gearbox_reduction || member == &Design::front_pulley_teeth ||
-         member == &Design::front_motor_pulley_teeth || member == &Design::rear_pulley_teeth ||
-         member == &Design::rear_motor_pulley_teeth;
-}
-
-// A parameter that sets the gearbox or a belt, itself or through a same_as link.
-bool is_kinematic(const ParameterInfo* p, const Grid& grid) {
-  if (sets_gearbox_or_belt(p->member)) return true;
-  return std::ranges::any_of(grid.links(), [&](const Grid::Link& link) {
-    return link.root == p && sets_gearbox_or_belt(link.target->member);
-  });
-}
-
-// Whether varying axis k (with its followers) sets the gearbox or a belt.
-bool is_kinematic(std::size_t k, const Grid& grid) {
-  return is_kinematic(grid.varying()[k]->parameter, grid) ||
-         std::ranges::any_of(grid.followers(k), [&](const ParameterAxis* f) {
-           return is_kinematic(f->parameter, grid);
-         });
-}
 
 // Sets the digits of combination `index` of `slots` (the last slot fastest) in d, with a part
 // axis's followers under kFollowers (none of the slots has any without it); returns their part of
@@ -126,10 +77,10 @@ std::optional<PrunedPlan> PrunedPlan::make(const Study& study, const Grid& grid,
   for (std::size_t k = 0; k < grid.varying().size(); ++k) {
     const AxisSlot slot{grid.varying()[k], grid.stride(k), k,
                         grid.followers(k).empty() ? nullptr : &grid.followers(k)};
-    const std::optional<Group> group = group_of(grid, k);
-    if (!group) return std::nullopt;
-    switch (*group) {
-      case Group::outer:
+    const std::optional<AxisClass> axis_class = class_of(grid, k);
+    if (!axis_class) return std::nullopt;
+    switch (*axis_class) {
+      case AxisClass::outer:
         if (is_kinematic(k, grid)) {
           plan.kinematic_.push_back(slot);
           plan.kinematic_count_ *= slot.axis->values.size();
@@ -138,11 +89,11 @@ std::optional<PrunedPlan> PrunedPlan::make(const Study& study, const Grid& grid,
           plan.motion_count_ *= slot.axis->values.size();
         }
         break;
-      case Group::wheels:
+      case AxisClass::wheels:
         wheels.push_back(slot);
         wheel_count *= slot.axis->values.size();
         break;
-      case Group::rear:
+      case AxisClass::rear:
         rear.push_back(slot);
         rear_count *= slot.axis->values.size();
         break;
@@ -151,14 +102,14 @@ std::optional<PrunedPlan> PrunedPlan::make(const Study& study, const Grid& grid,
   if (wheel_count > kMaxListed || rear_count > kMaxListed) return std::nullopt;
   // The robot's mass is set per group: no part of the rear belt may carry mass.
   for (const std::size_t k : grid.parts_mass().varying_axes_with_mass()) {
-    if (group_of(grid.varying()[k]->parameter) == Group::rear) return std::nullopt;
+    if (class_of(grid.varying()[k]->parameter) == AxisClass::rear) return std::nullopt;
   }
   for (const Grid::Link& link : grid.links()) {
-    const Group target = group_of(link.target);
+    const AxisClass target = class_of(link.target);
     const bool root_varies = is_varying(study, link.root);
-    const Group root = group_of(link.root);
+    const AxisClass root = class_of(link.root);
     if (!root_varies || root == target) continue;  // a constant, or inside one group
-    if (target != Group::rear || root != Group::outer) return std::nullopt;
+    if (target != AxisClass::rear || root != AxisClass::outer) return std::nullopt;
   }
   auto from_rear = [&](double Design::*member) {
     for (const AxisSlot& s : rear) {
@@ -169,7 +120,7 @@ std::optional<PrunedPlan> PrunedPlan::make(const Study& study, const Grid& grid,
     }
     for (const Grid::Link& link : grid.links()) {
       if (link.target->member == member) {
-        return group_of(link.root) == Group::rear && is_varying(study, link.root);
+        return class_of(link.root) == AxisClass::rear && is_varying(study, link.root);
       }
     }
     return false;
@@ -422,23 +373,25 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, const Be
     const RearCombo& combo = rear_[i];
     set_rear(combo, d);
     const double k_rear_here = k_rear(d);
-    if (!evaluator_->meets_wheel_speed_match(group.k_front, k_rear_here)) {
-      state.reject(Verdict::wheel_speed_match);
-      continue;
-    }
     [[maybe_unused]] BeltFit rear_belt;
-    if constexpr (kBelts) {
-      if (front_belt.fits) rear_belt = evaluator_->rear_belt(d);
-      if (!front_belt.fits || !rear_belt.fits) {
-        state.reject(Verdict::belt);
-        continue;
-      }
-    }
-    if constexpr (kWeight) {
-      if (over_weight) {
-        state.reject(Verdict::weight);
-        continue;
-      }
+    const Verdict failed =
+        first_failed_before_metrics([&]<Verdict v>(std::integral_constant<Verdict, v>) {
+          if constexpr (v == Verdict::ride_height) return true;  // every wheel pair listed meets it
+          if constexpr (v == Verdict::wheel_speed_match) {
+            return evaluator_->meets_wheel_speed_match(group.k_front, k_rear_here);
+          }
+          if constexpr (v == Verdict::belt) {
+            if constexpr (kBelts) {
+              if (front_belt.fits) rear_belt = evaluator_->rear_belt(d);
+              return front_belt.fits && rear_belt.fits;
+            }
+            return true;
+          }
+          if constexpr (v == Verdict::weight) return !over_weight;
+        });
+    if (failed != Verdict::feasible) {
+      state.reject(failed);
+      continue;
     }
     const std::uint64_t index = group.index_base + combo.index_part;
     if (verdict_shared && !state.observer) {
@@ -499,18 +452,20 @@ void PrunedPlan::finish_group_across_scenarios(GroupSetup& group, WorkerState& s
   for (std::size_t i = group.first; i < group.last; ++i) {
     const RearCombo& combo = rear_[i];
     set_rear(combo, d);
-    if (!evaluator_->meets_wheel_speed_match(group.k_front, k_rear(d))) {
-      state.reject(Verdict::wheel_speed_match);
-      continue;
-    }
-    if constexpr (kBelts) {
-      if (!front_belt.fits || !evaluator_->rear_belt(d).fits) {
-        state.reject(Verdict::belt);
-        continue;
-      }
-    }
-    if (!evaluator_->meets_weight(d)) {
-      state.reject(Verdict::weight);
+    const Verdict failed =
+        first_failed_before_metrics([&]<Verdict v>(std::integral_constant<Verdict, v>) {
+          if constexpr (v == Verdict::ride_height) return true;  // every wheel pair listed meets it
+          if constexpr (v == Verdict::wheel_speed_match) {
+            return evaluator_->meets_wheel_speed_match(group.k_front, k_rear(d));
+          }
+          if constexpr (v == Verdict::belt) {
+            if constexpr (kBelts) return front_belt.fits && evaluator_->rear_belt(d).fits;
+            return true;
+          }
+          if constexpr (v == Verdict::weight) return evaluator_->meets_weight(d);
+        });
+    if (failed != Verdict::feasible) {
+      state.reject(failed);
       continue;
     }
     state.judge_across_scenarios(d, group.index_base + combo.index_part);

@@ -1,5 +1,6 @@
 #pragma once
-// Constraint-aware enumeration of a study's grid. The grid factors into three groups of axes:
+// Constraint-aware enumeration of a study's grid. The grid factors into three classes of axes
+// (pruned_plan_axes.hpp):
 //   wheels: front and rear wheel diameter (the ride-height constraint sees only these);
 //   rear belt: rear pulley and rear motor pulley teeth (with the wheels and the front axle they
 //     decide the wheel-speed match, eq. 23);

@@ -12,12 +12,12 @@
 #include <thread>
 
 #include "drivesweep/model/metrics_batch.hpp"
-#include "drivesweep/sweep/baseline_judge.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/grid_cursor.hpp"
 #include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
 #include "drivesweep/sweep/stop_request.hpp"
+#include "drivesweep/sweep/study_evaluation.hpp"
 #include "drivesweep/sweep/top_k.hpp"
 #include "sweep/pruned_plan.hpp"
 #include "sweep/worker_state.hpp"
@@ -125,12 +125,6 @@ void pruned_worker(const PrunedPlan& plan, SharedProgress& progress, const std::
                });
 }
 
-// An uncertain study's scenarios (null in a plain study) and the evaluator its judges use.
-struct RobustContext {
-  const ScenarioSet* scenarios;
-  const Evaluator& evaluator;
-};
-
 // The calling thread's wait for the workers while it reports progress: woken by the last worker
 // to finish, so that a run ends as soon as its work does (no tick is waited out).
 class Finish {
@@ -155,19 +149,19 @@ class Finish {
 // Runs `worker(state)` on `jobs` threads. The calling thread reports progress, when there is any
 // to report, every kProgressInterval until the workers are done; otherwise it is one of them.
 // Each worker counts the feasible designs ahead of each of `targets`.
-// In an uncertain study (scenarios set) each worker judges designs across them with its own
+// In an uncertain study each worker judges designs across the scenarios with its own
 // RobustJudge, whose statistics on the Pareto axes its observer (if any) sees.
 template <class Worker>
 std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& study,
-                                     const RankTargets& targets, const RobustContext& robust,
+                                     const RankTargets& targets, const StudyEvaluation& evaluation,
                                      SharedProgress& progress, Worker&& worker) {
   const unsigned jobs = std::max(1u, options.jobs);
   std::vector<WorkerState> states;
   for (unsigned j = 0; j < jobs; ++j) {
     states.emplace_back(options.top, counts_for(study));
     WorkerState& s = states.back();
-    if (robust.scenarios) {
-      s.robust = std::make_unique<RobustJudge>(study, robust.evaluator, *robust.scenarios);
+    s.robust = evaluation.judge_across_scenarios();
+    if (s.robust) {
       s.robust->stop_on(options.stop);
       s.pairs = &progress.pairs;
     }
@@ -206,9 +200,8 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& s
 // ahead of the targets (the first `places` asked for, then a feasible baseline's); ties break by
 // grid index, so the merge order does not matter.
 SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Grid& grid,
-                  const RobustContext& robust, std::size_t top, RankTargets targets,
+                  const Evaluator& evaluator, std::size_t top, RankTargets targets,
                   const std::optional<BaselineStanding>& baseline, std::size_t places) {
-  const Evaluator& evaluator = robust.evaluator;
   SweepResult result;
   result.counts = counts_for(study);
   TopK<> best(top);
@@ -264,9 +257,11 @@ constexpr std::chrono::milliseconds kSpreadTimeAfterStop{300};
 // Pareto metrics their statistics on its axes. A stopped run keeps
 // those whose spread was finished within kSpreadTimeAfterStop (at least the best) and drops the
 // rest of its ranked list, noted in spreads_cut_at: its results cover what it finished.
-void add_spreads(const Study& study, const RobustContext& robust, const std::atomic<bool>* stop,
+void add_spreads(const StudyEvaluation& evaluation, const std::atomic<bool>* stop,
                  SweepResult& result) {
-  RobustJudge judge(study, robust.evaluator, *robust.scenarios);
+  const Study& study = evaluation.study();
+  const std::unique_ptr<RobustJudge> owned = evaluation.judge_across_scenarios();
+  RobustJudge& judge = *owned;
   std::optional<AxisStatistics> axes;
   if (!study.report.pareto.empty()) judge.stream_to(axes.emplace(study));
   const auto deadline = std::chrono::steady_clock::now() + kSpreadTimeAfterStop;
@@ -281,18 +276,6 @@ void add_spreads(const Study& study, const RobustContext& robust, const std::ato
     c.robust = judge.spread(c.design);
     if (axes) c.scenario_statistics = axes->values(c.robust->statistic);
   }
-}
-
-// An uncertain study's baseline (judge_baseline_across_scenarios): its place in the ranking
-// when it passes.
-std::optional<RankedIndex> judge_baseline_across(BaselineStanding& standing, const Study& study,
-                                                 const RobustContext& robust) {
-  const std::optional<RobustOutcome> outcome =
-      judge_baseline_across_scenarios(standing, study, robust.evaluator, *robust.scenarios);
-  if (!outcome || !standing.feasible()) return std::nullopt;
-  return RankedIndex{RobustJudge(study, robust.evaluator, *robust.scenarios)
-                         .rank_key(study.baseline->design, *outcome),
-                     standing.grid_index.value_or(std::numeric_limits<std::uint64_t>::max())};
 }
 
 // Gives an uncertain study's ranked designs their rank in a sweep of the nominal study that
@@ -346,22 +329,17 @@ Study nominal_study(const Study& study) {
 SweepResult run_sweep(const Study& study, const SweepOptions& options) {
   check_grid_ready(study, options.max_designs);
   const Grid grid(study);
-  const Evaluator evaluator(study);
+  const StudyEvaluation evaluation(study);  // the run's judges
+  const Evaluator& evaluator = evaluation.nominal();
   const std::optional<PrunedPlan> plan =
       options.prune ? PrunedPlan::make(study, grid, evaluator) : std::nullopt;
   SharedProgress progress(plan ? plan->group_count() : grid.size());
-  std::optional<ScenarioSet> scenarios;
-  if (study.uncertainty) scenarios.emplace(*study.uncertainty);
-  const RobustContext robust{scenarios ? &*scenarios : nullptr, evaluator};
   std::optional<BaselineStanding> baseline;
   std::optional<RankedIndex> baseline_entry;  // a feasible baseline's place in the ranking
   if (study.baseline) {
-    baseline = judge_baseline(*study.baseline, evaluator, grid.index_of(study.baseline->design));
-    if (scenarios) {
-      baseline_entry = judge_baseline_across(*baseline, study, robust);
-    } else if (baseline->feasible()) {
-      baseline_entry = ranked_entry(*baseline, evaluator);
-    }
+    BaselineJudgement judged = evaluation.baseline(grid.index_of(study.baseline->design));
+    baseline = judged.standing;
+    baseline_entry = judged.place;
   }
   // The places counted: those asked for, then a feasible baseline's.
   std::vector<RankedIndex> places = options.count_ahead_of;
@@ -370,23 +348,23 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
   const std::size_t asked = options.count_ahead_of.size();
   SweepResult result;
   if (!plan) {
-    auto states = run_workers(options, study, targets, robust, progress, [&](WorkerState& s) {
+    auto states = run_workers(options, study, targets, evaluation, progress, [&](WorkerState& s) {
       plain_worker(grid, evaluator, progress, options.stop, s);
     });
-    result = merge(states, study, grid, robust, options.top, targets, baseline, asked);
+    result = merge(states, study, grid, evaluator, options.top, targets, baseline, asked);
     result.interrupted = result.interrupted || progress.items.load() < grid.size();
   } else {
     progress.done = plan->ride_height_rejections();
-    auto states = run_workers(options, study, targets, robust, progress, [&](WorkerState& s) {
+    auto states = run_workers(options, study, targets, evaluation, progress, [&](WorkerState& s) {
       pruned_worker(*plan, progress, options.stop, s);
     });
-    result = merge(states, study, grid, robust, options.top, targets, baseline, asked);
+    result = merge(states, study, grid, evaluator, options.top, targets, baseline, asked);
     result.counts.by_verdict[static_cast<std::size_t>(Verdict::ride_height)] +=
         plan->ride_height_rejections();
     result.interrupted = result.interrupted || progress.items.load() < plan->group_count();
   }
-  if (scenarios) {
-    add_spreads(study, robust, options.stop, result);
+  if (evaluation.across_scenarios()) {
+    add_spreads(evaluation, options.stop, result);
     add_nominal_ranks(study, options, result);
   }
   if (!study.report.sensitivity.empty() && study.objective) {

@@ -23,7 +23,7 @@ namespace drivesweep {
 struct alignas(64) WorkerState {
   WorkerState(std::size_t top, Counts zero) : counts(std::move(zero)), best(top) {}
 
-  // n designs rejected by a geometric constraint (ride_height or wheel_speed_match).
+  // n designs rejected by a constraint checked before the metrics.
   void reject(Verdict v, std::uint64_t n = 1) noexcept {
     counts.by_verdict[static_cast<std::size_t>(v)] += n;
   }

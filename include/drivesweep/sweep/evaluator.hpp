@@ -54,17 +54,19 @@ class Evaluator {
   [[nodiscard]] std::vector<Metrics> metrics_of(std::span<const Design> designs) const;
   // The geometric constraints alone: feasible, ride_height, wheel_speed_match, belt or weight.
   [[nodiscard]] Verdict geometric_verdict(const Design& d) const noexcept {
-    const Verdict v = verdict_before_belts(d);
-    if (v != Verdict::feasible) return v;
     BeltFits unused;
-    return verdict_from_belts(d, unused);
+    return geometric_verdict(d, unused);
   }
   // geometric_verdict, keeping in `belts` the fits its belt check made: both of a design that
-  // passes it (as fit_belts gives them), whose metrics may then take them. (Inline, and in two
-  // steps, so that a design rejected before the belts costs no more than geometric_verdict.)
+  // passes it (as fit_belts gives them), whose metrics may then take them. (Inline, so that a
+  // design rejected before the belts costs no more than its first checks.)
   [[nodiscard]] Verdict geometric_verdict(const Design& d, BeltFits& belts) const noexcept {
-    const Verdict v = verdict_before_belts(d);
-    return v != Verdict::feasible ? v : verdict_from_belts(d, belts);
+    return first_failed_before_metrics([&]<Verdict v>(std::integral_constant<Verdict, v>) {
+      if constexpr (v == Verdict::ride_height) return meets_ride_height(d);
+      if constexpr (v == Verdict::wheel_speed_match) return meets_wheel_speed_match(d);
+      if constexpr (v == Verdict::belt) return fits_belts(d, belts);
+      if constexpr (v == Verdict::weight) return meets_weight(d);
+    });
   }
   // geometric_verdict, with both axles' belt metrics set in m whatever the verdict (for metrics
   // shown also when the geometry fails); each belt is fitted once.
@@ -159,11 +161,15 @@ class Evaluator {
   }
 
  private:
-  // The geometric constraints before the belts: feasible, ride_height or wheel_speed_match.
-  [[nodiscard]] Verdict verdict_before_belts(const Design& d) const noexcept;
-  // Those after them, for a design that met the others: feasible, belt or weight, the fits
+  // Whether both of d's belts fit (the rear one fitted only when the front one does), the fits
   // made kept in `belts`.
-  [[nodiscard]] Verdict verdict_from_belts(const Design& d, BeltFits& belts) const noexcept;
+  [[nodiscard]] bool fits_belts(const Design& d, BeltFits& belts) const noexcept {
+    if (belts_ == nullptr) return true;
+    belts.front = front_belt(d);
+    if (!belts.front.fits) return false;
+    belts.rear = rear_belt(d);
+    return belts.rear.fits;
+  }
   // Sets e's verdict, limit and objective from its metrics.
   void set_judgement(Evaluation& e) const noexcept;
   // The fit of the pulleys to `belt`; one that always fits (NaN metrics) without a belt.

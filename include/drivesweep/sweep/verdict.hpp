@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
 
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/study/study.hpp"
@@ -47,6 +49,21 @@ inline constexpr std::size_t kConstraintsBeforeMetrics = 4;
 [[nodiscard]] constexpr bool fails_before_metrics(Verdict v) noexcept {
   return constraint_position(v) < kConstraintsBeforeMetrics;
 }
+// The first constraint checked before the metrics that a design fails (Verdict::feasible: none),
+// asked in kConstraintOrder: meets(std::integral_constant<Verdict, v>{}) says whether it meets v.
+// Unrolled at compile time, so that each check inlines as if written out in that order.
+template <class Meets>
+[[nodiscard]] constexpr Verdict first_failed_before_metrics(Meets&& meets) {
+  return [&]<std::size_t... I>(std::index_sequence<I...>) {
+    Verdict failed = Verdict::feasible;
+    (void)((meets(std::integral_constant<Verdict, kConstraintOrder[I]>{}) ||
+            (failed = kConstraintOrder[I], false)) &&
+           ...);
+    return failed;
+  }
+  (std::make_index_sequence<kConstraintsBeforeMetrics>{});
+}
+
 // fails_before_metrics under its earlier name.
 [[nodiscard]] constexpr bool is_geometric_rejection(Verdict v) noexcept {
   return fails_before_metrics(v);
