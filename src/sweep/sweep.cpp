@@ -17,6 +17,7 @@
 #include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
 #include "drivesweep/sweep/stop_request.hpp"
+#include "drivesweep/sweep/study_evaluation.hpp"
 #include "drivesweep/sweep/top_k.hpp"
 #include "sweep/pruned_plan.hpp"
 #include "sweep/worker_state.hpp"
@@ -124,12 +125,6 @@ void pruned_worker(const PrunedPlan& plan, SharedProgress& progress, const std::
                });
 }
 
-// An uncertain study's scenarios (null in a plain study) and the evaluator its judges use.
-struct RobustContext {
-  const ScenarioSet* scenarios;
-  const Evaluator& evaluator;
-};
-
 // The calling thread's wait for the workers while it reports progress: woken by the last worker
 // to finish, so that a run ends as soon as its work does (no tick is waited out).
 class Finish {
@@ -154,19 +149,19 @@ class Finish {
 // Runs `worker(state)` on `jobs` threads. The calling thread reports progress, when there is any
 // to report, every kProgressInterval until the workers are done; otherwise it is one of them.
 // Each worker counts the feasible designs ahead of each of `targets`.
-// In an uncertain study (scenarios set) each worker judges designs across them with its own
+// In an uncertain study each worker judges designs across the scenarios with its own
 // RobustJudge, whose statistics on the Pareto axes its observer (if any) sees.
 template <class Worker>
 std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& study,
-                                     const RankTargets& targets, const RobustContext& robust,
+                                     const RankTargets& targets, const StudyEvaluation& evaluation,
                                      SharedProgress& progress, Worker&& worker) {
   const unsigned jobs = std::max(1u, options.jobs);
   std::vector<WorkerState> states;
   for (unsigned j = 0; j < jobs; ++j) {
     states.emplace_back(options.top, counts_for(study));
     WorkerState& s = states.back();
-    if (robust.scenarios) {
-      s.robust = std::make_unique<RobustJudge>(study, robust.evaluator, *robust.scenarios);
+    s.robust = evaluation.judge_across_scenarios();
+    if (s.robust) {
       s.robust->stop_on(options.stop);
       s.pairs = &progress.pairs;
     }
@@ -205,9 +200,8 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& s
 // ahead of the targets (the first `places` asked for, then a feasible baseline's); ties break by
 // grid index, so the merge order does not matter.
 SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Grid& grid,
-                  const RobustContext& robust, std::size_t top, RankTargets targets,
+                  const Evaluator& evaluator, std::size_t top, RankTargets targets,
                   const std::optional<BaselineStanding>& baseline, std::size_t places) {
-  const Evaluator& evaluator = robust.evaluator;
   SweepResult result;
   result.counts = counts_for(study);
   TopK<> best(top);
@@ -241,15 +235,15 @@ SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Gr
     grid.design_at(r.index, c.design);
     result.candidates.push_back(c);
   }
-  // The ranked designs' metrics, kBatchLanes at a time (every one met the constraints).
-  std::array<Design, kBatchLanes> designs;
-  std::array<Evaluation, kBatchLanes> evaluations;
-  for (std::size_t begin = 0; begin < result.candidates.size(); begin += kBatchLanes) {
-    const std::size_t n = std::min(kBatchLanes, result.candidates.size() - begin);
-    for (std::size_t l = 0; l < n; ++l) designs[l] = result.candidates[begin + l].design;
-    evaluator.judge_batch(std::span(designs).first(n), std::span(evaluations).first(n));
-    for (std::size_t l = 0; l < n; ++l)
-      result.candidates[begin + l].metrics = evaluations[l].metrics;
+  // The ranked designs' metrics (every one met the constraints).
+  std::vector<Design> designs;
+  for (const Candidate& c : result.candidates) designs.push_back(c.design);
+  const std::vector<Metrics> metrics = evaluator.metrics_of(designs);
+  for (std::size_t i = 0; i < metrics.size(); ++i) result.candidates[i].metrics = metrics[i];
+  // The designs the observer shows at the nominal values (an uncertain study's Pareto groups).
+  if (result.observer) {
+    result.observer->show_at_nominal(
+        evaluator.metrics_of(result.observer->designs_shown_at_nominal()));
   }
   return result;
 }
@@ -259,12 +253,17 @@ SweepResult merge(std::vector<WorkerState>& states, const Study& study, const Gr
 // within half a second however many designs are kept.
 constexpr std::chrono::milliseconds kSpreadTimeAfterStop{300};
 
-// Gives the ranked designs their spread across the scenarios, best first. A stopped run keeps
+// Gives the ranked designs their spread across the scenarios, best first, and in a study with
+// Pareto metrics their statistics on its axes. A stopped run keeps
 // those whose spread was finished within kSpreadTimeAfterStop (at least the best) and drops the
 // rest of its ranked list, noted in spreads_cut_at: its results cover what it finished.
-void add_spreads(const Study& study, const RobustContext& robust, const std::atomic<bool>* stop,
+void add_spreads(const StudyEvaluation& evaluation, const std::atomic<bool>* stop,
                  SweepResult& result) {
-  RobustJudge judge(study, robust.evaluator, *robust.scenarios);
+  const Study& study = evaluation.study();
+  const std::unique_ptr<RobustJudge> owned = evaluation.judge_across_scenarios();
+  RobustJudge& judge = *owned;
+  std::optional<AxisStatistics> axes;
+  if (!study.report.pareto.empty()) judge.stream_to(axes.emplace(study));
   const auto deadline = std::chrono::steady_clock::now() + kSpreadTimeAfterStop;
   for (std::size_t i = 0; i < result.candidates.size(); ++i) {
     if (i > 0 && stop_requested(stop) && std::chrono::steady_clock::now() > deadline) {
@@ -273,20 +272,10 @@ void add_spreads(const Study& study, const RobustContext& robust, const std::ato
       result.interrupted = true;
       return;
     }
-    result.candidates[i].robust = judge.spread(result.candidates[i].design);
+    Candidate& c = result.candidates[i];
+    c.robust = judge.spread(c.design);
+    if (axes) c.scenario_statistics = axes->values(c.robust->statistic);
   }
-}
-
-// An uncertain study's baseline (judge_baseline_across_scenarios): its place in the ranking
-// when it passes.
-std::optional<RankedIndex> judge_baseline_across(BaselineStanding& standing, const Study& study,
-                                                 const RobustContext& robust) {
-  const std::optional<RobustOutcome> outcome =
-      judge_baseline_across_scenarios(standing, study, robust.evaluator, *robust.scenarios);
-  if (!outcome || !standing.feasible()) return std::nullopt;
-  return RankedIndex{RobustJudge(study, robust.evaluator, *robust.scenarios)
-                         .rank_key(study.baseline->design, *outcome),
-                     standing.grid_index.value_or(std::numeric_limits<std::uint64_t>::max())};
 }
 
 // Gives an uncertain study's ranked designs their rank in a sweep of the nominal study that
@@ -337,87 +326,20 @@ Study nominal_study(const Study& study) {
   return nominal;
 }
 
-double ranked_value(const Study& study, const Candidate& c) noexcept {
-  return c.robust ? c.robust->statistic : c.metrics[study.objective->metric];
-}
-
-std::optional<RobustOutcome> judge_baseline_across_scenarios(BaselineStanding& standing,
-                                                             const Study& study,
-                                                             const Evaluator& evaluator,
-                                                             const ScenarioSet& scenarios) {
-  Evaluation& e = standing.evaluation;
-  if (evaluator.geometric_verdict(study.baseline->design) != Verdict::feasible) {
-    return std::nullopt;
-  }
-  RobustJudge judge(study, evaluator, scenarios);
-  const RobustOutcome outcome = judge.judge(study.baseline->design);
-  e.verdict = outcome.rejection.verdict;
-  e.limit = outcome.rejection.limit;
-  if (standing.feasible()) e.objective = outcome.statistic;
-  return outcome;
-}
-
-void Counts::add(const Counts& other) noexcept {
-  feasible += other.feasible;
-  for (std::size_t v = 0; v < kVerdictCount; ++v) by_verdict[v] += other.by_verdict[v];
-  for (std::size_t i = 0; i < by_limit.size() && i < other.by_limit.size(); ++i) {
-    by_limit[i] += other.by_limit[i];
-  }
-}
-
-std::uint64_t Counts::evaluated() const noexcept {
-  std::uint64_t n = feasible;
-  for (std::size_t v = 1; v < kVerdictCount; ++v) n += by_verdict[v];
-  return n;
-}
-
-Rejection Counts::last_rejecting() const noexcept {
-  if (rejected(Verdict::unreachable) > 0) return {Verdict::unreachable, 0};
-  if (rejected(Verdict::limits) > 0) {
-    for (std::size_t i = by_limit.size(); i-- > 0;) {
-      if (by_limit[i] > 0) return {Verdict::limits, i};
-    }
-    return {Verdict::limits, 0};
-  }
-  for (Verdict v :
-       {Verdict::weight, Verdict::belt, Verdict::wheel_speed_match, Verdict::ride_height}) {
-    if (rejected(v) > 0) return {v, 0};
-  }
-  return {};
-}
-
-std::string no_feasible_reason(const Study& study, const Counts& c) {
-  const Rejection last = c.last_rejecting();
-  if (last.verdict == Verdict::feasible) return "no design was evaluated";
-  return rejection_name(study, last) + " removed the last designs standing: it rejected the " +
-         std::to_string(c.rejected(last)) + " that met every constraint applied before it";
-}
-
-Counts counts_for(const Study& study) {
-  Counts c;
-  c.by_limit.assign(study.constraints.limits.size(), 0);
-  return c;
-}
-
 SweepResult run_sweep(const Study& study, const SweepOptions& options) {
   check_grid_ready(study, options.max_designs);
   const Grid grid(study);
-  const Evaluator evaluator(study);
+  const StudyEvaluation evaluation(study);  // the run's judges
+  const Evaluator& evaluator = evaluation.nominal();
   const std::optional<PrunedPlan> plan =
       options.prune ? PrunedPlan::make(study, grid, evaluator) : std::nullopt;
   SharedProgress progress(plan ? plan->group_count() : grid.size());
-  std::optional<ScenarioSet> scenarios;
-  if (study.uncertainty) scenarios.emplace(*study.uncertainty);
-  const RobustContext robust{scenarios ? &*scenarios : nullptr, evaluator};
   std::optional<BaselineStanding> baseline;
   std::optional<RankedIndex> baseline_entry;  // a feasible baseline's place in the ranking
   if (study.baseline) {
-    baseline = judge_baseline(*study.baseline, evaluator, grid.index_of(study.baseline->design));
-    if (scenarios) {
-      baseline_entry = judge_baseline_across(*baseline, study, robust);
-    } else if (baseline->feasible()) {
-      baseline_entry = ranked_entry(*baseline, evaluator);
-    }
+    BaselineJudgement judged = evaluation.baseline(grid.index_of(study.baseline->design));
+    baseline = judged.standing;
+    baseline_entry = judged.place;
   }
   // The places counted: those asked for, then a feasible baseline's.
   std::vector<RankedIndex> places = options.count_ahead_of;
@@ -426,24 +348,27 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
   const std::size_t asked = options.count_ahead_of.size();
   SweepResult result;
   if (!plan) {
-    auto states = run_workers(options, study, targets, robust, progress, [&](WorkerState& s) {
+    auto states = run_workers(options, study, targets, evaluation, progress, [&](WorkerState& s) {
       plain_worker(grid, evaluator, progress, options.stop, s);
     });
-    result = merge(states, study, grid, robust, options.top, targets, baseline, asked);
+    result = merge(states, study, grid, evaluator, options.top, targets, baseline, asked);
     result.interrupted = result.interrupted || progress.items.load() < grid.size();
   } else {
     progress.done = plan->ride_height_rejections();
-    auto states = run_workers(options, study, targets, robust, progress, [&](WorkerState& s) {
+    auto states = run_workers(options, study, targets, evaluation, progress, [&](WorkerState& s) {
       pruned_worker(*plan, progress, options.stop, s);
     });
-    result = merge(states, study, grid, robust, options.top, targets, baseline, asked);
+    result = merge(states, study, grid, evaluator, options.top, targets, baseline, asked);
     result.counts.by_verdict[static_cast<std::size_t>(Verdict::ride_height)] +=
         plan->ride_height_rejections();
     result.interrupted = result.interrupted || progress.items.load() < plan->group_count();
   }
-  if (scenarios) {
-    add_spreads(study, robust, options.stop, result);
+  if (evaluation.across_scenarios()) {
+    add_spreads(evaluation, options.stop, result);
     add_nominal_ranks(study, options, result);
+  }
+  if (!study.report.sensitivity.empty() && study.objective) {
+    result.sensitivity = compute_sensitivity(study, result.candidates);
   }
   return result;
 }
