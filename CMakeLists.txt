@@ -71,15 +71,22 @@ set(DRIVESWEEP_NO_PSABI "$<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-psabi>")
 set_source_files_properties(src/model/exact_motion.cpp src/model/physical_motion.cpp
                             src/model/physical_curve.cpp src/model/sprint_integrals.cpp
                             PROPERTIES COMPILE_OPTIONS "${DRIVESWEEP_NO_PSABI}")
-# The kernel reads no errno, so its square roots may be vector instructions (the same roots).
+# The kernels hold their lanes in native registers (detail/native_lanes.hpp): GCC's note that a
+# vector operation is lowered piecewise, or lane by lane, is an error in them, on x86-64 and
+# aarch64 (elsewhere the baseline's 128-bit vectors are the compiler's to lower).
+set(DRIVESWEEP_LANE_KERNEL_OPTIONS "${DRIVESWEEP_NO_PSABI}")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND
+   (DRIVESWEEP_X86 OR CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$"))
+  list(APPEND DRIVESWEEP_LANE_KERNEL_OPTIONS "-Werror=vector-operation-performance")
+endif()
 set_source_files_properties(src/model/metrics_lanes_baseline.cpp PROPERTIES COMPILE_OPTIONS
-                            "-fno-math-errno;${DRIVESWEEP_NO_PSABI}")
+                            "${DRIVESWEEP_LANE_KERNEL_OPTIONS}")
 if(DRIVESWEEP_X86)
   target_compile_definitions(drivesweep_core PRIVATE DRIVESWEEP_LANE_KERNELS_X86=1)
   set_source_files_properties(src/model/metrics_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS
-                              "-mavx2;-fno-math-errno;${DRIVESWEEP_NO_PSABI}")
+                              "-mavx2;${DRIVESWEEP_LANE_KERNEL_OPTIONS}")
   set_source_files_properties(src/model/metrics_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS
-                              "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mavx512cd;-fno-math-errno;${DRIVESWEEP_NO_PSABI}")
+                              "-mavx512f;-mavx512dq;-mavx512bw;-mavx512vl;-mavx512cd;${DRIVESWEEP_LANE_KERNEL_OPTIONS}")
 endif()
 add_library(drivesweep::core ALIAS drivesweep_core)
 target_include_directories(drivesweep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -95,13 +95,16 @@ void BM_ExactEvaluator(benchmark::State& state) { run(state, SimulationSettings{
 // The same designs through the batch evaluator, kBatchLanes at a time; items are designs.
 // Argument 0: in the sample's (grid) order, as the sweep hands them over; 1: shuffled, so that
 // the lanes of a batch need different numbers of Newton steps.
-void run_batch(benchmark::State& state, const SimulationSettings& s, std::vector<Design> designs) {
+// The kernel: the one in use (the fastest this CPU runs, or DRIVESWEEP_LANES's), or a given one.
+void run_batch(benchmark::State& state, const SimulationSettings& s, std::vector<Design> designs,
+               LaneKernel kernel = lane_kernel_in_use()) {
   designs.resize(designs.size() / kBatchLanes * kBatchLanes);
   if (state.range(0) != 0) std::shuffle(designs.begin(), designs.end(), std::mt19937_64(1));
   std::array<Metrics, kBatchLanes> out;
   std::size_t i = 0;
   for (auto _ : state) {
-    compute_metrics_batch(std::span(designs).subspan(i, kBatchLanes), s, kDistance16Ft, out);
+    compute_metrics_batch(std::span(designs).subspan(i, kBatchLanes), s, kDistance16Ft, out,
+                          Axle::front, kernel);
     benchmark::DoNotOptimize(out);
     i += kBatchLanes;
     if (i == designs.size()) i = 0;
@@ -239,6 +242,39 @@ BENCHMARK(BM_PhysicalSweepStudy)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// The batch evaluator on each kernel this CPU runs (BM_Lanes/MODEL/KERNEL), in grid order; items
+// are designs. The models' mixes as above: the spec model's, the physical model's (a third of
+// its designs with a battery-current limit, which the lanes leave to the plain path), and the
+// physical model's without that limit (every design in the lanes).
+void register_lane_kernel_benchmarks() {
+  struct Mix {
+    const char* name;
+    SimulationSettings settings;
+    std::vector<Design> designs;
+  };
+  std::vector<Design> no_limit = physical_designs();
+  for (Design& d : no_limit) d.esc_battery_current_limit_a = 0.0;
+  const std::vector<Mix> mixes{{"spec", SimulationSettings{}, sample_designs()},
+                               {"physical", kPhysicalExact, physical_designs()},
+                               {"physical_no_battery_limit", kPhysicalExact, no_limit}};
+  for (const Mix& mix : mixes) {
+    for (const LaneKernel kernel : supported_lane_kernels()) {
+      const std::string name =
+          std::string("BM_Lanes/") + mix.name + "/" + std::string(lane_kernel_name(kernel));
+      benchmark::RegisterBenchmark(name.c_str(), [mix, kernel](benchmark::State& state) {
+        run_batch(state, mix.settings, mix.designs, kernel);
+      })->Arg(0);
+    }
+  }
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  register_lane_kernel_benchmarks();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -56,6 +56,30 @@ if(DRIVESWEEP_X86)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/lane_objects_check.cmake)
 endif()
 
+# Every shipped study gives the same results.csv and results.json under each batch kernel this
+# CPU runs (DRIVESWEEP_LANES; tests/lanes_same_results_check.sh).
+add_test(NAME lanes.every_kernel_gives_the_same_study_results
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lanes_same_results_check.sh $<TARGET_FILE:drivesweep>
+                 ${PROJECT_SOURCE_DIR}/studies)
+set_tests_properties(lanes.every_kernel_gives_the_same_study_results PROPERTIES TIMEOUT 600)
+# DRIVESWEEP_LANES: a name that is no kernel's is refused for any command, in one line naming the
+# kernels this CPU runs; validate shows the kernel in use.
+add_test(NAME cli.lanes_unknown_kernel_is_refused
+         COMMAND ${CMAKE_COMMAND} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/lanes_unknown_kernel
+                 -DEXPECTED_EXIT=2 -DERROR_LINES=1
+                 "-DTEXT=error: DRIVESWEEP_LANES=sse9: not a kernel's name; the kernels this CPU runs are baseline"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_case.cmake --
+                 $<TARGET_FILE:drivesweep> validate ${PROJECT_SOURCE_DIR}/studies/shear-force.json)
+set_tests_properties(cli.lanes_unknown_kernel_is_refused PROPERTIES ENVIRONMENT DRIVESWEEP_LANES=sse9)
+add_test(NAME cli.lanes_validate_shows_the_kernel_in_use
+         COMMAND ${CMAKE_COMMAND} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/lanes_validate
+                 -DEXPECTED_EXIT=0
+                 "-DTEXT=Lanes: baseline (DRIVESWEEP_LANES; this CPU has baseline"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_case.cmake --
+                 $<TARGET_FILE:drivesweep> validate ${PROJECT_SOURCE_DIR}/studies/shear-force.json)
+set_tests_properties(cli.lanes_validate_shows_the_kernel_in_use PROPERTIES
+                     ENVIRONMENT DRIVESWEEP_LANES=baseline)
+
 # cmake --install into a temporary prefix, and the installed program runs a shipped study with
 # its plots drawn by the installed plot.py (tests/install_check.sh).
 add_test(NAME install.installed_program_runs_a_shipped_study

@@ -634,5 +634,54 @@ TEST_P(LaneKernelBatch, PhysicalEulerIsComputedDesignByDesign) {
                             kDistance16Ft);
 }
 
+// The kernels side by side: each this CPU runs gives the baseline kernel's bits for every metric
+// of both models' random designs, in full and partial batches (the tests above compare each with
+// the plain path).
+TEST(MetricsBatch, EveryKernelGivesTheBaselineKernelsBits) {
+  const std::vector<LaneKernel> kernels = supported_lane_kernels();
+  for (const DriveModel model : {DriveModel::spec, DriveModel::physical}) {
+    SimulationSettings s;
+    s.model = model;
+    const std::vector<Design> designs =
+        model == DriveModel::physical ? random_physical_designs(803, 29) : random_designs(803, 29);
+    for (std::size_t begin = 0; begin < designs.size(); begin += kBatchLanes) {
+      const std::size_t n = std::min(kBatchLanes, designs.size() - begin);
+      const auto batch = std::span(designs).subspan(begin, n);
+      std::vector<Metrics> baseline(n);
+      compute_metrics_batch(batch, s, kDistance16Ft, baseline, Axle::front, LaneKernel::baseline);
+      for (const LaneKernel kernel : kernels) {
+        std::vector<Metrics> out(n);
+        compute_metrics_batch(batch, s, kDistance16Ft, out, Axle::front, kernel);
+        for (std::size_t i = 0; i < n; ++i) {
+          for (std::size_t m = 0; m < kMetricCount; ++m) {
+            ASSERT_EQ(std::bit_cast<std::uint64_t>(out[i].values[m]),
+                      std::bit_cast<std::uint64_t>(baseline[i].values[m]))
+                << kernel_name(kernel) << ", design " << begin + i << ", metric " << m;
+          }
+        }
+      }
+    }
+  }
+}
+
+// The batch without a kernel runs the one chosen last (DRIVESWEEP_LANES's), else the fastest.
+TEST(MetricsBatch, TheKernelInUseIsTheOneChosen) {
+  EXPECT_EQ(lane_kernel_in_use(), fastest_lane_kernel());
+  use_lane_kernel(LaneKernel::baseline);
+  EXPECT_EQ(lane_kernel_in_use(), LaneKernel::baseline);
+  use_lane_kernel(fastest_lane_kernel());
+  EXPECT_EQ(lane_kernel_in_use(), fastest_lane_kernel());
+}
+
+TEST(MetricsBatch, KernelsAreNamedAsTheSwitchNamesThem) {
+  for (const LaneKernel k : {LaneKernel::baseline, LaneKernel::avx2, LaneKernel::avx512}) {
+    EXPECT_EQ(lane_kernel_name(k), kernel_name(k));
+    EXPECT_EQ(lane_kernel_named(kernel_name(k)), k);
+  }
+  EXPECT_EQ(lane_kernel_named("AVX2"), std::nullopt);
+  EXPECT_EQ(lane_kernel_named("sse2"), std::nullopt);
+  EXPECT_EQ(lane_kernel_named(""), std::nullopt);
+}
+
 }  // namespace
 }  // namespace drivesweep

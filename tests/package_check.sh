@@ -16,7 +16,7 @@ fail() { echo "package_check: $*" >&2; exit 1; }
 
 "$cpack_command" -G DEB --config "$build_dir/CPackConfig.cmake" -B "$work/pkg" \
   >"$work/cpack.txt" 2>&1 || fail "cpack failed: $(cat "$work/cpack.txt")"
-version=$("$build_dir/drivesweep" --version | sed 's/^drivesweep //')
+version=$("$build_dir/drivesweep" --version | sed -n "1s/^drivesweep //p")
 deb=$work/pkg/drivesweep_${version}_$(dpkg --print-architecture).deb
 [[ -f $deb ]] || fail "no $(basename "$deb"); cpack made: $(ls "$work/pkg")"
 
@@ -56,7 +56,7 @@ declared=$(field Depends | items)
 [[ $declared == "$wanted" ]] || fail "Depends: $(field Depends); dpkg-shlibdeps and the plots" \
   "need: $(echo "$wanted" | paste -sd, | sed 's/,/, /g') (set them in cmake/package.cmake)"
 
-[[ $("$bin" --version) == "drivesweep $version" ]] ||
+[[ $("$bin" --version | head -n 1) == "drivesweep $version" ]] ||
   fail "usr/bin/drivesweep --version printed $("$bin" --version)"
 # A python3 that notes which plot script it was given, then runs it.
 cat > "$work/python" <<SCRIPT

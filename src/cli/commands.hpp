@@ -55,5 +55,7 @@ void setup_list(CLI::App& app, int& exit_code);
 void setup_schema(CLI::App& app, int& exit_code);
 void setup_help(CLI::App& app, int& exit_code);     // `help [COMMAND]`, as --help
 void setup_version(CLI::App& app, int& exit_code);  // `version`, as --version
+// "drivesweep VERSION", and on a second line the batch kernel in use (`version`, --version).
+[[nodiscard]] std::string version_text();
 
 }  // namespace drivesweep::cli

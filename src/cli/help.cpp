@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/lanes_switch.hpp"
 #include "drivesweep/io/input_error.hpp"
 
 namespace drivesweep::cli {
@@ -46,10 +47,14 @@ void setup_help(CLI::App& app, int& exit_code) {
   });
 }
 
+std::string version_text() {
+  return std::string("drivesweep ") + DRIVESWEEP_VERSION + "\nlanes: " + describe_lanes();
+}
+
 void setup_version(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand("version", "Show drivesweep's version (as --version)");
   sub->callback([&exit_code] {
-    std::cout << "drivesweep " << DRIVESWEEP_VERSION << "\n";
+    std::cout << version_text() << "\n";
     exit_code = kExitOk;
   });
 }

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/lanes_switch.hpp"
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/output_error.hpp"
 #include "drivesweep/io/system_reason.hpp"
@@ -42,7 +43,8 @@ int run_command(int argc, char** argv) {
   // disk (exit 3, the earlier results kept) instead of killing the run mid-write.
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"drivesweep: sweep, rank and simulate robot drivetrain designs", "drivesweep"};
-  app.set_version_flag("--version", std::string("drivesweep ") + DRIVESWEEP_VERSION);
+  if (!cli::apply_lanes_switch()) return cli::kExitBadInput;
+  app.set_version_flag("--version", cli::version_text());
   app.require_subcommand(1);
   app.footer(cli::kExitCodesHelp);
   int exit_code = cli::kExitOk;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/lanes_switch.hpp"
 #include "drivesweep/io/json_document.hpp"
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/drive_model.hpp"
@@ -94,6 +95,7 @@ int run_validate(const ValidateOptions& o) {
   }
   std::cout << "\nRaw grid: " << format_count(raw_grid_size(study), "design") << "\n"
             << "Simulation: " << describe_simulation(study) << "\n"
+            << "Lanes: " << describe_lanes() << "\n"
             << "Objective: " << describe_objective(study) << "\n"
             << "Constraints:";
   const auto constraints = describe_constraints(study);

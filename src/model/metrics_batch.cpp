@@ -1,6 +1,7 @@
 #include "drivesweep/model/metrics_batch.hpp"
 
 #include <array>
+#include <atomic>
 #include <cassert>
 #include <limits>
 #include <vector>
@@ -12,33 +13,39 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// A build's kernels for one model: designs in lanes, and designs in scenarios.
-struct Kernels {
-  lanes::Kernel designs;
-  lanes::ScenarioKernel scenarios;
+// One build's kernels: designs in lanes, and designs in scenarios, for either model.
+struct TargetKernels {
+  lanes::Kernel spec;
+  lanes::ScenarioKernel spec_scenarios;
+  lanes::Kernel physical;
+  lanes::ScenarioKernel physical_scenarios;
 };
 
-Kernels kernels_of(LaneKernel k, DriveModel model) noexcept {
-  using namespace lanes;
-  const bool physical = model == DriveModel::physical;
-  switch (k) {
+// Every build's, by LaneKernel; off x86-64 only the baseline is built (and supported).
+constexpr TargetKernels kBaselineKernels{lanes::kernel_baseline, lanes::scenario_kernel_baseline,
+                                         lanes::physical_kernel_baseline,
+                                         lanes::physical_scenario_kernel_baseline};
 #if DRIVESWEEP_LANE_KERNELS_X86
-    case LaneKernel::avx512:
-      return physical ? Kernels{physical_kernel_avx512, physical_scenario_kernel_avx512}
-                      : Kernels{kernel_avx512, scenario_kernel_avx512};
-    case LaneKernel::avx2:
-      return physical ? Kernels{physical_kernel_avx2, physical_scenario_kernel_avx2}
-                      : Kernels{kernel_avx2, scenario_kernel_avx2};
+constexpr std::array<TargetKernels, kLaneKernelCount> kTargetKernels{
+    kBaselineKernels,
+    TargetKernels{lanes::kernel_avx2, lanes::scenario_kernel_avx2, lanes::physical_kernel_avx2,
+                  lanes::physical_scenario_kernel_avx2},
+    TargetKernels{lanes::kernel_avx512, lanes::scenario_kernel_avx512,
+                  lanes::physical_kernel_avx512, lanes::physical_scenario_kernel_avx512}};
 #else
-    case LaneKernel::avx512:
-    case LaneKernel::avx2:
+constexpr std::array<TargetKernels, kLaneKernelCount> kTargetKernels{
+    kBaselineKernels, kBaselineKernels, kBaselineKernels};
 #endif
-    case LaneKernel::baseline:
-      break;
-  }
-  return physical ? Kernels{physical_kernel_baseline, physical_scenario_kernel_baseline}
-                  : Kernels{kernel_baseline, scenario_kernel_baseline};
+
+const TargetKernels& kernels_of(LaneKernel k) noexcept {
+  return kTargetKernels[static_cast<std::size_t>(k)];
 }
+
+constexpr std::array<std::string_view, kLaneKernelCount> kLaneKernelNames{"baseline", "avx2",
+                                                                          "avx512"};
+
+// The kernel use_lane_kernel chose, or -1: the fastest.
+std::atomic<int> chosen_lane_kernel{-1};
 
 lanes::LaneSettings lane_settings(const SimulationSettings& s, std::optional<double> distance_m,
                                   Axle axle) noexcept {
@@ -61,6 +68,26 @@ std::vector<LaneKernel> supported_lane_kernels() {
   return out;
 }
 
+LaneKernel lane_kernel_in_use() noexcept {
+  const int chosen = chosen_lane_kernel.load(std::memory_order_relaxed);
+  return chosen < 0 ? fastest_lane_kernel() : static_cast<LaneKernel>(chosen);
+}
+
+void use_lane_kernel(LaneKernel kernel) noexcept {
+  chosen_lane_kernel.store(static_cast<int>(kernel), std::memory_order_relaxed);
+}
+
+std::string_view lane_kernel_name(LaneKernel kernel) noexcept {
+  return kLaneKernelNames[static_cast<std::size_t>(kernel)];
+}
+
+std::optional<LaneKernel> lane_kernel_named(std::string_view name) noexcept {
+  for (std::size_t i = 0; i < kLaneKernelCount; ++i) {
+    if (kLaneKernelNames[i] == name) return static_cast<LaneKernel>(i);
+  }
+  return std::nullopt;
+}
+
 LaneKernel fastest_lane_kernel() noexcept {
   static const LaneKernel fastest = [] {
     try {
@@ -75,13 +102,13 @@ LaneKernel fastest_lane_kernel() noexcept {
 void compute_metrics_batch(std::span<const Design> designs, const SimulationSettings& s,
                            std::optional<double> distance_m, std::span<Metrics> out,
                            Axle axle) noexcept {
-  compute_metrics_batch(designs, s, distance_m, out, axle, fastest_lane_kernel());
+  compute_metrics_batch(designs, s, distance_m, out, axle, lane_kernel_in_use());
 }
 
 void compute_metrics_batch(std::span<const Design* const> designs, const SimulationSettings& s,
                            std::optional<double> distance_m, std::span<Metrics> out,
                            Axle axle) noexcept {
-  compute_metrics_batch(designs, s, distance_m, out, axle, fastest_lane_kernel());
+  compute_metrics_batch(designs, s, distance_m, out, axle, lane_kernel_in_use());
 }
 
 void compute_metrics_batch(std::span<const Design> designs, const SimulationSettings& s,
@@ -106,9 +133,9 @@ void compute_metrics_batch(std::span<const Design* const> designs, const Simulat
     }
     return;
   }
-  const unsigned uncovered =
-      kernels_of(kernel, s.model)
-          .designs(designs.data(), designs.size(), lane_settings(s, distance_m, axle), out.data());
+  const TargetKernels& kernels = kernels_of(kernel);
+  const unsigned uncovered = (s.model == DriveModel::physical ? kernels.physical : kernels.spec)(
+      designs.data(), designs.size(), lane_settings(s, distance_m, axle), out.data());
   for (std::size_t i = 0; i < designs.size(); ++i) {
     if ((uncovered >> i & 1u) != 0) out[i] = compute_metrics(*designs[i], s, distance_m, axle);
   }
@@ -144,7 +171,7 @@ void MetricColumns::set_lane(std::size_t lane, const Metrics& m) noexcept {
 void compute_scenario_metrics_batch(const ScenarioLanes& batch, const SimulationSettings& s,
                                     std::optional<double> distance_m, MetricColumns& columns,
                                     Axle axle) noexcept {
-  compute_scenario_metrics_batch(batch, s, distance_m, columns, axle, fastest_lane_kernel());
+  compute_scenario_metrics_batch(batch, s, distance_m, columns, axle, lane_kernel_in_use());
 }
 
 void compute_scenario_metrics_batch(const ScenarioLanes& batch, const SimulationSettings& s,
@@ -155,8 +182,10 @@ void compute_scenario_metrics_batch(const ScenarioLanes& batch, const Simulation
   // As compute_metrics_batch: the lanes compute the exact method, Euler runs lane by lane.
   unsigned uncovered = (1u << batch.count) - 1;
   if (s.method == Method::exact) {
+    const TargetKernels& kernels = kernels_of(kernel);
     uncovered =
-        kernels_of(kernel, s.model).scenarios(batch, lane_settings(s, distance_m, axle), columns);
+        (s.model == DriveModel::physical ? kernels.physical_scenarios : kernels.spec_scenarios)(
+            batch, lane_settings(s, distance_m, axle), columns);
   }
   for (std::size_t l = 0; l < batch.count; ++l) {
     if ((uncovered >> l & 1u) != 0) {

@@ -26,8 +26,9 @@ using Kernel = unsigned (*)(const Design* const* designs, std::size_t count, con
 using ScenarioKernel = unsigned (*)(const ScenarioLanes& batch, const LaneSettings& s,
                                     MetricColumns& columns) noexcept;
 
-// metrics_lanes_kernel.inc, built for the x86-64 baseline (SSE2) and, on x86-64, for AVX2 and
-// AVX-512 (F, DQ, BW, VL, CD); only call a build the CPU supports.
+// metrics_lanes_kernel.inc, built for the build's baseline (SSE2 on x86-64, NEON on aarch64)
+// and, on x86-64, for AVX2 and AVX-512 (F, DQ, BW, VL, CD), each on its native registers
+// (detail/native_lanes.hpp); only call a build the CPU supports.
 unsigned kernel_baseline(const Design* const*, std::size_t, const LaneSettings&, Metrics*) noexcept;
 unsigned scenario_kernel_baseline(const ScenarioLanes&, const LaneSettings&,
                                   MetricColumns&) noexcept;

@@ -15,7 +15,7 @@
 #include <limits>
 
 #include "drivesweep/model/detail/exponential_time_solve.hpp"
-#include "drivesweep/model/detail/lanes.hpp"
+#include "drivesweep/model/detail/native_lanes.hpp"
 #include "drivesweep/model/detail/portable_exp.hpp"
 #include "drivesweep/model/exact_motion.hpp"
 #include "drivesweep/model/metrics_batch.hpp"
@@ -40,7 +40,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kLargest = std::numeric_limits<double>::max();
 
-[[gnu::always_inline]] inline V broadcast(double x) { return V{} + x; }
+[[gnu::always_inline]] inline V broadcast(double x) { return V::broadcast(x); }
+
+// The lanes below `count` whose mask is clear, bit l for lane l.
+[[gnu::always_inline]] inline unsigned uncovered_lanes(M covered, std::size_t count) noexcept {
+  return ~set_lanes(covered) & ((1u << count) - 1u);
+}
 
 // One design per lane; lanes past the batch's size repeat its last design.
 struct LaneDesigns {
@@ -163,8 +168,7 @@ struct LaneMotion {
   const M flat = m.has_flat & (angle <= m.flat_angle);
   // The flat phase, w0 = 0: tau = 2 remaining / (0 + sqrt(0 + 2 alpha remaining)).
   const V flat_remaining = angle - 0.0;
-  V root = 0.0 * 0.0 + 2.0 * m.alpha * flat_remaining;
-  for (std::size_t l = 0; l < kLaneCount; ++l) root[l] = std::sqrt(root[l]);
+  const V root = sqrt(0.0 * 0.0 + 2.0 * m.alpha * flat_remaining);
   const V in_flat = 0.0 + 2.0 * flat_remaining / (0.0 + root);
   // The exponential phase.
   const V remaining = angle - m.flat_angle;
@@ -285,14 +289,12 @@ static_assert(kMetricCount - kSpecMetricCount == 10);
     for (std::size_t m = 0; m < kLaneCount; ++m) block[b][m] = r.metric[b * kLaneCount + m];
     transpose(block[b]);
   }
-  unsigned uncovered = 0;
   for (std::size_t l = 0; l < count; ++l) {
     std::memcpy(&out[l].values[0], &block[0][l], sizeof(V));
     std::memcpy(&out[l].values[kLaneCount], &block[1][l], sizeof(V));
     std::memcpy(&out[l].values[kSpecMetricCount], kAbsentInSpecModel, sizeof kAbsentInSpecModel);
-    if (r.covered[l] == 0) uncovered |= 1u << l;
   }
-  return uncovered;
+  return uncovered_lanes(r.covered, count);
 }
 
 // The lanes' metrics as columns: the first `stored` metrics from the lanes, the rest NaN;
@@ -307,11 +309,7 @@ static_assert(kMetricCount - kSpecMetricCount == 10);
   for (std::size_t m = stored; m < kMetricCount; ++m) {
     std::memcpy(columns.values[m].data(), &absent, sizeof(V));
   }
-  unsigned uncovered = 0;
-  for (std::size_t l = 0; l < count; ++l) {
-    if (covered[l] == 0) uncovered |= 1u << l;
-  }
-  return uncovered;
+  return uncovered_lanes(covered, count);
 }
 
 // compute_metrics' spec model on the lanes.

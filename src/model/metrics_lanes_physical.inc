@@ -94,8 +94,7 @@ struct LanePhysicalConstants {
                                                         V emf) noexcept {
   if (!q.any_battery_limit) return broadcast(kInf);
   const V p = q.battery_power;
-  V root = physical_formulas::battery_root_argument(emf, q.motor_resistance, p);
-  for (std::size_t l = 0; l < kLaneCount; ++l) root[l] = std::sqrt(root[l]);
+  const V root = sqrt(physical_formulas::battery_root_argument(emf, q.motor_resistance, p));
   return select(q.has_battery_limit, physical_formulas::battery_limited_current(p, emf, root),
                 broadcast(kInf));
 }
@@ -235,8 +234,7 @@ struct LanePhysicalMotion {
   const V angle = s.distance_m / q.k;
   const M flat = m.has_flat & (angle <= m.flat_angle);
   const V flat_remaining = angle - 0.0;
-  V root = 0.0 * 0.0 + 2.0 * m.alpha * flat_remaining;
-  for (std::size_t l = 0; l < kLaneCount; ++l) root[l] = std::sqrt(root[l]);
+  const V root = sqrt(0.0 * 0.0 + 2.0 * m.alpha * flat_remaining);
   const V in_flat = 0.0 + 2.0 * flat_remaining / (0.0 + root);
   const V remaining = angle - m.flat_angle;
   const V beta = (m.omega_target - m.exp_omega_start) / m.omega_target;
@@ -267,8 +265,7 @@ struct LaneCost {
 // pack_draw_at_power's I_b.
 [[gnu::always_inline]] inline V esc_current_at_power(const LanePhysicalConstants& q,
                                                      V power) noexcept {
-  V root = max_of(q.volts * q.volts - 4.0 * q.sag_resistance * power, V{});
-  for (std::size_t l = 0; l < kLaneCount; ++l) root[l] = std::sqrt(root[l]);
+  const V root = sqrt(max_of(q.volts * q.volts - 4.0 * q.sag_resistance * power, V{}));
   return sprint_formulas::esc_current(power, q.volts, root);
 }
 
@@ -292,12 +289,8 @@ struct LaneCost {
   const V sag = q.sag_resistance;
   const V p0 = current * (q.kt * 0.0 + current * q.motor_resistance);
   const V p1 = current * (q.kt * omega1 + current * q.motor_resistance);
-  V r0 = max_of(v * v - 4.0 * sag * p0, V{});
-  V r1 = max_of(v * v - 4.0 * sag * p1, V{});
-  for (std::size_t l = 0; l < kLaneCount; ++l) {
-    r0[l] = std::sqrt(r0[l]);
-    r1[l] = std::sqrt(r1[l]);
-  }
+  const V r0 = sqrt(max_of(v * v - 4.0 * sag * p0, V{}));
+  const V r1 = sqrt(max_of(v * v - 4.0 * sag * p1, V{}));
   LaneCost cost;
   cost.heat = current * current * q.motor_resistance * tau;
   cost.peak =
@@ -402,17 +395,18 @@ struct LanePhysicalResults {
     for (std::size_t m = 0; m < kLaneCount; ++m) block[b][m] = r.metric[b * kLaneCount + m];
     transpose(block[b]);
   }
-  unsigned uncovered = 0;
+  constexpr std::size_t kRest = kMetricCount - kBlocks * kLaneCount;
+  double rest[kRest][kLaneCount];
+  for (std::size_t i = 0; i < kRest; ++i) {
+    std::memcpy(rest[i], &r.metric[kBlocks * kLaneCount + i], sizeof(V));
+  }
   for (std::size_t l = 0; l < count; ++l) {
     for (std::size_t b = 0; b < kBlocks; ++b) {
       std::memcpy(&out[l].values[b * kLaneCount], &block[b][l], sizeof(V));
     }
-    for (std::size_t i = kBlocks * kLaneCount; i < kMetricCount; ++i) {
-      out[l].values[i] = r.metric[i][l];
-    }
-    if (r.covered[l] == 0) uncovered |= 1u << l;
+    for (std::size_t i = 0; i < kRest; ++i) out[l].values[kBlocks * kLaneCount + i] = rest[i][l];
   }
-  return uncovered;
+  return uncovered_lanes(r.covered, count);
 }
 
 // compute_metrics' physical model on the lanes.

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "drivesweep/model/design.hpp"
@@ -73,11 +74,21 @@ void compute_scenario_metrics_batch(const ScenarioLanes& batch, const Simulation
                                     std::optional<double> distance_m, MetricColumns& columns,
                                     Axle axle = Axle::front) noexcept;
 
-// The builds of the lanes' kernel: every one gives the same bits. The batch above runs the
-// fastest this CPU supports; tests run each.
+// The builds of the lanes' kernel, one per instruction set: every one gives the same bits. The
+// baseline is the build's own target (SSE2 on x86-64, NEON on aarch64); AVX2 and AVX-512 are
+// built on x86-64 only. The batch above runs the one in use: the fastest this CPU supports
+// unless use_lane_kernel chose another; tests run each.
 enum class LaneKernel { baseline, avx2, avx512 };
+inline constexpr std::size_t kLaneKernelCount = 3;
 [[nodiscard]] std::vector<LaneKernel> supported_lane_kernels();  // baseline first, fastest last
 [[nodiscard]] LaneKernel fastest_lane_kernel() noexcept;
+[[nodiscard]] LaneKernel lane_kernel_in_use() noexcept;
+// From now on the batch runs `kernel`, one of supported_lane_kernels() (before any batch runs on
+// another thread).
+void use_lane_kernel(LaneKernel kernel) noexcept;
+// "baseline", "avx2", "avx512", and back (nullopt for another name).
+[[nodiscard]] std::string_view lane_kernel_name(LaneKernel kernel) noexcept;
+[[nodiscard]] std::optional<LaneKernel> lane_kernel_named(std::string_view name) noexcept;
 // The same with a given kernel, one of supported_lane_kernels().
 void compute_metrics_batch(std::span<const Design> designs, const SimulationSettings& s,
                            std::optional<double> distance_m, std::span<Metrics> out, Axle axle,

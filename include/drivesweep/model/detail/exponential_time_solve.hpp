@@ -32,7 +32,7 @@ inline constexpr std::array<double, 20> kExcessSeries = [] {
 
 // u + expm1(-u) = u^2/2! - u^3/3! + ... for u < 1, where the direct form cancels: 20 terms (the
 // next is below 1e-16 of the sum). Real is double or
-// LaneDoubles, here and below.
+// the lanes (native_lanes.hpp), here and below.
 template <class Real>
 [[nodiscard, gnu::always_inline]] inline Real excess_series(Real u) noexcept {
   return polynomial(kExcessSeries, -u) * u * u;

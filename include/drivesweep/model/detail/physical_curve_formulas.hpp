@@ -1,35 +1,24 @@
 #pragma once
 // The physical curve's pieces (docs/physical-model.md, "Equations"; physical_curve.hpp) as
-// templates on a double or eight lanes (lanes.hpp): PhysicalCurve and the batch evaluator call the
-// same operations in the same order, so both compute the same bits. Branch-free.
+// templates on a double or eight lanes (native_lanes.hpp): PhysicalCurve and the batch evaluator
+// call the same operations in the same order, so both compute the same bits. Branch-free.
 
 #include "drivesweep/model/detail/lanes.hpp"
 
 namespace drivesweep::physical_formulas {
 
-// std::min(a, b) and std::max(a, b): the same comparisons, on a double or lane by lane (where
-// x86 has each as one instruction).
+// std::min(a, b) and std::max(a, b): the same comparisons (the lanes' are native_lanes.hpp's).
 [[nodiscard, gnu::always_inline]] inline double min_of(double a, double b) noexcept {
-  return b < a ? b : a;
-}
-[[nodiscard, gnu::always_inline]] inline LaneDoubles min_of(LaneDoubles a, LaneDoubles b) noexcept {
   return b < a ? b : a;
 }
 [[nodiscard, gnu::always_inline]] inline double max_of(double a, double b) noexcept {
   return a < b ? b : a;
 }
-[[nodiscard, gnu::always_inline]] inline LaneDoubles max_of(LaneDoubles a, LaneDoubles b) noexcept {
-  return a < b ? b : a;
-}
 
-// condition ? if_true : if_false on masks, on a bool or lane by lane.
+// condition ? if_true : if_false on masks (the lanes' are native_lanes.hpp's).
 [[nodiscard, gnu::always_inline]] inline bool select_mask(bool condition, bool if_true,
                                                           bool if_false) noexcept {
   return condition ? if_true : if_false;
-}
-[[nodiscard, gnu::always_inline]] inline LaneMask select_mask(LaneMask condition, LaneMask if_true,
-                                                              LaneMask if_false) noexcept {
-  return (if_true & condition) | (if_false & ~condition);
 }
 
 // The curve's five cut points (+infinity where one is absent) in ascending order, by the least

@@ -16,7 +16,7 @@ namespace polynomial_detail {
 // time so that the result is straight-line code.
 template <std::size_t First, std::size_t Count, class Real, std::size_t N, std::size_t P>
 [[nodiscard, gnu::always_inline]] inline Real estrin(const std::array<double, N>& c,
-                                                     const std::array<Real, P>& powers) noexcept {
+                                                     const Real (&powers)[P]) noexcept {
   if constexpr (Count == 1) {
     return Real{} + c[First];
   } else {
@@ -28,13 +28,13 @@ template <std::size_t First, std::size_t Count, class Real, std::size_t N, std::
 }
 }  // namespace polynomial_detail
 
-// Real is double or LaneDoubles (lanes.hpp).
+// Real is double or the lanes (native_lanes.hpp).
 template <class Real, std::size_t N>
 [[nodiscard, gnu::always_inline]] inline Real polynomial(const std::array<double, N>& c,
                                                          Real x) noexcept {
   static_assert(N > 0);
   constexpr std::size_t kPowers = N > 1 ? std::bit_width(N - 1) : 1;
-  std::array<Real, kPowers> powers;
+  Real powers[kPowers];
   powers[0] = x;
   for (std::size_t k = 1; k < kPowers; ++k) powers[k] = powers[k - 1] * powers[k - 1];
   return polynomial_detail::estrin<0, N>(c, powers);

@@ -18,7 +18,9 @@ namespace exp_detail {
 [[nodiscard, gnu::always_inline]] inline double power_of_two(std::int64_t e) noexcept {
   return std::bit_cast<double>(static_cast<std::uint64_t>(e + 1023) << 52);
 }
-[[nodiscard, gnu::always_inline]] inline LaneDoubles power_of_two(LaneMask e) noexcept {
+// The same on the lanes' integers (native_lanes.hpp).
+template <class LaneIntegers>
+[[nodiscard, gnu::always_inline]] inline auto power_of_two(LaneIntegers e) noexcept {
   return double_from_bits((e + 1023) << 52);
 }
 
@@ -75,7 +77,7 @@ template <class Real>
 }  // namespace exp_detail
 
 // Within 1 ulp of e^x (tests compare it with the C library); 0 below about -745, +infinity above
-// about 709.8, NaN for NaN. Real is double or LaneDoubles.
+// about 709.8, NaN for NaN. Real is double or the lanes (native_lanes.hpp).
 template <class Real>
 [[nodiscard, gnu::always_inline]] inline Real portable_exp(Real x) noexcept {
   const exp_detail::Reduced<Real> reduced = exp_detail::reduce(x);
@@ -86,7 +88,7 @@ template <class Real>
 // e^x - 1 within 1 ulp of the C library's expm1 for x <= 0 (the sprint integrals' arguments;
 // tests compare the two), within 2 ulp for 0 < x <= 709: with e^x = 2^k e^r,
 // e^x - 1 = 2^k (e^r - 1) + (2^k - 1), each term exact but for e^r - 1's rounding; -1 below about
-// -38, x itself at +-0, NaN for NaN. Real is double or LaneDoubles.
+// -38, x itself at +-0, NaN for NaN. Real is double or the lanes (native_lanes.hpp).
 template <class Real>
 [[nodiscard, gnu::always_inline]] inline Real portable_expm1(Real x) noexcept {
   const exp_detail::Reduced<Real> reduced = exp_detail::reduce(x);

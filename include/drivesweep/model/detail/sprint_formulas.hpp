@@ -1,8 +1,8 @@
 #pragma once
 // The sprint integrals' closed forms (sprint_integrals.cpp, docs/physical-model.md, "Metrics") as
-// templates on a double or eight lanes (lanes.hpp): the plain path and the batch evaluator call
-// the same operations in the same order, so both compute the same bits. Each is branch-free; the
-// caller chooses among them.
+// templates on a double or eight lanes (native_lanes.hpp): the plain path and the batch evaluator
+// call the same operations in the same order, so both compute the same bits. Each is branch-free;
+// the caller chooses among them.
 
 #include "drivesweep/model/detail/lanes.hpp"
 
