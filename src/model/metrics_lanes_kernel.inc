@@ -1,10 +1,11 @@
 // The batch evaluator's kernel, included by one translation unit per instruction set
 // (metrics_lanes_*.cpp), each of which names the functions DRIVESWEEP_LANE_KERNEL (designs in
 // lanes) and DRIVESWEEP_SCENARIO_LANE_KERNEL (one design's scenarios in lanes). The whole unit
-// is compiled for its instruction set, so the vector operations below, and those of the inline
-// helpers they call, are lowered for it. Every helper has internal linkage or is always inlined:
-// no out-of-line copy built for one instruction set can be shared with another unit (a ctest
-// checks the objects for that).
+// is compiled for its instruction set, so the lanes (detail/native_lanes.hpp) are its native
+// registers and every operation on them one of its instructions (GCC's
+// -Wvector-operation-performance is an error here). Every helper has internal linkage or is
+// always inlined: no out-of-line copy built for one instruction set can be shared with another
+// unit (a ctest checks the objects for that).
 //
 // Each stage is the scalar path's formulas on eight lanes at once, its operations in its order:
 // IEEE arithmetic rounds a lane as it rounds a double.
