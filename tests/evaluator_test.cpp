@@ -58,13 +58,13 @@ TEST(Evaluator, VerdictNamesAreTheCountsNamesOfProductMd) {
 // The constraints checked before any motion are the geometric ones; the limits and the
 // objective need the metrics.
 TEST(Evaluator, GeometricRejectionsAreRideHeightWheelSpeedMatchBeltAndWeight) {
-  EXPECT_FALSE(is_geometric_rejection(Verdict::feasible));
-  EXPECT_TRUE(is_geometric_rejection(Verdict::ride_height));
-  EXPECT_TRUE(is_geometric_rejection(Verdict::wheel_speed_match));
-  EXPECT_TRUE(is_geometric_rejection(Verdict::belt));
-  EXPECT_TRUE(is_geometric_rejection(Verdict::weight));
-  EXPECT_FALSE(is_geometric_rejection(Verdict::limits));
-  EXPECT_FALSE(is_geometric_rejection(Verdict::unreachable));
+  EXPECT_FALSE(fails_before_metrics(Verdict::feasible));
+  EXPECT_TRUE(fails_before_metrics(Verdict::ride_height));
+  EXPECT_TRUE(fails_before_metrics(Verdict::wheel_speed_match));
+  EXPECT_TRUE(fails_before_metrics(Verdict::belt));
+  EXPECT_TRUE(fails_before_metrics(Verdict::weight));
+  EXPECT_FALSE(fails_before_metrics(Verdict::limits));
+  EXPECT_FALSE(fails_before_metrics(Verdict::unreachable));
 }
 
 TEST(Evaluator, Table5DesignIsFeasibleWithItsMetricsAndObjective) {

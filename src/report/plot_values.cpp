@@ -27,7 +27,7 @@ std::string rank_list(const std::vector<std::size_t>& ranks) {
 std::optional<BaselineView> baseline_view(const Study& study, const SweepResult& result) {
   if (!study.baseline || !result.baseline) return std::nullopt;
   const Evaluation& e = result.baseline->evaluation;
-  if (is_geometric_rejection(e.verdict)) return std::nullopt;
+  if (fails_before_metrics(e.verdict)) return std::nullopt;
   return BaselineView{&study.baseline->design, &e.metrics};
 }
 

@@ -64,11 +64,6 @@ template <class Meets>
   (std::make_index_sequence<kConstraintsBeforeMetrics>{});
 }
 
-// fails_before_metrics under its earlier name.
-[[nodiscard]] constexpr bool is_geometric_rejection(Verdict v) noexcept {
-  return fails_before_metrics(v);
-}
-
 // The first constraint a design fails (Verdict::feasible: none), down to the limit: each entry
 // of study.constraints.limits is counted under its own name.
 struct Rejection {
