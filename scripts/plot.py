@@ -130,6 +130,39 @@ def zoom_on_marks(plt, ax, drawn, hline):
     ax.indicate_inset_zoom(inset, edgecolor="0.3")
 
 
+def draw_match(plt, plot):
+    """A match: per design one motor's winding temperature (solid) and case temperature (dotted,
+    the same colour) against match time; the windings' limit as a dashed line."""
+    fig, ax = new_figure(plt, plot)
+    colours = line_colours(plt)
+    handles = []
+    others = 0
+    for s in plot["series"]:
+        if s.get("baseline"):
+            colour, width, z = BASELINE_COLOUR, 1.8, 4
+        elif s.get("highlight"):
+            colour, width, z = CHOSEN_COLOUR, 2.6, 3
+        else:
+            colour, width, z = colours[others % len(colours)], 1.6, 2
+            others += 1
+        x = finite(s["x"])
+        (line,) = ax.plot(x, finite(s["winding"]), label=s["label"], color=colour,
+                          linewidth=width, zorder=z,
+                          linestyle="--" if s.get("baseline") else "-")
+        handles.append(line)
+        ax.plot(x, finite(s["case"]), color=colour, linewidth=max(1.0, width - 0.6), zorder=z,
+                linestyle=":")
+    handles.append(ax.plot([], [], color="0.3", linestyle=":", label=plot["case_label"])[0])
+    limit = plot.get("limit")
+    if limit is not None:
+        handles.append(ax.axhline(limit["y"], color="0.35", linestyle="--", linewidth=1.2,
+                                  label=limit["label"], zorder=1))
+    ax.set_xlim(left=0)
+    ax.grid(True, alpha=0.3)
+    ax.legend(handles=handles, loc="best", fontsize=9, framealpha=0.92)
+    return fig
+
+
 def draw_scatter(plt, plot):
     fig, ax = new_figure(plt, plot)
     for s in plot["sets"]:
@@ -255,7 +288,7 @@ def draw_box(plt, plot):
 
 
 DRAW = {"lines": draw_lines, "scatter": draw_scatter, "heatmap": draw_heatmap, "fit": draw_fit,
-        "box": draw_box}
+        "box": draw_box, "match": draw_match}
 
 
 def save_atomically(plt, fig, path):

@@ -38,6 +38,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/run_outputs_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/write_target_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fit_cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/init_cli_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/match_cli_tests.cmake)
 
 # No file includes a header of a layer above its own (docs/architecture.md).
 add_test(NAME build.includes_go_down_the_layers

@@ -36,6 +36,17 @@ LOADER_ONLY = {
     "physical_sensitivity_speed_factor.json": "the physical model does not use speed_factor",
     "physical_temperature_without_heat_capacity.json": "the temperature rise needs C_th",
     "physical_with_speed_factor.json": "the physical model does not use speed_factor",
+    # The match model's rules between keys: a match needs the physical model and the thermal
+    # network, a turn the footprint, each metric its inputs, and T_max > T_a in every design.
+    "match_in_spec_study.json": "a match needs \"model\": \"physical\"",
+    "match_without_case_capacity.json": "a match needs the four thermal parameters",
+    "match_turn_without_footprint.json": "a turn needs wheelbase_in and track_width_in",
+    "push_time_without_thermal.json": "push_time_to_winding_limit_s needs the thermal network",
+    "pivot_time_without_footprint.json": "a turn metric needs wheelbase_in and track_width_in",
+    "match_metric_without_match.json": "a match metric needs a match",
+    "match_share_without_capacity.json": "the pack's share needs battery_capacity_mah",
+    "winding_limit_below_ambient.json": "T_max > T_a",
+    "winding_limit_below_ambient_in_grid.json": "T_max > T_a in every design",
     "physical_without_motor_resistance.json": "a physical study needs motor_resistance_ohm",
     "baseline_design_file_varies.json": "a baseline's design file gives single values",
     "baseline_missing_file.json": "a baseline's design file exists",

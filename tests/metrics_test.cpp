@@ -254,7 +254,14 @@ TEST(MetricTable, NamesAreTheProductVocabularyInOrder) {
       "sprint_motor_heat_j", "sprint_temperature_rise_k",
       // the belts constraint's (docs/study-format.md)
       "front_belt_teeth", "rear_belt_teeth", "front_belt_center_error_in",
-      "rear_belt_center_error_in"};
+      "rear_belt_center_error_in",
+      // the match model's (docs/match-model.md): the push and the pivot turn, then the match
+      "push_phase_current_a", "push_battery_current_a", "push_time_to_winding_limit_s",
+      "turn_force_ratio", "pivot_turn_rate_deg_per_s", "pivot_180_time_s",
+      "match_peak_winding_temperature_c", "match_end_winding_temperature_c",
+      "match_end_case_temperature_c", "match_charge_mah", "match_energy_j",
+      "match_battery_used_fraction", "match_sprints", "match_last_sprint_time_s",
+      "match_winding_limit_time_s"};
   ASSERT_EQ(metric_table().size(), kMetricCount);
   ASSERT_EQ(std::size(kNames), kMetricCount);
   for (std::size_t i = 0; i < kMetricCount; ++i) {
@@ -265,10 +272,15 @@ TEST(MetricTable, NamesAreTheProductVocabularyInOrder) {
     EXPECT_EQ(parse_metric(kNames[i]), mi.metric);
     EXPECT_FALSE(mi.label.empty());
     EXPECT_EQ(mi.is_boolean, mi.metric == Metric::traction_limited_at_stall) << mi.name;
-    // The belt metrics come from the belts constraint, not from either model.
-    EXPECT_EQ(is_belt_metric(mi.metric), i >= kFirstBeltMetric) << mi.name;
+    // The belt metrics come from the belts constraint, not from either model; the match
+    // model's from the physical model, after them.
+    const bool belt = i >= kFirstBeltMetric && i < kFirstMatchModelMetric;
+    EXPECT_EQ(is_belt_metric(mi.metric), belt) << mi.name;
+    EXPECT_EQ(is_match_model_metric(mi.metric), i >= kFirstMatchModelMetric) << mi.name;
+    EXPECT_EQ(is_match_metric(mi.metric), std::string_view(mi.name).starts_with("match_"))
+        << mi.name;
     EXPECT_EQ(computes(DriveModel::spec, mi.metric), i < kSpecMetricCount) << mi.name;
-    EXPECT_EQ(computes(DriveModel::physical, mi.metric), i < kFirstBeltMetric) << mi.name;
+    EXPECT_EQ(computes(DriveModel::physical, mi.metric), !belt) << mi.name;
   }
   EXPECT_FALSE(parse_metric("top_speed").has_value());
   EXPECT_FALSE(parse_metric("").has_value());

@@ -44,6 +44,7 @@ DesignInput from_study(Study study, const std::vector<std::string>& may_be_inter
   in.name = study.name;
   in.design = Grid(study).design_at(0);
   in.settings = study.simulation;
+  in.match = study.match;
   in.distance_m = study.distance_m;
   in.warnings = study.warnings;
   in.intervals = std::move(intervals);

@@ -2,6 +2,7 @@
 // The one design `simulate` works on: the built-in default, a design JSON, or the spec
 // calculator's template, with --set overrides applied.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -18,6 +19,7 @@ struct DesignInput {
   std::string name;
   Design design;
   SimulationSettings settings;
+  std::shared_ptr<const Match> match;  // the design file's, which settings.match points to
   std::optional<double> distance_m;   // from the file's objective
   std::vector<std::string> warnings;  // the file's and --set's implausible values
   // The {"from", "to"} intervals of the parameters the caller let be one (fit's bounds); the

@@ -11,6 +11,7 @@
 #include "cli/design_input.hpp"
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/number_format.hpp"
+#include "drivesweep/model/match.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/parameters.hpp"
 #include "drivesweep/model/trajectory.hpp"
@@ -20,7 +21,9 @@
 #include "drivesweep/report/atomic_file.hpp"
 #include "drivesweep/report/calculator_csv.hpp"
 #include "drivesweep/report/json_values.hpp"
+#include "drivesweep/report/match_csv.hpp"
 #include "drivesweep/report/text_table.hpp"
+#include "drivesweep/study/match_inputs.hpp"
 
 namespace drivesweep::cli {
 namespace {
@@ -34,6 +37,7 @@ struct SimulateOptions {
   std::optional<double> distance_ft;
   std::optional<std::string> csv;
   bool csv_plain = false;
+  std::optional<std::string> match_csv;
   bool json = false;
 };
 
@@ -155,8 +159,25 @@ void print_time_table(const DesignInput& in) {
             << " rows shown; --csv OUT writes every step)\n\n";
 }
 
+// The match model's metrics the design computes and has the inputs of.
+std::vector<Metric> match_model_metrics_shown(const DesignInput& in) {
+  std::vector<Metric> out;
+  if (!in.settings.match_model_metrics) return out;
+  const MatchModelInputs given = match_model_inputs(in.design, in.settings);
+  for (std::size_t i = kFirstMatchModelMetric; i < kMetricCount; ++i) {
+    const auto m = static_cast<Metric>(i);
+    if (unmet_match_model_need(m, given).empty()) out.push_back(m);
+  }
+  return out;
+}
+
 std::string headline_value(Metric m, double x) {
   if (m == Metric::time_to_distance_s && !std::isfinite(x)) return "not reached";
+  if (std::isinf(x) &&
+      (m == Metric::push_time_to_winding_limit_s || m == Metric::match_winding_limit_time_s)) {
+    return "never";
+  }
+  if (std::isinf(x) && m == Metric::pivot_180_time_s) return "not finished";
   if (info(m).is_boolean) return x != 0.0 ? "yes" : "no";
   return format_cell(x, 6);
 }
@@ -188,6 +209,8 @@ void print_headlines(const DesignInput& in, bool mismatched) {
       }
     }
   }
+  const std::vector<Metric> match_model = match_model_metrics_shown(in);
+  shown.insert(shown.end(), match_model.begin(), match_model.end());
   TextTable t{{"metric", mismatched ? "with K front" : "value"}, {}};
   std::optional<Metrics> rear;
   if (mismatched) {
@@ -237,17 +260,43 @@ bool report_mismatch(const DesignInput& in) {
   return true;
 }
 
+// Runs the design's match, writing its time series (every time step of match time, and each
+// segment's ends) to `path`.
+MatchOutcome write_match_series(const DesignInput& in, const std::string& path) {
+  std::vector<MatchSample> samples;
+  const MatchOutcome outcome = run_match(in.design, in.settings, *in.settings.match, &samples);
+  AtomicFile file(path);
+  write_match_csv(file.stream(), samples);
+  file.commit();
+  return outcome;
+}
+
+// Says when the match could not be run to its end, and why the series stops.
+void print_match_end(const DesignInput& in, const MatchOutcome& outcome) {
+  if (outcome.reachable) return;
+  std::cout << "\nThe match is unreachable: a sprint or turn of its cycle is not finished within "
+            << format_value(in.settings.total_time_s)
+            << " s (total_time_s), or the robot cannot pivot; the match CSV stops there.\n";
+}
+
 int run_simulate(const SimulateOptions& o) {
   DesignInput in = load_design_input(o.file);
   apply_overrides(in, o.set);
   apply_settings(o, in);
   print_warnings(in.warnings);
+  if (o.match_csv && !in.settings.match) {
+    throw InputError("--match-csv " + *o.match_csv + ": " + in.source +
+                     " has no \"match\" block (a physical design's {\"duration_s\", "
+                     "\"cycle\"}) to run");
+  }
   if (o.csv) {
     AtomicFile file(*o.csv);
     write_calculator_csv(file.stream(), in.design, in.settings,
                          o.csv_plain ? CsvLayout::plain : CsvLayout::calculator);
     file.commit();
   }
+  std::optional<MatchOutcome> match;
+  if (o.match_csv) match = write_match_series(in, *o.match_csv);
   if (o.json) {
     const Metrics m = compute_metrics(in.design, in.settings, in.distance_m);
     const DriveModel model = in.settings.model;
@@ -265,8 +314,11 @@ int run_simulate(const SimulateOptions& o) {
       if (mi.metric == Metric::sprint_temperature_rise_k && !in.design.has_heat_capacity()) {
         continue;
       }
+      if (is_match_model_metric(mi.metric)) continue;  // listed below, when computed
       metrics.push_back(mi.metric);
     }
+    const std::vector<Metric> match_model = match_model_metrics_shown(in);
+    metrics.insert(metrics.end(), match_model.begin(), match_model.end());
     nlohmann::ordered_json j;
     j["parameters"] = parameters_json(in.design, params);
     j["metrics"] = metrics_json(m, metrics);
@@ -277,7 +329,9 @@ int run_simulate(const SimulateOptions& o) {
   print_time_table(in);
   const bool mismatched = report_mismatch(in);
   print_headlines(in, mismatched);
+  if (match) print_match_end(in, *match);
   if (o.csv) std::cout << "\nWrote " << *o.csv << "\n";
+  if (o.match_csv) std::cout << (o.csv ? "" : "\n") << "Wrote " << *o.match_csv << "\n";
   return kExitOk;
 }
 
@@ -301,6 +355,9 @@ void setup_simulate(CLI::App& app, int& exit_code) {
                 "With --csv: one header row (time_s,speed_mph,...) and the rows only, no "
                 "configuration block")
       ->needs(csv);
+  sub->add_option("--match-csv", opts->match_csv,
+                  "Write the design's match as CSV: segment, time, winding and case "
+                  "temperature, pack current and charge (the design needs a \"match\")");
   sub->add_flag("--json", opts->json, "Print {\"parameters\", \"metrics\"} as JSON");
   sub->callback([opts, &exit_code] { exit_code = run_simulate(*opts); });
 }

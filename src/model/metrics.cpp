@@ -6,6 +6,7 @@
 
 #include "drivesweep/model/euler_motion.hpp"
 #include "drivesweep/model/exact_motion.hpp"
+#include "drivesweep/model/metrics_match.hpp"
 #include "drivesweep/model/physical_metrics.hpp"
 #include "drivesweep/model/torque_curve.hpp"
 #include "drivesweep/model/units.hpp"
@@ -69,6 +70,53 @@ constexpr std::array<MetricInfo, kMetricCount> kMetrics{{
      "The front belt's exact centre distance minus the chassis's (belts)"},
     {M::rear_belt_center_error_in, "rear_belt_center_error_in", "rear belt err in", false, "in",
      "The rear belt's exact centre distance minus the chassis's (belts)"},
+    {M::push_phase_current_a, "push_phase_current_a", "push phase A", false, "A",
+     "Phase current pushing an immovable opponent at full throttle, wheels at rest (physical "
+     "model)",
+     DriveModel::physical},
+    {M::push_battery_current_a, "push_battery_current_a", "push pack A", false, "A",
+     "Pack current M I_b in that push (physical model)", DriveModel::physical},
+    {M::push_time_to_winding_limit_s, "push_time_to_winding_limit_s", "push to limit s", false, "s",
+     "Pushing from ambient, the time until the winding reaches its limit (needs the thermal "
+     "network and motor_max_winding_temperature_c; none if never)",
+     DriveModel::physical},
+    {M::turn_force_ratio, "turn_force_ratio", "turn ratio", false, "",
+     "Drive torque at rest over the pivot's scrub and rolling torque: at or below 1 the robot "
+     "cannot pivot (needs wheelbase_in and track_width_in)",
+     DriveModel::physical},
+    {M::pivot_turn_rate_deg_per_s, "pivot_turn_rate_deg_per_s", "pivot deg/s", false, "deg/s",
+     "Top rate of a pivot in place; 0 when it cannot pivot (needs wheelbase_in and "
+     "track_width_in)",
+     DriveModel::physical},
+    {M::pivot_180_time_s, "pivot_180_time_s", "half turn s", false, "s",
+     "Time of a half turn in place from rest; none when it cannot pivot or does not finish "
+     "within total_time_s (needs wheelbase_in and track_width_in)",
+     DriveModel::physical},
+    {M::match_peak_winding_temperature_c, "match_peak_winding_temperature_c", "peak winding C",
+     false, "C", "Highest winding temperature over the match (needs a match)",
+     DriveModel::physical},
+    {M::match_end_winding_temperature_c, "match_end_winding_temperature_c", "end winding C", false,
+     "C", "Winding temperature at the match's end (needs a match)", DriveModel::physical},
+    {M::match_end_case_temperature_c, "match_end_case_temperature_c", "end case C", false, "C",
+     "Motor case temperature at the match's end (needs a match)", DriveModel::physical},
+    {M::match_charge_mah, "match_charge_mah", "match mAh", false, "mAh",
+     "Charge drawn from the pack over the match (needs a match)", DriveModel::physical},
+    {M::match_energy_j, "match_energy_j", "match J", false, "J",
+     "Energy drawn from the cells over the match (needs a match)", DriveModel::physical},
+    {M::match_battery_used_fraction, "match_battery_used_fraction", "pack used", false, "",
+     "match_charge_mah / battery_capacity_mah: the pack's share a match uses (needs a match and "
+     "battery_capacity_mah)",
+     DriveModel::physical},
+    {M::match_sprints, "match_sprints", "sprints", false, "",
+     "Sprints completed in the match, one cut by its end not counted (needs a match)",
+     DriveModel::physical},
+    {M::match_last_sprint_time_s, "match_last_sprint_time_s", "last sprint s", false, "s",
+     "Time of the match's last completed sprint, on its hottest motor (needs a match)",
+     DriveModel::physical},
+    {M::match_winding_limit_time_s, "match_winding_limit_time_s", "to limit s", false, "s",
+     "Match time when the winding first reaches motor_max_winding_temperature_c; none if never "
+     "(needs a match and that limit)",
+     DriveModel::physical},
 }};
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -97,7 +145,11 @@ bool computes(DriveModel model, Metric m) noexcept {
 
 Metrics compute_metrics(const Design& d, const SimulationSettings& s,
                         std::optional<double> distance_m, Axle axle) noexcept {
-  if (s.model == DriveModel::physical) return compute_physical_metrics(d, s, distance_m, axle);
+  if (s.model == DriveModel::physical) {
+    Metrics m = compute_physical_metrics(d, s, distance_m, axle);
+    if (s.match_model_metrics) set_match_model_metrics(d, s, m);
+    return m;
+  }
   const DriveConstants c = derive_constants(d);
   const MotionConstants mc = motion_constants(d, c, axle);
   const double k = mc.k_sys_m_per_rad;
@@ -150,6 +202,7 @@ void set_geometry_metrics(const Design& d, const DriveConstants& c, Metrics& m) 
     m[M::front_normal_load_n] = n.front_n;
     m[M::rear_normal_load_n] = n.rear_n;
   }
+  // The belts' and the match model's: set by those who compute them.
   for (std::size_t i = kFirstBeltMetric; i < kMetricCount; ++i) m.values[i] = kNaN;
 }
 

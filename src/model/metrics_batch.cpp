@@ -99,8 +99,9 @@ void compute_metrics_batch(std::span<const Design* const> designs, const Simulat
                            LaneKernel kernel) noexcept {
   assert(designs.size() == out.size() && designs.size() <= kBatchLanes);
   if (designs.empty()) return;
-  // The lanes compute either model's exact motion; Euler runs one design at a time.
-  if (s.method != Method::exact) {
+  // The lanes compute either model's exact motion; Euler, and the match model's metrics, run one
+  // design at a time.
+  if (s.method != Method::exact || s.match_model_metrics) {
     for (std::size_t i = 0; i < designs.size(); ++i) {
       out[i] = compute_metrics(*designs[i], s, distance_m, axle);
     }
@@ -154,7 +155,7 @@ void compute_scenario_metrics_batch(const ScenarioLanes& batch, const Simulation
          batch.fields.size() == batch.values.size());
   // As compute_metrics_batch: the lanes compute the exact method, Euler runs lane by lane.
   unsigned uncovered = (1u << batch.count) - 1;
-  if (s.method == Method::exact) {
+  if (s.method == Method::exact && !s.match_model_metrics) {
     uncovered =
         kernels_of(kernel, s.model).scenarios(batch, lane_settings(s, distance_m, axle), columns);
   }

@@ -271,11 +271,13 @@ constexpr std::size_t kBlockStart[3] = {0, 8, kDesignFields - kLaneCount};
 // The results, one vector per metric, transposed back into one Metrics per design (the spec
 // model's 16 doubles: two 8x8 blocks; the physical model's metrics NaN); returns the lanes not
 // covered, bit l for lane l.
-// The metrics absent from the spec model (the physical model's, and the belts constraint's,
-// which the evaluator sets): stored in one block copy per design.
-constexpr double kAbsentInSpecModel[kMetricCount - kSpecMetricCount] = {
-    kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
-static_assert(kMetricCount - kSpecMetricCount == 10);
+// The metrics absent from the spec model (the physical model's, the belts constraint's, which
+// the evaluator sets, and the match model's): stored in one block copy per design.
+constexpr auto kAbsentInSpecModel = [] {
+  std::array<double, kMetricCount - kSpecMetricCount> absent{};
+  for (double& x : absent) x = kNaN;
+  return absent;
+}();
 
 [[gnu::always_inline]] inline unsigned scatter(LaneResults& r, std::size_t count,
                                                Metrics* out) noexcept {
@@ -289,7 +291,8 @@ static_assert(kMetricCount - kSpecMetricCount == 10);
   for (std::size_t l = 0; l < count; ++l) {
     std::memcpy(&out[l].values[0], &block[0][l], sizeof(V));
     std::memcpy(&out[l].values[kLaneCount], &block[1][l], sizeof(V));
-    std::memcpy(&out[l].values[kSpecMetricCount], kAbsentInSpecModel, sizeof kAbsentInSpecModel);
+    std::memcpy(&out[l].values[kSpecMetricCount], kAbsentInSpecModel.data(),
+                sizeof kAbsentInSpecModel);
     if (r.covered[l] == 0) uncovered |= 1u << l;
   }
   return uncovered;

@@ -391,12 +391,11 @@ struct LanePhysicalResults {
   at(r, Metric::traction_current_limit_a) = q.traction_current;
 }
 
-// The results transposed back into one Metrics per design: the 26 metrics are three 8x8 blocks
-// and two more; returns the lanes not covered, bit l for lane l.
+// The results transposed back into one Metrics per design: whole 8x8 blocks of metrics and the
+// few more; returns the lanes not covered, bit l for lane l.
 [[gnu::always_inline]] inline unsigned scatter(LanePhysicalResults& r, std::size_t count,
                                                Metrics* out) noexcept {
   constexpr std::size_t kBlocks = kMetricCount / kLaneCount;
-  static_assert(kMetricCount - kBlocks * kLaneCount == 2);
   V block[kBlocks][kLaneCount];
   for (std::size_t b = 0; b < kBlocks; ++b) {
     for (std::size_t m = 0; m < kLaneCount; ++m) block[b][m] = r.metric[b * kLaneCount + m];

@@ -10,6 +10,7 @@
 #include "drivesweep/model/physical_curve.hpp"
 #include "drivesweep/model/trajectory.hpp"
 #include "drivesweep/model/units.hpp"
+#include "drivesweep/report/match_plot.hpp"
 #include "drivesweep/report/pareto_archive.hpp"
 #include "drivesweep/report/plot_labels.hpp"
 #include "drivesweep/report/result_columns.hpp"
@@ -522,6 +523,7 @@ PlotPlan plan_plots(const Study& study, const SweepResult& result, const DesignR
     return plan;
   }
   add_motion_plots(study, result, plan);
+  add_match_temperature_plot(study, result, plan);
   add_pareto_plot_if_any(study, result, review, plan);
   if (review.heat_map && study.objective) {
     add_heat_map(study, result, *review.heat_map, plan);

@@ -17,13 +17,17 @@ struct Suffix {
 // Longest first: "_rpm_per_volt" before "_v".
 constexpr std::array kSuffixes{
     Suffix{"_rpm_per_volt", "rpm/V"},
+    Suffix{"_k_per_w", "K/W"},
     Suffix{"_j_per_k", "J/K"},
+    Suffix{"_per_k", "1/K"},
+    Suffix{"_mah", "mAh"},
     Suffix{"_ohm", "ohm"},
     Suffix{"_kg_m2", "kg m^2"},
     Suffix{"_teeth", "teeth"},
     Suffix{"_lb", "lb"},
     Suffix{"_in", "in"},
     Suffix{"_a", "A"},
+    Suffix{"_c", "C"},
     Suffix{"_v", "V"},
 };
 
@@ -55,6 +59,21 @@ constexpr std::array<std::pair<Metric, std::string_view>, kMetricCount> kMetricL
     {M::rear_belt_teeth, "rear belt length (teeth)"},
     {M::front_belt_center_error_in, "front belt centre-distance error (in)"},
     {M::rear_belt_center_error_in, "rear belt centre-distance error (in)"},
+    {M::push_phase_current_a, "phase current pushing (A)"},
+    {M::push_battery_current_a, "pack current pushing (A)"},
+    {M::push_time_to_winding_limit_s, "pushing time to the winding limit (s)"},
+    {M::turn_force_ratio, "pivot force ratio (drive / scrub)"},
+    {M::pivot_turn_rate_deg_per_s, "pivot turn rate (deg/s)"},
+    {M::pivot_180_time_s, "half-turn time (s)"},
+    {M::match_peak_winding_temperature_c, "peak winding temperature over the match (C)"},
+    {M::match_end_winding_temperature_c, "winding temperature at the match's end (C)"},
+    {M::match_end_case_temperature_c, "case temperature at the match's end (C)"},
+    {M::match_charge_mah, "charge per match (mAh)"},
+    {M::match_energy_j, "energy per match (J)"},
+    {M::match_battery_used_fraction, "pack share used per match"},
+    {M::match_sprints, "sprints per match"},
+    {M::match_last_sprint_time_s, "last sprint's time in the match (s)"},
+    {M::match_winding_limit_time_s, "match time to the winding limit (s)"},
 }};
 
 std::string words(std::string_view name) {

@@ -6,6 +6,7 @@
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/report/baseline_report.hpp"
+#include "drivesweep/report/match_report.hpp"
 #include "drivesweep/report/ranked_table.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/review_markdown.hpp"
@@ -87,7 +88,9 @@ void write_counts(std::ostringstream& out, const Study& study, const SweepResult
         {"- of those, first failing `" + rejection_name(study, {Verdict::limits, i}) + "`",
          std::to_string(c.by_limit[i])});
   }
-  t.rows.push_back({"rejected: distance not reached in the simulated time",
+  t.rows.push_back({study.simulation.match
+                        ? "rejected: distance or match not reached in the simulated time"
+                        : "rejected: distance not reached in the simulated time",
                     std::to_string(c.rejected(Verdict::unreachable))});
   t.rows.push_back({"**feasible**", "**" + std::to_string(c.feasible) + "**"});
   out << "Each design is counted once, under the first constraint it fails.\n\n"
@@ -194,6 +197,7 @@ std::string report_markdown(const Study& study, const SweepResult& result,
     out << shopping_list_markdown(study, result, kShoppingListDesigns);
   }
   if (result.baseline) out << "\n" << baseline_markdown(study, result);
+  out << match_markdown(study, result);                  // "Over the match": a study with a match
   out << review_markdown(study, result, review, plots);  // Pareto, sensitivity, plots: if asked
   return out.str();
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "drivesweep/study/match_inputs.hpp"
+
 namespace drivesweep {
 
 std::vector<const ParameterInfo*> result_parameters(const Study& study) {
@@ -26,6 +28,7 @@ std::vector<Metric> result_metrics(const Study& study) {
         m.metric == Metric::front_normal_load_n || m.metric == Metric::rear_normal_load_n;
     if (load && !study.base.has_cog()) continue;
     if (m.metric == Metric::sprint_temperature_rise_k && !heat_capacity) continue;
+    if (is_match_model_metric(m.metric) && !lists_match_model_metric(study, m.metric)) continue;
     out.push_back(m.metric);
   }
   return out;
@@ -77,6 +80,10 @@ std::vector<Metric> key_metrics(const Study& study) {
                      Metric::sprint_charge_mah}) {
       add(m);
     }
+  }
+  // Over a match: how hot the windings get and how much of the pack it takes.
+  for (Metric m : {Metric::match_peak_winding_temperature_c, Metric::match_charge_mah}) {
+    if (study.simulation.match && lists_match_model_metric(study, m)) add(m);
   }
   if (const auto& belts = study.constraints.belts) {
     if (belts->front) add(Metric::front_belt_teeth);

@@ -22,6 +22,7 @@ std::string unmet_need(Metric m, const MetricInputs& given) {
     return std::string(to_string(m)) +
            " needs \"model\": \"physical\" (the spec model does not compute it)";
   }
+  if (is_match_model_metric(m)) return unmet_match_model_need(m, given.match_model);
   if (m == Metric::sprint_temperature_rise_k && !given.heat_capacity) {
     return "sprint_temperature_rise_k needs motor_heat_capacity_j_per_k";
   }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "drivesweep/model/metrics.hpp"
+#include "drivesweep/study/match_inputs.hpp"
 
 namespace drivesweep {
 
@@ -16,6 +17,7 @@ struct MetricInputs {
   bool heat_capacity = false;      // motor_heat_capacity_j_per_k, for the temperature rise
   bool front_belt = false;         // /constraints/belts/front, for the front belt's metrics
   bool rear_belt = false;          // /constraints/belts/rear likewise
+  MatchModelInputs match_model;    // the match, thermal, pack and footprint parameters
 };
 
 // The need of `m` that `given` leaves unmet, worded for a message ("time_to_distance_s needs

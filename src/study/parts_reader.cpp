@@ -49,10 +49,13 @@ std::optional<Part> read_part(const JsonField& v, DriveModel model,
   }
   if (!params->expect_object()) return std::nullopt;
   std::vector<std::pair<const ParameterInfo*, double>> set;
+  std::size_t unused = 0;  // checked, but not set: the study's model does not use them
   params->for_each_parameter([&](const ParameterInfo& info, const JsonField& value) {
-    if (const std::string rule = model_rule_violation(model, info); !rule.empty()) {
-      value.value_problem(rule);
-      ok = false;
+    if (!uses(model, info)) {
+      // A part's catalogue entry describes the part for either model (a motor's thermal data
+      // beside its speed constant); a study takes what its own model uses.
+      ok = value.parameter_value(info).has_value() && ok;
+      ++unused;
     } else if (const auto x = value.parameter_value(info)) {
       set.emplace_back(&info, *x);
     } else {
@@ -61,9 +64,10 @@ std::optional<Part> read_part(const JsonField& v, DriveModel model,
   });
   // A key that names no parameter was reported by for_each_parameter: the part is not read, so
   // that the kind's parameters are those of parts read whole.
-  if (!ok || set.size() != params->members().size()) return std::nullopt;
+  if (!ok || set.size() + unused != params->members().size()) return std::nullopt;
   if (set.empty()) {
-    params->problem("must set at least one parameter");
+    params->problem(unused == 0 ? "must set at least one parameter"
+                                : "must set at least one parameter the study's model uses");
     return std::nullopt;
   }
   std::ranges::sort(set, [](const auto& a, const auto& b) { return a.first < b.first; });

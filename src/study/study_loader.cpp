@@ -16,6 +16,7 @@
 #include "drivesweep/study/output_folder.hpp"
 #include "study/axis_reader.hpp"
 #include "study/belts_section.hpp"
+#include "study/match_section.hpp"
 #include "study/metric_needs.hpp"
 #include "study/part_axes.hpp"
 #include "study/parts_reader.hpp"
@@ -38,7 +39,7 @@ class StudyReader {
     study_.hash = json_fingerprint(doc_.root);
     root_.check_keys({"$schema", "name", "description", "model", "parameters", "simulation",
                       "constraints", "objective", "search", "output", "report", "baseline", "parts",
-                      "uncertainty"});
+                      "uncertainty", "match"});
     if (const auto v = root_.member("$schema")) {
       (void)v->string("must be a string: the path or URL of drivesweep's study schema");
     }
@@ -74,7 +75,8 @@ class StudyReader {
                               .physical_model = model() == DriveModel::physical || model_unread_,
                               .heat_capacity = given("motor_heat_capacity_j_per_k"),
                               .front_belt = belt_given("front"),
-                              .rear_belt = belt_given("rear")};
+                              .rear_belt = belt_given("rear"),
+                              .match_model = given_match_model_inputs(root_, study_)};
     check_metric_needs(inputs);
     if (const auto v = root_.member("report")) {
       read_report_section(*v, inputs, study_);
@@ -85,6 +87,7 @@ class StudyReader {
       study_.uncertainty = read_uncertainty_section(*v, study_, !model_unread_);
     }
     check_robust_keys();
+    read_match_section(root_, !model_unread_, study_);
     diag_.throw_if_any();
     if (parts_) study_.parts = std::move(*parts_);
     study_.warnings = diag_.warnings();

@@ -311,6 +311,30 @@ Json uncertainty_section() {
   return section;
 }
 
+// The match: its duration and a cycle of segments, each an object with one key.
+Json match_section() {
+  Json segments = Json::array();
+  for (const char* key : {"sprint_ft", "sprint_m", "push_s", "turn_deg", "rest_s"}) {
+    segments.push_back(strict_object({{key, number_above(0)}}));
+    segments.back()["required"] = {key};
+  }
+  Json match = strict_object(
+      {{"duration_s", number_above(0)},
+       {"cycle",
+        {{"type", "array"},
+         {"minItems", 1},
+         {"description",
+          "The segments in order, repeated until duration_s (the one running then is cut): "
+          "sprint_ft or sprint_m (a sprint from rest), push_s (pushing an immovable opponent), "
+          "turn_deg (a pivot in place) or rest_s"},
+         {"items", {{"oneOf", std::move(segments)}}}}}},
+      "A match (physical model): the design runs the cycle until duration_s, its motors' "
+      "winding and case temperatures and the pack's charge tracked; needs the four thermal "
+      "parameters, and a turn wheelbase_in and track_width_in (docs/match-model.md)");
+  match["required"] = {"duration_s", "cycle"};
+  return match;
+}
+
 }  // namespace
 
 Json study_schema() {
@@ -344,7 +368,8 @@ Json study_schema() {
       {"output", strict_object({{"top", whole_number(1, 1e6)}})},
       {"report", report_section()},
       {"baseline", baseline_section()},
-      {"uncertainty", uncertainty_section()}};
+      {"uncertainty", uncertainty_section()},
+      {"match", match_section()}};
   schema["type"] = "object";
   schema["properties"] = std::move(properties);
   schema["additionalProperties"] = false;

@@ -45,15 +45,41 @@ enum class Metric : std::size_t {
   rear_belt_teeth,
   front_belt_center_error_in,
   rear_belt_center_error_in,
+  // The match model's push and pivot turn, for every physical design (docs/match-model.md), set
+  // when the study asks for the match model's metrics; NaN otherwise.
+  push_phase_current_a,
+  push_battery_current_a,
+  push_time_to_winding_limit_s,
+  turn_force_ratio,
+  pivot_turn_rate_deg_per_s,
+  pivot_180_time_s,
+  // The match model's, over the study's match; NaN without one or when the match is unreachable.
+  match_peak_winding_temperature_c,
+  match_end_winding_temperature_c,
+  match_end_case_temperature_c,
+  match_charge_mah,
+  match_energy_j,
+  match_battery_used_fraction,
+  match_sprints,
+  match_last_sprint_time_s,
+  match_winding_limit_time_s,
 };
-inline constexpr std::size_t kMetricCount = 26;
+inline constexpr std::size_t kMetricCount = 41;
 // The metrics both models compute come first: Metric values below this.
 inline constexpr std::size_t kSpecMetricCount = 16;
 static_assert(static_cast<std::size_t>(Metric::peak_battery_current_a) == kSpecMetricCount);
-// The belts constraint's metrics come last: Metric values from this on.
+// The belts constraint's metrics follow the physical model's: Metric values from this on, below
+// kFirstMatchModelMetric.
 inline constexpr std::size_t kFirstBeltMetric = 22;
 static_assert(static_cast<std::size_t>(Metric::front_belt_teeth) == kFirstBeltMetric);
-static_assert(static_cast<std::size_t>(Metric::rear_belt_center_error_in) + 1 == kMetricCount);
+// The match model's metrics come last: Metric values from this on.
+inline constexpr std::size_t kFirstMatchModelMetric = 26;
+static_assert(static_cast<std::size_t>(Metric::push_phase_current_a) == kFirstMatchModelMetric);
+// Of those, the ones over a match: Metric values from this on.
+inline constexpr std::size_t kFirstMatchMetric = 32;
+static_assert(static_cast<std::size_t>(Metric::match_peak_winding_temperature_c) ==
+              kFirstMatchMetric);
+static_assert(static_cast<std::size_t>(Metric::match_winding_limit_time_s) + 1 == kMetricCount);
 
 // One row of the metric table: what `drivesweep list metrics`, the schema and the tables show.
 // A metric is added with one row in metrics.cpp (and its enumerator above).
@@ -76,12 +102,24 @@ struct MetricInfo {
 [[nodiscard]] bool computes(DriveModel model, Metric m) noexcept;
 // Whether the belts constraint sets the metric (neither model computes it).
 [[nodiscard]] constexpr bool is_belt_metric(Metric m) noexcept {
-  return static_cast<std::size_t>(m) >= kFirstBeltMetric;
+  return static_cast<std::size_t>(m) >= kFirstBeltMetric &&
+         static_cast<std::size_t>(m) < kFirstMatchModelMetric;
+}
+// Whether the metric is the match model's: the push, the pivot turn or the match
+// (metrics_match.hpp computes them).
+[[nodiscard]] constexpr bool is_match_model_metric(Metric m) noexcept {
+  return static_cast<std::size_t>(m) >= kFirstMatchModelMetric;
+}
+// Whether the metric is over the study's match (NaN when the match is unreachable).
+[[nodiscard]] constexpr bool is_match_metric(Metric m) noexcept {
+  return static_cast<std::size_t>(m) >= kFirstMatchMetric;
 }
 
 // Values indexed by Metric. A value that cannot be computed is NaN (normal loads without p and
-// q, the physical model's metrics in the spec model); time_to_distance_s is +infinity when the
-// distance is not reached within total_time_s. Booleans are 0 or 1.
+// q, the physical model's metrics in the spec model, a match's metrics when the match is
+// unreachable); time_to_distance_s is +infinity when the distance is not reached within
+// total_time_s, and so are pivot_180_time_s when the robot cannot pivot and the times to the
+// winding limit when the winding never reaches it. Booleans are 0 or 1.
 struct Metrics {
   std::array<double, kMetricCount> values{};
   [[nodiscard]] double operator[](Metric m) const noexcept {

@@ -11,6 +11,8 @@ namespace drivesweep {
 
 enum class Method { exact, euler };
 
+struct Match;  // match.hpp
+
 [[nodiscard]] std::string_view to_string(Method m) noexcept;
 [[nodiscard]] std::optional<Method> parse_method(std::string_view s) noexcept;
 
@@ -19,6 +21,10 @@ struct SimulationSettings {
   double time_step_s = 0.02;            // dt of the Euler loop (template value, spec Table 5)
   double total_time_s = 5.0;            // t_end
   DriveModel model = DriveModel::spec;  // the study's top-level "model"
+  // The physical model's match-model metrics (metrics_match.hpp) are computed only when set: a
+  // study that names none of them, and gives none of their inputs, pays nothing for them.
+  bool match_model_metrics = false;
+  const Match* match = nullptr;  // the study's "match" (Study::match owns it); none without one
 };
 
 }  // namespace drivesweep

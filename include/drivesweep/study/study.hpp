@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -149,6 +150,7 @@ struct Study {
   std::vector<ParameterAxis> axes;  // every parameter the study names, in parameter_table order
   PartCatalog parts;                // the parts it chooses from (no kinds without "parts")
   SimulationSettings simulation;
+  std::shared_ptr<const Match> match;  // the "match" simulation.match points to; none without one
   Constraints constraints;
   std::optional<Objective> objective;
   std::optional<double> distance_m;  // for time_to_distance_s

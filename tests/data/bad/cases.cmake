@@ -1000,3 +1000,52 @@ drivesweep_bad_study(weight_and_total weight_and_total.json ERROR_LINES 1
   TEXT "weight_and_total.json: /parameters/total_weight_lb: is set by /constraints/weight (its base_lb plus the chosen parts' masses); leave it out")
 drivesweep_bad_study(weight_unknown_key weight_unknown_key.json ERROR_LINES 2
   TEXT [[weight_unknown_key.json: /constraints/weight/max_lbs: unknown key; did you mean "max_lb"?]])
+
+# ---------------------------------------------------------------------------------------------
+# The match model (docs/match-model.md): the "match" block and what its metrics need; `validate`
+# and `run` reject each with one line, exit 2, nothing written
+# ---------------------------------------------------------------------------------------------
+drivesweep_bad_study(match_in_spec_study match_in_spec_study.json ERROR_LINES 1
+  TEXT [[match_in_spec_study.json: /match: needs "model": "physical" (the spec model has no match)]])
+drivesweep_bad_study(match_without_case_capacity match_without_case_capacity.json ERROR_LINES 1
+  TEXT [[match_without_case_capacity.json: /parameters/motor_case_heat_capacity_j_per_k: missing; a "match" needs the motor's thermal network: motor_winding_to_case_k_per_w, motor_case_to_ambient_k_per_w, motor_heat_capacity_j_per_k and motor_case_heat_capacity_j_per_k (each > 0)]])
+drivesweep_bad_study(push_time_without_thermal push_time_without_thermal.json ERROR_LINES 1
+  TEXT "push_time_without_thermal.json: /constraints/limits/0: push_time_to_winding_limit_s needs motor_winding_to_case_k_per_w (the motor's thermal network)")
+drivesweep_bad_study(match_empty_cycle match_empty_cycle.json ERROR_LINES 1
+  TEXT [[match_empty_cycle.json: /match/cycle = []; must be a non-empty list of segments, each {"sprint_ft"|"sprint_m"|"push_s"|"turn_deg"|"rest_s": amount}]])
+drivesweep_bad_study(match_segment_no_key match_segment_no_key.json ERROR_LINES 1
+  TEXT "match_segment_no_key.json: /match/cycle/1 = {}; must have exactly one key: sprint_ft, sprint_m, push_s, turn_deg or rest_s (one segment per object)")
+drivesweep_bad_study(match_segment_two_keys match_segment_two_keys.json ERROR_LINES 1
+  TEXT [[match_segment_two_keys.json: /match/cycle/1 = {"push_s":3,"rest_s":2}; must have exactly one key: sprint_ft, sprint_m, push_s, turn_deg or rest_s (one segment per object)]])
+drivesweep_bad_study(match_segment_unknown_key match_segment_unknown_key.json ERROR_LINES 1
+  TEXT [[match_segment_unknown_key.json: /match/cycle/0/sprint_fet: unknown key; did you mean "sprint_ft"?]])
+drivesweep_bad_study(match_unknown_key match_unknown_key.json ERROR_LINES 1
+  TEXT [[match_unknown_key.json: /match/cycles: unknown key; did you mean "cycle"?]])
+drivesweep_bad_study(match_sprint_zero match_sprint_zero.json ERROR_LINES 1
+  TEXT "match_sprint_zero.json: /match/cycle/0/sprint_ft = 0; must be > 0")
+drivesweep_bad_study(match_turn_negative match_turn_negative.json ERROR_LINES 1
+  TEXT "match_turn_negative.json: /match/cycle/1/turn_deg = -90; must be > 0")
+drivesweep_bad_study(match_push_zero match_push_zero.json ERROR_LINES 1
+  TEXT "match_push_zero.json: /match/cycle/1/push_s = 0; must be > 0")
+drivesweep_bad_study(match_duration_zero match_duration_zero.json ERROR_LINES 1
+  TEXT "match_duration_zero.json: /match/duration_s = 0; must be > 0")
+drivesweep_bad_study(match_turn_without_footprint match_turn_without_footprint.json ERROR_LINES 1
+  TEXT [[match_turn_without_footprint.json: /match/cycle/1 = {"turn_deg":180}; a pivot turn needs wheelbase_in and track_width_in (the wheels' footprint): /parameters/track_width_in is missing]])
+drivesweep_bad_study(winding_limit_below_ambient winding_limit_below_ambient.json ERROR_LINES 1
+  TEXT "winding_limit_below_ambient.json: /parameters/motor_max_winding_temperature_c = 20; must be > ambient_temperature_c (25 C)")
+drivesweep_bad_study(winding_limit_below_ambient_in_grid winding_limit_below_ambient_in_grid.json
+  ERROR_LINES 1
+  TEXT "winding_limit_below_ambient_in_grid.json: /parameters/motor_max_winding_temperature_c = 40; must be > ambient_temperature_c (45 C) in every design")
+drivesweep_bad_study(pivot_time_without_footprint pivot_time_without_footprint.json ERROR_LINES 1
+  TEXT "pivot_time_without_footprint.json: /constraints/limits/0: pivot_180_time_s needs wheelbase_in and track_width_in (the wheels' footprint)")
+drivesweep_bad_study(match_metric_without_match match_metric_without_match.json ERROR_LINES 1
+  TEXT [[match_metric_without_match.json: /constraints/limits/0: match_peak_winding_temperature_c needs a "match" block (its duration and cycle of segments)]])
+drivesweep_bad_study(match_share_without_capacity match_share_without_capacity.json ERROR_LINES 1
+  TEXT "match_share_without_capacity.json: /constraints/limits/0: match_battery_used_fraction needs battery_capacity_mah (the pack's capacity)")
+# A design file's match is what `simulate` runs; one without a match has no series to write.
+drivesweep_bad_design(match_in_spec_design match_in_spec_study.json ERROR_LINES 1
+  TEXT [[match_in_spec_study.json: /match: needs "model": "physical" (the spec model has no match)]])
+drivesweep_cli_case(bad.match_csv_without_match
+  ARGS simulate ${STUDIES}/physical.json --match-csv out.csv --csv plain.csv EXIT 2
+  ERROR_LINES 1 ABSENT out.csv plain.csv
+  TEXT [[--match-csv out.csv: ]] [[physical.json has no "match" block (a physical design's {"duration_s", "cycle"}) to run]])
