@@ -20,8 +20,8 @@ struct DesignInput {
   Design design;
   SimulationSettings settings;
   std::shared_ptr<const Match> match;  // the design file's, which settings.match points to
-  std::optional<double> distance_m;   // from the file's objective
-  std::vector<std::string> warnings;  // the file's and --set's implausible values
+  std::optional<double> distance_m;    // from the file's objective
+  std::vector<std::string> warnings;   // the file's and --set's implausible values
   // The {"from", "to"} intervals of the parameters the caller let be one (fit's bounds); the
   // design holds each one's midpoint.
   std::vector<std::pair<const ParameterInfo*, ValueRange>> intervals;

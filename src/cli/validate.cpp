@@ -8,6 +8,7 @@
 #include "drivesweep/io/json_document.hpp"
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/model/drive_model.hpp"
+#include "drivesweep/report/match_report.hpp"
 #include "drivesweep/report/result_columns.hpp"
 #include "drivesweep/report/search_report.hpp"
 #include "drivesweep/report/text_table.hpp"
@@ -93,8 +94,11 @@ int run_validate(const ValidateOptions& o) {
               << axes.to_console();
   }
   std::cout << "\nRaw grid: " << format_count(raw_grid_size(study), "design") << "\n"
-            << "Simulation: " << describe_simulation(study) << "\n"
-            << "Objective: " << describe_objective(study) << "\n"
+            << "Simulation: " << describe_simulation(study) << "\n";
+  if (study.simulation.match) {
+    std::cout << "Match: " << describe_match(*study.simulation.match) << "\n";
+  }
+  std::cout << "Objective: " << describe_objective(study) << "\n"
             << "Constraints:";
   const auto constraints = describe_constraints(study);
   if (constraints.empty()) std::cout << " none";

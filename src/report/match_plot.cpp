@@ -51,14 +51,15 @@ void add_match_temperature_plot(const Study& study, const SweepResult& result, P
       run_study_match(study, result, kMatchPlotDesigns, kMatchPlotSamples);
   ordered_json series = ordered_json::array();
   for (const MatchRun& r : runs) series.push_back(series_of(r));
-  ordered_json plot{{"kind", "match"},
-                    {"file", kMatchPlotFile},
-                    {"title", "One motor's temperatures over the match: " +
-                                  describe_match(*study.simulation.match)},
-                    {"x_label", "match time (s)"},
-                    {"y_label", "temperature (C)"},
-                    {"case_label", "dotted: the motor's case"},
-                    {"series", std::move(series)}};
+  ordered_json plot{
+      {"kind", "match"},
+      {"file", kMatchPlotFile},
+      {"title", "One motor's winding and case temperature over the " +
+                    format_significant(study.simulation.match->duration_s, 6) + " s match"},
+      {"x_label", "match time (s)"},
+      {"y_label", "temperature (C)"},
+      {"case_label", "dotted: the motor's case"},
+      {"series", std::move(series)}};
   const Design& base = study.base;
   if (base.has_winding_limit()) {
     plot["limit"] = {
