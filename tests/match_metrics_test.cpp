@@ -166,9 +166,11 @@ TEST(MatchMetrics, ResultFilesListThemOnlyWhereTheStudyAsksAndGivesTheirInputs) 
   EXPECT_EQ(listed, kMetricCount - kFirstMatchModelMetric);
   // Without the pack's capacity its share is not listed; without the footprint, no turn metric.
   std::string no_pack = match_study(R"([{"sprint_ft": 16}, {"push_s": 3}])");
-  no_pack.replace(no_pack.find(R"("battery_capacity_mah": 1300,)"), 29, "");
-  no_pack.replace(no_pack.find(R"("wheelbase_in": 8, "track_width_in": 12)"), 38,
-                  R"("ambient_temperature_c": 25)");
+  auto replace = [&](const std::string& what, const std::string& with) {
+    no_pack.replace(no_pack.find(what), what.size(), with);
+  };
+  replace(R"("battery_capacity_mah": 1300,)", "");
+  replace(R"("wheelbase_in": 8, "track_width_in": 12)", R"("ambient_temperature_c": 25)");
   const Study without = study_from(no_pack);
   for (Metric m : result_metrics(without)) {
     EXPECT_NE(m, Metric::match_battery_used_fraction);
