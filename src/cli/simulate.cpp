@@ -74,12 +74,23 @@ void apply_settings(const SimulateOptions& o, DesignInput& in) {
   diag.throw_if_any();
 }
 
+// Whether the design's printout and --json list the parameter: one its model uses, and an
+// optional one only when given (an optional one with a default of its own, such as the ambient
+// temperature, when it differs from it or the design computes the match model's metrics).
+bool lists_parameter(const DesignInput& in, const ParameterInfo& p) {
+  if (!uses(in.settings.model, p)) return false;
+  const double value = in.design.*p.member;
+  if (!p.is_optional) return true;
+  if (value == 0.0 || value < 0.0) return false;
+  const std::optional<double> fallback = default_value(p);
+  return in.settings.match_model_metrics || !fallback || value != *fallback;
+}
+
 void print_design(const DesignInput& in) {
   std::cout << "Design: " << in.source << "\n";
   for (const ParameterInfo& p : parameter_table()) {
     const double value = in.design.*p.member;
-    if (!uses(in.settings.model, p)) continue;
-    if (p.is_optional && (value == 0.0 || value < 0.0)) continue;
+    if (!lists_parameter(in, p)) continue;
     const std::size_t width = std::max<std::size_t>(30, p.name.size() + 1);
     std::cout << "  " << p.name << std::string(width - p.name.size(), ' ') << format_value(value)
               << "\n";
@@ -302,8 +313,7 @@ int run_simulate(const SimulateOptions& o) {
     const DriveModel model = in.settings.model;
     std::vector<const ParameterInfo*> params;
     for (const ParameterInfo& p : parameter_table()) {
-      if (!uses(model, p)) continue;
-      if (!p.is_optional || (in.design.*p.member > 0.0)) params.push_back(&p);
+      if (lists_parameter(in, p)) params.push_back(&p);
     }
     std::vector<Metric> metrics;
     for (const MetricInfo& mi : metric_table()) {
