@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "drivesweep/io/number_format.hpp"
+#include "drivesweep/report/match_plot.hpp"
 #include "drivesweep/report/motion_plots.hpp"
 #include "drivesweep/report/pareto_archive.hpp"
 #include "drivesweep/report/plot_labels.hpp"
@@ -260,6 +261,7 @@ PlotPlan plan_plots(const Study& study, const SweepResult& result, const DesignR
     return plan;
   }
   add_motion_plots(study, result, plan);
+  add_match_temperature_plot(study, result, plan);
   add_pareto_plot_if_any(study, result, review, plan);
   if (review.heat_map && study.objective) {
     add_heat_map(study, result, *review.heat_map, plan);

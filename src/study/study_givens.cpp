@@ -1,5 +1,7 @@
 #include "study/study_givens.hpp"
 
+#include "study/match_section.hpp"
+
 namespace drivesweep {
 
 bool StudyGivens::parameter(std::string_view name) const {
@@ -29,7 +31,8 @@ MetricInputs StudyGivens::metric_inputs(const Study& study) const {
           .physical_model = model == DriveModel::physical || model_unread,
           .heat_capacity = parameter("motor_heat_capacity_j_per_k"),
           .front_belt = belt("front"),
-          .rear_belt = belt("rear")};
+          .rear_belt = belt("rear"),
+          .match_model = given_match_model_inputs(root, study)};
 }
 
 }  // namespace drivesweep

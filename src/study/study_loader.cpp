@@ -15,6 +15,7 @@
 #include "study/baseline_reader.hpp"
 #include "study/constraints_section.hpp"
 #include "study/design_rules.hpp"
+#include "study/match_section.hpp"
 #include "study/objective_section.hpp"
 #include "study/part_axes.hpp"
 #include "study/parts_reader.hpp"
@@ -51,7 +52,7 @@ class StudyReader {
     study_.name = default_study_name(doc_.path);
     root_.check_keys({"$schema", "name", "description", "model", "parameters", "simulation",
                       "constraints", "objective", "search", "output", "report", "baseline", "parts",
-                      "uncertainty"});
+                      "uncertainty", "match"});
     if (const auto v = root_.member("$schema")) {
       (void)v->string("must be a string: the path or URL of drivesweep's study schema");
     }
@@ -92,6 +93,7 @@ class StudyReader {
       rank_by_worst_scenario_by_default();
     }
     check_scenario_keys(study_, givens_);
+    read_match_section(root_, !givens_.model_unread, study_);
     diag_.throw_if_any();
     if (parts_) study_.parts = std::move(*parts_);
     study_.hash = documents_hash(doc_.root, parts_document_, baseline_document_);
