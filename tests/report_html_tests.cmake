@@ -46,6 +46,7 @@ set(REPORT_HTML_CASES
     "robust-sweep|${STUDIES}/robust-sweep.json"
     "buildable-sweep|${STUDIES}/buildable-sweep.json"
     "physical-sweep|${STUDIES}/physical-sweep.json"
+    "match-sweep|${STUDIES}/match-sweep.json"
     "html-sweep|${REPORT_DATA}/html_sweep.json"
     "nothing-feasible|${BAD}/infeasible.json")
 set(pages "")

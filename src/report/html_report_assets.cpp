@@ -274,10 +274,10 @@ const char* const kHtmlReportScript = R"js((function () {
       data: points(s.x, s.y),
       showLine: true,
       pointRadius: 0,
-      borderColor: s.baseline ? "#000000" : COLORS[i % COLORS.length],
-      backgroundColor: s.baseline ? "#000000" : COLORS[i % COLORS.length],
+      borderColor: s.baseline ? "#000000" : COLORS[(s.colour ?? i) % COLORS.length],
+      backgroundColor: s.baseline ? "#000000" : COLORS[(s.colour ?? i) % COLORS.length],
       borderWidth: s.highlight ? 3 : 1.5,
-      borderDash: s.baseline ? [6, 4] : [],
+      borderDash: s.dash || (s.baseline ? [6, 4] : []),
       ranks: s.baseline ? [] : ranksOf(s.label),
       baseline: !!s.baseline,
       mark: s.mark
@@ -495,7 +495,21 @@ const char* const kHtmlReportScript = R"js((function () {
     return {chart: chart, refresh: refresh};
   }
 
-  const makers = {lines: linesChart, scatter: paretoChart, heatmap: heatmapChart, box: boxChart};
+  // A match: per design one motor's winding temperature (solid) and its case's (dotted, the
+  // same colour) against match time, the selected designs' and the baseline's; the limit dashed.
+  function matchChart(canvas, plot) {
+    const series = [];
+    plot.series.forEach((s, k) => {
+      const common = {x: s.x, baseline: s.baseline, highlight: s.highlight, colour: k};
+      series.push(Object.assign({label: s.label + " (winding)", y: s.winding}, common));
+      series.push(Object.assign({label: s.label + " (case)", y: s.case, dash: [2, 3]}, common));
+    });
+    return linesChart(canvas, {x_label: plot.x_label, y_label: plot.y_label, series: series,
+                               hline: plot.limit});
+  }
+
+  const makers = {lines: linesChart, scatter: paretoChart, heatmap: heatmapChart, box: boxChart,
+                  match: matchChart};
 
   function drawCharts() {
     if (typeof Chart === "undefined") return;
