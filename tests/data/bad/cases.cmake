@@ -552,7 +552,7 @@ drivesweep_cli_case(usage.max_designs_nan
 # ---------------------------------------------------------------------------------------------
 # Good cases: exit 0
 # ---------------------------------------------------------------------------------------------
-drivesweep_cli_case(good.version ARGS --version EXPECT "^drivesweep [0-9]+\\.[0-9]+\\.[0-9]+\n$")
+drivesweep_cli_case(good.version ARGS --version EXPECT "^drivesweep [0-9]+\\.[0-9]+\\.[0-9]+\nlanes: (baseline|avx2|avx512) \\([^\n]+\\)\n$")
 drivesweep_cli_case(good.help
   ARGS --help TEXT "simulate" "import" "validate" "run" "list" "help" "version" "--version")
 # help and version as commands (they were options only).
@@ -561,7 +561,7 @@ drivesweep_cli_case(good.help_command
 drivesweep_cli_case(good.help_command_run
   ARGS help run TEXT "Usage: drivesweep run [OPTIONS] study" SAME_OUTPUT_AS run --help)
 drivesweep_cli_case(good.version_command
-  ARGS version EXPECT "^drivesweep [0-9]+\\.[0-9]+\\.[0-9]+\n$" SAME_OUTPUT_AS --version)
+  ARGS version EXPECT "^drivesweep [0-9]+\\.[0-9]+\\.[0-9]+\nlanes: (baseline|avx2|avx512) \\([^\n]+\\)\n$" SAME_OUTPUT_AS --version)
 drivesweep_cli_case(bad.help_unknown_command
   ARGS help frobnicate EXIT 2 ERROR_LINES 1
   TEXT "help frobnicate: not a drivesweep command; the commands are simulate, import, init, validate, run, fit, list, schema, help and version")
