@@ -1,10 +1,12 @@
-// Tests of ContinuousProblem (src/search/continuous_problem.cpp), the problem NLopt is given:
-// its variables and their bounds, the constraints it gets and those eliminated analytically,
-// the design at a point, and what a run finds. Expected values are hand calculations written
-// out here: interval ends from the ride-height offset, eq. (23)'s rear pulley by tooth ratios,
-// and the analytic optimum of the spec's model (K* = tau_0 / (mu m g), eqs. 60-68, 72).
+// Tests of ContinuousProblem (src/search/continuous_problem.cpp) and its multi-start driver, the
+// problem NLopt is given: its variables and their bounds, the constraints it gets and those
+// eliminated analytically, the design at a point, and what a run finds. Expected values are hand
+// calculations written out here: interval ends from the ride-height offset, eq. (23)'s rear pulley
+// by tooth ratios, and the analytic optimum of the spec's model (K* = tau_0 / (mu m g), eqs. 60-68,
+// 72).
 
 #include "drivesweep/search/continuous_problem.hpp"
+#include "drivesweep/search/multi_start.hpp"
 
 #include <gtest/gtest.h>
 
@@ -149,7 +151,8 @@ TEST(ContinuousProblem, NoFrontWheelInRangeMeetingTheRideHeightIsInfeasibleBefor
   EXPECT_EQ(r.problem.infeasible()->detail,
             "no front_wheel_diameter_in in its range gives a rear_wheel_diameter_in in 4..5");
   EXPECT_FALSE(r.problem.infeasible()->has_point);
-  EXPECT_TRUE(r.problem.solve(NloptSettings{}, {{"centre", r.problem.centre()}}).empty());
+  EXPECT_TRUE(
+      solve_from_starts(r.problem, NloptSettings{}, {{"centre", r.problem.centre()}}).empty());
   EXPECT_EQ(r.problem.model_evaluations(), 0u);
   ASSERT_TRUE(r.problem.binding());
   EXPECT_EQ(r.problem.binding()->verdict, Verdict::ride_height);
@@ -256,16 +259,17 @@ TEST(ContinuousProblem, ARunFindsTheTopSpeedWhereTheStallTorqueMeetsTheTractionL
   const double k_star = kStallTorqueNm / (1.0 * weight_per_side);
   const double wheel_star_in = 2 * k_star * 19.0 * (20.0 / 30.0) / kIn;  // K = r / (G R_f)
   const std::vector<RunRecord> runs =
-      r.problem.solve(NloptSettings{}, {{"centre", r.problem.centre()}});
+      solve_from_starts(r.problem, NloptSettings{}, {{"centre", r.problem.centre()}});
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_EQ(runs[0].start, "centre");
   EXPECT_TRUE(runs[0].summary.succeeded()) << runs[0].summary.brief_report();
-  ASSERT_TRUE(r.problem.best());
-  EXPECT_TRUE(near_rel(r.problem.best()->design.front_wheel_diameter_in, wheel_star_in, 1e-6));
-  EXPECT_TRUE(near_rel(r.problem.best()->objective, k_star * kNoLoadRadPerS / kMph, 1e-6));
-  EXPECT_GE(r.problem.best()->metrics[Metric::traction_ratio], 1.0);
+  ASSERT_TRUE(r.problem.points().best());
+  EXPECT_TRUE(
+      near_rel(r.problem.points().best()->design.front_wheel_diameter_in, wheel_star_in, 1e-6));
+  EXPECT_TRUE(near_rel(r.problem.points().best()->objective, k_star * kNoLoadRadPerS / kMph, 1e-6));
+  EXPECT_GE(r.problem.points().best()->metrics[Metric::traction_ratio], 1.0);
   ASSERT_TRUE(runs[0].best_objective);
-  EXPECT_EQ(*runs[0].best_objective, r.problem.best()->objective);
+  EXPECT_EQ(*runs[0].best_objective, r.problem.points().best()->objective);
   EXPECT_GT(r.problem.model_evaluations(), 0u);
 }
 
@@ -274,8 +278,8 @@ TEST(ContinuousProblem, ARunFindsTheTopSpeedWhereTheStallTorqueMeetsTheTractionL
 TEST(ContinuousProblem, WithNothingFeasibleTheBindingLimitAndTheClosestValueAreKept) {
   Relaxation r(R"("gearbox_reduction": {"from": 15, "to": 19})",
                R"("limits": [{"metric": "top_speed_mph", "min": 1000}])");
-  (void)r.problem.solve(NloptSettings{}, {{"centre", r.problem.centre()}});
-  EXPECT_FALSE(r.problem.best());
+  (void)solve_from_starts(r.problem, NloptSettings{}, {{"centre", r.problem.centre()}});
+  EXPECT_FALSE(r.problem.points().best());
   ASSERT_TRUE(r.problem.binding());
   EXPECT_EQ(r.problem.binding()->verdict, Verdict::limits);
   EXPECT_EQ(r.problem.binding()->description, "top_speed_mph >= 1000");
@@ -291,12 +295,12 @@ TEST(ContinuousProblem, WithoutVariablesASolveJudgesTheOneDesign) {
   fixed.gearbox_reduction = 15;
   ContinuousProblem problem(study, space, Mode::combination, fixed);
   ASSERT_EQ(problem.dimension(), 0u);
-  EXPECT_TRUE(problem.solve(NloptSettings{}, {{"centre", {}}}).empty());
+  EXPECT_TRUE(solve_from_starts(problem, NloptSettings{}, {{"centre", {}}}).empty());
   EXPECT_EQ(problem.model_evaluations(), 1u);
-  ASSERT_TRUE(problem.best());
-  EXPECT_EQ(problem.best()->design.gearbox_reduction, 15);
+  ASSERT_TRUE(problem.points().best());
+  EXPECT_EQ(problem.points().best()->design.gearbox_reduction, 15);
   const double k = 2.5 / 2 * kIn / (15.0 * 20.0 / 30.0);
-  EXPECT_TRUE(near_rel(problem.best()->objective, k * kNoLoadRadPerS / kMph, 1e-12));
+  EXPECT_TRUE(near_rel(problem.points().best()->objective, k * kNoLoadRadPerS / kMph, 1e-12));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "drivesweep/search/buildable_search.hpp"
 
 #include "drivesweep/search/continuous_problem.hpp"
+#include "drivesweep/search/multi_start.hpp"
 #include "drivesweep/sweep/rank_targets.hpp"
 
 #include <algorithm>
@@ -366,7 +367,7 @@ class Enumerator {
     }
     const std::vector<StartPoint> start{
         {"hint", options_.hint ? p.coordinates_of(*options_.hint) : p.centre()}};
-    const std::vector<RunRecord> runs = p.solve(options_.nlopt, start);
+    const std::vector<RunRecord> runs = solve_from_starts(p, options_.nlopt, start);
     result_.model_evaluations += p.model_evaluations();
     for (const RunRecord& r : runs) {
       ++result_.continuous_runs;
@@ -375,8 +376,9 @@ class Enumerator {
       if (r.summary.termination == Termination::budget_reached) result_.budget_spent = true;
     }
     if (result_.interrupted) return;
-    if (result_.budget_spent && !p.best()) return;  // not judged to the end: neither verdict
-    if (const auto& best = p.best()) {
+    if (result_.budget_spent && !p.points().best())
+      return;  // not judged to the end: neither verdict
+    if (const auto& best = p.points().best()) {
       record({}, index, best->design, best->metrics,
              robust_ ? robust_->rank_key(best->design, {{}, best->objective, best->secondary})
                      : evaluator_.rank_key(best->metrics));

@@ -67,7 +67,11 @@ std::string describe_limit(const MetricLimit& l, bool is_max) {
 
 ContinuousProblem::ContinuousProblem(const Study& study, const SearchSpace& space, Mode mode,
                                      const Design& fixed)
-    : study_(study), space_(space), evaluator_(study), fixed_(fixed) {
+    : study_(study),
+      space_(space),
+      evaluator_(study),
+      fixed_(fixed),
+      points_(study, evaluator_, constraints_) {
   const auto& axes = space.axes();
   for (const SpaceAxis& a : axes) {
     const bool varies = mode == Mode::relaxation || a.continuous;
@@ -88,20 +92,10 @@ ContinuousProblem::ContinuousProblem(const Study& study, const SearchSpace& spac
   }
   space_.apply_links(fixed_);
   add_constraints();
-
-  for (const ProblemVariable& v : variables_) {
-    nlopt_.lower.push_back(v.lo);
-    nlopt_.upper.push_back(v.hi);
-    nlopt_.initial_step.push_back(0.1 * (v.hi - v.lo));
-  }
   if (study.uncertainty) {
     scenarios_.emplace(*study.uncertainty);
     robust_ = std::make_unique<RobustJudge>(study_, evaluator_, *scenarios_);
     robust_->observe_scenarios([this](const Design& d, const Metrics& m) { hear_scenario(d, m); });
-  }
-  nlopt_.objective = [this](std::span<const double> x) { return judge(x).f; };
-  for (std::size_t i = 0; i < constraints_.size(); ++i) {
-    nlopt_.constraints.push_back([this, i](std::span<const double> x) { return judge(x).g[i]; });
   }
 }
 
@@ -292,7 +286,7 @@ std::vector<double> ContinuousProblem::constraint_values(const Design& d, const 
   return g;
 }
 
-const ContinuousProblem::Judged& ContinuousProblem::judge(std::span<const double> x) {
+const ContinuousProblem::PointValue& ContinuousProblem::value_at(std::span<const double> x) {
   if (has_last_ && std::equal(x.begin(), x.end(), last_.x.begin(), last_.x.end())) return last_;
   const Design d = design_at(x);
   last_.x.assign(x.begin(), x.end());
@@ -315,7 +309,7 @@ void ContinuousProblem::judge_nominal(const Design& d) {
   const bool feasible = evaluator_.geometric_verdict(d) == Verdict::feasible &&
                         evaluator_.judge(m).verdict == Verdict::feasible;
   const std::optional<ThenObjective>& then = study_.objective->then;
-  track(
+  points_.offer(
       d, feasible, objective, then ? m[then->metric] : 0.0, last_.g, [&] { return m; },
       [&](std::size_t i) { return reached_value(study_, constraints_[i], d, m); });
 }
@@ -341,8 +335,8 @@ void ContinuousProblem::judge_across_scenarios(const Design& d) {
     ++evaluations_;
     return m;
   };
-  track(d, feasible, outcome.statistic, outcome.secondary, last_.g, nominal,
-        [&](std::size_t i) { return robust_reached_[i]; });
+  points_.offer(d, feasible, outcome.statistic, outcome.secondary, last_.g, nominal,
+                [&](std::size_t i) { return robust_reached_[i]; });
 }
 
 void ContinuousProblem::hear_scenario(const Design& d, const Metrics& m) {
@@ -380,75 +374,13 @@ void ContinuousProblem::aggregate_scenarios() {
   }
 }
 
-void ContinuousProblem::track(const Design& d, bool feasible, double objective, double secondary,
-                              const std::vector<double>& g, const std::function<Metrics()>& metrics,
-                              const std::function<double(std::size_t)>& reached) {
-  if (feasible) {
-    if (budget_ != nullptr) budget_->offer_feasible(objective);
-    // Without a "then" the exact objective decides (the first point found keeps a tie); with
-    // one, the objective to the ranking's resolution and then the "then" metric, as a grid ranks.
-    const RankKey key =
-        study_.objective->then
-            ? RankKey{evaluator_.objective_key(objective), evaluator_.secondary_key(secondary)}
-            : RankKey{study_.objective->maximize ? -objective : objective};
-    if (!best_ || key < best_key_) {
-      best_ = SearchPoint{d, metrics(), objective, secondary};
-      best_key_ = key;
-    }
-    return;
-  }
-  if (best_) return;  // the closest infeasible point only matters while nothing is feasible
-  std::size_t worst = g.size();
-  double violation = 0;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    if (g[i] > violation) {
-      violation = g[i];
-      worst = i;
-    }
-  }
-  if (closest_ && !(violation < closest_violation_)) return;
-  closest_violation_ = violation;
-  const Metrics m = metrics();
-  if (worst < g.size()) {
-    const ProblemConstraint& c = constraints_[worst];
-    closest_ = Binding{c.verdict, c.limit, c.description, "", reached(worst), true, d, m};
-  } else {  // every constraint met: the distance is not reached within total_time_s
-    closest_ = Binding{Verdict::unreachable,
-                       0,
-                       "unreachable (the distance is not covered within total_time_s)",
-                       "",
-                       m[Metric::time_to_distance_s],
-                       true,
-                       d,
-                       m};
-  }
-}
-
 std::optional<Binding> ContinuousProblem::binding() const {
   if (infeasible_) return infeasible_;
-  return closest_;
+  return points_.closest();
 }
 
-std::vector<RunRecord> ContinuousProblem::solve(const NloptSettings& settings,
-                                                const std::vector<StartPoint>& starts) {
-  std::vector<RunRecord> runs;
-  if (infeasible_) return runs;
-  if (variables_.empty()) {
-    (void)judge({});
-    return runs;
-  }
-  budget_ = settings.budget;
-  if (robust_) robust_->stop_on(settings.stop);  // a stop cuts a design's scenarios short
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    NloptSettings s = settings;
-    s.seed = settings.seed + i;
-    runs.push_back({starts[i].label, run_nlopt(nlopt_, s, starts[i].x), std::nullopt});
-    if (best_) runs.back().best_objective = best_->objective;
-    if (runs.back().summary.interrupted) break;
-    if (settings.budget != nullptr && settings.budget->exhausted()) break;
-  }
-  budget_ = nullptr;
-  return runs;
+void ContinuousProblem::stop_on(const std::atomic<bool>* stop) {
+  if (robust_) robust_->stop_on(stop);
 }
 
 }  // namespace drivesweep

@@ -6,6 +6,7 @@
 
 #include "drivesweep/search/buildable_search.hpp"
 #include "drivesweep/search/continuous_problem.hpp"
+#include "drivesweep/search/multi_start.hpp"
 #include "drivesweep/search/search_space.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
@@ -83,7 +84,7 @@ BuildableResult continuous_only(const Study& study, const ContinuousProblem& p, 
   b.counts.total = 1;
   b.interrupted = interrupted;
   b.designs_judged = 1;
-  if (const auto& best = p.best()) {
+  if (const auto& best = p.points().best()) {
     b.counts.feasible = 1;
     b.candidates.push_back(
         {1, 0, best->design, best->metrics, std::nullopt, std::nullopt, {}, std::nullopt});
@@ -247,15 +248,16 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   if (o.strategy == SearchStrategy::discrete) {
     b = search_buildable(study, space, buildable_options);
     if (!b.interrupted) {
-      o.relaxation_runs =
-          relaxation.solve(settings, relaxation_starts(relaxation, o.options, b.candidates));
+      o.relaxation_runs = solve_from_starts(relaxation, settings,
+                                            relaxation_starts(relaxation, o.options, b.candidates));
     }
   } else {
-    o.relaxation_runs = relaxation.solve(settings, relaxation_starts(relaxation, o.options, {}));
+    o.relaxation_runs =
+        solve_from_starts(relaxation, settings, relaxation_starts(relaxation, o.options, {}));
     if (o.strategy == SearchStrategy::continuous || interrupted()) {
       b = continuous_only(study, relaxation, interrupted());
     } else {
-      if (relaxation.best()) buildable_options.hint = relaxation.best()->design;
+      if (relaxation.points().best()) buildable_options.hint = relaxation.points().best()->design;
       b = search_buildable(study, space, buildable_options);
     }
     b.candidates = recheck(check, std::move(b.candidates));
@@ -272,14 +274,15 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   o.budget_spent = budget.spent();
   o.buildable_cut_short = b.budget_spent;
   for (std::size_t i = 0; i < o.relaxation_runs.size(); ++i) {
-    const auto& best = relaxation.best();
+    const auto& best = relaxation.points().best();
     if (best && o.relaxation_runs[i].best_objective == best->objective) {
       o.best_run = i;
       break;
     }
   }
 
-  if (const auto& best = relaxation.best()) o.relaxed_optimum = check.feasible_point(best->design);
+  if (const auto& best = relaxation.points().best())
+    o.relaxed_optimum = check.feasible_point(best->design);
   // A buildable design is a point of the relaxation: the bound is never worse than it (a local
   // optimiser may stop at a worse local optimum of the relaxation).
   if (!b.candidates.empty() && !o.relaxation_runs.empty()) {
@@ -292,7 +295,7 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   }
   const bool stopped = b.interrupted || interrupted();
   if (b.counts.feasible == 0 && !stopped && !b.budget_spent) {
-    if (!relaxation.best()) o.binding = relaxation.binding();
+    if (!relaxation.points().best()) o.binding = relaxation.binding();
     if (!o.binding) o.binding = buildable_binding(study, b);
   }
   result.sweep.counts = b.counts;

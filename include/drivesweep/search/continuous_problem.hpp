@@ -1,8 +1,8 @@
 #pragma once
 // One continuous problem for NLopt, built from a study: the variables, the constraints NLopt
-// gets as g(x) <= 0 and the ones eliminated analytically, the objective, and the bookkeeping
-// that keeps NLopt's verdict out of it (the best feasible point, judged by the grid's own Evaluator
-// rules, and the closest infeasible one with the constraint that binds there).
+// gets as g(x) <= 0 and the ones eliminated analytically, and a point's objective and constraint
+// values. Every point judged is offered to the problem's PointTracker, judged by the grid's own
+// Evaluator rules (not NLopt's verdict); solve_from_starts (multi_start.hpp) runs NLopt on it.
 //
 // An uncertain study's point is judged across its scenarios by the grid's RobustJudge (the same
 // verdict and statistic, the scenarios through the batch path): NLopt minimises the statistic,
@@ -19,9 +19,9 @@
 //   constraint, active only where the clamp bites. Only when no rear pulley inertia is given,
 //   as the metrics then do not depend on T_bp (eq. 44).
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -31,6 +31,7 @@
 #include "drivesweep/model/design.hpp"
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/search/nlopt_runner.hpp"
+#include "drivesweep/search/point_tracker.hpp"
 #include "drivesweep/search/search_outcome.hpp"
 #include "drivesweep/search/search_space.hpp"
 #include "drivesweep/search/wheel_from_ride_height.hpp"
@@ -71,24 +72,27 @@ class ContinuousProblem {
   [[nodiscard]] std::vector<double> coordinates_of(const Design& d) const;
   [[nodiscard]] std::vector<double> centre() const;
 
-  // Runs NLopt once per start (seed + i for start i), sharing the bookkeeping; stops early when
-  // settings.stop is set or settings.budget is spent (its last run ends budget_reached). With
-  // no variables it judges the one design instead.
-  std::vector<RunRecord> solve(const NloptSettings& settings,
-                               const std::vector<StartPoint>& starts);
+  // A point's values: NLopt's objective (minimised) and constraint values, in the order of
+  // constraints(). The last point's are kept, so that NLopt asking for the objective and then
+  // each constraint at one point judges it once.
+  struct PointValue {
+    std::vector<double> x;
+    double f = 0;
+    std::vector<double> g;
+  };
+  const PointValue& value_at(std::span<const double> x);
+  // A set flag cuts an uncertain study's point short of its scenarios (nullptr: never).
+  void stop_on(const std::atomic<bool>* stop);
 
-  [[nodiscard]] const std::optional<SearchPoint>& best() const noexcept { return best_; }
-  // The constraint that binds when best() is empty.
+  // The best feasible point and the closest infeasible one of the points judged so far.
+  [[nodiscard]] const PointTracker& points() const noexcept { return points_; }
+  [[nodiscard]] PointTracker& points() noexcept { return points_; }
+  // The constraint that binds when points().best() is empty.
   [[nodiscard]] std::optional<Binding> binding() const;
   // Model evaluations: a design in every scenario of an uncertain study, one each.
   [[nodiscard]] std::uint64_t model_evaluations() const noexcept { return evaluations_; }
 
  private:
-  struct Judged {
-    std::vector<double> x;
-    double f = 0;
-    std::vector<double> g;
-  };
   enum class Role { fixed, variable, eliminated };
 
   void eliminate_ride_height();
@@ -96,17 +100,10 @@ class ContinuousProblem {
   void add_constraints();
   bool depends_on_variables(std::span<const ParameterInfo* const> inputs) const;
   [[nodiscard]] std::vector<double> constraint_values(const Design& d, const Metrics& m) const;
-  const Judged& judge(std::span<const double> x);
   void judge_nominal(const Design& d);
   void judge_across_scenarios(const Design& d);
   void hear_scenario(const Design& d, const Metrics& m);
   void aggregate_scenarios();
-  // Keeps the best feasible point (by the objective, a tie by `secondary` where the study has a
-  // "then"), or while there is none the closest: metrics() gives the point's nominal metrics,
-  // reached(i) constraint i's value there, both asked only when kept.
-  void track(const Design& d, bool feasible, double objective, double secondary,
-             const std::vector<double>& g, const std::function<Metrics()>& metrics,
-             const std::function<double(std::size_t)>& reached);
 
   const Study& study_;
   const SearchSpace& space_;
@@ -120,15 +117,10 @@ class ContinuousProblem {
   std::optional<Binding> infeasible_;
   std::optional<WheelFromRideHeight> rh_;  // ride height: the wheel computed from the other
   bool rear_pulley_from_sync_ = false;
-  NloptProblem nlopt_;
-  Judged last_;
+  PointTracker points_;
+  PointValue last_;
   bool has_last_ = false;
-  std::optional<SearchPoint> best_;
-  RankKey best_key_;
-  std::optional<Binding> closest_;
-  double closest_violation_ = 0;
   std::uint64_t evaluations_ = 0;
-  EvaluationBudget* budget_ = nullptr;  // during solve(): told of every feasible point
   // An uncertain study's scenarios and judge; of the point being judged, per scenario and
   // constraint (flattened), the constraint values and the values they constrain, and per
   // constraint the one picked for NLopt's.
