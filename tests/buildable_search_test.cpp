@@ -133,7 +133,7 @@ BuildableResult expect_matches_brute_force(const Study& study, const Reference& 
   const SearchSpace space(study);
   BuildableOptions options;
   options.top = 6;
-  const BuildableResult got = search_buildable(study, space, options);
+  const BuildableResult got = search_buildable(StudyEvaluation(study), space, options);
   EXPECT_FALSE(got.interrupted);
   EXPECT_EQ(got.counts.total, want.counts.total);
   EXPECT_EQ(got.counts.feasible, want.counts.feasible);
@@ -165,7 +165,7 @@ TEST(BuildableSearch, EnumeratesOnlyTheAxesNoConstraintFixes) {
   const Study study = test::study_from(study_text(""));
   const SearchSpace space(study);
   EXPECT_EQ(buildable_combinations(study, space), 18.0);
-  const BuildableResult r = search_buildable(study, space, BuildableOptions{});
+  const BuildableResult r = search_buildable(StudyEvaluation(study), space, BuildableOptions{});
   ASSERT_EQ(r.lookups.size(), 2u);
   EXPECT_EQ(r.lookups[0].parameter, find_parameter("rear_wheel_diameter_in"));
   EXPECT_EQ(r.lookups[0].by, Verdict::ride_height);
@@ -203,7 +203,7 @@ TEST(BuildableSearch, AStopBeforeTheRunEndsItMarkedInterrupted) {
   const std::atomic<bool> stop{true};
   BuildableOptions options;
   options.stop = &stop;
-  const BuildableResult r = search_buildable(study, space, options);
+  const BuildableResult r = search_buildable(StudyEvaluation(study), space, options);
   EXPECT_TRUE(r.interrupted);
   EXPECT_EQ(r.counts.total, 2160u);
   EXPECT_LT(r.counts.evaluated(), r.counts.total);

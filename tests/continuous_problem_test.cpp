@@ -38,16 +38,18 @@ Study search_study(const std::string& parameters, const std::string& constraints
                                           .search = R"("method": "nlopt")"});
 }
 
-// The relaxation of a search study over `parameters` under `constraints`, with the study and
-// the space it refers to.
+// The relaxation of a search study over `parameters` under `constraints`, with the study, its
+// evaluation and the space it refers to.
 struct Relaxation {
   Study study;
+  StudyEvaluation evaluation;
   SearchSpace space;
   ContinuousProblem problem;
   explicit Relaxation(const std::string& parameters, const std::string& constraints = "")
       : study(search_study(parameters, constraints)),
+        evaluation(study),
         space(study),
-        problem(study, space, Mode::relaxation, space.base()) {}
+        problem(evaluation, space, Mode::relaxation, space.base()) {}
 };
 
 // --- variables -------------------------------------------------------------------------------
@@ -95,7 +97,8 @@ TEST(ContinuousProblem, ACombinationVariesOnlyTheContinuousAxesAroundTheFixedDes
   Design fixed = space.base();
   fixed.current_limit_a = 40;
   fixed.gearbox_reduction = 19;
-  const ContinuousProblem problem(study, space, Mode::combination, fixed);
+  const StudyEvaluation evaluation(study);
+  const ContinuousProblem problem(evaluation, space, Mode::combination, fixed);
   ASSERT_EQ(problem.dimension(), 1u);
   EXPECT_EQ(space.axes()[problem.variables()[0].axis].parameter, p("front_wheel_diameter_in"));
   const Design d = problem.design_at(std::vector<double>{2.4});
@@ -293,7 +296,8 @@ TEST(ContinuousProblem, WithoutVariablesASolveJudgesTheOneDesign) {
   const SearchSpace space(study);
   Design fixed = space.base();
   fixed.gearbox_reduction = 15;
-  ContinuousProblem problem(study, space, Mode::combination, fixed);
+  const StudyEvaluation evaluation(study);
+  ContinuousProblem problem(evaluation, space, Mode::combination, fixed);
   ASSERT_EQ(problem.dimension(), 0u);
   EXPECT_TRUE(solve_from_starts(problem, NloptSettings{}, {{"centre", {}}}).empty());
   EXPECT_EQ(problem.model_evaluations(), 1u);

@@ -17,6 +17,7 @@
 #include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
 #include "drivesweep/sweep/stop_request.hpp"
+#include "drivesweep/sweep/study_evaluation.hpp"
 #include "drivesweep/sweep/top_k.hpp"
 
 namespace drivesweep {
@@ -35,20 +36,19 @@ struct KeptDesign {
 
 class Enumerator {
  public:
-  Enumerator(const Study& study, const SearchSpace& space, const BuildableOptions& options)
-      : study_(study),
+  Enumerator(const StudyEvaluation& evaluation, const SearchSpace& space,
+             const BuildableOptions& options)
+      : study_(evaluation.study()),
+        evaluation_(evaluation),
         space_(space),
         options_(options),
-        evaluator_(study),
+        evaluator_(evaluation.nominal()),
         top_(options.top),
         targets_(options.count_ahead_of) {
-    result_.counts = counts_for(study);
+    result_.counts = counts_for(study_);
     result_.counts.total = space.discrete_count();
-    if (study.uncertainty) {
-      scenarios_.emplace(*study.uncertainty);
-      robust_ = std::make_unique<RobustJudge>(study, evaluator_, *scenarios_);
-      robust_->stop_on(options.stop);
-    }
+    robust_ = evaluation.judge_across_scenarios();
+    if (robust_) robust_->stop_on(options.stop);
     plan_ride_height();
     plan_wheel_speed();
     for (std::size_t i = 0; i < space.axes().size(); ++i) {
@@ -342,7 +342,7 @@ class Enumerator {
         result_.interrupted = true;  // cut short: not counted
         return;
       }
-      result_.model_evaluations += scenarios_->size();
+      result_.model_evaluations += evaluation_.scenarios().size();
       record(o.rejection, index, d, Metrics{}, robust_->rank_key(d, o));
       return;
     }
@@ -359,7 +359,7 @@ class Enumerator {
       result_.budget_spent = true;
       return;
     }
-    ContinuousProblem p(study_, space_, ContinuousProblem::Mode::combination, d);
+    ContinuousProblem p(evaluation_, space_, ContinuousProblem::Mode::combination, d);
     ++result_.designs_judged;
     if (p.infeasible()) {
       record(p.infeasible()->rejection(), index, d, Metrics{});
@@ -406,14 +406,14 @@ class Enumerator {
   }
 
   const Study& study_;
+  const StudyEvaluation& evaluation_;
   const SearchSpace& space_;
   const BuildableOptions& options_;
-  Evaluator evaluator_;
+  const Evaluator& evaluator_;
   TopK<KeptDesign> top_;
   RankTargets targets_;
   BuildableResult result_;
-  std::optional<ScenarioSet> scenarios_;  // an uncertain study's, and its judge
-  std::unique_ptr<RobustJudge> robust_;
+  std::unique_ptr<RobustJudge> robust_;  // an uncertain study's judge across its scenarios
   std::vector<std::size_t> free_;
   bool rh_checkable_ = true;
   bool ws_checkable_ = true;
@@ -441,12 +441,13 @@ class Enumerator {
 
 double buildable_combinations(const Study& study, const SearchSpace& space) {
   const BuildableOptions options;
-  return Enumerator(study, space, options).combinations();
+  const StudyEvaluation evaluation(study);
+  return Enumerator(evaluation, space, options).combinations();
 }
 
-BuildableResult search_buildable(const Study& study, const SearchSpace& space,
+BuildableResult search_buildable(const StudyEvaluation& evaluation, const SearchSpace& space,
                                  const BuildableOptions& options) {
-  return Enumerator(study, space, options).run();
+  return Enumerator(evaluation, space, options).run();
 }
 
 }  // namespace drivesweep

@@ -65,13 +65,13 @@ std::string describe_limit(const MetricLimit& l, bool is_max) {
          (is_max ? " <= " + format_value(*l.max) : " >= " + format_value(*l.min));
 }
 
-ContinuousProblem::ContinuousProblem(const Study& study, const SearchSpace& space, Mode mode,
-                                     const Design& fixed)
-    : study_(study),
+ContinuousProblem::ContinuousProblem(const StudyEvaluation& evaluation, const SearchSpace& space,
+                                     Mode mode, const Design& fixed)
+    : study_(evaluation.study()),
       space_(space),
-      evaluator_(study),
+      evaluator_(evaluation.nominal()),
       fixed_(fixed),
-      points_(study, evaluator_, constraints_) {
+      points_(study_, evaluator_, constraints_) {
   const auto& axes = space.axes();
   for (const SpaceAxis& a : axes) {
     const bool varies = mode == Mode::relaxation || a.continuous;
@@ -92,9 +92,9 @@ ContinuousProblem::ContinuousProblem(const Study& study, const SearchSpace& spac
   }
   space_.apply_links(fixed_);
   add_constraints();
-  if (study.uncertainty) {
-    scenarios_.emplace(*study.uncertainty);
-    robust_ = std::make_unique<RobustJudge>(study_, evaluator_, *scenarios_);
+  if (evaluation.across_scenarios()) {
+    scenario_count_ = evaluation.scenarios().size();
+    robust_ = evaluation.judge_across_scenarios();
     robust_->observe_scenarios([this](const Design& d, const Metrics& m) { hear_scenario(d, m); });
   }
 }
@@ -324,7 +324,7 @@ void ContinuousProblem::judge_across_scenarios(const Design& d) {
     last_.g.assign(constraints_.size(), kNloptPenalty);
     return;
   }
-  evaluations_ += scenarios_->size();
+  evaluations_ += scenario_count_;
   last_.f = nlopt_value(*study_.objective, robust_->last_statistic());
   aggregate_scenarios();
   const bool feasible = evaluator_.geometric_verdict(d) == Verdict::feasible &&
@@ -354,7 +354,7 @@ void ContinuousProblem::hear_scenario(const Design& d, const Metrics& m) {
 
 void ContinuousProblem::aggregate_scenarios() {
   const std::size_t n = constraints_.size();
-  const std::uint64_t count = scenarios_->size();
+  const std::uint64_t count = scenario_count_;
   last_.g.assign(n, 0);
   robust_reached_.assign(n, 0);
   std::vector<std::pair<double, std::uint64_t>> column(count);

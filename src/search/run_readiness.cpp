@@ -12,6 +12,7 @@
 #include "drivesweep/search/search_space.hpp"
 #include "drivesweep/study/nlopt_algorithms.hpp"
 #include "drivesweep/sweep/grid_readiness.hpp"
+#include "drivesweep/sweep/study_evaluation.hpp"
 
 namespace drivesweep {
 namespace {
@@ -50,7 +51,7 @@ void check_algorithm(const Study& study, const ContinuousProblem& relaxation, st
 }
 
 // The smallest problem NLopt gets: the relaxation, or one combination's continuous axes.
-std::size_t smallest_dimension(const Study& study, const SearchSpace& space,
+std::size_t smallest_dimension(const StudyEvaluation& evaluation, const SearchSpace& space,
                                const ContinuousProblem& relaxation) {
   if (!space.has_continuous() || !space.has_discrete()) return relaxation.dimension();
   Design first = space.base();
@@ -58,7 +59,8 @@ std::size_t smallest_dimension(const Study& study, const SearchSpace& space,
     if (!a.continuous) first.*a.parameter->member = a.values.front();
   }
   space.apply_links(first);
-  const ContinuousProblem combination(study, space, ContinuousProblem::Mode::combination, first);
+  const ContinuousProblem combination(evaluation, space, ContinuousProblem::Mode::combination,
+                                      first);
   if (combination.infeasible() || combination.dimension() == 0) return relaxation.dimension();
   return std::min(relaxation.dimension(), combination.dimension());
 }
@@ -95,7 +97,8 @@ void check_search_ready(const Study& study, double max_combinations) {
              use_grid);
     diag.throw_if_any();
   }
-  const ContinuousProblem relaxation(study, space, ContinuousProblem::Mode::relaxation,
+  const StudyEvaluation evaluation(study);
+  const ContinuousProblem relaxation(evaluation, space, ContinuousProblem::Mode::relaxation,
                                      space.base());
   if (relaxation.dimension() == 0 && !relaxation.infeasible()) {
     diag.add(study.path + ": /parameters: nothing left to optimise: every varying parameter is " +
@@ -115,7 +118,7 @@ void check_search_ready(const Study& study, double max_combinations) {
              "); make an axis continuous, coarsen a step, or raise --max-designs");
   }
   if (!relaxation.infeasible()) {
-    check_algorithm(study, relaxation, smallest_dimension(study, space, relaxation), diag);
+    check_algorithm(study, relaxation, smallest_dimension(evaluation, space, relaxation), diag);
   }
   diag.throw_if_any();
 }

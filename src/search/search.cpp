@@ -163,7 +163,8 @@ void add_nominal_ranks(const Study& study, const SearchRunOptions& options, Sear
   o.top = 0;
   o.stop = options.stop;
   o.count_ahead_of = targets.places;
-  const BuildableResult b = search_buildable(nominal, space, o);
+  const StudyEvaluation evaluation(nominal);
+  const BuildableResult b = search_buildable(evaluation, space, o);
   r.optimizer.buildable_evaluations += b.model_evaluations;
   r.sweep.interrupted = r.sweep.interrupted || b.interrupted;
   if (!b.interrupted) set_nominal_ranks(targets, b.ahead_of_places, r.sweep.candidates);
@@ -224,10 +225,11 @@ std::optional<std::string> OptimizerReport::not_a_bound() const {
 SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   check_ready_to_run(study, SearchMethod::nlopt, options.max_designs);
   const SearchSpace space(study);
-  ContinuousProblem relaxation(study, space, ContinuousProblem::Mode::relaxation, space.base());
+  const StudyEvaluation evaluation(study);  // the run's judges
+  ContinuousProblem relaxation(evaluation, space, ContinuousProblem::Mode::relaxation,
+                               space.base());
   SearchResult result;
   OptimizerReport& o = result.optimizer;
-  const StudyEvaluation evaluation(study);  // the run's judges
   FinalCheck check(evaluation, o.recheck_evaluations);
   o.options = study.search_options;
   o.strategy = strategy_of(space);
@@ -246,7 +248,7 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
                        [](const RunRecord& r) { return r.summary.interrupted; });
   };
   if (o.strategy == SearchStrategy::discrete) {
-    b = search_buildable(study, space, buildable_options);
+    b = search_buildable(evaluation, space, buildable_options);
     if (!b.interrupted) {
       o.relaxation_runs = solve_from_starts(relaxation, settings,
                                             relaxation_starts(relaxation, o.options, b.candidates));
@@ -258,7 +260,7 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
       b = continuous_only(study, relaxation, interrupted());
     } else {
       if (relaxation.points().best()) buildable_options.hint = relaxation.points().best()->design;
-      b = search_buildable(study, space, buildable_options);
+      b = search_buildable(evaluation, space, buildable_options);
     }
     b.candidates = recheck(check, std::move(b.candidates));
   }

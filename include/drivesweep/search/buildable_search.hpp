@@ -26,6 +26,7 @@
 #include "drivesweep/search/search_outcome.hpp"
 #include "drivesweep/search/search_space.hpp"
 #include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/study_evaluation.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 
 namespace drivesweep {
@@ -66,8 +67,10 @@ struct BuildableResult {
 // of the discrete axes that are enumerated (for the --max-designs check).
 [[nodiscard]] double buildable_combinations(const Study& study, const SearchSpace& space);
 
-// Precondition: check_ready_to_run(study, SearchMethod::nlopt, ...) passed.
-[[nodiscard]] BuildableResult search_buildable(const Study& study, const SearchSpace& space,
+// Judged by the run's evaluation (of the study the space was built from). Precondition:
+// check_ready_to_run(study, SearchMethod::nlopt, ...) passed.
+[[nodiscard]] BuildableResult search_buildable(const StudyEvaluation& evaluation,
+                                               const SearchSpace& space,
                                                const BuildableOptions& options);
 
 }  // namespace drivesweep

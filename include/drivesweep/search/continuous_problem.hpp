@@ -4,7 +4,8 @@
 // values. Every point judged is offered to the problem's PointTracker, judged by the grid's own
 // Evaluator rules (not NLopt's verdict); solve_from_starts (multi_start.hpp) runs NLopt on it.
 //
-// An uncertain study's point is judged across its scenarios by the grid's RobustJudge (the same
+// The run's StudyEvaluation judges: an uncertain study's point is judged across its scenarios by
+// a RobustJudge of it (the same
 // verdict and statistic, the scenarios through the batch path): NLopt minimises the statistic,
 // and a limit's constraint value is its worst over the scenarios, or, for a limit with a
 // "probability", the value that share of the scenarios meets (where the objective is not
@@ -38,7 +39,7 @@
 #include "drivesweep/study/study.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/robust_judge.hpp"
-#include "drivesweep/sweep/scenario_set.hpp"
+#include "drivesweep/sweep/study_evaluation.hpp"
 
 namespace drivesweep {
 
@@ -48,8 +49,10 @@ class ContinuousProblem {
     relaxation,   // every axis varies, discrete ones over [lo, hi]: a bound on any part choice
     combination,  // discrete axes fixed to the values in `fixed`; continuous axes vary
   };
-  // `fixed`: the design the non-variables are read from (links applied).
-  ContinuousProblem(const Study& study, const SearchSpace& space, Mode mode, const Design& fixed);
+  // `fixed`: the design the non-variables are read from (links applied). Refers to the
+  // evaluation (and its study) and the space: keep them alive.
+  ContinuousProblem(const StudyEvaluation& evaluation, const SearchSpace& space, Mode mode,
+                    const Design& fixed);
   ContinuousProblem(const ContinuousProblem&) = delete;
   ContinuousProblem& operator=(const ContinuousProblem&) = delete;
 
@@ -107,7 +110,7 @@ class ContinuousProblem {
 
   const Study& study_;
   const SearchSpace& space_;
-  Evaluator evaluator_;
+  const Evaluator& evaluator_;
   Design fixed_;
   std::vector<Role> roles_;
   std::vector<double> lo_, hi_;  // per axis
@@ -121,11 +124,11 @@ class ContinuousProblem {
   PointValue last_;
   bool has_last_ = false;
   std::uint64_t evaluations_ = 0;
-  // An uncertain study's scenarios and judge; of the point being judged, per scenario and
-  // constraint (flattened), the constraint values and the values they constrain, and per
-  // constraint the one picked for NLopt's.
-  std::optional<ScenarioSet> scenarios_;
+  // An uncertain study's judge across its scenarios and their number; of the point being judged,
+  // per scenario and constraint (flattened), the constraint values and the values they
+  // constrain, and per constraint the one picked for NLopt's.
   std::unique_ptr<RobustJudge> robust_;
+  std::uint64_t scenario_count_ = 0;
   std::vector<double> scenario_g_, scenario_reached_;
   std::vector<double> robust_reached_;
 };
