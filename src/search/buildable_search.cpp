@@ -231,6 +231,16 @@ class Enumerator {
     }
   }
 
+  // The stages apply the constraints checked on the design alone in kConstraintOrder: the ride
+  // height, then the wheel-speed match, then the belts; the weight budget is judged with the
+  // design itself (leaf).
+  static_assert(constraint_position(Verdict::ride_height) <
+                        constraint_position(Verdict::wheel_speed_match) &&
+                    constraint_position(Verdict::wheel_speed_match) <
+                        constraint_position(Verdict::belt) &&
+                    constraint_position(Verdict::belt) < constraint_position(Verdict::weight),
+                "the buildable search's stages follow kConstraintOrder");
+
   void ride_height_stage(Design& d, std::uint64_t index) {
     const std::uint64_t below = belt_.empty() ? 1 : belt_.size();
     if (rh_dep_ == kNone) {

@@ -170,58 +170,90 @@ bool ContinuousProblem::depends_on_variables(std::span<const ParameterInfo* cons
 }
 
 void ContinuousProblem::add_constraints() {
+  for (const Verdict v : kConstraintOrder) {
+    switch (v) {
+      case Verdict::ride_height:
+        add_ride_height();
+        break;
+      case Verdict::wheel_speed_match:
+        add_wheel_speed_match();
+        break;
+      case Verdict::belt:
+        check_fixed_belts();
+        break;
+      case Verdict::limits:
+        add_limits();
+        break;
+      default:  // the weight budget and reaching the objective: judged at each point only
+        break;
+    }
+  }
+}
+
+void ContinuousProblem::fail_fixed(Verdict v, const std::string& what, double reached) {
+  if (infeasible_) return;  // the first constraint the fixed parameters fail
+  infeasible_ =
+      Binding{v,       0,     what,   "the fixed parameters reach " + format_value(reached),
+              reached, false, fixed_, Metrics{}};
+}
+
+void ContinuousProblem::add_ride_height() {
   const Constraints& c = study_.constraints;
-  auto fail_fixed = [&](Verdict v, const std::string& what, double reached) {
-    if (!infeasible_) {
-      infeasible_ =
-          Binding{v,       0,     what,   "the fixed parameters reach " + format_value(reached),
-                  reached, false, fixed_, Metrics{}};
-    }
-  };
-  if (c.ride_height && !rh_) {
-    const ParameterInfo* wheels[] = {param("front_wheel_diameter_in"),
-                                     param("rear_wheel_diameter_in")};
-    const std::string what = "ride_height: rear - front wheel radius = " +
-                             format_value(c.ride_height->rear_radius_minus_front_radius_in) +
-                             " in within " + format_value(c.ride_height->applied_tolerance_in()) +
-                             " in";
-    if (depends_on_variables(wheels)) {
-      constraints_.push_back({Verdict::ride_height, 0, false, what});
-    } else if (!evaluator_.meets_ride_height(fixed_)) {
-      fail_fixed(Verdict::ride_height, what, wheel_radius_difference_in(fixed_));
-    }
+  if (!c.ride_height || rh_) return;
+  const ParameterInfo* wheels[] = {param("front_wheel_diameter_in"),
+                                   param("rear_wheel_diameter_in")};
+  const std::string what = "ride_height: rear - front wheel radius = " +
+                           format_value(c.ride_height->rear_radius_minus_front_radius_in) +
+                           " in within " + format_value(c.ride_height->applied_tolerance_in()) +
+                           " in";
+  if (depends_on_variables(wheels)) {
+    constraints_.push_back({Verdict::ride_height, 0, false, what});
+  } else if (!evaluator_.meets_ride_height(fixed_)) {
+    fail_fixed(Verdict::ride_height, what, wheel_radius_difference_in(fixed_));
   }
-  if (c.wheel_speed_match) {
-    const WheelSpeedMatch& w = *c.wheel_speed_match;
-    const std::string what =
-        w.max_mismatch_percent
-            ? "wheel_speed_match: mismatch <= " + format_value(*w.max_mismatch_percent) + " %"
-            : "wheel_speed_match: |K_front - K_rear| <= " +
-                  format_value(*w.max_k_sys_difference_m_per_rad) + " m/rad";
-    if (depends_on_variables({wheel_speed_inputs(), kWheelSpeedInputs})) {
-      constraints_.push_back({Verdict::wheel_speed_match, 0, false, what});
-    } else if (!evaluator_.meets_wheel_speed_match(fixed_)) {
-      fail_fixed(Verdict::wheel_speed_match, what,
-                 wheel_speed_mismatch_percent(derive_constants(fixed_)));
-    }
+}
+
+void ContinuousProblem::add_wheel_speed_match() {
+  if (!study_.constraints.wheel_speed_match) return;
+  const WheelSpeedMatch& w = *study_.constraints.wheel_speed_match;
+  const std::string what =
+      w.max_mismatch_percent
+          ? "wheel_speed_match: mismatch <= " + format_value(*w.max_mismatch_percent) + " %"
+          : "wheel_speed_match: |K_front - K_rear| <= " +
+                format_value(*w.max_k_sys_difference_m_per_rad) + " m/rad";
+  if (depends_on_variables({wheel_speed_inputs(), kWheelSpeedInputs})) {
+    constraints_.push_back({Verdict::wheel_speed_match, 0, false, what});
+  } else if (!evaluator_.meets_wheel_speed_match(fixed_)) {
+    fail_fixed(Verdict::wheel_speed_match, what,
+               wheel_speed_mismatch_percent(derive_constants(fixed_)));
   }
-  // The belts depend on the pulleys' tooth counts alone, which a combination fixes (the
-  // relaxation, a bound, leaves them out).
+}
+
+// The belts depend on the pulleys' tooth counts alone, which a combination fixes (the
+// relaxation, a bound, leaves them out).
+void ContinuousProblem::check_fixed_belts() {
   const ParameterInfo* pulleys[] = {param("front_pulley_teeth"), param("front_motor_pulley_teeth"),
                                     param("rear_pulley_teeth"), param("rear_motor_pulley_teeth")};
-  if (c.belts && !depends_on_variables(pulleys) && !evaluator_.meets_belts(fixed_)) {
-    const BeltFit front = evaluator_.front_belt(fixed_);
-    const BeltFit failed = front.fits ? evaluator_.rear_belt(fixed_) : front;
-    fail_fixed(Verdict::belt,
-               std::string("belt: no stock ") + (front.fits ? "rear" : "front") +
-                   " belt within its tolerance of the chassis's centre distance (error, in)",
-               failed.center_error_in);
+  if (!study_.constraints.belts || depends_on_variables(pulleys) ||
+      evaluator_.meets_belts(fixed_)) {
+    return;
   }
-  for (std::size_t i = 0; i < c.limits.size(); ++i) {
-    if (c.limits[i].min)
-      constraints_.push_back({Verdict::limits, i, false, describe_limit(c.limits[i], false)});
-    if (c.limits[i].max)
-      constraints_.push_back({Verdict::limits, i, true, describe_limit(c.limits[i], true)});
+  const BeltFit front = evaluator_.front_belt(fixed_);
+  const BeltFit failed = front.fits ? evaluator_.rear_belt(fixed_) : front;
+  fail_fixed(Verdict::belt,
+             std::string("belt: no stock ") + (front.fits ? "rear" : "front") +
+                 " belt within its tolerance of the chassis's centre distance (error, in)",
+             failed.center_error_in);
+}
+
+// Each side of each limit, in the listed order: a minimum then a maximum.
+void ContinuousProblem::add_limits() {
+  const std::vector<MetricLimit>& limits = study_.constraints.limits;
+  for (std::size_t i = 0; i < limits.size(); ++i) {
+    if (limits[i].min)
+      constraints_.push_back({Verdict::limits, i, false, describe_limit(limits[i], false)});
+    if (limits[i].max)
+      constraints_.push_back({Verdict::limits, i, true, describe_limit(limits[i], true)});
   }
 }
 

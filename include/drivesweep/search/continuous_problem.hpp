@@ -100,7 +100,14 @@ class ContinuousProblem {
 
   void eliminate_ride_height();
   void eliminate_rear_pulley();
+  // NLopt's constraints, and the ones the fixed parameters fail, in kConstraintOrder.
   void add_constraints();
+  void add_ride_height();
+  void add_wheel_speed_match();
+  void check_fixed_belts();
+  void add_limits();
+  // Records the first constraint the fixed parameters fail (what: its description).
+  void fail_fixed(Verdict v, const std::string& what, double reached);
   bool depends_on_variables(std::span<const ParameterInfo* const> inputs) const;
   [[nodiscard]] std::vector<double> constraint_values(const Design& d, const Metrics& m) const;
   void judge_nominal(const Design& d);
