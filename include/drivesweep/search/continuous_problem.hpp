@@ -5,11 +5,11 @@
 // Evaluator rules (not NLopt's verdict); solve_from_starts (multi_start.hpp) runs NLopt on it.
 //
 // The run's StudyEvaluation judges: an uncertain study's point is judged across its scenarios by
-// a RobustJudge of it (the same
-// verdict and statistic, the scenarios through the batch path): NLopt minimises the statistic,
-// and a limit's constraint value is its worst over the scenarios, or, for a limit with a
-// "probability", the value that share of the scenarios meets (where the objective is not
-// reached it is failed). One objective call is one design, whatever the number of scenarios.
+// a RobustJudge taken from it (the grid's verdict and statistic, the scenarios through the batch
+// path): NLopt minimises the statistic, and a limit's constraint value is its worst over the
+// scenarios, or, for a limit with a "probability", the value that share of the scenarios meets
+// (where the objective is not reached it is failed). One objective call is one design, whatever
+// the number of scenarios.
 //
 // Eliminations (spec Section 4):
 // - ride_height with tolerance 0 fixes one wheel from the other: d_b = d_f + 2 * offset (the
