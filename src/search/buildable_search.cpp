@@ -1,6 +1,7 @@
 #include "drivesweep/search/buildable_search.hpp"
 
 #include "drivesweep/search/continuous_problem.hpp"
+#include "drivesweep/search/multi_start.hpp"
 #include "drivesweep/sweep/rank_targets.hpp"
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
 #include "drivesweep/sweep/stop_request.hpp"
+#include "drivesweep/sweep/study_evaluation.hpp"
 #include "drivesweep/sweep/top_k.hpp"
 
 namespace drivesweep {
@@ -34,20 +36,19 @@ struct KeptDesign {
 
 class Enumerator {
  public:
-  Enumerator(const Study& study, const SearchSpace& space, const BuildableOptions& options)
-      : study_(study),
+  Enumerator(const StudyEvaluation& evaluation, const SearchSpace& space,
+             const BuildableOptions& options)
+      : study_(evaluation.study()),
+        evaluation_(evaluation),
         space_(space),
         options_(options),
-        evaluator_(study),
+        evaluator_(evaluation.nominal()),
         top_(options.top),
         targets_(options.count_ahead_of) {
-    result_.counts = counts_for(study);
+    result_.counts = counts_for(study_);
     result_.counts.total = space.discrete_count();
-    if (study.uncertainty) {
-      scenarios_.emplace(*study.uncertainty);
-      robust_ = std::make_unique<RobustJudge>(study, evaluator_, *scenarios_);
-      robust_->stop_on(options.stop);
-    }
+    robust_ = evaluation.judge_across_scenarios();
+    if (robust_) robust_->stop_on(options.stop);
     plan_ride_height();
     plan_wheel_speed();
     for (std::size_t i = 0; i < space.axes().size(); ++i) {
@@ -230,6 +231,16 @@ class Enumerator {
     }
   }
 
+  // The stages apply the constraints checked on the design alone in kConstraintOrder: the ride
+  // height, then the wheel-speed match, then the belts; the weight budget is judged with the
+  // design itself (leaf).
+  static_assert(constraint_position(Verdict::ride_height) <
+                        constraint_position(Verdict::wheel_speed_match) &&
+                    constraint_position(Verdict::wheel_speed_match) <
+                        constraint_position(Verdict::belt) &&
+                    constraint_position(Verdict::belt) < constraint_position(Verdict::weight),
+                "the buildable search's stages follow kConstraintOrder");
+
   void ride_height_stage(Design& d, std::uint64_t index) {
     const std::uint64_t below = belt_.empty() ? 1 : belt_.size();
     if (rh_dep_ == kNone) {
@@ -341,7 +352,7 @@ class Enumerator {
         result_.interrupted = true;  // cut short: not counted
         return;
       }
-      result_.model_evaluations += scenarios_->size();
+      result_.model_evaluations += evaluation_.scenarios().size();
       record(o.rejection, index, d, Metrics{}, robust_->rank_key(d, o));
       return;
     }
@@ -358,7 +369,7 @@ class Enumerator {
       result_.budget_spent = true;
       return;
     }
-    ContinuousProblem p(study_, space_, ContinuousProblem::Mode::combination, d);
+    ContinuousProblem p(evaluation_, space_, ContinuousProblem::Mode::combination, d);
     ++result_.designs_judged;
     if (p.infeasible()) {
       record(p.infeasible()->rejection(), index, d, Metrics{});
@@ -366,7 +377,7 @@ class Enumerator {
     }
     const std::vector<StartPoint> start{
         {"hint", options_.hint ? p.coordinates_of(*options_.hint) : p.centre()}};
-    const std::vector<RunRecord> runs = p.solve(options_.nlopt, start);
+    const std::vector<RunRecord> runs = solve_from_starts(p, options_.nlopt, start);
     result_.model_evaluations += p.model_evaluations();
     for (const RunRecord& r : runs) {
       ++result_.continuous_runs;
@@ -375,8 +386,9 @@ class Enumerator {
       if (r.summary.termination == Termination::budget_reached) result_.budget_spent = true;
     }
     if (result_.interrupted) return;
-    if (result_.budget_spent && !p.best()) return;  // not judged to the end: neither verdict
-    if (const auto& best = p.best()) {
+    if (result_.budget_spent && !p.points().best())
+      return;  // not judged to the end: neither verdict
+    if (const auto& best = p.points().best()) {
       record({}, index, best->design, best->metrics,
              robust_ ? robust_->rank_key(best->design, {{}, best->objective, best->secondary})
                      : evaluator_.rank_key(best->metrics));
@@ -404,14 +416,14 @@ class Enumerator {
   }
 
   const Study& study_;
+  const StudyEvaluation& evaluation_;
   const SearchSpace& space_;
   const BuildableOptions& options_;
-  Evaluator evaluator_;
+  const Evaluator& evaluator_;
   TopK<KeptDesign> top_;
   RankTargets targets_;
   BuildableResult result_;
-  std::optional<ScenarioSet> scenarios_;  // an uncertain study's, and its judge
-  std::unique_ptr<RobustJudge> robust_;
+  std::unique_ptr<RobustJudge> robust_;  // an uncertain study's judge across its scenarios
   std::vector<std::size_t> free_;
   bool rh_checkable_ = true;
   bool ws_checkable_ = true;
@@ -439,12 +451,13 @@ class Enumerator {
 
 double buildable_combinations(const Study& study, const SearchSpace& space) {
   const BuildableOptions options;
-  return Enumerator(study, space, options).combinations();
+  const StudyEvaluation evaluation(study);
+  return Enumerator(evaluation, space, options).combinations();
 }
 
-BuildableResult search_buildable(const Study& study, const SearchSpace& space,
+BuildableResult search_buildable(const StudyEvaluation& evaluation, const SearchSpace& space,
                                  const BuildableOptions& options) {
-  return Enumerator(study, space, options).run();
+  return Enumerator(evaluation, space, options).run();
 }
 
 }  // namespace drivesweep

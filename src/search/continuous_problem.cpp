@@ -65,9 +65,13 @@ std::string describe_limit(const MetricLimit& l, bool is_max) {
          (is_max ? " <= " + format_value(*l.max) : " >= " + format_value(*l.min));
 }
 
-ContinuousProblem::ContinuousProblem(const Study& study, const SearchSpace& space, Mode mode,
-                                     const Design& fixed)
-    : study_(study), space_(space), evaluator_(study), fixed_(fixed) {
+ContinuousProblem::ContinuousProblem(const StudyEvaluation& evaluation, const SearchSpace& space,
+                                     Mode mode, const Design& fixed)
+    : study_(evaluation.study()),
+      space_(space),
+      evaluator_(evaluation.nominal()),
+      fixed_(fixed),
+      points_(study_, evaluator_, constraints_) {
   const auto& axes = space.axes();
   for (const SpaceAxis& a : axes) {
     const bool varies = mode == Mode::relaxation || a.continuous;
@@ -88,20 +92,10 @@ ContinuousProblem::ContinuousProblem(const Study& study, const SearchSpace& spac
   }
   space_.apply_links(fixed_);
   add_constraints();
-
-  for (const ProblemVariable& v : variables_) {
-    nlopt_.lower.push_back(v.lo);
-    nlopt_.upper.push_back(v.hi);
-    nlopt_.initial_step.push_back(0.1 * (v.hi - v.lo));
-  }
-  if (study.uncertainty) {
-    scenarios_.emplace(*study.uncertainty);
-    robust_ = std::make_unique<RobustJudge>(study_, evaluator_, *scenarios_);
+  if (evaluation.across_scenarios()) {
+    scenario_count_ = evaluation.scenarios().size();
+    robust_ = evaluation.judge_across_scenarios();
     robust_->observe_scenarios([this](const Design& d, const Metrics& m) { hear_scenario(d, m); });
-  }
-  nlopt_.objective = [this](std::span<const double> x) { return judge(x).f; };
-  for (std::size_t i = 0; i < constraints_.size(); ++i) {
-    nlopt_.constraints.push_back([this, i](std::span<const double> x) { return judge(x).g[i]; });
   }
 }
 
@@ -176,58 +170,90 @@ bool ContinuousProblem::depends_on_variables(std::span<const ParameterInfo* cons
 }
 
 void ContinuousProblem::add_constraints() {
+  for (const Verdict v : kConstraintOrder) {
+    switch (v) {
+      case Verdict::ride_height:
+        add_ride_height();
+        break;
+      case Verdict::wheel_speed_match:
+        add_wheel_speed_match();
+        break;
+      case Verdict::belt:
+        check_fixed_belts();
+        break;
+      case Verdict::limits:
+        add_limits();
+        break;
+      default:  // the weight budget and reaching the objective: judged at each point only
+        break;
+    }
+  }
+}
+
+void ContinuousProblem::fail_fixed(Verdict v, const std::string& what, double reached) {
+  if (infeasible_) return;  // the first constraint the fixed parameters fail
+  infeasible_ =
+      Binding{v,       0,     what,   "the fixed parameters reach " + format_value(reached),
+              reached, false, fixed_, Metrics{}};
+}
+
+void ContinuousProblem::add_ride_height() {
   const Constraints& c = study_.constraints;
-  auto fail_fixed = [&](Verdict v, const std::string& what, double reached) {
-    if (!infeasible_) {
-      infeasible_ =
-          Binding{v,       0,     what,   "the fixed parameters reach " + format_value(reached),
-                  reached, false, fixed_, Metrics{}};
-    }
-  };
-  if (c.ride_height && !rh_) {
-    const ParameterInfo* wheels[] = {param("front_wheel_diameter_in"),
-                                     param("rear_wheel_diameter_in")};
-    const std::string what = "ride_height: rear - front wheel radius = " +
-                             format_value(c.ride_height->rear_radius_minus_front_radius_in) +
-                             " in within " + format_value(c.ride_height->applied_tolerance_in()) +
-                             " in";
-    if (depends_on_variables(wheels)) {
-      constraints_.push_back({Verdict::ride_height, 0, false, what});
-    } else if (!evaluator_.meets_ride_height(fixed_)) {
-      fail_fixed(Verdict::ride_height, what, wheel_radius_difference_in(fixed_));
-    }
+  if (!c.ride_height || rh_) return;
+  const ParameterInfo* wheels[] = {param("front_wheel_diameter_in"),
+                                   param("rear_wheel_diameter_in")};
+  const std::string what = "ride_height: rear - front wheel radius = " +
+                           format_value(c.ride_height->rear_radius_minus_front_radius_in) +
+                           " in within " + format_value(c.ride_height->applied_tolerance_in()) +
+                           " in";
+  if (depends_on_variables(wheels)) {
+    constraints_.push_back({Verdict::ride_height, 0, false, what});
+  } else if (!evaluator_.meets_ride_height(fixed_)) {
+    fail_fixed(Verdict::ride_height, what, wheel_radius_difference_in(fixed_));
   }
-  if (c.wheel_speed_match) {
-    const WheelSpeedMatch& w = *c.wheel_speed_match;
-    const std::string what =
-        w.max_mismatch_percent
-            ? "wheel_speed_match: mismatch <= " + format_value(*w.max_mismatch_percent) + " %"
-            : "wheel_speed_match: |K_front - K_rear| <= " +
-                  format_value(*w.max_k_sys_difference_m_per_rad) + " m/rad";
-    if (depends_on_variables({wheel_speed_inputs(), kWheelSpeedInputs})) {
-      constraints_.push_back({Verdict::wheel_speed_match, 0, false, what});
-    } else if (!evaluator_.meets_wheel_speed_match(fixed_)) {
-      fail_fixed(Verdict::wheel_speed_match, what,
-                 wheel_speed_mismatch_percent(derive_constants(fixed_)));
-    }
+}
+
+void ContinuousProblem::add_wheel_speed_match() {
+  if (!study_.constraints.wheel_speed_match) return;
+  const WheelSpeedMatch& w = *study_.constraints.wheel_speed_match;
+  const std::string what =
+      w.max_mismatch_percent
+          ? "wheel_speed_match: mismatch <= " + format_value(*w.max_mismatch_percent) + " %"
+          : "wheel_speed_match: |K_front - K_rear| <= " +
+                format_value(*w.max_k_sys_difference_m_per_rad) + " m/rad";
+  if (depends_on_variables({wheel_speed_inputs(), kWheelSpeedInputs})) {
+    constraints_.push_back({Verdict::wheel_speed_match, 0, false, what});
+  } else if (!evaluator_.meets_wheel_speed_match(fixed_)) {
+    fail_fixed(Verdict::wheel_speed_match, what,
+               wheel_speed_mismatch_percent(derive_constants(fixed_)));
   }
-  // The belts depend on the pulleys' tooth counts alone, which a combination fixes (the
-  // relaxation, a bound, leaves them out).
+}
+
+// The belts depend on the pulleys' tooth counts alone, which a combination fixes (the
+// relaxation, a bound, leaves them out).
+void ContinuousProblem::check_fixed_belts() {
   const ParameterInfo* pulleys[] = {param("front_pulley_teeth"), param("front_motor_pulley_teeth"),
                                     param("rear_pulley_teeth"), param("rear_motor_pulley_teeth")};
-  if (c.belts && !depends_on_variables(pulleys) && !evaluator_.meets_belts(fixed_)) {
-    const BeltFit front = evaluator_.front_belt(fixed_);
-    const BeltFit failed = front.fits ? evaluator_.rear_belt(fixed_) : front;
-    fail_fixed(Verdict::belt,
-               std::string("belt: no stock ") + (front.fits ? "rear" : "front") +
-                   " belt within its tolerance of the chassis's centre distance (error, in)",
-               failed.center_error_in);
+  if (!study_.constraints.belts || depends_on_variables(pulleys) ||
+      evaluator_.meets_belts(fixed_)) {
+    return;
   }
-  for (std::size_t i = 0; i < c.limits.size(); ++i) {
-    if (c.limits[i].min)
-      constraints_.push_back({Verdict::limits, i, false, describe_limit(c.limits[i], false)});
-    if (c.limits[i].max)
-      constraints_.push_back({Verdict::limits, i, true, describe_limit(c.limits[i], true)});
+  const BeltFit front = evaluator_.front_belt(fixed_);
+  const BeltFit failed = front.fits ? evaluator_.rear_belt(fixed_) : front;
+  fail_fixed(Verdict::belt,
+             std::string("belt: no stock ") + (front.fits ? "rear" : "front") +
+                 " belt within its tolerance of the chassis's centre distance (error, in)",
+             failed.center_error_in);
+}
+
+// Each side of each limit, in the listed order: a minimum then a maximum.
+void ContinuousProblem::add_limits() {
+  const std::vector<MetricLimit>& limits = study_.constraints.limits;
+  for (std::size_t i = 0; i < limits.size(); ++i) {
+    if (limits[i].min)
+      constraints_.push_back({Verdict::limits, i, false, describe_limit(limits[i], false)});
+    if (limits[i].max)
+      constraints_.push_back({Verdict::limits, i, true, describe_limit(limits[i], true)});
   }
 }
 
@@ -292,7 +318,7 @@ std::vector<double> ContinuousProblem::constraint_values(const Design& d, const 
   return g;
 }
 
-const ContinuousProblem::Judged& ContinuousProblem::judge(std::span<const double> x) {
+const ContinuousProblem::PointValue& ContinuousProblem::value_at(std::span<const double> x) {
   if (has_last_ && std::equal(x.begin(), x.end(), last_.x.begin(), last_.x.end())) return last_;
   const Design d = design_at(x);
   last_.x.assign(x.begin(), x.end());
@@ -315,7 +341,7 @@ void ContinuousProblem::judge_nominal(const Design& d) {
   const bool feasible = evaluator_.geometric_verdict(d) == Verdict::feasible &&
                         evaluator_.judge(m).verdict == Verdict::feasible;
   const std::optional<ThenObjective>& then = study_.objective->then;
-  track(
+  points_.offer(
       d, feasible, objective, then ? m[then->metric] : 0.0, last_.g, [&] { return m; },
       [&](std::size_t i) { return reached_value(study_, constraints_[i], d, m); });
 }
@@ -330,7 +356,7 @@ void ContinuousProblem::judge_across_scenarios(const Design& d) {
     last_.g.assign(constraints_.size(), kNloptPenalty);
     return;
   }
-  evaluations_ += scenarios_->size();
+  evaluations_ += scenario_count_;
   last_.f = nlopt_value(*study_.objective, robust_->last_statistic());
   aggregate_scenarios();
   const bool feasible = evaluator_.geometric_verdict(d) == Verdict::feasible &&
@@ -341,8 +367,8 @@ void ContinuousProblem::judge_across_scenarios(const Design& d) {
     ++evaluations_;
     return m;
   };
-  track(d, feasible, outcome.statistic, outcome.secondary, last_.g, nominal,
-        [&](std::size_t i) { return robust_reached_[i]; });
+  points_.offer(d, feasible, outcome.statistic, outcome.secondary, last_.g, nominal,
+                [&](std::size_t i) { return robust_reached_[i]; });
 }
 
 void ContinuousProblem::hear_scenario(const Design& d, const Metrics& m) {
@@ -360,7 +386,7 @@ void ContinuousProblem::hear_scenario(const Design& d, const Metrics& m) {
 
 void ContinuousProblem::aggregate_scenarios() {
   const std::size_t n = constraints_.size();
-  const std::uint64_t count = scenarios_->size();
+  const std::uint64_t count = scenario_count_;
   last_.g.assign(n, 0);
   robust_reached_.assign(n, 0);
   std::vector<std::pair<double, std::uint64_t>> column(count);
@@ -380,75 +406,13 @@ void ContinuousProblem::aggregate_scenarios() {
   }
 }
 
-void ContinuousProblem::track(const Design& d, bool feasible, double objective, double secondary,
-                              const std::vector<double>& g, const std::function<Metrics()>& metrics,
-                              const std::function<double(std::size_t)>& reached) {
-  if (feasible) {
-    if (budget_ != nullptr) budget_->offer_feasible(objective);
-    // Without a "then" the exact objective decides (the first point found keeps a tie); with
-    // one, the objective to the ranking's resolution and then the "then" metric, as a grid ranks.
-    const RankKey key =
-        study_.objective->then
-            ? RankKey{evaluator_.objective_key(objective), evaluator_.secondary_key(secondary)}
-            : RankKey{study_.objective->maximize ? -objective : objective};
-    if (!best_ || key < best_key_) {
-      best_ = SearchPoint{d, metrics(), objective, secondary};
-      best_key_ = key;
-    }
-    return;
-  }
-  if (best_) return;  // the closest infeasible point only matters while nothing is feasible
-  std::size_t worst = g.size();
-  double violation = 0;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    if (g[i] > violation) {
-      violation = g[i];
-      worst = i;
-    }
-  }
-  if (closest_ && !(violation < closest_violation_)) return;
-  closest_violation_ = violation;
-  const Metrics m = metrics();
-  if (worst < g.size()) {
-    const ProblemConstraint& c = constraints_[worst];
-    closest_ = Binding{c.verdict, c.limit, c.description, "", reached(worst), true, d, m};
-  } else {  // every constraint met: the distance is not reached within total_time_s
-    closest_ = Binding{Verdict::unreachable,
-                       0,
-                       "unreachable (the distance is not covered within total_time_s)",
-                       "",
-                       m[Metric::time_to_distance_s],
-                       true,
-                       d,
-                       m};
-  }
-}
-
 std::optional<Binding> ContinuousProblem::binding() const {
   if (infeasible_) return infeasible_;
-  return closest_;
+  return points_.closest();
 }
 
-std::vector<RunRecord> ContinuousProblem::solve(const NloptSettings& settings,
-                                                const std::vector<StartPoint>& starts) {
-  std::vector<RunRecord> runs;
-  if (infeasible_) return runs;
-  if (variables_.empty()) {
-    (void)judge({});
-    return runs;
-  }
-  budget_ = settings.budget;
-  if (robust_) robust_->stop_on(settings.stop);  // a stop cuts a design's scenarios short
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    NloptSettings s = settings;
-    s.seed = settings.seed + i;
-    runs.push_back({starts[i].label, run_nlopt(nlopt_, s, starts[i].x), std::nullopt});
-    if (best_) runs.back().best_objective = best_->objective;
-    if (runs.back().summary.interrupted) break;
-    if (settings.budget != nullptr && settings.budget->exhausted()) break;
-  }
-  budget_ = nullptr;
-  return runs;
+void ContinuousProblem::stop_on(const std::atomic<bool>* stop) {
+  if (robust_) robust_->stop_on(stop);
 }
 
 }  // namespace drivesweep

@@ -6,6 +6,7 @@
 
 #include "drivesweep/search/buildable_search.hpp"
 #include "drivesweep/search/continuous_problem.hpp"
+#include "drivesweep/search/multi_start.hpp"
 #include "drivesweep/search/search_space.hpp"
 #include "drivesweep/study/study_description.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
@@ -83,7 +84,7 @@ BuildableResult continuous_only(const Study& study, const ContinuousProblem& p, 
   b.counts.total = 1;
   b.interrupted = interrupted;
   b.designs_judged = 1;
-  if (const auto& best = p.best()) {
+  if (const auto& best = p.points().best()) {
     b.counts.feasible = 1;
     b.candidates.push_back(
         {1, 0, best->design, best->metrics, std::nullopt, std::nullopt, {}, std::nullopt});
@@ -162,7 +163,8 @@ void add_nominal_ranks(const Study& study, const SearchRunOptions& options, Sear
   o.top = 0;
   o.stop = options.stop;
   o.count_ahead_of = targets.places;
-  const BuildableResult b = search_buildable(nominal, space, o);
+  const StudyEvaluation evaluation(nominal);
+  const BuildableResult b = search_buildable(evaluation, space, o);
   r.optimizer.buildable_evaluations += b.model_evaluations;
   r.sweep.interrupted = r.sweep.interrupted || b.interrupted;
   if (!b.interrupted) set_nominal_ranks(targets, b.ahead_of_places, r.sweep.candidates);
@@ -223,10 +225,11 @@ std::optional<std::string> OptimizerReport::not_a_bound() const {
 SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   check_ready_to_run(study, SearchMethod::nlopt, options.max_designs);
   const SearchSpace space(study);
-  ContinuousProblem relaxation(study, space, ContinuousProblem::Mode::relaxation, space.base());
+  const StudyEvaluation evaluation(study);  // the run's judges
+  ContinuousProblem relaxation(evaluation, space, ContinuousProblem::Mode::relaxation,
+                               space.base());
   SearchResult result;
   OptimizerReport& o = result.optimizer;
-  const StudyEvaluation evaluation(study);  // the run's judges
   FinalCheck check(evaluation, o.recheck_evaluations);
   o.options = study.search_options;
   o.strategy = strategy_of(space);
@@ -245,18 +248,19 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
                        [](const RunRecord& r) { return r.summary.interrupted; });
   };
   if (o.strategy == SearchStrategy::discrete) {
-    b = search_buildable(study, space, buildable_options);
+    b = search_buildable(evaluation, space, buildable_options);
     if (!b.interrupted) {
-      o.relaxation_runs =
-          relaxation.solve(settings, relaxation_starts(relaxation, o.options, b.candidates));
+      o.relaxation_runs = solve_from_starts(relaxation, settings,
+                                            relaxation_starts(relaxation, o.options, b.candidates));
     }
   } else {
-    o.relaxation_runs = relaxation.solve(settings, relaxation_starts(relaxation, o.options, {}));
+    o.relaxation_runs =
+        solve_from_starts(relaxation, settings, relaxation_starts(relaxation, o.options, {}));
     if (o.strategy == SearchStrategy::continuous || interrupted()) {
       b = continuous_only(study, relaxation, interrupted());
     } else {
-      if (relaxation.best()) buildable_options.hint = relaxation.best()->design;
-      b = search_buildable(study, space, buildable_options);
+      if (relaxation.points().best()) buildable_options.hint = relaxation.points().best()->design;
+      b = search_buildable(evaluation, space, buildable_options);
     }
     b.candidates = recheck(check, std::move(b.candidates));
   }
@@ -272,14 +276,15 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   o.budget_spent = budget.spent();
   o.buildable_cut_short = b.budget_spent;
   for (std::size_t i = 0; i < o.relaxation_runs.size(); ++i) {
-    const auto& best = relaxation.best();
+    const auto& best = relaxation.points().best();
     if (best && o.relaxation_runs[i].best_objective == best->objective) {
       o.best_run = i;
       break;
     }
   }
 
-  if (const auto& best = relaxation.best()) o.relaxed_optimum = check.feasible_point(best->design);
+  if (const auto& best = relaxation.points().best())
+    o.relaxed_optimum = check.feasible_point(best->design);
   // A buildable design is a point of the relaxation: the bound is never worse than it (a local
   // optimiser may stop at a worse local optimum of the relaxation).
   if (!b.candidates.empty() && !o.relaxation_runs.empty()) {
@@ -292,7 +297,7 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   }
   const bool stopped = b.interrupted || interrupted();
   if (b.counts.feasible == 0 && !stopped && !b.budget_spent) {
-    if (!relaxation.best()) o.binding = relaxation.binding();
+    if (!relaxation.points().best()) o.binding = relaxation.binding();
     if (!o.binding) o.binding = buildable_binding(study, b);
   }
   result.sweep.counts = b.counts;
