@@ -153,8 +153,7 @@ std::vector<Metrics> Evaluator::metrics_of(std::span<const Design> designs) cons
 Rejection Evaluator::judge(const Metrics& m) const noexcept {
   const std::vector<MetricLimit>& limits = study_.constraints.limits;
   if (const MetricLimit* failing = first_failing(limits, m)) {
-    // A limit on a match's metric cannot judge a match that is unreachable: nor is the design.
-    if (is_match_metric(failing->metric) && std::isnan(m[Metric::match_charge_mah])) {
+    if (reads_unreachable_match(failing->metric, m[Metric::match_charge_mah])) {
       return {Verdict::unreachable, 0};
     }
     return {Verdict::limits, static_cast<std::size_t>(failing - limits.data())};

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "drivesweep/sweep/verdict.hpp"
+
 namespace drivesweep {
 
 ScenarioTally::ScenarioTally(std::span<const MetricLimit> limits, Metric objective, bool maximize,
@@ -26,10 +28,18 @@ void ScenarioTally::add(std::size_t design, const MetricColumns& columns, std::s
   Running& r = running_[design];
   ScenarioStats& stats = stats_[design];
   const double objective = columns.values[objective_][lane];
-  const bool reached = std::isfinite(objective);
+  const double match_charge =
+      columns.values[static_cast<std::size_t>(Metric::match_charge_mah)][lane];
+  // A limit that reads an unreachable match makes the scenario unreachable (its objective the
+  // worst there is), as it does a design at the nominal values, instead of failing itself.
+  const bool reached =
+      std::isfinite(objective) && std::ranges::none_of(limits_, [&](const MetricLimit& l) {
+        return reads_unreachable_match(l.metric, match_charge);
+      });
   bool meets_all = reached;
   for (std::size_t j = 0; j < limits_.size(); ++j) {
     const bool holds =
+        reads_unreachable_match(limits_[j].metric, match_charge) ||
         limits_[j].met_by(columns.values[static_cast<std::size_t>(limits_[j].metric)][lane]);
     stats.held[j] += holds ? 1u : 0u;
     stats.held_and_reached[j] += holds && reached ? 1u : 0u;

@@ -3,6 +3,7 @@
 // them (kConstraintOrder), and what a design judged at the nominal values carries to the outputs.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -49,6 +50,14 @@ inline constexpr std::size_t kConstraintsBeforeMetrics = 4;
 [[nodiscard]] constexpr bool fails_before_metrics(Verdict v) noexcept {
   return constraint_position(v) < kConstraintsBeforeMetrics;
 }
+// Whether a limit on `metric` cannot judge the values it reads because the match they are over is
+// unreachable (the match's metrics, match_charge_mah among them, are NaN then): what fails is the
+// match's reachability, so the design (or the scenario) counts as unreachable, not as failing
+// the limit.
+[[nodiscard]] inline bool reads_unreachable_match(Metric metric, double match_charge_mah) noexcept {
+  return is_match_metric(metric) && std::isnan(match_charge_mah);
+}
+
 // The first constraint checked before the metrics that a design fails (Verdict::feasible: none),
 // asked in kConstraintOrder: meets(std::integral_constant<Verdict, v>{}) says whether it meets v.
 // Unrolled at compile time, so that each check inlines as if written out in that order.
