@@ -31,6 +31,10 @@ without its marker and a block that differs from the output each fail, with a di
 writes the outputs into the blocks instead (for a docs change that follows the code; read the
 diff before committing it).
 
+The one line that depends on the CPU that runs the check, the batch kernel in use (validate's
+`Lanes: ...`, --version's `lanes: ...`), is compared as an AVX-512 machine prints it: the docs
+show that machine's line, and this machine's is put in its place before the comparison.
+
 Then the checks of figures that the prose states (each names its page): the spec's design's
 rank among shear-force-sweep.json's feasible designs, counted from results.json's candidates,
 and the NLopt cost table's model evaluations.
@@ -51,6 +55,9 @@ MARKER = re.compile(r"^<!-- (output|excerpt|part of)\b(.*) -->$")
 OUTPUT = re.compile(r"^(?:, exit (\d+))?: (drivesweep .+)$")
 EXCERPT = re.compile(r'^ of (\S+) from "([^"]+)" to "([^"]+)": (drivesweep .+)$')
 PART_OF = re.compile(r"^: (\S+)$")
+# The kernel-in-use line, and what an AVX-512 machine prints there (the docs show that one).
+LANES_LINE = re.compile(r"^(Lanes|lanes): .*$", re.MULTILINE)
+AVX512_LANES = "avx512 (the fastest of baseline, avx2, avx512 on this CPU)"
 
 
 class Runner:
@@ -77,7 +84,8 @@ class Runner:
                                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                         text=True, timeout=600)
                 rc = result.returncode
-                printed.append(f"$ {step}\n{result.stdout}" if len(steps) > 1 else result.stdout)
+                output = LANES_LINE.sub(lambda m: f"{m.group(1)}: {AVX512_LANES}", result.stdout)
+                printed.append(f"$ {step}\n{output}" if len(steps) > 1 else output)
                 if rc != 0:
                     break
             self.runs[command] = (rc, "".join(printed), folder)
