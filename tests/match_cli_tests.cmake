@@ -55,3 +55,25 @@ drivesweep_cli_case(match.simulate_series
 drivesweep_cli_case(match.simulate_json
   ARGS simulate ${GOOD}/match_design.json --json
   TEXT [["match_sprints": ]] [["push_battery_current_a": ]] [["turn_force_ratio": ]])
+
+# An uncertain match study: at 20 A the robot cannot pivot at friction 1.1 (the pivot's scrub
+# grows with the friction, the current-limited torque does not: turn_force_ratio 1.07 at 1.0,
+# 1.07 / 1.1 < 1 at 1.1), so in that scenario its match is unreachable and the design counts as
+# unreachable, as it would at the nominal values, not as failing the limit on the match's peak
+# winding temperature; the 30 and 40 A designs pivot in both scenarios.
+drivesweep_cli_case(match.uncertain_unreachable
+  ARGS run ${GOOD}/match_uncertain.json --out out --quiet
+  TEXT "Designs: 3 raw, 2 feasible; rejected by ride_height 0, wheel_speed_match 0, limits 0 (match_peak_winding_temperature_c <= 120: 0), unreachable 1"
+  FILE_MATCHES
+    out/results.json "\"limits\": 0,[ \n]*\"unreachable\": 1")
+set(identical "")
+foreach(f IN LISTS MATCH_TABLES)
+  if(NOT f STREQUAL "pareto.csv" AND NOT f STREQUAL "plot-data.json")
+    list(APPEND identical out@VARIANT@/${f})
+  endif()
+endforeach()
+drivesweep_cli_case(match.uncertain_determinism
+  ARGS run ${GOOD}/match_uncertain.json --jobs @VARIANT@ --out out@VARIANT@ --quiet
+  VARIANTS 1 2
+  IDENTICAL ${identical})
+drivesweep_prune_case(match_uncertain ${GOOD}/match_uncertain.json)
