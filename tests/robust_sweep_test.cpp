@@ -21,6 +21,7 @@
 #include "drivesweep/report/results_csv.hpp"
 #include "drivesweep/report/results_json.hpp"
 #include "drivesweep/study/study.hpp"
+#include "drivesweep/study/uncertainty.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/robust_judge.hpp"
@@ -395,6 +396,56 @@ TEST(RobustSweep, TheStatisticDefaultsToTheWorst) {
       robust_study("", R"("minimize": "time_to_distance_s", "distance_ft": 16)", kMuEtaGrid);
   ASSERT_TRUE(study.objective->statistic.has_value());
   EXPECT_EQ(study.objective->statistic->kind, RobustStatistic::Kind::worst);
+}
+
+// A robot in the physical model with a thermal network and a 20 s match of every segment kind,
+// at three current limits, judged on its match's peak winding temperature; `friction` its
+// nominal friction, `uncertainty` the study's block.
+Study match_study(const std::string& friction, const std::string& uncertainty) {
+  return test::study_from(R"({"name": "match", "model": "physical", "parameters": {
+      "motor_resistance_ohm": 0.035, "motor_no_load_current_a": 1.8,
+      "battery_resistance_ohm": 0.015, "motor_winding_to_case_k_per_w": 0.5,
+      "motor_case_to_ambient_k_per_w": 4, "motor_heat_capacity_j_per_k": 20,
+      "motor_case_heat_capacity_j_per_k": 90, "motor_max_winding_temperature_c": 120,
+      "battery_capacity_mah": 1300, "wheelbase_in": 8, "track_width_in": 12,
+      "current_limit_a": [20, 30, 40], "friction_coefficient": )" +
+                          friction + R"(},
+    "match": {"duration_s": 20, "cycle": [{"sprint_ft": 16}, {"push_s": 3},
+                                          {"turn_deg": 180}, {"rest_s": 2}]},
+    "simulation": {"method": "exact", "time_step_s": 0.02, "total_time_s": 5.0},
+    "constraints": {"limits": [{"metric": "match_peak_winding_temperature_c", "max": 120}]},
+    "objective": {"minimize": "time_to_distance_s", "distance_ft": 16},
+    "output": {"top": 10})" +
+                          (uncertainty.empty() ? "" : R"(, "uncertainty": )" + uncertainty) + "}");
+}
+
+// At 20 A the current-limited torque pivots the robot at friction 1.0 with 7 % to spare
+// (turn_force_ratio 1.07); the pivot's scrub grows with the friction and that torque does not, so
+// at 1.1 (1.07 / 1.1 < 1) it cannot pivot and its match is unreachable. At 30 and 40 A it pivots
+// at both frictions. The 20 A design is then unreachable, as a scenario that does not reach the
+// objective makes it, not rejected by the limit on the match's temperature that reads nothing.
+TEST(RobustSweep, AScenarioWhoseMatchIsUnreachableIsUnreachable) {
+  const Study study = match_study("1.0", R"({"parameters": {"friction_coefficient": [0.9, 1.1]}})");
+  const SweepResult got = test::sweep(study, true, 2);
+  EXPECT_EQ(got.counts.total, 3u);
+  EXPECT_EQ(got.counts.feasible, 2u);
+  EXPECT_EQ(got.counts.by_verdict[static_cast<std::size_t>(Verdict::unreachable)], 1u);
+  EXPECT_EQ(got.counts.by_verdict[static_cast<std::size_t>(Verdict::limits)], 0u);
+  expect_matches_brute_force(study);
+}
+
+// One scenario at friction 1.1, the nominal value: the plain study's counts, where the 20 A
+// design's unreachable match makes it unreachable.
+TEST(RobustSweep, OneNominalScenarioOfAMatchStudyGivesThePlainStudy) {
+  const SweepResult want = test::sweep(match_study("1.1", ""), true, 1);
+  ASSERT_EQ(want.counts.by_verdict[static_cast<std::size_t>(Verdict::unreachable)], 1u);
+  for (const char* statistic : {"worst", "mean", "p50"}) {
+    SCOPED_TRACE(statistic);
+    Study robust = match_study("1.1", R"({"parameters": {"friction_coefficient": [1.1]}})");
+    robust.objective->statistic = parse_statistic(statistic);
+    const SweepResult got = test::sweep(robust, true, 2);
+    expect_same_counts(got.counts, want.counts);
+  }
 }
 
 }  // namespace

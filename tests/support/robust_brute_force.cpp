@@ -79,12 +79,20 @@ BruteResult robust_brute_force(const Study& study) {
       Metrics m = compute_metrics(ds, study.simulation, study.distance_m);
       evaluator.set_belt_metrics(ds, m);
       const double v = m[study.objective->metric];
-      const bool reached = std::isfinite(v);
+      // A limit on a metric over a match that is unreachable (the match's charge is NaN then)
+      // does not fail: the scenario is unreachable, like one that does not reach the objective.
+      const bool match_unreachable = std::isnan(m[Metric::match_charge_mah]);
+      auto reads_unreachable_match = [&](const MetricLimit& l) {
+        return match_unreachable && to_string(l.metric).starts_with("match_");
+      };
+      const bool reached =
+          std::isfinite(v) && std::none_of(limits.begin(), limits.end(), reads_unreachable_match);
       bool all = reached;
       for (std::size_t j = 0; j < limits.size(); ++j) {
         const double x = m[limits[j].metric];
-        const bool holds = !std::isnan(x) && (!limits[j].min || x >= *limits[j].min) &&
-                           (!limits[j].max || x <= *limits[j].max);
+        const bool holds = reads_unreachable_match(limits[j]) ||
+                           (!std::isnan(x) && (!limits[j].min || x >= *limits[j].min) &&
+                            (!limits[j].max || x <= *limits[j].max));
         held[j] += holds;
         held_reached[j] += holds && reached;
         all = all && holds;
