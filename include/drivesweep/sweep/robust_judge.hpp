@@ -12,9 +12,12 @@
 // "probability", in at least that share of them (the count of scenarios in which it holds and
 // the objective is reached, divided by the number of scenarios, at least the probability); a
 // scenario in which the objective is not reached fails such a limit, and counts as the worst
-// objective value there is (RobustStatistic). Then the design is ranked by the statistic, which
-// must be finite (else it is counted as unreachable); a tie on it goes to the same statistic of
-// the objective's "then" metric, where the study names one.
+// objective value there is (RobustStatistic). A scenario whose match is unreachable, where a
+// limit reads the match's metrics, counts as one in which the objective is not reached (and that
+// limit as held: it has nothing to judge), as at the nominal values (reads_unreachable_match).
+// Then the design is ranked by the statistic, which must be finite (else it is counted as
+// unreachable); a tie on it goes to the same statistic of the objective's "then" metric, where
+// the study names one.
 
 #include <array>
 #include <atomic>
