@@ -24,6 +24,7 @@
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/search/search_space.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
+#include "drivesweep/sweep/study_evaluation.hpp"
 #include "support/study_text.hpp"
 
 namespace drivesweep {

@@ -302,14 +302,24 @@ def check_selection(browser, data, tables):
             fail(f"after a click on rank {second}'s row: "
                  f"{browser.evaluate(selected + '.selected')}")
         return
-    point = browser.evaluate(f"""(() => {{
+    browser.evaluate(f"document.getElementById('chart-{scatter}')"
+                     ".scrollIntoView({block: 'center'})")
+    where = f"""(() => {{
         const canvas = document.getElementById('chart-{scatter}');
-        canvas.scrollIntoView({{block: "center"}});
         const chart = Chart.getChart(canvas);
         const k = chart.data.datasets.findIndex(d => d.style === 'front');
         const p = chart.getDatasetMeta(k).data[0];
         const r = canvas.getBoundingClientRect();
-        return [r.left + p.x, r.top + p.y]; }})()""")
+        return [r.left + p.x, r.top + p.y]; }})()"""
+    # Chart.js lays a chart out again when its box changes size (a resize observer, run after
+    # the scroll's layout): click once the point has stayed where it is.
+    point = browser.evaluate(where)
+    for _ in range(40):
+        time.sleep(0.05)
+        now = browser.evaluate(where)
+        if now == point:
+            break
+        point = now
     browser.click(*point)
     pareto = tables.tables["pareto-front"]["tbody"]
     header = tables.tables["pareto-front"]["thead"][0]
@@ -324,6 +334,10 @@ def check_selection(browser, data, tables):
     wanted = "1" if rank in ("-", "1") else f"1,{rank}"
     if rank == "1":
         wanted = ""  # the rank-1 design was selected: the click drops it
+    # Chart.js hands a canvas's events to the chart at the next animation frame: wait for it.
+    deadline = time.time() + 5
+    while browser.evaluate(f"{selected}.pareto || ''") == "" and time.time() < deadline:
+        time.sleep(0.05)
     got = (browser.evaluate(f"{selected}.pareto"), browser.evaluate(f"{selected}.selected"))
     if got != ("1", wanted):
         fail(f"after a click on the front's first point: Pareto group {got[0]!r}, ranks {got[1]!r};"

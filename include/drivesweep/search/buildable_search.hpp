@@ -26,10 +26,13 @@
 #include "drivesweep/search/search_outcome.hpp"
 #include "drivesweep/search/search_space.hpp"
 #include "drivesweep/study/study.hpp"
-#include "drivesweep/sweep/study_evaluation.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 
 namespace drivesweep {
+
+// The run's evaluation (sweep/study_evaluation.hpp), by reference only: the report layer reads
+// this header and must not reach the judges.
+class StudyEvaluation;
 
 // Hears the buildable enumeration's progress: the combinations built so far and how many there
 // are.
