@@ -161,7 +161,7 @@ std::string html_report(const Study& study, const SweepResult& result, const Des
       << "<script type=\"application/json\" id=\"plot-data\">" << script_json(plan.data)
       << "</script>\n<script>\n"
       << chart_js << "\n</script>\n<script>\n"
-      << kHtmlReportScript << "</script>\n</body>\n</html>\n";
+      << kHtmlReportScriptTables << kHtmlReportScriptCharts << "</script>\n</body>\n</html>\n";
   return out.str();
 }
 

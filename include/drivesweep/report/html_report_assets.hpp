@@ -5,6 +5,10 @@
 namespace drivesweep {
 
 extern const char* const kHtmlReportStyle;
-extern const char* const kHtmlReportScript;
+// The page's one script in two halves, written one after the other: the tables and the
+// selection (html_report_assets.cpp), then the charts and the wiring
+// (html_report_charts_script.cpp).
+extern const char* const kHtmlReportScriptTables;
+extern const char* const kHtmlReportScriptCharts;
 
 }  // namespace drivesweep
