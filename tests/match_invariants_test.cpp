@@ -14,6 +14,7 @@
 #include "drivesweep/model/metrics.hpp"
 #include "drivesweep/model/thermal_network.hpp"
 #include "support/by_hand.hpp"
+#include "support/match_cycles.hpp"
 #include "support/near.hpp"
 #include "support/physical_by_hand.hpp"
 
@@ -46,20 +47,13 @@ Design hot_robot() {
   return d;
 }
 
-Match duty_cycle(double duration_s) {
-  Match m;
-  m.duration_s = duration_s;
-  m.cycle = {{Kind::sprint, 16 * kFt}, {Kind::push, 3.0}, {Kind::turn, kPi}, {Kind::rest, 2.0}};
-  return m;
-}
-
 TEST(MatchInvariants, WithoutATemperatureCoefficientEverySprintTakesThePlainSprintsTime) {
   for (const bool battery_limit : {false, true}) {
     Design d = hot_robot();
     d.motor_resistance_temperature_coefficient_per_k = 0.0;
     if (battery_limit) d.esc_battery_current_limit_a = 20.0;
     const Metrics plain = compute_metrics(d, physical(), 16 * kFt);
-    const MatchOutcome o = run_match(d, physical(), duty_cycle(60.0));
+    const MatchOutcome o = run_match(d, physical(), test::sprint_push_turn_rest(60.0));
     ASSERT_TRUE(o.reachable);
     EXPECT_GE(o.sprints, 4);
     EXPECT_EQ(o.first_sprint_time_s, plain[Metric::time_to_distance_s]);
@@ -79,7 +73,7 @@ TEST(MatchInvariants, WithoutATemperatureCoefficientEverySprintTakesThePlainSpri
 TEST(MatchInvariants, TheLossIsTheHeatStoredPlusTheHeatGivenToTheAir) {
   for (const double duration : {7.3, 40.0, 151.0}) {
     const Design d = hot_robot();
-    const MatchOutcome o = run_match(d, physical(), duty_cycle(duration));
+    const MatchOutcome o = run_match(d, physical(), test::sprint_push_turn_rest(duration));
     ASSERT_TRUE(o.reachable);
     const double stored = d.motor_heat_capacity_j_per_k * (o.end_winding_c - 25.0) +
                           d.motor_case_heat_capacity_j_per_k * (o.end_case_c - 25.0);
@@ -121,7 +115,7 @@ void never_cooler(const std::function<void(Design&, double)>& set,
   for (const double f : factors) {
     Design d = hot_robot();
     set(d, f);
-    const MatchOutcome o = run_match(d, physical(), duty_cycle(90.0));
+    const MatchOutcome o = run_match(d, physical(), test::sprint_push_turn_rest(90.0));
     ASSERT_TRUE(o.reachable);
     EXPECT_GE(o.peak_winding_c, peak);
     EXPECT_GE(o.end_winding_c, end);
@@ -180,7 +174,7 @@ TEST(MatchInvariants, TheTraceRunsFromTheStartToTheEndThroughEveryStep) {
   SimulationSettings s = physical();
   s.time_step_s = 0.05;
   std::vector<MatchSample> trace;
-  const MatchOutcome o = run_match(d, s, duty_cycle(20.0), &trace);
+  const MatchOutcome o = run_match(d, s, test::sprint_push_turn_rest(20.0), &trace);
   ASSERT_TRUE(o.reachable);
   ASSERT_GE(trace.size(), 400u);
   EXPECT_EQ(trace.front().t_s, 0.0);

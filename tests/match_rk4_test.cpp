@@ -15,6 +15,7 @@
 #include "drivesweep/model/simulation_settings.hpp"
 #include "support/by_hand.hpp"
 #include "support/match_by_hand.hpp"
+#include "support/match_cycles.hpp"
 #include "support/physical_by_hand.hpp"
 
 namespace drivesweep {
@@ -74,13 +75,6 @@ std::vector<Design> match_designs(std::uint64_t seed, std::size_t count) {
   return designs;
 }
 
-Match duty_cycle(double duration_s) {
-  Match m;
-  m.duration_s = duration_s;
-  m.cycle = {{Kind::sprint, 16 * kFt}, {Kind::push, 3.0}, {Kind::turn, kPi}, {Kind::rest, 2.0}};
-  return m;
-}
-
 struct Coverage {
   int compared = 0, unreachable = 0, cut = 0, limit = 0;
 };
@@ -122,7 +116,7 @@ TEST(MatchRk4, AgreesOnRandomDesignsThroughEverySegmentKind) {
   Coverage seen;
   int limited = 0;
   const SimulationSettings s = physical_settings(5.0);
-  const Match m = duty_cycle(23.7);  // cut inside the third cycle
+  const Match m = test::sprint_push_turn_rest(23.7);  // cut inside the third cycle
   std::size_t i = 0;
   for (Design d : match_designs(31, 8)) {
     SCOPED_TRACE("design " + std::to_string(i++) + ": R_m " +
@@ -155,7 +149,7 @@ TEST(MatchRk4, AgreesOnABatteryLimitedDesign) {
   d.friction_coefficient = 1.5;
   ASSERT_EQ(test::PhysicalByHand(d).piece_at(0.0), 'b');  // from rest
   Coverage seen;
-  compare(d, physical_settings(5.0), duty_cycle(14.1), seen);
+  compare(d, physical_settings(5.0), test::sprint_push_turn_rest(14.1), seen);
   EXPECT_EQ(seen.compared - seen.unreachable, 1);
 }
 
@@ -172,10 +166,10 @@ TEST(MatchRk4, ARobotThatCannotPivotCannotPlayItsMatch) {
   ASSERT_GT(hand.tau_limit * a / std::sqrt(a * a + b * b) + hand.tau_rr,
             std::min(hand.drive_torque(0.0), hand.tau_limit));
   Coverage seen;
-  compare(d, physical_settings(5.0), duty_cycle(20.0), seen);
+  compare(d, physical_settings(5.0), test::sprint_push_turn_rest(20.0), seen);
   EXPECT_EQ(seen.unreachable, 1);
   // Without the turn the same robot plays.
-  Match straight = duty_cycle(20.0);
+  Match straight = test::sprint_push_turn_rest(20.0);
   straight.cycle.erase(straight.cycle.begin() + 2);
   compare(d, physical_settings(5.0), straight, seen);
   EXPECT_EQ(seen.unreachable, 1);
