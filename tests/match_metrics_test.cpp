@@ -150,6 +150,13 @@ TEST(MatchMetrics, ALimitOnAMatchThatIsUnreachableCountsTheDesignUnreachable) {
   const Evaluation f = Evaluator(first).evaluate(Grid(first).design_at(0));
   EXPECT_EQ(f.verdict, Verdict::limits);
   EXPECT_EQ(f.limit, 0u);
+  // And after it: the limit on the unreachable match has nothing to judge, the other fails.
+  const Study after = study_from(match_study(R"([{"sprint_ft": 1000}, {"rest_s": 2}])",
+                                             R"({"metric": "match_sprints", "min": 1},
+                                                {"metric": "top_speed_mph", "min": 1000})"));
+  const Evaluation a = Evaluator(after).evaluate(Grid(after).design_at(0));
+  EXPECT_EQ(a.verdict, Verdict::limits);
+  EXPECT_EQ(a.limit, 1u);
   // Reachable, the same limit holds or fails on its value.
   const Study reachable = study_from(match_study(kEveryKind, R"({"metric": "match_sprints",
                                                                 "min": 1000})"));

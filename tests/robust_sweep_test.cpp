@@ -400,8 +400,9 @@ TEST(RobustSweep, TheStatisticDefaultsToTheWorst) {
 
 // A robot in the physical model with a thermal network and a 20 s match of every segment kind,
 // at three current limits, judged on its match's peak winding temperature; `friction` its
-// nominal friction, `uncertainty` the study's block.
-Study match_study(const std::string& friction, const std::string& uncertainty) {
+// nominal friction, `uncertainty` the study's block, `more_limits` limits after that one.
+Study match_study(const std::string& friction, const std::string& uncertainty,
+                  const std::string& more_limits = "") {
   return test::study_from(R"({"name": "match", "model": "physical", "parameters": {
       "motor_resistance_ohm": 0.035, "motor_no_load_current_a": 1.8,
       "battery_resistance_ohm": 0.015, "motor_winding_to_case_k_per_w": 0.5,
@@ -413,7 +414,8 @@ Study match_study(const std::string& friction, const std::string& uncertainty) {
     "match": {"duration_s": 20, "cycle": [{"sprint_ft": 16}, {"push_s": 3},
                                           {"turn_deg": 180}, {"rest_s": 2}]},
     "simulation": {"method": "exact", "time_step_s": 0.02, "total_time_s": 5.0},
-    "constraints": {"limits": [{"metric": "match_peak_winding_temperature_c", "max": 120}]},
+    "constraints": {"limits": [{"metric": "match_peak_winding_temperature_c", "max": 120})" +
+                          more_limits + R"(]},
     "objective": {"minimize": "time_to_distance_s", "distance_ft": 16},
     "output": {"top": 10})" +
                           (uncertainty.empty() ? "" : R"(, "uncertainty": )" + uncertainty) + "}");
@@ -446,6 +448,19 @@ TEST(RobustSweep, OneNominalScenarioOfAMatchStudyGivesThePlainStudy) {
     const SweepResult got = test::sweep(robust, true, 2);
     expect_same_counts(got.counts, want.counts);
   }
+}
+
+// A limit after the one on the match that every design fails (no robot here reaches 1000 mph):
+// the 20 A design, whose match is unreachable at friction 1.1, fails it like the others, in the
+// nominal study as in one nominal scenario, whatever the limits' order.
+TEST(RobustSweep, ALimitFailedAfterOneOnAnUnreachableMatchRejectsAsAtTheNominalValues) {
+  const std::string too_fast = R"({"metric": "top_speed_mph", "min": 1000})";
+  const SweepResult want = test::sweep(match_study("1.1", "", ", " + too_fast), true, 1);
+  EXPECT_EQ(want.counts.by_verdict[static_cast<std::size_t>(Verdict::limits)], 3u);
+  EXPECT_EQ(want.counts.by_verdict[static_cast<std::size_t>(Verdict::unreachable)], 0u);
+  const Study robust =
+      match_study("1.1", R"({"parameters": {"friction_coefficient": [1.1]}})", ", " + too_fast);
+  expect_same_counts(test::sweep(robust, true, 2).counts, want.counts);
 }
 
 }  // namespace

@@ -137,9 +137,10 @@ class Evaluator {
   [[nodiscard]] bool meets_limits(const Metrics& m) const noexcept;
   // The index in study.constraints.limits of the first limit m fails; limits.size() if none.
   [[nodiscard]] std::size_t first_failing_limit(const Metrics& m) const noexcept;
-  // The verdict of a design that met the geometric constraints, from its metrics: the limits in
-  // their order (a limit on a match's metric fails as unreachable when the match is), then
-  // whether the objective (m[objective_metric()]) was reached.
+  // The verdict of a design that met the geometric constraints, from its metrics: the first
+  // limit it fails, in their order, passing over a limit on a match's metric when the match is
+  // unreachable; then unreachable if such a limit was passed over or the objective
+  // (m[objective_metric()]) was not reached.
   [[nodiscard]] Rejection judge(const Metrics& m) const noexcept;
   [[nodiscard]] Metric objective_metric() const noexcept { return objective_metric_; }
   [[nodiscard]] const SecondaryObjective& secondary() const noexcept { return secondary_; }
