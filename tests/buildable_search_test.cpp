@@ -165,7 +165,7 @@ TEST(BuildableSearch, EnumeratesOnlyTheAxesNoConstraintFixes) {
   // wheel-speed match: current x front wheel x front pulley are built, 2 x 3 x 3.
   const Study study = test::study_from(study_text(""));
   const SearchSpace space(study);
-  EXPECT_EQ(buildable_combinations(study, space), 18.0);
+  EXPECT_EQ(buildable_combinations(StudyEvaluation(study), space), 18.0);
   const BuildableResult r = search_buildable(StudyEvaluation(study), space, BuildableOptions{});
   ASSERT_EQ(r.lookups.size(), 2u);
   EXPECT_EQ(r.lookups[0].parameter, find_parameter("rear_wheel_diameter_in"));

@@ -27,6 +27,7 @@
 #include "drivesweep/search/run_readiness.hpp"
 #include "drivesweep/study/study_loader.hpp"
 #include "drivesweep/sweep/grid.hpp"
+#include "drivesweep/sweep/study_evaluation.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 
 namespace drivesweep::cli {
@@ -46,14 +47,17 @@ struct RunOptions {
 
 int run_run(const RunOptions& o) {
   Study study = load_study_file(o.study);
-  check_ready_to_run(study, study.search, o.max_designs);
+  // The run's judges, built once: the readiness check and the run judge with them (they read
+  // the study as it is then, --top and the report flags set below included).
+  const StudyEvaluation evaluation(study);
+  check_ready_to_run(evaluation, study.search, o.max_designs);
   print_warnings(study.warnings);
   if (o.top) study.top = *o.top;
   const std::filesystem::path dir =
       o.out ? std::filesystem::path(*o.out) : std::filesystem::path(study.output_folder);
   prepare_output_folder(dir, {"results.csv", "results.json", "report.md"});
   if (study.search == SearchMethod::nlopt) {
-    return run_nlopt_search(study, dir, o.max_designs, o.plots, o.html,
+    return run_nlopt_search(evaluation, dir, o.max_designs, o.plots, o.html,
                             !o.quiet && ::isatty(STDERR_FILENO));
   }
   if (o.plots) study.report.plots = true;
@@ -76,7 +80,7 @@ int run_run(const RunOptions& o) {
     bar.update(p.pairs);
   };
   options.make_observer = review_observer_factory(study);  // Pareto archive, heat-map data
-  const SweepResult result = run_sweep(study, options);
+  const SweepResult result = run_sweep(evaluation, options);
   bar.finish();
   const DesignReview review = make_design_review(study, result);
 

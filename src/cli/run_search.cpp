@@ -28,8 +28,9 @@ std::string best_so_far(const Study& study, const EvaluationBudget& budget) {
 
 }  // namespace
 
-int run_nlopt_search(const Study& study, const std::filesystem::path& dir, double max_designs,
-                     bool plots, bool html, bool progress) {
+int run_nlopt_search(const StudyEvaluation& evaluation, const std::filesystem::path& dir,
+                     double max_designs, bool plots, bool html, bool progress) {
+  const Study& study = evaluation.study();
   if (plots) {
     std::cerr << "warning: --plots: an NLopt search draws no plots (they need the designs of a "
                  "grid run); writing the tables only\n";
@@ -58,7 +59,7 @@ int run_nlopt_search(const Study& study, const std::filesystem::path& dir, doubl
     }
     if (evaluations_bar->due()) evaluations_bar->update(budget.spent(), best_so_far(study, budget));
   };
-  const SearchResult result = run_search(study, options);
+  const SearchResult result = run_search(evaluation, options);
   combinations_bar.reset();
   evaluations_bar.reset();
   const DesignReview review = make_design_review(study, result.sweep);

@@ -13,8 +13,8 @@
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/search/wheel_from_ride_height.hpp"
+#include "drivesweep/sweep/design_judge.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
-#include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
 #include "drivesweep/sweep/stop_request.hpp"
 #include "drivesweep/sweep/study_evaluation.hpp"
@@ -32,6 +32,7 @@ constexpr double kMaxBeltCombos = 1e7;
 struct KeptDesign {
   Design design;
   Metrics metrics;
+  bool has_metrics = true;  // false: judged across scenarios alone, its nominal metrics to come
 };
 
 class Enumerator {
@@ -43,12 +44,12 @@ class Enumerator {
         space_(space),
         options_(options),
         evaluator_(evaluation.nominal()),
+        judge_(evaluation.make_judge()),
         top_(options.top),
         targets_(options.count_ahead_of) {
     result_.counts = counts_for(study_);
     result_.counts.total = space.discrete_count();
-    robust_ = evaluation.judge_across_scenarios();
-    if (robust_) robust_->stop_on(options.stop);
+    judge_->stop_on(options.stop);
     plan_ride_height();
     plan_wheel_speed();
     for (std::size_t i = 0; i < space.axes().size(); ++i) {
@@ -84,19 +85,16 @@ class Enumerator {
       if (halted() || !advance(digits)) break;
     }
     for (const TopK<KeptDesign>::Entry& e : top_.sorted()) {
+      Metrics metrics = e.payload.metrics;
+      if (!e.payload.has_metrics) {  // the ranked designs' nominal metrics
+        metrics = evaluator_.evaluate(e.payload.design).metrics;
+        ++result_.model_evaluations;
+      }
       result_.candidates.push_back({result_.candidates.size() + 1, e.index, e.payload.design,
-                                    e.payload.metrics, std::nullopt, std::nullopt, e.key,
-                                    std::nullopt});
+                                    metrics, std::nullopt, std::nullopt, e.key, std::nullopt});
     }
     for (std::size_t i = 0; i < options_.count_ahead_of.size(); ++i) {
       result_.ahead_of_places.push_back(targets_.ahead(i));
-    }
-    if (robust_ && !space_.has_continuous()) {
-      // Judged across the scenarios alone: the ranked designs' nominal metrics.
-      for (Candidate& c : result_.candidates) {
-        c.metrics = evaluator_.evaluate(c.design).metrics;
-        ++result_.model_evaluations;
-      }
     }
     return std::move(result_);
   }
@@ -302,7 +300,7 @@ class Enumerator {
         reject(Verdict::belt, 1);
         continue;
       }
-      if (rear_pulley_is_inert_ && !space_.has_continuous() && !robust_) {
+      if (rear_pulley_is_inert_ && !space_.has_continuous() && judge_->judges_nominal_metrics()) {
         exact_sharing_front(d, index + it->index_part, front);
       } else {
         leaf(d, index + it->index_part);
@@ -337,29 +335,33 @@ class Enumerator {
     }
   }
 
-  // A design with every value buildable: one exact evaluation, as the grid does it (an
-  // uncertain study's: in every scenario, once it meets the geometric constraints).
+  // A design with every value buildable, judged as the grid judges it, by the run's judge once it
+  // meets the constraints checked before the metrics (the stages checked all but the weight
+  // budget).
   void exact(const Design& d, std::uint64_t index) {
-    if (robust_) {
-      ++result_.designs_judged;
-      const Verdict v = evaluator_.geometric_verdict(d);
-      if (v != Verdict::feasible) {
-        record({v, 0}, index, d, Metrics{});
-        return;
-      }
-      const RobustOutcome o = robust_->judge(d);
-      if (robust_->interrupted()) {
-        result_.interrupted = true;  // cut short: not counted
-        return;
-      }
-      result_.model_evaluations += evaluation_.scenarios().size();
-      record(o.rejection, index, d, Metrics{}, robust_->rank_key(d, o));
+    ++result_.designs_judged;
+    BeltFits belts;
+    const Verdict v = evaluator_.geometric_verdict(d, belts);
+    if (v != Verdict::feasible) {
+      // One model evaluation counted at the nominal values, none across the scenarios (as the
+      // counts have always been kept).
+      if (judge_->scenario_count() == 0) ++result_.model_evaluations;
+      record({v, 0}, index, d, Metrics{});
       return;
     }
-    const Evaluation e = evaluator_.evaluate(d);
-    ++result_.model_evaluations;
-    ++result_.designs_judged;
-    record(e.rejection(), index, d, e.metrics);
+    const Judgement j = judge_->judge(d, belts);
+    if (judge_->interrupted()) {
+      result_.interrupted = true;  // cut short: not counted
+      return;
+    }
+    // A model evaluation per scenario, or the one at the nominal values.
+    result_.model_evaluations += std::max<std::uint64_t>(judge_->scenario_count(), 1);
+    if (j.rejection.verdict != Verdict::feasible) {
+      result_.counts.reject(j.rejection);
+      return;
+    }
+    const bool has_metrics = j.nominal_metrics != nullptr;
+    keep(index, d, has_metrics ? *j.nominal_metrics : Metrics{}, j.key, has_metrics);
   }
 
   // A combination of the discrete axes: NLopt optimises the continuous ones.
@@ -390,8 +392,7 @@ class Enumerator {
       return;  // not judged to the end: neither verdict
     if (const auto& best = p.points().best()) {
       record({}, index, best->design, best->metrics,
-             robust_ ? robust_->rank_key(best->design, {{}, best->objective, best->secondary})
-                     : evaluator_.rank_key(best->metrics));
+             judge_->rank_key_of(best->design, best->metrics, best->objective, best->secondary));
     } else {
       const auto binding = p.binding();
       record(binding ? binding->rejection() : Rejection{Verdict::limits, 0}, index, d,
@@ -410,9 +411,15 @@ class Enumerator {
       result_.counts.reject(r);
       return;
     }
+    keep(index, d, m, key, true);
+  }
+  // A feasible combination: counted, ahead of the targets it ranks before, and offered to the
+  // top.
+  void keep(std::uint64_t index, const Design& d, const Metrics& m, const RankKey& key,
+            bool has_metrics) {
     ++result_.counts.feasible;
     if (!targets_.empty()) targets_.count(key, index);
-    top_.offer(key, index, d, m);
+    top_.offer(key, index, d, m, has_metrics);
   }
 
   const Study& study_;
@@ -420,10 +427,10 @@ class Enumerator {
   const SearchSpace& space_;
   const BuildableOptions& options_;
   const Evaluator& evaluator_;
+  std::unique_ptr<DesignJudge> judge_;  // the run's judge, this search's own
   TopK<KeptDesign> top_;
   RankTargets targets_;
   BuildableResult result_;
-  std::unique_ptr<RobustJudge> robust_;  // an uncertain study's judge across its scenarios
   std::vector<std::size_t> free_;
   bool rh_checkable_ = true;
   bool ws_checkable_ = true;
@@ -449,9 +456,8 @@ class Enumerator {
 
 }  // namespace
 
-double buildable_combinations(const Study& study, const SearchSpace& space) {
+double buildable_combinations(const StudyEvaluation& evaluation, const SearchSpace& space) {
   const BuildableOptions options;
-  const StudyEvaluation evaluation(study);
   return Enumerator(evaluation, space, options).combinations();
 }
 

@@ -71,7 +71,9 @@ ContinuousProblem::ContinuousProblem(const StudyEvaluation& evaluation, const Se
       space_(space),
       evaluator_(evaluation.nominal()),
       fixed_(fixed),
-      points_(study_, evaluator_, constraints_) {
+      points_(study_, evaluator_, constraints_),
+      judge_(evaluation.make_judge()),
+      hear_([this](const Design& d, const Metrics& m) { hear_scenario(d, m); }) {
   const auto& axes = space.axes();
   for (const SpaceAxis& a : axes) {
     const bool varies = mode == Mode::relaxation || a.continuous;
@@ -92,11 +94,6 @@ ContinuousProblem::ContinuousProblem(const StudyEvaluation& evaluation, const Se
   }
   space_.apply_links(fixed_);
   add_constraints();
-  if (evaluation.across_scenarios()) {
-    scenario_count_ = evaluation.scenarios().size();
-    robust_ = evaluation.judge_across_scenarios();
-    robust_->observe_scenarios([this](const Design& d, const Metrics& m) { hear_scenario(d, m); });
-  }
 }
 
 void ContinuousProblem::eliminate_ride_height() {
@@ -322,56 +319,41 @@ const ContinuousProblem::PointValue& ContinuousProblem::value_at(std::span<const
   if (has_last_ && std::equal(x.begin(), x.end(), last_.x.begin(), last_.x.end())) return last_;
   const Design d = design_at(x);
   last_.x.assign(x.begin(), x.end());
-  if (robust_) {
-    judge_across_scenarios(d);
-  } else {
-    judge_nominal(d);
-  }
-  has_last_ = !(robust_ && robust_->interrupted());
+  judge_point(d);
+  has_last_ = !judge_->interrupted();
   return last_;
 }
 
-void ContinuousProblem::judge_nominal(const Design& d) {
-  Metrics m = compute_metrics(d, study_.simulation, study_.distance_m);
-  evaluator_.set_belt_metrics(d, m);
-  ++evaluations_;
-  const double objective = m[study_.objective->metric];
-  last_.f = nlopt_value(*study_.objective, objective);
-  last_.g = constraint_values(d, m);
-  const bool feasible = evaluator_.geometric_verdict(d) == Verdict::feasible &&
-                        evaluator_.judge(m).verdict == Verdict::feasible;
-  const std::optional<ThenObjective>& then = study_.objective->then;
-  points_.offer(
-      d, feasible, objective, then ? m[then->metric] : 0.0, last_.g, [&] { return m; },
-      [&](std::size_t i) { return reached_value(study_, constraints_[i], d, m); });
-}
-
-void ContinuousProblem::judge_across_scenarios(const Design& d) {
+void ContinuousProblem::judge_point(const Design& d) {
   scenario_g_.clear();
   scenario_reached_.clear();
-  const RobustOutcome outcome = robust_->judge(d);  // hear_scenario hears every scenario
-  if (robust_->interrupted()) {
+  heard_ = 0;
+  const Judgement j = judge_->judge_each_scenario(d, hear_);  // hear_scenario hears every one
+  if (judge_->interrupted()) {
     // Cut short by a stop: a value for NLopt, which stops next, and nothing kept.
     last_.f = kNloptPenalty;
     last_.g.assign(constraints_.size(), kNloptPenalty);
     return;
   }
-  evaluations_ += scenario_count_;
-  last_.f = nlopt_value(*study_.objective, robust_->last_statistic());
+  evaluations_ += heard_;
+  last_.f = nlopt_value(*study_.objective, j.objective);
   aggregate_scenarios();
   const bool feasible = evaluator_.geometric_verdict(d) == Verdict::feasible &&
-                        outcome.rejection.verdict == Verdict::feasible;
+                        j.rejection.verdict == Verdict::feasible;
+  // The nominal metrics: the judge's own when it computed them, else computed when kept.
   auto nominal = [&] {
+    if (j.nominal_metrics != nullptr) return *j.nominal_metrics;
     Metrics m = compute_metrics(d, study_.simulation, study_.distance_m);
     evaluator_.set_belt_metrics(d, m);
     ++evaluations_;
     return m;
   };
-  points_.offer(d, feasible, outcome.statistic, outcome.secondary, last_.g, nominal,
-                [&](std::size_t i) { return robust_reached_[i]; });
+  points_.offer(d, feasible, j.objective, j.secondary, last_.g, nominal,
+                [&](std::size_t i) { return reached_[i]; });
 }
 
 void ContinuousProblem::hear_scenario(const Design& d, const Metrics& m) {
+  ++heard_;
   std::vector<double> g = constraint_values(d, m);
   const bool reached = std::isfinite(m[study_.objective->metric]);
   for (std::size_t i = 0; i < constraints_.size(); ++i) {
@@ -386,9 +368,9 @@ void ContinuousProblem::hear_scenario(const Design& d, const Metrics& m) {
 
 void ContinuousProblem::aggregate_scenarios() {
   const std::size_t n = constraints_.size();
-  const std::uint64_t count = scenario_count_;
+  const std::uint64_t count = heard_;
   last_.g.assign(n, 0);
-  robust_reached_.assign(n, 0);
+  reached_.assign(n, 0);
   std::vector<std::pair<double, std::uint64_t>> column(count);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint64_t s = 0; s < count; ++s) column[s] = {scenario_g_[s * n + i], s};
@@ -402,7 +384,7 @@ void ContinuousProblem::aggregate_scenarios() {
     const auto kth = column.begin() + static_cast<std::ptrdiff_t>(k - 1);
     std::nth_element(column.begin(), kth, column.end());
     last_.g[i] = kth->first;
-    robust_reached_[i] = scenario_reached_[kth->second * n + i];
+    reached_[i] = scenario_reached_[kth->second * n + i];
   }
 }
 
@@ -411,8 +393,6 @@ std::optional<Binding> ContinuousProblem::binding() const {
   return points_.closest();
 }
 
-void ContinuousProblem::stop_on(const std::atomic<bool>* stop) {
-  if (robust_) robust_->stop_on(stop);
-}
+void ContinuousProblem::stop_on(const std::atomic<bool>* stop) { judge_->stop_on(stop); }
 
 }  // namespace drivesweep

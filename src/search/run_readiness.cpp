@@ -73,7 +73,8 @@ std::string eliminated_names(const ContinuousProblem& p) {
   return list(names);
 }
 
-void check_search_ready(const Study& study, double max_combinations) {
+void check_search_ready(const StudyEvaluation& evaluation, double max_combinations) {
+  const Study& study = evaluation.study();
   Diagnostics diag;
   if (!study.objective) {
     diag.add(study.path + ": /objective: missing; a search optimises an objective, e.g. " +
@@ -97,7 +98,6 @@ void check_search_ready(const Study& study, double max_combinations) {
              use_grid);
     diag.throw_if_any();
   }
-  const StudyEvaluation evaluation(study);
   const ContinuousProblem relaxation(evaluation, space, ContinuousProblem::Mode::relaxation,
                                      space.base());
   if (relaxation.dimension() == 0 && !relaxation.infeasible()) {
@@ -110,7 +110,7 @@ void check_search_ready(const Study& study, double max_combinations) {
              format_significant(space.discrete_size(), 4) +
              " combinations, more than a 64-bit grid index holds; make an axis continuous");
   }
-  const double combinations = buildable_combinations(study, space);
+  const double combinations = buildable_combinations(evaluation, space);
   if (combinations > max_combinations) {
     diag.add(study.path + ": /parameters: the buildable search enumerates " +
              format_significant(combinations, 4) + " combinations, more than --max-designs (" +
@@ -127,9 +127,19 @@ void check_search_ready(const Study& study, double max_combinations) {
 
 void check_ready_to_run(const Study& study, SearchMethod method, double max_designs) {
   if (method == SearchMethod::nlopt) {
-    check_search_ready(study, max_designs);  // continuous axes are what an optimiser needs
+    const StudyEvaluation evaluation(study);
+    check_search_ready(evaluation, max_designs);  // continuous axes are what an optimiser needs
   } else {
     check_grid_ready(study, max_designs);
+  }
+}
+
+void check_ready_to_run(const StudyEvaluation& evaluation, SearchMethod method,
+                        double max_designs) {
+  if (method == SearchMethod::nlopt) {
+    check_search_ready(evaluation, max_designs);
+  } else {
+    check_grid_ready(evaluation.study(), max_designs);
   }
 }
 

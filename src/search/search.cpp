@@ -9,8 +9,8 @@
 #include "drivesweep/search/multi_start.hpp"
 #include "drivesweep/search/search_space.hpp"
 #include "drivesweep/study/study_description.hpp"
+#include "drivesweep/sweep/design_judge.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
-#include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
 #include "drivesweep/sweep/study_evaluation.hpp"
 
@@ -95,48 +95,41 @@ BuildableResult continuous_only(const Study& study, const ContinuousProblem& p, 
   return b;
 }
 
-// The grid's verdict on a design the search found (not NLopt's): the Evaluator's, or an
-// uncertain study's across its scenarios (RobustJudge), its objective then the statistic. Every
-// model evaluation is counted in `evaluations`.
+// The grid's verdict on a design the search found (not NLopt's): the run's judge's (across an
+// uncertain study's scenarios, its objective then the statistic), on the design's nominal
+// metrics. Every model evaluation is counted in `evaluations`.
 class FinalCheck {
  public:
   FinalCheck(const StudyEvaluation& evaluation, std::uint64_t& evaluations)
       : evaluator_(evaluation.nominal()),
-        scenario_count_(evaluation.across_scenarios() ? evaluation.scenarios().size() : 0),
         evaluations_(evaluations),
-        judge_(evaluation.judge_across_scenarios()) {}
+        judge_(evaluation.make_judge()) {}
 
   // The design with its nominal metrics and objective, when it is feasible.
   [[nodiscard]] std::optional<SearchPoint> feasible_point(const Design& d) {
     const Evaluation e = evaluator_.evaluate(d);
     ++evaluations_;
-    if (!judge_) {
-      if (e.verdict != Verdict::feasible) return std::nullopt;
-      return SearchPoint{d, e.metrics, e.objective};
-    }
-    // evaluate's verdict is the geometric one when that fails; else the scenarios judge the
-    // limits and the objective.
+    // evaluate's verdict is the geometric one when that fails; else the judge judges the limits
+    // and the objective (at the nominal values as evaluate did).
     if (fails_before_metrics(e.verdict)) return std::nullopt;
-    const RobustOutcome o = judge_->judge(d);
-    evaluations_ += scenario_count_;
-    if (o.rejection.verdict != Verdict::feasible) return std::nullopt;
-    return SearchPoint{d, e.metrics, o.statistic};
+    const Judgement j = judge_->judge(d, evaluator_.fit_belts(d));
+    evaluations_ += judge_->scenario_count();
+    if (j.rejection.verdict != Verdict::feasible) return std::nullopt;
+    return SearchPoint{d, e.metrics, j.objective};
   }
 
-  // An uncertain study's: each candidate's spread across the scenarios.
+  // Each candidate's spread across the scenarios (none at the nominal values).
   void add_spreads(std::vector<Candidate>& candidates) {
-    if (!judge_) return;
     for (Candidate& c : candidates) {
       c.robust = judge_->spread(c.design);
-      evaluations_ += scenario_count_;
+      evaluations_ += judge_->scenario_count();
     }
   }
 
  private:
   const Evaluator& evaluator_;
-  std::uint64_t scenario_count_;
   std::uint64_t& evaluations_;
-  std::unique_ptr<RobustJudge> judge_;
+  std::unique_ptr<DesignJudge> judge_;
 };
 
 // Re-checks NLopt's candidates and ranks the survivors.
@@ -155,16 +148,17 @@ std::vector<Candidate> recheck(FinalCheck& check, std::vector<Candidate> candida
 // A discrete-only uncertain study's ranked designs get their rank in the buildable search of
 // the nominal study, which counts the feasible designs ahead of each (as a grid run does); its
 // model evaluations are the buildable search's too. An interrupted count gives none.
-void add_nominal_ranks(const Study& study, const SearchRunOptions& options, SearchResult& r) {
-  const Study nominal = nominal_study(study);
-  const SearchSpace space(nominal);
-  const NominalTargets targets = nominal_targets(nominal, r.sweep.candidates);
+// The count reuses the run's Evaluator and search space: the nominal study's axes are the
+// study's (StudyEvaluation::nominal_view).
+void add_nominal_ranks(const StudyEvaluation& evaluation, const SearchSpace& space,
+                       const SearchRunOptions& options, SearchResult& r) {
+  const StudyEvaluation nominal = StudyEvaluation::nominal_view(evaluation);
+  const NominalTargets targets = nominal_targets(nominal.nominal(), r.sweep.candidates);
   BuildableOptions o;
   o.top = 0;
   o.stop = options.stop;
   o.count_ahead_of = targets.places;
-  const StudyEvaluation evaluation(nominal);
-  const BuildableResult b = search_buildable(evaluation, space, o);
+  const BuildableResult b = search_buildable(nominal, space, o);
   r.optimizer.buildable_evaluations += b.model_evaluations;
   r.sweep.interrupted = r.sweep.interrupted || b.interrupted;
   if (!b.interrupted) set_nominal_ranks(targets, b.ahead_of_places, r.sweep.candidates);
@@ -223,9 +217,14 @@ std::optional<std::string> OptimizerReport::not_a_bound() const {
 }
 
 SearchResult run_search(const Study& study, const SearchRunOptions& options) {
-  check_ready_to_run(study, SearchMethod::nlopt, options.max_designs);
-  const SearchSpace space(study);
   const StudyEvaluation evaluation(study);  // the run's judges
+  return run_search(evaluation, options);
+}
+
+SearchResult run_search(const StudyEvaluation& evaluation, const SearchRunOptions& options) {
+  const Study& study = evaluation.study();
+  check_ready_to_run(evaluation, SearchMethod::nlopt, options.max_designs);
+  const SearchSpace space(study);
   ContinuousProblem relaxation(evaluation, space, ContinuousProblem::Mode::relaxation,
                                space.base());
   SearchResult result;
@@ -304,10 +303,10 @@ SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   result.sweep.candidates = std::move(b.candidates);
   result.sweep.interrupted = stopped;
   if (study.uncertainty && o.strategy == SearchStrategy::discrete && !stopped) {
-    add_nominal_ranks(study, options, result);
+    add_nominal_ranks(evaluation, space, options, result);
   }
   // The baseline's verdict and metrics; no rank: the search evaluates only some designs.
-  if (study.baseline) {
+  if (evaluation.has_baseline()) {
     result.sweep.baseline = evaluation.baseline(std::nullopt).standing;
   }
   if (!study.report.sensitivity.empty()) {

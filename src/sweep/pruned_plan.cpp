@@ -265,7 +265,9 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
     return;
   }
   start_run(outer, pair, run);
-  const bool across_scenarios = state.robust != nullptr;  // every design's motion its own
+  // A judge that does not judge by the nominal metrics (across scenarios) computes every design's
+  // own motion.
+  const bool shares_motion = state.judge->judges_nominal_metrics();
   for (std::uint64_t m = motion; m < motion + groups; ++m) {
     GroupSetup& group = queue.groups[queue.queued];
     group = run;
@@ -282,7 +284,7 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
     // rear pulley has inertia, whose reflected share I_rp / (G R_b)^2 (eq. 44) depends on R_b:
     // then per design.
     group.motion_needs_rear = group.design.rear_pulley_inertia_kg_m2 != 0.0;
-    if (group.motion_needs_rear || across_scenarios) group.first_match = group.last;
+    if (group.motion_needs_rear || !shares_motion) group.first_match = group.last;
     if (group.first_match != group.last) {
       // finish_group sets the rear of every design it visits, so the group's own design can
       // stand for its first match until then.
@@ -298,10 +300,10 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
 }
 
 void PrunedPlan::finish_queued(GroupQueue& queue, WorkerState& state) const {
-  if (state.robust) {
+  if (!state.judge->judges_nominal_metrics()) {
     for (std::size_t j = 0; j < queue.queued; ++j) {
-      evaluator_->has_belts() ? finish_group_across_scenarios<true>(queue.groups[j], state)
-                              : finish_group_across_scenarios<false>(queue.groups[j], state);
+      evaluator_->has_belts() ? finish_group_by_judge<true>(queue.groups[j], state)
+                              : finish_group_by_judge<false>(queue.groups[j], state);
     }
     queue.queued = 0;
     return;
@@ -444,11 +446,11 @@ void PrunedPlan::finish_group(GroupSetup& group, const Metrics* shared, const Be
 }
 
 template <bool kBelts>
-void PrunedPlan::finish_group_across_scenarios(GroupSetup& group, WorkerState& state) const {
+void PrunedPlan::finish_group_by_judge(GroupSetup& group, WorkerState& state) const {
   Design& d = group.design;
   state.reject(Verdict::wheel_speed_match, rear_.size() - (group.last - group.first));
-  [[maybe_unused]] BeltFit front_belt;
-  if constexpr (kBelts) front_belt = evaluator_->front_belt(d);
+  BeltFits belts;
+  if constexpr (kBelts) belts.front = evaluator_->front_belt(d);
   for (std::size_t i = group.first; i < group.last; ++i) {
     const RearCombo& combo = rear_[i];
     set_rear(combo, d);
@@ -459,7 +461,11 @@ void PrunedPlan::finish_group_across_scenarios(GroupSetup& group, WorkerState& s
             return evaluator_->meets_wheel_speed_match(group.k_front, k_rear(d));
           }
           if constexpr (v == Verdict::belt) {
-            if constexpr (kBelts) return front_belt.fits && evaluator_->rear_belt(d).fits;
+            if constexpr (kBelts) {
+              if (!belts.front.fits) return false;
+              belts.rear = evaluator_->rear_belt(d);
+              return belts.rear.fits;
+            }
             return true;
           }
           if constexpr (v == Verdict::weight) return evaluator_->meets_weight(d);
@@ -468,7 +474,7 @@ void PrunedPlan::finish_group_across_scenarios(GroupSetup& group, WorkerState& s
       state.reject(failed);
       continue;
     }
-    state.judge_across_scenarios(d, group.index_base + combo.index_part);
+    state.judge_design(d, belts, group.index_base + combo.index_part);
   }
 }
 

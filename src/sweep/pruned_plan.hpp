@@ -132,10 +132,11 @@ class PrunedPlan {
   template <bool kBelts, bool kWeight, bool kTargets>
   void finish_group(GroupSetup& group, const Metrics* shared, const BeltFit& front_belt,
                     WorkerState& state) const;
-  // Judges the group's designs that meet the wheel-speed match, the belts (under kBelts) and the
-  // weight budget across an uncertain study's scenarios, one by one (no metrics are shared).
+  // Hands the group's designs that meet the wheel-speed match, the belts (under kBelts) and the
+  // weight budget to the worker's judge one by one (no metrics are shared): for a judge that
+  // does not judge by the nominal metrics, such as one across an uncertain study's scenarios.
   template <bool kBelts>
-  void finish_group_across_scenarios(GroupSetup& group, WorkerState& state) const;
+  void finish_group_by_judge(GroupSetup& group, WorkerState& state) const;
   // Sets group.first and group.last, the visited range of rear_ (all of it without a
   // wheel-speed constraint), from K_front and to_ratio (ratio_part = K_rear * to_ratio), both
   // good to a few ulps.

@@ -2,10 +2,19 @@
 
 #include <limits>
 
+#include "drivesweep/sweep/nominal_judge.hpp"
+#include "drivesweep/sweep/scenario_judge.hpp"
+
 namespace drivesweep {
 
-StudyEvaluation::StudyEvaluation(const Study& study) : study_(study), evaluator_(study) {
+StudyEvaluation::StudyEvaluation(const Study& study)
+    : study_(study), evaluator_(study), judges_baseline_(study.baseline.has_value()) {
   if (study.uncertainty) scenarios_.emplace(*study.uncertainty);
+}
+
+std::unique_ptr<DesignJudge> StudyEvaluation::make_judge() const {
+  if (scenarios_) return std::make_unique<ScenarioJudge>(study_, evaluator_, *scenarios_);
+  return std::make_unique<NominalJudge>(study_, evaluator_);
 }
 
 std::unique_ptr<RobustJudge> StudyEvaluation::judge_across_scenarios() const {
@@ -19,19 +28,14 @@ BaselineJudgement StudyEvaluation::baseline(std::optional<std::uint64_t> grid_in
   Evaluation& e = b.standing.evaluation;
   e = evaluator_.evaluate_with_metrics(d);
   b.standing.grid_index = grid_index;
-  const std::uint64_t index = grid_index.value_or(std::numeric_limits<std::uint64_t>::max());
-  if (!scenarios_) {
-    if (b.standing.feasible()) b.place = RankedIndex{evaluator_.rank_key(e.metrics), index};
-    return b;
-  }
-  if (evaluator_.geometric_verdict(d) != Verdict::feasible) return b;
-  RobustJudge judge(study_, evaluator_, *scenarios_);
-  const RobustOutcome outcome = judge.judge(d);
-  e.verdict = outcome.rejection.verdict;
-  e.limit = outcome.rejection.limit;
+  BeltFits belts;
+  if (evaluator_.geometric_verdict(d, belts) != Verdict::feasible) return b;
+  const Judgement j = make_judge()->judge(d, belts);
+  e.verdict = j.rejection.verdict;
+  e.limit = j.rejection.limit;
   if (!b.standing.feasible()) return b;
-  e.objective = outcome.statistic;
-  b.place = RankedIndex{judge.rank_key(d, outcome), index};
+  e.objective = j.objective;
+  b.place = RankedIndex{j.key, grid_index.value_or(std::numeric_limits<std::uint64_t>::max())};
   return b;
 }
 

@@ -68,51 +68,29 @@ void claim_chunks(std::uint64_t item_count, std::uint64_t chunk, SharedProgress&
 }
 
 // Every raw design in turn: the reference the pruned plan is tested against (--no-prune). Those
-// that meet the geometric constraints are judged kBatchLanes at a time, in grid order: a batch
-// may span chunks, and a worker claims its chunks in increasing order.
+// that meet the geometric constraints go to the worker's judge kBatchLanes at a time, in grid
+// order: a group may span chunks, and a worker claims its chunks in increasing order.
 void plain_worker(const Grid& grid, const Evaluator& evaluator, SharedProgress& progress,
                   const std::atomic<bool>* stop, WorkerState& state) {
-  std::array<Design, kBatchLanes> pending;
-  std::array<BeltFits, kBatchLanes> pending_belts;  // as the geometric check fitted them
-  std::array<std::uint64_t, kBatchLanes> pending_index;
-  std::array<Evaluation, kBatchLanes> evaluations;
-  std::size_t n = 0;
-  auto judge_pending = [&] {
-    evaluator.judge_batch(std::span(pending).first(n), std::span(pending_belts).first(n),
-                          std::span(evaluations).first(n));
-    for (std::size_t l = 0; l < n; ++l) {
-      const Evaluation& e = evaluations[l];
-      if (e.verdict == Verdict::feasible) {
-        state.accept(evaluator.rank_key(e.metrics), pending_index[l], pending[l], e.metrics);
-      } else {
-        state.reject(e.rejection());
-      }
-    }
-    n = 0;
-  };
   claim_chunks(grid.size(), kPlainChunk, progress, stop,
                [&](std::uint64_t begin, std::uint64_t end) {
                  GridCursor cursor(grid, begin);
+                 BeltFits belts;  // as the geometric check fits them
                  for (std::uint64_t i = begin; i < end; ++i) {
                    if (i % kStopPollDesigns == 0 && stop_requested(stop)) {
                      state.interrupted = true;
                      break;
                    }
-                   const Verdict v = evaluator.geometric_verdict(cursor.design(), pending_belts[n]);
+                   const Verdict v = evaluator.geometric_verdict(cursor.design(), belts);
                    if (v != Verdict::feasible) {
                      state.reject(v);
-                   } else if (state.robust) {
-                     state.judge_across_scenarios(cursor.design(), i);
                    } else {
-                     pending[n] = cursor.design();
-                     pending_index[n++] = i;
-                     if (n == kBatchLanes) judge_pending();
+                     state.judge_design(cursor.design(), belts, i);
                    }
                    if (i + 1 < end) cursor.advance();
                  }
                  return end - begin;
                });
-  if (n > 0) judge_pending();
 }
 
 void pruned_worker(const PrunedPlan& plan, SharedProgress& progress, const std::atomic<bool>* stop,
@@ -149,8 +127,8 @@ class Finish {
 // Runs `worker(state)` on `jobs` threads. The calling thread reports progress, when there is any
 // to report, every kProgressInterval until the workers are done; otherwise it is one of them.
 // Each worker counts the feasible designs ahead of each of `targets`.
-// In an uncertain study each worker judges designs across the scenarios with its own
-// RobustJudge, whose statistics on the Pareto axes its observer (if any) sees.
+// Each worker judges designs with its own judge (StudyEvaluation::make_judge), which shows its
+// observer (if any) what the observer sees of each feasible design.
 template <class Worker>
 std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& study,
                                      const RankTargets& targets, const StudyEvaluation& evaluation,
@@ -160,15 +138,12 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& s
   for (unsigned j = 0; j < jobs; ++j) {
     states.emplace_back(options.top, counts_for(study));
     WorkerState& s = states.back();
-    s.robust = evaluation.judge_across_scenarios();
-    if (s.robust) {
-      s.robust->stop_on(options.stop);
-      s.pairs = &progress.pairs;
-    }
-    if (options.make_observer) s.observer = options.make_observer();
-    if (s.robust && s.observer) {
-      s.axes = std::make_unique<AxisStatistics>(study);
-      s.robust->stream_to(*s.axes);
+    s.judge = evaluation.make_judge();
+    s.judge->stop_on(options.stop);
+    s.pairs = &progress.pairs;
+    if (options.make_observer) {
+      s.observer = options.make_observer();
+      s.judge->show_pareto_statistics();
     }
     states.back().targets = targets;
   }
@@ -281,9 +256,11 @@ void add_spreads(const StudyEvaluation& evaluation, const std::atomic<bool>* sto
 // Gives an uncertain study's ranked designs their rank in a sweep of the nominal study that
 // counts the feasible designs ahead of each (the same enumeration, threads and stop flag; no
 // progress or observer; none kept). An interrupted count gives none.
-void add_nominal_ranks(const Study& study, const SweepOptions& options, SweepResult& result) {
-  const Study nominal = nominal_study(study);
-  const NominalTargets targets = nominal_targets(nominal, result.candidates);
+// The count reuses the run's Evaluator (StudyEvaluation::nominal_view).
+void add_nominal_ranks(const StudyEvaluation& evaluation, const SweepOptions& options,
+                       SweepResult& result) {
+  const StudyEvaluation nominal = StudyEvaluation::nominal_view(evaluation);
+  const NominalTargets targets = nominal_targets(nominal.nominal(), result.candidates);
   SweepOptions nominal_options;
   nominal_options.jobs = options.jobs;
   nominal_options.top = 0;
@@ -298,8 +275,7 @@ void add_nominal_ranks(const Study& study, const SweepOptions& options, SweepRes
 
 }  // namespace
 
-NominalTargets nominal_targets(const Study& nominal, const std::vector<Candidate>& ranked) {
-  const Evaluator evaluator(nominal);
+NominalTargets nominal_targets(const Evaluator& evaluator, const std::vector<Candidate>& ranked) {
   NominalTargets targets;
   for (std::size_t i = 0; i < ranked.size(); ++i) {
     const Evaluation e = evaluator.evaluate(ranked[i].design);
@@ -327,16 +303,21 @@ Study nominal_study(const Study& study) {
 }
 
 SweepResult run_sweep(const Study& study, const SweepOptions& options) {
+  const StudyEvaluation evaluation(study);  // the run's judges
+  return run_sweep(evaluation, options);
+}
+
+SweepResult run_sweep(const StudyEvaluation& evaluation, const SweepOptions& options) {
+  const Study& study = evaluation.study();
   check_grid_ready(study, options.max_designs);
   const Grid grid(study);
-  const StudyEvaluation evaluation(study);  // the run's judges
   const Evaluator& evaluator = evaluation.nominal();
   const std::optional<PrunedPlan> plan =
       options.prune ? PrunedPlan::make(study, grid, evaluator) : std::nullopt;
   SharedProgress progress(plan ? plan->group_count() : grid.size());
   std::optional<BaselineStanding> baseline;
   std::optional<RankedIndex> baseline_entry;  // a feasible baseline's place in the ranking
-  if (study.baseline) {
+  if (evaluation.has_baseline()) {
     BaselineJudgement judged = evaluation.baseline(grid.index_of(study.baseline->design));
     baseline = judged.standing;
     baseline_entry = judged.place;
@@ -365,7 +346,7 @@ SweepResult run_sweep(const Study& study, const SweepOptions& options) {
   }
   if (evaluation.across_scenarios()) {
     add_spreads(evaluation, options.stop, result);
-    add_nominal_ranks(study, options, result);
+    add_nominal_ranks(evaluation, options, result);
   }
   if (!study.report.sensitivity.empty() && study.objective) {
     result.sensitivity = compute_sensitivity(study, result.candidates);

@@ -10,9 +10,9 @@
 #include <utility>
 
 #include "drivesweep/sweep/best_tie.hpp"
+#include "drivesweep/sweep/design_judge.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
 #include "drivesweep/sweep/rank_targets.hpp"
-#include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/sweep.hpp"
 #include "drivesweep/sweep/top_k.hpp"
 
@@ -45,28 +45,19 @@ struct alignas(64) WorkerState {
     if (!targets.empty()) targets.count(key, grid_index);
   }
 
-  // A design that met the geometric constraints, judged across an uncertain study's scenarios
-  // (robust is set) and ranked by its statistic; the observer, if any, sees its statistics on
-  // the Pareto axes (axes is set with it). Without an observer the designs are judged in groups
-  // of kBatchLanes (RobustJudge::judge_group): call finish() when the worker is done.
-  void judge_across_scenarios(const Design& d, std::uint64_t grid_index) {
-    if (observer) {
-      const RobustOutcome outcome = robust->judge(d);
-      if (robust->interrupted()) {
-        interrupted = true;
-        return;
-      }
-      count_pairs(1);
-      record_across_scenarios(d, grid_index, outcome);
-      return;
-    }
-    robust_group[robust_pending] = d;
-    robust_group_index[robust_pending++] = grid_index;
-    if (robust_pending == kBatchLanes) judge_robust_group();
+  // A design that met the geometric constraints (its belts as the geometric check fitted them),
+  // judged by this worker's judge in groups of kBatchLanes in the order given: call finish()
+  // when the worker is done. A feasible one is ranked; the observer, if any, sees what the
+  // judge shows of it.
+  void judge_design(const Design& d, const BeltFits& belts, std::uint64_t grid_index) {
+    group_[pending_] = d;
+    group_belts_[pending_] = belts;
+    group_index_[pending_++] = grid_index;
+    if (pending_ == kBatchLanes) judge_group();
   }
   // Judges the designs still waiting for a group.
   void finish() {
-    if (robust_pending > 0) judge_robust_group();
+    if (pending_ > 0) judge_group();
   }
 
   Counts counts;
@@ -75,50 +66,42 @@ struct alignas(64) WorkerState {
   // The designs whose standing is counted: a feasible baseline, the designs given a nominal
   // rank; each worker counts those ahead of them among its own designs.
   RankTargets targets;
-  BestTie best_tie;                     // the feasible designs at the best objective key
-  std::unique_ptr<RobustJudge> robust;  // set in an uncertain study: this worker's own
-  // Set with the observer in an uncertain study: what robust streams each design's metrics to.
-  std::unique_ptr<AxisStatistics> axes;
+  BestTie best_tie;                    // the feasible designs at the best objective key
+  std::unique_ptr<DesignJudge> judge;  // this worker's own
   // Whether the stop flag cut this worker's work short: designs it took on and did not count.
   bool interrupted = false;
-  // In an uncertain study: where the (design, scenario) pairs judged are counted.
+  // Where the (design, scenario) pairs judged are counted (none at the nominal values).
   std::atomic<std::uint64_t>* pairs = nullptr;
 
  private:
-  void judge_robust_group() {
-    const std::size_t n = robust_pending;
-    robust->judge_group(std::span(robust_group).first(n), std::span(robust_outcomes).first(n));
-    robust_pending = 0;
-    if (robust->interrupted()) {
+  void judge_group() {
+    const std::size_t n = pending_;
+    pending_ = 0;
+    judge->judge_group(std::span(group_).first(n), std::span(group_belts_).first(n),
+                       std::span(judgements_).first(n));
+    if (judge->interrupted()) {
       interrupted = true;
       return;
     }
-    count_pairs(n);
+    if (pairs) pairs->fetch_add(n * judge->scenario_count(), std::memory_order_relaxed);
     for (std::size_t l = 0; l < n; ++l) {
-      record_across_scenarios(robust_group[l], robust_group_index[l], robust_outcomes[l]);
-    }
-  }
-  void count_pairs(std::uint64_t designs) noexcept {
-    if (pairs) pairs->fetch_add(designs * robust->scenario_count(), std::memory_order_relaxed);
-  }
-  // Counts design d by its outcome across the scenarios, ranks it when feasible, and lets the
-  // observer, if any, see its statistics on the Pareto axes (those of the design last judged).
-  void record_across_scenarios(const Design& d, std::uint64_t grid_index,
-                               const RobustOutcome& outcome) {
-    if (outcome.rejection.verdict != Verdict::feasible) {
-      reject(outcome.rejection);
-    } else if (observer) {
-      accept(robust->rank_key(d, outcome), grid_index, d, axes->values(outcome.statistic));
-    } else {
-      accept(robust->rank_key(d, outcome), grid_index);
+      const Judgement& j = judgements_[l];
+      if (j.rejection.verdict != Verdict::feasible) {
+        reject(j.rejection);
+      } else if (observer) {
+        accept(j.key, group_index_[l], group_[l], *j.shown);
+      } else {
+        accept(j.key, group_index_[l]);
+      }
     }
   }
 
-  // The designs waiting to be judged across the scenarios as a group, with their grid indices.
-  std::array<Design, kBatchLanes> robust_group{};
-  std::array<std::uint64_t, kBatchLanes> robust_group_index{};
-  std::array<RobustOutcome, kBatchLanes> robust_outcomes{};
-  std::size_t robust_pending = 0;
+  // The designs waiting to be judged as a group, with their belts and grid indices.
+  std::array<Design, kBatchLanes> group_{};
+  std::array<BeltFits, kBatchLanes> group_belts_{};
+  std::array<std::uint64_t, kBatchLanes> group_index_{};
+  std::array<Judgement, kBatchLanes> judgements_{};
+  std::size_t pending_ = 0;
 };
 
 }  // namespace drivesweep

@@ -68,7 +68,8 @@ struct BuildableResult {
 
 // How many combinations search_buildable builds before its lookups: the product of the sizes
 // of the discrete axes that are enumerated (for the --max-designs check).
-[[nodiscard]] double buildable_combinations(const Study& study, const SearchSpace& space);
+[[nodiscard]] double buildable_combinations(const StudyEvaluation& evaluation,
+                                            const SearchSpace& space);
 
 // Judged by the run's evaluation (of the study the space was built from). Precondition:
 // check_ready_to_run(study, SearchMethod::nlopt, ...) passed.

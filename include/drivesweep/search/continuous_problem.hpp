@@ -4,12 +4,13 @@
 // values. Every point judged is offered to the problem's PointTracker, judged by the grid's own
 // Evaluator rules (not NLopt's verdict); solve_from_starts (multi_start.hpp) runs NLopt on it.
 //
-// The run's StudyEvaluation judges: an uncertain study's point is judged across its scenarios by
-// a RobustJudge taken from it (the grid's verdict and statistic, the scenarios through the batch
-// path): NLopt minimises the statistic, and a limit's constraint value is its worst over the
-// scenarios, or, for a limit with a "probability", the value that share of the scenarios meets
-// (where the objective is not reached it is failed). One objective call is one design, whatever
-// the number of scenarios.
+// A point is judged by a DesignJudge taken from the run's StudyEvaluation (the grid's verdict
+// and objective value), which tells the problem each scenario's metrics: at the nominal values
+// the one design's, across an uncertain study's scenarios each scenario's (through the batch
+// path). NLopt minimises the objective value (the statistic across the scenarios), and a
+// constraint's value is its worst over the scenarios, or, for a limit with a "probability", the
+// value that share of the scenarios meets (where the objective is not reached it is failed).
+// One objective call is one design, whatever the number of scenarios.
 //
 // Eliminations (spec Section 4):
 // - ride_height with tolerance 0 fixes one wheel from the other: d_b = d_f + 2 * offset (the
@@ -37,8 +38,8 @@
 #include "drivesweep/search/search_space.hpp"
 #include "drivesweep/search/wheel_from_ride_height.hpp"
 #include "drivesweep/study/study.hpp"
+#include "drivesweep/sweep/design_judge.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
-#include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/study_evaluation.hpp"
 
 namespace drivesweep {
@@ -110,8 +111,8 @@ class ContinuousProblem {
   void fail_fixed(Verdict v, const std::string& what, double reached);
   bool depends_on_variables(std::span<const ParameterInfo* const> inputs) const;
   [[nodiscard]] std::vector<double> constraint_values(const Design& d, const Metrics& m) const;
-  void judge_nominal(const Design& d);
-  void judge_across_scenarios(const Design& d);
+  // Judges d into last_ and offers it to points_.
+  void judge_point(const Design& d);
   void hear_scenario(const Design& d, const Metrics& m);
   void aggregate_scenarios();
 
@@ -131,13 +132,14 @@ class ContinuousProblem {
   PointValue last_;
   bool has_last_ = false;
   std::uint64_t evaluations_ = 0;
-  // An uncertain study's judge across its scenarios and their number; of the point being judged,
-  // per scenario and constraint (flattened), the constraint values and the values they
-  // constrain, and per constraint the one picked for NLopt's.
-  std::unique_ptr<RobustJudge> robust_;
-  std::uint64_t scenario_count_ = 0;
+  // The problem's judge and what it tells of each scenario; of the point being judged, the
+  // scenarios heard, per scenario and constraint (flattened) the constraint values and the
+  // values they constrain, and per constraint the one picked for NLopt's.
+  std::unique_ptr<DesignJudge> judge_;
+  DesignJudge::ScenarioListener hear_;
+  std::uint64_t heard_ = 0;
   std::vector<double> scenario_g_, scenario_reached_;
-  std::vector<double> robust_reached_;
+  std::vector<double> reached_;
 };
 
 }  // namespace drivesweep

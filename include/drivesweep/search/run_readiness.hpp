@@ -9,6 +9,8 @@
 
 namespace drivesweep {
 
+class StudyEvaluation;
+
 // Throws InputError, one line per problem, unless `study` can be run by `method`.
 // Both: an objective.
 // grid: check_grid_ready (sweep/grid_readiness.hpp).
@@ -18,5 +20,8 @@ namespace drivesweep {
 //   combinations to enumerate; an algorithm that can take the constraints the search gives
 //   NLopt (listing those that can) and has enough variables.
 void check_ready_to_run(const Study& study, SearchMethod method, double max_designs);
+// The same on the run's evaluation (of the study it checks), whose judges it uses for the
+// search's problems rather than building its own.
+void check_ready_to_run(const StudyEvaluation& evaluation, SearchMethod method, double max_designs);
 
 }  // namespace drivesweep

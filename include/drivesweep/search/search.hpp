@@ -30,6 +30,8 @@
 
 namespace drivesweep {
 
+class StudyEvaluation;
+
 enum class SearchStrategy {
   discrete,    // every varying parameter discrete: exact buildable search + relaxation bound
   mixed,       // both: NLopt on the continuous axes of each discrete combination
@@ -97,5 +99,9 @@ struct SearchRunOptions {
 // The NLopt search, whatever the study's "search" says. Throws InputError first unless the
 // study is ready for it (check_ready_to_run with options.max_designs).
 [[nodiscard]] SearchResult run_search(const Study& study, const SearchRunOptions& options);
+// The same with the run's judges built once by the caller (the run command, which hands the
+// same evaluation to its readiness check).
+[[nodiscard]] SearchResult run_search(const StudyEvaluation& evaluation,
+                                      const SearchRunOptions& options);
 
 }  // namespace drivesweep

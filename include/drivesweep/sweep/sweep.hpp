@@ -25,17 +25,20 @@
 
 namespace drivesweep {
 
+class Evaluator;
+class StudyEvaluation;
+
 // The study at its nominal values alone: no scenarios, statistic or probabilities, no baseline.
 [[nodiscard]] Study nominal_study(const Study& study);
 
 // Where an uncertain study's ranked designs stand at the nominal values: the place (rank key at
 // the nominal values, grid index) of each that is feasible there, and which of the ranked
-// designs it is. `nominal` is nominal_study(study).
+// designs it is, as `nominal` (the study's Evaluator) judges them.
 struct NominalTargets {
   std::vector<RankedIndex> places;
   std::vector<std::size_t> ranked;  // places[i] is that of ranked[ranked[i]]
 };
-[[nodiscard]] NominalTargets nominal_targets(const Study& nominal,
+[[nodiscard]] NominalTargets nominal_targets(const Evaluator& nominal,
                                              const std::vector<Candidate>& ranked);
 // Gives those designs their nominal rank: ahead[i], the feasible designs counted before
 // places[i] at the nominal values, plus one.
@@ -111,5 +114,8 @@ struct SweepResult {
 // The study's grid, whatever its "search" says. Throws InputError first unless the study is
 // ready for a grid run (check_grid_ready with options.max_designs).
 [[nodiscard]] SweepResult run_sweep(const Study& study, const SweepOptions& options);
+// The same with the run's judges built once by the caller (the run command, which hands the
+// same evaluation to its readiness check); the nominal ranks' count reuses its Evaluator.
+[[nodiscard]] SweepResult run_sweep(const StudyEvaluation& evaluation, const SweepOptions& options);
 
 }  // namespace drivesweep
