@@ -81,7 +81,7 @@ class Enumerator {
         index += digits[k] * a.stride;
       }
       space_.apply_links(d);
-      ride_height_stage(d, index);
+      stage<0>(d, index);
       if (halted() || !advance(digits)) break;
     }
     for (const TopK<KeptDesign>::Entry& e : top_.sorted()) {
@@ -229,16 +229,29 @@ class Enumerator {
     }
   }
 
-  // The stages apply the constraints checked on the design alone in kConstraintOrder: the ride
-  // height, then the wheel-speed match, then the belts; the weight budget is judged with the
-  // design itself (leaf).
-  static_assert(constraint_position(Verdict::ride_height) <
-                        constraint_position(Verdict::wheel_speed_match) &&
-                    constraint_position(Verdict::wheel_speed_match) <
-                        constraint_position(Verdict::belt) &&
-                    constraint_position(Verdict::belt) < constraint_position(Verdict::weight),
-                "the buildable search's stages follow kConstraintOrder");
+  // The stages apply the constraints checked on the design alone, read from kConstraintOrder:
+  // stage<I> applies kConstraintOrder[I] to what the stages before it passed and hands what it
+  // passes to stage<I + 1>; past the constraints checked before the metrics, leaf judges the
+  // rest. A stage's rejections stand for every design beneath it (ride_height_stage counts the
+  // rear belt's combinations the wheel-speed stage would look up). The weight budget has no
+  // stage: an NLopt study has none (the study's rules).
+  template <std::size_t I>
+  void stage(Design& d, std::uint64_t index) {
+    if constexpr (I == kConstraintsBeforeMetrics) {
+      leaf(d, index);
+    } else if constexpr (kConstraintOrder[I] == Verdict::ride_height) {
+      ride_height_stage<I>(d, index);
+    } else if constexpr (kConstraintOrder[I] == Verdict::wheel_speed_match) {
+      wheel_speed_stage<I>(d, index);
+    } else if constexpr (kConstraintOrder[I] == Verdict::belt) {
+      belt_stage<I>(d, index);
+    } else {
+      static_assert(kConstraintOrder[I] == Verdict::weight);
+      stage<I + 1>(d, index);
+    }
+  }
 
+  template <std::size_t I>
   void ride_height_stage(Design& d, std::uint64_t index) {
     const std::uint64_t below = belt_.empty() ? 1 : belt_.size();
     if (rh_dep_ == kNone) {
@@ -246,7 +259,7 @@ class Enumerator {
       if (rh_checkable_ && !evaluator_.meets_ride_height(d)) {
         reject(Verdict::ride_height, below);
       } else {
-        wheel_speed_stage(d, index);
+        stage<I + 1>(d, index);
       }
       return;
     }
@@ -257,7 +270,7 @@ class Enumerator {
            [&](Design& at, std::uint64_t i) {
              if (!evaluator_.meets_ride_height(at)) return;
              ++passed;
-             wheel_speed_stage(at, i);
+             stage<I + 1>(at, i);
            });
     reject(Verdict::ride_height, (count_of(rh_dep_) - passed) * below);
   }
@@ -273,20 +286,25 @@ class Enumerator {
     return evaluator_.k_rear_window(k_front, 1.0 / c);
   }
 
+  // Without a lookup of the rear belt, the match is checked on the design; with one, only the
+  // combinations in its window are built, and while they are (shared_front_ set) designs that
+  // differ only in their rear belt may share one model evaluation (exact_sharing_front).
+  template <std::size_t I>
   void wheel_speed_stage(Design& d, std::uint64_t index) {
     if (belt_.empty()) {
       if (ws_checkable_ && !evaluator_.meets_wheel_speed_match(d)) {
         reject(Verdict::wheel_speed_match, 1);
-      } else if (ws_checkable_ && !evaluator_.meets_belts(d)) {
-        reject(Verdict::belt, 1);
       } else {
-        leaf(d, index);
+        stage<I + 1>(d, index);
       }
       return;
     }
     const auto [lo, hi] = belt_window(d);
     std::uint64_t passed = 0;
     std::optional<Metrics> front;  // the motion of this front axle, shared by its rear belts
+    const bool share =
+        rear_pulley_is_inert_ && !space_.has_continuous() && judge_->judges_nominal_metrics();
+    shared_front_ = share ? &front : nullptr;
     auto it = std::lower_bound(belt_.begin(), belt_.end(), lo,
                                [](const BeltCombo& c, double x) { return c.ratio_part < x; });
     for (; it != belt_.end() && it->ratio_part <= hi; ++it) {
@@ -296,17 +314,21 @@ class Enumerator {
       space_.apply_links(d);
       if (!evaluator_.meets_wheel_speed_match(d)) continue;
       ++passed;
-      if (!evaluator_.meets_belts(d)) {
-        reject(Verdict::belt, 1);
-        continue;
-      }
-      if (rear_pulley_is_inert_ && !space_.has_continuous() && judge_->judges_nominal_metrics()) {
-        exact_sharing_front(d, index + it->index_part, front);
-      } else {
-        leaf(d, index + it->index_part);
-      }
+      stage<I + 1>(d, index + it->index_part);
     }
+    shared_front_ = nullptr;
     reject(Verdict::wheel_speed_match, belt_.size() - passed);
+  }
+
+  // The belts take the pulleys, all of them inputs of the wheel-speed match: they are checked on
+  // the design where the match is (no pulley is continuous).
+  template <std::size_t I>
+  void belt_stage(Design& d, std::uint64_t index) {
+    if (ws_checkable_ && !evaluator_.meets_belts(d)) {
+      reject(Verdict::belt, 1);
+    } else {
+      stage<I + 1>(d, index);
+    }
   }
 
   // The motion metrics use K_front (spec Section 10) and, without a rear pulley inertia, do not
@@ -327,6 +349,10 @@ class Enumerator {
   }
 
   void leaf(const Design& d, std::uint64_t index) {
+    if (shared_front_ != nullptr) {
+      exact_sharing_front(d, index, *shared_front_);
+      return;
+    }
     if (halted()) return;
     if (!space_.has_continuous()) {
       exact(d, index);
@@ -452,6 +478,9 @@ class Enumerator {
   std::size_t belt_motor_ = kNone;
   std::vector<BeltCombo> belt_;
   bool rear_pulley_is_inert_ = false;
+  // While the wheel-speed stage builds a front axle's rear belts and they share its motion: that
+  // motion, computed for the first of them to reach the leaf.
+  std::optional<Metrics>* shared_front_ = nullptr;
 };
 
 }  // namespace
