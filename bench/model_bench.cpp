@@ -119,7 +119,7 @@ void BM_BatchEvaluator(benchmark::State& state) {
 // The same designs judged across robust-sweep.json's 25 scenarios (friction coefficient and
 // drivetrain efficiency, 5 by 5); items are (design, scenario) pairs, to set beside
 // BM_BatchEvaluator's designs. Argument 1: kBatchLanes designs at a time, as its sweep judges
-// them (RobustJudge::judge_group); 0: one design at a time, as the NLopt search and a sweep that
+// them (RobustJudge::judge_batch); 0: one design at a time, as the NLopt search and a sweep that
 // streams Pareto statistics do.
 void BM_RobustPairs(benchmark::State& state) {
   const Study study = load_study_file(std::string(DRIVESWEEP_STUDIES_DIR) + "/robust-sweep.json");
@@ -133,7 +133,7 @@ void BM_RobustPairs(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     if (grouped) {
-      judge.judge_group(std::span(designs).subspan(i, kBatchLanes), outcomes);
+      judge.judge_batch(std::span(designs).subspan(i, kBatchLanes), outcomes);
       i += kBatchLanes;
     } else {
       outcomes[0] = judge.judge(designs[i++]);

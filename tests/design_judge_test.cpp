@@ -1,5 +1,5 @@
 // The two judges behind DesignJudge against each other and against the one-design model: the
-// nominal judge gives, for a group of designs, what compute_metrics and the study's limit give
+// nominal judge gives, for a batch of designs, what compute_metrics and the study's limit give
 // one design at a time (checked here by hand); a judge across one scenario, which is the nominal
 // values themselves, judges every design as the nominal judge does; and the nominal view of an
 // uncertain study's evaluation judges as the nominal study does, with no scenarios or baseline.
@@ -48,7 +48,7 @@ std::vector<Design> grid_designs(const Study& study) {
   return designs;
 }
 
-// Judges `designs` in groups of kBatchLanes (a last, partial one too).
+// Judges `designs` in batches of kBatchLanes (a last, partial one too).
 std::vector<Judgement> judge_all(DesignJudge& judge, const Evaluator& evaluator,
                                  const std::vector<Design>& designs) {
   std::vector<Judgement> out(designs.size());
@@ -56,7 +56,7 @@ std::vector<Judgement> judge_all(DesignJudge& judge, const Evaluator& evaluator,
   for (const Design& d : designs) belts.push_back(evaluator.fit_belts(d));
   for (std::size_t begin = 0; begin < designs.size(); begin += kBatchLanes) {
     const std::size_t n = std::min(kBatchLanes, designs.size() - begin);
-    judge.judge_group(std::span(designs).subspan(begin, n), std::span(belts).subspan(begin, n),
+    judge.judge_batch(std::span(designs).subspan(begin, n), std::span(belts).subspan(begin, n),
                       std::span(out).subspan(begin, n));
   }
   return out;
@@ -70,7 +70,7 @@ TEST(DesignJudge, NominalJudgeGivesEachDesignTheOneDesignModelsVerdictAndObjecti
   EXPECT_EQ(judge->scenario_count(), 0u);
   const std::vector<Design> designs = grid_designs(study);
   ASSERT_EQ(designs.size() % kBatchLanes, 0u);
-  const std::vector<Design> odd(designs.begin(), designs.begin() + 13);  // a partial last group
+  const std::vector<Design> odd(designs.begin(), designs.begin() + 13);  // a partial last batch
   for (const std::vector<Design>* set : {&designs, &odd}) {
     const std::vector<Judgement> got = judge_all(*judge, evaluation.nominal(), *set);
     std::size_t feasible = 0, failing_limit = 0;

@@ -47,10 +47,10 @@ TEST(RobustInterrupt, AJudgeStoppedBeforeItsScenariosSaysItWasInterrupted) {
   EXPECT_TRUE(judge.interrupted());
   std::vector<Design> group(kBatchLanes, d);
   std::vector<RobustOutcome> out(kBatchLanes);
-  judge.judge_group(group, out);
+  judge.judge_batch(group, out);
   EXPECT_TRUE(judge.interrupted());
   stop = false;
-  judge.judge_group(group, out);
+  judge.judge_batch(group, out);
   EXPECT_FALSE(judge.interrupted());
 }
 

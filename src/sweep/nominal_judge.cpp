@@ -18,7 +18,7 @@ Judgement NominalJudge::judgement_of(const Evaluation& e) const noexcept {
   return j;
 }
 
-void NominalJudge::judge_group(std::span<const Design> designs, std::span<const BeltFits> belts,
+void NominalJudge::judge_batch(std::span<const Design> designs, std::span<const BeltFits> belts,
                                std::span<Judgement> out) {
   assert(designs.size() == out.size() && designs.size() <= kBatchLanes);
   const std::span<Evaluation> lanes = std::span(evaluations_).first(designs.size());

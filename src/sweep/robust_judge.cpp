@@ -167,9 +167,9 @@ RobustOutcome RobustJudge::judge(const Design& d) {
   return outcome(stats_[0]);
 }
 
-void RobustJudge::judge_group(std::span<const Design> designs, std::span<RobustOutcome> out) {
+void RobustJudge::judge_batch(std::span<const Design> designs, std::span<RobustOutcome> out) {
   assert(designs.size() == out.size() && designs.size() <= kBatchLanes);
-  // Design by design unless the group fills the lanes, the scenarios are tabled, no one needs a
+  // Design by design unless the batch fills the lanes, the scenarios are tabled, no one needs a
   // scenario's Metrics and no "then" metric is tallied.
   if (designs.size() < kBatchLanes || (scenario_table_.empty() && !fields_.empty()) ||
       needs_scenario_metrics() || then_ != nullptr) {

@@ -17,12 +17,12 @@ Judgement ScenarioJudge::judgement_of(const Design& d, const RobustOutcome& o) c
   return j;
 }
 
-void ScenarioJudge::judge_group(std::span<const Design> designs, std::span<const BeltFits>,
+void ScenarioJudge::judge_batch(std::span<const Design> designs, std::span<const BeltFits>,
                                 std::span<Judgement> out) {
   assert(designs.size() == out.size() && designs.size() <= kBatchLanes);
   if (!axes_) {
     const std::span<RobustOutcome> outcomes = std::span(outcomes_).first(designs.size());
-    robust_.judge_group(designs, outcomes);
+    robust_.judge_batch(designs, outcomes);
     if (robust_.interrupted()) return;
     for (std::size_t l = 0; l < designs.size(); ++l) out[l] = judgement_of(designs[l], outcomes[l]);
     return;

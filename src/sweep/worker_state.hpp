@@ -46,18 +46,18 @@ struct alignas(64) WorkerState {
   }
 
   // A design that met the geometric constraints (its belts as the geometric check fitted them),
-  // judged by this worker's judge in groups of kBatchLanes in the order given: call finish()
+  // judged by this worker's judge in batches of kBatchLanes in the order given: call finish()
   // when the worker is done. A feasible one is ranked; the observer, if any, sees what the
   // judge shows of it.
   void judge_design(const Design& d, const BeltFits& belts, std::uint64_t grid_index) {
-    group_[pending_] = d;
-    group_belts_[pending_] = belts;
-    group_index_[pending_++] = grid_index;
-    if (pending_ == kBatchLanes) judge_group();
+    batch_[pending_] = d;
+    batch_belts_[pending_] = belts;
+    batch_index_[pending_++] = grid_index;
+    if (pending_ == kBatchLanes) judge_batch();
   }
-  // Judges the designs still waiting for a group.
+  // Judges the designs still waiting for a batch.
   void finish() {
-    if (pending_ > 0) judge_group();
+    if (pending_ > 0) judge_batch();
   }
 
   Counts counts;
@@ -74,10 +74,10 @@ struct alignas(64) WorkerState {
   std::atomic<std::uint64_t>* pairs = nullptr;
 
  private:
-  void judge_group() {
+  void judge_batch() {
     const std::size_t n = pending_;
     pending_ = 0;
-    judge->judge_group(std::span(group_).first(n), std::span(group_belts_).first(n),
+    judge->judge_batch(std::span(batch_).first(n), std::span(batch_belts_).first(n),
                        std::span(judgements_).first(n));
     if (judge->interrupted()) {
       interrupted = true;
@@ -89,17 +89,17 @@ struct alignas(64) WorkerState {
       if (j.rejection.verdict != Verdict::feasible) {
         reject(j.rejection);
       } else if (observer) {
-        accept(j.key, group_index_[l], group_[l], *j.shown);
+        accept(j.key, batch_index_[l], batch_[l], *j.shown);
       } else {
-        accept(j.key, group_index_[l]);
+        accept(j.key, batch_index_[l]);
       }
     }
   }
 
-  // The designs waiting to be judged as a group, with their belts and grid indices.
-  std::array<Design, kBatchLanes> group_{};
-  std::array<BeltFits, kBatchLanes> group_belts_{};
-  std::array<std::uint64_t, kBatchLanes> group_index_{};
+  // The designs waiting to be judged as a batch, with their belts and grid indices.
+  std::array<Design, kBatchLanes> batch_{};
+  std::array<BeltFits, kBatchLanes> batch_belts_{};
+  std::array<std::uint64_t, kBatchLanes> batch_index_{};
   std::array<Judgement, kBatchLanes> judgements_{};
   std::size_t pending_ = 0;
 };

@@ -49,12 +49,12 @@ class DesignJudge {
 
   // out[l] for designs[l], up to kBatchLanes designs that met the constraints checked before the
   // metrics; belts[l] are designs[l]'s as geometric_verdict fitted them.
-  virtual void judge_group(std::span<const Design> designs, std::span<const BeltFits> belts,
+  virtual void judge_batch(std::span<const Design> designs, std::span<const BeltFits> belts,
                            std::span<Judgement> out) = 0;
-  // judge_group of one design.
+  // judge_batch of one design.
   [[nodiscard]] Judgement judge(const Design& d, const BeltFits& belts) {
     Judgement j;
-    judge_group(std::span(&d, 1), std::span(&belts, 1), std::span(&j, 1));
+    judge_batch(std::span(&d, 1), std::span(&belts, 1), std::span(&j, 1));
     return j;
   }
 

@@ -16,7 +16,7 @@ class NominalJudge final : public DesignJudge {
   // Refers to both: keep them alive.
   NominalJudge(const Study& study, const Evaluator& evaluator) noexcept;
 
-  void judge_group(std::span<const Design> designs, std::span<const BeltFits> belts,
+  void judge_batch(std::span<const Design> designs, std::span<const BeltFits> belts,
                    std::span<Judgement> out) override;
   [[nodiscard]] Judgement judge_each_scenario(const Design& d,
                                               const ScenarioListener& hear) override;

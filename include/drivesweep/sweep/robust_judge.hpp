@@ -62,11 +62,11 @@ class RobustJudge {
 
   // The verdict of design d (which met the geometric constraints) across the scenarios.
   [[nodiscard]] RobustOutcome judge(const Design& d);
-  // out[l] = judge(designs[l]) for up to kBatchLanes designs. A full group runs its designs side
+  // out[l] = judge(designs[l]) for up to kBatchLanes designs. A full batch runs its designs side
   // by side, one scenario at a time in every lane (no lane left idle by a last, partial batch of
   // scenarios), when the scenarios are tabled and no one needs a scenario's Metrics (belt
   // metrics, an observer, Pareto axes); otherwise design by design.
-  void judge_group(std::span<const Design> designs, std::span<RobustOutcome> out);
+  void judge_batch(std::span<const Design> designs, std::span<RobustOutcome> out);
   // Where a feasible design with this outcome ranks: the statistic's objective key, then the
   // secondary objective: the "then" metric's statistic where the study names one, else the
   // nominal design's wheel-speed mismatch (a geometric value).
@@ -83,12 +83,12 @@ class RobustJudge {
   void observe_scenarios(ScenarioObserver observer) { observer_ = std::move(observer); }
   // From now on each judged design's scenario metrics also go to `axes` (keep it alive).
   void stream_to(AxisStatistics& axes) noexcept;
-  // From now on judge and judge_group poll `stop` (may be null) between batches of scenarios
+  // From now on judge and judge_batch poll `stop` (may be null) between batches of scenarios
   // and give up once it is set: interrupted() then says that their outcomes stand for nothing.
   void stop_on(const std::atomic<bool>* stop) noexcept { stop_ = stop; }
   // The scenarios each design is judged in.
   [[nodiscard]] std::uint64_t scenario_count() const noexcept { return scenarios_.size(); }
-  // Whether the last judge or judge_group was cut short by the stop flag (a group's outcomes
+  // Whether the last judge or judge_batch was cut short by the stop flag (a batch's outcomes
   // then stand for nothing, every one of them).
   [[nodiscard]] bool interrupted() const noexcept { return interrupted_; }
 
@@ -121,7 +121,7 @@ class RobustJudge {
   RobustStatistic statistic_;
   bool maximize_ = false;
   const ThenObjective* then_ = nullptr;  // the study's tie-break, if it names one
-  // Of the last full judge_group, design by design; stats_[0] also of the last run_scenarios.
+  // Of the last full judge_batch, design by design; stats_[0] also of the last run_scenarios.
   std::array<ScenarioStats, kBatchLanes> stats_;
   // The uncertain parameters' fields of Design (by number), and their values batch by batch
   // (kBatchLanes scenarios at a time, one LaneValues per parameter; empty when that table would
@@ -130,8 +130,8 @@ class RobustJudge {
   std::vector<ScenarioLanes::LaneValues> scenario_table_;
   // Whether the objective or a limit is a belt metric (the belts constraint's, set per scenario).
   bool reads_belts_ = false;
-  // The designs in the lanes; a drawn batch's (or a group's scenario's) values of the uncertain
-  // fields, lane by lane; a batch's metrics.
+  // The designs in the lanes; a drawn batch's (or a side-by-side batch's scenario's) values of the
+  // uncertain fields, lane by lane; a batch's metrics.
   DesignColumns design_columns_;
   std::vector<ScenarioLanes::LaneValues> lane_values_;
   MetricColumns columns_;

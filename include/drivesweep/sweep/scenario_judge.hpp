@@ -20,9 +20,9 @@ class ScenarioJudge final : public DesignJudge {
   // Refers to all three: keep them alive (RobustJudge's preconditions).
   ScenarioJudge(const Study& study, const Evaluator& evaluator, const ScenarioSet& scenarios);
 
-  // A full group without an observer runs side by side (RobustJudge::judge_group); with one,
+  // A full batch without an observer runs side by side (RobustJudge::judge_batch); with one,
   // design by design, each design's statistics on the Pareto axes read after it.
-  void judge_group(std::span<const Design> designs, std::span<const BeltFits> belts,
+  void judge_batch(std::span<const Design> designs, std::span<const BeltFits> belts,
                    std::span<Judgement> out) override;
   [[nodiscard]] Judgement judge_each_scenario(const Design& d,
                                               const ScenarioListener& hear) override;
@@ -49,7 +49,7 @@ class ScenarioJudge final : public DesignJudge {
   RobustJudge robust_;
   std::optional<AxisStatistics> axes_;  // set by show_pareto_statistics
   std::array<RobustOutcome, kBatchLanes> outcomes_{};
-  std::array<Metrics, kBatchLanes> shown_;  // a group's statistics on the Pareto axes
+  std::array<Metrics, kBatchLanes> shown_;  // a batch's statistics on the Pareto axes
 };
 
 }  // namespace drivesweep
