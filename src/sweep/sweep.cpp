@@ -69,7 +69,7 @@ void claim_chunks(std::uint64_t item_count, std::uint64_t chunk, SharedProgress&
 
 // Every raw design in turn: the reference the pruned plan is tested against (--no-prune). Those
 // that meet the geometric constraints go to the worker's judge kBatchLanes at a time, in grid
-// order: a group may span chunks, and a worker claims its chunks in increasing order.
+// order: a batch may span chunks, and a worker claims its chunks in increasing order.
 void plain_worker(const Grid& grid, const Evaluator& evaluator, SharedProgress& progress,
                   const std::atomic<bool>* stop, WorkerState& state) {
   claim_chunks(grid.size(), kPlainChunk, progress, stop,

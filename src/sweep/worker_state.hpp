@@ -83,7 +83,9 @@ struct alignas(64) WorkerState {
       interrupted = true;
       return;
     }
-    if (pairs) pairs->fetch_add(n * judge->scenario_count(), std::memory_order_relaxed);
+    // (Not at the nominal values: the counter is shared by the workers.)
+    const std::uint64_t judged_pairs = n * judge->scenario_count();
+    if (pairs && judged_pairs > 0) pairs->fetch_add(judged_pairs, std::memory_order_relaxed);
     for (std::size_t l = 0; l < n; ++l) {
       const Judgement& j = judgements_[l];
       if (j.rejection.verdict != Verdict::feasible) {
