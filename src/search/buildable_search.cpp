@@ -361,17 +361,14 @@ class Enumerator {
     }
   }
 
-  // A design with every value buildable, judged as the grid judges it, by the run's judge once it
-  // meets the constraints checked before the metrics (the stages checked all but the weight
-  // budget).
+  // A design with every value buildable, judged as the grid judges it: the constraints checked
+  // before the metrics (which the stages have checked already: with no continuous axis each is
+  // checkable, and an NLopt study has no weight budget), then the run's judge.
   void exact(const Design& d, std::uint64_t index) {
     ++result_.designs_judged;
     BeltFits belts;
     const Verdict v = evaluator_.geometric_verdict(d, belts);
     if (v != Verdict::feasible) {
-      // One model evaluation counted at the nominal values, none across the scenarios (as the
-      // counts have always been kept).
-      if (judge_->scenario_count() == 0) ++result_.model_evaluations;
       record({v, 0}, index, d, Metrics{});
       return;
     }
