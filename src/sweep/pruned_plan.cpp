@@ -266,8 +266,8 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
   }
   start_run(outer, pair, run);
   // A judge that does not judge by the nominal metrics (across scenarios) computes every design's
-  // own motion.
-  const bool shares_motion = state.judge->judges_nominal_metrics();
+  // own motion: no group of the run shares one.
+  if (!state.judges_nominal_metrics) run.first_match = run.last;
   for (std::uint64_t m = motion; m < motion + groups; ++m) {
     GroupSetup& group = queue.groups[queue.queued];
     group = run;
@@ -284,7 +284,7 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
     // rear pulley has inertia, whose reflected share I_rp / (G R_b)^2 (eq. 44) depends on R_b:
     // then per design.
     group.motion_needs_rear = group.design.rear_pulley_inertia_kg_m2 != 0.0;
-    if (group.motion_needs_rear || !shares_motion) group.first_match = group.last;
+    if (group.motion_needs_rear) group.first_match = group.last;
     if (group.first_match != group.last) {
       // finish_group sets the rear of every design it visits, so the group's own design can
       // stand for its first match until then.
@@ -300,7 +300,7 @@ void PrunedPlan::evaluate_run(const OuterDesign& outer, const WheelPair& pair, s
 }
 
 void PrunedPlan::finish_queued(GroupQueue& queue, WorkerState& state) const {
-  if (!state.judge->judges_nominal_metrics()) {
+  if (!state.judges_nominal_metrics) {
     for (std::size_t j = 0; j < queue.queued; ++j) {
       evaluator_->has_belts() ? finish_group_by_judge<true>(queue.groups[j], state)
                               : finish_group_by_judge<false>(queue.groups[j], state);

@@ -138,7 +138,7 @@ std::vector<WorkerState> run_workers(const SweepOptions& options, const Study& s
   for (unsigned j = 0; j < jobs; ++j) {
     states.emplace_back(options.top, counts_for(study));
     WorkerState& s = states.back();
-    s.judge = evaluation.make_judge();
+    s.set_judge(evaluation.make_judge());
     s.judge->stop_on(options.stop);
     s.pairs = &progress.pairs;
     if (options.make_observer) {

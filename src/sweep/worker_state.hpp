@@ -66,8 +66,15 @@ struct alignas(64) WorkerState {
   // The designs whose standing is counted: a feasible baseline, the designs given a nominal
   // rank; each worker counts those ahead of them among its own designs.
   RankTargets targets;
-  BestTie best_tie;                    // the feasible designs at the best objective key
-  std::unique_ptr<DesignJudge> judge;  // this worker's own
+  BestTie best_tie;  // the feasible designs at the best objective key
+  // This worker's own judge, and whether it judges by the nominal metrics (read once here: the
+  // pruned plan asks per run, where a virtual call would cost more than its answer).
+  void set_judge(std::unique_ptr<DesignJudge> j) noexcept {
+    judge = std::move(j);
+    judges_nominal_metrics = judge->judges_nominal_metrics();
+  }
+  std::unique_ptr<DesignJudge> judge;
+  bool judges_nominal_metrics = false;
   // Whether the stop flag cut this worker's work short: designs it took on and did not count.
   bool interrupted = false;
   // Where the (design, scenario) pairs judged are counted (none at the nominal values).
