@@ -61,8 +61,8 @@ class DesignJudge {
   // Hears a scenario: the design with the scenario's values, and its metrics (belt metrics set).
   using ScenarioListener = std::function<void(const Design&, const Metrics&)>;
   // judge, telling `hear` every scenario in order (the nominal judge its one design at the
-  // nominal values); the objective and the "then" metric are set whatever the verdict (not
-  // finite where they are not reached). For the search, which reads every scenario's metrics.
+  // nominal values); the objective value is set whatever the verdict (not finite where it is not
+  // reached). For the search, which reads every scenario's metrics.
   [[nodiscard]] virtual Judgement judge_each_scenario(const Design& d,
                                                       const ScenarioListener& hear) = 0;
   // Where a feasible design ranks given what a judgement of it kept: its nominal metrics, its
@@ -74,7 +74,8 @@ class DesignJudge {
 
   // Whether a design's verdict and rank key follow from its metrics at the nominal values, as
   // Evaluator::judge and Evaluator::rank_key give them: then designs whose motion is the same
-  // share them, and the pruned plan computes that motion once for all of them.
+  // share them, and the pruned plan and the buildable search compute that motion once for all of
+  // them.
   [[nodiscard]] virtual bool judges_nominal_metrics() const noexcept = 0;
   // The scenarios each design is judged in (0 at the nominal values).
   [[nodiscard]] virtual std::uint64_t scenario_count() const noexcept = 0;
