@@ -13,8 +13,8 @@
 #include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/units.hpp"
 #include "drivesweep/search/wheel_from_ride_height.hpp"
+#include "drivesweep/sweep/design_judge.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
-#include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
 #include "drivesweep/sweep/stop_request.hpp"
 #include "drivesweep/sweep/study_evaluation.hpp"
@@ -32,6 +32,7 @@ constexpr double kMaxBeltCombos = 1e7;
 struct KeptDesign {
   Design design;
   Metrics metrics;
+  bool has_metrics = true;  // false: judged across scenarios alone, its nominal metrics to come
 };
 
 class Enumerator {
@@ -43,12 +44,12 @@ class Enumerator {
         space_(space),
         options_(options),
         evaluator_(evaluation.nominal()),
+        judge_(evaluation.make_judge()),
         top_(options.top),
         targets_(options.count_ahead_of) {
     result_.counts = counts_for(study_);
     result_.counts.total = space.discrete_count();
-    robust_ = evaluation.judge_across_scenarios();
-    if (robust_) robust_->stop_on(options.stop);
+    judge_->stop_on(options.stop);
     plan_ride_height();
     plan_wheel_speed();
     for (std::size_t i = 0; i < space.axes().size(); ++i) {
@@ -80,23 +81,20 @@ class Enumerator {
         index += digits[k] * a.stride;
       }
       space_.apply_links(d);
-      ride_height_stage(d, index);
+      stage<0>(d, index);
       if (halted() || !advance(digits)) break;
     }
     for (const TopK<KeptDesign>::Entry& e : top_.sorted()) {
+      Metrics metrics = e.payload.metrics;
+      if (!e.payload.has_metrics) {  // the ranked designs' nominal metrics
+        metrics = evaluator_.evaluate(e.payload.design).metrics;
+        ++result_.model_evaluations;
+      }
       result_.candidates.push_back({result_.candidates.size() + 1, e.index, e.payload.design,
-                                    e.payload.metrics, std::nullopt, std::nullopt, e.key,
-                                    std::nullopt});
+                                    metrics, std::nullopt, std::nullopt, e.key, std::nullopt});
     }
     for (std::size_t i = 0; i < options_.count_ahead_of.size(); ++i) {
       result_.ahead_of_places.push_back(targets_.ahead(i));
-    }
-    if (robust_ && !space_.has_continuous()) {
-      // Judged across the scenarios alone: the ranked designs' nominal metrics.
-      for (Candidate& c : result_.candidates) {
-        c.metrics = evaluator_.evaluate(c.design).metrics;
-        ++result_.model_evaluations;
-      }
     }
     return std::move(result_);
   }
@@ -231,16 +229,29 @@ class Enumerator {
     }
   }
 
-  // The stages apply the constraints checked on the design alone in kConstraintOrder: the ride
-  // height, then the wheel-speed match, then the belts; the weight budget is judged with the
-  // design itself (leaf).
-  static_assert(constraint_position(Verdict::ride_height) <
-                        constraint_position(Verdict::wheel_speed_match) &&
-                    constraint_position(Verdict::wheel_speed_match) <
-                        constraint_position(Verdict::belt) &&
-                    constraint_position(Verdict::belt) < constraint_position(Verdict::weight),
-                "the buildable search's stages follow kConstraintOrder");
+  // The stages apply the constraints checked on the design alone, read from kConstraintOrder:
+  // stage<I> applies kConstraintOrder[I] to what the stages before it passed and hands what it
+  // passes to stage<I + 1>; past the constraints checked before the metrics, leaf judges the
+  // rest. A stage's rejections stand for every design beneath it (ride_height_stage counts the
+  // rear belt's combinations the wheel-speed stage would look up). The weight budget has no
+  // stage: an NLopt study has none (the study's rules).
+  template <std::size_t I>
+  void stage(Design& d, std::uint64_t index) {
+    if constexpr (I == kConstraintsBeforeMetrics) {
+      leaf(d, index);
+    } else if constexpr (kConstraintOrder[I] == Verdict::ride_height) {
+      ride_height_stage<I>(d, index);
+    } else if constexpr (kConstraintOrder[I] == Verdict::wheel_speed_match) {
+      wheel_speed_stage<I>(d, index);
+    } else if constexpr (kConstraintOrder[I] == Verdict::belt) {
+      belt_stage<I>(d, index);
+    } else {
+      static_assert(kConstraintOrder[I] == Verdict::weight);
+      stage<I + 1>(d, index);
+    }
+  }
 
+  template <std::size_t I>
   void ride_height_stage(Design& d, std::uint64_t index) {
     const std::uint64_t below = belt_.empty() ? 1 : belt_.size();
     if (rh_dep_ == kNone) {
@@ -248,7 +259,7 @@ class Enumerator {
       if (rh_checkable_ && !evaluator_.meets_ride_height(d)) {
         reject(Verdict::ride_height, below);
       } else {
-        wheel_speed_stage(d, index);
+        stage<I + 1>(d, index);
       }
       return;
     }
@@ -259,7 +270,7 @@ class Enumerator {
            [&](Design& at, std::uint64_t i) {
              if (!evaluator_.meets_ride_height(at)) return;
              ++passed;
-             wheel_speed_stage(at, i);
+             stage<I + 1>(at, i);
            });
     reject(Verdict::ride_height, (count_of(rh_dep_) - passed) * below);
   }
@@ -275,20 +286,25 @@ class Enumerator {
     return evaluator_.k_rear_window(k_front, 1.0 / c);
   }
 
+  // Without a lookup of the rear belt, the match is checked on the design; with one, only the
+  // combinations in its window are built, and while they are (shared_front_ set) designs that
+  // differ only in their rear belt may share one model evaluation (exact_sharing_front).
+  template <std::size_t I>
   void wheel_speed_stage(Design& d, std::uint64_t index) {
     if (belt_.empty()) {
       if (ws_checkable_ && !evaluator_.meets_wheel_speed_match(d)) {
         reject(Verdict::wheel_speed_match, 1);
-      } else if (ws_checkable_ && !evaluator_.meets_belts(d)) {
-        reject(Verdict::belt, 1);
       } else {
-        leaf(d, index);
+        stage<I + 1>(d, index);
       }
       return;
     }
     const auto [lo, hi] = belt_window(d);
     std::uint64_t passed = 0;
     std::optional<Metrics> front;  // the motion of this front axle, shared by its rear belts
+    const bool share =
+        rear_pulley_is_inert_ && !space_.has_continuous() && judge_->judges_nominal_metrics();
+    shared_front_ = share ? &front : nullptr;
     auto it = std::lower_bound(belt_.begin(), belt_.end(), lo,
                                [](const BeltCombo& c, double x) { return c.ratio_part < x; });
     for (; it != belt_.end() && it->ratio_part <= hi; ++it) {
@@ -298,17 +314,21 @@ class Enumerator {
       space_.apply_links(d);
       if (!evaluator_.meets_wheel_speed_match(d)) continue;
       ++passed;
-      if (!evaluator_.meets_belts(d)) {
-        reject(Verdict::belt, 1);
-        continue;
-      }
-      if (rear_pulley_is_inert_ && !space_.has_continuous() && !robust_) {
-        exact_sharing_front(d, index + it->index_part, front);
-      } else {
-        leaf(d, index + it->index_part);
-      }
+      stage<I + 1>(d, index + it->index_part);
     }
+    shared_front_ = nullptr;
     reject(Verdict::wheel_speed_match, belt_.size() - passed);
+  }
+
+  // The belts take the pulleys, all of them inputs of the wheel-speed match: they are checked on
+  // the design where the match is (no pulley is continuous).
+  template <std::size_t I>
+  void belt_stage(Design& d, std::uint64_t index) {
+    if (ws_checkable_ && !evaluator_.meets_belts(d)) {
+      reject(Verdict::belt, 1);
+    } else {
+      stage<I + 1>(d, index);
+    }
   }
 
   // The motion metrics use K_front (spec Section 10) and, without a rear pulley inertia, do not
@@ -329,6 +349,10 @@ class Enumerator {
   }
 
   void leaf(const Design& d, std::uint64_t index) {
+    if (shared_front_ != nullptr) {
+      exact_sharing_front(d, index, *shared_front_);
+      return;
+    }
     if (halted()) return;
     if (!space_.has_continuous()) {
       exact(d, index);
@@ -337,29 +361,30 @@ class Enumerator {
     }
   }
 
-  // A design with every value buildable: one exact evaluation, as the grid does it (an
-  // uncertain study's: in every scenario, once it meets the geometric constraints).
+  // A design with every value buildable, judged as the grid judges it: the constraints checked
+  // before the metrics (which the stages have checked already: with no continuous axis each is
+  // checkable, and an NLopt study has no weight budget), then the run's judge.
   void exact(const Design& d, std::uint64_t index) {
-    if (robust_) {
-      ++result_.designs_judged;
-      const Verdict v = evaluator_.geometric_verdict(d);
-      if (v != Verdict::feasible) {
-        record({v, 0}, index, d, Metrics{});
-        return;
-      }
-      const RobustOutcome o = robust_->judge(d);
-      if (robust_->interrupted()) {
-        result_.interrupted = true;  // cut short: not counted
-        return;
-      }
-      result_.model_evaluations += evaluation_.scenarios().size();
-      record(o.rejection, index, d, Metrics{}, robust_->rank_key(d, o));
+    ++result_.designs_judged;
+    BeltFits belts;
+    const Verdict v = evaluator_.geometric_verdict(d, belts);
+    if (v != Verdict::feasible) {
+      record({v, 0}, index, d, Metrics{});
       return;
     }
-    const Evaluation e = evaluator_.evaluate(d);
-    ++result_.model_evaluations;
-    ++result_.designs_judged;
-    record(e.rejection(), index, d, e.metrics);
+    const Judgement j = judge_->judge(d, belts);
+    if (judge_->interrupted()) {
+      result_.interrupted = true;  // cut short: not counted
+      return;
+    }
+    // A model evaluation per scenario, or the one at the nominal values.
+    result_.model_evaluations += std::max<std::uint64_t>(judge_->scenario_count(), 1);
+    if (j.rejection.verdict != Verdict::feasible) {
+      result_.counts.reject(j.rejection);
+      return;
+    }
+    const bool has_metrics = j.nominal_metrics != nullptr;
+    keep(index, d, has_metrics ? *j.nominal_metrics : Metrics{}, j.key, has_metrics);
   }
 
   // A combination of the discrete axes: NLopt optimises the continuous ones.
@@ -390,8 +415,7 @@ class Enumerator {
       return;  // not judged to the end: neither verdict
     if (const auto& best = p.points().best()) {
       record({}, index, best->design, best->metrics,
-             robust_ ? robust_->rank_key(best->design, {{}, best->objective, best->secondary})
-                     : evaluator_.rank_key(best->metrics));
+             judge_->rank_key_of(best->design, best->metrics, best->objective, best->secondary));
     } else {
       const auto binding = p.binding();
       record(binding ? binding->rejection() : Rejection{Verdict::limits, 0}, index, d,
@@ -410,9 +434,15 @@ class Enumerator {
       result_.counts.reject(r);
       return;
     }
+    keep(index, d, m, key, true);
+  }
+  // A feasible combination: counted, ahead of the targets it ranks before, and offered to the
+  // top.
+  void keep(std::uint64_t index, const Design& d, const Metrics& m, const RankKey& key,
+            bool has_metrics) {
     ++result_.counts.feasible;
     if (!targets_.empty()) targets_.count(key, index);
-    top_.offer(key, index, d, m);
+    top_.offer(key, index, d, m, has_metrics);
   }
 
   const Study& study_;
@@ -420,10 +450,10 @@ class Enumerator {
   const SearchSpace& space_;
   const BuildableOptions& options_;
   const Evaluator& evaluator_;
+  std::unique_ptr<DesignJudge> judge_;  // the run's judge, this search's own
   TopK<KeptDesign> top_;
   RankTargets targets_;
   BuildableResult result_;
-  std::unique_ptr<RobustJudge> robust_;  // an uncertain study's judge across its scenarios
   std::vector<std::size_t> free_;
   bool rh_checkable_ = true;
   bool ws_checkable_ = true;
@@ -445,13 +475,15 @@ class Enumerator {
   std::size_t belt_motor_ = kNone;
   std::vector<BeltCombo> belt_;
   bool rear_pulley_is_inert_ = false;
+  // While the wheel-speed stage builds a front axle's rear belts and they share its motion: that
+  // motion, computed for the first of them to reach the leaf.
+  std::optional<Metrics>* shared_front_ = nullptr;
 };
 
 }  // namespace
 
-double buildable_combinations(const Study& study, const SearchSpace& space) {
+double buildable_combinations(const StudyEvaluation& evaluation, const SearchSpace& space) {
   const BuildableOptions options;
-  const StudyEvaluation evaluation(study);
   return Enumerator(evaluation, space, options).combinations();
 }
 
