@@ -152,20 +152,21 @@ std::vector<Metrics> Evaluator::metrics_of(std::span<const Design> designs) cons
 
 Rejection Evaluator::judge(const Metrics& m) const noexcept {
   const std::vector<MetricLimit>& limits = study_.constraints.limits;
+  const MetricLimit* failing = first_failing(limits, m);
+  if (failing == nullptr) {
+    return {std::isfinite(m[objective_metric_]) ? Verdict::feasible : Verdict::unreachable, 0};
+  }
+  // A limit that reads an unreachable match has nothing to judge (its NaN fails it): it is
+  // passed over, and the design counts as unreachable unless a later limit fails, as the judge
+  // across the scenarios counts a scenario, whatever the limits' order.
   const double match_charge = m[Metric::match_charge_mah];
-  // A limit that reads an unreachable match has nothing to judge: it is passed over, and the
-  // design counts as unreachable unless another limit fails (as the judge across the scenarios
-  // counts a scenario, whatever the limits' order).
-  bool reads_unreachable = false;
-  for (const MetricLimit& limit : limits) {
-    if (reads_unreachable_match(limit.metric, match_charge)) {
-      reads_unreachable = true;
-    } else if (!limit.met_by(m[limit.metric])) {
-      return {Verdict::limits, static_cast<std::size_t>(&limit - limits.data())};
+  for (; failing != limits.data() + limits.size(); ++failing) {
+    if (!reads_unreachable_match(failing->metric, match_charge) &&
+        !failing->met_by(m[failing->metric])) {
+      return {Verdict::limits, static_cast<std::size_t>(failing - limits.data())};
     }
   }
-  const bool reached = !reads_unreachable && std::isfinite(m[objective_metric_]);
-  return {reached ? Verdict::feasible : Verdict::unreachable, 0};
+  return {Verdict::unreachable, 0};
 }
 
 void Evaluator::set_judgement(Evaluation& e) const noexcept {
