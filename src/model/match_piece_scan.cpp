@@ -97,14 +97,46 @@ struct WindingSum {
 // An upper bound of w over dt from the state x where the loss is P: the loss never rises along a
 // piece (it is constant, or falls with the speed), so each mode is at most its larger end of
 // e^(lambda t) y plus beta P int_0^dt e^(lambda s) ds <= beta P min(dt, -1 / lambda).
+// decay: e^(lambda_k dt).
 double bound_from(const ThermalNetwork& net, const ThermalNetwork::State& x, double loss_w,
-                  double dt) noexcept {
+                  double dt, const ThermalNetwork::Modes& decay) noexcept {
   double sum = 0.0;
   for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
-    const double free = x.mode[k] >= 0.0 ? x.mode[k] : x.mode[k] * std::exp(net.rate(k) * dt);
+    const double free = x.mode[k] >= 0.0 ? x.mode[k] : x.mode[k] * decay[k];
     sum += free + net.gain(k) * loss_w * std::min(dt, -1.0 / net.rate(k));
   }
   return sum;
+}
+
+double bound_from(const ThermalNetwork& net, const ThermalNetwork::State& x, double loss_w,
+                  double dt) noexcept {
+  return bound_from(net, x, loss_w, dt, {std::exp(net.rate(0) * dt), std::exp(net.rate(1) * dt)});
+}
+
+// Whether w is monotone over the piece, so that its ends are its extremes, from its slope alone.
+// Each mode is y_k' = lambda_k y_k + beta_k P with w' = sum_k y_k', and the loss falls from P_0
+// to P_1 (or is constant), so with a_k = lambda_k y_k(0) + beta_k P_0 and
+// b_k = lambda_k y_k(0) + beta_k P_1 (y_k(0) the start),
+//   sum_k a_k e^(lambda_k t) - G (P_0 - P_1) <= w'(t) <= sum_k b_k e^(lambda_k t) + G (P_0 - P_1),
+// G = sum_k beta_k, each exponential term at most its larger end. Under a constant loss w' is
+// sum_k a_k e^(lambda_k t) itself, with at most one root: only a fall after a rise has a maximum
+// inside.
+bool monotone(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
+              const PieceResponse& r) noexcept {
+  double gain = 0.0, low = 0.0, high = 0.0, first = 0.0, last = 0.0;
+  for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+    const double free = net.rate(k) * start.mode[k];
+    const double a = free + net.gain(k) * r.start_loss_w;
+    const double b = free + net.gain(k) * r.end_loss_w;
+    gain += net.gain(k);
+    low += std::min(a, a * r.decay[k]);
+    high += std::max(b, b * r.decay[k]);
+    first += a;
+    last += a * r.decay[k];
+  }
+  if (p.constant) return !(first > 0.0 && last < 0.0);
+  const double drop = gain * (r.start_loss_w - r.end_loss_w);
+  return low - drop >= 0.0 || high + drop <= 0.0;
 }
 
 // nullopt where a decay is near a mode's rate, whose coefficients would then cancel.
@@ -135,14 +167,16 @@ std::optional<WindingSum> winding_sum(const ThermalNetwork& net, const Exponenti
 }  // namespace
 
 PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
-               const PieceStep& end, double tau_end, double floor_rise,
+               const PieceResponse& r, const PieceStep& end, double tau_end, double floor_rise,
                double limit_rise) noexcept {
-  // Nothing inside could be the highest yet or reach the limit: the ends are all.
+  // Nothing inside could be the highest yet or reach the limit, or w has no maximum inside and
+  // does not reach the limit: the ends are all.
   const double start_rise = net.winding_rise(start);
   const double end_rise = net.winding_rise(end.state);
-  const double start_loss_w = loss_at(p, 0.0);
-  const double whole_bound = bound_from(net, start, start_loss_w, tau_end);
-  if (whole_bound <= std::max({floor_rise, start_rise, end_rise}) && !(whole_bound >= limit_rise)) {
+  const double start_loss_w = r.start_loss_w;
+  const double whole_bound = bound_from(net, start, start_loss_w, tau_end, r.decay);
+  if (!(whole_bound >= limit_rise) &&
+      (whole_bound <= std::max({floor_rise, start_rise, end_rise}) || monotone(net, p, start, r))) {
     return {std::max(start_rise, end_rise), kNaN};
   }
   const std::optional<WindingSum> sum = p.on_arc ? std::nullopt : winding_sum(net, p.loss, start);

@@ -192,6 +192,7 @@ PieceResponse response(const ThermalNetwork& net, const LossPiece& p, double tau
       convolution[k] = p.loss.convolution(net.rate(k), tau);
     }
     r.heat_j = p.loss.heat(tau);
+    r.end_loss_w = p.loss.at(tau);
   } else {
     const PhysicalMotion::Phase& phase = (*p.motion)[p.phase];
     const double u = tau >= p.duration_s ? p.arc_u_end : arc_point(p, tau);
@@ -199,7 +200,10 @@ PieceResponse response(const ThermalNetwork& net, const LossPiece& p, double tau
       convolution = adaptive_quadrature(ArcLoss(*p.motion, phase), net, u, phase.arc_start.u, tau);
     }
     r.heat_j = p.motion->arc()->heat_from(phase.arc_start, u);
+    const double current = p.motion->arc()->current_at(u);
+    r.end_loss_w = current * current * p.motion->curve().constants().motor_resistance_ohm;
   }
+  r.start_loss_w = loss_at(p, 0.0);
   for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
     r.decay[k] = std::exp(net.rate(k) * tau);
     r.forced[k] = net.gain(k) * convolution[k];

@@ -66,20 +66,23 @@ void arc_nodes(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwo
 struct PieceResponse {
   ThermalNetwork::Modes decay{}, forced{};
   double heat_j = 0;
+  double start_loss_w = 0, end_loss_w = 0;  // the loss at the start and after tau
   [[nodiscard]] PieceStep from(const ThermalNetwork::State& start) const noexcept;
 };
 [[nodiscard]] PieceResponse response(const ThermalNetwork& net, const LossPiece& p,
                                      double tau) noexcept;
 
-// Over the piece's first tau_end (whose end is `end`): the highest winding rise (its ends and
-// any maximum inside that could be above floor_rise, the highest yet), and the first tau where
-// the winding rise reaches limit_rise (NaN when it does not, or when limit_rise is NaN).
+// Over the piece's first tau_end (whose response is `r` and end `end`): the highest winding rise
+// (its ends and any maximum inside that could be above floor_rise, the highest yet), and the
+// first tau where the winding rise reaches limit_rise (NaN when it does not, or when limit_rise
+// is NaN).
 struct PieceScan {
   double peak_rise = 0;
   double limit_tau = 0;
 };
 [[nodiscard]] PieceScan scan(const ThermalNetwork& net, const LossPiece& p,
-                             const ThermalNetwork::State& start, const PieceStep& end,
-                             double tau_end, double floor_rise, double limit_rise) noexcept;
+                             const ThermalNetwork::State& start, const PieceResponse& r,
+                             const PieceStep& end, double tau_end, double floor_rise,
+                             double limit_rise) noexcept;
 
 }  // namespace drivesweep::match_detail

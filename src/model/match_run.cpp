@@ -202,10 +202,12 @@ class MatchRun {
       const double offset = piece_start(piece);
       if (i > 0 && !(offset < cut)) break;
       const double tau = std::max(0.0, std::min(piece.duration_s, cut - offset));
-      const PieceStep step =
-          tau == piece.duration_s ? sol.responses[i].from(x_) : advance(net_, piece, x_, tau);
+      const PieceResponse cut_response =
+          tau == piece.duration_s ? PieceResponse{} : response(net_, piece, tau);
+      const PieceResponse& r = tau == piece.duration_s ? sol.responses[i] : cut_response;
+      const PieceStep step = r.from(x_);
       if (trace_ != nullptr) trace_inside(number, slot, *p, i, offset, tau, charge_before);
-      const PieceScan found = scan(net_, piece, x_, step, tau, peak_rise_, limit_rise_);
+      const PieceScan found = scan(net_, piece, x_, r, step, tau, peak_rise_, limit_rise_);
       peak_rise_ = std::max(peak_rise_, found.peak_rise);
       if (found.limit_tau == found.limit_tau) {
         limit_time_s_ = t0 + offset + found.limit_tau;
