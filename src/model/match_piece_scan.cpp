@@ -6,9 +6,11 @@
 #include <limits>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "bracketed_root.hpp"
 #include "match_pieces.hpp"
+#include "match_winding_sum.hpp"
 
 namespace drivesweep::match_detail {
 namespace {
@@ -19,79 +21,13 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kNodesOfConstantLoss = 2;
 constexpr std::size_t kNodesOfOtherLoss = 5;
 
+// A decay this close to a mode's rate (relative) leaves that pair's coefficients untrusted.
+constexpr double kNearResonance = 1e-3;
+
 struct Node {
   double tau, rise, slope;
   ThermalNetwork::State state;  // set where no WindingSum serves
   double loss_w;
-};
-
-// A decay this close to a mode's rate (relative) leaves that pair's coefficients untrusted.
-constexpr double kNearResonance = 1e-3;
-
-// w(t) on a piece under the loss sum_j c_j e^(-rho_j s) from modal state y: with
-// S_kj = c_j / (lambda_k + rho_j),
-//   w(t) = sum_k e^(lambda_k t) (y_k + beta_k sum_j S_kj) - sum_j e^(-rho_j t) sum_k beta_k S_kj,
-// a sum of exponentials sum_i a_i e^(r_i t) (rate 0: a constant), cheap to evaluate anywhere.
-struct WindingSum {
-  static constexpr std::size_t kMaxTerms = ThermalNetwork::kModes + ExponentialLoss::kMaxTerms;
-  std::array<double, kMaxTerms> rate{}, coefficient{};
-  std::size_t n = 0;
-
-  // e^(r_i t) for each term: 1 at rate 0 or t = 0, and a square where a rate is twice an earlier
-  // one (a full-duty loss decays at mu and 2 mu).
-  [[nodiscard]] std::array<double, kMaxTerms> exponentials(double t) const noexcept {
-    std::array<double, kMaxTerms> e{};
-    for (std::size_t i = 0; i < n; ++i) {
-      e[i] = 1.0;
-      if (rate[i] == 0.0 || t == 0.0) continue;
-      std::size_t half = 0;
-      while (half < i && rate[half] * 2.0 != rate[i]) ++half;
-      e[i] = half < i ? e[half] * e[half] : std::exp(rate[i] * t);
-    }
-    return e;
-  }
-  [[nodiscard]] double rise(double t) const noexcept {
-    const std::array<double, kMaxTerms> e = exponentials(t);
-    double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) sum += coefficient[i] * e[i];
-    return sum;
-  }
-  [[nodiscard]] double slope(double t) const noexcept {
-    const std::array<double, kMaxTerms> e = exponentials(t);
-    double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) sum += coefficient[i] * rate[i] * e[i];
-    return sum;
-  }
-  // Whether w' has at most one root, by Descartes' rule of signs for sums of exponentials (the
-  // real roots of sum_i b_i e^(r_i t) are at most the sign changes of the b_i in order of r_i).
-  [[nodiscard]] bool slope_turns_at_most_once() const noexcept {
-    std::array<std::size_t, kMaxTerms> order{};
-    for (std::size_t i = 0; i < n; ++i) order[i] = i;
-    for (std::size_t i = 1; i < n; ++i) {  // in order of rate
-      for (std::size_t j = i; j > 0 && rate[order[j]] < rate[order[j - 1]]; --j) {
-        std::swap(order[j], order[j - 1]);
-      }
-    }
-    int changes = 0;
-    double last = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double b = coefficient[order[i]] * rate[order[i]];
-      if (b == 0.0) continue;
-      if (last != 0.0 && (b > 0.0) != (last > 0.0)) ++changes;
-      last = b;
-    }
-    return changes <= 1;
-  }
-  // An upper bound of w on [t0, t1]: each term is monotone, so at most its larger end.
-  [[nodiscard]] double bound(double t0, double t1) const noexcept {
-    const std::array<double, kMaxTerms> e0 = exponentials(t0);
-    const std::array<double, kMaxTerms> e1 = exponentials(t1);
-    double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      sum += std::max(coefficient[i] * e0[i], coefficient[i] * e1[i]);
-    }
-    return sum;
-  }
 };
 
 // An upper bound of w over dt from the state x where the loss is P: the loss never rises along a
@@ -168,7 +104,7 @@ std::optional<WindingSum> winding_sum(const ThermalNetwork& net, const Exponenti
 
 PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
                const PieceResponse& r, const PieceStep& end, double tau_end, double floor_rise,
-               double limit_rise) noexcept {
+               double limit_rise, std::vector<InnerMaximum>* later) noexcept {
   // Nothing inside could be the highest yet or reach the limit, or w has no maximum inside and
   // does not reach the limit: the ends are all.
   const double start_rise = net.winding_rise(start);
@@ -207,8 +143,9 @@ PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwo
       node.rise = net.winding_rise(node.state);
       node.slope = net.winding_slope(node.state, node.loss_w);
     } else if (inside && sum) {
-      node.rise = sum->rise(node.tau);
-      node.slope = sum->slope(node.tau);
+      const std::array<double, 2> at = sum->rise_and_slope(node.tau);
+      node.rise = at[0];
+      node.slope = at[1];
     } else {
       node.state = i == 0 ? start : inside ? advance(net, p, start, node.tau).state : end.state;
       node.loss_w = i == 0 ? start_loss_w : sum ? 0.0 : loss_at(p, node.tau);  // sum: not read
@@ -221,7 +158,9 @@ PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwo
       const double bound = sum ? sum->bound(left->tau, node.tau)
                                : bound_from(net, left->state, left->loss_w, node.tau - left->tau);
       const double known = std::max({floor_rise, left->rise, node.rise});
-      if (bound > known || bound >= limit_rise) {
+      if (later != nullptr && sum && bound > known && !(bound >= limit_rise)) {
+        later->push_back({*sum, left->tau, node.tau, left->slope, node.slope, bound});
+      } else if (bound > known || bound >= limit_rise) {
         const double top = bracketed_root(slope_of, left->tau, node.tau, left->slope, node.slope);
         Node peak{};
         peak.tau = top;
@@ -246,6 +185,11 @@ PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwo
     break;
   }
   return out;
+}
+
+double inner_maximum_rise(const InnerMaximum& m) noexcept {
+  const auto slope_of = [&](double tau) { return m.winding.slope(tau); };
+  return m.winding.rise(bracketed_root(slope_of, m.lo, m.hi, m.slope_lo, m.slope_hi));
 }
 
 }  // namespace drivesweep::match_detail

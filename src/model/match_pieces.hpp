@@ -7,9 +7,11 @@
 
 #include <array>
 #include <cstddef>
+#include <vector>
 
 #include "drivesweep/model/physical_motion.hpp"
 #include "drivesweep/model/thermal_network.hpp"
+#include "match_winding_sum.hpp"
 
 namespace drivesweep::match_detail {
 
@@ -76,6 +78,15 @@ struct PieceResponse {
 // (its ends and any maximum inside that could be above floor_rise, the highest yet), and the
 // first tau where the winding rise reaches limit_rise (NaN when it does not, or when limit_rise
 // is NaN).
+// With `later`, a maximum inside that cannot reach the limit, on a piece whose w is a sum of
+// exponentials, is not solved but appended to *later: the caller solves it only if it could
+// still be the highest of all.
+struct InnerMaximum {
+  WindingSum winding;
+  double lo = 0, hi = 0;              // w' falls through 0 between them:
+  double slope_lo = 0, slope_hi = 0;  // > 0 at lo, < 0 at hi
+  double bound = 0;                   // w <= bound on [lo, hi]
+};
 struct PieceScan {
   double peak_rise = 0;
   double limit_tau = 0;
@@ -83,6 +94,9 @@ struct PieceScan {
 [[nodiscard]] PieceScan scan(const ThermalNetwork& net, const LossPiece& p,
                              const ThermalNetwork::State& start, const PieceResponse& r,
                              const PieceStep& end, double tau_end, double floor_rise,
-                             double limit_rise) noexcept;
+                             double limit_rise,
+                             std::vector<InnerMaximum>* later = nullptr) noexcept;
+// The winding rise at an inner maximum, solved as scan solves one.
+[[nodiscard]] double inner_maximum_rise(const InnerMaximum& m) noexcept;
 
 }  // namespace drivesweep::match_detail

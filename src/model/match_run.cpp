@@ -106,6 +106,7 @@ class MatchRun {
       if (!run_segment(slot, number)) return unreachable();
       ++number;
     }
+    settle_inner_maxima();
     return outcome();
   }
 
@@ -207,7 +208,8 @@ class MatchRun {
       const PieceResponse& r = tau == piece.duration_s ? sol.responses[i] : cut_response;
       const PieceStep step = r.from(x_);
       if (trace_ != nullptr) trace_inside(number, slot, *p, i, offset, tau, charge_before);
-      const PieceScan found = scan(net_, piece, x_, r, step, tau, peak_rise_, limit_rise_);
+      const PieceScan found =
+          scan(net_, piece, x_, r, step, tau, peak_rise_, limit_rise_, &inner_maxima_);
       peak_rise_ = std::max(peak_rise_, found.peak_rise);
       if (found.limit_tau == found.limit_tau) {
         limit_time_s_ = t0 + offset + found.limit_tau;
@@ -226,6 +228,17 @@ class MatchRun {
       ++sprints_;
     }
     return true;
+  }
+
+  // The maxima inside pieces left for now: solved, highest bound first, while one could be above
+  // the highest rise found (each is at most its bound).
+  void settle_inner_maxima() {
+    std::sort(inner_maxima_.begin(), inner_maxima_.end(),
+              [](const InnerMaximum& a, const InnerMaximum& b) { return a.bound > b.bound; });
+    for (const InnerMaximum& m : inner_maxima_) {
+      if (!(m.bound > peak_rise_)) break;
+      peak_rise_ = std::max(peak_rise_, inner_maximum_rise(m));
+    }
   }
 
   // Where a piece starts in its segment.
@@ -308,6 +321,7 @@ class MatchRun {
   PivotGeometry pivot_;
   std::vector<std::optional<SolvedMotion>> motions_;
   std::vector<SolvedStill> stills_;
+  std::vector<InnerMaximum> inner_maxima_;
   ThermalNetwork::State x_{};  // T_w = T_c = T_a at the start
   double t_ = 0;
   double charge_c_ = 0;
