@@ -100,21 +100,12 @@ std::optional<WindingSum> winding_sum(const ThermalNetwork& net, const Exponenti
   return w;
 }
 
-}  // namespace
-
-PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
-               const PieceResponse& r, const PieceStep& end, double tau_end, double floor_rise,
-               double limit_rise, std::vector<InnerMaximum>* later) noexcept {
-  // Nothing inside could be the highest yet or reach the limit, or w has no maximum inside and
-  // does not reach the limit: the ends are all.
-  const double start_rise = net.winding_rise(start);
-  const double end_rise = net.winding_rise(end.state);
-  const double start_loss_w = r.start_loss_w;
-  const double whole_bound = bound_from(net, start, start_loss_w, tau_end, r.decay);
-  if (!(whole_bound >= limit_rise) &&
-      (whole_bound <= std::max({floor_rise, start_rise, end_rise}) || monotone(net, p, start, r))) {
-    return {std::max(start_rise, end_rise), kNaN};
-  }
+// Looks inside a piece from start to end (winding rises start_rise and end_rise) for its
+// maxima and the limit, as scan describes; the start's loss is start_loss_w.
+PieceScan scan_inside(const ThermalNetwork& net, const LossPiece& p,
+                      const ThermalNetwork::State& start, const ThermalNetwork::State& end_state,
+                      double tau_end, double start_loss_w, double floor_rise,
+                      double limit_rise) noexcept {
   const std::optional<WindingSum> sum = p.on_arc ? std::nullopt : winding_sum(net, p.loss, start);
   const auto rise_at = [&](double tau) {
     return sum ? sum->rise(tau) : net.winding_rise(advance(net, p, start, tau).state);
@@ -147,7 +138,7 @@ PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwo
       node.rise = at[0];
       node.slope = at[1];
     } else {
-      node.state = i == 0 ? start : inside ? advance(net, p, start, node.tau).state : end.state;
+      node.state = i == 0 ? start : inside ? advance(net, p, start, node.tau).state : end_state;
       node.loss_w = i == 0 ? start_loss_w : sum ? 0.0 : loss_at(p, node.tau);  // sum: not read
       node.rise = net.winding_rise(node.state);
       node.slope = sum ? sum->slope(node.tau) : net.winding_slope(node.state, node.loss_w);
@@ -158,9 +149,7 @@ PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwo
       const double bound = sum ? sum->bound(left->tau, node.tau)
                                : bound_from(net, left->state, left->loss_w, node.tau - left->tau);
       const double known = std::max({floor_rise, left->rise, node.rise});
-      if (later != nullptr && sum && bound > known && !(bound >= limit_rise)) {
-        later->push_back({*sum, left->tau, node.tau, left->slope, node.slope, bound});
-      } else if (bound > known || bound >= limit_rise) {
+      if (bound > known || bound >= limit_rise) {
         const double top = bracketed_root(slope_of, left->tau, node.tau, left->slope, node.slope);
         Node peak{};
         peak.tau = top;
@@ -187,9 +176,39 @@ PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwo
   return out;
 }
 
-double inner_maximum_rise(const InnerMaximum& m) noexcept {
-  const auto slope_of = [&](double tau) { return m.winding.slope(tau); };
-  return m.winding.rise(bracketed_root(slope_of, m.lo, m.hi, m.slope_lo, m.slope_hi));
+}  // namespace
+
+PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
+               const PieceResponse& r, const PieceStep& end, double tau_end, double floor_rise,
+               double limit_rise, std::vector<DeferredPiece>* later) noexcept {
+  // Nothing inside could be the highest yet or reach the limit, or w has no maximum inside and
+  // does not reach the limit: the ends are all.
+  const double start_rise = net.winding_rise(start);
+  const double end_rise = net.winding_rise(end.state);
+  const double whole_bound = bound_from(net, start, r.start_loss_w, tau_end, r.decay);
+  const bool below_limit = !(whole_bound >= limit_rise);
+  if (below_limit &&
+      (whole_bound <= std::max({floor_rise, start_rise, end_rise}) || monotone(net, p, start, r))) {
+    return {std::max(start_rise, end_rise), kNaN};
+  }
+  if (later != nullptr && below_limit && !p.on_arc) {
+    DeferredPiece& d = later->emplace_back();
+    d.piece = p;
+    d.piece.motion = nullptr;  // the loss is all a piece off the arc needs
+    d.start = start;
+    d.end = end.state;
+    d.tau_end = tau_end;
+    d.bound = whole_bound;
+    return {std::max(start_rise, end_rise), kNaN};
+  }
+  return scan_inside(net, p, start, end.state, tau_end, r.start_loss_w, floor_rise, limit_rise);
+}
+
+double scan_deferred(const ThermalNetwork& net, const DeferredPiece& d,
+                     double floor_rise) noexcept {
+  return scan_inside(net, d.piece, d.start, d.end, d.tau_end, loss_at(d.piece, 0.0), floor_rise,
+                     kNaN)
+      .peak_rise;
 }
 
 }  // namespace drivesweep::match_detail

@@ -11,7 +11,6 @@
 
 #include "drivesweep/model/physical_motion.hpp"
 #include "drivesweep/model/thermal_network.hpp"
-#include "match_winding_sum.hpp"
 
 namespace drivesweep::match_detail {
 
@@ -78,25 +77,29 @@ struct PieceResponse {
 // (its ends and any maximum inside that could be above floor_rise, the highest yet), and the
 // first tau where the winding rise reaches limit_rise (NaN when it does not, or when limit_rise
 // is NaN).
-// With `later`, a maximum inside that cannot reach the limit, on a piece whose w is a sum of
-// exponentials, is not solved but appended to *later: the caller solves it only if it could
-// still be the highest of all.
-struct InnerMaximum {
-  WindingSum winding;
-  double lo = 0, hi = 0;              // w' falls through 0 between them:
-  double slope_lo = 0, slope_hi = 0;  // > 0 at lo, < 0 at hi
-  double bound = 0;                   // w <= bound on [lo, hi]
+// A piece left for later (not on a battery arc, so its loss is all it needs): from `start` to
+// `end` over its first tau_end, its winding rise at most `bound`.
+struct DeferredPiece {
+  LossPiece piece;
+  ThermalNetwork::State start, end;
+  double tau_end = 0;
+  double bound = 0;
 };
 struct PieceScan {
   double peak_rise = 0;
   double limit_tau = 0;
 };
+// With `later`, a piece not on a battery arc that cannot reach the limit but may have a maximum
+// inside above the ends is not looked into: it is appended to *later, and its ends are all the
+// answer gives. The caller looks into it (scan_deferred) only if it could still hold the highest
+// rise of all.
 [[nodiscard]] PieceScan scan(const ThermalNetwork& net, const LossPiece& p,
                              const ThermalNetwork::State& start, const PieceResponse& r,
                              const PieceStep& end, double tau_end, double floor_rise,
                              double limit_rise,
-                             std::vector<InnerMaximum>* later = nullptr) noexcept;
-// The winding rise at an inner maximum, solved as scan solves one.
-[[nodiscard]] double inner_maximum_rise(const InnerMaximum& m) noexcept;
+                             std::vector<DeferredPiece>* later = nullptr) noexcept;
+// A deferred piece's highest winding rise, as scan finds it with floor_rise and no limit.
+[[nodiscard]] double scan_deferred(const ThermalNetwork& net, const DeferredPiece& d,
+                                   double floor_rise) noexcept;
 
 }  // namespace drivesweep::match_detail

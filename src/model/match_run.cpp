@@ -22,6 +22,8 @@ constexpr double kCoulombsPerMilliampHour = 3.6;
 constexpr double kResistanceReferenceC = 25.0;
 // Bounds a match's work for any accepted input (segments of a microsecond over an hour).
 constexpr std::size_t kMaxSegments = 10'000'000;
+// Room for the pieces a match usually leaves for its end, so that few need a second allocation.
+constexpr std::size_t kDeferredReserve = 64;
 
 MatchOutcome unreachable() noexcept {
   MatchOutcome o;
@@ -96,6 +98,7 @@ class MatchRun {
         stills_(m.cycle.size()) {
     if (d.has_winding_limit()) limit_rise_ = d.motor_max_winding_temperature_c - ambient();
     if (d.has_footprint()) pivot_ = pivot_geometry(d);
+    deferred_.reserve(kDeferredReserve);
   }
 
   MatchOutcome run() {
@@ -106,7 +109,7 @@ class MatchRun {
       if (!run_segment(slot, number)) return unreachable();
       ++number;
     }
-    settle_inner_maxima();
+    settle_deferred();
     return outcome();
   }
 
@@ -209,7 +212,7 @@ class MatchRun {
       const PieceStep step = r.from(x_);
       if (trace_ != nullptr) trace_inside(number, slot, *p, i, offset, tau, charge_before);
       const PieceScan found =
-          scan(net_, piece, x_, r, step, tau, peak_rise_, limit_rise_, &inner_maxima_);
+          scan(net_, piece, x_, r, step, tau, peak_rise_, limit_rise_, &deferred_);
       peak_rise_ = std::max(peak_rise_, found.peak_rise);
       if (found.limit_tau == found.limit_tau) {
         limit_time_s_ = t0 + offset + found.limit_tau;
@@ -230,14 +233,14 @@ class MatchRun {
     return true;
   }
 
-  // The maxima inside pieces left for now: solved, highest bound first, while one could be above
-  // the highest rise found (each is at most its bound).
-  void settle_inner_maxima() {
-    std::sort(inner_maxima_.begin(), inner_maxima_.end(),
-              [](const InnerMaximum& a, const InnerMaximum& b) { return a.bound > b.bound; });
-    for (const InnerMaximum& m : inner_maxima_) {
-      if (!(m.bound > peak_rise_)) break;
-      peak_rise_ = std::max(peak_rise_, inner_maximum_rise(m));
+  // The pieces scan left for now: looked into, highest bound first, while one could hold a rise
+  // above the highest found (each stays at or below its bound).
+  void settle_deferred() {
+    std::sort(deferred_.begin(), deferred_.end(),
+              [](const DeferredPiece& a, const DeferredPiece& b) { return a.bound > b.bound; });
+    for (const DeferredPiece& d : deferred_) {
+      if (!(d.bound > peak_rise_)) break;
+      peak_rise_ = std::max(peak_rise_, scan_deferred(net_, d, peak_rise_));
     }
   }
 
@@ -321,7 +324,7 @@ class MatchRun {
   PivotGeometry pivot_;
   std::vector<std::optional<SolvedMotion>> motions_;
   std::vector<SolvedStill> stills_;
-  std::vector<InnerMaximum> inner_maxima_;
+  std::vector<DeferredPiece> deferred_;
   ThermalNetwork::State x_{};  // T_w = T_c = T_a at the start
   double t_ = 0;
   double charge_c_ = 0;
