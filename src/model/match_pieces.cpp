@@ -184,15 +184,44 @@ double pack_current_at(const LossPiece& p, double tau) noexcept {
   return curve.pack_draw(p.motion->omega_in(phase, tau)).pack_current_a;
 }
 
+namespace {
+
+// An exponential-sum loss's response over tau, each exponential computed once: the modes' decays
+// e^(lambda_k tau) and the loss's terms' e^(-rho_j tau) serve the convolutions, the heat and
+// the loss at tau alike (the same bits as ExponentialLoss's convolution, heat and at).
+void respond_to_exponentials(const ThermalNetwork& net, const ExponentialLoss& loss, double tau,
+                             PieceResponse& r, Modes& convolution) noexcept {
+  std::array<double, ExponentialLoss::kMaxTerms> term{};  // e^(-rho_j tau)
+  double end_loss = 0.0, start_loss = 0.0;
+  for (std::size_t j = 0; j < loss.terms; ++j) {
+    term[j] = loss.decay[j] == 0.0 ? 1.0 : std::exp(-loss.decay[j] * tau);
+    end_loss += loss.coefficient[j] * term[j];
+    start_loss += loss.coefficient[j];
+  }
+  for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+    const double rate = net.rate(k);
+    r.decay[k] = std::exp(rate * tau);
+    double sum = 0.0;
+    for (std::size_t j = 0; j < loss.terms; ++j) {
+      // e^(max(lambda_k, -rho_j) tau), one of the two already known (at rho_j = 0 it is 1).
+      const double scale = rate > -loss.decay[j] ? r.decay[k] : term[j];
+      sum +=
+          loss.coefficient[j] * exponential_difference_quotient(rate, -loss.decay[j], tau, scale);
+    }
+    convolution[k] = sum;
+  }
+  r.heat_j = loss.heat(tau);
+  r.end_loss_w = end_loss;
+  r.start_loss_w = start_loss;
+}
+
+}  // namespace
+
 PieceResponse response(const ThermalNetwork& net, const LossPiece& p, double tau) noexcept {
   PieceResponse r;
   Modes convolution{};
   if (!p.on_arc) {
-    for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
-      convolution[k] = p.loss.convolution(net.rate(k), tau);
-    }
-    r.heat_j = p.loss.heat(tau);
-    r.end_loss_w = p.loss.at(tau);
+    respond_to_exponentials(net, p.loss, tau, r, convolution);
   } else {
     const PhysicalMotion::Phase& phase = (*p.motion)[p.phase];
     const double u = tau >= p.duration_s ? p.arc_u_end : arc_point(p, tau);
@@ -202,10 +231,12 @@ PieceResponse response(const ThermalNetwork& net, const LossPiece& p, double tau
     r.heat_j = p.motion->arc()->heat_from(phase.arc_start, u);
     const double current = p.motion->arc()->current_at(u);
     r.end_loss_w = current * current * p.motion->curve().constants().motor_resistance_ohm;
+    r.start_loss_w = loss_at(p, 0.0);
+    for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+      r.decay[k] = std::exp(net.rate(k) * tau);
+    }
   }
-  r.start_loss_w = loss_at(p, 0.0);
   for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
-    r.decay[k] = std::exp(net.rate(k) * tau);
     r.forced[k] = net.gain(k) * convolution[k];
   }
   return r;

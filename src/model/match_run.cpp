@@ -71,7 +71,7 @@ struct SolvedMotion {
     solution.pieces = motion_pieces(motion, end);
     solution.respond(net);
     solution.duration_s = end.t_s;
-    solution.charge_c = sprint_totals(motion, end).charge_c;
+    solution.charge_c = sprint_charge_c(motion, end);
   }
   SolvedMotion(const SolvedMotion&) = delete;
   SolvedMotion& operator=(const SolvedMotion&) = delete;
@@ -92,6 +92,7 @@ class MatchRun {
         m_(m),
         trace_(trace),
         dc_(derive_constants(d)),
+        straight_(physical_constants(d, dc_, Axle::front)),
         net_(d.motor_winding_to_case_k_per_w, d.motor_case_to_ambient_k_per_w,
              d.motor_heat_capacity_j_per_k, d.motor_case_heat_capacity_j_per_k),
         motions_(m.cycle.size()),
@@ -123,10 +124,11 @@ class MatchRun {
                                                 (winding_c - kResistanceReferenceC));
   }
 
+  // physical_constants at winding resistance r (the only constant that depends on it).
   [[nodiscard]] PhysicalConstants straight_constants(double r) const noexcept {
-    Design hot = d_;
-    hot.motor_resistance_ohm = r;
-    return physical_constants(hot, dc_, Axle::front);
+    PhysicalConstants c = straight_;
+    c.motor_resistance_ohm = r;
+    return c;
   }
 
   // The slot's sprint or turn at resistance r, solved again only when r has changed.
@@ -153,7 +155,7 @@ class MatchRun {
     if (cached.solution.pieces.count == 1 && (!push || cached.resistance_ohm == r)) return cached;
     double loss = 0.0, pack = 0.0;
     if (push) {
-      const PhysicalCurve curve(straight_constants(r));
+      const PhysicalCurve curve(straight_constants(r), PhysicalCurve::kWithoutSegments);
       const double current = curve.phase_current(0.0);
       loss = current * current * r;
       pack = curve.pack_draw(0.0).pack_current_a;
@@ -189,7 +191,7 @@ class MatchRun {
     if (completed) return p.solution->charge_c;
     if (p.motion == nullptr) return p.solution->pieces.piece[0].pack_current_a * tau;
     const PhysicalMotion& motion = p.motion->motion;
-    return sprint_totals(motion, motion.instant_at_time(tau)).charge_c;
+    return sprint_charge_c(motion, motion.instant_at_time(tau));
   }
 
   bool run_segment(std::size_t slot, std::size_t number) {
@@ -320,6 +322,7 @@ class MatchRun {
   const Match& m_;
   std::vector<MatchSample>* trace_;
   DriveConstants dc_;
+  PhysicalConstants straight_;  // at R_m
   ThermalNetwork net_;
   PivotGeometry pivot_;
   std::vector<std::optional<SolvedMotion>> motions_;

@@ -46,13 +46,17 @@ PhysicalConstants physical_constants(const Design& d, const DriveConstants& dc,
   return c;
 }
 
-PhysicalCurve::PhysicalCurve(const PhysicalConstants& c) noexcept
+PhysicalCurve::PhysicalCurve(const PhysicalConstants& c, WithoutSegments) noexcept
     : c_(c),
       series_resistance_ohm_(c.motor_resistance_ohm + c.motors_on_pack * c.battery_resistance_ohm) {
   balance_a_ = c_.no_load_current_a + c_.rolling_torque_nm / c_.torque_per_amp_nm;
   traction_a_ = c_.no_load_current_a + c_.traction_limit_torque_nm / c_.torque_per_amp_nm;
   stall_torque_ = drive_torque(0.0);
   net_torque_at_rest_ = std::min(stall_torque_, c_.traction_limit_torque_nm) - c_.rolling_torque_nm;
+}
+
+PhysicalCurve::PhysicalCurve(const PhysicalConstants& c) noexcept
+    : PhysicalCurve(c, kWithoutSegments) {
   if (net_torque_at_rest_ > 0.0) {
     top_speed_ = speed_where_current_falls_to(balance_a_);
     build_segments();

@@ -27,7 +27,7 @@ struct PhaseCost {
 // d = V_oc - r = 4 M R_b c / (V_oc + r) (no cancellation), the mean of I_b is
 // (3 V_oc (d0 + d1) - 2 (d0^2 + d0 d1 + d1^2)) / (6 M R_b (r0 + r1)).
 PhaseCost flat_cost(const PhysicalCurve& curve, double phase_current_a, double omega0,
-                    double omega1, double tau) noexcept {
+                    double omega1, double tau, bool charge_only) noexcept {
   const PhysicalConstants& c = curve.constants();
   const double v = c.open_circuit_v;
   const double sag_ohm = c.motors_on_pack * c.battery_resistance_ohm;
@@ -38,8 +38,6 @@ PhaseCost flat_cost(const PhysicalCurve& curve, double phase_current_a, double o
   const double r0 = std::sqrt(std::max(v * v - 4.0 * sag_ohm * p0, 0.0));
   const double r1 = std::sqrt(std::max(v * v - 4.0 * sag_ohm * p1, 0.0));
   PhaseCost cost;
-  cost.heat_j = phase_current_a * phase_current_a * c.motor_resistance_ohm * tau;
-  cost.peak_esc_current_a = std::max(sf::esc_current(p0, v, r0), sf::esc_current(p1, v, r1));
   if (sag_ohm == 0.0) {
     cost.esc_charge_c = sf::flat_charge_without_sag(v, p0, p1, tau);
   } else if (!(r0 + r1 > 0.0)) {  // at the pack's maximum-power point throughout
@@ -47,6 +45,9 @@ PhaseCost flat_cost(const PhysicalCurve& curve, double phase_current_a, double o
   } else {
     cost.esc_charge_c = sf::flat_sagging_charge(v, sag_ohm, p0, p1, r0, r1, tau);
   }
+  if (charge_only) return cost;
+  cost.heat_j = phase_current_a * phase_current_a * c.motor_resistance_ohm * tau;
+  cost.peak_esc_current_a = std::max(sf::esc_current(p0, v, r0), sf::esc_current(p1, v, r1));
   return cost;
 }
 
@@ -55,8 +56,8 @@ PhaseCost flat_cost(const PhysicalCurve& curve, double phase_current_a, double o
 // with g1 = -expm1(-tau/T), g2 = -expm1(-2 tau/T) (portable_expm1, which the batch evaluator
 // shares). At full duty the ESC passes I_p through, I_b = I_p, so the charge is int I_p dt, past
 // the pack's maximum-power point too; I_p falls, so the largest I_b is at the phase's start.
-PhaseCost full_duty_cost(const PhysicalMotion& motion, const PhysicalMotion::Phase& p,
-                         double tau) noexcept {
+PhaseCost full_duty_cost(const PhysicalMotion& motion, const PhysicalMotion::Phase& p, double tau,
+                         bool charge_only) noexcept {
   const PhysicalCurve& curve = motion.curve();
   const PhysicalConstants& c = curve.constants();
   const double balance = curve.balancing_current();
@@ -64,10 +65,11 @@ PhaseCost full_duty_cost(const PhysicalMotion& motion, const PhysicalMotion::Pha
   const double j0 = c.torque_constant_nm_per_a / r * (p.omega_target - p.omega_start);
   const double t_c = p.time_constant_s;
   const double g1 = -portable_expm1(-tau / t_c);
-  const double g2 = -portable_expm1(-2.0 * tau / t_c);
   PhaseCost cost;
-  cost.heat_j = sf::full_duty_heat(c.motor_resistance_ohm, balance, j0, t_c, tau, g1, g2);
   cost.esc_charge_c = sf::full_duty_charge(balance, j0, t_c, tau, g1);
+  if (charge_only) return cost;
+  const double g2 = -portable_expm1(-2.0 * tau / t_c);
+  cost.heat_j = sf::full_duty_heat(c.motor_resistance_ohm, balance, j0, t_c, tau, g1, g2);
   // I_p falls, so the start is the larger end; both are taken (as the batch evaluator does)
   // because below the maximum-power point I_b is the smaller root, whose round-off may not.
   const double end_speed =
@@ -77,24 +79,26 @@ PhaseCost full_duty_cost(const PhysicalMotion& motion, const PhysicalMotion::Pha
   return cost;
 }
 
-// Phase p's cost over its first tau; on a battery arc, arc_u is the point tau reaches.
+// Phase p's cost over its first tau; on a battery arc, arc_u is the point tau reaches. With
+// charge_only, only its charge (the same bits).
 PhaseCost phase_cost(const PhysicalMotion& motion, const PhysicalMotion::Phase& p, double tau,
-                     double arc_u) noexcept {
+                     double arc_u, bool charge_only) noexcept {
   const PhysicalCurve& curve = motion.curve();
   const PhysicalConstants& c = curve.constants();
   switch (p.kind) {
     case Kind::constant_accel: {
       const double current =
           p.segment == SegmentKind::traction_limited ? curve.traction_current() : c.phase_limit_a;
-      return flat_cost(curve, current, p.omega_start, motion.omega_in(p, tau), tau);
+      return flat_cost(curve, current, p.omega_start, motion.omega_in(p, tau), tau, charge_only);
     }
     case Kind::exponential:
-      return full_duty_cost(motion, p, tau);
+      return full_duty_cost(motion, p, tau, charge_only);
     case Kind::battery_arc: {
       // Each ESC draws the power P: I_b is constant; the heat is the arc's closed form.
       PhaseCost cost;
       cost.peak_esc_current_a = curve.pack_draw_at_power(c.battery_limit_power_w).esc_current_a;
       cost.esc_charge_c = cost.peak_esc_current_a * tau;
+      if (charge_only) return cost;
       const BatteryArc& arc = *motion.arc();
       cost.heat_j = arc_u == p.u_end && p.arc_end_torque > 0.0
                         ? arc.heat_from(p.arc_start, arc_u, p.arc_end_torque)  // the whole arc
@@ -113,14 +117,9 @@ PhaseCost phase_cost(const PhysicalMotion& motion, const PhysicalMotion::Phase& 
   return cost;
 }
 
-}  // namespace
-
-SprintTotals sprint_totals(const PhysicalMotion& motion, double t_end_s) noexcept {
-  return sprint_totals(motion, motion.instant_at_time(t_end_s));
-}
-
-SprintTotals sprint_totals(const PhysicalMotion& motion,
-                           const PhysicalMotion::Instant& end) noexcept {
+// The totals to `end`; with charge_only, only the charge (the rest left 0).
+SprintTotals totals_to(const PhysicalMotion& motion, const PhysicalMotion::Instant& end,
+                       bool charge_only) noexcept {
   const double t_end_s = end.t_s;
   double esc_charge = 0;
   double peak_esc = 0;
@@ -132,12 +131,27 @@ SprintTotals sprint_totals(const PhysicalMotion& motion,
     const double arc_u = p.kind != Kind::battery_arc ? 0.0
                          : i == end.phase            ? end.arc_u
                                                      : motion.arc_point_in(p, tau);
-    const PhaseCost cost = phase_cost(motion, p, tau, arc_u);
+    const PhaseCost cost = phase_cost(motion, p, tau, arc_u, charge_only);
     esc_charge += cost.esc_charge_c;
     heat += cost.heat_j;
     peak_esc = std::max(peak_esc, cost.peak_esc_current_a);
   }
   return sprint_totals_of_esc(motion.curve().constants(), esc_charge, peak_esc, heat);
+}
+
+}  // namespace
+
+SprintTotals sprint_totals(const PhysicalMotion& motion, double t_end_s) noexcept {
+  return sprint_totals(motion, motion.instant_at_time(t_end_s));
+}
+
+SprintTotals sprint_totals(const PhysicalMotion& motion,
+                           const PhysicalMotion::Instant& end) noexcept {
+  return totals_to(motion, end, false);
+}
+
+double sprint_charge_c(const PhysicalMotion& motion, const PhysicalMotion::Instant& end) noexcept {
+  return totals_to(motion, end, true).charge_c;
 }
 
 SprintTotals sprint_totals_of_esc(const PhysicalConstants& c, double esc_charge_c,

@@ -6,9 +6,11 @@
 namespace drivesweep {
 
 double exponential_difference_quotient(double x, double y, double tau) noexcept {
-  const double larger = std::max(x, y);
+  return exponential_difference_quotient(x, y, tau, std::exp(std::max(x, y) * tau));
+}
+
+double exponential_difference_quotient(double x, double y, double tau, double scale) noexcept {
   const double gap = std::fabs(x - y);
-  const double scale = std::exp(larger * tau);
   if (!(gap * tau > 0.0)) return tau * scale;
   return scale * -std::expm1(-gap * tau) / gap;
 }

@@ -70,6 +70,11 @@ class PhysicalCurve {
 
   // The constants' limits and resistances are preconditions: R_m > 0, V_oc - M R_b B > 0.
   explicit PhysicalCurve(const PhysicalConstants& c) noexcept;
+  // The curve's values at a speed only, without its segments (moves() is false, size() 0, top
+  // speed 0): for a caller that reads the currents, torques and pack draws and no motion.
+  struct WithoutSegments {};
+  static constexpr WithoutSegments kWithoutSegments{};
+  PhysicalCurve(const PhysicalConstants& c, WithoutSegments) noexcept;
 
   [[nodiscard]] const PhysicalConstants& constants() const noexcept { return c_; }
 

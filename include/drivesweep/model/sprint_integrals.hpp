@@ -24,6 +24,10 @@ struct SprintTotals {
 [[nodiscard]] SprintTotals sprint_totals(const PhysicalMotion& motion,
                                          const PhysicalMotion::Instant& end) noexcept;
 
+// The same totals' charge_c alone (the same bits), without the rest's work.
+[[nodiscard]] double sprint_charge_c(const PhysicalMotion& motion,
+                                     const PhysicalMotion::Instant& end) noexcept;
+
 // The totals from one ESC's share: int I_b dt (C), the largest I_b (A), and one motor's heat.
 [[nodiscard]] SprintTotals sprint_totals_of_esc(const PhysicalConstants& c, double esc_charge_c,
                                                 double peak_esc_current_a, double heat_j) noexcept;

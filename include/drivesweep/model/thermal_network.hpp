@@ -37,6 +37,9 @@ struct ExponentialLoss {
 
 // (e^(x tau) - e^(y tau)) / (x - y) for x, y <= 0, without cancellation (tau e^(x tau) at x = y).
 [[nodiscard]] double exponential_difference_quotient(double x, double y, double tau) noexcept;
+// The same where scale = e^(max(x, y) tau) is known.
+[[nodiscard]] double exponential_difference_quotient(double x, double y, double tau,
+                                                     double scale) noexcept;
 
 class ThermalNetwork {
  public:
