@@ -152,9 +152,9 @@ LossPiece constant_piece(double loss_w, double pack_current_a, double duration_s
   return p;
 }
 
-LossPieces motion_pieces(const PhysicalMotion& motion,
-                         const PhysicalMotion::Instant& end) noexcept {
-  LossPieces out;
+void motion_pieces(const PhysicalMotion& motion, const PhysicalMotion::Instant& end,
+                   LossPieces& out) noexcept {
+  out.count = 0;
   for (std::size_t i = 0; i <= end.phase && i < motion.size(); ++i) {
     const PhysicalMotion::Phase& p = motion[i];
     const double tau = i == end.phase ? std::max(0.0, end.t_s - p.t_start_s) : p.duration_s;
@@ -165,7 +165,6 @@ LossPieces motion_pieces(const PhysicalMotion& motion,
     }
     out.piece[out.count++] = piece;
   }
-  return out;
 }
 
 double loss_at(const LossPiece& p, double tau) noexcept {

@@ -36,8 +36,8 @@ struct LossPieces {
 [[nodiscard]] LossPiece constant_piece(double loss_w, double pack_current_a,
                                        double duration_s) noexcept;
 // The pieces of a motion from rest to `end` (a finite instant of it).
-[[nodiscard]] LossPieces motion_pieces(const PhysicalMotion& motion,
-                                       const PhysicalMotion::Instant& end) noexcept;
+void motion_pieces(const PhysicalMotion& motion, const PhysicalMotion::Instant& end,
+                   LossPieces& out) noexcept;
 
 [[nodiscard]] double loss_at(const LossPiece& p, double tau) noexcept;          // W
 [[nodiscard]] double pack_current_at(const LossPiece& p, double tau) noexcept;  // M i_b, A

@@ -68,7 +68,7 @@ struct SolvedMotion {
         end(motion.instant_at_distance(distance_m)),
         reachable(curve.moves() && end.t_s <= total_time_s) {
     if (!reachable) return;
-    solution.pieces = motion_pieces(motion, end);
+    motion_pieces(motion, end, solution.pieces);
     solution.respond(net);
     solution.duration_s = end.t_s;
     solution.charge_c = sprint_charge_c(motion, end);
