@@ -120,7 +120,7 @@ double BatteryArc::log_torque_at_emf(double emf_v) const noexcept {
   return torque > 0.0 ? std::log(torque) : -kInf;
 }
 
-double BatteryArc::s_at(double u) const noexcept { return (c_ + std::exp(u)) / a_; }
+double BatteryArc::s_at(double u) const noexcept { return s_at_torque(std::exp(u)); }
 
 double BatteryArc::emf_at(double u) const noexcept {
   const double s = s_at(u);
@@ -177,6 +177,10 @@ double BatteryArc::angle_to_point(const Anchor& a, const Point& b) const noexcep
 double BatteryArc::time_from(const Anchor& a, double u_to) const noexcept {
   if (u_to == -kInf) return kInf;
   return time_to_point(a, point(u_to));
+}
+
+double BatteryArc::time_from(const Anchor& a, double u_to, double torque_to) const noexcept {
+  return time_to_point(a, point(u_to, torque_to));
 }
 
 double BatteryArc::angle_from(const Anchor& a, double u_to) const noexcept {

@@ -36,9 +36,10 @@ struct ArcLoss {
   }
   // Each mode's integrand at u for the convolution to time tau.
   [[nodiscard]] Modes integrand(const ThermalNetwork& net, double u, double tau) const noexcept {
-    const double s = arc->s_at(u);
+    const double torque = std::exp(u);  // e^u, shared by s and the time
+    const double s = arc->s_at_torque(torque);
     const double weight = scale * (s * s + q);
-    const double age = tau - arc->time_from(*start, u);
+    const double age = tau - arc->time_from(*start, u, torque);
     return {weight * std::exp(net.rate(0) * age), weight * std::exp(net.rate(1) * age)};
   }
 };

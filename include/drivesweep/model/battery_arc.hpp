@@ -27,7 +27,9 @@ class BatteryArc {
   // tau_net = A s - C at back-EMF E, and u = its logarithm (-infinity where tau_net <= 0).
   [[nodiscard]] double torque_at_emf(double emf_v) const noexcept;
   [[nodiscard]] double log_torque_at_emf(double emf_v) const noexcept;
-  [[nodiscard]] double s_at(double u) const noexcept;        // (C + e^u) / A, V
+  [[nodiscard]] double s_at(double u) const noexcept;  // (C + e^u) / A, V
+  // s where tau_net = torque (= e^u): s_at's value from a known e^u.
+  [[nodiscard]] double s_at_torque(double torque) const noexcept { return (c_ + torque) / a_; }
   [[nodiscard]] double emf_at(double u) const noexcept;      // (q - s^2) / (2 s), V
   [[nodiscard]] double current_at(double u) const noexcept;  // I_3 = s / (2 R_m), A
 
@@ -58,6 +60,7 @@ class BatteryArc {
   [[nodiscard]] double heat_from(const Anchor& from, double u_to) const noexcept;
   [[nodiscard]] Span span_from(const Anchor& from, double u_to) const noexcept;
   // The same where e^u_to is known (torque_to; u_to finite).
+  [[nodiscard]] double time_from(const Anchor& from, double u_to, double torque_to) const noexcept;
   [[nodiscard]] double heat_from(const Anchor& from, double u_to, double torque_to) const noexcept;
   [[nodiscard]] Span span_from(const Anchor& from, double u_to, double torque_to) const noexcept;
 
