@@ -50,18 +50,18 @@ struct SegmentSolution {
 };
 
 // A sprint or a turn solved at one frozen resistance: the curve, the motion from rest (which
-// refers to the curve, so the two stay where they were built), the instant it covers its
-// distance, and the segment's solution.
+// refers to the curve, so the two stay where they were built) and the instant it covers its
+// distance; when reachable, it writes the segment's solution into `solution` (kept apart, and
+// reused, so that solving anew writes only the pieces it has).
 struct SolvedMotion {
   double resistance_ohm;
   PhysicalCurve curve;
   PhysicalMotion motion;
   PhysicalMotion::Instant end;
   bool reachable;
-  SegmentSolution solution;
 
   SolvedMotion(double r, const PhysicalConstants& c, double distance_m, double total_time_s,
-               const ThermalNetwork& net)
+               const ThermalNetwork& net, SegmentSolution& solution)
       : resistance_ohm(r),
         curve(c),
         motion(curve),
@@ -96,6 +96,7 @@ class MatchRun {
         net_(d.motor_winding_to_case_k_per_w, d.motor_case_to_ambient_k_per_w,
              d.motor_heat_capacity_j_per_k, d.motor_case_heat_capacity_j_per_k),
         motions_(m.cycle.size()),
+        motion_solutions_(m.cycle.size()),
         stills_(m.cycle.size()) {
     if (d.has_winding_limit()) limit_rise_ = d.motor_max_winding_temperature_c - ambient();
     if (d.has_footprint()) pivot_ = pivot_geometry(d);
@@ -138,10 +139,11 @@ class MatchRun {
     const MatchSegment& seg = m_.cycle[slot];
     const PhysicalConstants straight = straight_constants(r);
     if (seg.kind == Kind::sprint) {
-      cached.emplace(r, straight, seg.amount, s_.total_time_s, net_);
+      cached.emplace(r, straight, seg.amount, s_.total_time_s, net_, motion_solutions_[slot]);
     } else {
       cached.emplace(r, pivot_constants(d_, dc_, straight, pivot_),
-                     seg.amount / pivot_.turn_rate_per_surface_m, s_.total_time_s, net_);
+                     seg.amount / pivot_.turn_rate_per_surface_m, s_.total_time_s, net_,
+                     motion_solutions_[slot]);
     }
     return *cached;
   }
@@ -183,7 +185,7 @@ class MatchRun {
     }
     const SolvedMotion& solved = solved_motion(slot, r);
     if (!solved.reachable) return std::nullopt;
-    return Plan{&solved.solution, &solved};
+    return Plan{&motion_solutions_[slot], &solved};
   }
 
   // The pack's charge over the segment's first tau (coulombs).
@@ -326,6 +328,7 @@ class MatchRun {
   ThermalNetwork net_;
   PivotGeometry pivot_;
   std::vector<std::optional<SolvedMotion>> motions_;
+  std::vector<SegmentSolution> motion_solutions_;  // each slot's motion's
   std::vector<SolvedStill> stills_;
   std::vector<DeferredPiece> deferred_;
   ThermalNetwork::State x_{};  // T_w = T_c = T_a at the start
