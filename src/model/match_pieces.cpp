@@ -186,33 +186,52 @@ double pack_current_at(const LossPiece& p, double tau) noexcept {
 
 namespace {
 
-// An exponential-sum loss's response over tau, each exponential computed once: the modes' decays
-// e^(lambda_k tau) and the loss's terms' e^(-rho_j tau) serve the convolutions, the heat and
-// the loss at tau alike (the same bits as ExponentialLoss's convolution, heat and at).
+// At or above this gap times tau a difference quotient of two exponentials is their difference
+// over the gap, which then loses at most a few ulps (it is at least 1 - 1/e of the larger);
+// below it, expm1 of the gap keeps it from cancelling.
+constexpr double kDirectDifference = 1.0;
+
+// An exponential-sum loss's response over tau, from as few exponentials as the identities allow:
+// each mode's e^(lambda_k tau) - 1 and each term's e^(-rho_j tau) - 1 (a term decaying twice as
+// fast as another from that one's, e^(2x) - 1 = (e^x - 1)(e^x + 1)), which serve the decays, the
+// convolutions int_0^tau e^(lambda_k (tau - s)) e^(-rho_j s) ds, the heat and the loss at tau.
 void respond_to_exponentials(const ThermalNetwork& net, const ExponentialLoss& loss, double tau,
                              PieceResponse& r, Modes& convolution) noexcept {
-  std::array<double, ExponentialLoss::kMaxTerms> term{};  // e^(-rho_j tau)
-  double end_loss = 0.0, start_loss = 0.0;
+  std::array<double, ExponentialLoss::kMaxTerms> less_one{}, term{};  // e^(-rho_j tau) (- 1)
+  r.heat_j = r.end_loss_w = r.start_loss_w = 0.0;
   for (std::size_t j = 0; j < loss.terms; ++j) {
-    term[j] = loss.decay[j] == 0.0 ? 1.0 : std::exp(-loss.decay[j] * tau);
-    end_loss += loss.coefficient[j] * term[j];
-    start_loss += loss.coefficient[j];
+    const double rho = loss.decay[j];
+    std::size_t half = 0;
+    while (half < j && !(loss.decay[half] > 0.0 && loss.decay[half] * 2.0 == rho)) ++half;
+    less_one[j] = rho == 0.0 ? 0.0
+                  : half < j ? less_one[half] * (2.0 + less_one[half])
+                             : std::expm1(-rho * tau);
+    term[j] = 1.0 + less_one[j];
+    r.heat_j += loss.coefficient[j] * (rho == 0.0 ? tau : -less_one[j] / rho);
+    r.end_loss_w += loss.coefficient[j] * term[j];
+    r.start_loss_w += loss.coefficient[j];
   }
   for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
     const double rate = net.rate(k);
-    r.decay[k] = std::exp(rate * tau);
+    const double mode_less_one = std::expm1(rate * tau);
+    r.decay[k] = 1.0 + mode_less_one;
     double sum = 0.0;
     for (std::size_t j = 0; j < loss.terms; ++j) {
-      // e^(max(lambda_k, -rho_j) tau), one of the two already known (at rho_j = 0 it is 1).
-      const double scale = rate > -loss.decay[j] ? r.decay[k] : term[j];
-      sum +=
-          loss.coefficient[j] * exponential_difference_quotient(rate, -loss.decay[j], tau, scale);
+      const double rho = loss.decay[j];
+      const double gap = rate + rho;  // the quotient's (lambda_k - (-rho_j))
+      double quotient = 0.0;
+      if (rho == 0.0) {
+        quotient = mode_less_one / rate;
+      } else if (std::fabs(gap) * tau >= kDirectDifference) {
+        quotient = (r.decay[k] - term[j]) / gap;
+      } else {
+        quotient =
+            exponential_difference_quotient(rate, -rho, tau, gap > 0.0 ? r.decay[k] : term[j]);
+      }
+      sum += loss.coefficient[j] * quotient;
     }
     convolution[k] = sum;
   }
-  r.heat_j = loss.heat(tau);
-  r.end_loss_w = end_loss;
-  r.start_loss_w = start_loss;
 }
 
 }  // namespace
