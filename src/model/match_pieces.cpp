@@ -16,6 +16,13 @@ constexpr std::array<double, 4> kNodes{0.1834346424956498, 0.5255324099163290, 0
 constexpr std::array<double, 4> kWeights{0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
                                          0.1012285362903763};
 constexpr double kQuadratureTolerance = 1e-13;
+// Gauss-Legendre's 4 points (the positive half) and weights, a coarser rule to check the 8-point
+// one against: on an analytic integrand the 8-point rule's error is about the square of the
+// 4-point one's (relative), so where the two agree to kRulesAgree the 8-point rule is taken as
+// it is, its error about 1e-16; elsewhere the halving below decides.
+constexpr std::array<double, 2> kCoarseNodes{0.3399810435848563, 0.8611363115940526};
+constexpr std::array<double, 2> kCoarseWeights{0.6521451548625461, 0.3478548451374538};
+constexpr double kRulesAgree = 1e-8;
 constexpr int kMaxHalvings = 40;
 
 // On a battery arc at point u: the loss P = I_3^2 R = s^2 / (4 R) times dt/du's size
@@ -44,20 +51,27 @@ struct ArcLoss {
   }
 };
 
-Modes gauss_legendre(const ArcLoss& f, const ThermalNetwork& net, double lo, double hi,
-                     double tau) noexcept {
+template <std::size_t n>
+Modes gauss_legendre(const ArcLoss& f, const ThermalNetwork& net, double lo, double hi, double tau,
+                     const std::array<double, n>& nodes,
+                     const std::array<double, n>& weights) noexcept {
   const double mid = 0.5 * (lo + hi);
   const double half = 0.5 * (hi - lo);
   Modes sum{};
-  for (std::size_t i = 0; i < kNodes.size(); ++i) {
-    const Modes left = f.integrand(net, mid - half * kNodes[i], tau);
-    const Modes right = f.integrand(net, mid + half * kNodes[i], tau);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Modes left = f.integrand(net, mid - half * nodes[i], tau);
+    const Modes right = f.integrand(net, mid + half * nodes[i], tau);
     for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
-      sum[k] += kWeights[i] * (left[k] + right[k]);
+      sum[k] += weights[i] * (left[k] + right[k]);
     }
   }
   for (double& x : sum) x *= half;
   return sum;
+}
+
+Modes gauss_legendre(const ArcLoss& f, const ThermalNetwork& net, double lo, double hi,
+                     double tau) noexcept {
+  return gauss_legendre(f, net, lo, hi, tau, kNodes, kWeights);
 }
 
 // int_lo^hi of the integrand, halving an interval until its two halves agree with it to the
@@ -72,6 +86,12 @@ Modes adaptive_quadrature(const ArcLoss& f, const ThermalNetwork& net, double lo
   std::array<Interval, kMaxHalvings + 2> stack{};
   std::size_t size = 0;
   const Modes whole = gauss_legendre(f, net, lo, hi, tau);
+  const Modes coarse = gauss_legendre(f, net, lo, hi, tau, kCoarseNodes, kCoarseWeights);
+  bool rules_agree = true;
+  for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+    rules_agree = rules_agree && std::fabs(whole[k] - coarse[k]) <= kRulesAgree * whole[k];
+  }
+  if (rules_agree) return whole;
   const Modes tolerance{kQuadratureTolerance * whole[0], kQuadratureTolerance * whole[1]};
   stack[size++] = {lo, hi, whole, 0};
   Modes total{};

@@ -2,8 +2,9 @@
 // A match segment's winding loss, piece by piece, and the thermal network's exact response to
 // each piece (docs/match-model.md): the loss is constant on a push, a rest and a flat phase of a
 // motion, a sum of exponentials on a full-duty phase (i_p = I_n + j0 e^(-s/T)), and on a
-// battery-limited arc the convolution is integrated by adaptive Gauss-Legendre quadrature in the
-// arc's point u (t(u) is a closed form there), to 1e-13 relative.
+// battery-limited arc the convolution is integrated by Gauss-Legendre quadrature in the arc's
+// point u (t(u) is a closed form there): 8 points where a 4-point rule agrees with them to 1e-8
+// (the 8-point rule's error then about 1e-16), else adaptively, to 1e-13 relative.
 
 #include <array>
 #include <cstddef>
