@@ -39,7 +39,7 @@ double bound_from(const ThermalNetwork& net, const ThermalNetwork::State& x, dou
   double sum = 0.0;
   for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
     const double free = x.mode[k] >= 0.0 ? x.mode[k] : x.mode[k] * decay[k];
-    sum += free + net.gain(k) * loss_w * std::min(dt, -1.0 / net.rate(k));
+    sum += free + net.gain(k) * loss_w * std::min(dt, net.time_constant(k));
   }
   return sum;
 }

@@ -72,6 +72,8 @@ ThermalNetwork::ThermalNetwork(double winding_to_case_k_per_w, double case_to_am
   inverse_row_w_ = {-k * case_share_[1], k * case_share_[0]};
   inverse_row_c_ = {k, -k};
   gain_ = {inverse_row_w_[0] / c_w_, inverse_row_w_[1] / c_w_};
+  time_constant_ = {-1.0 / rate_[0], -1.0 / rate_[1]};
+  case_share_per_rate_ = {case_share_[0] / rate_[0], case_share_[1] / rate_[1]};
 }
 
 ThermalNetwork::State ThermalNetwork::from_rises(double winding_rise_k,
@@ -113,7 +115,7 @@ double ThermalNetwork::case_rise_integral(const State& from, const State& to,
                                           double heat_j) const noexcept {
   double sum = 0.0;
   for (std::size_t k = 0; k < kModes; ++k) {
-    sum += case_share_[k] * (to.mode[k] - from.mode[k] - gain_[k] * heat_j) / rate_[k];
+    sum += case_share_per_rate_[k] * (to.mode[k] - from.mode[k] - gain_[k] * heat_j);
   }
   return sum;
 }

@@ -56,6 +56,8 @@ class ThermalNetwork {
 
   [[nodiscard]] double rate(std::size_t k) const noexcept { return rate_[k]; }  // lambda_k, 1/s
   [[nodiscard]] double gain(std::size_t k) const noexcept { return gain_[k]; }  // beta_k, K/J
+  // -1 / lambda_k, s.
+  [[nodiscard]] double time_constant(std::size_t k) const noexcept { return time_constant_[k]; }
 
   [[nodiscard]] State from_rises(double winding_rise_k, double case_rise_k) const noexcept;
   [[nodiscard]] double winding_rise(const State& x) const noexcept;  // w, K
@@ -81,9 +83,11 @@ class ThermalNetwork {
 
  private:
   double r_wc_, r_ca_, c_w_, c_c_;
-  Modes rate_{};        // lambda_k < 0
-  Modes gain_{};        // beta_k >= 0
-  Modes case_share_{};  // r_k: eigenvector k is (1, r_k), so w = sum y_k, c = sum r_k y_k
+  Modes rate_{};                 // lambda_k < 0
+  Modes gain_{};                 // beta_k >= 0
+  Modes time_constant_{};        // -1 / lambda_k
+  Modes case_share_per_rate_{};  // r_k / lambda_k
+  Modes case_share_{};           // r_k: eigenvector k is (1, r_k), so w = sum y_k, c = sum r_k y_k
   Modes inverse_row_w_{}, inverse_row_c_{};  // V^-1 = [inverse_row_w_ | inverse_row_c_] columns
 };
 
