@@ -211,6 +211,13 @@ namespace {
 // below it, expm1 of the gap keeps it from cancelling.
 constexpr double kDirectDifference = 1.0;
 
+// e^(lambda tau) and int_0^tau e^(lambda (tau - s)) ds = (e^(lambda tau) - 1) / lambda from
+// e^(lambda tau) - 1.
+double decay_of(double mode_less_one) noexcept { return 1.0 + mode_less_one; }
+double constant_quotient(double mode_less_one, double rate) noexcept {
+  return mode_less_one / rate;
+}
+
 // An exponential-sum loss's response over tau, from as few exponentials as the identities allow:
 // each mode's e^(lambda_k tau) - 1 and each term's e^(-rho_j tau) - 1 (a term decaying twice as
 // fast as another from that one's, e^(2x) - 1 = (e^x - 1)(e^x + 1)), which serve the decays, the
@@ -234,14 +241,14 @@ void respond_to_exponentials(const ThermalNetwork& net, const ExponentialLoss& l
   for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
     const double rate = net.rate(k);
     const double mode_less_one = std::expm1(rate * tau);
-    r.decay[k] = 1.0 + mode_less_one;
+    r.decay[k] = decay_of(mode_less_one);
     double sum = 0.0;
     for (std::size_t j = 0; j < loss.terms; ++j) {
       const double rho = loss.decay[j];
       const double gap = rate + rho;  // the quotient's (lambda_k - (-rho_j))
       double quotient = 0.0;
       if (rho == 0.0) {
-        quotient = mode_less_one / rate;
+        quotient = constant_quotient(mode_less_one, rate);
       } else if (std::fabs(gap) * tau >= kDirectDifference) {
         quotient = (r.decay[k] - term[j]) / gap;
       } else {
@@ -278,6 +285,28 @@ PieceResponse response(const ThermalNetwork& net, const LossPiece& p, double tau
   for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
     r.forced[k] = net.gain(k) * convolution[k];
   }
+  return r;
+}
+
+ConstantLossResponse::ConstantLossResponse(const ThermalNetwork& net, double tau_s) noexcept
+    : tau(tau_s) {
+  for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+    const double mode_less_one = std::expm1(net.rate(k) * tau);
+    decay[k] = decay_of(mode_less_one);
+    quotient[k] = constant_quotient(mode_less_one, net.rate(k));
+  }
+}
+
+// As respond_to_exponentials for one constant term: its sums start from 0, and e^(-0 tau) = 1.
+PieceResponse ConstantLossResponse::at(const ThermalNetwork& net, double loss_w) const noexcept {
+  PieceResponse r;
+  r.decay = decay;
+  for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+    r.forced[k] = net.gain(k) * (0.0 + loss_w * quotient[k]);
+  }
+  r.heat_j = 0.0 + loss_w * tau;
+  r.end_loss_w = 0.0 + loss_w * 1.0;
+  r.start_loss_w = 0.0 + loss_w;
   return r;
 }
 

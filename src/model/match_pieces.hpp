@@ -74,6 +74,17 @@ struct PieceResponse {
 [[nodiscard]] PieceResponse response(const ThermalNetwork& net, const LossPiece& p,
                                      double tau) noexcept;
 
+// The response to a constant loss over a fixed tau is linear in the loss: what does not depend on
+// it (e^(lambda_k tau) and (e^(lambda_k tau) - 1) / lambda_k), computed once; at(loss) gives the
+// same bits as response(net, constant_piece(loss, ., tau), tau).
+struct ConstantLossResponse {
+  double tau = 0;
+  ThermalNetwork::Modes decay{}, quotient{};
+  ConstantLossResponse() = default;
+  ConstantLossResponse(const ThermalNetwork& net, double tau_s) noexcept;
+  [[nodiscard]] PieceResponse at(const ThermalNetwork& net, double loss_w) const noexcept;
+};
+
 // Over the piece's first tau_end (whose response is `r` and end `end`): the highest winding rise
 // (its ends and any maximum inside that could be above floor_rise, the highest yet), and the
 // first tau where the winding rise reaches limit_rise (NaN when it does not, or when limit_rise

@@ -81,6 +81,7 @@ struct SolvedMotion {
 struct SolvedStill {
   double resistance_ohm = kNaN;
   SegmentSolution solution;
+  std::optional<ConstantLossResponse> unit;  // a push's, over its duration
 };
 
 class MatchRun {
@@ -166,7 +167,12 @@ class MatchRun {
     cached.solution.pieces.count = 0;
     cached.solution.pieces.piece[cached.solution.pieces.count++] =
         constant_piece(loss, pack, seg.amount);
-    cached.solution.respond(net_);
+    if (push) {
+      if (!cached.unit) cached.unit.emplace(net_, seg.amount);
+      cached.solution.responses[0] = cached.unit->at(net_, loss);
+    } else {
+      cached.solution.respond(net_);
+    }
     cached.solution.duration_s = seg.amount;
     cached.solution.charge_c = pack * seg.amount;
     return cached;
