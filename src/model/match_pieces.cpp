@@ -124,53 +124,68 @@ double arc_point(const LossPiece& p, double tau) noexcept {
 
 // The loss on a phase of a motion: constant (I_p^2 R) on a flat phase and at a held speed; on a
 // full-duty phase, with I_p = I_n + j0 e^(-s/T), R (I_n^2 + 2 I_n j0 e^(-s/T) + j0^2 e^(-2s/T)).
-LossPiece phase_piece(const PhysicalMotion& motion, std::size_t i, double tau) noexcept {
+// Every field of a piece written in place (no temporary: a motion's pieces are rewritten each
+// time a segment is solved at a new resistance).
+void set_piece(LossPiece& piece, double duration_s, bool constant, bool on_arc,
+               const PhysicalMotion* motion, std::size_t phase, double pack_current_a) noexcept {
+  piece.duration_s = duration_s;
+  piece.constant = constant;
+  piece.on_arc = on_arc;
+  piece.arc_u_end = 0.0;
+  piece.motion = motion;
+  piece.phase = phase;
+  piece.pack_current_a = pack_current_a;
+}
+
+void set_constant_loss(ExponentialLoss& loss, double loss_w) noexcept {
+  loss.coefficient = {loss_w, 0.0, 0.0};
+  loss.decay = {0.0, 0.0, 0.0};
+  loss.terms = 1;
+}
+
+void set_phase_piece(const PhysicalMotion& motion, std::size_t i, double tau,
+                     LossPiece& piece) noexcept {
   const PhysicalCurve& curve = motion.curve();
   const PhysicalConstants& c = curve.constants();
   const PhysicalMotion::Phase& p = motion[i];
   const double r = c.motor_resistance_ohm;
-  LossPiece piece;
-  piece.duration_s = tau;
-  piece.motion = &motion;
-  piece.phase = i;
   switch (p.kind) {
     case Kind::constant_accel: {
       const double current =
           p.segment == SegmentKind::traction_limited ? curve.traction_current() : c.phase_limit_a;
-      piece.loss = ExponentialLoss::constant(current * current * r);
-      return piece;
+      set_piece(piece, tau, true, false, &motion, i, 0.0);
+      set_constant_loss(piece.loss, current * current * r);
+      return;
     }
     case Kind::exponential: {
       const double balance = curve.balancing_current();
       const double series = r + c.motors_on_pack * c.battery_resistance_ohm;
       const double j0 = c.torque_constant_nm_per_a / series * (p.omega_target - p.omega_start);
       const double decay = 1.0 / p.time_constant_s;
-      piece.constant = false;
+      set_piece(piece, tau, false, false, &motion, i, 0.0);
       piece.loss.terms = 3;
       piece.loss.coefficient = {r * balance * balance, 2.0 * r * balance * j0, r * j0 * j0};
       piece.loss.decay = {0.0, decay, 2.0 * decay};
-      return piece;
+      return;
     }
     case Kind::battery_arc:
-      piece.constant = false;
-      piece.on_arc = true;
-      return piece;
+      set_piece(piece, tau, false, true, &motion, i, 0.0);
+      piece.loss = ExponentialLoss{};  // not read on the arc
+      return;
     case Kind::hold:
       break;
   }
   const double current = curve.phase_current(p.omega_start);
-  piece.loss = ExponentialLoss::constant(current * current * r);
-  return piece;
+  set_piece(piece, tau, true, false, &motion, i, 0.0);
+  set_constant_loss(piece.loss, current * current * r);
 }
 
 }  // namespace
 
-LossPiece constant_piece(double loss_w, double pack_current_a, double duration_s) noexcept {
-  LossPiece p;
-  p.duration_s = duration_s;
-  p.loss = ExponentialLoss::constant(loss_w);
-  p.pack_current_a = pack_current_a;
-  return p;
+void set_constant_piece(LossPiece& p, double loss_w, double pack_current_a,
+                        double duration_s) noexcept {
+  set_piece(p, duration_s, true, false, nullptr, 0, pack_current_a);
+  set_constant_loss(p.loss, loss_w);
 }
 
 void motion_pieces(const PhysicalMotion& motion, const PhysicalMotion::Instant& end,
@@ -179,12 +194,12 @@ void motion_pieces(const PhysicalMotion& motion, const PhysicalMotion::Instant& 
   for (std::size_t i = 0; i <= end.phase && i < motion.size(); ++i) {
     const PhysicalMotion::Phase& p = motion[i];
     const double tau = i == end.phase ? std::max(0.0, end.t_s - p.t_start_s) : p.duration_s;
-    LossPiece piece = phase_piece(motion, i, tau);
+    LossPiece& piece = out.piece[out.count++];
+    set_phase_piece(motion, i, tau, piece);
     if (piece.on_arc) {
       piece.arc_u_end =
           i == end.phase ? end.arc_u : (p.duration_s == tau ? p.u_end : arc_point(piece, tau));
     }
-    out.piece[out.count++] = piece;
   }
 }
 

@@ -33,9 +33,9 @@ struct LossPieces {
   std::size_t count = 0;
 };
 
-// A push or a rest: a constant loss and pack current over duration_s.
-[[nodiscard]] LossPiece constant_piece(double loss_w, double pack_current_a,
-                                       double duration_s) noexcept;
+// A push or a rest, written into p: a constant loss and pack current over duration_s.
+void set_constant_piece(LossPiece& p, double loss_w, double pack_current_a,
+                        double duration_s) noexcept;
 // The pieces of a motion from rest to `end` (a finite instant of it).
 void motion_pieces(const PhysicalMotion& motion, const PhysicalMotion::Instant& end,
                    LossPieces& out) noexcept;
@@ -76,7 +76,7 @@ struct PieceResponse {
 
 // The response to a constant loss over a fixed tau is linear in the loss: what does not depend on
 // it (e^(lambda_k tau) and (e^(lambda_k tau) - 1) / lambda_k), computed once; at(loss) gives the
-// same bits as response(net, constant_piece(loss, ., tau), tau).
+// same bits as response() of a constant piece of that loss and duration tau.
 struct ConstantLossResponse {
   double tau = 0;
   ThermalNetwork::Modes decay{}, quotient{};

@@ -164,9 +164,8 @@ class MatchRun {
       pack = curve.pack_draw(0.0).pack_current_a;
     }
     cached.resistance_ohm = r;
-    cached.solution.pieces.count = 0;
-    cached.solution.pieces.piece[cached.solution.pieces.count++] =
-        constant_piece(loss, pack, seg.amount);
+    cached.solution.pieces.count = 1;
+    set_constant_piece(cached.solution.pieces.piece[0], loss, pack, seg.amount);
     if (push) {
       if (!cached.unit) cached.unit.emplace(net_, seg.amount);
       cached.solution.responses[0] = cached.unit->at(net_, loss);
