@@ -1,0 +1,151 @@
+// A match segment's pieces: the network's response to an exponential-sum loss against RK4 on
+// the document's ODE (on both sides of the point where a difference quotient stops taking expm1,
+// a decay twice another, and a decay at a mode's rate); a push's response computed once per
+// duration against the plain one; and a match whose hottest moments are inside its pieces,
+// against its own trace at a fine step (the pieces the scan leaves for the match's end).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "drivesweep/model/match.hpp"
+#include "drivesweep/model/simulation_settings.hpp"
+#include "drivesweep/model/thermal_network.hpp"
+#include "model/match_pieces.hpp"
+#include "support/near.hpp"
+
+namespace drivesweep {
+namespace {
+
+using match_detail::LossPiece;
+using match_detail::PieceResponse;
+using Kind = MatchSegment::Kind;
+using test::near_rel;
+
+constexpr double kRwc = 0.6, kRca = 3.0, kCw = 25.0, kCc = 400.0;
+
+LossPiece exponential_piece(const ExponentialLoss& loss, double tau) {
+  LossPiece p;
+  p.duration_s = tau;
+  p.loss = loss;
+  p.constant = loss.terms == 1;
+  return p;
+}
+
+struct ByHand {
+  double winding_rise, case_rise, heat_j;
+};
+
+// RK4 on C_w w' = P - (w - c) / R_wc, C_c c' = (w - c) / R_wc - c / R_ca; Simpson for int P.
+ByHand rk4(const ExponentialLoss& loss, double w0, double c0, double tau) {
+  auto slope = [&](double t, double w, double c, double& dw, double& dc) {
+    dw = (loss.at(t) - (w - c) / kRwc) / kCw;
+    dc = ((w - c) / kRwc - c / kRca) / kCc;
+  };
+  double w = w0, c = c0, heat = 0.0;
+  const int steps = 40000;
+  const double h = tau / steps;
+  for (int i = 0; i < steps; ++i) {
+    const double t = i * h;
+    double a1, b1, a2, b2, a3, b3, a4, b4;
+    slope(t, w, c, a1, b1);
+    slope(t + h / 2, w + h / 2 * a1, c + h / 2 * b1, a2, b2);
+    slope(t + h / 2, w + h / 2 * a2, c + h / 2 * b2, a3, b3);
+    slope(t + h, w + h * a3, c + h * b3, a4, b4);
+    w += h * (a1 + 2 * a2 + 2 * a3 + a4) / 6;
+    c += h * (b1 + 2 * b2 + 2 * b3 + b4) / 6;
+    heat += h * (loss.at(t) + 4 * loss.at(t + h / 2) + loss.at(t + h)) / 6;
+  }
+  return {w, c, heat};
+}
+
+TEST(MatchPieces, AResponseSolvesTheNetworksOdeExactly) {
+  const ThermalNetwork net(kRwc, kRca, kCw, kCc);
+  const double fast = -net.rate(1);
+  const double tau = 0.8;
+  // Decays mu and 2 mu (a full-duty phase's shape) with (mu - fast) tau below, at and above 1,
+  // and mu at the fast mode's rate itself.
+  for (const double mu : {fast + 0.5 / tau, fast + 1.0 / tau, fast + 3.0 / tau, fast}) {
+    ExponentialLoss loss;
+    loss.terms = 3;
+    loss.coefficient = {40.0, 300.0, 120.0};
+    loss.decay = {0.0, mu, 2.0 * mu};
+    const double w0 = 12.0, c0 = 5.0;
+    const PieceResponse r = match_detail::response(net, exponential_piece(loss, tau), tau);
+    const match_detail::PieceStep step = r.from(net.from_rises(w0, c0));
+    const ByHand want = rk4(loss, w0, c0, tau);
+    EXPECT_TRUE(near_rel(net.winding_rise(step.state), want.winding_rise, 1e-12)) << mu;
+    EXPECT_TRUE(near_rel(net.case_rise(step.state), want.case_rise, 1e-12)) << mu;
+    EXPECT_TRUE(near_rel(step.heat_j, want.heat_j, 1e-12)) << mu;
+    EXPECT_TRUE(near_rel(r.start_loss_w, loss.at(0.0), 1e-15)) << mu;
+    EXPECT_TRUE(near_rel(r.end_loss_w, loss.at(tau), 1e-14)) << mu;
+    for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+      EXPECT_TRUE(near_rel(r.decay[k], std::exp(net.rate(k) * tau), 1e-15)) << mu;
+    }
+  }
+}
+
+TEST(MatchPieces, APushsResponseOnceForItsDurationIsThePlainResponse) {
+  const ThermalNetwork net(kRwc, kRca, kCw, kCc);
+  const double tau = 3.0;
+  const match_detail::ConstantLossResponse once(net, tau);
+  for (const double loss_w : {0.0, 1.0, 37.5, 812.25}) {
+    const PieceResponse got = once.at(net, loss_w);
+    const PieceResponse want =
+        match_detail::response(net, exponential_piece(ExponentialLoss::constant(loss_w), tau), tau);
+    for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+      EXPECT_EQ(got.decay[k], want.decay[k]);
+      EXPECT_EQ(got.forced[k], want.forced[k]);
+    }
+    EXPECT_EQ(got.heat_j, want.heat_j);
+    EXPECT_EQ(got.start_loss_w, want.start_loss_w);
+    EXPECT_EQ(got.end_loss_w, want.end_loss_w);
+  }
+}
+
+// A light winding tied closely to its case peaks inside each sprint (on its full-duty phase, or
+// its battery-limited arc) and cools after; over several sprints and rests, with copper's
+// coefficient, the highest winding temperature is the highest of the trace at a fine step (to
+// the curvature's share of a step) and never below it.
+TEST(MatchPieces, TheHottestMomentInsideAPieceIsFoundOverAWholeMatch) {
+  for (const double battery_limit : {0.0, 25.0}) {
+    Design d;
+    d.speed_factor = 1.0;
+    d.motor_resistance_ohm = 0.06;
+    d.motor_no_load_current_a = 1.2;
+    d.battery_resistance_ohm = 0.015;
+    d.esc_battery_current_limit_a = battery_limit;
+    d.motor_winding_to_case_k_per_w = 0.1;
+    d.motor_case_to_ambient_k_per_w = 2.0;
+    d.motor_heat_capacity_j_per_k = 5.0;
+    d.motor_case_heat_capacity_j_per_k = 300.0;
+    Match m;
+    m.duration_s = 30.0;
+    m.cycle = {{Kind::sprint, 14.0}, {Kind::rest, 3.0}, {Kind::sprint, 6.0}, {Kind::rest, 1.0}};
+    SimulationSettings s;
+    s.model = DriveModel::physical;
+    s.total_time_s = 5.0;
+    s.time_step_s = 2e-4;
+    std::vector<MatchSample> trace;
+    const MatchOutcome o = run_match(d, s, m, &trace);
+    ASSERT_TRUE(o.reachable);
+    // The hottest sample, and the hottest at a segment's start or end (its first and last).
+    double hottest = -1e300, hottest_end = -1e300;
+    for (std::size_t i = 0; i < trace.size(); ++i) {
+      hottest = std::max(hottest, trace[i].winding_c);
+      const bool first = i == 0 || trace[i - 1].segment != trace[i].segment;
+      const bool last = i + 1 == trace.size() || trace[i + 1].segment != trace[i].segment;
+      if (first || last) hottest_end = std::max(hottest_end, trace[i].winding_c);
+    }
+    const double rise = o.peak_winding_c - d.ambient_temperature_c;
+    EXPECT_GE(o.peak_winding_c, hottest - 1e-12 * rise);
+    EXPECT_LE(o.peak_winding_c, hottest + 1e-6 * rise);
+    EXPECT_GT(o.peak_winding_c, hottest_end + 0.01);                 // inside a segment indeed
+    EXPECT_EQ(o.peak_winding_c, run_match(d, s, m).peak_winding_c);  // the trace changes nothing
+  }
+}
+
+}  // namespace
+}  // namespace drivesweep
