@@ -1,5 +1,7 @@
 // The winding's extremes on one piece of a segment: its highest rise and the first time it
-// reaches the limit, from the slope dw/dt at a few points of the piece and bracketed solves.
+// reaches the limit. Most pieces need only their ends (nothing inside could matter, or bounds on
+// the slope dw/dt show w monotone); the others are looked into from the slope at a few points
+// and bracketed solves, now or, for a maximum that cannot reach the limit, at the match's end.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -32,8 +34,8 @@ struct Node {
 
 // An upper bound of w over dt from the state x where the loss is P: the loss never rises along a
 // piece (it is constant, or falls with the speed), so each mode is at most its larger end of
-// e^(lambda t) y plus beta P int_0^dt e^(lambda s) ds <= beta P min(dt, -1 / lambda).
-// decay: e^(lambda_k dt).
+// e^(lambda t) y plus beta P int_0^dt e^(lambda s) ds <= beta P min(dt, -1 / lambda); decay holds
+// e^(lambda_k dt).
 double bound_from(const ThermalNetwork& net, const ThermalNetwork::State& x, double loss_w,
                   double dt, const ThermalNetwork::Modes& decay) noexcept {
   double sum = 0.0;
@@ -54,8 +56,8 @@ double bound_from(const ThermalNetwork& net, const ThermalNetwork::State& x, dou
 // to P_1 (or is constant), so with a_k = lambda_k y_k(0) + beta_k P_0 and
 // b_k = lambda_k y_k(0) + beta_k P_1 (y_k(0) the start),
 //   sum_k a_k e^(lambda_k t) - G (P_0 - P_1) <= w'(t) <= sum_k b_k e^(lambda_k t) + G (P_0 - P_1),
-// G = sum_k beta_k, each exponential term at most its larger end. Under a constant loss w' is
-// sum_k a_k e^(lambda_k t) itself, with at most one root: only a fall after a rise has a maximum
+// G = sum_k beta_k, each exponential term between its values at the ends. Under a constant loss w'
+// is sum_k a_k e^(lambda_k t) itself, with at most one root: only a fall after a rise has a maximum
 // inside.
 bool monotone(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
               const PieceResponse& r) noexcept {
@@ -100,8 +102,8 @@ std::optional<WindingSum> winding_sum(const ThermalNetwork& net, const Exponenti
   return w;
 }
 
-// Looks inside a piece from start to end (winding rises start_rise and end_rise) for its
-// maxima and the limit, as scan describes; the start's loss is start_loss_w.
+// Looks inside a piece from `start` to `end_state` for its maxima and the limit, as scan
+// describes; the loss at the start is start_loss_w.
 PieceScan scan_inside(const ThermalNetwork& net, const LossPiece& p,
                       const ThermalNetwork::State& start, const ThermalNetwork::State& end_state,
                       double tau_end, double start_loss_w, double floor_rise,

@@ -85,10 +85,6 @@ struct ConstantLossResponse {
   [[nodiscard]] PieceResponse at(const ThermalNetwork& net, double loss_w) const noexcept;
 };
 
-// Over the piece's first tau_end (whose response is `r` and end `end`): the highest winding rise
-// (its ends and any maximum inside that could be above floor_rise, the highest yet), and the
-// first tau where the winding rise reaches limit_rise (NaN when it does not, or when limit_rise
-// is NaN).
 // A piece left for later (not on a battery arc, so its loss is all it needs): from `start` to
 // `end` over its first tau_end, its winding rise at most `bound`.
 struct DeferredPiece {
@@ -97,14 +93,18 @@ struct DeferredPiece {
   double tau_end = 0;
   double bound = 0;
 };
+
+// Over the piece's first tau_end (whose response is `r` and end `end`): the highest winding rise
+// (its ends and any maximum inside that could be above floor_rise, the highest yet), and the
+// first tau where the winding rise reaches limit_rise (NaN when it does not, or when limit_rise
+// is NaN). Where w is monotone over the piece (from bounds on its slope) the ends are all. With
+// `later`, a piece off the arc that cannot reach the limit but may hold a maximum inside above
+// its ends is not looked into: it is appended to *later, and the answer is its ends; the caller
+// looks into it (scan_deferred) only if it could still hold the highest rise of all.
 struct PieceScan {
   double peak_rise = 0;
   double limit_tau = 0;
 };
-// With `later`, a piece not on a battery arc that cannot reach the limit but may have a maximum
-// inside above the ends is not looked into: it is appended to *later, and its ends are all the
-// answer gives. The caller looks into it (scan_deferred) only if it could still hold the highest
-// rise of all.
 [[nodiscard]] PieceScan scan(const ThermalNetwork& net, const LossPiece& p,
                              const ThermalNetwork::State& start, const PieceResponse& r,
                              const PieceStep& end, double tau_end, double floor_rise,
