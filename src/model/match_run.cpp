@@ -77,10 +77,10 @@ struct SolvedMotion {
   SolvedMotion& operator=(const SolvedMotion&) = delete;
 };
 
-// A push or a rest at one frozen resistance (a rest's does not depend on it).
+// A push or a rest, solved at resistance_ohm (a rest's does not depend on it); its solution is
+// the slot's.
 struct SolvedStill {
   double resistance_ohm = kNaN;
-  SegmentSolution solution;
   std::optional<ConstantLossResponse> unit;  // a push's, over its duration
 };
 
@@ -97,8 +97,8 @@ class MatchRun {
         net_(d.motor_winding_to_case_k_per_w, d.motor_case_to_ambient_k_per_w,
              d.motor_heat_capacity_j_per_k, d.motor_case_heat_capacity_j_per_k),
         motions_(m.cycle.size()),
-        motion_solutions_(m.cycle.size()),
-        stills_(m.cycle.size()) {
+        stills_(m.cycle.size()),
+        solutions_(m.cycle.size()) {
     if (d.has_winding_limit()) limit_rise_ = d.motor_max_winding_temperature_c - ambient();
     if (d.has_footprint()) pivot_ = pivot_geometry(d);
     deferred_.reserve(kDeferredReserve);
@@ -140,22 +140,23 @@ class MatchRun {
     const MatchSegment& seg = m_.cycle[slot];
     const PhysicalConstants straight = straight_constants(r);
     if (seg.kind == Kind::sprint) {
-      cached.emplace(r, straight, seg.amount, s_.total_time_s, net_, motion_solutions_[slot]);
+      cached.emplace(r, straight, seg.amount, s_.total_time_s, net_, solutions_[slot]);
     } else {
       cached.emplace(r, pivot_constants(d_, dc_, straight, pivot_),
                      seg.amount / pivot_.turn_rate_per_surface_m, s_.total_time_s, net_,
-                     motion_solutions_[slot]);
+                     solutions_[slot]);
     }
     return *cached;
   }
 
   // The slot's push or rest: a constant loss and pack current (a push's at resistance r: the
   // physical model's at omega = 0), solved again only when r has changed.
-  const SolvedStill& solved_still(std::size_t slot, double r) {
+  const SegmentSolution& solved_still(std::size_t slot, double r) {
     SolvedStill& cached = stills_[slot];
+    SegmentSolution& solution = solutions_[slot];
     const MatchSegment& seg = m_.cycle[slot];
     const bool push = seg.kind == Kind::push;
-    if (cached.solution.pieces.count == 1 && (!push || cached.resistance_ohm == r)) return cached;
+    if (solution.pieces.count == 1 && (!push || cached.resistance_ohm == r)) return solution;
     double loss = 0.0, pack = 0.0;
     if (push) {
       const PhysicalCurve curve(straight_constants(r), PhysicalCurve::kWithoutSegments);
@@ -164,17 +165,17 @@ class MatchRun {
       pack = curve.pack_draw(0.0).pack_current_a;
     }
     cached.resistance_ohm = r;
-    cached.solution.pieces.count = 1;
-    set_constant_piece(cached.solution.pieces.piece[0], loss, pack, seg.amount);
+    solution.pieces.count = 1;
+    set_constant_piece(solution.pieces.piece[0], loss, pack, seg.amount);
     if (push) {
       if (!cached.unit) cached.unit.emplace(net_, seg.amount);
-      cached.solution.responses[0] = cached.unit->at(net_, loss);
+      solution.responses[0] = cached.unit->at(net_, loss);
     } else {
-      cached.solution.respond(net_);
+      solution.respond(net_);
     }
-    cached.solution.duration_s = seg.amount;
-    cached.solution.charge_c = pack * seg.amount;
-    return cached;
+    solution.duration_s = seg.amount;
+    solution.charge_c = pack * seg.amount;
+    return solution;
   }
 
   // The segment's solution and, for a motion, the motion; nullopt when it is unreachable.
@@ -186,11 +187,11 @@ class MatchRun {
   std::optional<Plan> plan(std::size_t slot, double r) {
     const MatchSegment& seg = m_.cycle[slot];
     if (seg.kind == Kind::rest || seg.kind == Kind::push) {
-      return Plan{&solved_still(slot, r).solution, nullptr};
+      return Plan{&solved_still(slot, r), nullptr};
     }
     const SolvedMotion& solved = solved_motion(slot, r);
     if (!solved.reachable) return std::nullopt;
-    return Plan{&motion_solutions_[slot], &solved};
+    return Plan{&solutions_[slot], &solved};
   }
 
   // The pack's charge over the segment's first tau (coulombs).
@@ -333,8 +334,8 @@ class MatchRun {
   ThermalNetwork net_;
   PivotGeometry pivot_;
   std::vector<std::optional<SolvedMotion>> motions_;
-  std::vector<SegmentSolution> motion_solutions_;  // each slot's motion's
   std::vector<SolvedStill> stills_;
+  std::vector<SegmentSolution> solutions_;  // each slot's, of its motion or its push or rest
   std::vector<DeferredPiece> deferred_;
   ThermalNetwork::State x_{};  // T_w = T_c = T_a at the start
   double t_ = 0;
