@@ -1,14 +1,18 @@
 // The winding's extremes on one piece of a segment: its highest rise and the first time it
-// reaches the limit, from the slope dw/dt at a few points of the piece and bracketed solves.
+// reaches the limit. Most pieces need only their ends (nothing inside could matter, or bounds on
+// the slope dw/dt show w monotone); the others are looked into from the slope at a few points
+// and bracketed solves, now or, for a maximum that cannot reach the limit, at the match's end.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "bracketed_root.hpp"
 #include "match_pieces.hpp"
+#include "match_winding_sum.hpp"
 
 namespace drivesweep::match_detail {
 namespace {
@@ -19,92 +23,58 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kNodesOfConstantLoss = 2;
 constexpr std::size_t kNodesOfOtherLoss = 5;
 
+// A decay this close to a mode's rate (relative) leaves that pair's coefficients untrusted.
+constexpr double kNearResonance = 1e-3;
+
 struct Node {
   double tau, rise, slope;
   ThermalNetwork::State state;  // set where no WindingSum serves
   double loss_w;
 };
 
-// A decay this close to a mode's rate (relative) leaves that pair's coefficients untrusted.
-constexpr double kNearResonance = 1e-3;
-
-// w(t) on a piece under the loss sum_j c_j e^(-rho_j s) from modal state y: with
-// S_kj = c_j / (lambda_k + rho_j),
-//   w(t) = sum_k e^(lambda_k t) (y_k + beta_k sum_j S_kj) - sum_j e^(-rho_j t) sum_k beta_k S_kj,
-// a sum of exponentials sum_i a_i e^(r_i t) (rate 0: a constant), cheap to evaluate anywhere.
-struct WindingSum {
-  static constexpr std::size_t kMaxTerms = ThermalNetwork::kModes + ExponentialLoss::kMaxTerms;
-  std::array<double, kMaxTerms> rate{}, coefficient{};
-  std::size_t n = 0;
-
-  // e^(r_i t) for each term: 1 at rate 0 or t = 0, and a square where a rate is twice an earlier
-  // one (a full-duty loss decays at mu and 2 mu).
-  [[nodiscard]] std::array<double, kMaxTerms> exponentials(double t) const noexcept {
-    std::array<double, kMaxTerms> e{};
-    for (std::size_t i = 0; i < n; ++i) {
-      e[i] = 1.0;
-      if (rate[i] == 0.0 || t == 0.0) continue;
-      std::size_t half = 0;
-      while (half < i && rate[half] * 2.0 != rate[i]) ++half;
-      e[i] = half < i ? e[half] * e[half] : std::exp(rate[i] * t);
-    }
-    return e;
-  }
-  [[nodiscard]] double rise(double t) const noexcept {
-    const std::array<double, kMaxTerms> e = exponentials(t);
-    double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) sum += coefficient[i] * e[i];
-    return sum;
-  }
-  [[nodiscard]] double slope(double t) const noexcept {
-    const std::array<double, kMaxTerms> e = exponentials(t);
-    double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) sum += coefficient[i] * rate[i] * e[i];
-    return sum;
-  }
-  // Whether w' has at most one root, by Descartes' rule of signs for sums of exponentials (the
-  // real roots of sum_i b_i e^(r_i t) are at most the sign changes of the b_i in order of r_i).
-  [[nodiscard]] bool slope_turns_at_most_once() const noexcept {
-    std::array<std::size_t, kMaxTerms> order{};
-    for (std::size_t i = 0; i < n; ++i) order[i] = i;
-    for (std::size_t i = 1; i < n; ++i) {  // in order of rate
-      for (std::size_t j = i; j > 0 && rate[order[j]] < rate[order[j - 1]]; --j) {
-        std::swap(order[j], order[j - 1]);
-      }
-    }
-    int changes = 0;
-    double last = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double b = coefficient[order[i]] * rate[order[i]];
-      if (b == 0.0) continue;
-      if (last != 0.0 && (b > 0.0) != (last > 0.0)) ++changes;
-      last = b;
-    }
-    return changes <= 1;
-  }
-  // An upper bound of w on [t0, t1]: each term is monotone, so at most its larger end.
-  [[nodiscard]] double bound(double t0, double t1) const noexcept {
-    const std::array<double, kMaxTerms> e0 = exponentials(t0);
-    const std::array<double, kMaxTerms> e1 = exponentials(t1);
-    double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      sum += std::max(coefficient[i] * e0[i], coefficient[i] * e1[i]);
-    }
-    return sum;
-  }
-};
-
 // An upper bound of w over dt from the state x where the loss is P: the loss never rises along a
 // piece (it is constant, or falls with the speed), so each mode is at most its larger end of
-// e^(lambda t) y plus beta P int_0^dt e^(lambda s) ds <= beta P min(dt, -1 / lambda).
+// e^(lambda t) y plus beta P int_0^dt e^(lambda s) ds <= beta P min(dt, -1 / lambda); decay holds
+// e^(lambda_k dt).
 double bound_from(const ThermalNetwork& net, const ThermalNetwork::State& x, double loss_w,
-                  double dt) noexcept {
+                  double dt, const ThermalNetwork::Modes& decay) noexcept {
   double sum = 0.0;
   for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
-    const double free = x.mode[k] >= 0.0 ? x.mode[k] : x.mode[k] * std::exp(net.rate(k) * dt);
-    sum += free + net.gain(k) * loss_w * std::min(dt, -1.0 / net.rate(k));
+    const double free = x.mode[k] >= 0.0 ? x.mode[k] : x.mode[k] * decay[k];
+    sum += free + net.gain(k) * loss_w * std::min(dt, net.time_constant(k));
   }
   return sum;
+}
+
+double bound_from(const ThermalNetwork& net, const ThermalNetwork::State& x, double loss_w,
+                  double dt) noexcept {
+  return bound_from(net, x, loss_w, dt, {std::exp(net.rate(0) * dt), std::exp(net.rate(1) * dt)});
+}
+
+// Whether w is monotone over the piece, so that its ends are its extremes, from its slope alone.
+// Each mode is y_k' = lambda_k y_k + beta_k P with w' = sum_k y_k', and the loss falls from P_0
+// to P_1 (or is constant), so with a_k = lambda_k y_k(0) + beta_k P_0 and
+// b_k = lambda_k y_k(0) + beta_k P_1 (y_k(0) the start),
+//   sum_k a_k e^(lambda_k t) - G (P_0 - P_1) <= w'(t) <= sum_k b_k e^(lambda_k t) + G (P_0 - P_1),
+// G = sum_k beta_k, each exponential term between its values at the ends. Under a constant loss w'
+// is sum_k a_k e^(lambda_k t) itself, with at most one root: only a fall after a rise has a maximum
+// inside.
+bool monotone(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
+              const PieceResponse& r) noexcept {
+  double gain = 0.0, low = 0.0, high = 0.0, first = 0.0, last = 0.0;
+  for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+    const double free = net.rate(k) * start.mode[k];
+    const double a = free + net.gain(k) * r.start_loss_w;
+    const double b = free + net.gain(k) * r.end_loss_w;
+    gain += net.gain(k);
+    low += std::min(a, a * r.decay[k]);
+    high += std::max(b, b * r.decay[k]);
+    first += a;
+    last += a * r.decay[k];
+  }
+  if (p.constant) return !(first > 0.0 && last < 0.0);
+  const double drop = gain * (r.start_loss_w - r.end_loss_w);
+  return low - drop >= 0.0 || high + drop <= 0.0;
 }
 
 // nullopt where a decay is near a mode's rate, whose coefficients would then cancel.
@@ -132,19 +102,12 @@ std::optional<WindingSum> winding_sum(const ThermalNetwork& net, const Exponenti
   return w;
 }
 
-}  // namespace
-
-PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
-               const PieceStep& end, double tau_end, double floor_rise,
-               double limit_rise) noexcept {
-  // Nothing inside could be the highest yet or reach the limit: the ends are all.
-  const double start_rise = net.winding_rise(start);
-  const double end_rise = net.winding_rise(end.state);
-  const double start_loss_w = loss_at(p, 0.0);
-  const double whole_bound = bound_from(net, start, start_loss_w, tau_end);
-  if (whole_bound <= std::max({floor_rise, start_rise, end_rise}) && !(whole_bound >= limit_rise)) {
-    return {std::max(start_rise, end_rise), kNaN};
-  }
+// Looks inside a piece from `start` to `end_state` for its maxima and the limit, as scan
+// describes; the loss at the start is start_loss_w.
+PieceScan scan_inside(const ThermalNetwork& net, const LossPiece& p,
+                      const ThermalNetwork::State& start, const ThermalNetwork::State& end_state,
+                      double tau_end, double start_loss_w, double floor_rise,
+                      double limit_rise) noexcept {
   const std::optional<WindingSum> sum = p.on_arc ? std::nullopt : winding_sum(net, p.loss, start);
   const auto rise_at = [&](double tau) {
     return sum ? sum->rise(tau) : net.winding_rise(advance(net, p, start, tau).state);
@@ -173,10 +136,11 @@ PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwo
       node.rise = net.winding_rise(node.state);
       node.slope = net.winding_slope(node.state, node.loss_w);
     } else if (inside && sum) {
-      node.rise = sum->rise(node.tau);
-      node.slope = sum->slope(node.tau);
+      const std::array<double, 2> at = sum->rise_and_slope(node.tau);
+      node.rise = at[0];
+      node.slope = at[1];
     } else {
-      node.state = i == 0 ? start : inside ? advance(net, p, start, node.tau).state : end.state;
+      node.state = i == 0 ? start : inside ? advance(net, p, start, node.tau).state : end_state;
       node.loss_w = i == 0 ? start_loss_w : sum ? 0.0 : loss_at(p, node.tau);  // sum: not read
       node.rise = net.winding_rise(node.state);
       node.slope = sum ? sum->slope(node.tau) : net.winding_slope(node.state, node.loss_w);
@@ -212,6 +176,41 @@ PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwo
     break;
   }
   return out;
+}
+
+}  // namespace
+
+PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
+               const PieceResponse& r, const PieceStep& end, double tau_end, double floor_rise,
+               double limit_rise, std::vector<DeferredPiece>* later) noexcept {
+  // Nothing inside could be the highest yet or reach the limit, or w has no maximum inside and
+  // does not reach the limit: the ends are all.
+  const double start_rise = net.winding_rise(start);
+  const double end_rise = net.winding_rise(end.state);
+  const double whole_bound = bound_from(net, start, r.start_loss_w, tau_end, r.decay);
+  const bool below_limit = !(whole_bound >= limit_rise);
+  if (below_limit &&
+      (whole_bound <= std::max({floor_rise, start_rise, end_rise}) || monotone(net, p, start, r))) {
+    return {std::max(start_rise, end_rise), kNaN};
+  }
+  if (later != nullptr && below_limit && !p.on_arc) {
+    DeferredPiece& d = later->emplace_back();
+    d.piece = p;
+    d.piece.motion = nullptr;  // the loss is all a piece off the arc needs
+    d.start = start;
+    d.end = end.state;
+    d.tau_end = tau_end;
+    d.bound = whole_bound;
+    return {std::max(start_rise, end_rise), kNaN};
+  }
+  return scan_inside(net, p, start, end.state, tau_end, r.start_loss_w, floor_rise, limit_rise);
+}
+
+double scan_deferred(const ThermalNetwork& net, const DeferredPiece& d,
+                     double floor_rise) noexcept {
+  return scan_inside(net, d.piece, d.start, d.end, d.tau_end, loss_at(d.piece, 0.0), floor_rise,
+                     kNaN)
+      .peak_rise;
 }
 
 }  // namespace drivesweep::match_detail

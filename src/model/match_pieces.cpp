@@ -16,6 +16,13 @@ constexpr std::array<double, 4> kNodes{0.1834346424956498, 0.5255324099163290, 0
 constexpr std::array<double, 4> kWeights{0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
                                          0.1012285362903763};
 constexpr double kQuadratureTolerance = 1e-13;
+// Gauss-Legendre's 4 points (the positive half) and weights, a coarser rule to check the 8-point
+// one against: on an analytic integrand the 8-point rule's error is about the square of the
+// 4-point one's (relative), so where the two agree to kRulesAgree the 8-point rule is taken as
+// it is, its error about 1e-16; elsewhere the halving below decides.
+constexpr std::array<double, 2> kCoarseNodes{0.3399810435848563, 0.8611363115940526};
+constexpr std::array<double, 2> kCoarseWeights{0.6521451548625461, 0.3478548451374538};
+constexpr double kRulesAgree = 1e-8;
 constexpr int kMaxHalvings = 40;
 
 // On a battery arc at point u: the loss P = I_3^2 R = s^2 / (4 R) times dt/du's size
@@ -36,27 +43,35 @@ struct ArcLoss {
   }
   // Each mode's integrand at u for the convolution to time tau.
   [[nodiscard]] Modes integrand(const ThermalNetwork& net, double u, double tau) const noexcept {
-    const double s = arc->s_at(u);
+    const double torque = std::exp(u);  // e^u, shared by s and the time
+    const double s = arc->s_at_torque(torque);
     const double weight = scale * (s * s + q);
-    const double age = tau - arc->time_from(*start, u);
+    const double age = tau - arc->time_from(*start, u, torque);
     return {weight * std::exp(net.rate(0) * age), weight * std::exp(net.rate(1) * age)};
   }
 };
 
-Modes gauss_legendre(const ArcLoss& f, const ThermalNetwork& net, double lo, double hi,
-                     double tau) noexcept {
+template <std::size_t n>
+Modes gauss_legendre(const ArcLoss& f, const ThermalNetwork& net, double lo, double hi, double tau,
+                     const std::array<double, n>& nodes,
+                     const std::array<double, n>& weights) noexcept {
   const double mid = 0.5 * (lo + hi);
   const double half = 0.5 * (hi - lo);
   Modes sum{};
-  for (std::size_t i = 0; i < kNodes.size(); ++i) {
-    const Modes left = f.integrand(net, mid - half * kNodes[i], tau);
-    const Modes right = f.integrand(net, mid + half * kNodes[i], tau);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Modes left = f.integrand(net, mid - half * nodes[i], tau);
+    const Modes right = f.integrand(net, mid + half * nodes[i], tau);
     for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
-      sum[k] += kWeights[i] * (left[k] + right[k]);
+      sum[k] += weights[i] * (left[k] + right[k]);
     }
   }
   for (double& x : sum) x *= half;
   return sum;
+}
+
+Modes gauss_legendre(const ArcLoss& f, const ThermalNetwork& net, double lo, double hi,
+                     double tau) noexcept {
+  return gauss_legendre(f, net, lo, hi, tau, kNodes, kWeights);
 }
 
 // int_lo^hi of the integrand, halving an interval until its two halves agree with it to the
@@ -71,6 +86,12 @@ Modes adaptive_quadrature(const ArcLoss& f, const ThermalNetwork& net, double lo
   std::array<Interval, kMaxHalvings + 2> stack{};
   std::size_t size = 0;
   const Modes whole = gauss_legendre(f, net, lo, hi, tau);
+  const Modes coarse = gauss_legendre(f, net, lo, hi, tau, kCoarseNodes, kCoarseWeights);
+  bool rules_agree = true;
+  for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+    rules_agree = rules_agree && std::fabs(whole[k] - coarse[k]) <= kRulesAgree * whole[k];
+  }
+  if (rules_agree) return whole;
   const Modes tolerance{kQuadratureTolerance * whole[0], kQuadratureTolerance * whole[1]};
   stack[size++] = {lo, hi, whole, 0};
   Modes total{};
@@ -103,69 +124,83 @@ double arc_point(const LossPiece& p, double tau) noexcept {
 
 // The loss on a phase of a motion: constant (I_p^2 R) on a flat phase and at a held speed; on a
 // full-duty phase, with I_p = I_n + j0 e^(-s/T), R (I_n^2 + 2 I_n j0 e^(-s/T) + j0^2 e^(-2s/T)).
-LossPiece phase_piece(const PhysicalMotion& motion, std::size_t i, double tau) noexcept {
+// Every field of a piece written in place (no temporary: a motion's pieces are rewritten each
+// time a segment is solved at a new resistance).
+void set_piece(LossPiece& piece, double duration_s, bool constant, bool on_arc,
+               const PhysicalMotion* motion, std::size_t phase, double pack_current_a) noexcept {
+  piece.duration_s = duration_s;
+  piece.constant = constant;
+  piece.on_arc = on_arc;
+  piece.arc_u_end = 0.0;
+  piece.motion = motion;
+  piece.phase = phase;
+  piece.pack_current_a = pack_current_a;
+}
+
+void set_constant_loss(ExponentialLoss& loss, double loss_w) noexcept {
+  loss.coefficient = {loss_w, 0.0, 0.0};
+  loss.decay = {0.0, 0.0, 0.0};
+  loss.terms = 1;
+}
+
+void set_phase_piece(const PhysicalMotion& motion, std::size_t i, double tau,
+                     LossPiece& piece) noexcept {
   const PhysicalCurve& curve = motion.curve();
   const PhysicalConstants& c = curve.constants();
   const PhysicalMotion::Phase& p = motion[i];
   const double r = c.motor_resistance_ohm;
-  LossPiece piece;
-  piece.duration_s = tau;
-  piece.motion = &motion;
-  piece.phase = i;
   switch (p.kind) {
     case Kind::constant_accel: {
       const double current =
           p.segment == SegmentKind::traction_limited ? curve.traction_current() : c.phase_limit_a;
-      piece.loss = ExponentialLoss::constant(current * current * r);
-      return piece;
+      set_piece(piece, tau, true, false, &motion, i, 0.0);
+      set_constant_loss(piece.loss, current * current * r);
+      return;
     }
     case Kind::exponential: {
       const double balance = curve.balancing_current();
       const double series = r + c.motors_on_pack * c.battery_resistance_ohm;
       const double j0 = c.torque_constant_nm_per_a / series * (p.omega_target - p.omega_start);
       const double decay = 1.0 / p.time_constant_s;
-      piece.constant = false;
+      set_piece(piece, tau, false, false, &motion, i, 0.0);
       piece.loss.terms = 3;
       piece.loss.coefficient = {r * balance * balance, 2.0 * r * balance * j0, r * j0 * j0};
       piece.loss.decay = {0.0, decay, 2.0 * decay};
-      return piece;
+      return;
     }
     case Kind::battery_arc:
-      piece.constant = false;
-      piece.on_arc = true;
-      return piece;
+      set_piece(piece, tau, false, true, &motion, i, 0.0);
+      piece.loss = ExponentialLoss{};  // not read on the arc
+      return;
     case Kind::hold:
       break;
   }
   const double current = curve.phase_current(p.omega_start);
-  piece.loss = ExponentialLoss::constant(current * current * r);
-  return piece;
+  set_piece(piece, tau, true, false, &motion, i, 0.0);
+  set_constant_loss(piece.loss, current * current * r);
 }
 
 }  // namespace
 
-LossPiece constant_piece(double loss_w, double pack_current_a, double duration_s) noexcept {
-  LossPiece p;
-  p.duration_s = duration_s;
-  p.loss = ExponentialLoss::constant(loss_w);
-  p.pack_current_a = pack_current_a;
-  return p;
+void set_constant_piece(LossPiece& p, double loss_w, double pack_current_a,
+                        double duration_s) noexcept {
+  set_piece(p, duration_s, true, false, nullptr, 0, pack_current_a);
+  set_constant_loss(p.loss, loss_w);
 }
 
-LossPieces motion_pieces(const PhysicalMotion& motion,
-                         const PhysicalMotion::Instant& end) noexcept {
-  LossPieces out;
+void motion_pieces(const PhysicalMotion& motion, const PhysicalMotion::Instant& end,
+                   LossPieces& out) noexcept {
+  out.count = 0;
   for (std::size_t i = 0; i <= end.phase && i < motion.size(); ++i) {
     const PhysicalMotion::Phase& p = motion[i];
     const double tau = i == end.phase ? std::max(0.0, end.t_s - p.t_start_s) : p.duration_s;
-    LossPiece piece = phase_piece(motion, i, tau);
+    LossPiece& piece = out.piece[out.count++];
+    set_phase_piece(motion, i, tau, piece);
     if (piece.on_arc) {
       piece.arc_u_end =
           i == end.phase ? end.arc_u : (p.duration_s == tau ? p.u_end : arc_point(piece, tau));
     }
-    out.piece[out.count++] = piece;
   }
-  return out;
 }
 
 double loss_at(const LossPiece& p, double tau) noexcept {
@@ -184,14 +219,70 @@ double pack_current_at(const LossPiece& p, double tau) noexcept {
   return curve.pack_draw(p.motion->omega_in(phase, tau)).pack_current_a;
 }
 
+namespace {
+
+// At or above this gap times tau a difference quotient of two exponentials is their difference
+// over the gap, which then loses at most a few ulps (it is at least 1 - 1/e of the larger);
+// below it, expm1 of the gap keeps it from cancelling.
+constexpr double kDirectDifference = 1.0;
+
+// e^(lambda tau) and int_0^tau e^(lambda (tau - s)) ds = (e^(lambda tau) - 1) / lambda from
+// e^(lambda tau) - 1.
+double decay_of(double mode_less_one) noexcept { return 1.0 + mode_less_one; }
+double constant_quotient(double mode_less_one, double rate) noexcept {
+  return mode_less_one / rate;
+}
+
+// An exponential-sum loss's response over tau, from as few exponentials as the identities allow:
+// each mode's e^(lambda_k tau) - 1 and each term's e^(-rho_j tau) - 1 (a term decaying twice as
+// fast as another from that one's, e^(2x) - 1 = (e^x - 1)(e^x + 1)), which serve the decays, the
+// convolutions int_0^tau e^(lambda_k (tau - s)) e^(-rho_j s) ds, the heat and the loss at tau.
+void respond_to_exponentials(const ThermalNetwork& net, const ExponentialLoss& loss, double tau,
+                             PieceResponse& r, Modes& convolution) noexcept {
+  std::array<double, ExponentialLoss::kMaxTerms> less_one{}, term{};  // e^(-rho_j tau) (- 1)
+  r.heat_j = r.end_loss_w = r.start_loss_w = 0.0;
+  for (std::size_t j = 0; j < loss.terms; ++j) {
+    const double rho = loss.decay[j];
+    std::size_t half = 0;
+    while (half < j && !(loss.decay[half] > 0.0 && loss.decay[half] * 2.0 == rho)) ++half;
+    less_one[j] = rho == 0.0 ? 0.0
+                  : half < j ? less_one[half] * (2.0 + less_one[half])
+                             : std::expm1(-rho * tau);
+    term[j] = 1.0 + less_one[j];
+    r.heat_j += loss.coefficient[j] * (rho == 0.0 ? tau : -less_one[j] / rho);
+    r.end_loss_w += loss.coefficient[j] * term[j];
+    r.start_loss_w += loss.coefficient[j];
+  }
+  for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+    const double rate = net.rate(k);
+    const double mode_less_one = std::expm1(rate * tau);
+    r.decay[k] = decay_of(mode_less_one);
+    double sum = 0.0;
+    for (std::size_t j = 0; j < loss.terms; ++j) {
+      const double rho = loss.decay[j];
+      const double gap = rate + rho;  // the quotient's (lambda_k - (-rho_j))
+      double quotient = 0.0;
+      if (rho == 0.0) {
+        quotient = constant_quotient(mode_less_one, rate);
+      } else if (std::fabs(gap) * tau >= kDirectDifference) {
+        quotient = (r.decay[k] - term[j]) / gap;
+      } else {
+        quotient =
+            exponential_difference_quotient(rate, -rho, tau, gap > 0.0 ? r.decay[k] : term[j]);
+      }
+      sum += loss.coefficient[j] * quotient;
+    }
+    convolution[k] = sum;
+  }
+}
+
+}  // namespace
+
 PieceResponse response(const ThermalNetwork& net, const LossPiece& p, double tau) noexcept {
   PieceResponse r;
   Modes convolution{};
   if (!p.on_arc) {
-    for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
-      convolution[k] = p.loss.convolution(net.rate(k), tau);
-    }
-    r.heat_j = p.loss.heat(tau);
+    respond_to_exponentials(net, p.loss, tau, r, convolution);
   } else {
     const PhysicalMotion::Phase& phase = (*p.motion)[p.phase];
     const double u = tau >= p.duration_s ? p.arc_u_end : arc_point(p, tau);
@@ -199,11 +290,38 @@ PieceResponse response(const ThermalNetwork& net, const LossPiece& p, double tau
       convolution = adaptive_quadrature(ArcLoss(*p.motion, phase), net, u, phase.arc_start.u, tau);
     }
     r.heat_j = p.motion->arc()->heat_from(phase.arc_start, u);
+    const double current = p.motion->arc()->current_at(u);
+    r.end_loss_w = current * current * p.motion->curve().constants().motor_resistance_ohm;
+    r.start_loss_w = loss_at(p, 0.0);
+    for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+      r.decay[k] = std::exp(net.rate(k) * tau);
+    }
   }
   for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
-    r.decay[k] = std::exp(net.rate(k) * tau);
     r.forced[k] = net.gain(k) * convolution[k];
   }
+  return r;
+}
+
+ConstantLossResponse::ConstantLossResponse(const ThermalNetwork& net, double tau_s) noexcept
+    : tau(tau_s) {
+  for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+    const double mode_less_one = std::expm1(net.rate(k) * tau);
+    decay[k] = decay_of(mode_less_one);
+    quotient[k] = constant_quotient(mode_less_one, net.rate(k));
+  }
+}
+
+// As respond_to_exponentials for one constant term: its sums start from 0, and e^(-0 tau) = 1.
+PieceResponse ConstantLossResponse::at(const ThermalNetwork& net, double loss_w) const noexcept {
+  PieceResponse r;
+  r.decay = decay;
+  for (std::size_t k = 0; k < ThermalNetwork::kModes; ++k) {
+    r.forced[k] = net.gain(k) * (0.0 + loss_w * quotient[k]);
+  }
+  r.heat_j = 0.0 + loss_w * tau;
+  r.end_loss_w = 0.0 + loss_w * 1.0;
+  r.start_loss_w = 0.0 + loss_w;
   return r;
 }
 

@@ -2,11 +2,13 @@
 // A match segment's winding loss, piece by piece, and the thermal network's exact response to
 // each piece (docs/match-model.md): the loss is constant on a push, a rest and a flat phase of a
 // motion, a sum of exponentials on a full-duty phase (i_p = I_n + j0 e^(-s/T)), and on a
-// battery-limited arc the convolution is integrated by adaptive Gauss-Legendre quadrature in the
-// arc's point u (t(u) is a closed form there), to 1e-13 relative.
+// battery-limited arc the convolution is integrated by Gauss-Legendre quadrature in the arc's
+// point u (t(u) is a closed form there): 8 points where a 4-point rule agrees with them to 1e-8
+// (the 8-point rule's error then about 1e-16), else adaptively, to 1e-13 relative.
 
 #include <array>
 #include <cstddef>
+#include <vector>
 
 #include "drivesweep/model/physical_motion.hpp"
 #include "drivesweep/model/thermal_network.hpp"
@@ -31,12 +33,12 @@ struct LossPieces {
   std::size_t count = 0;
 };
 
-// A push or a rest: a constant loss and pack current over duration_s.
-[[nodiscard]] LossPiece constant_piece(double loss_w, double pack_current_a,
-                                       double duration_s) noexcept;
+// A push or a rest, written into p: a constant loss and pack current over duration_s.
+void set_constant_piece(LossPiece& p, double loss_w, double pack_current_a,
+                        double duration_s) noexcept;
 // The pieces of a motion from rest to `end` (a finite instant of it).
-[[nodiscard]] LossPieces motion_pieces(const PhysicalMotion& motion,
-                                       const PhysicalMotion::Instant& end) noexcept;
+void motion_pieces(const PhysicalMotion& motion, const PhysicalMotion::Instant& end,
+                   LossPieces& out) noexcept;
 
 [[nodiscard]] double loss_at(const LossPiece& p, double tau) noexcept;          // W
 [[nodiscard]] double pack_current_at(const LossPiece& p, double tau) noexcept;  // M i_b, A
@@ -66,20 +68,50 @@ void arc_nodes(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwo
 struct PieceResponse {
   ThermalNetwork::Modes decay{}, forced{};
   double heat_j = 0;
+  double start_loss_w = 0, end_loss_w = 0;  // the loss at the start and after tau
   [[nodiscard]] PieceStep from(const ThermalNetwork::State& start) const noexcept;
 };
 [[nodiscard]] PieceResponse response(const ThermalNetwork& net, const LossPiece& p,
                                      double tau) noexcept;
 
-// Over the piece's first tau_end (whose end is `end`): the highest winding rise (its ends and
-// any maximum inside that could be above floor_rise, the highest yet), and the first tau where
-// the winding rise reaches limit_rise (NaN when it does not, or when limit_rise is NaN).
+// The response to a constant loss over a fixed tau is linear in the loss: what does not depend on
+// it (e^(lambda_k tau) and (e^(lambda_k tau) - 1) / lambda_k), computed once; at(loss) gives the
+// same bits as response() of a constant piece of that loss and duration tau.
+struct ConstantLossResponse {
+  double tau = 0;
+  ThermalNetwork::Modes decay{}, quotient{};
+  ConstantLossResponse() = default;
+  ConstantLossResponse(const ThermalNetwork& net, double tau_s) noexcept;
+  [[nodiscard]] PieceResponse at(const ThermalNetwork& net, double loss_w) const noexcept;
+};
+
+// A piece left for later (not on a battery arc, so its loss is all it needs): from `start` to
+// `end` over its first tau_end, its winding rise at most `bound`.
+struct DeferredPiece {
+  LossPiece piece;
+  ThermalNetwork::State start, end;
+  double tau_end = 0;
+  double bound = 0;
+};
+
+// Over the piece's first tau_end (whose response is `r` and end `end`): the highest winding rise
+// (its ends and any maximum inside that could be above floor_rise, the highest yet), and the
+// first tau where the winding rise reaches limit_rise (NaN when it does not, or when limit_rise
+// is NaN). Where w is monotone over the piece (from bounds on its slope) the ends are all. With
+// `later`, a piece off the arc that cannot reach the limit but may hold a maximum inside above
+// its ends is not looked into: it is appended to *later, and the answer is its ends; the caller
+// looks into it (scan_deferred) only if it could still hold the highest rise of all.
 struct PieceScan {
   double peak_rise = 0;
   double limit_tau = 0;
 };
 [[nodiscard]] PieceScan scan(const ThermalNetwork& net, const LossPiece& p,
-                             const ThermalNetwork::State& start, const PieceStep& end,
-                             double tau_end, double floor_rise, double limit_rise) noexcept;
+                             const ThermalNetwork::State& start, const PieceResponse& r,
+                             const PieceStep& end, double tau_end, double floor_rise,
+                             double limit_rise,
+                             std::vector<DeferredPiece>* later = nullptr) noexcept;
+// A deferred piece's highest winding rise, as scan finds it with floor_rise and no limit.
+[[nodiscard]] double scan_deferred(const ThermalNetwork& net, const DeferredPiece& d,
+                                   double floor_rise) noexcept;
 
 }  // namespace drivesweep::match_detail

@@ -22,6 +22,8 @@ constexpr double kCoulombsPerMilliampHour = 3.6;
 constexpr double kResistanceReferenceC = 25.0;
 // Bounds a match's work for any accepted input (segments of a microsecond over an hour).
 constexpr std::size_t kMaxSegments = 10'000'000;
+// Room for the pieces a match usually leaves for its end, so that few need a second allocation.
+constexpr std::size_t kDeferredReserve = 64;
 
 MatchOutcome unreachable() noexcept {
   MatchOutcome o;
@@ -48,37 +50,38 @@ struct SegmentSolution {
 };
 
 // A sprint or a turn solved at one frozen resistance: the curve, the motion from rest (which
-// refers to the curve, so the two stay where they were built), the instant it covers its
-// distance, and the segment's solution.
+// refers to the curve, so the two stay where they were built) and the instant it covers its
+// distance; when reachable, it writes the segment's solution into `solution` (kept apart, and
+// reused, so that solving anew writes only the pieces it has).
 struct SolvedMotion {
   double resistance_ohm;
   PhysicalCurve curve;
   PhysicalMotion motion;
   PhysicalMotion::Instant end;
   bool reachable;
-  SegmentSolution solution;
 
   SolvedMotion(double r, const PhysicalConstants& c, double distance_m, double total_time_s,
-               const ThermalNetwork& net)
+               const ThermalNetwork& net, SegmentSolution& solution)
       : resistance_ohm(r),
         curve(c),
         motion(curve),
         end(motion.instant_at_distance(distance_m)),
         reachable(curve.moves() && end.t_s <= total_time_s) {
     if (!reachable) return;
-    solution.pieces = motion_pieces(motion, end);
+    motion_pieces(motion, end, solution.pieces);
     solution.respond(net);
     solution.duration_s = end.t_s;
-    solution.charge_c = sprint_totals(motion, end).charge_c;
+    solution.charge_c = sprint_charge_c(motion, end);
   }
   SolvedMotion(const SolvedMotion&) = delete;
   SolvedMotion& operator=(const SolvedMotion&) = delete;
 };
 
-// A push or a rest at one frozen resistance (a rest's does not depend on it).
+// A push or a rest, solved at resistance_ohm (a rest's does not depend on it); its solution is
+// the slot's.
 struct SolvedStill {
   double resistance_ohm = kNaN;
-  SegmentSolution solution;
+  std::optional<ConstantLossResponse> unit;  // a push's, over its duration
 };
 
 class MatchRun {
@@ -90,12 +93,15 @@ class MatchRun {
         m_(m),
         trace_(trace),
         dc_(derive_constants(d)),
+        straight_(physical_constants(d, dc_, Axle::front)),
         net_(d.motor_winding_to_case_k_per_w, d.motor_case_to_ambient_k_per_w,
              d.motor_heat_capacity_j_per_k, d.motor_case_heat_capacity_j_per_k),
         motions_(m.cycle.size()),
-        stills_(m.cycle.size()) {
+        stills_(m.cycle.size()),
+        solutions_(m.cycle.size()) {
     if (d.has_winding_limit()) limit_rise_ = d.motor_max_winding_temperature_c - ambient();
     if (d.has_footprint()) pivot_ = pivot_geometry(d);
+    deferred_.reserve(kDeferredReserve);
   }
 
   MatchOutcome run() {
@@ -106,6 +112,7 @@ class MatchRun {
       if (!run_segment(slot, number)) return unreachable();
       ++number;
     }
+    settle_deferred();
     return outcome();
   }
 
@@ -119,10 +126,11 @@ class MatchRun {
                                                 (winding_c - kResistanceReferenceC));
   }
 
+  // physical_constants at winding resistance r (the only constant that depends on it).
   [[nodiscard]] PhysicalConstants straight_constants(double r) const noexcept {
-    Design hot = d_;
-    hot.motor_resistance_ohm = r;
-    return physical_constants(hot, dc_, Axle::front);
+    PhysicalConstants c = straight_;
+    c.motor_resistance_ohm = r;
+    return c;
   }
 
   // The slot's sprint or turn at resistance r, solved again only when r has changed.
@@ -132,36 +140,42 @@ class MatchRun {
     const MatchSegment& seg = m_.cycle[slot];
     const PhysicalConstants straight = straight_constants(r);
     if (seg.kind == Kind::sprint) {
-      cached.emplace(r, straight, seg.amount, s_.total_time_s, net_);
+      cached.emplace(r, straight, seg.amount, s_.total_time_s, net_, solutions_[slot]);
     } else {
       cached.emplace(r, pivot_constants(d_, dc_, straight, pivot_),
-                     seg.amount / pivot_.turn_rate_per_surface_m, s_.total_time_s, net_);
+                     seg.amount / pivot_.turn_rate_per_surface_m, s_.total_time_s, net_,
+                     solutions_[slot]);
     }
     return *cached;
   }
 
   // The slot's push or rest: a constant loss and pack current (a push's at resistance r: the
   // physical model's at omega = 0), solved again only when r has changed.
-  const SolvedStill& solved_still(std::size_t slot, double r) {
+  const SegmentSolution& solved_still(std::size_t slot, double r) {
     SolvedStill& cached = stills_[slot];
+    SegmentSolution& solution = solutions_[slot];
     const MatchSegment& seg = m_.cycle[slot];
     const bool push = seg.kind == Kind::push;
-    if (cached.solution.pieces.count == 1 && (!push || cached.resistance_ohm == r)) return cached;
+    if (solution.pieces.count == 1 && (!push || cached.resistance_ohm == r)) return solution;
     double loss = 0.0, pack = 0.0;
     if (push) {
-      const PhysicalCurve curve(straight_constants(r));
+      const PhysicalCurve curve(straight_constants(r), PhysicalCurve::kWithoutSegments);
       const double current = curve.phase_current(0.0);
       loss = current * current * r;
       pack = curve.pack_draw(0.0).pack_current_a;
     }
     cached.resistance_ohm = r;
-    cached.solution.pieces.count = 0;
-    cached.solution.pieces.piece[cached.solution.pieces.count++] =
-        constant_piece(loss, pack, seg.amount);
-    cached.solution.respond(net_);
-    cached.solution.duration_s = seg.amount;
-    cached.solution.charge_c = pack * seg.amount;
-    return cached;
+    solution.pieces.count = 1;
+    set_constant_piece(solution.pieces.piece[0], loss, pack, seg.amount);
+    if (push) {
+      if (!cached.unit) cached.unit.emplace(net_, seg.amount);
+      solution.responses[0] = cached.unit->at(net_, loss);
+    } else {
+      solution.respond(net_);
+    }
+    solution.duration_s = seg.amount;
+    solution.charge_c = pack * seg.amount;
+    return solution;
   }
 
   // The segment's solution and, for a motion, the motion; nullopt when it is unreachable.
@@ -173,11 +187,11 @@ class MatchRun {
   std::optional<Plan> plan(std::size_t slot, double r) {
     const MatchSegment& seg = m_.cycle[slot];
     if (seg.kind == Kind::rest || seg.kind == Kind::push) {
-      return Plan{&solved_still(slot, r).solution, nullptr};
+      return Plan{&solved_still(slot, r), nullptr};
     }
     const SolvedMotion& solved = solved_motion(slot, r);
     if (!solved.reachable) return std::nullopt;
-    return Plan{&solved.solution, &solved};
+    return Plan{&solutions_[slot], &solved};
   }
 
   // The pack's charge over the segment's first tau (coulombs).
@@ -185,7 +199,7 @@ class MatchRun {
     if (completed) return p.solution->charge_c;
     if (p.motion == nullptr) return p.solution->pieces.piece[0].pack_current_a * tau;
     const PhysicalMotion& motion = p.motion->motion;
-    return sprint_totals(motion, motion.instant_at_time(tau)).charge_c;
+    return sprint_charge_c(motion, motion.instant_at_time(tau));
   }
 
   bool run_segment(std::size_t slot, std::size_t number) {
@@ -202,10 +216,13 @@ class MatchRun {
       const double offset = piece_start(piece);
       if (i > 0 && !(offset < cut)) break;
       const double tau = std::max(0.0, std::min(piece.duration_s, cut - offset));
-      const PieceStep step =
-          tau == piece.duration_s ? sol.responses[i].from(x_) : advance(net_, piece, x_, tau);
+      const PieceResponse cut_response =
+          tau == piece.duration_s ? PieceResponse{} : response(net_, piece, tau);
+      const PieceResponse& r = tau == piece.duration_s ? sol.responses[i] : cut_response;
+      const PieceStep step = r.from(x_);
       if (trace_ != nullptr) trace_inside(number, slot, *p, i, offset, tau, charge_before);
-      const PieceScan found = scan(net_, piece, x_, step, tau, peak_rise_, limit_rise_);
+      const PieceScan found =
+          scan(net_, piece, x_, r, step, tau, peak_rise_, limit_rise_, &deferred_);
       peak_rise_ = std::max(peak_rise_, found.peak_rise);
       if (found.limit_tau == found.limit_tau) {
         limit_time_s_ = t0 + offset + found.limit_tau;
@@ -224,6 +241,17 @@ class MatchRun {
       ++sprints_;
     }
     return true;
+  }
+
+  // The pieces scan left for now: looked into, highest bound first, while one could hold a rise
+  // above the highest found (each stays at or below its bound).
+  void settle_deferred() {
+    std::sort(deferred_.begin(), deferred_.end(),
+              [](const DeferredPiece& a, const DeferredPiece& b) { return a.bound > b.bound; });
+    for (const DeferredPiece& d : deferred_) {
+      if (!(d.bound > peak_rise_)) break;
+      peak_rise_ = std::max(peak_rise_, scan_deferred(net_, d, peak_rise_));
+    }
   }
 
   // Where a piece starts in its segment.
@@ -302,10 +330,13 @@ class MatchRun {
   const Match& m_;
   std::vector<MatchSample>* trace_;
   DriveConstants dc_;
+  PhysicalConstants straight_;  // at R_m
   ThermalNetwork net_;
   PivotGeometry pivot_;
   std::vector<std::optional<SolvedMotion>> motions_;
   std::vector<SolvedStill> stills_;
+  std::vector<SegmentSolution> solutions_;  // each slot's, of its motion or its push or rest
+  std::vector<DeferredPiece> deferred_;
   ThermalNetwork::State x_{};  // T_w = T_c = T_a at the start
   double t_ = 0;
   double charge_c_ = 0;
