@@ -96,8 +96,9 @@ BuildableResult continuous_only(const Study& study, const ContinuousProblem& p, 
 }
 
 // The grid's verdict on a design the search found (not NLopt's): the run's judge's (across an
-// uncertain study's scenarios, its objective then the statistic), on the design's nominal
-// metrics. Every model evaluation is counted in `evaluations`.
+// uncertain study's scenarios, its objective then the statistic), with the design's nominal
+// metrics. `evaluations` counts one model evaluation per design checked (its nominal metrics)
+// and one per scenario it is judged or spread in.
 class FinalCheck {
  public:
   FinalCheck(const StudyEvaluation& evaluation, std::uint64_t& evaluations)
@@ -107,21 +108,21 @@ class FinalCheck {
 
   // The design with its nominal metrics and objective, when it is feasible.
   [[nodiscard]] std::optional<SearchPoint> feasible_point(const Design& d) {
-    const Evaluation e = evaluator_.evaluate(d);
     ++evaluations_;
-    // evaluate's verdict is the geometric one when that fails; else the judge judges the limits
-    // and the objective (at the nominal values as evaluate did).
-    if (fails_before_metrics(e.verdict)) return std::nullopt;
-    const Judgement j = judge_->judge(d, evaluator_.fit_belts(d));
+    BeltFits belts;
+    if (evaluator_.geometric_verdict(d, belts) != Verdict::feasible) return std::nullopt;
+    const Judgement j = judge_->judge(d, belts);
     evaluations_ += judge_->scenario_count();
     if (j.rejection.verdict != Verdict::feasible) return std::nullopt;
-    return SearchPoint{d, e.metrics, j.objective};
+    // The nominal metrics: the judge's, when it judged at the nominal values.
+    if (j.nominal_metrics != nullptr) return SearchPoint{d, *j.nominal_metrics, j.objective};
+    return SearchPoint{d, evaluator_.evaluate(d).metrics, j.objective};
   }
 
   // Each candidate's spread across the scenarios (none at the nominal values).
   void add_spreads(std::vector<Candidate>& candidates) {
     for (Candidate& c : candidates) {
-      c.robust = judge_->spread(c.design);
+      judge_->add_spread(c);
       evaluations_ += judge_->scenario_count();
     }
   }
