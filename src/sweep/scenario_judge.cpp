@@ -47,6 +47,11 @@ Judgement ScenarioJudge::judge_each_scenario(const Design& d, const ScenarioList
   return j;
 }
 
+void ScenarioJudge::add_spread(Candidate& c) {
+  c.robust = robust_.spread(c.design);
+  if (axes_) c.scenario_statistics = axes_->values(c.robust->statistic);
+}
+
 void ScenarioJudge::show_pareto_statistics() { robust_.stream_to(axes_.emplace(study_)); }
 
 }  // namespace drivesweep

@@ -17,11 +17,6 @@ std::unique_ptr<DesignJudge> StudyEvaluation::make_judge() const {
   return std::make_unique<NominalJudge>(study_, evaluator_);
 }
 
-std::unique_ptr<RobustJudge> StudyEvaluation::judge_across_scenarios() const {
-  if (!scenarios_) return nullptr;
-  return std::make_unique<RobustJudge>(study_, evaluator_, *scenarios_);
-}
-
 BaselineJudgement StudyEvaluation::baseline(std::optional<std::uint64_t> grid_index) const {
   const Design& d = study_.baseline->design;
   BaselineJudgement b;

@@ -14,7 +14,6 @@
 #include "drivesweep/model/metrics_batch.hpp"
 #include "drivesweep/sweep/grid.hpp"
 #include "drivesweep/sweep/grid_cursor.hpp"
-#include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
 #include "drivesweep/sweep/stop_request.hpp"
 #include "drivesweep/sweep/study_evaluation.hpp"
@@ -234,11 +233,8 @@ constexpr std::chrono::milliseconds kSpreadTimeAfterStop{300};
 // rest of its ranked list, noted in spreads_cut_at: its results cover what it finished.
 void add_spreads(const StudyEvaluation& evaluation, const std::atomic<bool>* stop,
                  SweepResult& result) {
-  const Study& study = evaluation.study();
-  const std::unique_ptr<RobustJudge> owned = evaluation.judge_across_scenarios();
-  RobustJudge& judge = *owned;
-  std::optional<AxisStatistics> axes;
-  if (!study.report.pareto.empty()) judge.stream_to(axes.emplace(study));
+  const std::unique_ptr<DesignJudge> judge = evaluation.make_judge();
+  if (!evaluation.study().report.pareto.empty()) judge->show_pareto_statistics();
   const auto deadline = std::chrono::steady_clock::now() + kSpreadTimeAfterStop;
   for (std::size_t i = 0; i < result.candidates.size(); ++i) {
     if (i > 0 && stop_requested(stop) && std::chrono::steady_clock::now() > deadline) {
@@ -247,9 +243,7 @@ void add_spreads(const StudyEvaluation& evaluation, const std::atomic<bool>* sto
       result.interrupted = true;
       return;
     }
-    Candidate& c = result.candidates[i];
-    c.robust = judge.spread(c.design);
-    if (axes) c.scenario_statistics = axes->values(c.robust->statistic);
+    judge->add_spread(result.candidates[i]);
   }
 }
 

@@ -69,8 +69,9 @@ class DesignJudge {
   // objective value and its "then" metric's (a search's point, judged earlier).
   [[nodiscard]] virtual RankKey rank_key_of(const Design& d, const Metrics& nominal_metrics,
                                             double objective, double secondary) const = 0;
-  // d's spread across the scenarios (none at the nominal values).
-  [[nodiscard]] virtual std::optional<RobustSpread> spread(const Design& d) = 0;
+  // Gives a ranked design its spread across the scenarios and, once show_pareto_statistics has
+  // been called, its statistics on the Pareto axes (nothing at the nominal values).
+  virtual void add_spread(Candidate& c) = 0;
 
   // Whether a design's verdict and rank key follow from its metrics at the nominal values, as
   // Evaluator::judge and Evaluator::rank_key give them: then designs whose motion is the same

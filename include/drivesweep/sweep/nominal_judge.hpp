@@ -24,7 +24,7 @@ class NominalJudge final : public DesignJudge {
                                     double) const override {
     return evaluator_.rank_key(nominal_metrics);
   }
-  [[nodiscard]] std::optional<RobustSpread> spread(const Design&) override { return std::nullopt; }
+  void add_spread(Candidate&) override {}
   [[nodiscard]] bool judges_nominal_metrics() const noexcept override { return true; }
   [[nodiscard]] std::uint64_t scenario_count() const noexcept override { return 0; }
   void show_pareto_statistics() override {}

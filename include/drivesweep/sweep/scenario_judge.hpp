@@ -30,9 +30,7 @@ class ScenarioJudge final : public DesignJudge {
                                     double secondary) const override {
     return robust_.rank_key(d, {{}, objective, secondary});
   }
-  [[nodiscard]] std::optional<RobustSpread> spread(const Design& d) override {
-    return robust_.spread(d);
-  }
+  void add_spread(Candidate& c) override;
   [[nodiscard]] bool judges_nominal_metrics() const noexcept override { return false; }
   [[nodiscard]] std::uint64_t scenario_count() const noexcept override {
     return robust_.scenario_count();

@@ -19,7 +19,6 @@
 #include "drivesweep/sweep/baseline_standing.hpp"
 #include "drivesweep/sweep/design_judge.hpp"
 #include "drivesweep/sweep/evaluator.hpp"
-#include "drivesweep/sweep/robust_judge.hpp"
 #include "drivesweep/sweep/scenario_set.hpp"
 #include "drivesweep/sweep/top_k.hpp"
 
@@ -56,9 +55,6 @@ class StudyEvaluation {
   // A judge for one thread: across the scenarios in an uncertain study (a ScenarioJudge), at the
   // nominal values otherwise (a NominalJudge). Refers to this evaluation: keep it alive.
   [[nodiscard]] std::unique_ptr<DesignJudge> make_judge() const;
-  // A RobustJudge across the scenarios for one thread, for the spreads of the ranked designs
-  // (null in a study without uncertainty).
-  [[nodiscard]] std::unique_ptr<RobustJudge> judge_across_scenarios() const;
 
   // Whether the run judges a baseline (the study names one; never in the nominal view).
   [[nodiscard]] bool has_baseline() const noexcept { return judges_baseline_; }
