@@ -147,10 +147,14 @@ TEST(DesignJudge, EachScenarioIsHeardOnceInOrder) {
       compute_metrics(d, uncertain.simulation, uncertain.distance_m)[Metric::time_to_distance_s]);
 }
 
+// The uncertain study's limit holds with a probability and its objective is a percentile: what
+// the nominal study drops, which the nominal view must not read.
 TEST(DesignJudge, NominalViewJudgesAsTheNominalStudyWithoutScenariosOrBaseline) {
   Study uncertain =
       judged_study(R"(, "uncertainty": {"parameters": {"friction_coefficient": [0.6, 1.1]}})");
   uncertain.baseline = Baseline{};
+  uncertain.constraints.limits[0].probability = 0.5;
+  uncertain.objective->statistic = parse_statistic("p50");
   const StudyEvaluation evaluation(uncertain);
   const StudyEvaluation view = StudyEvaluation::nominal_view(evaluation);
   EXPECT_TRUE(evaluation.has_baseline());

@@ -126,18 +126,13 @@ void check_search_ready(const StudyEvaluation& evaluation, double max_combinatio
 }  // namespace
 
 void check_ready_to_run(const Study& study, SearchMethod method, double max_designs) {
-  if (method == SearchMethod::nlopt) {
-    const StudyEvaluation evaluation(study);
-    check_search_ready(evaluation, max_designs);  // continuous axes are what an optimiser needs
-  } else {
-    check_grid_ready(study, max_designs);
-  }
+  check_ready_to_run(StudyEvaluation(study), method, max_designs);
 }
 
 void check_ready_to_run(const StudyEvaluation& evaluation, SearchMethod method,
                         double max_designs) {
   if (method == SearchMethod::nlopt) {
-    check_search_ready(evaluation, max_designs);
+    check_search_ready(evaluation, max_designs);  // continuous axes are what an optimiser needs
   } else {
     check_grid_ready(evaluation.study(), max_designs);
   }

@@ -31,10 +31,7 @@ Judgement NominalJudge::judge_each_scenario(const Design& d, const ScenarioListe
   e.metrics = compute_metrics(d, study_.simulation, study_.distance_m);
   evaluator_.set_belt_metrics(d, e.metrics);
   hear(d, e.metrics);
-  const Rejection r = evaluator_.judge(e.metrics);
-  e.verdict = r.verdict;
-  e.limit = r.limit;
-  e.objective = e.metrics[evaluator_.objective_metric()];
+  evaluator_.set_judgement(e);
   return judgement_of(e);
 }
 

@@ -142,6 +142,8 @@ class Evaluator {
   // unreachable; then unreachable if such a limit was passed over or the objective
   // (m[objective_metric()]) was not reached.
   [[nodiscard]] Rejection judge(const Metrics& m) const noexcept;
+  // Sets e's verdict, limit and objective from its metrics (judge's verdict).
+  void set_judgement(Evaluation& e) const noexcept;
   [[nodiscard]] Metric objective_metric() const noexcept { return objective_metric_; }
   [[nodiscard]] const SecondaryObjective& secondary() const noexcept { return secondary_; }
   // Where a feasible design with metrics m ranks: objective_key, then secondary_key.
@@ -172,8 +174,6 @@ class Evaluator {
     belts.rear = rear_belt(d);
     return belts.rear.fits;
   }
-  // Sets e's verdict, limit and objective from its metrics.
-  void set_judgement(Evaluation& e) const noexcept;
   // The fit of the pulleys to `belt`; one that always fits (NaN metrics) without a belt.
   [[nodiscard]] static BeltFit belt_fit(const BeltDrive* belt, double pulley_teeth,
                                         double motor_pulley_teeth) noexcept {
