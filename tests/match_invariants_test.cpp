@@ -145,28 +145,12 @@ TEST(MatchInvariants, TheNetworkSolvesItsOdeExactly) {
   loss.coefficient = {40.0, 300.0, -120.0};
   loss.decay = {0.0, -net.rate(1), 7.0};
   const double w0 = 12.0, c0 = 5.0, tau = 9.0;
-  auto slope = [&](double t, double w, double c, double& dw, double& dc) {
-    dw = (loss.at(t) - (w - c) / r_wc) / c_w;
-    dc = ((w - c) / r_wc - c / r_ca) / c_c;
-  };
-  double w = w0, c = c0, heat = 0.0;
-  const int steps = 90000;
-  const double h = tau / steps;
-  for (int i = 0; i < steps; ++i) {
-    const double t = i * h;
-    double a1, b1, a2, b2, a3, b3, a4, b4;
-    slope(t, w, c, a1, b1);
-    slope(t + h / 2, w + h / 2 * a1, c + h / 2 * b1, a2, b2);
-    slope(t + h / 2, w + h / 2 * a2, c + h / 2 * b2, a3, b3);
-    slope(t + h, w + h * a3, c + h * b3, a4, b4);
-    w += h * (a1 + 2 * a2 + 2 * a3 + a4) / 6;
-    c += h * (b1 + 2 * b2 + 2 * b3 + b4) / 6;
-    heat += h * (loss.at(t) + 4 * loss.at(t + h / 2) + loss.at(t + h)) / 6;
-  }
+  const test::NetworkByRk4 want =
+      test::network_by_rk4(r_wc, r_ca, c_w, c_c, loss, w0, c0, tau, 90000);
   const ThermalNetwork::State end = net.after(net.from_rises(w0, c0), loss, tau);
-  EXPECT_TRUE(near_rel(net.winding_rise(end), w, 1e-12));
-  EXPECT_TRUE(near_rel(net.case_rise(end), c, 1e-12));
-  EXPECT_TRUE(near_rel(loss.heat(tau), heat, 1e-12));
+  EXPECT_TRUE(near_rel(net.winding_rise(end), want.winding_rise, 1e-12));
+  EXPECT_TRUE(near_rel(net.case_rise(end), want.case_rise, 1e-12));
+  EXPECT_TRUE(near_rel(loss.heat(tau), want.heat_j, 1e-12));
 }
 
 TEST(MatchInvariants, TheTraceRunsFromTheStartToTheEndThroughEveryStep) {

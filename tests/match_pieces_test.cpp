@@ -14,6 +14,7 @@
 #include "drivesweep/model/simulation_settings.hpp"
 #include "drivesweep/model/thermal_network.hpp"
 #include "model/match_pieces.hpp"
+#include "support/match_cycles.hpp"
 #include "support/near.hpp"
 
 namespace drivesweep {
@@ -34,33 +35,6 @@ LossPiece exponential_piece(const ExponentialLoss& loss, double tau) {
   return p;
 }
 
-struct ByHand {
-  double winding_rise, case_rise, heat_j;
-};
-
-// RK4 on C_w w' = P - (w - c) / R_wc, C_c c' = (w - c) / R_wc - c / R_ca; Simpson for int P.
-ByHand rk4(const ExponentialLoss& loss, double w0, double c0, double tau) {
-  auto slope = [&](double t, double w, double c, double& dw, double& dc) {
-    dw = (loss.at(t) - (w - c) / kRwc) / kCw;
-    dc = ((w - c) / kRwc - c / kRca) / kCc;
-  };
-  double w = w0, c = c0, heat = 0.0;
-  const int steps = 40000;
-  const double h = tau / steps;
-  for (int i = 0; i < steps; ++i) {
-    const double t = i * h;
-    double a1, b1, a2, b2, a3, b3, a4, b4;
-    slope(t, w, c, a1, b1);
-    slope(t + h / 2, w + h / 2 * a1, c + h / 2 * b1, a2, b2);
-    slope(t + h / 2, w + h / 2 * a2, c + h / 2 * b2, a3, b3);
-    slope(t + h, w + h * a3, c + h * b3, a4, b4);
-    w += h * (a1 + 2 * a2 + 2 * a3 + a4) / 6;
-    c += h * (b1 + 2 * b2 + 2 * b3 + b4) / 6;
-    heat += h * (loss.at(t) + 4 * loss.at(t + h / 2) + loss.at(t + h)) / 6;
-  }
-  return {w, c, heat};
-}
-
 TEST(MatchPieces, AResponseSolvesTheNetworksOdeExactly) {
   const ThermalNetwork net(kRwc, kRca, kCw, kCc);
   const double fast = -net.rate(1);
@@ -75,7 +49,8 @@ TEST(MatchPieces, AResponseSolvesTheNetworksOdeExactly) {
     const double w0 = 12.0, c0 = 5.0;
     const PieceResponse r = match_detail::response(net, exponential_piece(loss, tau), tau);
     const match_detail::PieceStep step = r.from(net.from_rises(w0, c0));
-    const ByHand want = rk4(loss, w0, c0, tau);
+    const test::NetworkByRk4 want =
+        test::network_by_rk4(kRwc, kRca, kCw, kCc, loss, w0, c0, tau, 40000);
     EXPECT_TRUE(near_rel(net.winding_rise(step.state), want.winding_rise, 1e-12)) << mu;
     EXPECT_TRUE(near_rel(net.case_rise(step.state), want.case_rise, 1e-12)) << mu;
     EXPECT_TRUE(near_rel(step.heat_j, want.heat_j, 1e-12)) << mu;
@@ -111,16 +86,7 @@ TEST(MatchPieces, APushsResponseOnceForItsDurationIsThePlainResponse) {
 // the curvature's share of a step) and never below it.
 TEST(MatchPieces, TheHottestMomentInsideAPieceIsFoundOverAWholeMatch) {
   for (const double battery_limit : {0.0, 25.0}) {
-    Design d;
-    d.speed_factor = 1.0;
-    d.motor_resistance_ohm = 0.06;
-    d.motor_no_load_current_a = 1.2;
-    d.battery_resistance_ohm = 0.015;
-    d.esc_battery_current_limit_a = battery_limit;
-    d.motor_winding_to_case_k_per_w = 0.1;
-    d.motor_case_to_ambient_k_per_w = 2.0;
-    d.motor_heat_capacity_j_per_k = 5.0;
-    d.motor_case_heat_capacity_j_per_k = 300.0;
+    const Design d = test::light_winding_tied_to_case(battery_limit);
     Match m;
     m.duration_s = 30.0;
     m.cycle = {{Kind::sprint, 14.0}, {Kind::rest, 3.0}, {Kind::sprint, 6.0}, {Kind::rest, 1.0}};

@@ -216,21 +216,11 @@ TEST(MatchRk4, AWindingThatReachesItsLimitWhilePushing) {
 namespace drivesweep {
 namespace {
 
-// A light winding tied closely to its case: a long sprint heats it while the current is high and
-// cools it as the current falls near top speed, so its highest temperature is inside the sprint
-// (on a full-duty phase, and with a battery limit on a battery-limited arc).
+// A light winding tied closely to its case, hottest inside the sprint (on a full-duty phase, and
+// with a battery limit on a battery-limited arc).
 TEST(MatchRk4, AWindingHottestInsideASprint) {
   for (const double battery_limit : {0.0, 25.0}) {
-    Design d;
-    d.speed_factor = 1.0;
-    d.motor_resistance_ohm = 0.06;
-    d.motor_no_load_current_a = 1.2;
-    d.battery_resistance_ohm = 0.015;
-    d.esc_battery_current_limit_a = battery_limit;
-    d.motor_winding_to_case_k_per_w = 0.1;
-    d.motor_case_to_ambient_k_per_w = 2.0;
-    d.motor_heat_capacity_j_per_k = 5.0;
-    d.motor_case_heat_capacity_j_per_k = 300.0;
+    const Design d = test::light_winding_tied_to_case(battery_limit);
     Match m;
     m.duration_s = 6.0;
     m.cycle = {{Kind::sprint, 14.0}, {Kind::rest, 3.0}};
