@@ -222,8 +222,10 @@ double pack_current_at(const LossPiece& p, double tau) noexcept {
 namespace {
 
 // At or above this gap times tau a difference quotient of two exponentials is their difference
-// over the gap, which then loses at most a few ulps (it is at least 1 - 1/e of the larger);
-// below it, expm1 of the gap keeps it from cancelling.
+// over the gap. Each exponential, 1 + expm1, is within a few ulps of 1 (about 1e-16 absolute, not
+// relative where it is far below 1), and the difference is at least 1 - 1/e of the larger, so the
+// quotient is off by a few times 1e-16 / gap: a few ulps relative only where the larger exponential
+// is near 1. Below it, expm1 of the gap keeps the difference from cancelling.
 constexpr double kDirectDifference = 1.0;
 
 // e^(lambda tau) and int_0^tau e^(lambda (tau - s)) ds = (e^(lambda tau) - 1) / lambda from
