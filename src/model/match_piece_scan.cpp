@@ -182,7 +182,7 @@ PieceScan scan_inside(const ThermalNetwork& net, const LossPiece& p,
 
 PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwork::State& start,
                const PieceResponse& r, const PieceStep& end, double tau_end, double floor_rise,
-               double limit_rise, std::vector<DeferredPiece>* later) noexcept {
+               double limit_rise, WindingPeak* later) noexcept {
   // Nothing inside could be the highest yet or reach the limit, or w has no maximum inside and
   // does not reach the limit: the ends are all.
   const double start_rise = net.winding_rise(start);
@@ -194,23 +194,35 @@ PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwo
     return {std::max(start_rise, end_rise), kNaN};
   }
   if (later != nullptr && below_limit && !p.on_arc) {
-    DeferredPiece& d = later->emplace_back();
+    DeferredPiece d;
     d.piece = p;
     d.piece.motion = nullptr;  // the loss is all a piece off the arc needs
     d.start = start;
     d.end = end.state;
     d.tau_end = tau_end;
     d.bound = whole_bound;
+    later->defer(net, d);
     return {std::max(start_rise, end_rise), kNaN};
   }
   return scan_inside(net, p, start, end.state, tau_end, r.start_loss_w, floor_rise, limit_rise);
 }
 
-double scan_deferred(const ThermalNetwork& net, const DeferredPiece& d,
-                     double floor_rise) noexcept {
-  return scan_inside(net, d.piece, d.start, d.end, d.tau_end, loss_at(d.piece, 0.0), floor_rise,
-                     kNaN)
-      .peak_rise;
+void WindingPeak::defer(const ThermalNetwork& /*net*/, const DeferredPiece& d) {
+  deferred_.push_back(d);
+}
+
+double WindingPeak::settled(const ThermalNetwork& net) {
+  std::sort(deferred_.begin(), deferred_.end(),
+            [](const DeferredPiece& a, const DeferredPiece& b) { return a.bound > b.bound; });
+  for (const DeferredPiece& d : deferred_) {
+    if (!(d.bound > found_)) break;
+    // As scan finds it with floor_rise the highest yet and no limit.
+    found_rise(
+        scan_inside(net, d.piece, d.start, d.end, d.tau_end, loss_at(d.piece, 0.0), found_, kNaN)
+            .peak_rise);
+  }
+  deferred_.clear();
+  return found_;
 }
 
 }  // namespace drivesweep::match_detail

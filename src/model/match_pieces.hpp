@@ -6,6 +6,7 @@
 // point u (t(u) is a closed form there): 8 points where a 4-point rule agrees with them to 1e-8
 // (the 8-point rule's error then about 1e-16), else adaptively, to 1e-13 relative.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -94,13 +95,15 @@ struct DeferredPiece {
   double bound = 0;
 };
 
+class WindingPeak;
+
 // Over the piece's first tau_end (whose response is `r` and end `end`): the highest winding rise
 // (its ends and any maximum inside that could be above floor_rise, the highest yet), and the
 // first tau where the winding rise reaches limit_rise (NaN when it does not, or when limit_rise
 // is NaN). Where w is monotone over the piece (from bounds on its slope) the ends are all. With
 // `later`, a piece off the arc that cannot reach the limit but may hold a maximum inside above
-// its ends is not looked into: it is appended to *later, and the answer is its ends; the caller
-// looks into it (scan_deferred) only if it could still hold the highest rise of all.
+// its ends is not looked into: it is deferred to *later, and the answer is its ends; *later
+// looks into it only if it could still hold the highest rise of all.
 struct PieceScan {
   double peak_rise = 0;
   double limit_tau = 0;
@@ -108,10 +111,28 @@ struct PieceScan {
 [[nodiscard]] PieceScan scan(const ThermalNetwork& net, const LossPiece& p,
                              const ThermalNetwork::State& start, const PieceResponse& r,
                              const PieceStep& end, double tau_end, double floor_rise,
-                             double limit_rise,
-                             std::vector<DeferredPiece>* later = nullptr) noexcept;
-// A deferred piece's highest winding rise, as scan finds it with floor_rise and no limit.
-[[nodiscard]] double scan_deferred(const ThermalNetwork& net, const DeferredPiece& d,
-                                   double floor_rise) noexcept;
+                             double limit_rise, WindingPeak* later = nullptr) noexcept;
+
+// A match's highest winding rise as its pieces are scanned: the highest rise found, and the
+// pieces scan defers, looked into when settled.
+class WindingPeak {
+ public:
+  // Room for the pieces a match usually defers, so that few need a second allocation.
+  static constexpr std::size_t kDeferredRoom = 64;
+  WindingPeak() { deferred_.reserve(kDeferredRoom); }
+
+  // The highest rise found yet (the deferred pieces' insides not looked into).
+  [[nodiscard]] double found() const noexcept { return found_; }
+  void found_rise(double rise) noexcept { found_ = std::max(found_, rise); }
+  void defer(const ThermalNetwork& net, const DeferredPiece& d);
+  // The highest rise of all: the deferred pieces looked into, highest bound first, while one
+  // could hold a rise above the highest found (each stays at or below its bound); none left.
+  [[nodiscard]] double settled(const ThermalNetwork& net);
+  [[nodiscard]] std::size_t deferred_count() const noexcept { return deferred_.size(); }
+
+ private:
+  double found_ = 0.0;
+  std::vector<DeferredPiece> deferred_;
+};
 
 }  // namespace drivesweep::match_detail

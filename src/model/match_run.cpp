@@ -22,8 +22,6 @@ constexpr double kCoulombsPerMilliampHour = 3.6;
 constexpr double kResistanceReferenceC = 25.0;
 // Bounds a match's work for any accepted input (segments of a microsecond over an hour).
 constexpr std::size_t kMaxSegments = 10'000'000;
-// Room for the pieces a match usually leaves for its end, so that few need a second allocation.
-constexpr std::size_t kDeferredReserve = 64;
 
 MatchOutcome unreachable() noexcept {
   MatchOutcome o;
@@ -101,7 +99,6 @@ class MatchRun {
         solutions_(m.cycle.size()) {
     if (d.has_winding_limit()) limit_rise_ = d.motor_max_winding_temperature_c - ambient();
     if (d.has_footprint()) pivot_ = pivot_geometry(d);
-    deferred_.reserve(kDeferredReserve);
   }
 
   MatchOutcome run() {
@@ -112,8 +109,7 @@ class MatchRun {
       if (!run_segment(slot, number)) return unreachable();
       ++number;
     }
-    settle_deferred();
-    return outcome();
+    return outcome(peak_.settled(net_));
   }
 
  private:
@@ -222,8 +218,8 @@ class MatchRun {
       const PieceStep step = r.from(x_);
       if (trace_ != nullptr) trace_inside(number, slot, *p, i, offset, tau, charge_before);
       const PieceScan found =
-          scan(net_, piece, x_, r, step, tau, peak_rise_, limit_rise_, &deferred_);
-      peak_rise_ = std::max(peak_rise_, found.peak_rise);
+          scan(net_, piece, x_, r, step, tau, peak_.found(), limit_rise_, &peak_);
+      peak_.found_rise(found.peak_rise);
       if (found.limit_tau == found.limit_tau) {
         limit_time_s_ = t0 + offset + found.limit_tau;
         limit_rise_ = kNaN;  // found: looked for no more
@@ -241,17 +237,6 @@ class MatchRun {
       ++sprints_;
     }
     return true;
-  }
-
-  // The pieces scan left for now: looked into, highest bound first, while one could hold a rise
-  // above the highest found (each stays at or below its bound).
-  void settle_deferred() {
-    std::sort(deferred_.begin(), deferred_.end(),
-              [](const DeferredPiece& a, const DeferredPiece& b) { return a.bound > b.bound; });
-    for (const DeferredPiece& d : deferred_) {
-      if (!(d.bound > peak_rise_)) break;
-      peak_rise_ = std::max(peak_rise_, scan_deferred(net_, d, peak_rise_));
-    }
   }
 
   // Where a piece starts in its segment.
@@ -306,10 +291,11 @@ class MatchRun {
     }
   }
 
-  [[nodiscard]] MatchOutcome outcome() const noexcept {
+  // The outcome, the match's highest winding rise being peak_rise.
+  [[nodiscard]] MatchOutcome outcome(double peak_rise) const noexcept {
     MatchOutcome o;
     o.reachable = true;
-    o.peak_winding_c = ambient() + peak_rise_;
+    o.peak_winding_c = ambient() + peak_rise;
     o.end_winding_c = ambient() + net_.winding_rise(x_);
     o.end_case_c = ambient() + net_.case_rise(x_);
     o.charge_mah = charge_c_ / kCoulombsPerMilliampHour;
@@ -336,13 +322,12 @@ class MatchRun {
   std::vector<std::optional<SolvedMotion>> motions_;
   std::vector<SolvedStill> stills_;
   std::vector<SegmentSolution> solutions_;  // each slot's, of its motion or its push or rest
-  std::vector<DeferredPiece> deferred_;
-  ThermalNetwork::State x_{};  // T_w = T_c = T_a at the start
+  WindingPeak peak_;                        // the highest winding rise
+  ThermalNetwork::State x_{};               // T_w = T_c = T_a at the start
   double t_ = 0;
   double charge_c_ = 0;
   double loss_j_ = 0;
   double case_rise_integral_ = 0;
-  double peak_rise_ = 0;
   double limit_rise_ = kNaN;
   double limit_time_s_ = kNaN;
   int sprints_ = 0;
