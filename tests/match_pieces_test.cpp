@@ -2,15 +2,20 @@
 // the document's ODE (on both sides of the point where a difference quotient stops taking expm1,
 // a decay twice another, and a decay at a mode's rate); a push's response computed once per
 // duration against the plain one; and a match whose hottest moments are inside its pieces,
-// against its own trace at a fine step (the pieces the scan leaves for the match's end).
+// against its own trace at a fine step (the pieces the scan leaves for later); and a long match
+// whose every sprint defers a piece, holding no more than a bounded number at once.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
+#include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/match.hpp"
+#include "drivesweep/model/physical_curve.hpp"
+#include "drivesweep/model/physical_motion.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
 #include "drivesweep/model/thermal_network.hpp"
 #include "model/match_pieces.hpp"
@@ -22,6 +27,9 @@ namespace {
 
 using match_detail::LossPiece;
 using match_detail::PieceResponse;
+using match_detail::PieceScan;
+using match_detail::PieceStep;
+using match_detail::WindingPeak;
 using Kind = MatchSegment::Kind;
 using test::near_rel;
 
@@ -111,6 +119,62 @@ TEST(MatchPieces, TheHottestMomentInsideAPieceIsFoundOverAWholeMatch) {
     EXPECT_GT(o.peak_winding_c, hottest_end + 0.01);                 // inside a segment indeed
     EXPECT_EQ(o.peak_winding_c, run_match(d, s, m).peak_winding_c);  // the trace changes nothing
   }
+}
+
+// A sprint and a rest over thousands of cycles, the winding hottest inside each sprint, scanned
+// piece by piece as the match does at alpha = 0 (one resistance: each segment solved once). Every
+// sprint defers a piece, but no more than WindingPeak::kMaxDeferred are held at once, and the
+// highest rise is the same bits as scanning each piece at once, and as the match's.
+TEST(MatchPieces, ALongMatchHoldsABoundedNumberOfDeferredPiecesAndTheSamePeak) {
+  constexpr int kCycles = 3000;
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  Design d = test::light_winding_tied_to_case(0.0);
+  d.motor_resistance_temperature_coefficient_per_k = 0.0;
+  const ThermalNetwork net(d.motor_winding_to_case_k_per_w, d.motor_case_to_ambient_k_per_w,
+                           d.motor_heat_capacity_j_per_k, d.motor_case_heat_capacity_j_per_k);
+  const PhysicalCurve curve(physical_constants(d, derive_constants(d), Axle::front));
+  const PhysicalMotion motion(curve);
+  const PhysicalMotion::Instant end = motion.instant_at_distance(14.0);
+  match_detail::LossPieces cycle;
+  match_detail::motion_pieces(motion, end, cycle);
+  match_detail::set_constant_piece(cycle.piece[cycle.count++], 0.0, 0.0, 3.0);
+
+  WindingPeak deferring;
+  double at_once = 0.0;
+  std::size_t deferred = 0, most_held = 0;
+  ThermalNetwork::State x{};
+  for (int c = 0; c < kCycles; ++c) {
+    for (std::size_t i = 0; i < cycle.count; ++i) {
+      const LossPiece& p = cycle.piece[i];
+      const PieceResponse r = match_detail::response(net, p, p.duration_s);
+      const PieceStep step = r.from(x);
+      const std::size_t held = deferring.deferred_count();
+      const PieceScan later =
+          scan(net, p, x, r, step, p.duration_s, deferring.found(), kNaN, &deferring);
+      deferring.found_rise(later.peak_rise);
+      if (deferring.deferred_count() != held) ++deferred;
+      most_held = std::max(most_held, deferring.deferred_count());
+      at_once = std::max(at_once, scan(net, p, x, r, step, p.duration_s, at_once, kNaN).peak_rise);
+      x = step.state;
+    }
+  }
+  EXPECT_GE(deferred, static_cast<std::size_t>(kCycles));
+  EXPECT_LE(most_held, WindingPeak::kMaxDeferred);
+  const double peak = deferring.settled(net);
+  EXPECT_EQ(peak, at_once);
+  EXPECT_EQ(deferring.deferred_count(), 0u);
+
+  // The match itself, its last rest cut halfway (the winding cools on a rest).
+  Match m;
+  m.cycle = {{Kind::sprint, 14.0}, {Kind::rest, 3.0}};
+  m.duration_s = kCycles * (end.t_s + 3.0) - 1.5;
+  SimulationSettings s;
+  s.model = DriveModel::physical;
+  s.total_time_s = 5.0;
+  const MatchOutcome o = run_match(d, s, m);
+  ASSERT_TRUE(o.reachable);
+  EXPECT_EQ(o.sprints, kCycles);
+  EXPECT_EQ(o.peak_winding_c, d.ambient_temperature_c + at_once);
 }
 
 }  // namespace

@@ -207,11 +207,17 @@ PieceScan scan(const ThermalNetwork& net, const LossPiece& p, const ThermalNetwo
   return scan_inside(net, p, start, end.state, tau_end, r.start_loss_w, floor_rise, limit_rise);
 }
 
-void WindingPeak::defer(const ThermalNetwork& /*net*/, const DeferredPiece& d) {
+void WindingPeak::defer(const ThermalNetwork& net, const DeferredPiece& d) {
   deferred_.push_back(d);
+  if (deferred_.size() == kMaxDeferred) settle(net);
 }
 
 double WindingPeak::settled(const ThermalNetwork& net) {
+  settle(net);
+  return found_;
+}
+
+void WindingPeak::settle(const ThermalNetwork& net) {
   std::sort(deferred_.begin(), deferred_.end(),
             [](const DeferredPiece& a, const DeferredPiece& b) { return a.bound > b.bound; });
   for (const DeferredPiece& d : deferred_) {
@@ -222,7 +228,6 @@ double WindingPeak::settled(const ThermalNetwork& net) {
             .peak_rise);
   }
   deferred_.clear();
-  return found_;
 }
 
 }  // namespace drivesweep::match_detail

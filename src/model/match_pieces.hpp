@@ -114,12 +114,13 @@ struct PieceScan {
                              double limit_rise, WindingPeak* later = nullptr) noexcept;
 
 // A match's highest winding rise as its pieces are scanned: the highest rise found, and the
-// pieces scan defers, looked into when settled.
+// pieces scan defers, looked into when settled or as soon as kMaxDeferred are held, so that a
+// match of any length holds a bounded list (the highest rise the same: a piece looked into early
+// gives the same maxima, and one left out could not be above the highest).
 class WindingPeak {
  public:
-  // Room for the pieces a match usually defers, so that few need a second allocation.
-  static constexpr std::size_t kDeferredRoom = 64;
-  WindingPeak() { deferred_.reserve(kDeferredRoom); }
+  static constexpr std::size_t kMaxDeferred = 64;
+  WindingPeak() { deferred_.reserve(kMaxDeferred); }
 
   // The highest rise found yet (the deferred pieces' insides not looked into).
   [[nodiscard]] double found() const noexcept { return found_; }
@@ -131,6 +132,8 @@ class WindingPeak {
   [[nodiscard]] std::size_t deferred_count() const noexcept { return deferred_.size(); }
 
  private:
+  void settle(const ThermalNetwork& net);
+
   double found_ = 0.0;
   std::vector<DeferredPiece> deferred_;
 };
