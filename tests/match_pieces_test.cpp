@@ -3,7 +3,8 @@
 // a decay twice another, and a decay at a mode's rate); a push's response computed once per
 // duration against the plain one; and a match whose hottest moments are inside its pieces,
 // against its own trace at a fine step (the pieces the scan leaves for later); and a long match
-// whose every sprint defers a piece, holding no more than a bounded number at once.
+// whose every sprint defers a piece, holding no more than a bounded number at once, and a piece
+// deferred with a NaN bound, which hides none of the others.
 
 #include <gtest/gtest.h>
 
@@ -121,22 +122,36 @@ TEST(MatchPieces, TheHottestMomentInsideAPieceIsFoundOverAWholeMatch) {
   }
 }
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A light winding tied closely to its case at alpha = 0 (one resistance) and its 14 m sprint, in
+// pieces, the winding hottest inside them.
+struct LightSprint {
+  Design design = at_one_resistance(test::light_winding_tied_to_case(0.0));
+  ThermalNetwork net{design.motor_winding_to_case_k_per_w, design.motor_case_to_ambient_k_per_w,
+                     design.motor_heat_capacity_j_per_k, design.motor_case_heat_capacity_j_per_k};
+  PhysicalCurve curve{physical_constants(design, derive_constants(design), Axle::front)};
+  PhysicalMotion motion{curve};
+  PhysicalMotion::Instant end = motion.instant_at_distance(14.0);
+  match_detail::LossPieces pieces;
+  LightSprint() { match_detail::motion_pieces(motion, end, pieces); }
+  static Design at_one_resistance(Design d) {
+    d.motor_resistance_temperature_coefficient_per_k = 0.0;
+    return d;
+  }
+};
+
 // A sprint and a rest over thousands of cycles, the winding hottest inside each sprint, scanned
 // piece by piece as the match does at alpha = 0 (one resistance: each segment solved once). Every
 // sprint defers a piece, but no more than WindingPeak::kMaxDeferred are held at once, and the
 // highest rise is the same bits as scanning each piece at once, and as the match's.
 TEST(MatchPieces, ALongMatchHoldsABoundedNumberOfDeferredPiecesAndTheSamePeak) {
   constexpr int kCycles = 3000;
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  Design d = test::light_winding_tied_to_case(0.0);
-  d.motor_resistance_temperature_coefficient_per_k = 0.0;
-  const ThermalNetwork net(d.motor_winding_to_case_k_per_w, d.motor_case_to_ambient_k_per_w,
-                           d.motor_heat_capacity_j_per_k, d.motor_case_heat_capacity_j_per_k);
-  const PhysicalCurve curve(physical_constants(d, derive_constants(d), Axle::front));
-  const PhysicalMotion motion(curve);
-  const PhysicalMotion::Instant end = motion.instant_at_distance(14.0);
-  match_detail::LossPieces cycle;
-  match_detail::motion_pieces(motion, end, cycle);
+  const LightSprint sprint;
+  const Design& d = sprint.design;
+  const ThermalNetwork& net = sprint.net;
+  const PhysicalMotion::Instant& end = sprint.end;
+  match_detail::LossPieces cycle = sprint.pieces;
   match_detail::set_constant_piece(cycle.piece[cycle.count++], 0.0, 0.0, 3.0);
 
   WindingPeak deferring;
@@ -175,6 +190,35 @@ TEST(MatchPieces, ALongMatchHoldsABoundedNumberOfDeferredPiecesAndTheSamePeak) {
   ASSERT_TRUE(o.reachable);
   EXPECT_EQ(o.sprints, kCycles);
   EXPECT_EQ(o.peak_winding_c, d.ambient_temperature_c + at_once);
+}
+
+// A piece deferred with a NaN bound (as from a NaN state) hides none of the others: the highest
+// rise is still the one inside the sprint, as scanning its pieces at once finds it.
+TEST(MatchPieces, ADeferredPieceOfNaNBoundHidesNoneOfTheOthers) {
+  const LightSprint sprint;
+  const ThermalNetwork& net = sprint.net;
+  match_detail::DeferredPiece unknown;
+  match_detail::set_constant_piece(unknown.piece, 10.0, 0.0, 1.0);
+  unknown.start.mode = unknown.end.mode = {kNaN, kNaN};
+  unknown.tau_end = 1.0;
+  unknown.bound = kNaN;
+  WindingPeak deferring;
+  deferring.defer(net, unknown);
+  double at_once = 0.0, highest_end = 0.0;
+  ThermalNetwork::State x{};
+  for (std::size_t i = 0; i < sprint.pieces.count; ++i) {
+    const LossPiece& p = sprint.pieces.piece[i];
+    const PieceResponse r = match_detail::response(net, p, p.duration_s);
+    const PieceStep step = r.from(x);
+    deferring.found_rise(
+        scan(net, p, x, r, step, p.duration_s, deferring.found(), kNaN, &deferring).peak_rise);
+    at_once = std::max(at_once, scan(net, p, x, r, step, p.duration_s, at_once, kNaN).peak_rise);
+    highest_end = std::max(highest_end, net.winding_rise(step.state));
+    x = step.state;
+  }
+  ASSERT_GE(deferring.deferred_count(), 2u);  // the sprint deferred a piece too
+  EXPECT_GT(at_once, highest_end + 0.01);     // inside a piece indeed
+  EXPECT_EQ(deferring.settled(net), at_once);
 }
 
 }  // namespace

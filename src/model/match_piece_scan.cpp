@@ -218,6 +218,9 @@ double WindingPeak::settled(const ThermalNetwork& net) {
 }
 
 void WindingPeak::settle(const ThermalNetwork& net) {
+  // A NaN bound (from a NaN state) is left out: it could not pass the test below (NaN > found_
+  // is false), and it would break the sort's strict weak order.
+  std::erase_if(deferred_, [](const DeferredPiece& d) { return std::isnan(d.bound); });
   std::sort(deferred_.begin(), deferred_.end(),
             [](const DeferredPiece& a, const DeferredPiece& b) { return a.bound > b.bound; });
   for (const DeferredPiece& d : deferred_) {
