@@ -1,7 +1,8 @@
 // The winding's extremes on one piece of a segment: its highest rise and the first time it
 // reaches the limit. Most pieces need only their ends (nothing inside could matter, or bounds on
 // the slope dw/dt show w monotone); the others are looked into from the slope at a few points
-// and bracketed solves, now or, for a maximum that cannot reach the limit, at the match's end.
+// and bracketed solves, now or, for a maximum that cannot reach the limit, later (WindingPeak:
+// at the match's end, or once it holds its most).
 #include <algorithm>
 #include <array>
 #include <cmath>
