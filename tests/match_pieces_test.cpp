@@ -2,18 +2,25 @@
 // the document's ODE (on both sides of the point where a difference quotient stops taking expm1,
 // a decay twice another, and a decay at a mode's rate); a push's response computed once per
 // duration against the plain one; and a match whose hottest moments are inside its pieces,
-// against its own trace at a fine step (the pieces the scan leaves for the match's end).
+// against its own trace at a fine step (the pieces the scan leaves for later); and a long match
+// whose every sprint defers a piece, holding no more than a bounded number at once, and a piece
+// deferred with a NaN bound, which hides none of the others.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
+#include "drivesweep/model/drive_constants.hpp"
 #include "drivesweep/model/match.hpp"
+#include "drivesweep/model/physical_curve.hpp"
+#include "drivesweep/model/physical_motion.hpp"
 #include "drivesweep/model/simulation_settings.hpp"
 #include "drivesweep/model/thermal_network.hpp"
 #include "model/match_pieces.hpp"
+#include "support/match_cycles.hpp"
 #include "support/near.hpp"
 
 namespace drivesweep {
@@ -21,6 +28,9 @@ namespace {
 
 using match_detail::LossPiece;
 using match_detail::PieceResponse;
+using match_detail::PieceScan;
+using match_detail::PieceStep;
+using match_detail::WindingPeak;
 using Kind = MatchSegment::Kind;
 using test::near_rel;
 
@@ -32,33 +42,6 @@ LossPiece exponential_piece(const ExponentialLoss& loss, double tau) {
   p.loss = loss;
   p.constant = loss.terms == 1;
   return p;
-}
-
-struct ByHand {
-  double winding_rise, case_rise, heat_j;
-};
-
-// RK4 on C_w w' = P - (w - c) / R_wc, C_c c' = (w - c) / R_wc - c / R_ca; Simpson for int P.
-ByHand rk4(const ExponentialLoss& loss, double w0, double c0, double tau) {
-  auto slope = [&](double t, double w, double c, double& dw, double& dc) {
-    dw = (loss.at(t) - (w - c) / kRwc) / kCw;
-    dc = ((w - c) / kRwc - c / kRca) / kCc;
-  };
-  double w = w0, c = c0, heat = 0.0;
-  const int steps = 40000;
-  const double h = tau / steps;
-  for (int i = 0; i < steps; ++i) {
-    const double t = i * h;
-    double a1, b1, a2, b2, a3, b3, a4, b4;
-    slope(t, w, c, a1, b1);
-    slope(t + h / 2, w + h / 2 * a1, c + h / 2 * b1, a2, b2);
-    slope(t + h / 2, w + h / 2 * a2, c + h / 2 * b2, a3, b3);
-    slope(t + h, w + h * a3, c + h * b3, a4, b4);
-    w += h * (a1 + 2 * a2 + 2 * a3 + a4) / 6;
-    c += h * (b1 + 2 * b2 + 2 * b3 + b4) / 6;
-    heat += h * (loss.at(t) + 4 * loss.at(t + h / 2) + loss.at(t + h)) / 6;
-  }
-  return {w, c, heat};
 }
 
 TEST(MatchPieces, AResponseSolvesTheNetworksOdeExactly) {
@@ -75,7 +58,8 @@ TEST(MatchPieces, AResponseSolvesTheNetworksOdeExactly) {
     const double w0 = 12.0, c0 = 5.0;
     const PieceResponse r = match_detail::response(net, exponential_piece(loss, tau), tau);
     const match_detail::PieceStep step = r.from(net.from_rises(w0, c0));
-    const ByHand want = rk4(loss, w0, c0, tau);
+    const test::NetworkByRk4 want =
+        test::network_by_rk4(kRwc, kRca, kCw, kCc, loss, w0, c0, tau, 40000);
     EXPECT_TRUE(near_rel(net.winding_rise(step.state), want.winding_rise, 1e-12)) << mu;
     EXPECT_TRUE(near_rel(net.case_rise(step.state), want.case_rise, 1e-12)) << mu;
     EXPECT_TRUE(near_rel(step.heat_j, want.heat_j, 1e-12)) << mu;
@@ -111,16 +95,7 @@ TEST(MatchPieces, APushsResponseOnceForItsDurationIsThePlainResponse) {
 // the curvature's share of a step) and never below it.
 TEST(MatchPieces, TheHottestMomentInsideAPieceIsFoundOverAWholeMatch) {
   for (const double battery_limit : {0.0, 25.0}) {
-    Design d;
-    d.speed_factor = 1.0;
-    d.motor_resistance_ohm = 0.06;
-    d.motor_no_load_current_a = 1.2;
-    d.battery_resistance_ohm = 0.015;
-    d.esc_battery_current_limit_a = battery_limit;
-    d.motor_winding_to_case_k_per_w = 0.1;
-    d.motor_case_to_ambient_k_per_w = 2.0;
-    d.motor_heat_capacity_j_per_k = 5.0;
-    d.motor_case_heat_capacity_j_per_k = 300.0;
+    const Design d = test::light_winding_tied_to_case(battery_limit);
     Match m;
     m.duration_s = 30.0;
     m.cycle = {{Kind::sprint, 14.0}, {Kind::rest, 3.0}, {Kind::sprint, 6.0}, {Kind::rest, 1.0}};
@@ -145,6 +120,105 @@ TEST(MatchPieces, TheHottestMomentInsideAPieceIsFoundOverAWholeMatch) {
     EXPECT_GT(o.peak_winding_c, hottest_end + 0.01);                 // inside a segment indeed
     EXPECT_EQ(o.peak_winding_c, run_match(d, s, m).peak_winding_c);  // the trace changes nothing
   }
+}
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A light winding tied closely to its case at alpha = 0 (one resistance) and its 14 m sprint, in
+// pieces, the winding hottest inside them.
+struct LightSprint {
+  Design design = at_one_resistance(test::light_winding_tied_to_case(0.0));
+  ThermalNetwork net{design.motor_winding_to_case_k_per_w, design.motor_case_to_ambient_k_per_w,
+                     design.motor_heat_capacity_j_per_k, design.motor_case_heat_capacity_j_per_k};
+  PhysicalCurve curve{physical_constants(design, derive_constants(design), Axle::front)};
+  PhysicalMotion motion{curve};
+  PhysicalMotion::Instant end = motion.instant_at_distance(14.0);
+  match_detail::LossPieces pieces;
+  LightSprint() { match_detail::motion_pieces(motion, end, pieces); }
+  static Design at_one_resistance(Design d) {
+    d.motor_resistance_temperature_coefficient_per_k = 0.0;
+    return d;
+  }
+};
+
+// A sprint and a rest over thousands of cycles, the winding hottest inside each sprint, scanned
+// piece by piece as the match does at alpha = 0 (one resistance: each segment solved once). Every
+// sprint defers a piece, but no more than WindingPeak::kMaxDeferred are held at once, and the
+// highest rise is the same bits as scanning each piece at once, and as the match's.
+TEST(MatchPieces, ALongMatchHoldsABoundedNumberOfDeferredPiecesAndTheSamePeak) {
+  constexpr int kCycles = 3000;
+  const LightSprint sprint;
+  const Design& d = sprint.design;
+  const ThermalNetwork& net = sprint.net;
+  const PhysicalMotion::Instant& end = sprint.end;
+  match_detail::LossPieces cycle = sprint.pieces;
+  match_detail::set_constant_piece(cycle.piece[cycle.count++], 0.0, 0.0, 3.0);
+
+  WindingPeak deferring;
+  double at_once = 0.0;
+  std::size_t deferred = 0, most_held = 0;
+  ThermalNetwork::State x{};
+  for (int c = 0; c < kCycles; ++c) {
+    for (std::size_t i = 0; i < cycle.count; ++i) {
+      const LossPiece& p = cycle.piece[i];
+      const PieceResponse r = match_detail::response(net, p, p.duration_s);
+      const PieceStep step = r.from(x);
+      const std::size_t held = deferring.deferred_count();
+      const PieceScan later =
+          scan(net, p, x, r, step, p.duration_s, deferring.found(), kNaN, &deferring);
+      deferring.found_rise(later.peak_rise);
+      if (deferring.deferred_count() != held) ++deferred;
+      most_held = std::max(most_held, deferring.deferred_count());
+      at_once = std::max(at_once, scan(net, p, x, r, step, p.duration_s, at_once, kNaN).peak_rise);
+      x = step.state;
+    }
+  }
+  EXPECT_GE(deferred, static_cast<std::size_t>(kCycles));
+  EXPECT_LE(most_held, WindingPeak::kMaxDeferred);
+  const double peak = deferring.settled(net);
+  EXPECT_EQ(peak, at_once);
+  EXPECT_EQ(deferring.deferred_count(), 0u);
+
+  // The match itself, its last rest cut halfway (the winding cools on a rest).
+  Match m;
+  m.cycle = {{Kind::sprint, 14.0}, {Kind::rest, 3.0}};
+  m.duration_s = kCycles * (end.t_s + 3.0) - 1.5;
+  SimulationSettings s;
+  s.model = DriveModel::physical;
+  s.total_time_s = 5.0;
+  const MatchOutcome o = run_match(d, s, m);
+  ASSERT_TRUE(o.reachable);
+  EXPECT_EQ(o.sprints, kCycles);
+  EXPECT_EQ(o.peak_winding_c, d.ambient_temperature_c + at_once);
+}
+
+// A piece deferred with a NaN bound (as from a NaN state) hides none of the others: the highest
+// rise is still the one inside the sprint, as scanning its pieces at once finds it.
+TEST(MatchPieces, ADeferredPieceOfNaNBoundHidesNoneOfTheOthers) {
+  const LightSprint sprint;
+  const ThermalNetwork& net = sprint.net;
+  match_detail::DeferredPiece unknown;
+  match_detail::set_constant_piece(unknown.piece, 10.0, 0.0, 1.0);
+  unknown.start.mode = unknown.end.mode = {kNaN, kNaN};
+  unknown.tau_end = 1.0;
+  unknown.bound = kNaN;
+  WindingPeak deferring;
+  deferring.defer(net, unknown);
+  double at_once = 0.0, highest_end = 0.0;
+  ThermalNetwork::State x{};
+  for (std::size_t i = 0; i < sprint.pieces.count; ++i) {
+    const LossPiece& p = sprint.pieces.piece[i];
+    const PieceResponse r = match_detail::response(net, p, p.duration_s);
+    const PieceStep step = r.from(x);
+    deferring.found_rise(
+        scan(net, p, x, r, step, p.duration_s, deferring.found(), kNaN, &deferring).peak_rise);
+    at_once = std::max(at_once, scan(net, p, x, r, step, p.duration_s, at_once, kNaN).peak_rise);
+    highest_end = std::max(highest_end, net.winding_rise(step.state));
+    x = step.state;
+  }
+  ASSERT_GE(deferring.deferred_count(), 2u);  // the sprint deferred a piece too
+  EXPECT_GT(at_once, highest_end + 0.01);     // inside a piece indeed
+  EXPECT_EQ(deferring.settled(net), at_once);
 }
 
 }  // namespace
