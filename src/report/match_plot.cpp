@@ -1,41 +1,71 @@
 #include "drivesweep/report/match_plot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "drivesweep/io/number_format.hpp"
 #include "drivesweep/report/match_report.hpp"
+#include "drivesweep/report/plot_values.hpp"
 
 namespace drivesweep {
 namespace {
 
 using ordered_json = nlohmann::ordered_json;
 
-// Plot data needs no more than 6 significant digits; null where unknown.
-ordered_json number(double x) {
-  if (!std::isfinite(x)) return ordered_json();
-  return std::stod(format_significant(x, 6));
+// "#1, #2: peak 39.86 C": the designs that share a line, and its peak.
+std::string line_label(const std::string& who, const MatchOutcome& o) {
+  if (!o.reachable) return who + ": match unreachable";
+  return who + ": peak " + format_significant(o.peak_winding_c, 4) + " C";
 }
 
-std::string run_label(const MatchRun& r) {
-  if (!r.outcome.reachable) return r.label + ": match unreachable";
-  return r.label + ": peak " + format_significant(r.outcome.peak_winding_c, 4) + " C";
-}
-
+// A run's temperatures as drawn (at plot precision), without its label.
 ordered_json series_of(const MatchRun& r) {
   ordered_json t = ordered_json::array(), winding = ordered_json::array(),
                case_c = ordered_json::array();
   for (const MatchSample& s : r.trace) {
-    t.push_back(number(s.t_s));
-    winding.push_back(number(s.winding_c));
-    case_c.push_back(number(s.case_c));
+    t.push_back(plot_number(s.t_s));
+    winding.push_back(plot_number(s.winding_c));
+    case_c.push_back(plot_number(s.case_c));
   }
-  ordered_json s{{"label", run_label(r)},
-                 {"x", std::move(t)},
-                 {"winding", std::move(winding)},
-                 {"case", std::move(case_c)}};
-  if (r.chosen) s["highlight"] = true;
-  if (r.baseline) s["baseline"] = true;
+  return {{"x", std::move(t)}, {"winding", std::move(winding)}, {"case", std::move(case_c)}};
+}
+
+// One line of the plot: the ranked designs whose temperatures it draws (they differ only in
+// what the match does not read, such as the rear axle), or the baseline.
+struct MatchLine {
+  const MatchRun* run;
+  ordered_json series;
+  std::vector<std::size_t> ranks;
+};
+
+// The ranked designs' runs in rank order, those that draw the same line merged; then the
+// baseline's, on a line of its own.
+std::vector<MatchLine> lines_of(const std::vector<MatchRun>& runs) {
+  std::vector<MatchLine> lines;
+  for (const MatchRun& r : runs) {
+    ordered_json s = series_of(r);
+    const auto same = std::ranges::find_if(lines, [&](const MatchLine& l) {
+      return !r.baseline && !l.run->baseline && l.run->outcome.reachable == r.outcome.reachable &&
+             l.series == s;
+    });
+    if (same != lines.end()) {
+      same->ranks.push_back(r.rank);
+    } else {
+      lines.push_back({&r, std::move(s),
+                       r.baseline ? std::vector<std::size_t>{} : std::vector<std::size_t>{r.rank}});
+    }
+  }
+  return lines;
+}
+
+ordered_json line_json(const MatchLine& l) {
+  const std::string who = l.run->baseline ? l.run->label : rank_list(l.ranks);
+  ordered_json s{{"label", line_label(who, l.run->outcome)}};
+  s.update(l.series);
+  if (l.run->chosen) s["highlight"] = true;
+  if (l.run->baseline) s["baseline"] = true;
   return s;
 }
 
@@ -50,7 +80,7 @@ void add_match_temperature_plot(const Study& study, const SweepResult& result, P
   const std::vector<MatchRun> runs =
       run_study_match(study, result, kMatchPlotDesigns, kMatchPlotSamples);
   ordered_json series = ordered_json::array();
-  for (const MatchRun& r : runs) series.push_back(series_of(r));
+  for (const MatchLine& l : lines_of(runs)) series.push_back(line_json(l));
   ordered_json plot{
       {"kind", "match"},
       {"file", kMatchPlotFile},
@@ -70,7 +100,8 @@ void add_match_temperature_plot(const Study& study, const SweepResult& result, P
   std::string caption =
       "The winding (solid) and case (dotted) temperature of one motor of the top " +
       std::to_string(std::min(result.candidates.size(), kMatchPlotDesigns)) +
-      " designs through the match, from the ambient; the rank-1 design is red";
+      " designs through the match, from the ambient (designs whose temperatures coincide share a "
+      "line, labelled with their ranks); the rank-1 design is red";
   if (study.baseline && result.baseline) caption += ", the study's baseline black and dashed";
   if (base.has_winding_limit()) caption += "; the grey line is the windings' limit";
   plan.images.push_back({kMatchPlotFile, "Temperatures over the match", caption + "."});

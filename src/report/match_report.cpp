@@ -82,6 +82,7 @@ std::vector<MatchRun> run_study_match(const Study& study, const SweepResult& res
   for (std::size_t i = 0; i < result.candidates.size() && i < count; ++i) {
     const Candidate& c = result.candidates[i];
     runs.push_back(run_one(study, "#" + std::to_string(c.rank), c.design, samples));
+    runs.back().rank = c.rank;
     runs.back().chosen = c.rank == 1;
   }
   if (study.baseline && result.baseline &&

@@ -18,7 +18,8 @@ inline constexpr std::size_t kMatchReportDesigns = 5;
 
 // One design run through the study's match.
 struct MatchRun {
-  std::string label;  // "#1", "baseline"
+  std::string label;     // "#1", "baseline"
+  std::size_t rank = 0;  // a ranked design's rank (0: the baseline)
   bool chosen = false;
   bool baseline = false;
   const Design* design = nullptr;
