@@ -143,20 +143,21 @@ TEST(MatchMetrics, ALimitOnAMatchThatIsUnreachableCountsTheDesignUnreachable) {
   EXPECT_TRUE(std::isnan(e.metrics[Metric::match_peak_winding_temperature_c]));
   EXPECT_TRUE(std::isnan(e.metrics[Metric::match_charge_mah]));
   EXPECT_EQ(e.verdict, Verdict::unreachable);
-  // A limit the design fails before it still comes first, in the limits' order.
-  const Study first = study_from(match_study(R"([{"sprint_ft": 1000}, {"rest_s": 2}])",
-                                             R"({"metric": "top_speed_mph", "min": 1000},
-                                                {"metric": "match_sprints", "min": 1})"));
-  const Evaluation f = Evaluator(first).evaluate(Grid(first).design_at(0));
-  EXPECT_EQ(f.verdict, Verdict::limits);
-  EXPECT_EQ(f.limit, 0u);
-  // And after it: the limit on the unreachable match has nothing to judge, the other fails.
-  const Study after = study_from(match_study(R"([{"sprint_ft": 1000}, {"rest_s": 2}])",
-                                             R"({"metric": "match_sprints", "min": 1},
-                                                {"metric": "top_speed_mph", "min": 1000})"));
-  const Evaluation a = Evaluator(after).evaluate(Grid(after).design_at(0));
-  EXPECT_EQ(a.verdict, Verdict::limits);
-  EXPECT_EQ(a.limit, 1u);
+  // Another limit the design fails rejects it, before or after the one on the unreachable match
+  // (which has nothing to judge).
+  const auto judged_with = [](const std::string& limits) {
+    const Study unreachable =
+        study_from(match_study(R"([{"sprint_ft": 1000}, {"rest_s": 2}])", limits));
+    return Evaluator(unreachable).evaluate(Grid(unreachable).design_at(0));
+  };
+  const Evaluation before = judged_with(R"({"metric": "top_speed_mph", "min": 1000},
+                                           {"metric": "match_sprints", "min": 1})");
+  EXPECT_EQ(before.verdict, Verdict::limits);
+  EXPECT_EQ(before.limit, 0u);
+  const Evaluation after = judged_with(R"({"metric": "match_sprints", "min": 1},
+                                          {"metric": "top_speed_mph", "min": 1000})");
+  EXPECT_EQ(after.verdict, Verdict::limits);
+  EXPECT_EQ(after.limit, 1u);
   // Reachable, the same limit holds or fails on its value.
   const Study reachable = study_from(match_study(kEveryKind, R"({"metric": "match_sprints",
                                                                 "min": 1000})"));
