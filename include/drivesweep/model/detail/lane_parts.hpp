@@ -22,34 +22,45 @@
 namespace drivesweep {
 namespace {  // built for one instruction set per translation unit: never shared between units
 
+// What the parts below share, for vector types whose built-in operators work lane by lane (each
+// a template on the argument's type, deduced at the call). The comparisons as the operators
+// compare (a NaN compares unequal, and false otherwise):
+struct OperatorComparisons {
+  template <class D>
+  [[nodiscard, gnu::always_inline]] static auto less(D a, D b) noexcept {
+    return a < b;
+  }
+  template <class D>
+  [[nodiscard, gnu::always_inline]] static auto less_equal(D a, D b) noexcept {
+    return a <= b;
+  }
+  template <class D>
+  [[nodiscard, gnu::always_inline]] static auto equal(D a, D b) noexcept {
+    return a == b;
+  }
+  template <class D>
+  [[nodiscard, gnu::always_inline]] static auto not_equal(D a, D b) noexcept {
+    return a != b;
+  }
+};
+// A choice by a mask in bit operations: t's bits where m is set, f's elsewhere.
+struct BitwiseSelect {
+  template <class D, class Bits>
+  [[nodiscard, gnu::always_inline]] static D select(Bits m, D t, D f) noexcept {
+    return reinterpret_cast<D>((reinterpret_cast<Bits>(t) & m) | (reinterpret_cast<Bits>(f) & ~m));
+  }
+};
+
 #if defined(__AVX512F__) && defined(__AVX512DQ__)
 
-struct NativePart {
+struct NativePart : OperatorComparisons, BitwiseSelect {
   using Doubles = __m512d;
   using Bits = decltype(Doubles{} < Doubles{});
   static constexpr std::size_t kWidth = 8;
   static constexpr __mmask8 kAll = 0xFF;
 
-  // The comparisons, as the operators compare (a NaN compares unequal, and false otherwise).
-  [[nodiscard, gnu::always_inline]] static Bits less(Doubles a, Doubles b) noexcept {
-    return a < b;
-  }
-  [[nodiscard, gnu::always_inline]] static Bits less_equal(Doubles a, Doubles b) noexcept {
-    return a <= b;
-  }
-  [[nodiscard, gnu::always_inline]] static Bits equal(Doubles a, Doubles b) noexcept {
-    return a == b;
-  }
-  [[nodiscard, gnu::always_inline]] static Bits not_equal(Doubles a, Doubles b) noexcept {
-    return a != b;
-  }
-
   [[nodiscard, gnu::always_inline]] static Doubles sqrt(Doubles x) noexcept {
     return _mm512_mask_sqrt_pd(x, kAll, x);  // (the unmasked forms trip GCC 12's -Wuninitialized)
-  }
-  [[nodiscard, gnu::always_inline]] static Doubles select(Bits m, Doubles t, Doubles f) noexcept {
-    return reinterpret_cast<Doubles>((reinterpret_cast<Bits>(t) & m) |
-                                     (reinterpret_cast<Bits>(f) & ~m));
   }
   // b < a ? b : a and a < b ? b : a: MINPD and MAXPD return their second operand unless the first
   // is below (above) it.
@@ -105,7 +116,7 @@ struct NativePart {
 
 #elif defined(__SSE2__)
 
-struct NativePart {
+struct NativePart : BitwiseSelect {
   using Doubles = __m128d;
   using Bits = decltype(Doubles{} < Doubles{});
   static constexpr std::size_t kWidth = 2;
@@ -128,10 +139,6 @@ struct NativePart {
   [[nodiscard, gnu::always_inline]] static Doubles sqrt(Doubles x) noexcept {
     return _mm_sqrt_pd(x);
   }
-  [[nodiscard, gnu::always_inline]] static Doubles select(Bits m, Doubles t, Doubles f) noexcept {
-    return reinterpret_cast<Doubles>((reinterpret_cast<Bits>(t) & m) |
-                                     (reinterpret_cast<Bits>(f) & ~m));
-  }
   [[nodiscard, gnu::always_inline]] static Doubles min(Doubles a, Doubles b) noexcept {
     return _mm_min_pd(b, a);
   }
@@ -145,24 +152,10 @@ struct NativePart {
 
 #elif defined(__ARM_NEON) && defined(__aarch64__)
 
-struct NativePart {
+struct NativePart : OperatorComparisons {
   using Doubles = float64x2_t;
   using Bits = decltype(Doubles{} < Doubles{});
   static constexpr std::size_t kWidth = 2;
-
-  // The comparisons, as the operators compare (a NaN compares unequal, and false otherwise).
-  [[nodiscard, gnu::always_inline]] static Bits less(Doubles a, Doubles b) noexcept {
-    return a < b;
-  }
-  [[nodiscard, gnu::always_inline]] static Bits less_equal(Doubles a, Doubles b) noexcept {
-    return a <= b;
-  }
-  [[nodiscard, gnu::always_inline]] static Bits equal(Doubles a, Doubles b) noexcept {
-    return a == b;
-  }
-  [[nodiscard, gnu::always_inline]] static Bits not_equal(Doubles a, Doubles b) noexcept {
-    return a != b;
-  }
 
   [[nodiscard, gnu::always_inline]] static Doubles sqrt(Doubles x) noexcept {
     return vsqrtq_f64(x);
@@ -186,31 +179,13 @@ struct NativePart {
 #else
 
 // No known vector unit: the compiler lowers each operation as it can.
-struct NativePart {
+struct NativePart : OperatorComparisons, BitwiseSelect {
   using Doubles = double __attribute__((vector_size(16)));
   using Bits = decltype(Doubles{} < Doubles{});
   static constexpr std::size_t kWidth = 2;
 
-  // The comparisons, as the operators compare (a NaN compares unequal, and false otherwise).
-  [[nodiscard, gnu::always_inline]] static Bits less(Doubles a, Doubles b) noexcept {
-    return a < b;
-  }
-  [[nodiscard, gnu::always_inline]] static Bits less_equal(Doubles a, Doubles b) noexcept {
-    return a <= b;
-  }
-  [[nodiscard, gnu::always_inline]] static Bits equal(Doubles a, Doubles b) noexcept {
-    return a == b;
-  }
-  [[nodiscard, gnu::always_inline]] static Bits not_equal(Doubles a, Doubles b) noexcept {
-    return a != b;
-  }
-
   [[nodiscard, gnu::always_inline]] static Doubles sqrt(Doubles x) noexcept {
     return Doubles{std::sqrt(x[0]), std::sqrt(x[1])};
-  }
-  [[nodiscard, gnu::always_inline]] static Doubles select(Bits m, Doubles t, Doubles f) noexcept {
-    return reinterpret_cast<Doubles>((reinterpret_cast<Bits>(t) & m) |
-                                     (reinterpret_cast<Bits>(f) & ~m));
   }
   [[nodiscard, gnu::always_inline]] static Doubles min(Doubles a, Doubles b) noexcept {
     return select(b < a, b, a);
