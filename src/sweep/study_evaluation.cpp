@@ -20,14 +20,19 @@ std::unique_ptr<DesignJudge> StudyEvaluation::make_judge() const {
 BaselineJudgement StudyEvaluation::baseline(std::optional<std::uint64_t> grid_index) const {
   const Design& d = study_.baseline->design;
   BaselineJudgement b;
-  Evaluation& e = b.standing.evaluation;
-  e = evaluator_.evaluate_with_metrics(d);
   b.standing.grid_index = grid_index;
+  Evaluation& e = b.standing.evaluation;
   BeltFits belts;
-  if (evaluator_.geometric_verdict(d, belts) != Verdict::feasible) return b;
+  if (evaluator_.geometric_verdict(d, belts) != Verdict::feasible) {
+    e = evaluator_.evaluate_with_metrics(d);  // its geometric verdict, and its metrics all the same
+    return b;
+  }
   const Judgement j = make_judge()->judge(d, belts);
+  // Its nominal metrics: the judge's, when it judged at the nominal values.
+  e.metrics = j.nominal_metrics != nullptr ? *j.nominal_metrics : evaluator_.evaluate(d).metrics;
   e.verdict = j.rejection.verdict;
   e.limit = j.rejection.limit;
+  e.objective = e.metrics[evaluator_.objective_metric()];
   if (!b.standing.feasible()) return b;
   e.objective = j.objective;
   b.place = RankedIndex{j.key, grid_index.value_or(std::numeric_limits<std::uint64_t>::max())};
