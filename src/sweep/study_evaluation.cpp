@@ -27,7 +27,8 @@ BaselineJudgement StudyEvaluation::baseline(std::optional<std::uint64_t> grid_in
     e = evaluator_.evaluate_with_metrics(d);  // its geometric verdict, and its metrics all the same
     return b;
   }
-  const Judgement j = make_judge()->judge(d, belts);
+  const std::unique_ptr<DesignJudge> judge = make_judge();  // j's metrics live as long as it
+  const Judgement j = judge->judge(d, belts);
   // Its nominal metrics: the judge's, when it judged at the nominal values.
   e.metrics = j.nominal_metrics != nullptr ? *j.nominal_metrics : evaluator_.evaluate(d).metrics;
   e.verdict = j.rejection.verdict;
