@@ -137,7 +137,8 @@ drivesweep_cli_case(good.fit.bound_pinned_accepted
 
 # A robot that never moves (speed 0 throughout): its logs identify nothing, and every fitted
 # value sits at its bound; fitted-design.json, written with --accept-bounds, keeps the design
-# file's friction_coefficient (1.0), speed_factor and efficiency, and says so once.
+# file's friction_coefficient (1.0), speed_factor and efficiency, and says so once; fit.json
+# names them as held in the refit.
 drivesweep_cli_case(good.fit.never_moving_is_not_trusted
   ARGS fit ${FIT}/never-moves.csv --design ${STUDIES}/shear-force.json --no-plots --out out
   EXIT 1
@@ -151,7 +152,8 @@ drivesweep_cli_case(good.fit.never_moving_keeps_the_design_values
   FILE_MATCHES out/fitted-design.json "\"friction_coefficient\": 1\\.0,\n"
                out/fitted-design.json "\"speed_factor\": 0\\.85,\n"
                out/fitted-design.json "\"drivetrain_efficiency\": 0\\.8,\n"
-               out/fit.json "\"in_fitted_design\": \"design value\"")
+               out/fit.json "\"in_fitted_design\": \"design value\""
+               out/fit.json "\"held_refit\": {\n *\"held\": \\[\n *\"friction_coefficient\",")
 
 # Ctrl-C and SIGTERM inside a long fit: exit 130 within half a second, nothing written.
 find_program(DRIVESWEEP_BASH bash)

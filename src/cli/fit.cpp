@@ -18,10 +18,8 @@
 #include "drivesweep/fit/fit_log.hpp"
 #include "drivesweep/fit/fit_problem.hpp"
 #include "drivesweep/fit/fit_report.hpp"
-#include "drivesweep/fit/fit_statistics.hpp"
-#include "drivesweep/fit/identifiability.hpp"
+#include "drivesweep/fit/held_refit.hpp"
 #include "drivesweep/fit/least_squares.hpp"
-#include "drivesweep/fit/time_span_hint.hpp"
 #include "drivesweep/io/design_writer.hpp"
 #include "drivesweep/io/input_error.hpp"
 #include "drivesweep/io/name_hint.hpp"
@@ -167,7 +165,8 @@ void check_options(const FitOptions& o) {
 // The design file with the fitted values: a study file keeps everything else it says (its
 // objective, constraints and output: a study to run as it is, or to sweep from); the
 // calculator's template becomes a design file as `import` writes it.
-// A parameter the logs cannot identify keeps the design's value (an interval's midpoint).
+// A parameter the logs cannot identify keeps the design's value (an interval's midpoint), the
+// others fitted with it held there.
 std::string fitted_design(const FitProblem& problem, const FitOutcome& outcome,
                           const DesignInput& in, const FitOptions& o) {
   const Design fitted = problem.design_at(outcome.written_x(problem));
@@ -188,7 +187,10 @@ std::string fitted_design(const FitProblem& problem, const FitOutcome& outcome,
   j["description"] =
       o.design + " with " + (fitted_names.empty() ? "no parameter" : fitted_names) + " fitted to " +
       logs + " by drivesweep fit (fit.json has their standard errors)" +
-      (kept_names.empty() ? "" : "; " + kept_names + " kept, as the logs cannot identify them");
+      (kept_names.empty() ? ""
+                          : "; " + kept_names +
+                                " kept, as the logs cannot identify them, the others fitted with "
+                                "them held");
   return j.dump(2) + "\n";
 }
 
@@ -228,9 +230,9 @@ bool write_outputs(const FitProblem& problem, const FitOutcome& outcome, const D
   return true;
 }
 
-// The fit, with a progress line on stderr at a terminal: "3 of 8 starts  1,234 evaluations".
-LeastSquaresFit fit_with_progress(FitProblem& problem, const LeastSquaresSettings& settings,
-                                  const std::atomic<bool>& stop) {
+// The fit and its judgement (held_refit.hpp), with a progress line on stderr at a terminal:
+// "3 of 8 starts  1,234 evaluations".
+void fit_with_progress(FitProblem& problem, FitOutcome& outcome, const std::atomic<bool>& stop) {
   std::optional<ProgressBar> bar;
   FitControl control;
   control.stop = &stop;
@@ -240,7 +242,7 @@ LeastSquaresFit fit_with_progress(FitProblem& problem, const LeastSquaresSetting
       bar->update(p.run, group_digits(static_cast<std::uint64_t>(p.evaluations)) + " evaluations");
     }
   };
-  return fit_least_squares(problem, settings, control);
+  fit_and_judge(problem, outcome, control);
 }
 
 // `during`: "the fit stopped after 1,234 evaluations", "while drawing the plots".
@@ -251,17 +253,6 @@ int interrupted(const std::string& during) {
 
 std::string stopped_after(const LeastSquaresFit& fit) {
   return "the fit stopped after " + std::to_string(fit.evaluations) + " evaluations";
-}
-
-// The warnings of the fitted values, then a hint for each log whose time span no sprint has.
-void judge(const FitProblem& problem, FitOutcome& outcome) {
-  outcome.at_bounds = bound_hits(problem, outcome.fit.x);
-  Identifiability id = check_identifiability(problem, outcome.fit.x, outcome.stats);
-  outcome.not_identifiable = std::move(id.not_identifiable);
-  outcome.warnings = std::move(id.warnings);
-  for (const FitLog& log : problem.logs()) {
-    if (auto hint = time_span_hint(log)) outcome.warnings.push_back(std::move(*hint));
-  }
 }
 
 int run_fit(const FitOptions& o) {
@@ -279,11 +270,8 @@ int run_fit(const FitOptions& o) {
   outcome.design_source = o.design;
   outcome.settings.seed = o.seed;
   outcome.accept_bounds = o.accept_bounds;
-  outcome.fit = fit_with_progress(problem, outcome.settings, stop);
+  fit_with_progress(problem, outcome, stop);
   if (outcome.fit.interrupted || stop.load()) return interrupted(stopped_after(outcome.fit));
-  outcome.stats = fit_statistics(problem, outcome.fit.x);
-  judge(problem, outcome);
-  if (stop.load()) return interrupted("after the fit, while judging it");
   std::cout << fit_summary(problem, outcome);
   if (!write_outputs(problem, outcome, in, o, stop)) {
     return interrupted("while writing the files and drawing the plots");

@@ -58,6 +58,15 @@ Design FitProblem::design_at(std::span<const double> x) const {
   return d;
 }
 
+FitProblem FitProblem::holding(std::span<const std::size_t> held) const {
+  FitProblem out = *this;
+  out.free_.clear();
+  for (std::size_t i = 0; i < free_.size(); ++i) {
+    if (std::find(held.begin(), held.end(), i) == held.end()) out.free_.push_back(free_[i]);
+  }
+  return out;
+}
+
 bool FitProblem::predict(std::span<const double> x, std::vector<double>& out) const {
   const Design d = design_at(x);
   if (!validate(d, settings_.model).empty()) return false;

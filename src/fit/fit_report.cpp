@@ -93,9 +93,11 @@ std::vector<std::string> trust_lines(const FitProblem& p, const FitOutcome& o) {
                                                                : ", ") +
               p.name(i) + " " + format_value(p.base().*(p.free()[i].info->member));
     }
+    const bool one = o.not_identifiable.size() == 1;
     out.push_back("fitted-design.json keeps the design file's " + kept +
-                  ": the logs cannot identify " + (o.not_identifiable.size() == 1 ? "it" : "them") +
-                  " (the warnings say why)");
+                  ": the logs cannot identify " + (one ? "it" : "them") +
+                  " (the warnings say why); the other values are fitted with " +
+                  (one ? "it" : "them") + " held there");
   }
   return out;
 }
@@ -197,6 +199,15 @@ nlohmann::ordered_json fit_json(const FitProblem& p, const FitOutcome& o) {
                     {"termination", std::string(to_string(o.fit.termination))},
                     {"weighted_sum_of_squares", number(o.fit.objective)},
                     {"residual_variance", number(o.stats.residual_variance)}};
+  j["held_refit"] = nullptr;
+  if (o.held_refit) {
+    nlohmann::ordered_json held = nlohmann::ordered_json::array();
+    for (const std::size_t i : o.not_identifiable) held.push_back(p.name(i));
+    j["held_refit"] = {
+        {"held", std::move(held)},
+        {"all_free_weighted_sum_of_squares", number(o.held_refit->all_free_sum_of_squares)},
+        {"held_weighted_sum_of_squares", number(o.held_refit->held_sum_of_squares)}};
+  }
   j["warnings"] = o.warnings;
   nlohmann::ordered_json hits = nlohmann::ordered_json::array();
   for (const BoundHit& h : o.at_bounds) hits.push_back(describe_bound_hit(p, o.fit.x, h));
@@ -248,8 +259,12 @@ std::string heading(const FitProblem& p, const FitOutcome& o) {
   if (p.settings().method == Method::euler) {
     s << ", dt " << format_value(p.settings().time_step_s) << " s";
   }
-  s << "); LN_BOBYQA from " << o.settings.starts << " starts (seed " << o.settings.seed << "), "
-    << o.fit.evaluations << " evaluations";
+  s << "); LN_BOBYQA from " << o.settings.starts << " starts (seed " << o.settings.seed << "), ";
+  if (o.held_refit) {
+    const std::size_t n = o.not_identifiable.size();
+    s << "refitted with " << n << (n == 1 ? " parameter" : " parameters") << " held, ";
+  }
+  s << o.fit.evaluations << " evaluations";
   return s.str();
 }
 
@@ -315,20 +330,22 @@ std::pair<std::vector<double>, std::vector<double>> kept_for_plot(const std::vec
 }  // namespace
 
 nlohmann::ordered_json fit_plot_data(const FitProblem& p, const FitOutcome& o) {
+  // The written design's prediction: a held parameter at the design's value.
+  const std::vector<double> x = o.written_x(p);
   std::vector<double> predicted;
-  if (!p.predict(o.fit.x, predicted)) {
+  if (!p.predict(x, predicted)) {
     predicted.assign(p.samples().size(), std::numeric_limits<double>::quiet_NaN());
   }
-  const Design d = p.design_at(o.fit.x);
+  const Design d = p.design_at(x);
   double until = 0.0;
   for (std::size_t l = 0; l < p.logs().size(); ++l) {
-    until = std::max(until, p.logs()[l].time_s.back() - o.fit.x[p.free().size() + l]);
+    until = std::max(until, p.logs()[l].time_s.back() - x[p.free().size() + l]);
   }
   const SprintPrediction model(d, p.settings(), until);
   nlohmann::ordered_json plots = nlohmann::ordered_json::array();
   for (std::size_t l = 0; l < p.logs().size(); ++l) {
     const FitLog& log = p.logs()[l];
-    const double offset = o.fit.x[p.free().size() + l];
+    const double offset = x[p.free().size() + l];
     nlohmann::ordered_json panels = nlohmann::ordered_json::array();
     nlohmann::ordered_json residual_panels = nlohmann::ordered_json::array();
     for (std::size_t c = 0; c < log.channels.size(); ++c) {

@@ -75,17 +75,18 @@ Identifiability check_identifiability(const FitProblem& problem, std::span<const
   const auto named = [&](std::size_t i) { return std::string(problem.free()[i].info->name); };
   for (std::size_t i = 0; i < nf; ++i) {
     const std::string name = named(i);
+    const auto not_identifiable = [&](const std::string& why) {
+      result.not_identifiable.push_back(i);
+      result.reasons.push_back(name + " is not identifiable from these logs: " + why +
+                               "; it is separated by " + std::string(separating_test(name)));
+      out.push_back(result.reasons.back());
+    };
     if (name == "friction_coefficient" && !traction_limited_long_enough(problem, x)) {
-      result.not_identifiable.push_back(i);
-      out.push_back(
-          "friction_coefficient is not identifiable from these logs: the fitted robot is never "
-          "traction-limited in them (mu only sets the launch while the wheels slip); it is "
-          "separated by " +
-          std::string(separating_test(name)));
+      not_identifiable(
+          "the fitted robot is never traction-limited in them (mu only sets the launch while "
+          "the wheels slip)");
     } else if (!std::isfinite(stats.standard_error[i]) && alike_partner(stats, i, nf) == nf) {
-      result.not_identifiable.push_back(i);
-      out.push_back(name + " is not identifiable from these logs: they do not depend on it; " +
-                    "it is separated by " + std::string(separating_test(name)));
+      not_identifiable("they do not depend on it");
     } else if (stats.standard_error[i] > std::fabs(x[i])) {
       out.push_back(name + " is poorly identified: its standard error (" +
                     format_significant(stats.standard_error[i], 3) + ") exceeds its value; " +

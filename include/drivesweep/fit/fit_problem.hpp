@@ -52,6 +52,9 @@ class FitProblem {
   [[nodiscard]] std::string name(std::size_t i) const;
 
   [[nodiscard]] Design design_at(std::span<const double> x) const;
+  // This problem with the free parameters `held` (indices in x) held at the base design's
+  // values: they leave x, the rest keep their order; the samples and weights are this one's.
+  [[nodiscard]] FitProblem holding(std::span<const std::size_t> held) const;
   // Each sample's prediction in its logged unit; false when x's design breaks a rule between
   // parameters (a battery limit that leaves the pack no voltage), out untouched then.
   [[nodiscard]] bool predict(std::span<const double> x, std::vector<double>& out) const;

@@ -5,6 +5,7 @@
 // against the fitted model and of its residuals (drawn by scripts/plot.py).
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,14 @@
 
 namespace drivesweep {
 
+// What holding the parameters the logs cannot identify cost the fit (held_refit.hpp): the
+// weighted sums of squares of the all-free fit and of the written design, both with the all-free
+// fit's weights.
+struct HeldRefit {
+  double all_free_sum_of_squares = 0;
+  double held_sum_of_squares = 0;
+};
+
 struct FitOutcome {
   std::string design_source;  // the design file as given
   LeastSquaresSettings settings;
@@ -24,7 +33,8 @@ struct FitOutcome {
   FitStatistics stats;
   std::vector<std::string> warnings;          // identifiability, then each log's time-span hint
   std::vector<BoundHit> at_bounds;            // the fit is not to be trusted when there is one
-  std::vector<std::size_t> not_identifiable;  // free parameters given the design's value
+  std::vector<std::size_t> not_identifiable;  // free parameters held at the design's value
+  std::optional<HeldRefit> held_refit;        // set when not_identifiable is not empty
   bool accept_bounds = false;                 // --accept-bounds: write the design all the same
 
   [[nodiscard]] bool trusted() const noexcept { return at_bounds.empty(); }

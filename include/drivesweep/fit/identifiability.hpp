@@ -22,8 +22,9 @@ inline constexpr double kCorrelationLimit = 0.99;
 
 struct Identifiability {
   // The free parameters (indices in x) the logs do not pin down at all: a fitted value of
-  // theirs says nothing about the robot (fitted-design.json keeps the design's).
+  // theirs says nothing about the robot (held at the design's, held_refit.hpp).
   std::vector<std::size_t> not_identifiable;
+  std::vector<std::string> reasons;   // the warning of each of not_identifiable, in its order
   std::vector<std::string> warnings;  // these, the poorly identified and the alike pairs
 };
 
