@@ -219,12 +219,12 @@ std::optional<std::string> OptimizerReport::not_a_bound() const {
 
 SearchResult run_search(const Study& study, const SearchRunOptions& options) {
   const StudyEvaluation evaluation(study);  // the run's judges
+  check_ready_to_run(evaluation, SearchMethod::nlopt, options.max_designs);
   return run_search(evaluation, options);
 }
 
 SearchResult run_search(const StudyEvaluation& evaluation, const SearchRunOptions& options) {
   const Study& study = evaluation.study();
-  check_ready_to_run(evaluation, SearchMethod::nlopt, options.max_designs);
   const SearchSpace space(study);
   ContinuousProblem relaxation(evaluation, space, ContinuousProblem::Mode::relaxation,
                                space.base());

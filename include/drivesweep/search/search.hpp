@@ -99,8 +99,8 @@ struct SearchRunOptions {
 // The NLopt search, whatever the study's "search" says. Throws InputError first unless the
 // study is ready for it (check_ready_to_run with options.max_designs).
 [[nodiscard]] SearchResult run_search(const Study& study, const SearchRunOptions& options);
-// The same with the run's judges built once by the caller (the run command, which hands the
-// same evaluation to its readiness check).
+// The same with the run's judges built once by the caller, who has made the readiness check
+// with them (the run command, before it makes the output folder).
 [[nodiscard]] SearchResult run_search(const StudyEvaluation& evaluation,
                                       const SearchRunOptions& options);
 
