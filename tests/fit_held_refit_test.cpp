@@ -18,9 +18,6 @@
 namespace drivesweep {
 namespace {
 
-using test::free_parameters;
-using test::Logged;
-using test::synthetic_log;
 using test::Truth;
 
 const std::vector<std::string> kSpecFree{"friction_coefficient", "speed_factor",
@@ -38,8 +35,8 @@ Truth never_slipping() {
 }
 
 FitLog logged_speed(const Truth& truth, double start_s, double sd) {
-  return synthetic_log(truth, start_s, kLogEndS, kRateHz, {{LoggedQuantity::speed, "speed", sd}},
-                       kSeed);
+  return test::synthetic_log(truth, start_s, kLogEndS, kRateHz,
+                             {{LoggedQuantity::speed, "speed", sd}}, kSeed);
 }
 
 struct Fitted {
@@ -55,7 +52,7 @@ Fitted fit_from(double design_mu) {
   file.friction_coefficient = design_mu;
   file.speed_factor *= 0.9;
   file.drivetrain_efficiency *= 0.9;
-  Fitted f{FitProblem(file, truth.settings, free_parameters(kSpecFree),
+  Fitted f{FitProblem(file, truth.settings, test::free_parameters(kSpecFree),
                       {logged_speed(truth, 0.2, kNoiseMS)}, std::nullopt),
            {}};
   fit_and_judge(f.problem, f.outcome);
@@ -145,7 +142,7 @@ TEST(HeldRefit, AHeldValueUnderWhichTheOthersDoNotShowHoldsThemToo) {
 
 TEST(HeldRefit, AnIdentifiableFitIsNotRefitted) {
   Truth truth;  // the default robot slips at launch: mu shows
-  FitProblem problem(truth.design, truth.settings, free_parameters(kSpecFree),
+  FitProblem problem(truth.design, truth.settings, test::free_parameters(kSpecFree),
                      {logged_speed(truth, 0.2, kNoiseMS)}, std::nullopt);
   FitOutcome o;
   fit_and_judge(problem, o);
