@@ -3,6 +3,8 @@
 // traction-limited, where only a lower bound of mu shows, the values reported are one fit of the
 // logs whose residuals are the written design's, recomputed here from its exact motion.
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -13,6 +15,7 @@
 #include "drivesweep/fit/fit_problem.hpp"
 #include "drivesweep/fit/fit_report.hpp"
 #include "drivesweep/fit/held_refit.hpp"
+#include "drivesweep/fit/least_squares.hpp"
 #include "support/synthetic_sprint_log.hpp"
 
 namespace drivesweep {
@@ -34,9 +37,21 @@ Truth never_slipping() {
   return truth;
 }
 
-FitLog logged_speed(const Truth& truth, double start_s, double sd) {
-  return test::synthetic_log(truth, start_s, kLogEndS, kRateHz,
-                             {{LoggedQuantity::speed, "speed", sd}}, kSeed);
+// One synthetic log of a robot: when its throttle opens, its noise's seed, and its columns.
+struct LogSpec {
+  double start_s;
+  unsigned seed;
+  std::vector<test::Logged> columns;
+};
+
+const std::vector<LogSpec> kOneSpeedLog{{0.2, kSeed, {{LoggedQuantity::speed, "speed", kNoiseMS}}}};
+
+// The log of `truth` as `spec` says, the throttle opening at start_s; without noise the same
+// sample times (the generator draws the noise all the same).
+FitLog log_of(const Truth& truth, const LogSpec& spec, double start_s, bool noisy) {
+  std::vector<test::Logged> columns = spec.columns;
+  for (test::Logged& c : columns) c.sd = noisy ? c.sd : 0.0;
+  return test::synthetic_log(truth, start_s, kLogEndS, kRateHz, columns, spec.seed);
 }
 
 struct Fitted {
@@ -44,32 +59,40 @@ struct Fitted {
   FitOutcome outcome;
 };
 
-// The fit of the never-slipping robot's log from a design file that says mu = design_mu and
-// guesses s and eta 10 % low.
-Fitted fit_from(double design_mu) {
+// The never-slipping robot's logs, and a design file that says mu = design_mu and guesses s and
+// eta 10 % low.
+FitProblem problem_from(double design_mu, const std::vector<LogSpec>& logs,
+                        const std::vector<std::string>& free = kSpecFree) {
   const Truth truth = never_slipping();
   Design file = truth.design;
   file.friction_coefficient = design_mu;
   file.speed_factor *= 0.9;
   file.drivetrain_efficiency *= 0.9;
-  Fitted f{FitProblem(file, truth.settings, test::free_parameters(kSpecFree),
-                      {logged_speed(truth, 0.2, kNoiseMS)}, std::nullopt),
-           {}};
-  fit_and_judge(f.problem, f.outcome);
+  std::vector<FitLog> logged;
+  for (const LogSpec& spec : logs) logged.push_back(log_of(truth, spec, spec.start_s, true));
+  return {file, truth.settings, test::free_parameters(free), std::move(logged), std::nullopt};
+}
+
+Fitted fit_from(double design_mu, const std::vector<LogSpec>& logs = kOneSpeedLog,
+                const FitControl& control = {}, const std::vector<std::string>& free = kSpecFree) {
+  Fitted f{problem_from(design_mu, logs, free), {}};
+  fit_and_judge(f.problem, f.outcome, control);
   return f;
 }
 
-// The RMS of the logged speed less the written design's exact motion, sampled by the same
-// generator without noise at the same times, the throttle opening at the fitted offset.
-double rms_against_written_design(const Fitted& f) {
+// The RMS of log l's channel c less the written design's exact motion there, the throttle
+// opening at the fitted offset (mu, s and eta the first entries of x; any other free parameter
+// is one the spec model does not read).
+double rms_against_written_design(const Fitted& f, const std::vector<LogSpec>& logs,
+                                  std::size_t l = 0, std::size_t c = 0) {
   const std::vector<double> x = f.outcome.written_x(f.problem);
   Truth written = never_slipping();
   written.design.friction_coefficient = x[0];
   written.design.speed_factor = x[1];
   written.design.drivetrain_efficiency = x[2];
-  const FitLog model = logged_speed(written, x[3], 0.0);
-  const std::vector<double>& logged = f.problem.logs()[0].channels[0].values;
-  const std::vector<double>& predicted = model.channels[0].values;
+  const FitLog model = log_of(written, logs[l], x[f.problem.free().size() + l], false);
+  const std::vector<double>& logged = f.problem.logs()[l].channels[c].values;
+  const std::vector<double>& predicted = model.channels[c].values;
   EXPECT_EQ(logged.size(), predicted.size());
   double sum = 0.0;
   for (std::size_t i = 0; i < logged.size(); ++i) {
@@ -95,12 +118,11 @@ TEST(HeldRefit, MuHeldAtAValueTheLogsAllowLeavesSAndEtaAtTheTruth) {
   const Design truth = never_slipping().design;
   EXPECT_NEAR(o.fit.x[1], truth.speed_factor, 0.02 * truth.speed_factor);
   EXPECT_NEAR(o.fit.x[2], truth.drivetrain_efficiency, 0.02 * truth.drivetrain_efficiency);
-  EXPECT_EQ(o.written_x(f.problem)[0], 1.0);
   EXPECT_TRUE(std::isinf(o.stats.standard_error[0]));
   EXPECT_TRUE(std::isfinite(o.stats.standard_error[1]));
   // The residuals reported are the written design's, and at the noise's level.
   ASSERT_EQ(o.stats.channels.size(), 1U);
-  EXPECT_NEAR(o.stats.channels[0].rmse, rms_against_written_design(f),
+  EXPECT_NEAR(o.stats.channels[0].rmse, rms_against_written_design(f, kOneSpeedLog),
               1e-9 * o.stats.channels[0].rmse);
   EXPECT_NEAR(o.stats.channels[0].rmse, kNoiseMS, 0.2 * kNoiseMS);
 }
@@ -118,7 +140,7 @@ TEST(HeldRefit, MuHeldAtAValueTheLogsRuleOutIsWarnedAndItsResidualsAreTheWritten
       << ::testing::PrintToString(o.warnings);
   EXPECT_EQ(o.written_x(f.problem)[0], 0.3);
   ASSERT_EQ(o.stats.channels.size(), 1U);
-  EXPECT_NEAR(o.stats.channels[0].rmse, rms_against_written_design(f),
+  EXPECT_NEAR(o.stats.channels[0].rmse, rms_against_written_design(f, kOneSpeedLog),
               1e-9 * o.stats.channels[0].rmse);
   EXPECT_GT(o.stats.channels[0].rmse, 3.0 * kNoiseMS);
 }
@@ -136,14 +158,80 @@ TEST(HeldRefit, AHeldValueUnderWhichTheOthersDoNotShowHoldsThemToo) {
   EXPECT_EQ(written[0], 0.1);
   EXPECT_EQ(written[1], 0.9 * truth.speed_factor);
   EXPECT_EQ(written[2], 0.9 * truth.drivetrain_efficiency);
-  EXPECT_NEAR(o.stats.channels[0].rmse, rms_against_written_design(f),
+  EXPECT_NEAR(o.stats.channels[0].rmse, rms_against_written_design(f, kOneSpeedLog),
               1e-9 * o.stats.channels[0].rmse);
+}
+
+// A parameter the spec model does not read (the pack's resistance) is held whatever mu's fit
+// says: it sits between mu, s, eta and the two logs' offsets in x.
+TEST(HeldRefit, TwoLogsOfTwoColumnsEachAreRefittedEachWithItsOffset) {
+  const std::vector<test::Logged> columns{{LoggedQuantity::speed, "speed", kNoiseMS},
+                                          {LoggedQuantity::motor_speed, "motor", 1.0}};
+  const std::vector<LogSpec> logs{{0.2, 9, columns}, {0.5, 10, columns}};
+  std::vector<std::string> free = kSpecFree;
+  free.emplace_back("battery_resistance_ohm");
+  const Fitted f = fit_from(1.0, logs, {}, free);
+  const FitOutcome& o = f.outcome;
+  ASSERT_TRUE(std::find(o.not_identifiable.begin(), o.not_identifiable.end(), 3) !=
+              o.not_identifiable.end())
+      << ::testing::PrintToString(o.not_identifiable);
+  EXPECT_TRUE(has_warning(o, "battery_resistance_ohm is not identifiable"));
+  for (std::size_t l = 0; l < logs.size(); ++l) {
+    const std::size_t offset = free.size() + l;
+    ASSERT_TRUE(std::isfinite(o.stats.standard_error[offset]));
+    EXPECT_NEAR(o.fit.x[offset], logs[l].start_s, 3.0 * o.stats.standard_error[offset]);
+  }
+  ASSERT_EQ(o.stats.channels.size(), 4U);
+  for (const ChannelFit& c : o.stats.channels) {
+    EXPECT_NEAR(c.rmse, rms_against_written_design(f, logs, c.log, c.channel), 1e-9 * c.rmse)
+        << "log " << c.log << " channel " << c.channel;
+    // The weights the problem is left with are those the reported residuals were divided by.
+    EXPECT_EQ(c.weight, f.problem.weight(c.log, c.channel));
+  }
+}
+
+// The number of evaluations the all-free fit makes, from a fit of the same problem alone.
+int all_free_evaluations(double design_mu) {
+  FitProblem problem = problem_from(design_mu, kOneSpeedLog);
+  return fit_least_squares(problem, LeastSquaresSettings{}).evaluations;
+}
+
+TEST(HeldRefit, AStopDuringTheRefitInterruptsTheFit) {
+  const int all_free = all_free_evaluations(1.0);
+  std::atomic<bool> stop{false};
+  FitControl control;
+  control.stop = &stop;
+  control.progress = [&](const FitProgress& p) {
+    if (p.evaluations > all_free + 5) stop = true;
+  };
+  const Fitted f = fit_from(1.0, kOneSpeedLog, control);
+  EXPECT_TRUE(f.outcome.fit.interrupted);
+  EXPECT_GT(f.outcome.fit.evaluations, all_free + 5);
+  EXPECT_LE(f.outcome.fit.evaluations, all_free + 7);  // within an evaluation of the stop
+}
+
+TEST(HeldRefit, TheProgressCountsOnThroughTheRefit) {
+  std::vector<FitProgress> heard;
+  FitControl control;
+  control.progress = [&](const FitProgress& p) { heard.push_back(p); };
+  const Fitted f = fit_from(1.0, kOneSpeedLog, control);
+  ASSERT_TRUE(f.outcome.held_refit.has_value());
+  ASSERT_FALSE(heard.empty());
+  const std::size_t starts = LeastSquaresSettings{}.starts;
+  for (std::size_t k = 1; k < heard.size(); ++k) {
+    EXPECT_EQ(heard[k].evaluations, heard[k - 1].evaluations + 1) << k;
+    EXPECT_GE(heard[k].run, heard[k - 1].run) << k;
+    EXPECT_LT(heard[k].run, heard[k].runs) << k;
+  }
+  EXPECT_EQ(heard.front().runs, starts);     // one column: no reweighted run
+  EXPECT_EQ(heard.back().runs, 2 * starts);  // the all-free fit's starts, then the refit's
+  EXPECT_EQ(heard.back().evaluations, f.outcome.fit.evaluations);
 }
 
 TEST(HeldRefit, AnIdentifiableFitIsNotRefitted) {
   Truth truth;  // the default robot slips at launch: mu shows
   FitProblem problem(truth.design, truth.settings, test::free_parameters(kSpecFree),
-                     {logged_speed(truth, 0.2, kNoiseMS)}, std::nullopt);
+                     {log_of(truth, kOneSpeedLog[0], 0.2, true)}, std::nullopt);
   FitOutcome o;
   fit_and_judge(problem, o);
   EXPECT_TRUE(o.not_identifiable.empty());

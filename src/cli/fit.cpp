@@ -188,9 +188,9 @@ std::string fitted_design(const FitProblem& problem, const FitOutcome& outcome,
       o.design + " with " + (fitted_names.empty() ? "no parameter" : fitted_names) + " fitted to " +
       logs + " by drivesweep fit (fit.json has their standard errors)" +
       (kept_names.empty() ? ""
-                          : "; " + kept_names +
-                                " kept, as the logs cannot identify them, the others fitted with "
-                                "them held");
+                          : "; " + kept_names + " kept, as the logs cannot identify them, " +
+                                (fitted_names.empty() ? "the time offsets" : "the others") +
+                                " fitted with them held");
   return j.dump(2) + "\n";
 }
 
@@ -238,6 +238,7 @@ void fit_with_progress(FitProblem& problem, FitOutcome& outcome, const std::atom
   control.stop = &stop;
   control.progress = [&bar](const FitProgress& p) {
     if (!bar) bar.emplace(p.runs, ::isatty(STDERR_FILENO) != 0, "starts");
+    bar->set_total(p.runs);  // a refit with parameters held adds its starts
     if (bar->due()) {
       bar->update(p.run, group_digits(static_cast<std::uint64_t>(p.evaluations)) + " evaluations");
     }

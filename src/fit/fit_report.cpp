@@ -94,10 +94,11 @@ std::vector<std::string> trust_lines(const FitProblem& p, const FitOutcome& o) {
               p.name(i) + " " + format_value(p.base().*(p.free()[i].info->member));
     }
     const bool one = o.not_identifiable.size() == 1;
+    const bool all = o.not_identifiable.size() == p.free().size();
     out.push_back("fitted-design.json keeps the design file's " + kept +
                   ": the logs cannot identify " + (one ? "it" : "them") +
-                  " (the warnings say why); the other values are fitted with " +
-                  (one ? "it" : "them") + " held there");
+                  " (the warnings say why); " + (all ? "the time offsets" : "the other values") +
+                  " are fitted with " + (one ? "it" : "them") + " held there");
   }
   return out;
 }
@@ -223,7 +224,8 @@ TextTable values_table(const FitProblem& p, const FitOutcome& o) {
   TextTable t{{"parameter", "fitted", "std error", "design file"}, {}};
   for (const Entry& e : entries(p, o)) {
     const std::size_t i = t.rows.size();
-    t.rows.push_back({e.name, cell(e.value), cell(e.error),
+    const bool held = i < p.free().size() && !o.identifiable(i);
+    t.rows.push_back({e.name, cell(e.value), held ? "held" : cell(e.error),
                       i < p.free().size() ? cell(p.base().*(p.free()[i].info->member)) : ""});
   }
   return t;

@@ -82,12 +82,20 @@ std::vector<BoundHit> held_bound_hits(const std::vector<BoundHit>& all_free,
   return out;
 }
 
-// The control of a refit: its progress counts on from the evaluations made before it.
-FitControl continued(const FitControl& control, const int& evaluations_before) {
+// What the fits before a refit have done, for its progress to count on from.
+struct DoneBefore {
+  std::size_t runs = 0;
+  int evaluations = 0;
+};
+
+// The control of a refit: its runs and evaluations count on from those made before it.
+FitControl continued(const FitControl& control, const DoneBefore& before) {
   FitControl out = control;
   if (control.progress) {
-    out.progress = [&control, &evaluations_before](FitProgress p) {
-      p.evaluations += evaluations_before;
+    out.progress = [&control, &before](FitProgress p) {
+      p.run += before.runs;
+      p.runs += before.runs;
+      p.evaluations += before.evaluations;
       control.progress(p);
     };
   }
@@ -104,13 +112,16 @@ std::string held_worse_warning(const FitProblem& problem, const FitOutcome& o,
     held += sep + problem.name(i);
     values += sep + problem.name(i) + " " + format_significant(all_free.x[i], 6);
   }
-  return "holding " + held + " at the design file's value makes the fit worse than the logs' " +
-         "noise explains (weighted sum of squares " +
+  const bool one = o.not_identifiable.size() == 1;
+  const std::string it = one ? "it" : "them";
+  return "holding " + held + " at the design file's " + (one ? "value" : "values") +
+         " makes the fit worse than the logs' noise explains (weighted sum of squares " +
          format_significant(o.held_refit->held_sum_of_squares, 6) + ", all free " +
-         format_significant(o.held_refit->all_free_sum_of_squares, 6) +
-         "): the logs do not pin it down, but they rule the design file's value out; give it a "
-         "value they allow there (the all-free fit's " +
-         values + " is one), or log the test that separates it";
+         format_significant(o.held_refit->all_free_sum_of_squares, 6) + "): the logs do not pin " +
+         it + " down, but they rule the design file's " + (one ? "value" : "values") +
+         " out; give " + it + " " + (one ? "a value" : "values") +
+         " they allow there (the all-free fit's " + values + (one ? " is one" : " are one set") +
+         "), or log the test that separates " + it;
 }
 
 // Holds the parameters the all-free fit could not identify and fits the others again, until
@@ -121,15 +132,15 @@ void hold_and_refit(FitProblem& problem, FitOutcome& o, const FitControl& contro
   const FitStatistics all_free_stats = o.stats;
   std::vector<std::size_t> held = std::move(all_free_id.not_identifiable);
   std::vector<std::string> reasons = std::move(all_free_id.reasons);
-  int evaluations = all_free.evaluations;
+  DoneBefore done{fit_run_count(problem, o.settings), all_free.evaluations};
   for (;;) {
     FitProblem reduced = problem.holding(held);
-    const LeastSquaresFit refit =
-        fit_least_squares(reduced, o.settings, continued(control, evaluations));
-    evaluations += refit.evaluations;
+    const LeastSquaresFit refit = fit_least_squares(reduced, o.settings, continued(control, done));
+    done.runs += fit_run_count(reduced, o.settings);
+    done.evaluations += refit.evaluations;
     if (refit.interrupted) {
       o.fit.interrupted = true;
-      o.fit.evaluations = evaluations;
+      o.fit.evaluations = done.evaluations;
       return;
     }
     const std::vector<std::size_t> full = full_indices(problem, held);
@@ -142,7 +153,7 @@ void hold_and_refit(FitProblem& problem, FitOutcome& o, const FitControl& contro
     }
     std::sort(held.begin(), held.end());
     o.fit = expanded_fit(all_free, refit, full);
-    o.fit.evaluations = evaluations;
+    o.fit.evaluations = done.evaluations;
     o.stats = expanded_statistics(stats, full, problem.parameter_count());
     o.at_bounds = held_bound_hits(o.at_bounds, bound_hits(reduced, refit.x), held, full);
     o.not_identifiable = held;

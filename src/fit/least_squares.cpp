@@ -127,6 +127,10 @@ std::size_t channel_count(const FitProblem& p) {
 
 }  // namespace
 
+std::size_t fit_run_count(const FitProblem& problem, const LeastSquaresSettings& settings) {
+  return settings.starts + (channel_count(problem) > 1 ? 1 : 0);
+}
+
 double weighted_sum_of_squares(const FitProblem& problem, std::span<const double> x) {
   thread_local std::vector<double> r;
   if (!problem.residuals(x, r)) return kNloptPenalty;
@@ -141,7 +145,7 @@ LeastSquaresFit fit_least_squares(FitProblem& problem, const LeastSquaresSetting
   LeastSquaresFit best;
   const std::vector<std::vector<double>> starts = starting_points(problem, settings);
   const bool refit = channel_count(problem) > 1;
-  const std::size_t runs = starts.size() + (refit ? 1 : 0);
+  const std::size_t runs = fit_run_count(problem, settings);
   for (std::size_t k = 0; k < starts.size() && !best.interrupted; ++k) {
     keep_better(run_from(problem, settings, control, {k, runs, best.evaluations}, starts[k]), k,
                 best);

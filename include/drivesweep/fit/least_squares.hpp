@@ -49,6 +49,11 @@ struct LeastSquaresFit {
                                                 const LeastSquaresSettings& settings,
                                                 const FitControl& control = {});
 
+// How many runs fit_least_squares makes: a run from each start, and the reweighted refit when
+// several channels are logged.
+[[nodiscard]] std::size_t fit_run_count(const FitProblem& problem,
+                                        const LeastSquaresSettings& settings);
+
 // The weighted sum of squares at x; kNloptPenalty where the design breaks a rule.
 [[nodiscard]] double weighted_sum_of_squares(const FitProblem& problem, std::span<const double> x);
 
