@@ -14,6 +14,7 @@
 
 #include "drivesweep/fit/fit_problem.hpp"
 #include "drivesweep/fit/fit_report.hpp"
+#include "drivesweep/fit/fit_statistics.hpp"
 #include "drivesweep/fit/held_refit.hpp"
 #include "drivesweep/fit/least_squares.hpp"
 #include "support/synthetic_sprint_log.hpp"
@@ -242,10 +243,10 @@ TEST(HeldRefit, AnIdentifiableFitIsNotRefitted) {
 // Chi-square's 99th percentiles, from a table (Abramowitz and Stegun, table 26.8): the
 // Wilson-Hilferty form is within 1 %.
 TEST(HeldRefit, TheLimitIsChiSquaresNinetyNinthPercentile) {
-  EXPECT_NEAR(held_worse_limit(1), 6.635, 0.01 * 6.635);
-  EXPECT_NEAR(held_worse_limit(2), 9.210, 0.01 * 9.210);
-  EXPECT_NEAR(held_worse_limit(3), 11.345, 0.01 * 11.345);
-  EXPECT_NEAR(held_worse_limit(10), 23.209, 0.01 * 23.209);
+  EXPECT_NEAR(chi_square_99th_percentile(1), 6.635, 0.01 * 6.635);
+  EXPECT_NEAR(chi_square_99th_percentile(2), 9.210, 0.01 * 9.210);
+  EXPECT_NEAR(chi_square_99th_percentile(3), 11.345, 0.01 * 11.345);
+  EXPECT_NEAR(chi_square_99th_percentile(10), 23.209, 0.01 * 23.209);
 }
 
 }  // namespace

@@ -13,6 +13,8 @@ constexpr double kOffsetStepS = 1e-5;
 constexpr double kSingularPivot = 1e-12;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// The standard normal's 99th percentile.
+constexpr double kNormal99 = 2.326347874040841;
 
 double step_of(const FitProblem& p, std::size_t i) {
   if (i >= p.free().size()) return kOffsetStepS;
@@ -156,6 +158,11 @@ FitStatistics fit_statistics(const FitProblem& problem, std::span<const double> 
     }
   }
   return out;
+}
+
+double chi_square_99th_percentile(std::size_t k) noexcept {
+  const double a = 2.0 / (9.0 * static_cast<double>(k));
+  return static_cast<double>(k) * std::pow(1.0 - a + kNormal99 * std::sqrt(a), 3.0);
 }
 
 }  // namespace drivesweep

@@ -18,8 +18,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kNotDetermined = std::numeric_limits<double>::infinity();
-// The standard normal's 99th percentile, for held_worse_limit.
-constexpr double kNormal99 = 2.326347874040841;
 
 bool contains(std::span<const std::size_t> v, std::size_t i) {
   return std::find(v.begin(), v.end(), i) != v.end();
@@ -164,7 +162,7 @@ void hold_and_refit(FitProblem& problem, FitOutcome& o, const FitControl& contro
         HeldRefit{all_free.objective, weighted_sum_of_squares(problem, o.written_x(problem))};
     const double worse = o.held_refit->held_sum_of_squares - o.held_refit->all_free_sum_of_squares;
     if (all_free_stats.residual_variance > 0.0 &&
-        worse > held_worse_limit(held.size()) * all_free_stats.residual_variance) {
+        worse > chi_square_99th_percentile(held.size()) * all_free_stats.residual_variance) {
       o.warnings.push_back(held_worse_warning(problem, o, all_free));
     }
     for (std::size_t l = 0; l < problem.logs().size(); ++l) {
@@ -177,11 +175,6 @@ void hold_and_refit(FitProblem& problem, FitOutcome& o, const FitControl& contro
 }
 
 }  // namespace
-
-double held_worse_limit(std::size_t k) noexcept {
-  const double a = 2.0 / (9.0 * static_cast<double>(k));
-  return static_cast<double>(k) * std::pow(1.0 - a + kNormal99 * std::sqrt(a), 3.0);
-}
 
 void fit_and_judge(FitProblem& problem, FitOutcome& o, const FitControl& control) {
   o.fit = fit_least_squares(problem, o.settings, control);

@@ -38,6 +38,11 @@ struct FitStatistics {
 
 [[nodiscard]] FitStatistics fit_statistics(const FitProblem& problem, std::span<const double> x);
 
+// Chi-square's 99th percentile with k >= 1 degrees of freedom (Wilson-Hilferty): the rise of a
+// fit's weighted sum of squares, over its residual variance, above which a change of k of its
+// values makes it worse than the logs' noise explains (a likelihood-ratio test).
+[[nodiscard]] double chi_square_99th_percentile(std::size_t k) noexcept;
+
 // The inverse of a symmetric positive semi-definite matrix, by Gauss-Jordan elimination on its
 // unit-diagonal scaling; a row and column whose pivot vanishes (a direction the data does not
 // see) are +infinity on the diagonal and NaN elsewhere.

@@ -13,11 +13,6 @@
 
 namespace drivesweep {
 
-// The least-squares statistic above which holding k parameters at the design's values makes the
-// fit worse than the logs' noise explains: chi-square's 99th percentile with k degrees of freedom
-// (Wilson-Hilferty).
-[[nodiscard]] double held_worse_limit(std::size_t k) noexcept;
-
 // Fills outcome's fit, stats, at_bounds, not_identifiable, held_refit and warnings from the
 // settings in outcome.settings; sets the problem's weights to the written design's fit. An
 // interrupted fit (outcome.fit.interrupted) is left unjudged.
